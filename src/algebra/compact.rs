@@ -1,0 +1,590 @@
+//! Compaction: from the canonical form to the textbook form.
+//!
+//! (1) Start from the canonical form. (2) Pair terms: two terms with the same cofactor and
+//! coefficients ±k whose trig parts are cₓc_y / sₓs_y become k·C_{x∓y}, and sₓc_y / cₓs_y become
+//! k·S_{x±y}, for any angle forms x, y, pass after pass until no pair is left. (3) Factor
+//! recursively by the atom that occurs in the most terms (greedy Horner), trying each tied
+//! atom on small sums and keeping the cheapest by [`cost`]. The result expands back to the
+//! same canonical form; callers check that (see `verify`).
+
+use std::collections::HashMap;
+
+use rustc_hash::FxHashMap;
+
+use crate::algebra::angle::AngleForm;
+use crate::algebra::expr::Expr;
+use crate::algebra::number::Number;
+use crate::algebra::poly::{Atom, Poly};
+use crate::algebra::symbol::Symbol;
+
+/// A factor of a term during compaction, interned: parameters and trig atoms of angle forms.
+#[derive(Clone, PartialEq, Eq, Hash, Debug, PartialOrd, Ord)]
+enum Factor {
+    /// cos (false) or sin (true) of an angle form; ordered by form so joints come in order.
+    Trig(AngleForm, bool),
+    Param(Symbol),
+}
+
+struct Table {
+    factors: Vec<Factor>,
+    ids: HashMap<Factor, u32>,
+    hashes: Vec<u64>,
+}
+
+impl Table {
+    fn id(&mut self, f: Factor) -> u32 {
+        if let Some(&i) = self.ids.get(&f) {
+            return i;
+        }
+        let i = self.factors.len() as u32;
+        self.factors.push(f.clone());
+        self.ids.insert(f, i);
+        self.hashes.push(splitmix(i as u64 + 1));
+        i
+    }
+}
+
+fn splitmix(mut x: u64) -> u64 {
+    x = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    x = (x ^ (x >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    x = (x ^ (x >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    x ^ (x >> 31)
+}
+
+/// A term: coefficient times factors (id, exponent), sorted by id.
+#[derive(Clone, Debug)]
+struct Term {
+    coef: Number,
+    factors: Vec<(u32, i32)>,
+}
+
+/// The textbook form of a canonical polynomial.
+pub fn compact(p: &Poly) -> Expr {
+    let mut table = Table {
+        factors: Vec::new(),
+        ids: HashMap::new(),
+        hashes: Vec::new(),
+    };
+    let mut terms: Vec<Term> = p
+        .terms()
+        .map(|(m, c)| {
+            let mut fs: Vec<(u32, i32)> =
+                m.0.iter()
+                    .map(|(a, e)| {
+                        let f = match a {
+                            Atom::Param(s) => Factor::Param(s.clone()),
+                            Atom::Cos(v) => Factor::Trig(v.form(), false),
+                            Atom::Sin(v) => Factor::Trig(v.form(), true),
+                        };
+                        (table.id(f), *e)
+                    })
+                    .collect();
+            fs.sort_unstable();
+            Term {
+                coef: c.clone(),
+                factors: fs,
+            }
+        })
+        .collect();
+    loop {
+        let (next, merged) = pair_pass(terms, &mut table);
+        terms = next;
+        if !merged {
+            break;
+        }
+    }
+    let order = factor_order(&table);
+    let mut budget = 4_000usize;
+    horner(&terms, &table, &order, &mut budget)
+}
+
+fn term_hash(t: &Term, table: &Table) -> u64 {
+    t.factors.iter().fold(0u64, |h, (id, e)| {
+        h.wrapping_add(table.hashes[*id as usize].wrapping_mul(*e as u64))
+    })
+}
+
+/// One pass of pairing: every term is merged at most once. Returns whether anything merged.
+fn pair_pass(terms: Vec<Term>, table: &mut Table) -> (Vec<Term>, bool) {
+    let hashes: Vec<u64> = terms.iter().map(|t| term_hash(t, table)).collect();
+    let mut by_hash: FxHashMap<u64, Vec<usize>> = FxHashMap::default();
+    for (i, h) in hashes.iter().enumerate() {
+        by_hash.entry(*h).or_default().push(i);
+    }
+    let mut used = vec![false; terms.len()];
+    let mut out: Vec<Term> = Vec::new();
+    let mut merged = false;
+    for i in 0..terms.len() {
+        if used[i] {
+            continue;
+        }
+        let t = &terms[i];
+        // Trig factors with multiplicity, as positions in t.factors.
+        let trig: Vec<usize> = (0..t.factors.len())
+            .filter(|&k| matches!(table.factors[t.factors[k].0 as usize], Factor::Trig(..)))
+            .collect();
+        let mut done = None;
+        'pairs: for (ai, &a) in trig.iter().enumerate() {
+            for &b in &trig[ai + 1..] {
+                let (fa, fb) = (t.factors[a].0, t.factors[b].0);
+                let Factor::Trig(x, sa) = table.factors[fa as usize].clone() else {
+                    continue;
+                };
+                let Factor::Trig(y, sb) = table.factors[fb as usize].clone() else {
+                    continue;
+                };
+                // The partner flips both functions: cc ↔ ss, sc ↔ cs.
+                let pa = table.id(Factor::Trig(x.clone(), !sa));
+                let pb = table.id(Factor::Trig(y.clone(), !sb));
+                let h = hashes[i]
+                    .wrapping_sub(table.hashes[fa as usize])
+                    .wrapping_sub(table.hashes[fb as usize])
+                    .wrapping_add(table.hashes[pa as usize])
+                    .wrapping_add(table.hashes[pb as usize]);
+                let Some(cands) = by_hash.get(&h) else {
+                    continue;
+                };
+                let want = replace_two(&t.factors, a, b, pa, pb);
+                for &j in cands {
+                    if j == i || used[j] || terms[j].factors != want {
+                        continue;
+                    }
+                    let Some((coef, f, is_sin)) = combine(&t.coef, &terms[j].coef, &x, sa, &y, sb)
+                    else {
+                        continue;
+                    };
+                    done = Some((j, a, b, coef, f, is_sin));
+                    break 'pairs;
+                }
+            }
+        }
+        if let Some((j, a, b, coef, f, is_sin)) = done {
+            used[i] = true;
+            used[j] = true;
+            merged = true;
+            out.push(merged_term(t, a, b, coef, &f, is_sin, table));
+        }
+    }
+    for (i, t) in terms.into_iter().enumerate() {
+        if !used[i] {
+            out.push(t);
+        }
+    }
+    (collect_like(out), merged)
+}
+
+/// The factors with positions a and b (exponent one each taken off) replaced by pa and pb.
+fn replace_two(fs: &[(u32, i32)], a: usize, b: usize, pa: u32, pb: u32) -> Vec<(u32, i32)> {
+    let mut v: Vec<(u32, i32)> = Vec::with_capacity(fs.len() + 2);
+    for (k, (id, e)) in fs.iter().enumerate() {
+        let e = if k == a || k == b { e - 1 } else { *e };
+        if e != 0 {
+            v.push((*id, e));
+        }
+    }
+    for p in [pa, pb] {
+        match v.iter_mut().find(|(id, _)| *id == p) {
+            Some(x) => x.1 += 1,
+            None => v.push((p, 1)),
+        }
+    }
+    v.sort_unstable();
+    v
+}
+
+/// Given k·f(x)g(y) and the partner p·f'(x)g'(y), the single term they make, if any:
+/// (coefficient, angle form, is it a sine).
+fn combine(
+    k: &Number,
+    p: &Number,
+    x: &AngleForm,
+    sx: bool,
+    y: &AngleForm,
+    sy: bool,
+) -> Option<(Number, AngleForm, bool)> {
+    let same = p == k;
+    let opposite = *p == -k;
+    if !same && !opposite {
+        return None;
+    }
+    let form = |sign: i64| x.add_scaled(y, sign);
+    match (sx, sy) {
+        // k(cx cy ∓ sx sy) = k C(x ± y)
+        (false, false) => Some((k.clone(), form(if opposite { 1 } else { -1 })?, false)),
+        // p = the cc coefficient: p(cx cy ∓ sx sy)
+        (true, true) => Some((p.clone(), form(if opposite { 1 } else { -1 })?, false)),
+        // k(sx cy ± cx sy) = k S(x ± y)
+        (true, false) => Some((k.clone(), form(if same { 1 } else { -1 })?, true)),
+        // k(cx sy ± sx cy) = k S(y ± x)
+        (false, true) => Some((k.clone(), y.add_scaled(x, if same { 1 } else { -1 })?, true)),
+    }
+}
+
+fn merged_term(
+    t: &Term,
+    a: usize,
+    b: usize,
+    coef: Number,
+    f: &AngleForm,
+    is_sin: bool,
+    table: &mut Table,
+) -> Term {
+    let mut fs: Vec<(u32, i32)> = Vec::with_capacity(t.factors.len());
+    for (k, (id, e)) in t.factors.iter().enumerate() {
+        let e = if k == a || k == b { e - 1 } else { *e };
+        if e != 0 {
+            fs.push((*id, e));
+        }
+    }
+    let mut coef = coef;
+    // The new atom, normalised: cos is even, sin odd; constants become numbers.
+    let e = if is_sin { Expr::sin(f) } else { Expr::cos(f) };
+    let (c, rest) = e.split_coefficient();
+    coef = &coef * &c;
+    for r in rest {
+        let fac = match r {
+            Expr::Cos(g) => Factor::Trig(g.clone(), false),
+            Expr::Sin(g) => Factor::Trig(g.clone(), true),
+            _ => unreachable!("cos and sin give trig atoms or numbers"),
+        };
+        let id = table.id(fac);
+        match fs.iter_mut().find(|(x, _)| *x == id) {
+            Some(x) => x.1 += 1,
+            None => fs.push((id, 1)),
+        }
+    }
+    fs.sort_unstable();
+    Term { coef, factors: fs }
+}
+
+/// Sums the coefficients of equal factor lists, dropping zeros; keeps first-seen order.
+fn collect_like(terms: Vec<Term>) -> Vec<Term> {
+    let mut index: FxHashMap<Vec<(u32, i32)>, usize> = FxHashMap::default();
+    let mut out: Vec<Term> = Vec::with_capacity(terms.len());
+    for t in terms {
+        match index.get(&t.factors) {
+            Some(&i) => out[i].coef = &out[i].coef + &t.coef,
+            None => {
+                index.insert(t.factors.clone(), out.len());
+                out.push(t);
+            }
+        }
+    }
+    out.retain(|t| !t.coef.is_zero());
+    out
+}
+
+/// Rank of each factor id in the documented order: trig atoms by angle form (joint order),
+/// cos before sin, then parameters in natural order.
+fn factor_order(table: &Table) -> Vec<usize> {
+    let mut ids: Vec<usize> = (0..table.factors.len()).collect();
+    ids.sort_by(|a, b| table.factors[*a].cmp(&table.factors[*b]));
+    let mut rank = vec![0; ids.len()];
+    for (r, id) in ids.into_iter().enumerate() {
+        rank[id] = r;
+    }
+    rank
+}
+
+fn factor_expr(table: &Table, id: u32, e: i32) -> Expr {
+    let base = match &table.factors[id as usize] {
+        Factor::Param(s) => Expr::Param(s.clone()),
+        Factor::Trig(f, false) => Expr::Cos(f.clone()),
+        Factor::Trig(f, true) => Expr::Sin(f.clone()),
+    };
+    if e == 1 {
+        base
+    } else {
+        Expr::Pow(Box::new(base), e)
+    }
+}
+
+fn monomial(t: &Term, table: &Table, order: &[usize]) -> Expr {
+    let mut fs: Vec<(u32, i32)> = t.factors.clone();
+    fs.sort_by_key(|(id, _)| print_rank(table, order, *id));
+    let mut v = vec![Expr::Num(t.coef.clone())];
+    v.extend(fs.iter().map(|(id, e)| factor_expr(table, *id, *e)));
+    Expr::mul(v)
+}
+
+/// Print order inside a product: parameters first (`L_{11} c_1`), then trig atoms.
+fn print_rank(table: &Table, order: &[usize], id: u32) -> (u8, usize) {
+    let is_trig = matches!(table.factors[id as usize], Factor::Trig(..));
+    (is_trig as u8, order[id as usize])
+}
+
+/// Greedy Horner factoring.
+fn horner(terms: &[Term], table: &Table, order: &[usize], budget: &mut usize) -> Expr {
+    if terms.is_empty() {
+        return Expr::int(0);
+    }
+    if terms.len() == 1 {
+        return monomial(&terms[0], table, order);
+    }
+    // How many terms contain each factor (with a positive exponent).
+    let mut count: FxHashMap<u32, usize> = FxHashMap::default();
+    for t in terms {
+        for (id, e) in &t.factors {
+            if *e > 0 {
+                *count.entry(*id).or_default() += 1;
+            }
+        }
+    }
+    let best = count.values().copied().max().unwrap_or(0);
+    if best < 2 {
+        return sum(
+            terms.iter().map(|t| monomial(t, table, order)).collect(),
+            table,
+            order,
+        );
+    }
+    let mut cands: Vec<u32> = count
+        .iter()
+        .filter(|(_, c)| **c == best)
+        .map(|(id, _)| *id)
+        .collect();
+    cands.sort_by_key(|id| order[*id as usize]);
+    let explore = terms.len() <= 48 && *budget > 0;
+    if !explore {
+        cands.truncate(1);
+    }
+    let mut chosen: Option<(usize, Expr)> = None;
+    for id in cands {
+        *budget = budget.saturating_sub(1);
+        let e = factor_by(terms, id, table, order, budget);
+        let c = cost(&e);
+        if chosen.as_ref().is_none_or(|(bc, _)| c < *bc) {
+            chosen = Some((c, e));
+        }
+    }
+    chosen.expect("one candidate").1
+}
+
+fn factor_by(terms: &[Term], id: u32, table: &Table, order: &[usize], budget: &mut usize) -> Expr {
+    let m = terms
+        .iter()
+        .filter_map(|t| {
+            t.factors
+                .iter()
+                .find(|(f, e)| *f == id && *e > 0)
+                .map(|(_, e)| *e)
+        })
+        .min()
+        .unwrap_or(1);
+    let mut with = Vec::new();
+    let mut without = Vec::new();
+    for t in terms {
+        match t.factors.iter().position(|(f, e)| *f == id && *e > 0) {
+            Some(k) => {
+                let mut q = t.clone();
+                q.factors[k].1 -= m;
+                if q.factors[k].1 == 0 {
+                    q.factors.remove(k);
+                }
+                with.push(q);
+            }
+            None => without.push(t.clone()),
+        }
+    }
+    let inner = horner(&with, table, order, budget);
+    let grouped = product(factor_expr(table, id, m), inner, table, order);
+    let rest = horner(&without, table, order, budget);
+    sum(vec![grouped, rest], table, order)
+}
+
+/// atom^m · inner, with a sum's common sign pulled in front: c₁(−a − b) → −c₁(a + b).
+fn product(atom: Expr, inner: Expr, table: &Table, order: &[usize]) -> Expr {
+    match inner {
+        Expr::Add(ts) if ts.iter().all(Expr::looks_negative) => {
+            let pos: Vec<Expr> = ts.into_iter().map(Expr::negate).collect();
+            Expr::mul(vec![Expr::int(-1), atom, sum(pos, table, order)])
+        }
+        Expr::Mul(mut fs) => {
+            // Keep the print order: coefficient, parameters, trig atoms, then sums.
+            fs.push(atom);
+            sort_factors(&mut fs);
+            Expr::mul(fs)
+        }
+        inner => {
+            let mut fs = vec![atom, inner];
+            sort_factors(&mut fs);
+            Expr::mul(fs)
+        }
+    }
+}
+
+fn sort_factors(fs: &mut [Expr]) {
+    fs.sort_by_key(|f| match f {
+        Expr::Num(_) => (0, None),
+        Expr::Param(_) => (1, Some(f.clone())),
+        Expr::Pow(b, _) if matches!(b.as_ref(), Expr::Param(_)) => (1, Some(f.clone())),
+        Expr::Cos(_) | Expr::Sin(_) | Expr::Pow(..) => (2, Some(trig_key(f))),
+        _ => (3, None),
+    });
+}
+
+/// Orders trig factors by angle form, cos before sin.
+fn trig_key(f: &Expr) -> Expr {
+    match f {
+        Expr::Pow(b, _) => trig_key(b),
+        e => e.clone(),
+    }
+}
+
+/// A sum in the documented order: terms that read positive first, then by their leading
+/// factor (trig atoms in joint order, then parameters), so `L_{11}c_1 + L_2C_{12}`.
+fn sum(terms: Vec<Expr>, table: &Table, order: &[usize]) -> Expr {
+    let mut flat = Vec::new();
+    for t in terms {
+        match t {
+            Expr::Add(ts) => flat.extend(ts),
+            t if t.is_zero() => {}
+            t => flat.push(t),
+        }
+    }
+    let key = |e: &Expr| (e.looks_negative(), lead_rank(e, table, order));
+    flat.sort_by_key(|e| key(e));
+    Expr::add(flat)
+}
+
+fn lead_rank(e: &Expr, table: &Table, order: &[usize]) -> usize {
+    let rank_of = |f: &Factor| {
+        table
+            .ids
+            .get(f)
+            .map_or(usize::MAX - 1, |id| order[*id as usize])
+    };
+    match e {
+        Expr::Param(s) => rank_of(&Factor::Param(s.clone())),
+        Expr::Cos(f) => rank_of(&Factor::Trig(f.clone(), false)),
+        Expr::Sin(f) => rank_of(&Factor::Trig(f.clone(), true)),
+        Expr::Pow(b, _) => lead_rank(b, table, order),
+        Expr::Mul(fs) => fs
+            .iter()
+            .filter(|f| !matches!(f, Expr::Add(_) | Expr::Num(_)))
+            .map(|f| lead_rank(f, table, order))
+            .min()
+            .unwrap_or(usize::MAX),
+        _ => usize::MAX,
+    }
+}
+
+/// The operation count of an expression as printed in SymPy syntax, modelled on SymPy's
+/// `count_ops`: one per + or −, ×, ÷, power and function, one for a leading minus.
+pub fn cost(e: &Expr) -> usize {
+    match e {
+        Expr::Num(n) => number_cost(n),
+        Expr::Param(_) => 0,
+        Expr::Cos(f) | Expr::Sin(f) => 1 + angle_cost(f),
+        Expr::Pow(b, _) => 1 + cost(b),
+        Expr::Mul(fs) => {
+            let (c, rest) = e.split_coefficient();
+            let mut n: usize =
+                rest.iter().map(|f| cost(f)).sum::<usize>() + rest.len().saturating_sub(1);
+            if c.looks_negative() {
+                n += 1;
+            }
+            let a = if c.looks_negative() { -&c } else { c };
+            if !a.is_one() {
+                n += number_cost(&a) + 1;
+            }
+            let _ = fs;
+            n
+        }
+        Expr::Add(ts) => {
+            let lead = ts.first().is_some_and(Expr::looks_negative) as usize;
+            ts.iter().map(|t| cost(&strip_sign(t))).sum::<usize>() + ts.len() - 1 + lead
+        }
+    }
+}
+
+fn strip_sign(e: &Expr) -> Expr {
+    if e.looks_negative() {
+        e.clone().negate()
+    } else {
+        e.clone()
+    }
+}
+
+fn number_cost(n: &Number) -> usize {
+    let mut c = 0;
+    for (i, (k, q)) in n.terms().iter().enumerate() {
+        // a + or − between terms, or a leading minus
+        if i > 0 || q < &num_rational::BigRational::from_integer(0.into()) {
+            c += 1;
+        }
+        if *k != 1 {
+            c += 2; // sqrt(k) is a power; a coefficient in front is a product
+        }
+        if !q.is_integer() {
+            c += 1;
+        }
+    }
+    c
+}
+
+fn angle_cost(f: &AngleForm) -> usize {
+    let mut parts = f.terms().len();
+    let mut extra = 0;
+    for (_, n) in f.terms() {
+        if n.abs() != 1 {
+            extra += 1;
+        }
+    }
+    if !num_traits::Zero::is_zero(f.deg()) {
+        parts += 1;
+        extra += 2;
+    }
+    if !num_traits::Zero::is_zero(f.rad()) {
+        parts += 1;
+        extra += 1;
+    }
+    parts.saturating_sub(1) + extra + f.terms().first().is_some_and(|(_, n)| *n < 0) as usize
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algebra::lower::value;
+
+    fn compacted(src: &str) -> Expr {
+        let p = value(src).unwrap().expand().unwrap();
+        let c = compact(&p);
+        assert_eq!(
+            c.expand().unwrap(),
+            p,
+            "{src}: compaction changed the value"
+        );
+        c
+    }
+
+    #[test]
+    fn pairs_sums_and_differences() {
+        let cases = [
+            (
+                "cos(t1)*cos(t2) - sin(t1)*sin(t2)",
+                Expr::cos(&crate::algebra::lower::angle("t1 + t2").unwrap()),
+            ),
+            (
+                "sin(t1+t2)*cos(t4) - cos(t1+t2)*sin(t4)",
+                Expr::sin(&crate::algebra::lower::angle("t1 + t2 - t4").unwrap()),
+            ),
+            (
+                "cos(t1+t2+t3+t4+t5)",
+                Expr::cos(&crate::algebra::lower::angle("t1+t2+t3+t4+t5").unwrap()),
+            ),
+        ];
+        for (src, want) in cases {
+            assert_eq!(compacted(src), want, "{src}");
+        }
+    }
+
+    #[test]
+    fn factors_common_atoms() {
+        let e = compacted("L1*cos(t1) + L2*cos(t1+t2) + a*cos(t1) + b*cos(t1)");
+        assert_eq!(
+            cost(&e),
+            cost(&compacted("cos(t1)*(L1 + a + b) + L2*cos(t1+t2)"))
+        );
+    }
+}

@@ -1,0 +1,296 @@
+//! Expression trees: the form results are written in (sums, products, powers, parameters and
+//! sines and cosines of angle forms), as opposed to the expanded canonical [`Poly`].
+
+use crate::algebra::angle::AngleForm;
+use crate::algebra::number::Number;
+use crate::algebra::poly::{Poly, TooLarge};
+use crate::algebra::symbol::Symbol;
+
+/// An expression tree.
+#[derive(Clone, PartialEq, Eq, Hash, Debug, PartialOrd, Ord)]
+pub enum Expr {
+    Num(Number),
+    Param(Symbol),
+    /// cos of a form that reads positive (see [`AngleForm::normalised`]).
+    Cos(AngleForm),
+    /// sin of a form that reads positive.
+    Sin(AngleForm),
+    Pow(Box<Expr>, i32),
+    Mul(Vec<Expr>),
+    Add(Vec<Expr>),
+}
+
+impl Expr {
+    pub fn int(n: i64) -> Expr {
+        Expr::Num(Number::from_int(n))
+    }
+
+    pub fn param(name: &str) -> Expr {
+        Expr::Param(Symbol::new(name))
+    }
+
+    /// cos f, with the sign of f normalised (cos is even).
+    pub fn cos(f: &AngleForm) -> Expr {
+        match trig_constant(f, true) {
+            Some(n) => Expr::Num(n),
+            None => Expr::Cos(f.normalised().0),
+        }
+    }
+
+    /// sin f, with the sign of f normalised (sin is odd).
+    pub fn sin(f: &AngleForm) -> Expr {
+        if let Some(n) = trig_constant(f, false) {
+            return Expr::Num(n);
+        }
+        let (g, flipped) = f.normalised();
+        let s = Expr::Sin(g);
+        if flipped { s.negate() } else { s }
+    }
+
+    pub fn negate(self) -> Expr {
+        match self {
+            Expr::Num(n) => Expr::Num(-&n),
+            Expr::Mul(mut fs) => {
+                if let Some(Expr::Num(n)) = fs.first_mut() {
+                    *n = -&*n;
+                    if n.is_one() {
+                        fs.remove(0);
+                    }
+                    return Expr::mul(fs);
+                }
+                fs.insert(0, Expr::int(-1));
+                Expr::Mul(fs)
+            }
+            e => Expr::Mul(vec![Expr::int(-1), e]),
+        }
+    }
+
+    /// A product, flattening nested products and folding numbers into one leading coefficient.
+    pub fn mul(factors: Vec<Expr>) -> Expr {
+        let mut coef = Number::one();
+        let mut rest = Vec::new();
+        for f in factors {
+            match f {
+                Expr::Num(n) => coef = &coef * &n,
+                Expr::Mul(inner) => {
+                    for g in inner {
+                        match g {
+                            Expr::Num(n) => coef = &coef * &n,
+                            g => rest.push(g),
+                        }
+                    }
+                }
+                f => rest.push(f),
+            }
+        }
+        if coef.is_zero() {
+            return Expr::int(0);
+        }
+        if !coef.is_one() || rest.is_empty() {
+            rest.insert(0, Expr::Num(coef));
+        }
+        if rest.len() == 1 {
+            rest.pop().expect("one factor")
+        } else {
+            Expr::Mul(rest)
+        }
+    }
+
+    /// A sum, flattening nested sums and folding numbers into one constant term (last).
+    pub fn add(terms: Vec<Expr>) -> Expr {
+        let mut out = Vec::new();
+        let mut constant = Number::zero();
+        for t in terms {
+            match t {
+                Expr::Add(inner) => {
+                    for u in inner {
+                        match u {
+                            Expr::Num(n) => constant = &constant + &n,
+                            u => out.push(u),
+                        }
+                    }
+                }
+                Expr::Num(n) => constant = &constant + &n,
+                t => out.push(t),
+            }
+        }
+        if !constant.is_zero() {
+            out.push(Expr::Num(constant));
+        }
+        match out.len() {
+            0 => Expr::int(0),
+            1 => out.pop().expect("one term"),
+            _ => Expr::Add(out),
+        }
+    }
+
+    pub fn is_zero(&self) -> bool {
+        matches!(self, Expr::Num(n) if n.is_zero())
+    }
+
+    /// The leading numeric coefficient and the rest of a product.
+    pub fn split_coefficient(&self) -> (Number, Vec<&Expr>) {
+        match self {
+            Expr::Num(n) => (n.clone(), Vec::new()),
+            Expr::Mul(fs) => match fs.first() {
+                Some(Expr::Num(n)) => (n.clone(), fs[1..].iter().collect()),
+                _ => (Number::one(), fs.iter().collect()),
+            },
+            e => (Number::one(), vec![e]),
+        }
+    }
+
+    /// Whether the printed form starts with a minus sign.
+    pub fn looks_negative(&self) -> bool {
+        match self {
+            Expr::Num(n) => n.looks_negative(),
+            Expr::Mul(fs) => fs.first().is_some_and(Expr::looks_negative),
+            Expr::Add(ts) => ts.first().is_some_and(Expr::looks_negative),
+            _ => false,
+        }
+    }
+
+    /// The canonical form (full expansion).
+    pub fn expand(&self) -> Result<Poly, TooLarge> {
+        Ok(match self {
+            Expr::Num(n) => Poly::constant(n.clone()),
+            Expr::Param(s) => Poly::param(s.clone()),
+            Expr::Cos(f) => Poly::cos(f)?,
+            Expr::Sin(f) => Poly::sin(f)?,
+            Expr::Pow(b, e) => {
+                if *e >= 0 {
+                    b.expand()?.pow(*e as u32)?
+                } else if let Expr::Param(s) = b.as_ref() {
+                    Poly::param_inverse(s.clone()).pow(e.unsigned_abs())?
+                } else if let Expr::Num(n) = b.as_ref() {
+                    let inv = n.inverse().unwrap_or_else(Number::zero);
+                    Poly::constant(inv.pow(e.unsigned_abs()))
+                } else {
+                    // Lowering only builds negative powers of parameters and numbers.
+                    return Err(TooLarge { terms: 0 });
+                }
+            }
+            Expr::Mul(fs) => {
+                let mut p = Poly::int(1);
+                for f in fs {
+                    p = p.mul(&f.expand()?)?;
+                }
+                p
+            }
+            Expr::Add(ts) => {
+                let mut p = Poly::zero();
+                for t in ts {
+                    p = p.add(&t.expand()?);
+                }
+                p
+            }
+        })
+    }
+
+    /// The numeric value, evaluated directly on the tree (not through the canonical form).
+    pub fn eval(&self, value: &dyn Fn(&Symbol) -> f64) -> f64 {
+        match self {
+            Expr::Num(n) => n.to_f64(),
+            Expr::Param(s) => value(s),
+            Expr::Cos(f) => f.eval(value).cos(),
+            Expr::Sin(f) => f.eval(value).sin(),
+            Expr::Pow(b, e) => b.eval(value).powi(*e),
+            Expr::Mul(fs) => fs.iter().map(|f| f.eval(value)).product(),
+            Expr::Add(ts) => ts.iter().map(|t| t.eval(value)).sum(),
+        }
+    }
+
+    /// Every symbol in the expression, sorted.
+    pub fn symbols(&self) -> Vec<Symbol> {
+        let mut out = Vec::new();
+        self.collect_symbols(&mut out);
+        out.sort();
+        out.dedup();
+        out
+    }
+
+    fn collect_symbols(&self, out: &mut Vec<Symbol>) {
+        match self {
+            Expr::Num(_) => {}
+            Expr::Param(s) => out.push(s.clone()),
+            Expr::Cos(f) | Expr::Sin(f) => out.extend(f.terms().iter().map(|(s, _)| s.clone())),
+            Expr::Pow(b, _) => b.collect_symbols(out),
+            Expr::Mul(v) | Expr::Add(v) => v.iter().for_each(|e| e.collect_symbols(out)),
+        }
+    }
+
+    /// Every angle form that appears under a cos or sin, in order of first appearance.
+    pub fn angle_forms(&self, out: &mut Vec<AngleForm>) {
+        match self {
+            Expr::Cos(f) | Expr::Sin(f) if !out.contains(f) => out.push(f.clone()),
+            Expr::Pow(b, _) => b.angle_forms(out),
+            Expr::Mul(v) | Expr::Add(v) => v.iter().for_each(|e| e.angle_forms(out)),
+            _ => {}
+        }
+    }
+
+    /// The form of a canonical polynomial written out term by term (no compaction).
+    pub fn from_poly(p: &Poly) -> Expr {
+        use crate::algebra::poly::Atom;
+        let terms = p
+            .terms()
+            .map(|(m, c)| {
+                let mut fs = vec![Expr::Num(c.clone())];
+                for (a, e) in &m.0 {
+                    let base = match a {
+                        Atom::Param(s) => Expr::Param(s.clone()),
+                        Atom::Cos(v) => Expr::Cos(v.form()),
+                        Atom::Sin(v) => Expr::Sin(v.form()),
+                    };
+                    fs.push(if *e == 1 {
+                        base
+                    } else {
+                        Expr::Pow(Box::new(base), *e)
+                    });
+                }
+                Expr::mul(fs)
+            })
+            .collect();
+        Expr::add(terms)
+    }
+}
+
+/// cos or sin of a constant multiple of 15°, or of zero, as an exact number.
+fn trig_constant(f: &AngleForm, cos: bool) -> Option<Number> {
+    if !f.is_constant() || !num_traits::Zero::is_zero(f.rad()) {
+        return None;
+    }
+    let k = f.deg_in_fifteens()?;
+    let (c, s) = crate::algebra::poly::exact_fifteens(k);
+    Some(if cos { c } else { s })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn trig_of_constants_and_signs() {
+        let t = AngleForm::symbol(Symbol::new("t1"));
+        let neg = t.neg();
+        assert_eq!(Expr::cos(&neg), Expr::Cos(t.clone()));
+        assert_eq!(
+            Expr::sin(&neg),
+            Expr::Mul(vec![Expr::int(-1), Expr::Sin(t)])
+        );
+        let d90 = AngleForm::degrees(num_rational::BigRational::from_integer(90.into()));
+        assert_eq!(Expr::cos(&d90), Expr::int(0));
+        assert_eq!(Expr::sin(&d90), Expr::int(1));
+    }
+
+    #[test]
+    fn products_fold_numbers() {
+        let e = Expr::mul(vec![Expr::int(2), Expr::param("a"), Expr::int(-3)]);
+        assert_eq!(e, Expr::Mul(vec![Expr::int(-6), Expr::param("a")]));
+        assert_eq!(
+            Expr::mul(vec![Expr::int(0), Expr::param("a")]),
+            Expr::int(0)
+        );
+        assert_eq!(Expr::param("a").negate().negate(), Expr::param("a"));
+    }
+}

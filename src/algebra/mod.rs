@@ -1,0 +1,12 @@
+//! The exact symbolic core: numbers, symbols, angle forms, the parser, the canonical form,
+//! expression trees, compaction and matrices.
+
+pub mod angle;
+pub mod compact;
+pub mod expr;
+pub mod lower;
+pub mod matrix;
+pub mod number;
+pub mod parse;
+pub mod poly;
+pub mod symbol;

@@ -1,0 +1,541 @@
+//! The canonical form: a polynomial in parameters and in the sines and cosines of single angle
+//! variables, with every s² replaced by 1 − c². Two expressions are equal exactly when their
+//! canonical forms are identical, which is the exact check of every derived result.
+
+use std::collections::BTreeMap;
+
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use rustc_hash::FxHashMap;
+
+use crate::algebra::angle::{AngleForm, AngleVar};
+use crate::algebra::number::Number;
+use crate::algebra::symbol::Symbol;
+
+/// A factor of a canonical monomial.
+#[derive(Clone, PartialEq, Eq, Hash, Debug, PartialOrd, Ord)]
+pub enum Atom {
+    Param(Symbol),
+    Cos(AngleVar),
+    Sin(AngleVar),
+}
+
+/// A product of atoms with non-zero exponents, sorted by atom. Sines have exponent 1 and trig
+/// exponents are positive; parameters may have negative exponents (division by a parameter).
+#[derive(Clone, PartialEq, Eq, Hash, Debug, PartialOrd, Ord, Default)]
+pub struct Monomial(pub Vec<(Atom, i32)>);
+
+/// A polynomial in canonical form.
+#[derive(Clone, PartialEq, Eq, Debug, Default)]
+pub struct Poly {
+    terms: BTreeMap<Monomial, Number>,
+}
+
+/// The canonical form would exceed this many terms: the expression is too large to expand.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct TooLarge {
+    pub terms: usize,
+}
+
+/// The largest number of terms a canonical form may hold (see README, "Limits").
+pub const MAX_TERMS: usize = 200_000;
+
+impl Monomial {
+    pub fn one() -> Self {
+        Monomial(Vec::new())
+    }
+
+    pub fn atom(a: Atom) -> Self {
+        Monomial(vec![(a, 1)])
+    }
+
+    /// The product of two monomials as a polynomial (a sine squared becomes 1 − c²).
+    fn mul(&self, other: &Monomial) -> Vec<(Monomial, i64)> {
+        let mut out: Vec<(Atom, i32)> = Vec::with_capacity(self.0.len() + other.0.len());
+        let (mut i, mut j) = (0, 0);
+        let mut sin_sq: Vec<AngleVar> = Vec::new();
+        while i < self.0.len() || j < other.0.len() {
+            let take = match (self.0.get(i), other.0.get(j)) {
+                (Some(a), Some(b)) => a.0.cmp(&b.0),
+                (Some(_), None) => std::cmp::Ordering::Less,
+                (None, _) => std::cmp::Ordering::Greater,
+            };
+            match take {
+                std::cmp::Ordering::Less => {
+                    out.push(self.0[i].clone());
+                    i += 1;
+                }
+                std::cmp::Ordering::Greater => {
+                    out.push(other.0[j].clone());
+                    j += 1;
+                }
+                std::cmp::Ordering::Equal => {
+                    let e = self.0[i].1 + other.0[j].1;
+                    match &self.0[i].0 {
+                        Atom::Sin(v) => sin_sq.push(v.clone()), // s·s = 1 − c²
+                        a => {
+                            if e != 0 {
+                                out.push((a.clone(), e));
+                            }
+                        }
+                    }
+                    i += 1;
+                    j += 1;
+                }
+            }
+        }
+        let mut terms = vec![(Monomial(out), 1i64)];
+        for v in sin_sq {
+            let mut next = Vec::with_capacity(terms.len() * 2);
+            for (m, k) in terms {
+                next.push((m.clone(), k));
+                let c2 = Monomial(vec![(Atom::Cos(v.clone()), 2)]);
+                for (p, k2) in m.mul(&c2) {
+                    next.push((p, -k * k2));
+                }
+            }
+            terms = next;
+        }
+        terms
+    }
+
+    pub fn degree_of(&self, a: &Atom) -> i32 {
+        self.0.iter().find(|(b, _)| b == a).map_or(0, |(_, e)| *e)
+    }
+}
+
+impl Poly {
+    pub fn zero() -> Self {
+        Poly::default()
+    }
+
+    pub fn constant(n: Number) -> Self {
+        let mut p = Poly::zero();
+        if !n.is_zero() {
+            p.terms.insert(Monomial::one(), n);
+        }
+        p
+    }
+
+    pub fn int(n: i64) -> Self {
+        Poly::constant(Number::from_int(n))
+    }
+
+    pub fn atom(a: Atom) -> Self {
+        let mut p = Poly::zero();
+        p.terms.insert(Monomial::atom(a), Number::one());
+        p
+    }
+
+    pub fn param(s: Symbol) -> Self {
+        Poly::atom(Atom::Param(s))
+    }
+
+    /// 1/s for a parameter s.
+    pub fn param_inverse(s: Symbol) -> Self {
+        let mut p = Poly::zero();
+        p.terms
+            .insert(Monomial(vec![(Atom::Param(s), -1)]), Number::one());
+        p
+    }
+
+    pub fn is_zero(&self) -> bool {
+        self.terms.is_empty()
+    }
+
+    pub fn len(&self) -> usize {
+        self.terms.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.terms.is_empty()
+    }
+
+    /// Terms in canonical order.
+    pub fn terms(&self) -> impl Iterator<Item = (&Monomial, &Number)> {
+        self.terms.iter()
+    }
+
+    /// The value if the polynomial is a constant.
+    pub fn as_constant(&self) -> Option<Number> {
+        match self.terms.len() {
+            0 => Some(Number::zero()),
+            1 => {
+                let (m, c) = self.terms.iter().next()?;
+                m.0.is_empty().then(|| c.clone())
+            }
+            _ => None,
+        }
+    }
+
+    pub fn from_terms(terms: impl IntoIterator<Item = (Monomial, Number)>) -> Self {
+        let mut acc: FxHashMap<Monomial, Number> = FxHashMap::default();
+        for (m, c) in terms {
+            add_into(&mut acc, m, c);
+        }
+        Poly::from_acc(acc)
+    }
+
+    fn from_acc(acc: FxHashMap<Monomial, Number>) -> Self {
+        Poly {
+            terms: acc.into_iter().filter(|(_, c)| !c.is_zero()).collect(),
+        }
+    }
+
+    pub fn add(&self, o: &Poly) -> Poly {
+        let mut terms = self.terms.clone();
+        for (m, c) in &o.terms {
+            match terms.get_mut(m) {
+                Some(x) => {
+                    *x = &*x + c;
+                    if x.is_zero() {
+                        terms.remove(m);
+                    }
+                }
+                None => {
+                    terms.insert(m.clone(), c.clone());
+                }
+            }
+        }
+        Poly { terms }
+    }
+
+    pub fn neg(&self) -> Poly {
+        Poly {
+            terms: self.terms.iter().map(|(m, c)| (m.clone(), -c)).collect(),
+        }
+    }
+
+    pub fn sub(&self, o: &Poly) -> Poly {
+        self.add(&o.neg())
+    }
+
+    pub fn scale(&self, k: &Number) -> Poly {
+        if k.is_zero() {
+            return Poly::zero();
+        }
+        Poly {
+            terms: self.terms.iter().map(|(m, c)| (m.clone(), c * k)).collect(),
+        }
+    }
+
+    /// The product, refused when the result would hold more than [`MAX_TERMS`] terms.
+    pub fn mul(&self, o: &Poly) -> Result<Poly, TooLarge> {
+        let bound = self.terms.len().saturating_mul(o.terms.len());
+        if bound > MAX_TERMS.saturating_mul(8) {
+            return Err(TooLarge { terms: bound });
+        }
+        let mut acc: FxHashMap<Monomial, Number> = FxHashMap::default();
+        acc.reserve(bound.min(MAX_TERMS));
+        for (ma, ca) in &self.terms {
+            for (mb, cb) in &o.terms {
+                let c = ca * cb;
+                for (m, k) in ma.mul(mb) {
+                    let ck = if k == 1 {
+                        c.clone()
+                    } else {
+                        &c * &Number::from_int(k)
+                    };
+                    add_into(&mut acc, m, ck);
+                }
+            }
+            if acc.len() > MAX_TERMS {
+                return Err(TooLarge { terms: acc.len() });
+            }
+        }
+        Ok(Poly::from_acc(acc))
+    }
+
+    pub fn pow(&self, n: u32) -> Result<Poly, TooLarge> {
+        let mut out = Poly::int(1);
+        for _ in 0..n {
+            out = out.mul(self)?;
+        }
+        Ok(out)
+    }
+
+    /// cos of an angle form, expanded into single angle variables.
+    pub fn cos(f: &AngleForm) -> Result<Poly, TooLarge> {
+        Ok(trig_pair(f)?.0)
+    }
+
+    /// sin of an angle form, expanded into single angle variables.
+    pub fn sin(f: &AngleForm) -> Result<Poly, TooLarge> {
+        Ok(trig_pair(f)?.1)
+    }
+
+    /// The numeric value for given symbol values.
+    pub fn eval(&self, value: &dyn Fn(&Symbol) -> f64) -> f64 {
+        let mut total = 0.0;
+        for (m, c) in &self.terms {
+            let mut t = c.to_f64();
+            for (a, e) in &m.0 {
+                let v = match a {
+                    Atom::Param(s) => value(s),
+                    Atom::Cos(v) => v.form().eval(value).cos(),
+                    Atom::Sin(v) => v.form().eval(value).sin(),
+                };
+                t *= v.powi(*e);
+            }
+            total += t;
+        }
+        total
+    }
+
+    /// Every parameter symbol and angle variable in the polynomial.
+    pub fn symbols(&self) -> Vec<Symbol> {
+        let mut out: Vec<Symbol> = Vec::new();
+        for m in self.terms.keys() {
+            for (a, _) in &m.0 {
+                let s = match a {
+                    Atom::Param(s) | Atom::Cos(AngleVar::Sym(s)) | Atom::Sin(AngleVar::Sym(s)) => s,
+                    _ => continue,
+                };
+                if !out.contains(s) {
+                    out.push(s.clone());
+                }
+            }
+        }
+        out.sort();
+        out
+    }
+}
+
+fn add_into(acc: &mut FxHashMap<Monomial, Number>, m: Monomial, c: Number) {
+    match acc.get_mut(&m) {
+        Some(x) => *x = &*x + &c,
+        None => {
+            acc.insert(m, c);
+        }
+    }
+}
+
+/// (cos f, sin f) expanded by the addition formulas, one term of the form at a time.
+fn trig_pair(f: &AngleForm) -> Result<(Poly, Poly), TooLarge> {
+    // cos of a form with Σ|n_i| = m expands to at most 2^(m−1) terms: refuse before expanding.
+    let m: u64 = f.terms().iter().map(|(_, n)| n.unsigned_abs()).sum();
+    if m > 40 || (1u64 << m.saturating_sub(1)) > MAX_TERMS as u64 {
+        return Err(TooLarge {
+            terms: if m > 62 {
+                usize::MAX
+            } else {
+                1usize << m.saturating_sub(1)
+            },
+        });
+    }
+    let (mut c, mut s) = constant_trig(f);
+    for (sym, n) in f.terms() {
+        let (cv, sv) = multiple_angle(&AngleVar::Sym(sym.clone()), *n)?;
+        // cos(a + b) = ca·cb − sa·sb, sin(a + b) = sa·cb + ca·sb
+        let nc = c.mul(&cv)?.sub(&s.mul(&sv)?);
+        let ns = s.mul(&cv)?.add(&c.mul(&sv)?);
+        c = nc;
+        s = ns;
+    }
+    Ok((c, s))
+}
+
+/// cos and sin of the constant part: exact for multiples of 15°, atoms otherwise.
+fn constant_trig(f: &AngleForm) -> (Poly, Poly) {
+    let mut c = Poly::int(1);
+    let mut s = Poly::zero();
+    let fifteen = BigRational::from_integer(BigInt::from(15));
+    if !num_traits::Zero::is_zero(f.deg()) {
+        // deg = 15k ± r with r in (0°, 7.5°]: exact part times an atom of r.
+        let k = (f.deg() / &fifteen).round();
+        let r = f.deg() - &k * &fifteen;
+        let ki = num_traits::ToPrimitive::to_i64(&k.to_integer()).unwrap_or(0);
+        let (ec, es) = exact_fifteens(ki);
+        c = Poly::constant(ec);
+        s = Poly::constant(es);
+        if !num_traits::Zero::is_zero(&r) {
+            let (ra, neg) = if num_traits::Signed::is_negative(&r) {
+                (-r, true)
+            } else {
+                (r, false)
+            };
+            let rc = Poly::atom(Atom::Cos(AngleVar::Deg(ra.clone())));
+            let mut rs = Poly::atom(Atom::Sin(AngleVar::Deg(ra)));
+            if neg {
+                rs = rs.neg();
+            }
+            let nc = c.mul(&rc).expect("small").sub(&s.mul(&rs).expect("small"));
+            let ns = s.mul(&rc).expect("small").add(&c.mul(&rs).expect("small"));
+            c = nc;
+            s = ns;
+        }
+    }
+    if !num_traits::Zero::is_zero(f.rad()) {
+        let r = f.rad().clone();
+        let (ra, neg) = if num_traits::Signed::is_negative(&r) {
+            (-r, true)
+        } else {
+            (r, false)
+        };
+        let rc = Poly::atom(Atom::Cos(AngleVar::Rad(ra.clone())));
+        let mut rs = Poly::atom(Atom::Sin(AngleVar::Rad(ra)));
+        if neg {
+            rs = rs.neg();
+        }
+        let nc = c.mul(&rc).expect("small").sub(&s.mul(&rs).expect("small"));
+        let ns = s.mul(&rc).expect("small").add(&c.mul(&rs).expect("small"));
+        c = nc;
+        s = ns;
+    }
+    (c, s)
+}
+
+/// cos(n·v), sin(n·v) in powers of cos v and sin v.
+fn multiple_angle(v: &AngleVar, n: i64) -> Result<(Poly, Poly), TooLarge> {
+    let c1 = Poly::atom(Atom::Cos(v.clone()));
+    let s1 = Poly::atom(Atom::Sin(v.clone()));
+    let (mut c, mut s) = (Poly::int(1), Poly::zero());
+    for _ in 0..n.unsigned_abs() {
+        let nc = c.mul(&c1)?.sub(&s.mul(&s1)?);
+        let ns = s.mul(&c1)?.add(&c.mul(&s1)?);
+        c = nc;
+        s = ns;
+    }
+    if n < 0 {
+        s = s.neg();
+    }
+    Ok((c, s))
+}
+
+/// (cos, sin) of k·15° exactly.
+pub fn exact_fifteens(k: i64) -> (Number, Number) {
+    let k = k.rem_euclid(24);
+    // cos of 0°, 15°, …, 90° as (rational part, √2 part, √3 part, √6 part) / 4
+    let quarter = |a: i64, b: i64, c: i64, d: i64| {
+        let s2 = Number::sqrt_of(&BigRational::from_integer(2.into())).expect("√2");
+        let s3 = Number::sqrt_of(&BigRational::from_integer(3.into())).expect("√3");
+        let s6 = Number::sqrt_of(&BigRational::from_integer(6.into())).expect("√6");
+        let sum = &(&(&Number::from_int(a) + &(&s2 * &Number::from_int(b)))
+            + &(&s3 * &Number::from_int(c)))
+            + &(&s6 * &Number::from_int(d));
+        &sum * &Number::ratio(1, 4)
+    };
+    let cos_first = |j: i64| match j {
+        0 => quarter(4, 0, 0, 0),
+        1 => quarter(0, 1, 0, 1),
+        2 => quarter(0, 0, 2, 0),
+        3 => quarter(0, 2, 0, 0),
+        4 => quarter(2, 0, 0, 0),
+        5 => quarter(0, -1, 0, 1),
+        _ => Number::zero(),
+    };
+    // cos(k·15°) by quadrant symmetry; sin x = cos(90° − x).
+    let cos_k = |k: i64| {
+        let k = k.rem_euclid(24);
+        match k {
+            0..=6 => cos_first(k),
+            7..=12 => -&cos_first(12 - k),
+            13..=18 => -&cos_first(k - 12),
+            _ => cos_first(24 - k),
+        }
+    };
+    (cos_k(k), cos_k(6 - k))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p(s: &str) -> Poly {
+        Poly::param(Symbol::new(s))
+    }
+    fn form(names: &[(&str, i64)]) -> AngleForm {
+        let mut f = AngleForm::zero();
+        for (n, k) in names {
+            f = f
+                .add_scaled(&AngleForm::symbol(Symbol::new(n)), *k)
+                .unwrap();
+        }
+        f
+    }
+
+    #[test]
+    fn pythagoras_is_canonical() {
+        let t = form(&[("t1", 1)]);
+        let c = Poly::cos(&t).unwrap();
+        let s = Poly::sin(&t).unwrap();
+        let one = c.mul(&c).unwrap().add(&s.mul(&s).unwrap());
+        assert_eq!(one, Poly::int(1));
+    }
+
+    #[test]
+    fn two_link_identity() {
+        // (L1c1 + L2c12)² + (L1s1 + L2s12)² = L1² + L2² + 2L1L2c2
+        let t1 = form(&[("t1", 1)]);
+        let t12 = form(&[("t1", 1), ("t2", 1)]);
+        let x = p("L1")
+            .mul(&Poly::cos(&t1).unwrap())
+            .unwrap()
+            .add(&p("L2").mul(&Poly::cos(&t12).unwrap()).unwrap());
+        let y = p("L1")
+            .mul(&Poly::sin(&t1).unwrap())
+            .unwrap()
+            .add(&p("L2").mul(&Poly::sin(&t12).unwrap()).unwrap());
+        let lhs = x.pow(2).unwrap().add(&y.pow(2).unwrap());
+        let rhs = p("L1").pow(2).unwrap().add(&p("L2").pow(2).unwrap()).add(
+            &p("L1")
+                .mul(&p("L2"))
+                .unwrap()
+                .mul(&Poly::cos(&form(&[("t2", 1)])).unwrap())
+                .unwrap()
+                .scale(&Number::from_int(2)),
+        );
+        assert_eq!(lhs, rhs);
+    }
+
+    #[test]
+    fn exact_angles_table() {
+        let cases: &[(i64, &str, &str)] = &[
+            (0, "1", "0"),
+            (1, "sqrt(2)/4 + sqrt(6)/4", "-sqrt(2)/4 + sqrt(6)/4"),
+            (2, "sqrt(3)/2", "1/2"),
+            (6, "0", "1"),
+            (8, "-1/2", "sqrt(3)/2"),
+            (12, "-1", "0"),
+            (-2, "sqrt(3)/2", "-1/2"),
+            (18, "0", "-1"),
+        ];
+        for (k, c, s) in cases {
+            let (ec, es) = exact_fifteens(*k);
+            assert_eq!(
+                (ec.to_string().as_str(), es.to_string().as_str()),
+                (*c, *s),
+                "k = {k}"
+            );
+            let a = (*k as f64 * 15.0).to_radians();
+            assert!((ec.to_f64() - a.cos()).abs() < 1e-15 && (es.to_f64() - a.sin()).abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn multiple_and_offset_angles_match_numbers() {
+        let f = form(&[("a", 2), ("b", -3)])
+            .add_scaled(
+                &AngleForm::degrees(BigRational::new(37.into(), 1.into())),
+                1,
+            )
+            .unwrap()
+            .add_scaled(&AngleForm::radians(BigRational::new(6.into(), 5.into())), 1)
+            .unwrap();
+        let val = |s: &Symbol| if s.name() == "a" { 0.3 } else { -1.1 };
+        let want = f.eval(&val);
+        assert!((Poly::cos(&f).unwrap().eval(&val) - want.cos()).abs() < 1e-12);
+        assert!((Poly::sin(&f).unwrap().eval(&val) - want.sin()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn size_budget_refuses() {
+        let mut f = AngleForm::zero();
+        for i in 0..40 {
+            f = f
+                .add_scaled(&AngleForm::symbol(Symbol::new(&format!("t{i}"))), 1)
+                .unwrap();
+        }
+        assert!(Poly::cos(&f).is_err());
+    }
+}

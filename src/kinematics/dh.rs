@@ -1,0 +1,331 @@
+//! Denavit–Hartenberg chains: standard (A = Rz(θ)·Tz(d)·Tx(a)·Rx(α)) and modified, Craig's
+//! (A = Rx(α)·Tx(a)·Rz(θ)·Tz(d), with α and a of link i−1); revolute, prismatic and fixed
+//! joints; each A_i, the partial products ⁰T_i and ⁰T_n.
+
+use crate::algebra::angle::AngleForm;
+use crate::algebra::compact::compact;
+use crate::algebra::expr::Expr;
+use crate::algebra::matrix::{Matrix, ProductError};
+use crate::algebra::poly::{Poly, TooLarge};
+use crate::algebra::symbol::Symbol;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Convention {
+    Standard,
+    Modified,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Joint {
+    Revolute,
+    Prismatic,
+    Fixed,
+}
+
+/// One row of the DH table.
+#[derive(Clone, Debug)]
+pub struct Link {
+    pub joint: Joint,
+    pub a: Expr,
+    pub alpha: AngleForm,
+    pub d: Expr,
+    pub theta: AngleForm,
+    /// The joint variable: the free symbol of θ (revolute) or of d (prismatic).
+    pub variable: Option<Symbol>,
+}
+
+/// A link that breaks a rule of its joint type: which field, what is wrong, and a hint.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct LinkError {
+    pub field: &'static str,
+    pub message: String,
+    pub hint: Option<String>,
+}
+
+impl Link {
+    /// Checks the joint rules and finds the joint variable.
+    pub fn new(
+        joint: Joint,
+        a: Expr,
+        alpha: AngleForm,
+        d: Expr,
+        theta: AngleForm,
+    ) -> Result<Link, LinkError> {
+        let variable = match joint {
+            Joint::Revolute => {
+                let syms: Vec<&Symbol> = theta.terms().iter().map(|(s, _)| s).collect();
+                match syms.as_slice() {
+                    [] => {
+                        return Err(LinkError {
+                            field: "theta",
+                            message: "a revolute joint needs its variable in theta, and theta has no symbol".into(),
+                            hint: Some("write theta = \"theta1\" (or with an offset, \"q1 - 90deg\"), or make the joint \"fixed\"".into()),
+                        });
+                    }
+                    [s] => {
+                        if theta.coefficient(s).abs() != 1 {
+                            return Err(LinkError {
+                                field: "theta",
+                                message: format!(
+                                    "the joint variable `{s}` must appear once, as +{s} or -{s}"
+                                ),
+                                hint: None,
+                            });
+                        }
+                        Some((*s).clone())
+                    }
+                    many => {
+                        let names: Vec<String> = many.iter().map(|s| format!("`{s}`")).collect();
+                        return Err(LinkError {
+                            field: "theta",
+                            message: format!("a revolute joint has one variable, but theta has {}: {}", many.len(), names.join(", ")),
+                            hint: Some("constant angles need a unit (\"30deg\"); symbols in theta other than the joint variable are not allowed".into()),
+                        });
+                    }
+                }
+            }
+            Joint::Prismatic => {
+                let syms = d.symbols();
+                match syms.as_slice() {
+                    [] => {
+                        return Err(LinkError {
+                            field: "d",
+                            message:
+                                "a prismatic joint needs its variable in d, and d has no symbol"
+                                    .into(),
+                            hint: Some("write d = \"d3\", or make the joint \"fixed\"".into()),
+                        });
+                    }
+                    [s] => {
+                        let linear = d
+                            .expand()
+                            .map(|p| p.terms().all(|(m, _)| m.0.iter().all(|(_, e)| *e == 1)))
+                            .unwrap_or(false);
+                        if !linear {
+                            return Err(LinkError {
+                                field: "d",
+                                message: format!("d must be linear in the joint variable `{s}`"),
+                                hint: Some("write d = \"d3\" or d = \"d3 + 0.5\"".into()),
+                            });
+                        }
+                        Some(s.clone())
+                    }
+                    many => {
+                        let names: Vec<String> = many.iter().map(|s| format!("`{s}`")).collect();
+                        return Err(LinkError {
+                            field: "d",
+                            message: format!(
+                                "a prismatic joint has one variable, but d has {}: {}",
+                                many.len(),
+                                names.join(", ")
+                            ),
+                            hint: None,
+                        });
+                    }
+                }
+            }
+            Joint::Fixed => None,
+        };
+        Ok(Link {
+            joint,
+            a,
+            alpha,
+            d,
+            theta,
+            variable,
+        })
+    }
+
+    /// The link's homogeneous transform, entries written out (not yet compacted).
+    pub fn matrix(&self, convention: Convention) -> Matrix<Expr> {
+        let (ct, st) = (Expr::cos(&self.theta), Expr::sin(&self.theta));
+        let (ca, sa) = (Expr::cos(&self.alpha), Expr::sin(&self.alpha));
+        let m = |v: Vec<Expr>| Expr::mul(v);
+        let z = || Expr::int(0);
+        let rows = match convention {
+            Convention::Standard => vec![
+                vec![
+                    ct.clone(),
+                    m(vec![st.clone(), ca.clone()]).negate(),
+                    m(vec![st.clone(), sa.clone()]),
+                    m(vec![self.a.clone(), ct.clone()]),
+                ],
+                vec![
+                    st.clone(),
+                    m(vec![ct.clone(), ca.clone()]),
+                    m(vec![ct.clone(), sa.clone()]).negate(),
+                    m(vec![self.a.clone(), st]),
+                ],
+                vec![z(), sa, ca, self.d.clone()],
+                vec![z(), z(), z(), Expr::int(1)],
+            ],
+            Convention::Modified => vec![
+                vec![ct.clone(), st.clone().negate(), z(), self.a.clone()],
+                vec![
+                    m(vec![st.clone(), ca.clone()]),
+                    m(vec![ct.clone(), ca.clone()]),
+                    sa.clone().negate(),
+                    m(vec![sa.clone(), self.d.clone()]).negate(),
+                ],
+                vec![
+                    m(vec![st, sa.clone()]),
+                    m(vec![ct, sa.clone()]),
+                    ca.clone(),
+                    m(vec![ca, self.d.clone()]),
+                ],
+                vec![z(), z(), z(), Expr::int(1)],
+            ],
+        };
+        Matrix::from_rows(rows)
+    }
+}
+
+/// A serial chain.
+#[derive(Clone, Debug)]
+pub struct Chain {
+    pub convention: Convention,
+    pub links: Vec<Link>,
+}
+
+/// The derivation of ⁰T_n.
+#[derive(Clone, Debug)]
+pub struct Forward {
+    /// Each A_i in textbook form.
+    pub links: Vec<Matrix<Expr>>,
+    /// ⁰T_1 … ⁰T_n in textbook form (the last is the transform).
+    pub partials: Vec<Matrix<Expr>>,
+    /// ⁰T_n in canonical form, from the product of the canonical A_i.
+    pub canonical: Matrix<Poly>,
+}
+
+impl Forward {
+    pub fn transform(&self) -> &Matrix<Expr> {
+        self.partials.last().expect("a chain has links")
+    }
+}
+
+impl Chain {
+    /// The joint variables in link order.
+    pub fn variables(&self) -> Vec<Symbol> {
+        self.links
+            .iter()
+            .filter_map(|l| l.variable.clone())
+            .collect()
+    }
+
+    /// Multiplies the link matrices and compacts every partial product.
+    pub fn forward(&self) -> Result<Forward, ProductError> {
+        let mut links = Vec::with_capacity(self.links.len());
+        let mut partials = Vec::with_capacity(self.links.len());
+        let mut t = Matrix::<Poly>::identity(4);
+        for link in &self.links {
+            let a = link
+                .matrix(self.convention)
+                .expand()
+                .map_err(ProductError::from)?;
+            links.push(a.compact());
+            t = t.mul(&a)?;
+            partials.push(t.map(compact));
+        }
+        Ok(Forward {
+            links,
+            partials,
+            canonical: t,
+        })
+    }
+}
+
+/// The rotation part of a 4×4 transform's canonical form, checked orthogonal: RᵀR = I.
+pub fn rotation_is_orthonormal(t: &Matrix<Poly>) -> Result<bool, TooLarge> {
+    let r = Matrix::from_fn(3, 3, |i, j| t.get(i, j).clone());
+    let rtr = r.transpose().mul(&r).map_err(|e| match e {
+        ProductError::TooLarge(t) => t,
+        ProductError::Shape(_) => unreachable!("3×3 by 3×3"),
+    })?;
+    Ok(rtr == Matrix::<Poly>::identity(3))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algebra::lower::{angle, value};
+
+    fn link(joint: Joint, a: &str, alpha: &str, d: &str, theta: &str) -> Result<Link, LinkError> {
+        Link::new(
+            joint,
+            value(a).unwrap(),
+            angle(alpha).unwrap(),
+            value(d).unwrap(),
+            angle(theta).unwrap(),
+        )
+    }
+
+    #[test]
+    fn joint_rules() {
+        type Case<'a> = (Joint, &'a str, &'a str, &'a str, &'a str, Option<&'a str>);
+        let cases: &[Case] = &[
+            (Joint::Revolute, "L1", "0", "0", "theta1", None),
+            (Joint::Revolute, "L1", "0", "0", "q2 - 90deg", None),
+            (Joint::Revolute, "L1", "0", "0", "-q1", None),
+            (
+                Joint::Revolute,
+                "L1",
+                "0",
+                "0",
+                "30deg",
+                Some("has no symbol"),
+            ),
+            (
+                Joint::Revolute,
+                "L1",
+                "0",
+                "0",
+                "q1 + q2",
+                Some("theta has 2"),
+            ),
+            (
+                Joint::Revolute,
+                "L1",
+                "0",
+                "0",
+                "2*q1",
+                Some("must appear once"),
+            ),
+            (Joint::Prismatic, "0", "0", "d3", "0", None),
+            (Joint::Prismatic, "0", "0", "d3^2", "0", Some("linear")),
+            (
+                Joint::Prismatic,
+                "0",
+                "0",
+                "0.5",
+                "0",
+                Some("has no symbol"),
+            ),
+            (Joint::Fixed, "a", "90deg", "d", "30deg", None),
+        ];
+        for (j, a, al, d, th, err) in cases {
+            let got = link(*j, a, al, d, th);
+            match err {
+                None => assert!(got.is_ok(), "{th}: {got:?}"),
+                Some(msg) => assert!(got.unwrap_err().message.contains(msg), "{th}"),
+            }
+        }
+    }
+
+    #[test]
+    fn planar_two_link() {
+        let chain = Chain {
+            convention: Convention::Standard,
+            links: vec![
+                link(Joint::Revolute, "L1", "0", "0", "theta1").unwrap(),
+                link(Joint::Revolute, "L2", "0", "0", "theta2").unwrap(),
+            ],
+        };
+        let f = chain.forward().unwrap();
+        let x = crate::print::sympy::sympy(f.transform().get(0, 3));
+        assert_eq!(x, "L1*cos(theta1) + L2*cos(theta1 + theta2)");
+        assert!(rotation_is_orthonormal(&f.canonical).unwrap());
+    }
+}

@@ -1,0 +1,3 @@
+//! Kinematics: DH chains and their forward kinematics.
+
+pub mod dh;

@@ -1,0 +1,308 @@
+//! LaTeX in the notes' notation: c_{1}, s_{1} for a single joint, C_{12}, S_{124} for sums
+//! and differences of joint angles, with a legend that defines every abbreviation; or in full
+//! (\cos\theta_{1}).
+//!
+//! Names: the labels of the angles joined (`124` for θ1 + θ2 − θ4, with commas when a label has
+//! more than one character: `C_{10,11}`). When two forms of one document would get the same
+//! name, the forms with a minus get a signed name (`C_{12-4}`); forms with multiples or
+//! constants are written in full.
+
+use std::collections::BTreeMap;
+
+use crate::algebra::angle::AngleForm;
+use crate::algebra::expr::Expr;
+use crate::algebra::number::Number;
+
+/// How sines and cosines are written.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Notation {
+    /// c_{1}, S_{124}, with a legend.
+    Compact,
+    /// \cos\theta_{1}, \sin(\theta_{1}+\theta_{2}-\theta_{4}).
+    Full,
+}
+
+/// The abbreviation of each angle form used in a document.
+#[derive(Clone, Debug, Default)]
+pub struct Legend {
+    names: BTreeMap<AngleForm, String>,
+}
+
+/// One legend line: the abbreviation, its definition, and both in plain text.
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct LegendEntry {
+    pub latex: String,
+    pub definition: String,
+    pub name: String,
+    pub sympy: String,
+}
+
+impl Legend {
+    /// Names every abbreviable angle form that occurs in the expressions.
+    pub fn for_exprs<'a>(exprs: impl IntoIterator<Item = &'a Expr>) -> Legend {
+        let mut forms = Vec::new();
+        for e in exprs {
+            e.angle_forms(&mut forms);
+        }
+        let mut by_base: BTreeMap<String, Vec<AngleForm>> = BTreeMap::new();
+        for f in forms {
+            if let Some(base) = base_name(&f, false) {
+                by_base.entry(base).or_default().push(f);
+            }
+        }
+        let mut names = BTreeMap::new();
+        for (base, fs) in by_base {
+            if fs.len() == 1 {
+                names.insert(fs[0].clone(), base);
+                continue;
+            }
+            for f in fs {
+                if let Some(signed) = base_name(&f, true) {
+                    names.insert(f, signed);
+                }
+            }
+        }
+        // Signed names could still meet (never with coefficients ±1); drop any duplicate.
+        let mut seen = BTreeMap::new();
+        names.retain(|f, n| seen.insert(n.clone(), f.clone()).is_none());
+        Legend { names }
+    }
+
+    /// The subscript of a form, if it has an abbreviation.
+    pub fn name(&self, f: &AngleForm) -> Option<&str> {
+        self.names.get(f).map(String::as_str)
+    }
+
+    /// The legend lines in document order of the forms: single angles first, then by form.
+    pub fn entries(&self) -> Vec<LegendEntry> {
+        let mut v: Vec<(&AngleForm, &String)> = self.names.iter().collect();
+        v.sort_by_key(|(f, _)| (f.terms().len(), (*f).clone()));
+        let mut out = Vec::new();
+        for (f, n) in v {
+            let single = f.terms().len() == 1;
+            for (func, big, small) in [("cos", "C", "c"), ("sin", "S", "s")] {
+                let letter = if single { small } else { big };
+                out.push(LegendEntry {
+                    latex: format!("{letter}_{{{n}}}"),
+                    definition: format!("\\{func}({})", f.latex()),
+                    name: format!("{letter}{}", n.replace(['{', '}', '\\'], "")),
+                    sympy: format!("{func}({})", f.sympy()),
+                });
+            }
+        }
+        out
+    }
+}
+
+/// The name of a form: labels joined, signed (`12-4`) if asked. `None` for forms that have a
+/// constant or a multiple.
+fn base_name(f: &AngleForm, signed: bool) -> Option<String> {
+    if !f.is_constant_free() || f.terms().iter().any(|(_, n)| n.abs() != 1) || f.terms().is_empty()
+    {
+        return None;
+    }
+    let labels: Vec<String> = f.terms().iter().map(|(s, _)| s.label()).collect();
+    let sep = if labels.iter().any(|l| l.chars().count() > 1) {
+        ","
+    } else {
+        ""
+    };
+    let mut out = String::new();
+    for (i, ((_, n), l)) in f.terms().iter().zip(&labels).enumerate() {
+        if i > 0 {
+            if signed && *n < 0 {
+                out.push('-');
+            } else {
+                out.push_str(sep);
+            }
+        }
+        out.push_str(l);
+    }
+    Some(out)
+}
+
+/// An expression in LaTeX.
+pub fn latex(e: &Expr, notation: Notation, legend: &Legend) -> String {
+    let p = Printer { notation, legend };
+    p.expr(e)
+}
+
+/// A number in LaTeX: `3`, `-\frac{1}{2}`, `\frac{\sqrt{3}}{2}`.
+pub fn number(n: &Number) -> String {
+    if n.is_zero() {
+        return "0".to_string();
+    }
+    let mut out = String::new();
+    for (i, (k, q)) in n.terms().iter().enumerate() {
+        let neg = q < &num_rational::BigRational::from_integer(0.into());
+        if i > 0 {
+            out.push_str(if neg { " - " } else { " + " });
+        } else if neg {
+            out.push('-');
+        }
+        let num = q.numer().magnitude().to_string();
+        let den = q.denom().to_string();
+        let top = match (*k, num.as_str()) {
+            (1, _) => num.clone(),
+            (k, "1") => format!("\\sqrt{{{k}}}"),
+            (k, _) => format!("{num}\\sqrt{{{k}}}"),
+        };
+        if den == "1" {
+            out.push_str(&top);
+        } else {
+            out.push_str(&format!("\\frac{{{top}}}{{{den}}}"));
+        }
+    }
+    out
+}
+
+struct Printer<'a> {
+    notation: Notation,
+    legend: &'a Legend,
+}
+
+impl Printer<'_> {
+    fn expr(&self, e: &Expr) -> String {
+        match e {
+            Expr::Num(n) => number(n),
+            Expr::Param(s) => s.latex(),
+            Expr::Cos(f) => self.trig(f, false, None),
+            Expr::Sin(f) => self.trig(f, true, None),
+            Expr::Pow(b, k) => match b.as_ref() {
+                Expr::Cos(f) => self.trig(f, false, Some(*k)),
+                Expr::Sin(f) => self.trig(f, true, Some(*k)),
+                Expr::Param(s) => format!("{}^{{{k}}}", s.latex()),
+                other => format!("\\left({}\\right)^{{{k}}}", self.expr(other)),
+            },
+            Expr::Mul(_) => self.product(e),
+            Expr::Add(ts) => {
+                let mut out = String::new();
+                for (i, t) in ts.iter().enumerate() {
+                    let neg = t.looks_negative();
+                    let body = if neg {
+                        self.expr(&t.clone().negate())
+                    } else {
+                        self.expr(t)
+                    };
+                    match (i, neg) {
+                        (0, true) => out.push('-'),
+                        (0, false) => {}
+                        (_, true) => out.push_str(" - "),
+                        (_, false) => out.push_str(" + "),
+                    }
+                    if neg && matches!(t.clone().negate(), Expr::Add(_)) {
+                        out.push_str(&format!("\\left({body}\\right)"));
+                    } else {
+                        out.push_str(&body);
+                    }
+                }
+                out
+            }
+        }
+    }
+
+    fn trig(&self, f: &AngleForm, sin: bool, power: Option<i32>) -> String {
+        let pow = power.map(|k| format!("^{{{k}}}")).unwrap_or_default();
+        if self.notation == Notation::Compact
+            && let Some(n) = self.legend.name(f)
+        {
+            let single = f.terms().len() == 1;
+            let letter = match (sin, single) {
+                (false, true) => "c",
+                (true, true) => "s",
+                (false, false) => "C",
+                (true, false) => "S",
+            };
+            return format!("{letter}_{{{n}}}{pow}");
+        }
+        let func = if sin { "\\sin" } else { "\\cos" };
+        match f.terms() {
+            [(s, 1)] if f.is_constant_free() => format!("{func}{pow} {}", s.latex()),
+            _ => format!("{func}{pow}\\left({}\\right)", f.latex()),
+        }
+    }
+
+    fn product(&self, e: &Expr) -> String {
+        let (coef, rest) = e.split_coefficient();
+        let mut parts: Vec<String> = Vec::new();
+        for f in &rest {
+            parts.push(match f {
+                Expr::Add(_) => format!("\\left({}\\right)", self.expr(f)),
+                Expr::Num(n) if n.terms().len() > 1 => format!("\\left({}\\right)", number(n)),
+                f => self.expr(f),
+            });
+        }
+        let body = parts.join(" ");
+        if body.is_empty() {
+            return number(&coef);
+        }
+        if coef.is_one() {
+            return body;
+        }
+        if (-&coef).is_one() {
+            return format!("-{body}");
+        }
+        if coef.terms().len() > 1 {
+            return format!("\\left({}\\right) {body}", number(&coef));
+        }
+        format!("{} {body}", number(&coef))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algebra::lower::value;
+
+    fn both(src: &str) -> (String, String) {
+        let e = value(src).unwrap();
+        let legend = Legend::for_exprs([&e]);
+        (
+            latex(&e, Notation::Compact, &legend),
+            latex(&e, Notation::Full, &legend),
+        )
+    }
+
+    #[test]
+    fn notes_notation() {
+        let cases = [
+            (
+                "L11*cos(theta1) + L2*cos(theta1+theta2)",
+                "L_{11} c_{1} + L_{2} C_{12}",
+                "L_{11} \\cos \\theta_{1} + L_{2} \\cos\\left(\\theta_{1}+\\theta_{2}\\right)",
+            ),
+            (
+                "sin(theta1+theta2-theta4)",
+                "S_{124}",
+                "\\sin\\left(\\theta_{1}+\\theta_{2}-\\theta_{4}\\right)",
+            ),
+            (
+                "-sqrt(3)/2*a",
+                "-\\frac{\\sqrt{3}}{2} a",
+                "-\\frac{\\sqrt{3}}{2} a",
+            ),
+            (
+                "cos(q10 + q11)",
+                "C_{10,11}",
+                "\\cos\\left(q_{10}+q_{11}\\right)",
+            ),
+            (
+                "cos(2*t1)",
+                "\\cos\\left(2t_{1}\\right)",
+                "\\cos\\left(2t_{1}\\right)",
+            ),
+        ];
+        for (src, compact, full) in cases {
+            assert_eq!(both(src), (compact.to_string(), full.to_string()), "{src}");
+        }
+    }
+
+    #[test]
+    fn colliding_names_get_signs() {
+        let e = value("cos(t1 + t2 - t4) + cos(t1 + t2 + t4)").unwrap();
+        let legend = Legend::for_exprs([&e]);
+        assert_eq!(latex(&e, Notation::Compact, &legend), "C_{12-4} + C_{124}");
+        let names: Vec<String> = legend.entries().into_iter().map(|l| l.name).collect();
+        assert_eq!(names, ["C12-4", "S12-4", "C124", "S124"]);
+    }
+}

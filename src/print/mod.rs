@@ -1,0 +1,4 @@
+//! Printers: LaTeX in the textbook notation (with a legend) or in full, and plain SymPy text.
+
+pub mod latex;
+pub mod sympy;

@@ -1,0 +1,122 @@
+//! Plain text in SymPy syntax: `cos(theta1 + theta2 - theta4)`, `**`, `sqrt(3)/2`, `pi`.
+//! What this prints, SymPy's `parse_expr` reads back as the same expression.
+
+use crate::algebra::expr::Expr;
+use crate::algebra::number::Number;
+
+/// An expression in SymPy syntax.
+pub fn sympy(e: &Expr) -> String {
+    match e {
+        Expr::Num(n) => n.to_string(),
+        Expr::Param(s) => s.name().to_string(),
+        Expr::Cos(f) => format!("cos({})", f.sympy()),
+        Expr::Sin(f) => format!("sin({})", f.sympy()),
+        Expr::Pow(b, k) => {
+            let base = match b.as_ref() {
+                Expr::Param(_) | Expr::Cos(_) | Expr::Sin(_) => sympy(b),
+                other => format!("({})", sympy(other)),
+            };
+            if *k < 0 {
+                format!("{base}**({k})")
+            } else {
+                format!("{base}**{k}")
+            }
+        }
+        Expr::Mul(_) => product(e),
+        Expr::Add(ts) => {
+            let mut out = String::new();
+            for (i, t) in ts.iter().enumerate() {
+                let neg = t.looks_negative();
+                let body = if neg {
+                    sympy(&t.clone().negate())
+                } else {
+                    sympy(t)
+                };
+                match (i, neg) {
+                    (0, true) => out.push('-'),
+                    (0, false) => {}
+                    (_, true) => out.push_str(" - "),
+                    (_, false) => out.push_str(" + "),
+                }
+                // A leading minus binds to the first factor only: keep a sum in parentheses.
+                if neg && matches!(t.clone().negate(), Expr::Add(_)) {
+                    out.push_str(&format!("({body})"));
+                } else {
+                    out.push_str(&body);
+                }
+            }
+            out
+        }
+    }
+}
+
+fn product(e: &Expr) -> String {
+    let (coef, rest) = e.split_coefficient();
+    let factors: Vec<String> = rest
+        .iter()
+        .map(|f| match f {
+            Expr::Add(_) => format!("({})", sympy(f)),
+            Expr::Num(n) if n.terms().len() > 1 => format!("({})", sympy(f)),
+            f => sympy(f),
+        })
+        .collect();
+    let body = factors.join("*");
+    if body.is_empty() {
+        return coef.to_string();
+    }
+    coefficient_times(&coef, &body)
+}
+
+/// `k*body` with a rational k written as `-3*body/4`, a surd sum in parentheses.
+fn coefficient_times(k: &Number, body: &str) -> String {
+    if k.is_one() {
+        return body.to_string();
+    }
+    if let Some(q) = k.as_rational() {
+        let neg = q < num_rational::BigRational::from_integer(0.into());
+        let a = if neg { -q } else { q };
+        let sign = if neg { "-" } else { "" };
+        let (n, d) = (a.numer(), a.denom());
+        let num = if num_traits::One::is_one(n) {
+            body.to_string()
+        } else {
+            format!("{n}*{body}")
+        };
+        return if num_traits::One::is_one(d) {
+            format!("{sign}{num}")
+        } else {
+            format!("{sign}{num}/{d}")
+        };
+    }
+    if k.terms().len() == 1 {
+        return format!("{k}*{body}");
+    }
+    format!("({k})*{body}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algebra::lower::value;
+
+    #[test]
+    fn prints_sympy_syntax() {
+        let cases = [
+            (
+                "L1*cos(theta1) + L2*cos(theta1 + theta2)",
+                "L1*cos(theta1) + L2*cos(theta1 + theta2)",
+            ),
+            ("-d3*sin(t1)", "-d3*sin(t1)"),
+            ("a - b", "a - b"),
+            ("-(a + b)*c", "-(a + b)*c"),
+            ("3/4*x", "3*x/4"),
+            ("sqrt(3)/2", "sqrt(3)/2"),
+            ("x^2/L1", "x**2*L1**(-1)"),
+            ("(sqrt(2) + sqrt(6))/4*x", "(sqrt(2)/4 + sqrt(6)/4)*x"),
+            ("cos(q2 - 90deg + 1.2rad)", "cos(q2 - pi/2 + 6/5)"),
+        ];
+        for (src, want) in cases {
+            assert_eq!(sympy(&value(src).unwrap()), want, "{src}");
+        }
+    }
+}

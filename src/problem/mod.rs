@@ -1,0 +1,210 @@
+//! Problem files: strict TOML, one problem a file. Loading reads the common keys (`title`,
+//! `kind`, `statement`), then the kind's own schema; every error is a [`Diagnostic`] that
+//! names the file, the line and column, the field, what was expected and a hint.
+
+pub mod dh_forward;
+pub mod diag;
+
+use std::ops::Range;
+use std::path::Path;
+
+use serde::Deserialize;
+use toml::Spanned;
+
+use crate::algebra::angle::AngleForm;
+use crate::algebra::expr::Expr;
+use crate::algebra::lower;
+use crate::algebra::parse::ExprError;
+pub use dh_forward::DhForward;
+pub use diag::{Diagnostic, Source};
+
+/// The largest problem file accepted, in bytes.
+pub const MAX_FILE_BYTES: usize = 1 << 20;
+
+/// The problem kinds, by their `kind` key.
+pub const KINDS: &[&str] = &["dh-forward"];
+
+/// A loaded problem.
+#[derive(Clone, Debug)]
+pub enum Problem {
+    DhForward(DhForward),
+}
+
+impl Problem {
+    pub fn title(&self) -> &str {
+        match self {
+            Problem::DhForward(p) => &p.title,
+        }
+    }
+}
+
+#[derive(Deserialize)]
+struct Header {
+    title: Option<Spanned<toml::Value>>,
+    kind: Option<Spanned<toml::Value>>,
+}
+
+/// Reads and loads a problem file.
+pub fn load(path: &Path) -> Result<Problem, Diagnostic> {
+    let file = path.display().to_string();
+    let bytes = std::fs::read(path)
+        .map_err(|e| Diagnostic::file(&file, format!("cannot read the file: {e}")))?;
+    if bytes.len() > MAX_FILE_BYTES {
+        return Err(Diagnostic::file(
+            &file,
+            format!(
+                "the file is {} bytes; problem files are at most {MAX_FILE_BYTES}",
+                bytes.len()
+            ),
+        ));
+    }
+    let text = match std::str::from_utf8(&bytes) {
+        Ok(t) => t,
+        Err(e) => {
+            let good = std::str::from_utf8(&bytes[..e.valid_up_to()]).unwrap_or("");
+            let src = Source {
+                file: &file,
+                text: good,
+            };
+            let d = src.error(good.len()..good.len(), "the file is not valid UTF-8");
+            return Err(d.hint("save the file as UTF-8"));
+        }
+    };
+    parse(&file, text)
+}
+
+/// Loads a problem from its text; `file` names it in diagnostics.
+pub fn parse(file: &str, text: &str) -> Result<Problem, Diagnostic> {
+    let src = Source { file, text };
+    if text.trim().is_empty() {
+        return Err(Diagnostic::file(file, "the file is empty")
+            .expected("a problem: at least `title` and `kind`")
+            .hint("see problems/dh/scara.toml for an example"));
+    }
+    let header: Header = toml::from_str(text).map_err(|e| toml_error(&src, &e))?;
+    let Some(kind) = header.kind else {
+        return Err(src
+            .error(0..0, "the problem has no `kind`")
+            .field("kind")
+            .expected(format!("one of: {}", KINDS.join(", "))));
+    };
+    if header.title.is_none() {
+        return Err(src
+            .error(0..0, "the problem has no `title`")
+            .field("title")
+            .expected("a string")
+            .hint("add title = \"…\" at the top"));
+    }
+    let kind_name = match kind.get_ref() {
+        toml::Value::String(s) => s.clone(),
+        _ => {
+            return Err(src
+                .error(kind.span(), "`kind` must be a string")
+                .field("kind")
+                .expected(format!("one of: {}", KINDS.join(", "))));
+        }
+    };
+    match kind_name.as_str() {
+        "dh-forward" => Ok(Problem::DhForward(dh_forward::load(&src)?)),
+        other => {
+            let mut d = src
+                .error(kind.span(), format!("unknown kind `{other}`"))
+                .field("kind")
+                .expected(format!("one of: {}", KINDS.join(", ")));
+            if let Some(near) = nearest(other, KINDS) {
+                d = d.hint(format!("did you mean `{near}`?"));
+            }
+            Err(d)
+        }
+    }
+}
+
+/// A TOML or schema error as a diagnostic, with hints for the common cases.
+pub fn toml_error(src: &Source, e: &toml::de::Error) -> Diagnostic {
+    let msg = e.message().trim().to_string();
+    let span = e.span().unwrap_or(0..0);
+    let mut d = src.error(span, msg.clone());
+    if msg.contains("expected a string") || msg.contains("invalid type") {
+        d = d.hint("expressions and angles are strings: write alpha = \"90deg\", a = \"0.5\"");
+    } else if msg.contains("unknown field") {
+        d = d.hint("check the spelling: problem files accept only the documented keys");
+    } else if msg.contains("missing field") {
+        d = d.hint("add the missing key");
+    }
+    d
+}
+
+/// The byte range of a string value's content, given the span of the TOML value.
+fn content_span(src: &Source, span: &Range<usize>, value: &str) -> Option<usize> {
+    let raw = src.text.get(span.clone())?;
+    let inner = raw.get(1..raw.len().checked_sub(1)?)?;
+    (inner == value).then_some(span.start + 1)
+}
+
+fn expr_error(
+    src: &Source,
+    span: &Range<usize>,
+    value: &str,
+    e: ExprError,
+    field: &str,
+    expected: &str,
+) -> Diagnostic {
+    let at = match content_span(src, span, value) {
+        Some(base) => base + e.span.start..base + e.span.end.max(e.span.start),
+        None => span.clone(),
+    };
+    src.error(at, e.message)
+        .field(field)
+        .expected(expected)
+        .maybe_hint(e.hint)
+}
+
+/// A value field (length, coordinate) as an expression.
+pub fn value_field(src: &Source, v: &Spanned<String>, field: &str) -> Result<Expr, Diagnostic> {
+    lower::value(v.get_ref()).map_err(|e| {
+        expr_error(
+            src,
+            &v.span(),
+            v.get_ref(),
+            e,
+            field,
+            "an expression such as \"L1\", \"0.5\" or \"sqrt(3)/2\"",
+        )
+    })
+}
+
+/// An angle field.
+pub fn angle_field(
+    src: &Source,
+    v: &Spanned<String>,
+    field: &str,
+) -> Result<AngleForm, Diagnostic> {
+    lower::angle(v.get_ref()).map_err(|e| expr_error(src, &v.span(), v.get_ref(), e, field, "an angle: \"0\", \"90deg\", \"pi/2\", \"1.2rad\" or a symbol such as \"theta1 - 90deg\""))
+}
+
+/// The closest name by edit distance, if it is close.
+pub fn nearest<'a>(word: &str, names: &[&'a str]) -> Option<&'a str> {
+    names
+        .iter()
+        .map(|n| (distance(word, n), *n))
+        .filter(|(d, n)| *d <= (n.len() / 3).max(2))
+        .min()
+        .map(|(_, n)| n)
+}
+
+fn distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut cur = vec![i + 1];
+        for (j, cb) in b.iter().enumerate() {
+            cur.push(
+                (prev[j] + (ca != *cb) as usize)
+                    .min(prev[j + 1] + 1)
+                    .min(cur[j] + 1),
+            );
+        }
+        prev = cur;
+    }
+    prev[b.len()]
+}

@@ -1,0 +1,71 @@
+//! A solution as a Markdown page that reads well on a code host: `$…$` and `$$…$$` math,
+//! tables, a legend list. Rendering knows nothing of problem kinds.
+
+use askama::Template;
+
+use crate::solution::{Block, Cell, Lang, Solution};
+
+/// The page template's view: every block already written as Markdown.
+#[derive(Template)]
+#[template(path = "page.md", escape = "none")]
+struct PageView<'a> {
+    title: &'a str,
+    statement: Option<&'a str>,
+    steps: Vec<StepView>,
+}
+
+struct StepView {
+    heading: String,
+    blocks: Vec<String>,
+}
+
+/// The Markdown page of a solution.
+pub fn markdown(s: &Solution, lang: Lang) -> String {
+    let view = PageView {
+        title: &s.title,
+        statement: s.statement.as_deref().map(str::trim),
+        steps: s
+            .steps
+            .iter()
+            .map(|st| StepView {
+                heading: st.heading.say(lang),
+                blocks: st.blocks.iter().map(|b| block(b, lang)).collect(),
+            })
+            .collect(),
+    };
+    let mut out = view.render().expect("the page template renders");
+    // One blank line between blocks, one newline at the end.
+    while out.contains("\n\n\n") {
+        out = out.replace("\n\n\n", "\n\n");
+    }
+    format!("{}\n", out.trim())
+}
+
+fn cell(c: &Cell, lang: Lang) -> String {
+    match c {
+        Cell::Words(w) => w.say(lang),
+        Cell::Math(m) => format!("${m}$"),
+    }
+}
+
+fn block(b: &Block, lang: Lang) -> String {
+    match b {
+        Block::Text(w) => w.say(lang),
+        Block::Math(m) => format!("$$\n{m}\n$$"),
+        Block::Table { head, rows } => {
+            let mut out = String::new();
+            let line = |cells: Vec<String>| format!("| {} |\n", cells.join(" | "));
+            out.push_str(&line(head.iter().map(|c| cell(c, lang)).collect()));
+            out.push_str(&line(head.iter().map(|_| "---".to_string()).collect()));
+            for r in rows {
+                out.push_str(&line(r.iter().map(|c| cell(c, lang)).collect()));
+            }
+            out.trim_end().to_string()
+        }
+        Block::Legend(entries) => entries
+            .iter()
+            .map(|e| format!("- ${} = {}$", e.latex, e.definition))
+            .collect::<Vec<_>>()
+            .join("\n"),
+    }
+}

@@ -1,0 +1,74 @@
+//! The worked-solution model, one for every problem kind: an ordered list of steps (a heading
+//! and blocks of prose, display math, tables and legends), the results in machine form (what
+//! JSON carries) and the verification record. Steps carry message keys and values; the words
+//! come from a catalog at rendering, so a second language needs no change to a solver.
+
+pub mod dh_forward;
+pub mod words;
+
+use crate::print::latex::LegendEntry;
+use crate::verify::Verification;
+pub use words::{Lang, Msg, Words};
+
+/// A worked solution.
+#[derive(Clone, Debug)]
+pub struct Solution {
+    pub title: String,
+    pub kind: &'static str,
+    /// The problem statement, Markdown, as written in the file.
+    pub statement: Option<String>,
+    pub steps: Vec<Step>,
+    /// The results in machine form.
+    pub results: serde_json::Map<String, serde_json::Value>,
+    pub verification: Verification,
+}
+
+/// One step of a solution.
+#[derive(Clone, Debug)]
+pub struct Step {
+    pub heading: Words,
+    pub blocks: Vec<Block>,
+}
+
+/// A block of a step.
+#[derive(Clone, Debug)]
+pub enum Block {
+    /// A paragraph of prose (Markdown with inline `$…$` math).
+    Text(Words),
+    /// Display math (LaTeX, without delimiters).
+    Math(String),
+    /// A table of cells, with a header row.
+    Table {
+        head: Vec<Cell>,
+        rows: Vec<Vec<Cell>>,
+    },
+    /// The abbreviations used, each with its definition.
+    Legend(Vec<LegendEntry>),
+}
+
+/// A table cell: words, or inline math (LaTeX without delimiters).
+#[derive(Clone, Debug)]
+pub enum Cell {
+    Words(Words),
+    Math(String),
+}
+
+/// Why a problem could not be solved.
+#[derive(Debug, thiserror::Error)]
+pub enum SolveError {
+    /// Too large to derive within the documented budget (bad input: exit 2).
+    #[error("{0}")]
+    TooLarge(String),
+    /// A derived result failed its check (exit 1).
+    #[error(transparent)]
+    Verify(#[from] crate::verify::VerifyError),
+}
+
+/// A LaTeX bmatrix of rows of LaTeX entries.
+pub fn bmatrix(rows: &[Vec<String>]) -> String {
+    let body: Vec<String> = rows.iter().map(|r| r.join(" & ")).collect();
+    format!(
+        "\\begin{{bmatrix}} {} \\end{{bmatrix}}",
+        body.join(" \\\\ ")
+    )
+}
