@@ -98,6 +98,7 @@ fn block(b: &Block, lang: Lang) -> String {
             out.push_str("\\end{tabular}");
             out
         }
+        Block::Figure { name, .. } => format!("% figure: {name}.svg"),
         Block::Legend(entries) => {
             let items: Vec<String> = entries
                 .iter()

@@ -62,6 +62,7 @@ fn block(b: &Block, lang: Lang) -> String {
             }
             out.trim_end().to_string()
         }
+        Block::Figure { name, alt, .. } => format!("![{}]({name}.svg)", alt.say(lang)),
         Block::Legend(entries) => entries
             .iter()
             .map(|e| format!("- ${} = {}$", e.latex, e.definition))

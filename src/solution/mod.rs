@@ -44,6 +44,12 @@ pub enum Block {
     },
     /// The abbreviations used, each with its definition.
     Legend(Vec<LegendEntry>),
+    /// A figure: an SVG document, a file stem to save it under, and its alternative text.
+    Figure {
+        name: String,
+        svg: String,
+        alt: Words,
+    },
 }
 
 /// A table cell: words, or inline math (LaTeX without delimiters).

@@ -1,0 +1,32 @@
+//! Helpers shared by the integration tests: running the binary and loading bundled problems.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+/// The crate root.
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Runs the kinematex binary with arguments, from the crate root.
+pub fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_kinematex"))
+        .args(args)
+        .current_dir(root())
+        .output()
+        .expect("the binary runs")
+}
+
+/// Writes a problem file into a fresh temporary folder and returns its path (and the folder).
+pub fn temp_problem(name: &str, text: &[u8]) -> (tempfile::TempDir, PathBuf) {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let path = dir.path().join(name);
+    std::fs::write(&path, text).expect("written");
+    (dir, path)
+}
+
+/// Loads and solves a bundled problem.
+pub fn solve_bundled(rel: &str) -> kinematex::Solution {
+    let p = kinematex::load(&root().join(rel)).unwrap_or_else(|d| panic!("{d}"));
+    kinematex::solve(&p).unwrap_or_else(|e| panic!("{rel}: {e}"))
+}
