@@ -2,10 +2,14 @@
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::time::Instant;
 
 use clap::{Parser, Subcommand, ValueEnum};
 
-use kinematex::render::{json, latex, markdown};
+use kinematex::render::book::{self, BuildOptions};
+use kinematex::render::json;
+use kinematex::render::site;
+use kinematex::render::templates::Templates;
 use kinematex::{Lang, SolveError};
 
 #[derive(Parser)]
@@ -21,11 +25,26 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Build the book: every problem solved, verified and written as Markdown and HTML.
+    Build {
+        /// The problems: book.toml and one folder a chapter.
+        #[arg(long, default_value = "problems")]
+        problems: PathBuf,
+        /// The book's folder (replaced whole); the HTML site goes into its html/.
+        #[arg(long, default_value = "book")]
+        out: PathBuf,
+        /// A folder whose page.md, layout.html, fragment.tex or book.css replace the built-in.
+        #[arg(long)]
+        templates: Option<PathBuf>,
+    },
     /// Solve one problem and print it.
     Solve {
         file: PathBuf,
         #[arg(long, value_enum, default_value = "markdown")]
         format: Format,
+        /// A folder whose page.md, layout.html, fragment.tex or book.css replace the built-in.
+        #[arg(long)]
+        templates: Option<PathBuf>,
     },
     /// Derive and verify problems: one line a problem; non-zero exit on failure.
     Check {
@@ -39,6 +58,8 @@ enum Format {
     Markdown,
     Latex,
     Json,
+    /// One standalone HTML page, MathML, the stylesheet inline.
+    Html,
 }
 
 fn main() -> ExitCode {
@@ -54,12 +75,66 @@ fn main() -> ExitCode {
         }
     };
     match cli.command {
-        Command::Solve { file, format } => solve(&file, format),
+        Command::Build {
+            problems,
+            out,
+            templates,
+        } => build(&problems, &out, templates.as_deref()),
+        Command::Solve {
+            file,
+            format,
+            templates,
+        } => solve(&file, format, templates.as_deref()),
         Command::Check { paths } => check(&paths),
     }
 }
 
-fn solve(file: &Path, format: Format) -> ExitCode {
+/// The built-in templates, or those of a folder.
+fn templates(dir: Option<&Path>) -> Result<Templates, ExitCode> {
+    match dir {
+        None => Ok(Templates::builtin()),
+        Some(d) => Templates::load(d).map_err(|d| {
+            eprint!("{d}");
+            ExitCode::from(2)
+        }),
+    }
+}
+
+fn build(problems: &Path, out: &Path, dir: Option<&Path>) -> ExitCode {
+    let templates = match templates(dir) {
+        Ok(t) => t,
+        Err(code) => return code,
+    };
+    let start = Instant::now();
+    let opts = BuildOptions {
+        problems,
+        out,
+        templates: &templates,
+        lang: Lang::En,
+    };
+    match book::build(&opts) {
+        Ok(b) => {
+            // The time goes to the terminal only, never into a file of the book.
+            println!(
+                "built {}: {b}, in {:.2} s",
+                out.display(),
+                start.elapsed().as_secs_f64()
+            );
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprint!("{e}");
+            eprintln!("the book in {} was left as it was", out.display());
+            ExitCode::from(e.exit_code())
+        }
+    }
+}
+
+fn solve(file: &Path, format: Format, dir: Option<&Path>) -> ExitCode {
+    let templates = match templates(dir) {
+        Ok(t) => t,
+        Err(code) => return code,
+    };
     let problem = match kinematex::load(file) {
         Ok(p) => p,
         Err(d) => {
@@ -70,9 +145,16 @@ fn solve(file: &Path, format: Format) -> ExitCode {
     match kinematex::solve(&problem) {
         Ok(s) => {
             let out = match format {
-                Format::Markdown => markdown::markdown(&s, Lang::En),
-                Format::Latex => latex::latex(&s, Lang::En),
+                Format::Markdown => templates.markdown(&s, Lang::En),
+                Format::Latex => templates.latex(&s, Lang::En),
                 Format::Json => json::json(&s),
+                Format::Html => match site::solution_page(&s, &templates, Lang::En) {
+                    Ok(page) => page,
+                    Err(e) => {
+                        eprintln!("error: {e}\n  --> {}", file.display());
+                        return ExitCode::from(2);
+                    }
+                },
             };
             print!("{out}");
             ExitCode::SUCCESS

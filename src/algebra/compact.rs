@@ -7,8 +7,6 @@
 //! atom on small sums and keeping the cheapest by [`cost`]. The result expands back to the
 //! same canonical form; callers check that (see `verify`).
 
-use std::collections::HashMap;
-
 use rustc_hash::FxHashMap;
 
 use crate::algebra::angle::AngleForm;
@@ -27,7 +25,7 @@ enum Factor {
 
 struct Table {
     factors: Vec<Factor>,
-    ids: HashMap<Factor, u32>,
+    ids: FxHashMap<Factor, u32>,
     hashes: Vec<u64>,
 }
 
@@ -62,7 +60,7 @@ struct Term {
 pub fn compact(p: &Poly) -> Expr {
     let mut table = Table {
         factors: Vec::new(),
-        ids: HashMap::new(),
+        ids: FxHashMap::default(),
         hashes: Vec::new(),
     };
     let mut terms: Vec<Term> = p
@@ -321,12 +319,13 @@ fn horner(terms: &[Term], table: &Table, order: &[usize], budget: &mut usize) ->
     if terms.len() == 1 {
         return monomial(&terms[0], table, order);
     }
-    // How many terms contain each factor (with a positive exponent).
-    let mut count: FxHashMap<u32, usize> = FxHashMap::default();
+    // How many terms contain each factor with each positive exponent: a power is factored out
+    // whole (a²(b + c)), never split (L₁² + 2L₁L₂c₂ stays as it is).
+    let mut count: FxHashMap<(u32, i32), usize> = FxHashMap::default();
     for t in terms {
         for (id, e) in &t.factors {
             if *e > 0 {
-                *count.entry(*id).or_default() += 1;
+                *count.entry((*id, *e)).or_default() += 1;
             }
         }
     }
@@ -338,20 +337,20 @@ fn horner(terms: &[Term], table: &Table, order: &[usize], budget: &mut usize) ->
             order,
         );
     }
-    let mut cands: Vec<u32> = count
+    let mut cands: Vec<(u32, i32)> = count
         .iter()
         .filter(|(_, c)| **c == best)
-        .map(|(id, _)| *id)
+        .map(|(k, _)| *k)
         .collect();
-    cands.sort_by_key(|id| order[*id as usize]);
+    cands.sort_by_key(|(id, e)| (order[*id as usize], *e));
     let explore = terms.len() <= 48 && *budget > 0;
     if !explore {
         cands.truncate(1);
     }
     let mut chosen: Option<(usize, Expr)> = None;
-    for id in cands {
+    for (id, exp) in cands {
         *budget = budget.saturating_sub(1);
-        let e = factor_by(terms, id, table, order, budget);
+        let e = factor_by(terms, id, exp, table, order, budget);
         let c = cost(&e);
         if chosen.as_ref().is_none_or(|(bc, _)| c < *bc) {
             chosen = Some((c, e));
@@ -360,21 +359,19 @@ fn horner(terms: &[Term], table: &Table, order: &[usize], budget: &mut usize) ->
     chosen.expect("one candidate").1
 }
 
-fn factor_by(terms: &[Term], id: u32, table: &Table, order: &[usize], budget: &mut usize) -> Expr {
-    let m = terms
-        .iter()
-        .filter_map(|t| {
-            t.factors
-                .iter()
-                .find(|(f, e)| *f == id && *e > 0)
-                .map(|(_, e)| *e)
-        })
-        .min()
-        .unwrap_or(1);
+/// atom^m · (the quotients of the terms holding exactly atom^m) + (the other terms).
+fn factor_by(
+    terms: &[Term],
+    id: u32,
+    m: i32,
+    table: &Table,
+    order: &[usize],
+    budget: &mut usize,
+) -> Expr {
     let mut with = Vec::new();
     let mut without = Vec::new();
     for t in terms {
-        match t.factors.iter().position(|(f, e)| *f == id && *e > 0) {
+        match t.factors.iter().position(|(f, e)| *f == id && *e == m) {
             Some(k) => {
                 let mut q = t.clone();
                 q.factors[k].1 -= m;
@@ -434,17 +431,26 @@ fn trig_key(f: &Expr) -> Expr {
 /// A sum in the documented order: terms that read positive first, then by their leading
 /// factor (trig atoms in joint order, then parameters), so `L_{11}c_1 + L_2C_{12}`.
 fn sum(terms: Vec<Expr>, table: &Table, order: &[usize]) -> Expr {
-    let mut flat = Vec::new();
-    for t in terms {
-        match t {
-            Expr::Add(ts) => flat.extend(ts),
-            t if t.is_zero() => {}
-            t => flat.push(t),
+    // Expr::add flattens and folds the numbers into one constant; then the documented order.
+    match Expr::add(terms) {
+        Expr::Add(mut flat) => {
+            flat.sort_by_cached_key(|e| {
+                (e.looks_negative(), has_trig(e), lead_rank(e, table, order))
+            });
+            Expr::Add(flat)
         }
+        e => e,
     }
-    let key = |e: &Expr| (e.looks_negative(), lead_rank(e, table, order));
-    flat.sort_by_key(|e| key(e));
-    Expr::add(flat)
+}
+
+/// Whether a term has a sine, a cosine or a sum among its top-level factors.
+fn has_trig(e: &Expr) -> bool {
+    match e {
+        Expr::Cos(_) | Expr::Sin(_) | Expr::Add(_) => true,
+        Expr::Pow(b, _) => has_trig(b),
+        Expr::Mul(fs) => fs.iter().any(has_trig),
+        _ => false,
+    }
 }
 
 fn lead_rank(e: &Expr, table: &Table, order: &[usize]) -> usize {

@@ -180,7 +180,7 @@ impl Expr {
             Expr::Add(ts) => {
                 let mut p = Poly::zero();
                 for t in ts {
-                    p = p.add(&t.expand()?);
+                    p.add_assign(&t.expand()?, false);
                 }
                 p
             }

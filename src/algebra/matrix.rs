@@ -145,7 +145,7 @@ impl Matrix<Poly> {
                     if a.is_zero() || b.is_zero() {
                         continue;
                     }
-                    acc = acc.add(&a.mul(b)?);
+                    acc.add_assign(&a.mul(b)?, false);
                 }
                 data.push(acc);
             }

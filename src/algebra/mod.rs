@@ -3,6 +3,7 @@
 
 pub mod angle;
 pub mod compact;
+pub mod diff;
 pub mod expr;
 pub mod lower;
 pub mod matrix;

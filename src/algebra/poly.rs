@@ -2,8 +2,6 @@
 //! variables, with every s² replaced by 1 − c². Two expressions are equal exactly when their
 //! canonical forms are identical, which is the exact check of every derived result.
 
-use std::collections::BTreeMap;
-
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use rustc_hash::FxHashMap;
@@ -25,10 +23,11 @@ pub enum Atom {
 #[derive(Clone, PartialEq, Eq, Hash, Debug, PartialOrd, Ord, Default)]
 pub struct Monomial(pub Vec<(Atom, i32)>);
 
-/// A polynomial in canonical form.
+/// A polynomial in canonical form. Terms are stored unordered for speed; [`Poly::terms`]
+/// gives them in the canonical order (by monomial).
 #[derive(Clone, PartialEq, Eq, Debug, Default)]
 pub struct Poly {
-    terms: BTreeMap<Monomial, Number>,
+    terms: FxHashMap<Monomial, Number>,
 }
 
 /// The canonical form would exceed this many terms: the expression is too large to expand.
@@ -153,7 +152,9 @@ impl Poly {
 
     /// Terms in canonical order.
     pub fn terms(&self) -> impl Iterator<Item = (&Monomial, &Number)> {
-        self.terms.iter()
+        let mut v: Vec<(&Monomial, &Number)> = self.terms.iter().collect();
+        v.sort_unstable_by(|a, b| a.0.cmp(b.0));
+        v.into_iter()
     }
 
     /// The value if the polynomial is a constant.
@@ -176,28 +177,33 @@ impl Poly {
         Poly::from_acc(acc)
     }
 
-    fn from_acc(acc: FxHashMap<Monomial, Number>) -> Self {
-        Poly {
-            terms: acc.into_iter().filter(|(_, c)| !c.is_zero()).collect(),
-        }
+    fn from_acc(mut acc: FxHashMap<Monomial, Number>) -> Self {
+        acc.retain(|_, c| !c.is_zero());
+        Poly { terms: acc }
     }
 
     pub fn add(&self, o: &Poly) -> Poly {
-        let mut terms = self.terms.clone();
+        let mut out = self.clone();
+        out.add_assign(o, false);
+        out
+    }
+
+    /// self += o (or −= o), in place.
+    pub fn add_assign(&mut self, o: &Poly, negate: bool) {
         for (m, c) in &o.terms {
-            match terms.get_mut(m) {
+            match self.terms.get_mut(m) {
                 Some(x) => {
-                    *x = &*x + c;
+                    *x = if negate { &*x - c } else { &*x + c };
                     if x.is_zero() {
-                        terms.remove(m);
+                        self.terms.remove(m);
                     }
                 }
                 None => {
-                    terms.insert(m.clone(), c.clone());
+                    self.terms
+                        .insert(m.clone(), if negate { -c } else { c.clone() });
                 }
             }
         }
-        Poly { terms }
     }
 
     pub fn neg(&self) -> Poly {
@@ -207,7 +213,9 @@ impl Poly {
     }
 
     pub fn sub(&self, o: &Poly) -> Poly {
-        self.add(&o.neg())
+        let mut out = self.clone();
+        out.add_assign(o, true);
+        out
     }
 
     pub fn scale(&self, k: &Number) -> Poly {
@@ -285,7 +293,7 @@ impl Poly {
     /// Every parameter symbol and angle variable in the polynomial.
     pub fn symbols(&self) -> Vec<Symbol> {
         let mut out: Vec<Symbol> = Vec::new();
-        for m in self.terms.keys() {
+        for (m, _) in self.terms() {
             for (a, _) in &m.0 {
                 let s = match a {
                     Atom::Param(s) | Atom::Cos(AngleVar::Sym(s)) | Atom::Sin(AngleVar::Sym(s)) => s,
@@ -327,8 +335,10 @@ fn trig_pair(f: &AngleForm) -> Result<(Poly, Poly), TooLarge> {
     for (sym, n) in f.terms() {
         let (cv, sv) = multiple_angle(&AngleVar::Sym(sym.clone()), *n)?;
         // cos(a + b) = ca·cb − sa·sb, sin(a + b) = sa·cb + ca·sb
-        let nc = c.mul(&cv)?.sub(&s.mul(&sv)?);
-        let ns = s.mul(&cv)?.add(&c.mul(&sv)?);
+        let mut nc = c.mul(&cv)?;
+        nc.add_assign(&s.mul(&sv)?, true);
+        let mut ns = s.mul(&cv)?;
+        ns.add_assign(&c.mul(&sv)?, false);
         c = nc;
         s = ns;
     }

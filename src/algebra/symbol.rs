@@ -4,8 +4,9 @@
 //! `theta1` (the SymPy name); symbols order naturally (`theta2` before `theta10`).
 
 use std::cmp::Ordering;
+use std::collections::HashMap;
 use std::fmt;
-use std::sync::Arc;
+use std::sync::{Arc, Mutex, OnceLock};
 
 /// Greek letters by ASCII name and Unicode character.
 const GREEK: &[(&str, char)] = &[
@@ -33,9 +34,36 @@ const GREEK: &[(&str, char)] = &[
     ("omega", 'ω'),
 ];
 
-/// A named symbol. Cheap to clone; compares by natural order of its name.
-#[derive(Clone, PartialEq, Eq, Hash)]
-pub struct Symbol(Arc<str>);
+/// A named symbol. Cheap to clone; symbols are interned, so equality and hashing are by
+/// identity, while ordering is the natural order of the names.
+#[derive(Clone)]
+pub struct Symbol(Arc<Inner>);
+
+struct Inner {
+    name: Box<str>,
+    /// Byte length of the stem (the name without its trailing digits).
+    stem: usize,
+}
+
+impl PartialEq for Symbol {
+    fn eq(&self, other: &Self) -> bool {
+        Arc::ptr_eq(&self.0, &other.0)
+    }
+}
+
+impl Eq for Symbol {}
+
+impl std::hash::Hash for Symbol {
+    fn hash<H: std::hash::Hasher>(&self, state: &mut H) {
+        // By identity; hash maps keyed by symbols are only looked up, never iterated into output.
+        (Arc::as_ptr(&self.0) as usize).hash(state);
+    }
+}
+
+fn interner() -> &'static Mutex<HashMap<Box<str>, Symbol>> {
+    static TABLE: OnceLock<Mutex<HashMap<Box<str>, Symbol>>> = OnceLock::new();
+    TABLE.get_or_init(|| Mutex::new(HashMap::new()))
+}
 
 impl Symbol {
     /// The symbol for a spelling as written in an input (`θ_1`, `L_11`, `d3`).
@@ -54,23 +82,31 @@ impl Symbol {
                 name.remove(pos);
             }
         }
-        Symbol(Arc::from(name))
-    }
-
-    pub fn name(&self) -> &str {
-        &self.0
-    }
-
-    /// The name split into its stem and trailing digits: `theta12` → (`theta`, `12`).
-    pub fn split(&self) -> (&str, &str) {
-        let digits = self
-            .0
+        let mut table = interner().lock().unwrap_or_else(|e| e.into_inner());
+        if let Some(s) = table.get(name.as_str()) {
+            return s.clone();
+        }
+        let digits = name
             .chars()
             .rev()
             .take_while(|c| c.is_ascii_digit())
             .count();
-        let cut = self.0.len() - digits;
-        (&self.0[..cut], &self.0[cut..])
+        let stem = name.len() - digits;
+        let sym = Symbol(Arc::new(Inner {
+            name: name.clone().into_boxed_str(),
+            stem,
+        }));
+        table.insert(name.into_boxed_str(), sym.clone());
+        sym
+    }
+
+    pub fn name(&self) -> &str {
+        &self.0.name
+    }
+
+    /// The name split into its stem and trailing digits: `theta12` → (`theta`, `12`).
+    pub fn split(&self) -> (&str, &str) {
+        self.0.name.split_at(self.0.stem)
     }
 
     /// LaTeX: `theta1` → `\theta_{1}`, `L11` → `L_{11}`, `d3` → `d_{3}`, `Lab` → `\mathit{Lab}`.
@@ -111,12 +147,15 @@ impl Symbol {
 
 impl Ord for Symbol {
     fn cmp(&self, other: &Self) -> Ordering {
+        if Arc::ptr_eq(&self.0, &other.0) {
+            return Ordering::Equal;
+        }
         let (a, da) = self.split();
         let (b, db) = other.split();
         a.cmp(b)
             .then_with(|| da.len().cmp(&db.len()))
             .then_with(|| da.cmp(db))
-            .then_with(|| self.0.cmp(&other.0))
+            .then_with(|| self.0.name.cmp(&other.0.name))
     }
 }
 
@@ -128,13 +167,13 @@ impl PartialOrd for Symbol {
 
 impl fmt::Display for Symbol {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
+        f.write_str(&self.0.name)
     }
 }
 
 impl fmt::Debug for Symbol {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.0)
+        f.write_str(&self.0.name)
     }
 }
 

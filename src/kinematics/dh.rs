@@ -194,15 +194,23 @@ pub struct Chain {
 pub struct Forward {
     /// Each A_i in textbook form.
     pub links: Vec<Matrix<Expr>>,
-    /// ⁰T_1 … ⁰T_n in textbook form (the last is the transform).
-    pub partials: Vec<Matrix<Expr>>,
+    /// ⁰T_1 … ⁰T_n in canonical form (the last is the product).
+    pub partials: Vec<Matrix<Poly>>,
     /// ⁰T_n in canonical form, from the product of the canonical A_i.
     pub canonical: Matrix<Poly>,
+    /// ⁰T_n in textbook form.
+    transform: Matrix<Expr>,
 }
 
 impl Forward {
+    /// ⁰T_n in textbook form.
     pub fn transform(&self) -> &Matrix<Expr> {
-        self.partials.last().expect("a chain has links")
+        &self.transform
+    }
+
+    /// ⁰T_i in textbook form (i from 1), compacted on demand.
+    pub fn partial(&self, i: usize) -> Matrix<Expr> {
+        self.partials[i - 1].compact()
     }
 }
 
@@ -215,26 +223,58 @@ impl Chain {
             .collect()
     }
 
-    /// Multiplies the link matrices and compacts every partial product.
+    /// Multiplies the link matrices and compacts the product. Refused before any product is
+    /// formed when the estimated size of ⁰T_n exceeds [`MAX_CHAIN_TERMS`].
     pub fn forward(&self) -> Result<Forward, ProductError> {
-        let mut links = Vec::with_capacity(self.links.len());
-        let mut partials = Vec::with_capacity(self.links.len());
+        let canon: Vec<Matrix<Poly>> = self
+            .links
+            .iter()
+            .map(|l| l.matrix(self.convention).expand())
+            .collect::<Result<_, _>>()?;
+        let estimate = estimated_terms(&canon);
+        if estimate > MAX_CHAIN_TERMS {
+            return Err(ProductError::TooLarge(TooLarge { terms: estimate }));
+        }
+        let mut links = Vec::with_capacity(canon.len());
+        let mut partials = Vec::with_capacity(canon.len());
         let mut t = Matrix::<Poly>::identity(4);
-        for link in &self.links {
-            let a = link
-                .matrix(self.convention)
-                .expand()
-                .map_err(ProductError::from)?;
+        for a in canon {
             links.push(a.compact());
             t = t.mul(&a)?;
-            partials.push(t.map(compact));
+            partials.push(t.clone());
         }
         Ok(Forward {
             links,
             partials,
+            transform: t.map(compact),
             canonical: t,
         })
     }
+}
+
+/// The most canonical terms the entries of ⁰T_n may hold together (estimated before
+/// multiplying; see [`estimated_terms`]). A planar chain of 15 links is within it, of 16 not.
+pub const MAX_CHAIN_TERMS: usize = 100_000;
+
+/// An upper bound of the number of terms in ⁰T_n's canonical entries, from the term counts of
+/// the links alone: counts multiply like the matrices (no cancellation assumed).
+pub fn estimated_terms(links: &[Matrix<Poly>]) -> usize {
+    let mut c: Vec<u128> = (0..16).map(|k| (k % 5 == 0) as u128).collect();
+    for a in links {
+        let mut next = vec![0u128; 16];
+        for i in 0..4 {
+            for j in 0..4 {
+                let mut acc: u128 = 0;
+                for k in 0..4 {
+                    acc =
+                        acc.saturating_add(c[i * 4 + k].saturating_mul(a.get(k, j).len() as u128));
+                }
+                next[i * 4 + j] = acc.min(u64::MAX as u128);
+            }
+        }
+        c = next;
+    }
+    c.iter().sum::<u128>().min(usize::MAX as u128) as usize
 }
 
 /// The rotation part of a 4×4 transform's canonical form, checked orthogonal: RᵀR = I.

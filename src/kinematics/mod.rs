@@ -1,3 +1,13 @@
 //! Kinematics: DH chains and their forward kinematics.
 
 pub mod dh;
+pub mod euler;
+pub mod figure;
+pub mod figure2d;
+pub mod frames;
+pub mod ik;
+pub mod jacobian;
+pub mod numeric;
+pub mod numeric_ik;
+pub mod rotation;
+pub mod transform2d;

@@ -33,10 +33,11 @@ struct File {
     robot: Robot,
 }
 
+/// The `[robot]` table, shared by every kind that takes a DH chain (dh-forward, jacobian).
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-struct Robot {
-    name: Option<String>,
+pub struct Robot {
+    pub name: Option<String>,
     convention: Option<Spanned<String>>,
     links: Spanned<Vec<LinkRow>>,
 }
@@ -67,7 +68,18 @@ fn path_of(i: usize, field: &str) -> String {
 pub fn load(src: &Source) -> Result<DhForward, Diagnostic> {
     let f: File = toml::from_str(src.text).map_err(|e| toml_error(src, &e))?;
     let _ = f.kind;
-    let convention = match &f.robot.convention {
+    let chain = robot_chain(src, &f.robot)?;
+    Ok(DhForward {
+        title: f.title,
+        statement: f.statement,
+        robot: f.robot.name,
+        chain,
+    })
+}
+
+/// The chain of a `[robot]` table, checked row by row (diagnostics name `robot.links[i]`).
+pub fn robot_chain(src: &Source, robot: &Robot) -> Result<Chain, Diagnostic> {
+    let convention = match &robot.convention {
         None => Convention::Standard,
         Some(c) => match c.get_ref().as_str() {
             "standard" => Convention::Standard,
@@ -81,17 +93,17 @@ pub fn load(src: &Source) -> Result<DhForward, Diagnostic> {
             }
         },
     };
-    let rows = f.robot.links.get_ref();
+    let rows = robot.links.get_ref();
     if rows.is_empty() {
         return Err(src
-            .error(f.robot.links.span(), "the robot has no links")
+            .error(robot.links.span(), "the robot has no links")
             .field("robot.links")
             .expected("at least one [[robot.links]] table"));
     }
     if rows.len() > MAX_LINKS {
         return Err(src
             .error(
-                f.robot.links.span(),
+                robot.links.span(),
                 format!(
                     "the robot has {} links; at most {MAX_LINKS} are accepted",
                     rows.len()
@@ -182,10 +194,5 @@ pub fn load(src: &Source) -> Result<DhForward, Diagnostic> {
             }
         }
     }
-    Ok(DhForward {
-        title: f.title,
-        statement: f.statement,
-        robot: f.robot.name,
-        chain: Chain { convention, links },
-    })
+    Ok(Chain { convention, links })
 }

@@ -2,8 +2,17 @@
 //! `kind`, `statement`), then the kind's own schema; every error is a [`Diagnostic`] that
 //! names the file, the line and column, the field, what was expected and a hint.
 
+pub mod coords;
 pub mod dh_forward;
 pub mod diag;
+pub mod frames_3d;
+pub mod ik_planar;
+pub mod ik_scara;
+pub mod jacobian;
+pub mod matrix_product;
+pub mod rotation_sequence;
+pub mod transform_2d;
+pub mod transform_2d_ops;
 
 use std::ops::Range;
 use std::path::Path;
@@ -17,23 +26,50 @@ use crate::algebra::lower;
 use crate::algebra::parse::ExprError;
 pub use dh_forward::DhForward;
 pub use diag::{Diagnostic, Source};
+pub use frames_3d::Frames3d;
+pub use matrix_product::MatrixProduct;
+pub use rotation_sequence::RotationSequence;
+pub use transform_2d::Transform2d;
 
 /// The largest problem file accepted, in bytes.
 pub const MAX_FILE_BYTES: usize = 1 << 20;
 
 /// The problem kinds, by their `kind` key.
-pub const KINDS: &[&str] = &["dh-forward"];
+pub const KINDS: &[&str] = &[
+    "dh-forward",
+    "ik-planar",
+    "ik-scara",
+    "jacobian",
+    "matrix-product",
+    "transform-2d",
+    "frames-3d",
+    "rotation-sequence",
+];
 
 /// A loaded problem.
 #[derive(Clone, Debug)]
 pub enum Problem {
     DhForward(DhForward),
+    IkPlanar(Box<ik_planar::IkPlanar>),
+    IkScara(Box<ik_scara::IkScara>),
+    Jacobian(Box<jacobian::JacobianProblem>),
+    MatrixProduct(MatrixProduct),
+    Transform2d(Transform2d),
+    Frames3d(Frames3d),
+    RotationSequence(RotationSequence),
 }
 
 impl Problem {
     pub fn title(&self) -> &str {
         match self {
             Problem::DhForward(p) => &p.title,
+            Problem::IkPlanar(p) => &p.title,
+            Problem::IkScara(p) => &p.title,
+            Problem::Jacobian(p) => &p.title,
+            Problem::MatrixProduct(p) => &p.title,
+            Problem::Transform2d(p) => &p.title,
+            Problem::Frames3d(p) => &p.title,
+            Problem::RotationSequence(p) => &p.title,
         }
     }
 }
@@ -106,6 +142,13 @@ pub fn parse(file: &str, text: &str) -> Result<Problem, Diagnostic> {
     };
     match kind_name.as_str() {
         "dh-forward" => Ok(Problem::DhForward(dh_forward::load(&src)?)),
+        "ik-planar" => Ok(Problem::IkPlanar(Box::new(ik_planar::load(&src)?))),
+        "ik-scara" => Ok(Problem::IkScara(Box::new(ik_scara::load(&src)?))),
+        "jacobian" => Ok(Problem::Jacobian(Box::new(jacobian::load(&src)?))),
+        "matrix-product" => Ok(Problem::MatrixProduct(matrix_product::load(&src)?)),
+        "transform-2d" => Ok(Problem::Transform2d(transform_2d::load(&src)?)),
+        "frames-3d" => Ok(Problem::Frames3d(frames_3d::load(&src)?)),
+        "rotation-sequence" => Ok(Problem::RotationSequence(rotation_sequence::load(&src)?)),
         other => {
             let mut d = src
                 .error(kind.span(), format!("unknown kind `{other}`"))

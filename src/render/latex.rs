@@ -42,7 +42,7 @@ pub fn latex(s: &Solution, lang: Lang) -> String {
 }
 
 /// Prose with inline math: LaTeX specials outside `$…$` escaped, `**bold**` as \textbf.
-fn text(s: &str) -> String {
+pub(crate) fn text(s: &str) -> String {
     let mut out = String::new();
     let mut in_math = false;
     let mut bold = false;
@@ -83,7 +83,7 @@ fn cell(c: &Cell, lang: Lang) -> String {
     }
 }
 
-fn block(b: &Block, lang: Lang) -> String {
+pub(crate) fn block(b: &Block, lang: Lang) -> String {
     match b {
         Block::Text(w) => text(&w.say(lang)),
         Block::Math(m) => format!("\\[\n{m}\n\\]"),

@@ -48,7 +48,7 @@ fn cell(c: &Cell, lang: Lang) -> String {
     }
 }
 
-fn block(b: &Block, lang: Lang) -> String {
+pub(crate) fn block(b: &Block, lang: Lang) -> String {
     match b {
         Block::Text(w) => w.say(lang),
         Block::Math(m) => format!("$$\n{m}\n$$"),

@@ -23,9 +23,9 @@ pub fn solve(p: &DhForward) -> Result<Solution, SolveError> {
     let chain = &p.chain;
     let fwd = chain.forward().map_err(|e| match e {
         ProductError::TooLarge(t) => SolveError::TooLarge(format!(
-            "the chain is too large to expand exactly: its product would hold about {} terms, over the limit of {} (see README, Limits)",
+            "the chain is too large to expand exactly: the entries of its product would hold about {} canonical terms, over the limit of {} (see README, Limits); a planar chain of up to 15 links fits",
             t.terms,
-            crate::algebra::poly::MAX_TERMS
+            crate::kinematics::dh::MAX_CHAIN_TERMS
         )),
         ProductError::Shape(s) => SolveError::TooLarge(s.to_string()),
     })?;
@@ -33,8 +33,13 @@ pub fn solve(p: &DhForward) -> Result<Solution, SolveError> {
     let n = chain.links.len();
     let t = fwd.transform();
 
+    let shown: Vec<Matrix<Expr>> = if n <= SHOW_PARTIALS {
+        (2..n).map(|i| fwd.partial(i)).collect()
+    } else {
+        Vec::new()
+    };
     let mut all: Vec<&Expr> = t.entries().collect();
-    for m in fwd.links.iter().chain(&fwd.partials) {
+    for m in fwd.links.iter().chain(&shown) {
         all.extend(m.entries());
     }
     let legend = Legend::for_exprs(all);
@@ -136,17 +141,12 @@ pub fn solve(p: &DhForward) -> Result<Solution, SolveError> {
         Block::Text(Words::new(Msg::ProductIntro)),
         Block::Math(format!("{{}}^{{0}}T_{{{n}}} = {}", factors.join("\\,"))),
     ];
-    if n <= SHOW_PARTIALS {
-        for (i, m) in fwd.partials.iter().enumerate().take(n - 1).skip(1) {
-            blocks.push(Block::Text(
-                Words::new(Msg::PartialProduct).with("i", (i + 1).to_string()),
-            ));
-            blocks.push(Block::Math(format!(
-                "{{}}^{{0}}T_{{{}}} = {}",
-                i + 1,
-                mat(m)
-            )));
-        }
+    for (k, m) in shown.iter().enumerate() {
+        let i = k + 2;
+        blocks.push(Block::Text(
+            Words::new(Msg::PartialProduct).with("i", i.to_string()),
+        ));
+        blocks.push(Block::Math(format!("{{}}^{{0}}T_{{{i}}} = {}", mat(m))));
     }
     steps.push(Step {
         heading: Words::new(Msg::Product),

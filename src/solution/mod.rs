@@ -4,6 +4,18 @@
 //! come from a catalog at rendering, so a second language needs no change to a solver.
 
 pub mod dh_forward;
+pub mod dot_products;
+pub mod frames_3d;
+pub mod frames_3d_points;
+pub mod ik_planar;
+pub mod ik_scara;
+pub mod ik_steps;
+pub mod jacobian;
+pub mod matrix_product;
+pub mod present;
+pub mod rotation_sequence;
+pub mod transform_2d;
+pub mod transform_2d_ops;
 pub mod words;
 
 use crate::print::latex::LegendEntry;

@@ -1,0 +1,159 @@
+//! Fields shared by the transformation kinds: coordinate vectors of a fixed dimension, point
+//! labels, sample values for figures, and the check that a table carries only the keys its
+//! operation accepts.
+
+use std::collections::BTreeMap;
+
+use toml::Spanned;
+
+use crate::algebra::expr::Expr;
+use crate::algebra::symbol::Symbol;
+use crate::problem::diag::{Diagnostic, Source};
+use crate::problem::value_field;
+
+/// The most points a shape or a problem may list.
+pub const MAX_POINTS: usize = 64;
+/// The most operations, motions or rotations a problem may list.
+pub const MAX_STEPS: usize = 32;
+
+/// A vector of exactly `N` coordinates, each an expression.
+pub fn vector<const N: usize>(
+    src: &Source,
+    v: &Spanned<Vec<Spanned<String>>>,
+    field: &str,
+) -> Result<[Expr; N], Diagnostic> {
+    let items = v.get_ref();
+    if items.len() != N {
+        let names = ["x", "y", "z"][..N.min(3)].join(", ");
+        return Err(src
+            .error(
+                v.span(),
+                format!(
+                    "this has {} coordinate{}, but a point here has {N}",
+                    items.len(),
+                    if items.len() == 1 { "" } else { "s" }
+                ),
+            )
+            .field(field)
+            .expected(format!("{N} coordinates, [{names}], each a string"))
+            .hint(if N == 2 {
+                "2D problems take points [\"x\", \"y\"]; 3D frames take [\"x\", \"y\", \"z\"]"
+            } else {
+                "3D points and vectors take [\"x\", \"y\", \"z\"]; the homogeneous 1 is added for you"
+            }));
+    }
+    let mut out = Vec::with_capacity(N);
+    for (i, s) in items.iter().enumerate() {
+        out.push(value_field(src, s, &format!("{field}[{}]", i + 1))?);
+    }
+    Ok(out
+        .try_into()
+        .unwrap_or_else(|_| unreachable!("length checked")))
+}
+
+/// A label for a point: a letter, then letters or digits, at most 8 characters.
+pub fn label(src: &Source, l: &Spanned<String>, field: &str) -> Result<String, Diagnostic> {
+    let s = l.get_ref();
+    let mut chars = s.chars();
+    let ok = s.chars().count() <= 8
+        && chars.next().is_some_and(|c| c.is_ascii_alphabetic())
+        && chars.all(|c| c.is_ascii_alphanumeric());
+    if ok {
+        Ok(s.clone())
+    } else {
+        Err(src
+            .error(l.span(), format!("`{s}` is not a point label"))
+            .field(field)
+            .expected("a letter, then letters or digits (at most 8): \"P\", \"Q\", \"A1\""))
+    }
+}
+
+/// Keys of one table that its operation does not accept: the first is an error.
+pub fn only<'a>(
+    src: &Source,
+    what: &str,
+    allowed: &str,
+    present: impl IntoIterator<Item = (&'a str, Option<std::ops::Range<usize>>)>,
+    path: &dyn Fn(&str) -> String,
+) -> Result<(), Diagnostic> {
+    for (name, span) in present {
+        if let Some(span) = span {
+            return Err(src
+                .error(span, format!("`{name}` does not apply to {what}"))
+                .field(path(name))
+                .expected(format!("for {what}: {allowed}"))
+                .hint(format!("remove `{name}`, or check the operation's name")));
+        }
+    }
+    Ok(())
+}
+
+/// A missing key of one table.
+pub fn missing(
+    src: &Source,
+    span: std::ops::Range<usize>,
+    what: &str,
+    key: &str,
+    field: String,
+) -> Diagnostic {
+    src.error(span, format!("{what} needs `{key}`"))
+        .field(field)
+        .expected(format!("`{key}` in this table"))
+}
+
+/// Sample values for drawing a symbolic problem: each symbol of the problem gets a number
+/// (angles with a unit). Every symbol must have one, and no other may be named.
+pub fn sample_values(
+    src: &Source,
+    values: &Spanned<BTreeMap<String, Spanned<String>>>,
+    symbols: &[Symbol],
+    angles: &[Symbol],
+    field: &str,
+) -> Result<Vec<(Symbol, f64)>, Diagnostic> {
+    let mut out = Vec::new();
+    for (name, v) in values.get_ref() {
+        let sym = Symbol::new(name);
+        let path = format!("{field}.{name}");
+        if !symbols.contains(&sym) {
+            return Err(src
+                .error(
+                    v.span(),
+                    format!("`{name}` is not a symbol of this problem"),
+                )
+                .field(path)
+                .expected(format!(
+                    "values for: {}",
+                    symbols
+                        .iter()
+                        .map(|s| s.name().to_string())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )));
+        }
+        let x = if angles.contains(&sym) {
+            let f = crate::problem::angle_field(src, v, &path)?;
+            f.is_constant().then(|| f.eval(&|_| f64::NAN))
+        } else {
+            let e = value_field(src, v, &path)?;
+            e.symbols().is_empty().then(|| e.eval(&|_| f64::NAN))
+        };
+        let Some(x) = x.filter(|x| x.is_finite()) else {
+            return Err(src
+                .error(v.span(), "a sample value must be a number")
+                .field(path)
+                .expected(if angles.contains(&sym) {
+                    "an angle such as \"60deg\""
+                } else {
+                    "a number such as \"2\" or \"1.5\""
+                }));
+        };
+        out.push((sym, x));
+    }
+    if let Some(s) = symbols.iter().find(|s| !out.iter().any(|(t, _)| t == *s)) {
+        return Err(src
+            .error(values.span(), format!("no sample value for `{s}`"))
+            .field(field)
+            .expected("a value for every symbol of the problem"));
+    }
+    Ok(out)
+}

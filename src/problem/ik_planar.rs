@@ -1,0 +1,314 @@
+//! The `ik-planar` kind: inverse kinematics of a planar arm of two or three links. The schema
+//! is fixed (outside tools write it):
+//!
+//! ```toml
+//! title = "Two-link arm: reach (1.2, 0.5)"
+//! kind = "ik-planar"
+//! [arm]
+//! links = ["L1", "L2"]   # two or three lengths, symbols or numbers
+//! [target]
+//! x = "1.2"
+//! y = "0.5"
+//! # phi = "30deg"       # end orientation, three links only
+//! [values]               # numbers for symbolic lengths (optional)
+//! L1 = "1"
+//! L2 = "0.8"
+//! ```
+//!
+//! The joint angles are `theta1`, `theta2` (and `theta3`); lengths may not use those names.
+
+use std::collections::BTreeMap;
+use std::ops::Range;
+
+use serde::Deserialize;
+use toml::Spanned;
+
+use crate::algebra::angle::AngleForm;
+use crate::algebra::expr::Expr;
+use crate::algebra::number::Number;
+use crate::algebra::symbol::Symbol;
+use crate::kinematics::ik::exact_value;
+use crate::problem::diag::{Diagnostic, Source};
+use crate::problem::{angle_field, toml_error, value_field};
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct File {
+    title: String,
+    kind: String,
+    statement: Option<String>,
+    arm: Arm,
+    target: Spanned<Target>,
+    values: Option<BTreeMap<String, Spanned<String>>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Arm {
+    links: Spanned<Vec<Spanned<String>>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Target {
+    x: Spanned<String>,
+    y: Spanned<String>,
+    phi: Option<Spanned<String>>,
+}
+
+/// A loaded ik-planar problem.
+#[derive(Clone, Debug)]
+pub struct IkPlanar {
+    pub title: String,
+    pub statement: Option<String>,
+    /// The link lengths as written.
+    pub lengths: Vec<Expr>,
+    pub x: Expr,
+    pub y: Expr,
+    /// The end orientation (three links only), a constant angle.
+    pub phi: Option<AngleForm>,
+    pub values: Values,
+}
+
+/// The numbers given under `[values]` for symbols, exact.
+#[derive(Clone, Debug, Default)]
+pub struct Values(pub Vec<(Symbol, Number)>);
+
+impl Values {
+    pub fn get(&self, s: &Symbol) -> Option<Number> {
+        self.0.iter().find(|(t, _)| t == s).map(|(_, v)| v.clone())
+    }
+
+    /// The exact value of an expression, if it has one.
+    pub fn exact(&self, e: &Expr) -> Option<Number> {
+        exact_value(e, &|s| self.get(s))
+    }
+
+    /// The value of an expression in floating point (`pi` is π).
+    pub fn float(&self, e: &Expr) -> f64 {
+        e.eval(&|s| self.float_of(s))
+    }
+
+    pub fn float_of(&self, s: &Symbol) -> f64 {
+        if s.name() == "pi" {
+            return std::f64::consts::PI;
+        }
+        self.get(s).map_or(f64::NAN, |v| v.to_f64())
+    }
+}
+
+/// Where each value under `[values]` was written.
+pub type ValueSpans = Vec<(Symbol, Range<usize>)>;
+
+/// The names of the joint angles of an arm of `n` links.
+pub fn joint_names(n: usize) -> Vec<Symbol> {
+    (1..=n).map(|i| Symbol::new(&format!("theta{i}"))).collect()
+}
+
+/// Reads `[values]`: every entry a number (`"0.8"`, `"sqrt(2)/2"`), keyed by a symbol.
+pub fn read_values(
+    src: &Source,
+    table: &Option<BTreeMap<String, Spanned<String>>>,
+) -> Result<(Values, ValueSpans), Diagnostic> {
+    let mut values = Vec::new();
+    let mut spans = Vec::new();
+    for (key, v) in table.iter().flatten() {
+        let field = format!("values.{key}");
+        if !Symbol::is_identifier(key) {
+            return Err(src
+                .error(v.span(), format!("`{key}` is not a symbol name"))
+                .field(field)
+                .hint("keys under [values] are the symbols of the lengths: L1 = \"1\""));
+        }
+        let e = value_field(src, v, &field)?;
+        let Expr::Num(n) = e else {
+            return Err(src
+                .error(v.span(), format!("the value of `{key}` is not a number"))
+                .field(field)
+                .expected("a number such as \"0.8\" or \"sqrt(2)/2\"")
+                .hint("values are numbers; symbols belong in the fields that use them"));
+        };
+        values.push((Symbol::new(key), n));
+        spans.push((Symbol::new(key), v.span()));
+    }
+    Ok((Values(values), spans))
+}
+
+/// Checks that every symbol of `e` has a value (`pi` needs none).
+pub fn require_values(
+    src: &Source,
+    e: &Expr,
+    at: &Spanned<String>,
+    field: &str,
+    values: &Values,
+) -> Result<(), Diagnostic> {
+    for s in e.symbols() {
+        if s.name() != "pi" && values.get(&s).is_none() {
+            return Err(src
+                .error(at.span(), format!("no value for `{s}`"))
+                .field(field)
+                .expected(format!("a number for `{s}` under [values]"))
+                .hint(format!("add `{s} = \"1\"` (its length) under [values]")));
+        }
+    }
+    Ok(())
+}
+
+/// Checks that a length is positive (exactly when it can be decided exactly). A length that
+/// is one symbol is reported at its value under `[values]`, where the fix goes.
+pub fn require_positive(
+    src: &Source,
+    e: &Expr,
+    at: &Spanned<String>,
+    field: &str,
+    values: &Values,
+    value_spans: &[(Symbol, Range<usize>)],
+) -> Result<(), Diagnostic> {
+    let positive = match values.exact(e) {
+        Some(n) => n.signum() == std::cmp::Ordering::Greater,
+        None => values.float(e) > 0.0,
+    };
+    if positive {
+        return Ok(());
+    }
+    let shown = values.exact(e).map_or_else(
+        || format!("{:.6}", values.float(e)),
+        |n| {
+            n.as_rational()
+                .and_then(|q| crate::algebra::angle::short_decimal(&q))
+                .unwrap_or_else(|| n.to_string())
+        },
+    );
+    let (span, field) = match e {
+        Expr::Param(s) => match value_spans.iter().find(|(t, _)| t == s) {
+            Some((_, span)) => (span.clone(), format!("values.{s}")),
+            None => (at.span(), field.to_string()),
+        },
+        _ => (at.span(), field.to_string()),
+    };
+    let what = match e {
+        Expr::Param(s) => format!("the length `{s}` is {shown}"),
+        _ => format!("the length is {shown}"),
+    };
+    Err(src
+        .error(span, format!("{what}; a link length must be positive"))
+        .field(field)
+        .expected("a positive length")
+        .hint("lengths are distances between joint axes: write the magnitude, e.g. \"0.8\""))
+}
+
+/// Refuses values that nothing uses (a typo in a key would otherwise pass silently).
+pub fn refuse_unused(
+    src: &Source,
+    spans: &[(Symbol, Range<usize>)],
+    used: &[Symbol],
+) -> Result<(), Diagnostic> {
+    if let Some((s, span)) = spans.iter().find(|(s, _)| !used.contains(s)) {
+        let names: Vec<String> = used.iter().map(|u| format!("`{u}`")).collect();
+        return Err(src
+            .error(span.clone(), format!("`{s}` has a value but is not used"))
+            .field(format!("values.{s}"))
+            .expected(if names.is_empty() {
+                "no [values]: every length is a number".to_string()
+            } else {
+                format!("values for the symbols used: {}", names.join(", "))
+            })
+            .hint("check the spelling of the key, or remove it"));
+    }
+    Ok(())
+}
+
+pub fn load(src: &Source) -> Result<IkPlanar, Diagnostic> {
+    let f: File = toml::from_str(src.text).map_err(|e| toml_error(src, &e))?;
+    let _ = f.kind;
+    let (values, spans) = read_values(src, &f.values)?;
+    let rows = f.arm.links.get_ref();
+    if rows.len() < 2 || rows.len() > 3 {
+        let said = match rows.len() {
+            1 => "one link".to_string(),
+            k => format!("{k} links"),
+        };
+        return Err(src
+            .error(
+                f.arm.links.span(),
+                format!("the arm has {said}; ik-planar solves two or three"),
+            )
+            .field("arm.links")
+            .expected("two or three lengths: [\"L1\", \"L2\"] or [\"L1\", \"L2\", \"L3\"]")
+            .hint(if rows.len() > 3 {
+                "for longer chains use the numeric inverse kinematics of a dh chain"
+            } else {
+                "a single link reaches only a circle: add the second link's length"
+            }));
+    }
+    let joints = joint_names(rows.len());
+    let mut lengths = Vec::with_capacity(rows.len());
+    let mut used: Vec<Symbol> = Vec::new();
+    for (i, row) in rows.iter().enumerate() {
+        let field = format!("arm.links[{}]", i + 1);
+        let e = value_field(src, row, &field)?;
+        if let Some(j) = e.symbols().into_iter().find(|s| joints.contains(s)) {
+            return Err(src
+                .error(row.span(), format!("`{j}` names a joint angle of this arm"))
+                .field(field)
+                .expected("a length: a number or a symbol such as \"L1\"")
+                .hint("the joint angles are theta1, theta2, theta3; call the lengths L1, L2, L3"));
+        }
+        require_values(src, &e, row, &field, &values)?;
+        require_positive(src, &e, row, &field, &values, &spans)?;
+        used.extend(e.symbols());
+        lengths.push(e);
+    }
+    let t = f.target.get_ref();
+    let x = value_field(src, &t.x, "target.x")?;
+    let y = value_field(src, &t.y, "target.y")?;
+    require_values(src, &x, &t.x, "target.x", &values)?;
+    require_values(src, &y, &t.y, "target.y", &values)?;
+    used.extend(x.symbols());
+    used.extend(y.symbols());
+    let phi = match (&t.phi, rows.len()) {
+        (Some(p), 2) => {
+            return Err(src
+                .error(
+                    p.span(),
+                    "an end orientation `phi` is given for a two-link arm",
+                )
+                .field("target.phi")
+                .expected("no phi for two links: the position fixes both angles")
+                .hint("remove phi, or add a third link to choose the orientation"));
+        }
+        (None, _) if rows.len() == 3 => {
+            return Err(src
+                .error(
+                    f.target.span(),
+                    "a three-link arm needs the end orientation `phi`",
+                )
+                .field("target.phi")
+                .expected("an angle such as phi = \"30deg\"")
+                .hint("with three links the position alone leaves one angle free: add phi"));
+        }
+        (Some(p), _) => {
+            let a = angle_field(src, p, "target.phi")?;
+            if !a.is_constant() {
+                return Err(src
+                    .error(p.span(), "phi must be a constant angle")
+                    .field("target.phi")
+                    .expected("an angle such as \"30deg\", \"pi/6\" or \"0.5rad\""));
+            }
+            Some(a)
+        }
+        (None, _) => None,
+    };
+    used.sort();
+    used.dedup();
+    refuse_unused(src, &spans, &used)?;
+    Ok(IkPlanar {
+        title: f.title,
+        statement: f.statement,
+        lengths,
+        x,
+        y,
+        phi,
+        values,
+    })
+}

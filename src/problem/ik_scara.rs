@@ -1,0 +1,138 @@
+//! The `ik-scara` kind: inverse kinematics of the notes' SCARA, whose DH table (a, α, d, θ) is
+//! (L11, 0, L12, θ1), (L2, 0, 0, θ2), (0, 180°, d3, 0), (0, 0, L4, θ4).
+//!
+//! ```toml
+//! title = "SCARA: reach a pose"
+//! kind = "ik-scara"
+//! [arm]            # the four lengths, numbers or symbols with [values]
+//! L11 = "0.35"     # first arm (a1)
+//! L12 = "0.4"      # height of the first arm above the base (d1)
+//! L2 = "0.3"       # second arm (a2)
+//! L4 = "0.1"       # tool length below the quill (d4)
+//! [target]
+//! x = "0.4"
+//! y = "0.25"
+//! z = "0.2"
+//! phi = "30deg"    # direction of the tool's x axis in the base xy plane
+//! [values]         # optional
+//! ```
+
+use std::collections::BTreeMap;
+
+use serde::Deserialize;
+use toml::Spanned;
+
+use crate::algebra::angle::AngleForm;
+use crate::algebra::expr::Expr;
+use crate::algebra::symbol::Symbol;
+use crate::problem::diag::{Diagnostic, Source};
+use crate::problem::ik_planar::{
+    Values, read_values, refuse_unused, require_positive, require_values,
+};
+use crate::problem::{angle_field, toml_error, value_field};
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct File {
+    title: String,
+    kind: String,
+    statement: Option<String>,
+    arm: Arm,
+    target: Target,
+    values: Option<BTreeMap<String, Spanned<String>>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(non_snake_case)]
+struct Arm {
+    L11: Spanned<String>,
+    L12: Spanned<String>,
+    L2: Spanned<String>,
+    L4: Spanned<String>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Target {
+    x: Spanned<String>,
+    y: Spanned<String>,
+    z: Spanned<String>,
+    phi: Spanned<String>,
+}
+
+/// A loaded ik-scara problem.
+#[derive(Clone, Debug)]
+pub struct IkScara {
+    pub title: String,
+    pub statement: Option<String>,
+    /// L11, L12, L2, L4 as written.
+    pub lengths: [Expr; 4],
+    pub x: Expr,
+    pub y: Expr,
+    pub z: Expr,
+    pub phi: AngleForm,
+    pub values: Values,
+}
+
+/// The joint variables of the notes' SCARA.
+pub const JOINTS: [&str; 4] = ["theta1", "theta2", "d3", "theta4"];
+
+pub fn load(src: &Source) -> Result<IkScara, Diagnostic> {
+    let f: File = toml::from_str(src.text).map_err(|e| toml_error(src, &e))?;
+    let _ = f.kind;
+    let (values, spans) = read_values(src, &f.values)?;
+    let joints: Vec<Symbol> = JOINTS.iter().map(|j| Symbol::new(j)).collect();
+    let mut used: Vec<Symbol> = Vec::new();
+    let mut read =
+        |at: &Spanned<String>, field: &str, positive: bool| -> Result<Expr, Diagnostic> {
+            let e = value_field(src, at, field)?;
+            if let Some(j) = e.symbols().into_iter().find(|s| joints.contains(s)) {
+                return Err(src
+                    .error(
+                        at.span(),
+                        format!("`{j}` names a joint variable of the SCARA"),
+                    )
+                    .field(field)
+                    .expected("a number, or a symbol with a value under [values]")
+                    .hint("the joint variables are theta1, theta2, d3 and theta4"));
+            }
+            require_values(src, &e, at, field, &values)?;
+            if positive {
+                require_positive(src, &e, at, field, &values, &spans)?;
+            }
+            used.extend(e.symbols());
+            Ok(e)
+        };
+    let a = &f.arm;
+    let lengths = [
+        read(&a.L11, "arm.L11", true)?,
+        read(&a.L12, "arm.L12", false)?,
+        read(&a.L2, "arm.L2", true)?,
+        read(&a.L4, "arm.L4", false)?,
+    ];
+    let t = &f.target;
+    let x = read(&t.x, "target.x", false)?;
+    let y = read(&t.y, "target.y", false)?;
+    let z = read(&t.z, "target.z", false)?;
+    let phi = angle_field(src, &t.phi, "target.phi")?;
+    if !phi.is_constant() {
+        return Err(src
+            .error(t.phi.span(), "phi must be a constant angle")
+            .field("target.phi")
+            .expected("an angle such as \"30deg\", \"pi/6\" or \"0.5rad\""));
+    }
+    used.sort();
+    used.dedup();
+    refuse_unused(src, &spans, &used)?;
+    Ok(IkScara {
+        title: f.title,
+        statement: f.statement,
+        lengths,
+        x,
+        y,
+        z,
+        phi,
+        values,
+    })
+}

@@ -1,0 +1,61 @@
+//! The `jacobian` kind: the geometric Jacobian of a DH chain, with the `[robot]` table of
+//! dh-forward unchanged.
+//!
+//! ```toml
+//! title = "Two-link arm: Jacobian"
+//! kind = "jacobian"
+//! [robot]
+//! convention = "standard"
+//! [[robot.links]]
+//! joint = "revolute"
+//! a = "L1"
+//! alpha = "0"
+//! d = "0"
+//! theta = "theta1"
+//! ```
+
+use serde::Deserialize;
+
+use crate::kinematics::dh::Chain;
+use crate::problem::dh_forward::{Robot, robot_chain};
+use crate::problem::diag::{Diagnostic, Source};
+use crate::problem::toml_error;
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct File {
+    title: String,
+    kind: String,
+    statement: Option<String>,
+    robot: Robot,
+}
+
+/// A loaded jacobian problem.
+#[derive(Clone, Debug)]
+pub struct JacobianProblem {
+    pub title: String,
+    pub statement: Option<String>,
+    pub robot: Option<String>,
+    pub chain: Chain,
+}
+
+pub fn load(src: &Source) -> Result<JacobianProblem, Diagnostic> {
+    let f: File = toml::from_str(src.text).map_err(|e| toml_error(src, &e))?;
+    let _ = f.kind;
+    let chain = robot_chain(src, &f.robot)?;
+    if chain.variables().is_empty() {
+        return Err(src
+            .error(
+                0..0,
+                "the robot has no joint variable: its Jacobian has no column",
+            )
+            .field("robot.links")
+            .expected("at least one revolute or prismatic joint"));
+    }
+    Ok(JacobianProblem {
+        title: f.title,
+        statement: f.statement,
+        robot: f.robot.name,
+        chain,
+    })
+}

@@ -1,0 +1,102 @@
+//! The `rotation-sequence` kind: principal rotations one after another, about the fixed axes
+//! of the first frame or about the moving axes of the rotated frame.
+//!
+//! ```toml
+//! title = "A rotation about x, then about y"
+//! kind = "rotation-sequence"
+//! axes = "fixed"                 # fixed | moving
+//!
+//! [[rotations]]
+//! axis = "x"                     # x | y | z
+//! angle = "theta1"               # an angle: "30deg", "pi/2", a symbol …
+//!
+//! [[rotations]]
+//! axis = "y"
+//! angle = "theta2"
+//! ```
+
+use serde::Deserialize;
+use toml::Spanned;
+
+use crate::algebra::angle::AngleForm;
+use crate::kinematics::rotation::{Axes, Axis, Sequence};
+use crate::problem::coords::MAX_STEPS;
+use crate::problem::diag::{Diagnostic, Source};
+use crate::problem::{angle_field, nearest, toml_error};
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct File {
+    title: String,
+    kind: String,
+    statement: Option<String>,
+    axes: Spanned<String>,
+    rotations: Spanned<Vec<RotationRow>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RotationRow {
+    axis: Spanned<String>,
+    angle: Spanned<String>,
+}
+
+/// A loaded rotation-sequence problem.
+#[derive(Clone, Debug)]
+pub struct RotationSequence {
+    pub title: String,
+    pub statement: Option<String>,
+    pub sequence: Sequence,
+}
+
+/// A principal axis field.
+pub fn axis_field(src: &Source, a: &Spanned<String>, field: &str) -> Result<Axis, Diagnostic> {
+    Axis::parse(a.get_ref()).ok_or_else(|| {
+        src.error(a.span(), format!("unknown axis `{}`", a.get_ref()))
+            .field(field)
+            .expected("a principal axis: \"x\", \"y\" or \"z\"")
+            .hint("rotations about other axes are sequences of principal rotations")
+    })
+}
+
+/// The `axes` field: fixed or moving.
+pub fn axes_field(src: &Source, a: &Spanned<String>, field: &str) -> Result<Axes, Diagnostic> {
+    match a.get_ref().as_str() {
+        "fixed" => Ok(Axes::Fixed),
+        "moving" | "current" => Ok(Axes::Moving),
+        other => Err(src
+            .error(a.span(), format!("unknown axes `{other}`"))
+            .field(field)
+            .expected("\"fixed\" (about the axes of the first frame) or \"moving\" (about the axes of the rotated frame)")
+            .maybe_hint(nearest(other, &["fixed", "moving"]).map(|n| format!("did you mean `{n}`?")))),
+    }
+}
+
+pub fn load(src: &Source) -> Result<RotationSequence, Diagnostic> {
+    let f: File = toml::from_str(src.text).map_err(|e| toml_error(src, &e))?;
+    let _ = f.kind;
+    let axes = axes_field(src, &f.axes, "axes")?;
+    let rows = f.rotations.get_ref();
+    if rows.is_empty() || rows.len() > MAX_STEPS {
+        return Err(src
+            .error(
+                f.rotations.span(),
+                format!("the problem lists {} rotations", rows.len()),
+            )
+            .field("rotations")
+            .expected(format!("1 to {MAX_STEPS} [[rotations]] tables")));
+    }
+    let mut rotations: Vec<(Axis, AngleForm)> = Vec::with_capacity(rows.len());
+    for (i, r) in rows.iter().enumerate() {
+        let path = |k: &str| format!("rotations[{}].{k}", i + 1);
+        rotations.push((
+            axis_field(src, &r.axis, &path("axis"))?,
+            angle_field(src, &r.angle, &path("angle"))?,
+        ));
+    }
+    Ok(RotationSequence {
+        title: f.title,
+        statement: f.statement,
+        sequence: Sequence { axes, rotations },
+    })
+}

@@ -1,0 +1,400 @@
+//! The HTML site: each Markdown page of the book through pulldown-cmark and MathML into the
+//! layout (askama), with the sidebar, previous/next, figures inlined as SVG and the stylesheet
+//! and math font bundled, so that the site makes no request outside its folder.
+
+use askama::Template;
+
+use crate::render::html::{MathError, markdown_to_html};
+use crate::render::templates::Templates;
+use crate::solution::{Block, Lang, Msg, Solution, Words};
+
+/// The files shipped with every site besides the stylesheet: the math font and the licenses.
+pub const ASSETS: &[(&str, &[u8])] = &[
+    (
+        "fonts/latinmodern-math.otf",
+        include_bytes!("../../assets/fonts/latinmodern-math.otf"),
+    ),
+    (
+        "fonts/LICENSE-latinmodern-math.txt",
+        include_bytes!("../../assets/fonts/LICENSE-latinmodern-math.txt"),
+    ),
+    (
+        "LICENSE-pulldown-latex-css.txt",
+        include_bytes!("../../assets/LICENSE-pulldown-latex-css.txt"),
+    ),
+];
+
+/// One page of the book, as Markdown, with the figures its Markdown refers to.
+#[derive(Clone, Debug)]
+pub struct SitePage {
+    /// Its path in the Markdown book, with `/`: `README.md`, `dh/scara.md`.
+    pub md_path: String,
+    /// The file it was made from (a problem, the introduction), for errors.
+    pub source: String,
+    pub title: String,
+    pub markdown: String,
+    /// `(name, svg)`: an image `name.svg` of the page is replaced by the SVG itself.
+    pub figures: Vec<(String, String)>,
+}
+
+/// The pages of the site in reading order: the introduction, then each chapter's pages.
+pub struct Outline<'a> {
+    pub book_title: &'a str,
+    pub intro: &'a SitePage,
+    pub chapters: Vec<(&'a str, &'a [SitePage])>,
+}
+
+/// A page of the site that could not be written.
+#[derive(Debug, thiserror::Error)]
+#[error("{error}\n  --> {file}")]
+pub struct PageError {
+    /// The file the page was made from.
+    pub file: String,
+    pub error: MathError,
+}
+
+/// The site's path of a Markdown page: `README.md` is the folder's `index.html`.
+pub fn html_path(md_path: &str) -> String {
+    let (dir, name) = md_path.rsplit_once('/').unwrap_or(("", md_path));
+    let stem = name.strip_suffix(".md").unwrap_or(name);
+    let file = if stem == "README" {
+        "index.html".to_string()
+    } else {
+        format!("{stem}.html")
+    };
+    if dir.is_empty() {
+        file
+    } else {
+        format!("{dir}/{file}")
+    }
+}
+
+/// Every file of the site, `(path, bytes)`, paths relative to the site's folder.
+pub fn site(
+    outline: &Outline,
+    templates: &Templates,
+    lang: Lang,
+) -> Result<Vec<(String, Vec<u8>)>, PageError> {
+    let order: Vec<&SitePage> = std::iter::once(outline.intro)
+        .chain(outline.chapters.iter().flat_map(|(_, pages)| pages.iter()))
+        .collect();
+    let mut files = Vec::new();
+    for (i, page) in order.iter().enumerate() {
+        let path = html_path(&page.md_path);
+        let root = "../".repeat(path.matches('/').count());
+        let sidebar = sidebar(outline, &path, &root, lang);
+        let prevnext = PrevNextView {
+            root: &root,
+            previous: Words::new(Msg::BookPrevious).say(lang),
+            next: Words::new(Msg::BookNext).say(lang),
+            prev: i.checked_sub(1).map(|j| link(order[j], false)),
+            following: order.get(i + 1).map(|p| link(p, false)),
+        }
+        .render()
+        .expect("the previous/next template renders");
+        let content = content(page).map_err(|error| PageError {
+            file: page.source.clone(),
+            error,
+        })?;
+        let html = layout(
+            templates,
+            Parts {
+                lang,
+                title: &page.title,
+                book_title: Some(outline.book_title),
+                root: &root,
+                style: Style::Link(format!("{root}book.css")),
+                sidebar: &sidebar,
+                content: &content,
+                prevnext: &prevnext,
+            },
+        );
+        files.push((path, html.into_bytes()));
+    }
+    files.push(("book.css".to_string(), templates.css().as_bytes().to_vec()));
+    for (name, bytes) in ASSETS {
+        files.push((name.to_string(), bytes.to_vec()));
+    }
+    files.sort();
+    Ok(files)
+}
+
+/// The figures of a solution, `(name, svg)`, in the order of the page.
+pub fn figures(s: &Solution) -> Vec<(String, String)> {
+    s.steps
+        .iter()
+        .flat_map(|st| &st.blocks)
+        .filter_map(|b| match b {
+            Block::Figure { name, svg, .. } => Some((name.clone(), svg.clone())),
+            _ => None,
+        })
+        .collect()
+}
+
+/// A solution as one standalone HTML page (for `solve --format html`): the same layout
+/// without a sidebar, the stylesheet inline (its font is the reader's own, if installed).
+pub fn solution_page(s: &Solution, templates: &Templates, lang: Lang) -> Result<String, MathError> {
+    let page = SitePage {
+        md_path: "page.md".to_string(),
+        source: String::new(),
+        title: s.title.clone(),
+        markdown: templates.markdown(s, lang),
+        figures: figures(s),
+    };
+    standalone(&page, templates, lang)
+}
+
+/// One standalone page: no sidebar, the stylesheet inline.
+pub fn standalone(page: &SitePage, templates: &Templates, lang: Lang) -> Result<String, MathError> {
+    let content = content(page)?;
+    Ok(layout(
+        templates,
+        Parts {
+            lang,
+            title: &page.title,
+            book_title: None,
+            root: "",
+            style: Style::Inline(templates.css()),
+            sidebar: "",
+            content: &content,
+            prevnext: "",
+        },
+    ))
+}
+
+/// The page's body: its Markdown as HTML with MathML, `.md` links as `.html`, figures inline.
+fn content(page: &SitePage) -> Result<String, MathError> {
+    let html = markdown_to_html(&page.markdown)?;
+    Ok(inline_figures(&rewrite_links(&html), &page.figures))
+}
+
+fn link(p: &SitePage, active: bool) -> PageLink {
+    PageLink {
+        title: p.title.clone(),
+        href: html_path(&p.md_path),
+        active,
+    }
+}
+
+fn sidebar(outline: &Outline, current: &str, root: &str, lang: Lang) -> String {
+    let entry = |p: &SitePage| {
+        let href = html_path(&p.md_path);
+        link(p, href == current)
+    };
+    let mut items = vec![Item::Page(entry(outline.intro))];
+    for (title, pages) in &outline.chapters {
+        items.push(Item::Chapter(ChapterView {
+            title,
+            pages: pages.iter().map(entry).collect(),
+        }));
+    }
+    SidebarView {
+        root,
+        book_title: outline.book_title,
+        contents: Words::new(Msg::BookContents).say(lang),
+        items,
+    }
+    .render()
+    .expect("the sidebar template renders")
+}
+
+/// Relative links to Markdown pages, as pulldown-cmark writes them (`href="…"`, the value
+/// escaped, so page text can never contain the pattern), become links to the HTML pages.
+fn rewrite_links(html: &str) -> String {
+    const HREF: &str = "href=\"";
+    let mut out = String::with_capacity(html.len());
+    let mut rest = html;
+    while let Some(at) = rest.find(HREF) {
+        let (head, tail) = rest.split_at(at + HREF.len());
+        out.push_str(head);
+        let end = tail.find('"').unwrap_or(tail.len());
+        let url = &tail[..end];
+        let (path, anchor) = url
+            .split_once('#')
+            .map_or((url, None), |(p, a)| (p, Some(a)));
+        let relative = !path.contains(':') && !path.starts_with('/');
+        if relative && path.ends_with(".md") {
+            out.push_str(&html_path(path));
+            if let Some(a) = anchor {
+                out.push('#');
+                out.push_str(a);
+            }
+        } else {
+            out.push_str(url);
+        }
+        rest = &tail[end..];
+    }
+    out.push_str(rest);
+    out
+}
+
+/// `<img src="NAME.svg" alt="…" />` of a figure becomes the SVG inside a labelled span.
+fn inline_figures(html: &str, figures: &[(String, String)]) -> String {
+    let mut out = html.to_string();
+    for (name, svg) in figures {
+        let open = format!("<img src=\"{name}.svg\" alt=\"");
+        while let Some(at) = out.find(&open) {
+            let alt_start = at + open.len();
+            let Some(alt_len) = out[alt_start..].find('"') else {
+                break;
+            };
+            let alt = out[alt_start..alt_start + alt_len].to_string();
+            let Some(close) = out[alt_start..].find("/>").map(|i| alt_start + i + 2) else {
+                break;
+            };
+            let figure = format!(
+                "<span class=\"figure\" role=\"img\" aria-label=\"{alt}\">{}</span>",
+                svg_element(svg)
+            );
+            out.replace_range(at..close, &figure);
+        }
+    }
+    out
+}
+
+/// The `<svg>` element of an SVG document, without an XML declaration or doctype.
+fn svg_element(svg: &str) -> &str {
+    svg.find("<svg").map_or(svg, |i| &svg[i..]).trim_end()
+}
+
+/// The parts every layout is given.
+struct Parts<'a> {
+    lang: Lang,
+    title: &'a str,
+    book_title: Option<&'a str>,
+    root: &'a str,
+    style: Style<'a>,
+    sidebar: &'a str,
+    content: &'a str,
+    prevnext: &'a str,
+}
+
+/// How a page gets its stylesheet.
+enum Style<'a> {
+    Link(String),
+    Inline(&'a str),
+}
+
+fn lang_code(lang: Lang) -> &'static str {
+    match lang {
+        Lang::En => "en",
+    }
+}
+
+fn layout(templates: &Templates, p: Parts) -> String {
+    let Some(custom) = templates.layout() else {
+        return LayoutView {
+            lang: lang_code(p.lang),
+            title: p.title,
+            book_title: p.book_title,
+            style: &p.style,
+            sidebar: p.sidebar,
+            content: p.content,
+            prevnext: p.prevnext,
+        }
+        .render()
+        .expect("the layout template renders");
+    };
+    let style = match &p.style {
+        Style::Link(href) => format!("<link rel=\"stylesheet\" href=\"{}\">", escape(href)),
+        Style::Inline(css) => format!("<style>\n{css}\n</style>"),
+    };
+    custom.fill(&[
+        ("lang", lang_code(p.lang)),
+        ("title", &escape(p.title)),
+        ("book_title", &escape(p.book_title.unwrap_or(""))),
+        ("root", p.root),
+        ("style", &style),
+        ("sidebar", p.sidebar),
+        ("content", p.content),
+        ("prevnext", p.prevnext),
+    ])
+}
+
+/// Text for HTML, escaped exactly as the built-in (askama) templates escape it.
+fn escape(s: &str) -> String {
+    match askama::filters::escape(s, askama::filters::Html) {
+        Ok(safe) => safe.to_string(),
+        Err(never) => match never {},
+    }
+}
+
+#[derive(Template)]
+#[template(path = "layout.html")]
+struct LayoutView<'a> {
+    lang: &'a str,
+    title: &'a str,
+    book_title: Option<&'a str>,
+    style: &'a Style<'a>,
+    sidebar: &'a str,
+    content: &'a str,
+    prevnext: &'a str,
+}
+
+#[derive(Template)]
+#[template(path = "sidebar.html")]
+struct SidebarView<'a> {
+    root: &'a str,
+    book_title: &'a str,
+    contents: String,
+    items: Vec<Item<'a>>,
+}
+
+enum Item<'a> {
+    Page(PageLink),
+    Chapter(ChapterView<'a>),
+}
+
+struct ChapterView<'a> {
+    title: &'a str,
+    pages: Vec<PageLink>,
+}
+
+struct PageLink {
+    title: String,
+    href: String,
+    active: bool,
+}
+
+#[derive(Template)]
+#[template(path = "prevnext.html")]
+struct PrevNextView<'a> {
+    root: &'a str,
+    previous: String,
+    next: String,
+    prev: Option<PageLink>,
+    following: Option<PageLink>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn paths_and_links() {
+        let cases: &[(&str, &str)] = &[
+            ("README.md", "index.html"),
+            ("dh/scara.md", "dh/scara.html"),
+            ("dh/README.md", "dh/index.html"),
+        ];
+        for (md, html) in cases {
+            assert_eq!(html_path(md), *html);
+        }
+        let html = "<a href=\"dh/x.md#y\">a</a> <a href=\"https://e.org/x.md\">b</a> <a href=\"../README.md\">c</a>";
+        assert_eq!(
+            rewrite_links(html),
+            "<a href=\"dh/x.html#y\">a</a> <a href=\"https://e.org/x.md\">b</a> <a href=\"../index.html\">c</a>"
+        );
+    }
+
+    #[test]
+    fn figures_become_inline_svg() {
+        let svg = "<?xml version=\"1.0\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\"><circle r=\"1\"/></svg>\n";
+        let html = "<p><img src=\"frames.svg\" alt=\"The frames\" /></p>";
+        let out = inline_figures(html, &[("frames".into(), svg.into())]);
+        assert_eq!(
+            out,
+            "<p><span class=\"figure\" role=\"img\" aria-label=\"The frames\"><svg xmlns=\"http://www.w3.org/2000/svg\"><circle r=\"1\"/></svg></span></p>"
+        );
+    }
+}

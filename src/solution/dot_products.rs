@@ -1,0 +1,115 @@
+//! The rotation of a frame derived from the dot products of unit vectors, as the notes derive
+//! Rz: each entry of ¹R₂ is the cosine of the angle between an axis of {1} and one of {2}.
+
+use num_traits::Zero;
+
+use crate::algebra::angle::AngleForm;
+use crate::algebra::expr::Expr;
+use crate::algebra::matrix::{Matrix, ProductError};
+use crate::kinematics::frames::Motion;
+use crate::kinematics::rotation::{Axis, axis_angles, from_dot_products, principal};
+use crate::print::latex::Legend;
+use crate::problem::Frames3d;
+use crate::solution::present::{Tally, matrix};
+use crate::solution::words::{Msg, Words};
+use crate::solution::{Block, SolveError, Step, bmatrix};
+
+fn too_large(e: impl Into<ProductError>) -> SolveError {
+    SolveError::TooLarge(e.into().to_string())
+}
+
+/// The cosine of an angle between axes as the notes write it: cos 90°, cos(90° + θ), cos θ.
+fn cos_of(f: &AngleForm) -> String {
+    let mut out = String::new();
+    if !f.deg().is_zero() {
+        out.push_str(&format!(
+            "{}^{{\\circ}}",
+            crate::algebra::angle::latex_rational(f.deg())
+        ));
+    }
+    for (s, n) in f.terms() {
+        match (out.is_empty(), *n < 0) {
+            (true, false) => {}
+            (true, true) => out.push('-'),
+            (false, false) => out.push_str(" + "),
+            (false, true) => out.push_str(" - "),
+        }
+        if n.abs() != 1 {
+            out.push_str(&n.abs().to_string());
+        }
+        out.push_str(&s.latex());
+    }
+    if out.is_empty() {
+        out.push_str("0^{\\circ}");
+    }
+    let single = f.terms().is_empty() || (f.deg().is_zero() && matches!(f.terms(), [(_, 1)]));
+    if single {
+        format!("\\cos {out}")
+    } else {
+        format!("\\cos\\left({out}\\right)")
+    }
+}
+
+/// ¹R₂ from the dot products of the unit vectors, for the frame's one rotation (or none), then
+/// the other two principal rotations the same way.
+pub(crate) fn dot_products(
+    p: &Frames3d,
+    tally: &mut Tally,
+    lg: &Legend,
+) -> Result<Step, SolveError> {
+    let turn = p.motions.iter().find_map(|m| match m {
+        Motion::Rotate(a, f) => Some((*a, f.clone())),
+        Motion::Translate(_) => None,
+    });
+    let (axis, angle) = turn.clone().unwrap_or((Axis::Z, AngleForm::zero()));
+    let dots = Matrix::from_fn(3, 3, |i, j| {
+        format!(
+            "\\hat{{{}}} \\cdot \\hat{{{}}}",
+            ["x", "y", "z"][i],
+            ["u", "v", "w"][j]
+        )
+    });
+    let mut blocks = vec![
+        Block::Text(Words::new(Msg::FrDotRule)),
+        Block::Math(format!("{{}}^{{1}}R_{{2}} = {}", bmatrix(&dots.to_rows()))),
+    ];
+    let derive = |axis: Axis,
+                  angle: &AngleForm,
+                  tally: &mut Tally|
+     -> Result<(String, Matrix<Expr>), SolveError> {
+        let angles = axis_angles(axis, angle);
+        let cos = angles.map(cos_of);
+        let got = from_dot_products(&angles).map_err(too_large)?;
+        tally.same(&got, &principal(axis, angle).expand().map_err(too_large)?)?;
+        Ok((bmatrix(&cos.to_rows()), got.compact()))
+    };
+    let (cos, r) = derive(axis, &angle, tally)?;
+    let name = if turn.is_some() {
+        format!("R_{{{}}}\\left({}\\right)", axis.name(), angle.latex())
+    } else {
+        "I".into()
+    };
+    blocks.push(Block::Math(format!(
+        "{{}}^{{1}}R_{{2}} = {cos} = {} = {name}",
+        matrix(&r, lg)
+    )));
+    if turn.is_some() {
+        let theta = AngleForm::symbol(crate::algebra::symbol::Symbol::new("theta"));
+        let mut others = Vec::new();
+        for a in Axis::ALL.into_iter().filter(|a| *a != axis) {
+            let (_, r) = derive(a, &theta, tally)?;
+            others.push(format!(
+                "R_{{{}}}(\\theta) = {}",
+                a.name(),
+                matrix(&r, &Legend::default())
+            ));
+        }
+        blocks.push(Block::Text(Words::new(Msg::FrDotOthers)));
+        blocks.push(Block::Math(others.join(", \\quad ")));
+        blocks.push(Block::Text(Words::new(Msg::FrDotSign)));
+    }
+    Ok(Step {
+        heading: Words::new(Msg::FrDot),
+        blocks,
+    })
+}

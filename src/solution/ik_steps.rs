@@ -1,0 +1,434 @@
+//! The steps that every closed-form inverse kinematics page shares (planar arms, the SCARA's
+//! arm): squaring and adding, the elbow angle and its branches, the shoulder angle, the
+//! reachability verdict, and the results in machine form.
+
+use serde_json::{Value, json};
+
+use crate::algebra::angle::{AngleForm, short_decimal};
+use crate::algebra::expr::Expr;
+use crate::algebra::number::Number;
+use crate::algebra::poly::TooLarge;
+use crate::algebra::symbol::Symbol;
+use crate::kinematics::ik::{Branch, PlanarIk, Reach, TwoLink, exact_value};
+use crate::print::latex::number;
+use crate::solution::words::{Msg, Words};
+use crate::solution::{Block, Cell, Solution, SolveError, Step};
+use crate::verify::Verification;
+
+/// How closely forward kinematics must reproduce the target, relative to its size.
+pub const FK_TOLERANCE: f64 = 1e-9;
+
+/// A number in fixed precision, without a negative zero.
+pub fn fixed(v: f64, places: usize) -> String {
+    let s = format!("{v:.places$}");
+    if s.starts_with('-') && s.chars().all(|c| matches!(c, '-' | '0' | '.')) {
+        s[1..].to_string()
+    } else {
+        s
+    }
+}
+
+/// An angle in radians and degrees, as inline LaTeX.
+pub fn radians_degrees(a: f64) -> String {
+    format!("{}\\ (= {}^\\circ)", fixed(a, 6), fixed(a.to_degrees(), 4))
+}
+
+/// An exact value (if known) and its floating-point value, in LaTeX: `\frac{1}{32} ≈ 0.031250`.
+pub fn exact_tex(v: &(Option<Number>, f64)) -> String {
+    let decimal = v.0.as_ref().and_then(|n| short_decimal(&n.as_rational()?));
+    if let Some(d) = decimal {
+        return d;
+    }
+    match &v.0 {
+        Some(n) if n.as_i64().is_some() => number(n),
+        Some(n) => format!("{} \\approx {}", number(n), fixed(v.1, 6)),
+        None => format!("\\approx {}", fixed(v.1, 6)),
+    }
+}
+
+pub fn derive_error(t: TooLarge) -> SolveError {
+    SolveError::TooLarge(format!(
+        "the expressions are too large to expand exactly (about {} terms)",
+        t.terms
+    ))
+}
+
+fn sub(a: &Option<Number>, b: &Option<Number>) -> Option<Number> {
+    Some(a.as_ref()? - b.as_ref()?)
+}
+
+fn mul(a: &Option<Number>, b: &Option<Number>) -> Option<Number> {
+    Some(a.as_ref()? * b.as_ref()?)
+}
+
+/// A point in the plane, exactly where possible and in floating point.
+#[derive(Clone, Debug)]
+pub struct Exactly {
+    pub x: (Option<Number>, f64),
+    pub y: (Option<Number>, f64),
+}
+
+impl Exactly {
+    pub fn pair(xe: Option<Number>, ye: Option<Number>, xf: f64, yf: f64) -> Exactly {
+        Exactly {
+            x: (xe, xf),
+            y: (ye, yf),
+        }
+    }
+
+    /// The point moved back by `l` along the constant angle `phi`.
+    pub fn minus_polar(self, l: (Option<Number>, f64), phi: &AngleForm, pf: f64) -> Exactly {
+        let none = |_: &Symbol| None;
+        let c = exact_value(&Expr::cos(phi), &none);
+        let s = exact_value(&Expr::sin(phi), &none);
+        Exactly {
+            x: (sub(&self.x.0, &mul(&l.0, &c)), self.x.1 - l.1 * pf.cos()),
+            y: (sub(&self.y.0, &mul(&l.0, &s)), self.y.1 - l.1 * pf.sin()),
+        }
+    }
+
+    pub fn x_tex(&self) -> String {
+        exact_tex(&self.x)
+    }
+
+    pub fn y_tex(&self) -> String {
+        exact_tex(&self.y)
+    }
+}
+
+/// The numbers of the elbow step: r² = x² + y², the identity's two sides, cos θ2, the verdict.
+#[derive(Clone, Debug)]
+pub struct ElbowWork {
+    pub r2: (Option<Number>, f64),
+    pub constant: (Option<Number>, f64),
+    pub coefficient: (Option<Number>, f64),
+    pub c2: (Option<Number>, f64),
+    pub reach: Reach,
+    /// Whether the verdict was decided in exact arithmetic.
+    pub exact: bool,
+}
+
+/// Evaluates the identity at the wrist point and decides the reach.
+pub fn elbow_steps(
+    two: &TwoLink,
+    w: &Exactly,
+    exact_of: &dyn Fn(&Symbol) -> Option<Number>,
+    float_of: &dyn Fn(&Symbol) -> f64,
+) -> ElbowWork {
+    let r2 = (
+        mul(&w.x.0, &w.x.0).and_then(|a| Some(&a + &mul(&w.y.0, &w.y.0)?)),
+        w.x.1 * w.x.1 + w.y.1 * w.y.1,
+    );
+    let constant = (
+        exact_value(&two.constant, exact_of),
+        two.constant.eval(float_of),
+    );
+    let coefficient = (
+        exact_value(&two.coefficient, exact_of),
+        two.coefficient.eval(float_of),
+    );
+    let c2e = sub(&r2.0, &constant.0).and_then(|d| Some(&d * &coefficient.0.as_ref()?.inverse()?));
+    let c2f = (r2.1 - constant.1) / coefficient.1;
+    let (reach, exact) = match &c2e {
+        Some(c) => (Reach::of_exact_cos(c), true),
+        None => (Reach::of_cos(c2f), false),
+    };
+    ElbowWork {
+        r2,
+        constant,
+        coefficient,
+        c2: (c2e, c2f),
+        reach,
+        exact,
+    }
+}
+
+/// The branch and VAL cells of a solution row.
+pub fn branch_cell(b: Branch) -> Vec<Cell> {
+    let msg = match b {
+        Branch::ElbowUp => Msg::IkBranchUp,
+        Branch::ElbowDown => Msg::IkBranchDown,
+        Branch::Stretched => Msg::IkBranchStretched,
+        Branch::Folded => Msg::IkBranchFolded,
+    };
+    vec![
+        Cell::Words(Words::new(msg)),
+        b.val()
+            .map_or(Cell::Words(Words::new(Msg::NoVariable)), |v| {
+                Cell::Math(format!("\\mathrm{{{v}}}"))
+            }),
+    ]
+}
+
+impl ElbowWork {
+    /// Squaring and adding, the elbow, the branches and the shoulder, as steps.
+    pub fn steps(
+        &self,
+        two: &TwoLink,
+        ik: &PlanarIk,
+        tex: &dyn Fn(&Expr) -> String,
+        wrist: bool,
+    ) -> Vec<Step> {
+        let (x, y) = if wrist { ("x_w", "y_w") } else { ("x", "y") };
+        let mut steps = Vec::new();
+        steps.push(Step {
+            heading: Words::new(Msg::IkSquare),
+            blocks: vec![
+                Block::Text(Words::new(Msg::IkSquareIntro)),
+                Block::Math(format!(
+                    "\\begin{{aligned}} {x} &= {} \\\\ {y} &= {} \\end{{aligned}}",
+                    tex(&two.x_expanded),
+                    tex(&two.y_expanded)
+                )),
+                Block::Text(Words::new(Msg::IkSquareEach)),
+                Block::Math(format!(
+                    "\\begin{{aligned}} {x}^2 &= {} \\\\ {y}^2 &= {} \\end{{aligned}}",
+                    tex(&two.x_squared),
+                    tex(&two.y_squared)
+                )),
+                Block::Text(Words::new(Msg::IkSquareSum)),
+                Block::Math(format!("{x}^2 + {y}^2 = {}", tex(&two.squared_compact))),
+            ],
+        });
+        let (a, b) = (tex(&two.constant), tex(&two.coefficient));
+        let a_sub = if matches!(two.constant, Expr::Add(_)) {
+            format!("\\left({a}\\right)")
+        } else {
+            a.clone()
+        };
+        let mut blocks = vec![
+            Block::Text(Words::new(Msg::IkElbowIntro)),
+            Block::Math(format!(
+                "c_{{2}} = \\frac{{{x}^2 + {y}^2 - {a_sub}}}{{{b}}}"
+            )),
+            Block::Text(Words::new(Msg::IkElbowValue)),
+            Block::Math(format!(
+                "\\begin{{aligned}} {x}^2 + {y}^2 &= {} \\\\ {a} &= {} \\\\ {b} &= {} \\\\ c_{{2}} &= {} \\end{{aligned}}",
+                exact_tex(&self.r2),
+                exact_tex(&self.constant),
+                exact_tex(&self.coefficient),
+                exact_tex(&self.c2)
+            )),
+        ];
+        let numbers = |w: Words| {
+            w.with("r", fixed(ik.r, 6))
+                .with("rmin", fixed(ik.r_min, 6))
+                .with("rmax", fixed(ik.r_max, 6))
+                .with("c2", fixed(self.c2.1, 6))
+        };
+        let how = Words::new(if self.exact {
+            Msg::IkDecidedExact
+        } else {
+            Msg::IkDecidedFloat
+        });
+        blocks.push(Block::Text(how));
+        match self.reach {
+            Reach::Inside => blocks.push(Block::Text(numbers(Words::new(Msg::IkReachInside)))),
+            Reach::Boundary => {
+                let m = if self.c2.1 > 0.0 {
+                    Msg::IkReachStretched
+                } else {
+                    Msg::IkReachFolded
+                };
+                blocks.push(Block::Text(numbers(Words::new(m))));
+            }
+            Reach::Outside => {
+                blocks.push(Block::Text(numbers(Words::new(Msg::IkUnreachable))));
+                let m = if self.c2.1 > 0.0 {
+                    Msg::IkTooFar
+                } else {
+                    Msg::IkTooNear
+                };
+                blocks.push(Block::Text(numbers(Words::new(m))));
+            }
+        }
+        steps.push(Step {
+            heading: Words::new(Msg::IkElbow),
+            blocks,
+        });
+        if self.reach == Reach::Outside {
+            return steps;
+        }
+        // The branches.
+        let mut lines = Vec::new();
+        for (branch, q) in &ik.solutions {
+            let name = match branch.val() {
+                Some(v) => format!("\\text{{{v}}}"),
+                None => format!("\\text{{{}}}", branch.name()),
+            };
+            lines.push(format!(
+                "{name}: & \\quad s_{{2}} = {}, & \\theta_{{2}} &= \\operatorname{{atan2}}(s_{{2}}, c_{{2}}) = {}",
+                fixed(q[1].sin(), 6),
+                radians_degrees(q[1])
+            ));
+        }
+        steps.push(Step {
+            heading: Words::new(Msg::IkBranches),
+            blocks: vec![
+                Block::Text(Words::new(if self.reach == Reach::Inside {
+                    Msg::IkBranchesIntro
+                } else {
+                    Msg::IkBranchesBoundary
+                })),
+                Block::Math(format!(
+                    "\\begin{{aligned}} {} \\end{{aligned}}",
+                    lines.join(" \\\\ ")
+                )),
+            ],
+        });
+        // The shoulder.
+        let rows: Vec<Vec<Cell>> = ik
+            .solutions
+            .iter()
+            .map(|(branch, q)| {
+                // θ1 = β − α, so α is what separates the shoulder from the target direction.
+                let beta = ik.wrist.1.atan2(ik.wrist.0);
+                let alpha = crate::kinematics::ik::wrap(beta - q[0]);
+                let mut row = branch_cell(*branch);
+                row.push(Cell::Math(radians_degrees(beta)));
+                row.push(Cell::Math(radians_degrees(alpha)));
+                row.push(Cell::Math(radians_degrees(q[0])));
+                row
+            })
+            .collect();
+        steps.push(Step {
+            heading: Words::new(Msg::IkShoulder),
+            blocks: vec![
+                Block::Text(Words::new(Msg::IkShoulderIntro)),
+                Block::Math(format!(
+                    "\\begin{{aligned}} {x} &= k_1 c_{{1}} - k_2 s_{{1}} \\\\ {y} &= k_1 s_{{1}} + k_2 c_{{1}} \\end{{aligned}} \\qquad k_1 = {}, \\quad k_2 = {}",
+                    tex(&two.k1),
+                    tex(&two.k2)
+                )),
+                Block::Text(Words::new(Msg::IkShoulderAngles)),
+                Block::Math(format!(
+                    "\\tan\\beta = \\frac{{{y}}}{{{x}}}, \\quad \\tan\\alpha = \\frac{{{}}}{{{}}}, \\quad \\theta_{{1}} = \\beta - \\alpha",
+                    tex(&two.k2),
+                    tex(&two.k1)
+                )),
+                Block::Text(Words::new(Msg::IkShoulderStar)),
+                Block::Math(format!(
+                    "\\tan\\theta_{{1}} = \\frac{{{y}\\,k_1 - {x}\\,k_2}}{{{x}\\,k_1 + {y}\\,k_2}}"
+                )),
+                Block::Table {
+                    head: vec![
+                        Cell::Words(Words::new(Msg::IkColBranch)),
+                        Cell::Words(Words::new(Msg::IkColVal)),
+                        Cell::Math("\\beta".into()),
+                        Cell::Math("\\alpha".into()),
+                        Cell::Math("\\theta_{1}".into()),
+                    ],
+                    rows,
+                },
+            ],
+        });
+        if ik.r == 0.0 {
+            steps.push(Step {
+                heading: Words::new(Msg::IkDegenerate),
+                blocks: vec![Block::Text(Words::new(Msg::IkDegenerateText))],
+            });
+        }
+        steps
+    }
+}
+
+/// The verification step of an inverse-kinematics page.
+pub fn verification_step(v: &Verification, e: &ElbowWork) -> Step {
+    let mut blocks = vec![Block::Text(
+        Words::new(Msg::IkVerifiedExact)
+            .with("identities", v.exact_entries.to_string())
+            .with("terms", v.canonical_terms.to_string()),
+    )];
+    if e.reach == Reach::Outside {
+        blocks.push(Block::Text(Words::new(Msg::IkVerifiedUnreachable)));
+    } else {
+        blocks.push(Block::Text(
+            Words::new(Msg::IkVerifiedForward)
+                .with("branches", v.numeric_samples.to_string())
+                .with("tolerance", "$10^{-9}$"),
+        ));
+    }
+    Step {
+        heading: Words::new(Msg::Verification),
+        blocks,
+    }
+}
+
+/// Rounds for JSON: twelve decimals, so the output does not depend on the last bits.
+pub fn round12(v: f64) -> f64 {
+    let r = (v * 1e12).round() / 1e12;
+    if r == 0.0 { 0.0 } else { r }
+}
+
+/// `reachable`, `reach`, `cos_theta2` and `solutions` in the results; `unreachable` with the
+/// numbers when there is no solution.
+pub fn reach_results(
+    results: &mut serde_json::Map<String, Value>,
+    ik: &PlanarIk,
+    e: &ElbowWork,
+    names: &[Symbol],
+) {
+    results.insert("reachable".into(), json!(ik.reach != Reach::Outside));
+    results.insert("reach".into(), json!(ik.reach));
+    results.insert("cos_theta2".into(), json!(round12(e.c2.1)));
+    if let Some(c) = &e.c2.0 {
+        results.insert("cos_theta2_exact".into(), json!(c.to_string()));
+    }
+    let solutions: Vec<Value> = ik
+        .solutions
+        .iter()
+        .map(|(b, q)| {
+            let joints: serde_json::Map<String, Value> = names
+                .iter()
+                .zip(q)
+                .map(|(s, v)| (s.name().to_string(), json!(round12(*v))))
+                .collect();
+            json!({"branch": b.name(), "val": b.val(), "joints": joints})
+        })
+        .collect();
+    results.insert("solutions".into(), Value::Array(solutions));
+    if ik.reach == Reach::Outside {
+        results.insert(
+            "unreachable".into(),
+            json!({
+                "r": round12(ik.r),
+                "r_min": round12(ik.r_min),
+                "r_max": round12(ik.r_max),
+                "cos_theta2": round12(e.c2.1),
+            }),
+        );
+    }
+}
+
+/// Why a solved inverse-kinematics problem has no solution, with the numbers, or `None`.
+/// The command line prints this and exits with status 2 (see README, Exit codes).
+pub fn unreachable(s: &Solution) -> Option<String> {
+    if s.results.get("reachable") != Some(&Value::Bool(false)) {
+        return None;
+    }
+    let u = s.results.get("unreachable")?;
+    let num = |k: &str| u.get(k).and_then(Value::as_f64).unwrap_or(f64::NAN);
+    let (r, lo, hi) = (num("r"), num("r_min"), num("r_max"));
+    let side = if r > hi {
+        "beyond the outer"
+    } else {
+        "inside the inner"
+    };
+    Some(format!(
+        "the target is out of reach: the {} is at distance r = {} from the base, {side} circle of the reachable annulus {} <= r <= {} (cos theta2 = {}, outside [-1, 1])",
+        if s.kind == "ik-planar"
+            && s.results
+                .get("links")
+                .and_then(Value::as_array)
+                .is_some_and(|l| l.len() == 3)
+        {
+            "wrist point"
+        } else {
+            "target"
+        },
+        fixed(r, 6),
+        fixed(lo, 6),
+        fixed(hi, 6),
+        fixed(num("cos_theta2"), 6)
+    ))
+}

@@ -1,0 +1,256 @@
+//! Headless Chromium opens the built site: it saves screenshots (for a human to look at), and a
+//! probe script injected into a copy of a page measures the layout, which the test checks:
+//! matrices laid out as tables between stretched brackets, the math font and the stylesheet
+//! loaded, the sidebar beside the text, previous/next present, and no console messages.
+//!
+//! Without Chromium the test says so and is skipped; with the environment variable `CI` set,
+//! a missing Chromium fails it (`.ci/run` installs Debian's `chromium`).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+use super::build_into;
+use crate::common::root;
+
+/// How long one Chromium run may take before the test gives up.
+const TIMEOUT: Duration = Duration::from_secs(120);
+
+/// Measures the page after the fonts are in, and appends the verdict as JSON in a `<pre>`.
+const PROBE: &str = r#"<script>
+(async () => {
+  const out = { errors: [], matrices: 0 };
+  const fail = (m) => out.errors.push(m);
+  try {
+    await document.fonts.load('16px "Latin Modern Math"');
+    await document.fonts.ready;
+    const sheets = [...document.querySelectorAll('link[rel=stylesheet]')];
+    if (!sheets.length || !sheets.every((l) => l.sheet)) fail("stylesheet not loaded");
+    const faces = [...document.fonts].filter((f) => f.family.replace(/"/g, "") === "Latin Modern Math");
+    if (!faces.some((f) => f.status === "loaded")) fail("math font not loaded: " + faces.map((f) => f.status));
+    // local() may have found an installed copy; the shipped file must load as well.
+    try {
+      const url = new URL("fonts/latinmodern-math.otf", sheets[0].href);
+      await new FontFace("kx-shipped-font", `url(${url})`).load();
+    } catch (e) {
+      fail("the shipped math font does not load: " + e);
+    }
+    const math = document.querySelector("math");
+    if (!math || !getComputedStyle(math).fontFamily.includes("Latin Modern Math")) fail("math font not selected");
+    [...document.querySelectorAll("math mtable")].forEach((t, k) => {
+      const tb = t.getBoundingClientRect();
+      const rows = [...t.children].filter((r) => r.localName === "mtr");
+      let bottom = -Infinity;
+      for (const r of rows) {
+        const rb = r.getBoundingClientRect();
+        if (rb.top < bottom - 0.5) fail(`table ${k}: rows overlap`);
+        bottom = rb.bottom;
+        let right = -Infinity;
+        for (const c of r.children) {
+          const cb = c.getBoundingClientRect();
+          if (cb.left < right - 0.5 || Math.abs(cb.top - rb.top) > 1) fail(`table ${k}: cells not in a row`);
+          right = cb.right;
+        }
+      }
+      if (rows.length > 1 && tb.height < rows.length * 10) fail(`table ${k}: ${rows.length} rows in ${tb.height}px`);
+      const fence = t.parentElement;
+      const open = fence.firstElementChild, close = fence.lastElementChild;
+      if (open.localName === "mo" && open.textContent === "[" && close.textContent === "]") {
+        const lh = open.getBoundingClientRect().height, rh = close.getBoundingClientRect().height;
+        if (lh < 0.9 * tb.height || rh < 0.9 * tb.height) fail(`matrix ${k}: brackets ${lh}/${rh}px for ${tb.height}px`);
+        out.matrices += 1;
+      }
+    });
+    const side = document.querySelector("nav.sidebar"), main = document.querySelector("main");
+    if (!side) fail("no sidebar");
+    else {
+      const s = side.getBoundingClientRect(), m = main.getBoundingClientRect();
+      if (s.width < 150 || s.left !== 0 || m.left < s.right - 1) fail("the sidebar is not beside the text");
+      const active = document.querySelector(".sidebar .active a");
+      out.active = active && active.getAttribute("href");
+    }
+    out.prevnext = [...document.querySelectorAll("nav.prevnext a")].map((a) => a.rel);
+  } catch (e) {
+    fail("probe: " + e);
+  }
+  const pre = document.createElement("pre");
+  pre.id = "kx-probe";
+  pre.textContent = JSON.stringify(out);
+  document.body.appendChild(pre);
+})();
+</script>
+"#;
+
+/// Chromium, if installed.
+fn chromium() -> Option<PathBuf> {
+    let fixed = PathBuf::from("/usr/bin/chromium");
+    if fixed.is_file() {
+        return Some(fixed);
+    }
+    let path = std::env::var_os("PATH")?;
+    std::env::split_paths(&path)
+        .flat_map(|d| ["chromium", "chromium-browser"].map(|n| d.join(n)))
+        .find(|p| p.is_file())
+}
+
+/// Runs Chromium headless on a page with a fresh profile; fails the test on a timeout.
+fn chromium_run(exe: &Path, page: &Path, extra: &[String]) -> Output {
+    let profile = tempfile::tempdir().expect("a profile folder");
+    let mut child = Command::new(exe)
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--disable-quic",
+            "--no-first-run",
+            "--disable-background-networking",
+            "--disable-component-update",
+            "--disable-sync",
+            "--hide-scrollbars",
+            "--enable-logging=stderr",
+            "--v=0",
+        ])
+        .arg(format!("--user-data-dir={}", profile.path().display()))
+        .args(extra)
+        .arg(format!("file://{}", page.display()))
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("Chromium starts");
+    let start = Instant::now();
+    while child.try_wait().expect("waitable").is_none() {
+        if start.elapsed() > TIMEOUT {
+            let _ = child.kill();
+            panic!(
+                "Chromium did not finish within {TIMEOUT:?} on {}",
+                page.display()
+            );
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let out = child.wait_with_output().expect("output");
+    assert!(
+        out.status.success(),
+        "Chromium failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out
+}
+
+/// Console messages in Chromium's log: the site runs no script, so any is a problem.
+fn console_messages(stderr: &[u8]) -> Vec<String> {
+    String::from_utf8_lossy(stderr)
+        .lines()
+        .filter(|l| l.contains(":CONSOLE"))
+        .map(str::to_string)
+        .collect()
+}
+
+/// The probe's verdict on a page of the site.
+fn probe(exe: &Path, site: &Path, page: &str) -> serde_json::Value {
+    let html = std::fs::read_to_string(site.join(page)).expect("the page");
+    let copy = site.join(page.replace(".html", ".probe.html"));
+    std::fs::write(
+        &copy,
+        html.replacen("</body>", &format!("{PROBE}</body>"), 1),
+    )
+    .expect("written");
+    let out = chromium_run(
+        exe,
+        &copy,
+        &[
+            "--window-size=1280,1600".into(),
+            "--virtual-time-budget=15000".into(),
+            "--dump-dom".into(),
+        ],
+    );
+    let console = console_messages(&out.stderr);
+    assert!(
+        console.is_empty(),
+        "{page}: console messages:\n{}",
+        console.join("\n")
+    );
+    let dom = String::from_utf8_lossy(&out.stdout);
+    let start = dom
+        .find("<pre id=\"kx-probe\">")
+        .unwrap_or_else(|| panic!("{page}: the probe did not run:\n{dom}"));
+    let json = &dom[start + 19..];
+    let json = json[..json.find("</pre>").expect("closed")]
+        .replace("&lt;", "<")
+        .replace("&gt;", ">")
+        .replace("&amp;", "&");
+    serde_json::from_str(&json).unwrap_or_else(|e| panic!("{page}: {e}: {json}"))
+}
+
+#[test]
+fn chromium_typesets_the_book() {
+    let Some(exe) = chromium() else {
+        if std::env::var_os("CI").is_some() {
+            panic!("CI is set but Chromium is missing: install it (apt-get install -y chromium)");
+        }
+        eprintln!(
+            "SKIPPED chromium_typesets_the_book: Chromium not found (/usr/bin/chromium or PATH)"
+        );
+        return;
+    };
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("book");
+    build_into(&root().join("problems"), &out);
+    let site = out.join("html");
+
+    let shots = Path::new(env!("CARGO_TARGET_TMPDIR")).join("book-screenshots");
+    std::fs::create_dir_all(&shots).unwrap();
+    for (page, name, dark) in [
+        ("index.html", "index", false),
+        ("dh/scara.html", "scara", false),
+        ("dh/scara.html", "scara-dark", true),
+    ] {
+        let png = shots.join(format!("{name}.png"));
+        let _ = std::fs::remove_file(&png);
+        let mut args = vec![
+            "--window-size=1280,1600".to_string(),
+            format!("--screenshot={}", png.display()),
+        ];
+        if dark {
+            args.push("--force-dark-mode".into());
+        }
+        let o = chromium_run(&exe, &site.join(page), &args);
+        let console = console_messages(&o.stderr);
+        assert!(
+            console.is_empty(),
+            "{page}: console messages:\n{}",
+            console.join("\n")
+        );
+        let size = std::fs::metadata(&png).map(|m| m.len()).unwrap_or(0);
+        assert!(
+            size > 10_000,
+            "{}: no screenshot ({size} bytes)",
+            png.display()
+        );
+    }
+    eprintln!("screenshots in {}", shots.display());
+
+    let scara = probe(&exe, &site, "dh/scara.html");
+    assert_eq!(
+        scara["errors"],
+        serde_json::json!([]),
+        "dh/scara.html: {scara}"
+    );
+    assert!(scara["matrices"].as_u64().unwrap_or(0) >= 6, "{scara}");
+    assert_eq!(scara["active"], "../dh/scara.html", "{scara}");
+    assert_eq!(
+        scara["prevnext"],
+        serde_json::json!(["prev", "next"]),
+        "{scara}"
+    );
+
+    let index = probe(&exe, &site, "index.html");
+    assert_eq!(
+        index["errors"],
+        serde_json::json!([]),
+        "index.html: {index}"
+    );
+    assert!(index["matrices"].as_u64().unwrap_or(0) >= 1, "{index}");
+    assert_eq!(index["active"], "index.html", "{index}");
+    assert_eq!(index["prevnext"], serde_json::json!(["next"]), "{index}");
+}

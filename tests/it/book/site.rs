@@ -1,0 +1,337 @@
+//! The HTML site: internal links resolve, nothing points outside it, every formula is MathML,
+//! and the templates can be overridden file by file.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use pulldown_cmark::{Event, Options, Parser};
+
+use super::{build_into, copy_problems, read_tree};
+use crate::common::{root, run};
+
+/// Every file of the bundled book's site, freshly built, by its path under html/.
+fn site() -> BTreeMap<String, Vec<u8>> {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("book");
+    build_into(&root().join("problems"), &out);
+    read_tree(&out.join("html"))
+}
+
+/// The values of `attr="…"` in an HTML text.
+fn attributes<'a>(html: &'a str, attr: &str) -> Vec<&'a str> {
+    let pat = format!(" {attr}=\"");
+    html.match_indices(&pat)
+        .map(|(i, _)| {
+            let v = &html[i + pat.len()..];
+            &v[..v.find('"').expect("a closed attribute")]
+        })
+        .collect()
+}
+
+/// The targets of `url(…)` in CSS.
+fn css_urls(css: &str) -> Vec<&str> {
+    css.match_indices("url(")
+        .map(|(i, _)| {
+            let v = &css[i + 4..];
+            v[..v.find(')').expect("closed")].trim_matches(|c| c == '"' || c == '\'')
+        })
+        .collect()
+}
+
+/// Resolves a relative reference from a file of the site; `None` if it leaves the site.
+fn resolve(from: &str, target: &str) -> Option<String> {
+    let mut parts: Vec<&str> = from.split('/').collect();
+    parts.pop();
+    for seg in target.split('/') {
+        match seg {
+            "." | "" => {}
+            ".." => {
+                parts.pop()?;
+            }
+            s => parts.push(s),
+        }
+    }
+    Some(parts.join("/"))
+}
+
+#[test]
+fn every_internal_link_resolves_and_none_leaves_the_site() {
+    let all = site();
+    let site: BTreeMap<&String, String> = all
+        .iter()
+        .filter(|(p, _)| p.ends_with(".html") || p.ends_with(".css"))
+        .map(|(p, b)| (p, String::from_utf8(b.clone()).expect("UTF-8")))
+        .collect();
+    let mut checked = 0;
+    for (path, text) in &site {
+        let mut refs: Vec<&str> = Vec::new();
+        if path.ends_with(".css") {
+            refs.extend(css_urls(text));
+            assert!(!text.contains("@import"), "{path}: @import");
+        } else {
+            for attr in ["href", "src", "srcset", "action", "data", "poster"] {
+                refs.extend(attributes(text, attr));
+            }
+            for style in text.split("<style>").skip(1) {
+                refs.extend(css_urls(style));
+            }
+        }
+        for r in refs {
+            let lower = r.to_ascii_lowercase();
+            assert!(
+                !lower.contains(':') && !lower.starts_with("//") && !lower.starts_with('/'),
+                "{path}: `{r}` refers outside the site"
+            );
+            let file = r.split('#').next().unwrap();
+            if file.is_empty() {
+                continue;
+            }
+            let target =
+                resolve(path, file).unwrap_or_else(|| panic!("{path}: `{r}` leaves the site"));
+            assert!(
+                all.contains_key(&target),
+                "{path}: `{r}` ({target}) does not exist"
+            );
+            checked += 1;
+        }
+    }
+    // 8 pages × (stylesheet, book title, 8 sidebar entries, prev/next) at least.
+    assert!(checked > 80, "only {checked} links checked");
+}
+
+/// The math spans of a Markdown page, as pulldown-cmark reads them, and its matrices.
+fn math_in_markdown(md: &str) -> (usize, usize) {
+    let mut spans = 0;
+    let mut matrices = 0;
+    for e in Parser::new_ext(md, Options::ENABLE_MATH | Options::ENABLE_TABLES) {
+        if let Event::InlineMath(m) | Event::DisplayMath(m) = e {
+            spans += 1;
+            matrices += m.matches("\\begin{bmatrix}").count();
+        }
+    }
+    (spans, matrices)
+}
+
+#[test]
+fn every_formula_became_mathml() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("book");
+    let book = build_into(&root().join("problems"), &out);
+    let mut pages = 0;
+    for (md_path, bytes) in book
+        .files
+        .iter()
+        .filter(|(p, _)| p.ends_with(".md") && *p != "SUMMARY.md")
+    {
+        let md = String::from_utf8(bytes.clone()).unwrap();
+        let html_path = format!("html/{}", kinematex::render::site::html_path(md_path));
+        let html = String::from_utf8(book.files[&html_path].clone()).unwrap();
+        let main = &html[html.find("<main>").expect("main")..html.find("</main>").expect("/main")];
+        let (spans, matrices) = math_in_markdown(&md);
+        assert!(spans > 0, "{md_path}: no math at all?");
+        assert_eq!(
+            main.matches("<math").count(),
+            spans,
+            "{md_path}: a formula was not typeset"
+        );
+        // A bmatrix is a table between stretchy brackets in MathML.
+        let tables = main
+            .matches("<mrow><mo stretchy=\"true\">[</mo><mtable")
+            .count();
+        assert_eq!(tables, matrices, "{md_path}: a matrix is not a matrix");
+        for bad in [
+            "$", "\\begin", "\\end", "\\frac", "\\theta", "\\\\", "<merror",
+        ] {
+            assert!(
+                !html.contains(bad),
+                "{md_path}: `{bad}` left in {html_path}"
+            );
+        }
+        // No backslash command at all survives, inside or outside <math>.
+        assert!(!html.contains('\\'), "{html_path}: a backslash is left");
+        pages += 1;
+    }
+    let problems = read_tree(&root().join("problems"));
+    assert_eq!(
+        pages,
+        problems
+            .keys()
+            .filter(|k| k.contains('/') && k.ends_with(".toml"))
+            .count()
+            + 1
+    );
+}
+
+#[test]
+fn solve_html_is_one_standalone_page() {
+    let o = run(&["solve", "problems/dh/scara.toml", "--format", "html"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let html = String::from_utf8(o.stdout).unwrap();
+    assert!(
+        html.starts_with("<!DOCTYPE html>\n<html lang=\"en\">"),
+        "{html}"
+    );
+    assert!(html.contains("<title>SCARA robot: forward kinematics</title>"));
+    assert!(
+        html.contains("<style>") && html.contains(".math-display"),
+        "the stylesheet is inline"
+    );
+    assert!(!html.contains("class=\"sidebar\"") && !html.contains("class=\"prevnext\""));
+    assert!(html.contains("<mtable") && !html.contains('$'));
+    assert!(
+        attributes(&html, "href").is_empty(),
+        "a standalone page links nowhere"
+    );
+}
+
+/// Writes override templates into a fresh folder.
+fn templates(files: &[(&str, &str)]) -> tempfile::TempDir {
+    let dir = tempfile::tempdir().unwrap();
+    for (name, text) in files {
+        std::fs::write(dir.path().join(name), text).unwrap();
+    }
+    dir
+}
+
+#[test]
+fn templates_override_file_by_file() {
+    // A page.md that says what the built-in says gives the same pages, byte for byte.
+    let same = templates(&[(
+        "page.md",
+        "# {{ title }}\n\n{{ statement }}\n\n{{ steps }}\n",
+    )]);
+    for stem in ["scara", "planar-2r", "stanford"] {
+        let file = format!("problems/dh/{stem}.toml");
+        let builtin = run(&["solve", &file]);
+        let custom = run(&["solve", &file, "--templates", same.path().to_str().unwrap()]);
+        assert!(
+            custom.status.success(),
+            "{}",
+            String::from_utf8_lossy(&custom.stderr)
+        );
+        assert_eq!(
+            String::from_utf8_lossy(&custom.stdout),
+            String::from_utf8_lossy(&builtin.stdout),
+            "{stem}"
+        );
+    }
+
+    let custom = templates(&[
+        ("page.md", "# {{ title }}\n\nCUSTOM PAGE\n\n{{ steps }}\n"),
+        (
+            "fragment.tex",
+            "% CUSTOM TEX\n\\section{ {{ title }} }\n{{ steps }}\n",
+        ),
+        (
+            "layout.html",
+            "<!DOCTYPE html>\n<html lang=\"{{ lang }}\"><head><title>{{ title }} | {{ book_title }}</title>{{ style }}</head>\n<body>{{ sidebar }}<main>{{ content }}{{ prevnext }}</main><footer>CUSTOM LAYOUT</footer></body></html>\n",
+        ),
+        ("book.css", "body { color: rebeccapurple; }\n"),
+    ]);
+    let dir = custom.path().to_str().unwrap();
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("book");
+    let o = run(&["build", "--out", out.to_str().unwrap(), "--templates", dir]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let page = std::fs::read_to_string(out.join("dh/scara.md")).unwrap();
+    assert!(
+        page.starts_with("# SCARA robot: forward kinematics\n\nCUSTOM PAGE\n\n## DH parameters"),
+        "{page}"
+    );
+    let html = std::fs::read_to_string(out.join("html/dh/scara.html")).unwrap();
+    assert!(html.contains(
+        "<title>SCARA robot: forward kinematics | Robot kinematics, worked and verified</title>"
+    ));
+    assert!(
+        html.contains("<link rel=\"stylesheet\" href=\"../book.css\">")
+            && html.contains("CUSTOM LAYOUT")
+    );
+    assert!(
+        html.contains("class=\"sidebar\"")
+            && html.contains("rel=\"next\"")
+            && html.contains("<mtable")
+    );
+    assert_eq!(
+        std::fs::read_to_string(out.join("html/book.css")).unwrap(),
+        "body { color: rebeccapurple; }\n"
+    );
+    let tex = run(&[
+        "solve",
+        "problems/dh/scara.toml",
+        "--format",
+        "latex",
+        "--templates",
+        dir,
+    ]);
+    let tex = String::from_utf8_lossy(&tex.stdout);
+    assert!(tex.starts_with("% CUSTOM TEX\n\\section{ SCARA robot: forward kinematics }\n\\subsection*{DH parameters}"), "{tex}");
+    let solo = run(&[
+        "solve",
+        "problems/dh/scara.toml",
+        "--format",
+        "html",
+        "--templates",
+        dir,
+    ]);
+    let solo = String::from_utf8_lossy(&solo.stdout);
+    assert!(
+        solo.contains("CUSTOM LAYOUT") && solo.contains("<style>\nbody { color: rebeccapurple; }"),
+        "{solo}"
+    );
+}
+
+#[test]
+fn bad_templates_are_located_errors() {
+    // (file, text, what stderr must say)
+    let cases: &[(&str, &str, &[&str])] = &[
+        (
+            "page.md",
+            "# {{ titel }}\n",
+            &[
+                "page.md:1:3",
+                "unknown slot `titel`",
+                "did you mean `title`?",
+            ],
+        ),
+        (
+            "layout.html",
+            "<html>\n{% for x in y %}",
+            &["layout.html:2:1", "not supported"],
+        ),
+        (
+            "fragment.tex",
+            "{{ title }\n",
+            &["fragment.tex:1:1", "not closed"],
+        ),
+        (
+            "page.html",
+            "x",
+            &["page.html", "not a template that kinematex uses", "page.md"],
+        ),
+    ];
+    for (name, text, says) in cases {
+        let dir = templates(&[(name, text)]);
+        let problems = copy_problems();
+        let out = problems.path().join("out");
+        for args in [
+            vec![
+                "build",
+                "--problems",
+                problems.path().to_str().unwrap(),
+                "--out",
+                out.to_str().unwrap(),
+            ],
+            vec!["solve", "problems/dh/scara.toml"],
+        ] {
+            let mut args = args.clone();
+            args.extend(["--templates", dir.path().to_str().unwrap()]);
+            let o = run(&args);
+            let err = String::from_utf8_lossy(&o.stderr);
+            assert_eq!(o.status.code(), Some(2), "{name}: {err}");
+            for s in *says {
+                assert!(err.contains(s), "{name}: missing {s:?} in\n{err}");
+            }
+        }
+        assert!(!Path::new(&out).exists());
+    }
+}

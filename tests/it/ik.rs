@@ -1,0 +1,494 @@
+//! Inverse kinematics and Jacobians: the closed forms against forward kinematics, the Jacobian
+//! against finite differences, the numeric solver on the bundled robots, and the diagnostics.
+
+use kinematex::algebra::lower::value;
+use kinematex::algebra::symbol::Symbol;
+use kinematex::kinematics::dh::Chain;
+use kinematex::kinematics::ik::{Reach, planar_ik};
+use kinematex::kinematics::jacobian::{jacobian, square_block, square_rows};
+use kinematex::kinematics::numeric_ik::{self, Options, pose_error};
+use kinematex::problem::{Problem, parse};
+use kinematex::render::{json, markdown};
+use kinematex::solution::ik_planar::planar_chain;
+use kinematex::verify::{Sampler, numeric_chain};
+use kinematex::{Lang, Solution, solve};
+use nalgebra::Matrix4;
+
+use crate::common::{root, run, solve_bundled, temp_problem};
+
+fn chain_of(rel: &str) -> Chain {
+    match kinematex::load(&root().join(rel)).unwrap_or_else(|d| panic!("{d}")) {
+        Problem::DhForward(p) => p.chain,
+        Problem::Jacobian(p) => p.chain,
+        _ => panic!("{rel} is not a chain"),
+    }
+}
+
+fn results(s: &Solution) -> serde_json::Value {
+    serde_json::from_str(&json::json(s)).expect("valid JSON")
+}
+
+/// The end of a planar arm by the independent nalgebra chain.
+fn planar_fk(lengths: &[f64], q: &[f64]) -> Matrix4<f64> {
+    let syms: Vec<_> = (1..=lengths.len())
+        .map(|i| kinematex::Expr::param(&format!("L{i}")))
+        .collect();
+    let chain = planar_chain(&syms);
+    numeric_chain(&chain, &|s: &Symbol| {
+        let (stem, digits) = s.split();
+        let i: usize = digits.parse::<usize>().unwrap() - 1;
+        if stem == "L" { lengths[i] } else { q[i] }
+    })
+}
+
+#[test]
+fn random_targets_are_reached_by_every_branch() {
+    let mut rng = Sampler::new(2024);
+    let (mut branches, mut unreachable) = (0, 0);
+    for case in 0..2000 {
+        let n = 2 + case % 2;
+        let lengths: Vec<f64> = (0..n).map(|_| rng.uniform(0.1, 2.0)).collect();
+        let (l1, l2) = (lengths[0], lengths[1]);
+        let (lo, hi) = ((l1 - l2).abs(), l1 + l2);
+        let phi = (n == 3).then(|| rng.uniform(-3.1, 3.1));
+        // Wrist radius: inside, on either boundary, or outside the annulus.
+        let kind = case % 10;
+        let r = match kind {
+            0 => hi,
+            1 => lo,
+            2 => hi * rng.uniform(1.01, 3.0),
+            3 if lo > 1e-3 => lo * rng.uniform(0.0, 0.99),
+            _ => rng.uniform(lo, hi),
+        };
+        let a = rng.uniform(-3.1, 3.1);
+        let (mut x, mut y) = (r * a.cos(), r * a.sin());
+        if let (Some(p), Some(l3)) = (phi, lengths.get(2)) {
+            x += l3 * p.cos();
+            y += l3 * p.sin();
+        }
+        let ik = planar_ik(&lengths, x, y, phi);
+        assert!(
+            ik.r.is_finite() && ik.cos_theta2.is_finite(),
+            "case {case}: NaN"
+        );
+        for (_, q) in &ik.solutions {
+            assert!(q.iter().all(|v| v.is_finite()), "case {case}: {q:?}");
+        }
+        if ik.reach == Reach::Outside {
+            assert!(
+                kind == 2 || kind == 3,
+                "case {case}: a reachable target refused"
+            );
+            assert!(ik.solutions.is_empty());
+            unreachable += 1;
+            continue;
+        }
+        assert!(
+            kind != 2 && kind != 3,
+            "case {case}: an unreachable target solved"
+        );
+        assert!(!ik.solutions.is_empty());
+        for (b, q) in &ik.solutions {
+            let t = planar_fk(&lengths, q);
+            let err = (t[(0, 3)] - x).abs().max((t[(1, 3)] - y).abs());
+            assert!(err <= 1e-9, "case {case} {b:?}: off by {err:e}");
+            if let Some(p) = phi {
+                let got = t[(1, 0)].atan2(t[(0, 0)]);
+                assert!(
+                    kinematex::kinematics::ik::wrap(got - p).abs() <= 1e-9,
+                    "case {case}"
+                );
+            }
+            branches += 1;
+        }
+    }
+    assert!(
+        branches > 2500 && unreachable > 300,
+        "{branches} {unreachable}"
+    );
+}
+
+#[test]
+fn solved_problems_match_forward_kinematics() {
+    // Through the problem files: random exact targets, exact reachability, JSON joints.
+    let mut rng = Sampler::new(7);
+    for case in 0..60 {
+        let (l1, l2) = (rng.uniform(0.3, 1.5), rng.uniform(0.3, 1.5));
+        let (q1, q2) = (rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0));
+        let x = format!("{:.4}", l1 * q1.cos() + l2 * (q1 + q2).cos());
+        let y = format!("{:.4}", l1 * q1.sin() + l2 * (q1 + q2).sin());
+        let text = format!(
+            "title = \"case {case}\"\nkind = \"ik-planar\"\n[arm]\nlinks = [\"L1\", \"L2\"]\n[target]\nx = \"{x}\"\ny = \"{y}\"\n[values]\nL1 = \"{l1:.4}\"\nL2 = \"{l2:.4}\"\n"
+        );
+        let p = parse("case.toml", &text).unwrap_or_else(|d| panic!("{d}"));
+        let s = solve(&p).unwrap_or_else(|e| panic!("case {case}: {e}"));
+        let v = results(&s);
+        let lengths = [
+            format!("{l1:.4}").parse().unwrap(),
+            format!("{l2:.4}").parse().unwrap(),
+        ];
+        let (x, y): (f64, f64) = (x.parse().unwrap(), y.parse().unwrap());
+        for sol in v["solutions"].as_array().unwrap() {
+            let q = [
+                sol["joints"]["theta1"].as_f64().unwrap(),
+                sol["joints"]["theta2"].as_f64().unwrap(),
+            ];
+            let t = planar_fk(&lengths, &q);
+            assert!(
+                (t[(0, 3)] - x).abs() < 1e-9 && (t[(1, 3)] - y).abs() < 1e-9,
+                "case {case}"
+            );
+        }
+    }
+}
+
+#[test]
+fn the_notes_two_link_arm() {
+    let s = solve_bundled("problems/kinematics/ik-2r-notes.toml");
+    let v = results(&s);
+    assert_eq!(v["reachable"], true);
+    let identity = v["identity"].as_str().unwrap();
+    let rhs = identity
+        .strip_prefix("x**2 + y**2 = ")
+        .unwrap()
+        .replace("**", "^");
+    assert_eq!(
+        value(&rhs).unwrap().expand().unwrap(),
+        value("L1^2 + L2^2 + 2*L1*L2*cos(theta2)")
+            .unwrap()
+            .expand()
+            .unwrap(),
+        "{identity}"
+    );
+    assert_eq!(v["cos_theta2_exact"], "1/32");
+    let branches: Vec<(&str, &str)> = v["solutions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| (s["branch"].as_str().unwrap(), s["val"].as_str().unwrap()))
+        .collect();
+    assert_eq!(branches, [("elbow-up", "ABOVE"), ("elbow-down", "BELOW")]);
+    let md = markdown::markdown(&s, Lang::En);
+    for want in ["L_{1}^{2}", "\\beta - \\alpha", "ABOVE", "atan2"] {
+        assert!(md.contains(want), "page lacks {want}");
+    }
+    // Deterministic: the same page, figure included, every time.
+    let again = solve_bundled("problems/kinematics/ik-2r-notes.toml");
+    assert_eq!(md, markdown::markdown(&again, Lang::En));
+    assert!(s.steps.iter().flat_map(|st| &st.blocks).any(|b| matches!(b,
+        kinematex::solution::Block::Figure { name, svg, .. } if name == "arm" && svg.contains("<polyline"))));
+}
+
+#[test]
+fn reach_cases() {
+    // file => (reachable, number of solutions, first branch)
+    let cases = [
+        ("ik-2r-notes.toml", true, 2, "elbow-up"),
+        ("ik-2r-boundary.toml", true, 1, "stretched"),
+        ("ik-2r-unreachable.toml", false, 0, ""),
+        ("ik-3r-notes.toml", true, 2, "elbow-up"),
+        ("scara-ik.toml", true, 2, "elbow-up"),
+    ];
+    for (file, reachable, count, first) in cases {
+        let s = solve_bundled(&format!("problems/kinematics/{file}"));
+        let v = results(&s);
+        let sols = v["solutions"].as_array().unwrap();
+        assert_eq!(
+            (v["reachable"].as_bool().unwrap(), sols.len()),
+            (reachable, count),
+            "{file}"
+        );
+        if count > 0 {
+            assert_eq!(sols[0]["branch"], first, "{file}");
+        }
+        assert_eq!(kinematex::unreachable(&s).is_some(), !reachable, "{file}");
+        // serde_json would write a NaN as null: every number must be a number.
+        assert!(v["cos_theta2"].is_f64(), "{file}");
+        if !reachable {
+            for k in ["r", "r_min", "r_max", "cos_theta2"] {
+                assert!(v["unreachable"][k].is_f64(), "{file}: {k}");
+            }
+        }
+    }
+    let s = solve_bundled("problems/kinematics/ik-2r-unreachable.toml");
+    let why = kinematex::unreachable(&s).unwrap();
+    assert!(
+        why.contains("r = 1.920937") && why.contains("0.200000 <= r <= 1.800000"),
+        "{why}"
+    );
+    let md = markdown::markdown(&s, Lang::En);
+    assert!(md.contains("cannot be reached") && md.contains("beyond the outer circle"));
+}
+
+#[test]
+fn scara_solutions_reproduce_the_pose() {
+    let s = solve_bundled("problems/kinematics/scara-ik.toml");
+    let v = results(&s);
+    let chain = chain_of("problems/dh/scara.toml");
+    let lengths = [("L11", 0.35), ("L12", 0.4), ("L2", 0.3), ("L4", 0.1)];
+    for sol in v["solutions"].as_array().unwrap() {
+        let j = &sol["joints"];
+        let t = numeric_chain(&chain, &|s: &Symbol| match s.name() {
+            "theta1" | "theta2" | "d3" | "theta4" => j[s.name()].as_f64().unwrap(),
+            n => lengths.iter().find(|(k, _)| *k == n).unwrap().1,
+        });
+        let phi = 30f64.to_radians();
+        let want = [
+            (0, 3, 0.4),
+            (1, 3, 0.25),
+            (2, 3, 0.45),
+            (0, 0, phi.cos()),
+            (1, 0, phi.sin()),
+        ];
+        for (r, c, w) in want {
+            assert!(
+                (t[(r, c)] - w).abs() < 1e-9,
+                "entry ({r}, {c}): {} vs {w}",
+                t[(r, c)]
+            );
+        }
+    }
+}
+
+#[test]
+fn two_link_jacobian_determinant() {
+    let s = solve_bundled("problems/kinematics/jacobian-planar-2r.toml");
+    let v = results(&s);
+    assert_eq!(v["determinant"], "L1*L2*sin(theta2)");
+    assert_eq!(v["determinant_rows"], serde_json::json!([0, 1]));
+    let j = jacobian(&chain_of("problems/dh/planar-2r.toml")).unwrap();
+    let b = square_block(&j, &square_rows(&j).unwrap()).unwrap();
+    assert_eq!(b.det, value("L1*L2*sin(theta2)").unwrap().expand().unwrap());
+    let md = markdown::markdown(&s, Lang::En);
+    assert!(md.contains("links 1 and 2 lie along one line"), "{md}");
+}
+
+#[test]
+fn puma_craig_jacobian_matches_finite_differences() {
+    let chain = chain_of("problems/dh/puma560-craig.toml");
+    let j = jacobian(&chain).unwrap();
+    let params = [
+        ("a2", 0.4318),
+        ("a3", 0.0203),
+        ("d3", 0.15005),
+        ("d4", 0.4318),
+    ];
+    let mut rng = Sampler::new(560);
+    for _ in 0..8 {
+        let q: Vec<f64> = (0..6).map(|_| rng.uniform(-3.0, 3.0)).collect();
+        let at = |q: &[f64]| {
+            let q = q.to_vec();
+            move |s: &Symbol| match params.iter().find(|(k, _)| *k == s.name()) {
+                Some((_, v)) => *v,
+                None => q[s.split().1.parse::<usize>().unwrap() - 1],
+            }
+        };
+        let h = 1e-6;
+        let r = numeric_chain(&chain, &at(&q));
+        for c in 0..6 {
+            let (mut qp, mut qm) = (q.clone(), q.clone());
+            qp[c] += h;
+            qm[c] -= h;
+            let d = (numeric_chain(&chain, &at(&qp)) - numeric_chain(&chain, &at(&qm))) / (2.0 * h);
+            let w = d.fixed_view::<3, 3>(0, 0) * r.fixed_view::<3, 3>(0, 0).transpose();
+            let fd = [
+                d[(0, 3)],
+                d[(1, 3)],
+                d[(2, 3)],
+                w[(2, 1)],
+                w[(0, 2)],
+                w[(1, 0)],
+            ];
+            for (row, want) in fd.iter().enumerate() {
+                let got = j.compact.get(row, c).eval(&at(&q));
+                assert!(
+                    (got - want).abs() < 1e-7,
+                    "J[{row}][{c}] = {got}, differences give {want}"
+                );
+            }
+        }
+    }
+    // The page derives it end to end, with both derivations of the linear part agreeing.
+    let s = solve_bundled("problems/kinematics/jacobian-puma560-craig.toml");
+    assert_eq!(s.verification.exact_entries, 36 + 18);
+}
+
+#[test]
+fn numeric_ik_on_the_bundled_robots() {
+    // robot => constant parameters, and a position out of reach (with R = I) when moving the
+    // reached pose 10 m away is not (the Stanford arm's boom has no limit, but its wrist centre
+    // stays d2 away from the z0 axis). Starts: the goal perturbed by up to ±0.3 in each joint.
+    type Case<'a> = (&'a str, &'a [(&'a str, f64)], Option<[f64; 3]>);
+    let cases: &[Case] = &[
+        (
+            "problems/dh/puma560-craig.toml",
+            &[
+                ("a2", 0.4318),
+                ("a3", 0.0203),
+                ("d3", 0.15005),
+                ("d4", 0.4318),
+            ],
+            None,
+        ),
+        ("problems/dh/puma560-corke.toml", &[], None),
+        (
+            "problems/dh/stanford.toml",
+            &[("d2", 0.154), ("d6", 0.263)],
+            Some([0.0, 0.0, 0.5]),
+        ),
+    ];
+    for (file, params, out_of_reach) in cases {
+        let chain = chain_of(file);
+        let vars = chain.variables();
+        let param = |s: &Symbol| {
+            params
+                .iter()
+                .find(|(k, _)| *k == s.name())
+                .map_or(f64::NAN, |(_, v)| *v)
+        };
+        let fk = |q: &[f64]| {
+            numeric_chain(
+                &chain,
+                &|s: &Symbol| match vars.iter().position(|v| v == s) {
+                    Some(i) => q[i],
+                    None => param(s),
+                },
+            )
+        };
+        let mut rng = Sampler::new(6);
+        let mut converged = 0;
+        for _ in 0..40 {
+            let goal: Vec<f64> = vars
+                .iter()
+                .map(|v| {
+                    if v.name() == "d3" {
+                        rng.uniform(0.3, 0.8)
+                    } else {
+                        rng.uniform(-2.5, 2.5)
+                    }
+                })
+                .collect();
+            let target = fk(&goal);
+            let start: Vec<f64> = goal.iter().map(|g| g + rng.uniform(-0.3, 0.3)).collect();
+            let out = numeric_ik::solve(&chain, &param, &target, &start, Options::default());
+            let e = pose_error(&fk(&out.joints), &target);
+            let residual = e.iter().map(|v| v * v).sum::<f64>().sqrt();
+            assert!(
+                (residual - out.residual).abs() < 1e-12,
+                "{file}: residual misreported"
+            );
+            if out.converged {
+                assert!(
+                    residual <= 1e-10,
+                    "{file}: claimed a solution with residual {residual:e}"
+                );
+                converged += 1;
+            }
+        }
+        assert!(converged >= 38, "{file}: only {converged} of 40 converged");
+        // Out of reach: reported as a failure, never as a solution.
+        let mut far = fk(&vec![0.1; vars.len()]);
+        far[(0, 3)] += 10.0;
+        if let Some(p) = out_of_reach {
+            far = Matrix4::new_translation(&nalgebra::Vector3::from(*p));
+        }
+        let out = numeric_ik::solve(
+            &chain,
+            &param,
+            &far,
+            &vec![0.1; vars.len()],
+            Options::default(),
+        );
+        assert!(
+            !out.converged && out.residual.is_finite() && out.residual > 1e-3,
+            "{file}: {out:?}"
+        );
+    }
+}
+
+const ARM: &str = "title = \"t\"\nkind = \"ik-planar\"\n";
+
+#[test]
+fn bad_input_is_located() {
+    // case => file text; each snapshot is the printed diagnostic.
+    let cases = [
+        (
+            "one_link",
+            format!(
+                "{ARM}[arm]\nlinks = [\"L1\"]\n[target]\nx = \"1\"\ny = \"0\"\n[values]\nL1 = \"1\"\n"
+            ),
+        ),
+        (
+            "four_links",
+            format!(
+                "{ARM}[arm]\nlinks = [\"1\", \"1\", \"1\", \"1\"]\n[target]\nx = \"1\"\ny = \"0\"\nphi = \"0deg\"\n"
+            ),
+        ),
+        (
+            "zero_length",
+            format!("{ARM}[arm]\nlinks = [\"1\", \"0\"]\n[target]\nx = \"1\"\ny = \"0\"\n"),
+        ),
+        (
+            "negative_length",
+            format!(
+                "{ARM}[arm]\nlinks = [\"L1\", \"L2\"]\n[target]\nx = \"1\"\ny = \"0\"\n[values]\nL1 = \"1\"\nL2 = \"-0.8\"\n"
+            ),
+        ),
+        (
+            "missing_value",
+            format!(
+                "{ARM}[arm]\nlinks = [\"L1\", \"L2\"]\n[target]\nx = \"1.2\"\ny = \"0.5\"\n[values]\nL1 = \"1\"\n"
+            ),
+        ),
+        (
+            "phi_with_two_links",
+            format!(
+                "{ARM}[arm]\nlinks = [\"1\", \"0.8\"]\n[target]\nx = \"1\"\ny = \"0\"\nphi = \"30deg\"\n"
+            ),
+        ),
+        (
+            "three_links_without_phi",
+            format!(
+                "{ARM}[arm]\nlinks = [\"1\", \"0.8\", \"0.3\"]\n[target]\nx = \"1\"\ny = \"0\"\n"
+            ),
+        ),
+        (
+            "unknown_key",
+            format!(
+                "{ARM}[arm]\nlinks = [\"1\", \"0.8\"]\n[target]\nx = \"1\"\ny = \"0\"\nz = \"0\"\n"
+            ),
+        ),
+    ];
+    for (name, text) in &cases {
+        let d = parse("bad.toml", text).expect_err(name);
+        let shown = d.to_string();
+        assert!(
+            shown.contains("--> bad.toml:"),
+            "{name}: not located: {shown}"
+        );
+        insta::assert_snapshot!(format!("ik_{name}"), shown);
+    }
+    // The command line refuses them with exit status 2.
+    let (_dir, path) = temp_problem("bad.toml", cases[0].1.as_bytes());
+    let out = run(&["solve", path.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("ik-planar solves two or three"));
+}
+
+#[test]
+fn all_bundled_kinematics_problems_solve() {
+    let dir = root().join("problems/kinematics");
+    let mut files: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .flatten()
+        .map(|e| e.path())
+        .collect();
+    files.sort();
+    for f in files.iter().filter(|f| {
+        let name = f.file_name().unwrap().to_string_lossy().into_owned();
+        name.starts_with("ik-") || name.starts_with("jacobian-") || name == "scara-ik.toml"
+    }) {
+        let p = kinematex::load(f).unwrap_or_else(|d| panic!("{d}"));
+        solve(&p).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
+    }
+}
