@@ -142,7 +142,9 @@ pub fn numeric_chain(chain: &Chain, value: &dyn Fn(&Symbol) -> f64) -> Matrix4<f
 /// Both checks of a chain's forward kinematics.
 pub fn verify_forward(chain: &Chain, fwd: &Forward) -> Result<Verification, VerifyError> {
     let closed = fwd.transform();
-    let (exact_entries, canonical_terms) = exact(closed, &fwd.canonical)?;
+    // Compared in the chain's angle basis, where the product is small (see kinematics::basis).
+    let in_basis = closed.map(|e| fwd.basis.to_basis(e));
+    let (exact_entries, canonical_terms) = exact(&in_basis, &fwd.canonical_basis)?;
     let mut symbols: Vec<Symbol> = Vec::new();
     let mut angles: Vec<Symbol> = Vec::new();
     for l in &chain.links {

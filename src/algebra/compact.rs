@@ -58,6 +58,12 @@ struct Term {
 
 /// The textbook form of a canonical polynomial.
 pub fn compact(p: &Poly) -> Expr {
+    compact_mapped(p, &|f| f.clone())
+}
+
+/// The textbook form of a polynomial that is canonical in other angle variables (a chain's
+/// basis): each trig atom's argument is first mapped back by `map`.
+pub fn compact_mapped(p: &Poly, map: &dyn Fn(&AngleForm) -> AngleForm) -> Expr {
     let mut table = Table {
         factors: Vec::new(),
         ids: FxHashMap::default(),
@@ -66,22 +72,29 @@ pub fn compact(p: &Poly) -> Expr {
     let mut terms: Vec<Term> = p
         .terms()
         .map(|(m, c)| {
-            let mut fs: Vec<(u32, i32)> =
-                m.0.iter()
-                    .map(|(a, e)| {
-                        let f = match a {
-                            Atom::Param(s) => Factor::Param(s.clone()),
-                            Atom::Cos(v) => Factor::Trig(v.form(), false),
-                            Atom::Sin(v) => Factor::Trig(v.form(), true),
-                        };
-                        (table.id(f), *e)
-                    })
-                    .collect();
-            fs.sort_unstable();
-            Term {
-                coef: c.clone(),
-                factors: fs,
+            let mut coef = c.clone();
+            let mut fs: Vec<(u32, i32)> = Vec::with_capacity(m.0.len());
+            for (a, e) in &m.0 {
+                let f = match a {
+                    Atom::Param(s) => Factor::Param(s.clone()),
+                    Atom::Cos(v) => Factor::Trig(map(&v.form()).normalised().0, false),
+                    Atom::Sin(v) => {
+                        // sin(−x) = −sin x
+                        let (g, flipped) = map(&v.form()).normalised();
+                        if flipped && e % 2 == 1 {
+                            coef = -&coef;
+                        }
+                        Factor::Trig(g, true)
+                    }
+                };
+                let id = table.id(f);
+                match fs.iter_mut().find(|(x, _)| *x == id) {
+                    Some(x) => x.1 += e,
+                    None => fs.push((id, *e)),
+                }
             }
+            fs.sort_unstable();
+            Term { coef, factors: fs }
         })
         .collect();
     loop {

@@ -3,11 +3,12 @@
 //! joints; each A_i, the partial products ⁰T_i and ⁰T_n.
 
 use crate::algebra::angle::AngleForm;
-use crate::algebra::compact::compact;
+use crate::algebra::compact::compact_mapped;
 use crate::algebra::expr::Expr;
 use crate::algebra::matrix::{Matrix, ProductError};
 use crate::algebra::poly::{Poly, TooLarge};
 use crate::algebra::symbol::Symbol;
+use crate::kinematics::basis::Basis;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "kebab-case")]
@@ -194,10 +195,14 @@ pub struct Chain {
 pub struct Forward {
     /// Each A_i in textbook form.
     pub links: Vec<Matrix<Expr>>,
-    /// ⁰T_1 … ⁰T_n in canonical form (the last is the product).
+    /// The chain's angle basis, in which the products below are canonical.
+    pub basis: Basis,
+    /// ⁰T_1 … ⁰T_n in canonical form in the basis (the last is the product).
     pub partials: Vec<Matrix<Poly>>,
-    /// ⁰T_n in canonical form, from the product of the canonical A_i.
-    pub canonical: Matrix<Poly>,
+    /// ⁰T_n in canonical form in the basis, from the product of the canonical A_i.
+    pub canonical_basis: Matrix<Poly>,
+    /// The chain, for the canonical form in the joint angles on demand.
+    chain: Chain,
     /// ⁰T_n in textbook form.
     transform: Matrix<Expr>,
 }
@@ -210,7 +215,18 @@ impl Forward {
 
     /// ⁰T_i in textbook form (i from 1), compacted on demand.
     pub fn partial(&self, i: usize) -> Matrix<Expr> {
-        self.partials[i - 1].compact()
+        let b = &self.basis;
+        self.partials[i - 1].map(|p| compact_mapped(p, &|f| b.from_basis_form(f)))
+    }
+
+    /// ⁰T_n in canonical form in the joint angles themselves (expanded on demand: for long
+    /// planar chains this is exponentially larger than the form in the basis).
+    pub fn canonical(&self) -> Result<Matrix<Poly>, ProductError> {
+        let mut t = Matrix::<Poly>::identity(4);
+        for l in &self.chain.links {
+            t = t.mul(&l.matrix(self.chain.convention).expand()?)?;
+        }
+        Ok(t)
     }
 }
 
@@ -223,59 +239,43 @@ impl Chain {
             .collect()
     }
 
-    /// Multiplies the link matrices and compacts the product. Refused before any product is
-    /// formed when the estimated size of ⁰T_n exceeds [`MAX_CHAIN_TERMS`].
+    /// Multiplies the link matrices (in the chain's angle basis) and compacts the product.
+    /// Refused as soon as a partial product exceeds [`MAX_CHAIN_TERMS`] terms.
     pub fn forward(&self) -> Result<Forward, ProductError> {
-        let canon: Vec<Matrix<Poly>> = self
-            .links
-            .iter()
-            .map(|l| l.matrix(self.convention).expand())
-            .collect::<Result<_, _>>()?;
-        let estimate = estimated_terms(&canon);
-        if estimate > MAX_CHAIN_TERMS {
-            return Err(ProductError::TooLarge(TooLarge { terms: estimate }));
+        let basis = Basis::for_chain(self);
+        let mut links = Vec::with_capacity(self.links.len());
+        let mut canon = Vec::with_capacity(self.links.len());
+        for l in &self.links {
+            let m = l.matrix(self.convention);
+            links.push(m.expand()?.compact());
+            canon.push(m.map(|e| basis.to_basis(e)).expand()?);
         }
-        let mut links = Vec::with_capacity(canon.len());
         let mut partials = Vec::with_capacity(canon.len());
         let mut t = Matrix::<Poly>::identity(4);
         for a in canon {
-            links.push(a.compact());
             t = t.mul(&a)?;
+            let terms: usize = t.entries().map(Poly::len).sum();
+            if terms > MAX_CHAIN_TERMS {
+                return Err(ProductError::TooLarge(TooLarge { terms }));
+            }
             partials.push(t.clone());
         }
+        let transform = t.map(|p| compact_mapped(p, &|f| basis.from_basis_form(f)));
         Ok(Forward {
             links,
+            basis,
             partials,
-            transform: t.map(compact),
-            canonical: t,
+            canonical_basis: t,
+            chain: self.clone(),
+            transform,
         })
     }
 }
 
-/// The most canonical terms the entries of ⁰T_n may hold together (estimated before
-/// multiplying; see [`estimated_terms`]). A planar chain of 15 links is within it, of 16 not.
+/// The most canonical terms (in the chain's angle basis) that the entries of a partial product
+/// ⁰T_i may hold together; a chain whose product grows past it is refused. Planar chains stay
+/// far below it at any length; a chain of many revolute joints on twisted axes reaches it.
 pub const MAX_CHAIN_TERMS: usize = 100_000;
-
-/// An upper bound of the number of terms in ⁰T_n's canonical entries, from the term counts of
-/// the links alone: counts multiply like the matrices (no cancellation assumed).
-pub fn estimated_terms(links: &[Matrix<Poly>]) -> usize {
-    let mut c: Vec<u128> = (0..16).map(|k| (k % 5 == 0) as u128).collect();
-    for a in links {
-        let mut next = vec![0u128; 16];
-        for i in 0..4 {
-            for j in 0..4 {
-                let mut acc: u128 = 0;
-                for k in 0..4 {
-                    acc =
-                        acc.saturating_add(c[i * 4 + k].saturating_mul(a.get(k, j).len() as u128));
-                }
-                next[i * 4 + j] = acc.min(u64::MAX as u128);
-            }
-        }
-        c = next;
-    }
-    c.iter().sum::<u128>().min(usize::MAX as u128) as usize
-}
 
 /// The rotation part of a 4×4 transform's canonical form, checked orthogonal: RᵀR = I.
 pub fn rotation_is_orthonormal(t: &Matrix<Poly>) -> Result<bool, TooLarge> {
@@ -366,6 +366,6 @@ mod tests {
         let f = chain.forward().unwrap();
         let x = crate::print::sympy::sympy(f.transform().get(0, 3));
         assert_eq!(x, "L1*cos(theta1) + L2*cos(theta1 + theta2)");
-        assert!(rotation_is_orthonormal(&f.canonical).unwrap());
+        assert!(rotation_is_orthonormal(&f.canonical().unwrap()).unwrap());
     }
 }

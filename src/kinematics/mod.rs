@@ -1,5 +1,6 @@
 //! Kinematics: DH chains and their forward kinematics.
 
+pub mod basis;
 pub mod dh;
 pub mod euler;
 pub mod figure;

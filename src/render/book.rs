@@ -112,14 +112,15 @@ pub fn assemble(
     check_folders(problems, &config)?;
     let mut files: BTreeMap<String, Vec<u8>> = BTreeMap::new();
     let mut chapters = Vec::new();
-    for ch in &config.chapters {
+    for (i, ch) in config.chapters.iter().enumerate() {
+        let field = format!("chapter[{}].folder", i + 1);
         let dir = problems.join(&ch.folder);
         let paths = toml_files(&dir).map_err(|e| {
             let d = config.error(
                 ch.span.clone(),
                 format!("cannot read {}: {e}", dir.display()),
             );
-            d.field("chapter.folder")
+            d.field(field.clone())
                 .hint("create the folder with at least one problem, or remove the chapter")
         })?;
         if paths.is_empty() {
@@ -128,7 +129,7 @@ pub fn assemble(
                     ch.span.clone(),
                     format!("{} holds no problem files", dir.display()),
                 )
-                .field("chapter.folder")
+                .field(field)
                 .hint("add a problem (*.toml) to the folder, or remove the chapter")
                 .into());
         }
@@ -145,7 +146,10 @@ pub fn assemble(
 
     let intro = SitePage {
         md_path: "README.md".to_string(),
-        source: problems.join(&config.introduction.file).display().to_string(),
+        source: problems
+            .join(&config.introduction.file)
+            .display()
+            .to_string(),
         title: config.introduction.title.clone(),
         markdown: introduction(&config, &chapters, lang),
         figures: Vec::new(),

@@ -16,13 +16,13 @@ pub fn json(s: &Solution) -> String {
         "verification".into(),
         json!({
             "exact": {
-                "method": "canonical forms identical (sines and cosines of single angles, s^2 = 1 - c^2)",
+                "method": "canonical forms identical (polynomials in sines and cosines of single angle variables, s^2 = 1 - c^2)",
                 "entries": s.verification.exact_entries,
                 "canonical_terms": s.verification.canonical_terms,
                 "passed": true,
             },
             "numeric": {
-                "method": "independent nalgebra evaluation of the chain at sampled configurations",
+                "method": "independent floating-point computation with nalgebra at sampled values",
                 "samples": s.verification.numeric_samples,
                 "tolerance": s.verification.tolerance,
                 "passed": true,

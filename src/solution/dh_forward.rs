@@ -23,7 +23,7 @@ pub fn solve(p: &DhForward) -> Result<Solution, SolveError> {
     let chain = &p.chain;
     let fwd = chain.forward().map_err(|e| match e {
         ProductError::TooLarge(t) => SolveError::TooLarge(format!(
-            "the chain is too large to expand exactly: the entries of its product would hold about {} canonical terms, over the limit of {} (see README, Limits); a planar chain of up to 15 links fits",
+            "the chain is too large to expand exactly: its partial product reached {} canonical terms, over the limit of {} (see README, Limits); chains with many revolute joints on twisted axes grow exponentially",
             t.terms,
             crate::kinematics::dh::MAX_CHAIN_TERMS
         )),
@@ -207,9 +207,14 @@ pub fn solve(p: &DhForward) -> Result<Solution, SolveError> {
         heading: Words::new(Msg::Verification),
         blocks: vec![
             Block::Text(
-                Words::new(Msg::VerifiedExact)
-                    .with("entries", verification.exact_entries.to_string())
-                    .with("terms", verification.canonical_terms.to_string()),
+                Words::new(if fwd.basis.latex().is_empty() {
+                    Msg::VerifiedExactNoAngles
+                } else {
+                    Msg::VerifiedExact
+                })
+                .with("basis", fwd.basis.latex())
+                .with("entries", verification.exact_entries.to_string())
+                .with("terms", verification.canonical_terms.to_string()),
             ),
             Block::Text(
                 Words::new(Msg::VerifiedNumeric)

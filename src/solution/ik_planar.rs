@@ -75,12 +75,13 @@ pub fn solve(p: &IkPlanar) -> Result<Solution, SolveError> {
         .forward()
         .map_err(|e| SolveError::TooLarge(e.to_string()))?;
     let t = fwd.transform();
-    let (px, py) = (fwd.canonical.get(0, 3), fwd.canonical.get(1, 3));
+    let canonical = fwd.canonical().map_err(|e| SolveError::TooLarge(e.to_string()))?;
+    let (px, py) = (canonical.get(0, 3), canonical.get(1, 3));
     // The wrist: the end minus the last link along the end orientation (r11, r21).
     let (wx, wy): (Poly, Poly) = if n == 3 {
         let l3 = sym[2].expand().map_err(derive_error)?;
-        let r11 = fwd.canonical.get(0, 0);
-        let r21 = fwd.canonical.get(1, 0);
+        let r11 = canonical.get(0, 0);
+        let r21 = canonical.get(1, 0);
         (
             px.sub(&l3.mul(r11).map_err(derive_error)?),
             py.sub(&l3.mul(r21).map_err(derive_error)?),

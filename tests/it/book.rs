@@ -224,10 +224,11 @@ fn bad_problem_exits_2_and_keeps_the_book() {
     let second = run_build(&out);
     let err = String::from_utf8_lossy(&second.stderr);
     assert_eq!(second.status.code(), Some(2), "{err}");
-    assert!(
-        err.contains("zz-bad.toml:29:10") && err.contains("180deg"),
-        "{err}"
-    );
+    let line = 1 + bad[..bad.find("alpha = \"180\"").unwrap()]
+        .matches('\n')
+        .count();
+    let at = format!("zz-bad.toml:{line}:10");
+    assert!(err.contains(&at) && err.contains("180deg"), "{at}: {err}");
     assert!(err.contains("was left as it was"), "{err}");
     assert_eq!(read_tree(&out), before, "the previous book was changed");
 

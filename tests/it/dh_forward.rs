@@ -94,7 +94,7 @@ fn scara_page_latex_and_json_snapshots() {
 
 #[test]
 fn planar_chains_pair_every_product() {
-    for n in 2..=12usize {
+    for n in (2..=12usize).chain([30, 64]) {
         let links = (1..=n)
             .map(|i| {
                 Link::new(
@@ -146,10 +146,11 @@ const PUMA_CRAIG: [[&str; 4]; 3] = [
 #[test]
 fn puma_craig_equals_eq_3_14() {
     let f = chain_of("problems/dh/puma560-craig.toml").forward().unwrap();
+    let product = f.canonical().unwrap();
     for (i, row) in PUMA_CRAIG.iter().enumerate() {
         for (j, published) in row.iter().enumerate() {
-            assert_eq!(&canonical(published), f.canonical.get(i, j), "r{}{}: {published}", i + 1, j + 1);
-            assert_eq!(&f.transform().get(i, j).expand().unwrap(), f.canonical.get(i, j));
+            assert_eq!(&canonical(published), product.get(i, j), "r{}{}: {published}", i + 1, j + 1);
+            assert_eq!(&f.transform().get(i, j).expand().unwrap(), product.get(i, j));
         }
     }
 }
@@ -157,6 +158,7 @@ fn puma_craig_equals_eq_3_14() {
 #[test]
 fn stanford_equals_spong() {
     let f = chain_of("problems/dh/stanford.toml").forward().unwrap();
+    let product = f.canonical().unwrap();
     let cases = [
         ((0, 2), "c1*(c2*c4*s5 + s2*c5) - s1*s4*s5"),
         ((2, 2), "c2*c5 - s2*c4*s5"),
@@ -165,7 +167,7 @@ fn stanford_equals_spong() {
         ((2, 3), "c2*d3 + d6*(c2*c5 - c4*s2*s5)"),
     ];
     for ((i, j), published) in cases {
-        assert_eq!(&canonical(published), f.canonical.get(i, j), "({i}, {j}): {published}");
+        assert_eq!(&canonical(published), product.get(i, j), "({i}, {j}): {published}");
     }
 }
 
@@ -188,7 +190,7 @@ fn the_engine_finds_the_identities() {
     assert_eq!(sympy(&kinematex::compact(&canonical("s12*c4 - c12*s4"))), "sin(theta1 + theta2 - theta4)");
     // RᵀR = I and T⁻¹·T = I for every bundled robot.
     for rel in BUNDLED {
-        let t = chain_of(rel).forward().unwrap().canonical;
+        let t = chain_of(rel).forward().unwrap().canonical().unwrap();
         assert!(rotation_is_orthonormal(&t).unwrap(), "{rel}: RᵀR ≠ I");
         let inv = t.htm_inverse().expect("an HTM").unwrap();
         assert_eq!(inv.mul(&t).unwrap(), Matrix::<Poly>::identity(4), "{rel}: T⁻¹T ≠ I");

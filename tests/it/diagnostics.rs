@@ -21,6 +21,16 @@ fn planar(n: usize) -> String {
     s
 }
 
+/// Revolute joints on twisted axes: the product grows exponentially.
+fn twisted(n: usize) -> String {
+    let mut s = HEAD.to_string();
+    for i in 1..=n {
+        let alpha = if i % 2 == 1 { "90deg" } else { "45deg" };
+        s.push_str(&link(&format!("a{i}"), alpha, &format!("d{i}"), &format!("theta{i}"), "revolute"));
+    }
+    s
+}
+
 /// (case name, file contents, what the message must say, the line:column it must point at)
 fn cases() -> Vec<(&'static str, Vec<u8>, &'static str, Option<&'static str>)> {
     vec![
@@ -46,7 +56,7 @@ fn cases() -> Vec<(&'static str, Vec<u8>, &'static str, Option<&'static str>)> {
         ("empty_file", b"  \n".to_vec(), "the file is empty", None),
         ("not_utf8", b"title = \"t\xff\"\n".to_vec(), "not valid UTF-8", Some(":1:11")),
         ("repeated_variable", format!("{HEAD}{}{}", link("1", "0", "0", "q1", "revolute"), link("1", "0", "0", "q1", "revolute")).into_bytes(), "already the variable of link 1", Some(":16:")),
-        ("chain_too_large", planar(20).into_bytes(), "too large to expand", None),
+        ("chain_too_large", twisted(14).into_bytes(), "too large to expand", None),
         ("three_hundred_links", planar(300).into_bytes(), "at most 64", None),
     ]
 }

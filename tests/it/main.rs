@@ -1,10 +1,10 @@
 //! The integration tests, one binary: each module is one feature. See tests/README.md.
 
+mod book;
 mod chapters;
 mod common;
 mod compactness;
 mod dh_forward;
 mod diagnostics;
-mod properties;
-mod book;
 mod ik;
+mod properties;

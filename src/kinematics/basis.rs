@@ -1,0 +1,223 @@
+//! The chain's angle basis: new angle variables φ that follow the chain's structure, so that
+//! products stay small. Joints on parallel axes (twist 0° or 180°) add or subtract their
+//! angles: φ_k = φ_{k−1} ± q_k; a twisted link starts a new run, φ_k = q_k.
+//!
+//! The change q ↦ φ is unimodular (triangular with ±1 on the diagonal), so it is an
+//! automorphism of the trigonometric polynomials: the canonical form in the φ (sines and
+//! cosines of single φ, s² = 1 − c²) is as canonical as the one in the joint angles. The exact
+//! check compares canonical forms in the φ, where a planar chain's product has a handful of
+//! terms instead of 2^(n−1).
+
+use num_bigint::BigInt;
+use num_rational::BigRational;
+use num_traits::Zero;
+
+use crate::algebra::angle::AngleForm;
+use crate::algebra::expr::Expr;
+use crate::algebra::symbol::Symbol;
+use crate::kinematics::dh::{Chain, Convention, Joint};
+
+/// The basis: each φ with its definition in the joint angles, and each joint angle in the φ.
+#[derive(Clone, Debug, Default)]
+pub struct Basis {
+    /// (φ symbol, its definition as a form in the joint variables)
+    phis: Vec<(Symbol, AngleForm)>,
+    /// (joint variable, the same angle as a form in the φ)
+    inverse: Vec<(Symbol, AngleForm)>,
+}
+
+impl Basis {
+    /// The basis of a chain, from its twists.
+    pub fn for_chain(chain: &Chain) -> Basis {
+        let mut basis = Basis::default();
+        let mut run: Option<AngleForm> = None; // the accumulated angle of the current run
+        let mut sign: i64 = 1;
+        for (k, link) in chain.links.iter().enumerate() {
+            if chain.convention == Convention::Modified {
+                step_twist(&link.alpha, &mut run, &mut sign);
+            }
+            if link.joint == Joint::Revolute
+                && let Some(q) = &link.variable
+                && !basis.inverse.iter().any(|(s, _)| s == q)
+            {
+                let c = link.theta.coefficient(q);
+                let base = run.clone().unwrap_or_else(AngleForm::zero);
+                let acc = base
+                    .add_scaled(&AngleForm::symbol(q.clone()), sign * c)
+                    .expect("small coefficients");
+                basis.push(Symbol::new(&format!("#phi{}", k + 1)), acc.clone(), q);
+                run = Some(acc);
+            }
+            if chain.convention == Convention::Standard {
+                step_twist(&link.alpha, &mut run, &mut sign);
+            }
+        }
+        basis
+    }
+
+    /// Adds φ := def, where def = (earlier φ definitions) ± q, and records q in the φ.
+    fn push(&mut self, phi: Symbol, def: AngleForm, q: &Symbol) {
+        // def = ε·q + rest(earlier q) ⇒ q = ε·(φ − rest in φ).
+        let eps = def.coefficient(q);
+        let mut in_phi = AngleForm::symbol(phi.clone());
+        for (s, n) in def.terms() {
+            if s == q {
+                continue;
+            }
+            let earlier = self.to_basis_form(&AngleForm::symbol(s.clone()));
+            in_phi = in_phi.add_scaled(&earlier, -n).expect("small coefficients");
+        }
+        if eps < 0 {
+            in_phi = in_phi.neg();
+        }
+        self.phis.push((phi, def));
+        self.inverse.push((q.clone(), in_phi));
+    }
+
+    /// A form in the joint angles, written in the φ.
+    pub fn to_basis_form(&self, f: &AngleForm) -> AngleForm {
+        substitute(f, &self.inverse)
+    }
+
+    /// A form in the φ, written in the joint angles.
+    pub fn from_basis_form(&self, f: &AngleForm) -> AngleForm {
+        substitute(f, &self.phis)
+    }
+
+    /// An expression with every angle written in the φ.
+    pub fn to_basis(&self, e: &Expr) -> Expr {
+        map_angles(e, &|f| self.to_basis_form(f))
+    }
+
+    /// The definitions in LaTeX (empty for a chain without revolute joints), for a page: `$\varphi_{1} = \theta_{1}$, $\varphi_{2} = …$`.
+    pub fn latex(&self) -> String {
+        let defs: Vec<String> = self
+            .phis
+            .iter()
+            .enumerate()
+            .map(|(k, (_, d))| format!("$\\varphi_{{{}}} = {}$", k + 1, d.latex()))
+            .collect();
+        defs.join(", ")
+    }
+
+    /// Whether the basis changes anything (some φ differs from its joint angle).
+    pub fn is_trivial(&self) -> bool {
+        self.phis
+            .iter()
+            .zip(&self.inverse)
+            .all(|((_, def), (q, _))| *def == AngleForm::symbol(q.clone()))
+    }
+}
+
+/// Updates the run after a twist: 0° continues it, 180° continues it with the sign flipped,
+/// anything else (or a symbolic twist) ends it.
+fn step_twist(alpha: &AngleForm, run: &mut Option<AngleForm>, sign: &mut i64) {
+    let half_turns = if alpha.is_constant() && alpha.rad().is_zero() {
+        let k = alpha.deg() / BigRational::from_integer(BigInt::from(180));
+        k.is_integer().then(|| k.to_integer())
+    } else {
+        None
+    };
+    match half_turns {
+        Some(k) => {
+            if (k % BigInt::from(2)) != BigInt::zero() {
+                *sign = -*sign;
+            }
+        }
+        None => {
+            *run = None;
+            *sign = 1;
+        }
+    }
+}
+
+/// Replaces symbols by forms (symbols without an entry stay).
+fn substitute(f: &AngleForm, map: &[(Symbol, AngleForm)]) -> AngleForm {
+    let mut out = AngleForm::degrees(f.deg().clone())
+        .add_scaled(&AngleForm::radians(f.rad().clone()), 1)
+        .expect("constants");
+    for (s, n) in f.terms() {
+        let g = map
+            .iter()
+            .find(|(t, _)| t == s)
+            .map_or_else(|| AngleForm::symbol(s.clone()), |(_, g)| g.clone());
+        out = out.add_scaled(&g, *n).expect("small coefficients");
+    }
+    out
+}
+
+/// The expression with every sine and cosine argument mapped (signs normalised again).
+pub fn map_angles(e: &Expr, f: &dyn Fn(&AngleForm) -> AngleForm) -> Expr {
+    match e {
+        Expr::Num(_) | Expr::Param(_) => e.clone(),
+        Expr::Cos(a) => Expr::cos(&f(a)),
+        Expr::Sin(a) => Expr::sin(&f(a)),
+        Expr::Pow(b, k) => Expr::Pow(Box::new(map_angles(b, f)), *k),
+        Expr::Mul(v) => Expr::mul(v.iter().map(|x| map_angles(x, f)).collect()),
+        Expr::Add(v) => Expr::add(v.iter().map(|x| map_angles(x, f)).collect()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algebra::lower::{angle, value};
+    use crate::kinematics::dh::Link;
+
+    fn chain(rows: &[(&str, &str)], convention: Convention) -> Chain {
+        let links = rows
+            .iter()
+            .map(|(alpha, theta)| {
+                Link::new(
+                    Joint::Revolute,
+                    value("1").unwrap(),
+                    angle(alpha).unwrap(),
+                    value("0").unwrap(),
+                    angle(theta).unwrap(),
+                )
+                .unwrap()
+            })
+            .collect();
+        Chain { convention, links }
+    }
+
+    #[test]
+    fn runs_follow_the_twists() {
+        // (twists and angles, the φ definitions)
+        let cases: &[(&[(&str, &str)], &[&str])] = &[
+            (
+                &[("0", "t1"), ("0", "t2"), ("0", "t3")],
+                &["t1", "t1 + t2", "t1 + t2 + t3"],
+            ),
+            (
+                &[("0", "t1"), ("180deg", "t2"), ("0", "t4")],
+                &["t1", "t1 + t2", "t1 + t2 - t4"],
+            ),
+            (
+                &[("-90deg", "t1"), ("0", "t2"), ("-90deg", "t3"), ("0", "t4")],
+                &["t1", "t2", "t2 + t3", "t4"],
+            ),
+            (&[("0", "-t1"), ("0", "t2")], &["-t1", "-t1 + t2"]),
+        ];
+        for (rows, want) in cases {
+            let b = Basis::for_chain(&chain(rows, Convention::Standard));
+            let defs: Vec<String> = b.phis.iter().map(|(_, d)| d.sympy()).collect();
+            assert_eq!(&defs, want);
+            // Round trip: every joint angle, into the φ and back.
+            for (q, _) in &b.inverse {
+                let f = AngleForm::symbol(q.clone());
+                assert_eq!(b.from_basis_form(&b.to_basis_form(&f)), f);
+            }
+        }
+    }
+
+    #[test]
+    fn modified_convention_uses_the_twist_before_the_joint() {
+        let b = Basis::for_chain(&chain(
+            &[("0", "t1"), ("-90deg", "t2"), ("0", "t3")],
+            Convention::Modified,
+        ));
+        let defs: Vec<String> = b.phis.iter().map(|(_, d)| d.sympy()).collect();
+        assert_eq!(defs, ["t1", "t2", "t2 + t3"]);
+    }
+}
