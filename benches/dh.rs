@@ -1,5 +1,5 @@
 //! Speed of the core: derive (multiply the links), compact and verify (exact and numeric) the
-//! bundled robots, a planar 12R arm and a 30-link chain.
+//! bundled robots, planar 12R and 30R arms and a 30-link chain of mixed joints.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use kinematex::algebra::lower::{angle, value};
@@ -48,6 +48,7 @@ fn bench(c: &mut Criterion) {
         ("puma560-craig", bundled("problems/dh/puma560-craig.toml")),
         ("stanford", bundled("problems/dh/stanford.toml")),
         ("planar-12r", planar(12)),
+        ("planar-30r", planar(30)),
         ("chain-30", thirty()),
     ];
     let mut g = c.benchmark_group("derive+compact+verify");

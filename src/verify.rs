@@ -139,12 +139,8 @@ pub fn numeric_chain(chain: &Chain, value: &dyn Fn(&Symbol) -> f64) -> Matrix4<f
     t
 }
 
-/// Both checks of a chain's forward kinematics.
-pub fn verify_forward(chain: &Chain, fwd: &Forward) -> Result<Verification, VerifyError> {
-    let closed = fwd.transform();
-    // Compared in the chain's angle basis, where the product is small (see kinematics::basis).
-    let in_basis = closed.map(|e| fwd.basis.to_basis(e));
-    let (exact_entries, canonical_terms) = exact(&in_basis, &fwd.canonical_basis)?;
+/// Every symbol of a chain (sorted), and those that are angles (in α or θ).
+pub fn chain_symbols(chain: &Chain) -> (Vec<Symbol>, Vec<Symbol>) {
     let mut symbols: Vec<Symbol> = Vec::new();
     let mut angles: Vec<Symbol> = Vec::new();
     for l in &chain.links {
@@ -159,6 +155,16 @@ pub fn verify_forward(chain: &Chain, fwd: &Forward) -> Result<Verification, Veri
     }
     symbols.sort();
     symbols.dedup();
+    (symbols, angles)
+}
+
+/// Both checks of a chain's forward kinematics.
+pub fn verify_forward(chain: &Chain, fwd: &Forward) -> Result<Verification, VerifyError> {
+    let closed = fwd.transform();
+    // Compared in the chain's angle basis, where the product is small (see kinematics::basis).
+    let in_basis = closed.map(|e| fwd.basis.to_basis(e));
+    let (exact_entries, canonical_terms) = exact(&in_basis, &fwd.canonical_basis)?;
+    let (symbols, angles) = chain_symbols(chain);
     let mut rng = Sampler::new(0x6B69_6E65_6D61_7465);
     let mut max_error: f64 = 0.0;
     for sample in 0..SAMPLES {

@@ -359,40 +359,36 @@ fn constant_trig(f: &AngleForm) -> (Poly, Poly) {
         c = Poly::constant(ec);
         s = Poly::constant(es);
         if !num_traits::Zero::is_zero(&r) {
-            let (ra, neg) = if num_traits::Signed::is_negative(&r) {
-                (-r, true)
-            } else {
-                (r, false)
-            };
-            let rc = Poly::atom(Atom::Cos(AngleVar::Deg(ra.clone())));
-            let mut rs = Poly::atom(Atom::Sin(AngleVar::Deg(ra)));
-            if neg {
-                rs = rs.neg();
-            }
-            let nc = c.mul(&rc).expect("small").sub(&s.mul(&rs).expect("small"));
-            let ns = s.mul(&rc).expect("small").add(&c.mul(&rs).expect("small"));
-            c = nc;
-            s = ns;
+            (c, s) = add_constant_atom(c, s, r, AngleVar::Deg);
         }
     }
     if !num_traits::Zero::is_zero(f.rad()) {
-        let r = f.rad().clone();
-        let (ra, neg) = if num_traits::Signed::is_negative(&r) {
-            (-r, true)
-        } else {
-            (r, false)
-        };
-        let rc = Poly::atom(Atom::Cos(AngleVar::Rad(ra.clone())));
-        let mut rs = Poly::atom(Atom::Sin(AngleVar::Rad(ra)));
-        if neg {
-            rs = rs.neg();
-        }
-        let nc = c.mul(&rc).expect("small").sub(&s.mul(&rs).expect("small"));
-        let ns = s.mul(&rc).expect("small").add(&c.mul(&rs).expect("small"));
-        c = nc;
-        s = ns;
+        (c, s) = add_constant_atom(c, s, f.rad().clone(), AngleVar::Rad);
     }
     (c, s)
+}
+
+/// (cos, sin) of (a + r) from (cos a, sin a), with r a constant kept as an atom of |r|.
+fn add_constant_atom(
+    c: Poly,
+    s: Poly,
+    r: BigRational,
+    var: fn(BigRational) -> AngleVar,
+) -> (Poly, Poly) {
+    let (ra, neg) = if num_traits::Signed::is_negative(&r) {
+        (-r, true)
+    } else {
+        (r, false)
+    };
+    let rc = Poly::atom(Atom::Cos(var(ra.clone())));
+    let mut rs = Poly::atom(Atom::Sin(var(ra)));
+    if neg {
+        rs = rs.neg();
+    }
+    // Products with a single atom stay within any budget.
+    let nc = c.mul(&rc).expect("small").sub(&s.mul(&rs).expect("small"));
+    let ns = s.mul(&rc).expect("small").add(&c.mul(&rs).expect("small"));
+    (nc, ns)
 }
 
 /// cos(n·v), sin(n·v) in powers of cos v and sin v.

@@ -184,7 +184,8 @@ mod tests {
     #[test]
     fn runs_follow_the_twists() {
         // (twists and angles, the φ definitions)
-        let cases: &[(&[(&str, &str)], &[&str])] = &[
+        type Case<'a> = (&'a [(&'a str, &'a str)], &'a [&'a str]);
+        let cases: &[Case] = &[
             (
                 &[("0", "t1"), ("0", "t2"), ("0", "t3")],
                 &["t1", "t1 + t2", "t1 + t2 + t3"],

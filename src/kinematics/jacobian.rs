@@ -278,21 +278,8 @@ pub fn check_finite_differences(
     j: &Jacobian,
     samples: usize,
 ) -> Result<f64, FdMismatch> {
-    use crate::verify::{Sampler, lookup, numeric_chain, sample_values};
-    let mut symbols: Vec<Symbol> = Vec::new();
-    let mut angles: Vec<Symbol> = Vec::new();
-    for l in &chain.links {
-        symbols.extend(l.a.symbols());
-        symbols.extend(l.d.symbols());
-        for f in [&l.alpha, &l.theta] {
-            for (s, _) in f.terms() {
-                symbols.push(s.clone());
-                angles.push(s.clone());
-            }
-        }
-    }
-    symbols.sort();
-    symbols.dedup();
+    use crate::verify::{Sampler, chain_symbols, lookup, numeric_chain, sample_values};
+    let (symbols, angles) = chain_symbols(chain);
     let mut rng = Sampler::new(0x6A61_636F_6269_616E);
     let mut worst: f64 = 0.0;
     for sample in 0..samples {
