@@ -17,13 +17,33 @@ fn bundled(rel: &str) -> Chain {
 }
 
 fn link(joint: Joint, a: &str, alpha: &str, d: &str, theta: &str) -> Link {
-    Link::new(joint, value(a).unwrap(), angle(alpha).unwrap(), value(d).unwrap(), angle(theta).unwrap()).unwrap()
+    Link::new(
+        joint,
+        value(a).unwrap(),
+        angle(alpha).unwrap(),
+        value(d).unwrap(),
+        angle(theta).unwrap(),
+    )
+    .unwrap()
 }
 
 /// A planar arm of n revolute joints.
 pub fn planar(n: usize) -> Chain {
-    let links = (1..=n).map(|i| link(Joint::Revolute, &format!("L{i}"), "0", "0", &format!("theta{i}"))).collect();
-    Chain { convention: Convention::Standard, links }
+    let links = (1..=n)
+        .map(|i| {
+            link(
+                Joint::Revolute,
+                &format!("L{i}"),
+                "0",
+                "0",
+                &format!("theta{i}"),
+            )
+        })
+        .collect();
+    Chain {
+        convention: Convention::Standard,
+        links,
+    }
 }
 
 /// A 30-link chain: five modules of a revolute joint on a twisted link, a prismatic stage,
@@ -32,14 +52,35 @@ pub fn thirty() -> Chain {
     let mut links = Vec::new();
     for m in 0..5 {
         let k = |j: usize| 6 * m + j;
-        links.push(link(Joint::Revolute, &format!("a{}", k(1)), "90deg", "0", &format!("q{}", k(1))));
+        links.push(link(
+            Joint::Revolute,
+            &format!("a{}", k(1)),
+            "90deg",
+            "0",
+            &format!("q{}", k(1)),
+        ));
         links.push(link(Joint::Prismatic, "0", "0", &format!("q{}", k(2)), "0"));
-        links.push(link(Joint::Fixed, &format!("a{}", k(3)), "-90deg", &format!("d{}", k(3)), "0"));
-        links.push(link(Joint::Revolute, &format!("a{}", k(4)), "0", "0", &format!("q{}", k(4))));
+        links.push(link(
+            Joint::Fixed,
+            &format!("a{}", k(3)),
+            "-90deg",
+            &format!("d{}", k(3)),
+            "0",
+        ));
+        links.push(link(
+            Joint::Revolute,
+            &format!("a{}", k(4)),
+            "0",
+            "0",
+            &format!("q{}", k(4)),
+        ));
         links.push(link(Joint::Fixed, "0", "0", &format!("d{}", k(5)), "0"));
         links.push(link(Joint::Fixed, &format!("a{}", k(6)), "0", "0", "0"));
     }
-    Chain { convention: Convention::Standard, links }
+    Chain {
+        convention: Convention::Standard,
+        links,
+    }
 }
 
 fn bench(c: &mut Criterion) {

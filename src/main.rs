@@ -157,6 +157,11 @@ fn solve(file: &Path, format: Format, dir: Option<&Path>) -> ExitCode {
                 },
             };
             print!("{out}");
+            // An unreachable target still has a page that explains why, but it is bad input.
+            if let Some(why) = kinematex::unreachable(&s) {
+                eprintln!("error: {why}\n  --> {}", file.display());
+                return ExitCode::from(2);
+            }
             ExitCode::SUCCESS
         }
         Err(e) => report(file, &e),

@@ -75,7 +75,9 @@ pub fn solve(p: &IkPlanar) -> Result<Solution, SolveError> {
         .forward()
         .map_err(|e| SolveError::TooLarge(e.to_string()))?;
     let t = fwd.transform();
-    let canonical = fwd.canonical().map_err(|e| SolveError::TooLarge(e.to_string()))?;
+    let canonical = fwd
+        .canonical()
+        .map_err(|e| SolveError::TooLarge(e.to_string()))?;
     let (px, py) = (canonical.get(0, 3), canonical.get(1, 3));
     // The wrist: the end minus the last link along the end orientation (r11, r21).
     let (wx, wy): (Poly, Poly) = if n == 3 {

@@ -80,7 +80,9 @@ pub fn solve(p: &IkScara) -> Result<Solution, SolveError> {
         .forward()
         .map_err(|e| SolveError::TooLarge(e.to_string()))?;
     let t = fwd.transform();
-    let c = &fwd.canonical().map_err(|e| SolveError::TooLarge(e.to_string()))?;
+    let c = &fwd
+        .canonical()
+        .map_err(|e| SolveError::TooLarge(e.to_string()))?;
     let wrong = || SolveError::Verify(VerifyError::Exact { row: 3, col: 4 });
     let two =
         derive_two_link(c.get(0, 3), c.get(1, 3), &names[0], &names[1]).map_err(|_| wrong())?;

@@ -29,7 +29,11 @@ fn python() -> Option<String> {
 /// SymPy's total count_ops of a problem's closed form.
 fn sympy_ops(py: &str, problem: &str) -> usize {
     let ops = root().join("../shared/tools/ops.py");
-    assert!(ops.exists(), "the shared measuring tool {} is missing", ops.display());
+    assert!(
+        ops.exists(),
+        "the shared measuring tool {} is missing",
+        ops.display()
+    );
     let out = run(&["solve", problem, "--format", "json"]);
     assert!(out.status.success());
     let mut child = Command::new(py)
@@ -42,7 +46,11 @@ fn sympy_ops(py: &str, problem: &str) -> usize {
     let res = child.wait_with_output().unwrap();
     assert!(res.status.success(), "ops.py failed");
     let text = String::from_utf8(res.stdout).unwrap();
-    let total = text.lines().last().and_then(|l| l.strip_prefix("total ")).expect("a total line");
+    let total = text
+        .lines()
+        .last()
+        .and_then(|l| l.strip_prefix("total "))
+        .expect("a total line");
     total.trim().parse().unwrap()
 }
 

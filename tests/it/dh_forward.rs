@@ -37,7 +37,10 @@ fn shorthand(src: &str) -> String {
     while i < chars.len() {
         let c = chars[i];
         let starts_word = i == 0 || !chars[i - 1].is_alphanumeric();
-        if (c == 'c' || c == 's') && starts_word && chars.get(i + 1).is_some_and(|d| d.is_ascii_digit()) {
+        if (c == 'c' || c == 's')
+            && starts_word
+            && chars.get(i + 1).is_some_and(|d| d.is_ascii_digit())
+        {
             let mut j = i + 1;
             let mut joints = Vec::new();
             while let Some(d) = chars.get(j).filter(|d| d.is_ascii_digit()) {
@@ -56,7 +59,10 @@ fn shorthand(src: &str) -> String {
 }
 
 fn canonical(src: &str) -> Poly {
-    value(&shorthand(src)).unwrap_or_else(|e| panic!("{src}: {e:?}")).expand().unwrap()
+    value(&shorthand(src))
+        .unwrap_or_else(|e| panic!("{src}: {e:?}"))
+        .expand()
+        .unwrap()
 }
 
 #[test]
@@ -66,8 +72,18 @@ fn scara_matches_the_notes() {
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let t = &v["transform"];
     let want = [
-        ["cos(theta1 + theta2 - theta4)", "sin(theta1 + theta2 - theta4)", "0", "L11*cos(theta1) + L2*cos(theta1 + theta2)"],
-        ["sin(theta1 + theta2 - theta4)", "-cos(theta1 + theta2 - theta4)", "0", "L11*sin(theta1) + L2*sin(theta1 + theta2)"],
+        [
+            "cos(theta1 + theta2 - theta4)",
+            "sin(theta1 + theta2 - theta4)",
+            "0",
+            "L11*cos(theta1) + L2*cos(theta1 + theta2)",
+        ],
+        [
+            "sin(theta1 + theta2 - theta4)",
+            "-cos(theta1 + theta2 - theta4)",
+            "0",
+            "L11*sin(theta1) + L2*sin(theta1 + theta2)",
+        ],
         ["0", "0", "-1", "L12 + d3 - L4"],
         ["0", "0", "0", "1"],
     ];
@@ -78,7 +94,10 @@ fn scara_matches_the_notes() {
     }
     assert_eq!(v["abbreviations"]["C124"], "cos(theta1 + theta2 - theta4)");
     assert_eq!(v["abbreviations"]["S124"], "sin(theta1 + theta2 - theta4)");
-    assert_eq!(v["variables"], serde_json::json!(["theta1", "theta2", "d3", "theta4"]));
+    assert_eq!(
+        v["variables"],
+        serde_json::json!(["theta1", "theta2", "d3", "theta4"])
+    );
 }
 
 #[test]
@@ -86,7 +105,10 @@ fn scara_page_latex_and_json_snapshots() {
     let s = solve_bundled("problems/dh/scara.toml");
     let md = markdown::markdown(&s, Lang::En);
     assert!(md.contains("C_{124}") && md.contains("S_{124}"), "{md}");
-    assert!(md.contains("- $C_{124} = \\cos(\\theta_{1}+\\theta_{2}-\\theta_{4})$"), "{md}");
+    assert!(
+        md.contains("- $C_{124} = \\cos(\\theta_{1}+\\theta_{2}-\\theta_{4})$"),
+        "{md}"
+    );
     insta::assert_snapshot!("scara_markdown", md);
     insta::assert_snapshot!("scara_latex", latex::latex(&s, Lang::En));
     insta::assert_snapshot!("scara_json", json::json(&s));
@@ -107,16 +129,32 @@ fn planar_chains_pair_every_product() {
                 .unwrap()
             })
             .collect();
-        let chain = Chain { convention: Convention::Standard, links };
+        let chain = Chain {
+            convention: Convention::Standard,
+            links,
+        };
         let f = chain.forward().unwrap();
-        let sum = |k: usize| (1..=k).map(|i| format!("theta{i}")).collect::<Vec<_>>().join(" + ");
+        let sum = |k: usize| {
+            (1..=k)
+                .map(|i| format!("theta{i}"))
+                .collect::<Vec<_>>()
+                .join(" + ")
+        };
         let x: Vec<String> = (1..=n).map(|i| format!("L{i}*cos({})", sum(i))).collect();
         let y: Vec<String> = (1..=n).map(|i| format!("L{i}*sin({})", sum(i))).collect();
         let t = f.transform();
         assert_eq!(sympy(t.get(0, 3)), x.join(" + "), "x of {n}R");
         assert_eq!(sympy(t.get(1, 3)), y.join(" + "), "y of {n}R");
-        assert_eq!(sympy(t.get(0, 0)), format!("cos({})", sum(n)), "r11 of {n}R");
-        assert_eq!(sympy(t.get(0, 1)), format!("-sin({})", sum(n)), "r12 of {n}R");
+        assert_eq!(
+            sympy(t.get(0, 0)),
+            format!("cos({})", sum(n)),
+            "r11 of {n}R"
+        );
+        assert_eq!(
+            sympy(t.get(0, 1)),
+            format!("-sin({})", sum(n)),
+            "r12 of {n}R"
+        );
         kinematex::verify::verify_forward(&chain, &f).unwrap();
     }
 }
@@ -145,12 +183,23 @@ const PUMA_CRAIG: [[&str; 4]; 3] = [
 
 #[test]
 fn puma_craig_equals_eq_3_14() {
-    let f = chain_of("problems/dh/puma560-craig.toml").forward().unwrap();
+    let f = chain_of("problems/dh/puma560-craig.toml")
+        .forward()
+        .unwrap();
     let product = f.canonical().unwrap();
     for (i, row) in PUMA_CRAIG.iter().enumerate() {
         for (j, published) in row.iter().enumerate() {
-            assert_eq!(&canonical(published), product.get(i, j), "r{}{}: {published}", i + 1, j + 1);
-            assert_eq!(&f.transform().get(i, j).expand().unwrap(), product.get(i, j));
+            assert_eq!(
+                &canonical(published),
+                product.get(i, j),
+                "r{}{}: {published}",
+                i + 1,
+                j + 1
+            );
+            assert_eq!(
+                &f.transform().get(i, j).expand().unwrap(),
+                product.get(i, j)
+            );
         }
     }
 }
@@ -162,18 +211,31 @@ fn stanford_equals_spong() {
     let cases = [
         ((0, 2), "c1*(c2*c4*s5 + s2*c5) - s1*s4*s5"),
         ((2, 2), "c2*c5 - s2*c4*s5"),
-        ((0, 3), "c1*s2*d3 - s1*d2 + d6*(c1*c2*c4*s5 + c1*c5*s2 - s1*s4*s5)"),
-        ((1, 3), "s1*s2*d3 + c1*d2 + d6*(c1*s4*s5 + c2*c4*s1*s5 + c5*s1*s2)"),
+        (
+            (0, 3),
+            "c1*s2*d3 - s1*d2 + d6*(c1*c2*c4*s5 + c1*c5*s2 - s1*s4*s5)",
+        ),
+        (
+            (1, 3),
+            "s1*s2*d3 + c1*d2 + d6*(c1*s4*s5 + c2*c4*s1*s5 + c5*s1*s2)",
+        ),
         ((2, 3), "c2*d3 + d6*(c2*c5 - c4*s2*s5)"),
     ];
     for ((i, j), published) in cases {
-        assert_eq!(&canonical(published), product.get(i, j), "({i}, {j}): {published}");
+        assert_eq!(
+            &canonical(published),
+            product.get(i, j),
+            "({i}, {j}): {published}"
+        );
     }
 }
 
 #[test]
 fn corke_puma_has_the_opposite_shoulder_sign() {
-    let v: serde_json::Value = serde_json::from_str(&json::json(&solve_bundled("problems/dh/puma560-corke.toml"))).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&json::json(&solve_bundled(
+        "problems/dh/puma560-corke.toml",
+    )))
+    .unwrap();
     let px = v["transform"][0][3].as_str().unwrap();
     assert!(px.ends_with("+ 3001*sin(q1)/20000"), "{px}");
 }
@@ -186,14 +248,24 @@ fn the_engine_finds_the_identities() {
     assert_eq!(lhs, canonical("L1^2 + L2^2 + 2*L1*L2*c2"));
     assert_eq!(sympy(&compact), "L1**2 + L2**2 + 2*L1*L2*cos(theta2)");
     // c1c2 − s1s2 = c12;  s12c4 − c12s4 = S_{12−4}
-    assert_eq!(sympy(&kinematex::compact(&canonical("c1*c2 - s1*s2"))), "cos(theta1 + theta2)");
-    assert_eq!(sympy(&kinematex::compact(&canonical("s12*c4 - c12*s4"))), "sin(theta1 + theta2 - theta4)");
+    assert_eq!(
+        sympy(&kinematex::compact(&canonical("c1*c2 - s1*s2"))),
+        "cos(theta1 + theta2)"
+    );
+    assert_eq!(
+        sympy(&kinematex::compact(&canonical("s12*c4 - c12*s4"))),
+        "sin(theta1 + theta2 - theta4)"
+    );
     // RᵀR = I and T⁻¹·T = I for every bundled robot.
     for rel in BUNDLED {
         let t = chain_of(rel).forward().unwrap().canonical().unwrap();
         assert!(rotation_is_orthonormal(&t).unwrap(), "{rel}: RᵀR ≠ I");
         let inv = t.htm_inverse().expect("an HTM").unwrap();
-        assert_eq!(inv.mul(&t).unwrap(), Matrix::<Poly>::identity(4), "{rel}: T⁻¹T ≠ I");
+        assert_eq!(
+            inv.mul(&t).unwrap(),
+            Matrix::<Poly>::identity(4),
+            "{rel}: T⁻¹T ≠ I"
+        );
     }
 }
 
@@ -203,10 +275,21 @@ fn every_bundled_robot_verifies_and_prints_the_same_twice() {
         for format in ["markdown", "latex", "json"] {
             let a = run(&["solve", rel, "--format", format]);
             let b = run(&["solve", rel, "--format", format]);
-            assert!(a.status.success(), "{rel}: {}", String::from_utf8_lossy(&a.stderr));
-            assert_eq!(a.stdout, b.stdout, "{rel} --format {format} is not deterministic");
+            assert!(
+                a.status.success(),
+                "{rel}: {}",
+                String::from_utf8_lossy(&a.stderr)
+            );
+            assert_eq!(
+                a.stdout, b.stdout,
+                "{rel} --format {format} is not deterministic"
+            );
         }
     }
     let out = run(&["check", "problems/dh"]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stdout));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stdout)
+    );
 }

@@ -6,7 +6,9 @@ use crate::common::{run, temp_problem};
 const HEAD: &str = "title = \"t\"\nkind = \"dh-forward\"\n[robot]\nconvention = \"standard\"\n";
 
 fn link(a: &str, alpha: &str, d: &str, theta: &str, joint: &str) -> String {
-    format!("[[robot.links]]\njoint = \"{joint}\"\na = \"{a}\"\nalpha = \"{alpha}\"\nd = \"{d}\"\ntheta = \"{theta}\"\n")
+    format!(
+        "[[robot.links]]\njoint = \"{joint}\"\na = \"{a}\"\nalpha = \"{alpha}\"\nd = \"{d}\"\ntheta = \"{theta}\"\n"
+    )
 }
 
 fn one(a: &str, alpha: &str, d: &str, theta: &str) -> String {
@@ -16,7 +18,13 @@ fn one(a: &str, alpha: &str, d: &str, theta: &str) -> String {
 fn planar(n: usize) -> String {
     let mut s = HEAD.to_string();
     for i in 1..=n {
-        s.push_str(&link(&format!("L{i}"), "0", "0", &format!("theta{i}"), "revolute"));
+        s.push_str(&link(
+            &format!("L{i}"),
+            "0",
+            "0",
+            &format!("theta{i}"),
+            "revolute",
+        ));
     }
     s
 }
@@ -26,7 +34,13 @@ fn twisted(n: usize) -> String {
     let mut s = HEAD.to_string();
     for i in 1..=n {
         let alpha = if i % 2 == 1 { "90deg" } else { "45deg" };
-        s.push_str(&link(&format!("a{i}"), alpha, &format!("d{i}"), &format!("theta{i}"), "revolute"));
+        s.push_str(&link(
+            &format!("a{i}"),
+            alpha,
+            &format!("d{i}"),
+            &format!("theta{i}"),
+            "revolute",
+        ));
     }
     s
 }
@@ -71,9 +85,15 @@ fn bad_input_is_refused_with_a_located_message() {
         assert!(out.stdout.is_empty(), "{name}: printed a result");
         assert!(!err.contains("panicked"), "{name}: {err}");
         assert!(err.contains(says), "{name}: expected {says:?} in\n{err}");
-        assert!(err.contains("bad.toml"), "{name}: the file is not named\n{err}");
+        assert!(
+            err.contains("bad.toml"),
+            "{name}: the file is not named\n{err}"
+        );
         if let Some(at) = at {
-            assert!(err.contains(&format!("bad.toml{at}")), "{name}: expected position {at} in\n{err}");
+            assert!(
+                err.contains(&format!("bad.toml{at}")),
+                "{name}: expected position {at} in\n{err}"
+            );
         }
         insta::assert_snapshot!(format!("diag_{name}"), err);
     }

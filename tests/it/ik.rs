@@ -492,3 +492,31 @@ fn all_bundled_kinematics_problems_solve() {
         solve(&p).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
     }
 }
+
+#[test]
+fn solve_exits_2_with_the_numbers_for_an_unreachable_target() {
+    let out = run(&[
+        "solve",
+        "problems/kinematics/ik-2r-unreachable.toml",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("out of reach") && err.contains("r = ") && err.contains("<= r <="),
+        "{err}"
+    );
+    assert!(err.contains("ik-2r-unreachable.toml"), "{err}");
+    // The page that explains why is still written, with no NaN in it.
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("the JSON page");
+    assert_eq!(v["reachable"], false);
+    assert!(!String::from_utf8_lossy(&out.stdout).contains("NaN"));
+    let reachable = run(&[
+        "solve",
+        "problems/kinematics/ik-2r-notes.toml",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(reachable.status.code(), Some(0));
+}

@@ -19,9 +19,26 @@ struct Row {
 }
 
 fn row() -> impl Strategy<Value = Row> {
-    (0u8..3, -12i64..12, proptest::bool::weighted(0.15), -6i64..6, any::<bool>(), any::<bool>(), any::<bool>()).prop_map(
-        |(joint, twist, symbolic_twist, offset, negate, a_zero, d_zero)| Row { joint, twist, symbolic_twist, offset, negate, a_zero, d_zero },
+    (
+        0u8..3,
+        -12i64..12,
+        proptest::bool::weighted(0.15),
+        -6i64..6,
+        any::<bool>(),
+        any::<bool>(),
+        any::<bool>(),
     )
+        .prop_map(
+            |(joint, twist, symbolic_twist, offset, negate, a_zero, d_zero)| Row {
+                joint,
+                twist,
+                symbolic_twist,
+                offset,
+                negate,
+                a_zero,
+                d_zero,
+            },
+        )
 }
 
 fn build(rows: &[Row], modified: bool) -> Chain {
@@ -31,19 +48,55 @@ fn build(rows: &[Row], modified: bool) -> Chain {
         .map(|(i, r)| {
             let i = i + 1;
             let joint = [Joint::Revolute, Joint::Prismatic, Joint::Fixed][r.joint as usize];
-            let alpha = if r.symbolic_twist { format!("alpha{i}") } else { format!("{}deg", r.twist * 15) };
-            let a = if r.a_zero { "0".to_string() } else { format!("a{i}") };
+            let alpha = if r.symbolic_twist {
+                format!("alpha{i}")
+            } else {
+                format!("{}deg", r.twist * 15)
+            };
+            let a = if r.a_zero {
+                "0".to_string()
+            } else {
+                format!("a{i}")
+            };
             let sign = if r.negate { "-" } else { "" };
             let offset = format!("{}deg", r.offset * 15);
             let (d, theta) = match joint {
-                Joint::Revolute => (if r.d_zero { "0".into() } else { format!("d{i}") }, format!("{sign}q{i} + {offset}")),
+                Joint::Revolute => (
+                    if r.d_zero {
+                        "0".into()
+                    } else {
+                        format!("d{i}")
+                    },
+                    format!("{sign}q{i} + {offset}"),
+                ),
                 Joint::Prismatic => (format!("{sign}q{i} + 1/2"), offset),
-                Joint::Fixed => (if r.d_zero { "0".into() } else { format!("d{i}") }, offset),
+                Joint::Fixed => (
+                    if r.d_zero {
+                        "0".into()
+                    } else {
+                        format!("d{i}")
+                    },
+                    offset,
+                ),
             };
-            Link::new(joint, value(&a).unwrap(), angle(&alpha).unwrap(), value(&d).unwrap(), angle(&theta).unwrap()).unwrap()
+            Link::new(
+                joint,
+                value(&a).unwrap(),
+                angle(&alpha).unwrap(),
+                value(&d).unwrap(),
+                angle(&theta).unwrap(),
+            )
+            .unwrap()
         })
         .collect();
-    Chain { convention: if modified { Convention::Modified } else { Convention::Standard }, links }
+    Chain {
+        convention: if modified {
+            Convention::Modified
+        } else {
+            Convention::Standard
+        },
+        links,
+    }
 }
 
 proptest! {
