@@ -3,6 +3,38 @@
 //!
 //! The pipeline: [`problem`] loads a file, [`solution`] derives and verifies it (with the
 //! exact [`algebra`] and the numeric [`verify`]), [`render`] writes Markdown, LaTeX, JSON or HTML.
+//!
+//! ```
+//! // The two-link planar arm: its closed form, verified exactly and numerically.
+//! let file = r#"
+//! title = "Two-link arm"
+//! kind = "dh-forward"
+//! [robot]
+//! [[robot.links]]
+//! joint = "revolute"
+//! a = "L1"
+//! alpha = "0"
+//! d = "0"
+//! theta = "theta1"
+//! [[robot.links]]
+//! joint = "revolute"
+//! a = "L2"
+//! alpha = "0"
+//! d = "0"
+//! theta = "theta2"
+//! "#;
+//! let problem = kinematex::problem::parse("arm.toml", file).unwrap();
+//! let solution = kinematex::solve(&problem).unwrap();
+//! let x = &solution.results["transform"][0][3];
+//! assert_eq!(x, "L1*cos(theta1) + L2*cos(theta1 + theta2)");
+//! let page = kinematex::render::markdown::markdown(&solution, kinematex::Lang::En);
+//! assert!(page.contains("C_{12}"));
+//!
+//! // A unit-less angle is refused, with the place and a hint.
+//! let bad = file.replacen(r#"alpha = "0""#, r#"alpha = "90""#, 1);
+//! let err = kinematex::problem::parse("arm.toml", &bad).unwrap_err();
+//! assert_eq!(err.hint.as_deref(), Some("write `90deg` for degrees or `90rad` for radians"));
+//! ```
 
 // Diagnostics are large but rare; boxing them would only add noise at every `?`.
 #![allow(clippy::result_large_err)]

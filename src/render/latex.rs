@@ -41,11 +41,13 @@ pub fn latex(s: &Solution, lang: Lang) -> String {
     format!("{}\n", out.trim())
 }
 
-/// Prose with inline math: LaTeX specials outside `$…$` escaped, `**bold**` as \textbf.
+/// Prose with inline math: LaTeX specials outside `$…$` escaped, `**bold**` as \textbf and
+/// `*emphasis*` as \emph.
 pub(crate) fn text(s: &str) -> String {
     let mut out = String::new();
     let mut in_math = false;
     let mut bold = false;
+    let mut emph = false;
     let mut chars = s.chars().peekable();
     while let Some(c) = chars.next() {
         if c == '$' {
@@ -57,6 +59,9 @@ pub(crate) fn text(s: &str) -> String {
             chars.next();
             out.push_str(if bold { "}" } else { "\\textbf{" });
             bold = !bold;
+        } else if c == '*' {
+            out.push_str(if emph { "}" } else { "\\emph{" });
+            emph = !emph;
         } else {
             match c {
                 '&' | '%' | '#' | '_' | '{' | '}' => {
@@ -70,8 +75,10 @@ pub(crate) fn text(s: &str) -> String {
             }
         }
     }
-    if bold {
-        out.push('}');
+    for open in [bold, emph] {
+        if open {
+            out.push('}');
+        }
     }
     out
 }
