@@ -26,7 +26,7 @@ pub struct ShapeError {
 pub enum ProductError {
     #[error(transparent)]
     Shape(#[from] ShapeError),
-    #[error("the product is too large to expand: about {} terms (the limit is {})", .0.terms, crate::algebra::poly::MAX_TERMS)]
+    #[error("the product is too large to expand exactly: it reached {} terms (see README, Limits)", .0.terms)]
     TooLarge(TooLarge),
 }
 

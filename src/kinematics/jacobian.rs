@@ -85,6 +85,12 @@ pub fn jacobian(chain: &Chain) -> Result<Jacobian, JacobianError> {
     for link in &chain.links {
         let a = link.matrix(chain.convention).expand()?;
         let next = frames.last().expect("frame 0").mul(&a)?;
+        // The frames are kept in the joint angles (differentiation needs them there): refuse as
+        // soon as they outgrow the chain budget, before memory runs out.
+        let terms: usize = next.entries().map(Poly::len).sum();
+        if terms > crate::kinematics::dh::MAX_CHAIN_TERMS {
+            return Err(TooLarge { terms }.into());
+        }
         frames.push(next);
     }
     let end = column(frames.last().expect("frame n"), 3);

@@ -22,7 +22,7 @@ use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::{angle_field, nearest, toml_error, value_field};
 
 /// The most links a chain may have; larger chains are refused before any expansion.
-pub const MAX_LINKS: usize = 64;
+pub const MAX_LINKS: usize = 500;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]

@@ -293,3 +293,16 @@ fn every_bundled_robot_verifies_and_prints_the_same_twice() {
         String::from_utf8_lossy(&out.stdout)
     );
 }
+
+#[test]
+fn a_three_hundred_link_planar_chain_is_derived_and_proved() {
+    let mut text = String::from("title = \"planar 300R\"\nkind = \"dh-forward\"\n[robot]\n");
+    for i in 1..=300 {
+        text.push_str(&format!("[[robot.links]]\njoint = \"revolute\"\na = \"L{i}\"\nalpha = \"0\"\nd = \"0\"\ntheta = \"theta{i}\"\n"));
+    }
+    let (_dir, path) = crate::common::temp_problem("planar300.toml", text.as_bytes());
+    let out = run(&["check", path.to_str().unwrap()]);
+    let said = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{said}");
+    assert!(said.contains("1 verified"), "{said}");
+}

@@ -71,7 +71,7 @@ fn cases() -> Vec<(&'static str, Vec<u8>, &'static str, Option<&'static str>)> {
         ("not_utf8", b"title = \"t\xff\"\n".to_vec(), "not valid UTF-8", Some(":1:11")),
         ("repeated_variable", format!("{HEAD}{}{}", link("1", "0", "0", "q1", "revolute"), link("1", "0", "0", "q1", "revolute")).into_bytes(), "already the variable of link 1", Some(":16:")),
         ("chain_too_large", twisted(14).into_bytes(), "too large to expand", None),
-        ("three_hundred_links", planar(300).into_bytes(), "at most 64", None),
+        ("too_many_links", planar(501).into_bytes(), "at most 500", None),
     ]
 }
 
