@@ -10,7 +10,7 @@ use crate::print::latex::{Legend, Notation, latex};
 use crate::print::sympy::sympy;
 use crate::problem::DhForward;
 use crate::solution::words::{Msg, Words};
-use crate::solution::{Block, Cell, Solution, SolveError, Step, bmatrix};
+use crate::solution::{Block, Cell, Solution, SolveError, Step, bmatrix, legend_step};
 use crate::verify::verify_forward;
 
 /// Entries longer than this (in LaTeX) are listed one by one under the matrix.
@@ -192,15 +192,7 @@ pub fn solve(p: &DhForward) -> Result<Solution, SolveError> {
 
     // 5. The legend.
     let entries = legend.entries();
-    if !entries.is_empty() {
-        steps.push(Step {
-            heading: Words::new(Msg::Legend),
-            blocks: vec![
-                Block::Text(Words::new(Msg::LegendIntro)),
-                Block::Legend(entries.clone()),
-            ],
-        });
-    }
+    steps.extend(legend_step(&entries));
 
     // 6. The verification.
     steps.push(Step {

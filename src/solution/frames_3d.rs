@@ -21,7 +21,7 @@ use crate::solution::present::{
     symbols_of, tex, verification_step,
 };
 use crate::solution::words::{Msg, Words};
-use crate::solution::{Block, Solution, SolveError, Step};
+use crate::solution::{Block, Solution, SolveError, Step, legend_step};
 
 fn too_large(e: impl Into<ProductError>) -> SolveError {
     SolveError::TooLarge(e.into().to_string())
@@ -274,15 +274,7 @@ pub fn solve(p: &Frames3d) -> Result<Solution, SolveError> {
     }
 
     let entries = lg.entries();
-    if !entries.is_empty() {
-        steps.push(Step {
-            heading: Words::new(Msg::Legend),
-            blocks: vec![
-                Block::Text(Words::new(Msg::LegendIntro)),
-                Block::Legend(entries),
-            ],
-        });
-    }
+    steps.extend(legend_step(&entries));
 
     // 6. The verification, against nalgebra's own composition and general inverse.
     let axes = p.axes;

@@ -14,7 +14,7 @@ use crate::print::latex::{Legend, Notation, latex};
 use crate::print::sympy::sympy;
 use crate::problem::jacobian::JacobianProblem;
 use crate::solution::words::{Msg, Words};
-use crate::solution::{Block, Cell, Solution, SolveError, Step, bmatrix};
+use crate::solution::{Block, Cell, Solution, SolveError, Step, bmatrix, legend_step};
 use crate::verify::{SAMPLES, Verification, VerifyError};
 
 const ROWS: [&str; 6] = ["v_x", "v_y", "v_z", "\\omega_x", "\\omega_y", "\\omega_z"];
@@ -238,15 +238,7 @@ pub fn solve(p: &JacobianProblem) -> Result<Solution, SolveError> {
 
     // 5. The legend and the verification.
     let entries_legend = legend.entries();
-    if !entries_legend.is_empty() {
-        steps.push(Step {
-            heading: Words::new(Msg::Legend),
-            blocks: vec![
-                Block::Text(Words::new(Msg::LegendIntro)),
-                Block::Legend(entries_legend.clone()),
-            ],
-        });
-    }
+    steps.extend(legend_step(&entries_legend));
     steps.push(Step {
         heading: Words::new(Msg::Verification),
         blocks: vec![

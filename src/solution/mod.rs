@@ -82,6 +82,17 @@ pub enum SolveError {
     Verify(#[from] crate::verify::VerifyError),
 }
 
+/// The step that lists the abbreviations of a page, if it uses any.
+pub fn legend_step(entries: &[LegendEntry]) -> Option<Step> {
+    (!entries.is_empty()).then(|| Step {
+        heading: Words::new(Msg::Legend),
+        blocks: vec![
+            Block::Text(Words::new(Msg::LegendIntro)),
+            Block::Legend(entries.to_vec()),
+        ],
+    })
+}
+
 /// A LaTeX bmatrix of rows of LaTeX entries.
 pub fn bmatrix(rows: &[Vec<String>]) -> String {
     let body: Vec<String> = rows.iter().map(|r| r.join(" & ")).collect();

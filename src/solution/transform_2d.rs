@@ -18,7 +18,7 @@ use crate::solution::present::{
 };
 use crate::solution::transform_2d_ops::{heading, main_name, op_exprs, op_kind, rule};
 use crate::solution::words::{Msg, Words};
-use crate::solution::{Block, Cell, Solution, SolveError, Step};
+use crate::solution::{Block, Cell, Solution, SolveError, Step, legend_step};
 
 fn too_large(e: impl Into<ProductError>) -> SolveError {
     SolveError::TooLarge(e.into().to_string())
@@ -356,15 +356,7 @@ pub fn solve(p: &Transform2d) -> Result<Solution, SolveError> {
     }
 
     let entries = lg.entries();
-    if !entries.is_empty() {
-        steps.push(Step {
-            heading: Words::new(Msg::Legend),
-            blocks: vec![
-                Block::Text(Words::new(Msg::LegendIntro)),
-                Block::Legend(entries),
-            ],
-        });
-    }
+    steps.extend(legend_step(&entries));
 
     // 6. The verification: the nalgebra model of each operation, composed and applied.
     let pts = p.shape.points.clone();
