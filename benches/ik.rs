@@ -15,9 +15,9 @@ fn problem(rel: &str) -> Problem {
 
 fn derivations(c: &mut Criterion) {
     for (name, file) in [
-        ("ik 2R (notes)", "problems/kinematics/ik-2r-notes.toml"),
-        ("ik 3R (notes)", "problems/kinematics/ik-3r-notes.toml"),
-        ("ik SCARA", "problems/kinematics/scara-ik.toml"),
+        ("ik 2R (notes)", "problems/kinematics/02-ik-2r-notes.toml"),
+        ("ik 3R (notes)", "problems/kinematics/06-ik-3r-notes.toml"),
+        ("ik SCARA", "problems/beyond/01-scara-ik.toml"),
     ] {
         let p = problem(file);
         c.bench_function(name, |b| b.iter(|| solve(black_box(&p)).expect("solves")));
@@ -28,7 +28,7 @@ fn derivations(c: &mut Criterion) {
     c.bench_function("jacobian PUMA 560 (Craig)", |b| {
         b.iter(|| jacobian(black_box(&puma.chain)).expect("derives"))
     });
-    let page = problem("problems/kinematics/jacobian-puma560-craig.toml");
+    let page = problem("problems/beyond/05-jacobian-puma560-craig.toml");
     let mut slow = c.benchmark_group("pages");
     slow.sample_size(10);
     slow.bench_function("jacobian page PUMA 560 (Craig)", |b| {

@@ -144,7 +144,7 @@ fn solved_problems_match_forward_kinematics() {
 
 #[test]
 fn the_notes_two_link_arm() {
-    let s = solve_bundled("problems/kinematics/ik-2r-notes.toml");
+    let s = solve_bundled("problems/kinematics/02-ik-2r-notes.toml");
     let v = results(&s);
     assert_eq!(v["reachable"], true);
     let identity = v["identity"].as_str().unwrap();
@@ -173,7 +173,7 @@ fn the_notes_two_link_arm() {
         assert!(md.contains(want), "page lacks {want}");
     }
     // Deterministic: the same page, figure included, every time.
-    let again = solve_bundled("problems/kinematics/ik-2r-notes.toml");
+    let again = solve_bundled("problems/kinematics/02-ik-2r-notes.toml");
     assert_eq!(md, markdown::markdown(&again, Lang::En));
     assert!(s.steps.iter().flat_map(|st| &st.blocks).any(|b| matches!(b,
         kinematex::solution::Block::Figure { name, svg, .. } if name == "arm" && svg.contains("<polyline"))));
@@ -183,14 +183,14 @@ fn the_notes_two_link_arm() {
 fn reach_cases() {
     // file => (reachable, number of solutions, first branch)
     let cases = [
-        ("ik-2r-notes.toml", true, 2, "elbow-up"),
-        ("ik-2r-boundary.toml", true, 1, "stretched"),
-        ("ik-2r-unreachable.toml", false, 0, ""),
-        ("ik-3r-notes.toml", true, 2, "elbow-up"),
-        ("scara-ik.toml", true, 2, "elbow-up"),
+        ("kinematics/02-ik-2r-notes.toml", true, 2, "elbow-up"),
+        ("kinematics/03-ik-2r-boundary.toml", true, 1, "stretched"),
+        ("kinematics/04-ik-2r-unreachable.toml", false, 0, ""),
+        ("kinematics/06-ik-3r-notes.toml", true, 2, "elbow-up"),
+        ("beyond/01-scara-ik.toml", true, 2, "elbow-up"),
     ];
     for (file, reachable, count, first) in cases {
-        let s = solve_bundled(&format!("problems/kinematics/{file}"));
+        let s = solve_bundled(&format!("problems/{file}"));
         let v = results(&s);
         let sols = v["solutions"].as_array().unwrap();
         assert_eq!(
@@ -210,7 +210,7 @@ fn reach_cases() {
             }
         }
     }
-    let s = solve_bundled("problems/kinematics/ik-2r-unreachable.toml");
+    let s = solve_bundled("problems/kinematics/04-ik-2r-unreachable.toml");
     let why = kinematex::unreachable(&s).unwrap();
     assert!(
         why.contains("r = 1.920937") && why.contains("0.200000 <= r <= 1.800000"),
@@ -222,7 +222,7 @@ fn reach_cases() {
 
 #[test]
 fn scara_solutions_reproduce_the_pose() {
-    let s = solve_bundled("problems/kinematics/scara-ik.toml");
+    let s = solve_bundled("problems/beyond/01-scara-ik.toml");
     let v = results(&s);
     let chain = chain_of("problems/dh/scara.toml");
     let lengths = [("L11", 0.35), ("L12", 0.4), ("L2", 0.3), ("L4", 0.1)];
@@ -252,11 +252,11 @@ fn scara_solutions_reproduce_the_pose() {
 
 #[test]
 fn two_link_jacobian_determinant() {
-    let s = solve_bundled("problems/kinematics/jacobian-planar-2r.toml");
+    let s = solve_bundled("problems/beyond/02-jacobian-planar-2r.toml");
     let v = results(&s);
     assert_eq!(v["determinant"], "L1*L2*sin(theta2)");
     assert_eq!(v["determinant_rows"], serde_json::json!([0, 1]));
-    let j = jacobian(&chain_of("problems/dh/planar-2r.toml")).unwrap();
+    let j = jacobian(&chain_of("problems/kinematics/01-direct-2r.toml")).unwrap();
     let b = square_block(&j, &square_rows(&j).unwrap()).unwrap();
     assert_eq!(b.det, value("L1*L2*sin(theta2)").unwrap().expand().unwrap());
     let md = markdown::markdown(&s, Lang::En);
@@ -309,7 +309,7 @@ fn puma_craig_jacobian_matches_finite_differences() {
         }
     }
     // The page derives it end to end, with both derivations of the linear part agreeing.
-    let s = solve_bundled("problems/kinematics/jacobian-puma560-craig.toml");
+    let s = solve_bundled("problems/beyond/05-jacobian-puma560-craig.toml");
     assert_eq!(s.verification.exact_entries, 36 + 18);
 }
 
@@ -477,16 +477,19 @@ fn bad_input_is_located() {
 
 #[test]
 fn all_bundled_kinematics_problems_solve() {
-    let dir = root().join("problems/kinematics");
-    let mut files: Vec<_> = std::fs::read_dir(&dir)
-        .unwrap()
-        .flatten()
-        .map(|e| e.path())
+    let mut files: Vec<_> = ["problems/kinematics", "problems/beyond"]
+        .iter()
+        .flat_map(|d| {
+            std::fs::read_dir(root().join(d))
+                .unwrap()
+                .flatten()
+                .map(|e| e.path())
+        })
         .collect();
     files.sort();
     for f in files.iter().filter(|f| {
         let name = f.file_name().unwrap().to_string_lossy().into_owned();
-        name.starts_with("ik-") || name.starts_with("jacobian-") || name == "scara-ik.toml"
+        name.contains("ik-") || name.contains("jacobian-")
     }) {
         let p = kinematex::load(f).unwrap_or_else(|d| panic!("{d}"));
         solve(&p).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
@@ -497,7 +500,7 @@ fn all_bundled_kinematics_problems_solve() {
 fn solve_exits_2_with_the_numbers_for_an_unreachable_target() {
     let out = run(&[
         "solve",
-        "problems/kinematics/ik-2r-unreachable.toml",
+        "problems/kinematics/04-ik-2r-unreachable.toml",
         "--format",
         "json",
     ]);
@@ -514,7 +517,7 @@ fn solve_exits_2_with_the_numbers_for_an_unreachable_target() {
     assert!(!String::from_utf8_lossy(&out.stdout).contains("NaN"));
     let reachable = run(&[
         "solve",
-        "problems/kinematics/ik-2r-notes.toml",
+        "problems/kinematics/02-ik-2r-notes.toml",
         "--format",
         "json",
     ]);

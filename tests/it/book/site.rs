@@ -200,8 +200,12 @@ fn templates_override_file_by_file() {
         "page.md",
         "# {{ title }}\n\n{{ statement }}\n\n{{ steps }}\n",
     )]);
-    for stem in ["scara", "planar-2r", "stanford"] {
-        let file = format!("problems/dh/{stem}.toml");
+    for file in [
+        "problems/dh/scara.toml",
+        "problems/kinematics/01-direct-2r.toml",
+        "problems/dh/stanford.toml",
+    ] {
+        let stem = file;
         let builtin = run(&["solve", &file]);
         let custom = run(&["solve", &file, "--templates", same.path().to_str().unwrap()]);
         assert!(
