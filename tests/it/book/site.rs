@@ -206,8 +206,8 @@ fn templates_override_file_by_file() {
         "problems/dh/stanford.toml",
     ] {
         let stem = file;
-        let builtin = run(&["solve", &file]);
-        let custom = run(&["solve", &file, "--templates", same.path().to_str().unwrap()]);
+        let builtin = run(&["solve", file]);
+        let custom = run(&["solve", file, "--templates", same.path().to_str().unwrap()]);
         assert!(
             custom.status.success(),
             "{}",
