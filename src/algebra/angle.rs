@@ -152,19 +152,25 @@ impl AngleForm {
 
     /// The value in radians for given symbol values.
     pub fn eval(&self, value: &dyn Fn(&Symbol) -> f64) -> f64 {
-        let mut v = self.deg.to_f64().unwrap_or(f64::NAN).to_radians()
-            + self.rad.to_f64().unwrap_or(f64::NAN);
+        // Degrees are reduced exactly into [0°, 360°) first, so huge constants stay accurate.
+        let turn = BigRational::from_integer(BigInt::from(360));
+        let deg = &self.deg - (&self.deg / &turn).floor() * &turn;
+        let mut v =
+            deg.to_f64().unwrap_or(f64::NAN).to_radians() + self.rad.to_f64().unwrap_or(f64::NAN);
         for (s, n) in &self.terms {
             v += *n as f64 * value(s);
         }
         v
     }
 
-    /// The constant part in degrees as an integer multiple of 15°, if it is one.
+    /// The constant part in degrees as an integer multiple k of 15°, if it is one.
+    /// Only k mod 24 is returned (24·15° = 360°), so any size of constant fits.
     pub fn deg_in_fifteens(&self) -> Option<i64> {
         let k = &self.deg / BigRational::from_integer(BigInt::from(15));
         if k.is_integer() {
-            k.to_integer().to_i64()
+            (k.to_integer() % BigInt::from(24))
+                .to_i64()
+                .map(|r| r.rem_euclid(24))
         } else {
             None
         }

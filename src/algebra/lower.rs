@@ -17,6 +17,10 @@ use crate::algebra::number::{MAX_RADICAND, Number};
 use crate::algebra::parse::{Ast, ExprError, Node, Unit, parse};
 use crate::algebra::symbol::Symbol;
 
+/// The largest constant in radians accepted in an angle (degrees and multiples of π have no
+/// limit: they are reduced exactly).
+pub const MAX_RADIANS: i64 = 1_000_000;
+
 /// The largest exponent accepted in `x^n`.
 pub const MAX_POWER: i64 = 32;
 
@@ -209,6 +213,15 @@ pub fn lower_angle(ast: &Ast) -> Result<AngleForm, ExprError> {
         .with_hint(format!(
             "write `{shown}deg` for degrees or `{shown}rad` for radians"
         )));
+    }
+    if lin.rad.abs() > BigRational::from_integer(BigInt::from(MAX_RADIANS)) {
+        return Err(ExprError::new(
+            ast.span.clone(),
+            format!("a constant of more than {MAX_RADIANS} radians cannot be evaluated accurately"),
+        )
+        .with_hint(
+            "write large angles in degrees or as multiples of pi, which are reduced exactly",
+        ));
     }
     let mut form = AngleForm::degrees(lin.deg)
         .add_scaled(&AngleForm::radians(lin.rad), 1)

@@ -157,6 +157,17 @@ impl Matrix<Poly> {
         })
     }
 
+    /// The matrix, or an error when its entries together hold more than `limit` terms: the
+    /// guard of every running product (symbolic rotations about changing axes grow
+    /// exponentially), so that it is refused before memory runs out.
+    pub fn within(self, limit: usize) -> Result<Matrix<Poly>, ProductError> {
+        let terms: usize = self.entries().map(Poly::len).sum();
+        if terms > limit {
+            return Err(ProductError::TooLarge(TooLarge { terms }));
+        }
+        Ok(self)
+    }
+
     /// Every entry compacted to the textbook form.
     pub fn compact(&self) -> Matrix<Expr> {
         self.map(compact)

@@ -108,7 +108,7 @@ impl Number {
         self.terms
             .iter()
             .map(|(k, q)| q.to_f64().unwrap_or(f64::NAN) * (*k as f64).sqrt())
-            .sum()
+            .fold(0.0, |a, b| a + b) // not `sum`, which starts at −0.0
     }
 
     /// Exact sign: the sign of Σ q_k √k, decided by comparing squares where floats are too close.

@@ -254,7 +254,22 @@ impl Poly {
         Ok(Poly::from_acc(acc))
     }
 
+    /// self^n, refused before any work when the multinomial bound C(t + n − 1, n) on the
+    /// number of terms exceeds [`MAX_TERMS`] (t: the number of terms of self).
     pub fn pow(&self, n: u32) -> Result<Poly, TooLarge> {
+        let t = self.terms.len() as u128;
+        if t > 1 && n > 1 {
+            // C(t + n − 1, n), built up factor by factor and stopped once past the limit.
+            let mut bound: u128 = 1;
+            for i in 1..=n as u128 {
+                bound = bound.saturating_mul(t + i - 1) / i;
+                if bound > MAX_TERMS as u128 {
+                    return Err(TooLarge {
+                        terms: MAX_TERMS + 1,
+                    });
+                }
+            }
+        }
         let mut out = Poly::int(1);
         for _ in 0..n {
             out = out.mul(self)?;
@@ -354,7 +369,9 @@ fn constant_trig(f: &AngleForm) -> (Poly, Poly) {
         // deg = 15k ± r with r in (0°, 7.5°]: exact part times an atom of r.
         let k = (f.deg() / &fifteen).round();
         let r = f.deg() - &k * &fifteen;
-        let ki = num_traits::ToPrimitive::to_i64(&k.to_integer()).unwrap_or(0);
+        // Only k mod 24 matters (24·15° = 360°); reduce exactly before leaving the big integers.
+        let ki = num_traits::ToPrimitive::to_i64(&(k.to_integer() % BigInt::from(24)))
+            .expect("below 24");
         let (ec, es) = exact_fifteens(ki);
         c = Poly::constant(ec);
         s = Poly::constant(es);

@@ -253,11 +253,7 @@ impl Chain {
         let mut partials = Vec::with_capacity(canon.len());
         let mut t = Matrix::<Poly>::identity(4);
         for a in canon {
-            t = t.mul(&a)?;
-            let terms: usize = t.entries().map(Poly::len).sum();
-            if terms > MAX_CHAIN_TERMS {
-                return Err(ProductError::TooLarge(TooLarge { terms }));
-            }
+            t = t.mul(&a)?.within(MAX_CHAIN_TERMS)?;
             partials.push(t.clone());
         }
         let transform = t.map(|p| compact_mapped(p, &|f| basis.from_basis_form(f)));

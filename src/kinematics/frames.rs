@@ -45,8 +45,8 @@ pub fn compose(axes: Axes, motions: &[Motion]) -> Result<Vec<Matrix<Poly>>, Prod
     for m in motions {
         let h = m.matrix().expand()?;
         t = match axes {
-            Axes::Fixed => h.mul(&t)?,
-            Axes::Moving => t.mul(&h)?,
+            Axes::Fixed => h.mul(&t)?.within(crate::kinematics::dh::MAX_CHAIN_TERMS)?,
+            Axes::Moving => t.mul(&h)?.within(crate::kinematics::dh::MAX_CHAIN_TERMS)?,
         };
         out.push(t.clone());
     }

@@ -84,13 +84,13 @@ pub fn jacobian(chain: &Chain) -> Result<Jacobian, JacobianError> {
     let mut frames = vec![Matrix::<Poly>::identity(4)];
     for link in &chain.links {
         let a = link.matrix(chain.convention).expand()?;
-        let next = frames.last().expect("frame 0").mul(&a)?;
         // The frames are kept in the joint angles (differentiation needs them there): refuse as
         // soon as they outgrow the chain budget, before memory runs out.
-        let terms: usize = next.entries().map(Poly::len).sum();
-        if terms > crate::kinematics::dh::MAX_CHAIN_TERMS {
-            return Err(TooLarge { terms }.into());
-        }
+        let next = frames
+            .last()
+            .expect("frame 0")
+            .mul(&a)?
+            .within(crate::kinematics::dh::MAX_CHAIN_TERMS)?;
         frames.push(next);
     }
     let end = column(frames.last().expect("frame n"), 3);

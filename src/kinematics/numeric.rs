@@ -129,16 +129,18 @@ pub fn dmatrix(m: &crate::algebra::matrix::Matrix<Expr>, value: Values) -> DMatr
     DMatrix::from_fn(m.rows(), m.cols(), |i, j| m.get(i, j).eval(value))
 }
 
-/// The largest relative difference between an exact matrix (evaluated) and a numeric one,
-/// relative to the larger of 1 and the numeric matrix's largest entry; NaN counts as failure.
+/// The largest relative difference between an exact matrix (evaluated) and a numeric one:
+/// entry by entry, relative to the entry, with a floor of a thousandth of the matrix's largest
+/// entry for entries that should vanish ([`crate::verify::relative_error`]); NaN counts as
+/// failure.
 pub fn difference(exact: &DMatrix<f64>, numeric: &DMatrix<f64>) -> (f64, usize, usize) {
-    let scale = 1.0f64.max(numeric.abs().max());
+    let scale = numeric.abs().max();
     let mut worst = (0.0, 0, 0);
     for i in 0..numeric.nrows() {
         for j in 0..numeric.ncols() {
-            let d = (exact[(i, j)] - numeric[(i, j)]).abs() / scale;
-            if d.is_nan() || d > worst.0 {
-                worst = (if d.is_nan() { f64::INFINITY } else { d }, i, j);
+            let d = crate::verify::relative_error(exact[(i, j)], numeric[(i, j)], scale);
+            if d > worst.0 {
+                worst = (d, i, j);
             }
         }
     }

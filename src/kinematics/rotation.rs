@@ -127,7 +127,9 @@ impl Sequence {
         let factors = self.factors();
         let mut m = Matrix::<Poly>::identity(3);
         for i in self.product_order() {
-            m = m.mul(&factors[i].expand()?)?;
+            m = m
+                .mul(&factors[i].expand()?)?
+                .within(crate::kinematics::dh::MAX_CHAIN_TERMS)?;
         }
         Ok(m)
     }

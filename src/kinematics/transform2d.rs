@@ -418,7 +418,10 @@ pub fn reciprocal(e: &Expr) -> Option<Expr> {
 pub fn composite(ops: &[Op]) -> Result<Matrix<Poly>, ProductError> {
     let mut m = Matrix::<Poly>::identity(3);
     for op in ops {
-        m = op.canonical()?.mul(&m)?;
+        m = op
+            .canonical()?
+            .mul(&m)?
+            .within(crate::kinematics::dh::MAX_CHAIN_TERMS)?;
     }
     Ok(m)
 }

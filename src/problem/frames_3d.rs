@@ -220,6 +220,23 @@ fn load_item(
                 .expected("1 or 2: the frame the coordinates are given in"));
         }
     };
+    // The notes' answers are checked for points; a vector's are not, so they are refused
+    // rather than silently ignored.
+    if vector_kind {
+        let spans = [
+            p.notes.as_ref().map(|n| (n.span(), "notes")),
+            p.notes_w.as_ref().map(|w| (w.span(), "notes-w")),
+        ];
+        if let Some((span, key)) = spans.into_iter().flatten().next() {
+            return Err(src
+                .error(
+                    span,
+                    format!("`{key}` is checked for points only, not for vectors"),
+                )
+                .field(format!("{path}.{key}"))
+                .hint("give the notes' answer for the same coordinates as a [[points]] entry"));
+        }
+    }
     let name = match &p.name {
         Some(n) => label(src, n, &format!("{path}.name"))?,
         None if vector_kind => format!("v{}", i + 1),

@@ -12,20 +12,24 @@ pub fn json(s: &Solution) -> String {
     for (k, v) in &s.results {
         doc.insert(k.clone(), v.clone());
     }
+    // A solution exists only when every check that ran passed (a failure is an error, never a
+    // page); a check with nothing to compare (no sample, no entry) did not run: null.
+    let v = &s.verification;
+    let ran = |n: usize| if n > 0 { json!(true) } else { Value::Null };
     doc.insert(
         "verification".into(),
         json!({
             "exact": {
                 "method": "canonical forms identical (polynomials in sines and cosines of single angle variables, s^2 = 1 - c^2)",
-                "entries": s.verification.exact_entries,
-                "canonical_terms": s.verification.canonical_terms,
-                "passed": true,
+                "entries": v.exact_entries,
+                "canonical_terms": v.canonical_terms,
+                "passed": ran(v.exact_entries),
             },
             "numeric": {
-                "method": "independent floating-point computation with nalgebra at sampled values",
-                "samples": s.verification.numeric_samples,
-                "tolerance": s.verification.tolerance,
-                "passed": true,
+                "method": "the same quantities computed independently in floating point with nalgebra",
+                "samples": v.numeric_samples,
+                "tolerance": v.tolerance,
+                "passed": ran(v.numeric_samples),
             }
         }),
     );

@@ -11,7 +11,7 @@ use crate::print::sympy::sympy;
 use crate::problem::DhForward;
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, Solution, SolveError, Step, bmatrix, legend_step};
-use crate::verify::verify_forward;
+use crate::verify::{verify_forward, verify_shown};
 
 /// Entries longer than this (in LaTeX) are listed one by one under the matrix.
 const WIDE_ENTRY: usize = 48;
@@ -29,7 +29,7 @@ pub fn solve(p: &DhForward) -> Result<Solution, SolveError> {
         )),
         ProductError::Shape(s) => SolveError::TooLarge(s.to_string()),
     })?;
-    let verification = verify_forward(chain, &fwd)?;
+    let mut verification = verify_forward(chain, &fwd)?;
     let n = chain.links.len();
     let t = fwd.transform();
 
@@ -38,6 +38,14 @@ pub fn solve(p: &DhForward) -> Result<Solution, SolveError> {
     } else {
         Vec::new()
     };
+    // Every matrix the page shows is checked, not only ⁰T_n.
+    let numbered: Vec<(usize, Matrix<Expr>)> = shown
+        .iter()
+        .cloned()
+        .enumerate()
+        .map(|(k, m)| (k + 2, m))
+        .collect();
+    verify_shown(chain, &fwd, &numbered, &mut verification)?;
     let mut all: Vec<&Expr> = t.entries().collect();
     for m in fwd.links.iter().chain(&shown) {
         all.extend(m.entries());
@@ -49,14 +57,15 @@ pub fn solve(p: &DhForward) -> Result<Solution, SolveError> {
     let mut steps = Vec::new();
 
     // 1. The table.
-    let robot = p
-        .robot
-        .clone()
-        .unwrap_or_else(|| "of this problem".to_string());
-    let convention = match chain.convention {
-        Convention::Standard => "standard",
-        Convention::Modified => "modified (Craig)",
+    let intro = Words::new(Msg::DhTableIntro);
+    let intro = match &p.robot {
+        Some(name) => intro.with("robot", name.clone()),
+        None => intro.with_words("robot", Words::new(Msg::RobotUnnamed)),
     };
+    let convention = Words::new(match chain.convention {
+        Convention::Standard => Msg::ConventionStandard,
+        Convention::Modified => Msg::ConventionModified,
+    });
     let rows: Vec<Vec<Cell>> = chain
         .links
         .iter()
@@ -96,10 +105,9 @@ pub fn solve(p: &DhForward) -> Result<Solution, SolveError> {
         heading: Words::new(Msg::DhTable),
         blocks: vec![
             Block::Text(
-                Words::new(Msg::DhTableIntro)
-                    .with("robot", robot)
+                intro
                     .with("n", n.to_string())
-                    .with("convention", convention),
+                    .with_words("convention", convention),
             ),
             Block::Table {
                 head: vec![

@@ -20,6 +20,10 @@ pub(crate) fn agrees(notes: &Expr, exact: &Expr) -> bool {
             .map_or(12, |s| s.split('.').nth(1).map_or(0, str::len)),
         _ => 12,
     };
+    if digits == 0 {
+        // A whole number is an exact claim: 4 against 4.4 is a slip, not a rounding.
+        return notes.expand().ok() == exact.expand().ok();
+    }
     let tol = 0.5 * 10f64.powi(-(digits as i32)) + 1e-12;
     (notes.eval(&|_| f64::NAN) - exact.eval(&|_| f64::NAN)).abs() <= tol
 }

@@ -139,7 +139,9 @@ pub fn solve(p: &IkPlanar) -> Result<Solution, SolveError> {
             None => sym_float(s),
         };
         let m = numeric_chain(&chain, &value);
-        let scale = 1.0f64.max(x_f.abs()).max(y_f.abs());
+        // Relative to the arm's reach (no floor of 1: an arm of 1e-40 is held to its own size).
+        let reach: f64 = chain.links.iter().map(|l| l.a.eval(&value).abs()).sum();
+        let scale = reach.max(x_f.abs()).max(y_f.abs()).max(f64::MIN_POSITIVE);
         let mut err = ((m[(0, 3)] - x_f).abs().max((m[(1, 3)] - y_f).abs())) / scale;
         if let Some(pf) = phi_f {
             err = err.max(wrap(m[(1, 0)].atan2(m[(0, 0)]) - pf).abs());

@@ -151,7 +151,17 @@ pub fn solve(p: &IkScara) -> Result<Solution, SolveError> {
                 .map_or_else(|| sym_float(s), |i| q[i])
         };
         let m = numeric_chain(&chain, &value);
-        let scale = 1.0f64.max(x.abs()).max(y.abs()).max(z.abs());
+        // Relative to the arm's size (no floor of 1: a tiny arm is held to its own size).
+        let size: f64 = chain
+            .links
+            .iter()
+            .map(|l| l.a.eval(&value).abs() + l.d.eval(&value).abs())
+            .sum();
+        let scale = size
+            .max(x.abs())
+            .max(y.abs())
+            .max(z.abs())
+            .max(f64::MIN_POSITIVE);
         let err = [
             (m[(0, 3)] - x) / scale,
             (m[(1, 3)] - y) / scale,

@@ -46,6 +46,19 @@ pub fn solve(p: &JacobianProblem) -> Result<Solution, SolveError> {
         .map_err(|e| SolveError::TooLarge(e.to_string()))?;
     let t = fwd.transform();
     let block = square_rows(&j).map(|rows| square_block(&j, &rows).map(|b| (rows, b)));
+    // The determinant the page prints (and reads singularities from) is checked too: its
+    // compact form must expand back to the exact determinant of the verified Jacobian.
+    if let Some(Ok((_, b))) = &block {
+        let back = b.det_compact.expand().map_err(|e| {
+            SolveError::TooLarge(format!(
+                "the determinant is too large to expand ({} terms)",
+                e.terms
+            ))
+        })?;
+        if back != b.det {
+            return Err(SolveError::Verify(VerifyError::Exact { row: 0, col: 0 }));
+        }
+    }
 
     let zs: Vec<Expr> = j
         .axes

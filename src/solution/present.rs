@@ -99,7 +99,8 @@ pub fn expr_json(e: &Expr) -> Value {
 /// The value of an expression in JSON: a number if it has no symbol, else null.
 pub fn value_json(e: &Expr) -> Value {
     if e.symbols().is_empty() {
-        json!(e.eval(&|_| f64::NAN))
+        // Twelve decimals, so the JSON does not depend on the platform's last bits.
+        json!(crate::solution::ik_steps::round12(e.eval(&|_| f64::NAN)))
     } else {
         Value::Null
     }

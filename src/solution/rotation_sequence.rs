@@ -240,7 +240,7 @@ pub fn solve(p: &RotationSequence) -> Result<Solution, SolveError> {
             .iter()
             .map(|s| {
                 json!({
-                    "degrees": s.radians.iter().map(|x| x.to_degrees()).collect::<Vec<_>>(),
+                    "degrees": s.radians.iter().map(|x| crate::solution::ik_steps::round12(x.to_degrees())).collect::<Vec<_>>(),
                     "exact": s.exact.as_ref().map(|f| f.iter().map(|a| a.sympy()).collect::<Vec<_>>()),
                 })
             })

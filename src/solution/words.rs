@@ -40,6 +40,9 @@ pub enum Msg {
     JointPrismatic,
     JointFixed,
     NoVariable,
+    RobotUnnamed,
+    ConventionStandard,
+    ConventionModified,
     VerifiedExactNoAngles,
     BookContents,
     BookPrevious,
@@ -254,6 +257,9 @@ impl Msg {
         Msg::JointPrismatic,
         Msg::JointFixed,
         Msg::NoVariable,
+        Msg::RobotUnnamed,
+        Msg::ConventionStandard,
+        Msg::ConventionModified,
         Msg::VerifiedExactNoAngles,
         Msg::BookContents,
         Msg::BookPrevious,
@@ -448,6 +454,8 @@ impl Msg {
 pub struct Words {
     pub msg: Msg,
     pub args: Vec<(&'static str, String)>,
+    /// Values that are words themselves, said in the same language.
+    pub nested: Vec<(&'static str, Words)>,
 }
 
 impl Words {
@@ -455,11 +463,18 @@ impl Words {
         Words {
             msg,
             args: Vec::new(),
+            nested: Vec::new(),
         }
     }
 
     pub fn with(mut self, name: &'static str, value: impl Into<String>) -> Words {
         self.args.push((name, value.into()));
+        self
+    }
+
+    /// A value that is itself a message (a joint type, a convention's name).
+    pub fn with_words(mut self, name: &'static str, value: Words) -> Words {
+        self.nested.push((name, value));
         self
     }
 
@@ -472,6 +487,9 @@ impl Words {
         let mut out = template.to_string();
         for (name, value) in &self.args {
             out = out.replace(&format!("{{{name}}}"), value);
+        }
+        for (name, value) in &self.nested {
+            out = out.replace(&format!("{{{name}}}"), &value.say(lang));
         }
         out
     }
