@@ -112,6 +112,8 @@ pub fn derive_two_link(
     if &x_again != x || &y_again != y {
         return Err(DeriveError::NoSplit(t1.to_string()));
     }
+    let mut identities = 2; // x and y rebuilt from k1, k2: counted as they are checked
+
     let (constant_c, coefficient_c) = (
         constants_first(compact(&constant)),
         constants_first(compact(&coefficient)),
@@ -137,6 +139,7 @@ pub fn derive_two_link(
         if &e.expand()? != p {
             return Err(DeriveError::NoSplit(t1.to_string()));
         }
+        identities += 1;
         terms += p.len();
     }
     Ok(TwoLink {
@@ -150,7 +153,7 @@ pub fn derive_two_link(
         coefficient: coefficient_c,
         k1: k1c,
         k2: k2c,
-        identities: 7,
+        identities,
         canonical_terms: terms + x.len() + y.len(),
     })
 }

@@ -305,8 +305,9 @@ pub fn solve(p: &IkPlanar) -> Result<Solution, SolveError> {
 
     // 9. The verification.
     let verification = Verification {
-        exact_entries: two.identities + if n == 3 { 2 } else { 0 },
-        canonical_terms: two.canonical_terms + wx.len() + wy.len(),
+        // Only what was compared is counted (the wrist point is a definition, not a check).
+        exact_entries: two.identities,
+        canonical_terms: two.canonical_terms,
         numeric_samples: ik.solutions.len(),
         tolerance: FK_TOLERANCE,
         max_error,

@@ -6,7 +6,7 @@ use crate::algebra::angle::AngleForm;
 use crate::algebra::compact::compact;
 use crate::algebra::expr::Expr;
 use crate::algebra::lower::angle;
-use crate::algebra::poly::Atom;
+use crate::algebra::poly::{Atom, Poly};
 use crate::algebra::symbol::Symbol;
 use crate::kinematics::dh::{Chain, Convention, Joint, Link};
 use crate::kinematics::figure::{ArmFigure, arm_svg};
@@ -96,6 +96,11 @@ pub fn solve(p: &IkScara) -> Result<Solution, SolveError> {
         .as_constant()
         .filter(|k| !k.is_zero())
         .ok_or_else(wrong)?;
+    // The split is an identity, checked: p_z = rest + k·d3 exactly (no d3² left behind).
+    let rebuilt = rest.add(&Poly::param(names[2].clone()).scale(&k_d3));
+    if &rebuilt != c.get(2, 3) {
+        return Err(wrong());
+    }
     let rest_c = compact(&rest);
     // r11 = cos(form): the tool's x axis makes the angle `form` with x0.
     let form: AngleForm = match t.get(0, 0) {
