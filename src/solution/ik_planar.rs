@@ -14,8 +14,8 @@ use crate::kinematics::ik::{PlanarIk, Reach, derive_two_link, planar_from, wrap}
 use crate::print::latex::{Legend, Notation, latex};
 use crate::problem::ik_planar::{IkPlanar, joint_names};
 use crate::solution::ik_steps::{
-    Exactly, FK_TOLERANCE, branch_cell, derive_error, elbow_steps, exact_tex, fixed,
-    radians_degrees, reach_results, verification_step,
+    Exactly, FK_TOLERANCE, derive_error, elbow_steps, exact_tex, fixed, radians_degrees,
+    reach_results, solutions_table, verification_step,
 };
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, Solution, SolveError, Step};
@@ -257,22 +257,10 @@ pub fn solve(p: &IkPlanar) -> Result<Solution, SolveError> {
         ));
     }
     if ik.reach != Reach::Outside {
-        let mut head = vec![
-            Cell::Words(Words::new(Msg::IkColBranch)),
-            Cell::Words(Words::new(Msg::IkColVal)),
-        ];
-        head.extend(names.iter().map(|s| Cell::Math(s.latex())));
-        let rows = ik
-            .solutions
-            .iter()
-            .map(|(b, q)| {
-                let mut row = branch_cell(*b);
-                row.extend(q.iter().map(|a| Cell::Math(radians_degrees(*a))));
-                row
-            })
-            .collect();
         blocks.push(Block::Text(Words::new(Msg::IkSolutionsIntro)));
-        blocks.push(Block::Table { head, rows });
+        blocks.push(solutions_table(&names, &ik.solutions, |_, a| {
+            Cell::Math(radians_degrees(a))
+        }));
         steps.push(Step {
             heading: Words::new(Msg::IkSolutions),
             blocks,

@@ -15,8 +15,8 @@ use crate::print::latex::{Legend, Notation, latex};
 use crate::problem::ik_scara::{IkScara, JOINTS};
 use crate::solution::ik_planar::figure_poses;
 use crate::solution::ik_steps::{
-    Exactly, FK_TOLERANCE, branch_cell, derive_error, elbow_steps, exact_tex, radians_degrees,
-    reach_results, verification_step,
+    Exactly, FK_TOLERANCE, derive_error, elbow_steps, exact_tex, radians_degrees, reach_results,
+    verification_step,
 };
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, Solution, SolveError, Step, bmatrix};
@@ -228,23 +228,14 @@ pub fn solve(p: &IkScara) -> Result<Solution, SolveError> {
         let theta4 = form
             .add_scaled(&AngleForm::symbol(names[3].clone()), -n4)
             .expect("small");
-        let mut head = vec![
-            Cell::Words(Words::new(Msg::IkColBranch)),
-            Cell::Words(Words::new(Msg::IkColVal)),
-        ];
-        head.extend(names.iter().map(|s| Cell::Math(s.latex())));
-        let rows = ik
-            .solutions
-            .iter()
-            .map(|(b, q)| {
-                let mut row = branch_cell(*b);
-                row.push(Cell::Math(radians_degrees(q[0])));
-                row.push(Cell::Math(radians_degrees(q[1])));
-                row.push(Cell::Math(crate::solution::ik_steps::fixed(q[2], 6)));
-                row.push(Cell::Math(radians_degrees(q[3])));
-                row
+        // θ1, θ2, θ4 are angles; d3 (the third column) is a length.
+        let table = crate::solution::ik_steps::solutions_table(&names, &ik.solutions, |k, v| {
+            Cell::Math(if k == 2 {
+                crate::solution::ik_steps::fixed(v, 6)
+            } else {
+                radians_degrees(v)
             })
-            .collect();
+        });
         steps.push(Step {
             heading: Words::new(Msg::ScaraRest),
             blocks: vec![
@@ -267,7 +258,7 @@ pub fn solve(p: &IkScara) -> Result<Solution, SolveError> {
                     }
                 )),
                 Block::Text(Words::new(Msg::IkSolutionsIntro)),
-                Block::Table { head, rows },
+                table,
             ],
         });
     }

@@ -144,6 +144,28 @@ pub fn elbow_steps(
 }
 
 /// The branch and VAL cells of a solution row.
+/// The table of solutions: a row a branch, a column a joint (each value written by `cell`).
+pub fn solutions_table(
+    names: &[Symbol],
+    solutions: &[(Branch, Vec<f64>)],
+    cell: impl Fn(usize, f64) -> Cell,
+) -> Block {
+    let mut head = vec![
+        Cell::Words(Words::new(Msg::IkColBranch)),
+        Cell::Words(Words::new(Msg::IkColVal)),
+    ];
+    head.extend(names.iter().map(|s| Cell::Math(s.latex())));
+    let rows = solutions
+        .iter()
+        .map(|(b, q)| {
+            let mut row = branch_cell(*b);
+            row.extend(q.iter().enumerate().map(|(k, a)| cell(k, *a)));
+            row
+        })
+        .collect();
+    Block::Table { head, rows }
+}
+
 pub fn branch_cell(b: Branch) -> Vec<Cell> {
     let msg = match b {
         Branch::ElbowUp => Msg::IkBranchUp,
