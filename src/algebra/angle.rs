@@ -152,11 +152,24 @@ impl AngleForm {
 
     /// The value in radians for given symbol values.
     pub fn eval(&self, value: &dyn Fn(&Symbol) -> f64) -> f64 {
-        // Degrees are reduced exactly into [0°, 360°) first, so huge constants stay accurate.
-        let turn = BigRational::from_integer(BigInt::from(360));
-        let deg = &self.deg - (&self.deg / &turn).floor() * &turn;
-        let mut v =
-            deg.to_f64().unwrap_or(f64::NAN).to_radians() + self.rad.to_f64().unwrap_or(f64::NAN);
+        // Degrees beyond a few turns are reduced exactly into [0°, 360°) first, so that huge
+        // constants stay accurate (constants below 4096° skip the big-number arithmetic).
+        let deg = if self.deg.is_zero() {
+            0.0
+        } else if self.deg.numer().bits() <= 12 && self.deg.denom().bits() <= 32 {
+            self.deg.to_f64().unwrap_or(f64::NAN)
+        } else {
+            let turn = BigRational::from_integer(BigInt::from(360));
+            (&self.deg - (&self.deg / &turn).floor() * &turn)
+                .to_f64()
+                .unwrap_or(f64::NAN)
+        };
+        let rad = if self.rad.is_zero() {
+            0.0
+        } else {
+            self.rad.to_f64().unwrap_or(f64::NAN)
+        };
+        let mut v = deg.to_radians() + rad;
         for (s, n) in &self.terms {
             v += *n as f64 * value(s);
         }

@@ -306,3 +306,24 @@ fn a_three_hundred_link_planar_chain_is_derived_and_proved() {
     assert!(out.status.success(), "{said}");
     assert!(said.contains("1 verified"), "{said}");
 }
+
+#[test]
+fn huge_constants_are_reduced_exactly() {
+    // 10^40° = 280° (mod 360°); a link of 10^40 must not hide anything from the numeric check.
+    let text = "title = \"t\"\nkind = \"dh-forward\"\n[robot]\n[[robot.links]]\njoint = \"revolute\"\na = \"1e40\"\nalpha = \"1e40deg\"\nd = \"0\"\ntheta = \"q1 + 1e40deg\"\n";
+    let p = kinematex::problem::parse("huge.toml", text).unwrap_or_else(|d| panic!("{d}"));
+    let s = kinematex::solve(&p).unwrap_or_else(|e| panic!("{e}"));
+    let r11 = s.results["transform"][0][0].as_str().unwrap();
+    let got = value(r11).unwrap().expand().unwrap();
+    assert_eq!(
+        got,
+        value("cos(q1 + 280deg)").unwrap().expand().unwrap(),
+        "{r11}"
+    );
+    let r33 = s.results["transform"][2][2].as_str().unwrap();
+    assert_eq!(
+        value(r33).unwrap().expand().unwrap(),
+        value("cos(280deg)").unwrap().expand().unwrap(),
+        "{r33}"
+    );
+}
