@@ -8,7 +8,7 @@ use crate::algebra::expr::Expr;
 use crate::algebra::matrix::Matrix;
 use crate::algebra::poly::{Poly, TooLarge};
 use crate::algebra::symbol::Symbol;
-use crate::kinematics::dh::{Chain, Convention, Forward};
+use crate::kinematics::dh::{Chain, Convention, Forward, Link};
 
 /// The numeric tolerance, relative to the size of the quantity.
 pub const TOLERANCE: f64 = 1e-12;
@@ -120,21 +120,29 @@ pub fn lookup(values: &[(Symbol, f64)]) -> impl Fn(&Symbol) -> f64 + '_ {
     }
 }
 
+/// One link's transform computed numerically with nalgebra from its table row.
+pub fn numeric_link(
+    l: &Link,
+    convention: Convention,
+    value: &dyn Fn(&Symbol) -> f64,
+) -> Matrix4<f64> {
+    let (a, d) = (l.a.eval(value), l.d.eval(value));
+    let (theta, alpha) = (l.theta.eval(value), l.alpha.eval(value));
+    let rz = Rotation3::from_axis_angle(&Vector3::z_axis(), theta).to_homogeneous();
+    let rx = Rotation3::from_axis_angle(&Vector3::x_axis(), alpha).to_homogeneous();
+    let tz = Translation3::new(0.0, 0.0, d).to_homogeneous();
+    let tx = Translation3::new(a, 0.0, 0.0).to_homogeneous();
+    match convention {
+        Convention::Standard => rz * tz * tx * rx,
+        Convention::Modified => rx * tx * rz * tz,
+    }
+}
+
 /// The chain's transform computed numerically with nalgebra, link by link.
 pub fn numeric_chain(chain: &Chain, value: &dyn Fn(&Symbol) -> f64) -> Matrix4<f64> {
     let mut t = Matrix4::identity();
     for l in &chain.links {
-        let (a, d) = (l.a.eval(value), l.d.eval(value));
-        let (theta, alpha) = (l.theta.eval(value), l.alpha.eval(value));
-        let rz = Rotation3::from_axis_angle(&Vector3::z_axis(), theta).to_homogeneous();
-        let rx = Rotation3::from_axis_angle(&Vector3::x_axis(), alpha).to_homogeneous();
-        let tz = Translation3::new(0.0, 0.0, d).to_homogeneous();
-        let tx = Translation3::new(a, 0.0, 0.0).to_homogeneous();
-        let link = match chain.convention {
-            Convention::Standard => rz * tz * tx * rx,
-            Convention::Modified => rx * tx * rz * tz,
-        };
-        t *= link;
+        t *= numeric_link(l, chain.convention, value);
     }
     t
 }

@@ -4,11 +4,11 @@
 //! the residual honestly, and only claims a solution that the independent forward kinematics
 //! ([`verify::numeric_chain`](crate::verify::numeric_chain)) confirms.
 
-use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, Rotation3, Translation3, Vector3};
+use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, Rotation3, Vector3};
 
 use crate::algebra::symbol::Symbol;
 use crate::kinematics::dh::{Chain, Convention, Joint};
-use crate::verify::numeric_chain;
+use crate::verify::{numeric_chain, numeric_link};
 
 /// Settings of the solver.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -72,17 +72,7 @@ fn values<'a>(
 fn frames(chain: &Chain, value: &dyn Fn(&Symbol) -> f64) -> Vec<Matrix4<f64>> {
     let mut out = vec![Matrix4::identity()];
     for l in &chain.links {
-        let (a, d) = (l.a.eval(value), l.d.eval(value));
-        let (theta, alpha) = (l.theta.eval(value), l.alpha.eval(value));
-        let rz = Rotation3::from_axis_angle(&Vector3::z_axis(), theta).to_homogeneous();
-        let rx = Rotation3::from_axis_angle(&Vector3::x_axis(), alpha).to_homogeneous();
-        let tz = Translation3::new(0.0, 0.0, d).to_homogeneous();
-        let tx = Translation3::new(a, 0.0, 0.0).to_homogeneous();
-        let link = match chain.convention {
-            Convention::Standard => rz * tz * tx * rx,
-            Convention::Modified => rx * tx * rz * tz,
-        };
-        let next = out.last().expect("frame 0") * link;
+        let next = out.last().expect("frame 0") * numeric_link(l, chain.convention, value);
         out.push(next);
     }
     out
