@@ -56,8 +56,24 @@ pub use render::book::{Book, BuildError, BuildOptions, build};
 pub use solution::ik_steps::unreachable;
 pub use solution::{Lang, Solution, SolveError};
 
-/// Solves a loaded problem: derives, verifies and writes up the steps.
+/// Solves a loaded problem: derives, verifies and writes up the steps. Every expression
+/// printed on the way (SymPy text and LaTeX) is read back and proven equal to the result it
+/// shows ([`print::audit`]); a printed text that is not its result fails the verification.
 pub fn solve(p: &Problem) -> Result<Solution, SolveError> {
+    let (solved, audit) = print::audit::scope(|| solve_kind(p));
+    let mut solution = solved?;
+    if let Some(m) = audit.mismatches.into_iter().next() {
+        return Err(SolveError::Verify(verify::VerifyError::Printed {
+            printer: m.printer,
+            text: print::audit::shorten(&m.text),
+            reason: m.reason,
+        }));
+    }
+    solution.verification.printed = audit.proven;
+    Ok(solution)
+}
+
+fn solve_kind(p: &Problem) -> Result<Solution, SolveError> {
     match p {
         Problem::DhForward(d) => solution::dh_forward::solve(d),
         Problem::IkPlanar(p) => solution::ik_planar::solve(p),

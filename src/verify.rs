@@ -24,6 +24,9 @@ pub struct Verification {
     /// How many sampled configurations were compared numerically, and to what tolerance.
     pub numeric_samples: usize,
     pub tolerance: f64,
+    /// How many printed expressions (SymPy text and LaTeX) were read back and proven equal to
+    /// the results they show.
+    pub printed: usize,
     /// The largest relative difference seen (not printed on pages: it varies by platform).
     #[serde(skip)]
     pub max_error: f64,
@@ -47,6 +50,13 @@ pub enum VerifyError {
     },
     #[error("the closed form is too large to expand for the exact check ({} terms)", .0.terms)]
     TooLarge(TooLarge),
+    /// A printed expression is not the result it was printed from.
+    #[error("printed {printer} text `{text}` is not the derived result: it {reason}")]
+    Printed {
+        printer: &'static str,
+        text: String,
+        reason: String,
+    },
 }
 
 /// Deterministic pseudo-random numbers (SplitMix64), so that checks repeat exactly.
@@ -238,6 +248,7 @@ pub fn verify_forward(chain: &Chain, fwd: &Forward) -> Result<Verification, Veri
         canonical_terms,
         numeric_samples: SAMPLES,
         tolerance: TOLERANCE,
+        printed: 0,
         max_error,
     })
 }

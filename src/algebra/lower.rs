@@ -150,7 +150,7 @@ fn integer_exponent(e: &Ast) -> Result<i64, ExprError> {
         _ => None,
     };
     match n {
-        Some(n) if n.abs() <= MAX_POWER => Ok(n),
+        Some(n) if n.abs() <= MAX_POWER || crate::algebra::parse::reading_back() => Ok(n),
         Some(n) => Err(ExprError::new(
             e.span.clone(),
             format!("the exponent {n} is too large: at most {MAX_POWER} is accepted"),
@@ -214,7 +214,9 @@ pub fn lower_angle(ast: &Ast) -> Result<AngleForm, ExprError> {
             "write `{shown}deg` for degrees or `{shown}rad` for radians"
         )));
     }
-    if lin.rad.abs() > BigRational::from_integer(BigInt::from(MAX_RADIANS)) {
+    if lin.rad.abs() > BigRational::from_integer(BigInt::from(MAX_RADIANS))
+        && !crate::algebra::parse::reading_back()
+    {
         return Err(ExprError::new(
             ast.span.clone(),
             format!("a constant of more than {MAX_RADIANS} radians cannot be evaluated accurately"),

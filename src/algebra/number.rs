@@ -99,6 +99,17 @@ impl Number {
         self.terms.first().is_some_and(|(_, q)| q.is_negative())
     }
 
+    /// The parts `q_k √k` each as a number of its own, rational part first: a number with
+    /// several parts is a sum, and printers write it as one.
+    pub fn parts(&self) -> Vec<Number> {
+        self.terms
+            .iter()
+            .map(|t| Number {
+                terms: vec![t.clone()],
+            })
+            .collect()
+    }
+
     /// Radicand/coefficient pairs, rational part first.
     pub fn terms(&self) -> &[(u64, BigRational)] {
         &self.terms

@@ -20,6 +20,29 @@ pub const MAX_DIGITS: usize = 60;
 /// The largest decimal exponent of a number literal (`1e40`).
 pub const MAX_EXP10: i64 = 40;
 
+/// The nesting limit while reading back text that kinematex printed itself (see [`read_back`]).
+pub const READ_BACK_DEPTH: usize = 512;
+
+thread_local! {
+    static READING_BACK: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Runs `f` with the limits for reading back kinematex's own printed text: no limit on the
+/// length, the digits of a number, the exponent of a power or the size of a constant angle
+/// (the printed form of a result can be larger than any input), and nesting up to
+/// [`READ_BACK_DEPTH`] levels. Inputs always get the documented limits.
+pub fn read_back<T>(f: impl FnOnce() -> T) -> T {
+    let before = READING_BACK.with(|r| r.replace(true));
+    let out = f();
+    READING_BACK.with(|r| r.set(before));
+    out
+}
+
+/// Whether the input limits are lifted (inside [`read_back`]).
+pub fn reading_back() -> bool {
+    READING_BACK.with(|r| r.get())
+}
+
 /// An error located in the expression text (byte offsets).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ExprError {
@@ -86,7 +109,7 @@ pub const FUNCTIONS: &[&str] = &["sin", "cos", "sqrt"];
 
 /// Parses an expression.
 pub fn parse(src: &str) -> Result<Ast, ExprError> {
-    if src.len() > MAX_LEN {
+    if src.len() > MAX_LEN && !reading_back() {
         return Err(ExprError::new(
             0..src.len(),
             format!(
@@ -152,7 +175,7 @@ fn lex(src: &str) -> Result<Vec<(Tok, Range<usize>)>, ExprError> {
                     }
                     let text = &src[off(j) + 1..off(k)];
                     exp10 = text.parse::<i64>().unwrap_or(i64::MAX);
-                    if exp10.abs() > MAX_EXP10 {
+                    if exp10.abs() > MAX_EXP10 && !reading_back() {
                         return Err(ExprError::new(
                             start..off(k),
                             format!(
@@ -248,7 +271,7 @@ fn decimal(text: &str, exp10: i64) -> Result<BigRational, String> {
         ));
     }
     let digits = format!("{int}{frac}");
-    if digits.len() > MAX_DIGITS {
+    if digits.len() > MAX_DIGITS && !reading_back() {
         return Err(format!(
             "the number has {} digits; at most {MAX_DIGITS} are accepted",
             digits.len()
@@ -286,10 +309,15 @@ impl Parser {
 
     fn enter(&mut self) -> Result<(), ExprError> {
         self.depth += 1;
-        if self.depth > MAX_DEPTH {
+        let max = if reading_back() {
+            READ_BACK_DEPTH
+        } else {
+            MAX_DEPTH
+        };
+        if self.depth > max {
             return Err(ExprError::new(
                 self.here(),
-                format!("the expression nests deeper than {MAX_DEPTH} levels"),
+                format!("the expression nests deeper than {max} levels"),
             ));
         }
         Ok(())

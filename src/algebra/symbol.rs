@@ -8,8 +8,8 @@ use std::collections::HashMap;
 use std::fmt;
 use std::sync::{Arc, Mutex, OnceLock};
 
-/// Greek letters by ASCII name and Unicode character.
-const GREEK: &[(&str, char)] = &[
+/// Greek letters by ASCII name (as LaTeX writes them) and Unicode character.
+pub const GREEK: &[(&str, char)] = &[
     ("alpha", 'α'),
     ("beta", 'β'),
     ("gamma", 'γ'),

@@ -26,6 +26,8 @@ pub enum Notation {
 #[derive(Clone, Debug, Default)]
 pub struct Legend {
     names: BTreeMap<AngleForm, String>,
+    /// Each abbreviation as printed (`C_{12}`) and its definition in the input syntax.
+    definitions: BTreeMap<String, String>,
 }
 
 /// One legend line: the abbreviation, its definition, and both in plain text.
@@ -65,7 +67,24 @@ impl Legend {
         // Signed names could still meet (never with coefficients ±1); drop any duplicate.
         let mut seen = BTreeMap::new();
         names.retain(|f, n| seen.insert(n.clone(), f.clone()).is_none());
-        Legend { names }
+        let mut definitions = BTreeMap::new();
+        for (f, n) in &names {
+            let single = f.terms().len() == 1;
+            for (func, big, small) in [("cos", "C", "c"), ("sin", "S", "s")] {
+                let letter = if single { small } else { big };
+                definitions.insert(
+                    format!("{letter}_{{{n}}}"),
+                    format!("{func}({})", f.sympy()),
+                );
+            }
+        }
+        Legend { names, definitions }
+    }
+
+    /// The definition, in the input syntax, of an abbreviation as printed (`C_{12}` →
+    /// `cos(theta1 + theta2)`).
+    pub fn definition_of(&self, tex: &str) -> Option<&str> {
+        self.definitions.get(tex).map(String::as_str)
     }
 
     /// The subscript of a form, if it has an abbreviation.
@@ -122,13 +141,24 @@ fn base_name(f: &AngleForm, signed: bool) -> Option<String> {
 }
 
 /// An expression in LaTeX.
+/// Inside an audit scope the text is read back (abbreviations by the legend) and proven equal
+/// to `e`.
 pub fn latex(e: &Expr, notation: Notation, legend: &Legend) -> String {
     let p = Printer { notation, legend };
-    p.expr(e)
+    let text = p.expr(e);
+    crate::print::audit::latex_printed(e, &text, legend);
+    text
 }
 
-/// A number in LaTeX: `3`, `-\frac{1}{2}`, `\frac{\sqrt{3}}{2}`.
+/// A number in LaTeX: `3`, `-\frac{1}{2}`, `\frac{\sqrt{3}}{2}`; read back and proven inside an
+/// audit scope.
 pub fn number(n: &Number) -> String {
+    let text = write_number(n);
+    crate::print::audit::latex_printed(&Expr::Num(n.clone()), &text, &Legend::default());
+    text
+}
+
+fn write_number(n: &Number) -> String {
     if n.is_zero() {
         return "0".to_string();
     }
@@ -164,7 +194,7 @@ struct Printer<'a> {
 impl Printer<'_> {
     fn expr(&self, e: &Expr) -> String {
         match e {
-            Expr::Num(n) => number(n),
+            Expr::Num(n) => write_number(n),
             Expr::Param(s) => s.latex(),
             Expr::Cos(f) => self.trig(f, false, None),
             Expr::Sin(f) => self.trig(f, true, None),
@@ -177,22 +207,25 @@ impl Printer<'_> {
             Expr::Mul(_) => self.product(e),
             Expr::Add(ts) => {
                 let mut out = String::new();
-                for (i, t) in ts.iter().enumerate() {
-                    let neg = t.looks_negative();
-                    let body = if neg {
-                        self.expr(&t.clone().negate())
-                    } else {
-                        self.expr(t)
+                for t in ts {
+                    // A number with several parts is a sum: its parts are terms of their own.
+                    let parts = match t {
+                        Expr::Num(n) => n.parts().into_iter().map(Expr::Num).collect(),
+                        t => vec![t.clone()],
                     };
-                    match (i, neg) {
-                        (0, true) => out.push('-'),
-                        (0, false) => {}
-                        (_, true) => out.push_str(" - "),
-                        (_, false) => out.push_str(" + "),
-                    }
-                    if neg && matches!(t.clone().negate(), Expr::Add(_)) {
-                        out.push_str(&format!("\\left({body}\\right)"));
-                    } else {
+                    for t in parts {
+                        let neg = crate::print::sympy::reads_negative(&t);
+                        let body = if neg {
+                            self.expr(&t.negate())
+                        } else {
+                            self.expr(&t)
+                        };
+                        match (out.is_empty(), neg) {
+                            (true, true) => out.push('-'),
+                            (true, false) => {}
+                            (false, true) => out.push_str(" - "),
+                            (false, false) => out.push_str(" + "),
+                        }
                         out.push_str(&body);
                     }
                 }
@@ -228,13 +261,15 @@ impl Printer<'_> {
         for f in &rest {
             parts.push(match f {
                 Expr::Add(_) => format!("\\left({}\\right)", self.expr(f)),
-                Expr::Num(n) if n.terms().len() > 1 => format!("\\left({}\\right)", number(n)),
+                Expr::Num(n) if n.terms().len() > 1 => {
+                    format!("\\left({}\\right)", write_number(n))
+                }
                 f => self.expr(f),
             });
         }
         let body = parts.join(" ");
         if body.is_empty() {
-            return number(&coef);
+            return write_number(&coef);
         }
         if coef.is_one() {
             return body;
@@ -243,9 +278,9 @@ impl Printer<'_> {
             return format!("-{body}");
         }
         if coef.terms().len() > 1 {
-            return format!("\\left({}\\right) {body}", number(&coef));
+            return format!("\\left({}\\right) {body}", write_number(&coef));
         }
-        format!("{} {body}", number(&coef))
+        format!("{} {body}", write_number(&coef))
     }
 }
 

@@ -1,4 +1,6 @@
 //! Printers: LaTeX in the textbook notation (with a legend) or in full, and plain SymPy text.
 
+pub mod audit;
 pub mod latex;
+pub mod readback;
 pub mod sympy;

@@ -4,8 +4,14 @@
 use crate::algebra::expr::Expr;
 use crate::algebra::number::Number;
 
-/// An expression in SymPy syntax.
+/// An expression in SymPy syntax, read back and proven equal to `e` inside an audit scope.
 pub fn sympy(e: &Expr) -> String {
+    let text = write(e);
+    crate::print::audit::sympy_printed(e, &text);
+    text
+}
+
+fn write(e: &Expr) -> String {
     match e {
         Expr::Num(n) => n.to_string(),
         Expr::Param(s) => s.name().to_string(),
@@ -13,8 +19,8 @@ pub fn sympy(e: &Expr) -> String {
         Expr::Sin(f) => format!("sin({})", f.sympy()),
         Expr::Pow(b, k) => {
             let base = match b.as_ref() {
-                Expr::Param(_) | Expr::Cos(_) | Expr::Sin(_) => sympy(b),
-                other => format!("({})", sympy(other)),
+                Expr::Param(_) | Expr::Cos(_) | Expr::Sin(_) => write(b),
+                other => format!("({})", write(other)),
             };
             if *k < 0 {
                 format!("{base}**({k})")
@@ -25,23 +31,21 @@ pub fn sympy(e: &Expr) -> String {
         Expr::Mul(_) => product(e),
         Expr::Add(ts) => {
             let mut out = String::new();
-            for (i, t) in ts.iter().enumerate() {
-                let neg = t.looks_negative();
-                let body = if neg {
-                    sympy(&t.clone().negate())
-                } else {
-                    sympy(t)
+            for t in ts {
+                // A number with several parts is a sum: its parts are terms of their own.
+                let parts = match t {
+                    Expr::Num(n) => n.parts().into_iter().map(Expr::Num).collect(),
+                    t => vec![t.clone()],
                 };
-                match (i, neg) {
-                    (0, true) => out.push('-'),
-                    (0, false) => {}
-                    (_, true) => out.push_str(" - "),
-                    (_, false) => out.push_str(" + "),
-                }
-                // A leading minus binds to the first factor only: keep a sum in parentheses.
-                if neg && matches!(t.clone().negate(), Expr::Add(_)) {
-                    out.push_str(&format!("({body})"));
-                } else {
+                for t in parts {
+                    let neg = reads_negative(&t);
+                    let body = if neg { write(&t.negate()) } else { write(&t) };
+                    match (out.is_empty(), neg) {
+                        (true, true) => out.push('-'),
+                        (true, false) => {}
+                        (false, true) => out.push_str(" - "),
+                        (false, false) => out.push_str(" + "),
+                    }
                     out.push_str(&body);
                 }
             }
@@ -50,14 +54,28 @@ pub fn sympy(e: &Expr) -> String {
     }
 }
 
+/// Whether a term of a sum is written with a minus: a product whose numeric coefficient reads
+/// negative, or a negative number with one part. The negated term then has no leading minus and
+/// no top-level sum, so `- body` reads right.
+pub(crate) fn reads_negative(t: &Expr) -> bool {
+    match t {
+        Expr::Num(n) => n.parts().len() == 1 && n.looks_negative(),
+        Expr::Mul(fs) => match fs.first() {
+            Some(Expr::Num(n)) => n.looks_negative(),
+            _ => false,
+        },
+        _ => false,
+    }
+}
+
 fn product(e: &Expr) -> String {
     let (coef, rest) = e.split_coefficient();
     let factors: Vec<String> = rest
         .iter()
         .map(|f| match f {
-            Expr::Add(_) => format!("({})", sympy(f)),
-            Expr::Num(n) if n.terms().len() > 1 => format!("({})", sympy(f)),
-            f => sympy(f),
+            Expr::Add(_) => format!("({})", write(f)),
+            Expr::Num(n) if n.terms().len() > 1 => format!("({})", write(f)),
+            f => write(f),
         })
         .collect();
     let body = factors.join("*");

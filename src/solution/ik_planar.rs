@@ -298,6 +298,7 @@ pub fn solve(p: &IkPlanar) -> Result<Solution, SolveError> {
         canonical_terms: two.canonical_terms,
         numeric_samples: ik.solutions.len(),
         tolerance: FK_TOLERANCE,
+        printed: 0,
         max_error,
     };
     steps.push(verification_step(&verification, &elbow));

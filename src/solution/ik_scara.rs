@@ -284,6 +284,7 @@ pub fn solve(p: &IkScara) -> Result<Solution, SolveError> {
         canonical_terms: two.canonical_terms + c.get(2, 3).len(),
         numeric_samples: ik.solutions.len(),
         tolerance: FK_TOLERANCE,
+        printed: 0,
         max_error,
     };
     steps.push(verification_step(&verification, &elbow));

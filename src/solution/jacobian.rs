@@ -307,6 +307,7 @@ pub fn solve(p: &JacobianProblem) -> Result<Solution, SolveError> {
             canonical_terms: terms,
             numeric_samples: SAMPLES,
             tolerance: FD_TOLERANCE,
+            printed: 0,
             max_error: fd_error,
         },
     })

@@ -234,6 +234,7 @@ impl Tally {
             canonical_terms: self.terms,
             numeric_samples: samples,
             tolerance: TOLERANCE,
+            printed: 0,
             max_error,
         })
     }

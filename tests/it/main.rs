@@ -7,4 +7,5 @@ mod compactness;
 mod dh_forward;
 mod diagnostics;
 mod ik;
+mod printed;
 mod properties;
