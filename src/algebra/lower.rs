@@ -203,7 +203,12 @@ impl Lin {
 }
 
 pub fn lower_angle(ast: &Ast) -> Result<AngleForm, ExprError> {
-    let lin = lin(ast)?;
+    let mut lin = lin(ast)?;
+    if crate::algebra::parse::reading_back() {
+        // Printed SymPy text writes radians as plain numbers, as SymPy reads them.
+        lin.rad = &lin.rad + &lin.plain;
+        lin.plain = BigRational::zero();
+    }
     if !lin.plain.is_zero() {
         let shown = short_decimal(&lin.plain).unwrap_or_else(|| lin.plain.to_string());
         return Err(ExprError::new(
@@ -310,6 +315,9 @@ fn lin(ast: &Ast) -> Result<Lin, ExprError> {
 /// A sum where at most one side is a plain number, which must then be zero.
 fn mixed(x: Lin, y: Lin, sign: i64, a: &Ast, b: &Ast) -> Result<Lin, ExprError> {
     for (side, ast, other) in [(&x, a, &y), (&y, b, &x)] {
+        if crate::algebra::parse::reading_back() {
+            break;
+        }
         if side.is_plain() && !side.plain.is_zero() && !other.is_plain() {
             let shown = short_decimal(&side.plain).unwrap_or_else(|| side.plain.to_string());
             return Err(ExprError::new(

@@ -209,7 +209,19 @@ fn fields(i: usize, r: &Row) -> [String; 5] {
     let d = pick(LENGTHS, r.d, format!("d{i}"));
     let (joint, d, theta) = match r.joint {
         0 => ("revolute", d, format!("{sign}q{i} + {offset}")),
-        1 => ("prismatic", format!("{sign}q{i} + {d}"), offset.to_string()),
+        // A prismatic joint's d has one symbol, its variable: a numeric offset only.
+        1 => {
+            let off = if LENGTHS[r.d] == "SYM" {
+                "1/2"
+            } else {
+                LENGTHS[r.d]
+            };
+            (
+                "prismatic",
+                format!("{sign}q{i} + {off}"),
+                offset.to_string(),
+            )
+        }
         _ => ("fixed", d, offset.to_string()),
     };
     [joint.to_string(), a, alpha, d, theta]
@@ -233,7 +245,8 @@ fn problem(rows: &[Row], modified: bool) -> String {
 fn product(rows: &[Row], modified: bool, vars: &BTreeMap<String, f64>) -> Matrix4<f64> {
     let mut t = Matrix4::identity();
     for (i, r) in rows.iter().enumerate() {
-        let [_, a, alpha, d, theta] = fields(i + 1, r).map(|f| Eval::run(&f, vars));
+        let [_, a, alpha, d, theta] = fields(i + 1, r);
+        let [a, alpha, d, theta] = [a, alpha, d, theta].map(|f| Eval::run(&f, vars));
         let rz = Rotation3::from_axis_angle(&Vector3::z_axis(), theta).to_homogeneous();
         let rx = Rotation3::from_axis_angle(&Vector3::x_axis(), alpha).to_homogeneous();
         let tz = Translation3::new(0.0, 0.0, d).to_homogeneous();
@@ -338,7 +351,7 @@ fn known_cases() {
             vars.insert(format!("q{i}"), 0.3 * i as f64 - 1.0);
             vars.insert(format!("L{i}"), 0.7 + 0.1 * i as f64);
         }
-        let mut want = Matrix4::identity();
+        let mut want: Matrix4<f64> = Matrix4::identity();
         for (_, a, alpha, d, theta) in table {
             let [a, alpha, d, theta] = [a, alpha, d, theta].map(|f| Eval::run(f, &vars));
             want *= Rotation3::from_axis_angle(&Vector3::z_axis(), theta).to_homogeneous()
@@ -348,7 +361,7 @@ fn known_cases() {
         for r in 0..4 {
             for c in 0..4 {
                 let e = s.results["transform"][r][c].as_str().unwrap();
-                let got = Eval::run(e, &vars);
+                let got: f64 = Eval::run(e, &vars);
                 assert!(
                     (got - want[(r, c)]).abs() < 1e-9,
                     "{name} ({r}, {c}): `{e}` = {got}, want {}",
