@@ -224,11 +224,12 @@ fn check(paths: &[PathBuf]) -> ExitCode {
         };
         match kinematex::solve(&problem) {
             Ok(s) => println!(
-                "verified {}  ({} entries exact, {} samples, max error {:.1e})",
+                "verified {}  ({} entries exact, {} samples, max error {:.1e}, {} printed forms read back)",
                 f.display(),
                 s.verification.exact_entries,
                 s.verification.numeric_samples,
-                s.verification.max_error
+                s.verification.max_error,
+                s.verification.printed
             ),
             Err(e) => {
                 println!("FAILED   {}: {e}", f.display());

@@ -15,6 +15,7 @@
 
 use std::cell::RefCell;
 
+use crate::algebra::angle::AngleForm;
 use crate::algebra::expr::Expr;
 use crate::algebra::lower;
 use crate::algebra::parse::read_back;
@@ -72,6 +73,22 @@ pub(crate) fn sympy_printed(e: &Expr, text: &str) {
 pub(crate) fn latex_printed(e: &Expr, text: &str, legend: &Legend) {
     check("latex", text, || {
         read_latex(text, legend).and_then(|r| prove(e, &r))
+    });
+}
+
+/// Checks the LaTeX of an angle form (a DH table's θ or α, an axis angle).
+pub(crate) fn angle_printed(f: &AngleForm, text: &str) {
+    check("latex", text, || {
+        let input = readback::to_input(text, &Legend::default())
+            .map_err(|e| format!("cannot be read: {e}"))?;
+        let read = read_back(|| lower::angle(&input))
+            .map_err(|e| format!("cannot be read back ({input}): {}", e.message))?;
+        if &read == f {
+            return Ok(());
+        }
+        // Equal angles up to representation: equal cosines and sines.
+        prove(&Expr::cos(f), &Expr::cos(&read))?;
+        prove(&Expr::sin(f), &Expr::sin(&read))
     });
 }
 

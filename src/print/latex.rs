@@ -101,12 +101,22 @@ impl Legend {
             let single = f.terms().len() == 1;
             for (func, big, small) in [("cos", "C", "c"), ("sin", "S", "s")] {
                 let letter = if single { small } else { big };
-                out.push(LegendEntry {
+                let trig = if func == "cos" {
+                    Expr::Cos(f.clone())
+                } else {
+                    Expr::Sin(f.clone())
+                };
+                let entry = LegendEntry {
                     latex: format!("{letter}_{{{n}}}"),
                     definition: format!("\\{func}({})", f.latex()),
                     name: format!("{letter}{}", n.replace(['{', '}', '\\'], "")),
                     sympy: format!("{func}({})", f.sympy()),
-                });
+                };
+                // What the legend says an abbreviation means is printed text too.
+                crate::print::audit::latex_printed(&trig, &entry.definition, &Legend::default());
+                crate::print::audit::latex_printed(&trig, &entry.latex, self);
+                crate::print::audit::sympy_printed(&trig, &entry.sympy);
+                out.push(entry);
             }
         }
         out
@@ -138,6 +148,14 @@ fn base_name(f: &AngleForm, signed: bool) -> Option<String> {
         out.push_str(l);
     }
     Some(out)
+}
+
+/// An angle form in LaTeX in full (`q_{2}-90^{\circ}`), read back and proven inside an audit
+/// scope.
+pub fn angle(f: &AngleForm) -> String {
+    let text = f.latex();
+    crate::print::audit::angle_printed(f, &text);
+    text
 }
 
 /// An expression in LaTeX.

@@ -30,6 +30,11 @@ pub fn json(s: &Solution) -> String {
                 "samples": v.numeric_samples,
                 "tolerance": v.tolerance,
                 "passed": ran(v.numeric_samples),
+            },
+            "printed": {
+                "method": "every printed expression (SymPy text and LaTeX) read back by kinematex's parser and proven equal to the result it shows",
+                "expressions": v.printed,
+                "passed": ran(v.printed),
             }
         }),
     );

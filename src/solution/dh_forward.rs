@@ -79,9 +79,9 @@ pub fn solve(p: &DhForward) -> Result<Solution, SolveError> {
             vec![
                 Cell::Math((i + 1).to_string()),
                 Cell::Math(tex(&l.a)),
-                Cell::Math(l.alpha.latex()),
+                Cell::Math(crate::print::latex::angle(&l.alpha)),
                 Cell::Math(tex(&l.d)),
-                Cell::Math(l.theta.latex()),
+                Cell::Math(crate::print::latex::angle(&l.theta)),
                 Cell::Words(Words::new(joint)),
                 l.variable
                     .as_ref()

@@ -85,7 +85,11 @@ pub(crate) fn dot_products(
     };
     let (cos, r) = derive(axis, &angle, tally)?;
     let name = if turn.is_some() {
-        format!("R_{{{}}}\\left({}\\right)", axis.name(), angle.latex())
+        format!(
+            "R_{{{}}}\\left({}\\right)",
+            axis.name(),
+            crate::print::latex::angle(&angle)
+        )
     } else {
         "I".into()
     };

@@ -34,7 +34,7 @@ pub(crate) fn op_exprs(op: &Op) -> Vec<Expr> {
 /// The angle of a rotation in LaTeX, with its sense: `90^{\circ}`, `-\theta`.
 pub(crate) fn angle_tex(turn: &Turn, sense: Sense) -> String {
     let a = match turn {
-        Turn::Angle(f) => f.latex(),
+        Turn::Angle(f) => crate::print::latex::angle(f),
         Turn::CosSin { .. } => "\\theta".into(),
     };
     match sense {
@@ -92,7 +92,7 @@ pub(crate) fn heading(k: usize, op: &Op, lg: &Legend) -> Words {
             about: p,
         } => {
             let angle = match turn {
-                Turn::Angle(f) => f.latex(),
+                Turn::Angle(f) => crate::print::latex::angle(f),
                 Turn::CosSin { .. } => "\\theta".into(),
             };
             let msg = match sense {

@@ -315,7 +315,8 @@ proptest! {
 }
 
 /// Chains that printed a wrong sign before the printers wrote a number with several parts as a
-/// sum: a 45° twist and Robotics Toolbox's Kinova Jaco (standard DH, lengths with 1/√3).
+/// sum: a 45° twist, and Robotics Toolbox's Kinova Jaco and Mico (standard DH, lengths with
+/// 1/√3; roboticstoolbox/models/DH/Jaco.py and Mico.py).
 #[test]
 fn known_cases() {
     let jaco = [
@@ -332,11 +333,29 @@ fn known_cases() {
             "q6 + 100deg",
         ),
     ];
+    let mico = [
+        ("revolute", "0", "90deg", "0.2755", "-q1"),
+        ("revolute", "0.29", "180deg", "0", "q2 - 90deg"),
+        ("revolute", "0", "90deg", "-0.007", "q3 + 90deg"),
+        ("revolute", "0", "60deg", "-(0.1233 + 0.0741/sqrt(3))", "q4"),
+        ("revolute", "0", "60deg", "-(0.1482/sqrt(3))", "q5 - 180deg"),
+        (
+            "revolute",
+            "0",
+            "180deg",
+            "-(0.0741/sqrt(3) + 0.16)",
+            "q6 + 100deg",
+        ),
+    ];
     let twist = [
         ("revolute", "L1", "45deg", "0", "q1"),
         ("revolute", "L2", "0", "0", "q2"),
     ];
-    for (name, table) in [("jaco", &jaco[..]), ("twist 45", &twist[..])] {
+    for (name, table) in [
+        ("jaco", &jaco[..]),
+        ("mico", &mico[..]),
+        ("twist 45", &twist[..]),
+    ] {
         let mut text = format!("title = \"{name}\"\nkind = \"dh-forward\"\n[robot]\n");
         for (joint, a, alpha, d, theta) in table {
             text.push_str(&format!(
