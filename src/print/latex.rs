@@ -43,8 +43,10 @@ impl Legend {
     /// Names every abbreviable angle form that occurs in the expressions.
     pub fn for_exprs<'a>(exprs: impl IntoIterator<Item = &'a Expr>) -> Legend {
         let mut forms = Vec::new();
+        let mut symbols = std::collections::BTreeSet::new();
         for e in exprs {
             e.angle_forms(&mut forms);
+            symbols.extend(e.symbols().iter().map(|s| s.latex()));
         }
         let mut by_base: BTreeMap<String, Vec<AngleForm>> = BTreeMap::new();
         for f in forms {
@@ -67,6 +69,15 @@ impl Legend {
         // Signed names could still meet (never with coefficients ±1); drop any duplicate.
         let mut seen = BTreeMap::new();
         names.retain(|f, n| seen.insert(n.clone(), f.clone()).is_none());
+        // A symbol that prints like an abbreviation (a length named `c1`, `C12`) keeps its
+        // name; the sine and cosine it would be confused with are written in full.
+        names.retain(|f, n| {
+            let single = f.terms().len() == 1;
+            let letters = if single { ["c", "s"] } else { ["C", "S"] };
+            !letters
+                .iter()
+                .any(|l| symbols.contains(&format!("{l}_{{{n}}}")))
+        });
         let mut definitions = BTreeMap::new();
         for (f, n) in &names {
             let single = f.terms().len() == 1;
@@ -348,6 +359,16 @@ mod tests {
         for (src, compact, full) in cases {
             assert_eq!(both(src), (compact.to_string(), full.to_string()), "{src}");
         }
+    }
+
+    #[test]
+    fn a_symbol_named_like_an_abbreviation_keeps_its_name() {
+        let e = value("c1*cos(theta1) + C12*sin(theta1 + theta2) + s2*cos(theta2)").unwrap();
+        let legend = Legend::for_exprs([&e]);
+        assert_eq!(
+            latex(&e, Notation::Compact, &legend),
+            "c_{1} \\cos \\theta_{1} + C_{12} \\sin\\left(\\theta_{1}+\\theta_{2}\\right) + s_{2} \\cos \\theta_{2}"
+        );
     }
 
     #[test]
