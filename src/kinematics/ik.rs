@@ -243,6 +243,31 @@ impl Reach {
     }
 }
 
+/// Which circle of the annulus a target on or outside the boundary belongs to: the outer one
+/// (r ≥ L1 + L2, c2 ≥ 1) or the inner one (r ≤ |L1 − L2|, c2 ≤ −1).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Side {
+    Outer,
+    Inner,
+}
+
+impl Side {
+    /// The side from cos θ2 in floating point (only meaningful on or beyond the boundary).
+    pub fn of_cos(c2: f64) -> Side {
+        if c2 > 0.0 { Side::Outer } else { Side::Inner }
+    }
+
+    /// The side from an exact cos θ2: its sign, decided exactly.
+    pub fn of_exact_cos(c2: &Number) -> Side {
+        if c2.signum() == Ordering::Greater {
+            Side::Outer
+        } else {
+            Side::Inner
+        }
+    }
+}
+
 /// An elbow branch. ABOVE is VAL's name for elbow up: the elbow lies to the left of the line
 /// from the base to the wrist (above it when the target is to the right), which is θ2 < 0.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
@@ -302,20 +327,30 @@ pub fn cos_elbow(l1: f64, l2: f64, x: f64, y: f64) -> f64 {
     (x * x + y * y - l1 * l1 - l2 * l2) / (2.0 * l1 * l2)
 }
 
-/// The elbow solutions for a decided reach: two inside, one on the boundary, none outside.
-pub fn elbows(l1: f64, l2: f64, x: f64, y: f64, c2: f64, reach: Reach) -> Vec<Elbow> {
+/// The elbow solutions for a decided reach and side: two inside, one on the boundary (the
+/// side says which circle), none outside. With `free` (the target at the base, L1 = L2) the
+/// shoulder is arbitrary and the one solution shown has θ1 = 0.
+pub fn elbows(
+    l1: f64,
+    l2: f64,
+    (x, y): (f64, f64),
+    c2: f64,
+    (reach, side): (Reach, Side),
+    free: bool,
+) -> Vec<Elbow> {
     let c2 = c2.clamp(-1.0, 1.0);
-    let branches: Vec<(Branch, f64)> = match reach {
-        Reach::Outside => return Vec::new(),
-        Reach::Boundary if c2 > 0.0 => vec![(Branch::Stretched, 0.0)],
-        Reach::Boundary => vec![(Branch::Folded, 0.0)],
-        Reach::Inside => {
+    let branches: Vec<(Branch, f64)> = match (reach, side) {
+        (Reach::Outside, _) => return Vec::new(),
+        (Reach::Boundary, Side::Outer) => vec![(Branch::Stretched, 0.0)],
+        (Reach::Boundary, Side::Inner) => vec![(Branch::Folded, 0.0)],
+        (Reach::Inside, _) => {
             let s = (1.0 - c2 * c2).sqrt();
             vec![(Branch::ElbowUp, -s), (Branch::ElbowDown, s)]
         }
     };
-    let c2 = match reach {
-        Reach::Boundary => c2.signum(),
+    let c2 = match (reach, side) {
+        (Reach::Boundary, Side::Outer) => 1.0,
+        (Reach::Boundary, Side::Inner) => -1.0,
         _ => c2,
     };
     branches
@@ -327,7 +362,7 @@ pub fn elbows(l1: f64, l2: f64, x: f64, y: f64, c2: f64, reach: Reach) -> Vec<El
             Elbow {
                 branch,
                 s2,
-                theta1: wrap(beta - alpha),
+                theta1: if free { 0.0 } else { wrap(beta - alpha) },
                 theta2,
                 beta,
                 alpha,
@@ -340,6 +375,11 @@ pub fn elbows(l1: f64, l2: f64, x: f64, y: f64, c2: f64, reach: Reach) -> Vec<El
 #[derive(Clone, Debug, PartialEq)]
 pub struct PlanarIk {
     pub reach: Reach,
+    /// The circle a target on or beyond the boundary belongs to (decided exactly when the
+    /// inputs are exact); for a target strictly inside, the side it is nearer to in c2.
+    pub side: Side,
+    /// The wrist is at the base and L1 = L2: every θ1 is a solution (infinitely many).
+    pub free_shoulder: bool,
     /// The wrist point (the target itself for two links).
     pub wrist: (f64, f64),
     /// Distance of the wrist from the base, and the annulus radii |L1 − L2|, L1 + L2.
@@ -359,20 +399,50 @@ pub fn planar_ik(lengths: &[f64], x: f64, y: f64, phi: Option<f64>) -> PlanarIk 
         _ => (x, y),
     };
     let c2 = cos_elbow(l1, l2, xw, yw);
-    planar_from(lengths, (xw, yw), phi, c2, Reach::of_cos(c2))
+    let verdict = Verdict {
+        reach: Reach::of_cos(c2),
+        side: Side::of_cos(c2),
+        free_shoulder: false,
+    };
+    let free =
+        verdict.reach == Reach::Boundary && verdict.side == Side::Inner && xw == 0.0 && yw == 0.0;
+    planar_from(
+        lengths,
+        (xw, yw),
+        phi,
+        c2,
+        Verdict {
+            free_shoulder: free,
+            ..verdict
+        },
+    )
 }
 
-/// [`planar_ik`] with the wrist point, cos θ2 and the reach already decided (exactly, by the
+/// The decided facts of a two-link problem: the reach, the side of the annulus, and whether
+/// the shoulder is free.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Verdict {
+    pub reach: Reach,
+    pub side: Side,
+    pub free_shoulder: bool,
+}
+
+/// [`planar_ik`] with the wrist point, cos θ2 and the verdict already decided (exactly, by the
 /// caller, when the inputs are exact).
 pub fn planar_from(
     lengths: &[f64],
     wrist: (f64, f64),
     phi: Option<f64>,
     c2: f64,
-    reach: Reach,
+    verdict: Verdict,
 ) -> PlanarIk {
     let (l1, l2) = (lengths[0], lengths[1]);
-    let solutions = elbows(l1, l2, wrist.0, wrist.1, c2, reach)
+    let Verdict {
+        reach,
+        side,
+        free_shoulder,
+    } = verdict;
+    let solutions = elbows(l1, l2, wrist, c2, (reach, side), free_shoulder)
         .into_iter()
         .map(|e| {
             let mut q = vec![e.theta1, e.theta2];
@@ -384,6 +454,8 @@ pub fn planar_from(
         .collect();
     PlanarIk {
         reach,
+        side,
+        free_shoulder,
         wrist,
         r: wrist.0.hypot(wrist.1),
         r_min: (l1 - l2).abs(),
@@ -438,14 +510,17 @@ mod tests {
     #[test]
     fn reach_verdicts() {
         let cases = [
-            (Number::ratio(1, 32), Reach::Inside),
-            (Number::one(), Reach::Boundary),
-            (Number::from_int(-1), Reach::Boundary),
-            (Number::ratio(33, 32), Reach::Outside),
+            (Number::ratio(1, 32), Reach::Inside, Side::Outer),
+            (Number::one(), Reach::Boundary, Side::Outer),
+            (Number::from_int(-1), Reach::Boundary, Side::Inner),
+            (Number::ratio(33, 32), Reach::Outside, Side::Outer),
+            (Number::ratio(-33, 32), Reach::Outside, Side::Inner),
         ];
-        for (c, want) in cases {
+        for (c, want, side) in cases {
             assert_eq!(Reach::of_exact_cos(&c), want);
             assert_eq!(Reach::of_cos(c.to_f64()), want);
+            assert_eq!(Side::of_exact_cos(&c), side);
+            assert_eq!(Side::of_cos(c.to_f64()), side);
         }
     }
 

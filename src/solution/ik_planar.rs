@@ -14,8 +14,8 @@ use crate::kinematics::ik::{PlanarIk, Reach, derive_two_link, planar_from, wrap}
 use crate::print::latex::{Legend, Notation, latex};
 use crate::problem::ik_planar::{IkPlanar, joint_names};
 use crate::solution::ik_steps::{
-    Exactly, FK_TOLERANCE, derive_error, elbow_steps, exact_tex, fixed, radians_degrees,
-    reach_results, solutions_table, verification_step,
+    Exactly, FK_TOLERANCE, derive_error, elbow_steps, exact_tex, fixed, free_shoulder_cell,
+    radians_degrees, reach_results, solutions_table, verification_step,
 };
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, Solution, SolveError, Step};
@@ -128,8 +128,10 @@ pub fn solve(p: &IkPlanar) -> Result<Solution, SolveError> {
         (wrist.x.1, wrist.y.1),
         phi_f,
         elbow.c2.1,
-        elbow.reach,
+        elbow.verdict(),
     );
+    // θ3 = φ − θ1 − θ2 follows θ1 when the shoulder is free.
+    let follows: &[(usize, i64)] = if n == 3 { &[(2, -1)] } else { &[] };
 
     // Forward kinematics of each branch, through the independent nalgebra chain.
     let mut max_error: f64 = 0.0;
@@ -258,8 +260,9 @@ pub fn solve(p: &IkPlanar) -> Result<Solution, SolveError> {
     }
     if ik.reach != Reach::Outside {
         blocks.push(Block::Text(Words::new(Msg::IkSolutionsIntro)));
-        blocks.push(solutions_table(&names, &ik.solutions, |_, a| {
-            Cell::Math(radians_degrees(a))
+        blocks.push(solutions_table(&names, &ik.solutions, |k, a| {
+            free_shoulder_cell(ik.free_shoulder, k, a, follows)
+                .unwrap_or_else(|| Cell::Math(radians_degrees(a)))
         }));
         steps.push(Step {
             heading: Words::new(Msg::IkSolutions),
@@ -303,7 +306,7 @@ pub fn solve(p: &IkPlanar) -> Result<Solution, SolveError> {
     steps.push(verification_step(&verification, &elbow));
 
     let mut results = serde_json::Map::new();
-    reach_results(&mut results, &ik, &elbow, &names);
+    reach_results(&mut results, &ik, &elbow, &names, follows);
     results.insert(
         "links".into(),
         json!(

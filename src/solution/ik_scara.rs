@@ -15,8 +15,8 @@ use crate::print::latex::{Legend, Notation, latex};
 use crate::problem::ik_scara::{IkScara, JOINTS};
 use crate::solution::ik_planar::figure_poses;
 use crate::solution::ik_steps::{
-    Exactly, FK_TOLERANCE, derive_error, elbow_steps, exact_tex, radians_degrees, reach_results,
-    verification_step,
+    Exactly, FK_TOLERANCE, derive_error, elbow_steps, exact_tex, free_shoulder_cell,
+    radians_degrees, reach_results, verification_step,
 };
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, Solution, SolveError, Step, bmatrix};
@@ -130,7 +130,12 @@ pub fn solve(p: &IkScara) -> Result<Solution, SolveError> {
     let point = Exactly::pair(v.exact(&p.x), v.exact(&p.y), x, y);
     let elbow = elbow_steps(&two, &point, &|s| sym_value(s), &|s| sym_float(s));
     let arm = [len_f[0], len_f[2]];
-    let mut ik = planar_from(&arm, (x, y), None, elbow.c2.1, elbow.reach);
+    let mut ik = planar_from(&arm, (x, y), None, elbow.c2.1, elbow.verdict());
+    // θ4 = (φ − n1θ1 − …)/n4 follows θ1 when the shoulder is free (n1/n4 = −1 for the notes'
+    // SCARA, whose 180° twist subtracts θ4).
+    let n1 = form.coefficient(&names[0]);
+    let follows_theta4 = [(3, -n1 / n4)];
+    let follows: &[(usize, i64)] = if n1 % n4 == 0 { &follows_theta4 } else { &[] };
     let d3_value = (z - rest.eval(&sym_float)) / k_d3.to_f64();
     for (_, q) in ik.solutions.iter_mut() {
         // form = n1θ1 + n2θ2 + n4θ4 + const = φ  ⇒  θ4 = (φ − the rest)/n4
@@ -230,10 +235,12 @@ pub fn solve(p: &IkScara) -> Result<Solution, SolveError> {
             .expect("small");
         // θ1, θ2, θ4 are angles; d3 (the third column) is a length.
         let table = crate::solution::ik_steps::solutions_table(&names, &ik.solutions, |k, v| {
-            Cell::Math(if k == 2 {
-                crate::solution::ik_steps::fixed(v, 6)
-            } else {
-                radians_degrees(v)
+            free_shoulder_cell(ik.free_shoulder, k, v, follows).unwrap_or_else(|| {
+                Cell::Math(if k == 2 {
+                    crate::solution::ik_steps::fixed(v, 6)
+                } else {
+                    radians_degrees(v)
+                })
             })
         });
         steps.push(Step {
@@ -288,7 +295,7 @@ pub fn solve(p: &IkScara) -> Result<Solution, SolveError> {
     };
     steps.push(verification_step(&verification, &elbow));
     let mut results = serde_json::Map::new();
-    reach_results(&mut results, &ik, &elbow, &names);
+    reach_results(&mut results, &ik, &elbow, &names, follows);
     let _ = derive_error;
     Ok(Solution {
         title: p.title.clone(),

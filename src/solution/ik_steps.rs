@@ -9,7 +9,7 @@ use crate::algebra::expr::Expr;
 use crate::algebra::number::Number;
 use crate::algebra::poly::TooLarge;
 use crate::algebra::symbol::Symbol;
-use crate::kinematics::ik::{Branch, PlanarIk, Reach, TwoLink, exact_value};
+use crate::kinematics::ik::{Branch, PlanarIk, Reach, Side, TwoLink, Verdict, exact_value};
 use crate::print::latex::number;
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, Solution, SolveError, Step};
@@ -104,6 +104,10 @@ pub struct ElbowWork {
     pub coefficient: (Option<Number>, f64),
     pub c2: (Option<Number>, f64),
     pub reach: Reach,
+    /// The circle of the annulus a target on or beyond the boundary belongs to.
+    pub side: Side,
+    /// The wrist is at the base and L1 = L2: θ1 is arbitrary.
+    pub free_shoulder: bool,
     /// Whether the verdict was decided in exact arithmetic.
     pub exact: bool,
 }
@@ -129,9 +133,15 @@ pub fn elbow_steps(
     );
     let c2e = sub(&r2.0, &constant.0).and_then(|d| Some(&d * &coefficient.0.as_ref()?.inverse()?));
     let c2f = (r2.1 - constant.1) / coefficient.1;
-    let (reach, exact) = match &c2e {
-        Some(c) => (Reach::of_exact_cos(c), true),
-        None => (Reach::of_cos(c2f), false),
+    // Every fact of the verdict (reach, side, a free shoulder) comes from the exact numbers
+    // when the inputs are exact; floating point decides only when they are not.
+    let (reach, side, exact) = match &c2e {
+        Some(c) => (Reach::of_exact_cos(c), Side::of_exact_cos(c), true),
+        None => (Reach::of_cos(c2f), Side::of_cos(c2f), false),
+    };
+    let at_base = match &r2.0 {
+        Some(r) => r.is_zero(),
+        None => r2.1 == 0.0,
     };
     ElbowWork {
         r2,
@@ -139,8 +149,63 @@ pub fn elbow_steps(
         coefficient,
         c2: (c2e, c2f),
         reach,
+        side,
+        free_shoulder: reach == Reach::Boundary && side == Side::Inner && at_base,
         exact,
     }
+}
+
+impl ElbowWork {
+    /// The decided facts, for the floating-point solutions.
+    pub fn verdict(&self) -> Verdict {
+        Verdict {
+            reach: self.reach,
+            side: self.side,
+            free_shoulder: self.free_shoulder,
+        }
+    }
+}
+
+/// The joints that follow θ1 when the shoulder is free: (column, k) for a joint whose value is
+/// its tabulated value (at θ1 = 0) plus k·θ1.
+pub type Follows = [(usize, i64)];
+
+/// A joint that follows θ1, in SymPy syntax: `2.617993877991 - theta1`.
+fn follow_text(v: f64, k: i64, theta1: &str) -> String {
+    let v = round12(v);
+    let term = match k {
+        1 => theta1.to_string(),
+        -1 => format!("-{theta1}"),
+        k => format!("{k}*{theta1}"),
+    };
+    if v == 0.0 {
+        return term;
+    }
+    match term.strip_prefix('-') {
+        Some(t) => format!("{v} - {t}"),
+        None => format!("{v} + {term}"),
+    }
+}
+
+/// A cell of the table of solutions when the shoulder is free: θ1 (column 0) reads
+/// "arbitrary", and a joint that follows it reads `value ± θ1`; `None` for any other cell.
+pub fn free_shoulder_cell(free: bool, k: usize, a: f64, follows: &Follows) -> Option<Cell> {
+    if !free {
+        return None;
+    }
+    if k == 0 {
+        return Some(Cell::Words(Words::new(Msg::IkArbitrary)));
+    }
+    let &(_, c) = follows.iter().find(|(j, _)| *j == k)?;
+    let term = match c {
+        1 => "\\theta_{1}".to_string(),
+        -1 => "-\\theta_{1}".to_string(),
+        c => format!("{c}\\,\\theta_{{1}}"),
+    };
+    Some(Cell::Math(match term.strip_prefix('-') {
+        Some(t) => format!("{} - {t}", fixed(a, 6)),
+        None => format!("{} + {term}", fixed(a, 6)),
+    }))
 }
 
 /// The branch and VAL cells of a solution row.
@@ -247,19 +312,18 @@ impl ElbowWork {
         match self.reach {
             Reach::Inside => blocks.push(Block::Text(numbers(Words::new(Msg::IkReachInside)))),
             Reach::Boundary => {
-                let m = if self.c2.1 > 0.0 {
-                    Msg::IkReachStretched
-                } else {
-                    Msg::IkReachFolded
+                let m = match (self.side, self.free_shoulder) {
+                    (Side::Outer, _) => Msg::IkReachStretched,
+                    (Side::Inner, false) => Msg::IkReachFolded,
+                    (Side::Inner, true) => Msg::IkReachFoldedAtBase,
                 };
                 blocks.push(Block::Text(numbers(Words::new(m))));
             }
             Reach::Outside => {
                 blocks.push(Block::Text(numbers(Words::new(Msg::IkUnreachable))));
-                let m = if self.c2.1 > 0.0 {
-                    Msg::IkTooFar
-                } else {
-                    Msg::IkTooNear
+                let m = match self.side {
+                    Side::Outer => Msg::IkTooFar,
+                    Side::Inner => Msg::IkTooNear,
                 };
                 blocks.push(Block::Text(numbers(Words::new(m))));
             }
@@ -344,7 +408,7 @@ impl ElbowWork {
                 },
             ],
         });
-        if ik.r == 0.0 {
+        if self.free_shoulder {
             steps.push(Step {
                 heading: Words::new(Msg::IkDegenerate),
                 blocks: vec![Block::Text(Words::new(Msg::IkDegenerateText))],
@@ -382,16 +446,25 @@ pub fn round12(v: f64) -> f64 {
     if r == 0.0 { 0.0 } else { r }
 }
 
-/// `reachable`, `reach`, `cos_theta2` and `solutions` in the results; `unreachable` with the
-/// numbers when there is no solution.
+/// `reachable`, `reach` (with `side` on or beyond the boundary), `cos_theta2` and `solutions`
+/// in the results; `unreachable` with the numbers when there is no solution; with a free
+/// shoulder `"infinitely_many": true`, θ1 `"arbitrary"` and each joint that follows it as a
+/// SymPy expression in `theta1`.
 pub fn reach_results(
     results: &mut serde_json::Map<String, Value>,
     ik: &PlanarIk,
     e: &ElbowWork,
     names: &[Symbol],
+    follows: &Follows,
 ) {
     results.insert("reachable".into(), json!(ik.reach != Reach::Outside));
     results.insert("reach".into(), json!(ik.reach));
+    if ik.reach != Reach::Inside {
+        results.insert("side".into(), json!(e.side));
+    }
+    if e.free_shoulder {
+        results.insert("infinitely_many".into(), json!(true));
+    }
     results.insert("cos_theta2".into(), json!(round12(e.c2.1)));
     if let Some(c) = &e.c2.0 {
         results.insert("cos_theta2_exact".into(), json!(c.to_string()));
@@ -403,7 +476,16 @@ pub fn reach_results(
             let joints: serde_json::Map<String, Value> = names
                 .iter()
                 .zip(q)
-                .map(|(s, v)| (s.name().to_string(), json!(round12(*v))))
+                .enumerate()
+                .map(|(j, (s, v))| {
+                    let value = match follows.iter().find(|(c, _)| *c == j) {
+                        _ if !e.free_shoulder => json!(round12(*v)),
+                        _ if j == 0 => json!("arbitrary"),
+                        Some(&(_, k)) => json!(follow_text(*v, k, names[0].name())),
+                        None => json!(round12(*v)),
+                    };
+                    (s.name().to_string(), value)
+                })
                 .collect();
             json!({"branch": b.name(), "val": b.val(), "joints": joints})
         })
@@ -413,6 +495,7 @@ pub fn reach_results(
         results.insert(
             "unreachable".into(),
             json!({
+                "side": e.side,
                 "r": round12(ik.r),
                 "r_min": round12(ik.r_min),
                 "r_max": round12(ik.r_max),
@@ -431,13 +514,13 @@ pub fn unreachable(s: &Solution) -> Option<String> {
     let u = s.results.get("unreachable")?;
     let num = |k: &str| u.get(k).and_then(Value::as_f64).unwrap_or(f64::NAN);
     let (r, lo, hi) = (num("r"), num("r_min"), num("r_max"));
-    let side = if r > hi {
-        "beyond the outer"
-    } else {
-        "inside the inner"
+    // The side was decided with the exact numbers; the rounded r, r_min, r_max may tie.
+    let (side, bound) = match u.get("side").and_then(Value::as_str) {
+        Some("inner") => ("inside the inner", "less than -1"),
+        _ => ("beyond the outer", "greater than 1"),
     };
     Some(format!(
-        "the target is out of reach: the {} is at distance r = {} from the base, {side} circle of the reachable annulus {} <= r <= {} (cos theta2 = {}, outside [-1, 1])",
+        "the target is out of reach: the {} is at distance r = {} from the base, {side} circle of the reachable annulus {} <= r <= {} (cos theta2 = {}, {bound})",
         if s.kind == "ik-planar"
             && s.results
                 .get("links")

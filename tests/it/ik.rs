@@ -523,3 +523,198 @@ fn solve_exits_2_with_the_numbers_for_an_unreachable_target() {
     ]);
     assert_eq!(reachable.status.code(), Some(0));
 }
+
+/// An ik-planar problem with two lengths and a target, as file text.
+fn planar_file(links: [&str; 2], x: &str, y: &str) -> String {
+    format!(
+        "title = \"t\"\nkind = \"ik-planar\"\n[arm]\nlinks = [\"{}\", \"{}\"]\n[target]\nx = \"{x}\"\ny = \"{y}\"\n",
+        links[0], links[1]
+    )
+}
+
+/// An ik-scara problem with arms L11, L2 and a target (x, y).
+fn scara_file(l11: &str, l2: &str, x: &str, y: &str) -> String {
+    format!(
+        "title = \"t\"\nkind = \"ik-scara\"\n[arm]\nL11 = \"{l11}\"\nL12 = \"0.4\"\nL2 = \"{l2}\"\nL4 = \"0.1\"\n[target]\nx = \"{x}\"\ny = \"{y}\"\nz = \"0.2\"\nphi = \"30deg\"\n"
+    )
+}
+
+#[test]
+fn the_side_of_the_annulus_is_decided_exactly() {
+    // Targets on the circles, and 1e-15 (relative) beyond or inside them, as exact decimals:
+    // rounded to twelve places r equals the radius, so only the exact numbers tell the side.
+    // (case, file, reach, side, solutions, exit code)
+    let cases = [
+        (
+            "planar_on_outer",
+            planar_file(["1", "0.8"], "1.8", "0"),
+            "boundary",
+            "outer",
+            1,
+            0,
+        ),
+        (
+            "planar_beyond_outer",
+            planar_file(["1", "0.8"], "1.8000000000000018", "0"),
+            "outside",
+            "outer",
+            0,
+            2,
+        ),
+        (
+            "planar_on_inner",
+            planar_file(["1", "0.8"], "0", "0.2"),
+            "boundary",
+            "inner",
+            1,
+            0,
+        ),
+        (
+            "planar_inside_inner",
+            planar_file(["1", "0.8"], "0", "0.1999999999999998"),
+            "outside",
+            "inner",
+            0,
+            2,
+        ),
+        (
+            "scara_on_outer",
+            scara_file("0.35", "0.3", "0.65", "0"),
+            "boundary",
+            "outer",
+            1,
+            0,
+        ),
+        (
+            "scara_beyond_outer",
+            scara_file("0.35", "0.3", "0.65000000000000065", "0"),
+            "outside",
+            "outer",
+            0,
+            2,
+        ),
+        (
+            "scara_on_inner",
+            scara_file("0.35", "0.3", "-0.05", "0"),
+            "boundary",
+            "inner",
+            1,
+            0,
+        ),
+        (
+            "scara_inside_inner",
+            scara_file("0.35", "0.3", "-0.04999999999999995", "0"),
+            "outside",
+            "inner",
+            0,
+            2,
+        ),
+    ];
+    for (name, text, reach, side, count, code) in cases {
+        let p = parse(&format!("{name}.toml"), &text).unwrap_or_else(|d| panic!("{d}"));
+        let s = solve(&p).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let v = results(&s);
+        assert_eq!(v["reach"], reach, "{name}");
+        assert_eq!(v["side"], side, "{name}");
+        assert_eq!(v["solutions"].as_array().unwrap().len(), count, "{name}");
+        assert!(v.get("infinitely_many").is_none(), "{name}");
+        let md = markdown::markdown(&s, Lang::En);
+        let (circle, phrase) = match (reach, side) {
+            ("outside", "outer") => ("beyond the outer circle", "beyond the outer circle"),
+            ("outside", _) => ("inside the inner circle", "inside the inner circle"),
+            ("boundary", "outer") => ("on the outer circle", ""),
+            _ => ("on the inner circle", ""),
+        };
+        assert!(
+            md.contains(circle),
+            "{name}: the page does not say {circle:?}"
+        );
+        match kinematex::unreachable(&s) {
+            Some(why) => assert!(why.contains(phrase), "{name}: {why}"),
+            None => assert_eq!(reach, "boundary", "{name}"),
+        }
+        let (_dir, path) = temp_problem(&format!("{name}.toml"), text.as_bytes());
+        let out = run(&["solve", path.to_str().unwrap(), "--format", "json"]);
+        assert_eq!(out.status.code(), Some(code), "{name}");
+        if code == 2 {
+            let err = String::from_utf8_lossy(&out.stderr);
+            assert!(err.contains(phrase), "{name}: {err}");
+        }
+    }
+}
+
+#[test]
+fn a_target_at_the_base_with_equal_links_has_a_free_shoulder() {
+    // (case, file, the joint that follows θ1 and how it reads)
+    let three = "title = \"t\"\nkind = \"ik-planar\"\n[arm]\nlinks = [\"1\", \"1\", \"0.5\"]\n[target]\nx = \"0.5\"\ny = \"0\"\nphi = \"0\"\n";
+    let cases = [
+        (
+            "planar_2r",
+            planar_file(["L1", "L2"], "0", "0")
+                .replace("[target]", "[values]\nL1 = \"0.7\"\nL2 = \"0.7\"\n[target]"),
+            None,
+        ),
+        (
+            "planar_3r_wrist_at_base",
+            three.to_string(),
+            Some(("theta3", "3.14159265359 - theta1")),
+        ),
+        (
+            "scara",
+            scara_file("0.3", "0.3", "0", "0"),
+            Some(("theta4", "2.617993877991 + theta1")),
+        ),
+    ];
+    for (name, text, follows) in cases {
+        let p = parse(&format!("{name}.toml"), &text).unwrap_or_else(|d| panic!("{d}"));
+        let s = solve(&p).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let v = results(&s);
+        assert_eq!(v["infinitely_many"], true, "{name}");
+        assert_eq!(
+            (v["reach"].as_str(), v["side"].as_str()),
+            (Some("boundary"), Some("inner")),
+            "{name}"
+        );
+        let sols = v["solutions"].as_array().unwrap();
+        assert_eq!(sols.len(), 1, "{name}");
+        let joints = &sols[0]["joints"];
+        assert_eq!(joints["theta1"], "arbitrary", "{name}");
+        assert!(
+            (joints["theta2"].as_f64().unwrap() - std::f64::consts::PI).abs() < 1e-11,
+            "{name}"
+        );
+        if let Some((joint, reads)) = follows {
+            assert_eq!(joints[joint], reads, "{name}");
+        }
+        if name == "planar_3r_wrist_at_base" {
+            // Every θ1, with θ3 as the JSON says, reaches the target: (0.5, 0) at φ = 0.
+            let theta3 = value(joints["theta3"].as_str().unwrap()).unwrap();
+            for t in [-2.0, 0.0, 0.7, 3.0] {
+                let q3 = theta3.eval(&|_: &Symbol| t);
+                let m = planar_fk(&[1.0, 1.0, 0.5], &[t, std::f64::consts::PI, q3]);
+                let off = (m[(0, 3)] - 0.5).abs() + m[(1, 3)].abs() + m[(1, 0)].abs();
+                assert!(off < 1e-9 && m[(0, 0)] > 0.0, "θ1 = {t}: off by {off:e}");
+            }
+        }
+        let md = markdown::markdown(&s, Lang::En);
+        assert!(md.contains("infinitely many solutions"), "{name}");
+        assert!(
+            md.contains("| arbitrary |"),
+            "{name}: θ1 is not marked arbitrary in the table"
+        );
+        let (_dir, path) = temp_problem(&format!("{name}.toml"), text.as_bytes());
+        assert_eq!(
+            run(&["check", path.to_str().unwrap()]).status.code(),
+            Some(0),
+            "{name}"
+        );
+    }
+    // Equal links but a target elsewhere, or the base with unequal links: no free shoulder.
+    for text in [
+        planar_file(["1", "1"], "0.5", "0"),
+        planar_file(["1", "0.8"], "0", "0"),
+    ] {
+        let s = solve(&parse("t.toml", &text).unwrap()).unwrap();
+        assert!(results(&s).get("infinitely_many").is_none(), "{text}");
+    }
+}
