@@ -195,6 +195,11 @@ fn lex(src: &str) -> Result<Vec<(Tok, Range<usize>)>, ExprError> {
                     &src[off(j)..off(k)]
                 )));
             }
+            if unit.is_none()
+                && let Some(e) = spaced_unit(src, start..off(j), &src[off(j)..])
+            {
+                return Err(e);
+            }
             out.push((Tok::Num(value, unit), start..off(j)));
             i = j;
         } else if c.is_alphabetic() || c == '_' {
@@ -202,7 +207,10 @@ fn lex(src: &str) -> Result<Vec<(Tok, Range<usize>)>, ExprError> {
             while at(j).is_some_and(|d| d.is_alphanumeric() || d == '_') {
                 j += 1;
             }
-            out.push((Tok::Ident(src[start..off(j)].to_string()), start..off(j)));
+            let name = crate::algebra::symbol::spelling(&src[start..off(j)]).map_err(|e| {
+                ExprError::new(start + e.at.start..start + e.at.end, e.message).with_hint(e.hint)
+            })?;
+            out.push((Tok::Ident(name), start..off(j)));
             i = j;
         } else if c == '*' && at(i + 1) == Some('*') {
             out.push((Tok::Op('^'), start..off(i + 2)));
@@ -228,6 +236,27 @@ fn lex(src: &str) -> Result<Vec<(Tok, Range<usize>)>, ExprError> {
         }
     }
     Ok(out)
+}
+
+/// `90 deg`: a unit after a space, which would otherwise read as a second symbol.
+fn spaced_unit(src: &str, number: Range<usize>, rest: &str) -> Option<ExprError> {
+    let unit_at = rest.len() - rest.trim_start().len();
+    let after = &rest[unit_at..];
+    if unit_at == 0 {
+        return None;
+    }
+    let unit = ["deg", "rad", "°"]
+        .into_iter()
+        .find(|u| after.starts_with(u) && (*u == "°" || !ident_continues(&after[u.len()..])))?;
+    let end = number.end + unit_at + unit.len();
+    let num = &src[number.clone()];
+    Some(
+        ExprError::new(
+            number.start..end,
+            format!("a space between the number {num} and its unit `{unit}`"),
+        )
+        .with_hint(format!("write `{num}{unit}`, with no space")),
+    )
 }
 
 fn ident_continues(rest: &str) -> bool {

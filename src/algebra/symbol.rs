@@ -2,11 +2,21 @@
 //!
 //! Spellings are normalised so that `θ1`, `theta1` and `theta_1` are the same symbol, named
 //! `theta1` (the SymPy name); symbols order naturally (`theta2` before `theta10`).
+//!
+//! An identifier as written is first brought to Unicode's compatibility form (NFKC), so that
+//! the full-width `Ｌ1` is `L1`, the ligature `ﬁ` is `fi` and a subscript `θ₁` is `theta1`; then
+//! every character must be an ASCII letter or digit, `_`, `θ` or `π` ([`spelling`]). Anything
+//! else (the Cyrillic `а` that looks like a Latin `a`, a Greek `ν` that looks like `v`, a
+//! superscript `L²`) is refused with its position, so look-alikes never become distinct
+//! symbols silently.
 
 use std::cmp::Ordering;
 use std::collections::HashMap;
 use std::fmt;
+use std::ops::Range;
 use std::sync::{Arc, Mutex, OnceLock};
+
+use unicode_normalization::UnicodeNormalization;
 
 /// Greek letters by ASCII name and Unicode character.
 const GREEK: &[(&str, char)] = &[
@@ -33,6 +43,56 @@ const GREEK: &[(&str, char)] = &[
     ("psi", 'ψ'),
     ("omega", 'ω'),
 ];
+
+/// Why an identifier's spelling is refused, at a byte range of the spelling.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SpellingError {
+    pub at: Range<usize>,
+    pub message: String,
+    pub hint: String,
+}
+
+/// The non-ASCII letters an identifier may use, besides the ASCII ones.
+const ALLOWED: &[char] = &['θ', 'π'];
+
+fn allowed(c: char) -> bool {
+    c.is_ascii_alphanumeric() || c == '_' || ALLOWED.contains(&c)
+}
+
+/// The identifier as the input syntax reads it: NFKC-normalised, and refused (with the place
+/// of the first offending character) unless every character is allowed.
+pub fn spelling(text: &str) -> Result<String, SpellingError> {
+    if text.is_ascii() {
+        return Ok(text.to_string());
+    }
+    for (i, c) in text.char_indices() {
+        let at = i..i + c.len_utf8();
+        // A superscript reads as a power, never as a digit of the name.
+        if matches!(c, '¹' | '²' | '³' | '\u{2070}'..='\u{207F}') {
+            return Err(SpellingError {
+                at,
+                message: format!("`{c}` (U+{:04X}) is a superscript", c as u32),
+                hint: "write powers with `^` (`L^2`) and indices as digits (`L2`)".into(),
+            });
+        }
+        let normal: String = c.to_string().nfkc().collect();
+        if let Some(bad) = normal.chars().find(|d| !allowed(*d)) {
+            let greek = GREEK.iter().find(|(_, g)| *g == bad).map(|(n, _)| *n);
+            return Err(SpellingError {
+                at,
+                message: format!(
+                    "`{c}` (U+{:04X}) is not a letter of the input syntax",
+                    c as u32
+                ),
+                hint: match greek {
+                    Some(name) => format!("write the Greek letter by its name: `{name}`"),
+                    None => "symbols are ASCII letters, digits and `_` (and θ, π); a letter that looks Latin may be another alphabet's: type it again".into(),
+                },
+            });
+        }
+    }
+    Ok(text.nfkc().collect())
+}
 
 /// A named symbol. Cheap to clone; symbols are interned, so equality and hashing are by
 /// identity, while ordering is the natural order of the names.
@@ -68,8 +128,13 @@ fn interner() -> &'static Mutex<HashMap<Box<str>, Symbol>> {
 impl Symbol {
     /// The symbol for a spelling as written in an input (`θ_1`, `L_11`, `d3`).
     pub fn new(spelling: &str) -> Symbol {
-        let mut name = String::with_capacity(spelling.len());
-        for ch in spelling.chars() {
+        let normal: String = if spelling.is_ascii() {
+            spelling.to_string()
+        } else {
+            spelling.nfkc().collect()
+        };
+        let mut name = String::with_capacity(normal.len());
+        for ch in normal.chars() {
             match GREEK.iter().find(|(_, g)| *g == ch) {
                 Some((ascii, _)) => name.push_str(ascii),
                 None => name.push(ch),
@@ -137,11 +202,13 @@ impl Symbol {
         }
     }
 
-    /// The symbol's name is a valid identifier of the input syntax.
-    pub fn is_identifier(spelling: &str) -> bool {
-        let mut chars = spelling.chars();
+    /// The spelling is an identifier of the input syntax: a letter, then letters, digits or
+    /// `_`, all of them allowed by [`spelling`].
+    pub fn is_identifier(text: &str) -> bool {
+        let mut chars = text.chars();
         matches!(chars.next(), Some(c) if c.is_alphabetic())
             && chars.all(|c| c.is_alphanumeric() || c == '_')
+            && spelling(text).is_ok()
     }
 }
 
@@ -193,6 +260,40 @@ mod tests {
         for (spelling, name) in cases {
             assert_eq!(Symbol::new(spelling).name(), name, "{spelling}");
         }
+    }
+
+    #[test]
+    fn look_alikes_are_one_symbol_or_refused() {
+        // spelling => the symbol's name, or the offending character
+        let cases: &[(&str, Result<&str, &str>)] = &[
+            ("L1", Ok("L1")),
+            ("Ｌ1", Ok("L1")),
+            ("Ｌ１", Ok("L1")),
+            ("ﬁx", Ok("fix")),
+            ("θ₁", Ok("theta1")),
+            ("ϑ1", Ok("theta1")),
+            ("π", Ok("π")),
+            ("\u{430}", Err("\u{430}")),
+            ("L\u{430}", Err("\u{430}")),
+            ("ν1", Err("ν")),
+            ("µ", Err("µ")),
+            ("L²", Err("²")),
+            ("Ω", Err("Ω")),
+        ];
+        for (text, want) in cases {
+            match (spelling(text), want) {
+                (Ok(n), Ok(w)) => assert_eq!(
+                    Symbol::new(&n).name(),
+                    if *w == "π" { "π" } else { w },
+                    "{text}"
+                ),
+                (Err(e), Err(c)) => assert_eq!(&text[e.at.clone()], *c, "{text}"),
+                (got, _) => panic!("{text}: {got:?}"),
+            }
+        }
+        assert_eq!(Symbol::new("Ｌ1"), Symbol::new("L1"));
+        assert!(spelling("ν1").unwrap_err().hint.contains("`nu`"));
+        assert!(!Symbol::is_identifier("\u{430}1") && Symbol::is_identifier("θ1"));
     }
 
     #[test]

@@ -16,28 +16,58 @@ pub const MAX_POINTS: usize = 64;
 /// The most operations, motions or rotations a problem may list.
 pub const MAX_STEPS: usize = 32;
 
-/// A vector of exactly `N` coordinates, each an expression.
+/// What a list of `N` expressions is, for its messages: "this has 3 coordinates, but a point
+/// has 2".
+#[derive(Clone, Copy, Debug)]
+pub struct Entries {
+    /// The thing: "a point", "a translation".
+    pub what: &'static str,
+    /// One entry and several: "coordinate", "coordinates".
+    pub one: &'static str,
+    pub many: &'static str,
+    /// The entries' names, for the expected line: "x, y".
+    pub names: &'static str,
+}
+
+impl Entries {
+    pub const fn coords(what: &'static str, names: &'static str) -> Entries {
+        Entries {
+            what,
+            one: "coordinate",
+            many: "coordinates",
+            names,
+        }
+    }
+}
+
+/// A vector of exactly `N` entries (coordinates, factors, coefficients), each an expression.
 pub fn vector<const N: usize>(
     src: &Source,
     v: &Spanned<Vec<Spanned<String>>>,
     field: &str,
+    kind: Entries,
 ) -> Result<[Expr; N], Diagnostic> {
     let items = v.get_ref();
     if items.len() != N {
-        let names = ["x", "y", "z"][..N.min(3)].join(", ");
+        let unit = |n: usize| if n == 1 { kind.one } else { kind.many };
         return Err(src
             .error(
                 v.span(),
                 format!(
-                    "this has {} coordinate{}, but a point here has {N}",
+                    "this has {} {}, but {} has {N}",
                     items.len(),
-                    if items.len() == 1 { "" } else { "s" }
+                    unit(items.len()),
+                    kind.what
                 ),
             )
             .field(field)
-            .expected(format!("{N} coordinates, [{names}], each a string"))
+            .expected(format!(
+                "{N} {}, [{}], each a string",
+                unit(N),
+                kind.names
+            ))
             .hint(if N == 2 {
-                "2D problems take points [\"x\", \"y\"]; 3D frames take [\"x\", \"y\", \"z\"]"
+                "2D problems take pairs [\"x\", \"y\"]; 3D frames take [\"x\", \"y\", \"z\"]"
             } else {
                 "3D points and vectors take [\"x\", \"y\", \"z\"]; the homogeneous 1 is added for you"
             }));
@@ -51,8 +81,14 @@ pub fn vector<const N: usize>(
         .unwrap_or_else(|_| unreachable!("length checked")))
 }
 
-/// A label for a point: a letter, then letters or digits, at most 8 characters.
-pub fn label(src: &Source, l: &Spanned<String>, field: &str) -> Result<String, Diagnostic> {
+/// A name for a point, a vector or a matrix (`noun` says which, for the message): a letter,
+/// then letters or digits, at most 8 characters.
+pub fn label(
+    src: &Source,
+    l: &Spanned<String>,
+    field: &str,
+    noun: &str,
+) -> Result<String, Diagnostic> {
     let s = l.get_ref();
     let mut chars = s.chars();
     let ok = s.chars().count() <= 8
@@ -62,9 +98,11 @@ pub fn label(src: &Source, l: &Spanned<String>, field: &str) -> Result<String, D
         Ok(s.clone())
     } else {
         Err(src
-            .error(l.span(), format!("`{s}` is not a point label"))
+            .error(l.span(), format!("`{s}` is not a valid {noun}"))
             .field(field)
-            .expected("a letter, then letters or digits (at most 8): \"P\", \"Q\", \"A1\""))
+            .expected(
+                "an ASCII letter, then ASCII letters or digits, at most 8 characters: \"P\", \"A1\"",
+            ))
     }
 }
 

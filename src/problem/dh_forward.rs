@@ -19,7 +19,7 @@ use toml::Spanned;
 
 use crate::kinematics::dh::{Chain, Convention, Joint, Link};
 use crate::problem::diag::{Diagnostic, Source};
-use crate::problem::{angle_field, nearest, toml_error, value_field};
+use crate::problem::{angle_field, deserialize, nearest, value_field};
 
 /// The most links a chain may have; larger chains are refused before any expansion.
 pub const MAX_LINKS: usize = 500;
@@ -66,7 +66,7 @@ fn path_of(i: usize, field: &str) -> String {
 }
 
 pub fn load(src: &Source) -> Result<DhForward, Diagnostic> {
-    let f: File = toml::from_str(src.text).map_err(|e| toml_error(src, &e))?;
+    let f: File = deserialize(src)?;
     let _ = f.kind;
     let chain = robot_chain(src, &f.robot)?;
     Ok(DhForward {
@@ -109,7 +109,8 @@ pub fn robot_chain(src: &Source, robot: &Robot) -> Result<Chain, Diagnostic> {
                     rows.len()
                 ),
             )
-            .field("robot.links"));
+            .field("robot.links")
+            .expected(format!("at most {MAX_LINKS} links")));
     }
     let mut links: Vec<Link> = Vec::with_capacity(rows.len());
     for (i, row) in rows.iter().enumerate() {
@@ -139,8 +140,14 @@ pub fn robot_chain(src: &Source, robot: &Robot) -> Result<Chain, Diagnostic> {
             } else {
                 row.d.span()
             };
+            let expected = if e.field == "theta" {
+                "for a revolute joint, an angle with one symbol, its variable: \"theta1\" or \"q2 - 90deg\""
+            } else {
+                "for a prismatic joint, a length with one symbol, its variable: \"d3\" or \"d3 + 0.1\""
+            };
             src.error(span, e.message)
                 .field(path(e.field))
+                .expected(expected)
                 .maybe_hint(e.hint)
         })?;
         if let Some(v) = &link.variable
@@ -161,6 +168,7 @@ pub fn robot_chain(src: &Source, robot: &Robot) -> Result<Chain, Diagnostic> {
                 } else {
                     "theta"
                 }))
+                .expected("a variable of its own for each joint")
                 .hint("each joint has its own variable: theta1, theta2, …"));
         }
         links.push(link);
@@ -190,6 +198,7 @@ pub fn robot_chain(src: &Source, robot: &Robot) -> Result<Chain, Diagnostic> {
                         ),
                     )
                     .field(path_of(i, name))
+                    .expected("constants whose names are not joint variables")
                     .hint("give constant parameters names of their own (a1, d2, alpha3)"));
             }
         }

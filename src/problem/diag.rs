@@ -113,42 +113,110 @@ impl Diagnostic {
     }
 }
 
+/// The most characters of a source line a snippet shows; a longer line is cut around the
+/// marked part, with `…` where it was cut.
+pub const MAX_SNIPPET: usize = 200;
+/// The most characters of a message, a field, an expectation or a hint shown.
+pub const MAX_TEXT: usize = 400;
+/// How much of the line before the marked part a cut snippet keeps.
+const CONTEXT_BEFORE: usize = 60;
+
+/// A character as it is shown: control characters, and the invisible ones that reorder or hide
+/// text (bidirectional controls, zero-width characters), escaped as `\u{1b}`; a tab stays.
+fn shown(c: char) -> String {
+    let invisible =
+        matches!(c as u32, 0x200B..=0x200F | 0x202A..=0x202E | 0x2060..=0x2069 | 0xFEFF);
+    if (c.is_control() && c != '\t') || invisible {
+        format!("\\u{{{:x}}}", c as u32)
+    } else {
+        c.to_string()
+    }
+}
+
+/// A text safe to print: escaped as [`shown`] and cut to `max` characters.
+pub fn safe(text: &str, max: usize) -> String {
+    let mut out = String::new();
+    let mut n = 0;
+    for c in text.chars() {
+        let piece = shown(c);
+        let len = piece.chars().count();
+        if n + len > max {
+            out.push('…');
+            break;
+        }
+        n += len;
+        out.push_str(&piece);
+    }
+    out
+}
+
+/// A source line for a snippet: escaped, cut to [`MAX_SNIPPET`] characters around the marked
+/// part; with the text before the mark (for the caret's lead) and the mark's shown width.
+fn snippet(line: &str, column: usize, width: usize) -> (String, String, usize) {
+    let pieces: Vec<String> = line.chars().map(shown).collect();
+    let len =
+        |r: std::ops::Range<usize>| -> usize { pieces[r].iter().map(|p| p.chars().count()).sum() };
+    let k = (column - 1).min(pieces.len());
+    // Keep some context before the mark, then fill the rest of the budget after it, then
+    // before it again if the line ends first.
+    let mut a = k;
+    while a > 0 && len(a - 1..k) <= CONTEXT_BEFORE {
+        a -= 1;
+    }
+    let mut b = k;
+    while b < pieces.len() && len(a..b + 1) <= MAX_SNIPPET {
+        b += 1;
+    }
+    while a > 0 && len(a - 1..b) <= MAX_SNIPPET {
+        a -= 1;
+    }
+    let (head, tail) = (
+        if a > 0 { "…" } else { "" },
+        if b < pieces.len() { "…" } else { "" },
+    );
+    let text = format!("{head}{}{tail}", pieces[a..b].concat());
+    // The caret lines up under the mark: a space a shown character (`…` is one), tabs kept.
+    let mut lead = " ".repeat(head.chars().count());
+    for p in &pieces[a..k] {
+        if p == "\t" {
+            lead.push('\t');
+        } else {
+            lead.push_str(&" ".repeat(p.chars().count()));
+        }
+    }
+    let mark = len(k..(k + width).min(b)).max(1);
+    (text, lead, mark)
+}
+
 impl fmt::Display for Diagnostic {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        writeln!(f, "error: {}", self.message)?;
+        writeln!(f, "error: {}", safe(&self.message, MAX_TEXT))?;
+        let file = safe(&self.file, MAX_TEXT);
+        let notes = [
+            ("field", &self.field),
+            ("expected", &self.expected),
+            ("hint", &self.hint),
+        ];
         match &self.at {
             Some(at) => {
                 let n = at.line.to_string();
                 let pad = " ".repeat(n.len());
-                writeln!(f, "{pad}--> {}:{}:{}", self.file, at.line, at.column)?;
+                writeln!(f, "{pad}--> {file}:{}:{}", at.line, at.column)?;
                 writeln!(f, "{pad} |")?;
-                writeln!(f, "{n} | {}", at.source_line)?;
-                let lead: String = at
-                    .source_line
-                    .chars()
-                    .take(at.column - 1)
-                    .map(|c| if c == '\t' { '\t' } else { ' ' })
-                    .collect();
-                writeln!(f, "{pad} | {lead}{}", "^".repeat(at.width))?;
-                for (label, v) in [
-                    ("field", &self.field),
-                    ("expected", &self.expected),
-                    ("hint", &self.hint),
-                ] {
+                let (text, lead, mark) = snippet(&at.source_line, at.column, at.width);
+                writeln!(f, "{n} | {text}")?;
+                writeln!(f, "{pad} | {lead}{}", "^".repeat(mark))?;
+                for (label, v) in notes {
                     if let Some(v) = v {
-                        writeln!(f, "{pad} = {label}: {v}")?;
+                        writeln!(f, "{pad} = {label}: {}", safe(v, MAX_TEXT))?;
                     }
                 }
             }
             None => {
-                writeln!(f, "  --> {}", self.file)?;
-                for (label, v) in [
-                    ("field", &self.field),
-                    ("expected", &self.expected),
-                    ("hint", &self.hint),
-                ] {
+                writeln!(f, "  --> {file}")?;
+                for (label, v) in notes {
                     if let Some(v) = v {
-                        writeln!(f, "   = {label}: {v}")?;
+                        writeln!(f, "   = {label}: {}", safe(v, MAX_TEXT))?;
                     }
                 }
             }
@@ -180,5 +248,51 @@ mod tests {
             shown.contains("2 | alpha = \"90\"\n  |          ^^"),
             "{shown}"
         );
+    }
+
+    #[test]
+    fn snippets_are_short_and_safe() {
+        // (line, column of the mark, its width) => (the shown line, the caret line)
+        let long = format!("a = \"{}%\"", "L1+".repeat(1700));
+        let cases: Vec<(String, usize, usize, String, String)> = vec![
+            ("x = 1".into(), 5, 1, "x = 1".into(), "    ^".into()),
+            (
+                "a = \"L1 + \u{1b}[31mred\"".into(),
+                11,
+                1,
+                "a = \"L1 + \\u{1b}[31mred\"".into(),
+                format!("{}^^^^^^", " ".repeat(10)),
+            ),
+            (
+                "t = \"\u{202e}abc\"".into(),
+                6,
+                1,
+                "t = \"\\u{202e}abc\"".into(),
+                format!("{}^^^^^^^^", " ".repeat(5)),
+            ),
+            (
+                long.clone(),
+                5106,
+                1,
+                format!("…{}", &long[long.len() - MAX_SNIPPET..]),
+                format!("{}^", " ".repeat(1 + MAX_SNIPPET - 2)),
+            ),
+            (
+                long.clone(),
+                1,
+                1,
+                format!("{}…", &long[..MAX_SNIPPET]),
+                "^".into(),
+            ),
+        ];
+        for (line, column, width, text, caret) in cases {
+            let (t, lead, mark) = snippet(&line, column, width);
+            assert!(t.chars().count() <= MAX_SNIPPET + 2, "{t}");
+            assert_eq!(t, text);
+            assert_eq!(format!("{lead}{}", "^".repeat(mark)), caret, "{text}");
+            assert!(!t.chars().any(|c| c.is_control()), "{t:?}");
+        }
+        assert_eq!(safe("a\u{7}b", 10), "a\\u{7}b");
+        assert_eq!(safe(&"x".repeat(50), 10), format!("{}…", "x".repeat(10)));
     }
 }

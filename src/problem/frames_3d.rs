@@ -28,10 +28,10 @@ use toml::Spanned;
 use crate::algebra::expr::Expr;
 use crate::kinematics::frames::Motion;
 use crate::kinematics::rotation::Axes;
-use crate::problem::coords::{MAX_POINTS, MAX_STEPS, label, only, vector};
+use crate::problem::coords::{Entries, MAX_POINTS, MAX_STEPS, label, only, vector};
 use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::rotation_sequence::{axes_field, axis_field};
-use crate::problem::{angle_field, toml_error, value_field};
+use crate::problem::{angle_field, deserialize, value_field};
 
 type Coords = Spanned<Vec<Spanned<String>>>;
 
@@ -100,7 +100,7 @@ pub struct Frames3d {
 }
 
 pub fn load(src: &Source) -> Result<Frames3d, Diagnostic> {
-    let f: File = toml::from_str(src.text).map_err(|e| toml_error(src, &e))?;
+    let f: File = deserialize(src)?;
     let _ = f.kind;
     let rows = f.frame.motions.get_ref();
     if rows.is_empty() || rows.len() > MAX_STEPS {
@@ -136,7 +136,8 @@ pub fn load(src: &Source) -> Result<Frames3d, Diagnostic> {
                     [("angle", r.angle.as_ref().map(|a| a.span()))],
                     &path,
                 )?;
-                Motion::Translate(vector::<3>(src, t, &path("translate"))?)
+                let what = Entries::coords("a translation", "dx, dy, dz");
+                Motion::Translate(vector::<3>(src, t, &path("translate"), what)?)
             }
             (None, Some(a)) => {
                 let axis = axis_field(src, a, &path("rotate"))?;
@@ -185,7 +186,7 @@ pub fn load(src: &Source) -> Result<Frames3d, Diagnostic> {
                 format!("the problem lists {} {what}", list.len()),
             )
             .field(what)
-            .expected(format!("at most {MAX_POINTS}")));
+            .expected(format!("at most {MAX_POINTS} {what}")));
         }
         for (i, p) in list.iter().enumerate() {
             items[k].push(load_item(src, p, &format!("{what}[{}]", i + 1), i, k == 1)?);
@@ -234,22 +235,48 @@ fn load_item(
                     format!("`{key}` is checked for points only, not for vectors"),
                 )
                 .field(format!("{path}.{key}"))
+                .expected("a [[vectors]] entry with name, given-in and coords only")
                 .hint("give the notes' answer for the same coordinates as a [[points]] entry"));
         }
     }
     let name = match &p.name {
-        Some(n) => label(src, n, &format!("{path}.name"))?,
+        Some(n) => label(
+            src,
+            n,
+            &format!("{path}.name"),
+            if vector_kind {
+                "vector name"
+            } else {
+                "point name"
+            },
+        )?,
         None if vector_kind => format!("v{}", i + 1),
         None => format!("P{}", i + 1),
     };
     Ok(Item {
         name,
         given_in,
-        coords: vector::<3>(src, &p.coords, &format!("{path}.coords"))?,
+        coords: vector::<3>(
+            src,
+            &p.coords,
+            &format!("{path}.coords"),
+            if vector_kind {
+                Entries::coords("a vector", "x, y, z")
+            } else {
+                Entries::coords("a point", "x, y, z")
+            },
+        )?,
         notes: p
             .notes
             .as_ref()
-            .map(|n| vector::<3>(src, n, &format!("{path}.notes")))
+            .map(|n| {
+                vector::<3>(
+                    src,
+                    n,
+                    &format!("{path}.notes"),
+                    Entries::coords("a point", "x, y, z"),
+                )
+            })
             .transpose()?,
         notes_w: p
             .notes_w

@@ -29,7 +29,7 @@ use crate::algebra::number::Number;
 use crate::algebra::symbol::Symbol;
 use crate::kinematics::ik::exact_value;
 use crate::problem::diag::{Diagnostic, Source};
-use crate::problem::{angle_field, toml_error, value_field};
+use crate::problem::{angle_field, deserialize, value_field};
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -114,10 +114,18 @@ pub fn read_values(
     let mut spans = Vec::new();
     for (key, v) in table.iter().flatten() {
         let field = format!("values.{key}");
+        if let Err(e) = crate::algebra::symbol::spelling(key) {
+            return Err(src
+                .error(v.span(), format!("the key `{key}`: {}", e.message))
+                .field(field)
+                .expected("a symbol name: an ASCII letter, then letters, digits or `_`")
+                .hint(e.hint));
+        }
         if !Symbol::is_identifier(key) {
             return Err(src
                 .error(v.span(), format!("`{key}` is not a symbol name"))
                 .field(field)
+                .expected("a symbol name: an ASCII letter, then letters, digits or `_`")
                 .hint("keys under [values] are the symbols of the lengths: L1 = \"1\""));
         }
         let e = value_field(src, v, &field)?;
@@ -219,7 +227,7 @@ pub fn refuse_unused(
 }
 
 pub fn load(src: &Source) -> Result<IkPlanar, Diagnostic> {
-    let f: File = toml::from_str(src.text).map_err(|e| toml_error(src, &e))?;
+    let f: File = deserialize(src)?;
     let _ = f.kind;
     let (values, spans) = read_values(src, &f.values)?;
     let rows = f.arm.links.get_ref();

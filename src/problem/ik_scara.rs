@@ -29,7 +29,7 @@ use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::ik_planar::{
     Values, read_values, refuse_unused, require_positive, require_values,
 };
-use crate::problem::{angle_field, toml_error, value_field};
+use crate::problem::{angle_field, deserialize, value_field};
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -79,7 +79,7 @@ pub struct IkScara {
 pub const JOINTS: [&str; 4] = ["theta1", "theta2", "d3", "theta4"];
 
 pub fn load(src: &Source) -> Result<IkScara, Diagnostic> {
-    let f: File = toml::from_str(src.text).map_err(|e| toml_error(src, &e))?;
+    let f: File = deserialize(src)?;
     let _ = f.kind;
     let (values, spans) = read_values(src, &f.values)?;
     let joints: Vec<Symbol> = JOINTS.iter().map(|j| Symbol::new(j)).collect();

@@ -17,9 +17,9 @@
 use serde::Deserialize;
 
 use crate::kinematics::dh::Chain;
+use crate::problem::deserialize;
 use crate::problem::dh_forward::{Robot, robot_chain};
 use crate::problem::diag::{Diagnostic, Source};
-use crate::problem::toml_error;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -40,7 +40,7 @@ pub struct JacobianProblem {
 }
 
 pub fn load(src: &Source) -> Result<JacobianProblem, Diagnostic> {
-    let f: File = toml::from_str(src.text).map_err(|e| toml_error(src, &e))?;
+    let f: File = deserialize(src)?;
     let _ = f.kind;
     let chain = robot_chain(src, &f.robot)?;
     if chain.variables().is_empty() {

@@ -20,7 +20,7 @@ use crate::algebra::expr::Expr;
 use crate::algebra::matrix::{Matrix, ShapeError};
 use crate::problem::coords::label;
 use crate::problem::diag::{Diagnostic, Source};
-use crate::problem::{toml_error, value_field};
+use crate::problem::{deserialize, value_field};
 
 /// The most matrices a product may have, and the largest side of one.
 pub const MAX_MATRICES: usize = 8;
@@ -52,7 +52,7 @@ pub struct MatrixProduct {
 }
 
 pub fn load(src: &Source) -> Result<MatrixProduct, Diagnostic> {
-    let f: File = toml::from_str(src.text).map_err(|e| toml_error(src, &e))?;
+    let f: File = deserialize(src)?;
     let _ = f.kind;
     let list = f.matrices.get_ref();
     if list.len() < 2 || list.len() > MAX_MATRICES {
@@ -72,7 +72,7 @@ pub fn load(src: &Source) -> Result<MatrixProduct, Diagnostic> {
     for (k, m) in list.iter().enumerate() {
         let path = format!("matrices[{}]", k + 1);
         let name = match &m.name {
-            Some(n) => label(src, n, &format!("{path}.name"))?,
+            Some(n) => label(src, n, &format!("{path}.name"), "matrix name")?,
             None => ((b'A' + k as u8) as char).to_string(),
         };
         if let Some(n) = &m.name
@@ -81,6 +81,7 @@ pub fn load(src: &Source) -> Result<MatrixProduct, Diagnostic> {
             return Err(src
                 .error(n.span(), format!("two matrices are named `{name}`"))
                 .field(format!("{path}.name"))
+                .expected("a name of its own for each matrix")
                 .hint("give each matrix a name of its own"));
         }
         let rows = m.rows.get_ref();

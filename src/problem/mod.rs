@@ -11,6 +11,7 @@ pub mod ik_scara;
 pub mod jacobian;
 pub mod matrix_product;
 pub mod rotation_sequence;
+pub mod schema;
 pub mod transform_2d;
 pub mod transform_2d_ops;
 
@@ -29,6 +30,7 @@ pub use diag::{Diagnostic, Source};
 pub use frames_3d::Frames3d;
 pub use matrix_product::MatrixProduct;
 pub use rotation_sequence::RotationSequence;
+pub use schema::{deserialize, toml_error};
 pub use transform_2d::Transform2d;
 
 /// The largest problem file accepted, in bytes.
@@ -160,21 +162,6 @@ pub fn parse(file: &str, text: &str) -> Result<Problem, Diagnostic> {
             Err(d)
         }
     }
-}
-
-/// A TOML or schema error as a diagnostic, with hints for the common cases.
-pub fn toml_error(src: &Source, e: &toml::de::Error) -> Diagnostic {
-    let msg = e.message().trim().to_string();
-    let span = e.span().unwrap_or(0..0);
-    let mut d = src.error(span, msg.clone());
-    if msg.contains("expected a string") || msg.contains("invalid type") {
-        d = d.hint("expressions and angles are strings: write alpha = \"90deg\", a = \"0.5\"");
-    } else if msg.contains("unknown field") {
-        d = d.hint("check the spelling: problem files accept only the documented keys");
-    } else if msg.contains("missing field") {
-        d = d.hint("add the missing key");
-    }
-    d
 }
 
 /// The byte range of a string value's content, given the span of the TOML value.

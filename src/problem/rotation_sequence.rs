@@ -22,7 +22,7 @@ use crate::algebra::angle::AngleForm;
 use crate::kinematics::rotation::{Axes, Axis, Sequence};
 use crate::problem::coords::MAX_STEPS;
 use crate::problem::diag::{Diagnostic, Source};
-use crate::problem::{angle_field, nearest, toml_error};
+use crate::problem::{angle_field, deserialize, nearest};
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -73,7 +73,7 @@ pub fn axes_field(src: &Source, a: &Spanned<String>, field: &str) -> Result<Axes
 }
 
 pub fn load(src: &Source) -> Result<RotationSequence, Diagnostic> {
-    let f: File = toml::from_str(src.text).map_err(|e| toml_error(src, &e))?;
+    let f: File = deserialize(src)?;
     let _ = f.kind;
     let axes = axes_field(src, &f.axes, "axes")?;
     let rows = f.rotations.get_ref();

@@ -35,9 +35,9 @@ use toml::Spanned;
 use crate::algebra::expr::Expr;
 use crate::algebra::symbol::Symbol;
 use crate::kinematics::transform2d::{Mirror, Op, Turn};
-use crate::problem::coords::{MAX_POINTS, MAX_STEPS, label, sample_values, vector};
+use crate::problem::coords::{Entries, MAX_POINTS, MAX_STEPS, label, sample_values, vector};
+use crate::problem::deserialize;
 use crate::problem::diag::{Diagnostic, Source};
-use crate::problem::toml_error;
 use crate::problem::transform_2d_ops::{OpRow, load_op};
 
 /// The operation names, as written in `op`.
@@ -97,7 +97,7 @@ pub struct Transform2d {
 }
 
 pub fn load(src: &Source) -> Result<Transform2d, Diagnostic> {
-    let f: File = toml::from_str(src.text).map_err(|e| toml_error(src, &e))?;
+    let f: File = deserialize(src)?;
     let _ = f.kind;
     let shape = load_shape(src, &f.shape)?;
     let rows = f.operations.get_ref();
@@ -216,14 +216,22 @@ fn load_shape(src: &Source, shape: &Spanned<ShapeRow>) -> Result<Shape, Diagnost
             l.get_ref()
                 .iter()
                 .enumerate()
-                .map(|(i, x)| label(src, x, &format!("shape.labels[{}]", i + 1)))
+                .map(|(i, x)| label(src, x, &format!("shape.labels[{}]", i + 1), "point label"))
                 .collect::<Result<_, _>>()?
         }
         None => default_labels(n, polygon),
     };
     let mut points = Vec::with_capacity(n);
     for (i, (p, l)) in list.get_ref().iter().zip(labels).enumerate() {
-        points.push((l, vector::<2>(src, p, &format!("{key}[{}]", i + 1))?));
+        points.push((
+            l,
+            vector::<2>(
+                src,
+                p,
+                &format!("{key}[{}]", i + 1),
+                Entries::coords("a point", "x, y"),
+            )?,
+        ));
     }
     Ok(Shape { polygon, points })
 }

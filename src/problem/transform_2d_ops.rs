@@ -9,7 +9,7 @@ use crate::algebra::expr::Expr;
 use crate::algebra::poly::Poly;
 use crate::algebra::symbol::Symbol;
 use crate::kinematics::transform2d::{Mirror, Op, Sense, Turn, line_scale};
-use crate::problem::coords::{missing, only, vector};
+use crate::problem::coords::{Entries, missing, only, vector};
 use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::transform_2d::{MIRRORS, OPERATIONS};
 use crate::problem::{angle_field, nearest, value_field};
@@ -82,7 +82,14 @@ pub(crate) fn load_op(
     let pivot = |src: &Source| -> Result<Option<[Expr; 2]>, Diagnostic> {
         r.about
             .as_ref()
-            .map(|a| vector::<2>(src, a, &path("about")))
+            .map(|a| {
+                vector::<2>(
+                    src,
+                    a,
+                    &path("about"),
+                    Entries::coords("a pivot point", "x, y"),
+                )
+            })
             .transpose()
     };
     Ok(match name {
@@ -90,7 +97,12 @@ pub(crate) fn load_op(
             let by =
                 r.by.as_ref()
                     .ok_or_else(|| missing(src, row.span(), &what, "by", path("by")))?;
-            let [dx, dy] = vector::<2>(src, by, &path("by"))?;
+            let [dx, dy] = vector::<2>(
+                src,
+                by,
+                &path("by"),
+                Entries::coords("a translation", "dx, dy"),
+            )?;
             Op::Translate { dx, dy }
         }
         "rotate" => {
@@ -136,7 +148,17 @@ pub(crate) fn load_op(
         "scale" => {
             let (sx, sy) = match (&r.factors, &r.factor) {
                 (Some(v), None) => {
-                    let [sx, sy] = vector::<2>(src, v, &path("factors"))?;
+                    let [sx, sy] = vector::<2>(
+                        src,
+                        v,
+                        &path("factors"),
+                        Entries {
+                            what: "a scaling",
+                            one: "factor",
+                            many: "factors",
+                            names: "Sx, Sy",
+                        },
+                    )?;
                     (sx, sy)
                 }
                 (None, Some(k)) => {
@@ -202,15 +224,28 @@ fn load_mirror(
             })
         }
         (None, Some(l)) => {
-            let [a, b, c] = vector::<3>(src, l, &path("line")).map_err(|d| {
-                d.expected("the coefficients [a, b, c] of the line a·x + b·y + c = 0")
-            })?;
+            let [a, b, c] = vector::<3>(
+                src,
+                l,
+                &path("line"),
+                Entries {
+                    what: "a line a·x + b·y + c = 0",
+                    one: "coefficient",
+                    many: "coefficients",
+                    names: "a, b, c",
+                },
+            )
+            .map_err(|d| d.expected("the coefficients [a, b, c] of the line a·x + b·y + c = 0"))?;
             let n = Expr::add(vec![
                 Expr::Pow(Box::new(a.clone()), 2),
                 Expr::Pow(Box::new(b.clone()), 2),
             ])
             .expand()
-            .map_err(|_| src.error(l.span(), "the line is too large to expand"))?;
+            .map_err(|_| {
+                src.error(l.span(), "the line is too large to expand")
+                    .field(path("line"))
+                    .expected("coefficients small enough to square exactly")
+            })?;
             if n.is_zero() {
                 return Err(src
                     .error(
@@ -264,7 +299,11 @@ fn check_unit(
         Expr::Pow(Box::new(s.clone()), 2),
     ])
     .expand()
-    .map_err(|_| src.error(at.span(), "cos and sin are too large to expand"))?;
+    .map_err(|_| {
+        src.error(at.span(), "cos and sin are too large to expand")
+            .field(field)
+            .expected("a cosine and a sine small enough to square exactly")
+    })?;
     if sum == Poly::int(1) {
         return Ok(());
     }

@@ -46,6 +46,7 @@ fn twisted(n: usize) -> String {
 }
 
 /// (case name, file contents, what the message must say, the line:column it must point at)
+#[rustfmt::skip]
 fn cases() -> Vec<(&'static str, Vec<u8>, &'static str, Option<&'static str>)> {
     vec![
         ("malformed_toml", b"title = \"t\nkind = 1".to_vec(), "", Some(":1:")),
@@ -72,8 +73,51 @@ fn cases() -> Vec<(&'static str, Vec<u8>, &'static str, Option<&'static str>)> {
         ("repeated_variable", format!("{HEAD}{}{}", link("1", "0", "0", "q1", "revolute"), link("1", "0", "0", "q1", "revolute")).into_bytes(), "already the variable of link 1", Some(":16:")),
         ("chain_too_large", twisted(14).into_bytes(), "too large to expand", None),
         ("too_many_links", planar(501).into_bytes(), "at most 500", None),
+        // A keyword field gets its choices, never a hint about expressions.
+        ("convention_as_number", one("L1", "0", "0", "q1").replace("convention = \"standard\"", "convention = 3").into_bytes(), "`convention` takes a string", Some(":4:14")),
+        ("joint_as_number", one("L1", "0", "0", "q1").replace("joint = \"revolute\"", "joint = 5").into_bytes(), "`joint` takes a string", Some(":6:9")),
+        ("robot_as_number", b"title = \"t\"\nkind = \"dh-forward\"\nrobot = 3\n".to_vec(), "`robot` takes a table", Some(":3:9")),
+        ("given_in_as_string", FRAMES.replace("given-in = 2", "given-in = \"2\"").into_bytes(), "`given-in` takes a whole number", Some(":8:12")),
+        ("link_key_typo", one("L1", "0", "0", "q1").replace("theta =", "thetta =").into_bytes(), "did you mean `theta`?", Some(":10:1")),
+        // Accurate nouns: a matrix has a name, not a point label.
+        ("matrix_name_invalid", b"title = \"t\"\nkind = \"matrix-product\"\n[[matrices]]\nname = \"A b\"\nrows = [[\"1\"]]\n[[matrices]]\nrows = [[\"1\"]]\n".to_vec(), "not a valid matrix name", Some(":4:8")),
+        ("angle_with_space", one("L1", "90 deg", "0", "q1").into_bytes(), "write `90deg`", Some(":8:10")),
+        // Snippets: long lines cut to 200 characters, control characters escaped.
+        ("long_line", one(&format!("{}%", "L1+".repeat(1700)), "0", "0", "q1").into_bytes(), "unexpected character `%`", Some(":7:5106")),
+        ("long_line_middle", one(&format!("{}%{}", "L1+".repeat(700), "+L1".repeat(900)), "0", "0", "q1").into_bytes(), "unexpected character `%`", Some(":7:2106")),
+        ("control_character_raw", one("L1 + \u{1b}[31mred", "0", "0", "q1").into_bytes(), "", Some(":7:")),
+        ("control_character_escaped", one("L1", "0", "0", "q1").replace("joint = \"revolute\"", "joint = \"\\u001b[31mrotary\\u202e\"").into_bytes(), "unknown joint type `\\u{1b}[31mrotary\\u{202e}`", Some(":6:9")),
+        // Look-alike letters are refused where they stand.
+        ("cyrillic_letter", one("\u{430} + a", "0", "0", "q1").into_bytes(), "`\u{430}` (U+0430) is not a letter", Some(":7:6")),
+        ("greek_look_alike", one("\u{3bd}1", "0", "0", "q1").into_bytes(), "write the Greek letter by its name: `nu`", Some(":7:6")),
+        ("superscript", one("L\u{b2}", "0", "0", "q1").into_bytes(), "superscript", Some(":7:7")),
+        ("values_key_cyrillic", "title = \"t\"\nkind = \"ik-planar\"\n[arm]\nlinks = [\"1\", \"1\"]\n[target]\nx = \"1\"\ny = \"0\"\n[values]\n\"\u{430}\" = \"1\"\n".as_bytes().to_vec(), "(U+0430) is not a letter", Some(":9:7")),
     ]
 }
+
+const FRAMES: &str = "title = \"t\"\nkind = \"frames-3d\"\n[frame]\n[[frame.motions]]\nrotate = \"x\"\nangle = \"60deg\"\n[[points]]\ngiven-in = 2\ncoords = [\"1\", \"2\", \"3\"]\n";
+
+/// Fields that are not expressions: their messages never speak of expressions.
+const KEYWORD_FIELDS: &[&str] = &[
+    "convention_as_number",
+    "joint_as_number",
+    "robot_as_number",
+    "given_in_as_string",
+    "matrix_name_invalid",
+    "unknown_joint",
+    "unknown_convention",
+    "unknown_kind",
+    "control_character_escaped",
+];
+
+/// Errors that are not about one field (the file as a whole, TOML syntax, the chain's size).
+const NOT_A_FIELD: &[&str] = &[
+    "malformed_toml",
+    "empty_file",
+    "not_utf8",
+    "chain_too_large",
+    "control_character_raw",
+];
 
 #[test]
 fn bad_input_is_refused_with_a_located_message() {
@@ -95,6 +139,61 @@ fn bad_input_is_refused_with_a_located_message() {
                 "{name}: expected position {at} in\n{err}"
             );
         }
+        if !NOT_A_FIELD.contains(&name) {
+            for part in ["= field: ", "= expected: "] {
+                assert!(err.contains(part), "{name}: no {part:?} in\n{err}");
+            }
+        }
+        if KEYWORD_FIELDS.contains(&name) {
+            assert!(
+                !err.contains("xpression"),
+                "{name}: speaks of expressions\n{err}"
+            );
+        }
+        for line in err.lines() {
+            // A source line: `7 | …`, cut to 200 characters (and the `…` marks).
+            let source = line.starts_with(|c: char| c.is_ascii_digit());
+            assert!(
+                !source || line.chars().count() <= 210,
+                "{name}: a line of {} characters",
+                line.chars().count()
+            );
+            assert!(!line.chars().any(char::is_control), "{name}: {line:?}");
+        }
         insta::assert_snapshot!(format!("diag_{name}"), err);
+    }
+}
+
+#[test]
+fn compatibility_spellings_are_one_symbol() {
+    // Full-width letters and digits, ligatures and subscripts are NFKC-normalised: the same
+    // symbol as their ASCII spelling, not a second one that looks alike.
+    let cases = [
+        ("\u{ff2c}1 + L1", "2*L1"),
+        ("\u{ff2c}\u{ff11} - L1", "0"),
+        ("\u{fb01} + fi", "2*fi"),
+    ];
+    for (a, want) in cases {
+        let text = one(a, "0", "0", "theta\u{2081}");
+        let (_dir, path) = temp_problem("ok.toml", text.as_bytes());
+        let out = run(&["solve", path.to_str().unwrap(), "--format", "json"]);
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{a}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+        assert_eq!(v["variables"][0], "theta1", "{a}");
+        let x = v["transform"][0][3].as_str().unwrap();
+        assert_eq!(
+            x,
+            if want == "0" {
+                "0".to_string()
+            } else {
+                format!("{want}*cos(theta1)")
+            },
+            "{a}"
+        );
     }
 }
