@@ -5,10 +5,10 @@
 //!
 //! An identifier as written is first brought to Unicode's compatibility form (NFKC), so that
 //! the full-width `Ｌ1` is `L1`, the ligature `ﬁ` is `fi` and a subscript `θ₁` is `theta1`; then
-//! every character must be an ASCII letter or digit, `_`, `θ` or `π` ([`spelling`]). Anything
-//! else (the Cyrillic `а` that looks like a Latin `a`, a Greek `ν` that looks like `v`, a
-//! superscript `L²`) is refused with its position, so look-alikes never become distinct
-//! symbols silently.
+//! every character must be an ASCII letter or digit, `_` or `θ` (`π` is pi, a word of its own)
+//! ([`spelling`]). Anything else (the Cyrillic `а` that looks like a Latin `a`, a Greek `ν`
+//! that looks like `v`, a superscript `L²`) is refused with its position, so look-alikes never
+//! become distinct symbols silently.
 
 use std::cmp::Ordering;
 use std::collections::HashMap;
@@ -86,12 +86,23 @@ pub fn spelling(text: &str) -> Result<String, SpellingError> {
                 ),
                 hint: match greek {
                     Some(name) => format!("write the Greek letter by its name: `{name}`"),
-                    None => "symbols are ASCII letters, digits and `_` (and θ, π); a letter that looks Latin may be another alphabet's: type it again".into(),
+                    None => "symbols are ASCII letters, digits and `_` (and θ); a letter that looks Latin may be another alphabet's: type it again".into(),
                 },
             });
         }
     }
-    Ok(text.nfkc().collect())
+    let normal: String = text.nfkc().collect();
+    // π is the number pi, a word of its own, never a letter of a name.
+    if normal != "π"
+        && let Some(i) = text.find('π')
+    {
+        return Err(SpellingError {
+            at: i..i + 'π'.len_utf8(),
+            message: "`π` is the number pi, not a letter of a name".into(),
+            hint: "write products with `*` (`pi*r`)".into(),
+        });
+    }
+    Ok(normal)
 }
 
 /// A named symbol. Cheap to clone; symbols are interned, so equality and hashing are by
@@ -279,6 +290,7 @@ mod tests {
             ("µ", Err("µ")),
             ("L²", Err("²")),
             ("Ω", Err("Ω")),
+            ("πr", Err("π")),
         ];
         for (text, want) in cases {
             match (spelling(text), want) {

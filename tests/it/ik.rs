@@ -703,11 +703,10 @@ fn a_target_at_the_base_with_equal_links_has_a_free_shoulder() {
             "{name}: θ1 is not marked arbitrary in the table"
         );
         let (_dir, path) = temp_problem(&format!("{name}.toml"), text.as_bytes());
-        assert_eq!(
-            run(&["check", path.to_str().unwrap()]).status.code(),
-            Some(0),
-            "{name}"
-        );
+        let file = path.to_str().unwrap();
+        for args in [vec!["check", file], vec!["solve", file, "--format", "json"]] {
+            assert_eq!(run(&args).status.code(), Some(0), "{name}: {args:?}");
+        }
     }
     // Equal links but a target elsewhere, or the base with unequal links: no free shoulder.
     for text in [
