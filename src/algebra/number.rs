@@ -116,14 +116,19 @@ impl Number {
         if self.is_zero() {
             return Ordering::Equal;
         }
-        // A non-zero element of the field is never 0; f64 decides unless cancellation hides it.
+        // A rational's sign is its numerator's, whatever its size (f64 may overflow).
+        if let [(1, q)] = self.terms.as_slice() {
+            return q.numer().sign().cmp(&num_bigint::Sign::NoSign);
+        }
+        // A non-zero element of the field is never 0; f64 decides unless cancellation hides it
+        // (or the value is beyond f64, then the squares decide).
         let v = self.to_f64();
         let scale: f64 = self
             .terms
             .iter()
             .map(|(k, q)| q.to_f64().unwrap_or(0.0).abs() * (*k as f64).sqrt())
             .sum();
-        if v.abs() > scale * 1e-9 {
+        if v.is_finite() && scale.is_finite() && v.abs() > scale * 1e-9 {
             return v.partial_cmp(&0.0).unwrap_or(Ordering::Equal);
         }
         // Cancellation: split off one radical and compare squares exactly.
@@ -406,6 +411,23 @@ mod tests {
         assert_eq!(a.signum(), Ordering::Greater);
         assert_eq!((-&a).signum(), Ordering::Less);
         assert_eq!(Number::zero().signum(), Ordering::Equal);
+    }
+
+    #[test]
+    fn exact_sign_beyond_f64() {
+        // (number, sign): 10^320 overflows f64, and so does its product with √2.
+        let big = Number::rational(BigRational::from_integer(BigInt::from(10).pow(320)));
+        let cases = [
+            (big.clone(), Ordering::Greater),
+            (-&big, Ordering::Less),
+            (&big * &Number::ratio(1, 3), Ordering::Greater),
+            (&(&big * &sqrt(2)) - &big, Ordering::Greater),
+            (&big - &(&big * &sqrt(2)), Ordering::Less),
+            (&(&big * &sqrt(3)) - &(&big * &sqrt(2)), Ordering::Greater),
+        ];
+        for (n, want) in cases {
+            assert_eq!(n.signum(), want, "{n}");
+        }
     }
 
     #[test]
