@@ -1,5 +1,10 @@
 //! Diagnostics that point at the input: the file, the line and column, the field, what was
-//! expected and a hint, printed as a rustc-style snippet.
+//! expected and a hint, printed as a rustc-style snippet, cut to [`MAX_SNIPPET`] characters
+//! around the mark and with control characters escaped.
+//!
+//! The snippet is rendered here rather than by annotate-snippets or codespan-reporting: both
+//! label the lines under a snippet by level (`= note:`, `= help:`), so `= field:` and
+//! `= expected:` would become notes, and the code they would replace is a few dozen lines.
 
 use std::fmt;
 use std::ops::Range;
