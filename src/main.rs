@@ -1,5 +1,10 @@
 //! The command line: thin; all logic lives in the library.
 
+// Errors are large but rare, as in the library; boxing them would only add noise.
+#![allow(clippy::result_large_err)]
+
+use std::collections::HashSet;
+use std::io::{ErrorKind, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
@@ -10,7 +15,7 @@ use kinematex::render::book::{self, BuildOptions};
 use kinematex::render::json;
 use kinematex::render::site;
 use kinematex::render::templates::Templates;
-use kinematex::{Lang, SolveError};
+use kinematex::{BuildError, Diagnostic, Lang};
 
 #[derive(Parser)]
 #[command(
@@ -66,6 +71,7 @@ fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {
+            // A help text cut short by a closed pipe is no error.
             let _ = e.print();
             return if e.use_stderr() {
                 ExitCode::from(2)
@@ -89,18 +95,41 @@ fn main() -> ExitCode {
     }
 }
 
+/// Writes to standard output. A reader that stops reading (`| head -1`: a broken pipe) ends
+/// the command quietly with status 0; any other failure to write (a full disk, `/dev/full`)
+/// is an error, status 2.
+fn out(text: &str) -> Result<(), ExitCode> {
+    let mut stdout = std::io::stdout().lock();
+    match stdout
+        .write_all(text.as_bytes())
+        .and_then(|()| stdout.flush())
+    {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == ErrorKind::BrokenPipe => Err(ExitCode::SUCCESS),
+        Err(e) => {
+            err(&format!("error: cannot write to standard output: {e}\n"));
+            Err(ExitCode::from(2))
+        }
+    }
+}
+
+/// Writes to standard error; a failure there has nowhere to be reported.
+fn err(text: &str) {
+    let _ = std::io::stderr().lock().write_all(text.as_bytes());
+}
+
 /// The built-in templates, or those of a folder.
 fn templates(dir: Option<&Path>) -> Result<Templates, ExitCode> {
     match dir {
         None => Ok(Templates::builtin()),
         Some(d) => Templates::load(d).map_err(|d| {
-            eprint!("{d}");
+            err(&d.to_string());
             ExitCode::from(2)
         }),
     }
 }
 
-fn build(problems: &Path, out: &Path, dir: Option<&Path>) -> ExitCode {
+fn build(problems: &Path, out_dir: &Path, dir: Option<&Path>) -> ExitCode {
     let templates = match templates(dir) {
         Ok(t) => t,
         Err(code) => return code,
@@ -108,23 +137,26 @@ fn build(problems: &Path, out: &Path, dir: Option<&Path>) -> ExitCode {
     let start = Instant::now();
     let opts = BuildOptions {
         problems,
-        out,
+        out: out_dir,
         templates: &templates,
         lang: Lang::En,
     };
     match book::build(&opts) {
         Ok(b) => {
             // The time goes to the terminal only, never into a file of the book.
-            println!(
-                "built {}: {b}, in {:.2} s",
-                out.display(),
+            let line = format!(
+                "built {}: {b}, in {:.2} s\n",
+                out_dir.display(),
                 start.elapsed().as_secs_f64()
             );
-            ExitCode::SUCCESS
+            out(&line).err().unwrap_or(ExitCode::SUCCESS)
         }
         Err(e) => {
-            eprint!("{e}");
-            eprintln!("the book in {} was left as it was", out.display());
+            err(&e.to_string());
+            err(&format!(
+                "the book in {} was left as it was\n",
+                out_dir.display()
+            ));
             ExitCode::from(e.exit_code())
         }
     }
@@ -135,117 +167,150 @@ fn solve(file: &Path, format: Format, dir: Option<&Path>) -> ExitCode {
         Ok(t) => t,
         Err(code) => return code,
     };
-    let problem = match kinematex::load(file) {
-        Ok(p) => p,
-        Err(d) => {
-            eprint!("{d}");
-            return ExitCode::from(2);
+    // The book's verdict: loaded, solved, verified, its page typeset and its links checked.
+    let checked = match book::check_file(file, &templates, Lang::En, &kinematex::solve, None) {
+        Ok(c) => c,
+        Err(e) => {
+            err(&e.to_string());
+            return ExitCode::from(e.exit_code());
         }
     };
-    match kinematex::solve(&problem) {
-        Ok(s) => {
-            let out = match format {
-                Format::Markdown => templates.markdown(&s, Lang::En),
-                Format::Latex => templates.latex(&s, Lang::En),
-                Format::Json => json::json(&s),
-                Format::Html => match site::solution_page(&s, &templates, Lang::En) {
-                    Ok(page) => page,
-                    Err(e) => {
-                        eprintln!("error: {e}\n  --> {}", file.display());
-                        return ExitCode::from(2);
-                    }
-                },
-            };
-            print!("{out}");
-            // An unreachable target still has a page that explains why, but it is bad input.
-            if let Some(why) = kinematex::unreachable(&s) {
-                eprintln!("error: {why}\n  --> {}", file.display());
+    let s = &checked.solution;
+    let text = match format {
+        Format::Markdown => checked.markdown.clone(),
+        Format::Latex => templates.latex(s, Lang::En),
+        Format::Json => json::json(s),
+        Format::Html => match site::solution_page(s, &templates, Lang::En) {
+            Ok(page) => page,
+            Err(e) => {
+                err(&format!("error: {}\n  --> {}\n", e.message, file.display()));
                 return ExitCode::from(2);
             }
-            ExitCode::SUCCESS
+        },
+    };
+    if text.len() > book::MAX_PAGE_BYTES {
+        err(&format!(
+            "error: the page is {} bytes; pages are at most {}\n  --> {}\n",
+            text.len(),
+            book::MAX_PAGE_BYTES,
+            file.display()
+        ));
+        return ExitCode::from(2);
+    }
+    if let Err(code) = out(&text) {
+        return code;
+    }
+    // An unreachable target still has a page that explains why, but it is bad input.
+    match checked.verdict() {
+        Ok(_) => ExitCode::SUCCESS,
+        Err(e) => {
+            err(&e.to_string());
+            ExitCode::from(e.exit_code())
         }
-        Err(e) => report(file, &e),
     }
 }
 
-fn report(file: &Path, e: &SolveError) -> ExitCode {
-    eprintln!("error: {e}\n  --> {}", file.display());
-    match e {
-        SolveError::TooLarge(_) => ExitCode::from(2),
-        SolveError::Verify(_) => ExitCode::from(1),
-    }
-}
-
-/// Problem files under the given paths, sorted.
+/// Problem files under the given paths, sorted, each real file once. Folders are walked
+/// through symbolic links, but each real (canonical) folder is visited once, so a link that
+/// points back up the tree is not followed in a loop. A name ending in `.TOML` (another case)
+/// is listed too, so that it is refused with a message rather than skipped.
 fn problem_files(paths: &[PathBuf]) -> Vec<PathBuf> {
     let roots = if paths.is_empty() {
         vec![PathBuf::from("problems")]
     } else {
         paths.to_vec()
     };
-    let mut out = Vec::new();
+    let mut seen_dirs = HashSet::new();
+    let mut found = Vec::new();
     for r in roots {
-        collect(&r, &mut out);
+        collect(&r, &mut seen_dirs, &mut found);
     }
-    out.sort();
-    out
+    found.sort();
+    let mut seen_files = HashSet::new();
+    found.retain(|p| seen_files.insert(p.canonicalize().unwrap_or_else(|_| p.clone())));
+    found
 }
 
-fn collect(p: &Path, out: &mut Vec<PathBuf>) {
-    if p.is_dir() {
-        let Ok(rd) = std::fs::read_dir(p) else { return };
-        for e in rd.flatten() {
-            let path = e.path();
-            if path.is_dir() {
-                collect(&path, out);
-            } else if path.extension().is_some_and(|x| x == "toml")
-                && path.file_name().is_some_and(|n| n != "book.toml")
-            {
-                out.push(path);
-            }
+fn collect(p: &Path, seen: &mut HashSet<PathBuf>, found: &mut Vec<PathBuf>) {
+    if !p.is_dir() {
+        found.push(p.to_path_buf());
+        return;
+    }
+    let Ok(real) = p.canonicalize() else {
+        found.push(p.to_path_buf());
+        return;
+    };
+    if !seen.insert(real) {
+        return;
+    }
+    let Ok(rd) = std::fs::read_dir(p) else {
+        found.push(p.to_path_buf());
+        return;
+    };
+    let mut entries: Vec<PathBuf> = rd.flatten().map(|e| e.path()).collect();
+    entries.sort();
+    for path in entries {
+        let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
+        if path.is_dir() {
+            collect(&path, seen, found);
+        } else if name.len() > 5
+            && name[name.len() - 5..].eq_ignore_ascii_case(".toml")
+            && name != "book.toml"
+        {
+            found.push(path);
         }
-    } else {
-        out.push(p.to_path_buf());
     }
 }
 
 fn check(paths: &[PathBuf]) -> ExitCode {
     let files = problem_files(paths);
+    let templates = Templates::builtin();
     let (mut bad_input, mut failed) = (0, 0);
     for f in &files {
-        let problem = match kinematex::load(f) {
-            Ok(p) => p,
-            Err(d) => {
-                eprint!("{d}");
-                println!("error    {}", f.display());
-                bad_input += 1;
-                continue;
+        let line = match lowercase_toml(f)
+            .and_then(|()| book::check_file(f, &templates, Lang::En, &kinematex::solve, None))
+            .and_then(book::Checked::verdict)
+        {
+            Ok(c) => {
+                let v = &c.solution.verification;
+                let note = if kinematex::unreachable(&c.solution).is_some() {
+                    ", target out of reach as expected"
+                } else {
+                    ""
+                };
+                format!(
+                    "verified {}  ({} entries exact, {} samples, max error {:.1e}{note})\n",
+                    f.display(),
+                    v.exact_entries,
+                    v.numeric_samples,
+                    v.max_error
+                )
             }
-        };
-        match kinematex::solve(&problem) {
-            Ok(s) => println!(
-                "verified {}  ({} entries exact, {} samples, max error {:.1e})",
-                f.display(),
-                s.verification.exact_entries,
-                s.verification.numeric_samples,
-                s.verification.max_error
-            ),
             Err(e) => {
-                println!("FAILED   {}: {e}", f.display());
-                match e {
-                    SolveError::TooLarge(_) => bad_input += 1,
-                    SolveError::Verify(_) => failed += 1,
+                err(&e.to_string());
+                if e.exit_code() == 1 {
+                    failed += 1;
+                    format!("FAILED   {}\n", f.display())
+                } else {
+                    bad_input += 1;
+                    format!("error    {}\n", f.display())
                 }
             }
+        };
+        if let Err(code) = out(&line) {
+            return code;
         }
     }
-    println!(
-        "{} problems: {} verified, {} failed, {} refused",
+    let line = format!(
+        "{} problems: {} verified, {} failed, {} refused\n",
         files.len(),
         files.len() - failed - bad_input,
         failed,
         bad_input
     );
+    if let Err(code) = out(&line) {
+        return code;
+    }
     if failed > 0 {
         ExitCode::from(1)
     } else if bad_input > 0 {
@@ -253,4 +318,20 @@ fn check(paths: &[PathBuf]) -> ExitCode {
     } else {
         ExitCode::SUCCESS
     }
+}
+
+/// A problem file named `*.TOML` (another case) is refused, as the book refuses it.
+fn lowercase_toml(f: &Path) -> Result<(), BuildError> {
+    let name = f.file_name().and_then(|n| n.to_str()).unwrap_or("");
+    let toml_like = name.len() > 5 && name[name.len() - 5..].eq_ignore_ascii_case(".toml");
+    if toml_like && !name.ends_with(".toml") {
+        return Err(BuildError::Input(
+            Diagnostic::file(
+                &f.display().to_string(),
+                "a problem file must end in `.toml`, in lower case",
+            )
+            .hint(format!("rename it to {}.toml", &name[..name.len() - 5])),
+        ));
+    }
+    Ok(())
 }

@@ -37,6 +37,9 @@ struct File {
     title: String,
     kind: String,
     statement: Option<String>,
+    /// `expect = "unreachable"`, checked by the common loader.
+    #[serde(rename = "expect")]
+    _expect: Option<String>,
     arm: Arm,
     target: Target,
     values: Option<BTreeMap<String, Spanned<String>>>,

@@ -78,35 +78,106 @@ impl Problem {
 struct Header {
     title: Option<Spanned<toml::Value>>,
     kind: Option<Spanned<toml::Value>>,
+    expect: Option<Spanned<toml::Value>>,
+}
+
+/// The kinds whose files may say `expect = "unreachable"`.
+const EXPECT_KINDS: &[&str] = &["ik-planar", "ik-scara"];
+
+/// Where a problem file says `expect = "unreachable"`: its target is out of reach on purpose
+/// (a page that explains why), so the commands accept it instead of refusing it. `None` when
+/// the file does not say so; [`parse`] has checked the key.
+pub fn expects_unreachable(text: &str) -> Option<Range<usize>> {
+    let header: Header = toml::from_str(text).ok()?;
+    let e = header.expect?;
+    (e.get_ref().as_str() == Some("unreachable")).then(|| e.span())
 }
 
 /// Reads and loads a problem file.
 pub fn load(path: &Path) -> Result<Problem, Diagnostic> {
+    let text = read_problem(path)?;
+    parse(&path.display().to_string(), &text)
+}
+
+/// The text of a problem file: a regular file of at most [`MAX_FILE_BYTES`], UTF-8.
+pub fn read_problem(path: &Path) -> Result<String, Diagnostic> {
     let file = path.display().to_string();
-    let bytes = std::fs::read(path)
-        .map_err(|e| Diagnostic::file(&file, format!("cannot read the file: {e}")))?;
-    if bytes.len() > MAX_FILE_BYTES {
-        return Err(Diagnostic::file(
-            &file,
-            format!(
-                "the file is {} bytes; problem files are at most {MAX_FILE_BYTES}",
-                bytes.len()
-            ),
-        ));
-    }
-    let text = match std::str::from_utf8(&bytes) {
-        Ok(t) => t,
+    let bytes = read_bounded(path, MAX_FILE_BYTES, "problem files")?;
+    match String::from_utf8(bytes) {
+        Ok(t) => Ok(t),
         Err(e) => {
-            let good = std::str::from_utf8(&bytes[..e.valid_up_to()]).unwrap_or("");
+            let bytes = e.as_bytes();
+            let valid = e.utf8_error().valid_up_to();
+            let good = std::str::from_utf8(&bytes[..valid]).unwrap_or("");
             let src = Source {
                 file: &file,
                 text: good,
             };
             let d = src.error(good.len()..good.len(), "the file is not valid UTF-8");
-            return Err(d.hint("save the file as UTF-8"));
+            Err(d.hint("save the file as UTF-8"))
         }
+    }
+}
+
+/// Reads a file of at most `max` bytes (`what` names such files in the message). Anything
+/// that is not a regular file (a folder, a FIFO, a device, a socket) is refused before it is
+/// opened, and no more than `max + 1` bytes are ever read, so `/dev/zero` or a FIFO cannot
+/// make a command grow or hang.
+pub fn read_bounded(path: &Path, max: usize, what: &str) -> Result<Vec<u8>, Diagnostic> {
+    use std::io::Read;
+    let file = path.display().to_string();
+    let cannot = |e: std::io::Error| Diagnostic::file(&file, format!("cannot read the file: {e}"));
+    let not_regular = |m: &std::fs::Metadata| {
+        let ft = m.file_type();
+        let what_it_is = if ft.is_dir() {
+            "a folder"
+        } else if is_special(&ft) {
+            "a FIFO, socket or device"
+        } else {
+            "not a regular file"
+        };
+        Diagnostic::file(&file, format!("cannot read the file: it is {what_it_is}"))
+            .expected("a regular file")
+            .hint("name a file saved on disk; input from a pipe or device is not read")
     };
-    parse(&file, text)
+    let meta = std::fs::metadata(path).map_err(cannot)?;
+    if !meta.is_file() {
+        return Err(not_regular(&meta));
+    }
+    let f = std::fs::File::open(path).map_err(cannot)?;
+    // The path may have been replaced between the two calls: check what was opened.
+    let meta = f.metadata().map_err(cannot)?;
+    if !meta.is_file() {
+        return Err(not_regular(&meta));
+    }
+    let too_large = |n: String| {
+        Diagnostic::file(
+            &file,
+            format!("the file is {n} bytes; {what} are at most {max}"),
+        )
+    };
+    if meta.len() > max as u64 {
+        return Err(too_large(meta.len().to_string()));
+    }
+    let mut bytes = Vec::new();
+    f.take(max as u64 + 1)
+        .read_to_end(&mut bytes)
+        .map_err(cannot)?;
+    if bytes.len() > max {
+        return Err(too_large(format!("more than {max}")));
+    }
+    Ok(bytes)
+}
+
+#[cfg(unix)]
+fn is_special(ft: &std::fs::FileType) -> bool {
+    use std::os::unix::fs::FileTypeExt;
+    ft.is_fifo() || ft.is_socket() || ft.is_block_device() || ft.is_char_device()
+}
+
+#[cfg(not(unix))]
+fn is_special(_: &std::fs::FileType) -> bool {
+    false
 }
 
 /// Loads a problem from its text; `file` names it in diagnostics.
@@ -140,6 +211,28 @@ pub fn parse(file: &str, text: &str) -> Result<Problem, Diagnostic> {
                 .expected(format!("one of: {}", KINDS.join(", "))));
         }
     };
+    if let Some(e) = &header.expect {
+        if !EXPECT_KINDS.contains(&kind_name.as_str()) {
+            return Err(src
+                .error(
+                    e.span(),
+                    format!("a `{kind_name}` problem has no `expect` key"),
+                )
+                .field("expect")
+                .expected(format!(
+                    "`expect` only in {} problems",
+                    EXPECT_KINDS.join(" and ")
+                ))
+                .hint("remove the line"));
+        }
+        if e.get_ref().as_str() != Some("unreachable") {
+            return Err(src
+                .error(e.span(), "`expect` can only be \"unreachable\"")
+                .field("expect")
+                .expected("expect = \"unreachable\", for a target out of reach on purpose")
+                .hint("remove the line for a target that the arm reaches"));
+        }
+    }
     match kind_name.as_str() {
         "dh-forward" => Ok(Problem::DhForward(dh_forward::load(&src)?)),
         "ik-planar" => Ok(Problem::IkPlanar(Box::new(ik_planar::load(&src)?))),

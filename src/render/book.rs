@@ -12,11 +12,13 @@ use std::collections::BTreeMap;
 use std::fmt;
 use std::path::{Path, PathBuf};
 
-use crate::problem::diag::Diagnostic;
+use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::{self, Problem};
 use crate::render::book_config::{self, BookConfig};
+use crate::render::html::{leaves_site, link_targets, markdown_to_html};
+use crate::render::markdown::md_text;
 use crate::render::site::{self, Outline, PageError, SitePage};
-use crate::render::templates::Templates;
+use crate::render::templates::{Templates, inside};
 use crate::solution::{Block, Lang, Msg, Solution, SolveError, Words};
 
 /// A whole book in memory: every file by its path relative to the output folder (with `/`).
@@ -37,9 +39,15 @@ pub enum BuildError {
     /// A problem could not be solved: a failed verification (exit 1) or too large (exit 2).
     #[error("error: {error}\n  --> {file}\n")]
     Solve { file: String, error: SolveError },
-    /// A page's math could not be typeset (exit 2).
+    /// A page's math could not be typeset, or a page is too large (exit 2).
     #[error("error: {0}\n")]
     Page(PageError),
+    /// An inverse-kinematics target is out of reach and the file does not say
+    /// `expect = "unreachable"` (exit 2; `solve` still prints the page that explains why).
+    #[error(
+        "error: {why}\n  --> {file}\n  = hint: to keep the page, add expect = \"unreachable\" at the top of the file\n"
+    )]
+    Unreachable { file: String, why: String },
     /// The output could not be written (exit 2).
     #[error("error: cannot write the book: {error}\n  --> {path}\n")]
     Io { path: String, error: std::io::Error },
@@ -109,20 +117,37 @@ pub fn assemble(
     solve: &dyn Fn(&Problem) -> Result<Solution, SolveError>,
 ) -> Result<Book, BuildError> {
     let config = book_config::load(&problems.join("book.toml"))?;
+    let real_problems = problems.canonicalize().map_err(|e| {
+        Diagnostic::file(
+            &problems.display().to_string(),
+            format!("cannot read the folder: {e}"),
+        )
+    })?;
     check_folders(problems, &config)?;
     let mut files: BTreeMap<String, Vec<u8>> = BTreeMap::new();
     let mut chapters = Vec::new();
     for (i, ch) in config.chapters.iter().enumerate() {
         let field = format!("chapter[{}].folder", i + 1);
         let dir = problems.join(&ch.folder);
-        let paths = toml_files(&dir).map_err(|e| {
-            let d = config.error(
-                ch.span.clone(),
-                format!("cannot read {}: {e}", dir.display()),
-            );
-            d.field(field.clone())
+        if !dir.is_dir() {
+            return Err(config
+                .error(
+                    ch.span.clone(),
+                    format!("cannot read {}: there is no such folder", dir.display()),
+                )
+                .field(field)
                 .hint("create the folder with at least one problem, or remove the chapter")
-        })?;
+                .into());
+        }
+        if let Err(d) = inside(&dir, &real_problems) {
+            return Err(config
+                .error(ch.span.clone(), d.message)
+                .field(field)
+                .expected("a folder inside the problems folder")
+                .hint("copy the folder instead of linking to it")
+                .into());
+        }
+        let paths = chapter_files(&dir)?;
         if paths.is_empty() {
             return Err(config
                 .error(
@@ -144,6 +169,18 @@ pub fn assemble(
         });
     }
 
+    let intro_file = problems
+        .join(&config.introduction.file)
+        .display()
+        .to_string();
+    page_checks(
+        &Source {
+            file: &intro_file,
+            text: &config.introduction.markdown,
+        },
+        &config.introduction.markdown,
+        0,
+    )?;
     let intro = SitePage {
         md_path: "README.md".to_string(),
         source: problems
@@ -154,6 +191,7 @@ pub fn assemble(
         markdown: introduction(&config, &chapters, lang),
         figures: Vec::new(),
     };
+    files.insert(MARKER.to_string(), MARKER_TEXT.as_bytes().to_vec());
     files.insert(
         "SUMMARY.md".to_string(),
         summary(&config, &chapters, lang).into_bytes(),
@@ -180,6 +218,133 @@ pub fn assemble(
     })
 }
 
+/// The largest page (Markdown or HTML) a book or `solve` writes, in bytes.
+pub const MAX_PAGE_BYTES: usize = 8 << 20;
+
+/// A problem file read, solved, written as its Markdown page and typeset as the book would:
+/// the one verdict that `check`, `solve` (every format) and `build` share.
+pub struct Checked {
+    pub solution: Solution,
+    /// The page, with figure names as given (prefixed in the book).
+    pub markdown: String,
+    /// Why the file is refused although its page could be written: an unreachable target that
+    /// the file does not expect. `solve` prints the page, then this.
+    pub refusal: Option<BuildError>,
+}
+
+impl Checked {
+    /// The verdict: the solution, or the refusal.
+    pub fn verdict(self) -> Result<Checked, BuildError> {
+        match self.refusal {
+            Some(e) => Err(e),
+            None => Ok(self),
+        }
+    }
+}
+
+/// Loads, solves, writes and typesets one problem file. `figure_prefix` renames the figures
+/// (`<prefix>-<name>`), as the book stores them beside the page. Bad LaTeX or a link that
+/// leaves the site is located in the problem file.
+pub fn check_file(
+    path: &Path,
+    templates: &Templates,
+    lang: Lang,
+    solve: &dyn Fn(&Problem) -> Result<Solution, SolveError>,
+    figure_prefix: Option<&str>,
+) -> Result<Checked, BuildError> {
+    let file = path.display().to_string();
+    let text = problem::read_problem(path)?;
+    let problem = problem::parse(&file, &text)?;
+    let mut solution = solve(&problem).map_err(|error| BuildError::Solve {
+        file: file.clone(),
+        error,
+    })?;
+    let src = Source {
+        file: &file,
+        text: &text,
+    };
+    let refusal = match (
+        crate::unreachable(&solution),
+        problem::expects_unreachable(&text),
+    ) {
+        (Some(why), None) => Some(BuildError::Unreachable {
+            file: file.clone(),
+            why,
+        }),
+        (None, Some(span)) => {
+            return Err(src
+                .error(
+                    span,
+                    "the target is within reach, but the file expects it out of reach",
+                )
+                .field("expect")
+                .expected("expect = \"unreachable\" only for a target out of reach")
+                .hint("remove the line")
+                .into());
+        }
+        _ => None,
+    };
+    if let Some(prefix) = figure_prefix {
+        // Pages of one kind draw figures of the same name, and a chapter folder holds them all.
+        for block in solution.steps.iter_mut().flat_map(|s| &mut s.blocks) {
+            if let Block::Figure { name, .. } = block {
+                *name = format!("{prefix}-{name}");
+            }
+        }
+    }
+    let markdown = templates.markdown(&solution, lang);
+    page_checks(&src, &markdown, 1)?;
+    Ok(Checked {
+        solution,
+        markdown,
+        refusal,
+    })
+}
+
+/// What the book checks of a page's Markdown, located in `src` (the file it came from): its
+/// size, its links and images (none may leave the site; `depth`: folders below the top) and
+/// its math (typeset as the site typesets it).
+pub fn page_checks(src: &Source, markdown: &str, depth: usize) -> Result<(), Diagnostic> {
+    if markdown.len() > MAX_PAGE_BYTES {
+        return Err(Diagnostic::file(
+            src.file,
+            format!(
+                "the page is {} bytes; pages are at most {MAX_PAGE_BYTES}",
+                markdown.len()
+            ),
+        )
+        .hint("split the problem into smaller ones"));
+    }
+    if let Some(url) = link_targets(markdown)
+        .into_iter()
+        .find(|u| leaves_site(u, depth))
+    {
+        return Err(locate(src, &url, format!("the link `{url}` leads outside the book"))
+            .expected("a relative link or image inside the book, such as ../dh/scara.md")
+            .hint("the book makes no request outside its folder: remove the link, or copy the image into the chapter folder"));
+    }
+    if let Err(e) = markdown_to_html(markdown) {
+        return Err(locate(src, &e.latex, e.to_string())
+            .expected("LaTeX that the book can typeset: `$\\frac{1}{2}$`, `$\\theta_1$`")
+            .hint("check the braces and the command names of the formula"));
+    }
+    Ok(())
+}
+
+/// A diagnostic at the first place where `needle` is written in the source (as is, or with the
+/// backslashes doubled, as a TOML basic string writes them), else about the whole file.
+fn locate(src: &Source, needle: &str, message: String) -> Diagnostic {
+    let doubled = needle.replace('\\', "\\\\");
+    let found = [needle, doubled.as_str()]
+        .into_iter()
+        .filter(|n| !n.is_empty())
+        .find_map(|n| src.text.find(n).map(|at| at..at + n.len()));
+    match found {
+        Some(span) => src.error(span, message),
+        None => Diagnostic::file(src.file, message),
+    }
+}
+
 /// Loads, solves and renders one problem; its figures go into `files` beside the page.
 fn problem_page(
     path: &Path,
@@ -198,18 +363,8 @@ fn problem_page(
             Diagnostic::file(&file, "this file name cannot be a page of the book")
                 .expected("a name of letters, digits, `-`, `_` and `.`, ending in .toml")
         })?;
-    let problem = problem::load(path)?;
-    let mut solution = solve(&problem).map_err(|error| BuildError::Solve {
-        file: file.clone(),
-        error,
-    })?;
-    // A figure is saved beside the page as <stem>-<name>.svg: pages of one kind draw figures
-    // of the same name, and a chapter folder holds them all.
-    for block in solution.steps.iter_mut().flat_map(|s| &mut s.blocks) {
-        if let Block::Figure { name, .. } = block {
-            *name = format!("{stem}-{name}");
-        }
-    }
+    let checked = check_file(path, templates, lang, solve, Some(stem))?.verdict()?;
+    let solution = checked.solution;
     let figures = site::figures(&solution);
     for (name, svg) in &figures {
         let at = format!("{folder}/{name}.svg");
@@ -247,7 +402,7 @@ fn problem_page(
         md_path: format!("{folder}/{stem}.md"),
         source: file,
         title: solution.title.clone(),
-        markdown: templates.markdown(&solution, lang),
+        markdown: checked.markdown,
         figures,
     })
 }
@@ -259,16 +414,83 @@ fn safe_name(s: &str) -> bool {
             .all(|c| c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.'))
 }
 
-/// The `*.toml` files of a folder, sorted by name.
-fn toml_files(dir: &Path) -> std::io::Result<Vec<PathBuf>> {
+/// Whether a file name ends in `.toml` in any case (`.TOML`, `.Toml`).
+fn toml_name(name: &str) -> bool {
+    name.len() > 5 && name[name.len() - 5..].eq_ignore_ascii_case(".toml")
+}
+
+/// Whether a folder holds problem files (`*.toml` in any case), directly.
+fn has_toml(dir: &Path) -> bool {
+    std::fs::read_dir(dir).is_ok_and(|rd| {
+        rd.flatten()
+            .any(|e| e.file_name().to_str().is_some_and(toml_name))
+    })
+}
+
+/// The problem files of a chapter folder, sorted by name. A file `*.TOML` (the extension in
+/// another case), a folder of problems inside the chapter, a file that resolves outside the
+/// chapter through a symbolic link, or two files that would write one page (`a.toml` and
+/// `A.toml`, `index.toml` and `README.toml`) are located errors; other folders are ignored.
+fn chapter_files(dir: &Path) -> Result<Vec<PathBuf>, BuildError> {
+    let shown = dir.display().to_string();
+    let unreadable =
+        |e: std::io::Error| Diagnostic::file(&shown, format!("cannot list the folder: {e}"));
+    let real_dir = dir.canonicalize().map_err(unreadable)?;
     let mut out = Vec::new();
-    for entry in std::fs::read_dir(dir)? {
-        let path = entry?.path();
-        if path.is_file() && path.extension().is_some_and(|x| x == "toml") {
-            out.push(path);
+    for entry in std::fs::read_dir(dir).map_err(unreadable)? {
+        let path = entry.map_err(unreadable)?.path();
+        let file = path.display().to_string();
+        let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
+        if path.is_dir() {
+            if has_toml(&path) {
+                return Err(Diagnostic::file(
+                    &file,
+                    "a folder of problems inside a chapter: its problems would not be in the book",
+                )
+                .expected("problem files directly in the chapter folder; chapters do not nest")
+                .hint("move the files up into the chapter, or make the folder a chapter of its own beside the others")
+                .into());
+            }
+            continue;
         }
+        if !toml_name(name) {
+            continue;
+        }
+        if !name.ends_with(".toml") {
+            return Err(Diagnostic::file(
+                &file,
+                "a problem file must end in `.toml`, in lower case",
+            )
+            .expected("a name such as scara.toml")
+            .hint(format!(
+                "rename it to {}",
+                name[..name.len() - 5].to_string() + ".toml"
+            ))
+            .into());
+        }
+        inside(&path, &real_dir)?;
+        out.push(path);
     }
     out.sort();
+    // One page a file: names that differ only in case, or map to one HTML page, collide (on a
+    // case-insensitive disk they would overwrite each other).
+    let mut pages: BTreeMap<String, &PathBuf> = BTreeMap::new();
+    for path in &out {
+        let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("");
+        let key = site::html_path(&format!("{stem}.md")).to_ascii_lowercase();
+        if let Some(first) = pages.insert(key.clone(), path) {
+            return Err(Diagnostic::file(
+                &path.display().to_string(),
+                format!(
+                    "this file and {} would write the same page ({key})",
+                    first.display()
+                ),
+            )
+            .expected("file names that differ in more than letter case, one page a file")
+            .hint("rename one of the two")
+            .into());
+        }
+    }
     Ok(out)
 }
 
@@ -293,7 +515,7 @@ fn check_folders(problems: &Path, config: &BookConfig) -> Result<(), BuildError>
         let shown = path.display().to_string();
         if path.is_dir() {
             let listed = config.chapters.iter().any(|c| c.folder == name);
-            let has_problems = toml_files(&path).is_ok_and(|f| !f.is_empty());
+            let has_problems = has_toml(&path);
             if !listed && has_problems {
                 return Err(Diagnostic::file(
                     &config.file,
@@ -306,7 +528,7 @@ fn check_folders(problems: &Path, config: &BookConfig) -> Result<(), BuildError>
                 ))
                 .into());
             }
-        } else if name.ends_with(".toml") && name != "book.toml" {
+        } else if toml_name(name) && name != "book.toml" {
             return Err(
                 Diagnostic::file(&shown, "a problem file outside a chapter folder")
                     .hint("move it into the folder of its chapter, problems/<chapter>/")
@@ -315,21 +537,6 @@ fn check_folders(problems: &Path, config: &BookConfig) -> Result<(), BuildError>
         }
     }
     Ok(())
-}
-
-/// Plain text in Markdown: every character that could start markup is escaped.
-fn md_text(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
-        if matches!(
-            c,
-            '\\' | '`' | '*' | '_' | '[' | ']' | '<' | '>' | '|' | '~' | '$' | '&'
-        ) {
-            out.push('\\');
-        }
-        out.push(c);
-    }
-    out
 }
 
 /// `SUMMARY.md`: the table of contents, in mdBook's format.
@@ -364,9 +571,18 @@ fn introduction(config: &BookConfig, chapters: &[Chapter], lang: Lang) -> String
     out
 }
 
+/// The file that marks a folder as written by kinematex: only such a folder (or an empty one)
+/// is ever replaced by a build.
+pub const MARKER: &str = ".kinematex-book";
+
+/// The marker's text (fixed, so that builds stay byte-identical).
+const MARKER_TEXT: &str =
+    "This folder was written by `kinematex build` and is replaced whole by the next build.\n";
+
 /// Writes the book to a temporary folder beside `out`, then swaps it in. `out` is replaced
-/// whole: it holds only generated files. A folder that is neither empty nor a book (it has no
-/// `SUMMARY.md`) is never replaced.
+/// whole: it holds only generated files. A folder that is neither empty nor marked as a book
+/// (it has no [`MARKER`] file) is never replaced. Builds into one folder take turns: each
+/// holds a lock on the file `.<name>.lock` beside `out` while it swaps.
 pub fn write(book: &Book, out: &Path) -> Result<(), BuildError> {
     let io = |path: &Path| {
         let path = path.display().to_string();
@@ -382,19 +598,29 @@ pub fn write(book: &Book, out: &Path) -> Result<(), BuildError> {
             error: std::io::Error::other("the output must be a folder with a name"),
         });
     };
+    std::fs::create_dir_all(&parent).map_err(io(&parent))?;
+    // The lock file stays: removing it would let a waiting build lock a file no one else sees.
+    let lock_path = parent.join(format!(".{name}.lock"));
+    let lock = std::fs::OpenOptions::new()
+        .create(true)
+        .truncate(false)
+        .write(true)
+        .open(&lock_path)
+        .map_err(io(&lock_path))?;
+    lock.lock().map_err(io(&lock_path))?;
     // Replacing a folder that is not a book (a typo in --out) would lose its files.
-    if out.exists() {
-        let empty = std::fs::read_dir(out).is_ok_and(|mut d| d.next().is_none());
-        if !out.is_dir() || !(empty || out.join("SUMMARY.md").is_file()) {
+    if let Ok(meta) = std::fs::symlink_metadata(out) {
+        let empty = meta.is_dir() && std::fs::read_dir(out).is_ok_and(|mut d| d.next().is_none());
+        let marked = meta.is_dir() && out.join(MARKER).is_file();
+        if !(empty || marked) {
             return Err(BuildError::Io {
                 path: out.display().to_string(),
-                error: std::io::Error::other(
-                    "exists and is not a book (no SUMMARY.md): refusing to replace it",
-                ),
+                error: std::io::Error::other(format!(
+                    "exists and is not a book written by kinematex (no {MARKER} file in it): refusing to replace it"
+                )),
             });
         }
     }
-    std::fs::create_dir_all(&parent).map_err(io(&parent))?;
     let prefix = format!(".{name}.new-");
     let mut builder = tempfile::Builder::new();
     builder.prefix(&prefix);
@@ -426,6 +652,7 @@ pub fn write(book: &Book, out: &Path) -> Result<(), BuildError> {
         std::fs::rename(tmp.path(), out).map_err(io(out))?;
     }
     let _ = tmp.keep();
+    drop(lock);
     Ok(())
 }
 

@@ -21,7 +21,8 @@ use serde::Deserialize;
 use toml::Spanned;
 
 use crate::problem::diag::{Diagnostic, Source};
-use crate::problem::{MAX_FILE_BYTES, toml_error};
+use crate::problem::{MAX_FILE_BYTES, read_bounded, toml_error};
+use crate::render::templates::inside;
 
 /// The largest introduction accepted, in bytes.
 pub const MAX_INTRO_BYTES: usize = 1 << 20;
@@ -122,6 +123,19 @@ pub fn load(path: &Path) -> Result<BookConfig, Diagnostic> {
     }
     let dir = path.parent().unwrap_or(Path::new(""));
     let intro_path = dir.join(rel);
+    let real_dir = if dir.as_os_str().is_empty() {
+        Path::new(".").canonicalize()
+    } else {
+        dir.canonicalize()
+    };
+    if let (Ok(real_dir), true) = (real_dir, intro_path.exists()) {
+        inside(&intro_path, &real_dir).map_err(|d| {
+            src.error(intro_file.span(), d.message)
+                .field("introduction.file")
+                .expected("a Markdown file inside the folder of book.toml")
+                .hint("copy the file instead of linking to it")
+        })?;
+    }
     let markdown = read_text(
         &intro_path,
         &intro_path.display().to_string(),
@@ -196,19 +210,9 @@ fn nonempty(src: &Source, v: &Spanned<String>, field: &str) -> Result<String, Di
     Ok(t.to_string())
 }
 
-/// A UTF-8 text file of at most `max` bytes.
+/// A UTF-8 text file of at most `max` bytes, a regular file (see [`read_bounded`]).
 fn read_text(path: &Path, file: &str, max: usize) -> Result<String, Diagnostic> {
-    let bytes = std::fs::read(path)
-        .map_err(|e| Diagnostic::file(file, format!("cannot read {file}: {e}")))?;
-    if bytes.len() > max {
-        return Err(Diagnostic::file(
-            file,
-            format!(
-                "{file} is {} bytes; at most {max} are accepted",
-                bytes.len()
-            ),
-        ));
-    }
+    let bytes = read_bounded(path, max, "book.toml and the introduction")?;
     String::from_utf8(bytes)
         .map_err(|_| Diagnostic::file(file, format!("{file} is not valid UTF-8")))
 }

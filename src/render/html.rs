@@ -26,6 +26,12 @@ pub fn markdown_to_html(md: &str) -> Result<String, MathError> {
     // ENABLE_MATH makes pulldown-cmark hand us formulas verbatim, so `_`, `*` and `\\`
     // inside them are never read as emphasis or escapes.
     let options = Options::ENABLE_MATH | Options::ENABLE_TABLES;
+    if let Some(stray) = stray_dollar(md) {
+        return Err(MathError {
+            latex: stray,
+            message: "this `$` opens no formula: a missing `$`, or unbalanced braces `{…}` inside the formula".to_string(),
+        });
+    }
     let events = Parser::new_ext(md, options)
         .map(convert_event)
         .collect::<Result<Vec<_>, _>>()?;
@@ -61,6 +67,112 @@ fn convert_event(event: Event<'_>) -> Result<Event<'_>, MathError> {
         }
         other => other,
     })
+}
+
+/// The first `$` that pulldown-cmark did not read as the start or end of a formula (an
+/// unclosed formula, or one with unbalanced braces, which code hosts also show as raw text),
+/// with the text after it up to the next blank. A `$` escaped as `\$` or inside code is text.
+pub fn stray_dollar(md: &str) -> Option<String> {
+    let options = Options::ENABLE_MATH | Options::ENABLE_TABLES;
+    let mut in_code = false;
+    for (event, range) in Parser::new_ext(md, options).into_offset_iter() {
+        match event {
+            Event::Start(Tag::CodeBlock(_)) => in_code = true,
+            Event::End(TagEnd::CodeBlock) => in_code = false,
+            Event::Text(_) if !in_code => {
+                let text = &md[range.clone()];
+                for (i, _) in text.match_indices('$') {
+                    let at = range.start + i;
+                    if md[..at].ends_with('\\') {
+                        continue;
+                    }
+                    let rest: String = md[at..]
+                        .chars()
+                        .enumerate()
+                        .take_while(|(k, c)| *k == 0 || !c.is_whitespace())
+                        .take(60)
+                        .map(|(_, c)| c)
+                        .collect();
+                    return Some(rest);
+                }
+            }
+            _ => {}
+        }
+    }
+    None
+}
+
+/// The destinations of the links and images of a Markdown page, in order.
+pub fn link_targets(md: &str) -> Vec<String> {
+    let options = Options::ENABLE_MATH | Options::ENABLE_TABLES;
+    Parser::new_ext(md, options)
+        .filter_map(|e| match e {
+            Event::Start(Tag::Link { dest_url, .. } | Tag::Image { dest_url, .. }) => {
+                Some(dest_url.to_string())
+            }
+            _ => None,
+        })
+        .collect()
+}
+
+/// Whether a URL written on a page `depth` folders below the site's top would make the
+/// browser leave the site's folder: a scheme (`https:`, `mailto:`, `file:`), an absolute or
+/// protocol-relative path, or `..` past the top. Read as browsers read it: blanks and control
+/// characters dropped, `\` as `/`, `%2e` as `.`.
+pub fn leaves_site(url: &str, depth: usize) -> bool {
+    let url: String = url
+        .chars()
+        .filter(|c| !c.is_ascii_whitespace() && !c.is_ascii_control())
+        .map(|c| if c == '\\' { '/' } else { c })
+        .collect();
+    let path = url.split(['?', '#']).next().unwrap_or("");
+    if path.starts_with('/') || path.contains(':') {
+        return true;
+    }
+    let mut level = depth as isize;
+    let segments: Vec<&str> = path.split('/').collect();
+    for (i, seg) in segments.iter().enumerate() {
+        let seg = seg.to_ascii_lowercase().replace("%2e", ".");
+        match seg.as_str() {
+            ".." => level -= 1,
+            "." | "" => {}
+            _ if i + 1 < segments.len() => level += 1,
+            _ => {}
+        }
+        if level < 0 {
+            return true;
+        }
+    }
+    false
+}
+
+/// The first `src` or `href` value of an HTML page that leaves the site's folder (see
+/// [`leaves_site`]), as written.
+pub fn leaving_attribute(html: &str, depth: usize) -> Option<String> {
+    let lower = html.to_ascii_lowercase();
+    for attr in ["href=", "src="] {
+        let mut from = 0;
+        while let Some(i) = lower[from..].find(attr).map(|i| from + i) {
+            from = i + attr.len();
+            // Only an attribute: the name starts after a blank.
+            if !lower[..i].ends_with(|c: char| c.is_ascii_whitespace()) {
+                continue;
+            }
+            let rest = &html[from..];
+            let value = match rest.chars().next() {
+                Some(q @ ('"' | '\'')) => rest[1..].split(q).next().unwrap_or(""),
+                _ => rest
+                    .split(|c: char| c.is_ascii_whitespace() || c == '>')
+                    .next()
+                    .unwrap_or(""),
+            };
+            let value = value.replace("&amp;", "&").replace("&#x2F;", "/");
+            if leaves_site(&value, depth) {
+                return Some(value);
+            }
+        }
+    }
+    None
 }
 
 fn is_script_url(url: &str) -> bool {
@@ -237,6 +349,60 @@ mod tests {
         }
         let html = markdown_to_html("[a](https://x.org/a:b) [b](ch2/p1.html#eq:3)").unwrap();
         assert!(html.contains("https://x.org/a:b") && html.contains("ch2/p1.html#eq:3"));
+    }
+
+    #[test]
+    fn a_dollar_that_opens_no_formula_is_an_error() {
+        // (Markdown, the stray text found)
+        let cases: &[(&str, Option<&str>)] = &[
+            ("A $x$ and $$y$$.", None),
+            ("It costs \\$5.", None),
+            ("Code `$x` and\n\n```\n$y\n```\n", None),
+            ("A $\\frac{1}{$ here.", Some("$\\frac{1}{$")),
+            ("An open $x formula", Some("$x")),
+        ];
+        for &(md, stray) in cases {
+            assert_eq!(stray_dollar(md).as_deref(), stray, "{md:?}");
+        }
+        assert!(markdown_to_html("A $\\frac{1}{$ here.").is_err());
+    }
+
+    #[test]
+    fn urls_that_leave_the_site() {
+        // (url, depth of the page, leaves)
+        let cases: &[(&str, usize, bool)] = &[
+            ("a.svg", 0, false),
+            ("../README.md", 1, false),
+            ("../other/p.md#eq", 1, false),
+            ("#top", 0, false),
+            ("", 0, false),
+            ("sub/../a.md", 0, false),
+            ("https://example.org/a.png", 1, true),
+            ("//example.org/a.png", 1, true),
+            ("/etc/passwd", 1, true),
+            ("../../x.md", 1, true),
+            ("../x.md", 0, true),
+            ("a/../../x.md", 0, true),
+            ("%2e%2e/x", 0, true),
+            ("\\\\host/x", 0, true),
+            ("mailto:a@b.org", 0, true),
+            (" https://x", 0, true),
+            ("ht\ttp://x", 0, true),
+            ("x.md?a=b:c", 0, false),
+        ];
+        for &(url, depth, leaves) in cases {
+            assert_eq!(leaves_site(url, depth), leaves, "{url:?} at depth {depth}");
+        }
+        let html = "<a href=\"b.html\">x</a><img class=\"f\" src='https://x.org/a.png'>";
+        assert_eq!(
+            leaving_attribute(html, 0).as_deref(),
+            Some("https://x.org/a.png")
+        );
+        assert_eq!(leaving_attribute("<a href=\"../a.html\">", 1), None);
+        assert_eq!(
+            link_targets("![a](x.png) [b](../c.md) <https://d.org>"),
+            ["x.png", "../c.md", "https://d.org"]
+        );
     }
 
     #[test]

@@ -21,8 +21,9 @@ struct StepView {
 
 /// The Markdown page of a solution.
 pub fn markdown(s: &Solution, lang: Lang) -> String {
+    let title = md_text(&s.title);
     let view = PageView {
-        title: &s.title,
+        title: &title,
         statement: s.statement.as_deref().map(str::trim),
         steps: s
             .steps
@@ -39,6 +40,27 @@ pub fn markdown(s: &Solution, lang: Lang) -> String {
         out = out.replace("\n\n\n", "\n\n");
     }
     format!("{}\n", out.trim())
+}
+
+/// Plain text in Markdown: every character that could start markup is escaped (titles in a
+/// page's heading, in `SUMMARY.md` and in the contents).
+pub fn md_text(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        // A line break would end the heading or the list item.
+        if c.is_control() {
+            out.push(' ');
+            continue;
+        }
+        if matches!(
+            c,
+            '\\' | '`' | '*' | '_' | '[' | ']' | '<' | '>' | '|' | '~' | '$' | '&' | '#'
+        ) {
+            out.push('\\');
+        }
+        out.push(c);
+    }
+    out
 }
 
 fn cell(c: &Cell, lang: Lang) -> String {

@@ -4,7 +4,8 @@
 
 use askama::Template;
 
-use crate::render::html::{MathError, markdown_to_html};
+use crate::render::book::MAX_PAGE_BYTES;
+use crate::render::html::{MathError, leaving_attribute, markdown_to_html};
 use crate::render::templates::Templates;
 use crate::solution::{Block, Lang, Msg, Solution, Words};
 
@@ -44,13 +45,56 @@ pub struct Outline<'a> {
     pub chapters: Vec<(&'a str, &'a [SitePage])>,
 }
 
-/// A page of the site that could not be written.
+/// A page of the site that could not be written: its math could not be typeset, it would
+/// be larger than [`MAX_PAGE_BYTES`], or it would make a request outside the site's folder.
 #[derive(Debug, thiserror::Error)]
-#[error("{error}\n  --> {file}")]
+#[error("{message}\n  --> {file}")]
 pub struct PageError {
     /// The file the page was made from.
     pub file: String,
-    pub error: MathError,
+    pub message: String,
+}
+
+impl PageError {
+    fn math(file: &str, e: MathError) -> PageError {
+        PageError {
+            file: file.to_string(),
+            message: e.to_string(),
+        }
+    }
+}
+
+/// The final checks of a written HTML page: its size, and no `src` or `href` that leaves the
+/// site (from the page, or from a layout template). `depth`: folders below the site's top.
+fn check_html(
+    html: &str,
+    file: &str,
+    depth: usize,
+    templates: &Templates,
+) -> Result<(), PageError> {
+    let from = if templates.layout().is_some() {
+        " (the page, or the layout template)"
+    } else {
+        ""
+    };
+    if html.len() > MAX_PAGE_BYTES {
+        return Err(PageError {
+            file: file.to_string(),
+            message: format!(
+                "the HTML page{from} is {} bytes; pages are at most {MAX_PAGE_BYTES}",
+                html.len()
+            ),
+        });
+    }
+    if let Some(url) = leaving_attribute(html, depth) {
+        return Err(PageError {
+            file: file.to_string(),
+            message: format!(
+                "the HTML page{from} links to `{url}`, outside the site: the site makes no request outside its folder"
+            ),
+        });
+    }
+    Ok(())
 }
 
 /// The site's path of a Markdown page: `README.md` is the folder's `index.html`.
@@ -92,10 +136,7 @@ pub fn site(
         }
         .render()
         .expect("the previous/next template renders");
-        let content = content(page).map_err(|error| PageError {
-            file: page.source.clone(),
-            error,
-        })?;
+        let content = content(page).map_err(|e| PageError::math(&page.source, e))?;
         let html = layout(
             templates,
             Parts {
@@ -109,6 +150,7 @@ pub fn site(
                 prevnext: &prevnext,
             },
         );
+        check_html(&html, &page.source, path.matches('/').count(), templates)?;
         files.push((path, html.into_bytes()));
     }
     files.push(("book.css".to_string(), templates.css().as_bytes().to_vec()));
@@ -133,7 +175,7 @@ pub fn figures(s: &Solution) -> Vec<(String, String)> {
 
 /// A solution as one standalone HTML page (for `solve --format html`): the same layout
 /// without a sidebar, the stylesheet inline (its font is the reader's own, if installed).
-pub fn solution_page(s: &Solution, templates: &Templates, lang: Lang) -> Result<String, MathError> {
+pub fn solution_page(s: &Solution, templates: &Templates, lang: Lang) -> Result<String, PageError> {
     let page = SitePage {
         md_path: "page.md".to_string(),
         source: String::new(),
@@ -141,7 +183,10 @@ pub fn solution_page(s: &Solution, templates: &Templates, lang: Lang) -> Result<
         markdown: templates.markdown(s, lang),
         figures: figures(s),
     };
-    standalone(&page, templates, lang)
+    let html = standalone(&page, templates, lang).map_err(|e| PageError::math("", e))?;
+    // Checked as a page of a chapter, as `check` and the book check it.
+    check_html(&html, "", 1, templates)?;
+    Ok(html)
 }
 
 /// One standalone page: no sidebar, the stylesheet inline.

@@ -9,6 +9,8 @@
 use std::path::Path;
 
 use crate::problem::diag::{Diagnostic, Source};
+use crate::problem::read_bounded;
+use crate::render::html::leaves_site;
 use crate::render::{latex, markdown};
 use crate::solution::{Lang, Solution};
 
@@ -31,6 +33,13 @@ pub const OVERRIDES: &[(&str, &[&str])] = &[
     ),
     ("book.css", &[]),
 ];
+
+/// The largest template file accepted, in bytes.
+pub const MAX_TEMPLATE_BYTES: usize = 256 * 1024;
+
+/// The most `{{ slot }}` placeholders a template may hold: a page is at most this many times
+/// as large as its largest part.
+pub const MAX_SLOTS: usize = 64;
 
 /// The stylesheet built into the binary.
 pub const BUILTIN_CSS: &str = include_str!("../../assets/book.css");
@@ -77,6 +86,9 @@ impl Templates {
         }
         names.sort();
         let known: Vec<&str> = OVERRIDES.iter().map(|(n, _)| *n).collect();
+        let real_dir = dir.canonicalize().map_err(|e| {
+            Diagnostic::file(&shown, format!("cannot read the templates folder: {e}"))
+        })?;
         let mut t = Templates::default();
         for path in names {
             let file = path.display().to_string();
@@ -88,13 +100,18 @@ impl Templates {
                         .hint("rename the file, or move it out of the templates folder"),
                 );
             };
-            let text = std::fs::read_to_string(&path)
-                .map_err(|e| Diagnostic::file(&file, format!("cannot read the template: {e}")))?;
+            inside(&path, &real_dir)?;
+            let bytes = read_bounded(&path, MAX_TEMPLATE_BYTES, "templates")?;
+            let text = String::from_utf8(bytes)
+                .map_err(|_| Diagnostic::file(&file, "the template is not valid UTF-8"))?;
             match *name {
                 "page.md" => t.page_md = Some(Custom::parse(&file, &text, slots)?),
                 "fragment.tex" => t.fragment_tex = Some(Custom::parse(&file, &text, slots)?),
                 "layout.html" => t.layout_html = Some(Custom::parse(&file, &text, slots)?),
-                _ => t.css = Some(text),
+                _ => {
+                    check_css(&file, &text)?;
+                    t.css = Some(text);
+                }
             }
         }
         Ok(t)
@@ -118,7 +135,7 @@ impl Templates {
                     })
                     .collect();
                 tidy(&c.fill(&[
-                    ("title", &s.title),
+                    ("title", &markdown::md_text(&s.title)),
                     ("statement", s.statement.as_deref().unwrap_or("").trim()),
                     ("steps", &steps.join("\n\n")),
                 ]))
@@ -208,6 +225,11 @@ impl Custom {
             if open > rest {
                 parts.push(Part::Text(text[rest..open].to_string()));
             }
+            if parts.iter().filter(|p| matches!(p, Part::Slot(_))).count() == MAX_SLOTS {
+                return Err(src
+                    .error(open..close + 2, "too many placeholders")
+                    .expected(format!("at most {MAX_SLOTS} placeholders in a template")));
+            }
             parts.push(Part::Slot(slot));
             rest = close + 2;
         }
@@ -234,6 +256,59 @@ impl Custom {
     }
 }
 
+/// A stylesheet may load only files of the site: every `url(…)` and `@import` stays inside
+/// the site's folder (the stylesheet is at its top).
+fn check_css(file: &str, css: &str) -> Result<(), Diagnostic> {
+    let src = Source { file, text: css };
+    let lower = css.to_ascii_lowercase();
+    for key in ["url(", "@import"] {
+        let mut from = 0;
+        while let Some(at) = lower[from..].find(key).map(|i| from + i) {
+            from = at + key.len();
+            let rest = css[from..].trim_start();
+            let rest = rest.strip_prefix("url(").unwrap_or(rest);
+            let value: String = match rest.chars().next() {
+                Some(q @ ('"' | '\'')) => rest[1..].split(q).next().unwrap_or("").to_string(),
+                _ => rest
+                    .split(|c: char| c == ')' || c == ';' || c.is_ascii_whitespace())
+                    .next()
+                    .unwrap_or("")
+                    .to_string(),
+            };
+            if leaves_site(&value, 0) {
+                return Err(src
+                    .error(at..from, format!("the stylesheet loads `{value}`, outside the site"))
+                    .expected("url(…) of files inside the site, such as url(\"fonts/latinmodern-math.otf\")")
+                    .hint("the site makes no request outside its folder"));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Refuses a path that resolves (through symbolic links) outside the folder `real_dir`
+/// (itself resolved), so that an input file is always one of the folder's own.
+pub fn inside(path: &Path, real_dir: &Path) -> Result<(), Diagnostic> {
+    let file = path.display().to_string();
+    let real = path
+        .canonicalize()
+        .map_err(|e| Diagnostic::file(&file, format!("cannot read the file: {e}")))?;
+    if real.starts_with(real_dir) {
+        Ok(())
+    } else {
+        Err(Diagnostic::file(
+            &file,
+            format!(
+                "this path resolves through a symbolic link to {}, outside its folder {}",
+                real.display(),
+                real_dir.display()
+            ),
+        )
+        .expected("a file inside the folder")
+        .hint("copy the file into the folder instead of linking to it"))
+    }
+}
+
 /// One blank line at most between blocks, one newline at the end (as the built-in pages).
 fn tidy(s: &str) -> String {
     let mut out = s.to_string();
@@ -256,6 +331,32 @@ mod tests {
         )
         .unwrap();
         assert_eq!(c.fill(&[("title", "x"), ("steps", "y")]), "A x B yx");
+    }
+
+    #[test]
+    fn stylesheets_stay_inside_the_site() {
+        // (stylesheet, refused)
+        let cases: &[(&str, bool)] = &[
+            ("a { b: url(fonts/x.otf) }", false),
+            ("a { b: url('fonts/x.otf') }", false),
+            ("@import \"print.css\";", false),
+            ("a { b: url(https://x.org/f.otf) }", true),
+            ("a { b: URL( \"//x.org/f.otf\") }", true),
+            ("@import url(http://x.org/a.css);", true),
+            ("@import 'https://x.org/a.css';", true),
+            ("a { b: url(../../x.otf) }", true),
+        ];
+        for &(css, refused) in cases {
+            assert_eq!(check_css("b.css", css).is_err(), refused, "{css}");
+        }
+    }
+
+    #[test]
+    fn too_many_slots_are_refused() {
+        let text = "{{ title }}".repeat(MAX_SLOTS);
+        assert!(Custom::parse("t.md", &text, &["title"]).is_ok());
+        let d = Custom::parse("t.md", &format!("{text}\n{{{{ title }}}}"), &["title"]).unwrap_err();
+        assert!(d.to_string().contains("t.md:2:1"), "{d}");
     }
 
     #[test]

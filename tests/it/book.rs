@@ -177,8 +177,18 @@ fn failed_verification_fails_the_build_and_keeps_the_book() {
         "{shown}"
     );
     assert_eq!(read_tree(&out), before, "the previous book was changed");
-    let left: Vec<_> = std::fs::read_dir(tmp.path()).unwrap().flatten().collect();
-    assert_eq!(left.len(), 1, "temporary folders left behind: {left:?}");
+    // The book and its lock file (which stays, see README): nothing else.
+    let mut left: Vec<_> = std::fs::read_dir(tmp.path())
+        .unwrap()
+        .flatten()
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .collect();
+    left.sort();
+    assert_eq!(
+        left,
+        [".book.lock", "book"],
+        "temporary folders left behind"
+    );
 }
 
 #[test]

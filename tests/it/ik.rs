@@ -498,9 +498,10 @@ fn all_bundled_kinematics_problems_solve() {
 
 #[test]
 fn solve_exits_2_with_the_numbers_for_an_unreachable_target() {
+    // The bundled page says `expect = "unreachable"`; this copy does not.
     let out = run(&[
         "solve",
-        "problems/kinematics/04-ik-2r-unreachable.toml",
+        "tests/fixtures/verdict/unreachable.toml",
         "--format",
         "json",
     ]);
@@ -510,7 +511,7 @@ fn solve_exits_2_with_the_numbers_for_an_unreachable_target() {
         err.contains("out of reach") && err.contains("r = ") && err.contains("<= r <="),
         "{err}"
     );
-    assert!(err.contains("ik-2r-unreachable.toml"), "{err}");
+    assert!(err.contains("verdict/unreachable.toml"), "{err}");
     // The page that explains why is still written, with no NaN in it.
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("the JSON page");
     assert_eq!(v["reachable"], false);

@@ -6,5 +6,6 @@ mod common;
 mod compactness;
 mod dh_forward;
 mod diagnostics;
+mod files;
 mod ik;
 mod properties;
