@@ -55,6 +55,9 @@ enum Command {
     Check {
         /// Problem files or folders (default: problems/).
         paths: Vec<PathBuf>,
+        /// The templates the pages are checked with, as `build --templates` uses them.
+        #[arg(long)]
+        templates: Option<PathBuf>,
     },
 }
 
@@ -91,7 +94,7 @@ fn main() -> ExitCode {
             format,
             templates,
         } => solve(&file, format, templates.as_deref()),
-        Command::Check { paths } => check(&paths),
+        Command::Check { paths, templates } => check(&paths, templates.as_deref()),
     }
 }
 
@@ -262,9 +265,12 @@ fn collect(p: &Path, seen: &mut HashSet<PathBuf>, found: &mut Vec<PathBuf>) {
     }
 }
 
-fn check(paths: &[PathBuf]) -> ExitCode {
+fn check(paths: &[PathBuf], dir: Option<&Path>) -> ExitCode {
+    let templates = match templates(dir) {
+        Ok(t) => t,
+        Err(code) => return code,
+    };
     let files = problem_files(paths);
-    let templates = Templates::builtin();
     let (mut bad_input, mut failed) = (0, 0);
     for f in &files {
         let line = match lowercase_toml(f)

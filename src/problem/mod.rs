@@ -344,3 +344,52 @@ fn distance(a: &str, b: &str) -> usize {
     }
     prev[b.len()]
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reads_are_bounded_and_of_regular_files_only() {
+        let dir = tempfile::tempdir().unwrap();
+        let file = |name: &str, n: usize| {
+            let p = dir.path().join(name);
+            std::fs::write(&p, vec![b'x'; n]).unwrap();
+            p
+        };
+        // (path, limit, the message, if refused)
+        let cases: Vec<(std::path::PathBuf, usize, Option<&str>)> = vec![
+            (file("at.toml", 10), 10, None),
+            (
+                file("over.toml", 11),
+                10,
+                Some("the file is 11 bytes; tests are at most 10"),
+            ),
+            (file("empty.toml", 0), 10, None),
+            (dir.path().to_path_buf(), 10, Some("it is a folder")),
+            (
+                dir.path().join("none.toml"),
+                10,
+                Some("cannot read the file"),
+            ),
+        ];
+        for (path, max, refused) in &cases {
+            let got = read_bounded(path, *max, "tests");
+            match refused {
+                None => assert_eq!(
+                    got.unwrap().len(),
+                    std::fs::metadata(path).unwrap().len() as usize
+                ),
+                Some(says) => {
+                    let d = got.unwrap_err();
+                    assert!(d.message.contains(says), "{}: {d}", path.display());
+                }
+            }
+        }
+        #[cfg(unix)]
+        {
+            let d = read_bounded(Path::new("/dev/zero"), 10, "tests").unwrap_err();
+            assert!(d.message.contains("FIFO, socket or device"), "{d}");
+        }
+    }
+}

@@ -190,6 +190,7 @@ pub fn assemble(
         title: config.introduction.title.clone(),
         markdown: introduction(&config, &chapters, lang),
         figures: Vec::new(),
+        typeset: None,
     };
     files.insert(MARKER.to_string(), MARKER_TEXT.as_bytes().to_vec());
     files.insert(
@@ -227,6 +228,8 @@ pub struct Checked {
     pub solution: Solution,
     /// The page, with figure names as given (prefixed in the book).
     pub markdown: String,
+    /// The page's Markdown typeset to HTML with MathML.
+    pub typeset: String,
     /// Why the file is refused although its page could be written: an unreachable target that
     /// the file does not expect. `solve` prints the page, then this.
     pub refusal: Option<BuildError>,
@@ -293,18 +296,19 @@ pub fn check_file(
         }
     }
     let markdown = templates.markdown(&solution, lang);
-    page_checks(&src, &markdown, 1)?;
+    let typeset = page_checks(&src, &markdown, 1)?;
     Ok(Checked {
         solution,
         markdown,
+        typeset,
         refusal,
     })
 }
 
 /// What the book checks of a page's Markdown, located in `src` (the file it came from): its
 /// size, its links and images (none may leave the site; `depth`: folders below the top) and
-/// its math (typeset as the site typesets it).
-pub fn page_checks(src: &Source, markdown: &str, depth: usize) -> Result<(), Diagnostic> {
+/// its math (typeset as the site typesets it). Returns the typeset HTML.
+pub fn page_checks(src: &Source, markdown: &str, depth: usize) -> Result<String, Diagnostic> {
     if markdown.len() > MAX_PAGE_BYTES {
         return Err(Diagnostic::file(
             src.file,
@@ -323,12 +327,11 @@ pub fn page_checks(src: &Source, markdown: &str, depth: usize) -> Result<(), Dia
             .expected("a relative link or image inside the book, such as ../dh/scara.md")
             .hint("the book makes no request outside its folder: remove the link, or copy the image into the chapter folder"));
     }
-    if let Err(e) = markdown_to_html(markdown) {
-        return Err(locate(src, &e.latex, e.to_string())
+    markdown_to_html(markdown).map_err(|e| {
+        locate(src, &e.latex, e.to_string())
             .expected("LaTeX that the book can typeset: `$\\frac{1}{2}$`, `$\\theta_1$`")
-            .hint("check the braces and the command names of the formula"));
-    }
-    Ok(())
+            .hint("check the braces and the command names of the formula")
+    })
 }
 
 /// A diagnostic at the first place where `needle` is written in the source (as is, or with the
@@ -404,6 +407,7 @@ fn problem_page(
         title: solution.title.clone(),
         markdown: checked.markdown,
         figures,
+        typeset: Some(checked.typeset),
     })
 }
 
@@ -668,5 +672,59 @@ impl fmt::Display for Book {
             if self.chapters == 1 { "" } else { "s" },
             self.files.len()
         )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn problem_file_names() {
+        // (name, a problem file in some case)
+        let cases: &[(&str, bool)] = &[
+            ("a.toml", true),
+            ("A.TOML", true),
+            ("b.Toml", true),
+            (".toml", false),
+            ("toml", false),
+            ("a.toml.bak", false),
+            ("a.tom", false),
+        ];
+        for &(name, is) in cases {
+            assert_eq!(toml_name(name), is, "{name}");
+        }
+    }
+
+    #[test]
+    fn errors_are_located_where_the_text_is_written() {
+        let text = "title = \"t\"\nstatement = \"a $\\\\frac{1}{$ b\"\nlit = '$\\frac{2}{$'\n";
+        let src = Source {
+            file: "p.toml",
+            text,
+        };
+        // (what is sought, the place found)
+        let cases: &[(&str, &str)] = &[
+            ("$\\frac{1}{$", "p.toml:2:16"),
+            ("$\\frac{2}{$", "p.toml:3:8"),
+            ("nowhere", "--> p.toml\n"),
+        ];
+        for &(needle, at) in cases {
+            let shown = locate(&src, needle, "m".into()).to_string();
+            assert!(shown.contains(at), "{needle}: {shown}");
+        }
+    }
+
+    #[test]
+    fn a_page_with_a_remote_image_or_bad_math_is_refused() {
+        let src = Source {
+            file: "p.toml",
+            text: "statement = \"![a](https://x.org/a.png) $\\\\frac{a}$\"",
+        };
+        let d = page_checks(&src, "![a](https://x.org/a.png)", 1).unwrap_err();
+        assert!(d.message.contains("outside the book"), "{d}");
+        let d = page_checks(&src, "$\\frac{a}$", 1).unwrap_err();
+        assert!(d.message.contains("cannot typeset"), "{d}");
+        assert!(page_checks(&src, "[a](../dh/b.md) $x$", 1).is_ok());
     }
 }

@@ -36,6 +36,8 @@ pub struct SitePage {
     pub markdown: String,
     /// `(name, svg)`: an image `name.svg` of the page is replaced by the SVG itself.
     pub figures: Vec<(String, String)>,
+    /// The Markdown already typeset to HTML (by the checks of the page), if it was.
+    pub typeset: Option<String>,
 }
 
 /// The pages of the site in reading order: the introduction, then each chapter's pages.
@@ -182,6 +184,7 @@ pub fn solution_page(s: &Solution, templates: &Templates, lang: Lang) -> Result<
         title: s.title.clone(),
         markdown: templates.markdown(s, lang),
         figures: figures(s),
+        typeset: None,
     };
     let html = standalone(&page, templates, lang).map_err(|e| PageError::math("", e))?;
     // Checked as a page of a chapter, as `check` and the book check it.
@@ -209,7 +212,10 @@ pub fn standalone(page: &SitePage, templates: &Templates, lang: Lang) -> Result<
 
 /// The page's body: its Markdown as HTML with MathML, `.md` links as `.html`, figures inline.
 fn content(page: &SitePage) -> Result<String, MathError> {
-    let html = markdown_to_html(&page.markdown)?;
+    let html = match &page.typeset {
+        Some(html) => html.clone(),
+        None => markdown_to_html(&page.markdown)?,
+    };
     Ok(inline_figures(&rewrite_links(&html), &page.figures))
 }
 

@@ -573,3 +573,23 @@ fn expect_unreachable_is_checked() {
         }
     }
 }
+
+#[test]
+fn check_uses_the_templates_that_build_uses() {
+    let templates = tempfile::tempdir().unwrap();
+    std::fs::write(
+        templates.path().join("page.md"),
+        "# {{ title }}\n\n$\\frac{a}$\n\n{{ steps }}\n",
+    )
+    .unwrap();
+    let t = s(templates.path());
+    let problems = book_of(&[("scara.toml", scara().as_bytes())]);
+    let file = problems.path().join("c/scara.toml");
+    assert_eq!(run(&["check", s(&file)]).status.code(), Some(0));
+    let o = run(&["check", s(&file), "--templates", t]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("cannot typeset"), "{}", stderr(&o));
+    let out = problems.path().join("out");
+    let o = build(problems.path(), &out, &["--templates", t]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+}
