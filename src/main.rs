@@ -11,11 +11,11 @@ use std::time::Instant;
 
 use clap::{Parser, Subcommand, ValueEnum};
 
+use kinematex::Lang;
 use kinematex::render::book::{self, BuildOptions};
 use kinematex::render::json;
 use kinematex::render::site;
 use kinematex::render::templates::Templates;
-use kinematex::{BuildError, Diagnostic, Lang};
 
 #[derive(Parser)]
 #[command(
@@ -256,10 +256,7 @@ fn collect(p: &Path, seen: &mut HashSet<PathBuf>, found: &mut Vec<PathBuf>) {
         let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
         if path.is_dir() {
             collect(&path, seen, found);
-        } else if name.len() > 5
-            && name[name.len() - 5..].eq_ignore_ascii_case(".toml")
-            && name != "book.toml"
-        {
+        } else if book::toml_name(name) && name != "book.toml" {
             found.push(path);
         }
     }
@@ -273,8 +270,7 @@ fn check(paths: &[PathBuf], dir: Option<&Path>) -> ExitCode {
     let files = problem_files(paths);
     let (mut bad_input, mut failed) = (0, 0);
     for f in &files {
-        let line = match lowercase_toml(f)
-            .and_then(|()| book::check_file(f, &templates, Lang::En, &kinematex::solve, None))
+        let line = match book::check_file(f, &templates, Lang::En, &kinematex::solve, None)
             .and_then(book::Checked::verdict)
         {
             Ok(c) => {
@@ -324,20 +320,4 @@ fn check(paths: &[PathBuf], dir: Option<&Path>) -> ExitCode {
     } else {
         ExitCode::SUCCESS
     }
-}
-
-/// A problem file named `*.TOML` (another case) is refused, as the book refuses it.
-fn lowercase_toml(f: &Path) -> Result<(), BuildError> {
-    let name = f.file_name().and_then(|n| n.to_str()).unwrap_or("");
-    let toml_like = name.len() > 5 && name[name.len() - 5..].eq_ignore_ascii_case(".toml");
-    if toml_like && !name.ends_with(".toml") {
-        return Err(BuildError::Input(
-            Diagnostic::file(
-                &f.display().to_string(),
-                "a problem file must end in `.toml`, in lower case",
-            )
-            .hint(format!("rename it to {}.toml", &name[..name.len() - 5])),
-        ));
-    }
-    Ok(())
 }

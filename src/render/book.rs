@@ -256,6 +256,7 @@ pub fn check_file(
     figure_prefix: Option<&str>,
 ) -> Result<Checked, BuildError> {
     let file = path.display().to_string();
+    lower_case_toml(path)?;
     let text = problem::read_problem(path)?;
     let problem = problem::parse(&file, &text)?;
     let mut solution = solve(&problem).map_err(|error| BuildError::Solve {
@@ -419,8 +420,23 @@ fn safe_name(s: &str) -> bool {
 }
 
 /// Whether a file name ends in `.toml` in any case (`.TOML`, `.Toml`).
-fn toml_name(name: &str) -> bool {
+pub fn toml_name(name: &str) -> bool {
     name.len() > 5 && name[name.len() - 5..].eq_ignore_ascii_case(".toml")
+}
+
+/// A problem file named `*.TOML` (the extension in another case) is refused by every command,
+/// rather than skipped by one and read by another.
+pub fn lower_case_toml(path: &Path) -> Result<(), Diagnostic> {
+    let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
+    if toml_name(name) && !name.ends_with(".toml") {
+        return Err(Diagnostic::file(
+            &path.display().to_string(),
+            "a problem file must end in `.toml`, in lower case",
+        )
+        .expected("a name such as scara.toml")
+        .hint(format!("rename it to {}.toml", &name[..name.len() - 5])));
+    }
+    Ok(())
 }
 
 /// Whether a folder holds problem files (`*.toml` in any case), directly.
@@ -460,18 +476,7 @@ fn chapter_files(dir: &Path) -> Result<Vec<PathBuf>, BuildError> {
         if !toml_name(name) {
             continue;
         }
-        if !name.ends_with(".toml") {
-            return Err(Diagnostic::file(
-                &file,
-                "a problem file must end in `.toml`, in lower case",
-            )
-            .expected("a name such as scara.toml")
-            .hint(format!(
-                "rename it to {}",
-                name[..name.len() - 5].to_string() + ".toml"
-            ))
-            .into());
-        }
+        lower_case_toml(&path)?;
         inside(&path, &real_dir)?;
         out.push(path);
     }

@@ -154,8 +154,10 @@ pub fn leaving_attribute(html: &str, depth: usize) -> Option<String> {
         let mut from = 0;
         while let Some(i) = lower[from..].find(attr).map(|i| from + i) {
             from = i + attr.len();
-            // Only an attribute: the name starts after a blank.
-            if !lower[..i].ends_with(|c: char| c.is_ascii_whitespace()) {
+            // Only an attribute: the name starts after a blank, inside a tag (text has its `<`
+            // escaped, so the last `<` or `>` before it tells).
+            let in_tag = lower[..i].rfind('<') > lower[..i].rfind('>');
+            if !in_tag || !lower[..i].ends_with(|c: char| c.is_ascii_whitespace()) {
                 continue;
             }
             let rest = &html[from..];
@@ -399,6 +401,8 @@ mod tests {
             Some("https://x.org/a.png")
         );
         assert_eq!(leaving_attribute("<a href=\"../a.html\">", 1), None);
+        // Text that reads like an attribute is text.
+        assert_eq!(leaving_attribute("<p>write href=https://x</p>", 1), None);
         assert_eq!(
             link_targets("![a](x.png) [b](../c.md) <https://d.org>"),
             ["x.png", "../c.md", "https://d.org"]

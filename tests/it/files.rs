@@ -230,11 +230,21 @@ fn chapter_files_that_would_be_dropped_or_overwritten_are_errors() {
         assert_eq!(o.status.code(), Some(2), "{files:?}: {err}");
         assert!(err.contains(says), "{says}: {err}");
     }
-    // `check` refuses `*.TOML` as the book does, instead of skipping it.
+    // `check` and `solve` refuse `*.TOML` as the book does, instead of skipping or reading it.
     let problems = book_of(&[("B.TOML", t)]);
-    let o = run(&["check", s(&problems.path().join("c"))]);
-    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
-    assert!(stderr(&o).contains("in lower case"), "{}", stderr(&o));
+    let file = problems.path().join("c/B.TOML");
+    for args in [
+        vec!["check", s(&problems.path().join("c"))],
+        vec!["solve", s(&file)],
+    ] {
+        let o = run(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        assert!(
+            stderr(&o).contains("in lower case"),
+            "{args:?}: {}",
+            stderr(&o)
+        );
+    }
 }
 
 #[test]
