@@ -6,6 +6,7 @@ mod common;
 mod compactness;
 mod dh_forward;
 mod diagnostics;
+mod files;
 mod ik;
 mod printed;
 mod properties;
