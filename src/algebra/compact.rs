@@ -554,9 +554,9 @@ fn angle_cost(f: &AngleForm) -> usize {
         parts += 1;
         extra += 2;
     }
-    if !num_traits::Zero::is_zero(f.rad()) {
+    for (_, n) in f.consts() {
         parts += 1;
-        extra += 1;
+        extra += 1 + usize::from(n.abs() != 1);
     }
     parts.saturating_sub(1) + extra + f.terms().first().is_some_and(|(_, n)| *n < 0) as usize
 }

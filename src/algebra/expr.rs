@@ -257,7 +257,7 @@ impl Expr {
 
 /// cos or sin of a constant multiple of 15°, or of zero, as an exact number.
 fn trig_constant(f: &AngleForm, cos: bool) -> Option<Number> {
-    if !f.is_constant() || !num_traits::Zero::is_zero(f.rad()) {
+    if !f.is_constant() || !f.consts().is_empty() {
         return None;
     }
     let k = f.deg_in_fifteens()?;

@@ -11,7 +11,7 @@ use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{Signed, ToPrimitive, Zero};
 
-use crate::algebra::angle::{AngleForm, short_decimal};
+use crate::algebra::angle::{AngleForm, Constant, short_decimal, split_degrees};
 use crate::algebra::expr::Expr;
 use crate::algebra::number::{MAX_RADICAND, Number};
 use crate::algebra::parse::{Ast, ExprError, Node, Unit, parse};
@@ -29,12 +29,34 @@ pub fn value(src: &str) -> Result<Expr, ExprError> {
     lower_value(&parse(src)?)
 }
 
+/// Parses and lowers an expression as kinematex prints it in SymPy syntax, where a plain
+/// number in an angle is radians (as SymPy reads it) and each constant of an angle is its
+/// own atom: `cos(theta1 + 1/10 + 2*(1/5))`. Input files use [`value`], which refuses a plain
+/// number in an angle.
+pub fn printed_value(src: &str) -> Result<Expr, ExprError> {
+    lower_value_in(&parse(src)?, Mode::Printed)
+}
+
+/// How plain numbers in an angle are read.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Mode {
+    /// Input: a plain number needs a unit.
+    Input,
+    /// Printed SymPy text: a plain number is radians.
+    Printed,
+}
+
 /// Parses and lowers an angle.
 pub fn angle(src: &str) -> Result<AngleForm, ExprError> {
     lower_angle(&parse(src)?)
 }
 
 pub fn lower_value(ast: &Ast) -> Result<Expr, ExprError> {
+    lower_value_in(ast, Mode::Input)
+}
+
+fn lower_value_in(ast: &Ast, mode: Mode) -> Result<Expr, ExprError> {
+    let lower_value = |a: &Ast| lower_value_in(a, mode);
     let span = ast.span.clone();
     Ok(match &ast.node {
         Node::Num(q) => Expr::Num(Number::rational(q.clone())),
@@ -110,8 +132,8 @@ pub fn lower_value(ast: &Ast) -> Result<Expr, ExprError> {
                         }
                     }
                 }
-                "cos" => Expr::cos(&lower_angle(arg)?),
-                "sin" => Expr::sin(&lower_angle(arg)?),
+                "cos" => Expr::cos(&lower_angle_in(arg, mode)?),
+                "sin" => Expr::sin(&lower_angle_in(arg, mode)?),
                 other => return Err(ExprError::new(span, format!("unknown function `{other}`"))),
             }
         }
@@ -144,7 +166,7 @@ fn reciprocal(den: Expr, span: Range<usize>) -> Result<Expr, ExprError> {
 }
 
 fn integer_exponent(e: &Ast) -> Result<i64, ExprError> {
-    let v = lower_value(e)?;
+    let v = lower_value_in(e, Mode::Input)?;
     let n = match &v {
         Expr::Num(n) => n.as_i64(),
         _ => None,
@@ -162,11 +184,15 @@ fn integer_exponent(e: &Ast) -> Result<i64, ExprError> {
     }
 }
 
-/// A linear combination under construction: rational coefficients, constant in degrees and
-/// radians, and whether it carries a unit at all (a plain number does not).
+/// A linear combination under construction: rational coefficients on symbols and on constant
+/// atoms, an exact part (multiples of 7.5°), constants not yet made atoms (`deg`, `rad`: a
+/// subexpression such as `37*pi/180` becomes one atom once it meets a sum, a whole-number
+/// multiple or the end), and a plain number (no unit).
 #[derive(Clone, Default)]
 struct Lin {
     syms: BTreeMap<Symbol, BigRational>,
+    consts: BTreeMap<Constant, BigRational>,
+    exact: BigRational,
     deg: BigRational,
     rad: BigRational,
     plain: BigRational,
@@ -174,20 +200,77 @@ struct Lin {
 
 impl Lin {
     fn is_plain(&self) -> bool {
-        self.syms.is_empty() && self.deg.is_zero() && self.rad.is_zero()
+        self.syms.is_empty()
+            && self.consts.is_empty()
+            && self.exact.is_zero()
+            && self.deg.is_zero()
+            && self.rad.is_zero()
     }
 
-    fn add(mut self, o: Lin, sign: i64) -> Lin {
-        let k = BigRational::from_integer(BigInt::from(sign));
-        for (s, c) in o.syms {
-            let e = self.syms.entry(s).or_insert_with(BigRational::zero);
-            *e += c * &k;
+    /// Turns the pending constants into atoms (or exact degrees).
+    fn finalize(mut self) -> Lin {
+        let deg = std::mem::take(&mut self.deg);
+        if !deg.is_zero() {
+            let (whole, atom) = split_degrees(&deg);
+            self.exact += whole;
+            if let Some((c, n)) = atom {
+                *self.consts.entry(c).or_insert_with(BigRational::zero) += rat(n);
+            }
         }
-        self.syms.retain(|_, c| !c.is_zero());
-        self.deg += o.deg * &k;
-        self.rad += o.rad * &k;
-        self.plain += o.plain * &k;
+        let rad = std::mem::take(&mut self.rad);
+        if !rad.is_zero() {
+            let n = if rad.is_negative() { -1 } else { 1 };
+            *self
+                .consts
+                .entry(Constant::Rad(rad.abs()))
+                .or_insert_with(BigRational::zero) += rat(n);
+        }
+        self.consts.retain(|_, c| !c.is_zero());
         self
+    }
+
+    /// Folds atoms and the exact part back into pending constants (before a scaling that is
+    /// not by a whole number: (37°)/2 is the constant 18.5°).
+    fn dissolve(mut self) -> Lin {
+        self.deg += std::mem::take(&mut self.exact);
+        for (c, n) in std::mem::take(&mut self.consts) {
+            match c {
+                Constant::Deg(d) => self.deg += d * n,
+                Constant::Rad(r) => self.rad += r * n,
+            }
+        }
+        self
+    }
+
+    /// A plain number read as radians (printed SymPy text).
+    fn plain_as_radians(mut self) -> Lin {
+        self.rad += std::mem::take(&mut self.plain);
+        self.finalize()
+    }
+
+    fn add(self, o: Lin, sign: i64) -> Lin {
+        let mut out = self.finalize();
+        let o = o.finalize().scale(&rat(sign));
+        for (s, c) in o.syms {
+            *out.syms.entry(s).or_insert_with(BigRational::zero) += c;
+        }
+        out.syms.retain(|_, c| !c.is_zero());
+        for (k, c) in o.consts {
+            *out.consts.entry(k).or_insert_with(BigRational::zero) += c;
+        }
+        out.consts.retain(|_, c| !c.is_zero());
+        out.exact += o.exact;
+        out.plain += o.plain;
+        out
+    }
+
+    /// Times q: a whole number multiplies the atoms, any other number folds them first.
+    fn times(self, q: &BigRational) -> Lin {
+        if q.is_integer() {
+            self.finalize().scale(q)
+        } else {
+            self.dissolve().scale(q)
+        }
     }
 
     fn scale(mut self, q: &BigRational) -> Lin {
@@ -195,6 +278,11 @@ impl Lin {
             *c *= q;
         }
         self.syms.retain(|_, c| !c.is_zero());
+        for c in self.consts.values_mut() {
+            *c *= q;
+        }
+        self.consts.retain(|_, c| !c.is_zero());
+        self.exact *= q;
         self.deg *= q;
         self.rad *= q;
         self.plain *= q;
@@ -202,8 +290,23 @@ impl Lin {
     }
 }
 
+fn rat(n: i64) -> BigRational {
+    BigRational::from_integer(BigInt::from(n))
+}
+
+/// The largest whole multiple of one constant angle kept as a multiple of its atom; a larger
+/// one (`100*37deg`) becomes a constant of its own, so that its expansion stays small.
+const MAX_CONSTANT_MULTIPLE: i64 = 8;
+
 pub fn lower_angle(ast: &Ast) -> Result<AngleForm, ExprError> {
-    let lin = lin(ast)?;
+    lower_angle_in(ast, Mode::Input)
+}
+
+fn lower_angle_in(ast: &Ast, mode: Mode) -> Result<AngleForm, ExprError> {
+    let mut lin = lin(ast, mode)?;
+    if mode == Mode::Printed {
+        lin = lin.plain_as_radians();
+    }
     if !lin.plain.is_zero() {
         let shown = short_decimal(&lin.plain).unwrap_or_else(|| lin.plain.to_string());
         return Err(ExprError::new(
@@ -214,7 +317,32 @@ pub fn lower_angle(ast: &Ast) -> Result<AngleForm, ExprError> {
             "write `{shown}deg` for degrees or `{shown}rad` for radians"
         )));
     }
-    if lin.rad.abs() > BigRational::from_integer(BigInt::from(MAX_RADIANS)) {
+    let mut lin = lin.finalize();
+    // Large multiples of one constant become a constant of their own (exact for degrees,
+    // whose sum is reduced by whole turns; for radians the sum stays exact too).
+    let big: Vec<(Constant, BigRational)> = lin
+        .consts
+        .iter()
+        .filter(|(_, n)| n.abs() > rat(MAX_CONSTANT_MULTIPLE))
+        .map(|(c, n)| (c.clone(), n.clone()))
+        .collect();
+    for (c, n) in big {
+        lin.consts.remove(&c);
+        match c {
+            Constant::Deg(d) => lin.deg += d * n,
+            Constant::Rad(r) => lin.rad += r * n,
+        }
+    }
+    let lin = lin.finalize();
+    let radians: BigRational = lin
+        .consts
+        .iter()
+        .filter_map(|(c, n)| match c {
+            Constant::Rad(r) => Some(r * n.abs()),
+            Constant::Deg(_) => None,
+        })
+        .sum();
+    if radians > rat(MAX_RADIANS) {
         return Err(ExprError::new(
             ast.span.clone(),
             format!("a constant of more than {MAX_RADIANS} radians cannot be evaluated accurately"),
@@ -223,9 +351,16 @@ pub fn lower_angle(ast: &Ast) -> Result<AngleForm, ExprError> {
             "write large angles in degrees or as multiples of pi, which are reduced exactly",
         ));
     }
-    let mut form = AngleForm::degrees(lin.deg)
-        .add_scaled(&AngleForm::radians(lin.rad), 1)
-        .expect("no symbols");
+    let mut form = AngleForm::degrees(lin.exact);
+    for (c, n) in lin.consts {
+        let n = n
+            .to_integer()
+            .to_i64()
+            .expect("at most MAX_CONSTANT_MULTIPLE");
+        form = form
+            .add_scaled(&AngleForm::constant(c, n), 1)
+            .expect("small coefficients");
+    }
     for (s, c) in lin.syms {
         let n = if c.is_integer() {
             c.to_integer().to_i64()
@@ -247,7 +382,8 @@ pub fn lower_angle(ast: &Ast) -> Result<AngleForm, ExprError> {
     Ok(form)
 }
 
-fn lin(ast: &Ast) -> Result<Lin, ExprError> {
+fn lin(ast: &Ast, mode: Mode) -> Result<Lin, ExprError> {
+    let lin = |a: &Ast| lin(a, mode);
     let span = ast.span.clone();
     Ok(match &ast.node {
         Node::Num(q) => Lin {
@@ -263,25 +399,26 @@ fn lin(ast: &Ast) -> Result<Lin, ExprError> {
             ..Lin::default()
         },
         Node::Pi => Lin {
-            deg: BigRational::from_integer(BigInt::from(180)),
+            deg: rat(180),
             ..Lin::default()
         },
         Node::Sym(name) => {
             let mut l = Lin::default();
-            l.syms.insert(
-                Symbol::new(name),
-                BigRational::from_integer(BigInt::from(1)),
-            );
+            l.syms.insert(Symbol::new(name), rat(1));
             l
         }
-        Node::Neg(a) => lin(a)?.scale(&BigRational::from_integer(BigInt::from(-1))),
-        Node::Add(a, b) => mixed(lin(a)?, lin(b)?, 1, a, b)?,
-        Node::Sub(a, b) => mixed(lin(a)?, lin(b)?, -1, a, b)?,
+        Node::Neg(a) => lin(a)?.times(&rat(-1)),
+        Node::Add(a, b) => mixed(lin(a)?, lin(b)?, 1, a, b, mode)?,
+        Node::Sub(a, b) => mixed(lin(a)?, lin(b)?, -1, a, b, mode)?,
         Node::Mul(a, b) => {
             let (x, y) = (lin(a)?, lin(b)?);
             match (x.is_plain(), y.is_plain()) {
-                (true, _) => y.scale(&x.plain),
-                (_, true) => x.scale(&y.plain),
+                // Printed text: `2*(1/5)` is twice the atom 1/5 rad.
+                (true, true) if mode == Mode::Printed && x.plain.is_integer() => {
+                    y.plain_as_radians().scale(&x.plain)
+                }
+                (true, _) => y.times(&x.plain),
+                (_, true) => x.times(&y.plain),
                 _ => {
                     return Err(ExprError::new(span, "a product of two angles is not an angle")
                         .with_hint("an angle is linear: a sum of whole multiples of angle symbols plus a constant"));
@@ -296,7 +433,7 @@ fn lin(ast: &Ast) -> Result<Lin, ExprError> {
             if y.plain.is_zero() {
                 return Err(ExprError::new(b.span.clone(), "division by zero"));
             }
-            x.scale(&y.plain.recip())
+            x.times(&y.plain.recip())
         }
         Node::Pow(..) | Node::Call(..) => {
             return Err(ExprError::new(span, "the angle is not linear in its symbols")
@@ -306,7 +443,10 @@ fn lin(ast: &Ast) -> Result<Lin, ExprError> {
 }
 
 /// A sum where at most one side is a plain number, which must then be zero.
-fn mixed(x: Lin, y: Lin, sign: i64, a: &Ast, b: &Ast) -> Result<Lin, ExprError> {
+fn mixed(x: Lin, y: Lin, sign: i64, a: &Ast, b: &Ast, mode: Mode) -> Result<Lin, ExprError> {
+    if mode == Mode::Printed {
+        return Ok(x.plain_as_radians().add(y.plain_as_radians(), sign));
+    }
     for (side, ast, other) in [(&x, a, &y), (&y, b, &x)] {
         if side.is_plain() && !side.plain.is_zero() && !other.is_plain() {
             let shown = short_decimal(&side.plain).unwrap_or_else(|| side.plain.to_string());

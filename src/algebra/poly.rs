@@ -2,7 +2,6 @@
 //! variables, with every s² replaced by 1 − c². Two expressions are equal exactly when their
 //! canonical forms are identical, which is the exact check of every derived result.
 
-use num_bigint::BigInt;
 use num_rational::BigRational;
 use rustc_hash::FxHashMap;
 
@@ -244,6 +243,7 @@ impl Poly {
                     } else {
                         &c * &Number::from_int(k)
                     };
+                    let (m, ck) = reduce_half(m, ck);
                     add_into(&mut acc, m, ck);
                 }
             }
@@ -335,8 +335,14 @@ fn add_into(acc: &mut FxHashMap<Monomial, Number>, m: Monomial, c: Number) {
 
 /// (cos f, sin f) expanded by the addition formulas, one term of the form at a time.
 fn trig_pair(f: &AngleForm) -> Result<(Poly, Poly), TooLarge> {
-    // cos of a form with Σ|n_i| = m expands to at most 2^(m−1) terms: refuse before expanding.
-    let m: u64 = f.terms().iter().map(|(_, n)| n.unsigned_abs()).sum();
+    // cos of a form with Σ|n_i| = m (symbols and constant atoms) expands to at most 2^(m−1)
+    // terms: refuse before expanding.
+    let m: u64 = f
+        .terms()
+        .iter()
+        .map(|(_, n)| n.unsigned_abs())
+        .chain(f.consts().iter().map(|(_, n)| n.unsigned_abs()))
+        .fold(0u64, u64::saturating_add);
     if m > 40 || (1u64 << m.saturating_sub(1)) > MAX_TERMS as u64 {
         return Err(TooLarge {
             terms: if m > 62 {
@@ -347,65 +353,85 @@ fn trig_pair(f: &AngleForm) -> Result<(Poly, Poly), TooLarge> {
         });
     }
     let (mut c, mut s) = constant_trig(f);
-    for (sym, n) in f.terms() {
-        let (cv, sv) = multiple_angle(&AngleVar::Sym(sym.clone()), *n)?;
-        // cos(a + b) = ca·cb − sa·sb, sin(a + b) = sa·cb + ca·sb
-        let mut nc = c.mul(&cv)?;
-        nc.add_assign(&s.mul(&sv)?, true);
-        let mut ns = s.mul(&cv)?;
-        ns.add_assign(&c.mul(&sv)?, false);
-        c = nc;
-        s = ns;
+    let vars = f.consts().iter().map(|(k, n)| (k.var(), *n)).chain(
+        f.terms()
+            .iter()
+            .map(|(x, n)| (AngleVar::Sym(x.clone()), *n)),
+    );
+    for (var, n) in vars {
+        let (cv, sv) = multiple_angle(&var, n)?;
+        (c, s) = add_angle(&c, &s, &cv, &sv)?;
     }
     Ok((c, s))
 }
 
-/// cos and sin of the constant part: exact for multiples of 15°, atoms otherwise.
-fn constant_trig(f: &AngleForm) -> (Poly, Poly) {
-    let mut c = Poly::int(1);
-    let mut s = Poly::zero();
-    let fifteen = BigRational::from_integer(BigInt::from(15));
-    if !num_traits::Zero::is_zero(f.deg()) {
-        // deg = 15k ± r with r in (0°, 7.5°]: exact part times an atom of r.
-        let k = (f.deg() / &fifteen).round();
-        let r = f.deg() - &k * &fifteen;
-        // Only k mod 24 matters (24·15° = 360°); reduce exactly before leaving the big integers.
-        let ki = num_traits::ToPrimitive::to_i64(&(k.to_integer() % BigInt::from(24)))
-            .expect("below 24");
-        let (ec, es) = exact_fifteens(ki);
-        c = Poly::constant(ec);
-        s = Poly::constant(es);
-        if !num_traits::Zero::is_zero(&r) {
-            (c, s) = add_constant_atom(c, s, r, AngleVar::Deg);
-        }
-    }
-    if !num_traits::Zero::is_zero(f.rad()) {
-        (c, s) = add_constant_atom(c, s, f.rad().clone(), AngleVar::Rad);
-    }
-    (c, s)
+/// cos(a + b), sin(a + b) from the cosines and sines of a and b.
+fn add_angle(ca: &Poly, sa: &Poly, cb: &Poly, sb: &Poly) -> Result<(Poly, Poly), TooLarge> {
+    let mut nc = ca.mul(cb)?;
+    nc.add_assign(&sa.mul(sb)?, true);
+    let mut ns = sa.mul(cb)?;
+    ns.add_assign(&ca.mul(sb)?, false);
+    Ok((nc, ns))
 }
 
-/// (cos, sin) of (a + r) from (cos a, sin a), with r a constant kept as an atom of |r|.
-fn add_constant_atom(
-    c: Poly,
-    s: Poly,
-    r: BigRational,
-    var: fn(BigRational) -> AngleVar,
-) -> (Poly, Poly) {
-    let (ra, neg) = if num_traits::Signed::is_negative(&r) {
-        (-r, true)
-    } else {
-        (r, false)
-    };
-    let rc = Poly::atom(Atom::Cos(var(ra.clone())));
-    let mut rs = Poly::atom(Atom::Sin(var(ra)));
-    if neg {
-        rs = rs.neg();
+/// cos and sin of the exact part of a form (a multiple of 7.5°): numbers for multiples of
+/// 15°, a number times the atom cos 7.5° for the odd multiples of 7.5°.
+fn constant_trig(f: &AngleForm) -> (Poly, Poly) {
+    let m = f.half_steps();
+    let (ec, es) = exact_fifteens(m.div_euclid(2));
+    if m % 2 == 0 {
+        return (Poly::constant(ec), Poly::constant(es));
     }
-    // Products with a single atom stay within any budget.
-    let nc = c.mul(&rc).expect("small").sub(&s.mul(&rs).expect("small"));
-    let ns = s.mul(&rc).expect("small").add(&c.mul(&rs).expect("small"));
-    (nc, ns)
+    add_constant_atom(ec, es)
+}
+
+/// (cos, sin) of (a + 7.5°) for an exact a: cos(a + h) = (cos a − t·sin a)·c_h and
+/// sin(a + h) = (sin a + t·cos a)·c_h, with t = tan 7.5° and c_h = cos 7.5° the atom.
+fn add_constant_atom(ca: Number, sa: Number) -> (Poly, Poly) {
+    let t = tan_half();
+    let ch = Poly::atom(Atom::Cos(AngleVar::Half));
+    (
+        ch.scale(&(&ca - &(&t * &sa))),
+        ch.scale(&(&sa + &(&t * &ca))),
+    )
+}
+
+/// tan 7.5° = √6 − √3 + √2 − 2, exactly.
+pub fn tan_half() -> Number {
+    let r = |n: i64| Number::sqrt_of(&BigRational::from_integer(n.into())).expect("small");
+    &(&(&r(6) - &r(3)) + &r(2)) - &Number::from_int(2)
+}
+
+/// cos² 7.5° = (1 + cos 15°)/2, exactly: the reduction that keeps {1, cos 7.5°} a basis.
+pub fn cos_half_squared() -> Number {
+    let (c15, _) = exact_fifteens(1);
+    &(&Number::one() + &c15) * &Number::ratio(1, 2)
+}
+
+/// A monomial with cos² 7.5° replaced by its value (see [`cos_half_squared`]).
+fn reduce_half(m: Monomial, c: Number) -> (Monomial, Number) {
+    let Some(i) =
+        m.0.iter()
+            .position(|(a, _)| *a == Atom::Cos(AngleVar::Half))
+    else {
+        return (m, c);
+    };
+    let e = m.0[i].1;
+    if e < 2 {
+        return (m, c);
+    }
+    let mut atoms = m.0;
+    let sq = cos_half_squared();
+    let mut c = c;
+    for _ in 0..e / 2 {
+        c = &c * &sq;
+    }
+    if e % 2 == 0 {
+        atoms.remove(i);
+    } else {
+        atoms[i].1 = 1;
+    }
+    (Monomial(atoms), c)
 }
 
 /// cos(n·v), sin(n·v) in powers of cos v and sin v.
@@ -414,10 +440,7 @@ fn multiple_angle(v: &AngleVar, n: i64) -> Result<(Poly, Poly), TooLarge> {
     let s1 = Poly::atom(Atom::Sin(v.clone()));
     let (mut c, mut s) = (Poly::int(1), Poly::zero());
     for _ in 0..n.unsigned_abs() {
-        let nc = c.mul(&c1)?.sub(&s.mul(&s1)?);
-        let ns = s.mul(&c1)?.add(&c.mul(&s1)?);
-        c = nc;
-        s = ns;
+        (c, s) = add_angle(&c, &s, &c1, &s1)?;
     }
     if n < 0 {
         s = s.neg();
@@ -549,6 +572,68 @@ mod tests {
         let want = f.eval(&val);
         assert!((Poly::cos(&f).unwrap().eval(&val) - want.cos()).abs() < 1e-12);
         assert!((Poly::sin(&f).unwrap().eval(&val) - want.sin()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn half_of_fifteen_identities() {
+        let h = 7.5f64.to_radians();
+        assert!((tan_half().to_f64() - h.tan()).abs() < 1e-15);
+        assert!((cos_half_squared().to_f64() - h.cos().powi(2)).abs() < 1e-15);
+        // Identities that hold only with the reductions c_h² = (1 + cos 15°)/2, s_h = t·c_h:
+        // (left, right) are equal, so their canonical forms must be identical.
+        let e = |src: &str| crate::algebra::lower::value(src).unwrap().expand().unwrap();
+        let cases = [
+            ("cos(7.5deg)^2 + sin(7.5deg)^2", "1"),
+            ("2*cos(7.5deg)^2 - 1", "cos(15deg)"),
+            ("2*sin(7.5deg)*cos(7.5deg)", "sin(15deg)"),
+            ("cos(pi/8)", "cos(7.5deg + 15deg)"),
+            (
+                "cos(t + 22.5deg)*cos(t - 7.5deg) - sin(t + 22.5deg)*sin(t - 7.5deg)",
+                "cos(2*t + 15deg)",
+            ),
+            ("cos(37.5deg)^2", "(1 + cos(75deg))/2"),
+            (
+                "cos(3*t + 7.5deg)",
+                "cos(t)^3*cos(7.5deg)*4 - 3*cos(t)*cos(7.5deg) - sin(3*t)*sin(7.5deg)",
+            ),
+        ];
+        for (l, r) in cases {
+            assert_eq!(e(l), e(r), "{l} = {r}");
+            let v = |_: &Symbol| 0.7;
+            assert!((e(l).eval(&v) - e(r).eval(&v)).abs() < 1e-12, "{l} = {r}");
+        }
+        // {1, c_h} stays a basis: cos 7.5° is not a number.
+        assert!(e("cos(7.5deg)").as_constant().is_none());
+    }
+
+    #[test]
+    fn constants_expand_by_the_addition_formulas() {
+        let e = |src: &str| crate::algebra::lower::value(src).unwrap().expand().unwrap();
+        // (left, right) equal by the addition formulas over separate constant atoms.
+        let cases = [
+            (
+                "cos(t1 + 0.1rad)*cos(t2 + 0.2rad) - sin(t1 + 0.1rad)*sin(t2 + 0.2rad)",
+                "cos(t1 + t2 + 0.1rad + 0.2rad)",
+            ),
+            (
+                "cos(37deg)*cos(41deg) - sin(37deg)*sin(41deg)",
+                "cos(37deg + 41deg)",
+            ),
+            ("sin(2*(0.1rad))", "2*sin(0.1rad)*cos(0.1rad)"),
+            ("cos(t - 37deg + 37deg)", "cos(t)"),
+            ("cos(397deg)", "cos(37deg)"),
+            ("sin(-37deg)", "-sin(37deg)"),
+            (
+                "cos(t + 30deg + 37deg)",
+                "cos(t + 37deg)*sqrt(3)/2 - sin(t + 37deg)/2",
+            ),
+        ];
+        for (l, r) in cases {
+            assert_eq!(e(l), e(r), "{l} = {r}");
+        }
+        // Distinct constants are independent atoms: 78° is not 37° + 41° to the exact check
+        // (a false alarm at worst, never a false proof).
+        assert_ne!(e("cos(78deg)"), e("cos(37deg + 41deg)"));
     }
 
     #[test]

@@ -112,7 +112,7 @@ impl Basis {
 /// Updates the run after a twist: 0° continues it, 180° continues it with the sign flipped,
 /// anything else (or a symbolic twist) ends it.
 fn step_twist(alpha: &AngleForm, run: &mut Option<AngleForm>, sign: &mut i64) {
-    let half_turns = if alpha.is_constant() && alpha.rad().is_zero() {
+    let half_turns = if alpha.is_constant() && alpha.consts().is_empty() {
         let k = alpha.deg() / BigRational::from_integer(BigInt::from(180));
         k.is_integer().then(|| k.to_integer())
     } else {
@@ -133,9 +133,7 @@ fn step_twist(alpha: &AngleForm, run: &mut Option<AngleForm>, sign: &mut i64) {
 
 /// Replaces symbols by forms (symbols without an entry stay).
 fn substitute(f: &AngleForm, map: &[(Symbol, AngleForm)]) -> AngleForm {
-    let mut out = AngleForm::degrees(f.deg().clone())
-        .add_scaled(&AngleForm::radians(f.rad().clone()), 1)
-        .expect("constants");
+    let mut out = f.constant_part();
     for (s, n) in f.terms() {
         let g = map
             .iter()

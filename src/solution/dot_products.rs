@@ -39,10 +39,29 @@ fn cos_of(f: &AngleForm) -> String {
         }
         out.push_str(&s.latex());
     }
+    // Constant atoms (37°, 0.1 rad), each on its own.
+    for (c, n) in f.consts() {
+        let atom = AngleForm::constant(c.clone(), n.signum()).latex();
+        let (neg, body) = match atom.strip_prefix('-') {
+            Some(b) => (true, b.to_string()),
+            None => (false, atom),
+        };
+        match (out.is_empty(), neg) {
+            (true, false) => {}
+            (true, true) => out.push('-'),
+            (false, false) => out.push_str(" + "),
+            (false, true) => out.push_str(" - "),
+        }
+        if n.abs() != 1 {
+            out.push_str(&format!("{}\\cdot ", n.abs()));
+        }
+        out.push_str(&body);
+    }
     if out.is_empty() {
         out.push_str("0^{\\circ}");
     }
-    let single = f.terms().is_empty() || (f.deg().is_zero() && matches!(f.terms(), [(_, 1)]));
+    let single = (f.terms().is_empty() && f.consts().len() + usize::from(!f.deg().is_zero()) <= 1)
+        || (f.is_constant_free() && matches!(f.terms(), [(_, 1)]));
     if single {
         format!("\\cos {out}")
     } else {
