@@ -1,11 +1,22 @@
 //! Every derived result is checked twice: exactly (its canonical form equals the canonical form
 //! of the product) and numerically, by computing the same quantity independently with nalgebra
 //! from the numeric inputs at sampled values, to [`TOLERANCE`] relative.
+//!
+//! The numeric check scales with the evaluation's condition: the nalgebra chain carries a
+//! running bound on its rounding error (norm-wise, linear in the chain's length), which is added
+//! to the tolerance; and where the closed form evaluated in f64 disagrees (cancellation in
+//! cos(10θ) written in powers of cos θ, or the rounding of a 500-term angle sum), it is
+//! evaluated again exactly at the same sampled values ([`eval_exactly`]) before a verdict.
+//! Values beyond the f64 range are refused ([`VerifyError::OutOfRange`]), not compared.
 
 use nalgebra::{Matrix4, Rotation3, Translation3, Vector3};
 
+use num_rational::BigRational;
+
+use crate::algebra::angle::AngleForm;
 use crate::algebra::expr::Expr;
 use crate::algebra::matrix::Matrix;
+use crate::algebra::number::Number;
 use crate::algebra::poly::{Poly, TooLarge};
 use crate::algebra::symbol::Symbol;
 use crate::kinematics::dh::{Chain, Convention, Forward, Link};
@@ -47,6 +58,123 @@ pub enum VerifyError {
     },
     #[error("the closed form is too large to expand for the exact check ({} terms)", .0.terms)]
     TooLarge(TooLarge),
+    /// A value does not fit in floating point (beyond ±1.8e308): bad input, exit 2.
+    #[error(
+        "a value is out of range for the numeric check: {what} at sample {sample} is beyond the range of floating point (±1.8e308)"
+    )]
+    OutOfRange { what: String, sample: usize },
+}
+
+/// The unit roundoff of f64.
+const U: f64 = f64::EPSILON / 2.0;
+
+/// The value of an expression at sampled values, evaluated exactly: each sample, cosine and
+/// sine is rounded once to f64 (angle sums are added exactly first), then the arithmetic is
+/// exact. Used where f64 evaluation cannot decide (cancellation in large canonical forms).
+pub fn eval_exactly(e: &Expr, value: &dyn Fn(&Symbol) -> f64) -> f64 {
+    number_at(e, value).map_or(f64::NAN, |n| n.to_f64())
+}
+
+fn float(v: f64) -> Option<Number> {
+    BigRational::from_float(v).map(Number::rational)
+}
+
+fn number_at(e: &Expr, value: &dyn Fn(&Symbol) -> f64) -> Option<Number> {
+    Some(match e {
+        Expr::Num(n) => n.clone(),
+        Expr::Param(s) => float(value(s))?,
+        Expr::Cos(f) => float(angle_at(f, value)?.cos())?,
+        Expr::Sin(f) => float(angle_at(f, value)?.sin())?,
+        Expr::Pow(b, k) => {
+            let x = number_at(b, value)?;
+            if *k >= 0 {
+                x.pow(*k as u32)
+            } else {
+                x.inverse()?.pow(k.unsigned_abs())
+            }
+        }
+        Expr::Mul(v) => {
+            let mut p = Number::one();
+            for x in v {
+                p = &p * &number_at(x, value)?;
+            }
+            p
+        }
+        Expr::Add(v) => {
+            let mut t = Number::zero();
+            for x in v {
+                t = &t + &number_at(x, value)?;
+            }
+            t
+        }
+    })
+}
+
+/// An angle at sampled values, summed with compensation (Neumaier), so that a sum of 500
+/// angles is as accurate as its last rounding.
+fn angle_at(f: &AngleForm, value: &dyn Fn(&Symbol) -> f64) -> Option<f64> {
+    let (mut sum, mut comp) = (f.constant_part().eval(&|_| 0.0), 0.0f64);
+    for (s, n) in f.terms() {
+        let x = *n as f64 * value(s);
+        let t = sum + x;
+        comp += if sum.abs() >= x.abs() {
+            (sum - t) + x
+        } else {
+            (x - t) + sum
+        };
+        sum = t;
+    }
+    let v = sum + comp;
+    v.is_finite().then_some(v)
+}
+
+/// A bound on the rounding error of an angle evaluated in f64: a few units of roundoff of the
+/// sum of the magnitudes of its parts, per part.
+fn angle_error(f: &AngleForm, value: &dyn Fn(&Symbol) -> f64) -> f64 {
+    let c = f.constant_part().eval(&|_| 0.0);
+    let mut mag = c.abs();
+    let mut error = if f.is_constant_free() {
+        0.0
+    } else {
+        2.0 * U * mag
+    };
+    for (s, n) in f.terms() {
+        let x = (*n as f64 * value(s)).abs();
+        mag += x;
+        if *n != 1 && *n != -1 {
+            error += U * x;
+        }
+    }
+    // One rounding per addition after the first part.
+    let parts = f.terms().len() + usize::from(!f.is_constant_free());
+    error + parts.saturating_sub(1) as f64 * U * mag
+}
+
+/// The chain's transform computed with nalgebra, with first-order bounds on the rounding error
+/// of any rotation entry and of any position entry. The bounds are norm-wise (Frobenius) and
+/// grow linearly with the chain's length: R′ = R·R_A adds the error of R_A and the product's
+/// rounding; p′ = R·p_A + p adds the rotation error times |p_A| and the rounding.
+pub fn numeric_chain_bounded(
+    links: &[Link],
+    convention: Convention,
+    value: &dyn Fn(&Symbol) -> f64,
+) -> (Matrix4<f64>, f64, f64) {
+    let gamma = |k: f64| k * U / (1.0 - k * U);
+    let mut t: Matrix4<f64> = Matrix4::identity();
+    let (mut fr, mut fp) = (0.0f64, 0.0f64);
+    for l in links {
+        let a = numeric_link(l, convention, value);
+        let arg = angle_error(&l.theta, value) + angle_error(&l.alpha, value);
+        // A link's entries: products of two or three sines and cosines, times a or d.
+        let ea_r = 8.0 * U + 2.0 * arg;
+        let pa = (a[(0, 3)].powi(2) + a[(1, 3)].powi(2) + a[(2, 3)].powi(2)).sqrt();
+        let ea_p = pa * (ea_r + 8.0 * U);
+        let p = (t[(0, 3)].powi(2) + t[(1, 3)].powi(2) + t[(2, 3)].powi(2)).sqrt();
+        fp += fr * pa + 3f64.sqrt() * ea_p + gamma(4.0) * (3.0 * pa + 2.0 * p);
+        fr += 3.0 * ea_r + 3.0 * gamma(3.0);
+        t *= a;
+    }
+    (t, fr, fp)
 }
 
 /// Deterministic pseudo-random numbers (SplitMix64), so that checks repeat exactly.
@@ -180,38 +308,69 @@ fn entry_scale(i: usize, j: usize, length: f64) -> f64 {
     if j == 3 && i < 3 { length } else { 1.0 }
 }
 
+/// The tolerance as a page states it: `$10^{-12}$`, or the grown tolerance rounded up to one
+/// digit (`$3\times 10^{-11}$`).
+pub fn tolerance_tex(t: f64) -> String {
+    if t <= TOLERANCE {
+        return "$10^{-12}$".into();
+    }
+    let e = t.log10().floor();
+    let m = (t / 10f64.powf(e) - 1e-9).ceil();
+    let (m, e) = if m >= 10.0 { (1.0, e + 1.0) } else { (m, e) };
+    if m == 1.0 {
+        format!("$10^{{{e}}}$")
+    } else {
+        format!("${m}\\times 10^{{{e}}}$")
+    }
+}
+
+/// The tolerance an entry is held to: [`TOLERANCE`] relative, plus twice the rounding bound of
+/// the evaluations relative to the entry's size (the denominator of [`relative_error`]).
+pub fn allowed(numeric: f64, scale: f64, bound: f64) -> f64 {
+    TOLERANCE + 2.0 * bound / numeric.abs().max(1e-3 * scale).max(f64::MIN_POSITIVE)
+}
+
 /// Compares ⁰T (exact, evaluated) with the nalgebra chain of the first `links` links at every
-/// sample; returns the largest relative difference.
+/// sample; returns the largest relative difference and the largest tolerance that was needed
+/// beyond [`TOLERANCE`] (or [`TOLERANCE`]).
 fn numeric_prefix(
     chain: &Chain,
     links: usize,
     closed: &Matrix<Expr>,
     seed: u64,
-) -> Result<f64, VerifyError> {
-    let prefix = Chain {
-        convention: chain.convention,
-        links: chain.links[..links].to_vec(),
-    };
+) -> Result<(f64, f64), VerifyError> {
     let (symbols, angles) = chain_symbols(chain);
     let mut rng = Sampler::new(seed);
     let mut max_error: f64 = 0.0;
+    let mut tolerance = TOLERANCE;
     for sample in 0..SAMPLES {
         let values = sample_values(&symbols, &angles, &mut rng);
         let value = lookup(&values);
-        let num = numeric_chain(&prefix, &value);
-        let length: f64 = prefix
-            .links
+        let (num, fr, fp) = numeric_chain_bounded(&chain.links[..links], chain.convention, &value);
+        let length: f64 = chain.links[..links]
             .iter()
             .map(|l| l.a.eval(&value).abs() + l.d.eval(&value).abs())
             .sum();
+        let out_of_range = |what: String| VerifyError::OutOfRange { what, sample };
+        if !length.is_finite() || num.iter().any(|x| !x.is_finite()) {
+            return Err(out_of_range("the chain computed with nalgebra".into()));
+        }
         for i in 0..4 {
             for j in 0..4 {
-                let error = relative_error(
-                    closed.get(i, j).eval(&value),
-                    num[(i, j)],
-                    entry_scale(i, j, length),
-                );
-                if error > TOLERANCE {
+                let scale = entry_scale(i, j, length);
+                let bound = if j == 3 && i < 3 { fp } else { fr };
+                let allow = allowed(num[(i, j)], scale, bound);
+                let mut exact = closed.get(i, j).eval(&value);
+                let mut error = relative_error(exact, num[(i, j)], scale);
+                if error > allow {
+                    // f64 cannot decide: the closed form again, exactly at the same values.
+                    exact = eval_exactly(closed.get(i, j), &value);
+                    error = relative_error(exact, num[(i, j)], scale);
+                }
+                if !exact.is_finite() {
+                    return Err(out_of_range(format!("entry ({}, {})", i + 1, j + 1)));
+                }
+                if error > allow {
                     return Err(VerifyError::Numeric {
                         row: i + 1,
                         col: j + 1,
@@ -219,11 +378,14 @@ fn numeric_prefix(
                         error,
                     });
                 }
+                if error > TOLERANCE {
+                    tolerance = tolerance.max(allow);
+                }
                 max_error = max_error.max(error);
             }
         }
     }
-    Ok(max_error)
+    Ok((max_error, tolerance))
 }
 
 /// Both checks of a chain's forward kinematics.
@@ -232,12 +394,13 @@ pub fn verify_forward(chain: &Chain, fwd: &Forward) -> Result<Verification, Veri
     // Compared in the chain's angle basis, where the product is small (see kinematics::basis).
     let in_basis = closed.map(|e| fwd.basis.to_basis(e));
     let (exact_entries, canonical_terms) = exact(&in_basis, &fwd.canonical_basis)?;
-    let max_error = numeric_prefix(chain, chain.links.len(), closed, 0x6B69_6E65_6D61_7465)?;
+    let (max_error, tolerance) =
+        numeric_prefix(chain, chain.links.len(), closed, 0x6B69_6E65_6D61_7465)?;
     Ok(Verification {
         exact_entries,
         canonical_terms,
         numeric_samples: SAMPLES,
-        tolerance: TOLERANCE,
+        tolerance,
         max_error,
     })
 }
@@ -263,18 +426,20 @@ pub fn verify_shown(
             convention: chain.convention,
             links: vec![link.clone()],
         };
-        let e = numeric_prefix(&one, 1, a, 0x6C69_6E6B + k as u64)?;
+        let (e, t) = numeric_prefix(&one, 1, a, 0x6C69_6E6B + k as u64)?;
         v.exact_entries += entries;
         v.canonical_terms += terms;
         v.max_error = v.max_error.max(e);
+        v.tolerance = v.tolerance.max(t);
     }
     for (i, m) in partials {
         let in_basis = m.map(|e| fwd.basis.to_basis(e));
         let (entries, terms) = exact(&in_basis, &fwd.partials[i - 1])?;
-        let e = numeric_prefix(chain, *i, m, 0x7061_7274 + *i as u64)?;
+        let (e, t) = numeric_prefix(chain, *i, m, 0x7061_7274 + *i as u64)?;
         v.exact_entries += entries;
         v.canonical_terms += terms;
         v.max_error = v.max_error.max(e);
+        v.tolerance = v.tolerance.max(t);
     }
     Ok(())
 }
@@ -345,6 +510,93 @@ mod tests {
             Err(VerifyError::Numeric { row: 2, col: 2, .. })
         ));
         assert!(verify_forward(&chain, &fwd).is_ok());
+    }
+
+    fn planar(n: usize) -> Chain {
+        let links = (1..=n)
+            .map(|k| {
+                Link::new(
+                    Joint::Revolute,
+                    value(&format!("L{k}")).unwrap(),
+                    angle("0").unwrap(),
+                    value("0").unwrap(),
+                    angle(&format!("t{k}")).unwrap(),
+                )
+                .unwrap()
+            })
+            .collect();
+        Chain {
+            convention: Convention::Standard,
+            links,
+        }
+    }
+
+    #[test]
+    fn long_chains_verify_and_still_catch_an_error() {
+        // A planar 500R: f64 rounding of the 500-term angle sums and of nalgebra's 500
+        // products exceeds 1e-12 relative; the grown tolerance and the exact re-evaluation
+        // must let the right result through and still stop a wrong one.
+        let chain = planar(360);
+        let fwd = chain.forward().unwrap();
+        let v = verify_forward(&chain, &fwd).unwrap();
+        assert!(
+            v.tolerance >= TOLERANCE && v.tolerance < 1e-9,
+            "{}",
+            v.tolerance
+        );
+        for (i, j, bad) in [(0, 1, "1/1000000000"), (1, 3, "L7/10000000")] {
+            let mut rows = fwd.transform().to_rows();
+            rows[i][j] = Expr::add(vec![rows[i][j].clone(), value(bad).unwrap()]);
+            let bad = Matrix::from_rows(rows);
+            assert!(
+                matches!(
+                    numeric_prefix(&chain, 360, &bad, 3),
+                    Err(VerifyError::Numeric { row, col, .. }) if (row, col) == (i + 1, j + 1)
+                ),
+                "entry ({i}, {j})"
+            );
+        }
+    }
+
+    #[test]
+    fn the_bound_grows_linearly_with_the_chain() {
+        let value = |_: &Symbol| 0.7;
+        let (_, r10, p10) = numeric_chain_bounded(&planar(10).links, Convention::Standard, &value);
+        let (_, r500, p500) =
+            numeric_chain_bounded(&planar(500).links, Convention::Standard, &value);
+        assert!(
+            r10 > 0.0 && r500 < 51.0 * r10 && r500 > 49.0 * r10,
+            "{r10} {r500}"
+        );
+        assert!(p500 > p10 && p500 < 1e-9, "{p10} {p500}");
+    }
+
+    #[test]
+    fn values_beyond_floating_point_are_refused() {
+        let chain = arm("1e40^8");
+        let fwd = chain.forward().unwrap();
+        assert!(matches!(
+            verify_forward(&chain, &fwd),
+            Err(VerifyError::OutOfRange { .. })
+        ));
+        assert_eq!(tolerance_tex(1e-12), "$10^{-12}$");
+        assert_eq!(tolerance_tex(2.1e-11), "$3\\times 10^{-11}$");
+        assert_eq!(tolerance_tex(1e-10), "$10^{-10}$");
+    }
+
+    #[test]
+    fn exact_evaluation_has_no_cancellation() {
+        // cos(16t)² in powers of cos t has coefficients up to 2^30.
+        let e = value("cos(16*t)^2 + sin(10*t)").unwrap();
+        let expanded = Expr::from_poly(&e.expand().unwrap());
+        for t in [0.3f64, 1.1, -2.9, 3.1] {
+            let v = |_: &Symbol| t;
+            let want = (16.0 * t).cos().powi(2) + (10.0 * t).sin();
+            assert!(
+                (eval_exactly(&expanded, &v) - want).abs() < 1e-13,
+                "t = {t}"
+            );
+        }
     }
 
     #[test]

@@ -124,9 +124,13 @@ fn reflection(mirror: &Mirror, value: Values) -> Matrix3<f64> {
     }
 }
 
-/// A matrix of expressions evaluated.
+/// A matrix of expressions evaluated exactly at the sampled values
+/// ([`crate::verify::eval_exactly`]), so that a closed form with large cancelling terms
+/// (cos 10θ in powers of cos θ) is as accurate as the nalgebra model it is compared with.
 pub fn dmatrix(m: &crate::algebra::matrix::Matrix<Expr>, value: Values) -> DMatrix<f64> {
-    DMatrix::from_fn(m.rows(), m.cols(), |i, j| m.get(i, j).eval(value))
+    DMatrix::from_fn(m.rows(), m.cols(), |i, j| {
+        crate::verify::eval_exactly(m.get(i, j), value)
+    })
 }
 
 /// The largest relative difference between an exact matrix (evaluated) and a numeric one:

@@ -219,7 +219,10 @@ pub fn solve(p: &DhForward) -> Result<Solution, SolveError> {
             Block::Text(
                 Words::new(Msg::VerifiedNumeric)
                     .with("samples", verification.numeric_samples.to_string())
-                    .with("tolerance", "$10^{-12}$"),
+                    .with(
+                        "tolerance",
+                        crate::verify::tolerance_tex(verification.tolerance),
+                    ),
             ),
         ],
     });

@@ -79,7 +79,17 @@ pub enum SolveError {
     TooLarge(String),
     /// A derived result failed its check (exit 1).
     #[error(transparent)]
-    Verify(#[from] crate::verify::VerifyError),
+    Verify(crate::verify::VerifyError),
+}
+
+impl From<crate::verify::VerifyError> for SolveError {
+    /// A value beyond the range of floating point is bad input (exit 2), not a failed check.
+    fn from(e: crate::verify::VerifyError) -> Self {
+        match e {
+            crate::verify::VerifyError::OutOfRange { .. } => SolveError::TooLarge(e.to_string()),
+            e => SolveError::Verify(e),
+        }
+    }
 }
 
 /// The step that lists the abbreviations of a page, if it uses any.

@@ -213,6 +213,12 @@ impl Tally {
             let values = sample_values(symbols, angles, &mut rng);
             let value = lookup(&values);
             for (exact, numeric) in pairs(&value) {
+                if exact.iter().chain(numeric.iter()).any(|x| x.is_infinite()) {
+                    return Err(VerifyError::OutOfRange {
+                        what: "a matrix".into(),
+                        sample,
+                    });
+                }
                 let (error, row, col) = if exact.shape() == numeric.shape() {
                     difference(&exact, &numeric)
                 } else {
@@ -252,7 +258,7 @@ pub fn verification_step(v: &Verification, exact: Msg, numeric: Msg) -> Step {
             Block::Text(
                 Words::new(numeric)
                     .with("samples", v.numeric_samples.to_string())
-                    .with("tolerance", "$10^{-12}$"),
+                    .with("tolerance", crate::verify::tolerance_tex(v.tolerance)),
             ),
         ],
     }
