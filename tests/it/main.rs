@@ -1,5 +1,6 @@
 //! The integration tests, one binary: each module is one feature. See tests/README.md.
 
+mod angles;
 mod book;
 mod chapters;
 mod common;
