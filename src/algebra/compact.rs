@@ -77,6 +77,17 @@ pub fn compact_mapped(p: &Poly, map: &dyn Fn(&AngleForm) -> AngleForm) -> Expr {
             for (a, e) in &m.0 {
                 let f = match a {
                     Atom::Param(s) => Factor::Param(s.clone()),
+                    // t·cos 7.5° reads better as sin 7.5° (t = tan 7.5°) when the coefficient
+                    // gets simpler: sin 7.5° expands back to t·cos 7.5°.
+                    Atom::Cos(crate::algebra::angle::AngleVar::Half)
+                        if *e == 1 && {
+                            let over = &coef * &cot_half();
+                            over.terms().len() < coef.terms().len()
+                        } =>
+                    {
+                        coef = &coef * &cot_half();
+                        Factor::Trig(map(&v_half()).normalised().0, true)
+                    }
                     Atom::Cos(v) => Factor::Trig(map(&v.form()).normalised().0, false),
                     Atom::Sin(v) => {
                         // sin(−x) = −sin x
@@ -542,6 +553,17 @@ fn number_cost(n: &Number) -> usize {
     c
 }
 
+/// cot 7.5° = √6 + √3 + √2 + 2, exactly (the inverse of tan 7.5°).
+fn cot_half() -> crate::algebra::number::Number {
+    crate::algebra::poly::tan_half()
+        .inverse()
+        .expect("tan 7.5° is not zero")
+}
+
+fn v_half() -> AngleForm {
+    crate::algebra::angle::AngleVar::Half.form()
+}
+
 fn angle_cost(f: &AngleForm) -> usize {
     let mut parts = f.terms().len();
     let mut extra = 0;
@@ -595,6 +617,20 @@ mod tests {
         ];
         for (src, want) in cases {
             assert_eq!(compacted(src), want, "{src}");
+        }
+    }
+
+    #[test]
+    fn sine_of_half_of_fifteen_reads_as_a_sine() {
+        // (input, the SymPy text of its compacted form)
+        let cases = [
+            ("sin(7.5deg)*x", "x*sin(pi/24)"),
+            // a constant stays a number times one atom: sin 22.5° = (1 + √2/2 + √6/2)·sin 7.5°
+            ("sin(pi/8)", "(1 + sqrt(2)/2 + sqrt(6)/2)*sin(pi/24)"),
+            ("cos(7.5deg)*(sqrt(6) - 1)", "(-1 + sqrt(6))*cos(pi/24)"),
+        ];
+        for (src, want) in cases {
+            assert_eq!(crate::print::sympy::sympy(&compacted(src)), want, "{src}");
         }
     }
 
