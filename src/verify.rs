@@ -75,6 +75,48 @@ pub fn eval_exactly(e: &Expr, value: &dyn Fn(&Symbol) -> f64) -> f64 {
     number_at(e, value).map_or(f64::NAN, |n| n.to_f64())
 }
 
+/// The value of an expression at sampled values, in f64 where that is accurate, else exactly
+/// ([`eval_exactly`]): f64 is kept when the sum of the magnitudes of the terms is within 16
+/// times the value (or 1), so that cancellation cannot cost more than a few ulps per operation.
+pub fn eval_accurately(e: &Expr, value: &dyn Fn(&Symbol) -> f64) -> f64 {
+    let (v, mag) = with_magnitude(e, value);
+    if v.is_finite() && mag <= 16.0 * v.abs().max(1.0) {
+        v
+    } else {
+        eval_exactly(e, value)
+    }
+}
+
+/// The f64 value and the value with every term taken positive (the scale of the rounding).
+fn with_magnitude(e: &Expr, value: &dyn Fn(&Symbol) -> f64) -> (f64, f64) {
+    match e {
+        Expr::Num(n) => {
+            let v = n.to_f64();
+            (v, v.abs())
+        }
+        Expr::Param(s) => {
+            let v = value(s);
+            (v, v.abs())
+        }
+        Expr::Cos(_) | Expr::Sin(_) => {
+            let v = e.eval(value);
+            (v, 1.0)
+        }
+        Expr::Pow(b, k) => {
+            let (v, m) = with_magnitude(b, value);
+            (v.powi(*k), m.powi(*k).max(v.abs().powi(*k)))
+        }
+        Expr::Mul(xs) => xs.iter().fold((1.0, 1.0), |(v, m), x| {
+            let (a, b) = with_magnitude(x, value);
+            (v * a, m * b)
+        }),
+        Expr::Add(xs) => xs.iter().fold((0.0, 0.0), |(v, m), x| {
+            let (a, b) = with_magnitude(x, value);
+            (v + a, m + b)
+        }),
+    }
+}
+
 fn float(v: f64) -> Option<Number> {
     BigRational::from_float(v).map(Number::rational)
 }

@@ -124,12 +124,12 @@ fn reflection(mirror: &Mirror, value: Values) -> Matrix3<f64> {
     }
 }
 
-/// A matrix of expressions evaluated exactly at the sampled values
-/// ([`crate::verify::eval_exactly`]), so that a closed form with large cancelling terms
-/// (cos 10θ in powers of cos θ) is as accurate as the nalgebra model it is compared with.
+/// A matrix of expressions evaluated at the sampled values, exactly where f64 would lose to
+/// cancellation ([`crate::verify::eval_accurately`]), so that a closed form with large cancelling
+/// terms (cos 10θ in powers of cos θ) is as accurate as the nalgebra model it is compared with.
 pub fn dmatrix(m: &crate::algebra::matrix::Matrix<Expr>, value: Values) -> DMatrix<f64> {
     DMatrix::from_fn(m.rows(), m.cols(), |i, j| {
-        crate::verify::eval_exactly(m.get(i, j), value)
+        crate::verify::eval_accurately(m.get(i, j), value)
     })
 }
 
