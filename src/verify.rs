@@ -638,6 +638,12 @@ mod tests {
                 (eval_exactly(&expanded, &v) - want).abs() < 1e-13,
                 "t = {t}"
             );
+            assert!(
+                (eval_accurately(&expanded, &v) - want).abs() < 1e-13,
+                "t = {t}"
+            );
+            // A well-conditioned form stays in f64, to the bit.
+            assert_eq!(eval_accurately(&e, &v), e.eval(&v));
         }
     }
 
