@@ -109,9 +109,11 @@ fn check(printer: &'static str, text: &str, run: impl FnOnce() -> Result<(), Str
     AUDIT.with(|a| *a.borrow_mut() = Some(audit));
 }
 
-/// Parses SymPy text (the input syntax reads `**` and SymPy's functions).
+/// Parses SymPy text (the input syntax reads `**` and SymPy's functions; a plain number in an
+/// angle is radians, as SymPy reads it).
 pub fn read_sympy(text: &str) -> Result<Expr, String> {
-    read_back(|| lower::value(text)).map_err(|e| format!("cannot be read back: {}", e.message))
+    read_back(|| lower::printed_value(text))
+        .map_err(|e| format!("cannot be read back: {}", e.message))
 }
 
 /// Parses LaTeX written by the LaTeX printer, abbreviations by `legend`.
