@@ -84,6 +84,15 @@ pub fn to_input(src: &str, legend: &Legend) -> Result<String, ReadError> {
     Ok(out)
 }
 
+/// A unit after a number literal joins it (`37deg`); elsewhere it multiplies (`*(1deg)`).
+fn joined(operand: String, after_literal: bool) -> String {
+    match operand.as_str() {
+        "*(1deg)" if after_literal => "deg".into(),
+        "*(1rad)" if after_literal => "rad".into(),
+        _ => operand,
+    }
+}
+
 struct Reader<'a> {
     toks: Vec<Tok>,
     pos: usize,
@@ -147,6 +156,9 @@ impl Reader<'_> {
     fn sequence(&mut self, end: Option<Tok>) -> Result<String, ReadError> {
         let mut out = String::new();
         let mut after_operand = false;
+        // Whether the last operand was a number literal, which a unit then joins (`37deg`, one
+        // constant, not 37 times 1°).
+        let mut after_literal = false;
         while let Some(t) = self.peek().cloned() {
             if Some(&t) == end.as_ref() {
                 break;
@@ -175,7 +187,8 @@ impl Reader<'_> {
                     if !after_operand {
                         return Err("a power without a base".into());
                     }
-                    out.push_str(&self.exponent()?);
+                    out.push_str(&joined(self.exponent()?, after_literal));
+                    after_literal = false;
                 }
                 _ => {
                     let operand = self.operand()?;
@@ -183,7 +196,8 @@ impl Reader<'_> {
                     if after_operand && !operand.starts_with('*') {
                         out.push('*');
                     }
-                    out.push_str(&operand);
+                    out.push_str(&joined(operand.clone(), after_literal));
+                    after_literal = operand.chars().all(|c| c.is_ascii_digit() || c == '.');
                     after_operand = true;
                 }
             }
@@ -325,8 +339,9 @@ mod tests {
             ("-\\frac{\\sqrt{3}}{2} a", "-((sqrt(3))/(2))*a"),
             ("3\\sqrt{2}", "3*sqrt(2)"),
             ("\\cos^{2}\\left(2t_{1}\\right)", "(cos(2*t1)^(2))"),
-            ("q_{2}-90^{\\circ}", "q2-90*(1deg)"),
-            ("1.2\\,\\mathrm{rad}", "1.2*(1rad)"),
+            ("q_{2}-90^{\\circ}", "q2-90deg"),
+            ("1.2\\,\\mathrm{rad}", "1.2rad"),
+            ("\\tfrac{1}{3}^{\\circ}", "((1)/(3))*(1deg)"),
             ("\\mathit{Lab}^{-1}", "Lab^(-1)"),
             (
                 "- \\frac{3\\sqrt{2}}{16} - \\frac{\\sqrt{6}}{16}",
