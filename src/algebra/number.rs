@@ -3,28 +3,107 @@
 //!
 //! A number is a sum `Σ q_k √k` over square-free radicands `k` (k = 1 is the rational part),
 //! kept sorted by radicand with no zero coefficient, so equal numbers are identical.
+//!
+//! Every radicand is at most [`MAX_RADICAND`] and every coefficient at most [`MAX_BITS`] bits, so
+//! no machine integer here can overflow (the product of two radicands is below 10¹²). An
+//! operation whose result would break a limit gives a number that is *out of range*: it carries
+//! no value, every later operation keeps it out of range, and [`Number::check`] reports which
+//! limit was passed, so the caller refuses the input instead of computing with a wrong value.
 
 use std::cmp::Ordering;
 use std::fmt;
 
-use num_bigint::BigInt;
+use num_bigint::{BigInt, BigUint};
 use num_integer::Integer;
 use num_rational::BigRational;
 use num_traits::{One, Signed, ToPrimitive, Zero};
 
-/// The largest radicand kept exact; a larger one (after square factors are taken out) is refused.
+/// The largest radicand kept exact; a larger one (after square factors are taken out) is refused,
+/// also when it comes from a product (√999983·√999979).
 pub const MAX_RADICAND: u64 = 1_000_000;
 
-/// An exact number `Σ q_k √k`.
+/// The most bits the numerator and the denominator of a coefficient may hold together (about
+/// 4,900 decimal digits): `((2^32)^32)^32` is refused instead of computed.
+pub const MAX_BITS: u64 = 16_384;
+
+/// Which limit an out-of-range number passed.
+#[derive(Clone, Copy, PartialEq, Eq, Hash, Debug, PartialOrd, Ord)]
+pub enum OutOfRange {
+    /// A square-free radicand above [`MAX_RADICAND`].
+    Radicand,
+    /// A coefficient of more than [`MAX_BITS`] bits.
+    Bits,
+}
+
+impl fmt::Display for OutOfRange {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            OutOfRange::Radicand => write!(
+                f,
+                "a square root whose square-free part exceeds {MAX_RADICAND} (the radicand limit; products of square roots count too)"
+            ),
+            OutOfRange::Bits => write!(
+                f,
+                "a number of more than {MAX_BITS} bits (the size limit of exact numbers)"
+            ),
+        }
+    }
+}
+
+/// An exact number `Σ q_k √k`, or a number out of range (see the module doc).
 #[derive(Clone, PartialEq, Eq, Hash, Debug, PartialOrd, Ord)]
 pub struct Number {
     /// (square-free radicand, non-zero rational coefficient), sorted by radicand.
     terms: Vec<(u64, BigRational)>,
+    /// Set when a limit was passed; `terms` is then empty.
+    over: Option<OutOfRange>,
 }
 
 impl Number {
     pub fn zero() -> Self {
-        Number { terms: Vec::new() }
+        Number {
+            terms: Vec::new(),
+            over: None,
+        }
+    }
+
+    /// A number that passed a limit.
+    pub fn out_of_range(why: OutOfRange) -> Self {
+        Number {
+            terms: Vec::new(),
+            over: Some(why),
+        }
+    }
+
+    /// `Err` with the limit passed when the number is out of range.
+    pub fn check(&self) -> Result<(), OutOfRange> {
+        match self.over {
+            Some(why) => Err(why),
+            None => Ok(()),
+        }
+    }
+
+    /// Whether a limit was passed.
+    pub fn is_out_of_range(&self) -> bool {
+        self.over.is_some()
+    }
+
+    /// The number of bits of the largest coefficient (numerator and denominator together).
+    pub fn bits(&self) -> u64 {
+        self.terms
+            .iter()
+            .map(|(_, q)| q.numer().bits() + q.denom().bits())
+            .max()
+            .unwrap_or(0)
+    }
+
+    /// The number itself, or out of range if a coefficient is too large.
+    fn bounded(self) -> Number {
+        if self.over.is_none() && self.bits() > MAX_BITS {
+            Number::out_of_range(OutOfRange::Bits)
+        } else {
+            self
+        }
     }
 
     pub fn one() -> Self {
@@ -41,7 +120,9 @@ impl Number {
         } else {
             Number {
                 terms: vec![(1, q)],
+                over: None,
             }
+            .bounded()
         }
     }
 
@@ -62,13 +143,18 @@ impl Number {
         let pq = pq.to_u128()?;
         let (outside, radicand) = split_square(pq)?;
         let coeff = BigRational::new(BigInt::from(outside), q.denom().clone());
-        Some(Number {
-            terms: vec![(radicand, coeff)],
-        })
+        Some(
+            Number {
+                terms: vec![(radicand, coeff)],
+                over: None,
+            }
+            .bounded(),
+        )
     }
 
+    /// Zero (an out-of-range number is not zero).
     pub fn is_zero(&self) -> bool {
-        self.terms.is_empty()
+        self.terms.is_empty() && self.over.is_none()
     }
 
     pub fn is_one(&self) -> bool {
@@ -77,6 +163,9 @@ impl Number {
 
     /// The rational value, if the number has no surd part.
     pub fn as_rational(&self) -> Option<BigRational> {
+        if self.over.is_some() {
+            return None;
+        }
         match self.terms.as_slice() {
             [] => Some(BigRational::zero()),
             [(1, q)] => Some(q.clone()),
@@ -104,117 +193,124 @@ impl Number {
         &self.terms
     }
 
+    /// The value in floating point (NaN when out of range).
     pub fn to_f64(&self) -> f64 {
+        if self.over.is_some() {
+            return f64::NAN;
+        }
         self.terms
             .iter()
             .map(|(k, q)| q.to_f64().unwrap_or(f64::NAN) * (*k as f64).sqrt())
             .fold(0.0, |a, b| a + b) // not `sum`, which starts at −0.0
     }
 
-    /// Exact sign: the sign of Σ q_k √k, decided by comparing squares where floats are too close.
+    /// Exact sign: the sign of Σ q_k √k, for numbers of any size. f64 decides when it can
+    /// (finite values, no cancellation); otherwise one radical is split off and squares are
+    /// compared exactly. An out-of-range number has no sign: `Equal`, and callers check first.
     pub fn signum(&self) -> Ordering {
-        if self.is_zero() {
+        if self.terms.is_empty() {
             return Ordering::Equal;
         }
-        // A non-zero element of the field is never 0; f64 decides unless cancellation hides it.
-        let v = self.to_f64();
-        let scale: f64 = self
+        if let [(1, q)] = self.terms.as_slice() {
+            return q.numer().sign().cmp(&num_bigint::Sign::NoSign);
+        }
+        // A non-zero element of the field is never 0; f64 decides unless cancellation hides it
+        // or a coefficient is beyond its range.
+        let parts: Vec<f64> = self
             .terms
             .iter()
-            .map(|(k, q)| q.to_f64().unwrap_or(0.0).abs() * (*k as f64).sqrt())
-            .sum();
-        if v.abs() > scale * 1e-9 {
-            return v.partial_cmp(&0.0).unwrap_or(Ordering::Equal);
-        }
-        // Cancellation: split off one radical and compare squares exactly.
-        let p = self
-            .some_prime()
-            .expect("a non-rational number has a radical");
-        let (a, b) = self.split_by(p);
-        // self = a + b·√p; sign(a + b√p) from sign(a), sign(b) and a² − p b².
-        let sa = a.signum();
-        let sb = b.signum();
-        if sa == sb || sb == Ordering::Equal {
-            return sa;
-        }
-        if sa == Ordering::Equal {
-            return sb;
-        }
-        let pb2 = &(&b * &b) * &Number::from_int(p as i64);
-        let diff = &(&a * &a) - &pb2;
-        match diff.signum() {
-            Ordering::Greater => sa,
-            Ordering::Less => sb,
-            Ordering::Equal => Ordering::Equal,
-        }
-    }
-
-    fn some_prime(&self) -> Option<u64> {
-        self.terms
-            .iter()
-            .find(|(k, _)| *k > 1)
-            .map(|(k, _)| smallest_prime_factor(*k))
-    }
-
-    /// Writes self = a + b·√p where a and b have no radical divisible by p.
-    fn split_by(&self, p: u64) -> (Number, Number) {
-        let mut a = Vec::new();
-        let mut b = Vec::new();
-        for (k, q) in &self.terms {
-            if k % p == 0 {
-                b.push((k / p, q.clone()));
+            .map(|(k, q)| q.to_f64().unwrap_or(f64::NAN) * (*k as f64).sqrt())
+            .collect();
+        let v: f64 = parts.iter().fold(0.0, |a, b| a + b);
+        let scale: f64 = parts.iter().map(|x| x.abs()).sum();
+        if v.is_finite() && scale.is_finite() && scale > 0.0 && v.abs() > scale * 1e-9 {
+            return if v > 0.0 {
+                Ordering::Greater
             } else {
-                a.push((*k, q.clone()));
-            }
+                Ordering::Less
+            };
         }
-        (Number { terms: a }, Number { terms: b })
-    }
-
-    /// The conjugate that flips the sign of every radical divisible by p.
-    fn conjugate(&self, p: u64) -> Number {
-        Number {
-            terms: self
-                .terms
-                .iter()
-                .map(|(k, q)| (*k, if k % p == 0 { -q.clone() } else { q.clone() }))
-                .collect(),
-        }
+        let big: Vec<(BigUint, BigRational)> = self
+            .terms
+            .iter()
+            .map(|(k, q)| (BigUint::from(*k), q.clone()))
+            .collect();
+        exact_sign(&big)
     }
 
     /// The multiplicative inverse, by multiplying with conjugates until the denominator is
-    /// rational. `None` for zero.
+    /// rational (with radicands of any size on the way, so that only the result is held to
+    /// the limits). `None` for zero; out of range for an out-of-range number.
     pub fn inverse(&self) -> Option<Number> {
         if self.is_zero() {
             return None;
         }
-        let mut num = Number::one();
-        let mut den = self.clone();
-        while let Some(p) = den.some_prime() {
-            let c = den.conjugate(p);
-            num = &num * &c;
-            den = &den * &c;
+        if self.over.is_some() {
+            return Some(self.clone());
         }
-        let d = den.as_rational()?;
-        Some(num.scale(&d.recip()))
+        let one = vec![(BigUint::one(), BigRational::one())];
+        let mut num = one;
+        let mut den: Vec<(BigUint, BigRational)> = self
+            .terms
+            .iter()
+            .map(|(k, q)| (BigUint::from(*k), q.clone()))
+            .collect();
+        while let Some((k, _)) = den.iter().find(|(k, _)| !k.is_one()) {
+            let p = BigUint::from(smallest_prime_factor_big(k));
+            let conj: Vec<(BigUint, BigRational)> = den
+                .iter()
+                .map(|(k, q)| (k.clone(), if (k % &p).is_zero() { -q } else { q.clone() }))
+                .collect();
+            num = big_mul(&num, &conj);
+            den = big_mul(&den, &conj);
+            if num
+                .iter()
+                .chain(&den)
+                .any(|(_, q)| q.numer().bits() + q.denom().bits() > 4 * MAX_BITS)
+            {
+                return Some(Number::out_of_range(OutOfRange::Bits));
+            }
+        }
+        let d = match den.as_slice() {
+            [(_, q)] => q.recip(),
+            _ => return None, // unreachable: a non-zero number has a non-zero norm
+        };
+        let mut terms = Vec::with_capacity(num.len());
+        for (k, q) in num {
+            match k.to_u64() {
+                Some(k) if k <= MAX_RADICAND => terms.push((k, q * &d)),
+                _ => return Some(Number::out_of_range(OutOfRange::Radicand)),
+            }
+        }
+        Some(Number::from_map(terms))
     }
 
     pub fn scale(&self, q: &BigRational) -> Number {
-        if q.is_zero() {
+        if q.is_zero() && self.over.is_none() {
             return Number::zero();
         }
-        if q.is_one() {
+        if q.is_one() || self.over.is_some() {
             return self.clone();
         }
         Number {
             terms: self.terms.iter().map(|(k, c)| (*k, c * q)).collect(),
+            over: None,
         }
+        .bounded()
     }
 
-    /// `self^n` for a non-negative integer power.
+    /// `self^n` for a non-negative integer power; out of range, without the work, when the
+    /// result would pass [`MAX_BITS`].
     pub fn pow(&self, n: u32) -> Number {
+        if n >= 2 && self.bits().saturating_sub(2).saturating_mul(u64::from(n)) > MAX_BITS {
+            return Number::out_of_range(OutOfRange::Bits);
+        }
         let mut out = Number::one();
         for _ in 0..n {
             out = &out * self;
+            if out.over.is_some() {
+                break;
+            }
         }
         out
     }
@@ -229,7 +325,16 @@ impl Number {
             }
         }
         out.retain(|(_, q)| !q.is_zero());
-        Number { terms: out }
+        // Products may form radicands up to 10¹² that cancel in the sum; what is left must be
+        // within the limit.
+        if out.iter().any(|(k, _)| *k > MAX_RADICAND) {
+            return Number::out_of_range(OutOfRange::Radicand);
+        }
+        Number {
+            terms: out,
+            over: None,
+        }
+        .bounded()
     }
 }
 
@@ -262,20 +367,91 @@ fn split_square(mut n: u128) -> Option<(u128, u64)> {
     Some((outside, radicand as u64))
 }
 
-fn smallest_prime_factor(n: u64) -> u64 {
-    let mut p = 2;
-    while p * p <= n {
-        if n.is_multiple_of(p) {
+/// The sign of Σ q_k √k with radicands of any size (square-free, with prime factors at most
+/// [`MAX_RADICAND`]): with p a prime of some radicand, self = a + b·√p where a and b have no
+/// radical divisible by p; the sign follows from the signs of a, b and a² − p·b², each with
+/// fewer primes, so the recursion ends.
+fn exact_sign(terms: &[(BigUint, BigRational)]) -> Ordering {
+    let Some((k, _)) = terms.iter().find(|(k, _)| !k.is_one()) else {
+        let total: BigRational = terms.iter().map(|(_, q)| q.clone()).sum();
+        return total.numer().sign().cmp(&num_bigint::Sign::NoSign);
+    };
+    let p = BigUint::from(smallest_prime_factor_big(k));
+    let (mut a, mut b) = (Vec::new(), Vec::new());
+    for (k, q) in terms {
+        if (k % &p).is_zero() {
+            b.push((k / &p, q.clone()));
+        } else {
+            a.push((k.clone(), q.clone()));
+        }
+    }
+    let (sa, sb) = (exact_sign(&a), exact_sign(&b));
+    if sa == sb || sb == Ordering::Equal {
+        return sa;
+    }
+    if sa == Ordering::Equal {
+        return sb;
+    }
+    let mut diff = big_mul(&a, &a);
+    let pq = BigRational::from_integer(BigInt::from(p));
+    for (k, q) in big_mul(&b, &b) {
+        diff.push((k, -(q * &pq)));
+    }
+    match exact_sign(&big_collect(diff)) {
+        Ordering::Greater => sa,
+        Ordering::Less => sb,
+        Ordering::Equal => Ordering::Equal,
+    }
+}
+
+fn big_mul(
+    x: &[(BigUint, BigRational)],
+    y: &[(BigUint, BigRational)],
+) -> Vec<(BigUint, BigRational)> {
+    let mut out = Vec::with_capacity(x.len() * y.len());
+    for (a, p) in x {
+        for (b, q) in y {
+            let g = a.gcd(b);
+            let k = (a / &g) * (b / &g);
+            out.push((k, p * q * BigRational::from_integer(BigInt::from(g))));
+        }
+    }
+    big_collect(out)
+}
+
+fn big_collect(mut terms: Vec<(BigUint, BigRational)>) -> Vec<(BigUint, BigRational)> {
+    terms.sort_by(|a, b| a.0.cmp(&b.0));
+    let mut out: Vec<(BigUint, BigRational)> = Vec::with_capacity(terms.len());
+    for (k, q) in terms {
+        match out.last_mut() {
+            Some((lk, lq)) if *lk == k => *lq += q,
+            _ => out.push((k, q)),
+        }
+    }
+    out.retain(|(_, q)| !q.is_zero());
+    out
+}
+
+/// The smallest prime factor of a radicand > 1 whose prime factors are all at most
+/// [`MAX_RADICAND`] (every radicand is a product of such primes).
+fn smallest_prime_factor_big(n: &BigUint) -> u64 {
+    let mut p: u64 = 2;
+    while p <= MAX_RADICAND {
+        if (n % p).is_zero() {
             return p;
         }
-        p += 1;
+        p += if p == 2 { 1 } else { 2 };
     }
-    n
+    // Not reached for radicands built from numbers within the limits; any factor will do.
+    n.to_u64().unwrap_or(2)
 }
 
 impl std::ops::Add for &Number {
     type Output = Number;
     fn add(self, o: &Number) -> Number {
+        if let Some(why) = self.over.or(o.over) {
+            return Number::out_of_range(why);
+        }
         let mut t = self.terms.clone();
         t.extend(o.terms.iter().cloned());
         Number::from_map(t)
@@ -294,6 +470,7 @@ impl std::ops::Neg for &Number {
     fn neg(self) -> Number {
         Number {
             terms: self.terms.iter().map(|(k, q)| (*k, -q.clone())).collect(),
+            over: self.over,
         }
     }
 }
@@ -301,6 +478,9 @@ impl std::ops::Neg for &Number {
 impl std::ops::Mul for &Number {
     type Output = Number;
     fn mul(self, o: &Number) -> Number {
+        if let Some(why) = self.over.or(o.over) {
+            return Number::out_of_range(why);
+        }
         if self.terms.len() == 1 && self.terms[0].0 == 1 {
             return o.scale(&self.terms[0].1);
         }
@@ -310,7 +490,9 @@ impl std::ops::Mul for &Number {
         let mut t = Vec::with_capacity(self.terms.len() * o.terms.len());
         for (a, p) in &self.terms {
             for (b, q) in &o.terms {
-                // √a·√b = g·√(a/g · b/g) with g = gcd(a, b); both square-free.
+                // √a·√b = g·√(a/g · b/g) with g = gcd(a, b); both square-free and at most
+                // MAX_RADICAND, so the product is below 10¹² and cannot overflow; `from_map`
+                // refuses what stays above the limit.
                 let g = a.gcd(b);
                 let k = (a / g) * (b / g);
                 let c = p * q * BigRational::from_integer(BigInt::from(g));
@@ -324,6 +506,9 @@ impl std::ops::Mul for &Number {
 impl fmt::Display for Number {
     /// Plain text in SymPy syntax, e.g. `sqrt(3)/2`, `-1/2`, `sqrt(6)/4 + sqrt(2)/4`.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if self.over.is_some() {
+            return write!(f, "nan");
+        }
         if self.terms.is_empty() {
             return write!(f, "0");
         }
@@ -406,6 +591,96 @@ mod tests {
         assert_eq!(a.signum(), Ordering::Greater);
         assert_eq!((-&a).signum(), Ordering::Less);
         assert_eq!(Number::zero().signum(), Ordering::Equal);
+    }
+
+    fn big(digits: &str) -> Number {
+        Number::rational(BigRational::from_integer(digits.parse().unwrap()))
+    }
+
+    #[test]
+    fn products_of_roots_stay_within_the_radicand_limit() {
+        // Before: the u64 product wrapped and printed sqrt(13135968631852328795).
+        let four = [999_983, 999_979, 999_961, 999_959]
+            .iter()
+            .fold(Number::one(), |acc, k| &acc * &sqrt(*k));
+        assert_eq!(four.check(), Err(OutOfRange::Radicand));
+        let cases: &[(Number, Result<&str, OutOfRange>)] = &[
+            (&sqrt(999_983) * &sqrt(999_983), Ok("999983")),
+            (&sqrt(999_983) * &sqrt(2), Err(OutOfRange::Radicand)),
+            (&sqrt(999_983) * &sqrt(999_979), Err(OutOfRange::Radicand)),
+            // Cross terms √(pq) cancel: (√p + √q)(√p − √q) = p − q.
+            (
+                &(&sqrt(999_983) + &sqrt(999_979)) * &(&sqrt(999_983) - &sqrt(999_979)),
+                Ok("4"),
+            ),
+            (&four + &Number::one(), Err(OutOfRange::Radicand)),
+            (&four * &Number::zero(), Err(OutOfRange::Radicand)),
+            (-&four, Err(OutOfRange::Radicand)),
+            (
+                (&sqrt(999_983) + &sqrt(999_979)).inverse().unwrap(),
+                Ok("-sqrt(999979)/4 + sqrt(999983)/4"),
+            ),
+            (
+                (&(&Number::one() + &sqrt(999_983)) + &sqrt(999_979))
+                    .inverse()
+                    .unwrap(),
+                Err(OutOfRange::Radicand),
+            ),
+        ];
+        for (i, (got, want)) in cases.iter().enumerate() {
+            match want {
+                Ok(text) => assert_eq!(got.to_string(), *text, "case {i}"),
+                Err(why) => assert_eq!(got.check(), Err(*why), "case {i}"),
+            }
+        }
+        assert!(!four.is_zero() && four.as_rational().is_none() && four.to_f64().is_nan());
+    }
+
+    #[test]
+    fn number_sizes_are_bounded() {
+        let two32 = Number::from_int(2).pow(32);
+        let cases: &[(Number, bool)] = &[
+            (two32.pow(32), true),          // 2^1024
+            (two32.pow(32).pow(32), false), // 2^32768: refused before the work
+            (two32.pow(32).pow(32).pow(32).pow(32), false),
+            (big("10").pow(320), true), // 1e40^8
+            (&big("10").pow(4000) * &big("10").pow(4000), false),
+        ];
+        for (i, (n, ok)) in cases.iter().enumerate() {
+            assert_eq!(n.check().is_ok(), *ok, "case {i}: {} bits", n.bits());
+        }
+        assert_eq!(two32.pow(32).pow(32).check(), Err(OutOfRange::Bits));
+    }
+
+    #[test]
+    fn signs_of_huge_values_are_exact() {
+        // Beyond the f64 range (1e40^8 = 1e320): signum used to panic here.
+        let e320 = big("10").pow(320);
+        let tiny = Number::rational(BigRational::new(1.into(), BigInt::from(10).pow(320)));
+        let approx_sqrt2 = Number::rational(BigRational::new(141421356.into(), 100000000.into()));
+        let cases: &[(Number, Ordering)] = &[
+            (e320.clone(), Ordering::Greater),
+            (-&e320, Ordering::Less),
+            (&e320 * &sqrt(2), Ordering::Greater),
+            (&(&e320 * &sqrt(2)) - &(&e320 * &sqrt(3)), Ordering::Less),
+            (&(&e320 * &sqrt(3)) - &(&e320 * &sqrt(2)), Ordering::Greater),
+            // Huge and under cancellation: 1e320·(√2 − 1.41421356) > 0.
+            (&e320 * &(&sqrt(2) - &approx_sqrt2), Ordering::Greater),
+            (&tiny * &(&sqrt(2) - &approx_sqrt2), Ordering::Greater),
+            (&(&tiny * &sqrt(2)) - &(&e320 * &sqrt(3)), Ordering::Less),
+            (
+                &(&e320 * &sqrt(6)) - &(&(&e320 * &sqrt(2)) * &sqrt(3)),
+                Ordering::Equal,
+            ),
+            // √2 + √3 − √5 − √(10/3)…: several radicals, one of them huge.
+            (
+                &(&(&sqrt(2) + &sqrt(3)) - &sqrt(5)) + &(&e320 * &sqrt(7)),
+                Ordering::Greater,
+            ),
+        ];
+        for (i, (n, want)) in cases.iter().enumerate() {
+            assert_eq!(n.signum(), *want, "case {i}: {n}");
+        }
     }
 
     #[test]

@@ -175,8 +175,13 @@ pub fn constants_first(e: Expr) -> Expr {
 }
 
 /// The exact value of an expression whose symbols all have exact values, if it has one
-/// (sines and cosines of multiples of 15° are exact; other angles and `pi` are not).
+/// (sines and cosines of multiples of 15° are exact; other angles and `pi` are not; nor is a
+/// value beyond the exact numbers' limits, see [`Number::check`]).
 pub fn exact_value(e: &Expr, value: &dyn Fn(&Symbol) -> Option<Number>) -> Option<Number> {
+    exact_value_unchecked(e, value).filter(|n| !n.is_out_of_range())
+}
+
+fn exact_value_unchecked(e: &Expr, value: &dyn Fn(&Symbol) -> Option<Number>) -> Option<Number> {
     Some(match e {
         Expr::Num(n) => n.clone(),
         Expr::Param(s) => value(s)?,

@@ -47,18 +47,24 @@ pub fn exact_tex(v: &(Option<Number>, f64)) -> String {
 }
 
 pub fn derive_error(t: TooLarge) -> SolveError {
+    if t.limit != crate::algebra::poly::Limit::Terms {
+        return SolveError::TooLarge(format!(
+            "the expressions cannot be expanded exactly: {t} (see README, Limits)"
+        ));
+    }
     SolveError::TooLarge(format!(
         "the expressions are too large to expand exactly (about {} terms)",
         t.terms
     ))
 }
 
+// A value out of the exact numbers' range has no exact form: the float path takes over.
 fn sub(a: &Option<Number>, b: &Option<Number>) -> Option<Number> {
-    Some(a.as_ref()? - b.as_ref()?)
+    Some(a.as_ref()? - b.as_ref()?).filter(|n| !n.is_out_of_range())
 }
 
 fn mul(a: &Option<Number>, b: &Option<Number>) -> Option<Number> {
-    Some(a.as_ref()? * b.as_ref()?)
+    Some(a.as_ref()? * b.as_ref()?).filter(|n| !n.is_out_of_range())
 }
 
 /// A point in the plane, exactly where possible and in floating point.
@@ -127,7 +133,9 @@ pub fn elbow_steps(
         exact_value(&two.coefficient, exact_of),
         two.coefficient.eval(float_of),
     );
-    let c2e = sub(&r2.0, &constant.0).and_then(|d| Some(&d * &coefficient.0.as_ref()?.inverse()?));
+    let c2e = sub(&r2.0, &constant.0)
+        .and_then(|d| Some(&d * &coefficient.0.as_ref()?.inverse()?))
+        .filter(|c| !c.is_out_of_range());
     let c2f = (r2.1 - constant.1) / coefficient.1;
     let (reach, exact) = match &c2e {
         Some(c) => (Reach::of_exact_cos(c), true),
