@@ -3,7 +3,7 @@
 
 use crate::algebra::angle::AngleForm;
 use crate::algebra::number::Number;
-use crate::algebra::poly::{Poly, TooLarge};
+use crate::algebra::poly::{MAX_TERMS, Poly, TooLarge};
 use crate::algebra::symbol::Symbol;
 
 /// An expression tree.
@@ -150,10 +150,14 @@ impl Expr {
         }
     }
 
-    /// The canonical form (full expansion).
+    /// The canonical form (full expansion), within the budgets of [`Poly`]: the term budget
+    /// holds for every sum and product, the degree and number limits for every power.
     pub fn expand(&self) -> Result<Poly, TooLarge> {
         Ok(match self {
-            Expr::Num(n) => Poly::constant(n.clone()),
+            Expr::Num(n) => {
+                n.check().map_err(TooLarge::number)?;
+                Poly::constant(n.clone())
+            }
             Expr::Param(s) => Poly::param(s.clone()),
             Expr::Cos(f) => Poly::cos(f)?,
             Expr::Sin(f) => Poly::sin(f)?,
@@ -164,10 +168,12 @@ impl Expr {
                     Poly::param_inverse(s.clone()).pow(e.unsigned_abs())?
                 } else if let Expr::Num(n) = b.as_ref() {
                     let inv = n.inverse().unwrap_or_else(Number::zero);
-                    Poly::constant(inv.pow(e.unsigned_abs()))
+                    let p = inv.pow(e.unsigned_abs());
+                    p.check().map_err(TooLarge::number)?;
+                    Poly::constant(p)
                 } else {
                     // Lowering only builds negative powers of parameters and numbers.
-                    return Err(TooLarge { terms: 0 });
+                    return Err(TooLarge::terms(0));
                 }
             }
             Expr::Mul(fs) => {
@@ -181,7 +187,11 @@ impl Expr {
                 let mut p = Poly::zero();
                 for t in ts {
                     p.add_assign(&t.expand()?, false);
+                    if p.len() > MAX_TERMS {
+                        return Err(TooLarge::terms(p.len()));
+                    }
                 }
+                p.check_numbers()?;
                 p
             }
         })

@@ -13,8 +13,9 @@ use num_traits::{Signed, ToPrimitive, Zero};
 
 use crate::algebra::angle::{AngleForm, short_decimal};
 use crate::algebra::expr::Expr;
-use crate::algebra::number::{MAX_RADICAND, Number};
+use crate::algebra::number::{MAX_BITS, MAX_RADICAND, Number, OutOfRange};
 use crate::algebra::parse::{Ast, ExprError, Node, Unit, parse};
+use crate::algebra::poly::MAX_DEGREE;
 use crate::algebra::symbol::Symbol;
 
 /// The largest constant in radians accepted in an angle (degrees and multiples of π have no
@@ -51,13 +52,31 @@ pub fn lower_value(ast: &Ast) -> Result<Expr, ExprError> {
         Node::Pi => Expr::Param(Symbol::new("pi")),
         Node::Sym(name) => Expr::Param(Symbol::new(name)),
         Node::Neg(a) => lower_value(a)?.negate(),
-        Node::Add(a, b) => Expr::add(vec![lower_value(a)?, lower_value(b)?]),
-        Node::Sub(a, b) => Expr::add(vec![lower_value(a)?, lower_value(b)?.negate()]),
-        Node::Mul(a, b) => Expr::mul(vec![lower_value(a)?, lower_value(b)?]),
-        Node::Div(a, b) => {
-            let num = lower_value(a)?;
-            let den = lower_value(b)?;
-            Expr::mul(vec![num, reciprocal(den, b.span.clone())?])
+        Node::Sum(terms) => {
+            let mut out = Vec::with_capacity(terms.len());
+            for (minus, t) in terms {
+                let v = lower_value(t)?;
+                out.push(if *minus { v.negate() } else { v });
+            }
+            in_range(Expr::add(out), &span)?
+        }
+        Node::Product(factors) => {
+            // The numbers are multiplied as the factors come, so that a refusal points at the
+            // first part of the product that passes a limit.
+            let mut out = Vec::with_capacity(factors.len());
+            let mut coef = Number::one();
+            for (divides, f) in factors {
+                let v = lower_value(f)?;
+                let v = if *divides {
+                    reciprocal(v, f.span.clone())?
+                } else {
+                    v
+                };
+                coef = &coef * &v.split_coefficient().0;
+                in_range(Expr::Num(coef.clone()), &(span.start..f.span.end))?;
+                out.push(v);
+            }
+            in_range(Expr::mul(out), &span)?
         }
         Node::Pow(b, e) => {
             let n = integer_exponent(e)?;
@@ -66,9 +85,12 @@ pub fn lower_value(ast: &Ast) -> Result<Expr, ExprError> {
                 match &base {
                     Expr::Num(_) => {
                         let r = reciprocal(base, b.span.clone())?;
-                        power(r, n.unsigned_abs() as i32)
+                        in_range(power(r, n.unsigned_abs() as i32, &span)?, &span)?
                     }
                     Expr::Param(_) => Expr::Pow(Box::new(base), n as i32),
+                    Expr::Pow(inner, _) if matches!(inner.as_ref(), Expr::Param(_)) => {
+                        power(base.clone(), n as i32, &span)?
+                    }
                     _ => {
                         return Err(ExprError::new(span, "a negative power of an expression")
                             .with_hint(
@@ -77,7 +99,7 @@ pub fn lower_value(ast: &Ast) -> Result<Expr, ExprError> {
                     }
                 }
             } else {
-                power(base, n as i32)
+                in_range(power(base, n as i32, &span)?, &span)?
             }
         }
         Node::Call(f, arg) => {
@@ -99,7 +121,7 @@ pub fn lower_value(ast: &Ast) -> Result<Expr, ExprError> {
                         ));
                     }
                     match Number::sqrt_of(&q) {
-                        Some(n) => Expr::Num(n),
+                        Some(n) => in_range(Expr::Num(n), &span)?,
                         None => {
                             return Err(ExprError::new(
                                 arg.span.clone(),
@@ -118,13 +140,64 @@ pub fn lower_value(ast: &Ast) -> Result<Expr, ExprError> {
     })
 }
 
-fn power(base: Expr, n: i32) -> Expr {
-    match (&base, n) {
+/// `base^n` (n ≥ 0 unless base is a parameter): numbers are raised at once (within
+/// [`MAX_BITS`], see [`in_range`]), a power of a power multiplies the exponents, refused past
+/// [`MAX_DEGREE`].
+fn power(base: Expr, n: i32, span: &Range<usize>) -> Result<Expr, ExprError> {
+    Ok(match (base, n) {
         (_, 0) => Expr::int(1),
-        (_, 1) => base,
-        (Expr::Num(x), _) => Expr::Num(x.pow(n as u32)),
-        _ => Expr::Pow(Box::new(base), n),
+        (base, 1) => base,
+        (Expr::Num(x), _) => Expr::Num(x.pow(n.unsigned_abs())),
+        (Expr::Pow(b, k), _) => {
+            let total = i64::from(k) * i64::from(n);
+            if total.abs() > i64::from(MAX_DEGREE) {
+                return Err(degree_error(total, span));
+            }
+            match total {
+                0 => Expr::int(1),
+                1 => *b,
+                t => Expr::Pow(b, t as i32),
+            }
+        }
+        (base, _) => Expr::Pow(Box::new(base), n),
+    })
+}
+
+fn degree_error(total: i64, span: &Range<usize>) -> ExprError {
+    ExprError::new(
+        span.clone(),
+        format!("the power has the total exponent {total}; at most {MAX_DEGREE} is accepted (the degree limit)"),
+    )
+    .with_hint("powers of powers multiply their exponents: (x^32)^32 is x^1024")
+}
+
+/// The expression, or a located error when one of its numbers passed a limit of the exact
+/// numbers ([`MAX_RADICAND`] for square roots and their products, [`MAX_BITS`] for sizes).
+/// Children are checked when they are built, so the numbers of the top level suffice.
+fn in_range(e: Expr, span: &Range<usize>) -> Result<Expr, ExprError> {
+    let top: &[Expr] = match &e {
+        Expr::Mul(v) | Expr::Add(v) => v,
+        e => std::slice::from_ref(e),
+    };
+    for t in top {
+        if let Expr::Num(n) = t
+            && let Err(why) = n.check()
+        {
+            let hint = match why {
+                OutOfRange::Radicand => format!(
+                    "the square-free part of a square root, or of a product of square roots, may be at most {MAX_RADICAND}"
+                ),
+                OutOfRange::Bits => format!(
+                    "exact numbers may have at most {MAX_BITS} bits (about 4,900 digits); write smaller powers"
+                ),
+            };
+            return Err(
+                ExprError::new(span.clone(), format!("the value is out of range: {why}"))
+                    .with_hint(hint),
+            );
+        }
     }
+    Ok(e)
 }
 
 fn reciprocal(den: Expr, span: Range<usize>) -> Result<Expr, ExprError> {
@@ -275,28 +348,51 @@ fn lin(ast: &Ast) -> Result<Lin, ExprError> {
             l
         }
         Node::Neg(a) => lin(a)?.scale(&BigRational::from_integer(BigInt::from(-1))),
-        Node::Add(a, b) => mixed(lin(a)?, lin(b)?, 1, a, b)?,
-        Node::Sub(a, b) => mixed(lin(a)?, lin(b)?, -1, a, b)?,
-        Node::Mul(a, b) => {
-            let (x, y) = (lin(a)?, lin(b)?);
-            match (x.is_plain(), y.is_plain()) {
-                (true, _) => y.scale(&x.plain),
-                (_, true) => x.scale(&y.plain),
-                _ => {
-                    return Err(ExprError::new(span, "a product of two angles is not an angle")
-                        .with_hint("an angle is linear: a sum of whole multiples of angle symbols plus a constant"));
-                }
+        Node::Sum(terms) => {
+            // Left to right, as (((a ± b) ± c) …): the sum so far spans from the first term.
+            let mut acc: Option<(Lin, Range<usize>)> = None;
+            for (minus, t) in terms {
+                let y = lin(t)?;
+                acc = Some(match acc {
+                    None if *minus => (
+                        y.scale(&BigRational::from_integer(BigInt::from(-1))),
+                        t.span.clone(),
+                    ),
+                    None => (y, t.span.clone()),
+                    Some((x, xs)) => {
+                        let s = xs.start..t.span.end;
+                        (mixed(x, y, if *minus { -1 } else { 1 }, &xs, &t.span)?, s)
+                    }
+                });
             }
+            acc.map(|a| a.0).unwrap_or_default()
         }
-        Node::Div(a, b) => {
-            let (x, y) = (lin(a)?, lin(b)?);
-            if !y.is_plain() {
-                return Err(ExprError::new(b.span.clone(), "division by an angle"));
+        Node::Product(factors) => {
+            let mut acc: Option<Lin> = None;
+            for (divides, f) in factors {
+                let y = lin(f)?;
+                acc = Some(match acc {
+                    None => y,
+                    Some(x) if *divides => {
+                        if !y.is_plain() {
+                            return Err(ExprError::new(f.span.clone(), "division by an angle"));
+                        }
+                        if y.plain.is_zero() {
+                            return Err(ExprError::new(f.span.clone(), "division by zero"));
+                        }
+                        x.scale(&y.plain.recip())
+                    }
+                    Some(x) => match (x.is_plain(), y.is_plain()) {
+                        (true, _) => y.scale(&x.plain),
+                        (_, true) => x.scale(&y.plain),
+                        _ => {
+                            return Err(ExprError::new(span, "a product of two angles is not an angle")
+                                .with_hint("an angle is linear: a sum of whole multiples of angle symbols plus a constant"));
+                        }
+                    },
+                });
             }
-            if y.plain.is_zero() {
-                return Err(ExprError::new(b.span.clone(), "division by zero"));
-            }
-            x.scale(&y.plain.recip())
+            acc.unwrap_or_default()
         }
         Node::Pow(..) | Node::Call(..) => {
             return Err(ExprError::new(span, "the angle is not linear in its symbols")
@@ -306,12 +402,12 @@ fn lin(ast: &Ast) -> Result<Lin, ExprError> {
 }
 
 /// A sum where at most one side is a plain number, which must then be zero.
-fn mixed(x: Lin, y: Lin, sign: i64, a: &Ast, b: &Ast) -> Result<Lin, ExprError> {
-    for (side, ast, other) in [(&x, a, &y), (&y, b, &x)] {
+fn mixed(x: Lin, y: Lin, sign: i64, a: &Range<usize>, b: &Range<usize>) -> Result<Lin, ExprError> {
+    for (side, at, other) in [(&x, a, &y), (&y, b, &x)] {
         if side.is_plain() && !side.plain.is_zero() && !other.is_plain() {
             let shown = short_decimal(&side.plain).unwrap_or_else(|| side.plain.to_string());
             return Err(ExprError::new(
-                ast.span.clone(),
+                at.clone(),
                 format!("the number {shown} has no unit where an angle is expected"),
             )
             .with_hint(format!(
@@ -390,6 +486,41 @@ mod tests {
         assert!(value("sqrt(x)").is_err());
         assert!(value("sqrt(-2)").is_err());
         assert!(value("90deg").unwrap_err().message.contains("an angle"));
+        let cases: &[(&str, Option<&str>)] = &[
+            (
+                "sqrt(999983)*sqrt(999979)*sqrt(999961)*sqrt(999959)",
+                Some("radicand limit"),
+            ),
+            ("sqrt(999983)*sqrt(999979)", Some("radicand limit")),
+            ("sqrt(999983)*sqrt(999983)", None),
+            (
+                "(sqrt(999983) + sqrt(999979))*(sqrt(999983) - sqrt(999979))",
+                None,
+            ),
+            ("(sqrt(999983) + sqrt(999979))^2", Some("radicand limit")),
+            ("1/(sqrt(999983) + sqrt(999979))", None),
+            ("((((2^32)^32)^32)^32)^32", Some("bits")),
+            ("(2^32)^32", None),
+            ("1e40^8", None),
+            ("(1e40^8)^32", Some("bits")),
+            ("(1e40^8)^8", None),
+            ("((x^32)^32)^32", Some("degree limit")),
+            ("(x^32)^32", Some("degree limit")),
+            ("(x^32)^31", None),
+            ("(x^-32)^-32", Some("degree limit")),
+            ("(x^-32)^31", None),
+            ("(x^-10)^-10", None),
+            ("(x^10)^0", None),
+        ];
+        for (src, refusal) in cases {
+            match (value(src), refusal) {
+                (Ok(_), None) => {}
+                (Err(e), Some(want)) => assert!(e.message.contains(want), "{src}: {}", e.message),
+                (got, _) => panic!("{src}: {got:?}"),
+            }
+        }
+        let e = value("sqrt(999983)*sqrt(999979)*2").unwrap_err();
+        assert_eq!(e.span, 0..25, "the product that passed the limit");
         let e = value("sqrt(3)/2*L1 + cos(30deg)").unwrap();
         let v = e.eval(&|_| 2.0);
         assert!((v - (3f64.sqrt() + 3f64.sqrt() / 2.0)).abs() < 1e-12);

@@ -3,7 +3,7 @@
 
 use crate::algebra::compact::compact;
 use crate::algebra::expr::Expr;
-use crate::algebra::poly::{Poly, TooLarge};
+use crate::algebra::poly::{Limit, MAX_PAIRS, MAX_TERMS, Poly, TooLarge};
 
 /// A dense row-major matrix.
 #[derive(Clone, Debug, PartialEq)]
@@ -26,7 +26,7 @@ pub struct ShapeError {
 pub enum ProductError {
     #[error(transparent)]
     Shape(#[from] ShapeError),
-    #[error("the product is too large to expand exactly: it reached {} terms (see README, Limits)", .0.terms)]
+    #[error("the product is too large to expand exactly: {0} (see README, Limits)")]
     TooLarge(TooLarge),
 }
 
@@ -133,10 +133,32 @@ impl Matrix<Expr> {
 }
 
 impl Matrix<Poly> {
-    /// The exact product.
+    /// The pairs of terms the product self·other multiplies, Σ_ij Σ_k |a_ik|·|b_kj|: an upper
+    /// bound on the terms of the product, known before any work.
+    pub fn product_pairs(&self, other: &Matrix<Poly>) -> usize {
+        let mut total: usize = 0;
+        for k in 0..self.cols.min(other.rows) {
+            let col: usize = (0..self.rows).map(|i| self.get(i, k).len()).sum();
+            let row: usize = (0..other.cols).map(|j| other.get(k, j).len()).sum();
+            total = total.saturating_add(col.saturating_mul(row));
+        }
+        total
+    }
+
+    /// The exact product, refused before any work when it would multiply more than
+    /// [`MAX_PAIRS`] pairs of terms, and as soon as its entries together hold more than
+    /// [`MAX_TERMS`] terms.
     pub fn mul(&self, other: &Matrix<Poly>) -> Result<Matrix<Poly>, ProductError> {
         check(self.shape(), other.shape())?;
+        let pairs = self.product_pairs(other);
+        if pairs > MAX_PAIRS {
+            return Err(ProductError::TooLarge(TooLarge {
+                terms: pairs,
+                limit: Limit::Pairs,
+            }));
+        }
         let mut data = Vec::with_capacity(self.rows * other.cols);
+        let mut total = 0usize;
         for i in 0..self.rows {
             for j in 0..other.cols {
                 let mut acc = Poly::zero();
@@ -146,7 +168,12 @@ impl Matrix<Poly> {
                         continue;
                     }
                     acc.add_assign(&a.mul(b)?, false);
+                    if total + acc.len() > MAX_TERMS {
+                        return Err(ProductError::TooLarge(TooLarge::terms(total + acc.len())));
+                    }
                 }
+                acc.check_numbers()?;
+                total += acc.len();
                 data.push(acc);
             }
         }
@@ -163,7 +190,7 @@ impl Matrix<Poly> {
     pub fn within(self, limit: usize) -> Result<Matrix<Poly>, ProductError> {
         let terms: usize = self.entries().map(Poly::len).sum();
         if terms > limit {
-            return Err(ProductError::TooLarge(TooLarge { terms }));
+            return Err(ProductError::TooLarge(TooLarge::terms(terms)));
         }
         Ok(self)
     }
@@ -196,7 +223,7 @@ impl Matrix<Poly> {
             for k in 0..3 {
                 t = t.sub(&self.get(k, i).mul(self.get(k, 3))?);
             }
-            row.push(t);
+            row.push(t.within_budget()?);
             rows.push(row);
         }
         rows.push(vec![Poly::zero(), Poly::zero(), Poly::zero(), Poly::int(1)]);

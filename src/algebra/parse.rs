@@ -64,10 +64,11 @@ pub enum Node {
     Pi,
     Sym(String),
     Neg(Box<Ast>),
-    Add(Box<Ast>, Box<Ast>),
-    Sub(Box<Ast>, Box<Ast>),
-    Mul(Box<Ast>, Box<Ast>),
-    Div(Box<Ast>, Box<Ast>),
+    /// `a + b - c …`: the terms in order, each with whether it is subtracted. A flat sum is one
+    /// node however long it is, so no walk over it recurses per term.
+    Sum(Vec<(bool, Ast)>),
+    /// `a * b / c …`: the factors in order, each with whether it divides.
+    Product(Vec<(bool, Ast)>),
     Pow(Box<Ast>, Box<Ast>),
     Call(String, Box<Ast>),
 }
@@ -266,6 +267,21 @@ fn decimal(text: &str, exp10: i64) -> Result<BigRational, String> {
     })
 }
 
+/// One operand as itself, several as one n-ary node spanning them all.
+fn flat(mut parts: Vec<(bool, Ast)>, node: fn(Vec<(bool, Ast)>) -> Node) -> Ast {
+    if parts.len() == 1
+        && let Some((_, only)) = parts.pop()
+    {
+        return only;
+    }
+    let start = parts.first().map_or(0, |p| p.1.span.start);
+    let end = parts.last().map_or(0, |p| p.1.span.end);
+    Ast {
+        span: start..end,
+        node: node(parts),
+    }
+}
+
 struct Parser {
     toks: Vec<(Tok, Range<usize>)>,
     pos: usize,
@@ -297,38 +313,26 @@ impl Parser {
 
     fn expr(&mut self) -> Result<Ast, ExprError> {
         self.enter()?;
-        let mut lhs = self.term()?;
+        let first = self.term()?;
+        let mut terms = vec![(false, first)];
         while let Some(Tok::Op(op @ ('+' | '-'))) = self.peek() {
-            let op = *op;
+            let minus = *op == '-';
             self.pos += 1;
-            let rhs = self.term()?;
-            let span = lhs.span.start..rhs.span.end;
-            let node = if op == '+' {
-                Node::Add(Box::new(lhs), Box::new(rhs))
-            } else {
-                Node::Sub(Box::new(lhs), Box::new(rhs))
-            };
-            lhs = Ast { span, node };
+            terms.push((minus, self.term()?));
         }
         self.depth -= 1;
-        Ok(lhs)
+        Ok(flat(terms, Node::Sum))
     }
 
     fn term(&mut self) -> Result<Ast, ExprError> {
-        let mut lhs = self.unary()?;
+        let first = self.unary()?;
+        let mut factors = vec![(false, first)];
         while let Some(Tok::Op(op @ ('*' | '/'))) = self.peek() {
-            let op = *op;
+            let divides = *op == '/';
             self.pos += 1;
-            let rhs = self.unary()?;
-            let span = lhs.span.start..rhs.span.end;
-            let node = if op == '*' {
-                Node::Mul(Box::new(lhs), Box::new(rhs))
-            } else {
-                Node::Div(Box::new(lhs), Box::new(rhs))
-            };
-            lhs = Ast { span, node };
+            factors.push((divides, self.unary()?));
         }
-        Ok(lhs)
+        Ok(flat(factors, Node::Product))
     }
 
     fn unary(&mut self) -> Result<Ast, ExprError> {
@@ -532,5 +536,32 @@ mod tests {
         assert!(parse(&deep).unwrap_err().message.contains("nests deeper"));
         let minus = format!("{}x", "-".repeat(500));
         assert!(parse(&minus).is_err());
+        let powers = format!("x{}", "^2".repeat(100));
+        assert!(parse(&powers).unwrap_err().message.contains("nests deeper"));
+    }
+
+    #[test]
+    fn flat_sums_and_products_are_one_node() {
+        // 5,000 terms within the length limit: one node, not 5,000 levels.
+        for (op, n) in [("+", 5000), ("-", 5000), ("*", 5000), ("/", 5000)] {
+            let src = vec!["x"; n].join(op);
+            assert!(src.len() < MAX_LEN);
+            let ast = parse(&src).unwrap();
+            let (Node::Sum(parts) | Node::Product(parts)) = &ast.node else {
+                panic!("{op}: {:?}", ast.node)
+            };
+            assert_eq!(parts.len(), n, "{op}");
+            assert_eq!(
+                parts.iter().filter(|p| p.0).count(),
+                if "-/".contains(op) { n - 1 } else { 0 }
+            );
+            assert_eq!(ast.span, 0..src.len());
+        }
+        let Node::Sum(parts) = parse("a - b*c/d + e").unwrap().node else {
+            panic!()
+        };
+        let signs: Vec<bool> = parts.iter().map(|p| p.0).collect();
+        assert_eq!(signs, [false, true, false]);
+        assert!(matches!(&parts[1].1.node, Node::Product(f) if f.len() == 3 && f[2].0));
     }
 }

@@ -7,7 +7,7 @@ use num_rational::BigRational;
 use rustc_hash::FxHashMap;
 
 use crate::algebra::angle::{AngleForm, AngleVar};
-use crate::algebra::number::Number;
+use crate::algebra::number::{Number, OutOfRange};
 use crate::algebra::symbol::Symbol;
 
 /// A factor of a canonical monomial.
@@ -30,14 +30,79 @@ pub struct Poly {
     terms: FxHashMap<Monomial, Number>,
 }
 
-/// The canonical form would exceed this many terms: the expression is too large to expand.
+/// The expression is too large to expand: a budget of the canonical form would be passed.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct TooLarge {
+    /// The size reached or foreseen: terms, pairs of terms or an exponent (see `limit`).
     pub terms: usize,
+    /// Which budget.
+    pub limit: Limit,
 }
 
-/// The largest number of terms a canonical form may hold (see README, "Limits").
+/// The budgets of the canonical form (see README, "Limits").
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Limit {
+    /// [`MAX_TERMS`] terms in one canonical form.
+    Terms,
+    /// [`MAX_PAIRS`] pairs of terms in one product.
+    Pairs,
+    /// [`MAX_DEGREE`] for the exponent of an atom.
+    Degree,
+    /// A limit of the exact numbers (radicand or size).
+    Number(OutOfRange),
+}
+
+impl TooLarge {
+    /// Over the term budget with `terms` terms.
+    pub fn terms(terms: usize) -> TooLarge {
+        TooLarge {
+            terms,
+            limit: Limit::Terms,
+        }
+    }
+
+    /// A coefficient passed a limit of the exact numbers.
+    pub fn number(why: OutOfRange) -> TooLarge {
+        TooLarge {
+            terms: 0,
+            limit: Limit::Number(why),
+        }
+    }
+}
+
+impl std::fmt::Display for TooLarge {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.limit {
+            Limit::Terms => write!(
+                f,
+                "the canonical form would hold more than {MAX_TERMS} terms (the term limit; it reached {})",
+                self.terms
+            ),
+            Limit::Pairs => write!(
+                f,
+                "a product would multiply {} pairs of terms, over the limit of {MAX_PAIRS}",
+                self.terms
+            ),
+            Limit::Degree => write!(
+                f,
+                "a power reached the exponent {}, over the degree limit of {MAX_DEGREE}",
+                self.terms
+            ),
+            Limit::Number(why) => write!(f, "a coefficient became {why}"),
+        }
+    }
+}
+
+/// The largest number of terms a canonical form may hold (see README, "Limits"), checked as
+/// each term is added.
 pub const MAX_TERMS: usize = 200_000;
+
+/// The most pairs of terms one product may multiply: a product whose factors have more
+/// (|a|·|b|) is refused before any work, even if its result would be small.
+pub const MAX_PAIRS: usize = 4_000_000;
+
+/// The largest exponent of one atom in a canonical monomial (x^1000), and of a power of a power.
+pub const MAX_DEGREE: i32 = 1_000;
 
 impl Monomial {
     pub fn one() -> Self {
@@ -48,8 +113,9 @@ impl Monomial {
         Monomial(vec![(a, 1)])
     }
 
-    /// The product of two monomials as a polynomial (a sine squared becomes 1 − c²).
-    fn mul(&self, other: &Monomial) -> Vec<(Monomial, i64)> {
+    /// The product of two monomials as a polynomial (a sine squared becomes 1 − c²); `Err`
+    /// with the exponent when one passes [`MAX_DEGREE`].
+    fn mul(&self, other: &Monomial) -> Result<Vec<(Monomial, i64)>, i64> {
         let mut out: Vec<(Atom, i32)> = Vec::with_capacity(self.0.len() + other.0.len());
         let (mut i, mut j) = (0, 0);
         let mut sin_sq: Vec<AngleVar> = Vec::new();
@@ -69,7 +135,11 @@ impl Monomial {
                     j += 1;
                 }
                 std::cmp::Ordering::Equal => {
-                    let e = self.0[i].1 + other.0[j].1;
+                    let e = i64::from(self.0[i].1) + i64::from(other.0[j].1);
+                    if e.abs() > i64::from(MAX_DEGREE) {
+                        return Err(e);
+                    }
+                    let e = e as i32;
                     match &self.0[i].0 {
                         Atom::Sin(v) => sin_sq.push(v.clone()), // s·s = 1 − c²
                         a => {
@@ -89,13 +159,13 @@ impl Monomial {
             for (m, k) in terms {
                 next.push((m.clone(), k));
                 let c2 = Monomial(vec![(Atom::Cos(v.clone()), 2)]);
-                for (p, k2) in m.mul(&c2) {
+                for (p, k2) in m.mul(&c2)? {
                     next.push((p, -k * k2));
                 }
             }
             terms = next;
         }
-        terms
+        Ok(terms)
     }
 
     pub fn degree_of(&self, a: &Atom) -> i32 {
@@ -227,18 +297,30 @@ impl Poly {
         }
     }
 
-    /// The product, refused when the result would hold more than [`MAX_TERMS`] terms.
+    /// The product, refused before any work when the factors have more than [`MAX_PAIRS`]
+    /// pairs of terms, and as soon as the result holds more than [`MAX_TERMS`] terms, an
+    /// exponent passes [`MAX_DEGREE`] or a coefficient passes a limit of the exact numbers.
     pub fn mul(&self, o: &Poly) -> Result<Poly, TooLarge> {
         let bound = self.terms.len().saturating_mul(o.terms.len());
-        if bound > MAX_TERMS.saturating_mul(8) {
-            return Err(TooLarge { terms: bound });
+        if bound > MAX_PAIRS {
+            return Err(TooLarge {
+                terms: bound,
+                limit: Limit::Pairs,
+            });
         }
         let mut acc: FxHashMap<Monomial, Number> = FxHashMap::default();
         acc.reserve(bound.min(MAX_TERMS));
         for (ma, ca) in &self.terms {
             for (mb, cb) in &o.terms {
                 let c = ca * cb;
-                for (m, k) in ma.mul(mb) {
+                if let Err(why) = c.check() {
+                    return Err(TooLarge::number(why));
+                }
+                let product = ma.mul(mb).map_err(|e| TooLarge {
+                    terms: e.unsigned_abs() as usize,
+                    limit: Limit::Degree,
+                })?;
+                for (m, k) in product {
                     let ck = if k == 1 {
                         c.clone()
                     } else {
@@ -246,17 +328,51 @@ impl Poly {
                     };
                     add_into(&mut acc, m, ck);
                 }
-            }
-            if acc.len() > MAX_TERMS {
-                return Err(TooLarge { terms: acc.len() });
+                if acc.len() > MAX_TERMS {
+                    return Err(TooLarge::terms(acc.len()));
+                }
             }
         }
-        Ok(Poly::from_acc(acc))
+        let p = Poly::from_acc(acc);
+        p.check_numbers()?;
+        Ok(p)
+    }
+
+    /// `Err` when a coefficient is out of range (a sum of coefficients can pass [`MAX_BITS`]).
+    ///
+    /// [`MAX_BITS`]: crate::algebra::number::MAX_BITS
+    pub fn check_numbers(&self) -> Result<(), TooLarge> {
+        for c in self.terms.values() {
+            c.check().map_err(TooLarge::number)?;
+        }
+        Ok(())
+    }
+
+    /// Checks the term budget after sums: `Err` when more than [`MAX_TERMS`] terms.
+    pub fn within_budget(self) -> Result<Poly, TooLarge> {
+        if self.terms.len() > MAX_TERMS {
+            return Err(TooLarge::terms(self.terms.len()));
+        }
+        self.check_numbers()?;
+        Ok(self)
     }
 
     /// self^n, refused before any work when the multinomial bound C(t + n − 1, n) on the
     /// number of terms exceeds [`MAX_TERMS`] (t: the number of terms of self).
     pub fn pow(&self, n: u32) -> Result<Poly, TooLarge> {
+        // The highest exponent of an atom grows n-fold: refuse before the work.
+        let top = self
+            .terms
+            .keys()
+            .flat_map(|m| m.0.iter().map(|(_, e)| i64::from(*e).abs()))
+            .max()
+            .unwrap_or(0);
+        if top.saturating_mul(i64::from(n)) > i64::from(MAX_DEGREE) {
+            return Err(TooLarge {
+                terms: usize::try_from(top.saturating_mul(i64::from(n))).unwrap_or(usize::MAX),
+                limit: Limit::Degree,
+            });
+        }
         let t = self.terms.len() as u128;
         if t > 1 && n > 1 {
             // C(t + n − 1, n), built up factor by factor and stopped once past the limit.
@@ -264,9 +380,7 @@ impl Poly {
             for i in 1..=n as u128 {
                 bound = bound.saturating_mul(t + i - 1) / i;
                 if bound > MAX_TERMS as u128 {
-                    return Err(TooLarge {
-                        terms: MAX_TERMS + 1,
-                    });
+                    return Err(TooLarge::terms(MAX_TERMS + 1));
                 }
             }
         }
@@ -338,13 +452,11 @@ fn trig_pair(f: &AngleForm) -> Result<(Poly, Poly), TooLarge> {
     // cos of a form with Σ|n_i| = m expands to at most 2^(m−1) terms: refuse before expanding.
     let m: u64 = f.terms().iter().map(|(_, n)| n.unsigned_abs()).sum();
     if m > 40 || (1u64 << m.saturating_sub(1)) > MAX_TERMS as u64 {
-        return Err(TooLarge {
-            terms: if m > 62 {
-                usize::MAX
-            } else {
-                1usize << m.saturating_sub(1)
-            },
-        });
+        return Err(TooLarge::terms(if m > 62 {
+            usize::MAX
+        } else {
+            1usize << m.saturating_sub(1)
+        }));
     }
     let (mut c, mut s) = constant_trig(f);
     for (sym, n) in f.terms() {
@@ -549,6 +661,69 @@ mod tests {
         let want = f.eval(&val);
         assert!((Poly::cos(&f).unwrap().eval(&val) - want.cos()).abs() < 1e-12);
         assert!((Poly::sin(&f).unwrap().eval(&val) - want.sin()).abs() < 1e-12);
+    }
+
+    fn sum(prefix: &str, n: usize) -> Poly {
+        let mut out = Poly::zero();
+        for i in 0..n {
+            out.add_assign(&p(&format!("{prefix}{i}")), false);
+        }
+        out
+    }
+
+    #[test]
+    fn budgets_of_products_and_powers() {
+        let x = p("x");
+        let cases: Vec<(&str, Result<Poly, TooLarge>, Option<Limit>)> = vec![
+            // 2,001 × 2,001 pairs: refused before the work.
+            (
+                "pairs",
+                sum("a", 2001).mul(&sum("b", 2001)),
+                Some(Limit::Pairs),
+            ),
+            // 501 × 400 = 200,400 distinct terms: refused as the budget is passed, not 8× later.
+            (
+                "terms",
+                sum("a", 501).mul(&sum("b", 400)),
+                Some(Limit::Terms),
+            ),
+            ("within", sum("a", 400).mul(&sum("b", 400)), None),
+            ("degree", x.pow(32).unwrap().pow(32), Some(Limit::Degree)),
+            (
+                "degree by products",
+                x.pow(600).unwrap().mul(&x.pow(401).unwrap()),
+                Some(Limit::Degree),
+            ),
+            (
+                "degree 1000",
+                x.pow(600).unwrap().mul(&x.pow(400).unwrap()),
+                None,
+            ),
+            ("multinomial", sum("a", 8).pow(20), Some(Limit::Terms)),
+            (
+                "bits",
+                Poly::constant(Number::from_int(2).pow(10_000))
+                    .mul(&Poly::constant(Number::from_int(2).pow(10_000))),
+                Some(Limit::Number(OutOfRange::Bits)),
+            ),
+        ];
+        for (name, got, want) in cases {
+            match (got, want) {
+                (Ok(_), None) => {}
+                (Err(e), Some(l)) => {
+                    assert_eq!(e.limit, l, "{name}");
+                    if l == Limit::Terms {
+                        assert!(
+                            e.terms <= MAX_TERMS + 1,
+                            "{name}: checked late, at {}",
+                            e.terms
+                        );
+                    }
+                    assert!(!e.to_string().is_empty());
+                }
+                (got, want) => panic!("{name}: {:?} for {want:?}", got.map(|p| p.len())),
+            }
+        }
     }
 
     #[test]

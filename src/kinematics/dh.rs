@@ -269,9 +269,11 @@ impl Chain {
 }
 
 /// The most canonical terms (in the chain's angle basis) that the entries of a partial product
-/// ⁰T_i may hold together; a chain whose product grows past it is refused. Planar chains stay
-/// far below it at any length; a chain of many revolute joints on twisted axes reaches it.
-pub const MAX_CHAIN_TERMS: usize = 100_000;
+/// ⁰T_i may hold together; a chain whose product grows past it is refused as soon as it does,
+/// before the closed form is compacted and checked (the slow part, which grows with the size).
+/// Planar chains stay far below it at any length. A chain of revolute joints with symbolic
+/// twists grows about 2.6-fold a link: 8 links hold 10,945 terms, 9 links 28,656 (refused).
+pub const MAX_CHAIN_TERMS: usize = 12_000;
 
 /// The rotation part of a 4×4 transform's canonical form, checked orthogonal: RᵀR = I.
 pub fn rotation_is_orthonormal(t: &Matrix<Poly>) -> Result<bool, TooLarge> {

@@ -338,7 +338,7 @@ impl Op {
         let mut m = Matrix::<Poly>::identity(3);
         for s in inv.stages() {
             let e = s.matrix.expand().map_err(too_large)?;
-            m = e.mul(&m).map_err(|_| too_large(TooLarge { terms: 0 }))?;
+            m = e.mul(&m).map_err(|_| too_large(TooLarge::terms(0)))?;
         }
         Ok(m.compact())
     }

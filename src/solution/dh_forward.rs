@@ -5,6 +5,7 @@ use serde_json::{Value, json};
 
 use crate::algebra::expr::Expr;
 use crate::algebra::matrix::{Matrix, ProductError};
+use crate::algebra::poly::Limit;
 use crate::kinematics::dh::{Convention, Joint};
 use crate::print::latex::{Legend, Notation, latex};
 use crate::print::sympy::sympy;
@@ -22,6 +23,9 @@ const SHOW_PARTIALS: usize = 6;
 pub fn solve(p: &DhForward) -> Result<Solution, SolveError> {
     let chain = &p.chain;
     let fwd = chain.forward().map_err(|e| match e {
+        ProductError::TooLarge(t) if t.limit != Limit::Terms => SolveError::TooLarge(format!(
+            "the chain cannot be expanded exactly: {t} (see README, Limits)"
+        )),
         ProductError::TooLarge(t) => SolveError::TooLarge(format!(
             "the chain is too large to expand exactly: its partial product reached {} canonical terms, over the limit of {} (see README, Limits); chains with many revolute joints on twisted axes grow exponentially",
             t.terms,
