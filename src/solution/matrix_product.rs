@@ -5,6 +5,7 @@ use serde_json::{Value, json};
 
 use crate::algebra::expr::Expr;
 use crate::algebra::matrix::{Matrix, ProductError};
+use crate::algebra::poly::MAX_TERMS;
 use crate::print::latex::Legend;
 use crate::print::sympy::sympy;
 use crate::problem::MatrixProduct;
@@ -59,9 +60,15 @@ pub fn solve(p: &MatrixProduct) -> Result<Solution, SolveError> {
         let pairs = left
             .product_expansion(right)
             .map_err(|e| too_large(e.into()))?;
-        canonical = canonical
-            .mul(&right.expand().map_err(|e| too_large(e.into()))?)
-            .map_err(too_large)?;
+        let right_canonical = right.expand().map_err(|e| too_large(e.into()))?;
+        // The size of the product, bounded from the factors before multiplying.
+        let bound = canonical.product_pairs(&right_canonical);
+        if bound > MAX_TERMS {
+            return Err(SolveError::TooLarge(format!(
+                "the product {name}{right_name} is too large to expand exactly: its entries could hold {bound} terms together (Σ|a_ik|·|b_kj| over its factors), over the limit of {MAX_TERMS} (see README, Limits)"
+            )));
+        }
+        canonical = canonical.mul(&right_canonical).map_err(too_large)?;
         let result = canonical.compact();
         tally.closed(&result, &canonical)?;
         // The sum of the pairs, expanded on its own, is the same product.

@@ -197,7 +197,7 @@ fn cases() -> Vec<(&'static str, String, Want)> {
         (
             "eight_symbolic_12x12",
             symbolic_matrices(8, 12),
-            Refusal("200000 terms", None),
+            Refusal("could hold 248832 terms together", None),
         ),
         ("three_symbolic_12x12", symbolic_matrices(3, 12), Answer),
         // A 10-link chain with symbolic twists: 87 s before.
