@@ -2,7 +2,10 @@
 //!
 //! Angles need a unit: `90deg`, `90°`, `pi/2`, `1.2rad` or a symbol; a bare non-zero number
 //! where an angle is expected is an error, not a guess. Powers are limited to |n| ≤
-//! [`MAX_POWER`]; division is by non-zero numbers and by parameters only.
+//! [`MAX_POWER`], powers of powers to a total exponent of [`MAX_DEGREE`]; division is by
+//! non-zero numbers and by parameters only. A number that passes a limit of the exact numbers
+//! (a radicand above [`MAX_RADICAND`], products of square roots included, or more than
+//! [`MAX_BITS`] bits) is refused at the part of the expression that formed it.
 
 use std::collections::BTreeMap;
 use std::ops::Range;
@@ -277,6 +280,21 @@ impl Lin {
 
 pub fn lower_angle(ast: &Ast) -> Result<AngleForm, ExprError> {
     let lin = lin(ast)?;
+    let bits = |q: &BigRational| q.numer().bits() + q.denom().bits();
+    let widest = [&lin.deg, &lin.rad, &lin.plain]
+        .into_iter()
+        .chain(lin.syms.values())
+        .map(bits)
+        .max()
+        .unwrap_or(0);
+    if widest > MAX_BITS {
+        return Err(ExprError::new(
+            ast.span.clone(),
+            format!(
+                "the angle is out of range: a number of more than {MAX_BITS} bits (the size limit of exact numbers)"
+            ),
+        ));
+    }
     if !lin.plain.is_zero() {
         let shown = short_decimal(&lin.plain).unwrap_or_else(|| lin.plain.to_string());
         return Err(ExprError::new(
@@ -451,6 +469,7 @@ mod tests {
 
     #[test]
     fn angle_errors() {
+        let huge = format!("{}deg", vec!["1e40"; 200].join("*"));
         let cases = [
             ("90", "has no unit", Some("90deg")),
             ("theta1 + 30", "has no unit", Some("30deg")),
@@ -458,6 +477,7 @@ mod tests {
             ("theta1*theta2", "product of two angles", None),
             ("theta1^2", "not linear", None),
             ("theta1/0", "division by zero", None),
+            (huge.as_str(), "out of range", None),
         ];
         for (src, msg, hint) in cases {
             let e = angle(src).unwrap_err();
