@@ -2,7 +2,10 @@
 //!
 //! Angles need a unit: `90deg`, `90°`, `pi/2`, `1.2rad` or a symbol; a bare non-zero number
 //! where an angle is expected is an error, not a guess. Powers are limited to |n| ≤
-//! [`MAX_POWER`]; division is by non-zero numbers and by parameters only.
+//! [`MAX_POWER`], powers of powers to a total exponent of [`MAX_DEGREE`]; division is by
+//! non-zero numbers and by parameters only. A number that passes a limit of the exact numbers
+//! (a radicand above [`MAX_RADICAND`], products of square roots included, or more than
+//! [`MAX_BITS`] bits) is refused at the part of the expression that formed it.
 
 use std::collections::BTreeMap;
 use std::ops::Range;
@@ -13,8 +16,9 @@ use num_traits::{Signed, ToPrimitive, Zero};
 
 use crate::algebra::angle::{AngleForm, Constant, short_decimal, split_degrees};
 use crate::algebra::expr::Expr;
-use crate::algebra::number::{MAX_RADICAND, Number};
+use crate::algebra::number::{MAX_BITS, MAX_RADICAND, Number, OutOfRange};
 use crate::algebra::parse::{Ast, ExprError, Node, Unit, parse};
+use crate::algebra::poly::MAX_DEGREE;
 use crate::algebra::symbol::Symbol;
 
 /// The largest constant in radians accepted in an angle (degrees and multiples of π have no
@@ -73,13 +77,31 @@ fn lower_value_in(ast: &Ast, mode: Mode) -> Result<Expr, ExprError> {
         Node::Pi => Expr::Param(Symbol::new("pi")),
         Node::Sym(name) => Expr::Param(Symbol::new(name)),
         Node::Neg(a) => lower_value(a)?.negate(),
-        Node::Add(a, b) => Expr::add(vec![lower_value(a)?, lower_value(b)?]),
-        Node::Sub(a, b) => Expr::add(vec![lower_value(a)?, lower_value(b)?.negate()]),
-        Node::Mul(a, b) => Expr::mul(vec![lower_value(a)?, lower_value(b)?]),
-        Node::Div(a, b) => {
-            let num = lower_value(a)?;
-            let den = lower_value(b)?;
-            Expr::mul(vec![num, reciprocal(den, b.span.clone())?])
+        Node::Sum(terms) => {
+            let mut out = Vec::with_capacity(terms.len());
+            for (minus, t) in terms {
+                let v = lower_value(t)?;
+                out.push(if *minus { v.negate() } else { v });
+            }
+            in_range(Expr::add(out), &span)?
+        }
+        Node::Product(factors) => {
+            // The numbers are multiplied as the factors come, so that a refusal points at the
+            // first part of the product that passes a limit.
+            let mut out = Vec::with_capacity(factors.len());
+            let mut coef = Number::one();
+            for (divides, f) in factors {
+                let v = lower_value(f)?;
+                let v = if *divides {
+                    reciprocal(v, f.span.clone())?
+                } else {
+                    v
+                };
+                coef = &coef * &v.split_coefficient().0;
+                in_range(Expr::Num(coef.clone()), &(span.start..f.span.end))?;
+                out.push(v);
+            }
+            in_range(Expr::mul(out), &span)?
         }
         Node::Pow(b, e) => {
             let n = integer_exponent(e)?;
@@ -88,9 +110,12 @@ fn lower_value_in(ast: &Ast, mode: Mode) -> Result<Expr, ExprError> {
                 match &base {
                     Expr::Num(_) => {
                         let r = reciprocal(base, b.span.clone())?;
-                        power(r, n.unsigned_abs() as i32)
+                        in_range(power(r, n.unsigned_abs() as i32, &span)?, &span)?
                     }
                     Expr::Param(_) => Expr::Pow(Box::new(base), n as i32),
+                    Expr::Pow(inner, _) if matches!(inner.as_ref(), Expr::Param(_)) => {
+                        power(base.clone(), n as i32, &span)?
+                    }
                     _ => {
                         return Err(ExprError::new(span, "a negative power of an expression")
                             .with_hint(
@@ -99,7 +124,7 @@ fn lower_value_in(ast: &Ast, mode: Mode) -> Result<Expr, ExprError> {
                     }
                 }
             } else {
-                power(base, n as i32)
+                in_range(power(base, n as i32, &span)?, &span)?
             }
         }
         Node::Call(f, arg) => {
@@ -121,7 +146,7 @@ fn lower_value_in(ast: &Ast, mode: Mode) -> Result<Expr, ExprError> {
                         ));
                     }
                     match Number::sqrt_of(&q) {
-                        Some(n) => Expr::Num(n),
+                        Some(n) => in_range(Expr::Num(n), &span)?,
                         None => {
                             return Err(ExprError::new(
                                 arg.span.clone(),
@@ -140,13 +165,64 @@ fn lower_value_in(ast: &Ast, mode: Mode) -> Result<Expr, ExprError> {
     })
 }
 
-fn power(base: Expr, n: i32) -> Expr {
-    match (&base, n) {
+/// `base^n` (n ≥ 0 unless base is a parameter): numbers are raised at once (within
+/// [`MAX_BITS`], see [`in_range`]), a power of a power multiplies the exponents, refused past
+/// [`MAX_DEGREE`].
+fn power(base: Expr, n: i32, span: &Range<usize>) -> Result<Expr, ExprError> {
+    Ok(match (base, n) {
         (_, 0) => Expr::int(1),
-        (_, 1) => base,
-        (Expr::Num(x), _) => Expr::Num(x.pow(n as u32)),
-        _ => Expr::Pow(Box::new(base), n),
+        (base, 1) => base,
+        (Expr::Num(x), _) => Expr::Num(x.pow(n.unsigned_abs())),
+        (Expr::Pow(b, k), _) => {
+            let total = i64::from(k) * i64::from(n);
+            if total.abs() > i64::from(MAX_DEGREE) {
+                return Err(degree_error(total, span));
+            }
+            match total {
+                0 => Expr::int(1),
+                1 => *b,
+                t => Expr::Pow(b, t as i32),
+            }
+        }
+        (base, _) => Expr::Pow(Box::new(base), n),
+    })
+}
+
+fn degree_error(total: i64, span: &Range<usize>) -> ExprError {
+    ExprError::new(
+        span.clone(),
+        format!("the power has the total exponent {total}; at most {MAX_DEGREE} is accepted (the degree limit)"),
+    )
+    .with_hint("powers of powers multiply their exponents: (x^32)^32 is x^1024")
+}
+
+/// The expression, or a located error when one of its numbers passed a limit of the exact
+/// numbers ([`MAX_RADICAND`] for square roots and their products, [`MAX_BITS`] for sizes).
+/// Children are checked when they are built, so the numbers of the top level suffice.
+fn in_range(e: Expr, span: &Range<usize>) -> Result<Expr, ExprError> {
+    let top: &[Expr] = match &e {
+        Expr::Mul(v) | Expr::Add(v) => v,
+        e => std::slice::from_ref(e),
+    };
+    for t in top {
+        if let Expr::Num(n) = t
+            && let Err(why) = n.check()
+        {
+            let hint = match why {
+                OutOfRange::Radicand => format!(
+                    "the square-free part of a square root, or of a product of square roots, may be at most {MAX_RADICAND}"
+                ),
+                OutOfRange::Bits => format!(
+                    "exact numbers may have at most {MAX_BITS} bits (about 4,900 digits); write smaller powers"
+                ),
+            };
+            return Err(
+                ExprError::new(span.clone(), format!("the value is out of range: {why}"))
+                    .with_hint(hint),
+            );
+        }
     }
+    Ok(e)
 }
 
 fn reciprocal(den: Expr, span: Range<usize>) -> Result<Expr, ExprError> {
@@ -307,6 +383,22 @@ fn lower_angle_in(ast: &Ast, mode: Mode) -> Result<AngleForm, ExprError> {
     if mode == Mode::Printed {
         lin = lin.plain_as_radians();
     }
+    let bits = |q: &BigRational| q.numer().bits() + q.denom().bits();
+    let widest = [&lin.deg, &lin.rad, &lin.plain, &lin.exact]
+        .into_iter()
+        .chain(lin.syms.values())
+        .chain(lin.consts.values())
+        .map(bits)
+        .max()
+        .unwrap_or(0);
+    if widest > MAX_BITS {
+        return Err(ExprError::new(
+            ast.span.clone(),
+            format!(
+                "the angle is out of range: a number of more than {MAX_BITS} bits (the size limit of exact numbers)"
+            ),
+        ));
+    }
     if !lin.plain.is_zero() {
         let shown = short_decimal(&lin.plain).unwrap_or_else(|| lin.plain.to_string());
         return Err(ExprError::new(
@@ -408,32 +500,53 @@ fn lin(ast: &Ast, mode: Mode) -> Result<Lin, ExprError> {
             l
         }
         Node::Neg(a) => lin(a)?.times(&rat(-1)),
-        Node::Add(a, b) => mixed(lin(a)?, lin(b)?, 1, a, b, mode)?,
-        Node::Sub(a, b) => mixed(lin(a)?, lin(b)?, -1, a, b, mode)?,
-        Node::Mul(a, b) => {
-            let (x, y) = (lin(a)?, lin(b)?);
-            match (x.is_plain(), y.is_plain()) {
-                // Printed text: `2*(1/5)` is twice the atom 1/5 rad.
-                (true, true) if mode == Mode::Printed && x.plain.is_integer() => {
-                    y.plain_as_radians().scale(&x.plain)
-                }
-                (true, _) => y.times(&x.plain),
-                (_, true) => x.times(&y.plain),
-                _ => {
-                    return Err(ExprError::new(span, "a product of two angles is not an angle")
-                        .with_hint("an angle is linear: a sum of whole multiples of angle symbols plus a constant"));
-                }
+        Node::Sum(terms) => {
+            // Left to right, as (((a ± b) ± c) …): the sum so far spans from the first term.
+            let mut acc: Option<(Lin, Range<usize>)> = None;
+            for (minus, t) in terms {
+                let y = lin(t)?;
+                acc = Some(match acc {
+                    None if *minus => (y.times(&rat(-1)), t.span.clone()),
+                    None => (y, t.span.clone()),
+                    Some((x, xs)) => {
+                        let s = xs.start..t.span.end;
+                        let sign = if *minus { -1 } else { 1 };
+                        (mixed(x, y, sign, &xs, &t.span, mode)?, s)
+                    }
+                });
             }
+            acc.map(|a| a.0).unwrap_or_default()
         }
-        Node::Div(a, b) => {
-            let (x, y) = (lin(a)?, lin(b)?);
-            if !y.is_plain() {
-                return Err(ExprError::new(b.span.clone(), "division by an angle"));
+        Node::Product(factors) => {
+            let mut acc: Option<Lin> = None;
+            for (divides, f) in factors {
+                let y = lin(f)?;
+                acc = Some(match acc {
+                    None => y,
+                    Some(x) if *divides => {
+                        if !y.is_plain() {
+                            return Err(ExprError::new(f.span.clone(), "division by an angle"));
+                        }
+                        if y.plain.is_zero() {
+                            return Err(ExprError::new(f.span.clone(), "division by zero"));
+                        }
+                        x.times(&y.plain.recip())
+                    }
+                    Some(x) => match (x.is_plain(), y.is_plain()) {
+                        // Printed text: `2*(1/5)` is twice the atom 1/5 rad.
+                        (true, true) if mode == Mode::Printed && x.plain.is_integer() => {
+                            y.plain_as_radians().scale(&x.plain)
+                        }
+                        (true, _) => y.times(&x.plain),
+                        (_, true) => x.times(&y.plain),
+                        _ => {
+                            return Err(ExprError::new(span, "a product of two angles is not an angle")
+                                .with_hint("an angle is linear: a sum of whole multiples of angle symbols plus a constant"));
+                        }
+                    },
+                });
             }
-            if y.plain.is_zero() {
-                return Err(ExprError::new(b.span.clone(), "division by zero"));
-            }
-            x.times(&y.plain.recip())
+            acc.unwrap_or_default()
         }
         Node::Pow(..) | Node::Call(..) => {
             return Err(ExprError::new(span, "the angle is not linear in its symbols")
@@ -443,15 +556,22 @@ fn lin(ast: &Ast, mode: Mode) -> Result<Lin, ExprError> {
 }
 
 /// A sum where at most one side is a plain number, which must then be zero.
-fn mixed(x: Lin, y: Lin, sign: i64, a: &Ast, b: &Ast, mode: Mode) -> Result<Lin, ExprError> {
+fn mixed(
+    x: Lin,
+    y: Lin,
+    sign: i64,
+    a: &Range<usize>,
+    b: &Range<usize>,
+    mode: Mode,
+) -> Result<Lin, ExprError> {
     if mode == Mode::Printed {
         return Ok(x.plain_as_radians().add(y.plain_as_radians(), sign));
     }
-    for (side, ast, other) in [(&x, a, &y), (&y, b, &x)] {
+    for (side, at, other) in [(&x, a, &y), (&y, b, &x)] {
         if side.is_plain() && !side.plain.is_zero() && !other.is_plain() {
             let shown = short_decimal(&side.plain).unwrap_or_else(|| side.plain.to_string());
             return Err(ExprError::new(
-                ast.span.clone(),
+                at.clone(),
                 format!("the number {shown} has no unit where an angle is expected"),
             )
             .with_hint(format!(
@@ -495,6 +615,7 @@ mod tests {
 
     #[test]
     fn angle_errors() {
+        let huge = format!("{}deg", vec!["1e40"; 200].join("*"));
         let cases = [
             ("90", "has no unit", Some("90deg")),
             ("theta1 + 30", "has no unit", Some("30deg")),
@@ -502,6 +623,7 @@ mod tests {
             ("theta1*theta2", "product of two angles", None),
             ("theta1^2", "not linear", None),
             ("theta1/0", "division by zero", None),
+            (huge.as_str(), "out of range", None),
         ];
         for (src, msg, hint) in cases {
             let e = angle(src).unwrap_err();
@@ -530,6 +652,41 @@ mod tests {
         assert!(value("sqrt(x)").is_err());
         assert!(value("sqrt(-2)").is_err());
         assert!(value("90deg").unwrap_err().message.contains("an angle"));
+        let cases: &[(&str, Option<&str>)] = &[
+            (
+                "sqrt(999983)*sqrt(999979)*sqrt(999961)*sqrt(999959)",
+                Some("radicand limit"),
+            ),
+            ("sqrt(999983)*sqrt(999979)", Some("radicand limit")),
+            ("sqrt(999983)*sqrt(999983)", None),
+            (
+                "(sqrt(999983) + sqrt(999979))*(sqrt(999983) - sqrt(999979))",
+                None,
+            ),
+            ("(sqrt(999983) + sqrt(999979))^2", Some("radicand limit")),
+            ("1/(sqrt(999983) + sqrt(999979))", None),
+            ("((((2^32)^32)^32)^32)^32", Some("bits")),
+            ("(2^32)^32", None),
+            ("1e40^8", None),
+            ("(1e40^8)^32", Some("bits")),
+            ("(1e40^8)^8", None),
+            ("((x^32)^32)^32", Some("degree limit")),
+            ("(x^32)^32", Some("degree limit")),
+            ("(x^32)^31", None),
+            ("(x^-32)^-32", Some("degree limit")),
+            ("(x^-32)^31", None),
+            ("(x^-10)^-10", None),
+            ("(x^10)^0", None),
+        ];
+        for (src, refusal) in cases {
+            match (value(src), refusal) {
+                (Ok(_), None) => {}
+                (Err(e), Some(want)) => assert!(e.message.contains(want), "{src}: {}", e.message),
+                (got, _) => panic!("{src}: {got:?}"),
+            }
+        }
+        let e = value("sqrt(999983)*sqrt(999979)*2").unwrap_err();
+        assert_eq!(e.span, 0..25, "the product that passed the limit");
         let e = value("sqrt(3)/2*L1 + cos(30deg)").unwrap();
         let v = e.eval(&|_| 2.0);
         assert!((v - (3f64.sqrt() + 3f64.sqrt() / 2.0)).abs() < 1e-12);

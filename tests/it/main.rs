@@ -2,6 +2,7 @@
 
 mod angles;
 mod book;
+mod budgets;
 mod chapters;
 mod common;
 mod compactness;
