@@ -30,3 +30,12 @@ pub fn solve_bundled(rel: &str) -> kinematex::Solution {
     let p = kinematex::load(&root().join(rel)).unwrap_or_else(|d| panic!("{d}"));
     kinematex::solve(&p).unwrap_or_else(|e| panic!("{rel}: {e}"))
 }
+
+/// A test whose tool (SymPy, Chromium) is missing: skipped with the reason printed, except where
+/// the environment variable `CI` is set, where the missing tool fails the test.
+pub fn require_or_skip(tool: &str, reason: &str) {
+    if std::env::var_os("CI").is_some() {
+        panic!("CI is set but {tool} is missing: {reason}");
+    }
+    eprintln!("SKIPPED ({tool} missing): {reason}");
+}

@@ -1,15 +1,30 @@
 //! Compactness measured the way closed-forms.md measures it: SymPy's `count_ops` of the 12
-//! upper entries of `solve --format json`, by the project's shared `ops.py`.
+//! upper entries of `solve --format json`, each string parsed unevaluated, summed.
 //!
-//! Needs Python with SymPy: `KINEMATEX_PYTHON` names the interpreter (CI sets it to a venv),
-//! else `python3`. Without SymPy the test says so and is skipped, unless `CI` is set, where
-//! it fails.
+//! The count is `ops::count_ops`, in Rust, so the test needs nothing outside the repository.
+//! Where SymPy is installed (`KINEMATEX_PYTHON` names the interpreter, CI sets it to a venv;
+//! else `python3`), the same strings are counted by SymPy too and the two counts must agree:
+//! a table of expressions and every expression the bundled problems print. Without SymPy that
+//! cross-check says it is skipped, unless `CI` is set, where it fails.
 
 use std::io::Write;
 use std::process::{Command, Stdio};
 
-use crate::common::{root, run};
+use serde_json::Value;
 
+use crate::common::{require_or_skip, root, run};
+use crate::ops::count_ops;
+
+/// SymPy's count of each string (one line each), read from a JSON list on standard input.
+const SYMPY_COUNT: &str = "
+import json, sys
+from sympy import count_ops
+from sympy.parsing.sympy_parser import parse_expr
+for s in json.load(sys.stdin):
+    print(count_ops(parse_expr(s, evaluate=False)))
+";
+
+/// A Python with SymPy, if there is one (see the module doc).
 fn python() -> Option<String> {
     let py = std::env::var("KINEMATEX_PYTHON").unwrap_or_else(|_| "python3".to_string());
     let ok = Command::new(&py)
@@ -19,52 +34,203 @@ fn python() -> Option<String> {
     if ok {
         return Some(py);
     }
-    if std::env::var_os("CI").is_some() {
-        panic!("SymPy is required in CI (set KINEMATEX_PYTHON to a Python with SymPy)");
-    }
-    eprintln!("SKIPPED: no Python with SymPy ({py}); the compactness figures were not measured");
+    require_or_skip(
+        "SymPy",
+        &format!(
+            "no Python with SymPy ({py}); the Rust count was not cross-checked \
+             (set KINEMATEX_PYTHON to a Python with SymPy)"
+        ),
+    );
     None
 }
 
-/// SymPy's total count_ops of a problem's closed form.
-fn sympy_ops(py: &str, problem: &str) -> usize {
-    let ops = root().join("../shared/tools/ops.py");
-    assert!(
-        ops.exists(),
-        "the shared measuring tool {} is missing",
-        ops.display()
-    );
-    let out = run(&["solve", problem, "--format", "json"]);
-    assert!(out.status.success());
+/// SymPy's counts of the strings.
+fn sympy_counts(py: &str, texts: &[String]) -> Vec<usize> {
     let mut child = Command::new(py)
-        .arg(&ops)
+        .args(["-c", SYMPY_COUNT])
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
         .spawn()
         .expect("python runs");
-    child.stdin.take().unwrap().write_all(&out.stdout).unwrap();
+    let input = serde_json::to_vec(texts).unwrap();
+    child.stdin.take().unwrap().write_all(&input).unwrap();
     let res = child.wait_with_output().unwrap();
-    assert!(res.status.success(), "ops.py failed");
-    let text = String::from_utf8(res.stdout).unwrap();
-    let total = text
+    assert!(res.status.success(), "SymPy's count failed");
+    let counts: Vec<usize> = String::from_utf8(res.stdout)
+        .unwrap()
         .lines()
-        .last()
-        .and_then(|l| l.strip_prefix("total "))
-        .expect("a total line");
-    total.trim().parse().unwrap()
+        .map(|l| l.trim().parse().expect("a count"))
+        .collect();
+    assert_eq!(counts.len(), texts.len());
+    counts
+}
+
+/// The JSON solution of a bundled problem.
+fn solve_json(problem: &str) -> Value {
+    let out = run(&["solve", problem, "--format", "json"]);
+    assert!(out.status.success(), "{problem}: solve failed");
+    serde_json::from_slice(&out.stdout).expect("JSON")
+}
+
+/// The 12 upper entries of a dh-forward solution's transform.
+fn upper_entries(json: &Value) -> Vec<String> {
+    let rows = json["transform"].as_array().expect("a transform");
+    rows[..3]
+        .iter()
+        .flat_map(|r| r.as_array().unwrap().iter())
+        .map(|e| e.as_str().unwrap().to_string())
+        .collect()
+}
+
+/// The total count of a problem's closed form.
+fn closed_form_ops(problem: &str) -> usize {
+    upper_entries(&solve_json(problem))
+        .iter()
+        .map(|e| count_ops(e).unwrap_or_else(|err| panic!("{problem}: {e}: {err}")))
+        .sum()
 }
 
 #[test]
 fn closed_forms_are_at_least_as_compact_as_published() {
-    let Some(py) = python() else { return };
-    // (problem, the published form's count from closed-forms.md)
+    // (problem, the published form's count from closed-forms.md, ours as the README gives it)
     let cases = [
-        ("problems/dh/puma560-craig.toml", 265), // Craig eq. 3.14
-        ("problems/dh/stanford.toml", 275),      // Spong
+        ("problems/dh/puma560-craig.toml", 265, 261), // Craig eq. 3.14
+        ("problems/dh/stanford.toml", 275, 257),      // Spong
+        ("problems/dh/scara.toml", 28, 28),           // the notes' form
     ];
-    for (problem, published) in cases {
-        let ops = sympy_ops(&py, problem);
+    for (problem, published, ours) in cases {
+        let ops = closed_form_ops(problem);
         eprintln!("{problem}: {ops} ops (published {published})");
         assert!(ops <= published, "{problem}: {ops} ops > {published}");
+        assert_eq!(
+            ops, ours,
+            "{problem}: {ops} ops; the README says {ours} (update it if the form changed)"
+        );
     }
+}
+
+/// Expression strings of a solution's JSON: the values under the keys that hold expressions.
+fn expressions(v: &Value, key: &str, out: &mut Vec<String>) {
+    const PROSE: &[&str] = &[
+        "title",
+        "kind",
+        "robot",
+        "convention",
+        "name",
+        "label",
+        "part",
+        "op",
+        "axes",
+        "branch",
+        "reach",
+        "method",
+        "val",
+        "identity",
+        "variables",
+        "rows",
+    ];
+    match v {
+        Value::String(s) if !PROSE.contains(&key) => out.push(s.clone()),
+        Value::Array(a) => a.iter().for_each(|x| expressions(x, key, out)),
+        Value::Object(m) => m.iter().for_each(|(k, x)| expressions(x, k, out)),
+        _ => {}
+    }
+}
+
+#[test]
+fn the_rust_count_is_sympys() {
+    let mut texts: Vec<String> = crate::ops::CASES
+        .iter()
+        .map(|(t, _)| t.to_string())
+        .collect();
+    let dir = root().join("problems");
+    let mut files: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .flat_map(|d| std::fs::read_dir(d.unwrap().path()).into_iter().flatten())
+        .map(|f| f.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    files.sort();
+    for f in &files {
+        let out = run(&["solve", f.to_str().unwrap(), "--format", "json"]);
+        // A problem whose page explains a refusal (an unreachable target) prints no JSON.
+        if let Ok(json) = serde_json::from_slice::<Value>(&out.stdout) {
+            expressions(&json, "", &mut texts);
+        }
+    }
+    let bundled = texts.len();
+    texts.extend(generated());
+    texts.sort();
+    texts.dedup();
+    assert!(
+        bundled >= 250,
+        "only {bundled} expressions in the bundled solutions"
+    );
+    let ours: Vec<usize> = texts
+        .iter()
+        .map(|t| count_ops(t).unwrap_or_else(|e| panic!("{t}: {e}")))
+        .collect();
+    let Some(py) = python() else { return };
+    let theirs = sympy_counts(&py, &texts);
+    let differ: Vec<String> = texts
+        .iter()
+        .zip(ours.iter().zip(&theirs))
+        .filter(|(_, (a, b))| a != b)
+        .map(|(t, (a, b))| format!("{t}: ours {a}, SymPy {b}"))
+        .collect();
+    assert!(differ.is_empty(), "counts differ:\n{}", differ.join("\n"));
+    eprintln!(
+        "{} expressions counted alike by SymPy and Rust",
+        texts.len()
+    );
+}
+
+/// Printed forms of generated expressions: numbers with several square-root parts, negated
+/// sums, powers and quotients, in every position (a deterministic generator, no seed to pass).
+fn generated() -> Vec<String> {
+    const ATOMS: &[&str] = &[
+        "L1",
+        "a2",
+        "d3",
+        "cos(theta1)",
+        "sin(theta1 + theta2)",
+        "cos(q2 - 90deg)",
+        "2",
+        "3/4",
+        "sqrt(2)",
+        "sqrt(6)/4",
+        "(sqrt(6) + sqrt(2))/4",
+        "(3*sqrt(2) - sqrt(6))/16",
+        "pi",
+        "cos(pi/12)",
+        "sin(7.5deg)",
+        "0.8",
+    ];
+    const OPS: &[&str] = &[" + ", " - ", "*", "/", "^2*", "^-1*"];
+    let mut state: u64 = 0x2545_f491_4f6c_dd1d;
+    let mut next = |n: usize| {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        (state >> 33) as usize % n
+    };
+    let mut out = Vec::new();
+    for _ in 0..400 {
+        let mut s = String::new();
+        for k in 0..1 + next(4) {
+            if k > 0 {
+                s.push_str(OPS[next(OPS.len())]);
+            }
+            let atom = ATOMS[next(ATOMS.len())];
+            match next(4) {
+                0 => s.push_str(&format!("-({atom})")),
+                1 => s.push_str(&format!("(-{atom} + {})", ATOMS[next(ATOMS.len())])),
+                _ => s.push_str(atom),
+            }
+        }
+        if let Ok(e) = kinematex::algebra::lower::value(&s) {
+            out.push(kinematex::print::sympy::sympy(&e));
+        }
+    }
+    out
 }

@@ -7,4 +7,5 @@ mod compactness;
 mod dh_forward;
 mod diagnostics;
 mod ik;
+mod ops;
 mod properties;

@@ -11,7 +11,7 @@ use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
 use super::build_into;
-use crate::common::root;
+use crate::common::{require_or_skip, root};
 
 /// How long one Chromium run may take before the test gives up.
 const TIMEOUT: Duration = Duration::from_secs(120);
@@ -185,11 +185,10 @@ fn probe(exe: &Path, site: &Path, page: &str) -> serde_json::Value {
 #[test]
 fn chromium_typesets_the_book() {
     let Some(exe) = chromium() else {
-        if std::env::var_os("CI").is_some() {
-            panic!("CI is set but Chromium is missing: install it (apt-get install -y chromium)");
-        }
-        eprintln!(
-            "SKIPPED chromium_typesets_the_book: Chromium not found (/usr/bin/chromium or PATH)"
+        require_or_skip(
+            "Chromium",
+            "chromium_typesets_the_book: no Chromium at /usr/bin/chromium or on PATH \
+             (apt-get install -y chromium)",
         );
         return;
     };
