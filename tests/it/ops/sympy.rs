@@ -1,257 +1,15 @@
-//! SymPy's `count_ops`, in Rust, for the strings kinematex prints (`solve --format json`).
-//!
-//! The compactness figures of the README are SymPy's `count_ops(parse_expr(s, evaluate=False))`
-//! summed over the entries of a closed form. This module reproduces that count without Python,
-//! so that the compactness test runs from a clone alone; `compactness.rs` cross-checks it
-//! against SymPy wherever SymPy is installed.
-//!
-//! The count is of SymPy's tree, not of the text, so the module models what SymPy builds:
-//! - `parse_expr(…, evaluate=False)` turns `a + b`, `a*b`, `a**b` into unevaluated `Add`, `Mul`,
-//!   `Pow` (nested sums and products written in a row are flattened), `a - b` into
-//!   `Add(a, Mul(-1, b))`, `a/b` into `Mul(a, Pow(b, -1))` and `sqrt(x)` into `Pow(x, 1/2)`; a
-//!   unary minus is Python's negation, which *does* evaluate: `-(a + b)` distributes into
-//!   `-a - b`, `-3` is the number −3, `-x` is `Mul(-1, x)`.
-//! - `count_ops` then counts: a negative number NEG, a fraction DIV; a sum of k terms k − 1
-//!   ADD or SUB, plus NEG when every term is negative; a product MUL for each factor after the
-//!   first, a leading negative coefficient NEG, a denominator DIV (SymPy's `fraction`, which
-//!   multiplies the numerator and the denominator out with its evaluating `Mul`); `x**-1` DIV;
-//!   any other power or function one op.
-//!
-//! What SymPy's evaluation does here is modelled for the numbers kinematex prints (rationals
-//! and square roots of integers), symbols, `pi`, `sin`, `cos` and powers with rational
-//! exponents; anything else (a float, an unknown function, a name SymPy reads as one of its
-//! own objects) is refused with an error rather than counted wrongly.
+//! SymPy's objects, and the evaluation that `parse_expr` and `count_ops` perform on them
+//! (`Mul.flatten`, `Add.flatten`, `_keep_coeff`, `fraction`, negation), for what the printed
+//! strings reach.
 
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Signed, ToPrimitive, Zero};
 
-/// SymPy's `count_ops(parse_expr(text, evaluate=False))`.
-pub fn count_ops(text: &str) -> Result<usize, String> {
-    let ast = Parser::new(text)?.parse()?;
-    let node = build(&ast)?;
-    let mut ops: i64 = 0;
-    let mut stack = vec![node];
-    while let Some(mut a) = stack.pop() {
-        if let Node::Num(q) = &a {
-            if !q.is_one() {
-                ops += i64::from(q.is_negative()) + i64::from(!q.denom().is_one());
-                continue;
-            }
-        } else if let Node::Mul(_) = a {
-            if coeff_isneg(&a) {
-                ops += 1; // NEG
-                a = if matches!(&a, Node::Mul(f) if f[0] == minus_one()) {
-                    as_two_terms(&a).1
-                } else {
-                    neg(&a)?
-                };
-            }
-            let (n, d) = fraction(&a)?;
-            if let Node::Num(k) = &n
-                && k.is_integer()
-            {
-                ops += 1 + i64::from(k.is_negative()); // DIV (and NEG)
-                stack.push(d);
-                continue;
-            } else if !d.is_one() {
-                if !matches!(&d, Node::Num(k) if k.is_integer()) {
-                    stack.push(d);
-                }
-                ops += 1; // DIV
-                stack.push(n);
-                continue;
-            }
-        } else if let Node::Add(terms) = &a {
-            let negs = terms.iter().filter(|t| coeff_isneg(t)).count();
-            for t in terms {
-                stack.push(if coeff_isneg(t) { neg(t)? } else { t.clone() });
-            }
-            ops += terms.len() as i64 - 1 + i64::from(negs == terms.len());
-            continue;
-        }
-        if let Node::Pow(b, e) = &a
-            && **e == minus_one()
-        {
-            ops += 1; // DIV
-            stack.push((**b).clone());
-            continue;
-        }
-        match a {
-            Node::Mul(f) => {
-                ops += f.len() as i64 - 1;
-                stack.extend(f);
-            }
-            Node::Pow(b, e) => {
-                ops += 1;
-                stack.push(*b);
-                stack.push(*e);
-            }
-            Node::Func(_, args) => {
-                ops += 1;
-                stack.extend(args);
-            }
-            Node::Add(_) | Node::Num(_) | Node::Sym(_) | Node::Pi => {}
-        }
-    }
-    usize::try_from(ops).map_err(|_| "a negative count".to_string())
-}
-
-// ---------------------------------------------------------------------------------------------
-// The text: a Python expression (what SymPy's parser reads).
-
-#[derive(Debug)]
-enum Ast {
-    Int(BigInt),
-    Name(String),
-    Call(String, Vec<Ast>),
-    Neg(Box<Ast>),
-    Bin(char, Box<Ast>, Box<Ast>), // '+', '-', '*', '/', '^' (Python's `**`)
-}
-
-struct Parser<'a> {
-    toks: Vec<Tok<'a>>,
-    at: usize,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum Tok<'a> {
-    Int(&'a str),
-    Name(&'a str),
-    Op(&'a str),
-}
-
-impl<'a> Parser<'a> {
-    fn new(text: &'a str) -> Result<Self, String> {
-        let b = text.as_bytes();
-        let mut toks = Vec::new();
-        let mut i = 0;
-        while i < b.len() {
-            let c = b[i];
-            let start = i;
-            if c == b' ' {
-                i += 1;
-                continue;
-            } else if c.is_ascii_digit() {
-                while i < b.len() && b[i].is_ascii_digit() {
-                    i += 1;
-                }
-                if i < b.len() && (b[i] == b'.' || b[i] == b'e' || b[i] == b'E') {
-                    return Err(format!(
-                        "a float in `{text}`: SymPy's Float is not modelled"
-                    ));
-                }
-                toks.push(Tok::Int(&text[start..i]));
-            } else if c.is_ascii_alphabetic() || c == b'_' {
-                while i < b.len() && (b[i].is_ascii_alphanumeric() || b[i] == b'_') {
-                    i += 1;
-                }
-                toks.push(Tok::Name(&text[start..i]));
-            } else if text[i..].starts_with("**") {
-                i += 2;
-                toks.push(Tok::Op("**"));
-            } else if b"+-*/(),".contains(&c) {
-                i += 1;
-                toks.push(Tok::Op(&text[start..i]));
-            } else {
-                return Err(format!("unexpected `{}` in `{text}`", &text[i..]));
-            }
-        }
-        Ok(Parser { toks, at: 0 })
-    }
-
-    fn parse(mut self) -> Result<Ast, String> {
-        let e = self.sum()?;
-        match self.toks.get(self.at) {
-            None => Ok(e),
-            Some(t) => Err(format!("unexpected {t:?}")),
-        }
-    }
-
-    fn peek_op(&self, op: &str) -> bool {
-        self.toks.get(self.at) == Some(&Tok::Op(op))
-    }
-
-    fn expect(&mut self, op: &str) -> Result<(), String> {
-        if !self.peek_op(op) {
-            return Err(format!("expected `{op}`"));
-        }
-        self.at += 1;
-        Ok(())
-    }
-
-    fn sum(&mut self) -> Result<Ast, String> {
-        let mut e = self.product()?;
-        while self.peek_op("+") || self.peek_op("-") {
-            let op = if self.peek_op("+") { '+' } else { '-' };
-            self.at += 1;
-            e = Ast::Bin(op, Box::new(e), Box::new(self.product()?));
-        }
-        Ok(e)
-    }
-
-    fn product(&mut self) -> Result<Ast, String> {
-        let mut e = self.unary()?;
-        while self.peek_op("*") || self.peek_op("/") {
-            let op = if self.peek_op("*") { '*' } else { '/' };
-            self.at += 1;
-            e = Ast::Bin(op, Box::new(e), Box::new(self.unary()?));
-        }
-        Ok(e)
-    }
-
-    fn unary(&mut self) -> Result<Ast, String> {
-        if self.peek_op("-") {
-            self.at += 1;
-            return Ok(Ast::Neg(Box::new(self.unary()?)));
-        }
-        if self.peek_op("+") {
-            self.at += 1;
-            return self.unary();
-        }
-        self.power()
-    }
-
-    fn power(&mut self) -> Result<Ast, String> {
-        let base = self.atom()?;
-        if self.peek_op("**") {
-            self.at += 1;
-            return Ok(Ast::Bin('^', Box::new(base), Box::new(self.unary()?)));
-        }
-        Ok(base)
-    }
-
-    fn atom(&mut self) -> Result<Ast, String> {
-        let t = self.toks.get(self.at).copied().ok_or("unexpected end")?;
-        self.at += 1;
-        match t {
-            Tok::Int(s) => Ok(Ast::Int(s.parse().map_err(|_| "a bad integer")?)),
-            Tok::Name(n) if self.peek_op("(") => {
-                self.at += 1;
-                let mut args = vec![self.sum()?];
-                while self.peek_op(",") {
-                    self.at += 1;
-                    args.push(self.sum()?);
-                }
-                self.expect(")")?;
-                Ok(Ast::Call(n.to_string(), args))
-            }
-            Tok::Name(n) => Ok(Ast::Name(n.to_string())),
-            Tok::Op("(") => {
-                let e = self.sum()?;
-                self.expect(")")?;
-                Ok(e)
-            }
-            Tok::Op(o) => Err(format!("unexpected `{o}`")),
-        }
-    }
-}
-
-// ---------------------------------------------------------------------------------------------
-// SymPy's objects, and the evaluation that `parse_expr` and `count_ops` perform on them.
+use super::python::Ast;
 
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
-enum Node {
+pub enum Node {
     /// Integer or Rational (SymPy keeps no Rational with denominator 1).
     Num(BigRational),
     Sym(String),
@@ -263,7 +21,7 @@ enum Node {
 }
 
 impl Node {
-    fn is_one(&self) -> bool {
+    pub fn is_one(&self) -> bool {
         matches!(self, Node::Num(q) if q.is_one())
     }
     fn is_zero(&self) -> bool {
@@ -281,7 +39,7 @@ fn int(n: i64) -> Node {
     Node::Num(BigRational::from_integer(n.into()))
 }
 
-fn minus_one() -> Node {
+pub fn minus_one() -> Node {
     int(-1)
 }
 
@@ -293,7 +51,7 @@ const SYMPY_NAMES: &[&str] = &[
 ];
 
 /// `parse_expr(…, evaluate=False)`: the tree its AST transformer builds.
-fn build(ast: &Ast) -> Result<Node, String> {
+pub fn build(ast: &Ast) -> Result<Node, String> {
     Ok(match ast {
         Ast::Int(n) => Node::Num(BigRational::from_integer(n.clone())),
         Ast::Name(n) if n == "pi" => Node::Pi,
@@ -367,7 +125,7 @@ fn add_raw(mut args: Vec<Node>) -> Node {
 }
 
 /// `_coeff_isneg`: a negative number, or a product whose first factor is one.
-fn coeff_isneg(a: &Node) -> bool {
+pub fn coeff_isneg(a: &Node) -> bool {
     let a = match a {
         Node::Mul(f) => &f[0],
         a => a,
@@ -376,7 +134,7 @@ fn coeff_isneg(a: &Node) -> bool {
 }
 
 /// `Mul.as_two_terms`.
-fn as_two_terms(a: &Node) -> (Node, Node) {
+pub fn as_two_terms(a: &Node) -> (Node, Node) {
     match a {
         Node::Mul(f) if f.len() == 2 => (f[0].clone(), f[1].clone()),
         Node::Mul(f) => (f[0].clone(), mul_raw(f[1..].to_vec())),
@@ -398,7 +156,7 @@ fn as_coeff_mul(a: &Node) -> (BigRational, Node) {
 
 /// Python's `-a`: numbers negate, `Mul.__neg__` adjusts the coefficient without evaluating,
 /// `Add.__neg__` is the evaluating `Mul(-1, a)` (which distributes), anything else `Mul(-1, a)`.
-fn neg(a: &Node) -> Result<Node, String> {
+pub fn neg(a: &Node) -> Result<Node, String> {
     Ok(match a {
         Node::Num(q) => Node::Num(-q),
         Node::Mul(f) => {
@@ -782,7 +540,7 @@ fn keep_coeff(coeff: &BigRational, factors: &Node) -> Result<Node, String> {
 }
 
 /// `fraction(a)`: numerator and denominator, each multiplied out by the evaluating `Mul`.
-fn fraction(a: &Node) -> Result<(Node, Node), String> {
+pub fn fraction(a: &Node) -> Result<(Node, Node), String> {
     let terms = match a {
         Node::Mul(f) => f.clone(),
         a => vec![a.clone()],
@@ -809,55 +567,4 @@ fn fraction(a: &Node) -> Result<(Node, Node), String> {
         }
     }
     Ok((mul_eval(numer)?, mul_eval(denom)?))
-}
-
-/// (expression, SymPy's count, read off SymPy 1.14: `count_ops(parse_expr(s, evaluate=False))`).
-pub const CASES: &[(&str, usize)] = &[
-    ("x", 0),
-    ("-x", 1),
-    ("x - y", 1),
-    ("-x - y", 2),
-    ("x/2", 1),
-    ("3*x/4", 2),
-    ("-3*x/4", 3),
-    ("sqrt(3)/2", 3),
-    ("-2", 1),
-    ("-1/2", 2),
-    ("pi/2", 1),
-    ("-pi/2", 2),
-    ("x**(-1)", 1),
-    ("1/x", 1),
-    ("2*x**2", 2),
-    ("x*x/y", 2),
-    ("-(a + b)", 2),
-    ("-(a - b)", 1),
-    ("-(-a - b)", 1),
-    ("-(a + b)*c", 3),
-    ("3*(a + b)/2", 4),
-    ("-(2*x - 3*y)/4", 4),
-    ("-(3*sqrt(2)/16 - sqrt(6)/16)", 8),
-    ("(sqrt(2)/4 + sqrt(6)/4)*x", 8),
-    ("-sqrt(2)/2*x", 5),
-    ("x**2*L1**(-1)", 2),
-    ("cos(q2 - pi/2 + 6/5)", 5),
-    ("L1*cos(theta1) + L2*cos(theta1 + theta2)", 6),
-];
-
-#[cfg(test)]
-mod tests {
-    use super::{CASES, count_ops};
-
-    #[test]
-    fn counts_as_sympy_does() {
-        for (text, want) in CASES {
-            assert_eq!(count_ops(text), Ok(*want), "{text}");
-        }
-    }
-
-    #[test]
-    fn refuses_what_it_does_not_model() {
-        for text in ["1.5*x", "exp(x)", "atan2(y, x)", "x +", "E*x", "x $ y"] {
-            assert!(count_ops(text).is_err(), "{text}");
-        }
-    }
 }
