@@ -116,6 +116,10 @@ impl Number {
         if self.is_zero() {
             return Ordering::Equal;
         }
+        // One term q·√k has the sign of q, exactly (f64 cannot hold every q).
+        if let [(_, q)] = self.terms.as_slice() {
+            return q.cmp(&BigRational::zero());
+        }
         // A non-zero element of the field is never 0; f64 decides unless cancellation hides it.
         let v = self.to_f64();
         let scale: f64 = self
@@ -406,6 +410,19 @@ mod tests {
         assert_eq!(a.signum(), Ordering::Greater);
         assert_eq!((-&a).signum(), Ordering::Less);
         assert_eq!(Number::zero().signum(), Ordering::Equal);
+    }
+
+    #[test]
+    fn sign_beyond_f64() {
+        let huge = BigRational::from_integer(BigInt::from(10).pow(320));
+        let cases = [
+            (Number::rational(huge.clone()), Ordering::Greater),
+            (Number::rational(-huge.clone()), Ordering::Less),
+            (&Number::rational(-huge) * &sqrt(2), Ordering::Less),
+        ];
+        for (n, want) in cases {
+            assert_eq!(n.signum(), want, "{n}");
+        }
     }
 
     #[test]

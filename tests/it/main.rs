@@ -6,6 +6,7 @@ mod common;
 mod compactness;
 mod dh_forward;
 mod diagnostics;
+mod fuzz_regressions;
 mod ik;
 mod ops;
 mod properties;
