@@ -150,7 +150,7 @@ fn integer_exponent(e: &Ast) -> Result<i64, ExprError> {
         _ => None,
     };
     match n {
-        Some(n) if n.abs() <= MAX_POWER => Ok(n),
+        Some(n) if n.abs() <= MAX_POWER || crate::algebra::parse::reading_back() => Ok(n),
         Some(n) => Err(ExprError::new(
             e.span.clone(),
             format!("the exponent {n} is too large: at most {MAX_POWER} is accepted"),
@@ -203,7 +203,12 @@ impl Lin {
 }
 
 pub fn lower_angle(ast: &Ast) -> Result<AngleForm, ExprError> {
-    let lin = lin(ast)?;
+    let mut lin = lin(ast)?;
+    if crate::algebra::parse::reading_back() {
+        // Printed SymPy text writes radians as plain numbers, as SymPy reads them.
+        lin.rad = &lin.rad + &lin.plain;
+        lin.plain = BigRational::zero();
+    }
     if !lin.plain.is_zero() {
         let shown = short_decimal(&lin.plain).unwrap_or_else(|| lin.plain.to_string());
         return Err(ExprError::new(
@@ -214,7 +219,9 @@ pub fn lower_angle(ast: &Ast) -> Result<AngleForm, ExprError> {
             "write `{shown}deg` for degrees or `{shown}rad` for radians"
         )));
     }
-    if lin.rad.abs() > BigRational::from_integer(BigInt::from(MAX_RADIANS)) {
+    if lin.rad.abs() > BigRational::from_integer(BigInt::from(MAX_RADIANS))
+        && !crate::algebra::parse::reading_back()
+    {
         return Err(ExprError::new(
             ast.span.clone(),
             format!("a constant of more than {MAX_RADIANS} radians cannot be evaluated accurately"),
@@ -308,6 +315,9 @@ fn lin(ast: &Ast) -> Result<Lin, ExprError> {
 /// A sum where at most one side is a plain number, which must then be zero.
 fn mixed(x: Lin, y: Lin, sign: i64, a: &Ast, b: &Ast) -> Result<Lin, ExprError> {
     for (side, ast, other) in [(&x, a, &y), (&y, b, &x)] {
+        if crate::algebra::parse::reading_back() {
+            break;
+        }
         if side.is_plain() && !side.plain.is_zero() && !other.is_plain() {
             let shown = short_decimal(&side.plain).unwrap_or_else(|| side.plain.to_string());
             return Err(ExprError::new(

@@ -99,6 +99,17 @@ impl Number {
         self.terms.first().is_some_and(|(_, q)| q.is_negative())
     }
 
+    /// The parts `q_k √k` each as a number of its own, rational part first: a number with
+    /// several parts is a sum, and printers write it as one.
+    pub fn parts(&self) -> Vec<Number> {
+        self.terms
+            .iter()
+            .map(|t| Number {
+                terms: vec![t.clone()],
+            })
+            .collect()
+    }
+
     /// Radicand/coefficient pairs, rational part first.
     pub fn terms(&self) -> &[(u64, BigRational)] {
         &self.terms
@@ -116,18 +127,19 @@ impl Number {
         if self.is_zero() {
             return Ordering::Equal;
         }
-        // One term q·√k has the sign of q, exactly (f64 cannot hold every q).
-        if let [(_, q)] = self.terms.as_slice() {
-            return q.cmp(&BigRational::zero());
+        // A rational's sign is its numerator's, whatever its size (f64 may overflow).
+        if let [(1, q)] = self.terms.as_slice() {
+            return q.numer().sign().cmp(&num_bigint::Sign::NoSign);
         }
-        // A non-zero element of the field is never 0; f64 decides unless cancellation hides it.
+        // A non-zero element of the field is never 0; f64 decides unless cancellation hides it
+        // (or the value is beyond f64, then the squares decide).
         let v = self.to_f64();
         let scale: f64 = self
             .terms
             .iter()
             .map(|(k, q)| q.to_f64().unwrap_or(0.0).abs() * (*k as f64).sqrt())
             .sum();
-        if v.abs() > scale * 1e-9 {
+        if v.is_finite() && scale.is_finite() && v.abs() > scale * 1e-9 {
             return v.partial_cmp(&0.0).unwrap_or(Ordering::Equal);
         }
         // Cancellation: split off one radical and compare squares exactly.
@@ -413,12 +425,16 @@ mod tests {
     }
 
     #[test]
-    fn sign_beyond_f64() {
-        let huge = BigRational::from_integer(BigInt::from(10).pow(320));
+    fn exact_sign_beyond_f64() {
+        // (number, sign): 10^320 overflows f64, and so does its product with √2.
+        let big = Number::rational(BigRational::from_integer(BigInt::from(10).pow(320)));
         let cases = [
-            (Number::rational(huge.clone()), Ordering::Greater),
-            (Number::rational(-huge.clone()), Ordering::Less),
-            (&Number::rational(-huge) * &sqrt(2), Ordering::Less),
+            (big.clone(), Ordering::Greater),
+            (-&big, Ordering::Less),
+            (&big * &Number::ratio(1, 3), Ordering::Greater),
+            (&(&big * &sqrt(2)) - &big, Ordering::Greater),
+            (&big - &(&big * &sqrt(2)), Ordering::Less),
+            (&(&big * &sqrt(3)) - &(&big * &sqrt(2)), Ordering::Greater),
         ];
         for (n, want) in cases {
             assert_eq!(n.signum(), want, "{n}");
