@@ -32,7 +32,7 @@ struct Finding {
 /// Findings whose fix is in: they must pass.
 const FIXED: &[Finding] = &[
     // Number::signum decided by f64, then unwrapped a radical that a rational has not: a panic
-    // for a length beyond f64's range. Fixed: one term has its coefficient's sign, exactly.
+    // for a length beyond f64's range. Fixed: a rational has its numerator's sign, exactly.
     Finding {
         name: "ik-planar with a link of 1e320",
         target: Target::File,
