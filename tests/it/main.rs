@@ -9,6 +9,8 @@ mod compactness;
 mod dh_forward;
 mod diagnostics;
 mod files;
+mod fuzz_regressions;
 mod ik;
+mod ops;
 mod printed;
 mod properties;
