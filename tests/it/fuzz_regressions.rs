@@ -4,8 +4,7 @@
 //! verified result (exit 0) or a located refusal (exit 2), never a failed verification (1), a
 //! panic (101) or a signal.
 //!
-//! A case that is not fixed yet is in `OPEN`, run by an ignored test (`cargo test -- --ignored
-//! fuzz_regressions`) until its fix lands; then it moves to `FIXED`.
+//! A finding that is not fixed yet waits in an ignored test of its own until its fix lands.
 
 use std::os::unix::process::ExitStatusExt;
 use std::path::Path;
@@ -43,19 +42,15 @@ const FIXED: &[Finding] = &[
         },
         exits: &[0, 2],
     },
-];
-
-/// Findings still open, with the part of the code that owns the fix (see the test's ignore).
-const OPEN: &[Finding] = &[
-    // The parser and the lowering recurse once a term: a stack overflow (src/algebra).
+    // The parser and the lowering recursed once a term: a stack overflow. Fixed: flat sums.
     Finding {
         name: "sum of 5,000 terms (9,999 bytes)",
         target: Target::Parse,
         input: || format!("{}x", "x+".repeat(4999)),
         exits: &[0, 2],
     },
-    // Powers of powers are computed before any bound on the size of a number: minutes of
-    // big-integer work (src/algebra); a refusal naming the limit is the answer.
+    // Powers of powers were computed before any bound on the size of a number: minutes of
+    // big-integer work. Fixed: a refusal naming the size limit, before the work.
     Finding {
         name: "a power of powers",
         target: Target::Parse,
@@ -114,13 +109,5 @@ fn failures(findings: &[Finding]) -> Vec<String> {
 #[test]
 fn fixed_findings_stay_fixed() {
     let bad = failures(FIXED);
-    assert!(bad.is_empty(), "{}", bad.join("\n"));
-}
-
-#[test]
-#[ignore = "open: a stack overflow on long sums, powers of powers without a size bound \
-            (src/algebra, being fixed for issue 8)"]
-fn open_findings() {
-    let bad = failures(OPEN);
     assert!(bad.is_empty(), "{}", bad.join("\n"));
 }
