@@ -292,12 +292,9 @@ pub fn sample_values(
 
 /// Looks a symbol up in sampled values.
 pub fn lookup(values: &[(Symbol, f64)]) -> impl Fn(&Symbol) -> f64 + '_ {
-    move |s: &Symbol| {
-        values
-            .iter()
-            .find(|(t, _)| t == s)
-            .map_or(f64::NAN, |(_, v)| *v)
-    }
+    // A map, not a scan: long chains look up hundreds of symbols in every evaluation.
+    let map: rustc_hash::FxHashMap<&Symbol, f64> = values.iter().map(|(s, v)| (s, *v)).collect();
+    move |s: &Symbol| map.get(s).copied().unwrap_or(f64::NAN)
 }
 
 /// One link's transform computed numerically with nalgebra from its table row.

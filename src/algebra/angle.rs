@@ -11,7 +11,6 @@
 //! as independent, which can only make an exact check fail, never pass falsely.
 
 use std::cmp::Ordering;
-use std::collections::BTreeMap;
 
 use num_bigint::BigInt;
 use num_rational::BigRational;
@@ -188,6 +187,23 @@ impl AngleForm {
     }
 
     /// `self + k·other`; `None` if an integer coefficient would overflow.
+    /// The form Σ n_i·x_i of symbols with whole coefficients, in any order (zeros dropped).
+    pub fn of_symbols(mut terms: Vec<(Symbol, i64)>) -> AngleForm {
+        terms.sort_by(|a, b| a.0.cmp(&b.0));
+        let mut out: Vec<(Symbol, i64)> = Vec::with_capacity(terms.len());
+        for (s, n) in terms {
+            match out.last_mut() {
+                Some((t, m)) if *t == s => *m += n,
+                _ => out.push((s, n)),
+            }
+        }
+        out.retain(|(_, n)| *n != 0);
+        AngleForm {
+            terms: out,
+            ..AngleForm::zero()
+        }
+    }
+
     pub fn add_scaled(&self, other: &AngleForm, k: i64) -> Option<AngleForm> {
         Some(AngleForm {
             terms: merge(&self.terms, &other.terms, k)?,
@@ -327,12 +343,36 @@ impl AngleForm {
 
 /// `a + k·b` of two sorted coefficient lists, zeros dropped; `None` on overflow.
 fn merge<K: Ord + Clone>(a: &[(K, i64)], b: &[(K, i64)], k: i64) -> Option<Vec<(K, i64)>> {
-    let mut map: BTreeMap<K, i64> = a.iter().cloned().collect();
-    for (s, n) in b {
-        let e = map.entry(s.clone()).or_insert(0);
-        *e = e.checked_add(n.checked_mul(k)?)?;
+    // Both lists are sorted by key with no zero: one linear pass.
+    let mut out = Vec::with_capacity(a.len() + b.len());
+    let (mut i, mut j) = (0, 0);
+    while i < a.len() || j < b.len() {
+        let order = match (a.get(i), b.get(j)) {
+            (Some(x), Some(y)) => x.0.cmp(&y.0),
+            (Some(_), None) => Ordering::Less,
+            (None, _) => Ordering::Greater,
+        };
+        match order {
+            Ordering::Less => {
+                out.push(a[i].clone());
+                i += 1;
+            }
+            Ordering::Greater => {
+                out.push((b[j].0.clone(), b[j].1.checked_mul(k)?));
+                j += 1;
+            }
+            Ordering::Equal => {
+                let n = a[i].1.checked_add(b[j].1.checked_mul(k)?)?;
+                if n != 0 {
+                    out.push((a[i].0.clone(), n));
+                }
+                i += 1;
+                j += 1;
+            }
+        }
     }
-    Some(map.into_iter().filter(|(_, n)| *n != 0).collect())
+    out.retain(|(_, n)| *n != 0);
+    Some(out)
 }
 
 /// `|n|*body` (`|n|*(body)` for a constant atom), or `body` when |n| = 1.

@@ -327,14 +327,24 @@ impl Lin {
     fn add(self, o: Lin, sign: i64) -> Lin {
         let mut out = self.finalize();
         let o = o.finalize().scale(&rat(sign));
+        // Only the entries that o touches can vanish: a long sum stays linear in its length.
         for (s, c) in o.syms {
-            *out.syms.entry(s).or_insert_with(BigRational::zero) += c;
+            let e = out.syms.entry(s.clone()).or_insert_with(BigRational::zero);
+            *e += c;
+            if e.is_zero() {
+                out.syms.remove(&s);
+            }
         }
-        out.syms.retain(|_, c| !c.is_zero());
         for (k, c) in o.consts {
-            *out.consts.entry(k).or_insert_with(BigRational::zero) += c;
+            let e = out
+                .consts
+                .entry(k.clone())
+                .or_insert_with(BigRational::zero);
+            *e += c;
+            if e.is_zero() {
+                out.consts.remove(&k);
+            }
         }
-        out.consts.retain(|_, c| !c.is_zero());
         out.exact += o.exact;
         out.plain += o.plain;
         out
@@ -453,6 +463,7 @@ fn lower_angle_in(ast: &Ast, mode: Mode) -> Result<AngleForm, ExprError> {
             .add_scaled(&AngleForm::constant(c, n), 1)
             .expect("small coefficients");
     }
+    let mut syms = Vec::with_capacity(lin.syms.len());
     for (s, c) in lin.syms {
         let n = if c.is_integer() {
             c.to_integer().to_i64()
@@ -467,11 +478,10 @@ fn lower_angle_in(ast: &Ast, mode: Mode) -> Result<AngleForm, ExprError> {
                 ),
             ));
         };
-        form = form
-            .add_scaled(&AngleForm::symbol(s), n)
-            .ok_or_else(|| ExprError::new(ast.span.clone(), "an angle coefficient is too large"))?;
+        syms.push((s, n));
     }
-    Ok(form)
+    form.add_scaled(&AngleForm::of_symbols(syms), 1)
+        .ok_or_else(|| ExprError::new(ast.span.clone(), "an angle coefficient is too large"))
 }
 
 fn lin(ast: &Ast, mode: Mode) -> Result<Lin, ExprError> {

@@ -151,11 +151,15 @@ impl Symbol {
                 None => name.push(ch),
             }
         }
-        // An underscore before a trailing number is a subscript mark, not part of the name.
-        if let Some(pos) = name.rfind('_') {
+        // An underscore before a trailing number is a subscript mark, not part of the name;
+        // marks are taken off until none is left (`x_1_2` is `x12`), so that a name read back
+        // is the same symbol.
+        while let Some(pos) = name.rfind('_') {
             let tail = &name[pos + 1..];
             if pos > 0 && !tail.is_empty() && tail.chars().all(|c| c.is_ascii_digit()) {
                 name.remove(pos);
+            } else {
+                break;
             }
         }
         let mut table = interner().lock().unwrap_or_else(|e| e.into_inner());
@@ -193,7 +197,8 @@ impl Symbol {
         } else if stem.chars().count() == 1 {
             stem.to_string()
         } else {
-            format!("\\mathit{{{stem}}}")
+            // An underscore in a name is a letter of it, not a subscript.
+            format!("\\mathit{{{}}}", stem.replace('_', "\\_"))
         };
         if digits.is_empty() {
             stem_tex
@@ -267,9 +272,13 @@ mod tests {
             ("L_11", "L11"),
             ("d3", "d3"),
             ("q_a", "q_a"),
+            ("x_1_2", "x12"),
+            ("m0_1_2", "m012"),
         ];
         for (spelling, name) in cases {
             assert_eq!(Symbol::new(spelling).name(), name, "{spelling}");
+            // A name is its own spelling: printed and read back, it is the same symbol.
+            assert_eq!(Symbol::new(name).name(), name, "{name}");
         }
     }
 
@@ -316,6 +325,7 @@ mod tests {
             ("d3", "d_{3}", "3"),
             ("psi", "\\psi", "\\psi"),
             ("len", "\\mathit{len}", "\\mathit{len}"),
+            ("a_b1", "\\mathit{a\\_b}_{1}", "1"),
         ];
         for (name, tex, label) in cases {
             let s = Symbol::new(name);

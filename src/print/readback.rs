@@ -142,6 +142,7 @@ impl Reader<'_> {
                 Some(Tok::Letter(c)) => out.push(c),
                 Some(Tok::Number(n)) => out.push_str(&n),
                 Some(Tok::Punct(c)) if c == ',' || c == '-' || c == '_' => out.push(c),
+                Some(Tok::Cmd(c)) if c == "_" => out.push('_'),
                 Some(Tok::Cmd(c)) => {
                     out.push('\\');
                     out.push_str(&c);

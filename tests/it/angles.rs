@@ -163,7 +163,8 @@ fn values_beyond_floating_point_are_refused() {
     );
     let (_dir, path) = temp_problem("p.toml", text.as_bytes());
     let out = run(&["check", path.to_str().unwrap()]);
-    let stdout = String::from_utf8_lossy(&out.stdout);
+    let stdout =
+        String::from_utf8_lossy(&out.stdout).to_string() + &String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{stdout}");
     assert!(
         stdout.contains("out of range for the numeric check"),
