@@ -227,13 +227,22 @@ fn fields(i: usize, r: &Row) -> [String; 5] {
     [joint.to_string(), a, alpha, d, theta]
 }
 
-fn problem(rows: &[Row], modified: bool) -> String {
-    let mut s = String::from("title = \"random chain\"\nkind = \"dh-forward\"\n[robot]\n");
+/// A DH table as strings of the input syntax, a row a link: [joint, a, alpha, d, theta].
+type Table = Vec<[String; 5]>;
+
+fn table(rows: &[Row]) -> Table {
+    rows.iter()
+        .enumerate()
+        .map(|(i, r)| fields(i + 1, r))
+        .collect()
+}
+
+fn problem(table: &Table, modified: bool) -> String {
+    let mut s = String::from("title = \"chain\"\nkind = \"dh-forward\"\n[robot]\n");
     if modified {
         s.push_str("convention = \"modified\"\n");
     }
-    for (i, r) in rows.iter().enumerate() {
-        let [joint, a, alpha, d, theta] = fields(i + 1, r);
+    for [joint, a, alpha, d, theta] in table {
         s.push_str(&format!(
             "[[robot.links]]\njoint = \"{joint}\"\na = \"{a}\"\nalpha = \"{alpha}\"\nd = \"{d}\"\ntheta = \"{theta}\"\n"
         ));
@@ -242,11 +251,10 @@ fn problem(rows: &[Row], modified: bool) -> String {
 }
 
 /// The chain's product, computed here from the table with nalgebra.
-fn product(rows: &[Row], modified: bool, vars: &BTreeMap<String, f64>) -> Matrix4<f64> {
+fn product(table: &Table, modified: bool, vars: &BTreeMap<String, f64>) -> Matrix4<f64> {
     let mut t = Matrix4::identity();
-    for (i, r) in rows.iter().enumerate() {
-        let [_, a, alpha, d, theta] = fields(i + 1, r);
-        let [a, alpha, d, theta] = [a, alpha, d, theta].map(|f| Eval::run(&f, vars));
+    for [_, a, alpha, d, theta] in table {
+        let [a, alpha, d, theta] = [a, alpha, d, theta].map(|f| Eval::run(f, vars));
         let rz = Rotation3::from_axis_angle(&Vector3::z_axis(), theta).to_homogeneous();
         let rx = Rotation3::from_axis_angle(&Vector3::x_axis(), alpha).to_homogeneous();
         let tz = Translation3::new(0.0, 0.0, d).to_homogeneous();
@@ -261,10 +269,13 @@ fn product(rows: &[Row], modified: bool, vars: &BTreeMap<String, f64>) -> Matrix
 }
 
 /// Solves the chain and compares each printed entry with the product at a few samples.
-fn check(rows: &[Row], modified: bool, seed: u64) -> Result<(), String> {
-    let text = problem(rows, modified);
+fn check(table: &Table, modified: bool, seed: u64) -> Result<(), String> {
+    let text = problem(table, modified);
     let p = kinematex::problem::parse("chain.toml", &text).map_err(|d| format!("{d}\n{text}"))?;
     let s = kinematex::solve(&p).map_err(|e| format!("{e}\n{text}"))?;
+    if s.verification.printed == 0 {
+        return Err(format!("nothing printed was read back\n{text}"));
+    }
     let printed = &s.results["transform"];
     let mut rng = seed;
     let mut next = || {
@@ -275,23 +286,24 @@ fn check(rows: &[Row], modified: bool, seed: u64) -> Result<(), String> {
     };
     for _ in 0..4 {
         let mut vars = BTreeMap::new();
-        for i in 1..=rows.len() {
+        for i in 1..=table.len() {
             for (name, lo, hi) in [
                 ("q", -3.0, 3.0),
                 ("alpha", -3.0, 3.0),
                 ("a", 0.5, 2.0),
                 ("d", 0.5, 2.0),
+                ("L", 0.5, 2.0),
             ] {
                 vars.insert(format!("{name}{i}"), lo + (hi - lo) * next());
             }
         }
-        let want = product(rows, modified, &vars);
+        let want = product(table, modified, &vars);
         for r in 0..4 {
             for c in 0..4 {
                 let entry = printed[r][c].as_str().ok_or("an entry is not a string")?;
                 let got = Eval::run(entry, &vars);
                 let w = want[(r, c)];
-                if (got - w).abs() > 1e-9 * (1.0 + w.abs()) * rows.len() as f64 * 4.0 {
+                if (got - w).abs() > 1e-9 * (1.0 + w.abs()) * table.len() as f64 * 4.0 {
                     return Err(format!(
                         "entry ({}, {}) prints `{entry}` = {got}, the chain gives {w}\n{text}",
                         r + 1,
@@ -309,7 +321,7 @@ proptest! {
 
     #[test]
     fn printed_entries_are_the_chain(rows in prop::collection::vec(row(), 1..5), modified: bool, seed: u64) {
-        let r = check(&rows, modified, seed);
+        let r = check(&table(&rows), modified, seed);
         prop_assert!(r.is_ok(), "{}", r.unwrap_err());
     }
 }
@@ -320,73 +332,33 @@ proptest! {
 #[test]
 fn known_cases() {
     let jaco = [
-        ("revolute", "0", "90deg", "0.2755", "-q1"),
-        ("revolute", "0.41", "180deg", "0", "q2 - 90deg"),
-        ("revolute", "0", "90deg", "-0.0098", "q3 + 90deg"),
-        ("revolute", "0", "60deg", "-(0.2073 + 0.0743/sqrt(3))", "q4"),
-        ("revolute", "0", "60deg", "-(0.1486/sqrt(3))", "q5 - 180deg"),
-        (
-            "revolute",
-            "0",
-            "180deg",
-            "-(0.0743/sqrt(3) + 0.1687)",
-            "q6 + 100deg",
-        ),
+        ("0", "90deg", "0.2755", "-q1"),
+        ("0.41", "180deg", "0", "q2 - 90deg"),
+        ("0", "90deg", "-0.0098", "q3 + 90deg"),
+        ("0", "60deg", "-(0.2073 + 0.0743/sqrt(3))", "q4"),
+        ("0", "60deg", "-(0.1486/sqrt(3))", "q5 - 180deg"),
+        ("0", "180deg", "-(0.0743/sqrt(3) + 0.1687)", "q6 + 100deg"),
     ];
     let mico = [
-        ("revolute", "0", "90deg", "0.2755", "-q1"),
-        ("revolute", "0.29", "180deg", "0", "q2 - 90deg"),
-        ("revolute", "0", "90deg", "-0.007", "q3 + 90deg"),
-        ("revolute", "0", "60deg", "-(0.1233 + 0.0741/sqrt(3))", "q4"),
-        ("revolute", "0", "60deg", "-(0.1482/sqrt(3))", "q5 - 180deg"),
-        (
-            "revolute",
-            "0",
-            "180deg",
-            "-(0.0741/sqrt(3) + 0.16)",
-            "q6 + 100deg",
-        ),
+        ("0", "90deg", "0.2755", "-q1"),
+        ("0.29", "180deg", "0", "q2 - 90deg"),
+        ("0", "90deg", "-0.007", "q3 + 90deg"),
+        ("0", "60deg", "-(0.1233 + 0.0741/sqrt(3))", "q4"),
+        ("0", "60deg", "-(0.1482/sqrt(3))", "q5 - 180deg"),
+        ("0", "180deg", "-(0.0741/sqrt(3) + 0.16)", "q6 + 100deg"),
     ];
-    let twist = [
-        ("revolute", "L1", "45deg", "0", "q1"),
-        ("revolute", "L2", "0", "0", "q2"),
-    ];
-    for (name, table) in [
+    let twist = [("L1", "45deg", "0", "q1"), ("L2", "0", "0", "q2")];
+    for (name, rows) in [
         ("jaco", &jaco[..]),
         ("mico", &mico[..]),
         ("twist 45", &twist[..]),
     ] {
-        let mut text = format!("title = \"{name}\"\nkind = \"dh-forward\"\n[robot]\n");
-        for (joint, a, alpha, d, theta) in table {
-            text.push_str(&format!(
-                "[[robot.links]]\njoint = \"{joint}\"\na = \"{a}\"\nalpha = \"{alpha}\"\nd = \"{d}\"\ntheta = \"{theta}\"\n"
-            ));
-        }
-        let p = kinematex::problem::parse("t.toml", &text).unwrap();
-        let s = kinematex::solve(&p).unwrap_or_else(|e| panic!("{name}: {e}"));
-        assert!(s.verification.printed > 0, "{name}: nothing was read back");
-        let mut vars = BTreeMap::new();
-        for i in 1..=6 {
-            vars.insert(format!("q{i}"), 0.3 * i as f64 - 1.0);
-            vars.insert(format!("L{i}"), 0.7 + 0.1 * i as f64);
-        }
-        let mut want: Matrix4<f64> = Matrix4::identity();
-        for (_, a, alpha, d, theta) in table {
-            let [a, alpha, d, theta] = [a, alpha, d, theta].map(|f| Eval::run(f, &vars));
-            want *= Rotation3::from_axis_angle(&Vector3::z_axis(), theta).to_homogeneous()
-                * Translation3::new(a, 0.0, d).to_homogeneous()
-                * Rotation3::from_axis_angle(&Vector3::x_axis(), alpha).to_homogeneous();
-        }
-        for r in 0..4 {
-            for c in 0..4 {
-                let e = s.results["transform"][r][c].as_str().unwrap();
-                let got: f64 = Eval::run(e, &vars);
-                assert!(
-                    (got - want[(r, c)]).abs() < 1e-9,
-                    "{name} ({r}, {c}): `{e}` = {got}, want {}",
-                    want[(r, c)]
-                );
-            }
+        let table: Table = rows
+            .iter()
+            .map(|(a, alpha, d, theta)| ["revolute", a, alpha, d, theta].map(String::from))
+            .collect();
+        if let Err(e) = check(&table, false, 7) {
+            panic!("{name}: {e}");
         }
     }
 }
