@@ -257,6 +257,11 @@ pub fn exact(
     for i in 0..closed.rows() {
         for j in 0..closed.cols() {
             let p = closed.get(i, j).expand().map_err(VerifyError::TooLarge)?;
+            // A number past its limits keeps no value: two of them must never compare equal.
+            canonical
+                .get(i, j)
+                .check_numbers()
+                .map_err(VerifyError::TooLarge)?;
             if &p != canonical.get(i, j) {
                 return Err(VerifyError::Exact {
                     row: i + 1,

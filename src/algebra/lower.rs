@@ -12,7 +12,7 @@ use std::ops::Range;
 
 use num_bigint::BigInt;
 use num_rational::BigRational;
-use num_traits::{Signed, ToPrimitive, Zero};
+use num_traits::{One, Signed, ToPrimitive, Zero};
 
 use crate::algebra::angle::{AngleForm, Constant, short_decimal, split_degrees};
 use crate::algebra::expr::Expr;
@@ -330,7 +330,11 @@ impl Lin {
         // Only the entries that o touches can vanish: a long sum stays linear in its length.
         for (s, c) in o.syms {
             let e = out.syms.entry(s.clone()).or_insert_with(BigRational::zero);
-            *e += c;
+            if e.is_zero() {
+                *e = c;
+            } else {
+                *e += c;
+            }
             if e.is_zero() {
                 out.syms.remove(&s);
             }
@@ -345,8 +349,12 @@ impl Lin {
                 out.consts.remove(&k);
             }
         }
-        out.exact += o.exact;
-        out.plain += o.plain;
+        if !o.exact.is_zero() {
+            out.exact += o.exact;
+        }
+        if !o.plain.is_zero() {
+            out.plain += o.plain;
+        }
         out
     }
 
@@ -360,6 +368,9 @@ impl Lin {
     }
 
     fn scale(mut self, q: &BigRational) -> Lin {
+        if q.is_one() {
+            return self;
+        }
         for c in self.syms.values_mut() {
             *c *= q;
         }
@@ -368,10 +379,17 @@ impl Lin {
             *c *= q;
         }
         self.consts.retain(|_, c| !c.is_zero());
-        self.exact *= q;
-        self.deg *= q;
-        self.rad *= q;
-        self.plain *= q;
+        // Zeros stay zero without the big-number work of a product.
+        for x in [
+            &mut self.exact,
+            &mut self.deg,
+            &mut self.rad,
+            &mut self.plain,
+        ] {
+            if !x.is_zero() {
+                *x *= q;
+            }
+        }
         self
     }
 }
