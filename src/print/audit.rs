@@ -19,6 +19,7 @@ use crate::algebra::angle::AngleForm;
 use crate::algebra::expr::Expr;
 use crate::algebra::lower;
 use crate::algebra::parse::read_back;
+use crate::algebra::symbol::Symbol;
 use crate::print::latex::Legend;
 use crate::print::readback;
 
@@ -72,8 +73,25 @@ pub(crate) fn sympy_printed(e: &Expr, text: &str) {
 /// Checks LaTeX printed from `e` with `legend`.
 pub(crate) fn latex_printed(e: &Expr, text: &str, legend: &Legend) {
     check("latex", text, || {
-        read_latex(text, legend).and_then(|r| prove(e, &r))
+        // A symbol of the expression that looks like a placeholder: read definitions in full.
+        let read = if e
+            .symbols()
+            .iter()
+            .any(|s| s.name().starts_with(readback::PLACEHOLDER))
+        {
+            read_latex_in_full(text, legend)
+        } else {
+            read_latex(text, legend)
+        };
+        read.and_then(|r| prove(e, &r))
     });
+}
+
+/// Parses LaTeX with each abbreviation replaced by its definition's text.
+fn read_latex_in_full(text: &str, legend: &Legend) -> Result<Expr, String> {
+    let input = readback::to_input(text, legend).map_err(|e| format!("cannot be read: {e}"))?;
+    read_back(|| lower::value(&input))
+        .map_err(|e| format!("cannot be read back ({input}): {}", e.message))
 }
 
 /// Checks the LaTeX of an angle form (a DH table's θ or α, an axis angle).
@@ -118,9 +136,38 @@ pub fn read_sympy(text: &str) -> Result<Expr, String> {
 
 /// Parses LaTeX written by the LaTeX printer, abbreviations by `legend`.
 pub fn read_latex(text: &str, legend: &Legend) -> Result<Expr, String> {
-    let input = readback::to_input(text, legend).map_err(|e| format!("cannot be read: {e}"))?;
-    read_back(|| lower::value(&input))
-        .map_err(|e| format!("cannot be read back ({input}): {}", e.message))
+    let (input, used) =
+        readback::with_placeholders(text, legend).map_err(|e| format!("cannot be read: {e}"))?;
+    let read = read_back(|| lower::value(&input))
+        .map_err(|e| format!("cannot be read back ({input}): {}", e.message))?;
+    if used.is_empty() {
+        return Ok(read);
+    }
+    let meanings: Vec<(Symbol, &Expr)> = used
+        .iter()
+        .enumerate()
+        .filter_map(|(i, tex)| {
+            Some((
+                Symbol::new(&readback::placeholder(i)),
+                legend.meaning_of(tex)?,
+            ))
+        })
+        .collect();
+    Ok(substitute(&read, &meanings))
+}
+
+/// The expression with each placeholder symbol replaced by what it stands for.
+fn substitute(e: &Expr, meanings: &[(Symbol, &Expr)]) -> Expr {
+    match e {
+        Expr::Param(s) => meanings
+            .iter()
+            .find(|(p, _)| p == s)
+            .map_or_else(|| e.clone(), |(_, m)| (*m).clone()),
+        Expr::Num(_) | Expr::Cos(_) | Expr::Sin(_) => e.clone(),
+        Expr::Pow(b, k) => Expr::Pow(Box::new(substitute(b, meanings)), *k),
+        Expr::Mul(fs) => Expr::Mul(fs.iter().map(|f| substitute(f, meanings)).collect()),
+        Expr::Add(ts) => Expr::Add(ts.iter().map(|t| substitute(t, meanings)).collect()),
+    }
 }
 
 /// Proves `printed` equal to `claimed`: identical normal trees, or equal canonical forms.
@@ -206,6 +253,26 @@ mod tests {
         for (text, ok) in tex {
             let r = read_latex(text, &legend).and_then(|p| prove(&claimed, &p));
             assert_eq!(r.is_ok(), *ok, "{text}: {r:?}");
+        }
+    }
+
+    #[test]
+    fn abbreviations_are_read_by_the_legend() {
+        let claimed = lower::value("L1*cos(theta1) + L2*cos(theta1 + theta2)^2").unwrap();
+        let legend = Legend::for_exprs([&claimed]);
+        let cases: &[(&str, bool)] = &[
+            ("L_{1} c_{1} + L_{2} C_{12}^{2}", true),
+            ("L_{2} C_{12}^{2} + c_{1} L_{1}", true),
+            ("L_{1} c_{1} - L_{2} C_{12}^{2}", false),
+            ("L_{1} s_{1} + L_{2} C_{12}^{2}", false),
+            ("L_{1} c_{1} + L_{2} C_{12}", false),
+        ];
+        for (text, ok) in cases {
+            let r = read_latex(text, &legend).and_then(|p| prove(&claimed, &p));
+            assert_eq!(r.is_ok(), *ok, "{text}: {r:?}");
+            // Reading each definition in full gives the same verdict.
+            let full = read_latex_in_full(text, &legend).and_then(|p| prove(&claimed, &p));
+            assert_eq!(full.is_ok(), *ok, "{text} in full: {full:?}");
         }
     }
 

@@ -27,7 +27,7 @@ pub enum Notation {
 pub struct Legend {
     names: BTreeMap<AngleForm, String>,
     /// Each abbreviation as printed (`C_{12}`) and its definition in the input syntax.
-    definitions: BTreeMap<String, String>,
+    definitions: BTreeMap<String, (String, Expr)>,
 }
 
 /// One legend line: the abbreviation, its definition, and both in plain text.
@@ -83,9 +83,14 @@ impl Legend {
             let single = f.terms().len() == 1;
             for (func, big, small) in [("cos", "C", "c"), ("sin", "S", "s")] {
                 let letter = if single { small } else { big };
+                let meaning = if func == "cos" {
+                    Expr::Cos(f.clone())
+                } else {
+                    Expr::Sin(f.clone())
+                };
                 definitions.insert(
                     format!("{letter}_{{{n}}}"),
-                    format!("{func}({})", f.sympy()),
+                    (format!("{func}({})", f.sympy()), meaning),
                 );
             }
         }
@@ -95,7 +100,13 @@ impl Legend {
     /// The definition, in the input syntax, of an abbreviation as printed (`C_{12}` →
     /// `cos(theta1 + theta2)`).
     pub fn definition_of(&self, tex: &str) -> Option<&str> {
-        self.definitions.get(tex).map(String::as_str)
+        self.definitions.get(tex).map(|d| d.0.as_str())
+    }
+
+    /// What an abbreviation as printed stands for (`C_{12}` → cos(θ1 + θ2)); the legend's own
+    /// lines, which say so on the page, are read back and proven separately.
+    pub fn meaning_of(&self, tex: &str) -> Option<&Expr> {
+        self.definitions.get(tex).map(|d| &d.1)
     }
 
     /// The subscript of a form, if it has an abbreviation.

@@ -71,17 +71,42 @@ fn lex(src: &str) -> Result<Vec<Tok>, ReadError> {
 /// Translates printed LaTeX into the input syntax, with the legend's definitions for the
 /// abbreviations.
 pub fn to_input(src: &str, legend: &Legend) -> Result<String, ReadError> {
+    Ok(read(src, legend, false)?.0)
+}
+
+/// The name that stands for the i-th abbreviation of a text read by [`with_placeholders`].
+pub fn placeholder(i: usize) -> String {
+    format!("{PLACEHOLDER}{i}")
+}
+
+/// The stem of the placeholder names.
+pub const PLACEHOLDER: &str = "kinematexabbreviation";
+
+/// Like [`to_input`], but each abbreviation becomes a placeholder symbol ([`placeholder`]),
+/// returned with the abbreviations in order, so that a long definition is not parsed again at
+/// every use (the caller substitutes what the legend says each stands for).
+pub fn with_placeholders(src: &str, legend: &Legend) -> Result<(String, Vec<String>), ReadError> {
+    read(src, legend, true)
+}
+
+fn read(
+    src: &str,
+    legend: &Legend,
+    placeholders: bool,
+) -> Result<(String, Vec<String>), ReadError> {
     let toks = lex(src)?;
     let mut r = Reader {
         toks,
         pos: 0,
         legend,
+        placeholders,
+        used: Vec::new(),
     };
     let out = r.sequence(None)?;
     if r.pos < r.toks.len() {
         return Err(format!("unexpected `{:?}`", r.toks[r.pos]));
     }
-    Ok(out)
+    Ok((out, r.used))
 }
 
 /// A unit after a number literal joins it (`37deg`); elsewhere it multiplies (`*(1deg)`).
@@ -97,6 +122,9 @@ struct Reader<'a> {
     toks: Vec<Tok>,
     pos: usize,
     legend: &'a Legend,
+    /// Write abbreviations as placeholder symbols, recorded in `used`.
+    placeholders: bool,
+    used: Vec<String>,
 }
 
 impl Reader<'_> {
@@ -308,6 +336,16 @@ impl Reader<'_> {
         }
         if let Some(s) = &sub {
             let tex = format!("{stem}_{{{s}}}");
+            if self.placeholders && self.legend.meaning_of(&tex).is_some() {
+                let i = match self.used.iter().position(|u| *u == tex) {
+                    Some(i) => i,
+                    None => {
+                        self.used.push(tex);
+                        self.used.len() - 1
+                    }
+                };
+                return Ok(placeholder(i));
+            }
             if let Some(def) = self.legend.definition_of(&tex) {
                 return Ok(format!("({def})"));
             }
