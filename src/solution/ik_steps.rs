@@ -522,6 +522,14 @@ pub fn unreachable(s: &Solution) -> Option<String> {
     let u = s.results.get("unreachable")?;
     let num = |k: &str| u.get(k).and_then(Value::as_f64).unwrap_or(f64::NAN);
     let (r, lo, hi) = (num("r"), num("r_min"), num("r_max"));
+    // A value beyond floating point (a link of 1e320) is named so, not printed as NaN.
+    let show = |x: f64| {
+        if x.is_finite() {
+            fixed(x, 6)
+        } else {
+            "(beyond floating point)".to_string()
+        }
+    };
     // The side was decided with the exact numbers; the rounded r, r_min, r_max may tie.
     let (side, bound) = match u.get("side").and_then(Value::as_str) {
         Some("inner") => ("inside the inner", "less than -1"),
@@ -539,9 +547,9 @@ pub fn unreachable(s: &Solution) -> Option<String> {
         } else {
             "target"
         },
-        fixed(r, 6),
-        fixed(lo, 6),
-        fixed(hi, 6),
-        fixed(num("cos_theta2"), 6)
+        show(r),
+        show(lo),
+        show(hi),
+        show(num("cos_theta2"))
     ))
 }
