@@ -245,32 +245,7 @@ impl Printer<'_> {
                 other => format!("\\left({}\\right)^{{{k}}}", self.expr(other)),
             },
             Expr::Mul(_) => self.product(e),
-            Expr::Add(ts) => {
-                let mut out = String::new();
-                for t in ts {
-                    // A number with several parts is a sum: its parts are terms of their own.
-                    let parts = match t {
-                        Expr::Num(n) => n.parts().into_iter().map(Expr::Num).collect(),
-                        t => vec![t.clone()],
-                    };
-                    for t in parts {
-                        let neg = crate::print::sympy::reads_negative(&t);
-                        let body = if neg {
-                            self.expr(&t.negate())
-                        } else {
-                            self.expr(&t)
-                        };
-                        match (out.is_empty(), neg) {
-                            (true, true) => out.push('-'),
-                            (true, false) => {}
-                            (false, true) => out.push_str(" - "),
-                            (false, false) => out.push_str(" + "),
-                        }
-                        out.push_str(&body);
-                    }
-                }
-                out
-            }
+            Expr::Add(ts) => crate::print::sympy::signed_sum(ts, |t| self.expr(t)),
         }
     }
 

@@ -29,29 +29,33 @@ fn write(e: &Expr) -> String {
             }
         }
         Expr::Mul(_) => product(e),
-        Expr::Add(ts) => {
-            let mut out = String::new();
-            for t in ts {
-                // A number with several parts is a sum: its parts are terms of their own.
-                let parts = match t {
-                    Expr::Num(n) => n.parts().into_iter().map(Expr::Num).collect(),
-                    t => vec![t.clone()],
-                };
-                for t in parts {
-                    let neg = reads_negative(&t);
-                    let body = if neg { write(&t.negate()) } else { write(&t) };
-                    match (out.is_empty(), neg) {
-                        (true, true) => out.push('-'),
-                        (true, false) => {}
-                        (false, true) => out.push_str(" - "),
-                        (false, false) => out.push_str(" + "),
-                    }
-                    out.push_str(&body);
-                }
+        Expr::Add(ts) => signed_sum(ts, write),
+    }
+}
+
+/// A sum written term by term with `write`: `a + b - c`, a leading minus as `-a`. A number with
+/// several parts is a sum, so its parts are terms of their own; a term that [`reads_negative`]
+/// is written negated after a minus. Both printers write sums this way.
+pub(crate) fn signed_sum(ts: &[Expr], mut write: impl FnMut(&Expr) -> String) -> String {
+    let mut out = String::new();
+    for t in ts {
+        let parts = match t {
+            Expr::Num(n) => n.parts().into_iter().map(Expr::Num).collect(),
+            t => vec![t.clone()],
+        };
+        for t in parts {
+            let neg = reads_negative(&t);
+            let body = if neg { write(&t.negate()) } else { write(&t) };
+            match (out.is_empty(), neg) {
+                (true, true) => out.push('-'),
+                (true, false) => {}
+                (false, true) => out.push_str(" - "),
+                (false, false) => out.push_str(" + "),
             }
-            out
+            out.push_str(&body);
         }
     }
+    out
 }
 
 /// Whether a term of a sum is written with a minus: a product whose numeric coefficient reads
