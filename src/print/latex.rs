@@ -72,26 +72,14 @@ impl Legend {
         // A symbol that prints like an abbreviation (a length named `c1`, `C12`) keeps its
         // name; the sine and cosine it would be confused with are written in full.
         names.retain(|f, n| {
-            let single = f.terms().len() == 1;
-            let letters = if single { ["c", "s"] } else { ["C", "S"] };
-            !letters
+            !abbreviations(f, n)
                 .iter()
-                .any(|l| symbols.contains(&format!("{l}_{{{n}}}")))
+                .any(|a| symbols.contains(&a.latex))
         });
         let mut definitions = BTreeMap::new();
         for (f, n) in &names {
-            let single = f.terms().len() == 1;
-            for (func, big, small) in [("cos", "C", "c"), ("sin", "S", "s")] {
-                let letter = if single { small } else { big };
-                let meaning = if func == "cos" {
-                    Expr::Cos(f.clone())
-                } else {
-                    Expr::Sin(f.clone())
-                };
-                definitions.insert(
-                    format!("{letter}_{{{n}}}"),
-                    (format!("{func}({})", f.sympy()), meaning),
-                );
+            for a in abbreviations(f, n) {
+                definitions.insert(a.latex, (format!("{}({})", a.func, f.sympy()), a.meaning));
             }
         }
         Legend { names, definitions }
@@ -120,29 +108,56 @@ impl Legend {
         v.sort_by_key(|(f, _)| (f.terms().len(), (*f).clone()));
         let mut out = Vec::new();
         for (f, n) in v {
-            let single = f.terms().len() == 1;
-            for (func, big, small) in [("cos", "C", "c"), ("sin", "S", "s")] {
-                let letter = if single { small } else { big };
-                let trig = if func == "cos" {
-                    Expr::Cos(f.clone())
-                } else {
-                    Expr::Sin(f.clone())
-                };
+            for a in abbreviations(f, n) {
+                let func = a.func;
                 let entry = LegendEntry {
-                    latex: format!("{letter}_{{{n}}}"),
+                    latex: a.latex,
                     definition: format!("\\{func}({})", f.latex()),
-                    name: format!("{letter}{}", n.replace(['{', '}', '\\'], "")),
+                    name: format!("{}{}", a.letter, n.replace(['{', '}', '\\'], "")),
                     sympy: format!("{func}({})", f.sympy()),
                 };
                 // What the legend says an abbreviation means is printed text too.
-                crate::print::audit::latex_printed(&trig, &entry.definition, &Legend::default());
-                crate::print::audit::latex_printed(&trig, &entry.latex, self);
-                crate::print::audit::sympy_printed(&trig, &entry.sympy);
+                crate::print::audit::latex_printed(
+                    &a.meaning,
+                    &entry.definition,
+                    &Legend::default(),
+                );
+                crate::print::audit::latex_printed(&a.meaning, &entry.latex, self);
+                crate::print::audit::sympy_printed(&a.meaning, &entry.sympy);
                 out.push(entry);
             }
         }
         out
     }
+}
+
+/// One abbreviation of a named form: its function, its letter, how it is printed and what it
+/// stands for.
+struct Abbreviation {
+    func: &'static str,
+    letter: &'static str,
+    latex: String,
+    meaning: Expr,
+}
+
+/// The cosine and sine abbreviations of a form named `n`: `c_{1}`, `s_{1}` for a single angle,
+/// `C_{12}`, `S_{12}` for a sum.
+fn abbreviations(f: &AngleForm, n: &str) -> [Abbreviation; 2] {
+    let (c, s) = if f.terms().len() == 1 {
+        ("c", "s")
+    } else {
+        ("C", "S")
+    };
+    [
+        ("cos", c, Expr::Cos(f.clone())),
+        ("sin", s, Expr::Sin(f.clone())),
+    ]
+    .map(|(func, letter, meaning)| Abbreviation {
+        func,
+        letter,
+        latex: format!("{letter}_{{{n}}}"),
+        meaning,
+    })
 }
 
 /// The name of a form: labels joined, signed (`12-4`) if asked. `None` for forms that have a

@@ -178,12 +178,7 @@ fn failed_verification_fails_the_build_and_keeps_the_book() {
     );
     assert_eq!(read_tree(&out), before, "the previous book was changed");
     // The book and its lock file (which stays, see README): nothing else.
-    let mut left: Vec<_> = std::fs::read_dir(tmp.path())
-        .unwrap()
-        .flatten()
-        .map(|e| e.file_name().to_string_lossy().into_owned())
-        .collect();
-    left.sort();
+    let left = crate::common::names_in(tmp.path());
     assert_eq!(
         left,
         [".book.lock", "book"],

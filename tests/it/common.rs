@@ -39,3 +39,14 @@ pub fn require_or_skip(tool: &str, reason: &str) {
     }
     eprintln!("SKIPPED ({tool} missing): {reason}");
 }
+
+/// The names of the entries of a folder, sorted.
+pub fn names_in(dir: &std::path::Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .expect("a folder")
+        .flatten()
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+}

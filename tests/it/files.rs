@@ -307,12 +307,7 @@ fn parallel_builds_into_one_folder_all_succeed() {
     let single = tmp.path().join("single");
     assert!(build(&problems, &single, &[]).status.success());
     assert_eq!(read_tree(&out), read_tree(&single));
-    let mut left: Vec<_> = std::fs::read_dir(tmp.path())
-        .unwrap()
-        .flatten()
-        .map(|e| e.file_name().to_string_lossy().into_owned())
-        .collect();
-    left.sort();
+    let left = crate::common::names_in(tmp.path());
     assert_eq!(left, [".book.lock", ".single.lock", "book", "single"]);
 }
 
