@@ -10,7 +10,7 @@ use kinematex::{Problem, load};
 fn bundled(rel: &str) -> Chain {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(rel);
     match load(&path).expect("bundled problem loads") {
-        Problem::DhForward(p) => p.chain,
+        Problem::DhForward(p) => p.problem.chain,
         #[allow(unreachable_patterns)]
         _ => panic!("{rel} is not dh-forward"),
     }

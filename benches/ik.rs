@@ -26,7 +26,7 @@ fn derivations(c: &mut Criterion) {
         panic!("a dh-forward problem");
     };
     c.bench_function("jacobian PUMA 560 (Craig)", |b| {
-        b.iter(|| jacobian(black_box(&puma.chain)).expect("derives"))
+        b.iter(|| jacobian(black_box(&puma.problem.chain)).expect("derives"))
     });
     let page = problem("problems/beyond/05-jacobian-puma560-craig.toml");
     let mut slow = c.benchmark_group("pages");

@@ -23,7 +23,7 @@
 //! d = "0"
 //! theta = "theta2"
 //! "#;
-//! let problem = kinematex::problem::parse("arm.toml", file).unwrap();
+//! let problem = kinematex::parse("arm.toml", file).unwrap();
 //! let solution = kinematex::solve(&problem).unwrap();
 //! let x = &solution.results["transform"][0][3];
 //! assert_eq!(x, "L1*cos(theta1) + L2*cos(theta1 + theta2)");
@@ -32,7 +32,7 @@
 //!
 //! // A unit-less angle is refused, with the place and a hint.
 //! let bad = file.replacen(r#"alpha = "0""#, r#"alpha = "90""#, 1);
-//! let err = kinematex::problem::parse("arm.toml", &bad).unwrap_err();
+//! let err = kinematex::parse("arm.toml", &bad).unwrap_err();
 //! assert_eq!(err.hint.as_deref(), Some("write `90deg` for degrees or `90rad` for radians"));
 //! ```
 
@@ -40,6 +40,8 @@
 #![allow(clippy::result_large_err)]
 
 pub mod algebra;
+pub mod book;
+pub mod kinds;
 pub mod kinematics;
 pub mod print;
 pub mod problem;
@@ -51,16 +53,16 @@ pub use algebra::compact::compact;
 pub use algebra::expr::Expr;
 pub use algebra::matrix::Matrix;
 pub use algebra::poly::Poly;
-pub use problem::{Diagnostic, Problem, load};
-pub use render::book::{Book, BuildError, BuildOptions, build};
-pub use solution::ik_steps::unreachable;
-pub use solution::{Lang, Solution, SolveError};
+pub use book::{Book, BuildError, BuildOptions, build};
+pub use kinds::{Problem, load_file as load, parse};
+pub use problem::Diagnostic;
+pub use solution::{Lang, Outcome, Solution, SolveError};
 
 /// Solves a loaded problem: derives, verifies and writes up the steps. Every expression
 /// printed on the way (SymPy text and LaTeX) is read back and proven equal to the result it
 /// shows ([`print::audit`]); a printed text that is not its result fails the verification.
 pub fn solve(p: &Problem) -> Result<Solution, SolveError> {
-    let (solved, audit) = print::audit::scope(|| solve_kind(p));
+    let (solved, audit) = print::audit::scope(|| p.solve());
     let mut solution = solved?;
     if let Some(m) = audit.mismatches.into_iter().next() {
         return Err(SolveError::Verify(verify::VerifyError::Printed {
@@ -71,17 +73,4 @@ pub fn solve(p: &Problem) -> Result<Solution, SolveError> {
     }
     solution.verification.printed = audit.proven;
     Ok(solution)
-}
-
-fn solve_kind(p: &Problem) -> Result<Solution, SolveError> {
-    match p {
-        Problem::DhForward(d) => solution::dh_forward::solve(d),
-        Problem::IkPlanar(p) => solution::ik_planar::solve(p),
-        Problem::IkScara(p) => solution::ik_scara::solve(p),
-        Problem::Jacobian(p) => solution::jacobian::solve(p),
-        Problem::MatrixProduct(p) => solution::matrix_product::solve(p),
-        Problem::Transform2d(p) => solution::transform_2d::solve(p),
-        Problem::Frames3d(p) => solution::frames_3d::solve(p),
-        Problem::RotationSequence(p) => solution::rotation_sequence::solve(p),
-    }
 }

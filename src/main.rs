@@ -12,9 +12,9 @@ use std::time::Instant;
 use clap::{Parser, Subcommand, ValueEnum};
 
 use kinematex::Lang;
-use kinematex::render::book::{self, BuildOptions};
+use kinematex::book::site;
+use kinematex::book::{self, BuildOptions};
 use kinematex::render::json;
-use kinematex::render::site;
 use kinematex::render::templates::Templates;
 
 #[derive(Parser)]
@@ -24,8 +24,25 @@ use kinematex::render::templates::Templates;
     about = "Verified closed-form robot kinematics, written up as worked solutions"
 )]
 struct Cli {
+    /// The language of the pages and messages (English only for now).
+    #[arg(long, global = true, value_enum, default_value = "en")]
+    lang: LangArg,
     #[command(subcommand)]
     command: Command,
+}
+
+/// The languages of the catalog.
+#[derive(Clone, Copy, ValueEnum)]
+enum LangArg {
+    En,
+}
+
+impl From<LangArg> for Lang {
+    fn from(l: LangArg) -> Lang {
+        match l {
+            LangArg::En => Lang::En,
+        }
+    }
 }
 
 #[derive(Subcommand)]
@@ -83,18 +100,19 @@ fn main() -> ExitCode {
             };
         }
     };
+    let lang = Lang::from(cli.lang);
     match cli.command {
         Command::Build {
             problems,
             out,
             templates,
-        } => build(&problems, &out, templates.as_deref()),
+        } => build(&problems, &out, templates.as_deref(), lang),
         Command::Solve {
             file,
             format,
             templates,
-        } => solve(&file, format, templates.as_deref()),
-        Command::Check { paths, templates } => check(&paths, templates.as_deref()),
+        } => solve(&file, format, templates.as_deref(), lang),
+        Command::Check { paths, templates } => check(&paths, templates.as_deref(), lang),
     }
 }
 
@@ -132,7 +150,7 @@ fn templates(dir: Option<&Path>) -> Result<Templates, ExitCode> {
     }
 }
 
-fn build(problems: &Path, out_dir: &Path, dir: Option<&Path>) -> ExitCode {
+fn build(problems: &Path, out_dir: &Path, dir: Option<&Path>, lang: Lang) -> ExitCode {
     let templates = match templates(dir) {
         Ok(t) => t,
         Err(code) => return code,
@@ -142,7 +160,7 @@ fn build(problems: &Path, out_dir: &Path, dir: Option<&Path>) -> ExitCode {
         problems,
         out: out_dir,
         templates: &templates,
-        lang: Lang::En,
+        lang,
     };
     match book::build(&opts) {
         Ok(b) => {
@@ -165,13 +183,13 @@ fn build(problems: &Path, out_dir: &Path, dir: Option<&Path>) -> ExitCode {
     }
 }
 
-fn solve(file: &Path, format: Format, dir: Option<&Path>) -> ExitCode {
+fn solve(file: &Path, format: Format, dir: Option<&Path>, lang: Lang) -> ExitCode {
     let templates = match templates(dir) {
         Ok(t) => t,
         Err(code) => return code,
     };
     // The book's verdict: loaded, solved, verified, its page typeset and its links checked.
-    let checked = match book::check_file(file, &templates, Lang::En, &kinematex::solve, None) {
+    let checked = match book::check_file(file, &templates, lang, &kinematex::solve, None) {
         Ok(c) => c,
         Err(e) => {
             err(&e.to_string());
@@ -181,9 +199,9 @@ fn solve(file: &Path, format: Format, dir: Option<&Path>) -> ExitCode {
     let s = &checked.solution;
     let text = match format {
         Format::Markdown => checked.markdown.clone(),
-        Format::Latex => templates.latex(s, Lang::En),
+        Format::Latex => templates.latex(s, lang),
         Format::Json => json::json(s),
-        Format::Html => match site::solution_page(s, &templates, Lang::En) {
+        Format::Html => match site::solution_page(s, &templates, lang) {
             Ok(page) => page,
             Err(e) => {
                 err(&format!("error: {}\n  --> {}\n", e.message, file.display()));
@@ -262,7 +280,7 @@ fn collect(p: &Path, seen: &mut HashSet<PathBuf>, found: &mut Vec<PathBuf>) {
     }
 }
 
-fn check(paths: &[PathBuf], dir: Option<&Path>) -> ExitCode {
+fn check(paths: &[PathBuf], dir: Option<&Path>, lang: Lang) -> ExitCode {
     let templates = match templates(dir) {
         Ok(t) => t,
         Err(code) => return code,
@@ -270,12 +288,12 @@ fn check(paths: &[PathBuf], dir: Option<&Path>) -> ExitCode {
     let files = problem_files(paths);
     let (mut bad_input, mut failed) = (0, 0);
     for f in &files {
-        let line = match book::check_file(f, &templates, Lang::En, &kinematex::solve, None)
+        let line = match book::check_file(f, &templates, lang, &kinematex::solve, None)
             .and_then(book::Checked::verdict)
         {
             Ok(c) => {
                 let v = &c.solution.verification;
-                let note = if kinematex::unreachable(&c.solution).is_some() {
+                let note = if matches!(c.solution.outcome, kinematex::Outcome::Unreachable(_)) {
                     ", target out of reach as expected"
                 } else {
                     ""

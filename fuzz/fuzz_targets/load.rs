@@ -8,7 +8,7 @@ fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else {
         return;
     };
-    if let Err(d) = kinematex::problem::parse("fuzz.toml", text) {
+    if let Err(d) = kinematex::parse("fuzz.toml", text) {
         let _ = d.to_string();
     }
 });

@@ -8,7 +8,7 @@ fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else {
         return;
     };
-    let problem = match kinematex::problem::parse("fuzz.toml", text) {
+    let problem = match kinematex::parse("fuzz.toml", text) {
         Ok(p) => p,
         Err(d) => {
             let _ = d.to_string();

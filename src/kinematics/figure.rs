@@ -38,7 +38,7 @@ fn n(v: f64) -> String {
     if s == "-0.000" { "0.000".into() } else { s }
 }
 
-fn escape(s: &str) -> String {
+pub fn escape(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")

@@ -3,17 +3,9 @@
 //! names the file, the line and column, the field, what was expected and a hint.
 
 pub mod coords;
-pub mod dh_forward;
 pub mod diag;
-pub mod frames_3d;
-pub mod ik_planar;
-pub mod ik_scara;
-pub mod jacobian;
-pub mod matrix_product;
-pub mod rotation_sequence;
+pub mod header;
 pub mod schema;
-pub mod transform_2d;
-pub mod transform_2d_ops;
 
 use std::ops::Range;
 use std::path::Path;
@@ -25,81 +17,11 @@ use crate::algebra::angle::AngleForm;
 use crate::algebra::expr::Expr;
 use crate::algebra::lower;
 use crate::algebra::parse::ExprError;
-pub use dh_forward::DhForward;
 pub use diag::{Diagnostic, Source};
-pub use frames_3d::Frames3d;
-pub use matrix_product::MatrixProduct;
-pub use rotation_sequence::RotationSequence;
 pub use schema::{deserialize, toml_error};
-pub use transform_2d::Transform2d;
 
 /// The largest problem file accepted, in bytes.
 pub const MAX_FILE_BYTES: usize = 1 << 20;
-
-/// The problem kinds, by their `kind` key.
-pub const KINDS: &[&str] = &[
-    "dh-forward",
-    "ik-planar",
-    "ik-scara",
-    "jacobian",
-    "matrix-product",
-    "transform-2d",
-    "frames-3d",
-    "rotation-sequence",
-];
-
-/// A loaded problem.
-#[derive(Clone, Debug)]
-pub enum Problem {
-    DhForward(DhForward),
-    IkPlanar(Box<ik_planar::IkPlanar>),
-    IkScara(Box<ik_scara::IkScara>),
-    Jacobian(Box<jacobian::JacobianProblem>),
-    MatrixProduct(MatrixProduct),
-    Transform2d(Transform2d),
-    Frames3d(Frames3d),
-    RotationSequence(RotationSequence),
-}
-
-impl Problem {
-    pub fn title(&self) -> &str {
-        match self {
-            Problem::DhForward(p) => &p.title,
-            Problem::IkPlanar(p) => &p.title,
-            Problem::IkScara(p) => &p.title,
-            Problem::Jacobian(p) => &p.title,
-            Problem::MatrixProduct(p) => &p.title,
-            Problem::Transform2d(p) => &p.title,
-            Problem::Frames3d(p) => &p.title,
-            Problem::RotationSequence(p) => &p.title,
-        }
-    }
-}
-
-#[derive(Deserialize)]
-struct Header {
-    title: Option<Spanned<toml::Value>>,
-    kind: Option<Spanned<toml::Value>>,
-    expect: Option<Spanned<toml::Value>>,
-}
-
-/// The kinds whose files may say `expect = "unreachable"`.
-const EXPECT_KINDS: &[&str] = &["ik-planar", "ik-scara"];
-
-/// Where a problem file says `expect = "unreachable"`: its target is out of reach on purpose
-/// (a page that explains why), so the commands accept it instead of refusing it. `None` when
-/// the file does not say so; [`parse`] has checked the key.
-pub fn expects_unreachable(text: &str) -> Option<Range<usize>> {
-    let header: Header = toml::from_str(text).ok()?;
-    let e = header.expect?;
-    (e.get_ref().as_str() == Some("unreachable")).then(|| e.span())
-}
-
-/// Reads and loads a problem file.
-pub fn load(path: &Path) -> Result<Problem, Diagnostic> {
-    let text = read_problem(path)?;
-    parse(&path.display().to_string(), &text)
-}
 
 /// The text of a problem file: a regular file of at most [`MAX_FILE_BYTES`], UTF-8.
 pub fn read_problem(path: &Path) -> Result<String, Diagnostic> {
@@ -182,20 +104,33 @@ fn is_special(_: &std::fs::FileType) -> bool {
     false
 }
 
-/// Loads a problem from its text; `file` names it in diagnostics.
-pub fn parse(file: &str, text: &str) -> Result<Problem, Diagnostic> {
-    let src = Source { file, text };
+#[derive(Deserialize)]
+struct Lenient {
+    title: Option<Spanned<toml::Value>>,
+    kind: Option<Spanned<toml::Value>>,
+    expect: Option<Spanned<toml::Value>>,
+}
+
+/// Checks the shared header of a file before its kind is read: the file is not empty, it has a
+/// `title` and a `kind` that is a string, and `expect` only where `expecting` (kinds whose
+/// files may say `expect = "unreachable"`) has the kind. Returns the kind's name.
+pub fn check_header(
+    src: &Source,
+    kinds: &[&str],
+    expecting: &[&str],
+) -> Result<String, Diagnostic> {
+    let (file, text) = (src.file, src.text);
     if text.trim().is_empty() {
         return Err(Diagnostic::file(file, "the file is empty")
             .expected("a problem: at least `title` and `kind`")
             .hint("see problems/dh/scara.toml for an example"));
     }
-    let header: Header = toml::from_str(text).map_err(|e| toml_error(&src, &e))?;
+    let header: Lenient = toml::from_str(text).map_err(|e| toml_error(src, &e))?;
     let Some(kind) = header.kind else {
         return Err(src
             .error(0..0, "the problem has no `kind`")
             .field("kind")
-            .expected(format!("one of: {}", KINDS.join(", "))));
+            .expected(format!("one of: {}", kinds.join(", "))));
     };
     if header.title.is_none() {
         return Err(src
@@ -210,11 +145,11 @@ pub fn parse(file: &str, text: &str) -> Result<Problem, Diagnostic> {
             return Err(src
                 .error(kind.span(), "`kind` must be a string")
                 .field("kind")
-                .expected(format!("one of: {}", KINDS.join(", "))));
+                .expected(format!("one of: {}", kinds.join(", "))));
         }
     };
     if let Some(e) = &header.expect {
-        if !EXPECT_KINDS.contains(&kind_name.as_str()) {
+        if kinds.contains(&kind_name.as_str()) && !expecting.contains(&kind_name.as_str()) {
             return Err(src
                 .error(
                     e.span(),
@@ -223,7 +158,7 @@ pub fn parse(file: &str, text: &str) -> Result<Problem, Diagnostic> {
                 .field("expect")
                 .expected(format!(
                     "`expect` only in {} problems",
-                    EXPECT_KINDS.join(" and ")
+                    expecting.join(" and ")
                 ))
                 .hint("remove the line"));
         }
@@ -235,26 +170,22 @@ pub fn parse(file: &str, text: &str) -> Result<Problem, Diagnostic> {
                 .hint("remove the line for a target that the arm reaches"));
         }
     }
-    match kind_name.as_str() {
-        "dh-forward" => Ok(Problem::DhForward(dh_forward::load(&src)?)),
-        "ik-planar" => Ok(Problem::IkPlanar(Box::new(ik_planar::load(&src)?))),
-        "ik-scara" => Ok(Problem::IkScara(Box::new(ik_scara::load(&src)?))),
-        "jacobian" => Ok(Problem::Jacobian(Box::new(jacobian::load(&src)?))),
-        "matrix-product" => Ok(Problem::MatrixProduct(matrix_product::load(&src)?)),
-        "transform-2d" => Ok(Problem::Transform2d(transform_2d::load(&src)?)),
-        "frames-3d" => Ok(Problem::Frames3d(frames_3d::load(&src)?)),
-        "rotation-sequence" => Ok(Problem::RotationSequence(rotation_sequence::load(&src)?)),
-        other => {
-            let mut d = src
-                .error(kind.span(), format!("unknown kind `{other}`"))
-                .field("kind")
-                .expected(format!("one of: {}", KINDS.join(", ")));
-            if let Some(near) = nearest(other, KINDS) {
-                d = d.hint(format!("did you mean `{near}`?"));
-            }
-            Err(d)
-        }
+    if !kinds.contains(&kind_name.as_str()) {
+        return Err(unknown_kind(src, kind.span(), &kind_name, kinds));
     }
+    Ok(kind_name)
+}
+
+/// The diagnostic of a `kind` that is none of `kinds`.
+pub fn unknown_kind(src: &Source, span: Range<usize>, name: &str, kinds: &[&str]) -> Diagnostic {
+    let mut d = src
+        .error(span, format!("unknown kind `{name}`"))
+        .field("kind")
+        .expected(format!("one of: {}", kinds.join(", ")));
+    if let Some(near) = nearest(name, kinds) {
+        d = d.hint(format!("did you mean `{near}`?"));
+    }
+    d
 }
 
 /// The byte range of a string value's content, given the span of the TOML value.

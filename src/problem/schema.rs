@@ -251,10 +251,36 @@ fn field_path(path: &serde_path_to_error::Path) -> FieldPath {
 /// Deserialises a problem file's schema, with schema errors located and explained.
 pub fn deserialize<T: DeserializeOwned>(src: &Source) -> Result<T, Diagnostic> {
     let de = toml::Deserializer::parse(src.text).map_err(|e| toml_error(src, &e))?;
-    serde_path_to_error::deserialize(de).map_err(|e| {
-        let path = field_path(e.path());
-        schema_error(src, e.inner(), &path)
-    })
+    serde_path_to_error::deserialize(de).map_err(|e| schema_from_path(src, &e))
+}
+
+/// A schema error with the path of the field it was found at, as a diagnostic.
+pub fn schema_from_path(
+    src: &Source,
+    e: &serde_path_to_error::Error<toml::de::Error>,
+) -> Diagnostic {
+    schema_error(src, e.inner(), &field_path(e.path()), &[])
+}
+
+/// As [`schema_from_path`], for a kind's input read without the header: an unknown key at the
+/// top is told the header's keys (`header`) too.
+pub fn schema_from_path_with_header(
+    src: &Source,
+    e: &serde_path_to_error::Error<toml::de::Error>,
+    header: &[&str],
+) -> Diagnostic {
+    schema_error(src, e.inner(), &field_path(e.path()), header)
+}
+
+/// serde's list of choices: "`a`", "`a` or `b`", "one of `a`, `b`, `c`".
+fn choices(names: &[&str]) -> String {
+    let q: Vec<String> = names.iter().map(|n| format!("`{n}`")).collect();
+    match q.len() {
+        0 => "nothing".to_string(),
+        1 => q[0].clone(),
+        2 => format!("{} or {}", q[0], q[1]),
+        _ => format!("one of {}", q.join(", ")),
+    }
 }
 
 /// A TOML syntax error (or a schema error whose field is not known) as a diagnostic.
@@ -267,6 +293,7 @@ pub fn toml_error(src: &Source, e: &toml::de::Error) -> Diagnostic {
             keys: Vec::new(),
             items: 0,
         },
+        &[],
     )
 }
 
@@ -297,8 +324,30 @@ fn quoted(msg: &str) -> Option<&str> {
     Some(&msg[start..start + len])
 }
 
-fn schema_error(src: &Source, e: &toml::de::Error, path: &FieldPath) -> Diagnostic {
-    let msg = e.message().trim();
+fn schema_error(
+    src: &Source,
+    e: &toml::de::Error,
+    path: &FieldPath,
+    header: &[&str],
+) -> Diagnostic {
+    let mut msg = e.message().trim().to_string();
+    // The path of an unknown key may end with the key itself.
+    let at_top = match path.keys.as_slice() {
+        [] => true,
+        [k] => quoted(&msg) == Some(k.as_str()),
+        _ => false,
+    };
+    if msg.starts_with("unknown field")
+        && at_top
+        && path.items == 0
+        && !header.is_empty()
+        && let (m, Some(c)) = split_expected(&msg)
+    {
+        let mut names: Vec<&str> = header.to_vec();
+        names.extend(c.split('`').skip(1).step_by(2));
+        msg = format!("{m}, expected {}", choices(&names));
+    }
+    let msg = msg.as_str();
     let span = e.span().unwrap_or(0..0);
     let keys: Vec<&str> = path.keys.iter().map(String::as_str).collect();
     let join = |key: &str| {

@@ -3,19 +3,7 @@
 //! JSON carries) and the verification record. Steps carry message keys and values; the words
 //! come from a catalog at rendering, so a second language needs no change to a solver.
 
-pub mod dh_forward;
-pub mod dot_products;
-pub mod frames_3d;
-pub mod frames_3d_points;
-pub mod ik_planar;
-pub mod ik_scara;
-pub mod ik_steps;
-pub mod jacobian;
-pub mod matrix_product;
 pub mod present;
-pub mod rotation_sequence;
-pub mod transform_2d;
-pub mod transform_2d_ops;
 pub mod words;
 
 use crate::print::latex::LegendEntry;
@@ -33,6 +21,28 @@ pub struct Solution {
     /// The results in machine form.
     pub results: serde_json::Map<String, serde_json::Value>,
     pub verification: Verification,
+    /// How the problem ended: verified, or verified and out of reach.
+    pub outcome: Outcome,
+}
+
+impl Solution {
+    /// Why the target is out of reach, with the numbers, if it is.
+    pub fn unreachable(&self) -> Option<&str> {
+        match &self.outcome {
+            Outcome::Unreachable(why) => Some(why),
+            Outcome::Verified => None,
+        }
+    }
+}
+
+/// How a solved problem ended. `check`, `solve` and `build` all read this one verdict.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Outcome {
+    /// Derived and verified.
+    Verified,
+    /// Verified, and the target is out of reach: the page explains why; the file is refused
+    /// unless it says `expect = "unreachable"`.
+    Unreachable(String),
 }
 
 /// One step of a solution.
@@ -80,6 +90,9 @@ pub enum SolveError {
     /// A derived result failed its check (exit 1).
     #[error(transparent)]
     Verify(crate::verify::VerifyError),
+    /// The results could not be written as JSON (a bug).
+    #[error("the results cannot be written as JSON: {0}")]
+    Results(String),
 }
 
 impl From<crate::verify::VerifyError> for SolveError {

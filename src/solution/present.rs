@@ -100,7 +100,7 @@ pub fn expr_json(e: &Expr) -> Value {
 pub fn value_json(e: &Expr) -> Value {
     if e.symbols().is_empty() {
         // Twelve decimals, so the JSON does not depend on the platform's last bits.
-        json!(crate::solution::ik_steps::round12(e.eval(&|_| f64::NAN)))
+        json!(crate::kinds::ik_steps::round12(e.eval(&|_| f64::NAN)))
     } else {
         Value::Null
     }

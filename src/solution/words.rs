@@ -1,456 +1,104 @@
 //! The catalog of messages: every sentence a page says, by key, in `templates/words/<lang>.toml`,
-//! with `{name}` placeholders filled from the step's values at rendering.
+//! with `{$name}` placeholders filled from the step's values at rendering. A message may depend
+//! on a count (`by = "n"`), with one form for each plural category of the language.
+//!
+//! The keys ([`Msg`]) are generated from the English catalog by the build script, which also
+//! checks that every language has every key: a missing key is a build error.
+//!
+//! An own small catalog rather than Fluent: the messages are mostly LaTeX, full of braces
+//! (`{}^{1}T_{2}`, the notes' frame numbers `{1}`), which Fluent's syntax would make us escape
+//! one by one, and Fluent wraps values in Unicode isolation marks that do not belong in
+//! LaTeX. The plural categories come from the CLDR rules of `intl_pluralrules`.
 
 use std::collections::BTreeMap;
 use std::sync::OnceLock;
 
+use intl_pluralrules::{PluralCategory, PluralRuleType, PluralRules};
 use serde::Deserialize;
+use unic_langid::LanguageIdentifier;
+
+include!(concat!(env!("OUT_DIR"), "/msg.rs"));
 
 /// A language of the catalog.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Lang {
+    #[default]
     En,
 }
 
-/// A message key. Every key must be in every language's catalog (a test checks it).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Msg {
-    DhTable,
-    DhTableIntro,
-    DhStandardRule,
-    DhModifiedRule,
-    ColLink,
-    ColJoint,
-    ColVariable,
-    LinkMatrices,
-    LinkMatricesIntro,
-    Product,
-    ProductIntro,
-    PartialProduct,
-    ClosedForm,
-    ClosedFormIntro,
-    ClosedFormEntries,
-    Legend,
-    LegendIntro,
-    Verification,
-    VerifiedExact,
-    VerifiedNumeric,
-    JointRevolute,
-    JointPrismatic,
-    JointFixed,
-    NoVariable,
-    RobotUnnamed,
-    ConventionStandard,
-    ConventionModified,
-    VerifiedExactNoAngles,
-    BookContents,
-    BookPrevious,
-    BookNext,
-    IkArm,
-    IkArmIntro,
-    IkColLength,
-    IkColValue,
-    IkTarget,
-    IkDirect,
-    IkDirectIntro,
-    IkWrist,
-    IkWristIntro,
-    IkWristValue,
-    IkLastAngle,
-    IkColBranch,
-    IkColVal,
-    IkSolutionsIntro,
-    IkSolutions,
-    IkFigure,
-    IkFigureAlt,
-    IkFigureUnreachableAlt,
-    IkBranchUp,
-    IkBranchDown,
-    IkBranchStretched,
-    IkBranchFolded,
-    IkSquare,
-    IkSquareIntro,
-    IkSquareEach,
-    IkSquareSum,
-    IkElbow,
-    IkElbowIntro,
-    IkElbowValue,
-    IkDecidedExact,
-    IkDecidedFloat,
-    IkReachInside,
-    IkReachStretched,
-    IkReachFolded,
-    IkReachFoldedAtBase,
-    IkUnreachable,
-    IkTooFar,
-    IkTooNear,
-    IkBranches,
-    IkBranchesIntro,
-    IkBranchesBoundary,
-    IkShoulder,
-    IkShoulderIntro,
-    IkShoulderAngles,
-    IkShoulderStar,
-    IkDegenerate,
-    IkDegenerateText,
-    IkArbitrary,
-    IkVerifiedExact,
-    IkVerifiedUnreachable,
-    IkVerifiedForward,
-    ScaraPose,
-    ScaraPoseIntro,
-    ScaraTarget,
-    ScaraRest,
-    ScaraHeight,
-    ScaraOrientation,
-    ScaraFigure,
-    ScaraFigureAlt,
-    JacAxes,
-    JacAxesIntro,
-    JacAxesStandard,
-    JacAxesModified,
-    JacColType,
-    JacColFrame,
-    JacColumnsIntro,
-    JacEntries,
-    JacMatrix,
-    JacDiff,
-    JacDiffIntro,
-    JacDiffAgree,
-    JacDetIntro,
-    JacDetZero,
-    JacDetNever,
-    JacSingularAligned,
-    JacSingularSin,
-    JacSingularCos,
-    JacSingularOther,
-    JacDetTooLarge,
-    JacNotSquare,
-    JacSingular,
-    JacVerifiedExact,
-    JacVerifiedNumeric,
-    MpMatrices,
-    MpGiven,
-    MpConforms,
-    MpTrick,
-    MpTrickRule,
-    MpProduct,
-    MpProductIntro,
-    MpVerifiedExact,
-    MpVerifiedNumeric,
-    T2Shape,
-    T2ShapePoints,
-    T2ShapePolygon,
-    T2ColPoint,
-    T2ColImage,
-    T2ColApprox,
-    T2ColToOrigin,
-    T2ColAfter,
-    T2ColBack,
-    T2NoApprox,
-    T2OpTranslate,
-    T2OpRotateAnticlockwise,
-    T2OpRotateClockwise,
-    T2OpScale,
-    T2OpShearX,
-    T2OpShearY,
-    T2OpShearBoth,
-    T2OpReflectXAxis,
-    T2OpReflectYAxis,
-    T2OpReflectOrigin,
-    T2OpReflectYEqualsX,
-    T2OpReflectYEqualsMinusX,
-    T2OpReflectLine,
-    T2RuleTranslate,
-    T2RuleRotate,
-    T2RuleCosSin,
-    T2RuleScale,
-    T2RuleShear,
-    T2RuleLine,
-    T2RuleReflect,
-    T2RulePivot,
-    T2Linear,
-    T2Homogeneous,
-    T2StageImages,
-    T2Composite,
-    T2CompositeRule,
-    T2CompositeOne,
-    T2CompositeImages,
-    T2Inverse,
-    T2InverseRule,
-    T2InverseCheck,
-    T2Figure,
-    T2FigureValues,
-    T2FigureAlt,
-    T2VerifiedExact,
-    T2VerifiedNumeric,
-    FrFrame,
-    FrMotionsIntro,
-    FrFixedRule,
-    FrMovingRule,
-    FrHtm,
-    FrDot,
-    FrDotRule,
-    FrDotOthers,
-    FrDotSign,
-    FrInverse,
-    FrInverseRule,
-    FrInverseCheck,
-    FrPoints,
-    FrPointsIntro,
-    FrPointTo1,
-    FrPointTo2,
-    FrPointResult,
-    FrPointStages,
-    FrNotesAgree,
-    FrRemarkSlip,
-    FrRemarkW,
-    FrVectors,
-    FrVectorsRule,
-    FrVectorFree,
-    FrVectorPosition,
-    FrVectorComponents,
-    FrVerifiedExact,
-    FrVerifiedNumeric,
-    RsRotations,
-    RsIntro,
-    RsOrder,
-    RsFixedRule,
-    RsMovingRule,
-    RsProduct,
-    RsClosedForm,
-    RsNotation,
-    RsHtm,
-    RsZyz,
-    RsZyzRule,
-    RsRpy,
-    RsRpyRule,
-    RsColSolution,
-    RsTwoSolutions,
-    RsSingular,
-    RsVerifiedExact,
-    RsVerifiedNumeric,
+impl Lang {
+    /// Every language, in the order of [`LANGS`].
+    pub const ALL: &'static [Lang] = &[Lang::En];
+
+    /// The language's code: the catalog's file name and the HTML `lang`.
+    pub fn code(self) -> &'static str {
+        match self {
+            Lang::En => "en",
+        }
+    }
+
+    /// The language of a code, if there is a catalog for it.
+    pub fn from_code(code: &str) -> Option<Lang> {
+        Lang::ALL.iter().copied().find(|l| l.code() == code)
+    }
 }
 
-impl Msg {
-    pub const ALL: &'static [Msg] = &[
-        Msg::DhTable,
-        Msg::DhTableIntro,
-        Msg::DhStandardRule,
-        Msg::DhModifiedRule,
-        Msg::ColLink,
-        Msg::ColJoint,
-        Msg::ColVariable,
-        Msg::LinkMatrices,
-        Msg::LinkMatricesIntro,
-        Msg::Product,
-        Msg::ProductIntro,
-        Msg::PartialProduct,
-        Msg::ClosedForm,
-        Msg::ClosedFormIntro,
-        Msg::ClosedFormEntries,
-        Msg::Legend,
-        Msg::LegendIntro,
-        Msg::Verification,
-        Msg::VerifiedExact,
-        Msg::VerifiedNumeric,
-        Msg::JointRevolute,
-        Msg::JointPrismatic,
-        Msg::JointFixed,
-        Msg::NoVariable,
-        Msg::RobotUnnamed,
-        Msg::ConventionStandard,
-        Msg::ConventionModified,
-        Msg::VerifiedExactNoAngles,
-        Msg::BookContents,
-        Msg::BookPrevious,
-        Msg::BookNext,
-        Msg::IkArm,
-        Msg::IkArmIntro,
-        Msg::IkColLength,
-        Msg::IkColValue,
-        Msg::IkTarget,
-        Msg::IkDirect,
-        Msg::IkDirectIntro,
-        Msg::IkWrist,
-        Msg::IkWristIntro,
-        Msg::IkWristValue,
-        Msg::IkLastAngle,
-        Msg::IkColBranch,
-        Msg::IkColVal,
-        Msg::IkSolutionsIntro,
-        Msg::IkSolutions,
-        Msg::IkFigure,
-        Msg::IkFigureAlt,
-        Msg::IkFigureUnreachableAlt,
-        Msg::IkBranchUp,
-        Msg::IkBranchDown,
-        Msg::IkBranchStretched,
-        Msg::IkBranchFolded,
-        Msg::IkSquare,
-        Msg::IkSquareIntro,
-        Msg::IkSquareEach,
-        Msg::IkSquareSum,
-        Msg::IkElbow,
-        Msg::IkElbowIntro,
-        Msg::IkElbowValue,
-        Msg::IkDecidedExact,
-        Msg::IkDecidedFloat,
-        Msg::IkReachInside,
-        Msg::IkReachStretched,
-        Msg::IkReachFolded,
-        Msg::IkReachFoldedAtBase,
-        Msg::IkUnreachable,
-        Msg::IkTooFar,
-        Msg::IkTooNear,
-        Msg::IkBranches,
-        Msg::IkBranchesIntro,
-        Msg::IkBranchesBoundary,
-        Msg::IkShoulder,
-        Msg::IkShoulderIntro,
-        Msg::IkShoulderAngles,
-        Msg::IkShoulderStar,
-        Msg::IkDegenerate,
-        Msg::IkDegenerateText,
-        Msg::IkArbitrary,
-        Msg::IkVerifiedExact,
-        Msg::IkVerifiedUnreachable,
-        Msg::IkVerifiedForward,
-        Msg::ScaraPose,
-        Msg::ScaraPoseIntro,
-        Msg::ScaraTarget,
-        Msg::ScaraRest,
-        Msg::ScaraHeight,
-        Msg::ScaraOrientation,
-        Msg::ScaraFigure,
-        Msg::ScaraFigureAlt,
-        Msg::JacAxes,
-        Msg::JacAxesIntro,
-        Msg::JacAxesStandard,
-        Msg::JacAxesModified,
-        Msg::JacColType,
-        Msg::JacColFrame,
-        Msg::JacColumnsIntro,
-        Msg::JacEntries,
-        Msg::JacMatrix,
-        Msg::JacDiff,
-        Msg::JacDiffIntro,
-        Msg::JacDiffAgree,
-        Msg::JacDetIntro,
-        Msg::JacDetZero,
-        Msg::JacDetNever,
-        Msg::JacSingularAligned,
-        Msg::JacSingularSin,
-        Msg::JacSingularCos,
-        Msg::JacSingularOther,
-        Msg::JacDetTooLarge,
-        Msg::JacNotSquare,
-        Msg::JacSingular,
-        Msg::JacVerifiedExact,
-        Msg::JacVerifiedNumeric,
-        Msg::MpMatrices,
-        Msg::MpGiven,
-        Msg::MpConforms,
-        Msg::MpTrick,
-        Msg::MpTrickRule,
-        Msg::MpProduct,
-        Msg::MpProductIntro,
-        Msg::MpVerifiedExact,
-        Msg::MpVerifiedNumeric,
-        Msg::T2Shape,
-        Msg::T2ShapePoints,
-        Msg::T2ShapePolygon,
-        Msg::T2ColPoint,
-        Msg::T2ColImage,
-        Msg::T2ColApprox,
-        Msg::T2ColToOrigin,
-        Msg::T2ColAfter,
-        Msg::T2ColBack,
-        Msg::T2NoApprox,
-        Msg::T2OpTranslate,
-        Msg::T2OpRotateAnticlockwise,
-        Msg::T2OpRotateClockwise,
-        Msg::T2OpScale,
-        Msg::T2OpShearX,
-        Msg::T2OpShearY,
-        Msg::T2OpShearBoth,
-        Msg::T2OpReflectXAxis,
-        Msg::T2OpReflectYAxis,
-        Msg::T2OpReflectOrigin,
-        Msg::T2OpReflectYEqualsX,
-        Msg::T2OpReflectYEqualsMinusX,
-        Msg::T2OpReflectLine,
-        Msg::T2RuleTranslate,
-        Msg::T2RuleRotate,
-        Msg::T2RuleCosSin,
-        Msg::T2RuleScale,
-        Msg::T2RuleShear,
-        Msg::T2RuleLine,
-        Msg::T2RuleReflect,
-        Msg::T2RulePivot,
-        Msg::T2Linear,
-        Msg::T2Homogeneous,
-        Msg::T2StageImages,
-        Msg::T2Composite,
-        Msg::T2CompositeRule,
-        Msg::T2CompositeOne,
-        Msg::T2CompositeImages,
-        Msg::T2Inverse,
-        Msg::T2InverseRule,
-        Msg::T2InverseCheck,
-        Msg::T2Figure,
-        Msg::T2FigureValues,
-        Msg::T2FigureAlt,
-        Msg::T2VerifiedExact,
-        Msg::T2VerifiedNumeric,
-        Msg::FrFrame,
-        Msg::FrMotionsIntro,
-        Msg::FrFixedRule,
-        Msg::FrMovingRule,
-        Msg::FrHtm,
-        Msg::FrDot,
-        Msg::FrDotRule,
-        Msg::FrDotOthers,
-        Msg::FrDotSign,
-        Msg::FrInverse,
-        Msg::FrInverseRule,
-        Msg::FrInverseCheck,
-        Msg::FrPoints,
-        Msg::FrPointsIntro,
-        Msg::FrPointTo1,
-        Msg::FrPointTo2,
-        Msg::FrPointResult,
-        Msg::FrPointStages,
-        Msg::FrNotesAgree,
-        Msg::FrRemarkSlip,
-        Msg::FrRemarkW,
-        Msg::FrVectors,
-        Msg::FrVectorsRule,
-        Msg::FrVectorFree,
-        Msg::FrVectorPosition,
-        Msg::FrVectorComponents,
-        Msg::FrVerifiedExact,
-        Msg::FrVerifiedNumeric,
-        Msg::RsRotations,
-        Msg::RsIntro,
-        Msg::RsOrder,
-        Msg::RsFixedRule,
-        Msg::RsMovingRule,
-        Msg::RsProduct,
-        Msg::RsClosedForm,
-        Msg::RsNotation,
-        Msg::RsHtm,
-        Msg::RsZyz,
-        Msg::RsZyzRule,
-        Msg::RsRpy,
-        Msg::RsRpyRule,
-        Msg::RsColSolution,
-        Msg::RsTwoSolutions,
-        Msg::RsSingular,
-        Msg::RsVerifiedExact,
-        Msg::RsVerifiedNumeric,
-    ];
+/// One entry of a catalog: a sentence, or sentences by the plural category of a count.
+#[derive(Debug, Deserialize)]
+#[serde(untagged)]
+enum Entry {
+    Plain(String),
+    Plural {
+        by: String,
+        zero: Option<String>,
+        one: Option<String>,
+        two: Option<String>,
+        few: Option<String>,
+        many: Option<String>,
+        other: String,
+    },
+}
+
+impl Entry {
+    fn form(&self, lang: Lang, count: impl Fn(&str) -> Option<u64>) -> &str {
+        match self {
+            Entry::Plain(s) => s,
+            Entry::Plural {
+                by,
+                zero,
+                one,
+                two,
+                few,
+                many,
+                other,
+            } => {
+                let form = match count(by).map(|n| plural(lang, n)) {
+                    Some(PluralCategory::ZERO) => zero,
+                    Some(PluralCategory::ONE) => one,
+                    Some(PluralCategory::TWO) => two,
+                    Some(PluralCategory::FEW) => few,
+                    Some(PluralCategory::MANY) => many,
+                    _ => &None,
+                };
+                form.as_deref().unwrap_or(other)
+            }
+        }
+    }
+}
+
+/// The plural category of `n` in a language (CLDR cardinal rules).
+fn plural(lang: Lang, n: u64) -> PluralCategory {
+    static EN: OnceLock<Option<PluralRules>> = OnceLock::new();
+    let rules = match lang {
+        Lang::En => EN.get_or_init(|| {
+            let id: LanguageIdentifier = "en".parse().ok()?;
+            PluralRules::create(id, PluralRuleType::CARDINAL).ok()
+        }),
+    };
+    rules
+        .as_ref()
+        .and_then(|r| r.select(n).ok())
+        .unwrap_or(PluralCategory::OTHER)
 }
 
 /// A message with its values.
@@ -482,32 +130,79 @@ impl Words {
         self
     }
 
+    /// A count: a value that also chooses the form of a message that depends on it.
+    pub fn count(self, name: &'static str, n: usize) -> Words {
+        self.with(name, n.to_string())
+    }
+
     /// The sentence in a language, placeholders filled.
     pub fn say(&self, lang: Lang) -> String {
+        let count = |name: &str| {
+            self.args
+                .iter()
+                .find(|(k, _)| *k == name)
+                .and_then(|(_, v)| v.parse::<u64>().ok())
+        };
         let template = catalog(lang)
             .get(&self.msg)
-            .map(String::as_str)
-            .unwrap_or("");
-        let mut out = template.to_string();
-        for (name, value) in &self.args {
-            out = out.replace(&format!("{{{name}}}"), value);
+            .map_or("", |e| e.form(lang, count));
+        let mut out = String::with_capacity(template.len());
+        let mut rest = template;
+        while let Some(i) = rest.find("{$") {
+            out.push_str(&rest[..i]);
+            let after = &rest[i + 2..];
+            let Some(end) = after.find('}') else {
+                out.push_str(&rest[i..]);
+                rest = "";
+                break;
+            };
+            let name = &after[..end];
+            if let Some((_, v)) = self.args.iter().find(|(k, _)| *k == name) {
+                out.push_str(v);
+            } else if let Some((_, w)) = self.nested.iter().find(|(k, _)| *k == name) {
+                out.push_str(&w.say(lang));
+            } else {
+                // A placeholder without a value is kept, so a test finds it on the page.
+                out.push_str(&rest[i..i + 2 + end + 1]);
+            }
+            rest = &after[end + 1..];
         }
-        for (name, value) in &self.nested {
-            out = out.replace(&format!("{{{name}}}"), &value.say(lang));
-        }
+        out.push_str(rest);
         out
+    }
+
+    /// The names of the placeholders of this message's sentence that have no value.
+    pub fn unfilled(&self, lang: Lang) -> Vec<String> {
+        let said = self.say(lang);
+        let mut names = Vec::new();
+        let mut rest = said.as_str();
+        while let Some(i) = rest.find("{$") {
+            rest = &rest[i + 2..];
+            if let Some(end) = rest.find('}') {
+                names.push(rest[..end].to_string());
+            }
+        }
+        names
     }
 }
 
-fn parse_catalog(text: &str) -> BTreeMap<Msg, String> {
-    let raw: BTreeMap<Msg, String> = toml::from_str(text).expect("the built-in catalog parses");
+fn parse_catalog(text: &str) -> BTreeMap<Msg, Entry> {
+    let raw: BTreeMap<String, Entry> =
+        toml::from_str(text).expect("the built-in catalog parses (the build script checked it)");
+    let keys: BTreeMap<&str, Msg> = Msg::ALL.iter().map(|m| (m.key(), *m)).collect();
     raw.into_iter()
-        .map(|(k, v)| (k, v.trim_end().to_string()))
+        .filter_map(|(k, v)| {
+            let v = match v {
+                Entry::Plain(s) => Entry::Plain(s.trim_end().to_string()),
+                p => p,
+            };
+            keys.get(k.as_str()).map(|m| (*m, v))
+        })
         .collect()
 }
 
-fn catalog(lang: Lang) -> &'static BTreeMap<Msg, String> {
-    static EN: OnceLock<BTreeMap<Msg, String>> = OnceLock::new();
+fn catalog(lang: Lang) -> &'static BTreeMap<Msg, Entry> {
+    static EN: OnceLock<BTreeMap<Msg, Entry>> = OnceLock::new();
     match lang {
         Lang::En => EN.get_or_init(|| parse_catalog(include_str!("../../templates/words/en.toml"))),
     }
@@ -531,6 +226,24 @@ mod tests {
     #[test]
     fn placeholders_fill() {
         let w = Words::new(Msg::PartialProduct).with("i", "2");
-        assert!(w.say(Lang::En).contains('2'));
+        assert_eq!(w.say(Lang::En), "After link 2:");
+        // A value is never looked for in the text's own braces.
+        let w = Words::new(Msg::FrPointTo1)
+            .with("p", "P")
+            .with("given", "g");
+        let said = w.say(Lang::En);
+        assert!(said.contains("{}^{1}P"), "{said}");
+        assert!(w.unfilled(Lang::En).is_empty(), "{said}");
+        // A placeholder without a value is kept and named.
+        assert_eq!(Words::new(Msg::PartialProduct).unfilled(Lang::En), ["i"]);
+    }
+
+    #[test]
+    fn every_language_has_a_catalog_file() {
+        assert_eq!(Lang::ALL.len(), LANGS.len());
+        for (l, code) in Lang::ALL.iter().zip(LANGS) {
+            assert_eq!(l.code(), *code);
+            assert_eq!(Lang::from_code(code), Some(*l));
+        }
     }
 }

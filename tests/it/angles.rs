@@ -190,12 +190,12 @@ fn printed_closed_forms_read_back() {
             ],
         ),
     ] {
-        let p = kinematex::problem::parse("p.toml", &text).unwrap();
+        let p = kinematex::parse("p.toml", &text).unwrap();
         let s = kinematex::solve(&p).unwrap();
         let kinematex::Problem::DhForward(d) = &p else {
             panic!("a dh-forward problem")
         };
-        let fwd = d.chain.forward().unwrap();
+        let fwd = d.problem.chain.forward().unwrap();
         for i in 0..4 {
             for j in 0..4 {
                 let printed = s.results["transform"][i][j].as_str().unwrap();

@@ -8,7 +8,7 @@ mod site;
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use kinematex::render::book::{BuildOptions, build_with};
+use kinematex::book::{BuildOptions, build_with};
 use kinematex::render::templates::Templates;
 use kinematex::{Lang, SolveError};
 

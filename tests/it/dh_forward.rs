@@ -22,7 +22,7 @@ const BUNDLED: &[&str] = &[
 
 fn chain_of(rel: &str) -> Chain {
     match kinematex::load(&root().join(rel)).unwrap_or_else(|d| panic!("{d}")) {
-        Problem::DhForward(p) => p.chain,
+        Problem::DhForward(p) => p.problem.chain,
         #[allow(unreachable_patterns)]
         _ => panic!("{rel} is not dh-forward"),
     }
@@ -311,7 +311,7 @@ fn a_three_hundred_link_planar_chain_is_derived_and_proved() {
 fn huge_constants_are_reduced_exactly() {
     // 10^40° = 280° (mod 360°); a link of 10^40 must not hide anything from the numeric check.
     let text = "title = \"t\"\nkind = \"dh-forward\"\n[robot]\n[[robot.links]]\njoint = \"revolute\"\na = \"1e40\"\nalpha = \"1e40deg\"\nd = \"0\"\ntheta = \"q1 + 1e40deg\"\n";
-    let p = kinematex::problem::parse("huge.toml", text).unwrap_or_else(|d| panic!("{d}"));
+    let p = kinematex::parse("huge.toml", text).unwrap_or_else(|d| panic!("{d}"));
     let s = kinematex::solve(&p).unwrap_or_else(|e| panic!("{e}"));
     let r11 = s.results["transform"][0][0].as_str().unwrap();
     let got = value(r11).unwrap().expand().unwrap();

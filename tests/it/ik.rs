@@ -3,23 +3,23 @@
 
 use kinematex::algebra::lower::value;
 use kinematex::algebra::symbol::Symbol;
+use kinematex::kinds::ik_planar::page::planar_chain;
 use kinematex::kinematics::dh::Chain;
 use kinematex::kinematics::ik::{Reach, planar_ik};
 use kinematex::kinematics::jacobian::{jacobian, square_block, square_rows};
 use kinematex::kinematics::numeric_ik::{self, Options, pose_error};
-use kinematex::problem::{Problem, parse};
 use kinematex::render::{json, markdown};
-use kinematex::solution::ik_planar::planar_chain;
 use kinematex::verify::{Sampler, numeric_chain};
 use kinematex::{Lang, Solution, solve};
+use kinematex::{Problem, parse};
 use nalgebra::Matrix4;
 
 use crate::common::{root, run, solve_bundled, temp_problem};
 
 fn chain_of(rel: &str) -> Chain {
     match kinematex::load(&root().join(rel)).unwrap_or_else(|d| panic!("{d}")) {
-        Problem::DhForward(p) => p.chain,
-        Problem::Jacobian(p) => p.chain,
+        Problem::DhForward(p) => p.problem.chain,
+        Problem::Jacobian(p) => p.problem.chain,
         _ => panic!("{rel} is not a chain"),
     }
 }
@@ -201,7 +201,7 @@ fn reach_cases() {
         if count > 0 {
             assert_eq!(sols[0]["branch"], first, "{file}");
         }
-        assert_eq!(kinematex::unreachable(&s).is_some(), !reachable, "{file}");
+        assert_eq!(s.unreachable().is_some(), !reachable, "{file}");
         // serde_json would write a NaN as null: every number must be a number.
         assert!(v["cos_theta2"].is_f64(), "{file}");
         if !reachable {
@@ -211,7 +211,7 @@ fn reach_cases() {
         }
     }
     let s = solve_bundled("problems/kinematics/04-ik-2r-unreachable.toml");
-    let why = kinematex::unreachable(&s).unwrap();
+    let why = s.unreachable().unwrap();
     assert!(
         why.contains("r = 1.920937") && why.contains("0.200000 <= r <= 1.800000"),
         "{why}"
@@ -630,7 +630,7 @@ fn the_side_of_the_annulus_is_decided_exactly() {
             md.contains(circle),
             "{name}: the page does not say {circle:?}"
         );
-        match kinematex::unreachable(&s) {
+        match s.unreachable() {
             Some(why) => assert!(why.contains(phrase), "{name}: {why}"),
             None => assert_eq!(reach, "boundary", "{name}"),
         }

@@ -271,7 +271,7 @@ fn product(table: &Table, modified: bool, vars: &BTreeMap<String, f64>) -> Matri
 /// Solves the chain and compares each printed entry with the product at a few samples.
 fn check(table: &Table, modified: bool, seed: u64) -> Result<(), String> {
     let text = problem(table, modified);
-    let p = kinematex::problem::parse("chain.toml", &text).map_err(|d| format!("{d}\n{text}"))?;
+    let p = kinematex::parse("chain.toml", &text).map_err(|d| format!("{d}\n{text}"))?;
     let s = kinematex::solve(&p).map_err(|e| format!("{e}\n{text}"))?;
     if s.verification.printed == 0 {
         return Err(format!("nothing printed was read back\n{text}"));

@@ -94,7 +94,7 @@ fn refused_input_exits_2_with_a_located_message() {
         ),
     ];
     for (name, text, want) in cases {
-        let d = kinematex::problem::parse("bad.toml", text)
+        let d = kinematex::parse("bad.toml", text)
             .expect_err(name)
             .to_string();
         has(&d, want, name);
@@ -112,13 +112,13 @@ fn diagnostics_and_a_page_snapshots() {
     let bad =
         std::fs::read_to_string(root().join("tests/fixtures/matrix-product/notes-4x3-by-2x2.toml"))
             .unwrap();
-    let d = kinematex::problem::parse("notes-4x3-by-2x2.toml", &bad).unwrap_err();
+    let d = kinematex::parse("notes-4x3-by-2x2.toml", &bad).unwrap_err();
     insta::assert_snapshot!("nonconforming_product", d.to_string());
     let zero = "title = \"t\"\nkind = \"transform-2d\"\ninverse = true\n[shape]\npoints = [[\"1\", \"2\"]]\n[[operations]]\nop = \"scale\"\nfactors = [\"0\", \"2\"]\n";
-    let d = kinematex::problem::parse("scale-zero.toml", zero).unwrap_err();
+    let d = kinematex::parse("scale-zero.toml", zero).unwrap_err();
     insta::assert_snapshot!("scale_zero_inverse", d.to_string());
     let line = "title = \"t\"\nkind = \"transform-2d\"\n[shape]\npoints = [[\"1\", \"2\"]]\n[[operations]]\nop = \"reflect\"\nline = [\"0\", \"0\", \"c\"]\n";
-    let d = kinematex::problem::parse("no-line.toml", line).unwrap_err();
+    let d = kinematex::parse("no-line.toml", line).unwrap_err();
     insta::assert_snapshot!("reflection_no_line", d.to_string());
     let (md, _) = page("problems/transform-2d/02-gate-2016-rotation-about-a-point.toml");
     insta::assert_snapshot!("gate_2016_page", md);

@@ -26,20 +26,14 @@ use crate::algebra::angle::AngleForm;
 use crate::algebra::expr::Expr;
 use crate::algebra::symbol::Symbol;
 use crate::problem::diag::{Diagnostic, Source};
-use crate::problem::ik_planar::{
+use crate::kinds::ik_planar::input::{
     Values, read_values, refuse_unused, require_positive, require_values,
 };
-use crate::problem::{angle_field, deserialize, value_field};
+use crate::problem::{angle_field, value_field};
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-struct File {
-    title: String,
-    kind: String,
-    statement: Option<String>,
-    /// `expect = "unreachable"`, checked by the common loader.
-    #[serde(rename = "expect")]
-    _expect: Option<String>,
+pub struct Input {
     arm: Arm,
     target: Target,
     values: Option<BTreeMap<String, Spanned<String>>>,
@@ -67,8 +61,6 @@ struct Target {
 /// A loaded ik-scara problem.
 #[derive(Clone, Debug)]
 pub struct IkScara {
-    pub title: String,
-    pub statement: Option<String>,
     /// L11, L12, L2, L4 as written.
     pub lengths: [Expr; 4],
     pub x: Expr,
@@ -81,9 +73,7 @@ pub struct IkScara {
 /// The joint variables of the notes' SCARA.
 pub const JOINTS: [&str; 4] = ["theta1", "theta2", "d3", "theta4"];
 
-pub fn load(src: &Source) -> Result<IkScara, Diagnostic> {
-    let f: File = deserialize(src)?;
-    let _ = f.kind;
+pub fn load(f: Input, src: &Source) -> Result<IkScara, Diagnostic> {
     let (values, spans) = read_values(src, &f.values)?;
     let joints: Vec<Symbol> = JOINTS.iter().map(|j| Symbol::new(j)).collect();
     let mut used: Vec<Symbol> = Vec::new();
@@ -129,8 +119,6 @@ pub fn load(src: &Source) -> Result<IkScara, Diagnostic> {
     used.dedup();
     refuse_unused(src, &spans, &used)?;
     Ok(IkScara {
-        title: f.title,
-        statement: f.statement,
         lengths,
         x,
         y,

@@ -5,6 +5,7 @@
 use nalgebra::DMatrix;
 use serde_json::{Value, json};
 
+use crate::kinds::kind::Worked;
 use crate::algebra::expr::Expr;
 use crate::algebra::matrix::{Matrix, ProductError};
 use crate::algebra::number::Number;
@@ -13,13 +14,13 @@ use crate::kinematics::euler::{Convention, Extraction, extract};
 use crate::kinematics::numeric::{dmatrix, rotation, sequence};
 use crate::kinematics::rotation::{Axes, homogeneous};
 use crate::print::latex::Legend;
-use crate::problem::RotationSequence;
+use crate::kinds::rotation_sequence::RotationSequence;
 use crate::solution::present::{
     Tally, approx_matrix, decimal, matrix, matrix_json, matrix_values, symbols_of,
     verification_step,
 };
 use crate::solution::words::{Msg, Words};
-use crate::solution::{Block, Cell, Solution, SolveError, Step};
+use crate::solution::{Block, Cell, SolveError, Step};
 
 fn too_large(e: impl Into<ProductError>) -> SolveError {
     SolveError::TooLarge(e.into().to_string())
@@ -38,7 +39,7 @@ fn angle_cell(rad: f64, exact: Option<&crate::algebra::angle::AngleForm>) -> Str
 }
 
 /// Derives, verifies and writes up a rotation-sequence problem.
-pub fn solve(p: &RotationSequence) -> Result<Solution, SolveError> {
+pub fn solve(p: &RotationSequence) -> Result<Worked, SolveError> {
     let seq = &p.sequence;
     let factors = seq.factors();
     let (symbols, angles) = symbols_of(factors.iter().flat_map(Matrix::entries));
@@ -240,7 +241,7 @@ pub fn solve(p: &RotationSequence) -> Result<Solution, SolveError> {
             .iter()
             .map(|s| {
                 json!({
-                    "degrees": s.radians.iter().map(|x| crate::solution::ik_steps::round12(x.to_degrees())).collect::<Vec<_>>(),
+                    "degrees": s.radians.iter().map(|x| crate::kinds::ik_steps::round12(x.to_degrees())).collect::<Vec<_>>(),
                     "exact": s.exact.as_ref().map(|f| f.iter().map(|a| a.sympy()).collect::<Vec<_>>()),
                 })
             })
@@ -259,10 +260,7 @@ pub fn solve(p: &RotationSequence) -> Result<Solution, SolveError> {
         },
     );
 
-    Ok(Solution {
-        title: p.title.clone(),
-        kind: "rotation-sequence",
-        statement: p.statement.clone(),
+    Ok(Worked {
         steps,
         results,
         verification,

@@ -4,7 +4,7 @@
 
 use askama::Template;
 
-use crate::render::book::MAX_PAGE_BYTES;
+use crate::book::MAX_PAGE_BYTES;
 use crate::render::html::{MathError, leaving_attribute, markdown_to_html};
 use crate::render::templates::Templates;
 use crate::solution::{Block, Lang, Msg, Solution, Words};

@@ -36,9 +36,8 @@ use crate::algebra::expr::Expr;
 use crate::algebra::symbol::Symbol;
 use crate::kinematics::transform2d::{Mirror, Op, Turn};
 use crate::problem::coords::{Entries, MAX_POINTS, MAX_STEPS, label, sample_values, vector};
-use crate::problem::deserialize;
 use crate::problem::diag::{Diagnostic, Source};
-use crate::problem::transform_2d_ops::{OpRow, load_op};
+use crate::kinds::transform_2d::ops_input::{OpRow, load_op};
 
 /// The operation names, as written in `op`.
 pub const OPERATIONS: &[&str] = &["translate", "rotate", "scale", "shear", "reflect"];
@@ -49,10 +48,7 @@ type Coords = Spanned<Vec<Spanned<String>>>;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-struct File {
-    title: String,
-    kind: String,
-    statement: Option<String>,
+pub struct Input {
     inverse: Option<bool>,
     shape: Spanned<ShapeRow>,
     operations: Spanned<Vec<Spanned<OpRow>>>,
@@ -83,8 +79,6 @@ pub struct Shape {
 /// A loaded transform-2d problem.
 #[derive(Clone, Debug)]
 pub struct Transform2d {
-    pub title: String,
-    pub statement: Option<String>,
     pub shape: Shape,
     pub ops: Vec<Op>,
     pub inverse: bool,
@@ -96,9 +90,7 @@ pub struct Transform2d {
     pub figure_values: Option<Vec<(Symbol, f64)>>,
 }
 
-pub fn load(src: &Source) -> Result<Transform2d, Diagnostic> {
-    let f: File = deserialize(src)?;
-    let _ = f.kind;
+pub fn load(f: Input, src: &Source) -> Result<Transform2d, Diagnostic> {
     let shape = load_shape(src, &f.shape)?;
     let rows = f.operations.get_ref();
     if rows.is_empty() || rows.len() > MAX_STEPS {
@@ -165,8 +157,6 @@ pub fn load(src: &Source) -> Result<Transform2d, Diagnostic> {
         None => None,
     };
     Ok(Transform2d {
-        title: f.title,
-        statement: f.statement,
         shape,
         ops,
         inverse,

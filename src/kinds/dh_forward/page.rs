@@ -3,15 +3,16 @@
 
 use serde_json::{Value, json};
 
+use crate::kinds::kind::Worked;
 use crate::algebra::expr::Expr;
 use crate::algebra::matrix::{Matrix, ProductError};
 use crate::algebra::poly::Limit;
 use crate::kinematics::dh::{Convention, Joint};
 use crate::print::latex::{Legend, Notation, latex};
 use crate::print::sympy::sympy;
-use crate::problem::DhForward;
+use crate::kinds::dh_forward::DhForward;
 use crate::solution::words::{Msg, Words};
-use crate::solution::{Block, Cell, Solution, SolveError, Step, bmatrix, legend_step};
+use crate::solution::{Block, Cell, SolveError, Step, bmatrix, legend_step};
 use crate::verify::{verify_forward, verify_shown};
 
 /// Entries longer than this (in LaTeX) are listed one by one under the matrix.
@@ -20,7 +21,7 @@ const WIDE_ENTRY: usize = 48;
 const SHOW_PARTIALS: usize = 6;
 
 /// Derives, verifies and writes up a dh-forward problem.
-pub fn solve(p: &DhForward) -> Result<Solution, SolveError> {
+pub fn solve(p: &DhForward) -> Result<Worked, SolveError> {
     let chain = &p.chain;
     let fwd = chain.forward().map_err(|e| match e {
         ProductError::TooLarge(t) if t.limit != Limit::Terms => SolveError::TooLarge(format!(
@@ -256,10 +257,7 @@ pub fn solve(p: &DhForward) -> Result<Solution, SolveError> {
         .collect();
     results.insert("abbreviations".into(), Value::Object(abbreviations));
 
-    Ok(Solution {
-        title: p.title.clone(),
-        kind: "dh-forward",
-        statement: p.statement.clone(),
+    Ok(Worked {
         steps,
         results,
         verification,

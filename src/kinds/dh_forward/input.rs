@@ -19,17 +19,14 @@ use toml::Spanned;
 
 use crate::kinematics::dh::{Chain, Convention, Joint, Link};
 use crate::problem::diag::{Diagnostic, Source};
-use crate::problem::{angle_field, deserialize, nearest, value_field};
+use crate::problem::{angle_field, nearest, value_field};
 
 /// The most links a chain may have; larger chains are refused before any expansion.
 pub const MAX_LINKS: usize = 500;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-struct File {
-    title: String,
-    kind: String,
-    statement: Option<String>,
+pub struct Input {
     robot: Robot,
 }
 
@@ -55,8 +52,6 @@ struct LinkRow {
 /// A loaded dh-forward problem.
 #[derive(Clone, Debug)]
 pub struct DhForward {
-    pub title: String,
-    pub statement: Option<String>,
     pub robot: Option<String>,
     pub chain: Chain,
 }
@@ -65,13 +60,9 @@ fn path_of(i: usize, field: &str) -> String {
     format!("robot.links[{}].{field}", i + 1)
 }
 
-pub fn load(src: &Source) -> Result<DhForward, Diagnostic> {
-    let f: File = deserialize(src)?;
-    let _ = f.kind;
+pub fn load(f: Input, src: &Source) -> Result<DhForward, Diagnostic> {
     let chain = robot_chain(src, &f.robot)?;
     Ok(DhForward {
-        title: f.title,
-        statement: f.statement,
         robot: f.robot.name,
         chain,
     })

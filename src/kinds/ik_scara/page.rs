@@ -2,6 +2,7 @@
 //! then θ1, θ2 from x and y (the two-link steps), d3 from z, θ4 from the orientation, each
 //! solution checked by forward kinematics.
 
+use crate::kinds::kind::Worked;
 use crate::algebra::angle::AngleForm;
 use crate::algebra::compact::compact;
 use crate::algebra::expr::Expr;
@@ -12,14 +13,14 @@ use crate::kinematics::dh::{Chain, Convention, Joint, Link};
 use crate::kinematics::figure::{ArmFigure, arm_svg};
 use crate::kinematics::ik::{Reach, coefficient_of, derive_two_link, planar_from, wrap};
 use crate::print::latex::{Legend, Notation, latex};
-use crate::problem::ik_scara::{IkScara, JOINTS};
-use crate::solution::ik_planar::figure_poses;
-use crate::solution::ik_steps::{
+use crate::kinds::ik_scara::input::{IkScara, JOINTS};
+use crate::kinds::ik_planar::page::figure_poses;
+use crate::kinds::ik_steps::{
     Exactly, FK_TOLERANCE, derive_error, elbow_steps, exact_tex, free_shoulder_cell,
     radians_degrees, reach_results, verification_step,
 };
 use crate::solution::words::{Msg, Words};
-use crate::solution::{Block, Cell, Solution, SolveError, Step, bmatrix};
+use crate::solution::{Block, Cell, SolveError, Step, bmatrix};
 use crate::verify::{Verification, VerifyError, numeric_chain};
 
 const NAMES: [&str; 4] = ["L11", "L12", "L2", "L4"];
@@ -73,7 +74,7 @@ pub fn scara_chain(lengths: &[Expr; 4]) -> ([Expr; 4], Chain) {
     (sym, chain)
 }
 
-pub fn solve(p: &IkScara) -> Result<Solution, SolveError> {
+pub fn solve(p: &IkScara) -> Result<Worked, SolveError> {
     let (sym, chain) = scara_chain(&p.lengths);
     let names: Vec<Symbol> = JOINTS.iter().map(|j| Symbol::new(j)).collect();
     let fwd = chain
@@ -234,10 +235,10 @@ pub fn solve(p: &IkScara) -> Result<Solution, SolveError> {
             .add_scaled(&AngleForm::symbol(names[3].clone()), -n4)
             .expect("small");
         // θ1, θ2, θ4 are angles; d3 (the third column) is a length.
-        let table = crate::solution::ik_steps::solutions_table(&names, &ik.solutions, |k, v| {
+        let table = crate::kinds::ik_steps::solutions_table(&names, &ik.solutions, |k, v| {
             free_shoulder_cell(ik.free_shoulder, k, v, follows).unwrap_or_else(|| {
                 Cell::Math(if k == 2 {
-                    crate::solution::ik_steps::fixed(v, 6)
+                    crate::kinds::ik_steps::fixed(v, 6)
                 } else {
                     radians_degrees(v)
                 })
@@ -270,7 +271,7 @@ pub fn solve(p: &IkScara) -> Result<Solution, SolveError> {
         });
     }
     let fig = ArmFigure {
-        title: p.title.clone(),
+        title: String::new(),
         lengths: arm.to_vec(),
         poses: figure_poses(&ik, &arm, x, y, None),
         target: (x, y),
@@ -298,10 +299,7 @@ pub fn solve(p: &IkScara) -> Result<Solution, SolveError> {
     let mut results = serde_json::Map::new();
     reach_results(&mut results, &ik, &elbow, &names, follows);
     let _ = derive_error;
-    Ok(Solution {
-        title: p.title.clone(),
-        kind: "ik-scara",
-        statement: p.statement.clone(),
+    Ok(Worked {
         steps,
         results,
         verification,

@@ -8,16 +8,20 @@
 //! problems that is not listed, or a problem file outside a chapter folder is an error, so a
 //! chapter is never silently left out. Pages of a chapter are in file-name order.
 
+pub mod config;
+pub mod site;
+
 use std::collections::BTreeMap;
 use std::fmt;
 use std::path::{Path, PathBuf};
 
+use crate::book::config::BookConfig;
+use crate::book::site::{Outline, PageError, SitePage};
+use crate::kinds::Problem;
+use crate::problem;
 use crate::problem::diag::{Diagnostic, Source};
-use crate::problem::{self, Problem};
-use crate::render::book_config::{self, BookConfig};
 use crate::render::html::{leaves_site, link_targets, markdown_to_html};
 use crate::render::markdown::md_text;
-use crate::render::site::{self, Outline, PageError, SitePage};
 use crate::render::templates::{Templates, inside};
 use crate::solution::{Block, Lang, Msg, Solution, SolveError, Words};
 
@@ -116,7 +120,7 @@ pub fn assemble(
     lang: Lang,
     solve: &dyn Fn(&Problem) -> Result<Solution, SolveError>,
 ) -> Result<Book, BuildError> {
-    let config = book_config::load(&problems.join("book.toml"))?;
+    let config = config::load(&problems.join("book.toml"))?;
     let real_problems = problems.canonicalize().map_err(|e| {
         Diagnostic::file(
             &problems.display().to_string(),
@@ -258,7 +262,7 @@ pub fn check_file(
     let file = path.display().to_string();
     lower_case_toml(path)?;
     let text = problem::read_problem(path)?;
-    let problem = problem::parse(&file, &text)?;
+    let problem = crate::kinds::parse(&file, &text)?;
     let mut solution = solve(&problem).map_err(|error| BuildError::Solve {
         file: file.clone(),
         error,
@@ -267,10 +271,11 @@ pub fn check_file(
         file: &file,
         text: &text,
     };
-    let refusal = match (
-        crate::unreachable(&solution),
-        problem::expects_unreachable(&text),
-    ) {
+    let unreachable = match &solution.outcome {
+        crate::solution::Outcome::Unreachable(why) => Some(why.clone()),
+        crate::solution::Outcome::Verified => None,
+    };
+    let refusal = match (unreachable, problem.header().expect_unreachable.clone()) {
         (Some(why), None) => Some(BuildError::Unreachable {
             file: file.clone(),
             why,

@@ -4,6 +4,7 @@
 
 use serde_json::{Value, json};
 
+use crate::kinds::kind::Worked;
 use crate::algebra::expr::Expr;
 use crate::kinematics::dh::{Convention, Joint};
 use crate::kinematics::jacobian::{
@@ -12,16 +13,16 @@ use crate::kinematics::jacobian::{
 };
 use crate::print::latex::{Legend, Notation, latex};
 use crate::print::sympy::sympy;
-use crate::problem::jacobian::JacobianProblem;
+use crate::kinds::jacobian::input::Jacobian;
 use crate::solution::words::{Msg, Words};
-use crate::solution::{Block, Cell, Solution, SolveError, Step, bmatrix, legend_step};
+use crate::solution::{Block, Cell, SolveError, Step, bmatrix, legend_step};
 use crate::verify::{SAMPLES, Verification, VerifyError};
 
 const ROWS: [&str; 6] = ["v_x", "v_y", "v_z", "\\omega_x", "\\omega_y", "\\omega_z"];
 /// Matrices with an entry longer than this (LaTeX) are listed entry by entry.
 const WIDE_ENTRY: usize = 40;
 
-pub fn solve(p: &JacobianProblem) -> Result<Solution, SolveError> {
+pub fn solve(p: &Jacobian) -> Result<Worked, SolveError> {
     let chain = &p.chain;
     let j = jacobian(chain).map_err(|e| match e {
         JacobianError::Product(e) => SolveError::TooLarge(e.to_string()),
@@ -296,10 +297,7 @@ pub fn solve(p: &JacobianProblem) -> Result<Solution, SolveError> {
         .map(|e| (e.name.clone(), json!(e.sympy)))
         .collect();
     results.insert("abbreviations".into(), Value::Object(abbreviations));
-    Ok(Solution {
-        title: p.title.clone(),
-        kind: "jacobian",
-        statement: p.statement.clone(),
+    Ok(Worked {
         steps,
         results,
         verification: Verification {

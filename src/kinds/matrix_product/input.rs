@@ -20,7 +20,7 @@ use crate::algebra::expr::Expr;
 use crate::algebra::matrix::{Matrix, ShapeError};
 use crate::problem::coords::label;
 use crate::problem::diag::{Diagnostic, Source};
-use crate::problem::{deserialize, value_field};
+use crate::problem::value_field;
 
 /// The most matrices a product may have, and the largest side of one.
 pub const MAX_MATRICES: usize = 8;
@@ -28,10 +28,7 @@ pub const MAX_SIDE: usize = 12;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-struct File {
-    title: String,
-    kind: String,
-    statement: Option<String>,
+pub struct Input {
     matrices: Spanned<Vec<MatrixRow>>,
 }
 
@@ -45,15 +42,11 @@ struct MatrixRow {
 /// A loaded matrix-product problem.
 #[derive(Clone, Debug)]
 pub struct MatrixProduct {
-    pub title: String,
-    pub statement: Option<String>,
     /// The factors with their names, in order.
     pub matrices: Vec<(String, Matrix<Expr>)>,
 }
 
-pub fn load(src: &Source) -> Result<MatrixProduct, Diagnostic> {
-    let f: File = deserialize(src)?;
-    let _ = f.kind;
+pub fn load(f: Input, src: &Source) -> Result<MatrixProduct, Diagnostic> {
     let list = f.matrices.get_ref();
     if list.len() < 2 || list.len() > MAX_MATRICES {
         return Err(src
@@ -146,8 +139,6 @@ pub fn load(src: &Source) -> Result<MatrixProduct, Diagnostic> {
         matrices.push((name, matrix));
     }
     Ok(MatrixProduct {
-        title: f.title,
-        statement: f.statement,
         matrices,
     })
 }

@@ -5,6 +5,7 @@
 use nalgebra::DMatrix;
 use serde_json::{Value, json};
 
+use crate::kinds::kind::Worked;
 use crate::algebra::expr::Expr;
 use crate::algebra::matrix::{Matrix, ProductError};
 use crate::algebra::poly::Poly;
@@ -12,16 +13,16 @@ use crate::kinematics::frames::{Motion, column, compose, inverse_parts};
 use crate::kinematics::numeric::{dmatrix, motions as numeric_motions};
 use crate::kinematics::rotation::{Axes, homogeneous};
 use crate::print::latex::Legend;
-use crate::problem::Frames3d;
-use crate::problem::frames_3d::Item;
-use crate::solution::dot_products::dot_products;
-use crate::solution::frames_3d_points::{Mapped, ijk, point_blocks};
+use crate::kinds::frames_3d::Frames3d;
+use crate::kinds::frames_3d::input::Item;
+use crate::kinds::frames_3d::dot_products::dot_products;
+use crate::kinds::frames_3d::points::{Mapped, ijk, point_blocks};
 use crate::solution::present::{
     Tally, approx_matrix, column as column_tex, matrix, matrix_json, matrix_values, point_json,
     symbols_of, tex, verification_step,
 };
 use crate::solution::words::{Msg, Words};
-use crate::solution::{Block, Solution, SolveError, Step, legend_step};
+use crate::solution::{Block, SolveError, Step, legend_step};
 
 fn too_large(e: impl Into<ProductError>) -> SolveError {
     SolveError::TooLarge(e.into().to_string())
@@ -49,7 +50,7 @@ fn xyz(c: &Matrix<Poly>) -> [Expr; 3] {
 }
 
 /// Derives, verifies and writes up a frames-3d problem.
-pub fn solve(p: &Frames3d) -> Result<Solution, SolveError> {
+pub fn solve(p: &Frames3d) -> Result<Worked, SolveError> {
     let n = p.motions.len();
     let mut exprs: Vec<Expr> = Vec::new();
     for m in &p.motions {
@@ -365,10 +366,7 @@ pub fn solve(p: &Frames3d) -> Result<Solution, SolveError> {
         ),
     );
 
-    Ok(Solution {
-        title: p.title.clone(),
-        kind: "frames-3d",
-        statement: p.statement.clone(),
+    Ok(Worked {
         steps,
         results,
         verification,

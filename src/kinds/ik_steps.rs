@@ -12,7 +12,7 @@ use crate::algebra::symbol::Symbol;
 use crate::kinematics::ik::{Branch, PlanarIk, Reach, Side, TwoLink, Verdict, exact_value};
 use crate::print::latex::number;
 use crate::solution::words::{Msg, Words};
-use crate::solution::{Block, Cell, Solution, SolveError, Step};
+use crate::solution::{Block, Cell, SolveError, Step};
 use crate::verify::Verification;
 
 /// How closely forward kinematics must reproduce the target, relative to its size.
@@ -515,11 +515,11 @@ pub fn reach_results(
 
 /// Why a solved inverse-kinematics problem has no solution, with the numbers, or `None`.
 /// The command line prints this and exits with status 2 (see README, Exit codes).
-pub fn unreachable(s: &Solution) -> Option<String> {
-    if s.results.get("reachable") != Some(&Value::Bool(false)) {
+pub fn unreachable(kind: &str, results: &serde_json::Map<String, Value>) -> Option<String> {
+    if results.get("reachable") != Some(&Value::Bool(false)) {
         return None;
     }
-    let u = s.results.get("unreachable")?;
+    let u = results.get("unreachable")?;
     let num = |k: &str| u.get(k).and_then(Value::as_f64).unwrap_or(f64::NAN);
     let (r, lo, hi) = (num("r"), num("r_min"), num("r_max"));
     // A value beyond floating point (a link of 1e320) is named so, not printed as NaN.
@@ -537,8 +537,8 @@ pub fn unreachable(s: &Solution) -> Option<String> {
     };
     Some(format!(
         "the target is out of reach: the {} is at distance r = {} from the base, {side} circle of the reachable annulus {} <= r <= {} (cos theta2 = {}, {bound})",
-        if s.kind == "ik-planar"
-            && s.results
+        if kind == "ik-planar"
+            && results
                 .get("links")
                 .and_then(Value::as_array)
                 .is_some_and(|l| l.len() == 3)

@@ -11,7 +11,7 @@ use crate::algebra::symbol::Symbol;
 use crate::kinematics::transform2d::{Mirror, Op, Sense, Turn, line_scale};
 use crate::problem::coords::{Entries, missing, only, vector};
 use crate::problem::diag::{Diagnostic, Source};
-use crate::problem::transform_2d::{MIRRORS, OPERATIONS};
+use crate::kinds::transform_2d::input::{MIRRORS, OPERATIONS};
 use crate::problem::{angle_field, nearest, value_field};
 
 type Coords = Spanned<Vec<Spanned<String>>>;

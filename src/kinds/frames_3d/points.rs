@@ -3,7 +3,7 @@
 
 use crate::algebra::expr::Expr;
 use crate::print::latex::Legend;
-use crate::problem::frames_3d::Item;
+use crate::kinds::frames_3d::input::Item;
 use crate::solution::Block;
 use crate::solution::present::{approx_point, column as column_tex, point, tex};
 use crate::solution::words::{Msg, Words};

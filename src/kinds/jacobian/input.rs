@@ -17,31 +17,23 @@
 use serde::Deserialize;
 
 use crate::kinematics::dh::Chain;
-use crate::problem::deserialize;
-use crate::problem::dh_forward::{Robot, robot_chain};
+use crate::kinds::dh_forward::input::{Robot, robot_chain};
 use crate::problem::diag::{Diagnostic, Source};
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-struct File {
-    title: String,
-    kind: String,
-    statement: Option<String>,
+pub struct Input {
     robot: Robot,
 }
 
 /// A loaded jacobian problem.
 #[derive(Clone, Debug)]
-pub struct JacobianProblem {
-    pub title: String,
-    pub statement: Option<String>,
+pub struct Jacobian {
     pub robot: Option<String>,
     pub chain: Chain,
 }
 
-pub fn load(src: &Source) -> Result<JacobianProblem, Diagnostic> {
-    let f: File = deserialize(src)?;
-    let _ = f.kind;
+pub fn load(f: Input, src: &Source) -> Result<Jacobian, Diagnostic> {
     let chain = robot_chain(src, &f.robot)?;
     if chain.variables().is_empty() {
         return Err(src
@@ -52,9 +44,7 @@ pub fn load(src: &Source) -> Result<JacobianProblem, Diagnostic> {
             .field("robot.links")
             .expected("at least one revolute or prismatic joint"));
     }
-    Ok(JacobianProblem {
-        title: f.title,
-        statement: f.statement,
+    Ok(Jacobian {
         robot: f.robot.name,
         chain,
     })

@@ -29,17 +29,11 @@ use crate::algebra::number::Number;
 use crate::algebra::symbol::Symbol;
 use crate::kinematics::ik::exact_value;
 use crate::problem::diag::{Diagnostic, Source};
-use crate::problem::{angle_field, deserialize, value_field};
+use crate::problem::{angle_field, value_field};
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-struct File {
-    title: String,
-    kind: String,
-    statement: Option<String>,
-    /// `expect = "unreachable"`, checked by the common loader.
-    #[serde(rename = "expect")]
-    _expect: Option<String>,
+pub struct Input {
     arm: Arm,
     target: Spanned<Target>,
     values: Option<BTreeMap<String, Spanned<String>>>,
@@ -62,8 +56,6 @@ struct Target {
 /// A loaded ik-planar problem.
 #[derive(Clone, Debug)]
 pub struct IkPlanar {
-    pub title: String,
-    pub statement: Option<String>,
     /// The link lengths as written.
     pub lengths: Vec<Expr>,
     pub x: Expr,
@@ -229,9 +221,7 @@ pub fn refuse_unused(
     Ok(())
 }
 
-pub fn load(src: &Source) -> Result<IkPlanar, Diagnostic> {
-    let f: File = deserialize(src)?;
-    let _ = f.kind;
+pub fn load(f: Input, src: &Source) -> Result<IkPlanar, Diagnostic> {
     let (values, spans) = read_values(src, &f.values)?;
     let rows = f.arm.links.get_ref();
     if rows.len() < 2 || rows.len() > 3 {
@@ -314,8 +304,6 @@ pub fn load(src: &Source) -> Result<IkPlanar, Diagnostic> {
     used.dedup();
     refuse_unused(src, &spans, &used)?;
     Ok(IkPlanar {
-        title: f.title,
-        statement: f.statement,
         lengths,
         x,
         y,

@@ -4,6 +4,7 @@
 
 use serde_json::{Value, json};
 
+use crate::kinds::kind::Worked;
 use crate::algebra::expr::Expr;
 use crate::algebra::matrix::{Matrix, ProductError};
 use crate::algebra::poly::Poly;
@@ -11,21 +12,21 @@ use crate::kinematics::figure2d::Figure2d;
 use crate::kinematics::numeric::{dmatrix, op2d};
 use crate::kinematics::transform2d::{Op, Part, column, composite};
 use crate::print::latex::Legend;
-use crate::problem::Transform2d;
+use crate::kinds::transform_2d::Transform2d;
 use crate::solution::present::{
     Tally, approx_point, matrix, matrix_json, matrix_values, point, point_json, symbols_of,
     verification_step,
 };
-use crate::solution::transform_2d_ops::{heading, main_name, op_exprs, op_kind, rule};
+use crate::kinds::transform_2d::ops_page::{heading, main_name, op_exprs, op_kind, rule};
 use crate::solution::words::{Msg, Words};
-use crate::solution::{Block, Cell, Solution, SolveError, Step, legend_step};
+use crate::solution::{Block, Cell, SolveError, Step, legend_step};
 
 fn too_large(e: impl Into<ProductError>) -> SolveError {
     SolveError::TooLarge(e.into().to_string())
 }
 
 /// Derives, verifies and writes up a transform-2d problem.
-pub fn solve(p: &Transform2d) -> Result<Solution, SolveError> {
+pub fn solve(p: &Transform2d) -> Result<Worked, SolveError> {
     let ops = &p.ops;
     let n = ops.len();
     let mut exprs: Vec<Expr> = p
@@ -464,10 +465,7 @@ pub fn solve(p: &Transform2d) -> Result<Solution, SolveError> {
             .map_or(Value::Null, |(_, mi)| matrix_json(mi)),
     );
 
-    Ok(Solution {
-        title: p.title.clone(),
-        kind: "transform-2d",
-        statement: p.statement.clone(),
+    Ok(Worked {
         steps,
         results,
         verification,

@@ -22,14 +22,11 @@ use crate::algebra::angle::AngleForm;
 use crate::kinematics::rotation::{Axes, Axis, Sequence};
 use crate::problem::coords::MAX_STEPS;
 use crate::problem::diag::{Diagnostic, Source};
-use crate::problem::{angle_field, deserialize, nearest};
+use crate::problem::{angle_field, nearest};
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-struct File {
-    title: String,
-    kind: String,
-    statement: Option<String>,
+pub struct Input {
     axes: Spanned<String>,
     rotations: Spanned<Vec<RotationRow>>,
 }
@@ -44,8 +41,6 @@ struct RotationRow {
 /// A loaded rotation-sequence problem.
 #[derive(Clone, Debug)]
 pub struct RotationSequence {
-    pub title: String,
-    pub statement: Option<String>,
     pub sequence: Sequence,
 }
 
@@ -72,9 +67,7 @@ pub fn axes_field(src: &Source, a: &Spanned<String>, field: &str) -> Result<Axes
     }
 }
 
-pub fn load(src: &Source) -> Result<RotationSequence, Diagnostic> {
-    let f: File = deserialize(src)?;
-    let _ = f.kind;
+pub fn load(f: Input, src: &Source) -> Result<RotationSequence, Diagnostic> {
     let axes = axes_field(src, &f.axes, "axes")?;
     let rows = f.rotations.get_ref();
     if rows.is_empty() || rows.len() > MAX_STEPS {
@@ -95,8 +88,6 @@ pub fn load(src: &Source) -> Result<RotationSequence, Diagnostic> {
         ));
     }
     Ok(RotationSequence {
-        title: f.title,
-        statement: f.statement,
         sequence: Sequence { axes, rotations },
     })
 }

@@ -4,6 +4,7 @@
 
 use serde_json::{Value, json};
 
+use crate::kinds::kind::Worked;
 use crate::algebra::angle::AngleForm;
 use crate::algebra::expr::Expr;
 use crate::algebra::poly::Poly;
@@ -12,13 +13,13 @@ use crate::kinematics::dh::{Chain, Convention, Joint, Link};
 use crate::kinematics::figure::{ArmFigure, Pose, arm_svg};
 use crate::kinematics::ik::{PlanarIk, Reach, derive_two_link, planar_from, wrap};
 use crate::print::latex::{Legend, Notation, latex};
-use crate::problem::ik_planar::{IkPlanar, joint_names};
-use crate::solution::ik_steps::{
+use crate::kinds::ik_planar::input::{IkPlanar, joint_names};
+use crate::kinds::ik_steps::{
     Exactly, FK_TOLERANCE, derive_error, elbow_steps, exact_tex, fixed, free_shoulder_cell,
     radians_degrees, reach_results, solutions_table, verification_step,
 };
 use crate::solution::words::{Msg, Words};
-use crate::solution::{Block, Cell, Solution, SolveError, Step};
+use crate::solution::{Block, Cell, SolveError, Step};
 use crate::verify::{Verification, VerifyError, numeric_chain};
 
 /// The symbols the derivation uses for the lengths: the length's own symbol, or `L{i}` for a
@@ -66,7 +67,7 @@ pub fn planar_chain(lengths: &[Expr]) -> Chain {
 }
 
 /// Derives, evaluates, checks and writes up an ik-planar problem.
-pub fn solve(p: &IkPlanar) -> Result<Solution, SolveError> {
+pub fn solve(p: &IkPlanar) -> Result<Worked, SolveError> {
     let n = p.lengths.len();
     let sym = derivation_lengths(&p.lengths);
     let chain = planar_chain(&sym);
@@ -273,7 +274,7 @@ pub fn solve(p: &IkPlanar) -> Result<Solution, SolveError> {
     // 8. The figure.
     let poses = figure_poses(&ik, &len_f, wrist.x.1, wrist.y.1, phi_f);
     let fig = ArmFigure {
-        title: p.title.clone(),
+        title: String::new(),
         lengths: len_f.clone(),
         poses,
         target: (x_f, y_f),
@@ -324,10 +325,7 @@ pub fn solve(p: &IkPlanar) -> Result<Solution, SolveError> {
             crate::print::sympy::sympy(&two.squared_compact)
         )),
     );
-    Ok(Solution {
-        title: p.title.clone(),
-        kind: "ik-planar",
-        statement: p.statement.clone(),
+    Ok(Worked {
         steps,
         results,
         verification,

@@ -3,17 +3,18 @@
 
 use serde_json::{Value, json};
 
+use crate::kinds::kind::Worked;
 use crate::algebra::expr::Expr;
 use crate::algebra::matrix::{Matrix, ProductError};
 use crate::algebra::poly::MAX_TERMS;
 use crate::print::latex::Legend;
 use crate::print::sympy::sympy;
-use crate::problem::MatrixProduct;
+use crate::kinds::matrix_product::MatrixProduct;
 use crate::solution::present::{
     Tally, matrix, matrix_json, matrix_values, symbols_of, tex, verification_step,
 };
 use crate::solution::words::{Msg, Words};
-use crate::solution::{Block, Solution, SolveError, Step};
+use crate::solution::{Block, SolveError, Step};
 
 /// A product of this many entries or more is listed entry by entry without its pairs.
 const SHOW_PAIRS: usize = 64;
@@ -42,7 +43,7 @@ fn pair(a: &Expr, b: &Expr, legend: &Legend) -> String {
 }
 
 /// Derives, verifies and writes up a matrix-product problem.
-pub fn solve(p: &MatrixProduct) -> Result<Solution, SolveError> {
+pub fn solve(p: &MatrixProduct) -> Result<Worked, SolveError> {
     let (first_name, first) = &p.matrices[0];
     let mut all: Vec<&Expr> = Vec::new();
     for (_, m) in &p.matrices {
@@ -223,10 +224,7 @@ pub fn solve(p: &MatrixProduct) -> Result<Solution, SolveError> {
         results.insert("expansion".into(), Value::Array(expansion));
     }
 
-    Ok(Solution {
-        title: p.title.clone(),
-        kind: "matrix-product",
-        statement: p.statement.clone(),
+    Ok(Worked {
         steps,
         results,
         verification,

@@ -30,17 +30,14 @@ use crate::kinematics::frames::Motion;
 use crate::kinematics::rotation::Axes;
 use crate::problem::coords::{Entries, MAX_POINTS, MAX_STEPS, label, only, vector};
 use crate::problem::diag::{Diagnostic, Source};
-use crate::problem::rotation_sequence::{axes_field, axis_field};
-use crate::problem::{angle_field, deserialize, value_field};
+use crate::kinds::rotation_sequence::input::{axes_field, axis_field};
+use crate::problem::{angle_field, value_field};
 
 type Coords = Spanned<Vec<Spanned<String>>>;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-struct File {
-    title: String,
-    kind: String,
-    statement: Option<String>,
+pub struct Input {
     frame: FrameRow,
     #[serde(default)]
     points: Vec<PointRow>,
@@ -90,8 +87,6 @@ pub struct Item {
 /// A loaded frames-3d problem.
 #[derive(Clone, Debug)]
 pub struct Frames3d {
-    pub title: String,
-    pub statement: Option<String>,
     pub axes: Axes,
     pub motions: Vec<Motion>,
     pub derive_rotation: bool,
@@ -99,9 +94,7 @@ pub struct Frames3d {
     pub vectors: Vec<Item>,
 }
 
-pub fn load(src: &Source) -> Result<Frames3d, Diagnostic> {
-    let f: File = deserialize(src)?;
-    let _ = f.kind;
+pub fn load(f: Input, src: &Source) -> Result<Frames3d, Diagnostic> {
     let rows = f.frame.motions.get_ref();
     if rows.is_empty() || rows.len() > MAX_STEPS {
         return Err(src
@@ -194,8 +187,6 @@ pub fn load(src: &Source) -> Result<Frames3d, Diagnostic> {
     }
     let [points, vectors] = items;
     Ok(Frames3d {
-        title: f.title,
-        statement: f.statement,
         axes,
         motions,
         derive_rotation,

@@ -1,0 +1,31 @@
+//! The `frames-3d` kind.
+
+pub mod dot_products;
+pub mod input;
+pub mod page;
+pub mod points;
+
+pub use input::*;
+
+use crate::kinds::kind::{Derivation, Kind, Worked};
+use crate::problem::diag::{Diagnostic, Source};
+use crate::problem::header::Header;
+use crate::solution::{SolveError, Step};
+
+impl Kind for Frames3d {
+    const NAME: &'static str = "frames-3d";
+    type Input = input::Input;
+    type Result = Worked;
+
+    fn load(input: Self::Input, src: &Source) -> Result<Self, Diagnostic> {
+        input::load(input, src)
+    }
+
+    fn derive(&self) -> Result<Derivation<Worked>, SolveError> {
+        page::solve(self).map(Worked::derivation)
+    }
+
+    fn present(&self, header: &Header, d: &Derivation<Worked>) -> Vec<Step> {
+        d.result.steps(header)
+    }
+}

@@ -1,0 +1,34 @@
+//! The `ik-scara` kind.
+
+pub mod input;
+pub mod page;
+
+pub use input::*;
+
+use crate::kinds::kind::{Derivation, Kind, Worked};
+use crate::problem::diag::{Diagnostic, Source};
+use crate::problem::header::Header;
+use crate::solution::{SolveError, Step};
+
+impl Kind for IkScara {
+    const NAME: &'static str = "ik-scara";
+    const MAY_BE_UNREACHABLE: bool = true;
+    type Input = input::Input;
+    type Result = Worked;
+
+    fn load(input: Self::Input, src: &Source) -> Result<Self, Diagnostic> {
+        input::load(input, src)
+    }
+
+    fn derive(&self) -> Result<Derivation<Worked>, SolveError> {
+        let mut d = page::solve(self).map(Worked::derivation)?;
+        if let Some(why) = crate::kinds::ik_steps::unreachable(Self::NAME, &d.result.results) {
+            d.outcome = crate::solution::Outcome::Unreachable(why);
+        }
+        Ok(d)
+    }
+
+    fn present(&self, header: &Header, d: &Derivation<Worked>) -> Vec<Step> {
+        d.result.steps(header)
+    }
+}

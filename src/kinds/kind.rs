@@ -1,0 +1,87 @@
+//! What a problem kind is: its name, its strict input, how it is loaded, derived (and
+//! verified) and presented. The registry in [`crate::kinds`] lists the kinds; everything else
+//! (the `kind` key's choices, loading, solving, JSON) is generated from that list.
+
+use serde::Serialize;
+use serde::de::DeserializeOwned;
+
+use crate::problem::diag::{Diagnostic, Source};
+use crate::problem::header::Header;
+use crate::solution::{Outcome, SolveError, Step};
+use crate::verify::Verification;
+
+/// A problem kind. The type is the loaded problem; the header (`title`, `statement`) is read
+/// once for every kind and handed to [`Kind::present`].
+pub trait Kind: Clone + std::fmt::Debug + Sized + 'static {
+    /// The `kind` key of its files.
+    const NAME: &'static str;
+    /// Whether its files may say `expect = "unreachable"` (a target out of reach on purpose).
+    const MAY_BE_UNREACHABLE: bool = false;
+    /// The kind's own keys of a file, strict (unknown keys refused); the header's keys are
+    /// not seen here.
+    type Input: DeserializeOwned;
+    /// The derived and verified result; its serialization is the `results` of the JSON.
+    type Result: Serialize;
+    /// Checks the input and builds the problem; errors are located in `src`.
+    fn load(input: Self::Input, src: &Source) -> Result<Self, Diagnostic>;
+    /// Derives the result and verifies it, exactly and numerically.
+    fn derive(&self) -> Result<Derivation<Self::Result>, SolveError>;
+    /// The steps of the worked solution of a derivation.
+    fn present(&self, header: &Header, d: &Derivation<Self::Result>) -> Vec<Step>;
+}
+
+/// A derived, verified result with what was checked and how it ended.
+#[derive(Clone, Debug)]
+pub struct Derivation<R> {
+    pub result: R,
+    pub verification: Verification,
+    pub outcome: Outcome,
+}
+
+impl<R> Derivation<R> {
+    /// A verified result.
+    pub fn verified(result: R, verification: Verification) -> Derivation<R> {
+        Derivation {
+            result,
+            verification,
+            outcome: Outcome::Verified,
+        }
+    }
+}
+
+/// The steps, results and verification of a kind whose derivation and presentation are still
+/// one function.
+#[derive(Clone, Debug, serde::Serialize)]
+pub struct Worked {
+    #[serde(skip)]
+    pub steps: Vec<Step>,
+    #[serde(flatten)]
+    pub results: serde_json::Map<String, serde_json::Value>,
+    #[serde(skip)]
+    pub verification: Verification,
+}
+
+impl Worked {
+    pub fn derivation(self) -> Derivation<Worked> {
+        let verification = self.verification.clone();
+        Derivation::verified(self, verification)
+    }
+
+    /// The steps, the page's title in its figures.
+    pub fn steps(&self, header: &Header) -> Vec<Step> {
+        let mut steps = self.steps.clone();
+        for b in steps.iter_mut().flat_map(|s| &mut s.blocks) {
+            if let crate::solution::Block::Figure { svg, .. } = b {
+                *svg = svg.replacen(
+                    "<title></title>",
+                    &format!(
+                        "<title>{}</title>",
+                        crate::kinematics::figure::escape(&header.title)
+                    ),
+                    1,
+                );
+            }
+        }
+        steps
+    }
+}

@@ -1,0 +1,168 @@
+//! The problem kinds, one folder each, and the registry: the one list of kinds from which the
+//! `kind` key's choices, the loaded [`Problem`], loading and solving are generated.
+//!
+//! A new kind is a folder `src/kinds/<kind>/` with a type that implements [`Kind`], one line
+//! in [`registry!`] below and its messages in the catalog.
+
+pub mod ik_steps;
+pub mod kind;
+
+pub use kind::{Derivation, Kind};
+
+use crate::problem::diag::{Diagnostic, Source};
+use crate::problem::header::{self, Header};
+use crate::solution::{Solution, SolveError};
+
+/// A loaded problem of kind `K`: the shared header and the kind's own problem.
+#[derive(Clone, Debug)]
+pub struct Loaded<K> {
+    pub header: Header,
+    pub problem: K,
+}
+
+/// Loads a file's kind-specific part.
+fn load<K: Kind>(header: Header, src: &Source) -> Result<Loaded<K>, Diagnostic> {
+    let input: K::Input = header::body(src, K::MAY_BE_UNREACHABLE)?;
+    Ok(Loaded {
+        header,
+        problem: K::load(input, src)?,
+    })
+}
+
+/// Derives, verifies and presents a problem of kind `K`.
+fn solve<K: Kind>(l: &Loaded<K>) -> Result<Solution, SolveError> {
+    let d = l.problem.derive()?;
+    let steps = l.problem.present(&l.header, &d);
+    let results = match serde_json::to_value(&d.result) {
+        Ok(serde_json::Value::Object(m)) => m,
+        Ok(other) => {
+            let mut m = serde_json::Map::new();
+            m.insert("result".into(), other);
+            m
+        }
+        Err(e) => return Err(SolveError::Results(e.to_string())),
+    };
+    Ok(Solution {
+        title: l.header.title.clone(),
+        kind: K::NAME,
+        statement: l.header.statement.clone(),
+        steps,
+        results,
+        verification: d.verification,
+        outcome: d.outcome,
+    })
+}
+
+/// The registry: `module::Type` of every kind, in the order of the `kind` key's choices.
+macro_rules! registry {
+    ($($module:ident :: $kind:ident),* $(,)?) => {
+        $(pub mod $module;)*
+
+        /// A loaded problem, of one of the registered kinds.
+        #[derive(Clone, Debug)]
+        pub enum Problem {
+            $($kind(Box<Loaded<$module::$kind>>),)*
+        }
+
+        /// The kinds, by their `kind` key.
+        pub const KINDS: &[&str] = &[$(<$module::$kind as Kind>::NAME),*];
+
+        /// The kinds whose files may say `expect = "unreachable"`.
+        pub const MAY_BE_UNREACHABLE: &[&str] = {
+            const ALL: [(&str, bool); KINDS.len()] =
+                [$((<$module::$kind as Kind>::NAME, <$module::$kind as Kind>::MAY_BE_UNREACHABLE)),*];
+            const N: usize = {
+                let mut n = 0;
+                let mut i = 0;
+                while i < ALL.len() {
+                    if ALL[i].1 {
+                        n += 1;
+                    }
+                    i += 1;
+                }
+                n
+            };
+            const LIST: [&str; N] = {
+                let mut out = [""; N];
+                let (mut i, mut k) = (0, 0);
+                while i < ALL.len() {
+                    if ALL[i].1 {
+                        out[k] = ALL[i].0;
+                        k += 1;
+                    }
+                    i += 1;
+                }
+                out
+            };
+            &LIST
+        };
+
+        /// Loads the kind named `name`, or `None` if there is no such kind.
+        fn load_kind(name: &str, header: Header, src: &Source) -> Option<Result<Problem, Diagnostic>> {
+            $(
+                if name == <$module::$kind as Kind>::NAME {
+                    return Some(load::<$module::$kind>(header, src).map(|l| Problem::$kind(Box::new(l))));
+                }
+            )*
+            None
+        }
+
+        impl Problem {
+            /// The shared header.
+            pub fn header(&self) -> &Header {
+                match self {
+                    $(Problem::$kind(l) => &l.header,)*
+                }
+            }
+
+            /// The `kind` key.
+            pub fn kind(&self) -> &'static str {
+                match self {
+                    $(Problem::$kind(_) => <$module::$kind as Kind>::NAME,)*
+                }
+            }
+
+            /// Derives, verifies and presents the problem (without the audit of what is
+            /// printed; [`crate::solve`] adds it).
+            pub fn solve(&self) -> Result<Solution, SolveError> {
+                match self {
+                    $(Problem::$kind(l) => solve(l),)*
+                }
+            }
+        }
+    };
+}
+
+registry! {
+    dh_forward::DhForward,
+    ik_planar::IkPlanar,
+    ik_scara::IkScara,
+    jacobian::Jacobian,
+    matrix_product::MatrixProduct,
+    transform_2d::Transform2d,
+    frames_3d::Frames3d,
+    rotation_sequence::RotationSequence,
+}
+
+impl Problem {
+    pub fn title(&self) -> &str {
+        &self.header().title
+    }
+}
+
+/// Reads and loads a problem file.
+pub fn load_file(path: &std::path::Path) -> Result<Problem, Diagnostic> {
+    let text = crate::problem::read_problem(path)?;
+    parse(&path.display().to_string(), &text)
+}
+
+/// Loads a problem from its text; `file` names it in diagnostics.
+pub fn parse(file: &str, text: &str) -> Result<Problem, Diagnostic> {
+    let src = Source { file, text };
+    let name = crate::problem::check_header(&src, KINDS, MAY_BE_UNREACHABLE)?;
+    let header = header::read(&src)?;
+    match load_kind(&name, header, &src) {
+        Some(p) => p,
+        None => Err(crate::problem::unknown_kind(&src, 0..0, &name, KINDS)),
+    }
+}
