@@ -20,7 +20,7 @@ use crate::algebra::expr::Expr;
 use crate::algebra::lower;
 use crate::algebra::parse::read_back;
 use crate::algebra::symbol::Symbol;
-use crate::print::latex::Legend;
+use crate::print::legend::Legend;
 use crate::print::readback;
 
 /// A printed text that is not the expression it was printed from.

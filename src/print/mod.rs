@@ -2,5 +2,6 @@
 
 pub mod audit;
 pub mod latex;
+pub mod legend;
 pub mod readback;
 pub mod sympy;

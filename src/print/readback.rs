@@ -7,7 +7,7 @@
 //! missing parenthesis in the input text, so the parsed value is what the page says, not what
 //! the printer meant.
 
-use crate::print::latex::Legend;
+use crate::print::legend::Legend;
 
 /// Why a LaTeX text could not be read.
 pub type ReadError = String;
