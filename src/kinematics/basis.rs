@@ -15,7 +15,6 @@ use num_traits::Zero;
 use crate::algebra::angle::AngleForm;
 use crate::algebra::expr::Expr;
 use crate::algebra::symbol::Symbol;
-use crate::kinematics::dh::{Chain, Convention, Joint};
 
 /// The basis: each φ with its definition in the joint angles, and each joint angle in the φ.
 #[derive(Clone, Debug, Default)]
@@ -27,34 +26,6 @@ pub struct Basis {
 }
 
 impl Basis {
-    /// The basis of a chain, from its twists.
-    pub fn for_chain(chain: &Chain) -> Basis {
-        let mut basis = Basis::default();
-        let mut run: Option<AngleForm> = None; // the accumulated angle of the current run
-        let mut sign: i64 = 1;
-        for (k, link) in chain.links.iter().enumerate() {
-            if chain.convention == Convention::Modified {
-                step_twist(&link.alpha, &mut run, &mut sign);
-            }
-            if link.joint == Joint::Revolute
-                && let Some(q) = &link.variable
-                && !basis.inverse.iter().any(|(s, _)| s == q)
-            {
-                let c = link.theta.coefficient(q);
-                let base = run.clone().unwrap_or_else(AngleForm::zero);
-                let acc = base
-                    .add_scaled(&AngleForm::symbol(q.clone()), sign * c)
-                    .expect("small coefficients");
-                basis.push(Symbol::new(&format!("#phi{}", k + 1)), acc.clone(), q);
-                run = Some(acc);
-            }
-            if chain.convention == Convention::Standard {
-                step_twist(&link.alpha, &mut run, &mut sign);
-            }
-        }
-        basis
-    }
-
     /// Adds φ := def, where def = (earlier φ definitions) ± q, and records q in the φ.
     fn push(&mut self, phi: Symbol, def: AngleForm, q: &Symbol) {
         // def = ε·q + rest(earlier q) ⇒ q = ε·(φ − rest in φ).
@@ -109,25 +80,65 @@ impl Basis {
     }
 }
 
-/// Updates the run after a twist: 0° continues it, 180° continues it with the sign flipped,
-/// anything else (or a symbolic twist) ends it.
-fn step_twist(alpha: &AngleForm, run: &mut Option<AngleForm>, sign: &mut i64) {
-    let half_turns = if alpha.is_constant() && alpha.consts().is_empty() {
-        let k = alpha.deg() / BigRational::from_integer(BigInt::from(180));
-        k.is_integer().then(|| k.to_integer())
-    } else {
-        None
-    };
-    match half_turns {
-        Some(k) => {
-            if (k % BigInt::from(2)) != BigInt::zero() {
-                *sign = -*sign;
+/// The basis built link by link, in the chain's order: a twist continues or ends the current
+/// run, a revolute joint adds a φ to it. Which of the two comes first in a link is the DH
+/// convention's (see `Chain::angle_basis`).
+pub(crate) struct Runs {
+    basis: Basis,
+    /// The accumulated angle of the current run.
+    run: Option<AngleForm>,
+    sign: i64,
+}
+
+impl Runs {
+    pub(crate) fn new() -> Runs {
+        Runs {
+            basis: Basis::default(),
+            run: None,
+            sign: 1,
+        }
+    }
+
+    /// A link's twist: 0° continues the run, 180° continues it with the sign flipped, anything
+    /// else (or a symbolic twist) ends it.
+    pub(crate) fn twist(&mut self, alpha: &AngleForm) {
+        let half_turns = if alpha.is_constant() && alpha.consts().is_empty() {
+            let k = alpha.deg() / BigRational::from_integer(BigInt::from(180));
+            k.is_integer().then(|| k.to_integer())
+        } else {
+            None
+        };
+        match half_turns {
+            Some(k) => {
+                if (k % BigInt::from(2)) != BigInt::zero() {
+                    self.sign = -self.sign;
+                }
+            }
+            None => {
+                self.run = None;
+                self.sign = 1;
             }
         }
-        None => {
-            *run = None;
-            *sign = 1;
+    }
+
+    /// The revolute joint of link `k` (counted from 0) with variable `q` in its angle `theta`:
+    /// φ_{k+1} = the run ± q. A variable already in the basis adds nothing.
+    pub(crate) fn revolute(&mut self, k: usize, q: &Symbol, theta: &AngleForm) {
+        if self.basis.inverse.iter().any(|(s, _)| s == q) {
+            return;
         }
+        let c = theta.coefficient(q);
+        let base = self.run.clone().unwrap_or_else(AngleForm::zero);
+        let acc = base
+            .add_scaled(&AngleForm::symbol(q.clone()), self.sign * c)
+            .expect("small coefficients");
+        self.basis
+            .push(Symbol::new(&format!("#phi{}", k + 1)), acc.clone(), q);
+        self.run = Some(acc);
+    }
+
+    pub(crate) fn finish(self) -> Basis {
+        self.basis
     }
 }
 
@@ -160,7 +171,7 @@ pub fn map_angles(e: &Expr, f: &dyn Fn(&AngleForm) -> AngleForm) -> Expr {
 mod tests {
     use super::*;
     use crate::algebra::lower::{angle, value};
-    use crate::kinematics::dh::Link;
+    use crate::kinematics::dh::{Chain, Convention, Joint, Link};
 
     fn chain(rows: &[(&str, &str)], convention: Convention) -> Chain {
         let links = rows
@@ -199,7 +210,7 @@ mod tests {
             (&[("0", "-t1"), ("0", "t2")], &["-t1", "-t1 + t2"]),
         ];
         for (rows, want) in cases {
-            let b = Basis::for_chain(&chain(rows, Convention::Standard));
+            let b = chain(rows, Convention::Standard).angle_basis();
             let defs: Vec<String> = b.phis.iter().map(|(_, d)| d.sympy()).collect();
             assert_eq!(&defs, want);
             // Round trip: every joint angle, into the φ and back.
@@ -212,10 +223,11 @@ mod tests {
 
     #[test]
     fn modified_convention_uses_the_twist_before_the_joint() {
-        let b = Basis::for_chain(&chain(
+        let b = chain(
             &[("0", "t1"), ("-90deg", "t2"), ("0", "t3")],
             Convention::Modified,
-        ));
+        )
+        .angle_basis();
         let defs: Vec<String> = b.phis.iter().map(|(_, d)| d.sympy()).collect();
         assert_eq!(defs, ["t1", "t2", "t2 + t3"]);
     }

@@ -8,7 +8,7 @@ use crate::algebra::expr::Expr;
 use crate::algebra::matrix::{Matrix, ProductError};
 use crate::algebra::poly::{Poly, TooLarge};
 use crate::algebra::symbol::Symbol;
-use crate::kinematics::basis::Basis;
+use crate::kinematics::basis::{Basis, Runs};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "kebab-case")]
@@ -239,10 +239,30 @@ impl Chain {
             .collect()
     }
 
+    /// The chain's angle basis ([`crate::kinematics::basis`]): in the standard convention a
+    /// link's twist comes after its joint, in the modified one before it.
+    pub(crate) fn angle_basis(&self) -> Basis {
+        let mut runs = Runs::new();
+        for (k, link) in self.links.iter().enumerate() {
+            if self.convention == Convention::Modified {
+                runs.twist(&link.alpha);
+            }
+            if link.joint == Joint::Revolute
+                && let Some(q) = &link.variable
+            {
+                runs.revolute(k, q, &link.theta);
+            }
+            if self.convention == Convention::Standard {
+                runs.twist(&link.alpha);
+            }
+        }
+        runs.finish()
+    }
+
     /// Multiplies the link matrices (in the chain's angle basis) and compacts the product.
     /// Refused as soon as a partial product exceeds [`MAX_CHAIN_TERMS`] terms.
     pub fn forward(&self) -> Result<Forward, ProductError> {
-        let basis = Basis::for_chain(self);
+        let basis = self.angle_basis();
         let mut links = Vec::with_capacity(self.links.len());
         let mut canon = Vec::with_capacity(self.links.len());
         for l in &self.links {
