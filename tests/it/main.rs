@@ -11,6 +11,7 @@ mod diagnostics;
 mod files;
 mod fuzz_regressions;
 mod ik;
+mod layers;
 mod ops;
 mod printed;
 mod properties;

@@ -1,0 +1,919 @@
+//! Layers: no module of the library imports one that imports it back.
+//!
+//! Every `.rs` file under `src/` is one module (`src/a/b.rs` and `src/a/b/mod.rs` are `a::b`,
+//! `src/lib.rs` is the crate root; `src/main.rs` and `src/bin/` are the binary, which sees the
+//! library only as `kinematex::`). A module depends on another when its code names it: a `use`
+//! (groups `{a, b::c}` too, nested), or a path in code, starting with `crate::`, `super::`,
+//! `self::`, a child module's name or a name brought in by a `use`. A path stands for the longest
+//! prefix of it that is a module, so `crate::solve` is the crate root. Comments, string and
+//! character literals and `#[cfg(test)]` items (unit tests may use anything) are not read;
+//! `mod` declarations and `pub(in …)` visibilities are not dependencies. The strongly connected
+//! components of that graph (Tarjan) are the cycles; each is listed with its edges and one place
+//! for each edge.
+
+use std::collections::{BTreeMap, BTreeSet, HashMap};
+use std::path::Path;
+
+use crate::common::root;
+
+/// Cycles that still exist, each as the list of its modules. The test fails on a cycle not
+/// listed here and on a listed cycle that is gone, so the list only shrinks.
+const ALLOWED_CYCLES: &[&[&str]] = &[
+    // The root re-exports the book driver and calls the kinds' solvers; they call back up into
+    // it (`crate::solve`, `crate::compact`); the book driver and the site call each other.
+    &[
+        "crate",
+        "render::book",
+        "render::site",
+        "solution::frames_3d",
+        "solution::transform_2d",
+        "solution::transform_2d_ops",
+    ],
+    // `problem/mod.rs` names its kinds' inputs, which use its helpers (`crate::problem::…`).
+    &[
+        "problem",
+        "problem::coords",
+        "problem::dh_forward",
+        "problem::frames_3d",
+        "problem::ik_planar",
+        "problem::ik_scara",
+        "problem::jacobian",
+        "problem::matrix_product",
+        "problem::rotation_sequence",
+        "problem::schema",
+        "problem::transform_2d",
+        "problem::transform_2d_ops",
+    ],
+];
+
+/// A module, as its path below the crate root (the root is the empty path).
+type Module = Vec<String>;
+
+/// One reference: the file and line where a module names another.
+#[derive(Clone, Debug, PartialEq)]
+struct Place {
+    file: String,
+    line: usize,
+}
+
+/// The dependency graph: for every module (every file), the modules it names and the first place
+/// it names each.
+#[derive(Debug, Default)]
+struct Graph {
+    edges: BTreeMap<Module, BTreeMap<Module, Place>>,
+}
+
+/// A module's name as printed: `crate` for the root, else `a::b`.
+fn name(m: &[String]) -> String {
+    if m.is_empty() {
+        "crate".to_string()
+    } else {
+        m.join("::")
+    }
+}
+
+// ---- Tokens -------------------------------------------------------------------------------
+
+#[derive(Clone, Debug, PartialEq)]
+enum Tok {
+    /// An identifier or keyword (`$crate` is read as `crate`, a raw `r#x` as `x`).
+    Ident(String),
+    /// Punctuation: `::`, `..`, or one character.
+    Punct(String),
+    /// A literal or lifetime: only breaks paths.
+    Other,
+}
+
+#[derive(Clone, Debug)]
+struct Token {
+    tok: Tok,
+    line: usize,
+}
+
+fn is_ident_start(c: char) -> bool {
+    c == '_' || c.is_alphabetic()
+}
+
+fn is_ident_char(c: char) -> bool {
+    c == '_' || c.is_alphanumeric()
+}
+
+/// The tokens of a Rust source, without comments (doc comments too) and with every literal one
+/// `Tok::Other`.
+fn tokens(src: &str) -> Vec<Token> {
+    let s: Vec<char> = src.chars().collect();
+    let at = |i: usize| s.get(i).copied().unwrap_or('\0');
+    let mut out = Vec::new();
+    let mut line = 1;
+    let mut i = 0;
+    // Skips a quoted literal whose opening quote is at `i`; returns the index after it.
+    let skip_quoted = |mut i: usize, quote: char, line: &mut usize| {
+        i += 1;
+        while i < s.len() && s[i] != quote {
+            if s[i] == '\\' {
+                i += 1;
+            }
+            if at(i) == '\n' {
+                *line += 1;
+            }
+            i += 1;
+        }
+        i + 1
+    };
+    while i < s.len() {
+        let c = s[i];
+        let start_line = line;
+        if c == '\n' {
+            line += 1;
+            i += 1;
+        } else if c.is_whitespace() {
+            i += 1;
+        } else if c == '/' && at(i + 1) == '/' {
+            while i < s.len() && s[i] != '\n' {
+                i += 1;
+            }
+        } else if c == '/' && at(i + 1) == '*' {
+            let mut depth = 0;
+            while i < s.len() {
+                if s[i] == '/' && at(i + 1) == '*' {
+                    depth += 1;
+                    i += 2;
+                } else if s[i] == '*' && at(i + 1) == '/' {
+                    depth -= 1;
+                    i += 2;
+                    if depth == 0 {
+                        break;
+                    }
+                } else {
+                    if s[i] == '\n' {
+                        line += 1;
+                    }
+                    i += 1;
+                }
+            }
+        } else if let Some(end) = raw_string_end(&s, i, &mut line) {
+            out.push(Token {
+                tok: Tok::Other,
+                line: start_line,
+            });
+            i = end;
+        } else if c == '"' || ((c == 'b' || c == 'c') && at(i + 1) == '"') {
+            let q = if c == '"' { i } else { i + 1 };
+            i = skip_quoted(q, '"', &mut line);
+            out.push(Token {
+                tok: Tok::Other,
+                line: start_line,
+            });
+        } else if c == '\'' || (c == 'b' && at(i + 1) == '\'') {
+            let q = if c == '\'' { i } else { i + 1 };
+            if at(q + 1) == '\\' || at(q + 2) == '\'' {
+                // A character literal: `'a'`, `'"'`, `'\n'`, `'\u{1F600}'`.
+                i = skip_quoted(q, '\'', &mut line);
+            } else {
+                // A lifetime or label: `'a`, `'static`.
+                i = q + 1;
+                while i < s.len() && is_ident_char(s[i]) {
+                    i += 1;
+                }
+            }
+            out.push(Token {
+                tok: Tok::Other,
+                line: start_line,
+            });
+        } else if c.is_ascii_digit() {
+            while i < s.len() && is_ident_char(s[i]) {
+                i += 1;
+            }
+            out.push(Token {
+                tok: Tok::Other,
+                line: start_line,
+            });
+        } else if is_ident_start(c) || (c == '$' && is_ident_start(at(i + 1))) {
+            if c == '$' {
+                i += 1;
+            }
+            if s[i] == 'r' && at(i + 1) == '#' && is_ident_start(at(i + 2)) {
+                i += 2;
+            }
+            let begin = i;
+            while i < s.len() && is_ident_char(s[i]) {
+                i += 1;
+            }
+            let word: String = s[begin..i].iter().collect();
+            let word = if c == '$' && word != "crate" {
+                format!("${word}")
+            } else {
+                word
+            };
+            out.push(Token {
+                tok: Tok::Ident(word),
+                line: start_line,
+            });
+        } else {
+            let p = if c == ':' && at(i + 1) == ':' {
+                i += 2;
+                "::".to_string()
+            } else if c == '.' && at(i + 1) == '.' {
+                i += 2;
+                while matches!(at(i), '.' | '=') {
+                    i += 1;
+                }
+                "..".to_string()
+            } else {
+                i += 1;
+                c.to_string()
+            };
+            out.push(Token {
+                tok: Tok::Punct(p),
+                line: start_line,
+            });
+        }
+    }
+    out
+}
+
+/// If a raw string (`r"…"`, `r#"…"#`, `br"…"`, `cr#"…"#`) starts at `i`, the index after it.
+fn raw_string_end(s: &[char], i: usize, line: &mut usize) -> Option<usize> {
+    let at = |i: usize| s.get(i).copied().unwrap_or('\0');
+    let mut j = i;
+    if (at(j) == 'b' || at(j) == 'c') && at(j + 1) == 'r' {
+        j += 1;
+    }
+    if at(j) != 'r' || (i > 0 && is_ident_char(s[i - 1])) {
+        return None;
+    }
+    j += 1;
+    let mut hashes = 0;
+    while at(j) == '#' {
+        hashes += 1;
+        j += 1;
+    }
+    if at(j) != '"' {
+        return None;
+    }
+    j += 1;
+    while j < s.len() {
+        if s[j] == '"' && (1..=hashes).all(|k| at(j + k) == '#') {
+            return Some(j + 1 + hashes);
+        }
+        if s[j] == '\n' {
+            *line += 1;
+        }
+        j += 1;
+    }
+    Some(s.len())
+}
+
+fn is_punct(t: Option<&Token>, p: &str) -> bool {
+    matches!(t, Some(Token { tok: Tok::Punct(q), .. }) if q == p)
+}
+
+fn ident(t: Option<&Token>) -> Option<&str> {
+    match t {
+        Some(Token {
+            tok: Tok::Ident(w), ..
+        }) => Some(w),
+        _ => None,
+    }
+}
+
+/// Whether `#[cfg(test)]` (or `#![cfg(test)]` when `inner`) starts at `i`; the index after it.
+fn cfg_test_at(t: &[Token], i: usize) -> Option<(usize, bool)> {
+    if !is_punct(t.get(i), "#") {
+        return None;
+    }
+    let inner = is_punct(t.get(i + 1), "!");
+    let j = i + 1 + usize::from(inner);
+    let words = ["[", "cfg", "(", "test", ")", "]"];
+    let matches = words.iter().enumerate().all(|(k, w)| match t.get(j + k) {
+        Some(Token {
+            tok: Tok::Punct(p) | Tok::Ident(p),
+            ..
+        }) => p == w,
+        _ => false,
+    });
+    matches.then_some((j + words.len(), inner))
+}
+
+/// The tokens without `#[cfg(test)]` items, and the names of the test modules declared as files
+/// (`#[cfg(test)] mod tests;`). A file under `#![cfg(test)]` has no tokens left.
+fn without_tests(t: Vec<Token>) -> (Vec<Token>, Vec<String>) {
+    let mut out = Vec::new();
+    let mut test_files = Vec::new();
+    let mut i = 0;
+    while i < t.len() {
+        let Some((mut j, inner)) = cfg_test_at(&t, i) else {
+            out.push(t[i].clone());
+            i += 1;
+            continue;
+        };
+        if inner {
+            return (Vec::new(), test_files);
+        }
+        let item_start = j;
+        let mut depth = 0usize;
+        while j < t.len() {
+            match &t[j].tok {
+                Tok::Punct(p) if matches!(p.as_str(), "(" | "[" | "{") => depth += 1,
+                Tok::Punct(p) if matches!(p.as_str(), ")" | "]" | "}") => {
+                    if depth == 0 {
+                        break;
+                    }
+                    depth -= 1;
+                    if depth == 0 && p == "}" {
+                        j += 1;
+                        break;
+                    }
+                }
+                Tok::Punct(p) if p == ";" && depth == 0 => {
+                    j += 1;
+                    break;
+                }
+                _ => {}
+            }
+            j += 1;
+        }
+        let item = &t[item_start..j];
+        if let Some(m) = item.iter().position(|k| ident(Some(k)) == Some("mod"))
+            && is_punct(item.get(m + 2), ";")
+            && let Some(n) = ident(item.get(m + 1))
+        {
+            test_files.push(n.to_string());
+        }
+        i = j;
+    }
+    (out, test_files)
+}
+
+// ---- Paths --------------------------------------------------------------------------------
+
+/// One path a `use` brings in: its segments, the name it binds (none for a glob), its line.
+#[derive(Debug)]
+struct UsePath {
+    segments: Vec<String>,
+    binds: Option<String>,
+    line: usize,
+}
+
+/// Reads the use tree at `t[*i]` below `prefix`, pushing every leaf path to `out`.
+fn use_tree(t: &[Token], i: &mut usize, prefix: Vec<String>, out: &mut Vec<UsePath>) {
+    let mut path = prefix;
+    loop {
+        let line = t.get(*i).map_or(0, |k| k.line);
+        if is_punct(t.get(*i), "::") {
+            // A leading `::`: an external crate.
+            path.push("::".to_string());
+            *i += 1;
+        } else if is_punct(t.get(*i), "*") {
+            *i += 1;
+            out.push(UsePath {
+                segments: path,
+                binds: None,
+                line,
+            });
+            return;
+        } else if is_punct(t.get(*i), "{") {
+            *i += 1;
+            while *i < t.len() && !is_punct(t.get(*i), "}") {
+                let before = *i;
+                use_tree(t, i, path.clone(), out);
+                // Past the comma, or past a token that is not a tree.
+                if is_punct(t.get(*i), ",") || *i == before {
+                    *i += 1;
+                }
+            }
+            *i += 1;
+            return;
+        } else if let Some(w) = ident(t.get(*i)) {
+            path.push(w.to_string());
+            *i += 1;
+            if is_punct(t.get(*i), "::") {
+                *i += 1;
+                continue;
+            }
+            if path.len() > 1 && path.last().is_some_and(|s| s == "self") {
+                path.pop();
+            }
+            let mut binds = path.last().cloned();
+            if ident(t.get(*i)) == Some("as") {
+                binds = ident(t.get(*i + 1)).map(str::to_string);
+                *i += 2;
+            }
+            out.push(UsePath {
+                segments: path,
+                binds,
+                line,
+            });
+            return;
+        } else {
+            return;
+        }
+    }
+}
+
+/// What a module sees while its file is read: the modules of the crate, the names its `use`s
+/// bind (for each module of the file, inline ones too).
+struct Scope<'a> {
+    modules: &'a BTreeSet<Module>,
+    binds: HashMap<Module, HashMap<String, Module>>,
+}
+
+impl Scope<'_> {
+    /// The absolute path a path in module `here` names, or `None` for another crate, a local
+    /// name or a type parameter.
+    fn resolve(&self, here: &[String], segments: &[String]) -> Option<Module> {
+        let (first, rest) = segments.split_first()?;
+        let mut base: Module = match first.as_str() {
+            "crate" => Vec::new(),
+            "self" => here.to_vec(),
+            "super" => {
+                let mut m = here.to_vec();
+                m.pop();
+                let mut rest = rest;
+                while rest.first().is_some_and(|s| s == "super") {
+                    m.pop();
+                    rest = &rest[1..];
+                }
+                m.extend(rest.iter().cloned());
+                return Some(m);
+            }
+            _ => {
+                if let Some(b) = self.binds.get(here).and_then(|b| b.get(first)) {
+                    b.clone()
+                } else {
+                    let mut child = here.to_vec();
+                    child.push(first.clone());
+                    if !self.modules.contains(&child) {
+                        return None;
+                    }
+                    child
+                }
+            }
+        };
+        base.extend(rest.iter().cloned());
+        Some(base)
+    }
+}
+
+/// The longest prefix of `path` that is a module of `files`.
+fn module_of(files: &BTreeSet<Module>, path: &[String]) -> Module {
+    (0..=path.len())
+        .rev()
+        .map(|n| path[..n].to_vec())
+        .find(|m| files.contains(m))
+        .unwrap_or_default()
+}
+
+/// A file's module (`None` for the binary's files).
+fn module_path(rel: &str) -> Option<Module> {
+    let rel = rel.strip_prefix("src/")?.strip_suffix(".rs")?;
+    let mut parts: Vec<String> = rel.split('/').map(str::to_string).collect();
+    if parts == ["main"] || parts[0] == "bin" {
+        return None;
+    }
+    if parts == ["lib"] || parts.last().is_some_and(|p| p == "mod") {
+        parts.pop();
+    }
+    Some(parts)
+}
+
+/// What a file says, module by module: its inline modules, the leaves of its `use`s and the
+/// paths (of two segments or more) in its code, each with the module it is written in.
+#[derive(Default)]
+struct Said {
+    inline_modules: Vec<Module>,
+    uses: Vec<(Module, UsePath)>,
+    paths: Vec<(Module, Vec<String>, usize)>,
+}
+
+/// Reads a file's tokens, following inline `mod name { … }` blocks.
+fn said(file_module: &Module, t: &[Token]) -> Said {
+    let mut said = Said::default();
+    // The modules open at this point, with the brace depth each was opened at.
+    let mut open: Vec<(Module, usize)> = vec![(file_module.clone(), 0)];
+    let mut depth = 0;
+    let mut i = 0;
+    while i < t.len() {
+        let here = open.last().map(|o| o.0.clone()).unwrap_or_default();
+        let before = |k: usize| t.get(i.wrapping_sub(k));
+        match &t[i].tok {
+            Tok::Punct(p) if p == "{" => depth += 1,
+            Tok::Punct(p) if p == "}" => {
+                if open.len() > 1 && open.last().is_some_and(|o| o.1 == depth) {
+                    open.pop();
+                }
+                depth = depth.saturating_sub(1);
+            }
+            Tok::Ident(w) if w == "mod" && is_punct(t.get(i + 2), "{") => {
+                if let Some(n) = ident(t.get(i + 1)) {
+                    let mut inner = here;
+                    inner.push(n.to_string());
+                    said.inline_modules.push(inner.clone());
+                    depth += 1;
+                    open.push((inner, depth));
+                    i += 3;
+                    continue;
+                }
+            }
+            Tok::Ident(w) if w == "use" => {
+                let mut leaves = Vec::new();
+                i += 1;
+                use_tree(t, &mut i, Vec::new(), &mut leaves);
+                said.uses
+                    .extend(leaves.into_iter().map(|u| (here.clone(), u)));
+                continue;
+            }
+            Tok::Ident(first) => {
+                let mut segments = vec![first.clone()];
+                let mut j = i + 1;
+                while is_punct(t.get(j), "::") {
+                    let Some(w) = ident(t.get(j + 1)) else { break };
+                    segments.push(w.to_string());
+                    j += 2;
+                }
+                // `pub(in crate::a)` is a visibility, not a dependency.
+                let visibility =
+                    first == "in" && is_punct(before(1), "(") && ident(before(2)) == Some("pub");
+                // The middle of a path (`<T as X>::a::b`) or a field or method (`x.a::<T>`).
+                let inside = is_punct(before(1), "::") || is_punct(before(1), ".");
+                if visibility {
+                    while j < t.len() && !is_punct(t.get(j), ")") {
+                        j += 1;
+                    }
+                } else if !inside && segments.len() > 1 {
+                    said.paths.push((here, segments, t[i].line));
+                }
+                i = j;
+                continue;
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+    said
+}
+
+/// The dependency graph of a set of files: (path from the crate's folder, text).
+fn graph(files: &[(String, String)]) -> Graph {
+    let mut read: Vec<(String, Module, Vec<Token>)> = Vec::new();
+    let mut test_modules: Vec<Module> = Vec::new();
+    for (rel, text) in files {
+        let Some(m) = module_path(rel) else { continue };
+        let (toks, tests) = without_tests(tokens(text));
+        test_modules.extend(tests.into_iter().map(|t| {
+            let mut tm = m.clone();
+            tm.push(t);
+            tm
+        }));
+        read.push((rel.clone(), m, toks));
+    }
+    read.retain(|(_, m, _)| !test_modules.iter().any(|t| m.starts_with(t)));
+    let file_modules: BTreeSet<Module> = read.iter().map(|(_, m, _)| m.clone()).collect();
+    let saids: Vec<Said> = read.iter().map(|(_, m, t)| said(m, t)).collect();
+    let mut modules = file_modules.clone();
+    for s in &saids {
+        modules.extend(s.inline_modules.iter().cloned());
+    }
+    let mut g = Graph::default();
+    for ((rel, from, _), s) in read.iter().zip(saids) {
+        let mut scope = Scope {
+            modules: &modules,
+            binds: HashMap::new(),
+        };
+        let mut named: Vec<(Module, usize)> = Vec::new();
+        for (here, u) in s.uses {
+            let Some(abs) = scope.resolve(&here, &u.segments) else {
+                continue;
+            };
+            if let Some(b) = u.binds {
+                scope.binds.entry(here).or_default().insert(b, abs.clone());
+            }
+            named.push((abs, u.line));
+        }
+        for (here, segments, line) in s.paths {
+            if let Some(abs) = scope.resolve(&here, &segments) {
+                named.push((abs, line));
+            }
+        }
+        named.sort_by_key(|n| n.1);
+        let edges = g.edges.entry(from.clone()).or_default();
+        for (abs, line) in named {
+            let to = module_of(&file_modules, &abs);
+            if &to != from {
+                edges.entry(to).or_insert(Place {
+                    file: rel.clone(),
+                    line,
+                });
+            }
+        }
+    }
+    g
+}
+
+// ---- Cycles -------------------------------------------------------------------------------
+
+/// The strongly connected components of more than one module (Tarjan), each sorted, in order.
+fn cycles(g: &Graph) -> Vec<Vec<Module>> {
+    struct Tarjan<'a> {
+        g: &'a Graph,
+        index: HashMap<&'a Module, usize>,
+        low: HashMap<&'a Module, usize>,
+        stack: Vec<&'a Module>,
+        on_stack: BTreeSet<&'a Module>,
+        found: Vec<Vec<Module>>,
+    }
+    impl<'a> Tarjan<'a> {
+        fn visit(&mut self, v: &'a Module) {
+            let n = self.index.len();
+            self.index.insert(v, n);
+            self.low.insert(v, n);
+            self.stack.push(v);
+            self.on_stack.insert(v);
+            for w in self.g.edges.get(v).into_iter().flat_map(|e| e.keys()) {
+                if !self.index.contains_key(w) {
+                    self.visit(w);
+                    let lw = self.low[w];
+                    let lv = self.low.get_mut(v).expect("visited");
+                    *lv = (*lv).min(lw);
+                } else if self.on_stack.contains(w) {
+                    let iw = self.index[w];
+                    let lv = self.low.get_mut(v).expect("visited");
+                    *lv = (*lv).min(iw);
+                }
+            }
+            if self.low[v] == self.index[v] {
+                let mut component = Vec::new();
+                while let Some(w) = self.stack.pop() {
+                    self.on_stack.remove(w);
+                    component.push(w.clone());
+                    if w == v {
+                        break;
+                    }
+                }
+                if component.len() > 1 {
+                    component.sort();
+                    self.found.push(component);
+                }
+            }
+        }
+    }
+    let mut t = Tarjan {
+        g,
+        index: HashMap::new(),
+        low: HashMap::new(),
+        stack: Vec::new(),
+        on_stack: BTreeSet::new(),
+        found: Vec::new(),
+    };
+    for v in g.edges.keys() {
+        if !t.index.contains_key(v) {
+            t.visit(v);
+        }
+    }
+    t.found.sort();
+    t.found
+}
+
+/// A cycle as text: its modules, then each edge between them with one place it is written.
+fn describe(g: &Graph, cycle: &[Module]) -> String {
+    let names: Vec<String> = cycle.iter().map(|m| name(m)).collect();
+    let mut text = format!("cycle: {}\n", names.join(", "));
+    for from in cycle {
+        for (to, place) in &g.edges[from] {
+            if cycle.contains(to) {
+                text += &format!(
+                    "    {} -> {}  ({}:{})\n",
+                    name(from),
+                    name(to),
+                    place.file,
+                    place.line
+                );
+            }
+        }
+    }
+    text
+}
+
+/// Every `.rs` file under `dir`, as (path from the crate's folder, text), sorted.
+fn rust_files(crate_dir: &Path, dir: &Path, out: &mut Vec<(String, String)>) {
+    let mut entries: Vec<_> = std::fs::read_dir(dir)
+        .expect("a folder")
+        .map(|e| e.expect("an entry").path())
+        .collect();
+    entries.sort();
+    for p in entries {
+        if p.is_dir() {
+            rust_files(crate_dir, &p, out);
+        } else if p.extension().is_some_and(|e| e == "rs") {
+            let rel = p.strip_prefix(crate_dir).expect("inside the crate");
+            let rel: Vec<String> = rel
+                .components()
+                .map(|c| c.as_os_str().to_string_lossy().into_owned())
+                .collect();
+            let text = std::fs::read_to_string(&p).expect("a UTF-8 source");
+            out.push((rel.join("/"), text));
+        }
+    }
+}
+
+#[test]
+fn no_module_imports_one_that_imports_it_back() {
+    let dir = root();
+    let mut files = Vec::new();
+    rust_files(&dir, &dir.join("src"), &mut files);
+    assert!(
+        files.iter().any(|f| f.0 == "src/lib.rs"),
+        "the library's files are read"
+    );
+    let g = graph(&files);
+    let found = cycles(&g);
+    let allowed: Vec<BTreeSet<String>> = ALLOWED_CYCLES
+        .iter()
+        .map(|c| c.iter().map(|s| s.to_string()).collect())
+        .collect();
+    let found_names: Vec<BTreeSet<String>> = found
+        .iter()
+        .map(|c| c.iter().map(|m| name(m)).collect())
+        .collect();
+    let mut failures = String::new();
+    for (c, n) in found.iter().zip(&found_names) {
+        if !allowed.contains(n) {
+            failures += &describe(&g, c);
+        }
+    }
+    if !failures.is_empty() {
+        failures.insert_str(0, "modules that import one that imports them back:\n");
+    }
+    for a in allowed.iter().filter(|a| !found_names.contains(a)) {
+        let a: Vec<&str> = a.iter().map(String::as_str).collect();
+        failures += &format!(
+            "listed in ALLOWED_CYCLES but no longer a cycle (remove it): {}\n",
+            a.join(", ")
+        );
+    }
+    assert!(failures.is_empty(), "{failures}");
+}
+
+// ---- The checker's own cases --------------------------------------------------------------
+
+/// The edges of a fake file set, as `a -> b` lines, sorted.
+fn edges_of(files: &[(&str, &str)]) -> Vec<String> {
+    let files: Vec<(String, String)> = files
+        .iter()
+        .map(|(p, t)| (p.to_string(), t.to_string()))
+        .collect();
+    let g = graph(&files);
+    let mut out = Vec::new();
+    for (from, tos) in &g.edges {
+        for to in tos.keys() {
+            out.push(format!("{} -> {}", name(from), name(to)));
+        }
+    }
+    out.sort();
+    out
+}
+
+#[test]
+fn the_checker_reads_paths_and_nothing_else() {
+    // (name, files, the edges expected)
+    type Case<'a> = (&'a str, &'a [(&'a str, &'a str)], &'a [&'a str]);
+    let cases: &[Case] = &[
+        (
+            "a use, a path in code, the crate root's item",
+            &[
+                ("src/lib.rs", "pub mod a;\npub mod b;\npub fn solve() {}\n"),
+                (
+                    "src/a.rs",
+                    "use crate::b::Thing;\nfn f() { crate::solve(); }\n",
+                ),
+                ("src/b.rs", "pub struct Thing;\n"),
+            ],
+            &["a -> b", "a -> crate"],
+        ),
+        (
+            "the longest prefix that is a module; mod.rs and a child's file",
+            &[
+                ("src/lib.rs", "pub mod p;\n"),
+                ("src/p/mod.rs", "pub mod q;\npub mod r;\n"),
+                (
+                    "src/p/q.rs",
+                    "fn f() -> crate::p::r::Item { crate::p::Other::new() }\n",
+                ),
+                ("src/p/r.rs", ""),
+            ],
+            &["p::q -> p", "p::q -> p::r"],
+        ),
+        (
+            "comments, doc comments, strings, characters, lifetimes and cfg(test) are not read",
+            &[
+                ("src/lib.rs", "pub mod a;\npub mod b;\n"),
+                (
+                    "src/a.rs",
+                    concat!(
+                        "//! crate::b::Doc\n",
+                        "/// use crate::b::Doc;\n",
+                        "// use crate::b::Line;\n",
+                        "/* crate::b::Block /* nested crate::b::Nested */ crate::b::After */\n",
+                        "fn f<'a>(x: &'a str) -> char {\n",
+                        "    let _ = \"crate::b::Str \\\" crate::b::Escaped\";\n",
+                        "    let _ = r#\"crate::b::Raw \" crate::b::Inside\"#;\n",
+                        "    let _ = b\"crate::b::Bytes\";\n",
+                        "    '\"'\n",
+                        "}\n",
+                        "pub(super) fn g() {}\n",
+                        "pub(in crate::b) fn h() {}\n",
+                        "#[cfg(test)]\nmod tests {\n    use crate::b::Test;\n}\n",
+                        "#[cfg(test)]\nuse crate::b::TestOnly;\n",
+                        "#[cfg(test)]\nmod more;\n",
+                    ),
+                ),
+                ("src/a/more.rs", "use crate::b::FromATestFile;\n"),
+                ("src/b.rs", "#![cfg(test)]\nuse crate::a::Anything;\n"),
+            ],
+            &[],
+        ),
+        (
+            "groups, nested groups, self in a group, a glob, an alias and a child's name",
+            &[
+                (
+                    "src/lib.rs",
+                    "pub mod a;\npub mod b;\npub mod c;\npub use c::Item;\n",
+                ),
+                (
+                    "src/a.rs",
+                    "use crate::{b::{self, x::Y}, c::*};\nfn f() { b::x::z(); }\n",
+                ),
+                ("src/b/mod.rs", "pub mod x;\n"),
+                ("src/b/x.rs", "use crate::b as m;\nfn f() { m::w::k(); }\n"),
+                ("src/b/w.rs", "use std::fmt;\nuse ::serde::Serialize;\n"),
+                ("src/c.rs", "use super::{\n    a,\n};\n"),
+            ],
+            &[
+                "a -> b",
+                "a -> b::x",
+                "a -> c",
+                "b::x -> b",
+                "b::x -> b::w",
+                "c -> a",
+                "crate -> c",
+            ],
+        ),
+        (
+            "inline modules: super is the file's module, a child is a module",
+            &[
+                ("src/lib.rs", "pub mod a;\npub mod b;\n"),
+                (
+                    "src/a.rs",
+                    "mod inner {\n    use super::super::b::X;\n}\nfn f() { inner::g(); }\n",
+                ),
+                (
+                    "src/b.rs",
+                    "mod inner { fn f() { super::helper(); } }\nfn helper() {}\n",
+                ),
+            ],
+            &["a -> b"],
+        ),
+    ];
+    for (name, files, expected) in cases {
+        assert_eq!(edges_of(files), *expected, "{name}");
+    }
+}
+
+#[test]
+fn the_checker_finds_cycles_and_names_their_places() {
+    // A child of a mod.rs reaching back to it (`super::Thing`) while the mod.rs re-exports it;
+    // and a cycle of three across folders.
+    let files: Vec<(String, String)> = [
+        (
+            "src/lib.rs",
+            "pub mod p;\npub mod x;\npub mod y;\npub mod z;\n",
+        ),
+        (
+            "src/p/mod.rs",
+            "mod c;\npub use c::Item;\npub struct Thing;\n",
+        ),
+        ("src/p/c.rs", "use super::Thing;\npub struct Item;\n"),
+        ("src/x.rs", "use crate::y::Y;\n"),
+        ("src/y.rs", "\n\nfn f() { crate::z::go(); }\n"),
+        ("src/z.rs", "use crate::{p::Thing, x::{self}};\n"),
+    ]
+    .iter()
+    .map(|(p, t)| (p.to_string(), t.to_string()))
+    .collect();
+    let g = graph(&files);
+    let found = cycles(&g);
+    let names: Vec<Vec<String>> = found
+        .iter()
+        .map(|c| c.iter().map(|m| name(m)).collect())
+        .collect();
+    assert_eq!(names, [vec!["p", "p::c"], vec!["x", "y", "z"]]);
+    assert_eq!(
+        describe(&g, &found[1]),
+        "cycle: x, y, z\n    x -> y  (src/x.rs:1)\n    y -> z  (src/y.rs:3)\n    z -> x  (src/z.rs:1)\n"
+    );
+    // No cycle: the same files with z no longer naming x.
+    let mut acyclic = files.clone();
+    acyclic[5].1 = "use crate::p::Thing;\n".to_string();
+    let g = graph(&acyclic);
+    assert_eq!(cycles(&g).len(), 1, "only p <-> p::c is left");
+}
