@@ -54,23 +54,6 @@ pub use algebra::expr::Expr;
 pub use algebra::matrix::Matrix;
 pub use algebra::poly::Poly;
 pub use book::{Book, BuildError, BuildOptions, build};
-pub use kinds::{Problem, load_file as load, parse};
+pub use kinds::{Problem, load_file as load, parse, solve};
 pub use problem::Diagnostic;
 pub use solution::{Lang, Outcome, Solution, SolveError};
-
-/// Solves a loaded problem: derives, verifies and writes up the steps. Every expression
-/// printed on the way (SymPy text and LaTeX) is read back and proven equal to the result it
-/// shows ([`print::audit`]); a printed text that is not its result fails the verification.
-pub fn solve(p: &Problem) -> Result<Solution, SolveError> {
-    let (solved, audit) = print::audit::scope(|| p.solve());
-    let mut solution = solved?;
-    if let Some(m) = audit.mismatches.into_iter().next() {
-        return Err(SolveError::Verify(verify::VerifyError::Printed {
-            printer: m.printer,
-            text: print::audit::shorten(&m.text),
-            reason: m.reason,
-        }));
-    }
-    solution.verification.printed = audit.proven;
-    Ok(solution)
-}

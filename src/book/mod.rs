@@ -86,7 +86,7 @@ pub struct BuildOptions<'a> {
 
 /// Builds the book with [`crate::solve`] and writes it to `opts.out`.
 pub fn build(opts: &BuildOptions) -> Result<Book, BuildError> {
-    build_with(opts, &crate::solve)
+    build_with(opts, &crate::kinds::solve)
 }
 
 /// Builds the book with the given solver (tests pass one that fails) and writes it.
@@ -223,8 +223,7 @@ pub fn assemble(
     })
 }
 
-/// The largest page (Markdown or HTML) a book or `solve` writes, in bytes.
-pub const MAX_PAGE_BYTES: usize = 8 << 20;
+pub use site::MAX_PAGE_BYTES;
 
 /// A problem file read, solved, written as its Markdown page and typeset as the book would:
 /// the one verdict that `check`, `solve` (every format) and `build` share.

@@ -4,12 +4,14 @@
 
 use askama::Template;
 
-use crate::book::MAX_PAGE_BYTES;
 use crate::render::html::{MathError, leaving_attribute, markdown_to_html};
 use crate::render::templates::Templates;
 use crate::solution::{Block, Lang, Msg, Solution, Words};
 
 /// The files shipped with every site besides the stylesheet: the math font and the licenses.
+/// The largest page (Markdown or HTML) a book or `solve` writes, in bytes.
+pub const MAX_PAGE_BYTES: usize = 8 << 20;
+
 pub const ASSETS: &[(&str, &[u8])] = &[
     (
         "fonts/latinmodern-math.otf",

@@ -30,7 +30,7 @@ fn load<K: Kind>(header: Header, src: &Source) -> Result<Loaded<K>, Diagnostic> 
 }
 
 /// Derives, verifies and presents a problem of kind `K`.
-fn solve<K: Kind>(l: &Loaded<K>) -> Result<Solution, SolveError> {
+fn solve_kind<K: Kind>(l: &Loaded<K>) -> Result<Solution, SolveError> {
     let d = l.problem.derive()?;
     let steps = l.problem.present(&l.header, &d);
     let results = match serde_json::to_value(&d.result) {
@@ -123,10 +123,10 @@ macro_rules! registry {
             }
 
             /// Derives, verifies and presents the problem (without the audit of what is
-            /// printed; [`crate::solve`] adds it).
-            pub fn solve(&self) -> Result<Solution, SolveError> {
+            /// printed; [`solve`] adds it).
+            pub fn solve_unaudited(&self) -> Result<Solution, SolveError> {
                 match self {
-                    $(Problem::$kind(l) => solve(l),)*
+                    $(Problem::$kind(l) => solve_kind(l),)*
                 }
             }
         }
@@ -148,6 +148,24 @@ impl Problem {
     pub fn title(&self) -> &str {
         &self.header().title
     }
+}
+
+/// Solves a loaded problem: derives, verifies and writes up the steps. Every expression
+/// printed on the way (SymPy text and LaTeX) is read back and proven equal to the result it
+/// shows ([`crate::print::audit`]); a printed text that is not its result fails the
+/// verification.
+pub fn solve(p: &Problem) -> Result<Solution, SolveError> {
+    let (solved, audit) = crate::print::audit::scope(|| p.solve_unaudited());
+    let mut solution = solved?;
+    if let Some(m) = audit.mismatches.into_iter().next() {
+        return Err(SolveError::Verify(crate::verify::VerifyError::Printed {
+            printer: m.printer,
+            text: crate::print::audit::shorten(&m.text),
+            reason: m.reason,
+        }));
+    }
+    solution.verification.printed = audit.proven;
+    Ok(solution)
 }
 
 /// Reads and loads a problem file.

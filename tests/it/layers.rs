@@ -19,31 +19,8 @@ use crate::common::root;
 /// Cycles that still exist, each as the list of its modules. The test fails on a cycle not
 /// listed here and on a listed cycle that is gone, so the list only shrinks.
 const ALLOWED_CYCLES: &[&[&str]] = &[
-    // The root re-exports the book driver and calls the kinds' solvers; they call back up into
-    // it (`crate::solve`, `crate::compact`); the book driver and the site call each other.
-    &[
-        "crate",
-        "render::book",
-        "render::site",
-        "solution::frames_3d",
-        "solution::transform_2d",
-        "solution::transform_2d_ops",
-    ],
-    // `problem/mod.rs` names its kinds' inputs, which use its helpers (`crate::problem::…`).
-    &[
-        "problem",
-        "problem::coords",
-        "problem::dh_forward",
-        "problem::frames_3d",
-        "problem::ik_planar",
-        "problem::ik_scara",
-        "problem::jacobian",
-        "problem::matrix_product",
-        "problem::rotation_sequence",
-        "problem::schema",
-        "problem::transform_2d",
-        "problem::transform_2d_ops",
-    ],
+    // The schema errors use `problem::nearest`, which `problem` declares beside its children.
+    &["problem", "problem::schema"],
 ];
 
 /// A module, as its path below the crate root (the root is the empty path).

@@ -10,7 +10,7 @@ use crate::algebra::poly::Limit;
 use crate::kinematics::dh::{Convention, Joint};
 use crate::print::latex::{Legend, Notation, latex};
 use crate::print::sympy::sympy;
-use crate::kinds::dh_forward::DhForward;
+use crate::kinds::dh_forward::input::DhForward;
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, SolveError, Step, bmatrix, legend_step};
 use crate::verify::{verify_forward, verify_shown};

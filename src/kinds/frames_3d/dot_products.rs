@@ -9,7 +9,7 @@ use crate::algebra::matrix::{Matrix, ProductError};
 use crate::kinematics::frames::Motion;
 use crate::kinematics::rotation::{Axis, axis_angles, from_dot_products, principal};
 use crate::print::latex::Legend;
-use crate::kinds::frames_3d::Frames3d;
+use crate::kinds::frames_3d::input::Frames3d;
 use crate::solution::present::{Tally, matrix};
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, SolveError, Step, bmatrix};

@@ -13,7 +13,7 @@ use crate::kinematics::frames::{Motion, column, compose, inverse_parts};
 use crate::kinematics::numeric::{dmatrix, motions as numeric_motions};
 use crate::kinematics::rotation::{Axes, homogeneous};
 use crate::print::latex::Legend;
-use crate::kinds::frames_3d::Frames3d;
+use crate::kinds::frames_3d::input::Frames3d;
 use crate::kinds::frames_3d::input::Item;
 use crate::kinds::frames_3d::dot_products::dot_products;
 use crate::kinds::frames_3d::points::{Mapped, ijk, point_blocks};
@@ -43,9 +43,9 @@ fn motion_name(m: &Motion, lg: &Legend) -> String {
 /// The first three entries of a homogeneous column, textbook form.
 fn xyz(c: &Matrix<Poly>) -> [Expr; 3] {
     [
-        crate::compact(c.get(0, 0)),
-        crate::compact(c.get(1, 0)),
-        crate::compact(c.get(2, 0)),
+        crate::algebra::compact::compact(c.get(0, 0)),
+        crate::algebra::compact::compact(c.get(1, 0)),
+        crate::algebra::compact::compact(c.get(2, 0)),
     ]
 }
 

@@ -9,7 +9,7 @@ use crate::algebra::matrix::{Matrix, ProductError};
 use crate::algebra::poly::MAX_TERMS;
 use crate::print::latex::Legend;
 use crate::print::sympy::sympy;
-use crate::kinds::matrix_product::MatrixProduct;
+use crate::kinds::matrix_product::input::MatrixProduct;
 use crate::solution::present::{
     Tally, matrix, matrix_json, matrix_values, symbols_of, tex, verification_step,
 };

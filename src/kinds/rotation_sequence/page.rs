@@ -14,7 +14,7 @@ use crate::kinematics::euler::{Convention, Extraction, extract};
 use crate::kinematics::numeric::{dmatrix, rotation, sequence};
 use crate::kinematics::rotation::{Axes, homogeneous};
 use crate::print::latex::Legend;
-use crate::kinds::rotation_sequence::RotationSequence;
+use crate::kinds::rotation_sequence::input::RotationSequence;
 use crate::solution::present::{
     Tally, approx_matrix, decimal, matrix, matrix_json, matrix_values, symbols_of,
     verification_step,

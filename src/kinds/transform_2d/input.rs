@@ -39,10 +39,6 @@ use crate::problem::coords::{Entries, MAX_POINTS, MAX_STEPS, label, sample_value
 use crate::problem::diag::{Diagnostic, Source};
 use crate::kinds::transform_2d::ops_input::{OpRow, load_op};
 
-/// The operation names, as written in `op`.
-pub const OPERATIONS: &[&str] = &["translate", "rotate", "scale", "shear", "reflect"];
-/// The named mirrors, as written in `mirror`.
-pub const MIRRORS: &[&str] = &["x-axis", "y-axis", "origin", "y = x", "y = -x"];
 
 type Coords = Spanned<Vec<Spanned<String>>>;
 

@@ -11,8 +11,12 @@ use crate::algebra::symbol::Symbol;
 use crate::kinematics::transform2d::{Mirror, Op, Sense, Turn, line_scale};
 use crate::problem::coords::{Entries, missing, only, vector};
 use crate::problem::diag::{Diagnostic, Source};
-use crate::kinds::transform_2d::input::{MIRRORS, OPERATIONS};
 use crate::problem::{angle_field, nearest, value_field};
+
+/// The operation names, as written in `op`.
+pub const OPERATIONS: &[&str] = &["translate", "rotate", "scale", "shear", "reflect"];
+/// The named mirrors, as written in `mirror`.
+pub const MIRRORS: &[&str] = &["x-axis", "y-axis", "origin", "y = x", "y = -x"];
 
 type Coords = Spanned<Vec<Spanned<String>>>;
 

@@ -130,7 +130,7 @@ pub(crate) fn heading(k: usize, op: &Op, lg: &Legend) -> Words {
                     Expr::mul(vec![b.clone(), y]),
                     c.clone(),
                 ]);
-                let line = line.expand().map(|p| crate::compact(&p)).unwrap_or(line);
+                let line = line.expand().map(|p| crate::algebra::compact::compact(&p)).unwrap_or(line);
                 Words::new(Msg::T2OpReflectLine).with("line", tex(&line, lg))
             }
         },

@@ -12,7 +12,7 @@ use crate::kinematics::figure2d::Figure2d;
 use crate::kinematics::numeric::{dmatrix, op2d};
 use crate::kinematics::transform2d::{Op, Part, column, composite};
 use crate::print::latex::Legend;
-use crate::kinds::transform_2d::Transform2d;
+use crate::kinds::transform_2d::input::Transform2d;
 use crate::solution::present::{
     Tally, approx_point, matrix, matrix_json, matrix_values, point, point_json, symbols_of,
     verification_step,
@@ -77,8 +77,8 @@ pub fn solve(p: &Transform2d) -> Result<Worked, SolveError> {
             .map_err(too_large)?;
         tally.same(&at_once, &col)?;
         images.push([
-            crate::compact(at_once.get(0, 0)),
-            crate::compact(at_once.get(1, 0)),
+            crate::algebra::compact::compact(at_once.get(0, 0)),
+            crate::algebra::compact::compact(at_once.get(1, 0)),
         ]);
         tracks.push(track);
     }
@@ -204,7 +204,7 @@ pub fn solve(p: &Transform2d) -> Result<Worked, SolveError> {
                 let mut row = vec![Cell::Math(l.clone())];
                 for col in &track[stage_index..stage_index + stages.len()] {
                     row.push(Cell::Math(point(
-                        &[crate::compact(col.get(0, 0)), crate::compact(col.get(1, 0))],
+                        &[crate::algebra::compact::compact(col.get(0, 0)), crate::algebra::compact::compact(col.get(1, 0))],
                         &lg,
                     )));
                 }
@@ -428,8 +428,8 @@ pub fn solve(p: &Transform2d) -> Result<Worked, SolveError> {
                     point_json(
                         l,
                         &[
-                            crate::compact(tr[at + i].get(0, 0)),
-                            crate::compact(tr[at + i].get(1, 0)),
+                            crate::algebra::compact::compact(tr[at + i].get(0, 0)),
+                            crate::algebra::compact::compact(tr[at + i].get(1, 0)),
                         ],
                     )
                 })
