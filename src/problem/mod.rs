@@ -11,7 +11,6 @@ pub mod ik_scara;
 pub mod jacobian;
 pub mod matrix_product;
 pub mod rotation_sequence;
-pub mod schema;
 pub mod transform_2d;
 pub mod transform_2d_ops;
 
@@ -27,10 +26,10 @@ use crate::algebra::lower;
 use crate::algebra::parse::ExprError;
 pub use dh_forward::DhForward;
 pub use diag::{Diagnostic, Source};
+pub use diag::{deserialize, toml_error};
 pub use frames_3d::Frames3d;
 pub use matrix_product::MatrixProduct;
 pub use rotation_sequence::RotationSequence;
-pub use schema::{deserialize, toml_error};
 pub use transform_2d::Transform2d;
 
 /// The largest problem file accepted, in bytes.

@@ -7,7 +7,7 @@
 
 use serde::de::DeserializeOwned;
 
-use crate::problem::diag::{Diagnostic, Source};
+use super::{Diagnostic, Source};
 use crate::problem::nearest;
 
 /// What a key of a problem file holds.

@@ -6,8 +6,12 @@
 //! label the lines under a snippet by level (`= note:`, `= help:`), so `= field:` and
 //! `= expected:` would become notes, and the code they would replace is a few dozen lines.
 
+pub mod schema;
+
 use std::fmt;
 use std::ops::Range;
+
+pub use schema::{deserialize, toml_error};
 
 /// A located error in a problem file.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
