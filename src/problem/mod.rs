@@ -26,7 +26,7 @@ use crate::algebra::lower;
 use crate::algebra::parse::ExprError;
 pub use dh_forward::DhForward;
 pub use diag::{Diagnostic, Source};
-pub use diag::{deserialize, toml_error};
+pub use diag::{deserialize, nearest, toml_error};
 pub use frames_3d::Frames3d;
 pub use matrix_product::MatrixProduct;
 pub use rotation_sequence::RotationSequence;
@@ -302,33 +302,6 @@ pub fn angle_field(
     field: &str,
 ) -> Result<AngleForm, Diagnostic> {
     lower::angle(v.get_ref()).map_err(|e| expr_error(src, &v.span(), v.get_ref(), e, field, "an angle: \"0\", \"90deg\", \"pi/2\", \"1.2rad\" or a symbol such as \"theta1 - 90deg\""))
-}
-
-/// The closest name by edit distance, if it is close.
-pub fn nearest<'a>(word: &str, names: &[&'a str]) -> Option<&'a str> {
-    names
-        .iter()
-        .map(|n| (distance(word, n), *n))
-        .filter(|(d, n)| *d <= (n.len() / 3).max(2))
-        .min()
-        .map(|(_, n)| n)
-}
-
-fn distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut prev: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut cur = vec![i + 1];
-        for (j, cb) in b.iter().enumerate() {
-            cur.push(
-                (prev[j] + (ca != *cb) as usize)
-                    .min(prev[j + 1] + 1)
-                    .min(cur[j] + 1),
-            );
-        }
-        prev = cur;
-    }
-    prev[b.len()]
 }
 
 #[cfg(test)]

@@ -234,9 +234,60 @@ impl fmt::Display for Diagnostic {
     }
 }
 
+/// The closest of `names` to `word` by edit distance (Levenshtein, in characters), if it is
+/// close: at most a third of the name's length in bytes, and at least 2; of two as close, the
+/// one that sorts first. For the hint "did you mean `…`?".
+pub fn nearest<'a>(word: &str, names: &[&'a str]) -> Option<&'a str> {
+    names
+        .iter()
+        .map(|n| (strsim::levenshtein(word, n), *n))
+        .filter(|(d, n)| *d <= (n.len() / 3).max(2))
+        .min()
+        .map(|(_, n)| n)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn nearest_names_are_close_ones() {
+        let kinds = &[
+            "dh-forward",
+            "ik-planar",
+            "ik-scara",
+            "jacobian",
+            "matrix-product",
+            "transform-2d",
+            "frames-3d",
+            "rotation-sequence",
+        ];
+        let links = ["joint", "a", "alpha", "d", "theta"];
+        // (word, names, the suggestion)
+        let cases: &[(&str, &[&str], Option<&str>)] = &[
+            ("dh-forwards", kinds, Some("dh-forward")),
+            ("dhforward", kinds, Some("dh-forward")),
+            ("ik_scara", kinds, Some("ik-scara")),
+            ("Jacobian", kinds, Some("jacobian")),
+            ("transform-2d-ops", kinds, Some("transform-2d")),
+            ("rotation", kinds, None),
+            ("", kinds, None),
+            ("thetta", &links, Some("theta")),
+            ("jiont", &links, Some("joint")),
+            ("xd", &links, Some("d")),
+            ("delta", &links, None),
+            ("craig", &["standard", "modified"], None),
+            ("fxd", &["revolute", "prismatic", "fixed"], Some("fixed")),
+            ("rotary", &["revolute", "prismatic", "fixed"], None),
+            // Of two as close, the one that sorts first; distances count characters.
+            ("ac", &["ba", "ab", "aa", "cc"], Some("aa")),
+            ("θ", &["θ2", "a", "ae"], Some("a")),
+            ("θ1", &["θ2", "ae"], Some("θ2")),
+        ];
+        for (word, names, want) in cases {
+            assert_eq!(nearest(word, names), *want, "{word}");
+        }
+    }
 
     #[test]
     fn locates_lines_and_columns() {

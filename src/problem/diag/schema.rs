@@ -7,8 +7,7 @@
 
 use serde::de::DeserializeOwned;
 
-use super::{Diagnostic, Source};
-use crate::problem::nearest;
+use super::{Diagnostic, Source, nearest};
 
 /// What a key of a problem file holds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
