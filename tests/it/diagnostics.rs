@@ -151,7 +151,7 @@ fn bad_input_is_refused_with_a_located_message() {
             );
         }
         for line in err.lines() {
-            // A source line: `7 | …`, cut to 200 characters (and the `…` marks).
+            // A source line: `7 | ...`, cut to 200 columns (and the `...` marks); ASCII here.
             let source = line.starts_with(|c: char| c.is_ascii_digit());
             assert!(
                 !source || line.chars().count() <= 210,

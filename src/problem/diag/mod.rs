@@ -1,15 +1,16 @@
 //! Diagnostics that point at the input: the file, the line and column, the field, what was
-//! expected and a hint, printed as a rustc-style snippet, cut to [`MAX_SNIPPET`] characters
-//! around the mark and with control characters escaped.
-//!
-//! The snippet is rendered here rather than by annotate-snippets or codespan-reporting: both
-//! label the lines under a snippet by level (`= note:`, `= help:`), so `= field:` and
-//! `= expected:` would become notes, and the code they would replace is a few dozen lines.
+//! expected and a hint. annotate-snippets renders them as a rustc-style snippet in plain text,
+//! the line cut to [`MAX_SNIPPET`] columns around the mark, with control and invisible
+//! characters made visible. [`schema`] turns the TOML and serde errors of a problem file into
+//! such diagnostics; [`nearest`] finds the name a typo meant.
 
 pub mod schema;
 
 use std::fmt;
 use std::ops::Range;
+
+use annotate_snippets::{AnnotationKind, Group, Level, Origin, Renderer, Snippet};
+use unicode_width::UnicodeWidthChar;
 
 pub use schema::{deserialize, toml_error};
 
@@ -122,20 +123,25 @@ impl Diagnostic {
     }
 }
 
-/// The most characters of a source line a snippet shows; a longer line is cut around the
-/// marked part, with `…` where it was cut.
+/// The most columns of a source line a snippet shows; a longer line is cut around the marked
+/// part, with `...` where it was cut.
 pub const MAX_SNIPPET: usize = 200;
 /// The most characters of a message, a field, an expectation or a hint shown.
 pub const MAX_TEXT: usize = 400;
-/// How much of the line before the marked part a cut snippet keeps.
-const CONTEXT_BEFORE: usize = 60;
+/// The most characters the carets mark: a longer part is marked from its start, so that the cut
+/// line shows where it starts.
+const MAX_MARK: usize = 60;
 
-/// A character as it is shown: control characters, and the invisible ones that reorder or hide
-/// text (bidirectional controls, zero-width characters), escaped as `\u{1b}`; a tab stays.
+/// Characters that reorder or hide text: bidirectional controls, zero-width characters, line
+/// and paragraph separators.
+fn invisible(c: char) -> bool {
+    matches!(c as u32, 0x200B..=0x200F | 0x2028..=0x202E | 0x2060..=0x2069 | 0xFEFF)
+}
+
+/// A character of a message as it is shown: control characters and [`invisible`] ones escaped
+/// as `\u{1b}`; a tab stays.
 fn shown(c: char) -> String {
-    let invisible =
-        matches!(c as u32, 0x200B..=0x200F | 0x202A..=0x202E | 0x2060..=0x2069 | 0xFEFF);
-    if (c.is_control() && c != '\t') || invisible {
+    if (c.is_control() && c != '\t') || invisible(c) {
         format!("\\u{{{:x}}}", c as u32)
     } else {
         c.to_string()
@@ -143,7 +149,7 @@ fn shown(c: char) -> String {
 }
 
 /// A text safe to print: escaped as [`shown`] and cut to `max` characters.
-pub fn safe(text: &str, max: usize) -> String {
+fn safe(text: &str, max: usize) -> String {
     let mut out = String::new();
     let mut n = 0;
     for c in text.chars() {
@@ -159,78 +165,80 @@ pub fn safe(text: &str, max: usize) -> String {
     out
 }
 
-/// A source line for a snippet: escaped, cut to [`MAX_SNIPPET`] characters around the marked
-/// part; with the text before the mark (for the caret's lead) and the mark's shown width.
-fn snippet(line: &str, column: usize, width: usize) -> (String, String, usize) {
-    let pieces: Vec<String> = line.chars().map(shown).collect();
-    let len =
-        |r: std::ops::Range<usize>| -> usize { pieces[r].iter().map(|p| p.chars().count()).sum() };
-    let k = (column - 1).min(pieces.len());
-    // Keep some context before the mark, then fill the rest of the budget after it, then
-    // before it again if the line ends first.
-    let mut a = k;
-    while a > 0 && len(a - 1..k) <= CONTEXT_BEFORE {
-        a -= 1;
-    }
-    let mut b = k;
-    while b < pieces.len() && len(a..b + 1) <= MAX_SNIPPET {
-        b += 1;
-    }
-    while a > 0 && len(a - 1..b) <= MAX_SNIPPET {
-        a -= 1;
-    }
-    let (head, tail) = (
-        if a > 0 { "…" } else { "" },
-        if b < pieces.len() { "…" } else { "" },
-    );
-    let text = format!("{head}{}{tail}", pieces[a..b].concat());
-    // The caret lines up under the mark: a space a shown character (`…` is one), tabs kept.
-    let mut lead = " ".repeat(head.chars().count());
-    for p in &pieces[a..k] {
-        if p == "\t" {
-            lead.push('\t');
+/// A source line as its snippet shows it, one character for one, so that the columns counted
+/// in it are the file's: a control character as its picture (`␛`) or `�`, an [`invisible`] one
+/// as `�`, and a character of no width (a combining mark) kept only right after one that takes
+/// a column, so that a line cut to [`MAX_SNIPPET`] columns shows at most twice as many
+/// characters.
+fn source_line(line: &str) -> String {
+    let mut out = String::with_capacity(line.len());
+    let mut after_column = false;
+    for c in line.chars() {
+        let c = match c {
+            '\t' => '\t',
+            '\u{0}'..='\u{1f}' => char::from_u32(0x2400 + c as u32).unwrap_or('\u{fffd}'),
+            '\u{7f}' => '\u{2421}',
+            c if c.is_control() || invisible(c) => '\u{fffd}',
+            c => c,
+        };
+        let c = if c != '\t' && c.width() == Some(0) && !after_column {
+            '\u{fffd}'
         } else {
-            lead.push_str(&" ".repeat(p.chars().count()));
-        }
+            c
+        };
+        after_column = c == '\t' || c.width() != Some(0);
+        out.push(c);
     }
-    let mark = len(k..(k + width).min(b)).max(1);
-    (text, lead, mark)
+    out
+}
+
+/// The byte range of a shown line that the carets mark: the location's characters, at most
+/// [`MAX_MARK`] of them.
+fn mark(line: &str, at: &Location) -> Range<usize> {
+    let byte = |chars: usize| {
+        line.char_indices()
+            .nth(chars)
+            .map_or(line.len(), |(i, _)| i)
+    };
+    let start = at.column.saturating_sub(1);
+    byte(start)..byte(start + at.width.min(MAX_MARK))
 }
 
 impl fmt::Display for Diagnostic {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        writeln!(f, "error: {}", safe(&self.message, MAX_TEXT))?;
+        let message = safe(&self.message, MAX_TEXT);
         let file = safe(&self.file, MAX_TEXT);
         let notes = [
-            ("field", &self.field),
-            ("expected", &self.expected),
-            ("hint", &self.hint),
-        ];
+            (Level::NOTE, "field", &self.field),
+            (Level::NOTE, "expected", &self.expected),
+            (Level::HELP, "hint", &self.hint),
+        ]
+        .map(|(level, name, text)| (level, name, text.as_deref().map(|t| safe(t, MAX_TEXT))));
+        let line;
+        let mut report = Group::with_title(Level::ERROR.primary_title(&message));
+        let mut width = MAX_SNIPPET;
         match &self.at {
             Some(at) => {
-                let n = at.line.to_string();
-                let pad = " ".repeat(n.len());
-                writeln!(f, "{pad}--> {file}:{}:{}", at.line, at.column)?;
-                writeln!(f, "{pad} |")?;
-                let (text, lead, mark) = snippet(&at.source_line, at.column, at.width);
-                writeln!(f, "{n} | {text}")?;
-                writeln!(f, "{pad} | {lead}{}", "^".repeat(mark))?;
-                for (label, v) in notes {
-                    if let Some(v) = v {
-                        writeln!(f, "{pad} = {label}: {}", safe(v, MAX_TEXT))?;
-                    }
-                }
+                line = source_line(&at.source_line);
+                let span = mark(&line, at);
+                report = report.element(
+                    Snippet::source(&line)
+                        .line_start(at.line)
+                        .path(&file)
+                        .annotation(AnnotationKind::Primary.span(span)),
+                );
+                // The line's number and ` | ` stand before the line.
+                width += at.line.to_string().len() + 3;
             }
-            None => {
-                writeln!(f, "  --> {file}")?;
-                for (label, v) in notes {
-                    if let Some(v) = v {
-                        writeln!(f, "   = {label}: {}", safe(v, MAX_TEXT))?;
-                    }
-                }
+            None => report = report.element(Origin::path(&file)),
+        }
+        for (level, name, text) in &notes {
+            if let Some(text) = text {
+                report = report.element(level.clone().with_name(*name).message(text));
             }
         }
-        Ok(())
+        let renderer = Renderer::plain().term_width(width);
+        writeln!(f, "{}", renderer.render(&[report]))
     }
 }
 
@@ -302,55 +310,119 @@ mod tests {
             .error(15..17, "no unit")
             .field("robot.links[3].alpha")
             .hint("write `90deg`");
-        let shown = d.to_string();
-        assert!(shown.contains("--> x.toml:2:10"), "{shown}");
-        assert!(
-            shown.contains("2 | alpha = \"90\"\n  |          ^^"),
-            "{shown}"
+        assert_eq!(
+            d.to_string(),
+            "error: no unit\n --> x.toml:2:10\n  |\n2 | alpha = \"90\"\n  |          ^^\n  |\n  \
+             = field: robot.links[3].alpha\n  = hint: write `90deg`\n"
         );
+        let whole = Diagnostic::file("x.toml", "the file is empty").expected("a problem");
+        assert_eq!(
+            whole.to_string(),
+            "error: the file is empty\n--> x.toml\n = expected: a problem\n"
+        );
+    }
+
+    /// A diagnostic on a one-line file, at `column` (in characters) and `width` long.
+    fn shown_at(line: &str, column: usize, width: usize) -> String {
+        Diagnostic {
+            file: "x.toml".into(),
+            at: Some(Location {
+                line: 1,
+                column,
+                width,
+                source_line: line.into(),
+            }),
+            field: Some("f".into()),
+            message: "m\u{1b}".into(),
+            expected: Some("e".into()),
+            hint: Some("h".into()),
+        }
+        .to_string()
     }
 
     #[test]
     fn snippets_are_short_and_safe() {
-        // (line, column of the mark, its width) => (the shown line, the caret line)
         let long = format!("a = \"{}%\"", "L1+".repeat(1700));
-        let cases: Vec<(String, usize, usize, String, String)> = vec![
-            ("x = 1".into(), 5, 1, "x = 1".into(), "    ^".into()),
+        let marks = format!("t = \"a{}\" b", "\u{301}".repeat(5000));
+        let wide = format!("t = \"{}\" = 1", "日".repeat(1000));
+        // (line, column of the mark, its width) => (the line shown, or how it starts and ends;
+        // the character above the first caret; how many carets)
+        type Case<'a> = (
+            &'a str,
+            usize,
+            usize,
+            (&'a str, &'a str),
+            Option<char>,
+            usize,
+        );
+        let cases: Vec<Case> = vec![
+            ("x = 1", 5, 1, ("x = 1", ""), Some('1'), 1),
+            ("", 1, 1, ("", ""), None, 1),
             (
-                "a = \"L1 + \u{1b}[31mred\"".into(),
+                "a = \"L1 + \u{1b}[31mred\"",
                 11,
                 1,
-                "a = \"L1 + \\u{1b}[31mred\"".into(),
-                format!("{}^^^^^^", " ".repeat(10)),
+                ("a = \"L1 + \u{241b}[31mred\"", ""),
+                Some('\u{241b}'),
+                1,
             ),
             (
-                "t = \"\u{202e}abc\"".into(),
+                "t = \"\u{202e}a\u{200b}c\u{85}\"",
                 6,
-                1,
-                "t = \"\\u{202e}abc\"".into(),
-                format!("{}^^^^^^^^", " ".repeat(5)),
+                3,
+                ("t = \"\u{fffd}a\u{fffd}c\u{fffd}\"", ""),
+                Some('\u{fffd}'),
+                3,
             ),
             (
-                long.clone(),
-                5106,
+                "\tx = \"a\tb\"",
+                9,
                 1,
-                format!("…{}", &long[long.len() - MAX_SNIPPET..]),
-                format!("{}^", " ".repeat(1 + MAX_SNIPPET - 2)),
+                ("    x = \"a    b\"", ""),
+                Some('b'),
+                1,
             ),
-            (
-                long.clone(),
-                1,
-                1,
-                format!("{}…", &long[..MAX_SNIPPET]),
-                "^".into(),
-            ),
+            (&long, 5106, 1, ("...", "%\""), Some('%'), 1),
+            (&long, 1, 1, ("a = \"L1", "..."), Some('a'), 1),
+            (&long, 6, 5100, ("a = \"L1", "..."), Some('L'), MAX_MARK),
+            (&marks, 5009, 1, ("...", "\" b"), Some('b'), 1),
+            (&wide, 1008, 1, ("...", "\" = 1"), Some('='), 1),
         ];
-        for (line, column, width, text, caret) in cases {
-            let (t, lead, mark) = snippet(&line, column, width);
-            assert!(t.chars().count() <= MAX_SNIPPET + 2, "{t}");
-            assert_eq!(t, text);
-            assert_eq!(format!("{lead}{}", "^".repeat(mark)), caret, "{text}");
-            assert!(!t.chars().any(|c| c.is_control()), "{t:?}");
+        for (line, column, width, (starts, ends), above, carets) in cases {
+            let shown = shown_at(line, column, width);
+            let lines: Vec<&str> = shown.lines().collect();
+            assert_eq!(lines[0], "error: m\\u{1b}", "{shown}");
+            assert_eq!(lines[1], format!(" --> x.toml:1:{column}"), "{shown}");
+            let tail = ["  |", "  = field: f", "  = expected: e", "  = hint: h"];
+            assert_eq!(lines[lines.len() - 4..], tail, "{shown}");
+            assert!(
+                !shown.chars().any(|c| c.is_control() && c != '\n'),
+                "{shown:?}"
+            );
+            let text = lines[3].strip_prefix("1 |").unwrap();
+            let text = text.strip_prefix(' ').unwrap_or(text);
+            if ends.is_empty() {
+                assert_eq!(text, starts, "{shown}");
+            } else {
+                assert!(text.starts_with(starts) && text.ends_with(ends), "{shown}");
+            }
+            let columns = |s: &str| s.chars().map(|c| c.width().unwrap_or(1)).sum::<usize>();
+            assert!(
+                columns(text) <= MAX_SNIPPET,
+                "{} columns: {text}",
+                columns(text)
+            );
+            assert!(text.chars().count() <= 2 * MAX_SNIPPET, "{text}");
+            // The carets stand under the marked character, in columns.
+            let caret = lines[4].strip_prefix("  | ").unwrap();
+            let lead = caret.find('^').unwrap();
+            assert_eq!(caret[lead..].trim_end(), "^".repeat(carets), "{shown}");
+            let mut at = 0;
+            let under = text.chars().find(|c| {
+                at += c.width().unwrap_or(1);
+                at > lead
+            });
+            assert_eq!(under, above, "{shown}");
         }
         assert_eq!(safe("a\u{7}b", 10), "a\\u{7}b");
         assert_eq!(safe(&"x".repeat(50), 10), format!("{}…", "x".repeat(10)));
