@@ -13,8 +13,8 @@ use serde::de::{
 };
 use toml::Spanned;
 
+use crate::problem::diag::schema::{schema_from_path, schema_from_path_with_header, toml_error};
 use crate::problem::diag::{Diagnostic, Source};
-use crate::problem::schema::{schema_from_path, schema_from_path_with_header, toml_error};
 
 /// The keys of the shared header.
 pub const KEYS: &[&str] = &["title", "kind", "statement", "expect"];

@@ -18,10 +18,7 @@ use crate::common::root;
 
 /// Cycles that still exist, each as the list of its modules. The test fails on a cycle not
 /// listed here and on a listed cycle that is gone, so the list only shrinks.
-const ALLOWED_CYCLES: &[&[&str]] = &[
-    // The schema errors use `problem::nearest`, which `problem` declares beside its children.
-    &["problem", "problem::schema"],
-];
+const ALLOWED_CYCLES: &[&[&str]] = &[];
 
 /// A module, as its path below the crate root (the root is the empty path).
 type Module = Vec<String>;
