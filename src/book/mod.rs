@@ -271,7 +271,7 @@ pub fn check_file(
         text: &text,
     };
     let unreachable = match &solution.outcome {
-        crate::solution::Outcome::Unreachable(why) => Some(why.clone()),
+        crate::solution::Outcome::Unreachable(u) => Some(u.explain(lang)),
         crate::solution::Outcome::Verified => None,
     };
     let refusal = match (unreachable, problem.header().expect_unreachable.clone()) {

@@ -12,21 +12,13 @@ use crate::algebra::symbol::Symbol;
 use crate::kinematics::ik::{Branch, PlanarIk, Reach, Side, TwoLink, Verdict, exact_value};
 use crate::print::latex::number;
 use crate::solution::words::{Msg, Words};
-use crate::solution::{Block, Cell, SolveError, Step};
+use crate::solution::{Block, Cell, Outcome, SolveError, Step, Unreachable};
 use crate::verify::Verification;
 
 /// How closely forward kinematics must reproduce the target, relative to its size.
 pub const FK_TOLERANCE: f64 = 1e-9;
 
-/// A number in fixed precision, without a negative zero.
-pub fn fixed(v: f64, places: usize) -> String {
-    let s = format!("{v:.places$}");
-    if s.starts_with('-') && s.chars().all(|c| matches!(c, '-' | '0' | '.')) {
-        s[1..].to_string()
-    } else {
-        s
-    }
-}
+pub use crate::solution::present::fixed;
 
 /// An angle in radians and degrees, as inline LaTeX.
 pub fn radians_degrees(a: f64) -> String {
@@ -513,43 +505,19 @@ pub fn reach_results(
     }
 }
 
-/// Why a solved inverse-kinematics problem has no solution, with the numbers, or `None`.
-/// The command line prints this and exits with status 2 (see README, Exit codes).
-pub fn unreachable(kind: &str, results: &serde_json::Map<String, Value>) -> Option<String> {
-    if results.get("reachable") != Some(&Value::Bool(false)) {
-        return None;
+/// How an inverse-kinematics problem ended: verified, or out of reach with the numbers (the
+/// command line refuses such a file with status 2 unless it expects it; see README, Exit
+/// codes). `wrist`: the point to reach is the wrist point of a three-link arm.
+pub fn outcome(ik: &PlanarIk, e: &ElbowWork, wrist: bool) -> Outcome {
+    if ik.reach != Reach::Outside {
+        return Outcome::Verified;
     }
-    let u = results.get("unreachable")?;
-    let num = |k: &str| u.get(k).and_then(Value::as_f64).unwrap_or(f64::NAN);
-    let (r, lo, hi) = (num("r"), num("r_min"), num("r_max"));
-    // A value beyond floating point (a link of 1e320) is named so, not printed as NaN.
-    let show = |x: f64| {
-        if x.is_finite() {
-            fixed(x, 6)
-        } else {
-            "(beyond floating point)".to_string()
-        }
-    };
-    // The side was decided with the exact numbers; the rounded r, r_min, r_max may tie.
-    let (side, bound) = match u.get("side").and_then(Value::as_str) {
-        Some("inner") => ("inside the inner", "less than -1"),
-        _ => ("beyond the outer", "greater than 1"),
-    };
-    Some(format!(
-        "the target is out of reach: the {} is at distance r = {} from the base, {side} circle of the reachable annulus {} <= r <= {} (cos theta2 = {}, {bound})",
-        if kind == "ik-planar"
-            && results
-                .get("links")
-                .and_then(Value::as_array)
-                .is_some_and(|l| l.len() == 3)
-        {
-            "wrist point"
-        } else {
-            "target"
-        },
-        show(r),
-        show(lo),
-        show(hi),
-        show(num("cos_theta2"))
-    ))
+    Outcome::Unreachable(Unreachable {
+        wrist,
+        side: e.side,
+        r: round12(ik.r),
+        r_min: round12(ik.r_min),
+        r_max: round12(ik.r_max),
+        cos_theta2: round12(e.c2.1),
+    })
 }

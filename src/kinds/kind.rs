@@ -59,12 +59,17 @@ pub struct Worked {
     pub results: serde_json::Map<String, serde_json::Value>,
     #[serde(skip)]
     pub verification: Verification,
+    #[serde(skip)]
+    pub outcome: Outcome,
 }
 
 impl Worked {
     pub fn derivation(self) -> Derivation<Worked> {
-        let verification = self.verification.clone();
-        Derivation::verified(self, verification)
+        Derivation {
+            verification: self.verification.clone(),
+            outcome: self.outcome.clone(),
+            result: self,
+        }
     }
 
     /// The steps, the page's title in its figures.

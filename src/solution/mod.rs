@@ -26,10 +26,10 @@ pub struct Solution {
 }
 
 impl Solution {
-    /// Why the target is out of reach, with the numbers, if it is.
-    pub fn unreachable(&self) -> Option<&str> {
+    /// Why the target is out of reach, with the numbers, in English, if it is.
+    pub fn unreachable(&self) -> Option<String> {
         match &self.outcome {
-            Outcome::Unreachable(why) => Some(why),
+            Outcome::Unreachable(u) => Some(u.explain(Lang::En)),
             Outcome::Verified => None,
         }
     }
@@ -42,7 +42,51 @@ pub enum Outcome {
     Verified,
     /// Verified, and the target is out of reach: the page explains why; the file is refused
     /// unless it says `expect = "unreachable"`.
-    Unreachable(String),
+    Unreachable(Unreachable),
+}
+
+/// A target out of reach of an arm, with the numbers that show it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Unreachable {
+    /// The point that must be reached is the wrist point (a three-link arm), not the target.
+    pub wrist: bool,
+    /// Beyond the outer circle of the reachable annulus or inside the inner one (decided
+    /// exactly).
+    pub side: crate::kinematics::ik::Side,
+    /// The distance of the point from the base, and the annulus's radii.
+    pub r: f64,
+    pub r_min: f64,
+    pub r_max: f64,
+    pub cos_theta2: f64,
+}
+
+impl Unreachable {
+    /// Why, with the numbers (six decimals; a value beyond floating point is named so).
+    pub fn explain(&self, lang: Lang) -> String {
+        let show = |x: f64| {
+            if x.is_finite() {
+                present::fixed(x, 6)
+            } else {
+                Words::new(Msg::UnreachableBeyondFloat).say(lang)
+            }
+        };
+        let msg = match self.side {
+            crate::kinematics::ik::Side::Outer => Msg::UnreachableOuter,
+            crate::kinematics::ik::Side::Inner => Msg::UnreachableInner,
+        };
+        let point = Words::new(if self.wrist {
+            Msg::UnreachableWrist
+        } else {
+            Msg::UnreachableTarget
+        });
+        Words::new(msg)
+            .with_words("point", point)
+            .with("r", show(self.r))
+            .with("rmin", show(self.r_min))
+            .with("rmax", show(self.r_max))
+            .with("c2", show(self.cos_theta2))
+            .say(lang)
+    }
 }
 
 /// One step of a solution.

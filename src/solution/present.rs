@@ -48,6 +48,16 @@ pub fn point(v: &[Expr], legend: &Legend) -> String {
     format!("({})", parts.join(", "))
 }
 
+/// A number in fixed precision, without a negative zero.
+pub fn fixed(v: f64, places: usize) -> String {
+    let s = format!("{v:.places$}");
+    if s.starts_with('-') && s.chars().all(|c| matches!(c, '-' | '0' | '.')) {
+        s[1..].to_string()
+    } else {
+        s
+    }
+}
+
 /// A number at three decimals, trailing zeros dropped: 13.464, 0.5, −6.
 pub fn decimal(x: f64) -> String {
     let s = format!("{x:.3}");

@@ -261,5 +261,6 @@ pub fn solve(p: &DhForward) -> Result<Worked, SolveError> {
         steps,
         results,
         verification,
+        outcome: crate::solution::Outcome::Verified,
     })
 }

@@ -370,5 +370,6 @@ pub fn solve(p: &Frames3d) -> Result<Worked, SolveError> {
         steps,
         results,
         verification,
+        outcome: crate::solution::Outcome::Verified,
     })
 }

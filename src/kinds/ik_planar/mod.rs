@@ -21,11 +21,7 @@ impl Kind for IkPlanar {
     }
 
     fn derive(&self) -> Result<Derivation<Worked>, SolveError> {
-        let mut d = page::solve(self).map(Worked::derivation)?;
-        if let Some(why) = crate::kinds::ik_steps::unreachable(Self::NAME, &d.result.results) {
-            d.outcome = crate::solution::Outcome::Unreachable(why);
-        }
-        Ok(d)
+        page::solve(self).map(Worked::derivation)
     }
 
     fn present(&self, header: &Header, d: &Derivation<Worked>) -> Vec<Step> {

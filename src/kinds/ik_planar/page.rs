@@ -309,6 +309,7 @@ pub fn solve(p: &IkPlanar) -> Result<Worked, SolveError> {
 
     let mut results = serde_json::Map::new();
     reach_results(&mut results, &ik, &elbow, &names, follows);
+    let outcome = crate::kinds::ik_steps::outcome(&ik, &elbow, n == 3);
     results.insert(
         "links".into(),
         json!(
@@ -329,6 +330,7 @@ pub fn solve(p: &IkPlanar) -> Result<Worked, SolveError> {
         steps,
         results,
         verification,
+        outcome,
     })
 }
 

@@ -298,10 +298,12 @@ pub fn solve(p: &IkScara) -> Result<Worked, SolveError> {
     steps.push(verification_step(&verification, &elbow));
     let mut results = serde_json::Map::new();
     reach_results(&mut results, &ik, &elbow, &names, follows);
+    let outcome = crate::kinds::ik_steps::outcome(&ik, &elbow, false);
     let _ = derive_error;
     Ok(Worked {
         steps,
         results,
         verification,
+        outcome,
     })
 }

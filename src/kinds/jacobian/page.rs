@@ -308,5 +308,6 @@ pub fn solve(p: &Jacobian) -> Result<Worked, SolveError> {
             printed: 0,
             max_error: fd_error,
         },
+        outcome: crate::solution::Outcome::Verified,
     })
 }

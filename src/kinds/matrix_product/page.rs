@@ -228,5 +228,6 @@ pub fn solve(p: &MatrixProduct) -> Result<Worked, SolveError> {
         steps,
         results,
         verification,
+        outcome: crate::solution::Outcome::Verified,
     })
 }

@@ -264,5 +264,6 @@ pub fn solve(p: &RotationSequence) -> Result<Worked, SolveError> {
         steps,
         results,
         verification,
+        outcome: crate::solution::Outcome::Verified,
     })
 }

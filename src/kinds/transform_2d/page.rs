@@ -469,5 +469,6 @@ pub fn solve(p: &Transform2d) -> Result<Worked, SolveError> {
         steps,
         results,
         verification,
+        outcome: crate::solution::Outcome::Verified,
     })
 }
