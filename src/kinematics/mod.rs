@@ -2,13 +2,13 @@
 
 pub mod basis;
 pub mod dh;
+pub mod dh_float;
 pub mod euler;
 pub mod figure;
 pub mod figure2d;
 pub mod frames;
 pub mod ik;
 pub mod jacobian;
-pub mod numeric;
 pub mod numeric_ik;
 pub mod rotation;
 pub mod transform2d;

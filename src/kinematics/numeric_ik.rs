@@ -2,13 +2,13 @@
 //! damped least squares (Levenberg–Marquardt damping) on the pose error, with the geometric
 //! Jacobian computed numerically from the frames. It reports convergence, the iterations and
 //! the residual honestly, and only claims a solution that the independent forward kinematics
-//! ([`verify::numeric_chain`](crate::verify::numeric_chain)) confirms.
+//! ([`numeric_chain`]) confirms.
 
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, Rotation3, Vector3};
 
 use crate::algebra::symbol::Symbol;
 use crate::kinematics::dh::{Chain, Convention, Joint};
-use crate::verify::{numeric_chain, numeric_link};
+use crate::kinematics::dh_float::{numeric_chain, numeric_link};
 
 /// Settings of the solver.
 #[derive(Clone, Copy, Debug, PartialEq)]

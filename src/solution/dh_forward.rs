@@ -12,7 +12,7 @@ use crate::print::sympy::sympy;
 use crate::problem::DhForward;
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, Solution, SolveError, Step, bmatrix, legend_step};
-use crate::verify::{verify_forward, verify_shown};
+use crate::verify::{tolerance_tex, verify_forward, verify_shown};
 
 /// Entries longer than this (in LaTeX) are listed one by one under the matrix.
 const WIDE_ENTRY: usize = 48;
@@ -223,10 +223,7 @@ pub fn solve(p: &DhForward) -> Result<Solution, SolveError> {
             Block::Text(
                 Words::new(Msg::VerifiedNumeric)
                     .with("samples", verification.numeric_samples.to_string())
-                    .with(
-                        "tolerance",
-                        crate::verify::tolerance_tex(verification.tolerance),
-                    ),
+                    .with("tolerance", tolerance_tex(verification.tolerance)),
             ),
         ],
     });

@@ -10,9 +10,10 @@ use crate::kinematics::frames::Motion;
 use crate::kinematics::rotation::{Axis, axis_angles, from_dot_products, principal};
 use crate::print::latex::Legend;
 use crate::problem::Frames3d;
-use crate::solution::present::{Tally, matrix};
+use crate::solution::present::matrix;
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, SolveError, Step, bmatrix};
+use crate::verify::Tally;
 
 fn too_large(e: impl Into<ProductError>) -> SolveError {
     SolveError::TooLarge(e.into().to_string())

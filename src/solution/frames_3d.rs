@@ -9,7 +9,6 @@ use crate::algebra::expr::Expr;
 use crate::algebra::matrix::{Matrix, ProductError};
 use crate::algebra::poly::Poly;
 use crate::kinematics::frames::{Motion, column, compose, inverse_parts};
-use crate::kinematics::numeric::{dmatrix, motions as numeric_motions};
 use crate::kinematics::rotation::{Axes, homogeneous};
 use crate::print::latex::Legend;
 use crate::problem::Frames3d;
@@ -17,11 +16,13 @@ use crate::problem::frames_3d::Item;
 use crate::solution::dot_products::dot_products;
 use crate::solution::frames_3d_points::{Mapped, ijk, point_blocks};
 use crate::solution::present::{
-    Tally, approx_matrix, column as column_tex, matrix, matrix_json, matrix_values, point_json,
-    symbols_of, tex, verification_step,
+    approx_matrix, column as column_tex, matrix, matrix_json, matrix_values, point_json, tex,
+    verification_step,
 };
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Solution, SolveError, Step, legend_step};
+use crate::verify::models::{dmatrix, motions as numeric_motions};
+use crate::verify::{Tally, symbols_of};
 
 fn too_large(e: impl Into<ProductError>) -> SolveError {
     SolveError::TooLarge(e.into().to_string())

@@ -14,12 +14,12 @@ use crate::kinematics::ik::{PlanarIk, Reach, derive_two_link, planar_from, wrap}
 use crate::print::latex::{Legend, Notation, latex};
 use crate::problem::ik_planar::{IkPlanar, joint_names};
 use crate::solution::ik_steps::{
-    Exactly, FK_TOLERANCE, derive_error, elbow_steps, exact_tex, fixed, free_shoulder_cell,
-    radians_degrees, reach_results, solutions_table, verification_step,
+    Exactly, derive_error, elbow_steps, exact_tex, fixed, free_shoulder_cell, radians_degrees,
+    reach_results, solutions_table, verification_step,
 };
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, Solution, SolveError, Step};
-use crate::verify::{Verification, VerifyError, numeric_chain};
+use crate::verify::{Target, VerifyError, verify_ik};
 
 /// The symbols the derivation uses for the lengths: the length's own symbol, or `L{i}` for a
 /// number (unless that name is taken), or the expression itself.
@@ -133,31 +133,14 @@ pub fn solve(p: &IkPlanar) -> Result<Solution, SolveError> {
     // θ3 = φ − θ1 − θ2 follows θ1 when the shoulder is free.
     let follows: &[(usize, i64)] = if n == 3 { &[(2, -1)] } else { &[] };
 
-    // Forward kinematics of each branch, through the independent nalgebra chain.
-    let mut max_error: f64 = 0.0;
-    for (k, (_, q)) in ik.solutions.iter().enumerate() {
-        let value = |s: &Symbol| match names.iter().position(|t| t == s) {
-            Some(i) => q[i],
-            None => sym_float(s),
-        };
-        let m = numeric_chain(&chain, &value);
-        // Relative to the arm's reach (no floor of 1: an arm of 1e-40 is held to its own size).
-        let reach: f64 = chain.links.iter().map(|l| l.a.eval(&value).abs()).sum();
-        let scale = reach.max(x_f.abs()).max(y_f.abs()).max(f64::MIN_POSITIVE);
-        let mut err = ((m[(0, 3)] - x_f).abs().max((m[(1, 3)] - y_f).abs())) / scale;
-        if let Some(pf) = phi_f {
-            err = err.max(wrap(m[(1, 0)].atan2(m[(0, 0)]) - pf).abs());
-        }
-        if err.is_nan() || err > FK_TOLERANCE {
-            return Err(SolveError::Verify(VerifyError::Numeric {
-                row: 1,
-                col: 4,
-                sample: k,
-                error: err,
-            }));
-        }
-        max_error = max_error.max(err);
-    }
+    // Forward kinematics of each branch, through the independent nalgebra chain. Only what was
+    // compared is counted exactly (the wrist point is a definition, not a check).
+    let target = Target {
+        position: &[x_f, y_f],
+        heading: phi_f,
+    };
+    let exact = (two.identities, two.canonical_terms);
+    let verification = verify_ik(&chain, &names, &sym_float, &ik.solutions, target, exact)?;
 
     let mut all: Vec<&Expr> = vec![t.get(0, 3), t.get(1, 3)];
     all.extend([
@@ -295,15 +278,6 @@ pub fn solve(p: &IkPlanar) -> Result<Solution, SolveError> {
     });
 
     // 9. The verification.
-    let verification = Verification {
-        // Only what was compared is counted (the wrist point is a definition, not a check).
-        exact_entries: two.identities,
-        canonical_terms: two.canonical_terms,
-        numeric_samples: ik.solutions.len(),
-        tolerance: FK_TOLERANCE,
-        printed: 0,
-        max_error,
-    };
     steps.push(verification_step(&verification, &elbow));
 
     let mut results = serde_json::Map::new();

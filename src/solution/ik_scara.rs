@@ -15,12 +15,12 @@ use crate::print::latex::{Legend, Notation, latex};
 use crate::problem::ik_scara::{IkScara, JOINTS};
 use crate::solution::ik_planar::figure_poses;
 use crate::solution::ik_steps::{
-    Exactly, FK_TOLERANCE, derive_error, elbow_steps, exact_tex, free_shoulder_cell,
-    radians_degrees, reach_results, verification_step,
+    Exactly, derive_error, elbow_steps, exact_tex, free_shoulder_cell, radians_degrees,
+    reach_results, verification_step,
 };
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, Solution, SolveError, Step, bmatrix};
-use crate::verify::{Verification, VerifyError, numeric_chain};
+use crate::verify::{Target, VerifyError, verify_ik};
 
 const NAMES: [&str; 4] = ["L11", "L12", "L2", "L4"];
 
@@ -152,44 +152,12 @@ pub fn solve(p: &IkScara) -> Result<Solution, SolveError> {
         q.push(d3_value);
         q.push(theta4);
     }
-    let mut max_error: f64 = 0.0;
-    for (k, (_, q)) in ik.solutions.iter().enumerate() {
-        let value = |s: &Symbol| {
-            names
-                .iter()
-                .position(|t| t == s)
-                .map_or_else(|| sym_float(s), |i| q[i])
-        };
-        let m = numeric_chain(&chain, &value);
-        // Relative to the arm's size (no floor of 1: a tiny arm is held to its own size).
-        let size: f64 = chain
-            .links
-            .iter()
-            .map(|l| l.a.eval(&value).abs() + l.d.eval(&value).abs())
-            .sum();
-        let scale = size
-            .max(x.abs())
-            .max(y.abs())
-            .max(z.abs())
-            .max(f64::MIN_POSITIVE);
-        let err = [
-            (m[(0, 3)] - x) / scale,
-            (m[(1, 3)] - y) / scale,
-            (m[(2, 3)] - z) / scale,
-            wrap(m[(1, 0)].atan2(m[(0, 0)]) - phi),
-        ]
-        .iter()
-        .fold(0.0f64, |a, e| a.max(e.abs()));
-        if err.is_nan() || err > FK_TOLERANCE {
-            return Err(SolveError::Verify(VerifyError::Numeric {
-                row: 1,
-                col: 4,
-                sample: k,
-                error: err,
-            }));
-        }
-        max_error = max_error.max(err);
-    }
+    let target = Target {
+        position: &[x, y, z],
+        heading: Some(phi),
+    };
+    let exact = (two.identities + 1, two.canonical_terms + c.get(2, 3).len());
+    let verification = verify_ik(&chain, &names, &sym_float, &ik.solutions, target, exact)?;
 
     let mut all: Vec<&Expr> = t.entries().collect();
     all.extend([
@@ -286,14 +254,6 @@ pub fn solve(p: &IkScara) -> Result<Solution, SolveError> {
             alt: Words::new(Msg::ScaraFigureAlt),
         }],
     });
-    let verification = Verification {
-        exact_entries: two.identities + 1,
-        canonical_terms: two.canonical_terms + c.get(2, 3).len(),
-        numeric_samples: ik.solutions.len(),
-        tolerance: FK_TOLERANCE,
-        printed: 0,
-        max_error,
-    };
     steps.push(verification_step(&verification, &elbow));
     let mut results = serde_json::Map::new();
     reach_results(&mut results, &ik, &elbow, &names, follows);

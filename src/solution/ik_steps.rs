@@ -9,14 +9,13 @@ use crate::algebra::expr::Expr;
 use crate::algebra::number::Number;
 use crate::algebra::poly::TooLarge;
 use crate::algebra::symbol::Symbol;
-use crate::kinematics::ik::{Branch, PlanarIk, Reach, Side, TwoLink, Verdict, exact_value};
+use crate::kinematics::ik::{
+    BOUNDARY_TOLERANCE, Branch, PlanarIk, Reach, Side, TwoLink, Verdict, exact_value,
+};
 use crate::print::latex::number;
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, Solution, SolveError, Step};
-use crate::verify::Verification;
-
-/// How closely forward kinematics must reproduce the target, relative to its size.
-pub const FK_TOLERANCE: f64 = 1e-9;
+use crate::verify::{Verification, tolerance_tex};
 
 /// A number in fixed precision, without a negative zero.
 pub fn fixed(v: f64, places: usize) -> String {
@@ -311,11 +310,11 @@ impl ElbowWork {
                 .with("rmax", fixed(ik.r_max, 6))
                 .with("c2", fixed(self.c2.1, 6))
         };
-        let how = Words::new(if self.exact {
-            Msg::IkDecidedExact
+        let how = if self.exact {
+            Words::new(Msg::IkDecidedExact)
         } else {
-            Msg::IkDecidedFloat
-        });
+            Words::new(Msg::IkDecidedFloat).with("tolerance", tolerance_tex(BOUNDARY_TOLERANCE))
+        };
         blocks.push(Block::Text(how));
         match self.reach {
             Reach::Inside => blocks.push(Block::Text(numbers(Words::new(Msg::IkReachInside)))),
@@ -439,7 +438,7 @@ pub fn verification_step(v: &Verification, e: &ElbowWork) -> Step {
         blocks.push(Block::Text(
             Words::new(Msg::IkVerifiedForward)
                 .with("branches", v.numeric_samples.to_string())
-                .with("tolerance", "$10^{-9}$"),
+                .with("tolerance", tolerance_tex(v.tolerance)),
         ));
     }
     Step {

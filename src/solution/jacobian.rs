@@ -7,15 +7,16 @@ use serde_json::{Value, json};
 use crate::algebra::expr::Expr;
 use crate::kinematics::dh::{Convention, Joint};
 use crate::kinematics::jacobian::{
-    FD_TOLERANCE, JacobianError, check_finite_differences, jacobian, singular_factors,
-    square_block, square_rows,
+    JacobianError, jacobian, singular_factors, square_block, square_rows,
 };
 use crate::print::latex::{Legend, Notation, latex};
 use crate::print::sympy::sympy;
 use crate::problem::jacobian::JacobianProblem;
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, Solution, SolveError, Step, bmatrix, legend_step};
-use crate::verify::{SAMPLES, Verification, VerifyError};
+use crate::verify::{
+    FD_TOLERANCE, SAMPLES, Verification, VerifyError, finite_differences, tolerance_tex,
+};
 
 const ROWS: [&str; 6] = ["v_x", "v_y", "v_z", "\\omega_x", "\\omega_y", "\\omega_z"];
 /// Matrices with an entry longer than this (LaTeX) are listed entry by entry.
@@ -32,14 +33,7 @@ pub fn solve(p: &JacobianProblem) -> Result<Solution, SolveError> {
     })?;
     // Every compacted entry expands back to the canonical Jacobian.
     let (entries, terms) = crate::verify::exact(&j.compact, &j.canonical)?;
-    let fd_error = check_finite_differences(chain, &j, SAMPLES).map_err(|m| {
-        SolveError::Verify(VerifyError::Numeric {
-            row: m.row,
-            col: m.col,
-            sample: m.sample,
-            error: m.error,
-        })
-    })?;
+    let fd_error = finite_differences(chain, &j, SAMPLES)?;
     let n = j.axes.len();
     let fwd = chain
         .forward()
@@ -264,7 +258,7 @@ pub fn solve(p: &JacobianProblem) -> Result<Solution, SolveError> {
             Block::Text(
                 Words::new(Msg::JacVerifiedNumeric)
                     .with("samples", SAMPLES.to_string())
-                    .with("tolerance", "$10^{-6}$"),
+                    .with("tolerance", tolerance_tex(FD_TOLERANCE)),
             ),
         ],
     });

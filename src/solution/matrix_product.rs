@@ -9,11 +9,10 @@ use crate::algebra::poly::MAX_TERMS;
 use crate::print::latex::Legend;
 use crate::print::sympy::sympy;
 use crate::problem::MatrixProduct;
-use crate::solution::present::{
-    Tally, matrix, matrix_json, matrix_values, symbols_of, tex, verification_step,
-};
+use crate::solution::present::{matrix, matrix_json, matrix_values, tex, verification_step};
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Solution, SolveError, Step};
+use crate::verify::{Tally, symbols_of};
 
 /// A product of this many entries or more is listed entry by entry without its pairs.
 const SHOW_PAIRS: usize = 64;
@@ -177,11 +176,11 @@ pub fn solve(p: &MatrixProduct) -> Result<Solution, SolveError> {
     // 4. The verification.
     let matrices: Vec<Matrix<Expr>> = p.matrices.iter().map(|(_, m)| m.clone()).collect();
     let verification = tally.numeric(&symbols, &angles, &|value| {
-        let mut num = crate::kinematics::numeric::dmatrix(&matrices[0], value);
+        let mut num = crate::verify::models::dmatrix(&matrices[0], value);
         for m in &matrices[1..] {
-            num *= crate::kinematics::numeric::dmatrix(m, value);
+            num *= crate::verify::models::dmatrix(m, value);
         }
-        vec![(crate::kinematics::numeric::dmatrix(&result, value), num)]
+        vec![(crate::verify::models::dmatrix(&result, value), num)]
     })?;
     steps.push(verification_step(
         &verification,

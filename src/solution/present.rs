@@ -1,22 +1,16 @@
 //! Helpers the transformation kinds share to write up a solution: numbers as the notes write
 //! them (exact decimals such as 0.8 and 3.6 stay decimals), coordinate columns, JSON forms of
-//! results, and the exact and numeric checks that fill a [`Verification`].
+//! results, and the verification step that states a [`Verification`].
 
-use nalgebra::DMatrix;
 use serde_json::{Value, json};
 
 use crate::algebra::expr::Expr;
 use crate::algebra::matrix::Matrix;
-use crate::algebra::poly::Poly;
-use crate::algebra::symbol::Symbol;
-use crate::kinematics::numeric::difference;
 use crate::print::latex::{Legend, Notation, latex};
 use crate::print::sympy::sympy;
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Step, bmatrix};
-use crate::verify::{
-    SAMPLES, Sampler, TOLERANCE, Verification, VerifyError, lookup, sample_values,
-};
+use crate::verify::{Verification, tolerance_tex};
 
 /// An expression in the notes' notation; a rational number with a short exact decimal is
 /// written as that decimal (0.8, −0.2), as the notes do.
@@ -143,109 +137,6 @@ pub fn point_json(label: &str, v: &[Expr]) -> Value {
     })
 }
 
-/// Exact check: two canonical matrices are identical. Returns (entries, terms) compared.
-pub fn same(got: &Matrix<Poly>, want: &Matrix<Poly>) -> Result<(usize, usize), VerifyError> {
-    let mut terms = 0;
-    for i in 0..want.rows() {
-        for j in 0..want.cols() {
-            if got.shape() != want.shape() || got.get(i, j) != want.get(i, j) {
-                return Err(VerifyError::Exact {
-                    row: i + 1,
-                    col: j + 1,
-                });
-            }
-            terms += want.get(i, j).len();
-        }
-    }
-    Ok((want.rows() * want.cols(), terms))
-}
-
-/// Values of the symbols at one sample.
-pub type Values<'a> = &'a dyn Fn(&Symbol) -> f64;
-
-/// Pairs (exact result evaluated, independent numeric result) to compare.
-pub type Pairs = Vec<(DMatrix<f64>, DMatrix<f64>)>;
-
-/// A running tally of exact comparisons.
-#[derive(Default)]
-pub struct Tally {
-    pub entries: usize,
-    pub terms: usize,
-}
-
-impl Tally {
-    /// Compares a textbook form with a canonical form computed on another path.
-    pub fn closed(
-        &mut self,
-        closed: &Matrix<Expr>,
-        canonical: &Matrix<Poly>,
-    ) -> Result<(), VerifyError> {
-        let (e, t) = crate::verify::exact(closed, canonical)?;
-        self.entries += e;
-        self.terms += t;
-        Ok(())
-    }
-
-    /// Compares two canonical forms.
-    pub fn same(&mut self, got: &Matrix<Poly>, want: &Matrix<Poly>) -> Result<(), VerifyError> {
-        let (e, t) = same(got, want)?;
-        self.entries += e;
-        self.terms += t;
-        Ok(())
-    }
-
-    /// The numeric check: at sampled values of the symbols (one sample when there are none),
-    /// every pair (exact result evaluated, independent nalgebra result) agrees to 1e-12.
-    pub fn numeric(
-        self,
-        symbols: &[Symbol],
-        angles: &[Symbol],
-        pairs: &dyn Fn(Values) -> Pairs,
-    ) -> Result<Verification, VerifyError> {
-        let samples = if symbols.iter().all(|s| s.name() == "pi") {
-            1
-        } else {
-            SAMPLES
-        };
-        let mut rng = Sampler::new(0x7472_616E_7366_6F72);
-        let mut max_error: f64 = 0.0;
-        for sample in 0..samples {
-            let values = sample_values(symbols, angles, &mut rng);
-            let value = lookup(&values);
-            for (exact, numeric) in pairs(&value) {
-                if exact.iter().chain(numeric.iter()).any(|x| x.is_infinite()) {
-                    return Err(VerifyError::OutOfRange {
-                        what: "a matrix".into(),
-                        sample,
-                    });
-                }
-                let (error, row, col) = if exact.shape() == numeric.shape() {
-                    difference(&exact, &numeric)
-                } else {
-                    (f64::INFINITY, 0, 0)
-                };
-                if error > TOLERANCE {
-                    return Err(VerifyError::Numeric {
-                        row: row + 1,
-                        col: col + 1,
-                        sample,
-                        error,
-                    });
-                }
-                max_error = max_error.max(error);
-            }
-        }
-        Ok(Verification {
-            exact_entries: self.entries,
-            canonical_terms: self.terms,
-            numeric_samples: samples,
-            tolerance: TOLERANCE,
-            printed: 0,
-            max_error,
-        })
-    }
-}
-
 /// The last step of every page: what was checked, exactly and numerically.
 pub fn verification_step(v: &Verification, exact: Msg, numeric: Msg) -> Step {
     Step {
@@ -259,29 +150,8 @@ pub fn verification_step(v: &Verification, exact: Msg, numeric: Msg) -> Step {
             Block::Text(
                 Words::new(numeric)
                     .with("samples", v.numeric_samples.to_string())
-                    .with("tolerance", crate::verify::tolerance_tex(v.tolerance)),
+                    .with("tolerance", tolerance_tex(v.tolerance)),
             ),
         ],
     }
-}
-
-/// Every symbol of some expressions (`pi` included, which the sampler sets to π), and those
-/// that occur inside a sine or cosine (sampled as angles).
-pub fn symbols_of<'a>(exprs: impl IntoIterator<Item = &'a Expr>) -> (Vec<Symbol>, Vec<Symbol>) {
-    let mut all = Vec::new();
-    let mut angles = Vec::new();
-    for e in exprs {
-        all.extend(e.symbols());
-        let mut forms = Vec::new();
-        e.angle_forms(&mut forms);
-        for f in forms {
-            angles.extend(f.terms().iter().map(|(s, _)| s.clone()));
-        }
-    }
-    angles.retain(|s| s.name() != "pi");
-    for v in [&mut all, &mut angles] {
-        v.sort();
-        v.dedup();
-    }
-    (all, angles)
 }

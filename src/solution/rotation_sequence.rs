@@ -10,16 +10,16 @@ use crate::algebra::matrix::{Matrix, ProductError};
 use crate::algebra::number::Number;
 use crate::algebra::poly::Poly;
 use crate::kinematics::euler::{Convention, Extraction, extract};
-use crate::kinematics::numeric::{dmatrix, rotation, sequence};
 use crate::kinematics::rotation::{Axes, homogeneous};
 use crate::print::latex::Legend;
 use crate::problem::RotationSequence;
 use crate::solution::present::{
-    Tally, approx_matrix, decimal, matrix, matrix_json, matrix_values, symbols_of,
-    verification_step,
+    approx_matrix, decimal, matrix, matrix_json, matrix_values, verification_step,
 };
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, Solution, SolveError, Step};
+use crate::verify::models::{dmatrix, rotation, sequence};
+use crate::verify::{Tally, symbols_of};
 
 fn too_large(e: impl Into<ProductError>) -> SolveError {
     SolveError::TooLarge(e.into().to_string())

@@ -8,17 +8,17 @@ use crate::algebra::expr::Expr;
 use crate::algebra::matrix::{Matrix, ProductError};
 use crate::algebra::poly::Poly;
 use crate::kinematics::figure2d::Figure2d;
-use crate::kinematics::numeric::{dmatrix, op2d};
 use crate::kinematics::transform2d::{Op, Part, column, composite};
 use crate::print::latex::Legend;
 use crate::problem::Transform2d;
 use crate::solution::present::{
-    Tally, approx_point, matrix, matrix_json, matrix_values, point, point_json, symbols_of,
-    verification_step,
+    approx_point, matrix, matrix_json, matrix_values, point, point_json, verification_step,
 };
 use crate::solution::transform_2d_ops::{heading, main_name, op_exprs, op_kind, rule};
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, Solution, SolveError, Step, legend_step};
+use crate::verify::models::{dmatrix, op2d};
+use crate::verify::{Tally, symbols_of};
 
 fn too_large(e: impl Into<ProductError>) -> SolveError {
     SolveError::TooLarge(e.into().to_string())

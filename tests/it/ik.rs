@@ -4,13 +4,14 @@
 use kinematex::algebra::lower::value;
 use kinematex::algebra::symbol::Symbol;
 use kinematex::kinematics::dh::Chain;
+use kinematex::kinematics::dh_float::numeric_chain;
 use kinematex::kinematics::ik::{Reach, planar_ik};
 use kinematex::kinematics::jacobian::{jacobian, square_block, square_rows};
 use kinematex::kinematics::numeric_ik::{self, Options, pose_error};
 use kinematex::problem::{Problem, parse};
 use kinematex::render::{json, markdown};
 use kinematex::solution::ik_planar::planar_chain;
-use kinematex::verify::{Sampler, numeric_chain};
+use kinematex::verify::Sampler;
 use kinematex::{Lang, Solution, solve};
 use nalgebra::Matrix4;
 
@@ -716,5 +717,20 @@ fn a_target_at_the_base_with_equal_links_has_a_free_shoulder() {
     ] {
         let s = solve(&parse("t.toml", &text).unwrap()).unwrap();
         assert!(results(&s).get("infinitely_many").is_none(), "{text}");
+    }
+}
+
+#[test]
+fn an_inexact_input_states_the_tolerances_it_was_held_to() {
+    // φ = 10° has no exact cosine here: the reach is decided in floating point, and the page
+    // says to within what, as it says the forward-kinematics tolerance of the solutions.
+    let text = "title = \"t\"\nkind = \"ik-planar\"\n[arm]\nlinks = [\"1\", \"0.8\", \"0.3\"]\n[target]\nx = \"1.2\"\ny = \"0.5\"\nphi = \"10deg\"\n";
+    let s = solve(&parse("t.toml", text).unwrap()).unwrap();
+    let md = markdown::markdown(&s, Lang::En);
+    for said in [
+        "decided in floating point, with $|c_2| = 1$ within $10^{-12}$ counted as the boundary.",
+        "reaches the target to within $10^{-9}$, relative.",
+    ] {
+        assert!(md.contains(said), "{said}\n{md}");
     }
 }

@@ -5,8 +5,8 @@ use kinematex::Matrix;
 use kinematex::Poly;
 use kinematex::algebra::expr::Expr;
 use kinematex::algebra::lower::{angle, value};
-use kinematex::kinematics::numeric::op2d;
 use kinematex::kinematics::transform2d::{Mirror, Op, Sense, Turn, column, composite};
+use kinematex::verify::models::op2d;
 use proptest::prelude::*;
 
 fn num(n: i64, d: i64) -> Expr {

@@ -1,16 +1,15 @@
 //! Floating-point models of the 2D operations, frame motions and rotation sequences, built with
-//! nalgebra from the numeric inputs alone: the independent side of every numeric check.
+//! nalgebra from the numeric inputs alone: the independent side of every numeric check (a DH
+//! chain's model is [`numeric_chain`](crate::kinematics::dh_float::numeric_chain)).
 
 use nalgebra::{DMatrix, Matrix3, Matrix4, Rotation2, Rotation3, Translation2, Vector3};
 
 use crate::algebra::expr::Expr;
-use crate::algebra::symbol::Symbol;
 use crate::kinematics::frames::Motion;
 use crate::kinematics::rotation::{Axes, Axis};
 use crate::kinematics::transform2d::{Mirror, Op, Sense, Turn};
 
-/// Values of symbols.
-pub type Values<'a> = &'a dyn Fn(&Symbol) -> f64;
+use super::{Values, eval_accurately, relative_error};
 
 fn unit(axis: Axis) -> nalgebra::Unit<Vector3<f64>> {
     match axis {
@@ -125,24 +124,24 @@ fn reflection(mirror: &Mirror, value: Values) -> Matrix3<f64> {
 }
 
 /// A matrix of expressions evaluated at the sampled values, exactly where f64 would lose to
-/// cancellation ([`crate::verify::eval_accurately`]), so that a closed form with large cancelling
+/// cancellation ([`eval_accurately`]), so that a closed form with large cancelling
 /// terms (cos 10θ in powers of cos θ) is as accurate as the nalgebra model it is compared with.
 pub fn dmatrix(m: &crate::algebra::matrix::Matrix<Expr>, value: Values) -> DMatrix<f64> {
     DMatrix::from_fn(m.rows(), m.cols(), |i, j| {
-        crate::verify::eval_accurately(m.get(i, j), value)
+        eval_accurately(m.get(i, j), value)
     })
 }
 
 /// The largest relative difference between an exact matrix (evaluated) and a numeric one:
 /// entry by entry, relative to the entry, with a floor of a thousandth of the matrix's largest
-/// entry for entries that should vanish ([`crate::verify::relative_error`]); NaN counts as
+/// entry for entries that should vanish ([`relative_error`]); NaN counts as
 /// failure.
 pub fn difference(exact: &DMatrix<f64>, numeric: &DMatrix<f64>) -> (f64, usize, usize) {
     let scale = numeric.abs().max();
     let mut worst = (0.0, 0, 0);
     for i in 0..numeric.nrows() {
         for j in 0..numeric.ncols() {
-            let d = crate::verify::relative_error(exact[(i, j)], numeric[(i, j)], scale);
+            let d = relative_error(exact[(i, j)], numeric[(i, j)], scale);
             if d > worst.0 {
                 worst = (d, i, j);
             }

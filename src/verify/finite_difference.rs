@@ -1,0 +1,117 @@
+//! The numeric check of a Jacobian: central differences of the independent nalgebra chain
+//! ([`numeric_chain`]) at sampled configurations, linear rows from the position and angular rows
+//! from ω× = Ṙ Rᵀ.
+
+use crate::algebra::symbol::Symbol;
+use crate::kinematics::dh::Chain;
+use crate::kinematics::dh_float::numeric_chain;
+use crate::kinematics::jacobian::Jacobian;
+
+use super::{FD_TOLERANCE, Sampler, VerifyError, chain_symbols, lookup, sample_values};
+
+/// The step of the central differences.
+const FD_STEP: f64 = 1e-6;
+
+/// Checks the compacted Jacobian against central differences (step 10⁻⁶) of the independent
+/// nalgebra chain at `samples` seeded configurations, to [`FD_TOLERANCE`] relative to the
+/// largest entry of the column (or 1); returns the largest relative difference. A disagreement
+/// is a failed numeric check at that row and column.
+pub fn finite_differences(chain: &Chain, j: &Jacobian, samples: usize) -> Result<f64, VerifyError> {
+    let (symbols, angles) = chain_symbols(chain);
+    let mut rng = Sampler::new(0x6A61_636F_6269_616E);
+    let mut worst: f64 = 0.0;
+    for sample in 0..samples {
+        let values = sample_values(&symbols, &angles, &mut rng);
+        let value = lookup(&values);
+        for (c, ax) in j.axes.iter().enumerate() {
+            let moved = |h: f64| {
+                let shifted: Vec<(Symbol, f64)> = values
+                    .iter()
+                    .map(|(s, v)| (s.clone(), if s == &ax.variable { v + h } else { *v }))
+                    .collect();
+                numeric_chain(chain, &lookup(&shifted))
+            };
+            let (plus, minus) = (moved(FD_STEP), moved(-FD_STEP));
+            let d = (plus - minus) / (2.0 * FD_STEP);
+            let r = numeric_chain(chain, &value);
+            // ω× = Ṙ Rᵀ
+            let w = d.fixed_view::<3, 3>(0, 0) * r.fixed_view::<3, 3>(0, 0).transpose();
+            let fd = [
+                d[(0, 3)],
+                d[(1, 3)],
+                d[(2, 3)],
+                w[(2, 1)],
+                w[(0, 2)],
+                w[(1, 0)],
+            ];
+            let scale = 1.0f64.max(fd.iter().fold(0.0f64, |a, v| a.max(v.abs())));
+            for (row, want) in fd.iter().enumerate() {
+                let got = j.compact.get(row, c).eval(&value);
+                let error = (got - want).abs() / scale;
+                if error.is_nan() || error > FD_TOLERANCE {
+                    return Err(VerifyError::Numeric {
+                        row: row + 1,
+                        col: c + 1,
+                        sample,
+                        error,
+                    });
+                }
+                worst = worst.max(error);
+            }
+        }
+    }
+    Ok(worst)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algebra::expr::Expr;
+    use crate::algebra::lower::{angle, value};
+    use crate::kinematics::dh::{Convention, Joint, Link};
+    use crate::kinematics::jacobian::jacobian;
+    use crate::verify::SAMPLES;
+
+    fn arm() -> Chain {
+        let link = |j, a: &str, alpha: &str, d: &str, theta: &str| {
+            Link::new(
+                j,
+                value(a).unwrap(),
+                angle(alpha).unwrap(),
+                value(d).unwrap(),
+                angle(theta).unwrap(),
+            )
+            .unwrap()
+        };
+        Chain {
+            convention: Convention::Standard,
+            links: vec![
+                link(Joint::Revolute, "L1", "90deg", "0", "q1"),
+                link(Joint::Revolute, "L2", "0", "0", "q2"),
+                link(Joint::Prismatic, "0", "0", "d3", "0"),
+            ],
+        }
+    }
+
+    #[test]
+    fn the_jacobian_passes_and_a_wrong_entry_is_found() {
+        let chain = arm();
+        let j = jacobian(&chain).unwrap();
+        let worst = finite_differences(&chain, &j, SAMPLES).unwrap();
+        assert!(worst < FD_TOLERANCE, "{worst}");
+        // A linear and an angular entry each off by a little more than the tolerance allows.
+        for (row, col) in [(0, 1), (4, 0)] {
+            let mut bad = j.clone();
+            let mut rows = bad.compact.to_rows();
+            rows[row][col] = Expr::add(vec![rows[row][col].clone(), value("1/10000").unwrap()]);
+            bad.compact = crate::algebra::matrix::Matrix::from_rows(rows);
+            assert!(
+                matches!(
+                    finite_differences(&chain, &bad, SAMPLES),
+                    Err(VerifyError::Numeric { row: r, col: c, .. }) if (r, c) == (row + 1, col + 1)
+                ),
+                "entry ({row}, {col})"
+            );
+        }
+    }
+}
