@@ -17,7 +17,7 @@ use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, Outcome, SolveError, Step, Unreachable};
 use crate::verify::{Verification, tolerance_tex};
 
-pub use crate::solution::present::fixed;
+pub use crate::solution::numbers::{fixed, round12};
 
 /// An angle in radians and degrees, as inline LaTeX.
 pub fn radians_degrees(a: f64) -> String {
@@ -437,12 +437,6 @@ pub fn verification_step(v: &Verification, e: &ElbowWork) -> Step {
         heading: Words::new(Msg::Verification),
         blocks,
     }
-}
-
-/// Rounds for JSON: twelve decimals, so the output does not depend on the last bits.
-pub fn round12(v: f64) -> f64 {
-    let r = (v * 1e12).round() / 1e12;
-    if r == 0.0 { 0.0 } else { r }
 }
 
 /// `reachable`, `reach` (with `side` on or beyond the boundary), `cos_theta2` and `solutions`

@@ -16,8 +16,9 @@ use crate::algebra::angle::AngleForm;
 use crate::algebra::expr::Expr;
 use crate::algebra::lower;
 use crate::algebra::parse::ExprError;
+pub use diag::nearest;
+pub use diag::schema::{deserialize, toml_error};
 pub use diag::{Diagnostic, Source};
-pub use diag::{deserialize, nearest, toml_error};
 
 /// The largest problem file accepted, in bytes.
 pub const MAX_FILE_BYTES: usize = 1 << 20;

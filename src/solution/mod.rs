@@ -3,6 +3,7 @@
 //! JSON carries) and the verification record. Steps carry message keys and values; the words
 //! come from a catalog at rendering, so a second language needs no change to a solver.
 
+pub mod numbers;
 pub mod present;
 pub mod words;
 
@@ -65,7 +66,7 @@ impl Unreachable {
     pub fn explain(&self, lang: Lang) -> String {
         let show = |x: f64| {
             if x.is_finite() {
-                present::fixed(x, 6)
+                numbers::fixed(x, 6)
             } else {
                 Words::new(Msg::UnreachableBeyondFloat).say(lang)
             }

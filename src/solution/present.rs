@@ -42,16 +42,6 @@ pub fn point(v: &[Expr], legend: &Legend) -> String {
     format!("({})", parts.join(", "))
 }
 
-/// A number in fixed precision, without a negative zero.
-pub fn fixed(v: f64, places: usize) -> String {
-    let s = format!("{v:.places$}");
-    if s.starts_with('-') && s.chars().all(|c| matches!(c, '-' | '0' | '.')) {
-        s[1..].to_string()
-    } else {
-        s
-    }
-}
-
 /// A number at three decimals, trailing zeros dropped: 13.464, 0.5, −6.
 pub fn decimal(x: f64) -> String {
     let s = format!("{x:.3}");
@@ -104,7 +94,7 @@ pub fn expr_json(e: &Expr) -> Value {
 pub fn value_json(e: &Expr) -> Value {
     if e.symbols().is_empty() {
         // Twelve decimals, so the JSON does not depend on the platform's last bits.
-        json!(crate::kinds::ik_steps::round12(e.eval(&|_| f64::NAN)))
+        json!(crate::solution::numbers::round12(e.eval(&|_| f64::NAN)))
     } else {
         Value::Null
     }

@@ -5,7 +5,7 @@ use crate::algebra::expr::Expr;
 use crate::algebra::matrix::Matrix;
 use crate::algebra::poly::Poly;
 
-use super::VerifyError;
+use super::report::VerifyError;
 
 /// The exact check: each entry of `closed` expands to the same canonical form as `canonical`.
 pub fn exact(

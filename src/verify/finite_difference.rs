@@ -7,7 +7,8 @@ use crate::kinematics::dh::Chain;
 use crate::kinematics::dh_float::numeric_chain;
 use crate::kinematics::jacobian::Jacobian;
 
-use super::{FD_TOLERANCE, Sampler, VerifyError, chain_symbols, lookup, sample_values};
+use super::report::{FD_TOLERANCE, VerifyError};
+use super::sample::{Sampler, chain_symbols, lookup, sample_values};
 
 /// The step of the central differences.
 const FD_STEP: f64 = 1e-6;

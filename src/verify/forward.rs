@@ -11,11 +11,11 @@ use crate::algebra::symbol::Symbol;
 use crate::kinematics::dh::{Chain, Convention, Forward, Link};
 use crate::kinematics::dh_float::numeric_link;
 
+use super::exact::exact;
 use super::numeric::U;
-use super::{
-    SAMPLES, Sampler, TOLERANCE, Verification, VerifyError, chain_symbols, eval_exactly, exact,
-    lookup, relative_error, sample_values,
-};
+use super::numeric::{eval_exactly, relative_error};
+use super::report::{SAMPLES, TOLERANCE, Verification, VerifyError};
+use super::sample::{Sampler, chain_symbols, lookup, sample_values};
 
 /// A bound on the rounding error of an angle evaluated in f64: a few units of roundoff of the
 /// sum of the magnitudes of its parts, per part.

@@ -7,7 +7,7 @@ use crate::kinematics::dh::Chain;
 use crate::kinematics::dh_float::numeric_chain;
 use crate::kinematics::ik::{Branch, wrap};
 
-use super::{FK_TOLERANCE, Values, Verification, VerifyError};
+use super::report::{FK_TOLERANCE, Values, Verification, VerifyError};
 
 /// The target every solution must reach: the end's position (x, y, or x, y, z) and, if fixed,
 /// its heading (the angle of the tool's x axis from x0, in the base's xy plane).

@@ -9,7 +9,8 @@ use crate::kinematics::frames::Motion;
 use crate::kinematics::rotation::{Axes, Axis};
 use crate::kinematics::transform2d::{Mirror, Op, Sense, Turn};
 
-use super::{Values, eval_accurately, relative_error};
+use super::numeric::{eval_accurately, relative_error};
+use super::report::Values;
 
 fn unit(axis: Axis) -> nalgebra::Unit<Vector3<f64>> {
     match axis {

@@ -9,11 +9,10 @@ use crate::algebra::matrix::Matrix;
 use crate::algebra::poly::Poly;
 use crate::algebra::symbol::Symbol;
 
+use super::exact::{exact, same};
 use super::models::difference;
-use super::{
-    SAMPLES, Sampler, TOLERANCE, Values, Verification, VerifyError, exact, lookup, same,
-    sample_values,
-};
+use super::report::{SAMPLES, TOLERANCE, Values, Verification, VerifyError};
+use super::sample::{Sampler, lookup, sample_values};
 
 /// Pairs (exact result evaluated, independent numeric result) to compare.
 pub type Pairs = Vec<(DMatrix<f64>, DMatrix<f64>)>;
