@@ -61,10 +61,7 @@ impl BuildError {
     /// The process exit code: 1 for a failed verification, 2 for everything else.
     pub fn exit_code(&self) -> u8 {
         match self {
-            BuildError::Solve {
-                error: SolveError::Verify(_),
-                ..
-            } => 1,
+            BuildError::Solve { error, .. } if error.is_failed_check() => 1,
             _ => 2,
         }
     }

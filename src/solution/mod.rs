@@ -93,6 +93,61 @@ pub enum SolveError {
     /// The results could not be written as JSON (a bug).
     #[error("the results cannot be written as JSON: {0}")]
     Results(String),
+    /// A DH chain whose product passes a budget of the exact expansion (bad input: exit 2).
+    #[error("{}", chain_too_large(.0))]
+    Chain(crate::algebra::matrix::ProductError),
+    /// A product of matrices that cannot be formed or expanded within the budgets (bad input:
+    /// exit 2).
+    #[error(transparent)]
+    Product(crate::algebra::matrix::ProductError),
+    /// A product whose size, bounded from its factors before multiplying, passes the term
+    /// budget (bad input: exit 2).
+    #[error(
+        "the product {name} is too large to expand exactly: its entries could hold {bound} terms together (Σ|a_ik|·|b_kj| over its factors), over the limit of {} (see README, Limits)",
+        crate::algebra::poly::MAX_TERMS
+    )]
+    ProductBound { name: String, bound: usize },
+    /// A determinant too large to expand back for its check (bad input: exit 2).
+    #[error("the determinant is too large to expand ({} terms)", .0.terms)]
+    Determinant(crate::algebra::poly::TooLarge),
+    /// Two derivations of the linear part of a Jacobian disagree (exit 1, like a failed check).
+    #[error("exact check failed: {0}")]
+    Disagree(crate::kinematics::jacobian::Disagreement),
+    /// The compacted determinant a page prints does not expand to the exact determinant (exit
+    /// 1, like a failed check).
+    #[error(
+        "exact check failed: the compacted determinant does not expand to the determinant of the Jacobian"
+    )]
+    DeterminantMismatch,
+}
+
+impl SolveError {
+    /// Whether a derived result failed a check (exit 1), rather than the input being too large
+    /// or bad (exit 2).
+    pub fn is_failed_check(&self) -> bool {
+        matches!(
+            self,
+            SolveError::Verify(_) | SolveError::Disagree(_) | SolveError::DeterminantMismatch
+        )
+    }
+}
+
+/// The message of a chain too large to expand: the term budget with its cause, the other
+/// budgets as the algebra says them.
+fn chain_too_large(e: &crate::algebra::matrix::ProductError) -> String {
+    use crate::algebra::matrix::ProductError;
+    use crate::algebra::poly::Limit;
+    match e {
+        ProductError::TooLarge(t) if t.limit != Limit::Terms => {
+            format!("the chain cannot be expanded exactly: {t} (see README, Limits)")
+        }
+        ProductError::TooLarge(t) => format!(
+            "the chain is too large to expand exactly: its partial product reached {} canonical terms, over the limit of {} (see README, Limits); chains with many revolute joints on twisted axes grow exponentially",
+            t.terms,
+            crate::kinematics::dh::MAX_CHAIN_TERMS
+        ),
+        ProductError::Shape(s) => s.to_string(),
+    }
 }
 
 impl From<crate::verify::VerifyError> for SolveError {

@@ -1,18 +1,5 @@
-//! The `dh-forward` kind: forward kinematics of a DH chain, in the schema DESIGN fixes.
-//!
-//! ```toml
-//! title = "SCARA robot: forward kinematics"
-//! kind = "dh-forward"
-//! [robot]
-//! name = "SCARA"
-//! convention = "standard"   # or "modified" (Craig); optional, standard by default
-//! [[robot.links]]
-//! joint = "revolute"        # revolute | prismatic | fixed
-//! a = "L11"
-//! alpha = "0"
-//! d = "L12"
-//! theta = "theta1"
-//! ```
+//! The strict input of a dh-forward file (the `[robot]` table, shared with jacobian) and its
+//! checks, located in the file.
 
 use serde::Deserialize;
 use toml::Spanned;

@@ -1,11 +1,29 @@
-//! The `dh-forward` kind.
+//! The `dh-forward` kind: forward kinematics of a DH chain, in the schema DESIGN fixes.
+//!
+//! ```toml
+//! title = "SCARA robot: forward kinematics"
+//! kind = "dh-forward"
+//! [robot]
+//! name = "SCARA"
+//! convention = "standard"   # or "modified" (Craig); optional, standard by default
+//! [[robot.links]]
+//! joint = "revolute"        # revolute | prismatic | fixed
+//! a = "L11"
+//! alpha = "0"
+//! d = "L12"
+//! theta = "theta1"
+//! ```
 
+//!
+//! `derive` expands and verifies the chain ([`derive::ForwardResult`]); `page` writes it up.
+
+pub mod derive;
 pub mod input;
 pub mod page;
 
 pub use input::*;
 
-use crate::kinds::kind::{Derivation, Kind, Worked};
+use crate::kinds::kind::{Derivation, Kind};
 use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::header::Header;
 use crate::solution::{SolveError, Step};
@@ -13,17 +31,17 @@ use crate::solution::{SolveError, Step};
 impl Kind for DhForward {
     const NAME: &'static str = "dh-forward";
     type Input = input::Input;
-    type Result = Worked;
+    type Result = derive::ForwardResult;
 
     fn load(input: Self::Input, src: &Source) -> Result<Self, Diagnostic> {
         input::load(input, src)
     }
 
-    fn derive(&self) -> Result<Derivation<Worked>, SolveError> {
-        page::solve(self).map(Worked::derivation)
+    fn derive(&self) -> Result<Derivation<Self::Result>, SolveError> {
+        derive::derive(self)
     }
 
-    fn present(&self, header: &Header, d: &Derivation<Worked>) -> Vec<Step> {
-        d.result.steps(header)
+    fn present(&self, _header: &Header, d: &Derivation<Self::Result>) -> Vec<Step> {
+        page::present(self, d)
     }
 }

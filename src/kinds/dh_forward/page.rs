@@ -1,62 +1,28 @@
 //! The worked solution of a dh-forward problem: the DH table, each A_i, the product, the
 //! closed form with its legend, and what was verified.
 
-use serde_json::{Value, json};
-
-use crate::kinds::kind::Worked;
 use crate::algebra::expr::Expr;
-use crate::algebra::matrix::{Matrix, ProductError};
-use crate::algebra::poly::Limit;
-use crate::kinematics::dh::{Convention, Joint};
-use crate::print::latex::{Legend, Notation, latex};
-use crate::print::sympy::sympy;
+use crate::algebra::matrix::Matrix;
 use crate::kinds::dh_forward::DhForward;
+use crate::kinds::dh_forward::derive::ForwardResult;
+use crate::kinds::kind::Derivation;
+use crate::kinematics::dh::{Convention, Joint};
+use crate::print::latex::{Notation, latex};
 use crate::solution::words::{Msg, Words};
-use crate::solution::{Block, Cell, SolveError, Step, bmatrix, legend_step};
-use crate::verify::{verify_forward, verify_shown};
+use crate::solution::{Block, Cell, Step, bmatrix, legend_step};
 
 /// Entries longer than this (in LaTeX) are listed one by one under the matrix.
 const WIDE_ENTRY: usize = 48;
-/// Partial products are shown for chains up to this many links.
-const SHOW_PARTIALS: usize = 6;
 
-/// Derives, verifies and writes up a dh-forward problem.
-pub fn solve(p: &DhForward) -> Result<Worked, SolveError> {
+/// The steps of a derived dh-forward problem.
+pub fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Vec<Step> {
     let chain = &p.chain;
-    let fwd = chain.forward().map_err(|e| match e {
-        ProductError::TooLarge(t) if t.limit != Limit::Terms => SolveError::TooLarge(format!(
-            "the chain cannot be expanded exactly: {t} (see README, Limits)"
-        )),
-        ProductError::TooLarge(t) => SolveError::TooLarge(format!(
-            "the chain is too large to expand exactly: its partial product reached {} canonical terms, over the limit of {} (see README, Limits); chains with many revolute joints on twisted axes grow exponentially",
-            t.terms,
-            crate::kinematics::dh::MAX_CHAIN_TERMS
-        )),
-        ProductError::Shape(s) => SolveError::TooLarge(s.to_string()),
-    })?;
-    let mut verification = verify_forward(chain, &fwd)?;
+    let r = &d.result;
+    let (fwd, shown, legend) = (&r.forward, &r.shown, &r.legend);
+    let verification = &d.verification;
     let n = chain.links.len();
     let t = fwd.transform();
-
-    let shown: Vec<Matrix<Expr>> = if n <= SHOW_PARTIALS {
-        (2..n).map(|i| fwd.partial(i)).collect()
-    } else {
-        Vec::new()
-    };
-    // Every matrix the page shows is checked, not only ⁰T_n.
-    let numbered: Vec<(usize, Matrix<Expr>)> = shown
-        .iter()
-        .cloned()
-        .enumerate()
-        .map(|(k, m)| (k + 2, m))
-        .collect();
-    verify_shown(chain, &fwd, &numbered, &mut verification)?;
-    let mut all: Vec<&Expr> = t.entries().collect();
-    for m in fwd.links.iter().chain(&shown) {
-        all.extend(m.entries());
-    }
-    let legend = Legend::for_exprs(all);
-    let tex = |e: &Expr| latex(e, Notation::Compact, &legend);
+    let tex = |e: &Expr| latex(e, Notation::Compact, legend);
     let mat = |m: &Matrix<Expr>| bmatrix(&m.map(tex).to_rows());
 
     let mut steps = Vec::new();
@@ -111,7 +77,7 @@ pub fn solve(p: &DhForward) -> Result<Worked, SolveError> {
         blocks: vec![
             Block::Text(
                 intro
-                    .with("n", n.to_string())
+                    .count("n", n)
                     .with_words("convention", convention),
             ),
             Block::Table {
@@ -204,8 +170,7 @@ pub fn solve(p: &DhForward) -> Result<Worked, SolveError> {
     });
 
     // 5. The legend.
-    let entries = legend.entries();
-    steps.extend(legend_step(&entries));
+    steps.extend(legend_step(&r.abbreviations));
 
     // 6. The verification.
     steps.push(Step {
@@ -232,34 +197,25 @@ pub fn solve(p: &DhForward) -> Result<Worked, SolveError> {
         ],
     });
 
-    let mut results = serde_json::Map::new();
-    results.insert("robot".into(), json!(p.robot));
-    results.insert("convention".into(), json!(chain.convention));
-    let rows: Vec<Value> = t
-        .to_rows()
-        .iter()
-        .map(|r| json!(r.iter().map(sympy).collect::<Vec<_>>()))
-        .collect();
-    results.insert("transform".into(), Value::Array(rows));
-    results.insert(
-        "variables".into(),
-        json!(
-            chain
-                .variables()
-                .iter()
-                .map(|v| v.name().to_string())
-                .collect::<Vec<_>>()
-        ),
-    );
-    let abbreviations: serde_json::Map<String, Value> = entries
-        .iter()
-        .map(|e| (e.name.clone(), json!(e.sympy)))
-        .collect();
-    results.insert("abbreviations".into(), Value::Object(abbreviations));
+    steps
+}
 
-    Ok(Worked {
-        steps,
-        results,
-        verification,
-    })
+#[cfg(test)]
+mod tests {
+    use crate::solution::words::{Lang, Msg, Words};
+
+    #[test]
+    fn the_table_counts_its_links() {
+        let say = |n| {
+            Words::new(Msg::DhTableIntro)
+                .with("robot", "R")
+                .with("convention", "standard")
+                .count("n", n)
+                .say(Lang::En)
+        };
+        assert!(say(1).starts_with("The robot R has 1 link, given by its "), "{}", say(1));
+        assert!(say(1).contains("of the row is"));
+        assert!(say(2).starts_with("The robot R has 2 links, given by their "), "{}", say(2));
+        assert!(say(2).contains("of each row is"));
+    }
 }
