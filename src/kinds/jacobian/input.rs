@@ -1,18 +1,4 @@
-//! The `jacobian` kind: the geometric Jacobian of a DH chain, with the `[robot]` table of
-//! dh-forward unchanged.
-//!
-//! ```toml
-//! title = "Two-link arm: Jacobian"
-//! kind = "jacobian"
-//! [robot]
-//! convention = "standard"
-//! [[robot.links]]
-//! joint = "revolute"
-//! a = "L1"
-//! alpha = "0"
-//! d = "0"
-//! theta = "theta1"
-//! ```
+//! The strict input of a jacobian file (the `[robot]` table of dh-forward) and its checks.
 
 use serde::Deserialize;
 

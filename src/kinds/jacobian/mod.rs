@@ -1,11 +1,30 @@
-//! The `jacobian` kind.
+//! The `jacobian` kind: the geometric Jacobian of a DH chain, with the `[robot]` table of
+//! dh-forward unchanged.
+//!
+//! ```toml
+//! title = "Two-link arm: Jacobian"
+//! kind = "jacobian"
+//! [robot]
+//! convention = "standard"
+//! [[robot.links]]
+//! joint = "revolute"
+//! a = "L1"
+//! alpha = "0"
+//! d = "0"
+//! theta = "theta1"
+//! ```
 
+//!
+//! `derive` builds and verifies the Jacobian, its determinant and where it vanishes
+//! ([`derive::JacobianResult`]); `page` writes it up.
+
+pub mod derive;
 pub mod input;
 pub mod page;
 
 pub use input::*;
 
-use crate::kinds::kind::{Derivation, Kind, Worked};
+use crate::kinds::kind::{Derivation, Kind};
 use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::header::Header;
 use crate::solution::{SolveError, Step};
@@ -13,17 +32,17 @@ use crate::solution::{SolveError, Step};
 impl Kind for Jacobian {
     const NAME: &'static str = "jacobian";
     type Input = input::Input;
-    type Result = Worked;
+    type Result = derive::JacobianResult;
 
     fn load(input: Self::Input, src: &Source) -> Result<Self, Diagnostic> {
         input::load(input, src)
     }
 
-    fn derive(&self) -> Result<Derivation<Worked>, SolveError> {
-        page::solve(self).map(Worked::derivation)
+    fn derive(&self) -> Result<Derivation<Self::Result>, SolveError> {
+        derive::derive(self)
     }
 
-    fn present(&self, header: &Header, d: &Derivation<Worked>) -> Vec<Step> {
-        d.result.steps(header)
+    fn present(&self, _header: &Header, d: &Derivation<Self::Result>) -> Vec<Step> {
+        page::present(self, d)
     }
 }

@@ -2,82 +2,31 @@
 //! Jacobian column by column, the linear part again by differentiating the closed-form
 //! position, the determinant of a square block and where it vanishes, and the checks.
 
-use serde_json::{Value, json};
-
-use crate::kinds::kind::Worked;
 use crate::algebra::expr::Expr;
-use crate::kinematics::dh::{Convention, Joint};
-use crate::kinematics::jacobian::{
-    FD_TOLERANCE, JacobianError, check_finite_differences, jacobian, singular_factors,
-    square_block, square_rows,
-};
-use crate::print::latex::{Legend, Notation, latex};
-use crate::print::sympy::sympy;
+use crate::kinds::jacobian::derive::JacobianResult;
 use crate::kinds::jacobian::input::Jacobian;
+use crate::kinds::kind::Derivation;
+use crate::kinematics::dh::{Convention, Joint};
+use crate::print::latex::{Notation, latex};
 use crate::solution::words::{Msg, Words};
-use crate::solution::{Block, Cell, SolveError, Step, bmatrix, legend_step};
-use crate::verify::{SAMPLES, Verification, VerifyError};
+use crate::solution::{Block, Cell, Step, bmatrix, legend_step};
+use crate::verify::SAMPLES;
 
 const ROWS: [&str; 6] = ["v_x", "v_y", "v_z", "\\omega_x", "\\omega_y", "\\omega_z"];
 /// Matrices with an entry longer than this (LaTeX) are listed entry by entry.
 const WIDE_ENTRY: usize = 40;
 
-pub fn solve(p: &Jacobian) -> Result<Worked, SolveError> {
+/// The steps of a derived jacobian problem.
+pub fn present(p: &Jacobian, d: &Derivation<JacobianResult>) -> Vec<Step> {
     let chain = &p.chain;
-    let j = jacobian(chain).map_err(|e| match e {
-        JacobianError::Product(e) => SolveError::TooLarge(e.to_string()),
-        JacobianError::Disagree(d) => SolveError::Verify(VerifyError::Exact {
-            row: d.row,
-            col: d.col,
-        }),
-    })?;
-    // Every compacted entry expands back to the canonical Jacobian.
-    let (entries, terms) = crate::verify::exact(&j.compact, &j.canonical)?;
-    let fd_error = check_finite_differences(chain, &j, SAMPLES).map_err(|m| {
-        SolveError::Verify(VerifyError::Numeric {
-            row: m.row,
-            col: m.col,
-            sample: m.sample,
-            error: m.error,
-        })
-    })?;
+    let r = &d.result;
+    let (j, zs, legend, block) = (&r.jacobian_matrix, &r.axes, &r.legend, &r.block);
+    let (entries, terms) = (
+        d.verification.exact_entries - 3 * j.axes.len(),
+        d.verification.canonical_terms,
+    );
     let n = j.axes.len();
-    let fwd = chain
-        .forward()
-        .map_err(|e| SolveError::TooLarge(e.to_string()))?;
-    let t = fwd.transform();
-    let block = square_rows(&j).map(|rows| square_block(&j, &rows).map(|b| (rows, b)));
-    // The determinant the page prints (and reads singularities from) is checked too: its
-    // compact form must expand back to the exact determinant of the verified Jacobian.
-    if let Some(Ok((_, b))) = &block {
-        let back = b.det_compact.expand().map_err(|e| {
-            SolveError::TooLarge(format!(
-                "the determinant is too large to expand ({} terms)",
-                e.terms
-            ))
-        })?;
-        if back != b.det {
-            return Err(SolveError::Verify(VerifyError::Exact { row: 0, col: 0 }));
-        }
-    }
-
-    let zs: Vec<Expr> = j
-        .axes
-        .iter()
-        .flat_map(|a| {
-            a.z.iter()
-                .chain(&a.origin)
-                .map(crate::algebra::compact::compact)
-        })
-        .collect();
-    let mut all: Vec<&Expr> = j.compact.entries().collect();
-    all.extend(&zs);
-    all.extend([t.get(0, 3), t.get(1, 3), t.get(2, 3)]);
-    if let Some(Ok((_, b))) = &block {
-        all.push(&b.det_compact);
-    }
-    let legend = Legend::for_exprs(all);
-    let tex = |e: &Expr| latex(e, Notation::Compact, &legend);
+    let tex = |e: &Expr| latex(e, Notation::Compact, legend);
     let vec3 = |v: &[Expr]| bmatrix(&v.iter().map(|e| vec![tex(e)]).collect::<Vec<_>>());
     let mut steps = Vec::new();
 
@@ -108,7 +57,7 @@ pub fn solve(p: &Jacobian) -> Result<Worked, SolveError> {
             Block::Text(
                 Words::new(Msg::JacAxesIntro)
                     .with("robot", p.robot.clone().unwrap_or_default())
-                    .with("n", n.to_string()),
+                    .count("n", n),
             ),
             Block::Text(Words::new(match chain.convention {
                 Convention::Standard => Msg::JacAxesStandard,
@@ -136,7 +85,7 @@ pub fn solve(p: &Jacobian) -> Result<Worked, SolveError> {
         ),
         Block::Math(format!(
             "p_n = {}",
-            vec3(&[t.get(0, 3).clone(), t.get(1, 3).clone(), t.get(2, 3).clone()])
+            vec3(&r.position)
         )),
     ];
     let wide = j.compact.entries().any(|e| tex(e).len() > WIDE_ENTRY);
@@ -186,28 +135,22 @@ pub fn solve(p: &Jacobian) -> Result<Worked, SolveError> {
     // 4. The determinant and the singular configurations.
     let vars = chain.variables();
     let mut blocks = Vec::new();
-    let mut det_json = Value::Null;
-    match &block {
+    match block {
         Some(Ok((rows, b))) => {
             let names: Vec<String> = rows.iter().map(|r| format!("${}$", ROWS[*r])).collect();
             blocks.push(Block::Text(
                 Words::new(Msg::JacDetIntro)
                     .with("rows", names.join(", "))
-                    .with("n", n.to_string()),
+                    .count("n", n),
             ));
             blocks.push(Block::Math(format!("\\det J = {}", tex(&b.det_compact))));
-            det_json = json!(sympy(&b.det_compact));
-            let factors = singular_factors(&b.det_compact, &vars);
+            let (factors, planar) = (&r.singular, r.planar);
             if b.det.is_zero() {
                 blocks.push(Block::Text(Words::new(Msg::JacDetZero)));
             } else if factors.is_empty() {
                 blocks.push(Block::Text(Words::new(Msg::JacDetNever)));
             }
-            let planar = j
-                .axes
-                .iter()
-                .all(|a| a.z[0].is_zero() && a.z[1].is_zero() && a.z[2].as_constant().is_some());
-            for f in &factors {
+            for f in factors {
                 let w = match f {
                     Expr::Sin(form) if form.terms().len() == 1 && form.is_constant_free() => {
                         let s = &form.terms()[0].0;
@@ -238,11 +181,12 @@ pub fn solve(p: &Jacobian) -> Result<Worked, SolveError> {
         )),
         None => blocks.push(Block::Text(
             Words::new(Msg::JacNotSquare)
-                .with(
+                .with_words(
                     "rows",
-                    crate::kinematics::jacobian::live_rows(&j).len().to_string(),
+                    Words::new(Msg::JacLiveRows)
+                        .count("n", crate::kinematics::jacobian::live_rows(j).len()),
                 )
-                .with("n", n.to_string()),
+                .with_words("cols", Words::new(Msg::JacColumns).count("n", n)),
         )),
     }
     steps.push(Step {
@@ -251,8 +195,7 @@ pub fn solve(p: &Jacobian) -> Result<Worked, SolveError> {
     });
 
     // 5. The legend and the verification.
-    let entries_legend = legend.entries();
-    steps.extend(legend_step(&entries_legend));
+    steps.extend(legend_step(&r.abbreviations));
     steps.push(Step {
         heading: Words::new(Msg::Verification),
         blocks: vec![
@@ -270,43 +213,74 @@ pub fn solve(p: &Jacobian) -> Result<Worked, SolveError> {
         ],
     });
 
-    let mut results = serde_json::Map::new();
-    results.insert("robot".into(), json!(p.robot));
-    results.insert("convention".into(), json!(chain.convention));
-    results.insert(
-        "variables".into(),
-        json!(
-            vars.iter()
-                .map(|v| v.name().to_string())
-                .collect::<Vec<_>>()
-        ),
-    );
-    let rows: Vec<Value> = j
-        .compact
-        .to_rows()
-        .iter()
-        .map(|r| json!(r.iter().map(sympy).collect::<Vec<_>>()))
-        .collect();
-    results.insert("jacobian".into(), Value::Array(rows));
-    results.insert("determinant".into(), det_json);
-    if let Some(Ok((rows, _))) = &block {
-        results.insert("determinant_rows".into(), json!(rows));
+    steps
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::solution::Block;
+    use crate::solution::words::Lang;
+
+    /// Every paragraph of the page of a jacobian file.
+    fn paragraphs(links: &str) -> Vec<String> {
+        let text = format!("title = \"t\"\nkind = \"jacobian\"\n[robot]\n{links}");
+        let p = crate::kinds::parse("t.toml", &text).expect("loads");
+        let s = p.solve().expect("solves");
+        s.steps
+            .iter()
+            .flat_map(|st| &st.blocks)
+            .filter_map(|b| match b {
+                Block::Text(w) => Some(w.say(Lang::En)),
+                _ => None,
+            })
+            .collect()
     }
-    let abbreviations: serde_json::Map<String, Value> = entries_legend
-        .iter()
-        .map(|e| (e.name.clone(), json!(e.sympy)))
-        .collect();
-    results.insert("abbreviations".into(), Value::Object(abbreviations));
-    Ok(Worked {
-        steps,
-        results,
-        verification: Verification {
-            exact_entries: entries + 3 * n,
-            canonical_terms: terms,
-            numeric_samples: SAMPLES,
-            tolerance: FD_TOLERANCE,
-            printed: 0,
-            max_error: fd_error,
-        },
-    })
+
+    const LINK: &str = "[[robot.links]]\njoint = \"revolute\"\na = \"L1\"\nalpha = \"0\"\nd = \"0\"\ntheta = \"q1\"\n";
+
+    #[test]
+    fn one_joint_is_said_in_the_singular() {
+        let ps = paragraphs(LINK);
+        assert!(
+            ps.iter().any(|p| p.starts_with("The Jacobian maps the rate of the 1 joint ")
+                && p.ends_with("Its column comes from the joint axis.")),
+            "{ps:#?}"
+        );
+        assert!(
+            ps.iter().any(|p| p.starts_with(
+                "The Jacobian has 3 rows that are not identically zero and 1 column: no square block"
+            )),
+            "{ps:#?}"
+        );
+    }
+
+    #[test]
+    fn two_joints_are_said_in_the_plural() {
+        let ps = paragraphs(&format!("{LINK}{}", LINK.replace("q1", "q2").replace("L1", "L2")));
+        assert!(
+            ps.iter().any(|p| p.starts_with("The Jacobian maps the 2 joint rates ")),
+            "{ps:#?}"
+        );
+        assert!(
+            ps.iter().any(|p| p.starts_with("The rows $v_x$, $v_y$ form a square block of the 2 columns.")),
+            "{ps:#?}"
+        );
+    }
+
+    #[test]
+    fn one_live_row_is_said_in_the_singular() {
+        let w = crate::solution::words::Words::new(crate::solution::Msg::JacNotSquare)
+            .with_words(
+                "rows",
+                crate::solution::words::Words::new(crate::solution::Msg::JacLiveRows).count("n", 1),
+            )
+            .with_words(
+                "cols",
+                crate::solution::words::Words::new(crate::solution::Msg::JacColumns).count("n", 2),
+            );
+        assert!(
+            w.say(Lang::En)
+                .starts_with("The Jacobian has 1 row that is not identically zero and 2 columns:")
+        );
+    }
 }

@@ -1,0 +1,154 @@
+//! The derivation of a jacobian problem: the geometric Jacobian from the joint axes, checked
+//! against the derivative of the closed-form position and by central differences; the
+//! determinant of a square block, checked to expand back, and the factors where it vanishes.
+
+use serde::Serialize;
+
+use crate::algebra::expr::Expr;
+use crate::algebra::poly::TooLarge;
+use crate::kinds::dh_forward::derive::abbreviations;
+use crate::kinds::jacobian::input::Jacobian;
+use crate::kinds::kind::Derivation;
+use crate::kinematics::dh::Convention;
+use crate::kinematics::jacobian::{
+    FD_TOLERANCE, JacobianError, SquareBlock, check_finite_differences, jacobian,
+    singular_factors, square_block, square_rows,
+};
+use crate::print::latex::{Legend, LegendEntry};
+use crate::print::sympy::sympy;
+use crate::solution::SolveError;
+use crate::verify::{SAMPLES, Verification, VerifyError};
+
+/// The derived Jacobian; its JSON is the `results` of the page.
+#[derive(Clone, Debug, Serialize)]
+pub struct JacobianResult {
+    pub robot: Option<String>,
+    pub convention: Convention,
+    /// The joint variables, one a column.
+    pub variables: Vec<String>,
+    /// The compacted Jacobian, row by row, in SymPy syntax.
+    pub jacobian: Vec<Vec<String>>,
+    /// The compacted determinant of the square block, if there is one small enough.
+    pub determinant: Option<String>,
+    /// The rows of the square block (0-based), if its determinant was taken.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub determinant_rows: Option<Vec<usize>>,
+    /// Each abbreviation of the page and its definition in SymPy syntax.
+    #[serde(serialize_with = "abbreviations")]
+    pub abbreviations: Vec<LegendEntry>,
+    /// The Jacobian with its axes, compact and canonical.
+    #[serde(skip)]
+    pub jacobian_matrix: crate::kinematics::jacobian::Jacobian,
+    /// Each joint's axis z and origin o, compacted, six entries a joint.
+    #[serde(skip)]
+    pub axes: Vec<Expr>,
+    /// The position of the last frame, p_n.
+    #[serde(skip)]
+    pub position: [Expr; 3],
+    /// The square block and its determinant: none when the Jacobian has no square block, an
+    /// error when its determinant is too large to expand.
+    #[serde(skip)]
+    pub block: Option<Result<(Vec<usize>, SquareBlock), TooLarge>>,
+    /// The factors of the determinant that vanish for some joint values.
+    #[serde(skip)]
+    pub singular: Vec<Expr>,
+    /// Whether every axis is a constant z axis (a planar chain).
+    #[serde(skip)]
+    pub planar: bool,
+    /// The abbreviations of every expression shown.
+    #[serde(skip)]
+    pub legend: Legend,
+}
+
+/// Derives and verifies a jacobian problem.
+pub fn derive(p: &Jacobian) -> Result<Derivation<JacobianResult>, SolveError> {
+    let chain = &p.chain;
+    let j = jacobian(chain).map_err(|e| match e {
+        JacobianError::Product(e) => SolveError::Product(e),
+        JacobianError::Disagree(d) => SolveError::Disagree(d),
+    })?;
+    // Every compacted entry expands back to the canonical Jacobian.
+    let (entries, terms) = crate::verify::exact(&j.compact, &j.canonical)?;
+    let fd_error = check_finite_differences(chain, &j, SAMPLES).map_err(|m| {
+        SolveError::Verify(VerifyError::Numeric {
+            row: m.row,
+            col: m.col,
+            sample: m.sample,
+            error: m.error,
+        })
+    })?;
+    let n = j.axes.len();
+    let fwd = chain.forward().map_err(SolveError::Product)?;
+    let t = fwd.transform();
+    let block = square_rows(&j).map(|rows| square_block(&j, &rows).map(|b| (rows, b)));
+    // The determinant the page prints (and reads singularities from) is checked too: its
+    // compact form must expand back to the exact determinant of the verified Jacobian.
+    if let Some(Ok((_, b))) = &block {
+        let back = b.det_compact.expand().map_err(SolveError::Determinant)?;
+        if back != b.det {
+            return Err(SolveError::DeterminantMismatch);
+        }
+    }
+
+    let zs: Vec<Expr> = j
+        .axes
+        .iter()
+        .flat_map(|a| {
+            a.z.iter()
+                .chain(&a.origin)
+                .map(crate::algebra::compact::compact)
+        })
+        .collect();
+    let position = [t.get(0, 3).clone(), t.get(1, 3).clone(), t.get(2, 3).clone()];
+    let mut all: Vec<&Expr> = j.compact.entries().collect();
+    all.extend(&zs);
+    all.extend(&position);
+    if let Some(Ok((_, b))) = &block {
+        all.push(&b.det_compact);
+    }
+    let legend = Legend::for_exprs(all);
+
+    let vars = chain.variables();
+    let singular = match &block {
+        Some(Ok((_, b))) => singular_factors(&b.det_compact, &vars),
+        _ => Vec::new(),
+    };
+    let planar = j
+        .axes
+        .iter()
+        .all(|a| a.z[0].is_zero() && a.z[1].is_zero() && a.z[2].as_constant().is_some());
+    let (determinant, determinant_rows) = match &block {
+        Some(Ok((rows, b))) => (Some(sympy(&b.det_compact)), Some(rows.clone())),
+        _ => (None, None),
+    };
+    let verification = Verification {
+        exact_entries: entries + 3 * n,
+        canonical_terms: terms,
+        numeric_samples: SAMPLES,
+        tolerance: FD_TOLERANCE,
+        printed: 0,
+        max_error: fd_error,
+    };
+    let result = JacobianResult {
+        robot: p.robot.clone(),
+        convention: chain.convention,
+        variables: vars.iter().map(|v| v.name().to_string()).collect(),
+        jacobian: j
+            .compact
+            .to_rows()
+            .iter()
+            .map(|r| r.iter().map(sympy).collect())
+            .collect(),
+        determinant,
+        determinant_rows,
+        abbreviations: legend.entries(),
+        jacobian_matrix: j,
+        axes: zs,
+        position,
+        block,
+        singular,
+        planar,
+        legend,
+    };
+    Ok(Derivation::verified(result, verification))
+}
