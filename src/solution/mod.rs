@@ -93,6 +93,30 @@ pub enum SolveError {
     /// The results could not be written as JSON (a bug).
     #[error("the results cannot be written as JSON: {0}")]
     Results(String),
+    /// A matrix product too large to expand within the documented budget (bad input: exit 2),
+    /// or of shapes that do not fit (a bug; exit 2).
+    #[error(transparent)]
+    Product(crate::algebra::matrix::ProductError),
+    /// An operation whose inverse cannot be written exactly (bad input: exit 2).
+    #[error("{}", .0.message)]
+    Inverse(crate::kinematics::transform2d::InverseError),
+    /// A derivation that could not produce what it promises, such as a frame without motions
+    /// (a bug, not a failed check; exit 2).
+    #[error("the derivation failed: {what} (a bug)")]
+    Derivation { what: &'static str },
+}
+
+impl From<crate::algebra::matrix::ProductError> for SolveError {
+    fn from(e: crate::algebra::matrix::ProductError) -> Self {
+        SolveError::Product(e)
+    }
+}
+
+impl From<crate::algebra::poly::TooLarge> for SolveError {
+    /// An expansion beyond the budget, reported as the product it was part of.
+    fn from(e: crate::algebra::poly::TooLarge) -> Self {
+        SolveError::Product(e.into())
+    }
 }
 
 impl From<crate::verify::VerifyError> for SolveError {

@@ -106,6 +106,46 @@ pub fn value_json(e: &Expr) -> Value {
     }
 }
 
+/// Writes a matrix in JSON as rows of SymPy strings (for `#[serde(serialize_with)]`).
+pub fn ser_matrix<S: serde::Serializer>(m: &Matrix<Expr>, s: S) -> Result<S::Ok, S::Error> {
+    serde::Serialize::serialize(&matrix_json(m), s)
+}
+
+/// Writes a matrix in JSON as rows of SymPy strings, or null if there is none.
+pub fn ser_opt_matrix<S: serde::Serializer>(
+    m: &Option<Matrix<Expr>>,
+    s: S,
+) -> Result<S::Ok, S::Error> {
+    serde::Serialize::serialize(&m.as_ref().map(matrix_json), s)
+}
+
+/// Writes a matrix's values in JSON, or null if it has symbols.
+pub fn ser_matrix_values<S: serde::Serializer>(m: &Matrix<Expr>, s: S) -> Result<S::Ok, S::Error> {
+    serde::Serialize::serialize(&matrix_values(m), s)
+}
+
+/// A labelled point (or vector) of a result; in JSON as [`point_json`] writes it.
+#[derive(Clone, Debug)]
+pub struct LabelledPoint {
+    pub label: String,
+    pub coords: Vec<Expr>,
+}
+
+impl LabelledPoint {
+    pub fn new(label: impl Into<String>, coords: &[Expr]) -> LabelledPoint {
+        LabelledPoint {
+            label: label.into(),
+            coords: coords.to_vec(),
+        }
+    }
+}
+
+impl serde::Serialize for LabelledPoint {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        serde::Serialize::serialize(&point_json(&self.label, &self.coords), s)
+    }
+}
+
 /// A matrix as rows of SymPy strings.
 pub fn matrix_json(m: &Matrix<Expr>) -> Value {
     Value::Array(

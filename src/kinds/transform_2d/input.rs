@@ -1,31 +1,5 @@
-//! The `transform-2d` kind: a shape (points or a polygon) taken through a sequence of 2D
-//! operations, each applied after the one before.
-//!
-//! ```toml
-//! title = "GATE 2016: rotating a point about another point"
-//! kind = "transform-2d"
-//! inverse = false                # optional: also derive the inverse transformation
-//!
-//! [shape]                        # `points` or `polygon` (joined in order), not both
-//! points = [["4", "5"]]
-//! labels = ["Q"]                 # optional; default P (or P1, P2, …; A, B, … for a polygon)
-//!
-//! [[operations]]
-//! op = "rotate"                  # translate | rotate | scale | shear | reflect
-//! cos = "0.8"                    # or angle = "90deg" (cos and sin must give c² + s² = 1)
-//! sin = "0.6"
-//! direction = "clockwise"        # optional; anticlockwise by default
-//! about = ["1", "3"]             # optional pivot; the origin by default
-//!
-//! # op = "translate": by = ["dx", "dy"]
-//! # op = "scale":     factors = ["Sx", "Sy"] or factor = "k"; about = [x, y] (optional)
-//! # op = "shear":     x = "a" (x' = x + a·y) and/or y = "b" (y' = y + b·x)
-//! # op = "reflect":   mirror = "x-axis" | "y-axis" | "origin" | "y = x" | "y = -x",
-//! #                   or line = ["a", "b", "c"] for the line a·x + b·y + c = 0
-//!
-//! [figure]                       # optional: numbers for the symbols, to draw a symbolic problem
-//! values = { theta = "60deg" }
-//! ```
+//! The input of a transform-2d problem: the shape, the operations and the figure's values,
+//! checked and loaded (the schema is in the kind's module).
 
 use std::collections::BTreeMap;
 

@@ -173,13 +173,3 @@ pub(crate) fn rule(op: &Op, lg: &Legend) -> Vec<Block> {
     }
     out
 }
-
-pub(crate) fn op_kind(op: &Op) -> &'static str {
-    match op {
-        Op::Translate { .. } => "translate",
-        Op::Rotate { .. } => "rotate",
-        Op::Scale { .. } => "scale",
-        Op::Shear { .. } => "shear",
-        Op::Reflect(_) => "reflect",
-    }
-}
