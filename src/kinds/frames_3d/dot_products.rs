@@ -1,22 +1,19 @@
 //! The rotation of a frame derived from the dot products of unit vectors, as the notes derive
 //! Rz: each entry of ¹R₂ is the cosine of the angle between an axis of {1} and one of {2}.
+//! [`derive`] computes and checks it (for the derivation), [`step`] writes it up (for the page).
 
 use num_traits::Zero;
 
 use crate::algebra::angle::AngleForm;
 use crate::algebra::expr::Expr;
-use crate::algebra::matrix::{Matrix, ProductError};
+use crate::algebra::matrix::Matrix;
+use crate::kinds::frames_3d::Frames3d;
 use crate::kinematics::frames::Motion;
 use crate::kinematics::rotation::{Axis, axis_angles, from_dot_products, principal};
 use crate::print::latex::Legend;
-use crate::kinds::frames_3d::Frames3d;
 use crate::solution::present::{Tally, matrix};
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, SolveError, Step, bmatrix};
-
-fn too_large(e: impl Into<ProductError>) -> SolveError {
-    SolveError::TooLarge(e.into().to_string())
-}
 
 /// The cosine of an angle between axes as the notes write it: cos 90°, cos(90° + θ), cos θ.
 fn cos_of(f: &AngleForm) -> String {
@@ -69,18 +66,63 @@ fn cos_of(f: &AngleForm) -> String {
     }
 }
 
-/// ¹R₂ from the dot products of the unit vectors, for the frame's one rotation (or none), then
-/// the other two principal rotations the same way.
-pub(crate) fn dot_products(
-    p: &Frames3d,
-    tally: &mut Tally,
-    lg: &Legend,
-) -> Result<Step, SolveError> {
+/// ¹R₂ from dot products: the frame's one rotation (or none), and then the other two
+/// principal rotations by an angle θ.
+#[derive(Clone, Debug)]
+pub struct DotProducts {
+    /// The frame's rotation, if it has one: its axis and angle.
+    pub turn: Option<(Axis, AngleForm)>,
+    /// ¹R₂ as the angles between the axes of {1} and those of {2}, and its value.
+    pub rotation: Rotation,
+    /// With a rotation, the other two axes' principal rotations by θ.
+    pub others: Vec<Rotation>,
+}
+
+/// A principal rotation from the angles between axes.
+#[derive(Clone, Debug)]
+pub struct Rotation {
+    pub axis: Axis,
+    /// The angle between the i-th axis of {1} and the j-th of {2}.
+    pub angles: Matrix<AngleForm>,
+    pub matrix: Matrix<Expr>,
+}
+
+/// Derives ¹R₂ from the dot products of the unit vectors, for the frame's one rotation (or
+/// none), then the other two principal rotations the same way; each checked against the
+/// principal rotation.
+pub(crate) fn derive(p: &Frames3d, tally: &mut Tally) -> Result<DotProducts, SolveError> {
     let turn = p.motions.iter().find_map(|m| match m {
         Motion::Rotate(a, f) => Some((*a, f.clone())),
         Motion::Translate(_) => None,
     });
     let (axis, angle) = turn.clone().unwrap_or((Axis::Z, AngleForm::zero()));
+    let derive = |axis: Axis, angle: &AngleForm, tally: &mut Tally| -> Result<Rotation, SolveError> {
+        let angles = axis_angles(axis, angle);
+        let got = from_dot_products(&angles)?;
+        tally.same(&got, &principal(axis, angle).expand()?)?;
+        Ok(Rotation {
+            axis,
+            angles,
+            matrix: got.compact(),
+        })
+    };
+    let rotation = derive(axis, &angle, tally)?;
+    let mut others = Vec::new();
+    if turn.is_some() {
+        let theta = AngleForm::symbol(crate::algebra::symbol::Symbol::new("theta"));
+        for a in Axis::ALL.into_iter().filter(|a| *a != axis) {
+            others.push(derive(a, &theta, tally)?);
+        }
+    }
+    Ok(DotProducts {
+        turn,
+        rotation,
+        others,
+    })
+}
+
+/// The step that derives ¹R₂ from dot products.
+pub(crate) fn step(d: &DotProducts, lg: &Legend) -> Step {
     let dots = Matrix::from_fn(3, 3, |i, j| {
         format!(
             "\\hat{{{}}} \\cdot \\hat{{{}}}",
@@ -92,47 +134,38 @@ pub(crate) fn dot_products(
         Block::Text(Words::new(Msg::FrDotRule)),
         Block::Math(format!("{{}}^{{1}}R_{{2}} = {}", bmatrix(&dots.to_rows()))),
     ];
-    let derive = |axis: Axis,
-                  angle: &AngleForm,
-                  tally: &mut Tally|
-     -> Result<(String, Matrix<Expr>), SolveError> {
-        let angles = axis_angles(axis, angle);
-        let cos = angles.map(cos_of);
-        let got = from_dot_products(&angles).map_err(too_large)?;
-        tally.same(&got, &principal(axis, angle).expand().map_err(too_large)?)?;
-        Ok((bmatrix(&cos.to_rows()), got.compact()))
-    };
-    let (cos, r) = derive(axis, &angle, tally)?;
-    let name = if turn.is_some() {
-        format!(
+    let cos = |r: &Rotation| bmatrix(&r.angles.map(cos_of).to_rows());
+    let name = match &d.turn {
+        Some((axis, angle)) => format!(
             "R_{{{}}}\\left({}\\right)",
             axis.name(),
-            crate::print::latex::angle(&angle)
-        )
-    } else {
-        "I".into()
+            crate::print::latex::angle(angle)
+        ),
+        None => "I".into(),
     };
     blocks.push(Block::Math(format!(
-        "{{}}^{{1}}R_{{2}} = {cos} = {} = {name}",
-        matrix(&r, lg)
+        "{{}}^{{1}}R_{{2}} = {} = {} = {name}",
+        cos(&d.rotation),
+        matrix(&d.rotation.matrix, lg)
     )));
-    if turn.is_some() {
-        let theta = AngleForm::symbol(crate::algebra::symbol::Symbol::new("theta"));
-        let mut others = Vec::new();
-        for a in Axis::ALL.into_iter().filter(|a| *a != axis) {
-            let (_, r) = derive(a, &theta, tally)?;
-            others.push(format!(
-                "R_{{{}}}(\\theta) = {}",
-                a.name(),
-                matrix(&r, &Legend::default())
-            ));
-        }
+    if d.turn.is_some() {
+        let others: Vec<String> = d
+            .others
+            .iter()
+            .map(|r| {
+                format!(
+                    "R_{{{}}}(\\theta) = {}",
+                    r.axis.name(),
+                    matrix(&r.matrix, &Legend::default())
+                )
+            })
+            .collect();
         blocks.push(Block::Text(Words::new(Msg::FrDotOthers)));
         blocks.push(Block::Math(others.join(", \\quad ")));
         blocks.push(Block::Text(Words::new(Msg::FrDotSign)));
     }
-    Ok(Step {
+    Step {
         heading: Words::new(Msg::FrDot),
         blocks,
-    })
+    }
 }

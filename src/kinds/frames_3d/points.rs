@@ -1,42 +1,16 @@
 //! The points and vectors of a frames-3d page: each mapping written out, the notes' answers
-//! checked (a slip gets a remark), and vectors in components.
+//! as the derivation compared them (a slip gets a remark), and vectors in components.
 
 use crate::algebra::expr::Expr;
-use crate::print::latex::Legend;
+use crate::kinds::frames_3d::derive::MappedPoint;
 use crate::kinds::frames_3d::input::Item;
+use crate::print::latex::Legend;
 use crate::solution::Block;
 use crate::solution::present::{approx_point, column as column_tex, point, tex};
 use crate::solution::words::{Msg, Words};
 
-/// The notes' value agrees with the exact one to the digits written, or is a slip.
-pub(crate) fn agrees(notes: &Expr, exact: &Expr) -> bool {
-    if !notes.symbols().is_empty() || !exact.symbols().is_empty() {
-        return notes.expand().ok() == exact.expand().ok();
-    }
-    let digits = match notes {
-        Expr::Num(n) => n
-            .as_rational()
-            .and_then(|q| crate::algebra::angle::short_decimal(&q))
-            .map_or(12, |s| s.split('.').nth(1).map_or(0, str::len)),
-        _ => 12,
-    };
-    if digits == 0 {
-        // A whole number is an exact claim: 4 against 4.4 is a slip, not a rounding.
-        return notes.expand().ok() == exact.expand().ok();
-    }
-    let tol = 0.5 * 10f64.powi(-(digits as i32)) + 1e-12;
-    (notes.eval(&|_| f64::NAN) - exact.eval(&|_| f64::NAN)).abs() <= tol
-}
-
-/// A mapped point: its description in the other frame, and its track motion by motion.
-pub(crate) struct Mapped {
-    pub(crate) item: Item,
-    pub(crate) result: [Expr; 3],
-    pub(crate) stages: Vec<[Expr; 3]>,
-}
-
 /// A vector as components: 33\hat{i} + 15\hat{j} + 20\hat{k}.
-pub(crate) fn ijk(v: &[Expr; 3], lg: &Legend) -> String {
+pub(crate) fn ijk(v: &[Expr], lg: &Legend) -> String {
     let mut out = String::new();
     for (c, u) in v.iter().zip(["i", "j", "k"]) {
         if c.is_zero() {
@@ -63,13 +37,14 @@ pub(crate) fn ijk(v: &[Expr; 3], lg: &Legend) -> String {
     format!("${out}$")
 }
 
-pub(crate) fn point_blocks(mp: &Mapped, blocks: &mut Vec<Block>, lg: &Legend) {
-    let it = &mp.item;
+/// The blocks of a mapped point: the product, the result, its track and the notes' answer.
+pub(crate) fn point_blocks(it: &Item, mp: &MappedPoint, blocks: &mut Vec<Block>, lg: &Legend) {
+    let result = &mp.mapped.coords;
     let (to, from) = if it.given_in == 2 { (1, 2) } else { (2, 1) };
     let name = &it.name;
     let mut given: Vec<Expr> = it.coords.to_vec();
     given.push(Expr::int(1));
-    let mut res: Vec<Expr> = mp.result.to_vec();
+    let mut res: Vec<Expr> = result.clone();
     res.push(Expr::int(1));
     blocks.push(Block::Text(
         Words::new(if it.given_in == 2 {
@@ -85,8 +60,8 @@ pub(crate) fn point_blocks(mp: &Mapped, blocks: &mut Vec<Block>, lg: &Legend) {
         column_tex(&given, lg),
         column_tex(&res, lg)
     )));
-    let mut answer = point(&mp.result, lg);
-    if let Some(a) = approx_point(&mp.result) {
+    let mut answer = point(result, lg);
+    if let Some(a) = approx_point(result) {
         answer = format!("{answer} {a}");
     }
     blocks.push(Block::Text(
@@ -100,7 +75,7 @@ pub(crate) fn point_blocks(mp: &Mapped, blocks: &mut Vec<Block>, lg: &Legend) {
             .stages
             .iter()
             .enumerate()
-            .map(|(k, s)| format!("$H_{{{}}}: {}$", k + 1, point(s, lg)))
+            .map(|(k, s)| format!("$H_{{{}}}: {}$", k + 1, point(&s.coords, lg)))
             .collect();
         blocks.push(Block::Text(
             Words::new(Msg::FrPointStages).with("stages", list.join(", ")),
@@ -113,14 +88,14 @@ pub(crate) fn point_blocks(mp: &Mapped, blocks: &mut Vec<Block>, lg: &Legend) {
             Words::new(Msg::FrRemarkW).with("w", tex(w, lg)),
         ));
     }
-    if let Some(notes) = &it.notes {
-        if notes.iter().zip(&mp.result).all(|(a, b)| agrees(a, b)) {
+    if let (Some(notes), Some(agree)) = (&it.notes, &mp.notes) {
+        if agree.iter().all(|a| *a) {
             blocks.push(Block::Text(
                 Words::new(Msg::FrNotesAgree).with("notes", point(notes, lg)),
             ));
         } else {
-            for (k, (a, b)) in notes.iter().zip(&mp.result).enumerate() {
-                if !agrees(a, b) {
+            for (k, ((a, b), ok)) in notes.iter().zip(result).zip(agree).enumerate() {
+                if !ok {
                     let exact = tex(b, lg);
                     let approx = crate::solution::present::approx(b)
                         .map_or(String::new(), |x| format!(" \\approx {x}"));
