@@ -164,6 +164,13 @@ pub enum SolveError {
         "exact check failed: the compacted determinant does not expand to the determinant of the Jacobian"
     )]
     DeterminantMismatch,
+    /// An operation whose inverse cannot be written exactly (bad input: exit 2).
+    #[error("{}", .0.message)]
+    Inverse(crate::kinematics::transform2d::InverseError),
+    /// A derivation that could not produce what it promises, such as a frame without motions
+    /// (a bug, not a failed check; exit 2).
+    #[error("the derivation failed: {what} (a bug)")]
+    Derivation { what: &'static str },
 }
 
 impl SolveError {
@@ -192,6 +199,19 @@ fn chain_too_large(e: &crate::algebra::matrix::ProductError) -> String {
             crate::kinematics::dh::MAX_CHAIN_TERMS
         ),
         ProductError::Shape(s) => s.to_string(),
+    }
+}
+
+impl From<crate::algebra::matrix::ProductError> for SolveError {
+    fn from(e: crate::algebra::matrix::ProductError) -> Self {
+        SolveError::Product(e)
+    }
+}
+
+impl From<crate::algebra::poly::TooLarge> for SolveError {
+    /// An expansion beyond the budget, reported as the product it was part of.
+    fn from(e: crate::algebra::poly::TooLarge) -> Self {
+        SolveError::Product(e.into())
     }
 }
 
