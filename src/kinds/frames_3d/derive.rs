@@ -282,4 +282,24 @@ mod tests {
         assert!(!agrees(&e("4"), &e("4.4")));
         assert!(agrees(&e("4"), &e("4")));
     }
+
+    #[test]
+    fn a_product_beyond_the_budget_is_a_typed_refusal() {
+        let mut text = "title = \"t\"\nkind = \"frames-3d\"\n[frame]\naxes = \"moving\"\n".to_string();
+        for i in 0..6 {
+            let axis = ["x", "y", "z"][i % 3];
+            text.push_str(&format!(
+                "[[frame.motions]]\nrotate = \"{axis}\"\nangle = \"t{i} + u{i} + v{i}\"\n[[frame.motions]]\ntranslate = [\"a{i}\", \"b{i}\", \"c{i}\"]\n"
+            ));
+        }
+        let Ok(crate::kinds::Problem::Frames3d(l)) = crate::kinds::parse("t.toml", &text) else {
+            panic!("the problem loads");
+        };
+        match derive(&l.problem) {
+            Err(e @ SolveError::Product(crate::algebra::matrix::ProductError::TooLarge(_))) => {
+                assert!(e.to_string().starts_with("the product is too large to expand exactly"));
+            }
+            other => panic!("expected the term budget, got {:?}", other.map(|_| ())),
+        }
+    }
 }

@@ -312,4 +312,24 @@ mod tests {
         };
         assert_eq!(serde_json::to_value(OpKind::of(&op)).unwrap(), "shear");
     }
+
+    #[test]
+    fn a_product_beyond_the_budget_is_a_typed_refusal() {
+        let mut text = "title = \"t\"\nkind = \"transform-2d\"\n[shape]\npoints = [[\"x+y+z\", \"w\"]]\n"
+            .to_string();
+        for i in 0..4 {
+            text.push_str(&format!(
+                "[[operations]]\nop = \"rotate\"\nangle = \"t{i} + u{i} + v{i}\"\nabout = [\"p{i}\", \"q{i}\"]\n"
+            ));
+        }
+        let Ok(crate::kinds::Problem::Transform2d(l)) = crate::kinds::parse("t.toml", &text) else {
+            panic!("the problem loads");
+        };
+        match derive(&l.problem) {
+            Err(e @ SolveError::Product(crate::algebra::matrix::ProductError::TooLarge(_))) => {
+                assert!(e.to_string().starts_with("the product is too large to expand exactly"));
+            }
+            other => panic!("expected the term budget, got {:?}", other.map(|_| ())),
+        }
+    }
 }
