@@ -16,6 +16,7 @@ use kinematex::book::site;
 use kinematex::book::{self, BuildOptions};
 use kinematex::render::json;
 use kinematex::render::templates::Templates;
+use kinematex::solution::{Msg, Words};
 
 #[derive(Parser)]
 #[command(
@@ -165,19 +166,20 @@ fn build(problems: &Path, out_dir: &Path, dir: Option<&Path>, lang: Lang) -> Exi
     match book::build(&opts) {
         Ok(b) => {
             // The time goes to the terminal only, never into a file of the book.
-            let line = format!(
-                "built {}: {b}, in {:.2} s\n",
-                out_dir.display(),
-                start.elapsed().as_secs_f64()
-            );
+            let line = Words::new(Msg::CliBuilt)
+                .with("out", out_dir.display().to_string())
+                .with("summary", b.summary(lang))
+                .with("secs", format!("{:.2}", start.elapsed().as_secs_f64()))
+                .say(lang)
+                + "\n";
             out(&line).err().unwrap_or(ExitCode::SUCCESS)
         }
         Err(e) => {
             err(&e.to_string());
-            err(&format!(
-                "the book in {} was left as it was\n",
-                out_dir.display()
-            ));
+            err(&(Words::new(Msg::CliLeftAsItWas)
+                .with("out", out_dir.display().to_string())
+                .say(lang)
+                + "\n"));
             ExitCode::from(e.exit_code())
         }
     }
@@ -294,27 +296,35 @@ fn check(paths: &[PathBuf], dir: Option<&Path>, lang: Lang) -> ExitCode {
             Ok(c) => {
                 let v = &c.solution.verification;
                 let note = if matches!(c.solution.outcome, kinematex::Outcome::Unreachable(_)) {
-                    ", target out of reach as expected"
+                    Words::new(Msg::CliAsExpected).say(lang)
                 } else {
-                    ""
+                    String::new()
                 };
-                format!(
-                    "verified {}  ({} entries exact, {} samples, max error {:.1e}, {} printed forms read back{note})\n",
-                    f.display(),
-                    v.exact_entries,
-                    v.numeric_samples,
-                    v.max_error,
-                    v.printed
-                )
+                let count = |m: Msg, n: usize| Words::new(m).count("n", n);
+                Words::new(Msg::CliVerified)
+                    .with("file", f.display().to_string())
+                    .with_words("entries", count(Msg::CountEntries, v.exact_entries))
+                    .with_words("samples", count(Msg::CountSamples, v.numeric_samples))
+                    .with("error", format!("{:.1e}", v.max_error))
+                    .with_words("printed", count(Msg::CountPrinted, v.printed))
+                    .with("note", note)
+                    .say(lang)
+                    + "\n"
             }
             Err(e) => {
                 err(&e.to_string());
                 if e.exit_code() == 1 {
                     failed += 1;
-                    format!("FAILED   {}\n", f.display())
+                    Words::new(Msg::CliFailed)
+                        .with("file", f.display().to_string())
+                        .say(lang)
+                        + "\n"
                 } else {
                     bad_input += 1;
-                    format!("error    {}\n", f.display())
+                    Words::new(Msg::CliRefused)
+                        .with("file", f.display().to_string())
+                        .say(lang)
+                        + "\n"
                 }
             }
         };
@@ -322,13 +332,16 @@ fn check(paths: &[PathBuf], dir: Option<&Path>, lang: Lang) -> ExitCode {
             return code;
         }
     }
-    let line = format!(
-        "{} problems: {} verified, {} failed, {} refused\n",
-        files.len(),
-        files.len() - failed - bad_input,
-        failed,
-        bad_input
-    );
+    let line = Words::new(Msg::CliSummary)
+        .with_words(
+            "problems",
+            Words::new(Msg::CountProblems).count("n", files.len()),
+        )
+        .with("verified", (files.len() - failed - bad_input).to_string())
+        .with("failed", failed.to_string())
+        .with("refused", bad_input.to_string())
+        .say(lang)
+        + "\n";
     if let Err(code) = out(&line) {
         return code;
     }

@@ -666,18 +666,23 @@ pub fn write(book: &Book, out: &Path) -> Result<(), BuildError> {
     Ok(())
 }
 
-impl fmt::Display for Book {
+impl Book {
     /// The summary line: pages and chapters (the caller adds the time).
+    pub fn summary(&self, lang: Lang) -> String {
+        let count = |m: Msg, n: usize| Words::new(m).count("n", n);
+        Words::new(Msg::CliBookSummary)
+            .with_words("pages", count(Msg::CountPages, self.problems + 1))
+            .with_words("problems", count(Msg::CountProblems, self.problems))
+            .with_words("chapters", count(Msg::CountChapters, self.chapters))
+            .with_words("files", count(Msg::CountFiles, self.files.len()))
+            .say(lang)
+    }
+}
+
+impl fmt::Display for Book {
+    /// The summary line in English.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "{} pages ({} problems in {} chapter{}, and the introduction), {} files",
-            self.problems + 1,
-            self.problems,
-            self.chapters,
-            if self.chapters == 1 { "" } else { "s" },
-            self.files.len()
-        )
+        f.write_str(&self.summary(Lang::En))
     }
 }
 

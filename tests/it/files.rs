@@ -145,7 +145,7 @@ fn check_visits_each_real_folder_once() {
     let out = String::from_utf8_lossy(&o.stdout);
     assert_eq!(o.status.code(), Some(0), "{out}{}", stderr(&o));
     assert_eq!(out.matches("verified ").count(), 1, "{out}");
-    assert!(out.contains("1 problems: 1 verified"), "{out}");
+    assert!(out.contains("1 problem: 1 verified"), "{out}");
 }
 
 #[cfg(unix)]
