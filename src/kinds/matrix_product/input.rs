@@ -1,17 +1,4 @@
-//! The `matrix-product` kind: the product of two or more conforming matrices of expressions,
-//! multiplied left to right.
-//!
-//! ```toml
-//! title = "The multiplication trick: a 4×3 by a 3×2 product"
-//! kind = "matrix-product"
-//!
-//! [[matrices]]
-//! name = "A"                     # optional: A, B, C, … by default; a letter, then letters or digits
-//! rows = [["a1", "b1", "c1"], ["a2", "b2", "c2"]]
-//!
-//! [[matrices]]
-//! rows = [["m1", "m2"], ["n1", "n2"], ["p1", "p2"]]
-//! ```
+//! The strict input of a matrix-product file and its checks: names, shapes that conform.
 
 use serde::Deserialize;
 use toml::Spanned;

@@ -1,27 +1,17 @@
 //! The worked solution of a matrix-product problem: the shapes, the notes' row-by-column
 //! "trick" written out entry by entry (each pair, then the sum), and the product.
 
-use serde_json::{Value, json};
-
-use crate::kinds::kind::Worked;
 use crate::algebra::expr::Expr;
-use crate::algebra::matrix::{Matrix, ProductError};
-use crate::algebra::poly::MAX_TERMS;
-use crate::print::latex::Legend;
-use crate::print::sympy::sympy;
+use crate::kinds::kind::Derivation;
 use crate::kinds::matrix_product::MatrixProduct;
-use crate::solution::present::{
-    Tally, matrix, matrix_json, matrix_values, symbols_of, tex, verification_step,
-};
+use crate::kinds::matrix_product::derive::{Product, ProductResult};
+use crate::print::latex::Legend;
+use crate::solution::present::{matrix, tex, verification_step};
 use crate::solution::words::{Msg, Words};
-use crate::solution::{Block, SolveError, Step};
+use crate::solution::{Block, Step};
 
 /// A product of this many entries or more is listed entry by entry without its pairs.
 const SHOW_PAIRS: usize = 64;
-
-fn too_large(e: ProductError) -> SolveError {
-    SolveError::TooLarge(e.to_string())
-}
 
 /// One factor of a row-by-column pair, bracketed when it is a sum or negative.
 fn factor(e: &Expr, legend: &Legend) -> String {
@@ -42,80 +32,39 @@ fn pair(a: &Expr, b: &Expr, legend: &Legend) -> String {
     format!("{}{sep}{}", factor(a, legend), factor(b, legend))
 }
 
-/// Derives, verifies and writes up a matrix-product problem.
-pub fn solve(p: &MatrixProduct) -> Result<Worked, SolveError> {
-    let (first_name, first) = &p.matrices[0];
+/// The steps of a derived matrix-product problem.
+pub fn present(p: &MatrixProduct, d: &Derivation<ProductResult>) -> Vec<Step> {
+    let (products, result) = (&d.result.products, &d.result.result);
     let mut all: Vec<&Expr> = Vec::new();
     for (_, m) in &p.matrices {
         all.extend(m.entries());
     }
-    let (symbols, angles) = symbols_of(all.iter().copied());
-
-    // Each product of the chain: its name, its pairs and its textbook result.
-    let mut name = first_name.clone();
-    let mut left = first.clone();
-    let mut canonical = first.expand().map_err(|e| too_large(e.into()))?;
-    let mut tally = Tally::default();
-    let mut products = Vec::new();
-    for (right_name, right) in &p.matrices[1..] {
-        let pairs = left
-            .product_expansion(right)
-            .map_err(|e| too_large(e.into()))?;
-        let right_canonical = right.expand().map_err(|e| too_large(e.into()))?;
-        // The size of the product, bounded from the factors before multiplying.
-        let bound = canonical.product_pairs(&right_canonical);
-        if bound > MAX_TERMS {
-            return Err(SolveError::TooLarge(format!(
-                "the product {name}{right_name} is too large to expand exactly: its entries could hold {bound} terms together (Σ|a_ik|·|b_kj| over its factors), over the limit of {MAX_TERMS} (see README, Limits)"
-            )));
-        }
-        canonical = canonical.mul(&right_canonical).map_err(too_large)?;
-        let result = canonical.compact();
-        tally.closed(&result, &canonical)?;
-        // The sum of the pairs, expanded on its own, is the same product.
-        let summed = pairs.try_map(|ps| {
-            Expr::add(
-                ps.iter()
-                    .map(|(a, b)| Expr::mul(vec![a.clone(), b.clone()]))
-                    .collect(),
-            )
-            .expand()
-        });
-        tally.same(&summed.map_err(|e| too_large(e.into()))?, &canonical)?;
-        let product_name = format!("{name}{right_name}");
-        products.push((
-            name.clone(),
-            right_name.clone(),
-            product_name.clone(),
-            left.shape(),
-            right.shape(),
-            pairs,
-            result.clone(),
-        ));
-        name = product_name;
-        left = result;
-    }
-    let result = left;
-
     let legend_exprs: Vec<&Expr> = all.iter().copied().chain(result.entries()).collect();
     let legend = Legend::for_exprs(legend_exprs);
     let mut steps = Vec::new();
 
     // 1. The matrices.
     let mut blocks = vec![Block::Text(
-        Words::new(Msg::MpGiven).with("n", p.matrices.len().to_string()),
+        Words::new(Msg::MpGiven).count("n", p.matrices.len()),
     )];
     for (n, m) in &p.matrices {
         blocks.push(Block::Math(format!("{n} = {}", matrix(m, &legend))));
     }
-    for (l, r, _, ls, rs, _, _) in &products {
+    for Product {
+        left: l,
+        right: r,
+        left_shape: ls,
+        right_shape: rs,
+        ..
+    } in products
+    {
         blocks.push(Block::Text(
             Words::new(Msg::MpConforms)
                 .with("left", l.as_str())
                 .with("right", r.as_str())
                 .with("ls", format!("{}\\times{}", ls.0, ls.1))
                 .with("rs", format!("{}\\times{}", rs.0, rs.1))
-                .with("k", ls.1.to_string())
+                .count("k", ls.1)
                 .with("shape", format!("{}\\times{}", ls.0, rs.1)),
         ));
     }
@@ -125,12 +74,21 @@ pub fn solve(p: &MatrixProduct) -> Result<Worked, SolveError> {
     });
 
     // 2. The trick, for each product.
-    for (l, r, pn, ls, rs, pairs, res) in &products {
+    for Product {
+        left: l,
+        right: r,
+        name: pn,
+        left_shape: ls,
+        right_shape: rs,
+        pairs,
+        result: res,
+    } in products
+    {
         let mut blocks = vec![Block::Text(
             Words::new(Msg::MpTrickRule)
                 .with("left", l.as_str())
                 .with("right", r.as_str())
-                .with("times", rs.1.to_string()),
+                .count("times", rs.1),
         )];
         let entries = ls.0 * rs.1;
         let mut lines = Vec::new();
@@ -171,62 +129,59 @@ pub fn solve(p: &MatrixProduct) -> Result<Worked, SolveError> {
                 "shape",
                 format!("{}\\times{}", result.rows(), result.cols()),
             )),
-            Block::Math(format!("{} = {}", chain.join(""), matrix(&result, &legend))),
+            Block::Math(format!("{} = {}", chain.join(""), matrix(result, &legend))),
         ],
     });
 
-    // 4. The verification.
-    let matrices: Vec<Matrix<Expr>> = p.matrices.iter().map(|(_, m)| m.clone()).collect();
-    let verification = tally.numeric(&symbols, &angles, &|value| {
-        let mut num = crate::kinematics::numeric::dmatrix(&matrices[0], value);
-        for m in &matrices[1..] {
-            num *= crate::kinematics::numeric::dmatrix(m, value);
-        }
-        vec![(crate::kinematics::numeric::dmatrix(&result, value), num)]
-    })?;
     steps.push(verification_step(
-        &verification,
+        &d.verification,
         Msg::MpVerifiedExact,
         Msg::MpVerifiedNumeric,
     ));
+    steps
+}
 
-    let mut results = serde_json::Map::new();
-    results.insert(
-        "factors".into(),
-        Value::Array(
-            p.matrices
-                .iter()
-                .map(|(n, m)| json!({"name": n, "shape": [m.rows(), m.cols()], "rows": matrix_json(m)}))
-                .collect(),
-        ),
-    );
-    results.insert("shape".into(), json!([result.rows(), result.cols()]));
-    results.insert("product".into(), matrix_json(&result));
-    results.insert("product_value".into(), matrix_values(&result));
-    if let Some((_, _, _, _, _, pairs, _)) = products.last() {
-        let expansion: Vec<Value> = pairs
-            .to_rows()
+#[cfg(test)]
+mod tests {
+    use crate::solution::Block;
+    use crate::solution::words::Lang;
+
+    /// Every paragraph of the page of a product of a column by a row and of that row by the
+    /// column.
+    fn paragraphs(first: &str, second: &str) -> Vec<String> {
+        let text = format!(
+            "title = \"t\"\nkind = \"matrix-product\"\n[[matrices]]\nrows = {first}\n[[matrices]]\nrows = {second}\n"
+        );
+        let p = crate::kinds::parse("t.toml", &text).expect("loads");
+        let s = p.solve().expect("solves");
+        s.steps
             .iter()
-            .map(|row| {
-                Value::Array(
-                    row.iter()
-                        .map(|ps| {
-                            json!(
-                                ps.iter()
-                                    .map(|(a, b)| sympy(&Expr::mul(vec![a.clone(), b.clone()])))
-                                    .collect::<Vec<_>>()
-                            )
-                        })
-                        .collect(),
-                )
+            .flat_map(|st| &st.blocks)
+            .filter_map(|b| match b {
+                Block::Text(w) => Some(w.say(Lang::En)),
+                _ => None,
             })
-            .collect();
-        results.insert("expansion".into(), Value::Array(expansion));
+            .collect()
     }
 
-    Ok(Worked {
-        steps,
-        results,
-        verification,
-    })
+    #[test]
+    fn one_column_and_one_row_are_said_in_the_singular() {
+        let ps = paragraphs("[[\"a\"], [\"b\"]]", "[[\"c\", \"d\"]]");
+        assert!(
+            ps.iter()
+                .any(|p| p.contains("$A$ has 1 column and $B$ has 1 row, so the product")),
+            "{ps:#?}"
+        );
+        let ps = paragraphs("[[\"a\", \"b\"]]", "[[\"c\"], [\"d\"]]");
+        assert!(
+            ps.iter()
+                .any(|p| p.starts_with("Step ①: write each row of $A$ once, for the one column of $B$.")),
+            "{ps:#?}"
+        );
+        assert!(
+            ps.iter()
+                .any(|p| p.contains("$A$ has 2 columns and $B$ has 2 rows, so the product")),
+            "{ps:#?}"
+        );
+    }
 }
