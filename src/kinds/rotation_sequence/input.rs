@@ -1,19 +1,4 @@
-//! The `rotation-sequence` kind: principal rotations one after another, about the fixed axes
-//! of the first frame or about the moving axes of the rotated frame.
-//!
-//! ```toml
-//! title = "A rotation about x, then about y"
-//! kind = "rotation-sequence"
-//! axes = "fixed"                 # fixed | moving
-//!
-//! [[rotations]]
-//! axis = "x"                     # x | y | z
-//! angle = "theta1"               # an angle: "30deg", "pi/2", a symbol …
-//!
-//! [[rotations]]
-//! axis = "y"
-//! angle = "theta2"
-//! ```
+//! The strict input of a rotation-sequence file and its checks.
 
 use serde::Deserialize;
 use toml::Spanned;

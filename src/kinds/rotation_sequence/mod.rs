@@ -1,11 +1,31 @@
-//! The `rotation-sequence` kind.
+//! The `rotation-sequence` kind: principal rotations one after another, about the fixed axes
+//! of the first frame or about the moving axes of the rotated frame.
+//!
+//! ```toml
+//! title = "A rotation about x, then about y"
+//! kind = "rotation-sequence"
+//! axes = "fixed"                 # fixed | moving
+//!
+//! [[rotations]]
+//! axis = "x"                     # x | y | z
+//! angle = "theta1"               # an angle: "30deg", "pi/2", a symbol …
+//!
+//! [[rotations]]
+//! axis = "y"
+//! angle = "theta2"
+//! ```
 
+//!
+//! `derive` multiplies and verifies the rotations and extracts the angles of a numeric result
+//! ([`derive::RotationResult`]); `page` writes it up.
+
+pub mod derive;
 pub mod input;
 pub mod page;
 
 pub use input::*;
 
-use crate::kinds::kind::{Derivation, Kind, Worked};
+use crate::kinds::kind::{Derivation, Kind};
 use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::header::Header;
 use crate::solution::{SolveError, Step};
@@ -13,17 +33,17 @@ use crate::solution::{SolveError, Step};
 impl Kind for RotationSequence {
     const NAME: &'static str = "rotation-sequence";
     type Input = input::Input;
-    type Result = Worked;
+    type Result = derive::RotationResult;
 
     fn load(input: Self::Input, src: &Source) -> Result<Self, Diagnostic> {
         input::load(input, src)
     }
 
-    fn derive(&self) -> Result<Derivation<Worked>, SolveError> {
-        page::solve(self).map(Worked::derivation)
+    fn derive(&self) -> Result<Derivation<Self::Result>, SolveError> {
+        derive::derive(self)
     }
 
-    fn present(&self, header: &Header, d: &Derivation<Worked>) -> Vec<Step> {
-        d.result.steps(header)
+    fn present(&self, _header: &Header, d: &Derivation<Self::Result>) -> Vec<Step> {
+        page::present(self, d)
     }
 }

@@ -2,29 +2,15 @@
 //! the product with its rule, the closed form in c1/s1 notation, and for a numeric result the
 //! ZYZ Euler and roll–pitch–yaw angles (both solutions where two exist).
 
-use nalgebra::DMatrix;
-use serde_json::{Value, json};
-
-use crate::kinds::kind::Worked;
 use crate::algebra::expr::Expr;
-use crate::algebra::matrix::{Matrix, ProductError};
-use crate::algebra::number::Number;
-use crate::algebra::poly::Poly;
-use crate::kinematics::euler::{Convention, Extraction, extract};
-use crate::kinematics::numeric::{dmatrix, rotation, sequence};
-use crate::kinematics::rotation::{Axes, homogeneous};
-use crate::print::latex::Legend;
+use crate::kinds::kind::Derivation;
 use crate::kinds::rotation_sequence::RotationSequence;
-use crate::solution::present::{
-    Tally, approx_matrix, decimal, matrix, matrix_json, matrix_values, symbols_of,
-    verification_step,
-};
+use crate::kinds::rotation_sequence::derive::RotationResult;
+use crate::kinematics::euler::Convention;
+use crate::kinematics::rotation::{Axes, homogeneous};
+use crate::solution::present::{approx_matrix, decimal, matrix, verification_step};
 use crate::solution::words::{Msg, Words};
-use crate::solution::{Block, Cell, SolveError, Step};
-
-fn too_large(e: impl Into<ProductError>) -> SolveError {
-    SolveError::TooLarge(e.into().to_string())
-}
+use crate::solution::{Block, Cell, Step};
 
 fn name(axis: &str, angle: &str) -> String {
     format!("R_{{{axis}}}\\left({angle}\\right)")
@@ -38,23 +24,11 @@ fn angle_cell(rad: f64, exact: Option<&crate::algebra::angle::AngleForm>) -> Str
     }
 }
 
-/// Derives, verifies and writes up a rotation-sequence problem.
-pub fn solve(p: &RotationSequence) -> Result<Worked, SolveError> {
+/// The steps of a derived rotation-sequence problem.
+pub fn present(p: &RotationSequence, d: &Derivation<RotationResult>) -> Vec<Step> {
     let seq = &p.sequence;
-    let factors = seq.factors();
-    let (symbols, angles) = symbols_of(factors.iter().flat_map(Matrix::entries));
-    let mut tally = Tally::default();
-    let canonical = seq.canonical().map_err(too_large)?;
-    let r = canonical.compact();
-    tally.closed(&r, &canonical)?;
-    tally.same(
-        &canonical.transpose().mul(&canonical).map_err(too_large)?,
-        &Matrix::<Poly>::identity(3),
-    )?;
-
-    let mut all: Vec<&Expr> = r.entries().collect();
-    all.extend(factors.iter().flat_map(Matrix::entries));
-    let lg = Legend::for_exprs(all);
+    let res = &d.result;
+    let (factors, r, lg) = (&res.factors, &res.closed, &res.legend);
     let names: Vec<String> = seq
         .rotations
         .iter()
@@ -64,10 +38,10 @@ pub fn solve(p: &RotationSequence) -> Result<Worked, SolveError> {
 
     // 1. The rotations.
     let mut blocks = vec![Block::Text(
-        Words::new(Msg::RsIntro).with("n", seq.rotations.len().to_string()),
+        Words::new(Msg::RsIntro).count("n", seq.rotations.len()),
     )];
-    for (nm, f) in names.iter().zip(&factors) {
-        blocks.push(Block::Math(format!("{nm} = {}", matrix(f, &lg))));
+    for (nm, f) in names.iter().zip(factors) {
+        blocks.push(Block::Math(format!("{nm} = {}", matrix(f, lg))));
     }
     steps.push(Step {
         heading: Words::new(Msg::RsRotations),
@@ -87,7 +61,7 @@ pub fn solve(p: &RotationSequence) -> Result<Worked, SolveError> {
     let shown: Vec<String> = seq
         .product_order()
         .iter()
-        .map(|&i| matrix(&factors[i], &lg))
+        .map(|&i| matrix(&factors[i], lg))
         .collect();
     steps.push(Step {
         heading: Words::new(Msg::RsOrder),
@@ -104,18 +78,17 @@ pub fn solve(p: &RotationSequence) -> Result<Worked, SolveError> {
     // 3. The closed form, its legend and the HTM.
     let mut blocks = vec![
         Block::Text(Words::new(Msg::RsClosedForm)),
-        Block::Math(format!("{{}}^{{1}}R_{{2}} = {}", matrix(&r, &lg))),
+        Block::Math(format!("{{}}^{{1}}R_{{2}} = {}", matrix(r, lg))),
     ];
-    if let Some(a) = approx_matrix(&r) {
+    if let Some(a) = approx_matrix(r) {
         blocks.push(Block::Math(format!("{{}}^{{1}}R_{{2}} \\approx {a}")));
     }
-    let entries = lg.entries();
-    if !entries.is_empty() {
+    if !res.abbreviations.is_empty() {
         blocks.push(Block::Text(Words::new(Msg::RsNotation)));
-        blocks.push(Block::Legend(entries.clone()));
+        blocks.push(Block::Legend(res.abbreviations.clone()));
     }
     let htm = homogeneous(
-        &r,
+        r,
         [&Expr::int(0), &Expr::int(0), &Expr::int(0)],
         Expr::int(0),
         Expr::int(1),
@@ -123,7 +96,7 @@ pub fn solve(p: &RotationSequence) -> Result<Worked, SolveError> {
     blocks.push(Block::Text(Words::new(Msg::RsHtm)));
     blocks.push(Block::Math(format!(
         "{{}}^{{1}}T_{{2}} = {}",
-        matrix(&htm, &lg)
+        matrix(&htm, lg)
     )));
     steps.push(Step {
         heading: Words::new(Msg::RsProduct),
@@ -131,26 +104,29 @@ pub fn solve(p: &RotationSequence) -> Result<Worked, SolveError> {
     });
 
     // 4. The angles of a numeric result.
-    let numeric: Option<Matrix<Number>> =
-        canonical.try_map(|p: &Poly| p.as_constant().ok_or(())).ok();
-    let extractions: Vec<Extraction> = match &numeric {
-        Some(m) => [Convention::Zyz, Convention::RollPitchYaw]
-            .into_iter()
-            .map(|c| extract(m, c))
-            .collect(),
-        None => Vec::new(),
-    };
-    for e in &extractions {
+    for e in &res.extractions {
         let (heading, rule, cols) = match e.convention {
-            Convention::Zyz => (Msg::RsZyz, Msg::RsZyzRule, ["\\phi", "\\theta", "\\psi"]),
+            Convention::Zyz => (
+                Msg::RsZyz,
+                Msg::RsZyzRule,
+                [
+                    Cell::Math("\\phi".into()),
+                    Cell::Math("\\theta".into()),
+                    Cell::Math("\\psi".into()),
+                ],
+            ),
             Convention::RollPitchYaw => (
                 Msg::RsRpy,
                 Msg::RsRpyRule,
-                ["\\text{yaw}", "\\text{pitch}", "\\text{roll}"],
+                [
+                    Cell::Words(Words::new(Msg::RsColYaw)),
+                    Cell::Words(Words::new(Msg::RsColPitch)),
+                    Cell::Words(Words::new(Msg::RsColRoll)),
+                ],
             ),
         };
         let mut head = vec![Cell::Words(Words::new(Msg::RsColSolution))];
-        head.extend(cols.iter().map(|c| Cell::Math(c.to_string())));
+        head.extend(cols);
         let rows: Vec<Vec<Cell>> = e
             .solutions
             .iter()
@@ -178,91 +154,39 @@ pub fn solve(p: &RotationSequence) -> Result<Worked, SolveError> {
         });
     }
 
-    // 5. The verification: nalgebra's rotations composed by the rule, and the angles rebuilt.
-    let rots: Vec<(
-        crate::kinematics::rotation::Axis,
-        crate::algebra::angle::AngleForm,
-    )> = seq.rotations.clone();
-    let axes = seq.axes;
-    let r2 = r.clone();
-    let ex = extractions.clone();
-    let verification = tally.numeric(&symbols, &angles, &|value| {
-        let list: Vec<_> = rots.iter().map(|(a, f)| (*a, f.eval(value))).collect();
-        let num = sequence(axes, &list);
-        let d3 = |m: &nalgebra::Matrix3<f64>| DMatrix::from_column_slice(3, 3, m.as_slice());
-        let mut pairs = vec![(dmatrix(&r2, value), d3(&num))];
-        for e in &ex {
-            for s in &e.solutions {
-                let ax = e.convention.axes();
-                let rebuilt = rotation(ax[0], s.radians[0])
-                    * rotation(ax[1], s.radians[1])
-                    * rotation(ax[2], s.radians[2]);
-                pairs.push((d3(&num), d3(&rebuilt)));
-            }
-        }
-        pairs
-    })?;
     steps.push(verification_step(
-        &verification,
+        &d.verification,
         Msg::RsVerifiedExact,
         Msg::RsVerifiedNumeric,
     ));
+    steps
+}
 
-    let mut results = serde_json::Map::new();
-    results.insert("axes".into(), json!(seq.axes));
-    results.insert(
-        "order".into(),
-        json!(
-            seq.product_order()
-                .iter()
-                .map(|i| i + 1)
-                .collect::<Vec<_>>()
-        ),
-    );
-    results.insert("rotation".into(), matrix_json(&r));
-    results.insert("rotation_value".into(), matrix_values(&r));
-    results.insert(
-        "abbreviations".into(),
-        Value::Object(
-            entries
-                .iter()
-                .map(|e| (e.name.clone(), json!(e.sympy)))
-                .collect(),
-        ),
-    );
-    let mut angles_json = serde_json::Map::new();
-    for e in &extractions {
-        let key = match e.convention {
-            Convention::Zyz => "zyz",
-            Convention::RollPitchYaw => "roll_pitch_yaw",
-        };
-        let sols: Vec<Value> = e
-            .solutions
-            .iter()
-            .map(|s| {
-                json!({
-                    "degrees": s.radians.iter().map(|x| crate::kinds::ik_steps::round12(x.to_degrees())).collect::<Vec<_>>(),
-                    "exact": s.exact.as_ref().map(|f| f.iter().map(|a| a.sympy()).collect::<Vec<_>>()),
-                })
-            })
-            .collect();
-        angles_json.insert(
-            key.into(),
-            json!({"singular": e.singular, "solutions": sols}),
+#[cfg(test)]
+mod tests {
+    use crate::solution::Block;
+    use crate::solution::words::Lang;
+
+    /// The first paragraph of the page of a sequence of rotations about x.
+    fn intro(angles: &[&str]) -> String {
+        let mut text = "title = \"t\"\nkind = \"rotation-sequence\"\naxes = \"fixed\"\n".to_string();
+        for a in angles {
+            text.push_str(&format!("[[rotations]]\naxis = \"x\"\nangle = \"{a}\"\n"));
+        }
+        let p = crate::kinds::parse("t.toml", &text).expect("loads");
+        let s = p.solve().expect("solves");
+        match &s.steps[0].blocks[0] {
+            Block::Text(w) => w.say(Lang::En),
+            other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn one_rotation_is_said_in_the_singular() {
+        assert!(intro(&["theta1"]).starts_with("The 1 principal rotation, with "));
+        assert!(
+            intro(&["theta1", "theta2"])
+                .starts_with("The 2 principal rotations, in the order they are made, with ")
         );
     }
-    results.insert(
-        "euler".into(),
-        if extractions.is_empty() {
-            Value::Null
-        } else {
-            Value::Object(angles_json)
-        },
-    );
-
-    Ok(Worked {
-        steps,
-        results,
-        verification,
-    })
 }
