@@ -74,6 +74,9 @@ pub(crate) fn block(b: &Block, lang: Lang) -> String {
     match b {
         Block::Text(w) => w.say(lang),
         Block::Math(m) => format!("$$\n{m}\n$$"),
+        Block::MathWords { tex, words } => {
+            format!("$$\n{}\n$$", crate::solution::math_words(tex, words, lang))
+        }
         Block::Table { head, rows } => {
             let mut out = String::new();
             let line = |cells: Vec<String>| format!("| {} |\n", cells.join(" | "));

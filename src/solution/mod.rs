@@ -104,6 +104,12 @@ pub enum Block {
     Text(Words),
     /// Display math (LaTeX, without delimiters).
     Math(String),
+    /// Display math with words in it: each `{$name}` of the LaTeX is one of the words, said in
+    /// the page's language and set as `\text{…}`.
+    MathWords {
+        tex: String,
+        words: Vec<(&'static str, Words)>,
+    },
     /// A table of cells, with a header row.
     Table {
         head: Vec<Cell>,
@@ -117,6 +123,15 @@ pub enum Block {
         svg: String,
         alt: Words,
     },
+}
+
+/// The LaTeX of math with words, in a language (see [`Block::MathWords`]).
+pub fn math_words(tex: &str, words: &[(&'static str, Words)], lang: Lang) -> String {
+    let mut out = tex.to_string();
+    for (name, w) in words {
+        out = out.replace(&format!("{{${name}}}"), &format!("\\text{{{}}}", w.say(lang)));
+    }
+    out
 }
 
 /// A table cell: words, or inline math (LaTeX without delimiters).

@@ -80,9 +80,13 @@ pub fn present(p: &Jacobian, d: &Derivation<JacobianResult>) -> Vec<Step> {
     // 2. The Jacobian.
     let mut blocks = vec![
         Block::Text(Words::new(Msg::JacColumnsIntro)),
-        Block::Math(
-            "J_i = \\begin{bmatrix} z \\times (p_n - o) \\\\ z \\end{bmatrix} \\ \\text{(revolute)}, \\qquad J_i = \\begin{bmatrix} z \\\\ 0 \\end{bmatrix} \\ \\text{(prismatic)}".into(),
-        ),
+        Block::MathWords {
+            tex: "J_i = \\begin{bmatrix} z \\times (p_n - o) \\\\ z \\end{bmatrix} \\ {$revolute}, \\qquad J_i = \\begin{bmatrix} z \\\\ 0 \\end{bmatrix} \\ {$prismatic}".into(),
+            words: vec![
+                ("revolute", Words::new(Msg::JacRevoluteColumn)),
+                ("prismatic", Words::new(Msg::JacPrismaticColumn)),
+            ],
+        },
         Block::Math(format!(
             "p_n = {}",
             vec3(&r.position)
