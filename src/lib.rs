@@ -1,8 +1,26 @@
 //! kinematex derives robot kinematics and 2D/3D transformations symbolically, proves every
 //! result exactly and numerically, and writes worked solutions as the pages of a study book.
 //!
-//! The pipeline: [`problem`] loads a file, [`solution`] derives and verifies it (with the
-//! exact [`algebra`] and the numeric [`verify`]), [`render`] writes Markdown, LaTeX, JSON or HTML.
+//! The pipeline: [`problem`] reads a file and its shared header, [`kinds`] loads, derives
+//! (with the exact [`algebra`]), verifies ([`verify`]) and presents it as a [`Solution`] (the
+//! page model of [`solution`]), [`render`] writes Markdown, LaTeX, JSON or HTML, and [`book`]
+//! assembles the pages into a book and a site.
+//!
+//! # The public face
+//!
+//! What the command line, the tests and the benches use, and nothing else, is public:
+//! - [`parse`], [`load`], [`solve`], [`build`]: a problem from text or a file, its verified
+//!   solution, the book; [`Problem`], [`Solution`], [`Outcome`], [`SolveError`],
+//!   [`Diagnostic`], [`Book`], [`BuildOptions`], [`BuildError`].
+//! - [`kinds::Kind`]: what a problem kind is (the registry in [`kinds`] lists them).
+//! - [`render`]: [`render::markdown::markdown`], [`render::json::json`], the templates.
+//! - The engine, for checks from outside: [`Expr`], [`Poly`], [`Matrix`], [`compact`],
+//!   [`algebra::lower::value`] and [`algebra::lower::angle`] (the input syntax),
+//!   [`kinematics::dh::Chain`], [`print::sympy::sympy`], [`print::latex::latex`], and the
+//!   checks of [`verify`].
+//!
+//! Everything else is `pub(crate)`: modules are public so that these paths exist, their other
+//! items are not.
 //!
 //! ```
 //! // The two-link planar arm: its closed form, verified exactly and numerically.
