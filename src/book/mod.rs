@@ -370,7 +370,7 @@ fn problem_page(
         })?;
     let checked = check_file(path, templates, lang, solve, Some(stem))?.verdict()?;
     let solution = checked.solution;
-    let figures = site::figures(&solution);
+    let figures = site::figures(&solution, lang);
     for (name, svg) in &figures {
         let at = format!("{folder}/{name}.svg");
         let lower = svg.to_ascii_lowercase();

@@ -5,6 +5,7 @@
 use askama::Template;
 
 use crate::render::html::{MathError, leaving_attribute, markdown_to_html};
+use crate::render::svg;
 use crate::render::templates::Templates;
 use crate::solution::{Block, Lang, Msg, Solution, Words};
 
@@ -165,13 +166,13 @@ pub fn site(
     Ok(files)
 }
 
-/// The figures of a solution, `(name, svg)`, in the order of the page.
-pub fn figures(s: &Solution) -> Vec<(String, String)> {
+/// The figures of a solution, `(name, svg)`, in the order of the page, written in `lang`.
+pub fn figures(s: &Solution, lang: Lang) -> Vec<(String, String)> {
     s.steps
         .iter()
         .flat_map(|st| &st.blocks)
         .filter_map(|b| match b {
-            Block::Figure { name, svg, .. } => Some((name.clone(), svg.clone())),
+            Block::Figure { name, figure, .. } => Some((name.clone(), svg::svg(figure, lang))),
             _ => None,
         })
         .collect()
@@ -185,7 +186,7 @@ pub fn solution_page(s: &Solution, templates: &Templates, lang: Lang) -> Result<
         source: String::new(),
         title: s.title.clone(),
         markdown: templates.markdown(s, lang),
-        figures: figures(s),
+        figures: figures(s, lang),
         typeset: None,
     };
     let html = standalone(&page, templates, lang).map_err(|e| PageError::math("", e))?;

@@ -76,15 +76,13 @@ impl Worked {
     pub fn steps(&self, header: &Header) -> Vec<Step> {
         let mut steps = self.steps.clone();
         for b in steps.iter_mut().flat_map(|s| &mut s.blocks) {
-            if let crate::solution::Block::Figure { svg, .. } = b {
-                *svg = svg.replacen(
-                    "<title></title>",
-                    &format!(
-                        "<title>{}</title>",
-                        crate::kinematics::figure::escape(&header.title)
-                    ),
-                    1,
-                );
+            if let crate::solution::Block::Figure {
+                figure: crate::solution::figure::Figure::Arm(arm),
+                ..
+            } = b
+                && arm.title.is_empty()
+            {
+                arm.title.clone_from(&header.title);
             }
         }
         steps

@@ -4,8 +4,6 @@ pub mod basis;
 pub mod dh;
 pub mod dh_float;
 pub mod euler;
-pub mod figure;
-pub mod figure2d;
 pub mod frames;
 pub mod ik;
 pub mod jacobian;

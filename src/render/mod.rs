@@ -1,8 +1,9 @@
-//! Rendering: solutions to Markdown (askama templates), LaTeX and JSON; Markdown to HTML with
+//! Rendering: solutions to Markdown (askama templates), LaTeX and JSON, figures to SVG; Markdown to HTML with
 //! MathML. The book, which assembles pages into a site, is above this, in [`crate::book`].
 
 pub mod html;
 pub mod json;
 pub mod latex;
 pub mod markdown;
+pub mod svg;
 pub mod templates;

@@ -3,6 +3,7 @@
 //! JSON carries) and the verification record. Steps carry message keys and values; the words
 //! come from a catalog at rendering, so a second language needs no change to a solver.
 
+pub mod figure;
 pub mod numbers;
 pub mod present;
 pub mod words;
@@ -111,10 +112,11 @@ pub enum Block {
     },
     /// The abbreviations used, each with its definition.
     Legend(Vec<LegendEntry>),
-    /// A figure: an SVG document, a file stem to save it under, and its alternative text.
+    /// A figure: what to draw (written out as SVG by the renderer), a file stem to save it
+    /// under, and its alternative text.
     Figure {
         name: String,
-        svg: String,
+        figure: figure::Figure,
         alt: Words,
     },
 }

@@ -3,7 +3,7 @@
 
 use kinematex::Lang;
 use kinematex::algebra::lower::value;
-use kinematex::render::{json::json, markdown::markdown};
+use kinematex::render::{json::json, markdown::markdown, svg::svg};
 use serde_json::Value;
 
 use crate::common::{root, run, solve_bundled};
@@ -433,17 +433,17 @@ fn every_2d_page_carries_a_figure_of_both_shapes() {
             .to_string_lossy()
             .to_string();
         let s = solve_bundled(&rel);
-        let svgs: Vec<&String> = s
+        let svgs: Vec<String> = s
             .steps
             .iter()
             .flat_map(|st| &st.blocks)
             .filter_map(|b| match b {
-                kinematex::solution::Block::Figure { svg, .. } => Some(svg),
+                kinematex::solution::Block::Figure { figure, .. } => Some(svg(figure, Lang::En)),
                 _ => None,
             })
             .collect();
         assert_eq!(svgs.len(), 1, "{rel}: one figure");
-        let doc = roxmltree::Document::parse(svgs[0]).unwrap_or_else(|e| panic!("{rel}: {e}"));
+        let doc = roxmltree::Document::parse(&svgs[0]).unwrap_or_else(|e| panic!("{rel}: {e}"));
         assert_eq!(doc.root_element().tag_name().name(), "svg", "{rel}");
         for class in ["before", "after"] {
             let g = doc
@@ -458,12 +458,14 @@ fn every_2d_page_carries_a_figure_of_both_shapes() {
         }
         assert_eq!(
             svgs[0],
-            &solve_bundled(&rel)
+            solve_bundled(&rel)
                 .steps
                 .iter()
                 .flat_map(|st| st.blocks.clone())
                 .find_map(|b| match b {
-                    kinematex::solution::Block::Figure { svg, .. } => Some(svg),
+                    kinematex::solution::Block::Figure { figure, .. } => {
+                        Some(svg(&figure, Lang::En))
+                    }
                     _ => None,
                 })
                 .unwrap(),

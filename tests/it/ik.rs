@@ -9,7 +9,7 @@ use kinematex::kinematics::dh_float::numeric_chain;
 use kinematex::kinematics::ik::{Reach, planar_ik};
 use kinematex::kinematics::jacobian::{jacobian, square_block, square_rows};
 use kinematex::kinematics::numeric_ik::{self, Options, pose_error};
-use kinematex::render::{json, markdown};
+use kinematex::render::{json, markdown, svg};
 use kinematex::verify::Sampler;
 use kinematex::{Lang, Solution, solve};
 use kinematex::{Problem, parse};
@@ -177,7 +177,8 @@ fn the_notes_two_link_arm() {
     let again = solve_bundled("problems/kinematics/02-ik-2r-notes.toml");
     assert_eq!(md, markdown::markdown(&again, Lang::En));
     assert!(s.steps.iter().flat_map(|st| &st.blocks).any(|b| matches!(b,
-        kinematex::solution::Block::Figure { name, svg, .. } if name == "arm" && svg.contains("<polyline"))));
+        kinematex::solution::Block::Figure { name, figure, .. }
+            if name == "arm" && svg::svg(figure, Lang::En).contains("<polyline"))));
 }
 
 #[test]

@@ -10,7 +10,6 @@ use crate::algebra::expr::Expr;
 use crate::algebra::poly::Poly;
 use crate::algebra::symbol::Symbol;
 use crate::kinematics::dh::{Chain, Convention, Joint, Link};
-use crate::kinematics::figure::{ArmFigure, Pose, arm_svg};
 use crate::kinematics::ik::{PlanarIk, Reach, derive_two_link, planar_from, wrap};
 use crate::print::latex::{Legend, Notation, latex};
 use crate::kinds::ik_planar::input::{IkPlanar, joint_names};
@@ -18,6 +17,7 @@ use crate::kinds::ik_steps::{
     Exactly, derive_error, elbow_steps, exact_tex, fixed, free_shoulder_cell, radians_degrees,
     reach_results, solutions_table, verification_step,
 };
+use crate::solution::figure::{ArmFigure, Figure, Pose};
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, SolveError, Step};
 use crate::verify::{Target, VerifyError, verify_ik};
@@ -269,7 +269,7 @@ pub fn solve(p: &IkPlanar) -> Result<Worked, SolveError> {
         heading: Words::new(Msg::IkFigure),
         blocks: vec![Block::Figure {
             name: "arm".into(),
-            svg: arm_svg(&fig),
+            figure: Figure::Arm(fig),
             alt: Words::new(if ik.reach == Reach::Outside {
                 Msg::IkFigureUnreachableAlt
             } else {
@@ -323,7 +323,7 @@ pub fn figure_poses(
             q.push(phi.map_or(0.0, |p| wrap(p - beta)));
         }
         return vec![Pose {
-            label: "θ₂ = 0".into(),
+            label: Words::new(Msg::ArmFigureStretched),
             joints: q,
             dashed: true,
         }];
@@ -331,20 +331,20 @@ pub fn figure_poses(
     ik.solutions
         .iter()
         .map(|(b, q)| Pose {
-            label: figure_label(*b).into(),
+            label: figure_label(*b),
             joints: q.clone(),
             dashed: false,
         })
         .collect()
 }
 
-/// A figure's key for a branch, in VAL's words and symbols only (no prose in a solver).
-pub fn figure_label(b: crate::kinematics::ik::Branch) -> &'static str {
+/// A figure's key for a branch (VAL's words and the notes' symbols, from the catalog).
+pub fn figure_label(b: crate::kinematics::ik::Branch) -> Words {
     use crate::kinematics::ik::Branch;
-    match b {
-        Branch::ElbowUp => "ABOVE: θ₂ < 0",
-        Branch::ElbowDown => "BELOW: θ₂ > 0",
-        Branch::Stretched => "θ₂ = 0",
-        Branch::Folded => "θ₂ = 180°",
-    }
+    Words::new(match b {
+        Branch::ElbowUp => Msg::ArmFigureAbove,
+        Branch::ElbowDown => Msg::ArmFigureBelow,
+        Branch::Stretched => Msg::ArmFigureStretched,
+        Branch::Folded => Msg::ArmFigureFolded,
+    })
 }

@@ -10,7 +10,6 @@ use crate::algebra::lower::angle;
 use crate::algebra::poly::{Atom, Poly};
 use crate::algebra::symbol::Symbol;
 use crate::kinematics::dh::{Chain, Convention, Joint, Link};
-use crate::kinematics::figure::{ArmFigure, arm_svg};
 use crate::kinematics::ik::{Reach, coefficient_of, derive_two_link, planar_from, wrap};
 use crate::print::latex::{Legend, Notation, latex};
 use crate::kinds::ik_planar::page::figure_poses;
@@ -19,6 +18,7 @@ use crate::kinds::ik_steps::{
     Exactly, derive_error, elbow_steps, exact_tex, free_shoulder_cell, radians_degrees,
     reach_results, verification_step,
 };
+use crate::solution::figure::{ArmFigure, Figure};
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, SolveError, Step, bmatrix};
 use crate::verify::{Target, VerifyError, verify_ik};
@@ -251,7 +251,7 @@ pub fn solve(p: &IkScara) -> Result<Worked, SolveError> {
         heading: Words::new(Msg::ScaraFigure),
         blocks: vec![Block::Figure {
             name: "top-view".into(),
-            svg: arm_svg(&fig),
+            figure: Figure::Arm(fig),
             alt: Words::new(Msg::ScaraFigureAlt),
         }],
     });

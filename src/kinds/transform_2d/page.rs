@@ -7,9 +7,9 @@ use crate::kinds::kind::Derivation;
 use crate::kinds::transform_2d::input::Transform2d;
 use crate::kinds::transform_2d::derive::{StagePart, Transformed, problem_exprs};
 use crate::kinds::transform_2d::ops_page::{heading, main_name, rule};
-use crate::kinematics::figure2d::Figure2d;
 use crate::print::latex::Legend;
 use crate::solution::present::{approx_point, matrix, point, verification_step};
+use crate::solution::figure::{Figure, Figure2d};
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, Step, legend_step};
 
@@ -267,7 +267,7 @@ fn figure_step(p: &Transform2d, r: &Transformed, images: &[[Expr; 2]]) -> Option
     }
     blocks.push(Block::Figure {
         name: "transform-2d".into(),
-        svg: fig.svg(),
+        figure: Figure::Plane(fig),
         alt: Words::new(Msg::T2FigureAlt).with("n", p.shape.points.len().to_string()),
     });
     Some(Step {

@@ -1,33 +1,12 @@
-//! SVG figures of planar arms: the reachable annulus, the arm in each inverse-kinematics
+//! The SVG of an arm figure: the reachable annulus, the arm in each inverse-kinematics
 //! branch, the target and the end orientation. The text is deterministic: fixed precision,
 //! fixed order, no randomness, so pages stay byte-identical.
 
 use std::fmt::Write;
 
-/// One configuration of the arm to draw.
-#[derive(Clone, Debug)]
-pub struct Pose {
-    /// The label in the figure's key (`elbow up (ABOVE)`).
-    pub label: String,
-    pub joints: Vec<f64>,
-    /// Drawn dashed (a configuration that does not reach, shown for orientation).
-    pub dashed: bool,
-}
-
-/// A top view of a planar arm (or of the planar part of a SCARA).
-#[derive(Clone, Debug)]
-pub struct ArmFigure {
-    pub title: String,
-    pub lengths: Vec<f64>,
-    pub poses: Vec<Pose>,
-    pub target: (f64, f64),
-    /// The end orientation, drawn as an arrow at the target.
-    pub heading: Option<f64>,
-    /// The wrist point (three links), marked when it differs from the target.
-    pub wrist: Option<(f64, f64)>,
-    /// The annulus the wrist can reach: inner and outer radius about the base.
-    pub annulus: (f64, f64),
-}
+use crate::render::svg::text::escape;
+use crate::solution::figure::ArmFigure;
+use crate::solution::words::Lang;
 
 const COLOURS: [&str; 3] = ["#1f5fa8", "#c0392b", "#2e8b57"];
 const SIZE: f64 = 360.0;
@@ -36,12 +15,6 @@ const SIZE: f64 = 360.0;
 fn n(v: f64) -> String {
     let s = format!("{v:.3}");
     if s == "-0.000" { "0.000".into() } else { s }
-}
-
-pub fn escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
 }
 
 fn circle_path(r: f64) -> String {
@@ -67,8 +40,8 @@ fn points(lengths: &[f64], q: &[f64]) -> Vec<(f64, f64)> {
     out
 }
 
-/// The figure as an SVG document. World y points up; SVG y is flipped.
-pub fn arm_svg(f: &ArmFigure) -> String {
+/// The figure as an SVG document, its key in `lang`. World y points up; SVG y is flipped.
+pub fn arm_svg(f: &ArmFigure, lang: Lang) -> String {
     let reach: f64 = f.lengths.iter().sum();
     let extent = reach
         .max(f.target.0.hypot(f.target.1))
@@ -200,7 +173,7 @@ pub fn arm_svg(f: &ArmFigure) -> String {
             n(y),
             n(font),
             COLOURS[k % COLOURS.len()],
-            escape(&p.label)
+            escape(&p.label.say(lang))
         );
     }
     s.push_str("</svg>\n");
@@ -210,6 +183,8 @@ pub fn arm_svg(f: &ArmFigure) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::solution::figure::Pose;
+    use crate::solution::words::{Msg, Words};
 
     #[test]
     fn deterministic_and_well_formed() {
@@ -217,7 +192,7 @@ mod tests {
             title: "two-link arm".into(),
             lengths: vec![1.0, 0.8],
             poses: vec![Pose {
-                label: "elbow up <ABOVE>".into(),
+                label: Words::new(Msg::ArmFigureAbove),
                 joints: vec![0.9, -0.5],
                 dashed: false,
             }],
@@ -226,10 +201,10 @@ mod tests {
             wrist: None,
             annulus: (0.2, 1.8),
         };
-        let a = arm_svg(&f);
-        assert_eq!(a, arm_svg(&f));
+        let a = arm_svg(&f, Lang::En);
+        assert_eq!(a, arm_svg(&f, Lang::En));
         assert!(a.starts_with("<svg") && a.ends_with("</svg>\n"));
-        assert!(a.contains("&lt;ABOVE&gt;") && !a.contains("-0.000"));
+        assert!(a.contains(">ABOVE: θ₂ &lt; 0</text>") && !a.contains("-0.000"));
         assert_eq!(a.matches("<circle").count(), 3);
     }
 }
