@@ -174,11 +174,29 @@ fn the_notes_two_link_arm() {
         assert!(md.contains(want), "page lacks {want}");
     }
     // Deterministic: the same page, figure included, every time.
+    let arm = |s: &kinematex::solution::Solution| {
+        s.steps
+            .iter()
+            .flat_map(|st| &st.blocks)
+            .find_map(|b| match b {
+                kinematex::solution::Block::Figure { name, figure, .. } if name == "arm" => {
+                    Some(svg::svg(figure, Lang::En))
+                }
+                _ => None,
+            })
+            .expect("an arm figure")
+    };
     let again = solve_bundled("problems/kinematics/02-ik-2r-notes.toml");
     assert_eq!(md, markdown::markdown(&again, Lang::En));
-    assert!(s.steps.iter().flat_map(|st| &st.blocks).any(|b| matches!(b,
-        kinematex::solution::Block::Figure { name, figure, .. }
-            if name == "arm" && svg::svg(figure, Lang::En).contains("<polyline"))));
+    let figure = arm(&s);
+    assert_eq!(figure, arm(&again));
+    // The figure carries the page's title and a key of both branches.
+    let title = format!("<title>{}</title>", svg::text::escape(&s.title));
+    assert!(!s.title.is_empty() && figure.contains(&title), "{figure}");
+    assert_eq!(figure.matches("<polyline").count(), 2, "{figure}");
+    for key in [">ABOVE: θ₂ &lt; 0</text>", ">BELOW: θ₂ &gt; 0</text>"] {
+        assert!(figure.contains(key), "{figure}");
+    }
 }
 
 #[test]
