@@ -2,7 +2,7 @@
 //! arm): squaring and adding, the elbow angle and its branches, the shoulder angle, the
 //! reachability verdict, and the results in machine form.
 
-use serde_json::{Value, json};
+use serde::Serialize;
 
 use crate::algebra::angle::{AngleForm, short_decimal};
 use crate::algebra::expr::Expr;
@@ -13,7 +13,7 @@ use crate::kinematics::ik::{
     BOUNDARY_TOLERANCE, Branch, PlanarIk, Reach, Side, TwoLink, Verdict, exact_value,
 };
 use crate::print::latex::number;
-use crate::solution::words::{Msg, Words};
+use crate::solution::words::{Lang, Msg, Words};
 use crate::solution::{Block, Cell, Outcome, SolveError, Step, Unreachable};
 use crate::verify::{Verification, tolerance_tex};
 
@@ -37,16 +37,9 @@ pub fn exact_tex(v: &(Option<Number>, f64)) -> String {
     }
 }
 
+/// An expansion of the derivation beyond a budget, as the typed failure (bad input: exit 2).
 pub fn derive_error(t: TooLarge) -> SolveError {
-    if t.limit != crate::algebra::poly::Limit::Terms {
-        return SolveError::TooLarge(format!(
-            "the expressions cannot be expanded exactly: {t} (see README, Limits)"
-        ));
-    }
-    SolveError::TooLarge(format!(
-        "the expressions are too large to expand exactly (about {} terms)",
-        t.terms
-    ))
+    SolveError::Expansion(t)
 }
 
 // A value out of the exact numbers' range has no exact form: the float path takes over.
@@ -230,6 +223,23 @@ pub fn solutions_table(
     Block::Table { head, rows }
 }
 
+/// A branch's short tag in formulas: VAL's configuration name where it has one (`ABOVE`),
+/// else the branch's name (`stretched`).
+pub fn branch_tag(b: Branch) -> Words {
+    Words::new(match b {
+        Branch::ElbowUp => Msg::IkTagAbove,
+        Branch::ElbowDown => Msg::IkTagBelow,
+        Branch::Stretched => Msg::IkTagStretched,
+        Branch::Folded => Msg::IkTagFolded,
+    })
+}
+
+/// Words said inside display or inline math, which is text, not words: English until the
+/// page model carries words in math.
+fn said(w: Words) -> String {
+    w.say(Lang::En)
+}
+
 pub fn branch_cell(b: Branch) -> Vec<Cell> {
     let msg = match b {
         Branch::ElbowUp => Msg::IkBranchUp,
@@ -239,10 +249,10 @@ pub fn branch_cell(b: Branch) -> Vec<Cell> {
     };
     vec![
         Cell::Words(Words::new(msg)),
-        b.val()
-            .map_or(Cell::Words(Words::new(Msg::NoVariable)), |v| {
-                Cell::Math(format!("\\mathrm{{{v}}}"))
-            }),
+        match b.val() {
+            Some(_) => Cell::Math(format!("\\mathrm{{{}}}", said(branch_tag(b)))),
+            None => Cell::Words(Words::new(Msg::NoVariable)),
+        },
     ]
 }
 
@@ -337,10 +347,7 @@ impl ElbowWork {
         // The branches.
         let mut lines = Vec::new();
         for (branch, q) in &ik.solutions {
-            let name = match branch.val() {
-                Some(v) => format!("\\text{{{v}}}"),
-                None => format!("\\text{{{}}}", branch.name()),
-            };
+            let name = format!("\\text{{{}}}", said(branch_tag(*branch)));
             lines.push(format!(
                 "{name}: & \\quad s_{{2}} = {}, & \\theta_{{2}} &= \\operatorname{{atan2}}(s_{{2}}, c_{{2}}) = {}",
                 fixed(q[1].sin(), 6),
@@ -429,7 +436,7 @@ pub fn verification_step(v: &Verification, e: &ElbowWork) -> Step {
     } else {
         blocks.push(Block::Text(
             Words::new(Msg::IkVerifiedForward)
-                .with("branches", v.numeric_samples.to_string())
+                .count("branches", v.numeric_samples)
                 .with("tolerance", tolerance_tex(v.tolerance)),
         ));
     }
@@ -439,62 +446,124 @@ pub fn verification_step(v: &Verification, e: &ElbowWork) -> Step {
     }
 }
 
-/// `reachable`, `reach` (with `side` on or beyond the boundary), `cos_theta2` and `solutions`
-/// in the results; `unreachable` with the numbers when there is no solution; with a free
-/// shoulder `"infinitely_many": true`, θ1 `"arbitrary"` and each joint that follows it as a
-/// SymPy expression in `theta1`.
-pub fn reach_results(
-    results: &mut serde_json::Map<String, Value>,
+/// The reach and the solutions of an inverse-kinematics problem, as the results carry them:
+/// `reachable`, `reach` (with `side` on or beyond the boundary), `cos_theta2` (exact too when
+/// it is known) and `solutions`; `unreachable` with the numbers when there is no solution;
+/// with a free shoulder `"infinitely_many": true`.
+#[derive(Clone, Debug, Serialize)]
+pub struct ReachResult {
+    pub reachable: bool,
+    pub reach: Reach,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub side: Option<Side>,
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub infinitely_many: bool,
+    pub cos_theta2: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cos_theta2_exact: Option<String>,
+    pub solutions: Vec<SolutionResult>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub unreachable: Option<OutOfReach>,
+}
+
+/// One solution: its branch, VAL's name for it, and each joint's value by name.
+#[derive(Clone, Debug, Serialize)]
+pub struct SolutionResult {
+    pub branch: &'static str,
+    pub val: Option<&'static str>,
+    #[serde(serialize_with = "joints")]
+    pub joints: Vec<(String, JointValue)>,
+}
+
+/// A joint's value in the results.
+#[derive(Clone, Debug, PartialEq)]
+pub enum JointValue {
+    /// Radians (or a length), rounded to 12 decimals.
+    Value(f64),
+    /// θ1 when the shoulder is free: `"arbitrary"`.
+    Arbitrary,
+    /// A joint that follows a free θ1, in SymPy syntax: `"2.617993877991 - theta1"`.
+    Follows(String),
+}
+
+impl Serialize for JointValue {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self {
+            JointValue::Value(v) => s.serialize_f64(*v),
+            JointValue::Arbitrary => s.serialize_str("arbitrary"),
+            JointValue::Follows(t) => s.serialize_str(t),
+        }
+    }
+}
+
+/// The joints of a solution as a JSON object, in the joints' order.
+fn joints<S: serde::Serializer>(j: &[(String, JointValue)], s: S) -> Result<S::Ok, S::Error> {
+    use serde::ser::SerializeMap;
+    let mut map = s.serialize_map(Some(j.len()))?;
+    for (name, v) in j {
+        map.serialize_entry(name, v)?;
+    }
+    map.end()
+}
+
+/// The numbers that show a target out of reach.
+#[derive(Clone, Debug, Serialize)]
+pub struct OutOfReach {
+    pub side: Side,
+    pub r: f64,
+    pub r_min: f64,
+    pub r_max: f64,
+    pub cos_theta2: f64,
+}
+
+/// The reach and the solutions in machine form; with a free shoulder θ1 is `"arbitrary"` and
+/// each joint that follows it a SymPy expression in `theta1`.
+pub fn reach_result(
     ik: &PlanarIk,
     e: &ElbowWork,
     names: &[Symbol],
     follows: &Follows,
-) {
-    results.insert("reachable".into(), json!(ik.reach != Reach::Outside));
-    results.insert("reach".into(), json!(ik.reach));
-    if ik.reach != Reach::Inside {
-        results.insert("side".into(), json!(e.side));
-    }
-    if e.free_shoulder {
-        results.insert("infinitely_many".into(), json!(true));
-    }
-    results.insert("cos_theta2".into(), json!(round12(e.c2.1)));
-    if let Some(c) = &e.c2.0 {
-        results.insert("cos_theta2_exact".into(), json!(c.to_string()));
-    }
-    let solutions: Vec<Value> = ik
+) -> ReachResult {
+    let solutions = ik
         .solutions
         .iter()
         .map(|(b, q)| {
-            let joints: serde_json::Map<String, Value> = names
+            let joints = names
                 .iter()
                 .zip(q)
                 .enumerate()
                 .map(|(j, (s, v))| {
                     let value = match follows.iter().find(|(c, _)| *c == j) {
-                        _ if !e.free_shoulder => json!(round12(*v)),
-                        _ if j == 0 => json!("arbitrary"),
-                        Some(&(_, k)) => json!(follow_text(*v, k, names[0].name())),
-                        None => json!(round12(*v)),
+                        _ if !e.free_shoulder => JointValue::Value(round12(*v)),
+                        _ if j == 0 => JointValue::Arbitrary,
+                        Some(&(_, k)) => JointValue::Follows(follow_text(*v, k, names[0].name())),
+                        None => JointValue::Value(round12(*v)),
                     };
                     (s.name().to_string(), value)
                 })
                 .collect();
-            json!({"branch": b.name(), "val": b.val(), "joints": joints})
+            SolutionResult {
+                branch: b.name(),
+                val: b.val(),
+                joints,
+            }
         })
         .collect();
-    results.insert("solutions".into(), Value::Array(solutions));
-    if ik.reach == Reach::Outside {
-        results.insert(
-            "unreachable".into(),
-            json!({
-                "side": e.side,
-                "r": round12(ik.r),
-                "r_min": round12(ik.r_min),
-                "r_max": round12(ik.r_max),
-                "cos_theta2": round12(e.c2.1),
-            }),
-        );
+    ReachResult {
+        reachable: ik.reach != Reach::Outside,
+        reach: ik.reach,
+        side: (ik.reach != Reach::Inside).then_some(e.side),
+        infinitely_many: e.free_shoulder,
+        cos_theta2: round12(e.c2.1),
+        cos_theta2_exact: e.c2.0.as_ref().map(|c| c.to_string()),
+        solutions,
+        unreachable: (ik.reach == Reach::Outside).then(|| OutOfReach {
+            side: e.side,
+            r: round12(ik.r),
+            r_min: round12(ik.r_min),
+            r_max: round12(ik.r_max),
+            cos_theta2: round12(e.c2.1),
+        }),
     }
 }
 
@@ -513,4 +582,80 @@ pub fn outcome(ik: &PlanarIk, e: &ElbowWork, wrist: bool) -> Outcome {
         r_max: round12(ik.r_max),
         cos_theta2: round12(e.c2.1),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn one_solution_is_not_each_of_1() {
+        let say = |n| {
+            Words::new(Msg::IkVerifiedForward)
+                .count("branches", n)
+                .with("tolerance", "10^{-9}")
+                .say(Lang::En)
+        };
+        assert!(
+            say(1).starts_with("**Forward kinematics.** The solution was put back"),
+            "{}",
+            say(1)
+        );
+        assert!(
+            say(2).starts_with("**Forward kinematics.** Each of the 2 solutions was put back"),
+            "{}",
+            say(2)
+        );
+    }
+
+    #[test]
+    fn branch_tags_are_val_names_or_the_branch_names() {
+        for b in [
+            Branch::ElbowUp,
+            Branch::ElbowDown,
+            Branch::Stretched,
+            Branch::Folded,
+        ] {
+            let want = b.val().unwrap_or(b.name());
+            assert_eq!(said(branch_tag(b)), want);
+        }
+    }
+
+    #[test]
+    fn joints_are_an_object_in_order_with_words_for_a_free_shoulder() {
+        let s = SolutionResult {
+            branch: Branch::Folded.name(),
+            val: None,
+            joints: vec![
+                ("theta1".into(), JointValue::Arbitrary),
+                (
+                    "theta2".into(),
+                    JointValue::Value(round12(std::f64::consts::PI)),
+                ),
+                (
+                    "theta3".into(),
+                    JointValue::Follows(follow_text(std::f64::consts::PI, -1, "theta1")),
+                ),
+            ],
+        };
+        assert_eq!(
+            serde_json::to_string(&s).unwrap(),
+            r#"{"branch":"folded","val":null,"joints":{"theta1":"arbitrary","theta2":3.14159265359,"theta3":"3.14159265359 - theta1"}}"#
+        );
+    }
+
+    #[test]
+    fn an_expansion_beyond_the_budget_is_typed_bad_input() {
+        let t = TooLarge {
+            terms: 123,
+            limit: crate::algebra::poly::Limit::Terms,
+        };
+        let e = derive_error(t);
+        assert!(matches!(e, SolveError::Expansion(_)));
+        assert!(!e.is_failed_check());
+        assert_eq!(
+            e.to_string(),
+            "the expressions are too large to expand exactly (about 123 terms)"
+        );
+    }
 }

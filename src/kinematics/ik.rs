@@ -52,6 +52,23 @@ pub enum DeriveError {
     TooLarge(TooLarge),
 }
 
+/// Why an arm's closed form is not of the shape its inverse solution reads.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum ShapeError {
+    /// The position is not that of a two-link arm (never a budget: that is [`TooLarge`]).
+    #[error("{0}")]
+    TwoLink(DeriveError),
+    /// The height is not `rest + k·d` for a joint `d`, with `k` a non-zero number.
+    #[error("p_z is not linear in {0} with a constant, non-zero coefficient")]
+    NotLinearIn(String),
+    /// r11 is not the cosine of an angle.
+    #[error("r11 is not the cosine of an angle")]
+    NoOrientation,
+    /// The orientation does not depend on the last joint.
+    #[error("the orientation does not depend on {0}")]
+    NotIn(String),
+}
+
 impl From<TooLarge> for DeriveError {
     fn from(e: TooLarge) -> Self {
         DeriveError::TooLarge(e)

@@ -171,6 +171,15 @@ pub enum SolveError {
     /// (a bug, not a failed check; exit 2).
     #[error("the derivation failed: {what} (a bug)")]
     Derivation { what: &'static str },
+    /// The expressions of an inverse-kinematics derivation, too large to expand exactly within
+    /// the budgets (bad input: exit 2).
+    #[error("{}", expansion_too_large(.0))]
+    Expansion(crate::algebra::poly::TooLarge),
+    /// The closed form of an arm is not of the shape its inverse solution reads: no two-link
+    /// identity (x² + y² free of θ1, linear in cos θ2), the SCARA's height not linear in d3, or
+    /// its orientation not an angle in θ4 (exit 1, like a failed check).
+    #[error("exact check failed: {0}")]
+    IkShape(crate::kinematics::ik::ShapeError),
 }
 
 impl SolveError {
@@ -179,7 +188,10 @@ impl SolveError {
     pub fn is_failed_check(&self) -> bool {
         matches!(
             self,
-            SolveError::Verify(_) | SolveError::Disagree(_) | SolveError::DeterminantMismatch
+            SolveError::Verify(_)
+                | SolveError::Disagree(_)
+                | SolveError::DeterminantMismatch
+                | SolveError::IkShape(_)
         )
     }
 }
@@ -200,6 +212,18 @@ fn chain_too_large(e: &crate::algebra::matrix::ProductError) -> String {
         ),
         ProductError::Shape(s) => s.to_string(),
     }
+}
+
+/// The message of an expansion beyond a budget: the term budget with its size, the other
+/// budgets as the algebra says them.
+fn expansion_too_large(t: &crate::algebra::poly::TooLarge) -> String {
+    if t.limit != crate::algebra::poly::Limit::Terms {
+        return format!("the expressions cannot be expanded exactly: {t} (see README, Limits)");
+    }
+    format!(
+        "the expressions are too large to expand exactly (about {} terms)",
+        t.terms
+    )
 }
 
 impl From<crate::algebra::matrix::ProductError> for SolveError {

@@ -3,7 +3,7 @@
 
 use kinematex::algebra::lower::value;
 use kinematex::algebra::symbol::Symbol;
-use kinematex::kinds::ik_planar::page::planar_chain;
+use kinematex::kinds::ik_planar::derive::planar_chain;
 use kinematex::kinematics::dh::Chain;
 use kinematex::kinematics::dh_float::numeric_chain;
 use kinematex::kinematics::ik::{Reach, planar_ik};

@@ -1,21 +1,4 @@
-//! The `ik-planar` kind: inverse kinematics of a planar arm of two or three links. The schema
-//! is fixed (outside tools write it):
-//!
-//! ```toml
-//! title = "Two-link arm: reach (1.2, 0.5)"
-//! kind = "ik-planar"
-//! [arm]
-//! links = ["L1", "L2"]   # two or three lengths, symbols or numbers
-//! [target]
-//! x = "1.2"
-//! y = "0.5"
-//! # phi = "30deg"       # end orientation, three links only
-//! [values]               # numbers for symbolic lengths (optional)
-//! L1 = "1"
-//! L2 = "0.8"
-//! ```
-//!
-//! The joint angles are `theta1`, `theta2` (and `theta3`); lengths may not use those names.
+//! The input of an ik-planar problem: its strict keys and how it is loaded.
 
 use std::collections::BTreeMap;
 use std::ops::Range;

@@ -1,11 +1,31 @@
-//! The `ik-planar` kind.
+//! The `ik-planar` kind: inverse kinematics of a planar arm of two or three links. The schema
+//! is fixed (outside tools write it):
+//!
+//! ```toml
+//! title = "Two-link arm: reach (1.2, 0.5)"
+//! kind = "ik-planar"
+//! [arm]
+//! links = ["L1", "L2"]   # two or three lengths, symbols or numbers
+//! [target]
+//! x = "1.2"
+//! y = "0.5"
+//! # phi = "30deg"       # end orientation, three links only
+//! [values]               # numbers for symbolic lengths (optional)
+//! L1 = "1"
+//! L2 = "0.8"
+//! ```
+//!
+//! The joint angles are `theta1`, `theta2` (and `theta3`); lengths may not use those names.
+//!
+//! `derive` solves and checks the arm ([`derive::PlanarResult`]); `page` writes it up.
 
+pub mod derive;
 pub mod input;
 pub mod page;
 
 pub use input::*;
 
-use crate::kinds::kind::{Derivation, Kind, Worked};
+use crate::kinds::kind::{Derivation, Kind};
 use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::header::Header;
 use crate::solution::{SolveError, Step};
@@ -14,17 +34,17 @@ impl Kind for IkPlanar {
     const NAME: &'static str = "ik-planar";
     const MAY_BE_UNREACHABLE: bool = true;
     type Input = input::Input;
-    type Result = Worked;
+    type Result = derive::PlanarResult;
 
     fn load(input: Self::Input, src: &Source) -> Result<Self, Diagnostic> {
         input::load(input, src)
     }
 
-    fn derive(&self) -> Result<Derivation<Worked>, SolveError> {
-        page::solve(self).map(Worked::derivation)
+    fn derive(&self) -> Result<Derivation<Self::Result>, SolveError> {
+        derive::derive(self)
     }
 
-    fn present(&self, header: &Header, d: &Derivation<Worked>) -> Vec<Step> {
-        d.result.steps(header)
+    fn present(&self, header: &Header, d: &Derivation<Self::Result>) -> Vec<Step> {
+        page::present(self, header, d)
     }
 }

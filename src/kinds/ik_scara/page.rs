@@ -17,7 +17,7 @@ use crate::kinds::ik_planar::page::figure_poses;
 use crate::kinds::ik_scara::input::{IkScara, JOINTS};
 use crate::kinds::ik_steps::{
     Exactly, derive_error, elbow_steps, exact_tex, free_shoulder_cell, radians_degrees,
-    reach_results, verification_step,
+    reach_result, verification_step,
 };
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, SolveError, Step, bmatrix};
@@ -256,8 +256,10 @@ pub fn solve(p: &IkScara) -> Result<Worked, SolveError> {
         }],
     });
     steps.push(verification_step(&verification, &elbow));
-    let mut results = serde_json::Map::new();
-    reach_results(&mut results, &ik, &elbow, &names, follows);
+    let results = match serde_json::to_value(reach_result(&ik, &elbow, &names, follows)) {
+        Ok(serde_json::Value::Object(m)) => m,
+        _ => serde_json::Map::new(),
+    };
     let outcome = crate::kinds::ik_steps::outcome(&ik, &elbow, false);
     let _ = derive_error;
     Ok(Worked {

@@ -1,0 +1,225 @@
+//! The derivation of an ik-planar problem, as the notes derive it: direct kinematics from the
+//! chain, the x² + y² identity found by the engine, the elbow angle with its two branches
+//! (ABOVE/BELOW), θ1 = β − α, each branch checked by forward kinematics; or why no solution.
+
+use serde::Serialize;
+
+use crate::algebra::angle::AngleForm;
+use crate::algebra::compact::compact;
+use crate::algebra::expr::Expr;
+use crate::algebra::matrix::Matrix;
+use crate::algebra::number::Number;
+use crate::algebra::poly::Poly;
+use crate::algebra::symbol::Symbol;
+use crate::kinematics::dh::{Chain, Convention, Joint, Link};
+use crate::kinematics::ik::{DeriveError, PlanarIk, ShapeError, TwoLink, derive_two_link, planar_from};
+use crate::kinds::ik_planar::input::{IkPlanar, joint_names};
+use crate::kinds::ik_steps::{
+    ElbowWork, Exactly, ReachResult, derive_error, elbow_steps, reach_result,
+};
+use crate::kinds::kind::Derivation;
+use crate::print::latex::Legend;
+use crate::print::sympy::sympy;
+use crate::solution::SolveError;
+use crate::verify::{Target, verify_ik};
+
+/// The results of an ik-planar problem; the JSON `results`.
+#[derive(Clone, Debug, Serialize)]
+pub struct PlanarResult {
+    #[serde(flatten)]
+    pub reach: ReachResult,
+    /// The lengths as written, in SymPy syntax.
+    pub links: Vec<String>,
+    /// The identity the engine found: `x**2 + y**2 = …`.
+    pub identity: String,
+    /// What the page shows besides.
+    #[serde(skip)]
+    pub work: PlanarWork,
+}
+
+/// What the page of an ik-planar problem shows that the results do not carry.
+#[derive(Clone, Debug)]
+pub struct PlanarWork {
+    /// The lengths the derivation uses (a symbol for each number), and the joint angles.
+    pub lengths: Vec<Expr>,
+    pub names: Vec<Symbol>,
+    /// The chain's closed form.
+    pub transform: Matrix<Expr>,
+    /// The end orientation read off r11 = cos φ, if it is a cosine.
+    pub orientation: Option<AngleForm>,
+    /// The wrist point in the closed form, compacted (three links).
+    pub wrist_form: Option<(Expr, Expr)>,
+    /// Each length, exactly where possible and in floating point.
+    pub length_values: Vec<(Option<Number>, f64)>,
+    /// The target, exactly where possible and in floating point, and φ in radians.
+    pub x: (Option<Number>, f64),
+    pub y: (Option<Number>, f64),
+    pub phi: Option<f64>,
+    /// The wrist point (the target with two links), with its numbers.
+    pub wrist: Exactly,
+    pub two: TwoLink,
+    pub elbow: ElbowWork,
+    pub ik: PlanarIk,
+    /// The joints that follow a free θ1.
+    pub follows: Vec<(usize, i64)>,
+    /// The abbreviations of every expression shown.
+    pub legend: Legend,
+}
+
+/// The symbols the derivation uses for the lengths: the length's own symbol, or `L{i}` for a
+/// number (unless that name is taken), or the expression itself.
+fn derivation_lengths(given: &[Expr]) -> Vec<Expr> {
+    let taken: Vec<Symbol> = given.iter().flat_map(Expr::symbols).collect();
+    given
+        .iter()
+        .enumerate()
+        .map(|(i, e)| match e {
+            Expr::Param(_) => e.clone(),
+            _ => {
+                let s = Symbol::new(&format!("L{}", i + 1));
+                if taken.contains(&s) {
+                    e.clone()
+                } else {
+                    Expr::Param(s)
+                }
+            }
+        })
+        .collect()
+}
+
+/// The planar arm as a standard DH chain: a = L_i, α = 0, d = 0, θ = θ_i.
+pub fn planar_chain(lengths: &[Expr]) -> Chain {
+    let names = joint_names(lengths.len());
+    let links = lengths
+        .iter()
+        .zip(&names)
+        .map(|(l, t)| {
+            Link::new(
+                Joint::Revolute,
+                l.clone(),
+                AngleForm::zero(),
+                Expr::int(0),
+                AngleForm::symbol(t.clone()),
+            )
+            .expect("a revolute joint with one variable")
+        })
+        .collect();
+    Chain {
+        convention: Convention::Standard,
+        links,
+    }
+}
+
+/// Derives, evaluates and checks an ik-planar problem.
+pub fn derive(p: &IkPlanar) -> Result<Derivation<PlanarResult>, SolveError> {
+    let n = p.lengths.len();
+    let sym = derivation_lengths(&p.lengths);
+    let chain = planar_chain(&sym);
+    let names = joint_names(n);
+    let fwd = chain.forward()?;
+    let t = fwd.transform();
+    let canonical = fwd.canonical()?;
+    let (px, py) = (canonical.get(0, 3), canonical.get(1, 3));
+    // The wrist: the end minus the last link along the end orientation (r11, r21).
+    let (wx, wy): (Poly, Poly) = if n == 3 {
+        let l3 = sym[2].expand().map_err(derive_error)?;
+        let r11 = canonical.get(0, 0);
+        let r21 = canonical.get(1, 0);
+        (
+            px.sub(&l3.mul(r11).map_err(derive_error)?),
+            py.sub(&l3.mul(r21).map_err(derive_error)?),
+        )
+    } else {
+        (px.clone(), py.clone())
+    };
+    let two = derive_two_link(&wx, &wy, &names[0], &names[1]).map_err(|e| match e {
+        DeriveError::TooLarge(t) => derive_error(t),
+        e => SolveError::IkShape(ShapeError::TwoLink(e)),
+    })?;
+    let orientation = match t.get(0, 0) {
+        Expr::Cos(f) => Some(f.clone()),
+        _ => None,
+    };
+
+    // Numbers: exact where the inputs are exact.
+    let v = &p.values;
+    let len_exact: Vec<_> = p.lengths.iter().map(|e| v.exact(e)).collect();
+    let len_f: Vec<f64> = p.lengths.iter().map(|e| v.float(e)).collect();
+    let sym_value = |s: &Symbol| {
+        sym.iter()
+            .position(|e| matches!(e, Expr::Param(t) if t == s))
+            .and_then(|i| len_exact[i].clone())
+            .or_else(|| v.get(s))
+    };
+    let sym_float = |s: &Symbol| {
+        sym.iter()
+            .position(|e| matches!(e, Expr::Param(t) if t == s))
+            .map_or_else(|| v.float_of(s), |i| len_f[i])
+    };
+    let (x_f, y_f) = (v.float(&p.x), v.float(&p.y));
+    let phi_f = p.phi.as_ref().map(|f| f.eval(&|_| 0.0));
+    let mut wrist = Exactly::pair(v.exact(&p.x), v.exact(&p.y), x_f, y_f);
+    if let (Some(phi), Some(pf)) = (&p.phi, phi_f) {
+        let l3 = (len_exact[2].clone(), len_f[2]);
+        wrist = wrist.minus_polar(l3, phi, pf);
+    }
+    let elbow = elbow_steps(&two, &wrist, &|s| sym_value(s), &|s| sym_float(s));
+    let ik: PlanarIk = planar_from(
+        &len_f,
+        (wrist.x.1, wrist.y.1),
+        phi_f,
+        elbow.c2.1,
+        elbow.verdict(),
+    );
+    // θ3 = φ − θ1 − θ2 follows θ1 when the shoulder is free.
+    let follows: &[(usize, i64)] = if n == 3 { &[(2, -1)] } else { &[] };
+
+    // Forward kinematics of each branch, through the independent nalgebra chain. Only what was
+    // compared is counted exactly (the wrist point is a definition, not a check).
+    let target = Target {
+        position: &[x_f, y_f],
+        heading: phi_f,
+    };
+    let exact = (two.identities, two.canonical_terms);
+    let verification = verify_ik(&chain, &names, &sym_float, &ik.solutions, target, exact)?;
+
+    let mut all: Vec<&Expr> = vec![t.get(0, 3), t.get(1, 3)];
+    all.extend([
+        &two.x_expanded,
+        &two.y_expanded,
+        &two.x_squared,
+        &two.y_squared,
+    ]);
+    all.extend([&two.squared_compact, &two.k1, &two.k2]);
+    let legend = Legend::for_exprs(all);
+
+    let reach = reach_result(&ik, &elbow, &names, follows);
+    let outcome = crate::kinds::ik_steps::outcome(&ik, &elbow, n == 3);
+    let result = PlanarResult {
+        reach,
+        links: p.lengths.iter().map(sympy).collect(),
+        identity: format!("x**2 + y**2 = {}", sympy(&two.squared_compact)),
+        work: PlanarWork {
+            lengths: sym.clone(),
+            names,
+            transform: t.clone(),
+            orientation,
+            wrist_form: (n == 3).then(|| (compact(&wx), compact(&wy))),
+            length_values: len_exact.into_iter().zip(len_f).collect(),
+            x: (v.exact(&p.x), x_f),
+            y: (v.exact(&p.y), y_f),
+            phi: phi_f,
+            wrist,
+            two,
+            elbow,
+            ik,
+            follows: follows.to_vec(),
+            legend,
+        },
+    };
+    Ok(Derivation {
+        result,
+        verification,
+        outcome,
+    })
+}
