@@ -40,9 +40,17 @@ pub fn present(p: &IkPlanar, header: &Header, d: &Derivation<PlanarResult>) -> V
             ]
         })
         .collect();
-    let phi_text = match (&p.phi, phi_f) {
-        (Some(f), Some(pf)) => format!(", $\\varphi = {}$ (${}$ rad)", f.latex(), fixed(pf, 6)),
-        _ => String::new(),
+    let target = Words::new(Msg::IkTarget)
+        .with("x", format!("${}$", exact_tex(&w.x)))
+        .with("y", format!("${}$", exact_tex(&w.y)));
+    let target = match (&p.phi, phi_f) {
+        (Some(f), Some(pf)) => target.with_words(
+            "phi",
+            Words::new(Msg::IkTargetPhi)
+                .with("phi", f.latex())
+                .with("rad", fixed(pf, 6)),
+        ),
+        _ => target.with("phi", ""),
     };
     steps.push(Step {
         heading: Words::new(Msg::IkArm),
@@ -56,12 +64,7 @@ pub fn present(p: &IkPlanar, header: &Header, d: &Derivation<PlanarResult>) -> V
                 ],
                 rows,
             },
-            Block::Text(
-                Words::new(Msg::IkTarget)
-                    .with("x", format!("${}$", exact_tex(&w.x)))
-                    .with("y", format!("${}$", exact_tex(&w.y)))
-                    .with("phi", phi_text),
-            ),
+            Block::Text(target),
         ],
     });
 
