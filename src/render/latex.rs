@@ -95,7 +95,10 @@ pub(crate) fn block(b: &Block, lang: Lang) -> String {
         Block::Text(w) => text(&w.say(lang)),
         Block::Math(m) => format!("\\[\n{m}\n\\]"),
         Block::MathWords { tex, words } => {
-            format!("\\[\n{}\n\\]", crate::solution::math_words(tex, words, lang))
+            format!(
+                "\\[\n{}\n\\]",
+                crate::solution::math_words(tex, words, lang)
+            )
         }
         Block::Table { head, rows } => {
             let mut out = format!("\\begin{{tabular}}{{{}}}\n", "c".repeat(head.len()));
