@@ -21,7 +21,7 @@ use crate::algebra::symbol::Symbol;
 /// A constant angle kept as an atom: r degrees with 0 < r ≤ 180 that is not a multiple of
 /// 7.5°, or r radians with r > 0.
 #[derive(Clone, PartialEq, Eq, Hash, Debug, PartialOrd, Ord)]
-pub enum Constant {
+pub(crate) enum Constant {
     Deg(BigRational),
     Rad(BigRational),
 }
@@ -38,7 +38,7 @@ pub struct AngleForm {
 /// The variable of a trigonometric atom in the canonical form: a symbol, a constant angle
 /// ([`Constant`]), or 7.5° (only its cosine is an atom: sin 7.5° = tan 7.5°·cos 7.5°).
 #[derive(Clone, PartialEq, Eq, Hash, Debug, PartialOrd, Ord)]
-pub enum AngleVar {
+pub(crate) enum AngleVar {
     Sym(Symbol),
     Deg(BigRational),
     Rad(BigRational),
@@ -46,7 +46,7 @@ pub enum AngleVar {
 }
 
 impl AngleVar {
-    pub fn form(&self) -> AngleForm {
+    pub(crate) fn form(&self) -> AngleForm {
         match self {
             AngleVar::Sym(s) => AngleForm::symbol(s.clone()),
             AngleVar::Deg(d) => AngleForm::constant(Constant::Deg(d.clone()), 1),
@@ -58,7 +58,7 @@ impl AngleVar {
 
 impl Constant {
     /// The atom variable of the constant.
-    pub fn var(&self) -> AngleVar {
+    pub(crate) fn var(&self) -> AngleVar {
         match self {
             Constant::Deg(d) => AngleVar::Deg(d.clone()),
             Constant::Rad(r) => AngleVar::Rad(r.clone()),
@@ -66,7 +66,7 @@ impl Constant {
     }
 
     /// The value in radians.
-    pub fn radians(&self) -> f64 {
+    pub(crate) fn radians(&self) -> f64 {
         match self {
             Constant::Deg(d) => d.to_f64().unwrap_or(f64::NAN).to_radians(),
             Constant::Rad(r) => r.to_f64().unwrap_or(f64::NAN),
@@ -79,13 +79,13 @@ fn rat(n: i64) -> BigRational {
 }
 
 /// Whether d degrees is a whole multiple of 7.5°.
-pub fn is_exact_degrees(d: &BigRational) -> bool {
+pub(crate) fn is_exact_degrees(d: &BigRational) -> bool {
     (d * BigRational::new(2.into(), 15.into())).is_integer()
 }
 
 /// d degrees split into an exact multiple of 7.5° (whole turns included) and, when d is not
 /// such a multiple, the atom of its remainder in (−180°, 180°] with the remainder's sign.
-pub fn split_degrees(d: &BigRational) -> (BigRational, Option<(Constant, i64)>) {
+pub(crate) fn split_degrees(d: &BigRational) -> (BigRational, Option<(Constant, i64)>) {
     if is_exact_degrees(d) {
         return (d.clone(), None);
     }
@@ -100,7 +100,7 @@ pub fn split_degrees(d: &BigRational) -> (BigRational, Option<(Constant, i64)>) 
 }
 
 impl AngleForm {
-    pub fn zero() -> Self {
+    pub(crate) fn zero() -> Self {
         AngleForm {
             terms: Vec::new(),
             consts: Vec::new(),
@@ -108,7 +108,7 @@ impl AngleForm {
         }
     }
 
-    pub fn symbol(s: Symbol) -> Self {
+    pub(crate) fn symbol(s: Symbol) -> Self {
         AngleForm {
             terms: vec![(s, 1)],
             ..AngleForm::zero()
@@ -116,7 +116,7 @@ impl AngleForm {
     }
 
     /// d degrees: exact when d is a multiple of 7.5°, else an atom (see [`split_degrees`]).
-    pub fn degrees(d: BigRational) -> Self {
+    pub(crate) fn degrees(d: BigRational) -> Self {
         let (deg, atom) = split_degrees(&d);
         AngleForm {
             consts: atom.into_iter().collect(),
@@ -126,7 +126,8 @@ impl AngleForm {
     }
 
     /// r radians: an atom of |r| with the sign of r.
-    pub fn radians(r: BigRational) -> Self {
+    #[cfg(test)]
+    pub(crate) fn radians(r: BigRational) -> Self {
         if r.is_zero() {
             return AngleForm::zero();
         }
@@ -135,51 +136,52 @@ impl AngleForm {
     }
 
     /// n times a constant atom.
-    pub fn constant(c: Constant, n: i64) -> Self {
+    pub(crate) fn constant(c: Constant, n: i64) -> Self {
         AngleForm {
             consts: if n == 0 { Vec::new() } else { vec![(c, n)] },
             ..AngleForm::zero()
         }
     }
 
-    pub fn terms(&self) -> &[(Symbol, i64)] {
+    pub(crate) fn terms(&self) -> &[(Symbol, i64)] {
         &self.terms
     }
 
     /// The constant atoms with their coefficients, sorted.
-    pub fn consts(&self) -> &[(Constant, i64)] {
+    pub(crate) fn consts(&self) -> &[(Constant, i64)] {
         &self.consts
     }
 
     /// The exact part in degrees: a multiple of 7.5°.
-    pub fn deg(&self) -> &BigRational {
+    pub(crate) fn deg(&self) -> &BigRational {
         &self.deg
     }
 
     /// The form without its symbols: the exact part and the constant atoms.
-    pub fn constant_part(&self) -> AngleForm {
+    pub(crate) fn constant_part(&self) -> AngleForm {
         AngleForm {
             terms: Vec::new(),
             ..self.clone()
         }
     }
 
-    pub fn is_zero(&self) -> bool {
+    #[cfg(test)]
+    pub(crate) fn is_zero(&self) -> bool {
         self.terms.is_empty() && self.is_constant_free()
     }
 
     /// The form has no symbol: a constant angle.
-    pub fn is_constant(&self) -> bool {
+    pub(crate) fn is_constant(&self) -> bool {
         self.terms.is_empty()
     }
 
     /// The form has no constant part.
-    pub fn is_constant_free(&self) -> bool {
+    pub(crate) fn is_constant_free(&self) -> bool {
         self.deg.is_zero() && self.consts.is_empty()
     }
 
     /// The coefficient of a symbol (0 if absent).
-    pub fn coefficient(&self, s: &Symbol) -> i64 {
+    pub(crate) fn coefficient(&self, s: &Symbol) -> i64 {
         self.terms
             .iter()
             .find(|(t, _)| t == s)
@@ -188,7 +190,7 @@ impl AngleForm {
 
     /// `self + k·other`; `None` if an integer coefficient would overflow.
     /// The form Σ n_i·x_i of symbols with whole coefficients, in any order (zeros dropped).
-    pub fn of_symbols(mut terms: Vec<(Symbol, i64)>) -> AngleForm {
+    pub(crate) fn of_symbols(mut terms: Vec<(Symbol, i64)>) -> AngleForm {
         terms.sort_by(|a, b| a.0.cmp(&b.0));
         let mut out: Vec<(Symbol, i64)> = Vec::with_capacity(terms.len());
         for (s, n) in terms {
@@ -204,7 +206,7 @@ impl AngleForm {
         }
     }
 
-    pub fn add_scaled(&self, other: &AngleForm, k: i64) -> Option<AngleForm> {
+    pub(crate) fn add_scaled(&self, other: &AngleForm, k: i64) -> Option<AngleForm> {
         Some(AngleForm {
             terms: merge(&self.terms, &other.terms, k)?,
             consts: merge(&self.consts, &other.consts, k)?,
@@ -212,7 +214,7 @@ impl AngleForm {
         })
     }
 
-    pub fn neg(&self) -> AngleForm {
+    pub(crate) fn neg(&self) -> AngleForm {
         AngleForm {
             terms: self.terms.iter().map(|(s, n)| (s.clone(), -n)).collect(),
             consts: self.consts.iter().map(|(c, n)| (c.clone(), -n)).collect(),
@@ -223,7 +225,7 @@ impl AngleForm {
     /// Whether the form reads negative: its first symbol's coefficient (or, with no symbol, its
     /// exact part, then its first constant) is negative. cos(−x) = cos x and sin(−x) = −sin x
     /// use it to normalise.
-    pub fn is_negative(&self) -> bool {
+    pub(crate) fn is_negative(&self) -> bool {
         match self.terms.first() {
             Some((_, n)) => *n < 0,
             None => match self.deg.cmp(&BigRational::zero()) {
@@ -235,7 +237,7 @@ impl AngleForm {
     }
 
     /// The form with its sign chosen to read positive, and whether it was flipped.
-    pub fn normalised(&self) -> (AngleForm, bool) {
+    pub(crate) fn normalised(&self) -> (AngleForm, bool) {
         if self.is_negative() {
             (self.neg(), true)
         } else {
@@ -244,7 +246,7 @@ impl AngleForm {
     }
 
     /// The exact part reduced into [0°, 360°) as a multiple m of 7.5° (m in 0..48).
-    pub fn half_steps(&self) -> i64 {
+    pub(crate) fn half_steps(&self) -> i64 {
         let m = &self.deg * BigRational::new(2.into(), 15.into());
         // A multiple of 7.5° by construction; only m mod 48 matters (48·7.5° = 360°).
         let m = m.to_integer() % BigInt::from(48);
@@ -252,7 +254,7 @@ impl AngleForm {
     }
 
     /// The value in radians for given symbol values.
-    pub fn eval(&self, value: &dyn Fn(&Symbol) -> f64) -> f64 {
+    pub(crate) fn eval(&self, value: &dyn Fn(&Symbol) -> f64) -> f64 {
         // The exact part is reduced exactly into [0°, 360°) first, so that huge constants stay
         // accurate (small ones skip the big-number arithmetic).
         let deg = if self.deg.is_zero() {
@@ -274,7 +276,7 @@ impl AngleForm {
 
     /// The exact part as an integer multiple k of 15° (k mod 24), if the form has no constant
     /// atom and its exact part is a multiple of 15°.
-    pub fn deg_in_fifteens(&self) -> Option<i64> {
+    pub(crate) fn deg_in_fifteens(&self) -> Option<i64> {
         if !self.consts.is_empty() {
             return None;
         }
@@ -306,7 +308,7 @@ impl AngleForm {
 
     /// LaTeX in full: `\theta_{1}+\theta_{2}-\theta_{4}`, constants in degrees (`-90^{\circ}`),
     /// each constant atom on its own (`\theta_{1}+0.1\,\mathrm{rad}+0.2\,\mathrm{rad}`).
-    pub fn latex(&self) -> String {
+    pub(crate) fn latex(&self) -> String {
         let mut parts: Vec<(bool, String)> = Vec::new();
         for (s, n) in &self.terms {
             let a = n.unsigned_abs();
@@ -400,7 +402,7 @@ fn pi_multiple(d: &BigRational) -> String {
 }
 
 /// A non-negative rational in LaTeX: `3`, `\tfrac{1}{2}`, or as a decimal when exact and short.
-pub fn latex_rational(q: &BigRational) -> String {
+pub(crate) fn latex_rational(q: &BigRational) -> String {
     if q.is_integer() {
         q.to_integer().to_string()
     } else if let Some(dec) = short_decimal(q) {
@@ -411,7 +413,7 @@ pub fn latex_rational(q: &BigRational) -> String {
 }
 
 /// The exact decimal of q if its denominator divides 10^6 (1.2, 0.75), else `None`.
-pub fn short_decimal(q: &BigRational) -> Option<String> {
+pub(crate) fn short_decimal(q: &BigRational) -> Option<String> {
     let mut d = q.denom().clone();
     let mut places = 0u32;
     let ten = BigInt::from(10);

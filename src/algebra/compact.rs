@@ -63,7 +63,7 @@ pub fn compact(p: &Poly) -> Expr {
 
 /// The textbook form of a polynomial that is canonical in other angle variables (a chain's
 /// basis): each trig atom's argument is first mapped back by `map`.
-pub fn compact_mapped(p: &Poly, map: &dyn Fn(&AngleForm) -> AngleForm) -> Expr {
+pub(crate) fn compact_mapped(p: &Poly, map: &dyn Fn(&AngleForm) -> AngleForm) -> Expr {
     let mut table = Table {
         factors: Vec::new(),
         ids: FxHashMap::default(),
@@ -501,7 +501,7 @@ fn lead_rank(e: &Expr, table: &Table, order: &[usize]) -> usize {
 
 /// The operation count of an expression as printed in SymPy syntax, modelled on SymPy's
 /// `count_ops`: one per + or −, ×, ÷, power and function, one for a leading minus.
-pub fn cost(e: &Expr) -> usize {
+pub(crate) fn cost(e: &Expr) -> usize {
     match e {
         Expr::Num(n) => number_cost(n),
         Expr::Param(_) => 0,

@@ -3,6 +3,7 @@
 //! chain rule through angle forms with integer coefficients (d cos(x + 2y)/dy = −2 sin(x + 2y)).
 
 use crate::algebra::angle::AngleVar;
+#[cfg(test)]
 use crate::algebra::expr::Expr;
 use crate::algebra::number::Number;
 use crate::algebra::poly::{Atom, Monomial, Poly, TooLarge};
@@ -12,7 +13,7 @@ use crate::algebra::symbol::Symbol;
 ///
 /// `x` may be a parameter (power rule, negative exponents included) or an angle variable
 /// (its cosine and sine atoms). Products are rebuilt with [`Poly::mul`], so s·s becomes 1 − c².
-pub fn diff_poly(p: &Poly, x: &Symbol) -> Result<Poly, TooLarge> {
+pub(crate) fn diff_poly(p: &Poly, x: &Symbol) -> Result<Poly, TooLarge> {
     let mut out = Poly::zero();
     for (m, c) in p.terms() {
         for (k, (atom, e)) in m.0.iter().enumerate() {
@@ -61,7 +62,8 @@ fn monomial(a: Atom, n: i32) -> Monomial {
 }
 
 /// ∂e/∂x of an expression tree, as a tree (product and chain rules, no expansion).
-pub fn diff_expr(e: &Expr, x: &Symbol) -> Expr {
+#[cfg(test)]
+pub(crate) fn diff_expr(e: &Expr, x: &Symbol) -> Expr {
     match e {
         Expr::Num(_) => Expr::int(0),
         Expr::Param(s) => Expr::int((s == x) as i64),

@@ -21,7 +21,7 @@ pub enum Expr {
 }
 
 impl Expr {
-    pub fn int(n: i64) -> Expr {
+    pub(crate) fn int(n: i64) -> Expr {
         Expr::Num(Number::from_int(n))
     }
 
@@ -38,7 +38,7 @@ impl Expr {
     }
 
     /// sin f, with the sign of f normalised (sin is odd).
-    pub fn sin(f: &AngleForm) -> Expr {
+    pub(crate) fn sin(f: &AngleForm) -> Expr {
         if let Some(n) = trig_constant(f, false) {
             return Expr::Num(n);
         }
@@ -47,7 +47,7 @@ impl Expr {
         if flipped { s.negate() } else { s }
     }
 
-    pub fn negate(self) -> Expr {
+    pub(crate) fn negate(self) -> Expr {
         match self {
             Expr::Num(n) => Expr::Num(-&n),
             Expr::Mul(mut fs) => {
@@ -66,7 +66,7 @@ impl Expr {
     }
 
     /// A product, flattening nested products and folding numbers into one leading coefficient.
-    pub fn mul(factors: Vec<Expr>) -> Expr {
+    pub(crate) fn mul(factors: Vec<Expr>) -> Expr {
         let mut coef = Number::one();
         let mut rest = Vec::new();
         for f in factors {
@@ -97,7 +97,7 @@ impl Expr {
     }
 
     /// A sum, flattening nested sums and folding numbers into one constant term (last).
-    pub fn add(terms: Vec<Expr>) -> Expr {
+    pub(crate) fn add(terms: Vec<Expr>) -> Expr {
         let mut out = Vec::new();
         let mut constant = Number::zero();
         for t in terms {
@@ -124,12 +124,12 @@ impl Expr {
         }
     }
 
-    pub fn is_zero(&self) -> bool {
+    pub(crate) fn is_zero(&self) -> bool {
         matches!(self, Expr::Num(n) if n.is_zero())
     }
 
     /// The leading numeric coefficient and the rest of a product.
-    pub fn split_coefficient(&self) -> (Number, Vec<&Expr>) {
+    pub(crate) fn split_coefficient(&self) -> (Number, Vec<&Expr>) {
         match self {
             Expr::Num(n) => (n.clone(), Vec::new()),
             Expr::Mul(fs) => match fs.first() {
@@ -141,7 +141,7 @@ impl Expr {
     }
 
     /// Whether the printed form starts with a minus sign.
-    pub fn looks_negative(&self) -> bool {
+    pub(crate) fn looks_negative(&self) -> bool {
         match self {
             Expr::Num(n) => n.looks_negative(),
             Expr::Mul(fs) => fs.first().is_some_and(Expr::looks_negative),
@@ -211,7 +211,7 @@ impl Expr {
     }
 
     /// Every symbol in the expression, sorted.
-    pub fn symbols(&self) -> Vec<Symbol> {
+    pub(crate) fn symbols(&self) -> Vec<Symbol> {
         let mut out = Vec::new();
         self.collect_symbols(&mut out);
         out.sort();
@@ -230,7 +230,7 @@ impl Expr {
     }
 
     /// Every angle form that appears under a cos or sin, in order of first appearance.
-    pub fn angle_forms(&self, out: &mut Vec<AngleForm>) {
+    pub(crate) fn angle_forms(&self, out: &mut Vec<AngleForm>) {
         match self {
             Expr::Cos(f) | Expr::Sin(f) if !out.contains(f) => out.push(f.clone()),
             Expr::Pow(b, _) => b.angle_forms(out),
@@ -240,7 +240,7 @@ impl Expr {
     }
 
     /// The form of a canonical polynomial written out term by term (no compaction).
-    pub fn from_poly(p: &Poly) -> Expr {
+    pub(crate) fn from_poly(p: &Poly) -> Expr {
         use crate::algebra::poly::Atom;
         let terms = p
             .terms()

@@ -23,10 +23,10 @@ use crate::algebra::symbol::Symbol;
 
 /// The largest constant in radians accepted in an angle (degrees and multiples of π have no
 /// limit: they are reduced exactly).
-pub const MAX_RADIANS: i64 = 1_000_000;
+pub(crate) const MAX_RADIANS: i64 = 1_000_000;
 
 /// The largest exponent accepted in `x^n`.
-pub const MAX_POWER: i64 = 32;
+pub(crate) const MAX_POWER: i64 = 32;
 
 /// Parses and lowers a value expression (a length, a coordinate, a matrix entry).
 pub fn value(src: &str) -> Result<Expr, ExprError> {
@@ -55,7 +55,7 @@ pub fn angle(src: &str) -> Result<AngleForm, ExprError> {
     lower_angle(&parse(src)?)
 }
 
-pub fn lower_value(ast: &Ast) -> Result<Expr, ExprError> {
+pub(crate) fn lower_value(ast: &Ast) -> Result<Expr, ExprError> {
     lower_value_in(ast, Mode::Input)
 }
 
@@ -402,7 +402,7 @@ fn rat(n: i64) -> BigRational {
 /// one (`100*37deg`) becomes a constant of its own, so that its expansion stays small.
 const MAX_CONSTANT_MULTIPLE: i64 = 8;
 
-pub fn lower_angle(ast: &Ast) -> Result<AngleForm, ExprError> {
+pub(crate) fn lower_angle(ast: &Ast) -> Result<AngleForm, ExprError> {
     lower_angle_in(ast, Mode::Input)
 }
 

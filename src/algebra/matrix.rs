@@ -17,8 +17,8 @@ pub struct Matrix<T> {
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 #[error("cannot multiply a {}×{} matrix by a {}×{} matrix: the first has {} columns but the second has {} rows", .left.0, .left.1, .right.0, .right.1, .left.1, .right.0)]
 pub struct ShapeError {
-    pub left: (usize, usize),
-    pub right: (usize, usize),
+    pub(crate) left: (usize, usize),
+    pub(crate) right: (usize, usize),
 }
 
 /// Why a product could not be formed.
@@ -37,7 +37,7 @@ impl From<TooLarge> for ProductError {
 }
 
 impl<T: Clone> Matrix<T> {
-    pub fn from_rows(rows: Vec<Vec<T>>) -> Matrix<T> {
+    pub(crate) fn from_rows(rows: Vec<Vec<T>>) -> Matrix<T> {
         let r = rows.len();
         let c = rows.first().map_or(0, Vec::len);
         assert!(rows.iter().all(|row| row.len() == c), "ragged rows");
@@ -48,7 +48,7 @@ impl<T: Clone> Matrix<T> {
         }
     }
 
-    pub fn from_fn(rows: usize, cols: usize, f: impl Fn(usize, usize) -> T) -> Matrix<T> {
+    pub(crate) fn from_fn(rows: usize, cols: usize, f: impl Fn(usize, usize) -> T) -> Matrix<T> {
         let mut data = Vec::with_capacity(rows * cols);
         for i in 0..rows {
             for j in 0..cols {
@@ -58,15 +58,15 @@ impl<T: Clone> Matrix<T> {
         Matrix { rows, cols, data }
     }
 
-    pub fn rows(&self) -> usize {
+    pub(crate) fn rows(&self) -> usize {
         self.rows
     }
 
-    pub fn cols(&self) -> usize {
+    pub(crate) fn cols(&self) -> usize {
         self.cols
     }
 
-    pub fn shape(&self) -> (usize, usize) {
+    pub(crate) fn shape(&self) -> (usize, usize) {
         (self.rows, self.cols)
     }
 
@@ -74,11 +74,11 @@ impl<T: Clone> Matrix<T> {
         &self.data[i * self.cols + j]
     }
 
-    pub fn row(&self, i: usize) -> &[T] {
+    pub(crate) fn row(&self, i: usize) -> &[T] {
         &self.data[i * self.cols..(i + 1) * self.cols]
     }
 
-    pub fn map<U: Clone>(&self, f: impl Fn(&T) -> U) -> Matrix<U> {
+    pub(crate) fn map<U: Clone>(&self, f: impl Fn(&T) -> U) -> Matrix<U> {
         Matrix {
             rows: self.rows,
             cols: self.cols,
@@ -86,7 +86,10 @@ impl<T: Clone> Matrix<T> {
         }
     }
 
-    pub fn try_map<U: Clone, E>(&self, f: impl Fn(&T) -> Result<U, E>) -> Result<Matrix<U>, E> {
+    pub(crate) fn try_map<U: Clone, E>(
+        &self,
+        f: impl Fn(&T) -> Result<U, E>,
+    ) -> Result<Matrix<U>, E> {
         Ok(Matrix {
             rows: self.rows,
             cols: self.cols,
@@ -94,11 +97,11 @@ impl<T: Clone> Matrix<T> {
         })
     }
 
-    pub fn transpose(&self) -> Matrix<T> {
+    pub(crate) fn transpose(&self) -> Matrix<T> {
         Matrix::from_fn(self.cols, self.rows, |i, j| self.get(j, i).clone())
     }
 
-    pub fn entries(&self) -> impl Iterator<Item = &T> {
+    pub(crate) fn entries(&self) -> impl Iterator<Item = &T> {
         self.data.iter()
     }
 
@@ -110,7 +113,7 @@ impl<T: Clone> Matrix<T> {
 
 impl Matrix<Expr> {
     /// For each entry of self·other, its row-by-column pairs (a_ik, b_kj), k = 1…n.
-    pub fn product_expansion(
+    pub(crate) fn product_expansion(
         &self,
         other: &Matrix<Expr>,
     ) -> Result<Matrix<Vec<(Expr, Expr)>>, ShapeError> {
@@ -123,11 +126,11 @@ impl Matrix<Expr> {
     }
 
     /// The canonical form of every entry.
-    pub fn expand(&self) -> Result<Matrix<Poly>, TooLarge> {
+    pub(crate) fn expand(&self) -> Result<Matrix<Poly>, TooLarge> {
         self.try_map(Expr::expand)
     }
 
-    pub fn identity(n: usize) -> Matrix<Expr> {
+    pub(crate) fn identity(n: usize) -> Matrix<Expr> {
         Matrix::from_fn(n, n, |i, j| Expr::int((i == j) as i64))
     }
 }
@@ -135,7 +138,7 @@ impl Matrix<Expr> {
 impl Matrix<Poly> {
     /// The pairs of terms the product self·other multiplies, Σ_ij Σ_k |a_ik|·|b_kj|: an upper
     /// bound on the terms of the product, known before any work.
-    pub fn product_pairs(&self, other: &Matrix<Poly>) -> usize {
+    pub(crate) fn product_pairs(&self, other: &Matrix<Poly>) -> usize {
         let mut total: usize = 0;
         for k in 0..self.cols.min(other.rows) {
             let col: usize = (0..self.rows).map(|i| self.get(i, k).len()).sum();
@@ -187,7 +190,7 @@ impl Matrix<Poly> {
     /// The matrix, or an error when its entries together hold more than `limit` terms: the
     /// guard of every running product (symbolic rotations about changing axes grow
     /// exponentially), so that it is refused before memory runs out.
-    pub fn within(self, limit: usize) -> Result<Matrix<Poly>, ProductError> {
+    pub(crate) fn within(self, limit: usize) -> Result<Matrix<Poly>, ProductError> {
         let terms: usize = self.entries().map(Poly::len).sum();
         if terms > limit {
             return Err(ProductError::TooLarge(TooLarge::terms(terms)));
@@ -211,7 +214,7 @@ impl Matrix<Poly> {
     }
 
     /// Whether the matrix is 4×4 with last row 0 0 0 1.
-    pub fn is_htm(&self) -> bool {
+    pub(crate) fn is_htm(&self) -> bool {
         self.shape() == (4, 4) && (0..4).all(|j| *self.get(3, j) == Poly::int((j == 3) as i64))
     }
 

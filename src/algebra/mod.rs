@@ -3,11 +3,11 @@
 
 pub mod angle;
 pub mod compact;
-pub mod diff;
+pub(crate) mod diff;
 pub mod expr;
 pub mod lower;
-pub mod matrix;
-pub mod number;
+pub(crate) mod matrix;
+pub(crate) mod number;
 pub mod parse;
 pub mod poly;
 pub mod symbol;

@@ -20,15 +20,15 @@ use num_traits::{One, Signed, ToPrimitive, Zero};
 
 /// The largest radicand kept exact; a larger one (after square factors are taken out) is refused,
 /// also when it comes from a product (√999983·√999979).
-pub const MAX_RADICAND: u64 = 1_000_000;
+pub(crate) const MAX_RADICAND: u64 = 1_000_000;
 
 /// The most bits the numerator and the denominator of a coefficient may hold together (about
 /// 4,900 decimal digits): `((2^32)^32)^32` is refused instead of computed.
-pub const MAX_BITS: u64 = 16_384;
+pub(crate) const MAX_BITS: u64 = 16_384;
 
 /// Which limit an out-of-range number passed.
 #[derive(Clone, Copy, PartialEq, Eq, Hash, Debug, PartialOrd, Ord)]
-pub enum OutOfRange {
+pub(crate) enum OutOfRange {
     /// A square-free radicand above [`MAX_RADICAND`].
     Radicand,
     /// A coefficient of more than [`MAX_BITS`] bits.
@@ -60,7 +60,7 @@ pub struct Number {
 }
 
 impl Number {
-    pub fn zero() -> Self {
+    pub(crate) fn zero() -> Self {
         Number {
             terms: Vec::new(),
             over: None,
@@ -68,7 +68,7 @@ impl Number {
     }
 
     /// A number that passed a limit.
-    pub fn out_of_range(why: OutOfRange) -> Self {
+    pub(crate) fn out_of_range(why: OutOfRange) -> Self {
         Number {
             terms: Vec::new(),
             over: Some(why),
@@ -76,7 +76,7 @@ impl Number {
     }
 
     /// `Err` with the limit passed when the number is out of range.
-    pub fn check(&self) -> Result<(), OutOfRange> {
+    pub(crate) fn check(&self) -> Result<(), OutOfRange> {
         match self.over {
             Some(why) => Err(why),
             None => Ok(()),
@@ -84,12 +84,12 @@ impl Number {
     }
 
     /// Whether a limit was passed.
-    pub fn is_out_of_range(&self) -> bool {
+    pub(crate) fn is_out_of_range(&self) -> bool {
         self.over.is_some()
     }
 
     /// The number of bits of the largest coefficient (numerator and denominator together).
-    pub fn bits(&self) -> u64 {
+    pub(crate) fn bits(&self) -> u64 {
         self.terms
             .iter()
             .map(|(_, q)| q.numer().bits() + q.denom().bits())
@@ -106,15 +106,15 @@ impl Number {
         }
     }
 
-    pub fn one() -> Self {
+    pub(crate) fn one() -> Self {
         Number::from_int(1)
     }
 
-    pub fn from_int(n: i64) -> Self {
+    pub(crate) fn from_int(n: i64) -> Self {
         Number::rational(BigRational::from_integer(BigInt::from(n)))
     }
 
-    pub fn rational(q: BigRational) -> Self {
+    pub(crate) fn rational(q: BigRational) -> Self {
         if q.is_zero() {
             Number::zero()
         } else {
@@ -126,13 +126,13 @@ impl Number {
         }
     }
 
-    pub fn ratio(n: i64, d: i64) -> Self {
+    pub(crate) fn ratio(n: i64, d: i64) -> Self {
         Number::rational(BigRational::new(BigInt::from(n), BigInt::from(d)))
     }
 
     /// `√q` for a non-negative rational, with square factors taken out: √(p/q) = √(pq)/q.
     /// `None` when q is negative or the remaining radicand exceeds [`MAX_RADICAND`].
-    pub fn sqrt_of(q: &BigRational) -> Option<Self> {
+    pub(crate) fn sqrt_of(q: &BigRational) -> Option<Self> {
         if q.is_negative() {
             return None;
         }
@@ -153,16 +153,16 @@ impl Number {
     }
 
     /// Zero (an out-of-range number is not zero).
-    pub fn is_zero(&self) -> bool {
+    pub(crate) fn is_zero(&self) -> bool {
         self.terms.is_empty() && self.over.is_none()
     }
 
-    pub fn is_one(&self) -> bool {
+    pub(crate) fn is_one(&self) -> bool {
         self.terms.len() == 1 && self.terms[0].0 == 1 && self.terms[0].1.is_one()
     }
 
     /// The rational value, if the number has no surd part.
-    pub fn as_rational(&self) -> Option<BigRational> {
+    pub(crate) fn as_rational(&self) -> Option<BigRational> {
         if self.over.is_some() {
             return None;
         }
@@ -174,7 +174,7 @@ impl Number {
     }
 
     /// The value as a machine integer, if it is one.
-    pub fn as_i64(&self) -> Option<i64> {
+    pub(crate) fn as_i64(&self) -> Option<i64> {
         let q = self.as_rational()?;
         if q.is_integer() {
             q.to_integer().to_i64()
@@ -184,13 +184,13 @@ impl Number {
     }
 
     /// Whether the printed form starts with a minus sign (the sign of the first term).
-    pub fn looks_negative(&self) -> bool {
+    pub(crate) fn looks_negative(&self) -> bool {
         self.terms.first().is_some_and(|(_, q)| q.is_negative())
     }
 
     /// The parts `q_k √k` each as a number of its own, rational part first: a number with
     /// several parts is a sum, and printers write it as one.
-    pub fn parts(&self) -> Vec<Number> {
+    pub(crate) fn parts(&self) -> Vec<Number> {
         self.terms
             .iter()
             .map(|t| Number {
@@ -201,12 +201,12 @@ impl Number {
     }
 
     /// Radicand/coefficient pairs, rational part first.
-    pub fn terms(&self) -> &[(u64, BigRational)] {
+    pub(crate) fn terms(&self) -> &[(u64, BigRational)] {
         &self.terms
     }
 
     /// The value in floating point (NaN when out of range).
-    pub fn to_f64(&self) -> f64 {
+    pub(crate) fn to_f64(&self) -> f64 {
         if self.over.is_some() {
             return f64::NAN;
         }
@@ -219,7 +219,7 @@ impl Number {
     /// Exact sign: the sign of Σ q_k √k, for numbers of any size. f64 decides when it can
     /// (finite values, no cancellation); otherwise one radical is split off and squares are
     /// compared exactly. An out-of-range number has no sign: `Equal`, and callers check first.
-    pub fn signum(&self) -> Ordering {
+    pub(crate) fn signum(&self) -> Ordering {
         if self.terms.is_empty() {
             return Ordering::Equal;
         }
@@ -253,7 +253,7 @@ impl Number {
     /// The multiplicative inverse, by multiplying with conjugates until the denominator is
     /// rational (with radicands of any size on the way, so that only the result is held to
     /// the limits). `None` for zero; out of range for an out-of-range number.
-    pub fn inverse(&self) -> Option<Number> {
+    pub(crate) fn inverse(&self) -> Option<Number> {
         if self.is_zero() {
             return None;
         }
@@ -297,7 +297,7 @@ impl Number {
         Some(Number::from_map(terms))
     }
 
-    pub fn scale(&self, q: &BigRational) -> Number {
+    pub(crate) fn scale(&self, q: &BigRational) -> Number {
         if q.is_zero() && self.over.is_none() {
             return Number::zero();
         }
@@ -313,7 +313,7 @@ impl Number {
 
     /// `self^n` for a non-negative integer power; out of range, without the work, when the
     /// result would pass [`MAX_BITS`].
-    pub fn pow(&self, n: u32) -> Number {
+    pub(crate) fn pow(&self, n: u32) -> Number {
         if n >= 2 && self.bits().saturating_sub(2).saturating_mul(u64::from(n)) > MAX_BITS {
             return Number::out_of_range(OutOfRange::Bits);
         }

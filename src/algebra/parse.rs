@@ -14,16 +14,16 @@ use num_bigint::BigInt;
 use num_rational::BigRational;
 
 /// The deepest nesting of parentheses, functions and operators accepted.
-pub const MAX_DEPTH: usize = 64;
+pub(crate) const MAX_DEPTH: usize = 64;
 /// The longest expression accepted, in bytes.
-pub const MAX_LEN: usize = 10_000;
+pub(crate) const MAX_LEN: usize = 10_000;
 /// The most digits a number literal may have.
-pub const MAX_DIGITS: usize = 60;
+pub(crate) const MAX_DIGITS: usize = 60;
 /// The largest decimal exponent of a number literal (`1e40`).
-pub const MAX_EXP10: i64 = 40;
+pub(crate) const MAX_EXP10: i64 = 40;
 
 /// The nesting limit while reading back text that kinematex printed itself (see [`read_back`]).
-pub const READ_BACK_DEPTH: usize = 512;
+pub(crate) const READ_BACK_DEPTH: usize = 512;
 
 thread_local! {
     static READING_BACK: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
@@ -33,7 +33,7 @@ thread_local! {
 /// length, the digits of a number, the exponent of a power or the size of a constant angle
 /// (the printed form of a result can be larger than any input), and nesting up to
 /// [`READ_BACK_DEPTH`] levels. Inputs always get the documented limits.
-pub fn read_back<T>(f: impl FnOnce() -> T) -> T {
+pub(crate) fn read_back<T>(f: impl FnOnce() -> T) -> T {
     let before = READING_BACK.with(|r| r.replace(true));
     let out = f();
     READING_BACK.with(|r| r.set(before));
@@ -41,7 +41,7 @@ pub fn read_back<T>(f: impl FnOnce() -> T) -> T {
 }
 
 /// Whether the input limits are lifted (inside [`read_back`]).
-pub fn reading_back() -> bool {
+pub(crate) fn reading_back() -> bool {
     READING_BACK.with(|r| r.get())
 }
 
@@ -54,7 +54,7 @@ pub struct ExprError {
 }
 
 impl ExprError {
-    pub fn new(span: Range<usize>, message: impl Into<String>) -> Self {
+    pub(crate) fn new(span: Range<usize>, message: impl Into<String>) -> Self {
         ExprError {
             span,
             message: message.into(),
@@ -62,7 +62,7 @@ impl ExprError {
         }
     }
 
-    pub fn with_hint(mut self, hint: impl Into<String>) -> Self {
+    pub(crate) fn with_hint(mut self, hint: impl Into<String>) -> Self {
         self.hint = Some(hint.into());
         self
     }
@@ -70,7 +70,7 @@ impl ExprError {
 
 /// The unit written after a number.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Unit {
+pub(crate) enum Unit {
     Deg,
     Rad,
 }
@@ -78,12 +78,12 @@ pub enum Unit {
 /// A parsed expression with the byte span of each node.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Ast {
-    pub span: Range<usize>,
-    pub node: Node,
+    pub(crate) span: Range<usize>,
+    pub(crate) node: Node,
 }
 
 #[derive(Debug, Clone, PartialEq)]
-pub enum Node {
+pub(crate) enum Node {
     Num(BigRational),
     Angle(BigRational, Unit),
     Pi,
@@ -108,7 +108,7 @@ enum Tok {
 }
 
 /// Function names the syntax knows.
-pub const FUNCTIONS: &[&str] = &["sin", "cos", "sqrt"];
+pub(crate) const FUNCTIONS: &[&str] = &["sin", "cos", "sqrt"];
 
 /// Parses an expression.
 pub fn parse(src: &str) -> Result<Ast, ExprError> {

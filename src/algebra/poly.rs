@@ -11,7 +11,7 @@ use crate::algebra::symbol::Symbol;
 
 /// A factor of a canonical monomial.
 #[derive(Clone, PartialEq, Eq, Hash, Debug, PartialOrd, Ord)]
-pub enum Atom {
+pub(crate) enum Atom {
     Param(Symbol),
     Cos(AngleVar),
     Sin(AngleVar),
@@ -20,7 +20,7 @@ pub enum Atom {
 /// A product of atoms with non-zero exponents, sorted by atom. Sines have exponent 1 and trig
 /// exponents are positive; parameters may have negative exponents (division by a parameter).
 #[derive(Clone, PartialEq, Eq, Hash, Debug, PartialOrd, Ord, Default)]
-pub struct Monomial(pub Vec<(Atom, i32)>);
+pub(crate) struct Monomial(pub Vec<(Atom, i32)>);
 
 /// A polynomial in canonical form. Terms are stored unordered for speed; [`Poly::terms`]
 /// gives them in the canonical order (by monomial).
@@ -33,14 +33,14 @@ pub struct Poly {
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct TooLarge {
     /// The size reached or foreseen: terms, pairs of terms or an exponent (see `limit`).
-    pub terms: usize,
+    pub(crate) terms: usize,
     /// Which budget.
-    pub limit: Limit,
+    pub(crate) limit: Limit,
 }
 
 /// The budgets of the canonical form (see README, "Limits").
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Limit {
+pub(crate) enum Limit {
     /// [`MAX_TERMS`] terms in one canonical form.
     Terms,
     /// [`MAX_PAIRS`] pairs of terms in one product.
@@ -53,7 +53,7 @@ pub enum Limit {
 
 impl TooLarge {
     /// Over the term budget with `terms` terms.
-    pub fn terms(terms: usize) -> TooLarge {
+    pub(crate) fn terms(terms: usize) -> TooLarge {
         TooLarge {
             terms,
             limit: Limit::Terms,
@@ -61,7 +61,7 @@ impl TooLarge {
     }
 
     /// A coefficient passed a limit of the exact numbers.
-    pub fn number(why: OutOfRange) -> TooLarge {
+    pub(crate) fn number(why: OutOfRange) -> TooLarge {
         TooLarge {
             terms: 0,
             limit: Limit::Number(why),
@@ -94,21 +94,21 @@ impl std::fmt::Display for TooLarge {
 
 /// The largest number of terms a canonical form may hold (see README, "Limits"), checked as
 /// each term is added.
-pub const MAX_TERMS: usize = 200_000;
+pub(crate) const MAX_TERMS: usize = 200_000;
 
 /// The most pairs of terms one product may multiply: a product whose factors have more
 /// (|a|·|b|) is refused before any work, even if its result would be small.
-pub const MAX_PAIRS: usize = 4_000_000;
+pub(crate) const MAX_PAIRS: usize = 4_000_000;
 
 /// The largest exponent of one atom in a canonical monomial (x^1000), and of a power of a power.
-pub const MAX_DEGREE: i32 = 1_000;
+pub(crate) const MAX_DEGREE: i32 = 1_000;
 
 impl Monomial {
-    pub fn one() -> Self {
+    pub(crate) fn one() -> Self {
         Monomial(Vec::new())
     }
 
-    pub fn atom(a: Atom) -> Self {
+    pub(crate) fn atom(a: Atom) -> Self {
         Monomial(vec![(a, 1)])
     }
 
@@ -167,17 +167,17 @@ impl Monomial {
         Ok(terms)
     }
 
-    pub fn degree_of(&self, a: &Atom) -> i32 {
+    pub(crate) fn degree_of(&self, a: &Atom) -> i32 {
         self.0.iter().find(|(b, _)| b == a).map_or(0, |(_, e)| *e)
     }
 }
 
 impl Poly {
-    pub fn zero() -> Self {
+    pub(crate) fn zero() -> Self {
         Poly::default()
     }
 
-    pub fn constant(n: Number) -> Self {
+    pub(crate) fn constant(n: Number) -> Self {
         let mut p = Poly::zero();
         if !n.is_zero() {
             p.terms.insert(Monomial::one(), n);
@@ -185,49 +185,45 @@ impl Poly {
         p
     }
 
-    pub fn int(n: i64) -> Self {
+    pub(crate) fn int(n: i64) -> Self {
         Poly::constant(Number::from_int(n))
     }
 
-    pub fn atom(a: Atom) -> Self {
+    pub(crate) fn atom(a: Atom) -> Self {
         let mut p = Poly::zero();
         p.terms.insert(Monomial::atom(a), Number::one());
         p
     }
 
-    pub fn param(s: Symbol) -> Self {
+    pub(crate) fn param(s: Symbol) -> Self {
         Poly::atom(Atom::Param(s))
     }
 
     /// 1/s for a parameter s.
-    pub fn param_inverse(s: Symbol) -> Self {
+    pub(crate) fn param_inverse(s: Symbol) -> Self {
         let mut p = Poly::zero();
         p.terms
             .insert(Monomial(vec![(Atom::Param(s), -1)]), Number::one());
         p
     }
 
-    pub fn is_zero(&self) -> bool {
+    pub(crate) fn is_zero(&self) -> bool {
         self.terms.is_empty()
     }
 
-    pub fn len(&self) -> usize {
+    pub(crate) fn len(&self) -> usize {
         self.terms.len()
     }
 
-    pub fn is_empty(&self) -> bool {
-        self.terms.is_empty()
-    }
-
     /// Terms in canonical order.
-    pub fn terms(&self) -> impl Iterator<Item = (&Monomial, &Number)> {
+    pub(crate) fn terms(&self) -> impl Iterator<Item = (&Monomial, &Number)> {
         let mut v: Vec<(&Monomial, &Number)> = self.terms.iter().collect();
         v.sort_unstable_by(|a, b| a.0.cmp(b.0));
         v.into_iter()
     }
 
     /// The value if the polynomial is a constant.
-    pub fn as_constant(&self) -> Option<Number> {
+    pub(crate) fn as_constant(&self) -> Option<Number> {
         match self.terms.len() {
             0 => Some(Number::zero()),
             1 => {
@@ -238,7 +234,7 @@ impl Poly {
         }
     }
 
-    pub fn from_terms(terms: impl IntoIterator<Item = (Monomial, Number)>) -> Self {
+    pub(crate) fn from_terms(terms: impl IntoIterator<Item = (Monomial, Number)>) -> Self {
         let mut acc: FxHashMap<Monomial, Number> = FxHashMap::default();
         for (m, c) in terms {
             add_into(&mut acc, m, c);
@@ -251,14 +247,14 @@ impl Poly {
         Poly { terms: acc }
     }
 
-    pub fn add(&self, o: &Poly) -> Poly {
+    pub(crate) fn add(&self, o: &Poly) -> Poly {
         let mut out = self.clone();
         out.add_assign(o, false);
         out
     }
 
     /// self += o (or −= o), in place.
-    pub fn add_assign(&mut self, o: &Poly, negate: bool) {
+    pub(crate) fn add_assign(&mut self, o: &Poly, negate: bool) {
         for (m, c) in &o.terms {
             match self.terms.get_mut(m) {
                 Some(x) => {
@@ -275,19 +271,19 @@ impl Poly {
         }
     }
 
-    pub fn neg(&self) -> Poly {
+    pub(crate) fn neg(&self) -> Poly {
         Poly {
             terms: self.terms.iter().map(|(m, c)| (m.clone(), -c)).collect(),
         }
     }
 
-    pub fn sub(&self, o: &Poly) -> Poly {
+    pub(crate) fn sub(&self, o: &Poly) -> Poly {
         let mut out = self.clone();
         out.add_assign(o, true);
         out
     }
 
-    pub fn scale(&self, k: &Number) -> Poly {
+    pub(crate) fn scale(&self, k: &Number) -> Poly {
         if k.is_zero() {
             return Poly::zero();
         }
@@ -299,7 +295,7 @@ impl Poly {
     /// The product, refused before any work when the factors have more than [`MAX_PAIRS`]
     /// pairs of terms, and as soon as the result holds more than [`MAX_TERMS`] terms, an
     /// exponent passes [`MAX_DEGREE`] or a coefficient passes a limit of the exact numbers.
-    pub fn mul(&self, o: &Poly) -> Result<Poly, TooLarge> {
+    pub(crate) fn mul(&self, o: &Poly) -> Result<Poly, TooLarge> {
         let bound = self.terms.len().saturating_mul(o.terms.len());
         if bound > MAX_PAIRS {
             return Err(TooLarge {
@@ -341,7 +337,7 @@ impl Poly {
     /// `Err` when a coefficient is out of range (a sum of coefficients can pass [`MAX_BITS`]).
     ///
     /// [`MAX_BITS`]: crate::algebra::number::MAX_BITS
-    pub fn check_numbers(&self) -> Result<(), TooLarge> {
+    pub(crate) fn check_numbers(&self) -> Result<(), TooLarge> {
         for c in self.terms.values() {
             c.check().map_err(TooLarge::number)?;
         }
@@ -349,7 +345,7 @@ impl Poly {
     }
 
     /// Checks the term budget after sums: `Err` when more than [`MAX_TERMS`] terms.
-    pub fn within_budget(self) -> Result<Poly, TooLarge> {
+    pub(crate) fn within_budget(self) -> Result<Poly, TooLarge> {
         if self.terms.len() > MAX_TERMS {
             return Err(TooLarge::terms(self.terms.len()));
         }
@@ -359,7 +355,7 @@ impl Poly {
 
     /// self^n, refused before any work when the multinomial bound C(t + n − 1, n) on the
     /// number of terms exceeds [`MAX_TERMS`] (t: the number of terms of self).
-    pub fn pow(&self, n: u32) -> Result<Poly, TooLarge> {
+    pub(crate) fn pow(&self, n: u32) -> Result<Poly, TooLarge> {
         // The highest exponent of an atom grows n-fold: refuse before the work.
         let top = self
             .terms
@@ -392,12 +388,12 @@ impl Poly {
     }
 
     /// cos of an angle form, expanded into single angle variables.
-    pub fn cos(f: &AngleForm) -> Result<Poly, TooLarge> {
+    pub(crate) fn cos(f: &AngleForm) -> Result<Poly, TooLarge> {
         Ok(trig_pair(f)?.0)
     }
 
     /// sin of an angle form, expanded into single angle variables.
-    pub fn sin(f: &AngleForm) -> Result<Poly, TooLarge> {
+    pub(crate) fn sin(f: &AngleForm) -> Result<Poly, TooLarge> {
         Ok(trig_pair(f)?.1)
     }
 
@@ -417,24 +413,6 @@ impl Poly {
             total += t;
         }
         total
-    }
-
-    /// Every parameter symbol and angle variable in the polynomial.
-    pub fn symbols(&self) -> Vec<Symbol> {
-        let mut out: Vec<Symbol> = Vec::new();
-        for (m, _) in self.terms() {
-            for (a, _) in &m.0 {
-                let s = match a {
-                    Atom::Param(s) | Atom::Cos(AngleVar::Sym(s)) | Atom::Sin(AngleVar::Sym(s)) => s,
-                    _ => continue,
-                };
-                if !out.contains(s) {
-                    out.push(s.clone());
-                }
-            }
-        }
-        out.sort();
-        out
     }
 }
 
@@ -509,13 +487,13 @@ fn add_constant_atom(ca: Number, sa: Number) -> (Poly, Poly) {
 }
 
 /// tan 7.5° = √6 − √3 + √2 − 2, exactly.
-pub fn tan_half() -> Number {
+pub(crate) fn tan_half() -> Number {
     let r = |n: i64| Number::sqrt_of(&BigRational::from_integer(n.into())).expect("small");
     &(&(&r(6) - &r(3)) + &r(2)) - &Number::from_int(2)
 }
 
 /// cos² 7.5° = (1 + cos 15°)/2, exactly: the reduction that keeps {1, cos 7.5°} a basis.
-pub fn cos_half_squared() -> Number {
+pub(crate) fn cos_half_squared() -> Number {
     let (c15, _) = exact_fifteens(1);
     &(&Number::one() + &c15) * &Number::ratio(1, 2)
 }
@@ -561,7 +539,7 @@ fn multiple_angle(v: &AngleVar, n: i64) -> Result<(Poly, Poly), TooLarge> {
 }
 
 /// (cos, sin) of k·15° exactly.
-pub fn exact_fifteens(k: i64) -> (Number, Number) {
+pub(crate) fn exact_fifteens(k: i64) -> (Number, Number) {
     let k = k.rem_euclid(24);
     // cos of 0°, 15°, …, 90° as (rational part, √2 part, √3 part, √6 part) / 4
     let quarter = |a: i64, b: i64, c: i64, d: i64| {

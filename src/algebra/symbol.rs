@@ -19,7 +19,7 @@ use std::sync::{Arc, Mutex, OnceLock};
 use unicode_normalization::UnicodeNormalization;
 
 /// Greek letters by ASCII name (as LaTeX writes them) and Unicode character.
-pub const GREEK: &[(&str, char)] = &[
+pub(crate) const GREEK: &[(&str, char)] = &[
     ("alpha", 'α'),
     ("beta", 'β'),
     ("gamma", 'γ'),
@@ -46,10 +46,10 @@ pub const GREEK: &[(&str, char)] = &[
 
 /// Why an identifier's spelling is refused, at a byte range of the spelling.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub struct SpellingError {
-    pub at: Range<usize>,
-    pub message: String,
-    pub hint: String,
+pub(crate) struct SpellingError {
+    pub(crate) at: Range<usize>,
+    pub(crate) message: String,
+    pub(crate) hint: String,
 }
 
 /// The non-ASCII letters an identifier may use, besides the ASCII ones.
@@ -61,7 +61,7 @@ fn allowed(c: char) -> bool {
 
 /// The identifier as the input syntax reads it: NFKC-normalised, and refused (with the place
 /// of the first offending character) unless every character is allowed.
-pub fn spelling(text: &str) -> Result<String, SpellingError> {
+pub(crate) fn spelling(text: &str) -> Result<String, SpellingError> {
     if text.is_ascii() {
         return Ok(text.to_string());
     }
@@ -138,7 +138,7 @@ fn interner() -> &'static Mutex<HashMap<Box<str>, Symbol>> {
 
 impl Symbol {
     /// The symbol for a spelling as written in an input (`θ_1`, `L_11`, `d3`).
-    pub fn new(spelling: &str) -> Symbol {
+    pub(crate) fn new(spelling: &str) -> Symbol {
         let normal: String = if spelling.is_ascii() {
             spelling.to_string()
         } else {
@@ -190,7 +190,7 @@ impl Symbol {
     }
 
     /// LaTeX: `theta1` → `\theta_{1}`, `L11` → `L_{11}`, `d3` → `d_{3}`, `Lab` → `\mathit{Lab}`.
-    pub fn latex(&self) -> String {
+    pub(crate) fn latex(&self) -> String {
         let (stem, digits) = self.split();
         let stem_tex = if GREEK.iter().any(|(g, _)| *g == stem) {
             format!("\\{stem}")
@@ -209,7 +209,7 @@ impl Symbol {
 
     /// The label used in the compact notation: the trailing number (`theta12` → `12`), or
     /// the LaTeX name when there is none.
-    pub fn label(&self) -> String {
+    pub(crate) fn label(&self) -> String {
         let (_, digits) = self.split();
         if digits.is_empty() {
             self.latex()
@@ -220,7 +220,7 @@ impl Symbol {
 
     /// The spelling is an identifier of the input syntax: a letter, then letters, digits or
     /// `_`, all of them allowed by [`spelling`].
-    pub fn is_identifier(text: &str) -> bool {
+    pub(crate) fn is_identifier(text: &str) -> bool {
         let mut chars = text.chars();
         matches!(chars.next(), Some(c) if c.is_alphabetic())
             && chars.all(|c| c.is_alphanumeric() || c == '_')

@@ -25,38 +25,38 @@ use crate::problem::{MAX_FILE_BYTES, read_bounded, toml_error};
 use crate::render::templates::inside;
 
 /// The largest introduction accepted, in bytes.
-pub const MAX_INTRO_BYTES: usize = 1 << 20;
+pub(crate) const MAX_INTRO_BYTES: usize = 1 << 20;
 
 /// Folder names a chapter may not take: the site lives in `html/`.
 const RESERVED: &[&str] = &["html"];
 
 /// The loaded `book.toml`, with its text kept for locating later errors.
 #[derive(Clone, Debug)]
-pub struct BookConfig {
-    pub file: String,
-    pub text: String,
-    pub title: String,
-    pub introduction: Introduction,
-    pub chapters: Vec<ChapterConfig>,
+pub(crate) struct BookConfig {
+    pub(crate) file: String,
+    pub(crate) text: String,
+    pub(crate) title: String,
+    pub(crate) introduction: Introduction,
+    pub(crate) chapters: Vec<ChapterConfig>,
 }
 
 /// The introduction: the book's first page.
 #[derive(Clone, Debug)]
-pub struct Introduction {
-    pub title: String,
+pub(crate) struct Introduction {
+    pub(crate) title: String,
     /// Its file, relative to the folder of `book.toml`.
-    pub file: String,
+    pub(crate) file: String,
     /// Its Markdown, read from the file named in `book.toml`.
-    pub markdown: String,
+    pub(crate) markdown: String,
 }
 
 /// One chapter: a folder of problems and its title.
 #[derive(Clone, Debug)]
-pub struct ChapterConfig {
-    pub folder: String,
-    pub title: String,
+pub(crate) struct ChapterConfig {
+    pub(crate) folder: String,
+    pub(crate) title: String,
     /// Where `folder` is written in `book.toml`.
-    pub span: Range<usize>,
+    pub(crate) span: Range<usize>,
 }
 
 #[derive(Deserialize)]
@@ -84,7 +84,7 @@ struct RawChapter {
 
 impl BookConfig {
     /// A diagnostic at a byte range of `book.toml`.
-    pub fn error(&self, span: Range<usize>, message: impl Into<String>) -> Diagnostic {
+    pub(crate) fn error(&self, span: Range<usize>, message: impl Into<String>) -> Diagnostic {
         Source {
             file: &self.file,
             text: &self.text,
@@ -94,7 +94,7 @@ impl BookConfig {
 }
 
 /// Reads and checks `book.toml` at `path`, and the introduction it names.
-pub fn load(path: &Path) -> Result<BookConfig, Diagnostic> {
+pub(crate) fn load(path: &Path) -> Result<BookConfig, Diagnostic> {
     let file = path.display().to_string();
     let text = read_text(path, &file, MAX_FILE_BYTES).map_err(|d| {
         d.hint("a book needs problems/book.toml: its title, introduction and chapters")

@@ -8,7 +8,7 @@
 //! problems that is not listed, or a problem file outside a chapter folder is an error, so a
 //! chapter is never silently left out. Pages of a chapter are in file-name order.
 
-pub mod config;
+pub(crate) mod config;
 pub mod site;
 
 use std::collections::BTreeMap;
@@ -30,8 +30,8 @@ use crate::solution::{Block, Lang, Msg, Solution, SolveError, Words};
 pub struct Book {
     pub files: BTreeMap<String, Vec<u8>>,
     /// Problem pages written.
-    pub problems: usize,
-    pub chapters: usize,
+    pub(crate) problems: usize,
+    pub(crate) chapters: usize,
 }
 
 /// Why a book could not be built.
@@ -111,7 +111,7 @@ struct Chapter {
 }
 
 /// The whole book in memory, without writing anything.
-pub fn assemble(
+pub(crate) fn assemble(
     problems: &Path,
     templates: &Templates,
     lang: Lang,
@@ -229,10 +229,10 @@ pub struct Checked {
     /// The page, with figure names as given (prefixed in the book).
     pub markdown: String,
     /// The page's Markdown typeset to HTML with MathML.
-    pub typeset: String,
+    pub(crate) typeset: String,
     /// Why the file is refused although its page could be written: an unreachable target that
     /// the file does not expect. `solve` prints the page, then this.
-    pub refusal: Option<BuildError>,
+    pub(crate) refusal: Option<BuildError>,
 }
 
 impl Checked {
@@ -310,7 +310,11 @@ pub fn check_file(
 /// What the book checks of a page's Markdown, located in `src` (the file it came from): its
 /// size, its links and images (none may leave the site; `depth`: folders below the top) and
 /// its math (typeset as the site typesets it). Returns the typeset HTML.
-pub fn page_checks(src: &Source, markdown: &str, depth: usize) -> Result<String, Diagnostic> {
+pub(crate) fn page_checks(
+    src: &Source,
+    markdown: &str,
+    depth: usize,
+) -> Result<String, Diagnostic> {
     if markdown.len() > MAX_PAGE_BYTES {
         return Err(Diagnostic::file(
             src.file,
@@ -427,7 +431,7 @@ pub fn toml_name(name: &str) -> bool {
 
 /// A problem file named `*.TOML` (the extension in another case) is refused by every command,
 /// rather than skipped by one and read by another.
-pub fn lower_case_toml(path: &Path) -> Result<(), Diagnostic> {
+pub(crate) fn lower_case_toml(path: &Path) -> Result<(), Diagnostic> {
     let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
     if toml_name(name) && !name.ends_with(".toml") {
         return Err(Diagnostic::file(
@@ -583,7 +587,7 @@ fn introduction(config: &BookConfig, chapters: &[Chapter], lang: Lang) -> String
 
 /// The file that marks a folder as written by kinematex: only such a folder (or an empty one)
 /// is ever replaced by a build.
-pub const MARKER: &str = ".kinematex-book";
+pub(crate) const MARKER: &str = ".kinematex-book";
 
 /// The marker's text (fixed, so that builds stay byte-identical).
 const MARKER_TEXT: &str =
@@ -593,7 +597,7 @@ const MARKER_TEXT: &str =
 /// whole: it holds only generated files. A folder that is neither empty nor marked as a book
 /// (it has no [`MARKER`] file) is never replaced. Builds into one folder take turns: each
 /// holds a lock on the file `.<name>.lock` beside `out` while it swaps.
-pub fn write(book: &Book, out: &Path) -> Result<(), BuildError> {
+pub(crate) fn write(book: &Book, out: &Path) -> Result<(), BuildError> {
     let io = |path: &Path| {
         let path = path.display().to_string();
         move |error| BuildError::Io { path, error }

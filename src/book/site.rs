@@ -13,7 +13,7 @@ use crate::solution::{Block, Lang, Msg, Solution, Words};
 /// The largest page (Markdown or HTML) a book or `solve` writes, in bytes.
 pub const MAX_PAGE_BYTES: usize = 8 << 20;
 
-pub const ASSETS: &[(&str, &[u8])] = &[
+pub(crate) const ASSETS: &[(&str, &[u8])] = &[
     (
         "fonts/latinmodern-math.otf",
         include_bytes!("../../assets/fonts/latinmodern-math.otf"),
@@ -30,24 +30,24 @@ pub const ASSETS: &[(&str, &[u8])] = &[
 
 /// One page of the book, as Markdown, with the figures its Markdown refers to.
 #[derive(Clone, Debug)]
-pub struct SitePage {
+pub(crate) struct SitePage {
     /// Its path in the Markdown book, with `/`: `README.md`, `dh/scara.md`.
-    pub md_path: String,
+    pub(crate) md_path: String,
     /// The file it was made from (a problem, the introduction), for errors.
-    pub source: String,
-    pub title: String,
-    pub markdown: String,
+    pub(crate) source: String,
+    pub(crate) title: String,
+    pub(crate) markdown: String,
     /// `(name, svg)`: an image `name.svg` of the page is replaced by the SVG itself.
-    pub figures: Vec<(String, String)>,
+    pub(crate) figures: Vec<(String, String)>,
     /// The Markdown already typeset to HTML (by the checks of the page), if it was.
-    pub typeset: Option<String>,
+    pub(crate) typeset: Option<String>,
 }
 
 /// The pages of the site in reading order: the introduction, then each chapter's pages.
-pub struct Outline<'a> {
-    pub book_title: &'a str,
-    pub intro: &'a SitePage,
-    pub chapters: Vec<(&'a str, &'a [SitePage])>,
+pub(crate) struct Outline<'a> {
+    pub(crate) book_title: &'a str,
+    pub(crate) intro: &'a SitePage,
+    pub(crate) chapters: Vec<(&'a str, &'a [SitePage])>,
 }
 
 /// A page of the site that could not be written: its math could not be typeset, it would
@@ -56,7 +56,7 @@ pub struct Outline<'a> {
 #[error("{message}\n  --> {file}")]
 pub struct PageError {
     /// The file the page was made from.
-    pub file: String,
+    pub(crate) file: String,
     pub message: String,
 }
 
@@ -119,7 +119,7 @@ pub fn html_path(md_path: &str) -> String {
 }
 
 /// Every file of the site, `(path, bytes)`, paths relative to the site's folder.
-pub fn site(
+pub(crate) fn site(
     outline: &Outline,
     templates: &Templates,
     lang: Lang,
@@ -167,7 +167,7 @@ pub fn site(
 }
 
 /// The figures of a solution, `(name, svg)`, in the order of the page, written in `lang`.
-pub fn figures(s: &Solution, lang: Lang) -> Vec<(String, String)> {
+pub(crate) fn figures(s: &Solution, lang: Lang) -> Vec<(String, String)> {
     s.steps
         .iter()
         .flat_map(|st| &st.blocks)
@@ -196,7 +196,11 @@ pub fn solution_page(s: &Solution, templates: &Templates, lang: Lang) -> Result<
 }
 
 /// One standalone page: no sidebar, the stylesheet inline.
-pub fn standalone(page: &SitePage, templates: &Templates, lang: Lang) -> Result<String, MathError> {
+pub(crate) fn standalone(
+    page: &SitePage,
+    templates: &Templates,
+    lang: Lang,
+) -> Result<String, MathError> {
     let content = content(page)?;
     Ok(layout(
         templates,

@@ -17,15 +17,15 @@ use crate::solution::words::{Lang, Msg, Words};
 use crate::solution::{Block, Cell, Outcome, SolveError, Step, Unreachable};
 use crate::verify::{Verification, tolerance_tex};
 
-pub use crate::solution::numbers::{fixed, round12};
+pub(crate) use crate::solution::numbers::{fixed, round12};
 
 /// An angle in radians and degrees, as inline LaTeX.
-pub fn radians_degrees(a: f64) -> String {
+pub(crate) fn radians_degrees(a: f64) -> String {
     format!("{}\\ (= {}^\\circ)", fixed(a, 6), fixed(a.to_degrees(), 4))
 }
 
 /// An exact value (if known) and its floating-point value, in LaTeX: `\frac{1}{32} ≈ 0.031250`.
-pub fn exact_tex(v: &(Option<Number>, f64)) -> String {
+pub(crate) fn exact_tex(v: &(Option<Number>, f64)) -> String {
     let decimal = v.0.as_ref().and_then(|n| short_decimal(&n.as_rational()?));
     if let Some(d) = decimal {
         return d;
@@ -38,7 +38,7 @@ pub fn exact_tex(v: &(Option<Number>, f64)) -> String {
 }
 
 /// An expansion of the derivation beyond a budget, as the typed failure (bad input: exit 2).
-pub fn derive_error(t: TooLarge) -> SolveError {
+pub(crate) fn derive_error(t: TooLarge) -> SolveError {
     SolveError::Expansion(t)
 }
 
@@ -53,13 +53,13 @@ fn mul(a: &Option<Number>, b: &Option<Number>) -> Option<Number> {
 
 /// A point in the plane, exactly where possible and in floating point.
 #[derive(Clone, Debug)]
-pub struct Exactly {
-    pub x: (Option<Number>, f64),
-    pub y: (Option<Number>, f64),
+pub(crate) struct Exactly {
+    pub(crate) x: (Option<Number>, f64),
+    pub(crate) y: (Option<Number>, f64),
 }
 
 impl Exactly {
-    pub fn pair(xe: Option<Number>, ye: Option<Number>, xf: f64, yf: f64) -> Exactly {
+    pub(crate) fn pair(xe: Option<Number>, ye: Option<Number>, xf: f64, yf: f64) -> Exactly {
         Exactly {
             x: (xe, xf),
             y: (ye, yf),
@@ -67,7 +67,7 @@ impl Exactly {
     }
 
     /// The point moved back by `l` along the constant angle `phi`.
-    pub fn minus_polar(self, l: (Option<Number>, f64), phi: &AngleForm, pf: f64) -> Exactly {
+    pub(crate) fn minus_polar(self, l: (Option<Number>, f64), phi: &AngleForm, pf: f64) -> Exactly {
         let none = |_: &Symbol| None;
         let c = exact_value(&Expr::cos(phi), &none);
         let s = exact_value(&Expr::sin(phi), &none);
@@ -77,33 +77,33 @@ impl Exactly {
         }
     }
 
-    pub fn x_tex(&self) -> String {
+    pub(crate) fn x_tex(&self) -> String {
         exact_tex(&self.x)
     }
 
-    pub fn y_tex(&self) -> String {
+    pub(crate) fn y_tex(&self) -> String {
         exact_tex(&self.y)
     }
 }
 
 /// The numbers of the elbow step: r² = x² + y², the identity's two sides, cos θ2, the verdict.
 #[derive(Clone, Debug)]
-pub struct ElbowWork {
-    pub r2: (Option<Number>, f64),
-    pub constant: (Option<Number>, f64),
-    pub coefficient: (Option<Number>, f64),
-    pub c2: (Option<Number>, f64),
-    pub reach: Reach,
+pub(crate) struct ElbowWork {
+    pub(crate) r2: (Option<Number>, f64),
+    pub(crate) constant: (Option<Number>, f64),
+    pub(crate) coefficient: (Option<Number>, f64),
+    pub(crate) c2: (Option<Number>, f64),
+    pub(crate) reach: Reach,
     /// The circle of the annulus a target on or beyond the boundary belongs to.
-    pub side: Side,
+    pub(crate) side: Side,
     /// The wrist is at the base and L1 = L2: θ1 is arbitrary.
-    pub free_shoulder: bool,
+    pub(crate) free_shoulder: bool,
     /// Whether the verdict was decided in exact arithmetic.
-    pub exact: bool,
+    pub(crate) exact: bool,
 }
 
 /// Evaluates the identity at the wrist point and decides the reach.
-pub fn elbow_steps(
+pub(crate) fn elbow_steps(
     two: &TwoLink,
     w: &Exactly,
     exact_of: &dyn Fn(&Symbol) -> Option<Number>,
@@ -149,7 +149,7 @@ pub fn elbow_steps(
 
 impl ElbowWork {
     /// The decided facts, for the floating-point solutions.
-    pub fn verdict(&self) -> Verdict {
+    pub(crate) fn verdict(&self) -> Verdict {
         Verdict {
             reach: self.reach,
             side: self.side,
@@ -160,7 +160,7 @@ impl ElbowWork {
 
 /// The joints that follow θ1 when the shoulder is free: (column, k) for a joint whose value is
 /// its tabulated value (at θ1 = 0) plus k·θ1.
-pub type Follows = [(usize, i64)];
+pub(crate) type Follows = [(usize, i64)];
 
 /// A joint that follows θ1, in SymPy syntax: `2.617993877991 - theta1`.
 fn follow_text(v: f64, k: i64, theta1: &str) -> String {
@@ -181,7 +181,7 @@ fn follow_text(v: f64, k: i64, theta1: &str) -> String {
 
 /// A cell of the table of solutions when the shoulder is free: θ1 (column 0) reads
 /// "arbitrary", and a joint that follows it reads `value ± θ1`; `None` for any other cell.
-pub fn free_shoulder_cell(free: bool, k: usize, a: f64, follows: &Follows) -> Option<Cell> {
+pub(crate) fn free_shoulder_cell(free: bool, k: usize, a: f64, follows: &Follows) -> Option<Cell> {
     if !free {
         return None;
     }
@@ -202,7 +202,7 @@ pub fn free_shoulder_cell(free: bool, k: usize, a: f64, follows: &Follows) -> Op
 
 /// The branch and VAL cells of a solution row.
 /// The table of solutions: a row a branch, a column a joint (each value written by `cell`).
-pub fn solutions_table(
+pub(crate) fn solutions_table(
     names: &[Symbol],
     solutions: &[(Branch, Vec<f64>)],
     cell: impl Fn(usize, f64) -> Cell,
@@ -225,7 +225,7 @@ pub fn solutions_table(
 
 /// A branch's short tag in formulas: VAL's configuration name where it has one (`ABOVE`),
 /// else the branch's name (`stretched`).
-pub fn branch_tag(b: Branch) -> Words {
+pub(crate) fn branch_tag(b: Branch) -> Words {
     Words::new(match b {
         Branch::ElbowUp => Msg::IkTagAbove,
         Branch::ElbowDown => Msg::IkTagBelow,
@@ -240,7 +240,7 @@ fn said(w: Words) -> String {
     w.say(Lang::En)
 }
 
-pub fn branch_cell(b: Branch) -> Vec<Cell> {
+pub(crate) fn branch_cell(b: Branch) -> Vec<Cell> {
     let msg = match b {
         Branch::ElbowUp => Msg::IkBranchUp,
         Branch::ElbowDown => Msg::IkBranchDown,
@@ -258,7 +258,7 @@ pub fn branch_cell(b: Branch) -> Vec<Cell> {
 
 impl ElbowWork {
     /// Squaring and adding, the elbow, the branches and the shoulder, as steps.
-    pub fn steps(
+    pub(crate) fn steps(
         &self,
         two: &TwoLink,
         ik: &PlanarIk,
@@ -425,7 +425,7 @@ impl ElbowWork {
 }
 
 /// The verification step of an inverse-kinematics page.
-pub fn verification_step(v: &Verification, e: &ElbowWork) -> Step {
+pub(crate) fn verification_step(v: &Verification, e: &ElbowWork) -> Step {
     let mut blocks = vec![Block::Text(
         Words::new(Msg::IkVerifiedExact)
             .with("identities", v.exact_entries.to_string())
@@ -451,33 +451,33 @@ pub fn verification_step(v: &Verification, e: &ElbowWork) -> Step {
 /// it is known) and `solutions`; `unreachable` with the numbers when there is no solution;
 /// with a free shoulder `"infinitely_many": true`.
 #[derive(Clone, Debug, Serialize)]
-pub struct ReachResult {
-    pub reachable: bool,
-    pub reach: Reach,
+pub(crate) struct ReachResult {
+    pub(crate) reachable: bool,
+    pub(crate) reach: Reach,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub side: Option<Side>,
+    pub(crate) side: Option<Side>,
     #[serde(skip_serializing_if = "std::ops::Not::not")]
-    pub infinitely_many: bool,
-    pub cos_theta2: f64,
+    pub(crate) infinitely_many: bool,
+    pub(crate) cos_theta2: f64,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub cos_theta2_exact: Option<String>,
-    pub solutions: Vec<SolutionResult>,
+    pub(crate) cos_theta2_exact: Option<String>,
+    pub(crate) solutions: Vec<SolutionResult>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub unreachable: Option<OutOfReach>,
+    pub(crate) unreachable: Option<OutOfReach>,
 }
 
 /// One solution: its branch, VAL's name for it, and each joint's value by name.
 #[derive(Clone, Debug, Serialize)]
-pub struct SolutionResult {
-    pub branch: &'static str,
-    pub val: Option<&'static str>,
+pub(crate) struct SolutionResult {
+    pub(crate) branch: &'static str,
+    pub(crate) val: Option<&'static str>,
     #[serde(serialize_with = "joints")]
-    pub joints: Vec<(String, JointValue)>,
+    pub(crate) joints: Vec<(String, JointValue)>,
 }
 
 /// A joint's value in the results.
 #[derive(Clone, Debug, PartialEq)]
-pub enum JointValue {
+pub(crate) enum JointValue {
     /// Radians (or a length), rounded to 12 decimals.
     Value(f64),
     /// θ1 when the shoulder is free: `"arbitrary"`.
@@ -508,17 +508,17 @@ fn joints<S: serde::Serializer>(j: &[(String, JointValue)], s: S) -> Result<S::O
 
 /// The numbers that show a target out of reach.
 #[derive(Clone, Debug, Serialize)]
-pub struct OutOfReach {
-    pub side: Side,
-    pub r: f64,
-    pub r_min: f64,
-    pub r_max: f64,
-    pub cos_theta2: f64,
+pub(crate) struct OutOfReach {
+    pub(crate) side: Side,
+    pub(crate) r: f64,
+    pub(crate) r_min: f64,
+    pub(crate) r_max: f64,
+    pub(crate) cos_theta2: f64,
 }
 
 /// The reach and the solutions in machine form; with a free shoulder θ1 is `"arbitrary"` and
 /// each joint that follows it a SymPy expression in `theta1`.
-pub fn reach_result(
+pub(crate) fn reach_result(
     ik: &PlanarIk,
     e: &ElbowWork,
     names: &[Symbol],
@@ -570,7 +570,7 @@ pub fn reach_result(
 /// How an inverse-kinematics problem ended: verified, or out of reach with the numbers (the
 /// command line refuses such a file with status 2 unless it expects it; see README, Exit
 /// codes). `wrist`: the point to reach is the wrist point of a three-link arm.
-pub fn outcome(ik: &PlanarIk, e: &ElbowWork, wrist: bool) -> Outcome {
+pub(crate) fn outcome(ik: &PlanarIk, e: &ElbowWork, wrist: bool) -> Outcome {
     if ik.reach != Reach::Outside {
         return Outcome::Verified;
     }

@@ -12,7 +12,7 @@ use crate::verify::Verification;
 
 /// A problem kind. The type is the loaded problem; the header (`title`, `statement`) is read
 /// once for every kind and handed to [`Kind::present`].
-pub trait Kind: Clone + std::fmt::Debug + Sized + 'static {
+pub(crate) trait Kind: Clone + std::fmt::Debug + Sized + 'static {
     /// The `kind` key of its files.
     const NAME: &'static str;
     /// Whether its files may say `expect = "unreachable"` (a target out of reach on purpose).
@@ -32,15 +32,15 @@ pub trait Kind: Clone + std::fmt::Debug + Sized + 'static {
 
 /// A derived, verified result with what was checked and how it ended.
 #[derive(Clone, Debug)]
-pub struct Derivation<R> {
-    pub result: R,
-    pub verification: Verification,
-    pub outcome: Outcome,
+pub(crate) struct Derivation<R> {
+    pub(crate) result: R,
+    pub(crate) verification: Verification,
+    pub(crate) outcome: Outcome,
 }
 
 impl<R> Derivation<R> {
     /// A verified result.
-    pub fn verified(result: R, verification: Verification) -> Derivation<R> {
+    pub(crate) fn verified(result: R, verification: Verification) -> Derivation<R> {
         Derivation {
             result,
             verification,

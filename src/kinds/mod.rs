@@ -4,10 +4,10 @@
 //! A new kind is a folder `src/kinds/<kind>/` with a type that implements [`Kind`], one line
 //! in [`registry!`] below and its messages in the catalog.
 
-pub mod ik_steps;
-pub mod kind;
+pub(crate) mod ik_steps;
+pub(crate) mod kind;
 
-pub use kind::{Derivation, Kind};
+pub(crate) use kind::Kind;
 
 use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::header::{self, Header};
@@ -16,7 +16,7 @@ use crate::solution::{Solution, SolveError};
 /// A loaded problem of kind `K`: the shared header and the kind's own problem.
 #[derive(Clone, Debug)]
 pub struct Loaded<K> {
-    pub header: Header,
+    pub(crate) header: Header,
     pub problem: K,
 }
 
@@ -65,10 +65,10 @@ macro_rules! registry {
         }
 
         /// The kinds, by their `kind` key.
-        pub const KINDS: &[&str] = &[$(<$module::$kind as Kind>::NAME),*];
+        pub(crate) const KINDS: &[&str] = &[$(<$module::$kind as Kind>::NAME),*];
 
         /// The kinds whose files may say `expect = "unreachable"`.
-        pub const MAY_BE_UNREACHABLE: &[&str] = {
+        pub(crate) const MAY_BE_UNREACHABLE: &[&str] = {
             const ALL: [(&str, bool); KINDS.len()] =
                 [$((<$module::$kind as Kind>::NAME, <$module::$kind as Kind>::MAY_BE_UNREACHABLE)),*];
             const N: usize = {
@@ -109,7 +109,7 @@ macro_rules! registry {
 
         impl Problem {
             /// The shared header.
-            pub fn header(&self) -> &Header {
+            pub(crate) fn header(&self) -> &Header {
                 match self {
                     $(Problem::$kind(l) => &l.header,)*
                 }
@@ -124,7 +124,7 @@ macro_rules! registry {
 
             /// Derives, verifies and presents the problem (without the audit of what is
             /// printed; [`solve`] adds it).
-            pub fn solve_unaudited(&self) -> Result<Solution, SolveError> {
+            pub(crate) fn solve_unaudited(&self) -> Result<Solution, SolveError> {
                 match self {
                     $(Problem::$kind(l) => solve_kind(l),)*
                 }

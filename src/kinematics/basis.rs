@@ -18,7 +18,7 @@ use crate::algebra::symbol::Symbol;
 
 /// The basis: each φ with its definition in the joint angles, and each joint angle in the φ.
 #[derive(Clone, Debug, Default)]
-pub struct Basis {
+pub(crate) struct Basis {
     /// (φ symbol, its definition as a form in the joint variables)
     phis: Vec<(Symbol, AngleForm)>,
     /// (joint variable, the same angle as a form in the φ)
@@ -46,22 +46,22 @@ impl Basis {
     }
 
     /// A form in the joint angles, written in the φ.
-    pub fn to_basis_form(&self, f: &AngleForm) -> AngleForm {
+    pub(crate) fn to_basis_form(&self, f: &AngleForm) -> AngleForm {
         substitute(f, &self.inverse)
     }
 
     /// A form in the φ, written in the joint angles.
-    pub fn from_basis_form(&self, f: &AngleForm) -> AngleForm {
+    pub(crate) fn joint_form_of(&self, f: &AngleForm) -> AngleForm {
         substitute(f, &self.phis)
     }
 
     /// An expression with every angle written in the φ.
-    pub fn to_basis(&self, e: &Expr) -> Expr {
+    pub(crate) fn to_basis(&self, e: &Expr) -> Expr {
         map_angles(e, &|f| self.to_basis_form(f))
     }
 
     /// The definitions in LaTeX (empty for a chain without revolute joints), for a page: `$\varphi_{1} = \theta_{1}$, $\varphi_{2} = …$`.
-    pub fn latex(&self) -> String {
+    pub(crate) fn latex(&self) -> String {
         let defs: Vec<String> = self
             .phis
             .iter()
@@ -69,14 +69,6 @@ impl Basis {
             .map(|(k, (_, d))| format!("$\\varphi_{{{}}} = {}$", k + 1, d.latex()))
             .collect();
         defs.join(", ")
-    }
-
-    /// Whether the basis changes anything (some φ differs from its joint angle).
-    pub fn is_trivial(&self) -> bool {
-        self.phis
-            .iter()
-            .zip(&self.inverse)
-            .all(|((_, def), (q, _))| *def == AngleForm::symbol(q.clone()))
     }
 }
 
@@ -156,7 +148,7 @@ fn substitute(f: &AngleForm, map: &[(Symbol, AngleForm)]) -> AngleForm {
 }
 
 /// The expression with every sine and cosine argument mapped (signs normalised again).
-pub fn map_angles(e: &Expr, f: &dyn Fn(&AngleForm) -> AngleForm) -> Expr {
+pub(crate) fn map_angles(e: &Expr, f: &dyn Fn(&AngleForm) -> AngleForm) -> Expr {
     match e {
         Expr::Num(_) | Expr::Param(_) => e.clone(),
         Expr::Cos(a) => Expr::cos(&f(a)),
@@ -216,7 +208,7 @@ mod tests {
             // Round trip: every joint angle, into the φ and back.
             for (q, _) in &b.inverse {
                 let f = AngleForm::symbol(q.clone());
-                assert_eq!(b.from_basis_form(&b.to_basis_form(&f)), f);
+                assert_eq!(b.joint_form_of(&b.to_basis_form(&f)), f);
             }
         }
     }

@@ -28,21 +28,21 @@ pub enum Joint {
 /// One row of the DH table.
 #[derive(Clone, Debug)]
 pub struct Link {
-    pub joint: Joint,
-    pub a: Expr,
-    pub alpha: AngleForm,
-    pub d: Expr,
-    pub theta: AngleForm,
+    pub(crate) joint: Joint,
+    pub(crate) a: Expr,
+    pub(crate) alpha: AngleForm,
+    pub(crate) d: Expr,
+    pub(crate) theta: AngleForm,
     /// The joint variable: the free symbol of θ (revolute) or of d (prismatic).
-    pub variable: Option<Symbol>,
+    pub(crate) variable: Option<Symbol>,
 }
 
 /// A link that breaks a rule of its joint type: which field, what is wrong, and a hint.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct LinkError {
-    pub field: &'static str,
-    pub message: String,
-    pub hint: Option<String>,
+    pub(crate) field: &'static str,
+    pub(crate) message: String,
+    pub(crate) hint: Option<String>,
 }
 
 impl Link {
@@ -140,7 +140,7 @@ impl Link {
     }
 
     /// The link's homogeneous transform, entries written out (not yet compacted).
-    pub fn matrix(&self, convention: Convention) -> Matrix<Expr> {
+    pub(crate) fn matrix(&self, convention: Convention) -> Matrix<Expr> {
         let (ct, st) = (Expr::cos(&self.theta), Expr::sin(&self.theta));
         let (ca, sa) = (Expr::cos(&self.alpha), Expr::sin(&self.alpha));
         let m = |v: Vec<Expr>| Expr::mul(v);
@@ -194,13 +194,13 @@ pub struct Chain {
 #[derive(Clone, Debug)]
 pub struct Forward {
     /// Each A_i in textbook form.
-    pub links: Vec<Matrix<Expr>>,
+    pub(crate) links: Vec<Matrix<Expr>>,
     /// The chain's angle basis, in which the products below are canonical.
-    pub basis: Basis,
+    pub(crate) basis: Basis,
     /// ⁰T_1 … ⁰T_n in canonical form in the basis (the last is the product).
-    pub partials: Vec<Matrix<Poly>>,
+    pub(crate) partials: Vec<Matrix<Poly>>,
     /// ⁰T_n in canonical form in the basis, from the product of the canonical A_i.
-    pub canonical_basis: Matrix<Poly>,
+    pub(crate) canonical_basis: Matrix<Poly>,
     /// The chain, for the canonical form in the joint angles on demand.
     chain: Chain,
     /// ⁰T_n in textbook form.
@@ -214,9 +214,9 @@ impl Forward {
     }
 
     /// ⁰T_i in textbook form (i from 1), compacted on demand.
-    pub fn partial(&self, i: usize) -> Matrix<Expr> {
+    pub(crate) fn partial(&self, i: usize) -> Matrix<Expr> {
         let b = &self.basis;
-        self.partials[i - 1].map(|p| compact_mapped(p, &|f| b.from_basis_form(f)))
+        self.partials[i - 1].map(|p| compact_mapped(p, &|f| b.joint_form_of(f)))
     }
 
     /// ⁰T_n in canonical form in the joint angles themselves (expanded on demand: for long
@@ -276,7 +276,7 @@ impl Chain {
             t = t.mul(&a)?.within(MAX_CHAIN_TERMS)?;
             partials.push(t.clone());
         }
-        let transform = t.map(|p| compact_mapped(p, &|f| basis.from_basis_form(f)));
+        let transform = t.map(|p| compact_mapped(p, &|f| basis.joint_form_of(f)));
         Ok(Forward {
             links,
             basis,
@@ -293,7 +293,7 @@ impl Chain {
 /// before the closed form is compacted and checked (the slow part, which grows with the size).
 /// Planar chains stay far below it at any length. A chain of revolute joints with symbolic
 /// twists grows about 2.6-fold a link: 8 links hold 10,945 terms, 9 links 28,656 (refused).
-pub const MAX_CHAIN_TERMS: usize = 12_000;
+pub(crate) const MAX_CHAIN_TERMS: usize = 12_000;
 
 /// The rotation part of a 4×4 transform's canonical form, checked orthogonal: RᵀR = I.
 pub fn rotation_is_orthonormal(t: &Matrix<Poly>) -> Result<bool, TooLarge> {

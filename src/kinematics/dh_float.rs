@@ -9,7 +9,7 @@ use crate::algebra::symbol::Symbol;
 use crate::kinematics::dh::{Chain, Convention, Link};
 
 /// One link's transform computed numerically with nalgebra from its table row.
-pub fn numeric_link(
+pub(crate) fn numeric_link(
     l: &Link,
     convention: Convention,
     value: &dyn Fn(&Symbol) -> f64,

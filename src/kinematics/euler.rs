@@ -15,7 +15,7 @@ use crate::kinematics::rotation::{Axes, Axis, Sequence};
 /// The two angle sets the issue asks for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "kebab-case")]
-pub enum Convention {
+pub(crate) enum Convention {
     /// R = Rz(φ)·Ry(θ)·Rz(ψ).
     Zyz,
     /// R = Rz(yaw)·Ry(pitch)·Rx(roll).
@@ -24,7 +24,7 @@ pub enum Convention {
 
 impl Convention {
     /// The axes of the three angles, in the order of their matrices in the product.
-    pub fn axes(self) -> [Axis; 3] {
+    pub(crate) fn axes(self) -> [Axis; 3] {
         match self {
             Convention::Zyz => [Axis::Z, Axis::Y, Axis::Z],
             Convention::RollPitchYaw => [Axis::Z, Axis::Y, Axis::X],
@@ -35,22 +35,22 @@ impl Convention {
 /// One solution: the three angles in radians, in the order of the product's factors, and
 /// their exact forms when all three are multiples of 15° that rebuild R exactly.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Angles {
-    pub radians: [f64; 3],
-    pub exact: Option<[AngleForm; 3]>,
+pub(crate) struct Angles {
+    pub(crate) radians: [f64; 3],
+    pub(crate) exact: Option<[AngleForm; 3]>,
 }
 
 /// The solutions of an extraction.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Extraction {
-    pub convention: Convention,
-    pub solutions: Vec<Angles>,
+pub(crate) struct Extraction {
+    pub(crate) convention: Convention,
+    pub(crate) solutions: Vec<Angles>,
     /// The pose is singular: one angle is free (set to 0) and only one solution is listed.
-    pub singular: bool,
+    pub(crate) singular: bool,
 }
 
 /// Extracts the angles of a numeric rotation matrix.
-pub fn extract(r: &Matrix<Number>, convention: Convention) -> Extraction {
+pub(crate) fn extract(r: &Matrix<Number>, convention: Convention) -> Extraction {
     let f = |i: usize, j: usize| r.get(i - 1, j - 1).to_f64();
     let n = |i: usize, j: usize| r.get(i - 1, j - 1).clone();
     let (sols, singular): (Vec<[f64; 3]>, bool) = match convention {

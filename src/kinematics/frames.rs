@@ -12,14 +12,14 @@ use crate::kinematics::rotation::{Axes, Axis, homogeneous, principal};
 // A frame has a few motions; boxing the translation would only add noise.
 #[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug)]
-pub enum Motion {
+pub(crate) enum Motion {
     Translate([Expr; 3]),
     Rotate(Axis, AngleForm),
 }
 
 impl Motion {
     /// The homogeneous 4×4 matrix of the motion.
-    pub fn matrix(&self) -> Matrix<Expr> {
+    pub(crate) fn matrix(&self) -> Matrix<Expr> {
         match self {
             Motion::Translate(d) => homogeneous(
                 &Matrix::<Expr>::identity(3),
@@ -39,7 +39,7 @@ impl Motion {
 
 /// The transform of a list of motions: about fixed axes each premultiplies, about moving axes
 /// each postmultiplies. Returns the canonical transform after each motion (the last is ¹T₂).
-pub fn compose(axes: Axes, motions: &[Motion]) -> Result<Vec<Matrix<Poly>>, ProductError> {
+pub(crate) fn compose(axes: Axes, motions: &[Motion]) -> Result<Vec<Matrix<Poly>>, ProductError> {
     let mut t = Matrix::<Poly>::identity(4);
     let mut out = Vec::with_capacity(motions.len());
     for m in motions {
@@ -54,7 +54,7 @@ pub fn compose(axes: Axes, motions: &[Motion]) -> Result<Vec<Matrix<Poly>>, Prod
 }
 
 /// The rotation part R and the translation part d of a 4×4 transform.
-pub fn split(t: &Matrix<Poly>) -> (Matrix<Poly>, Matrix<Poly>) {
+pub(crate) fn split(t: &Matrix<Poly>) -> (Matrix<Poly>, Matrix<Poly>) {
     (
         Matrix::from_fn(3, 3, |i, j| t.get(i, j).clone()),
         Matrix::from_fn(3, 1, |i, _| t.get(i, 3).clone()),
@@ -62,7 +62,9 @@ pub fn split(t: &Matrix<Poly>) -> (Matrix<Poly>, Matrix<Poly>) {
 }
 
 /// The closed-form inverse's parts: Rᵀ and −Rᵀd.
-pub fn inverse_parts(t: &Matrix<Poly>) -> Result<(Matrix<Poly>, Matrix<Poly>), ProductError> {
+pub(crate) fn inverse_parts(
+    t: &Matrix<Poly>,
+) -> Result<(Matrix<Poly>, Matrix<Poly>), ProductError> {
     let (r, d) = split(t);
     let rt = r.transpose();
     let minus = rt.mul(&d)?.map(Poly::neg);
@@ -70,7 +72,7 @@ pub fn inverse_parts(t: &Matrix<Poly>) -> Result<(Matrix<Poly>, Matrix<Poly>), P
 }
 
 /// A point (w = 1) or a free vector (w = 0) as a homogeneous column, canonical.
-pub fn column(v: &[Expr; 3], w: i64) -> Result<Matrix<Poly>, TooLarge> {
+pub(crate) fn column(v: &[Expr; 3], w: i64) -> Result<Matrix<Poly>, TooLarge> {
     Ok(Matrix::from_rows(vec![
         vec![v[0].expand()?],
         vec![v[1].expand()?],

@@ -14,29 +14,28 @@ use crate::algebra::poly::{Atom, Monomial, Poly, TooLarge};
 use crate::algebra::symbol::Symbol;
 
 /// How close |c2| may come to 1, in floating point, and still count as the boundary.
-pub const BOUNDARY_TOLERANCE: f64 = 1e-12;
+pub(crate) const BOUNDARY_TOLERANCE: f64 = 1e-12;
 
 /// The symbolic derivation for a two-link arm with position (x, y) in θ1 and θ2.
 #[derive(Clone, Debug)]
-pub struct TwoLink {
+pub(crate) struct TwoLink {
     /// x and y in canonical form (single angles), as written out for the page.
-    pub x_expanded: Expr,
-    pub y_expanded: Expr,
+    pub(crate) x_expanded: Expr,
+    pub(crate) y_expanded: Expr,
     /// x² and y² in canonical form, written out term by term.
-    pub x_squared: Expr,
-    pub y_squared: Expr,
-    /// x² + y² in canonical form, and compacted.
-    pub squared: Poly,
-    pub squared_compact: Expr,
+    pub(crate) x_squared: Expr,
+    pub(crate) y_squared: Expr,
+    /// x² + y², compacted.
+    pub(crate) squared_compact: Expr,
     /// x² + y² = constant + coefficient · cos θ2.
-    pub constant: Expr,
-    pub coefficient: Expr,
+    pub(crate) constant: Expr,
+    pub(crate) coefficient: Expr,
     /// x = k1·c1 − k2·s1 and y = k1·s1 + k2·c1 (k1 = L1 + L2c2, k2 = L2s2 for the notes' arm).
-    pub k1: Expr,
-    pub k2: Expr,
+    pub(crate) k1: Expr,
+    pub(crate) k2: Expr,
     /// How many identities were checked exactly, and how many canonical terms that took.
-    pub identities: usize,
-    pub canonical_terms: usize,
+    pub(crate) identities: usize,
+    pub(crate) canonical_terms: usize,
 }
 
 /// Why the two-link derivation does not apply to the given position.
@@ -84,7 +83,7 @@ fn sin_atom(s: &Symbol) -> Atom {
 }
 
 /// The terms of `p` in which `atom` has exactly exponent `e`, with the atom removed.
-pub fn coefficient_of(p: &Poly, atom: &Atom, e: i32) -> Poly {
+pub(crate) fn coefficient_of(p: &Poly, atom: &Atom, e: i32) -> Poly {
     Poly::from_terms(
         p.terms()
             .filter(|(m, _)| m.degree_of(atom) == e)
@@ -97,7 +96,7 @@ pub fn coefficient_of(p: &Poly, atom: &Atom, e: i32) -> Poly {
 }
 
 /// Derives the two-link identity and the split of x for the angles `t1`, `t2`.
-pub fn derive_two_link(
+pub(crate) fn derive_two_link(
     x: &Poly,
     y: &Poly,
     t1: &Symbol,
@@ -164,7 +163,6 @@ pub fn derive_two_link(
         y_expanded: Expr::from_poly(y),
         x_squared: Expr::from_poly(&x2),
         y_squared: Expr::from_poly(&y2),
-        squared,
         squared_compact,
         constant: constant_c,
         coefficient: coefficient_c,
@@ -177,7 +175,7 @@ pub fn derive_two_link(
 
 /// A sum with its terms free of sines and cosines first (L1 + L2c2, as the notes write it),
 /// otherwise in the compacted order.
-pub fn constants_first(e: Expr) -> Expr {
+pub(crate) fn constants_first(e: Expr) -> Expr {
     match e {
         Expr::Add(mut ts) => {
             ts.sort_by_key(|t| {
@@ -194,7 +192,7 @@ pub fn constants_first(e: Expr) -> Expr {
 /// The exact value of an expression whose symbols all have exact values, if it has one
 /// (sines and cosines of multiples of 15° are exact; other angles and `pi` are not; nor is a
 /// value beyond the exact numbers' limits, see [`Number::check`]).
-pub fn exact_value(e: &Expr, value: &dyn Fn(&Symbol) -> Option<Number>) -> Option<Number> {
+pub(crate) fn exact_value(e: &Expr, value: &dyn Fn(&Symbol) -> Option<Number>) -> Option<Number> {
     exact_value_unchecked(e, value).filter(|n| !n.is_out_of_range())
 }
 
@@ -244,7 +242,7 @@ pub enum Reach {
 
 impl Reach {
     /// The verdict from cos θ2 in floating point, with [`BOUNDARY_TOLERANCE`].
-    pub fn of_cos(c2: f64) -> Reach {
+    pub(crate) fn of_cos(c2: f64) -> Reach {
         let m = c2.abs();
         if !m.is_finite() || m > 1.0 + BOUNDARY_TOLERANCE {
             Reach::Outside
@@ -256,7 +254,7 @@ impl Reach {
     }
 
     /// The verdict from an exact cos θ2: the sign of 1 − c2².
-    pub fn of_exact_cos(c2: &Number) -> Reach {
+    pub(crate) fn of_exact_cos(c2: &Number) -> Reach {
         match (&Number::one() - &(c2 * c2)).signum() {
             Ordering::Greater => Reach::Inside,
             Ordering::Equal => Reach::Boundary,
@@ -269,19 +267,19 @@ impl Reach {
 /// (r ≥ L1 + L2, c2 ≥ 1) or the inner one (r ≤ |L1 − L2|, c2 ≤ −1).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "kebab-case")]
-pub enum Side {
+pub(crate) enum Side {
     Outer,
     Inner,
 }
 
 impl Side {
     /// The side from cos θ2 in floating point (only meaningful on or beyond the boundary).
-    pub fn of_cos(c2: f64) -> Side {
+    pub(crate) fn of_cos(c2: f64) -> Side {
         if c2 > 0.0 { Side::Outer } else { Side::Inner }
     }
 
     /// The side from an exact cos θ2: its sign, decided exactly.
-    pub fn of_exact_cos(c2: &Number) -> Side {
+    pub(crate) fn of_exact_cos(c2: &Number) -> Side {
         if c2.signum() == Ordering::Greater {
             Side::Outer
         } else {
@@ -304,7 +302,7 @@ pub enum Branch {
 }
 
 impl Branch {
-    pub fn name(self) -> &'static str {
+    pub(crate) fn name(self) -> &'static str {
         match self {
             Branch::ElbowUp => "elbow-up",
             Branch::ElbowDown => "elbow-down",
@@ -314,7 +312,7 @@ impl Branch {
     }
 
     /// VAL's configuration name, where it has one.
-    pub fn val(self) -> Option<&'static str> {
+    pub(crate) fn val(self) -> Option<&'static str> {
         match self {
             Branch::ElbowUp => Some("ABOVE"),
             Branch::ElbowDown => Some("BELOW"),
@@ -326,13 +324,13 @@ impl Branch {
 /// One solution of the two-link problem: the elbow branch and the angles in radians, with
 /// the intermediate angles of the derivation (β, α).
 #[derive(Clone, Debug, PartialEq)]
-pub struct Elbow {
-    pub branch: Branch,
-    pub s2: f64,
-    pub theta1: f64,
-    pub theta2: f64,
-    pub beta: f64,
-    pub alpha: f64,
+pub(crate) struct Elbow {
+    pub(crate) branch: Branch,
+    pub(crate) s2: f64,
+    pub(crate) theta1: f64,
+    pub(crate) theta2: f64,
+    pub(crate) beta: f64,
+    pub(crate) alpha: f64,
 }
 
 /// An angle in (−π, π].
@@ -345,14 +343,14 @@ pub fn wrap(a: f64) -> f64 {
 }
 
 /// cos θ2 = (x² + y² − L1² − L2²) / (2L1L2) in floating point.
-pub fn cos_elbow(l1: f64, l2: f64, x: f64, y: f64) -> f64 {
+pub(crate) fn cos_elbow(l1: f64, l2: f64, x: f64, y: f64) -> f64 {
     (x * x + y * y - l1 * l1 - l2 * l2) / (2.0 * l1 * l2)
 }
 
 /// The elbow solutions for a decided reach and side: two inside, one on the boundary (the
 /// side says which circle), none outside. With `free` (the target at the base, L1 = L2) the
 /// shoulder is arbitrary and the one solution shown has θ1 = 0.
-pub fn elbows(
+pub(crate) fn elbows(
     l1: f64,
     l2: f64,
     (x, y): (f64, f64),
@@ -399,15 +397,15 @@ pub struct PlanarIk {
     pub reach: Reach,
     /// The circle a target on or beyond the boundary belongs to (decided exactly when the
     /// inputs are exact); for a target strictly inside, the side it is nearer to in c2.
-    pub side: Side,
+    pub(crate) side: Side,
     /// The wrist is at the base and L1 = L2: every θ1 is a solution (infinitely many).
-    pub free_shoulder: bool,
+    pub(crate) free_shoulder: bool,
     /// The wrist point (the target itself for two links).
-    pub wrist: (f64, f64),
+    pub(crate) wrist: (f64, f64),
     /// Distance of the wrist from the base, and the annulus radii |L1 − L2|, L1 + L2.
     pub r: f64,
-    pub r_min: f64,
-    pub r_max: f64,
+    pub(crate) r_min: f64,
+    pub(crate) r_max: f64,
     pub cos_theta2: f64,
     pub solutions: Vec<(Branch, Vec<f64>)>,
 }
@@ -443,15 +441,15 @@ pub fn planar_ik(lengths: &[f64], x: f64, y: f64, phi: Option<f64>) -> PlanarIk 
 /// The decided facts of a two-link problem: the reach, the side of the annulus, and whether
 /// the shoulder is free.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Verdict {
-    pub reach: Reach,
-    pub side: Side,
-    pub free_shoulder: bool,
+pub(crate) struct Verdict {
+    pub(crate) reach: Reach,
+    pub(crate) side: Side,
+    pub(crate) free_shoulder: bool,
 }
 
 /// [`planar_ik`] with the wrist point, cos θ2 and the verdict already decided (exactly, by the
 /// caller, when the inputs are exact).
-pub fn planar_from(
+pub(crate) fn planar_from(
     lengths: &[f64],
     wrist: (f64, f64),
     phi: Option<f64>,
@@ -488,7 +486,8 @@ pub fn planar_from(
 }
 
 /// The end of a planar arm at joint angles `q` (x, y, orientation), directly from the angles.
-pub fn planar_forward(lengths: &[f64], q: &[f64]) -> (f64, f64, f64) {
+#[cfg(test)]
+pub(crate) fn planar_forward(lengths: &[f64], q: &[f64]) -> (f64, f64, f64) {
     let (mut x, mut y, mut a) = (0.0, 0.0, 0.0);
     for (l, t) in lengths.iter().zip(q) {
         a += t;
@@ -518,7 +517,7 @@ mod tests {
             .unwrap()
             .expand()
             .unwrap();
-        assert_eq!(d.squared, want);
+        assert_eq!(d.squared_compact.expand().unwrap(), want);
         assert_eq!(
             d.k1.expand().unwrap(),
             value("L1 + L2*cos(t2)").unwrap().expand().unwrap()

@@ -15,24 +15,24 @@ use crate::kinematics::dh::{Chain, Convention, Joint};
 
 /// A column of the Jacobian: where its joint's axis comes from.
 #[derive(Clone, Debug)]
-pub struct Axis {
-    pub variable: Symbol,
-    pub joint: Joint,
+pub(crate) struct Axis {
+    pub(crate) variable: Symbol,
+    pub(crate) joint: Joint,
     /// The frame whose z axis and origin the joint moves about (i − 1 or i).
-    pub frame: usize,
+    pub(crate) frame: usize,
     /// ∂θ/∂q (revolute) or ∂d/∂q (prismatic): ±1 for the usual tables.
-    pub rate: Poly,
+    pub(crate) rate: Poly,
     /// The axis z and origin o of that frame, in the base frame, canonical.
-    pub z: [Poly; 3],
-    pub origin: [Poly; 3],
+    pub(crate) z: [Poly; 3],
+    pub(crate) origin: [Poly; 3],
 }
 
 /// The derived Jacobian.
 #[derive(Clone, Debug)]
 pub struct Jacobian {
-    pub axes: Vec<Axis>,
+    pub(crate) axes: Vec<Axis>,
     /// 6×n, rows (v_x, v_y, v_z, ω_x, ω_y, ω_z), canonical.
-    pub canonical: Matrix<Poly>,
+    pub(crate) canonical: Matrix<Poly>,
     /// The same, compacted.
     pub compact: Matrix<Expr>,
     /// 3×n, ∂p_n/∂q_j by differentiation of the closed form, canonical.
@@ -43,8 +43,8 @@ pub struct Jacobian {
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 #[error("the linear part from the axes and from differentiation differ at row {row}, column {col}")]
 pub struct Disagreement {
-    pub row: usize,
-    pub col: usize,
+    pub(crate) row: usize,
+    pub(crate) col: usize,
 }
 
 /// Why a Jacobian could not be derived.
@@ -172,11 +172,11 @@ pub struct SquareBlock {
     pub rows: Vec<usize>,
     /// The determinant in canonical and compact form.
     pub det: Poly,
-    pub det_compact: Expr,
+    pub(crate) det_compact: Expr,
 }
 
 /// The rows of J that are not identically zero.
-pub fn live_rows(j: &Jacobian) -> Vec<usize> {
+pub(crate) fn live_rows(j: &Jacobian) -> Vec<usize> {
     (0..6)
         .filter(|&r| (0..j.canonical.cols()).any(|c| !j.canonical.get(r, c).is_zero()))
         .collect()
@@ -212,7 +212,7 @@ pub fn square_block(j: &Jacobian, rows: &[usize]) -> Result<SquareBlock, TooLarg
 }
 
 /// The determinant of a square matrix of polynomials.
-pub fn determinant(m: &Matrix<Poly>) -> Result<Poly, TooLarge> {
+pub(crate) fn determinant(m: &Matrix<Poly>) -> Result<Poly, TooLarge> {
     let n = m.rows();
     // minors[mask] = det of the rows in `mask` against the last popcount(mask) columns.
     let mut minors: Vec<Option<Poly>> = vec![None; 1 << n];
@@ -242,7 +242,7 @@ pub fn determinant(m: &Matrix<Poly>) -> Result<Poly, TooLarge> {
 }
 
 /// The factors of a compacted determinant that depend on the joint variables.
-pub fn singular_factors(det: &Expr, variables: &[Symbol]) -> Vec<Expr> {
+pub(crate) fn singular_factors(det: &Expr, variables: &[Symbol]) -> Vec<Expr> {
     let factors: Vec<&Expr> = match det {
         Expr::Mul(fs) => fs.iter().collect(),
         e => vec![e],

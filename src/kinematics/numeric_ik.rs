@@ -14,11 +14,11 @@ use crate::kinematics::dh_float::{numeric_chain, numeric_link};
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Options {
     /// The most iterations (accepted or rejected steps).
-    pub max_iterations: usize,
+    pub(crate) max_iterations: usize,
     /// Converged when the residual is at most this.
-    pub tolerance: f64,
+    pub(crate) tolerance: f64,
     /// The initial damping λ; it shrinks after a good step and grows after a bad one.
-    pub damping: f64,
+    pub(crate) damping: f64,
 }
 
 impl Default for Options {
@@ -36,7 +36,7 @@ impl Default for Options {
 pub struct NumericIk {
     /// True only when forward kinematics confirms the residual is within the tolerance.
     pub converged: bool,
-    pub iterations: usize,
+    pub(crate) iterations: usize,
     /// ‖(position error, orientation error)‖ at `joints`, recomputed by forward kinematics.
     pub residual: f64,
     pub joints: Vec<f64>,
@@ -79,7 +79,7 @@ fn frames(chain: &Chain, value: &dyn Fn(&Symbol) -> f64) -> Vec<Matrix4<f64>> {
 }
 
 /// The 6×n geometric Jacobian at a configuration, from the numeric frames.
-pub fn numeric_jacobian(chain: &Chain, value: &dyn Fn(&Symbol) -> f64) -> DMatrix<f64> {
+pub(crate) fn numeric_jacobian(chain: &Chain, value: &dyn Fn(&Symbol) -> f64) -> DMatrix<f64> {
     let fs = frames(chain, value);
     let end: Vector3<f64> = fs
         .last()

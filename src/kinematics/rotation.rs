@@ -10,16 +10,16 @@ use crate::algebra::poly::Poly;
 /// A principal axis.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "kebab-case")]
-pub enum Axis {
+pub(crate) enum Axis {
     X,
     Y,
     Z,
 }
 
 impl Axis {
-    pub const ALL: [Axis; 3] = [Axis::X, Axis::Y, Axis::Z];
+    pub(crate) const ALL: [Axis; 3] = [Axis::X, Axis::Y, Axis::Z];
 
-    pub fn name(self) -> &'static str {
+    pub(crate) fn name(self) -> &'static str {
         match self {
             Axis::X => "x",
             Axis::Y => "y",
@@ -50,13 +50,13 @@ impl Axis {
 /// Whether a sequence turns about the fixed axes of the first frame or about the moving axes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "kebab-case")]
-pub enum Axes {
+pub(crate) enum Axes {
     Fixed,
     Moving,
 }
 
 /// The principal rotation about an axis: Rx = [[1, 0, 0], [0, c, −s], [0, s, c]] and cyclically.
-pub fn principal(axis: Axis, angle: &AngleForm) -> Matrix<Expr> {
+pub(crate) fn principal(axis: Axis, angle: &AngleForm) -> Matrix<Expr> {
     let (k, i, j) = axis.cyclic();
     let (c, s) = (Expr::cos(angle), Expr::sin(angle));
     Matrix::from_fn(3, 3, |r, col| {
@@ -74,7 +74,7 @@ pub fn principal(axis: Axis, angle: &AngleForm) -> Matrix<Expr> {
 
 /// The angles between the axes x̂, ŷ, ẑ of the first frame (rows) and û, v̂, ŵ of a frame
 /// turned by θ about one of them (columns): the entry of ¹R₂ is the cosine of each.
-pub fn axis_angles(axis: Axis, angle: &AngleForm) -> Matrix<AngleForm> {
+pub(crate) fn axis_angles(axis: Axis, angle: &AngleForm) -> Matrix<AngleForm> {
     let (k, i, j) = axis.cyclic();
     let deg = |d: i64| AngleForm::degrees(num_rational::BigRational::from_integer(d.into()));
     Matrix::from_fn(3, 3, |r, c| {
@@ -93,20 +93,20 @@ pub fn axis_angles(axis: Axis, angle: &AngleForm) -> Matrix<AngleForm> {
 }
 
 /// The cosines of the axis angles, written out (cos 90° is 0, cos(90° + θ) is −sin θ).
-pub fn from_dot_products(angles: &Matrix<AngleForm>) -> Result<Matrix<Poly>, ProductError> {
+pub(crate) fn from_dot_products(angles: &Matrix<AngleForm>) -> Result<Matrix<Poly>, ProductError> {
     Ok(angles.try_map(Poly::cos)?)
 }
 
 /// A sequence of principal rotations.
 #[derive(Clone, Debug)]
-pub struct Sequence {
-    pub axes: Axes,
-    pub rotations: Vec<(Axis, AngleForm)>,
+pub(crate) struct Sequence {
+    pub(crate) axes: Axes,
+    pub(crate) rotations: Vec<(Axis, AngleForm)>,
 }
 
 impl Sequence {
     /// The indices of the rotations in the order their matrices are multiplied, left to right.
-    pub fn product_order(&self) -> Vec<usize> {
+    pub(crate) fn product_order(&self) -> Vec<usize> {
         let n = self.rotations.len();
         match self.axes {
             Axes::Fixed => (0..n).rev().collect(),
@@ -115,7 +115,7 @@ impl Sequence {
     }
 
     /// The principal matrix of each rotation, in the order given.
-    pub fn factors(&self) -> Vec<Matrix<Expr>> {
+    pub(crate) fn factors(&self) -> Vec<Matrix<Expr>> {
         self.rotations
             .iter()
             .map(|(a, f)| principal(*a, f))
@@ -123,7 +123,7 @@ impl Sequence {
     }
 
     /// The product in canonical form.
-    pub fn canonical(&self) -> Result<Matrix<Poly>, ProductError> {
+    pub(crate) fn canonical(&self) -> Result<Matrix<Poly>, ProductError> {
         let factors = self.factors();
         let mut m = Matrix::<Poly>::identity(3);
         for i in self.product_order() {
@@ -136,7 +136,7 @@ impl Sequence {
 }
 
 /// The homogeneous 4×4 transform [R d; 0 1] of a 3×3 rotation and a translation.
-pub fn homogeneous<T: Clone>(r: &Matrix<T>, d: [&T; 3], zero: T, one: T) -> Matrix<T> {
+pub(crate) fn homogeneous<T: Clone>(r: &Matrix<T>, d: [&T; 3], zero: T, one: T) -> Matrix<T> {
     Matrix::from_fn(4, 4, |i, j| match (i, j) {
         (3, 3) => one.clone(),
         (3, _) => zero.clone(),

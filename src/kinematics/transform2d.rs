@@ -69,7 +69,7 @@ pub enum Op {
 
 /// What an elementary matrix of an operation does.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Part {
+pub(crate) enum Part {
     /// Move the pivot to the origin.
     ToOrigin,
     /// The operation itself, about the origin.
@@ -80,28 +80,28 @@ pub enum Part {
 
 /// An elementary matrix of an operation.
 #[derive(Clone, Debug)]
-pub struct Stage {
-    pub part: Part,
-    pub matrix: Matrix<Expr>,
+pub(crate) struct Stage {
+    pub(crate) part: Part,
+    pub(crate) matrix: Matrix<Expr>,
 }
 
 /// Why an operation has no inverse that can be written exactly.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct InverseError {
     /// The field at fault: `factors[1]`, `factors[2]`, `x` or `y`.
-    pub field: &'static str,
-    pub message: String,
-    pub hint: Option<String>,
+    pub(crate) field: &'static str,
+    pub(crate) message: String,
+    pub(crate) hint: Option<String>,
 }
 
 /// 1/(a² + b²) when a² + b² is a non-zero number; `None` when it is zero or not a number.
-pub fn line_scale(a: &Expr, b: &Expr) -> Result<Option<Number>, TooLarge> {
+pub(crate) fn line_scale(a: &Expr, b: &Expr) -> Result<Option<Number>, TooLarge> {
     let n = sq(a).expand()?.add(&sq(b).expand()?);
     Ok(n.as_constant().and_then(|k| k.inverse()))
 }
 
 /// The cosine and sine of a rotation, with its sense applied.
-pub fn cos_sin(turn: &Turn, sense: Sense) -> (Expr, Expr) {
+pub(crate) fn cos_sin(turn: &Turn, sense: Sense) -> (Expr, Expr) {
     match (turn, sense) {
         (Turn::Angle(f), Sense::Anticlockwise) => (Expr::cos(f), Expr::sin(f)),
         (Turn::Angle(f), Sense::Clockwise) => (Expr::cos(&f.neg()), Expr::sin(&f.neg())),
@@ -136,7 +136,7 @@ fn lift(l: &Matrix<Expr>) -> Matrix<Expr> {
 }
 
 /// The homogeneous translation by (dx, dy).
-pub fn translation(dx: &Expr, dy: &Expr) -> Matrix<Expr> {
+pub(crate) fn translation(dx: &Expr, dy: &Expr) -> Matrix<Expr> {
     Matrix::from_rows(vec![
         vec![one(), z(), dx.clone()],
         vec![z(), one(), dy.clone()],
@@ -199,7 +199,7 @@ impl Mirror {
 
 impl Op {
     /// The 2×2 matrix of the operation, where it is linear (no translation part).
-    pub fn linear(&self) -> Option<Matrix<Expr>> {
+    pub(crate) fn linear(&self) -> Option<Matrix<Expr>> {
         match self {
             Op::Translate { .. } => None,
             Op::Rotate {
@@ -231,7 +231,7 @@ impl Op {
     }
 
     /// The same operation about the origin (without its pivot).
-    pub fn about_origin(&self) -> Op {
+    pub(crate) fn about_origin(&self) -> Op {
         match self {
             Op::Rotate { turn, sense, .. } => Op::Rotate {
                 turn: turn.clone(),
@@ -248,7 +248,7 @@ impl Op {
     }
 
     /// The pivot of the operation, if it is about a point.
-    pub fn pivot(&self) -> Option<&[Expr; 2]> {
+    pub(crate) fn pivot(&self) -> Option<&[Expr; 2]> {
         match self {
             Op::Rotate { about, .. } | Op::Scale { about, .. } => about.as_ref(),
             _ => None,
@@ -257,7 +257,7 @@ impl Op {
 
     /// The elementary homogeneous matrices, in the order they act: about a pivot p,
     /// T(−p), then the operation about the origin, then T(p).
-    pub fn stages(&self) -> Vec<Stage> {
+    pub(crate) fn stages(&self) -> Vec<Stage> {
         let main = match self {
             Op::Translate { dx, dy } => translation(dx, dy),
             Op::Rotate { turn, sense, .. } => {
@@ -306,7 +306,7 @@ impl Op {
     }
 
     /// The homogeneous matrix of the inverse operation.
-    pub fn inverse(&self) -> Result<Matrix<Expr>, InverseError> {
+    pub(crate) fn inverse(&self) -> Result<Matrix<Expr>, InverseError> {
         let inv = match self {
             Op::Translate { dx, dy } => Op::Translate {
                 dx: dx.clone().negate(),
@@ -399,7 +399,7 @@ fn reciprocal_factor(f: &Expr, field: &'static str) -> Result<Expr, InverseError
 }
 
 /// 1/e for a number, a symbol, a power of a symbol or a product of those.
-pub fn reciprocal(e: &Expr) -> Option<Expr> {
+pub(crate) fn reciprocal(e: &Expr) -> Option<Expr> {
     match e {
         Expr::Num(n) => n.inverse().map(Expr::Num),
         Expr::Param(_) => Some(Expr::Pow(Box::new(e.clone()), -1)),

@@ -25,22 +25,22 @@ use crate::print::readback;
 
 /// A printed text that is not the expression it was printed from.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Mismatch {
+pub(crate) struct Mismatch {
     /// Which printer wrote it: `sympy` or `latex`.
-    pub printer: &'static str,
+    pub(crate) printer: &'static str,
     /// The printed text.
-    pub text: String,
+    pub(crate) text: String,
     /// What is wrong: unreadable, or a different value.
-    pub reason: String,
+    pub(crate) reason: String,
 }
 
 /// What the checks of one scope found.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
-pub struct Audit {
+pub(crate) struct Audit {
     /// How many printed texts were read back and proven equal.
-    pub proven: usize,
+    pub(crate) proven: usize,
     /// The texts that were not.
-    pub mismatches: Vec<Mismatch>,
+    pub(crate) mismatches: Vec<Mismatch>,
 }
 
 thread_local! {
@@ -48,7 +48,7 @@ thread_local! {
 }
 
 /// Runs `f` with every printed expression checked, and returns what the checks found.
-pub fn scope<T>(f: impl FnOnce() -> T) -> (T, Audit) {
+pub(crate) fn scope<T>(f: impl FnOnce() -> T) -> (T, Audit) {
     let outer = AUDIT.with(|a| a.replace(Some(Audit::default())));
     let out = f();
     let audit = AUDIT.with(|a| a.replace(outer)).unwrap_or_default();
@@ -56,7 +56,7 @@ pub fn scope<T>(f: impl FnOnce() -> T) -> (T, Audit) {
 }
 
 /// A text cut to at most 200 characters (with `…`), for messages.
-pub fn shorten(text: &str) -> String {
+pub(crate) fn shorten(text: &str) -> String {
     match text.char_indices().nth(200) {
         Some((i, _)) => format!("{}…", &text[..i]),
         None => text.to_string(),
@@ -129,13 +129,13 @@ fn check(printer: &'static str, text: &str, run: impl FnOnce() -> Result<(), Str
 
 /// Parses SymPy text (the input syntax reads `**` and SymPy's functions; a plain number in an
 /// angle is radians, as SymPy reads it).
-pub fn read_sympy(text: &str) -> Result<Expr, String> {
+pub(crate) fn read_sympy(text: &str) -> Result<Expr, String> {
     read_back(|| lower::printed_value(text))
         .map_err(|e| format!("cannot be read back: {}", e.message))
 }
 
 /// Parses LaTeX written by the LaTeX printer, abbreviations by `legend`.
-pub fn read_latex(text: &str, legend: &Legend) -> Result<Expr, String> {
+pub(crate) fn read_latex(text: &str, legend: &Legend) -> Result<Expr, String> {
     let (input, used) =
         readback::with_placeholders(text, legend).map_err(|e| format!("cannot be read: {e}"))?;
     let read = read_back(|| lower::value(&input))
@@ -171,7 +171,7 @@ fn substitute(e: &Expr, meanings: &[(Symbol, &Expr)]) -> Expr {
 }
 
 /// Proves `printed` equal to `claimed`: identical normal trees, or equal canonical forms.
-pub fn prove(claimed: &Expr, printed: &Expr) -> Result<(), String> {
+pub(crate) fn prove(claimed: &Expr, printed: &Expr) -> Result<(), String> {
     if normal(claimed) == normal(printed) {
         return Ok(());
     }

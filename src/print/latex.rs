@@ -5,7 +5,7 @@
 use crate::algebra::angle::AngleForm;
 use crate::algebra::expr::Expr;
 use crate::algebra::number::Number;
-pub use crate::print::legend::Legend;
+pub(crate) use crate::print::legend::Legend;
 
 /// How sines and cosines are written.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -19,16 +19,16 @@ pub enum Notation {
 /// One legend line: the abbreviation, its definition, and both in plain text.
 #[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
 pub struct LegendEntry {
-    pub latex: String,
-    pub definition: String,
-    pub name: String,
-    pub sympy: String,
+    pub(crate) latex: String,
+    pub(crate) definition: String,
+    pub(crate) name: String,
+    pub(crate) sympy: String,
 }
 
 /// The legend's lines are printed text: this printer writes them (and they are proven).
 impl Legend {
     /// The legend lines in document order of the forms: single angles first, then by form.
-    pub fn entries(&self) -> Vec<LegendEntry> {
+    pub(crate) fn entries(&self) -> Vec<LegendEntry> {
         let mut out = Vec::new();
         for (f, n, abbreviations) in self.named() {
             for a in abbreviations {
@@ -56,7 +56,7 @@ impl Legend {
 
 /// An angle form in LaTeX in full (`q_{2}-90^{\circ}`), read back and proven inside an audit
 /// scope.
-pub fn angle(f: &AngleForm) -> String {
+pub(crate) fn angle(f: &AngleForm) -> String {
     let text = f.latex();
     crate::print::audit::angle_printed(f, &text);
     text
@@ -74,7 +74,7 @@ pub fn latex(e: &Expr, notation: Notation, legend: &Legend) -> String {
 
 /// A number in LaTeX: `3`, `-\frac{1}{2}`, `\frac{\sqrt{3}}{2}`; read back and proven inside an
 /// audit scope.
-pub fn number(n: &Number) -> String {
+pub(crate) fn number(n: &Number) -> String {
     let text = write_number(n);
     crate::print::audit::latex_printed(&Expr::Num(n.clone()), &text, &Legend::default());
     text

@@ -23,7 +23,7 @@ pub struct Legend {
 
 impl Legend {
     /// Names every abbreviable angle form that occurs in the expressions.
-    pub fn for_exprs<'a>(exprs: impl IntoIterator<Item = &'a Expr>) -> Legend {
+    pub(crate) fn for_exprs<'a>(exprs: impl IntoIterator<Item = &'a Expr>) -> Legend {
         let mut forms = Vec::new();
         let mut symbols = std::collections::BTreeSet::new();
         for e in exprs {
@@ -69,18 +69,18 @@ impl Legend {
 
     /// The definition, in the input syntax, of an abbreviation as printed (`C_{12}` →
     /// `cos(theta1 + theta2)`).
-    pub fn definition_of(&self, tex: &str) -> Option<&str> {
+    pub(crate) fn definition_of(&self, tex: &str) -> Option<&str> {
         self.definitions.get(tex).map(|d| d.0.as_str())
     }
 
     /// What an abbreviation as printed stands for (`C_{12}` → cos(θ1 + θ2)); the legend's own
     /// lines, which say so on the page, are read back and proven separately.
-    pub fn meaning_of(&self, tex: &str) -> Option<&Expr> {
+    pub(crate) fn meaning_of(&self, tex: &str) -> Option<&Expr> {
         self.definitions.get(tex).map(|d| &d.1)
     }
 
     /// The subscript of a form, if it has an abbreviation.
-    pub fn name(&self, f: &AngleForm) -> Option<&str> {
+    pub(crate) fn name(&self, f: &AngleForm) -> Option<&str> {
         self.names.get(f).map(String::as_str)
     }
 

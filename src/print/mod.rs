@@ -1,7 +1,7 @@
 //! Printers: LaTeX in the textbook notation (with a legend) or in full, and plain SymPy text.
 
-pub mod audit;
+pub(crate) mod audit;
 pub mod latex;
-pub mod legend;
-pub mod readback;
+pub(crate) mod legend;
+pub(crate) mod readback;
 pub mod sympy;

@@ -10,7 +10,7 @@
 use crate::print::legend::Legend;
 
 /// Why a LaTeX text could not be read.
-pub type ReadError = String;
+pub(crate) type ReadError = String;
 
 #[derive(Clone, Debug, PartialEq)]
 enum Tok {
@@ -70,22 +70,25 @@ fn lex(src: &str) -> Result<Vec<Tok>, ReadError> {
 
 /// Translates printed LaTeX into the input syntax, with the legend's definitions for the
 /// abbreviations.
-pub fn to_input(src: &str, legend: &Legend) -> Result<String, ReadError> {
+pub(crate) fn to_input(src: &str, legend: &Legend) -> Result<String, ReadError> {
     Ok(read(src, legend, false)?.0)
 }
 
 /// The name that stands for the i-th abbreviation of a text read by [`with_placeholders`].
-pub fn placeholder(i: usize) -> String {
+pub(crate) fn placeholder(i: usize) -> String {
     format!("{PLACEHOLDER}{i}")
 }
 
 /// The stem of the placeholder names.
-pub const PLACEHOLDER: &str = "kinematexabbreviation";
+pub(crate) const PLACEHOLDER: &str = "kinematexabbreviation";
 
 /// Like [`to_input`], but each abbreviation becomes a placeholder symbol ([`placeholder`]),
 /// returned with the abbreviations in order, so that a long definition is not parsed again at
 /// every use (the caller substitutes what the legend says each stands for).
-pub fn with_placeholders(src: &str, legend: &Legend) -> Result<(String, Vec<String>), ReadError> {
+pub(crate) fn with_placeholders(
+    src: &str,
+    legend: &Legend,
+) -> Result<(String, Vec<String>), ReadError> {
     read(src, legend, true)
 }
 

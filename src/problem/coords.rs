@@ -12,25 +12,25 @@ use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::value_field;
 
 /// The most points a shape or a problem may list.
-pub const MAX_POINTS: usize = 64;
+pub(crate) const MAX_POINTS: usize = 64;
 /// The most operations, motions or rotations a problem may list.
-pub const MAX_STEPS: usize = 32;
+pub(crate) const MAX_STEPS: usize = 32;
 
 /// What a list of `N` expressions is, for its messages: "this has 3 coordinates, but a point
 /// has 2".
 #[derive(Clone, Copy, Debug)]
-pub struct Entries {
+pub(crate) struct Entries {
     /// The thing: "a point", "a translation".
-    pub what: &'static str,
+    pub(crate) what: &'static str,
     /// One entry and several: "coordinate", "coordinates".
-    pub one: &'static str,
-    pub many: &'static str,
+    pub(crate) one: &'static str,
+    pub(crate) many: &'static str,
     /// The entries' names, for the expected line: "x, y".
-    pub names: &'static str,
+    pub(crate) names: &'static str,
 }
 
 impl Entries {
-    pub const fn coords(what: &'static str, names: &'static str) -> Entries {
+    pub(crate) const fn coords(what: &'static str, names: &'static str) -> Entries {
         Entries {
             what,
             one: "coordinate",
@@ -41,7 +41,7 @@ impl Entries {
 }
 
 /// A vector of exactly `N` entries (coordinates, factors, coefficients), each an expression.
-pub fn vector<const N: usize>(
+pub(crate) fn vector<const N: usize>(
     src: &Source,
     v: &Spanned<Vec<Spanned<String>>>,
     field: &str,
@@ -83,7 +83,7 @@ pub fn vector<const N: usize>(
 
 /// A name for a point, a vector or a matrix (`noun` says which, for the message): a letter,
 /// then letters or digits, at most 8 characters.
-pub fn label(
+pub(crate) fn label(
     src: &Source,
     l: &Spanned<String>,
     field: &str,
@@ -107,7 +107,7 @@ pub fn label(
 }
 
 /// Keys of one table that its operation does not accept: the first is an error.
-pub fn only<'a>(
+pub(crate) fn only<'a>(
     src: &Source,
     what: &str,
     allowed: &str,
@@ -127,7 +127,7 @@ pub fn only<'a>(
 }
 
 /// A missing key of one table.
-pub fn missing(
+pub(crate) fn missing(
     src: &Source,
     span: std::ops::Range<usize>,
     what: &str,

@@ -17,16 +17,16 @@ use crate::problem::diag::schema::{schema_from_path, schema_from_path_with_heade
 use crate::problem::diag::{Diagnostic, Source};
 
 /// The keys of the shared header.
-pub const KEYS: &[&str] = &["title", "kind", "statement", "expect"];
+pub(crate) const KEYS: &[&str] = &["title", "kind", "statement", "expect"];
 
 /// The shared header of a loaded problem.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Header {
-    pub title: String,
+pub(crate) struct Header {
+    pub(crate) title: String,
     /// The problem statement, Markdown, as written in the file.
-    pub statement: Option<String>,
+    pub(crate) statement: Option<String>,
     /// Where the file says `expect = "unreachable"` (its target is out of reach on purpose).
-    pub expect_unreachable: Option<Range<usize>>,
+    pub(crate) expect_unreachable: Option<Range<usize>>,
 }
 
 /// The header's keys as their types are checked (any other key is the kind's).
@@ -40,7 +40,7 @@ struct Strict {
 }
 
 /// Reads the header; `parse` has already checked that `title` and `kind` are there.
-pub fn read(src: &Source) -> Result<Header, Diagnostic> {
+pub(crate) fn read(src: &Source) -> Result<Header, Diagnostic> {
     let h: Strict = deserialize_with(src)?;
     Ok(Header {
         title: h.title,
@@ -51,7 +51,7 @@ pub fn read(src: &Source) -> Result<Header, Diagnostic> {
 
 /// Reads a kind's input: the file without the header's keys, in the kind's strict schema. An
 /// unknown key is told the header's keys too (`expect` where the kind allows it).
-pub fn body<T: DeserializeOwned>(src: &Source, may_expect: bool) -> Result<T, Diagnostic> {
+pub(crate) fn body<T: DeserializeOwned>(src: &Source, may_expect: bool) -> Result<T, Diagnostic> {
     let keys = if may_expect { KEYS } else { &KEYS[..3] };
     let de = toml::Deserializer::parse(src.text).map_err(|e| toml_error(src, &e))?;
     serde_path_to_error::deserialize(SkipHeader(de))

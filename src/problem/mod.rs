@@ -2,9 +2,9 @@
 //! `kind`, `statement`), then the kind's own schema; every error is a [`Diagnostic`] that
 //! names the file, the line and column, the field, what was expected and a hint.
 
-pub mod coords;
-pub mod diag;
-pub mod header;
+pub(crate) mod coords;
+pub(crate) mod diag;
+pub(crate) mod header;
 
 use std::ops::Range;
 use std::path::Path;
@@ -16,15 +16,15 @@ use crate::algebra::angle::AngleForm;
 use crate::algebra::expr::Expr;
 use crate::algebra::lower;
 use crate::algebra::parse::ExprError;
-pub use diag::nearest;
-pub use diag::schema::{deserialize, toml_error};
+pub(crate) use diag::nearest;
+pub(crate) use diag::schema::toml_error;
 pub use diag::{Diagnostic, Source};
 
 /// The largest problem file accepted, in bytes.
-pub const MAX_FILE_BYTES: usize = 1 << 20;
+pub(crate) const MAX_FILE_BYTES: usize = 1 << 20;
 
 /// The text of a problem file: a regular file of at most [`MAX_FILE_BYTES`], UTF-8.
-pub fn read_problem(path: &Path) -> Result<String, Diagnostic> {
+pub(crate) fn read_problem(path: &Path) -> Result<String, Diagnostic> {
     let file = path.display().to_string();
     let bytes = read_bounded(path, MAX_FILE_BYTES, "problem files")?;
     match String::from_utf8(bytes) {
@@ -47,7 +47,7 @@ pub fn read_problem(path: &Path) -> Result<String, Diagnostic> {
 /// that is not a regular file (a folder, a FIFO, a device, a socket) is refused before it is
 /// opened, and no more than `max + 1` bytes are ever read, so `/dev/zero` or a FIFO cannot
 /// make a command grow or hang.
-pub fn read_bounded(path: &Path, max: usize, what: &str) -> Result<Vec<u8>, Diagnostic> {
+pub(crate) fn read_bounded(path: &Path, max: usize, what: &str) -> Result<Vec<u8>, Diagnostic> {
     use std::io::Read;
     let file = path.display().to_string();
     let cannot = |e: std::io::Error| Diagnostic::file(&file, format!("cannot read the file: {e}"));
@@ -114,7 +114,7 @@ struct Lenient {
 /// Checks the shared header of a file before its kind is read: the file is not empty, it has a
 /// `title` and a `kind` that is a string, and `expect` only where `expecting` (kinds whose
 /// files may say `expect = "unreachable"`) has the kind. Returns the kind's name.
-pub fn check_header(
+pub(crate) fn check_header(
     src: &Source,
     kinds: &[&str],
     expecting: &[&str],
@@ -177,7 +177,12 @@ pub fn check_header(
 }
 
 /// The diagnostic of a `kind` that is none of `kinds`.
-pub fn unknown_kind(src: &Source, span: Range<usize>, name: &str, kinds: &[&str]) -> Diagnostic {
+pub(crate) fn unknown_kind(
+    src: &Source,
+    span: Range<usize>,
+    name: &str,
+    kinds: &[&str],
+) -> Diagnostic {
     let mut d = src
         .error(span, format!("unknown kind `{name}`"))
         .field("kind")
@@ -214,7 +219,11 @@ fn expr_error(
 }
 
 /// A value field (length, coordinate) as an expression.
-pub fn value_field(src: &Source, v: &Spanned<String>, field: &str) -> Result<Expr, Diagnostic> {
+pub(crate) fn value_field(
+    src: &Source,
+    v: &Spanned<String>,
+    field: &str,
+) -> Result<Expr, Diagnostic> {
     lower::value(v.get_ref()).map_err(|e| {
         expr_error(
             src,
@@ -228,7 +237,7 @@ pub fn value_field(src: &Source, v: &Spanned<String>, field: &str) -> Result<Exp
 }
 
 /// An angle field.
-pub fn angle_field(
+pub(crate) fn angle_field(
     src: &Source,
     v: &Spanned<String>,
     field: &str,

@@ -9,11 +9,11 @@ use pulldown_latex::{Storage, push_mathml};
 /// raw LaTeX or a red `<merror>` box that nobody would notice.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error("cannot typeset LaTeX formula `{latex}`: {message}")]
-pub struct MathError {
+pub(crate) struct MathError {
     /// The LaTeX source of the offending span, without the `$` delimiters.
-    pub latex: String,
+    pub(crate) latex: String,
     /// What pulldown-latex said about it.
-    pub message: String,
+    pub(crate) message: String,
 }
 
 /// Converts a Markdown page to an HTML fragment (body content only).
@@ -22,7 +22,7 @@ pub struct MathError {
 /// files, and a title like `<script>` must show up as text. Display math is wrapped in
 /// `<span class="math-display">` (a span, because pulldown-cmark puts it inside a `<p>`, where
 /// a `<div>` is not allowed) so the stylesheet can give wide matrices a horizontal scrollbar.
-pub fn markdown_to_html(md: &str) -> Result<String, MathError> {
+pub(crate) fn markdown_to_html(md: &str) -> Result<String, MathError> {
     // ENABLE_MATH makes pulldown-cmark hand us formulas verbatim, so `_`, `*` and `\\`
     // inside them are never read as emphasis or escapes.
     let options = Options::ENABLE_MATH | Options::ENABLE_TABLES;
@@ -72,7 +72,7 @@ fn convert_event(event: Event<'_>) -> Result<Event<'_>, MathError> {
 /// The first `$` that pulldown-cmark did not read as the start or end of a formula (an
 /// unclosed formula, or one with unbalanced braces, which code hosts also show as raw text),
 /// with the text after it up to the next blank. A `$` escaped as `\$` or inside code is text.
-pub fn stray_dollar(md: &str) -> Option<String> {
+pub(crate) fn stray_dollar(md: &str) -> Option<String> {
     let options = Options::ENABLE_MATH | Options::ENABLE_TABLES;
     let mut in_code = false;
     for (event, range) in Parser::new_ext(md, options).into_offset_iter() {
@@ -103,7 +103,7 @@ pub fn stray_dollar(md: &str) -> Option<String> {
 }
 
 /// The destinations of the links and images of a Markdown page, in order.
-pub fn link_targets(md: &str) -> Vec<String> {
+pub(crate) fn link_targets(md: &str) -> Vec<String> {
     let options = Options::ENABLE_MATH | Options::ENABLE_TABLES;
     Parser::new_ext(md, options)
         .filter_map(|e| match e {
@@ -119,7 +119,7 @@ pub fn link_targets(md: &str) -> Vec<String> {
 /// browser leave the site's folder: a scheme (`https:`, `mailto:`, `file:`), an absolute or
 /// protocol-relative path, or `..` past the top. Read as browsers read it: blanks and control
 /// characters dropped, `\` as `/`, `%2e` as `.`.
-pub fn leaves_site(url: &str, depth: usize) -> bool {
+pub(crate) fn leaves_site(url: &str, depth: usize) -> bool {
     let url: String = url
         .chars()
         .filter(|c| !c.is_ascii_whitespace() && !c.is_ascii_control())
@@ -148,7 +148,7 @@ pub fn leaves_site(url: &str, depth: usize) -> bool {
 
 /// The first `src` or `href` value of an HTML page that leaves the site's folder (see
 /// [`leaves_site`]), as written.
-pub fn leaving_attribute(html: &str, depth: usize) -> Option<String> {
+pub(crate) fn leaving_attribute(html: &str, depth: usize) -> Option<String> {
     let lower = html.to_ascii_lowercase();
     for attr in ["href=", "src="] {
         let mut from = 0;
@@ -190,7 +190,7 @@ fn is_script_url(url: &str) -> bool {
 
 /// Typesets one formula (`block`: display math) to a `<math>` element. Public so that a
 /// formula outside Markdown (e.g. built by a template) gets the same error handling.
-pub fn latex_to_mathml(latex: &str, block: bool) -> Result<String, MathError> {
+pub(crate) fn latex_to_mathml(latex: &str, block: bool) -> Result<String, MathError> {
     let error = |message: String| MathError {
         latex: latex.to_owned(),
         message,

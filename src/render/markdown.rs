@@ -44,7 +44,7 @@ pub fn markdown(s: &Solution, lang: Lang) -> String {
 
 /// Plain text in Markdown: every character that could start markup is escaped (titles in a
 /// page's heading, in `SUMMARY.md` and in the contents).
-pub fn md_text(s: &str) -> String {
+pub(crate) fn md_text(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
     for c in s.chars() {
         // A line break would end the heading or the list item.

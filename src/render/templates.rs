@@ -15,7 +15,7 @@ use crate::render::{latex, markdown};
 use crate::solution::{Lang, Solution};
 
 /// The files a templates folder may hold, with the slots each may use.
-pub const OVERRIDES: &[(&str, &[&str])] = &[
+pub(crate) const OVERRIDES: &[(&str, &[&str])] = &[
     ("page.md", &["title", "statement", "steps"]),
     ("fragment.tex", &["title", "statement", "steps"]),
     (
@@ -35,14 +35,14 @@ pub const OVERRIDES: &[(&str, &[&str])] = &[
 ];
 
 /// The largest template file accepted, in bytes.
-pub const MAX_TEMPLATE_BYTES: usize = 256 * 1024;
+pub(crate) const MAX_TEMPLATE_BYTES: usize = 256 * 1024;
 
 /// The most `{{ slot }}` placeholders a template may hold: a page is at most this many times
 /// as large as its largest part.
-pub const MAX_SLOTS: usize = 64;
+pub(crate) const MAX_SLOTS: usize = 64;
 
 /// The stylesheet built into the binary.
-pub const BUILTIN_CSS: &str = include_str!("../../assets/book.css");
+pub(crate) const BUILTIN_CSS: &str = include_str!("../../assets/book.css");
 
 /// The templates in use: the built-in ones, each possibly replaced.
 #[derive(Clone, Debug, Default)]
@@ -55,7 +55,7 @@ pub struct Templates {
 
 /// A user's template: literal text and slots, checked when loaded.
 #[derive(Clone, Debug)]
-pub struct Custom {
+pub(crate) struct Custom {
     parts: Vec<Part>,
 }
 
@@ -118,7 +118,7 @@ impl Templates {
     }
 
     /// The Markdown page of a solution.
-    pub fn markdown(&self, s: &Solution, lang: Lang) -> String {
+    pub(crate) fn markdown(&self, s: &Solution, lang: Lang) -> String {
         match &self.page_md {
             None => markdown::markdown(s, lang),
             Some(c) => {
@@ -172,12 +172,12 @@ impl Templates {
     }
 
     /// The user's layout, if one replaces the built-in.
-    pub fn layout(&self) -> Option<&Custom> {
+    pub(crate) fn layout(&self) -> Option<&Custom> {
         self.layout_html.as_ref()
     }
 
     /// The stylesheet of the site.
-    pub fn css(&self) -> &str {
+    pub(crate) fn css(&self) -> &str {
         self.css.as_deref().unwrap_or(BUILTIN_CSS)
     }
 }
@@ -240,7 +240,7 @@ impl Custom {
     }
 
     /// The text with every slot filled; a slot without a value becomes empty.
-    pub fn fill(&self, values: &[(&str, &str)]) -> String {
+    pub(crate) fn fill(&self, values: &[(&str, &str)]) -> String {
         let mut out = String::new();
         for p in &self.parts {
             match p {
@@ -288,7 +288,7 @@ fn check_css(file: &str, css: &str) -> Result<(), Diagnostic> {
 
 /// Refuses a path that resolves (through symbolic links) outside the folder `real_dir`
 /// (itself resolved), so that an input file is always one of the folder's own.
-pub fn inside(path: &Path, real_dir: &Path) -> Result<(), Diagnostic> {
+pub(crate) fn inside(path: &Path, real_dir: &Path) -> Result<(), Diagnostic> {
     let file = path.display().to_string();
     let real = path
         .canonicalize()

@@ -15,12 +15,12 @@ pub enum Figure {
 
 /// One configuration of the arm to draw.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Pose {
+pub(crate) struct Pose {
     /// The label in the figure's key (`ABOVE: θ₂ < 0`).
-    pub label: Words,
-    pub joints: Vec<f64>,
+    pub(crate) label: Words,
+    pub(crate) joints: Vec<f64>,
     /// Drawn dashed (a configuration that does not reach, shown for orientation).
-    pub dashed: bool,
+    pub(crate) dashed: bool,
 }
 
 /// A top view of a planar arm: the reachable annulus, the arm in each pose, the target and
@@ -28,24 +28,24 @@ pub struct Pose {
 #[derive(Clone, Debug, PartialEq)]
 pub struct ArmFigure {
     /// The figure's title; empty until the page's title is known.
-    pub title: String,
-    pub lengths: Vec<f64>,
-    pub poses: Vec<Pose>,
-    pub target: (f64, f64),
+    pub(crate) title: String,
+    pub(crate) lengths: Vec<f64>,
+    pub(crate) poses: Vec<Pose>,
+    pub(crate) target: (f64, f64),
     /// The end orientation, drawn as an arrow at the target.
-    pub heading: Option<f64>,
+    pub(crate) heading: Option<f64>,
     /// The wrist point (three links), marked when it differs from the target.
-    pub wrist: Option<(f64, f64)>,
+    pub(crate) wrist: Option<(f64, f64)>,
     /// The annulus the wrist can reach: inner and outer radius about the base.
-    pub annulus: (f64, f64),
+    pub(crate) annulus: (f64, f64),
 }
 
 /// A 2D transformation: the labelled points before and after, and any pivots.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Figure2d {
     /// Join the points into a closed polygon (else draw separate points).
-    pub polygon: bool,
-    pub before: Vec<(String, (f64, f64))>,
-    pub after: Vec<(String, (f64, f64))>,
-    pub pivots: Vec<(f64, f64)>,
+    pub(crate) polygon: bool,
+    pub(crate) before: Vec<(String, (f64, f64))>,
+    pub(crate) after: Vec<(String, (f64, f64))>,
+    pub(crate) pivots: Vec<(f64, f64)>,
 }

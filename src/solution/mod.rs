@@ -3,10 +3,10 @@
 //! JSON carries) and the verification record. Steps carry message keys and values; the words
 //! come from a catalog at rendering, so a second language needs no change to a solver.
 
-pub mod figure;
-pub mod numbers;
-pub mod present;
-pub mod words;
+pub(crate) mod figure;
+pub(crate) mod numbers;
+pub(crate) mod present;
+pub(crate) mod words;
 
 use crate::print::latex::LegendEntry;
 use crate::verify::Verification;
@@ -16,9 +16,9 @@ pub use words::{Lang, Msg, Words};
 #[derive(Clone, Debug)]
 pub struct Solution {
     pub title: String,
-    pub kind: &'static str,
+    pub(crate) kind: &'static str,
     /// The problem statement, Markdown, as written in the file.
-    pub statement: Option<String>,
+    pub(crate) statement: Option<String>,
     pub steps: Vec<Step>,
     /// The results in machine form.
     pub results: serde_json::Map<String, serde_json::Value>,
@@ -51,20 +51,20 @@ pub enum Outcome {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Unreachable {
     /// The point that must be reached is the wrist point (a three-link arm), not the target.
-    pub wrist: bool,
+    pub(crate) wrist: bool,
     /// Beyond the outer circle of the reachable annulus or inside the inner one (decided
     /// exactly).
-    pub side: crate::kinematics::ik::Side,
+    pub(crate) side: crate::kinematics::ik::Side,
     /// The distance of the point from the base, and the annulus's radii.
-    pub r: f64,
-    pub r_min: f64,
-    pub r_max: f64,
-    pub cos_theta2: f64,
+    pub(crate) r: f64,
+    pub(crate) r_min: f64,
+    pub(crate) r_max: f64,
+    pub(crate) cos_theta2: f64,
 }
 
 impl Unreachable {
     /// Why, with the numbers (six decimals; a value beyond floating point is named so).
-    pub fn explain(&self, lang: Lang) -> String {
+    pub(crate) fn explain(&self, lang: Lang) -> String {
         let show = |x: f64| {
             if x.is_finite() {
                 numbers::fixed(x, 6)
@@ -94,7 +94,7 @@ impl Unreachable {
 /// One step of a solution.
 #[derive(Clone, Debug)]
 pub struct Step {
-    pub heading: Words,
+    pub(crate) heading: Words,
     pub blocks: Vec<Block>,
 }
 
@@ -128,7 +128,7 @@ pub enum Block {
 }
 
 /// The LaTeX of math with words, in a language (see [`Block::MathWords`]).
-pub fn math_words(tex: &str, words: &[(&'static str, Words)], lang: Lang) -> String {
+pub(crate) fn math_words(tex: &str, words: &[(&'static str, Words)], lang: Lang) -> String {
     let mut out = tex.to_string();
     for (name, w) in words {
         out = out.replace(
@@ -205,7 +205,7 @@ pub enum SolveError {
 impl SolveError {
     /// Whether a derived result failed a check (exit 1), rather than the input being too large
     /// or bad (exit 2).
-    pub fn is_failed_check(&self) -> bool {
+    pub(crate) fn is_failed_check(&self) -> bool {
         matches!(
             self,
             SolveError::Verify(_)
@@ -270,7 +270,7 @@ impl From<crate::verify::VerifyError> for SolveError {
 }
 
 /// The step that lists the abbreviations of a page, if it uses any.
-pub fn legend_step(entries: &[LegendEntry]) -> Option<Step> {
+pub(crate) fn legend_step(entries: &[LegendEntry]) -> Option<Step> {
     (!entries.is_empty()).then(|| Step {
         heading: Words::new(Msg::Legend),
         blocks: vec![
@@ -281,7 +281,7 @@ pub fn legend_step(entries: &[LegendEntry]) -> Option<Step> {
 }
 
 /// A LaTeX bmatrix of rows of LaTeX entries.
-pub fn bmatrix(rows: &[Vec<String>]) -> String {
+pub(crate) fn bmatrix(rows: &[Vec<String>]) -> String {
     let body: Vec<String> = rows.iter().map(|r| r.join(" & ")).collect();
     format!(
         "\\begin{{bmatrix}} {} \\end{{bmatrix}}",

@@ -14,7 +14,7 @@ use crate::verify::{Verification, tolerance_tex};
 
 /// An expression in the notes' notation; a rational number with a short exact decimal is
 /// written as that decimal (0.8, −0.2), as the notes do.
-pub fn tex(e: &Expr, legend: &Legend) -> String {
+pub(crate) fn tex(e: &Expr, legend: &Legend) -> String {
     if let Expr::Num(n) = e
         && let Some(q) = n.as_rational()
         && !q.is_integer()
@@ -26,31 +26,31 @@ pub fn tex(e: &Expr, legend: &Legend) -> String {
 }
 
 /// A matrix in the notes' notation.
-pub fn matrix(m: &Matrix<Expr>, legend: &Legend) -> String {
+pub(crate) fn matrix(m: &Matrix<Expr>, legend: &Legend) -> String {
     bmatrix(&m.map(|e| tex(e, legend)).to_rows())
 }
 
 /// A column of entries.
-pub fn column(v: &[Expr], legend: &Legend) -> String {
+pub(crate) fn column(v: &[Expr], legend: &Legend) -> String {
     let rows: Vec<Vec<String>> = v.iter().map(|e| vec![tex(e, legend)]).collect();
     bmatrix(&rows)
 }
 
 /// A point as (x, y) or (x, y, z).
-pub fn point(v: &[Expr], legend: &Legend) -> String {
+pub(crate) fn point(v: &[Expr], legend: &Legend) -> String {
     let parts: Vec<String> = v.iter().map(|e| tex(e, legend)).collect();
     format!("({})", parts.join(", "))
 }
 
 /// A number at three decimals, trailing zeros dropped: 13.464, 0.5, −6.
-pub fn decimal(x: f64) -> String {
+pub(crate) fn decimal(x: f64) -> String {
     let s = format!("{x:.3}");
     let s = s.trim_end_matches('0').trim_end_matches('.');
     if s == "-0" { "0".into() } else { s.to_string() }
 }
 
 /// The approximate value of a numeric expression that is not already a short decimal.
-pub fn approx(e: &Expr) -> Option<String> {
+pub(crate) fn approx(e: &Expr) -> Option<String> {
     if !e.symbols().is_empty() {
         return None;
     }
@@ -64,7 +64,7 @@ pub fn approx(e: &Expr) -> Option<String> {
 }
 
 /// The approximate point, if any coordinate needs one: ≈ (9, 1.804, 13.464).
-pub fn approx_point(v: &[Expr]) -> Option<String> {
+pub(crate) fn approx_point(v: &[Expr]) -> Option<String> {
     if v.iter().all(|e| approx(e).is_none()) || v.iter().any(|e| !e.symbols().is_empty()) {
         return None;
     }
@@ -73,7 +73,7 @@ pub fn approx_point(v: &[Expr]) -> Option<String> {
 }
 
 /// The matrix at three decimals, if it is numeric and some entry is not a short decimal.
-pub fn approx_matrix(m: &Matrix<Expr>) -> Option<String> {
+pub(crate) fn approx_matrix(m: &Matrix<Expr>) -> Option<String> {
     if m.entries().all(|e| approx(e).is_none()) || m.entries().any(|e| !e.symbols().is_empty()) {
         return None;
     }
@@ -86,12 +86,12 @@ pub fn approx_matrix(m: &Matrix<Expr>) -> Option<String> {
 }
 
 /// An expression in JSON: its SymPy string.
-pub fn expr_json(e: &Expr) -> Value {
+pub(crate) fn expr_json(e: &Expr) -> Value {
     json!(sympy(e))
 }
 
 /// The value of an expression in JSON: a number if it has no symbol, else null.
-pub fn value_json(e: &Expr) -> Value {
+pub(crate) fn value_json(e: &Expr) -> Value {
     if e.symbols().is_empty() {
         // Twelve decimals, so the JSON does not depend on the platform's last bits.
         json!(crate::solution::numbers::round12(e.eval(&|_| f64::NAN)))
@@ -101,12 +101,12 @@ pub fn value_json(e: &Expr) -> Value {
 }
 
 /// Writes a matrix in JSON as rows of SymPy strings (for `#[serde(serialize_with)]`).
-pub fn ser_matrix<S: serde::Serializer>(m: &Matrix<Expr>, s: S) -> Result<S::Ok, S::Error> {
+pub(crate) fn ser_matrix<S: serde::Serializer>(m: &Matrix<Expr>, s: S) -> Result<S::Ok, S::Error> {
     serde::Serialize::serialize(&matrix_json(m), s)
 }
 
 /// Writes a matrix in JSON as rows of SymPy strings, or null if there is none.
-pub fn ser_opt_matrix<S: serde::Serializer>(
+pub(crate) fn ser_opt_matrix<S: serde::Serializer>(
     m: &Option<Matrix<Expr>>,
     s: S,
 ) -> Result<S::Ok, S::Error> {
@@ -114,19 +114,22 @@ pub fn ser_opt_matrix<S: serde::Serializer>(
 }
 
 /// Writes a matrix's values in JSON, or null if it has symbols.
-pub fn ser_matrix_values<S: serde::Serializer>(m: &Matrix<Expr>, s: S) -> Result<S::Ok, S::Error> {
+pub(crate) fn ser_matrix_values<S: serde::Serializer>(
+    m: &Matrix<Expr>,
+    s: S,
+) -> Result<S::Ok, S::Error> {
     serde::Serialize::serialize(&matrix_values(m), s)
 }
 
 /// A labelled point (or vector) of a result; in JSON as [`point_json`] writes it.
 #[derive(Clone, Debug)]
-pub struct LabelledPoint {
-    pub label: String,
-    pub coords: Vec<Expr>,
+pub(crate) struct LabelledPoint {
+    pub(crate) label: String,
+    pub(crate) coords: Vec<Expr>,
 }
 
 impl LabelledPoint {
-    pub fn new(label: impl Into<String>, coords: &[Expr]) -> LabelledPoint {
+    pub(crate) fn new(label: impl Into<String>, coords: &[Expr]) -> LabelledPoint {
         LabelledPoint {
             label: label.into(),
             coords: coords.to_vec(),
@@ -141,7 +144,7 @@ impl serde::Serialize for LabelledPoint {
 }
 
 /// A matrix as rows of SymPy strings.
-pub fn matrix_json(m: &Matrix<Expr>) -> Value {
+pub(crate) fn matrix_json(m: &Matrix<Expr>) -> Value {
     Value::Array(
         m.to_rows()
             .iter()
@@ -151,7 +154,7 @@ pub fn matrix_json(m: &Matrix<Expr>) -> Value {
 }
 
 /// A matrix's values, or null if it has symbols.
-pub fn matrix_values(m: &Matrix<Expr>) -> Value {
+pub(crate) fn matrix_values(m: &Matrix<Expr>) -> Value {
     if m.entries().any(|e| !e.symbols().is_empty()) {
         return Value::Null;
     }
@@ -164,7 +167,7 @@ pub fn matrix_values(m: &Matrix<Expr>) -> Value {
 }
 
 /// A labelled point in JSON: its coordinates as SymPy strings and, if numeric, as numbers.
-pub fn point_json(label: &str, v: &[Expr]) -> Value {
+pub(crate) fn point_json(label: &str, v: &[Expr]) -> Value {
     let value = if v.iter().all(|e| e.symbols().is_empty()) {
         Value::Array(v.iter().map(value_json).collect())
     } else {
@@ -178,7 +181,7 @@ pub fn point_json(label: &str, v: &[Expr]) -> Value {
 }
 
 /// The last step of every page: what was checked, exactly and numerically.
-pub fn verification_step(v: &Verification, exact: Msg, numeric: Msg) -> Step {
+pub(crate) fn verification_step(v: &Verification, exact: Msg, numeric: Msg) -> Step {
     Step {
         heading: Words::new(Msg::Verification),
         blocks: vec![

@@ -43,6 +43,9 @@ impl Lang {
     }
 }
 
+// Every catalog file has its language, and every language its file.
+const _: () = assert!(Lang::ALL.len() == LANGS.len());
+
 /// One entry of a catalog: a sentence, or sentences by the plural category of a count.
 #[derive(Debug, Deserialize)]
 #[serde(untagged)]
@@ -104,10 +107,10 @@ fn plural(lang: Lang, n: u64) -> PluralCategory {
 /// A message with its values.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Words {
-    pub msg: Msg,
-    pub args: Vec<(&'static str, String)>,
+    pub(crate) msg: Msg,
+    pub(crate) args: Vec<(&'static str, String)>,
     /// Values that are words themselves, said in the same language.
-    pub nested: Vec<(&'static str, Words)>,
+    pub(crate) nested: Vec<(&'static str, Words)>,
 }
 
 impl Words {
@@ -172,7 +175,8 @@ impl Words {
     }
 
     /// The names of the placeholders of this message's sentence that have no value.
-    pub fn unfilled(&self, lang: Lang) -> Vec<String> {
+    #[cfg(test)]
+    pub(crate) fn unfilled(&self, lang: Lang) -> Vec<String> {
         let said = self.say(lang);
         let mut names = Vec::new();
         let mut rest = said.as_str();

@@ -8,7 +8,7 @@ use crate::algebra::poly::Poly;
 use super::report::VerifyError;
 
 /// The exact check: each entry of `closed` expands to the same canonical form as `canonical`.
-pub fn exact(
+pub(crate) fn exact(
     closed: &Matrix<Expr>,
     canonical: &Matrix<Poly>,
 ) -> Result<(usize, usize), VerifyError> {
@@ -34,7 +34,7 @@ pub fn exact(
 }
 
 /// Exact check: two canonical matrices are identical. Returns (entries, terms) compared.
-pub fn same(got: &Matrix<Poly>, want: &Matrix<Poly>) -> Result<(usize, usize), VerifyError> {
+pub(crate) fn same(got: &Matrix<Poly>, want: &Matrix<Poly>) -> Result<(usize, usize), VerifyError> {
     let mut terms = 0;
     for i in 0..want.rows() {
         for j in 0..want.cols() {

@@ -17,7 +17,11 @@ const FD_STEP: f64 = 1e-6;
 /// nalgebra chain at `samples` seeded configurations, to [`FD_TOLERANCE`] relative to the
 /// largest entry of the column (or 1); returns the largest relative difference. A disagreement
 /// is a failed numeric check at that row and column.
-pub fn finite_differences(chain: &Chain, j: &Jacobian, samples: usize) -> Result<f64, VerifyError> {
+pub(crate) fn finite_differences(
+    chain: &Chain,
+    j: &Jacobian,
+    samples: usize,
+) -> Result<f64, VerifyError> {
     let (symbols, angles) = chain_symbols(chain);
     let mut rng = Sampler::new(0x6A61_636F_6269_616E);
     let mut worst: f64 = 0.0;

@@ -43,7 +43,7 @@ fn angle_error(f: &AngleForm, value: &dyn Fn(&Symbol) -> f64) -> f64 {
 /// of any rotation entry and of any position entry. The bounds are norm-wise (Frobenius) and
 /// grow linearly with the chain's length: R′ = R·R_A adds the error of R_A and the product's
 /// rounding; p′ = R·p_A + p adds the rotation error times |p_A| and the rounding.
-pub fn numeric_chain_bounded(
+pub(crate) fn numeric_chain_bounded(
     links: &[Link],
     convention: Convention,
     value: &dyn Fn(&Symbol) -> f64,

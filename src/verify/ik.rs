@@ -12,9 +12,9 @@ use super::report::{FK_TOLERANCE, Values, Verification, VerifyError};
 /// The target every solution must reach: the end's position (x, y, or x, y, z) and, if fixed,
 /// its heading (the angle of the tool's x axis from x0, in the base's xy plane).
 #[derive(Clone, Copy, Debug)]
-pub struct Target<'a> {
-    pub position: &'a [f64],
-    pub heading: Option<f64>,
+pub(crate) struct Target<'a> {
+    pub(crate) position: &'a [f64],
+    pub(crate) heading: Option<f64>,
 }
 
 /// Forward kinematics of each solution (the `joints` from the solution, every other symbol from
@@ -22,7 +22,7 @@ pub struct Target<'a> {
 /// or the target's largest coordinate if larger; no floor of 1, so a tiny arm is held to its own
 /// size), and its heading to the radian; NaN counts as failure. `exact` is the (entries, terms)
 /// the derivation compared exactly.
-pub fn verify_ik(
+pub(crate) fn verify_ik(
     chain: &Chain,
     joints: &[Symbol],
     others: Values,

@@ -25,13 +25,12 @@ mod report;
 mod sample;
 mod tally;
 
-pub use exact::{exact, same};
-pub use finite_difference::finite_differences;
+pub(crate) use exact::exact;
+pub(crate) use finite_difference::finite_differences;
 pub use forward::{verify_forward, verify_shown};
-pub use ik::{Target, verify_ik};
-pub use numeric::{eval_accurately, eval_exactly, relative_error};
+pub(crate) use ik::{Target, verify_ik};
 pub use sample::{Sampler, chain_symbols, lookup, sample_values, symbols_of};
-pub use tally::{Pairs, Tally};
+pub(crate) use tally::Tally;
 
 pub use report::{
     FD_TOLERANCE, FK_TOLERANCE, SAMPLES, TOLERANCE, Values, Verification, VerifyError,

@@ -21,12 +21,12 @@ fn unit(axis: Axis) -> nalgebra::Unit<Vector3<f64>> {
 }
 
 /// A principal rotation as a 3×3 matrix.
-pub fn rotation(axis: Axis, radians: f64) -> nalgebra::Matrix3<f64> {
+pub(crate) fn rotation(axis: Axis, radians: f64) -> nalgebra::Matrix3<f64> {
     *Rotation3::from_axis_angle(&unit(axis), radians).matrix()
 }
 
 /// A sequence of principal rotations, composed by the rule of its axes.
-pub fn sequence(axes: Axes, rotations: &[(Axis, f64)]) -> Matrix3<f64> {
+pub(crate) fn sequence(axes: Axes, rotations: &[(Axis, f64)]) -> Matrix3<f64> {
     let mut r = Matrix3::identity();
     for (a, t) in rotations {
         let m = rotation(*a, *t);
@@ -39,7 +39,7 @@ pub fn sequence(axes: Axes, rotations: &[(Axis, f64)]) -> Matrix3<f64> {
 }
 
 /// The homogeneous transform of frame motions, composed by the rule of its axes.
-pub fn motions(axes: Axes, list: &[Motion], value: Values) -> Matrix4<f64> {
+pub(crate) fn motions(axes: Axes, list: &[Motion], value: Values) -> Matrix4<f64> {
     let mut t = Matrix4::identity();
     for m in list {
         let h = match m {
@@ -127,7 +127,7 @@ fn reflection(mirror: &Mirror, value: Values) -> Matrix3<f64> {
 /// A matrix of expressions evaluated at the sampled values, exactly where f64 would lose to
 /// cancellation ([`eval_accurately`]), so that a closed form with large cancelling
 /// terms (cos 10θ in powers of cos θ) is as accurate as the nalgebra model it is compared with.
-pub fn dmatrix(m: &crate::algebra::matrix::Matrix<Expr>, value: Values) -> DMatrix<f64> {
+pub(crate) fn dmatrix(m: &crate::algebra::matrix::Matrix<Expr>, value: Values) -> DMatrix<f64> {
     DMatrix::from_fn(m.rows(), m.cols(), |i, j| {
         eval_accurately(m.get(i, j), value)
     })
@@ -137,7 +137,7 @@ pub fn dmatrix(m: &crate::algebra::matrix::Matrix<Expr>, value: Values) -> DMatr
 /// entry by entry, relative to the entry, with a floor of a thousandth of the matrix's largest
 /// entry for entries that should vanish ([`relative_error`]); NaN counts as
 /// failure.
-pub fn difference(exact: &DMatrix<f64>, numeric: &DMatrix<f64>) -> (f64, usize, usize) {
+pub(crate) fn difference(exact: &DMatrix<f64>, numeric: &DMatrix<f64>) -> (f64, usize, usize) {
     let scale = numeric.abs().max();
     let mut worst = (0.0, 0, 0);
     for i in 0..numeric.nrows() {

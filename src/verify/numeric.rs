@@ -14,14 +14,14 @@ pub(super) const U: f64 = f64::EPSILON / 2.0;
 /// The value of an expression at sampled values, evaluated exactly: each sample, cosine and
 /// sine is rounded once to f64 (angle sums are added exactly first), then the arithmetic is
 /// exact. Used where f64 evaluation cannot decide (cancellation in large canonical forms).
-pub fn eval_exactly(e: &Expr, value: &dyn Fn(&Symbol) -> f64) -> f64 {
+pub(crate) fn eval_exactly(e: &Expr, value: &dyn Fn(&Symbol) -> f64) -> f64 {
     number_at(e, value).map_or(f64::NAN, |n| n.to_f64())
 }
 
 /// The value of an expression at sampled values, in f64 where that is accurate, else exactly
 /// ([`eval_exactly`]): f64 is kept when the sum of the magnitudes of the terms is within 16
 /// times the value (or 1), so that cancellation cannot cost more than a few ulps per operation.
-pub fn eval_accurately(e: &Expr, value: &dyn Fn(&Symbol) -> f64) -> f64 {
+pub(crate) fn eval_accurately(e: &Expr, value: &dyn Fn(&Symbol) -> f64) -> f64 {
     let (v, mag) = with_magnitude(e, value);
     if v.is_finite() && mag <= 16.0 * v.abs().max(1.0) {
         v
@@ -116,7 +116,7 @@ fn angle_at(f: &AngleForm, value: &dyn Fn(&Symbol) -> f64) -> Option<f64> {
 /// The relative difference of an entry: |exact − numeric| over the larger of |numeric| and a
 /// floor (a thousandth of the quantity's scale), so that an entry that should vanish is held to
 /// the noise of its neighbours; NaN counts as failure (infinite).
-pub fn relative_error(exact: f64, numeric: f64, scale: f64) -> f64 {
+pub(crate) fn relative_error(exact: f64, numeric: f64, scale: f64) -> f64 {
     let d = (exact - numeric).abs() / numeric.abs().max(1e-3 * scale).max(f64::MIN_POSITIVE);
     if d.is_nan() { f64::INFINITY } else { d }
 }

@@ -21,10 +21,10 @@ pub type Values<'a> = &'a dyn Fn(&Symbol) -> f64;
 pub struct Verification {
     /// How many results were compared exactly, and how many canonical terms that took.
     pub exact_entries: usize,
-    pub canonical_terms: usize,
+    pub(crate) canonical_terms: usize,
     /// How many sampled configurations were compared numerically, and to what tolerance.
     pub numeric_samples: usize,
-    pub tolerance: f64,
+    pub(crate) tolerance: f64,
     /// How many printed expressions (SymPy text and LaTeX) were read back and proven equal to
     /// the results they show.
     pub printed: usize,

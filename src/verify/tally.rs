@@ -15,18 +15,18 @@ use super::report::{SAMPLES, TOLERANCE, Values, Verification, VerifyError};
 use super::sample::{Sampler, lookup, sample_values};
 
 /// Pairs (exact result evaluated, independent numeric result) to compare.
-pub type Pairs = Vec<(DMatrix<f64>, DMatrix<f64>)>;
+pub(crate) type Pairs = Vec<(DMatrix<f64>, DMatrix<f64>)>;
 
 /// A running tally of exact comparisons.
 #[derive(Default)]
-pub struct Tally {
-    pub entries: usize,
-    pub terms: usize,
+pub(crate) struct Tally {
+    pub(crate) entries: usize,
+    pub(crate) terms: usize,
 }
 
 impl Tally {
     /// Compares a textbook form with a canonical form computed on another path.
-    pub fn closed(
+    pub(crate) fn closed(
         &mut self,
         closed: &Matrix<Expr>,
         canonical: &Matrix<Poly>,
@@ -38,7 +38,11 @@ impl Tally {
     }
 
     /// Compares two canonical forms.
-    pub fn same(&mut self, got: &Matrix<Poly>, want: &Matrix<Poly>) -> Result<(), VerifyError> {
+    pub(crate) fn same(
+        &mut self,
+        got: &Matrix<Poly>,
+        want: &Matrix<Poly>,
+    ) -> Result<(), VerifyError> {
         let (e, t) = same(got, want)?;
         self.entries += e;
         self.terms += t;
@@ -47,7 +51,7 @@ impl Tally {
 
     /// The numeric check: at sampled values of the symbols (one sample when there are none),
     /// every pair (exact result evaluated, independent nalgebra result) agrees to [`TOLERANCE`].
-    pub fn numeric(
+    pub(crate) fn numeric(
         self,
         symbols: &[Symbol],
         angles: &[Symbol],

@@ -15,34 +15,34 @@ use crate::solution::SolveError;
 use crate::verify::{verify_forward, verify_shown};
 
 /// Partial products are shown (and so derived and checked) for chains up to this many links.
-pub const SHOW_PARTIALS: usize = 6;
+pub(crate) const SHOW_PARTIALS: usize = 6;
 
 /// The derived pose of the last frame; its JSON is the `results` of the page.
 #[derive(Clone, Debug, Serialize)]
-pub struct ForwardResult {
-    pub robot: Option<String>,
-    pub convention: Convention,
+pub(crate) struct ForwardResult {
+    pub(crate) robot: Option<String>,
+    pub(crate) convention: Convention,
     /// ⁰T_n, row by row, in SymPy syntax.
-    pub transform: Vec<Vec<String>>,
+    pub(crate) transform: Vec<Vec<String>>,
     /// The joint variables, from the base.
-    pub variables: Vec<String>,
+    pub(crate) variables: Vec<String>,
     /// Each abbreviation of the page and its definition in SymPy syntax.
     #[serde(serialize_with = "abbreviations")]
-    pub abbreviations: Vec<LegendEntry>,
+    pub(crate) abbreviations: Vec<LegendEntry>,
     /// The link transforms, the product and its canonical forms.
     #[serde(skip)]
-    pub forward: Forward,
+    pub(crate) forward: Forward,
     /// The partial products ⁰T_2 … ⁰T_{n-1} the page shows (none for long chains).
     #[serde(skip)]
-    pub shown: Vec<Matrix<Expr>>,
+    pub(crate) shown: Vec<Matrix<Expr>>,
     /// The abbreviations of every matrix shown.
     #[serde(skip)]
-    pub legend: Legend,
+    pub(crate) legend: Legend,
 }
 
 /// The abbreviations of a legend as a JSON object: each name and its SymPy definition, in the
 /// legend's order.
-pub fn abbreviations<S: serde::Serializer>(
+pub(crate) fn abbreviations<S: serde::Serializer>(
     entries: &[LegendEntry],
     s: S,
 ) -> Result<S::Ok, S::Error> {
@@ -55,7 +55,7 @@ pub fn abbreviations<S: serde::Serializer>(
 }
 
 /// Derives and verifies a dh-forward problem.
-pub fn derive(p: &DhForward) -> Result<Derivation<ForwardResult>, SolveError> {
+pub(crate) fn derive(p: &DhForward) -> Result<Derivation<ForwardResult>, SolveError> {
     let chain = &p.chain;
     let fwd = chain.forward().map_err(SolveError::Chain)?;
     let mut verification = verify_forward(chain, &fwd)?;

@@ -9,19 +9,19 @@ use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::{angle_field, nearest, value_field};
 
 /// The most links a chain may have; larger chains are refused before any expansion.
-pub const MAX_LINKS: usize = 500;
+pub(crate) const MAX_LINKS: usize = 500;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Input {
+pub(crate) struct Input {
     robot: Robot,
 }
 
 /// The `[robot]` table, shared by every kind that takes a DH chain (dh-forward, jacobian).
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Robot {
-    pub name: Option<String>,
+pub(crate) struct Robot {
+    pub(crate) name: Option<String>,
     convention: Option<Spanned<String>>,
     links: Spanned<Vec<LinkRow>>,
 }
@@ -39,7 +39,7 @@ struct LinkRow {
 /// A loaded dh-forward problem.
 #[derive(Clone, Debug)]
 pub struct DhForward {
-    pub robot: Option<String>,
+    pub(crate) robot: Option<String>,
     pub chain: Chain,
 }
 
@@ -47,7 +47,7 @@ fn path_of(i: usize, field: &str) -> String {
     format!("robot.links[{}].{field}", i + 1)
 }
 
-pub fn load(f: Input, src: &Source) -> Result<DhForward, Diagnostic> {
+pub(crate) fn load(f: Input, src: &Source) -> Result<DhForward, Diagnostic> {
     let chain = robot_chain(src, &f.robot)?;
     Ok(DhForward {
         robot: f.robot.name,
@@ -56,7 +56,7 @@ pub fn load(f: Input, src: &Source) -> Result<DhForward, Diagnostic> {
 }
 
 /// The chain of a `[robot]` table, checked row by row (diagnostics name `robot.links[i]`).
-pub fn robot_chain(src: &Source, robot: &Robot) -> Result<Chain, Diagnostic> {
+pub(crate) fn robot_chain(src: &Source, robot: &Robot) -> Result<Chain, Diagnostic> {
     let convention = match &robot.convention {
         None => Convention::Standard,
         Some(c) => match c.get_ref().as_str() {

@@ -17,11 +17,11 @@
 //!
 //! `derive` expands and verifies the chain ([`derive::ForwardResult`]); `page` writes it up.
 
-pub mod derive;
-pub mod input;
-pub mod page;
+pub(crate) mod derive;
+pub(crate) mod input;
+pub(crate) mod page;
 
-pub use input::*;
+pub(crate) use input::*;
 
 use crate::kinds::kind::{Derivation, Kind};
 use crate::problem::diag::{Diagnostic, Source};

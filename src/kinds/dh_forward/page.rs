@@ -15,7 +15,7 @@ use crate::solution::{Block, Cell, Step, bmatrix, legend_step};
 const WIDE_ENTRY: usize = 48;
 
 /// The steps of a derived dh-forward problem.
-pub fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Vec<Step> {
+pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Vec<Step> {
     let chain = &p.chain;
     let r = &d.result;
     let (fwd, shown, legend) = (&r.forward, &r.shown, &r.legend);

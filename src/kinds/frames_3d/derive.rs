@@ -22,54 +22,54 @@ use crate::solution::present::{LabelledPoint, ser_matrix, ser_matrix_values};
 
 /// The results of a frames-3d problem; the JSON `results`.
 #[derive(Clone, Debug, Serialize)]
-pub struct Framed {
-    pub axes: Axes,
+pub(crate) struct Framed {
+    pub(crate) axes: Axes,
     /// ¹T₂.
     #[serde(serialize_with = "ser_matrix")]
-    pub transform: Matrix<Expr>,
+    pub(crate) transform: Matrix<Expr>,
     /// ¹T₂ again, written as numbers (null if it has symbols).
     #[serde(serialize_with = "ser_matrix_values")]
-    pub transform_value: Matrix<Expr>,
+    pub(crate) transform_value: Matrix<Expr>,
     /// ²T₁.
     #[serde(serialize_with = "ser_matrix")]
-    pub inverse: Matrix<Expr>,
+    pub(crate) inverse: Matrix<Expr>,
     /// The points, in the problem's order.
-    pub points: Vec<MappedPoint>,
+    pub(crate) points: Vec<MappedPoint>,
     /// The vectors, in the problem's order.
-    pub vectors: Vec<MappedVector>,
+    pub(crate) vectors: Vec<MappedVector>,
     /// The parts of the inverse: Rᵀ and −Rᵀd.
     #[serde(skip)]
-    pub rotation_t: Matrix<Expr>,
+    pub(crate) rotation_t: Matrix<Expr>,
     #[serde(skip)]
-    pub minus_rt_d: [Expr; 3],
+    pub(crate) minus_rt_d: [Expr; 3],
     /// ¹R₂ from dot products, if asked for.
     #[serde(skip)]
-    pub dot_products: Option<DotProducts>,
+    pub(crate) dot_products: Option<DotProducts>,
 }
 
 /// A point described in the other frame.
 #[derive(Clone, Debug, Serialize)]
-pub struct MappedPoint {
-    pub name: String,
-    pub given_in: u8,
-    pub given: LabelledPoint,
-    pub mapped_in: u8,
-    pub mapped: LabelledPoint,
+pub(crate) struct MappedPoint {
+    pub(crate) name: String,
+    pub(crate) given_in: u8,
+    pub(crate) given: LabelledPoint,
+    pub(crate) mapped_in: u8,
+    pub(crate) mapped: LabelledPoint,
     /// About fixed axes, the point after each motion (given in frame {2}, two motions or more).
-    pub stages: Vec<LabelledPoint>,
+    pub(crate) stages: Vec<LabelledPoint>,
     /// The notes' answer against the mapped point, coordinate by coordinate, if they give one.
     #[serde(skip)]
-    pub notes: Option<[bool; 3]>,
+    pub(crate) notes: Option<[bool; 3]>,
 }
 
 /// A vector described in the other frame, as a free vector and as a position vector.
 #[derive(Clone, Debug, Serialize)]
-pub struct MappedVector {
-    pub name: String,
-    pub given_in: u8,
-    pub given: LabelledPoint,
-    pub free: LabelledPoint,
-    pub position: LabelledPoint,
+pub(crate) struct MappedVector {
+    pub(crate) name: String,
+    pub(crate) given_in: u8,
+    pub(crate) given: LabelledPoint,
+    pub(crate) free: LabelledPoint,
+    pub(crate) position: LabelledPoint,
 }
 
 /// The first three entries of a homogeneous column, textbook form.
@@ -114,7 +114,7 @@ pub(crate) fn problem_exprs(p: &Frames3d) -> Vec<Expr> {
 }
 
 /// Derives and verifies a frames-3d problem.
-pub fn derive(p: &Frames3d) -> Result<Derivation<Framed>, SolveError> {
+pub(crate) fn derive(p: &Frames3d) -> Result<Derivation<Framed>, SolveError> {
     let n = p.motions.len();
     let exprs = problem_exprs(p);
     let (symbols, angles) = symbols_of(&exprs);

@@ -70,22 +70,22 @@ fn cos_of(f: &AngleForm) -> String {
 /// ¹R₂ from dot products: the frame's one rotation (or none), and then the other two
 /// principal rotations by an angle θ.
 #[derive(Clone, Debug)]
-pub struct DotProducts {
+pub(crate) struct DotProducts {
     /// The frame's rotation, if it has one: its axis and angle.
-    pub turn: Option<(Axis, AngleForm)>,
+    pub(crate) turn: Option<(Axis, AngleForm)>,
     /// ¹R₂ as the angles between the axes of {1} and those of {2}, and its value.
-    pub rotation: Rotation,
+    pub(crate) rotation: Rotation,
     /// With a rotation, the other two axes' principal rotations by θ.
-    pub others: Vec<Rotation>,
+    pub(crate) others: Vec<Rotation>,
 }
 
 /// A principal rotation from the angles between axes.
 #[derive(Clone, Debug)]
-pub struct Rotation {
-    pub axis: Axis,
+pub(crate) struct Rotation {
+    pub(crate) axis: Axis,
     /// The angle between the i-th axis of {1} and the j-th of {2}.
-    pub angles: Matrix<AngleForm>,
-    pub matrix: Matrix<Expr>,
+    pub(crate) angles: Matrix<AngleForm>,
+    pub(crate) matrix: Matrix<Expr>,
 }
 
 /// Derives ¹R₂ from the dot products of the unit vectors, for the frame's one rotation (or

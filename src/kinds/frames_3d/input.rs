@@ -16,7 +16,7 @@ type Coords = Spanned<Vec<Spanned<String>>>;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Input {
+pub(crate) struct Input {
     frame: FrameRow,
     #[serde(default)]
     points: Vec<PointRow>,
@@ -52,28 +52,28 @@ struct PointRow {
 
 /// A point or vector to map, with what the notes say of it.
 #[derive(Clone, Debug)]
-pub struct Item {
-    pub name: String,
+pub(crate) struct Item {
+    pub(crate) name: String,
     /// The frame the coordinates are given in: 1 or 2.
-    pub given_in: u8,
-    pub coords: [Expr; 3],
+    pub(crate) given_in: u8,
+    pub(crate) coords: [Expr; 3],
     /// The notes' answer (the coordinates in the other frame), to check.
-    pub notes: Option<[Expr; 3]>,
+    pub(crate) notes: Option<[Expr; 3]>,
     /// The homogeneous coordinate the notes write for the given point.
-    pub notes_w: Option<Expr>,
+    pub(crate) notes_w: Option<Expr>,
 }
 
 /// A loaded frames-3d problem.
 #[derive(Clone, Debug)]
 pub struct Frames3d {
-    pub axes: Axes,
-    pub motions: Vec<Motion>,
-    pub derive_rotation: bool,
-    pub points: Vec<Item>,
-    pub vectors: Vec<Item>,
+    pub(crate) axes: Axes,
+    pub(crate) motions: Vec<Motion>,
+    pub(crate) derive_rotation: bool,
+    pub(crate) points: Vec<Item>,
+    pub(crate) vectors: Vec<Item>,
 }
 
-pub fn load(f: Input, src: &Source) -> Result<Frames3d, Diagnostic> {
+pub(crate) fn load(f: Input, src: &Source) -> Result<Frames3d, Diagnostic> {
     let rows = f.frame.motions.get_ref();
     if rows.is_empty() || rows.len() > MAX_STEPS {
         return Err(src

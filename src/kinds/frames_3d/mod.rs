@@ -22,13 +22,13 @@
 //! notes-w = "1"                  # optional: the homogeneous coordinate the notes write
 //! ```
 
-pub mod derive;
-pub mod dot_products;
-pub mod input;
-pub mod page;
-pub mod points;
+pub(crate) mod derive;
+pub(crate) mod dot_products;
+pub(crate) mod input;
+pub(crate) mod page;
+pub(crate) mod points;
 
-pub use input::*;
+pub(crate) use input::*;
 
 use crate::kinds::kind::{Derivation, Kind};
 use crate::problem::diag::{Diagnostic, Source};

@@ -36,7 +36,7 @@ fn motions_intro(n: usize) -> Words {
 }
 
 /// Writes up a derived frames-3d problem.
-pub fn present(p: &Frames3d, d: &Derivation<Framed>) -> Vec<Step> {
+pub(crate) fn present(p: &Frames3d, d: &Derivation<Framed>) -> Vec<Step> {
     let r = &d.result;
     let n = p.motions.len();
     let motion_mats: Vec<Matrix<Expr>> = p.motions.iter().map(|m| m.matrix()).collect();

@@ -25,45 +25,45 @@ use crate::verify::{Target, verify_ik};
 
 /// The results of an ik-planar problem; the JSON `results`.
 #[derive(Clone, Debug, Serialize)]
-pub struct PlanarResult {
+pub(crate) struct PlanarResult {
     #[serde(flatten)]
-    pub reach: ReachResult,
+    pub(crate) reach: ReachResult,
     /// The lengths as written, in SymPy syntax.
-    pub links: Vec<String>,
+    pub(crate) links: Vec<String>,
     /// The identity the engine found: `x**2 + y**2 = …`.
-    pub identity: String,
+    pub(crate) identity: String,
     /// What the page shows besides.
     #[serde(skip)]
-    pub work: PlanarWork,
+    pub(crate) work: PlanarWork,
 }
 
 /// What the page of an ik-planar problem shows that the results do not carry.
 #[derive(Clone, Debug)]
-pub struct PlanarWork {
+pub(crate) struct PlanarWork {
     /// The lengths the derivation uses (a symbol for each number), and the joint angles.
-    pub lengths: Vec<Expr>,
-    pub names: Vec<Symbol>,
+    pub(crate) lengths: Vec<Expr>,
+    pub(crate) names: Vec<Symbol>,
     /// The chain's closed form.
-    pub transform: Matrix<Expr>,
+    pub(crate) transform: Matrix<Expr>,
     /// The end orientation read off r11 = cos φ, if it is a cosine.
-    pub orientation: Option<AngleForm>,
+    pub(crate) orientation: Option<AngleForm>,
     /// The wrist point in the closed form, compacted (three links).
-    pub wrist_form: Option<(Expr, Expr)>,
+    pub(crate) wrist_form: Option<(Expr, Expr)>,
     /// Each length, exactly where possible and in floating point.
-    pub length_values: Vec<(Option<Number>, f64)>,
+    pub(crate) length_values: Vec<(Option<Number>, f64)>,
     /// The target, exactly where possible and in floating point, and φ in radians.
-    pub x: (Option<Number>, f64),
-    pub y: (Option<Number>, f64),
-    pub phi: Option<f64>,
+    pub(crate) x: (Option<Number>, f64),
+    pub(crate) y: (Option<Number>, f64),
+    pub(crate) phi: Option<f64>,
     /// The wrist point (the target with two links), with its numbers.
-    pub wrist: Exactly,
-    pub two: TwoLink,
-    pub elbow: ElbowWork,
-    pub ik: PlanarIk,
+    pub(crate) wrist: Exactly,
+    pub(crate) two: TwoLink,
+    pub(crate) elbow: ElbowWork,
+    pub(crate) ik: PlanarIk,
     /// The joints that follow a free θ1.
-    pub follows: Vec<(usize, i64)>,
+    pub(crate) follows: Vec<(usize, i64)>,
     /// The abbreviations of every expression shown.
-    pub legend: Legend,
+    pub(crate) legend: Legend,
 }
 
 /// The symbols the derivation uses for the lengths: the length's own symbol, or `L{i}` for a
@@ -111,7 +111,7 @@ pub fn planar_chain(lengths: &[Expr]) -> Chain {
 }
 
 /// Derives, evaluates and checks an ik-planar problem.
-pub fn derive(p: &IkPlanar) -> Result<Derivation<PlanarResult>, SolveError> {
+pub(crate) fn derive(p: &IkPlanar) -> Result<Derivation<PlanarResult>, SolveError> {
     let n = p.lengths.len();
     let sym = derivation_lengths(&p.lengths);
     let chain = planar_chain(&sym);

@@ -16,7 +16,7 @@ use crate::problem::{angle_field, value_field};
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Input {
+pub(crate) struct Input {
     arm: Arm,
     target: Spanned<Target>,
     values: Option<BTreeMap<String, Spanned<String>>>,
@@ -40,12 +40,12 @@ struct Target {
 #[derive(Clone, Debug)]
 pub struct IkPlanar {
     /// The link lengths as written.
-    pub lengths: Vec<Expr>,
-    pub x: Expr,
-    pub y: Expr,
+    pub(crate) lengths: Vec<Expr>,
+    pub(crate) x: Expr,
+    pub(crate) y: Expr,
     /// The end orientation (three links only), a constant angle.
-    pub phi: Option<AngleForm>,
-    pub values: Values,
+    pub(crate) phi: Option<AngleForm>,
+    pub(crate) values: Values,
 }
 
 /// The numbers given under `[values]` for symbols, exact.
@@ -53,21 +53,21 @@ pub struct IkPlanar {
 pub struct Values(pub Vec<(Symbol, Number)>);
 
 impl Values {
-    pub fn get(&self, s: &Symbol) -> Option<Number> {
+    pub(crate) fn get(&self, s: &Symbol) -> Option<Number> {
         self.0.iter().find(|(t, _)| t == s).map(|(_, v)| v.clone())
     }
 
     /// The exact value of an expression, if it has one.
-    pub fn exact(&self, e: &Expr) -> Option<Number> {
+    pub(crate) fn exact(&self, e: &Expr) -> Option<Number> {
         exact_value(e, &|s| self.get(s))
     }
 
     /// The value of an expression in floating point (`pi` is π).
-    pub fn float(&self, e: &Expr) -> f64 {
+    pub(crate) fn float(&self, e: &Expr) -> f64 {
         e.eval(&|s| self.float_of(s))
     }
 
-    pub fn float_of(&self, s: &Symbol) -> f64 {
+    pub(crate) fn float_of(&self, s: &Symbol) -> f64 {
         if s.name() == "pi" {
             return std::f64::consts::PI;
         }
@@ -76,15 +76,15 @@ impl Values {
 }
 
 /// Where each value under `[values]` was written.
-pub type ValueSpans = Vec<(Symbol, Range<usize>)>;
+pub(crate) type ValueSpans = Vec<(Symbol, Range<usize>)>;
 
 /// The names of the joint angles of an arm of `n` links.
-pub fn joint_names(n: usize) -> Vec<Symbol> {
+pub(crate) fn joint_names(n: usize) -> Vec<Symbol> {
     (1..=n).map(|i| Symbol::new(&format!("theta{i}"))).collect()
 }
 
 /// Reads `[values]`: every entry a number (`"0.8"`, `"sqrt(2)/2"`), keyed by a symbol.
-pub fn read_values(
+pub(crate) fn read_values(
     src: &Source,
     table: &Option<BTreeMap<String, Spanned<String>>>,
 ) -> Result<(Values, ValueSpans), Diagnostic> {
@@ -121,7 +121,7 @@ pub fn read_values(
 }
 
 /// Checks that every symbol of `e` has a value (`pi` needs none).
-pub fn require_values(
+pub(crate) fn require_values(
     src: &Source,
     e: &Expr,
     at: &Spanned<String>,
@@ -142,7 +142,7 @@ pub fn require_values(
 
 /// Checks that a length is positive (exactly when it can be decided exactly). A length that
 /// is one symbol is reported at its value under `[values]`, where the fix goes.
-pub fn require_positive(
+pub(crate) fn require_positive(
     src: &Source,
     e: &Expr,
     at: &Spanned<String>,
@@ -184,7 +184,7 @@ pub fn require_positive(
 }
 
 /// Refuses values that nothing uses (a typo in a key would otherwise pass silently).
-pub fn refuse_unused(
+pub(crate) fn refuse_unused(
     src: &Source,
     spans: &[(Symbol, Range<usize>)],
     used: &[Symbol],
@@ -204,7 +204,7 @@ pub fn refuse_unused(
     Ok(())
 }
 
-pub fn load(f: Input, src: &Source) -> Result<IkPlanar, Diagnostic> {
+pub(crate) fn load(f: Input, src: &Source) -> Result<IkPlanar, Diagnostic> {
     let (values, spans) = read_values(src, &f.values)?;
     let rows = f.arm.links.get_ref();
     if rows.len() < 2 || rows.len() > 3 {

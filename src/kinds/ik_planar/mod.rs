@@ -20,10 +20,10 @@
 //! `derive` solves and checks the arm ([`derive::PlanarResult`]); `page` writes it up.
 
 pub mod derive;
-pub mod input;
-pub mod page;
+pub(crate) mod input;
+pub(crate) mod page;
 
-pub use input::*;
+pub(crate) use input::*;
 
 use crate::kinds::kind::{Derivation, Kind};
 use crate::problem::diag::{Diagnostic, Source};

@@ -17,7 +17,7 @@ use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, Step};
 
 /// The steps of a derived ik-planar problem.
-pub fn present(p: &IkPlanar, header: &Header, d: &Derivation<PlanarResult>) -> Vec<Step> {
+pub(crate) fn present(p: &IkPlanar, header: &Header, d: &Derivation<PlanarResult>) -> Vec<Step> {
     let w = &d.result.work;
     let verification = &d.verification;
     let n = p.lengths.len();
@@ -162,7 +162,7 @@ pub fn present(p: &IkPlanar, header: &Header, d: &Derivation<PlanarResult>) -> V
 }
 
 /// The poses to draw: each branch, or, out of reach, the arm stretched towards the wrist.
-pub fn figure_poses(
+pub(crate) fn figure_poses(
     ik: &PlanarIk,
     lengths: &[f64],
     xw: f64,
@@ -192,7 +192,7 @@ pub fn figure_poses(
 }
 
 /// A figure's key for a branch (VAL's words and the notes' symbols, from the catalog).
-pub fn figure_label(b: crate::kinematics::ik::Branch) -> Words {
+pub(crate) fn figure_label(b: crate::kinematics::ik::Branch) -> Words {
     use crate::kinematics::ik::Branch;
     Words::new(match b {
         Branch::ElbowUp => Msg::ArmFigureAbove,

@@ -25,49 +25,49 @@ use crate::verify::{Target, verify_ik};
 
 /// The results of an ik-scara problem; the JSON `results`.
 #[derive(Clone, Debug, Serialize)]
-pub struct ScaraResult {
+pub(crate) struct ScaraResult {
     #[serde(flatten)]
-    pub reach: ReachResult,
+    pub(crate) reach: ReachResult,
     /// What the page shows besides.
     #[serde(skip)]
-    pub work: ScaraWork,
+    pub(crate) work: ScaraWork,
 }
 
 /// What the page of an ik-scara problem shows that the results do not carry.
 #[derive(Clone, Debug)]
-pub struct ScaraWork {
+pub(crate) struct ScaraWork {
     /// The joints θ1, θ2, d3, θ4.
-    pub names: Vec<Symbol>,
+    pub(crate) names: Vec<Symbol>,
     /// The chain's closed form ⁰T_4.
-    pub transform: Matrix<Expr>,
+    pub(crate) transform: Matrix<Expr>,
     /// The target, exactly where possible and in floating point, and φ in radians.
-    pub x: (Option<Number>, f64),
-    pub y: (Option<Number>, f64),
-    pub z: (Option<Number>, f64),
-    pub phi: f64,
+    pub(crate) x: (Option<Number>, f64),
+    pub(crate) y: (Option<Number>, f64),
+    pub(crate) z: (Option<Number>, f64),
+    pub(crate) phi: f64,
     /// The lengths of the arm seen from above, L11 and L2.
-    pub arm: [f64; 2],
+    pub(crate) arm: [f64; 2],
     /// p_z = rest + k·d3: k, and the rest compacted.
-    pub k_d3: Number,
-    pub rest: Expr,
+    pub(crate) k_d3: Number,
+    pub(crate) rest: Expr,
     /// r11 = cos(form): the angle of the tool's x axis, θ4's coefficient in it, and the form
     /// without θ4.
-    pub form: AngleForm,
-    pub n4: i64,
-    pub without_theta4: AngleForm,
-    pub two: TwoLink,
-    pub elbow: ElbowWork,
-    pub ik: PlanarIk,
+    pub(crate) form: AngleForm,
+    pub(crate) n4: i64,
+    pub(crate) without_theta4: AngleForm,
+    pub(crate) two: TwoLink,
+    pub(crate) elbow: ElbowWork,
+    pub(crate) ik: PlanarIk,
     /// The joints that follow a free θ1.
-    pub follows: Vec<(usize, i64)>,
+    pub(crate) follows: Vec<(usize, i64)>,
     /// The abbreviations of every expression shown.
-    pub legend: Legend,
+    pub(crate) legend: Legend,
 }
 
 const NAMES: [&str; 4] = ["L11", "L12", "L2", "L4"];
 
 /// The notes' SCARA with the given lengths (symbols kept; numbers named L11 … L4).
-pub fn scara_chain(lengths: &[Expr; 4]) -> ([Expr; 4], Chain) {
+pub(crate) fn scara_chain(lengths: &[Expr; 4]) -> ([Expr; 4], Chain) {
     let taken: Vec<Symbol> = lengths.iter().flat_map(Expr::symbols).collect();
     let sym: [Expr; 4] = std::array::from_fn(|i| match &lengths[i] {
         Expr::Param(_) => lengths[i].clone(),
@@ -116,7 +116,7 @@ pub fn scara_chain(lengths: &[Expr; 4]) -> ([Expr; 4], Chain) {
 }
 
 /// Derives, evaluates and checks an ik-scara problem.
-pub fn derive(p: &IkScara) -> Result<Derivation<ScaraResult>, SolveError> {
+pub(crate) fn derive(p: &IkScara) -> Result<Derivation<ScaraResult>, SolveError> {
     let (sym, chain) = scara_chain(&p.lengths);
     let names: Vec<Symbol> = JOINTS.iter().map(|j| Symbol::new(j)).collect();
     let fwd = chain.forward()?;

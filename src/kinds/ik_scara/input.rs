@@ -16,7 +16,7 @@ use crate::problem::{angle_field, value_field};
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Input {
+pub(crate) struct Input {
     arm: Arm,
     target: Target,
     values: Option<BTreeMap<String, Spanned<String>>>,
@@ -45,18 +45,18 @@ struct Target {
 #[derive(Clone, Debug)]
 pub struct IkScara {
     /// L11, L12, L2, L4 as written.
-    pub lengths: [Expr; 4],
-    pub x: Expr,
-    pub y: Expr,
-    pub z: Expr,
-    pub phi: AngleForm,
-    pub values: Values,
+    pub(crate) lengths: [Expr; 4],
+    pub(crate) x: Expr,
+    pub(crate) y: Expr,
+    pub(crate) z: Expr,
+    pub(crate) phi: AngleForm,
+    pub(crate) values: Values,
 }
 
 /// The joint variables of the notes' SCARA.
-pub const JOINTS: [&str; 4] = ["theta1", "theta2", "d3", "theta4"];
+pub(crate) const JOINTS: [&str; 4] = ["theta1", "theta2", "d3", "theta4"];
 
-pub fn load(f: Input, src: &Source) -> Result<IkScara, Diagnostic> {
+pub(crate) fn load(f: Input, src: &Source) -> Result<IkScara, Diagnostic> {
     let (values, spans) = read_values(src, &f.values)?;
     let joints: Vec<Symbol> = JOINTS.iter().map(|j| Symbol::new(j)).collect();
     let mut used: Vec<Symbol> = Vec::new();

@@ -19,11 +19,11 @@
 //!
 //! `derive` solves and checks the SCARA ([`derive::ScaraResult`]); `page` writes it up.
 
-pub mod derive;
-pub mod input;
-pub mod page;
+pub(crate) mod derive;
+pub(crate) mod input;
+pub(crate) mod page;
 
-pub use input::*;
+pub(crate) use input::*;
 
 use crate::kinds::kind::{Derivation, Kind};
 use crate::problem::diag::{Diagnostic, Source};

@@ -16,7 +16,7 @@ use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, Step, bmatrix};
 
 /// The steps of a derived ik-scara problem.
-pub fn present(p: &IkScara, header: &Header, d: &Derivation<ScaraResult>) -> Vec<Step> {
+pub(crate) fn present(p: &IkScara, header: &Header, d: &Derivation<ScaraResult>) -> Vec<Step> {
     let w = &d.result.work;
     let verification = &d.verification;
     let (names, t, legend) = (&w.names, &w.transform, &w.legend);

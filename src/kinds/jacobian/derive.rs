@@ -21,47 +21,47 @@ use crate::verify::{SAMPLES, Verification};
 
 /// The derived Jacobian; its JSON is the `results` of the page.
 #[derive(Clone, Debug, Serialize)]
-pub struct JacobianResult {
-    pub robot: Option<String>,
-    pub convention: Convention,
+pub(crate) struct JacobianResult {
+    pub(crate) robot: Option<String>,
+    pub(crate) convention: Convention,
     /// The joint variables, one a column.
-    pub variables: Vec<String>,
+    pub(crate) variables: Vec<String>,
     /// The compacted Jacobian, row by row, in SymPy syntax.
-    pub jacobian: Vec<Vec<String>>,
+    pub(crate) jacobian: Vec<Vec<String>>,
     /// The compacted determinant of the square block, if there is one small enough.
-    pub determinant: Option<String>,
+    pub(crate) determinant: Option<String>,
     /// The rows of the square block (0-based), if its determinant was taken.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub determinant_rows: Option<Vec<usize>>,
+    pub(crate) determinant_rows: Option<Vec<usize>>,
     /// Each abbreviation of the page and its definition in SymPy syntax.
     #[serde(serialize_with = "abbreviations")]
-    pub abbreviations: Vec<LegendEntry>,
+    pub(crate) abbreviations: Vec<LegendEntry>,
     /// The Jacobian with its axes, compact and canonical.
     #[serde(skip)]
-    pub jacobian_matrix: crate::kinematics::jacobian::Jacobian,
+    pub(crate) jacobian_matrix: crate::kinematics::jacobian::Jacobian,
     /// Each joint's axis z and origin o, compacted, six entries a joint.
     #[serde(skip)]
-    pub axes: Vec<Expr>,
+    pub(crate) axes: Vec<Expr>,
     /// The position of the last frame, p_n.
     #[serde(skip)]
-    pub position: [Expr; 3],
+    pub(crate) position: [Expr; 3],
     /// The square block and its determinant: none when the Jacobian has no square block, an
     /// error when its determinant is too large to expand.
     #[serde(skip)]
-    pub block: Option<Result<(Vec<usize>, SquareBlock), TooLarge>>,
+    pub(crate) block: Option<Result<(Vec<usize>, SquareBlock), TooLarge>>,
     /// The factors of the determinant that vanish for some joint values.
     #[serde(skip)]
-    pub singular: Vec<Expr>,
+    pub(crate) singular: Vec<Expr>,
     /// Whether every axis is a constant z axis (a planar chain).
     #[serde(skip)]
-    pub planar: bool,
+    pub(crate) planar: bool,
     /// The abbreviations of every expression shown.
     #[serde(skip)]
-    pub legend: Legend,
+    pub(crate) legend: Legend,
 }
 
 /// Derives and verifies a jacobian problem.
-pub fn derive(p: &Jacobian) -> Result<Derivation<JacobianResult>, SolveError> {
+pub(crate) fn derive(p: &Jacobian) -> Result<Derivation<JacobianResult>, SolveError> {
     let chain = &p.chain;
     let j = jacobian(chain).map_err(|e| match e {
         JacobianError::Product(e) => SolveError::Product(e),

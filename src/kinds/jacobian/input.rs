@@ -8,18 +8,18 @@ use crate::problem::diag::{Diagnostic, Source};
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Input {
+pub(crate) struct Input {
     robot: Robot,
 }
 
 /// A loaded jacobian problem.
 #[derive(Clone, Debug)]
 pub struct Jacobian {
-    pub robot: Option<String>,
+    pub(crate) robot: Option<String>,
     pub chain: Chain,
 }
 
-pub fn load(f: Input, src: &Source) -> Result<Jacobian, Diagnostic> {
+pub(crate) fn load(f: Input, src: &Source) -> Result<Jacobian, Diagnostic> {
     let chain = robot_chain(src, &f.robot)?;
     if chain.variables().is_empty() {
         return Err(src

@@ -18,11 +18,11 @@
 //! `derive` builds and verifies the Jacobian, its determinant and where it vanishes
 //! ([`derive::JacobianResult`]); `page` writes it up.
 
-pub mod derive;
-pub mod input;
-pub mod page;
+pub(crate) mod derive;
+pub(crate) mod input;
+pub(crate) mod page;
 
-pub use input::*;
+pub(crate) use input::*;
 
 use crate::kinds::kind::{Derivation, Kind};
 use crate::problem::diag::{Diagnostic, Source};

@@ -17,7 +17,7 @@ const ROWS: [&str; 6] = ["v_x", "v_y", "v_z", "\\omega_x", "\\omega_y", "\\omega
 const WIDE_ENTRY: usize = 40;
 
 /// The steps of a derived jacobian problem.
-pub fn present(p: &Jacobian, d: &Derivation<JacobianResult>) -> Vec<Step> {
+pub(crate) fn present(p: &Jacobian, d: &Derivation<JacobianResult>) -> Vec<Step> {
     let chain = &p.chain;
     let r = &d.result;
     let (j, zs, legend, block) = (&r.jacobian_matrix, &r.axes, &r.legend, &r.block);

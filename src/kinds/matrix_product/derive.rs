@@ -17,50 +17,50 @@ use crate::verify::{Tally, symbols_of};
 
 /// The derived product; its JSON is the `results` of the page.
 #[derive(Clone, Debug, Serialize)]
-pub struct ProductResult {
+pub(crate) struct ProductResult {
     /// The factors as given.
-    pub factors: Vec<Factor>,
+    pub(crate) factors: Vec<Factor>,
     /// The shape of the product, rows and columns.
-    pub shape: [usize; 2],
+    pub(crate) shape: [usize; 2],
     /// The product in SymPy syntax, and its values when it has no symbol.
-    pub product: Value,
-    pub product_value: Value,
+    pub(crate) product: Value,
+    pub(crate) product_value: Value,
     /// The row-by-column pairs of each entry of the last product, in SymPy syntax.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub expansion: Option<Vec<Vec<Vec<String>>>>,
+    pub(crate) expansion: Option<Vec<Vec<Vec<String>>>>,
     /// Each product of the chain, for the page.
     #[serde(skip)]
-    pub products: Vec<Product>,
+    pub(crate) products: Vec<Product>,
     /// The product, in textbook form.
     #[serde(skip)]
-    pub result: Matrix<Expr>,
+    pub(crate) result: Matrix<Expr>,
 }
 
 /// A factor of the chain.
 #[derive(Clone, Debug, Serialize)]
-pub struct Factor {
-    pub name: String,
-    pub shape: [usize; 2],
-    pub rows: Value,
+pub(crate) struct Factor {
+    pub(crate) name: String,
+    pub(crate) shape: [usize; 2],
+    pub(crate) rows: Value,
 }
 
 /// One product of the chain: the product so far times the next factor.
 #[derive(Clone, Debug)]
-pub struct Product {
-    pub left: String,
-    pub right: String,
+pub(crate) struct Product {
+    pub(crate) left: String,
+    pub(crate) right: String,
     /// The name of the product (the names of its factors one after another).
-    pub name: String,
-    pub left_shape: (usize, usize),
-    pub right_shape: (usize, usize),
+    pub(crate) name: String,
+    pub(crate) left_shape: (usize, usize),
+    pub(crate) right_shape: (usize, usize),
     /// Each entry's row-by-column pairs.
-    pub pairs: Matrix<Vec<(Expr, Expr)>>,
+    pub(crate) pairs: Matrix<Vec<(Expr, Expr)>>,
     /// The product in textbook form.
-    pub result: Matrix<Expr>,
+    pub(crate) result: Matrix<Expr>,
 }
 
 /// Derives and verifies a matrix-product problem.
-pub fn derive(p: &MatrixProduct) -> Result<Derivation<ProductResult>, SolveError> {
+pub(crate) fn derive(p: &MatrixProduct) -> Result<Derivation<ProductResult>, SolveError> {
     let (first_name, first) = &p.matrices[0];
     let mut all: Vec<&Expr> = Vec::new();
     for (_, m) in &p.matrices {

@@ -10,12 +10,12 @@ use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::value_field;
 
 /// The most matrices a product may have, and the largest side of one.
-pub const MAX_MATRICES: usize = 8;
-pub const MAX_SIDE: usize = 12;
+pub(crate) const MAX_MATRICES: usize = 8;
+pub(crate) const MAX_SIDE: usize = 12;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Input {
+pub(crate) struct Input {
     matrices: Spanned<Vec<MatrixRow>>,
 }
 
@@ -30,10 +30,10 @@ struct MatrixRow {
 #[derive(Clone, Debug)]
 pub struct MatrixProduct {
     /// The factors with their names, in order.
-    pub matrices: Vec<(String, Matrix<Expr>)>,
+    pub(crate) matrices: Vec<(String, Matrix<Expr>)>,
 }
 
-pub fn load(f: Input, src: &Source) -> Result<MatrixProduct, Diagnostic> {
+pub(crate) fn load(f: Input, src: &Source) -> Result<MatrixProduct, Diagnostic> {
     let list = f.matrices.get_ref();
     if list.len() < 2 || list.len() > MAX_MATRICES {
         return Err(src

@@ -33,7 +33,7 @@ fn pair(a: &Expr, b: &Expr, legend: &Legend) -> String {
 }
 
 /// The steps of a derived matrix-product problem.
-pub fn present(p: &MatrixProduct, d: &Derivation<ProductResult>) -> Vec<Step> {
+pub(crate) fn present(p: &MatrixProduct, d: &Derivation<ProductResult>) -> Vec<Step> {
     let (products, result) = (&d.result.products, &d.result.result);
     let mut all: Vec<&Expr> = Vec::new();
     for (_, m) in &p.matrices {

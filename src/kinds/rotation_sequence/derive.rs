@@ -23,52 +23,52 @@ use crate::verify::{Tally, symbols_of};
 
 /// The derived rotation; its JSON is the `results` of the page.
 #[derive(Clone, Debug, Serialize)]
-pub struct RotationResult {
-    pub axes: Axes,
+pub(crate) struct RotationResult {
+    pub(crate) axes: Axes,
     /// The rotations (1-based) in the order of the product.
-    pub order: Vec<usize>,
+    pub(crate) order: Vec<usize>,
     /// The rotation in SymPy syntax, and its values when it has no symbol.
-    pub rotation: Value,
-    pub rotation_value: Value,
+    pub(crate) rotation: Value,
+    pub(crate) rotation_value: Value,
     /// Each abbreviation of the page and its definition in SymPy syntax.
     #[serde(serialize_with = "abbreviations")]
-    pub abbreviations: Vec<LegendEntry>,
+    pub(crate) abbreviations: Vec<LegendEntry>,
     /// The angles of a numeric rotation.
-    pub euler: Option<Euler>,
+    pub(crate) euler: Option<Euler>,
     /// Each principal rotation, in the order they are made.
     #[serde(skip)]
-    pub factors: Vec<Matrix<Expr>>,
+    pub(crate) factors: Vec<Matrix<Expr>>,
     /// The rotation in textbook form.
     #[serde(skip)]
-    pub closed: Matrix<Expr>,
+    pub(crate) closed: Matrix<Expr>,
     /// The extracted angles (none for a rotation with symbols).
     #[serde(skip)]
-    pub extractions: Vec<Extraction>,
+    pub(crate) extractions: Vec<Extraction>,
     /// The abbreviations of every matrix shown.
     #[serde(skip)]
-    pub legend: Legend,
+    pub(crate) legend: Legend,
 }
 
 /// The ZYZ Euler and roll–pitch–yaw angles of a numeric rotation.
 #[derive(Clone, Debug, Serialize)]
-pub struct Euler {
-    pub zyz: EulerAngles,
-    pub roll_pitch_yaw: EulerAngles,
+pub(crate) struct Euler {
+    pub(crate) zyz: EulerAngles,
+    pub(crate) roll_pitch_yaw: EulerAngles,
 }
 
 /// The angles of one convention.
 #[derive(Clone, Debug, Serialize)]
-pub struct EulerAngles {
+pub(crate) struct EulerAngles {
     /// Only one solution is listed: one angle is free (set to 0).
-    pub singular: bool,
-    pub solutions: Vec<EulerSolution>,
+    pub(crate) singular: bool,
+    pub(crate) solutions: Vec<EulerSolution>,
 }
 
 /// One set of angles: in degrees, rounded to 12 decimals, and exactly when they are exact.
 #[derive(Clone, Debug, Serialize)]
-pub struct EulerSolution {
-    pub degrees: Vec<f64>,
-    pub exact: Option<Vec<String>>,
+pub(crate) struct EulerSolution {
+    pub(crate) degrees: Vec<f64>,
+    pub(crate) exact: Option<Vec<String>>,
 }
 
 impl EulerAngles {
@@ -95,7 +95,7 @@ impl EulerAngles {
 }
 
 /// Derives and verifies a rotation-sequence problem.
-pub fn derive(p: &RotationSequence) -> Result<Derivation<RotationResult>, SolveError> {
+pub(crate) fn derive(p: &RotationSequence) -> Result<Derivation<RotationResult>, SolveError> {
     let seq = &p.sequence;
     let factors = seq.factors();
     let (symbols, angles) = symbols_of(factors.iter().flat_map(Matrix::entries));

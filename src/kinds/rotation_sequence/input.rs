@@ -11,7 +11,7 @@ use crate::problem::{angle_field, nearest};
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Input {
+pub(crate) struct Input {
     axes: Spanned<String>,
     rotations: Spanned<Vec<RotationRow>>,
 }
@@ -26,11 +26,11 @@ struct RotationRow {
 /// A loaded rotation-sequence problem.
 #[derive(Clone, Debug)]
 pub struct RotationSequence {
-    pub sequence: Sequence,
+    pub(crate) sequence: Sequence,
 }
 
 /// A principal axis field.
-pub fn axis_field(src: &Source, a: &Spanned<String>, field: &str) -> Result<Axis, Diagnostic> {
+pub(crate) fn axis_field(src: &Source, a: &Spanned<String>, field: &str) -> Result<Axis, Diagnostic> {
     Axis::parse(a.get_ref()).ok_or_else(|| {
         src.error(a.span(), format!("unknown axis `{}`", a.get_ref()))
             .field(field)
@@ -40,7 +40,7 @@ pub fn axis_field(src: &Source, a: &Spanned<String>, field: &str) -> Result<Axis
 }
 
 /// The `axes` field: fixed or moving.
-pub fn axes_field(src: &Source, a: &Spanned<String>, field: &str) -> Result<Axes, Diagnostic> {
+pub(crate) fn axes_field(src: &Source, a: &Spanned<String>, field: &str) -> Result<Axes, Diagnostic> {
     match a.get_ref().as_str() {
         "fixed" => Ok(Axes::Fixed),
         "moving" | "current" => Ok(Axes::Moving),
@@ -52,7 +52,7 @@ pub fn axes_field(src: &Source, a: &Spanned<String>, field: &str) -> Result<Axes
     }
 }
 
-pub fn load(f: Input, src: &Source) -> Result<RotationSequence, Diagnostic> {
+pub(crate) fn load(f: Input, src: &Source) -> Result<RotationSequence, Diagnostic> {
     let axes = axes_field(src, &f.axes, "axes")?;
     let rows = f.rotations.get_ref();
     if rows.is_empty() || rows.len() > MAX_STEPS {

@@ -19,11 +19,11 @@
 //! `derive` multiplies and verifies the rotations and extracts the angles of a numeric result
 //! ([`derive::RotationResult`]); `page` writes it up.
 
-pub mod derive;
-pub mod input;
-pub mod page;
+pub(crate) mod derive;
+pub(crate) mod input;
+pub(crate) mod page;
 
-pub use input::*;
+pub(crate) use input::*;
 
 use crate::kinds::kind::{Derivation, Kind};
 use crate::problem::diag::{Diagnostic, Source};

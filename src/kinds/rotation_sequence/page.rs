@@ -25,7 +25,7 @@ fn angle_cell(rad: f64, exact: Option<&crate::algebra::angle::AngleForm>) -> Str
 }
 
 /// The steps of a derived rotation-sequence problem.
-pub fn present(p: &RotationSequence, d: &Derivation<RotationResult>) -> Vec<Step> {
+pub(crate) fn present(p: &RotationSequence, d: &Derivation<RotationResult>) -> Vec<Step> {
     let seq = &p.sequence;
     let res = &d.result;
     let (factors, r, lg) = (&res.factors, &res.closed, &res.legend);

@@ -22,39 +22,39 @@ use crate::solution::present::{
 
 /// The results of a transform-2d problem; the JSON `results`.
 #[derive(Clone, Debug, Serialize)]
-pub struct Transformed {
-    pub shape: ShapeResult,
-    pub operations: Vec<OpResult>,
+pub(crate) struct Transformed {
+    pub(crate) shape: ShapeResult,
+    pub(crate) operations: Vec<OpResult>,
     /// M, the composite: the last operation's matrix leftmost.
     #[serde(serialize_with = "ser_matrix")]
-    pub composite: Matrix<Expr>,
+    pub(crate) composite: Matrix<Expr>,
     /// M again, written as numbers (null if it has symbols).
     #[serde(serialize_with = "ser_matrix_values")]
-    pub composite_value: Matrix<Expr>,
+    pub(crate) composite_value: Matrix<Expr>,
     /// The images, labelled with a prime.
-    pub images: Vec<LabelledPoint>,
+    pub(crate) images: Vec<LabelledPoint>,
     /// M⁻¹, if asked for.
     #[serde(serialize_with = "ser_opt_matrix")]
-    pub inverse: Option<Matrix<Expr>>,
+    pub(crate) inverse: Option<Matrix<Expr>>,
     /// Each operation's inverse matrix, in the operations' order, if the inverse was asked for.
     #[serde(skip)]
-    pub inverses: Vec<Matrix<Expr>>,
+    pub(crate) inverses: Vec<Matrix<Expr>>,
     /// The symbols inside a sine or cosine (the figure's values are written in degrees).
     #[serde(skip)]
-    pub angles: Vec<Symbol>,
+    pub(crate) angles: Vec<Symbol>,
 }
 
 /// The shape as given.
 #[derive(Clone, Debug, Serialize)]
-pub struct ShapeResult {
-    pub polygon: bool,
-    pub points: Vec<LabelledPoint>,
+pub(crate) struct ShapeResult {
+    pub(crate) polygon: bool,
+    pub(crate) points: Vec<LabelledPoint>,
 }
 
 /// What an operation is, as JSON names it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
-pub enum OpKind {
+pub(crate) enum OpKind {
     Translate,
     Rotate,
     Scale,
@@ -63,7 +63,7 @@ pub enum OpKind {
 }
 
 impl OpKind {
-    pub fn of(op: &Op) -> OpKind {
+    pub(crate) fn of(op: &Op) -> OpKind {
         match op {
             Op::Translate { .. } => OpKind::Translate,
             Op::Rotate { .. } => OpKind::Rotate,
@@ -77,7 +77,7 @@ impl OpKind {
 /// A stage of an operation, as JSON names it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
-pub enum StagePart {
+pub(crate) enum StagePart {
     ToOrigin,
     Main,
     Back,
@@ -95,28 +95,28 @@ impl From<Part> for StagePart {
 
 /// One operation: its homogeneous matrix, its 2×2 matrix if it is linear, and its stages.
 #[derive(Clone, Debug, Serialize)]
-pub struct OpResult {
-    pub op: OpKind,
+pub(crate) struct OpResult {
+    pub(crate) op: OpKind,
     /// Hₖ, the homogeneous 3×3 matrix (the product of the stages).
     #[serde(serialize_with = "ser_matrix")]
-    pub matrix: Matrix<Expr>,
+    pub(crate) matrix: Matrix<Expr>,
     /// The 2×2 matrix, if the operation is linear (about the origin).
     #[serde(serialize_with = "ser_opt_matrix")]
-    pub linear: Option<Matrix<Expr>>,
-    pub stages: Vec<StageResult>,
+    pub(crate) linear: Option<Matrix<Expr>>,
+    pub(crate) stages: Vec<StageResult>,
     /// The 2×2 matrix of the operation about the origin (also for one about a pivot), if that
     /// is linear.
     #[serde(skip)]
-    pub about_origin: Option<Matrix<Expr>>,
+    pub(crate) about_origin: Option<Matrix<Expr>>,
 }
 
 /// One stage of an operation: its matrix and every point after it.
 #[derive(Clone, Debug, Serialize)]
-pub struct StageResult {
-    pub part: StagePart,
+pub(crate) struct StageResult {
+    pub(crate) part: StagePart,
     #[serde(serialize_with = "ser_matrix")]
-    pub matrix: Matrix<Expr>,
-    pub points: Vec<LabelledPoint>,
+    pub(crate) matrix: Matrix<Expr>,
+    pub(crate) points: Vec<LabelledPoint>,
 }
 
 /// The expressions a problem is written with: the shape's coordinates and the operations'.
@@ -134,7 +134,7 @@ pub(crate) fn problem_exprs(p: &Transform2d) -> Vec<Expr> {
 }
 
 /// Derives and verifies a transform-2d problem.
-pub fn derive(p: &Transform2d) -> Result<Derivation<Transformed>, SolveError> {
+pub(crate) fn derive(p: &Transform2d) -> Result<Derivation<Transformed>, SolveError> {
     let ops = &p.ops;
     let exprs = problem_exprs(p);
     let (symbols, angles) = symbols_of(&exprs);

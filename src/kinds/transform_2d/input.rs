@@ -18,7 +18,7 @@ type Coords = Spanned<Vec<Spanned<String>>>;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Input {
+pub(crate) struct Input {
     inverse: Option<bool>,
     shape: Spanned<ShapeRow>,
     operations: Spanned<Vec<Spanned<OpRow>>>,
@@ -41,26 +41,26 @@ pub(crate) struct FigureRow {
 
 /// The shape: labelled points, joined into a polygon or not.
 #[derive(Clone, Debug)]
-pub struct Shape {
-    pub polygon: bool,
-    pub points: Vec<(String, [Expr; 2])>,
+pub(crate) struct Shape {
+    pub(crate) polygon: bool,
+    pub(crate) points: Vec<(String, [Expr; 2])>,
 }
 
 /// A loaded transform-2d problem.
 #[derive(Clone, Debug)]
 pub struct Transform2d {
-    pub shape: Shape,
-    pub ops: Vec<Op>,
-    pub inverse: bool,
+    pub(crate) shape: Shape,
+    pub(crate) ops: Vec<Op>,
+    pub(crate) inverse: bool,
     /// Symbols that are angles (sampled as angles in checks).
     pub angles: Vec<Symbol>,
     /// Every symbol of the problem.
     pub symbols: Vec<Symbol>,
     /// Numbers for the symbols to draw the figure with (none needed for a numeric problem).
-    pub figure_values: Option<Vec<(Symbol, f64)>>,
+    pub(crate) figure_values: Option<Vec<(Symbol, f64)>>,
 }
 
-pub fn load(f: Input, src: &Source) -> Result<Transform2d, Diagnostic> {
+pub(crate) fn load(f: Input, src: &Source) -> Result<Transform2d, Diagnostic> {
     let shape = load_shape(src, &f.shape)?;
     let rows = f.operations.get_ref();
     if rows.is_empty() || rows.len() > MAX_STEPS {

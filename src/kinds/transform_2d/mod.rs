@@ -27,13 +27,13 @@
 //! values = { theta = "60deg" }
 //! ```
 
-pub mod derive;
-pub mod input;
-pub mod ops_input;
-pub mod ops_page;
-pub mod page;
+pub(crate) mod derive;
+pub(crate) mod input;
+pub(crate) mod ops_input;
+pub(crate) mod ops_page;
+pub(crate) mod page;
 
-pub use input::*;
+pub(crate) use input::*;
 
 use crate::kinds::kind::{Derivation, Kind};
 use crate::problem::diag::{Diagnostic, Source};

@@ -14,9 +14,9 @@ use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::{angle_field, nearest, value_field};
 
 /// The operation names, as written in `op`.
-pub const OPERATIONS: &[&str] = &["translate", "rotate", "scale", "shear", "reflect"];
+pub(crate) const OPERATIONS: &[&str] = &["translate", "rotate", "scale", "shear", "reflect"];
 /// The named mirrors, as written in `mirror`.
-pub const MIRRORS: &[&str] = &["x-axis", "y-axis", "origin", "y = x", "y = -x"];
+pub(crate) const MIRRORS: &[&str] = &["x-axis", "y-axis", "origin", "y = x", "y = -x"];
 
 type Coords = Spanned<Vec<Spanned<String>>>;
 

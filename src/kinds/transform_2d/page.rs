@@ -19,7 +19,7 @@ fn xy(c: &[Expr]) -> [Expr; 2] {
 }
 
 /// Writes up a derived transform-2d problem.
-pub fn present(p: &Transform2d, d: &Derivation<Transformed>) -> Vec<Step> {
+pub(crate) fn present(p: &Transform2d, d: &Derivation<Transformed>) -> Vec<Step> {
     let r = &d.result;
     let ops = &p.ops;
     let n = ops.len();

@@ -4,7 +4,7 @@
 //! characters made visible. [`schema`] turns the TOML and serde errors of a problem file into
 //! such diagnostics; [`nearest`] finds the name a typo meant.
 
-pub mod schema;
+pub(crate) mod schema;
 
 use std::fmt;
 use std::ops::Range;
@@ -36,13 +36,13 @@ pub struct Location {
 
 /// The text of a problem file, for locating byte offsets.
 pub struct Source<'a> {
-    pub file: &'a str,
-    pub text: &'a str,
+    pub(crate) file: &'a str,
+    pub(crate) text: &'a str,
 }
 
 impl Source<'_> {
     /// The location of a byte range (clamped to the text).
-    pub fn locate(&self, span: Range<usize>) -> Location {
+    pub(crate) fn locate(&self, span: Range<usize>) -> Location {
         let start = floor_char(self.text, span.start.min(self.text.len()));
         let end = floor_char(self.text, span.end.clamp(start, self.text.len()));
         let line_start = self.text[..start].rfind('\n').map_or(0, |i| i + 1);
@@ -66,7 +66,7 @@ impl Source<'_> {
     }
 
     /// A diagnostic at a byte range.
-    pub fn error(&self, span: Range<usize>, message: impl Into<String>) -> Diagnostic {
+    pub(crate) fn error(&self, span: Range<usize>, message: impl Into<String>) -> Diagnostic {
         Diagnostic {
             file: self.file.to_string(),
             at: Some(self.locate(span)),
@@ -87,7 +87,7 @@ fn floor_char(s: &str, mut i: usize) -> usize {
 
 impl Diagnostic {
     /// A diagnostic about a whole file (unreadable, empty, not UTF-8 at a known line).
-    pub fn file(file: &str, message: impl Into<String>) -> Diagnostic {
+    pub(crate) fn file(file: &str, message: impl Into<String>) -> Diagnostic {
         Diagnostic {
             file: file.to_string(),
             at: None,
@@ -98,22 +98,22 @@ impl Diagnostic {
         }
     }
 
-    pub fn field(mut self, field: impl Into<String>) -> Self {
+    pub(crate) fn field(mut self, field: impl Into<String>) -> Self {
         self.field = Some(field.into());
         self
     }
 
-    pub fn expected(mut self, e: impl Into<String>) -> Self {
+    pub(crate) fn expected(mut self, e: impl Into<String>) -> Self {
         self.expected = Some(e.into());
         self
     }
 
-    pub fn hint(mut self, h: impl Into<String>) -> Self {
+    pub(crate) fn hint(mut self, h: impl Into<String>) -> Self {
         self.hint = Some(h.into());
         self
     }
 
-    pub fn maybe_hint(mut self, h: Option<String>) -> Self {
+    pub(crate) fn maybe_hint(mut self, h: Option<String>) -> Self {
         if h.is_some() {
             self.hint = h;
         }
@@ -123,9 +123,9 @@ impl Diagnostic {
 
 /// The most columns of a source line a snippet shows; a longer line is cut around the marked
 /// part, with `...` where it was cut.
-pub const MAX_SNIPPET: usize = 200;
+pub(crate) const MAX_SNIPPET: usize = 200;
 /// The most characters of a message, a field, an expectation or a hint shown.
-pub const MAX_TEXT: usize = 400;
+pub(crate) const MAX_TEXT: usize = 400;
 /// The most characters the carets mark: a longer part is marked from its start, so that the cut
 /// line shows where it starts.
 const MAX_MARK: usize = 60;
@@ -243,7 +243,7 @@ impl fmt::Display for Diagnostic {
 /// The closest of `names` to `word` by edit distance (Levenshtein, in characters), if it is
 /// close: at most a third of the name's length in bytes, and at least 2; of two as close, the
 /// one that sorts first. For the hint "did you mean `…`?".
-pub fn nearest<'a>(word: &str, names: &[&'a str]) -> Option<&'a str> {
+pub(crate) fn nearest<'a>(word: &str, names: &[&'a str]) -> Option<&'a str> {
     names
         .iter()
         .map(|n| (strsim::levenshtein(word, n), *n))

@@ -5,19 +5,17 @@
 //! The field's path comes from `serde_path_to_error`; what a field expects, from the table in
 //! [`field_info`], one line a key of the problem files' schemas.
 
-use serde::de::DeserializeOwned;
-
 use super::{Diagnostic, Source, nearest};
 
 /// What a key of a problem file holds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct FieldInfo {
+pub(crate) struct FieldInfo {
     /// What the field expects, as the `expected:` line says it.
-    pub expected: &'static str,
+    pub(crate) expected: &'static str,
     /// A value to show in a hint: `"90deg"`, `"standard"`, `2`.
-    pub example: &'static str,
+    pub(crate) example: &'static str,
     /// The field holds an expression (or a list of them): the hint may speak of expressions.
-    pub expression: bool,
+    pub(crate) expression: bool,
 }
 
 const fn info(expected: &'static str, example: &'static str, expression: bool) -> FieldInfo {
@@ -57,7 +55,7 @@ const LABEL: FieldInfo = info(
 
 /// What the key at the end of `keys` (the map keys of the path, without the indices) holds,
 /// and whether the path ends inside a list (`items` indices after the last key).
-pub fn field_info(keys: &[&str], items: usize) -> Option<FieldInfo> {
+pub(crate) fn field_info(keys: &[&str], items: usize) -> Option<FieldInfo> {
     let n = keys.len();
     let last = *keys.last()?;
     let parent = if n >= 2 { keys[n - 2] } else { "" };
@@ -247,14 +245,8 @@ fn field_path(path: &serde_path_to_error::Path) -> FieldPath {
     p
 }
 
-/// Deserialises a problem file's schema, with schema errors located and explained.
-pub fn deserialize<T: DeserializeOwned>(src: &Source) -> Result<T, Diagnostic> {
-    let de = toml::Deserializer::parse(src.text).map_err(|e| toml_error(src, &e))?;
-    serde_path_to_error::deserialize(de).map_err(|e| schema_from_path(src, &e))
-}
-
 /// A schema error with the path of the field it was found at, as a diagnostic.
-pub fn schema_from_path(
+pub(crate) fn schema_from_path(
     src: &Source,
     e: &serde_path_to_error::Error<toml::de::Error>,
 ) -> Diagnostic {
@@ -263,7 +255,7 @@ pub fn schema_from_path(
 
 /// As [`schema_from_path`], for a kind's input read without the header: an unknown key at the
 /// top is told the header's keys (`header`) too.
-pub fn schema_from_path_with_header(
+pub(crate) fn schema_from_path_with_header(
     src: &Source,
     e: &serde_path_to_error::Error<toml::de::Error>,
     header: &[&str],
@@ -283,7 +275,7 @@ fn choices(names: &[&str]) -> String {
 }
 
 /// A TOML syntax error (or a schema error whose field is not known) as a diagnostic.
-pub fn toml_error(src: &Source, e: &toml::de::Error) -> Diagnostic {
+pub(crate) fn toml_error(src: &Source, e: &toml::de::Error) -> Diagnostic {
     schema_error(
         src,
         e,

@@ -41,7 +41,7 @@ fn points(lengths: &[f64], q: &[f64]) -> Vec<(f64, f64)> {
 }
 
 /// The figure as an SVG document, its key in `lang`. World y points up; SVG y is flipped.
-pub fn arm_svg(f: &ArmFigure, lang: Lang) -> String {
+pub(crate) fn arm_svg(f: &ArmFigure, lang: Lang) -> String {
     let reach: f64 = f.lengths.iter().sum();
     let extent = reach
         .max(f.target.0.hypot(f.target.1))

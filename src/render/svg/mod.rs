@@ -1,8 +1,8 @@
 //! Figures as SVG documents: the writers of the page model's [`Figure`]s. Deterministic text
 //! (fixed precision, fixed order), so the book's figures stay byte-identical.
 
-pub mod arm;
-pub mod plane;
+pub(crate) mod arm;
+pub(crate) mod plane;
 pub mod text;
 
 use crate::solution::figure::Figure;

@@ -35,7 +35,7 @@ fn step(range: f64) -> f64 {
 }
 
 /// The figure as an SVG document.
-pub fn plane_svg(f: &Figure2d) -> String {
+pub(crate) fn plane_svg(f: &Figure2d) -> String {
     let all = f
         .before
         .iter()
