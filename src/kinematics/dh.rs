@@ -10,15 +10,23 @@ use crate::algebra::poly::{Poly, TooLarge};
 use crate::algebra::symbol::Symbol;
 use crate::kinematics::basis::{Basis, Runs};
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, strum::EnumString, strum::VariantNames,
+)]
 #[serde(rename_all = "kebab-case")]
+#[strum(serialize_all = "kebab-case")]
 pub enum Convention {
     Standard,
+    /// Craig's convention, also read as `craig`.
+    #[strum(to_string = "modified", serialize = "craig")]
     Modified,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, strum::EnumString, strum::VariantNames,
+)]
 #[serde(rename_all = "kebab-case")]
+#[strum(serialize_all = "kebab-case")]
 pub enum Joint {
     Revolute,
     Prismatic,
@@ -308,6 +316,21 @@ pub fn rotation_is_orthonormal(t: &Matrix<Poly>) -> Result<bool, TooLarge> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn names_are_the_files_words() {
+        use strum::VariantNames;
+        assert_eq!(Joint::VARIANTS, ["revolute", "prismatic", "fixed"]);
+        assert_eq!(Convention::VARIANTS, ["standard", "modified"]);
+        for (text, c) in [
+            ("standard", Convention::Standard),
+            ("modified", Convention::Modified),
+            ("craig", Convention::Modified),
+        ] {
+            assert_eq!(text.parse::<Convention>(), Ok(c));
+        }
+        assert!("Revolute".parse::<Joint>().is_err());
+    }
     use crate::algebra::lower::{angle, value};
 
     fn link(joint: Joint, a: &str, alpha: &str, d: &str, theta: &str) -> Result<Link, LinkError> {

@@ -48,10 +48,15 @@ impl Axis {
 }
 
 /// Whether a sequence turns about the fixed axes of the first frame or about the moving axes.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, strum::EnumString, strum::VariantNames,
+)]
 #[serde(rename_all = "kebab-case")]
+#[strum(serialize_all = "kebab-case")]
 pub(crate) enum Axes {
     Fixed,
+    /// The rotated frame's axes, also read as `current`.
+    #[strum(to_string = "moving", serialize = "current")]
     Moving,
 }
 

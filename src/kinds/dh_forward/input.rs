@@ -4,6 +4,8 @@
 use serde::Deserialize;
 use toml::Spanned;
 
+use strum::VariantNames;
+
 use crate::kinematics::dh::{Chain, Convention, Joint, Link};
 use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::{angle_field, nearest, value_field};
@@ -59,15 +61,15 @@ pub(crate) fn load(f: Input, src: &Source) -> Result<DhForward, Diagnostic> {
 pub(crate) fn robot_chain(src: &Source, robot: &Robot) -> Result<Chain, Diagnostic> {
     let convention = match &robot.convention {
         None => Convention::Standard,
-        Some(c) => match c.get_ref().as_str() {
-            "standard" => Convention::Standard,
-            "modified" | "craig" => Convention::Modified,
-            other => {
+        Some(c) => match c.get_ref().parse::<Convention>() {
+            Ok(c) => c,
+            Err(_) => {
+                let other = c.get_ref().as_str();
                 return Err(src
                     .error(c.span(), format!("unknown convention `{other}`"))
                     .field("robot.convention")
                     .expected("\"standard\" (A = Rz(θ)·Tz(d)·Tx(a)·Rx(α)) or \"modified\" (Craig: A = Rx(α)·Tx(a)·Rz(θ)·Tz(d))")
-                    .maybe_hint(nearest(other, &["standard", "modified"]).map(|n| format!("did you mean `{n}`?"))));
+                    .maybe_hint(nearest(other, Convention::VARIANTS).map(|n| format!("did you mean `{n}`?"))));
             }
         },
     };
@@ -93,17 +95,16 @@ pub(crate) fn robot_chain(src: &Source, robot: &Robot) -> Result<Chain, Diagnost
     let mut links: Vec<Link> = Vec::with_capacity(rows.len());
     for (i, row) in rows.iter().enumerate() {
         let path = |field: &str| path_of(i, field);
-        let joint = match row.joint.get_ref().as_str() {
-            "revolute" => Joint::Revolute,
-            "prismatic" => Joint::Prismatic,
-            "fixed" => Joint::Fixed,
-            other => {
+        let joint = match row.joint.get_ref().parse::<Joint>() {
+            Ok(j) => j,
+            Err(_) => {
+                let other = row.joint.get_ref().as_str();
                 return Err(src
                     .error(row.joint.span(), format!("unknown joint type `{other}`"))
                     .field(path("joint"))
                     .expected("\"revolute\", \"prismatic\" or \"fixed\"")
                     .maybe_hint(
-                        nearest(other, &["revolute", "prismatic", "fixed"])
+                        nearest(other, Joint::VARIANTS)
                             .map(|n| format!("did you mean `{n}`?")),
                     ));
             }

@@ -3,6 +3,8 @@
 use serde::Deserialize;
 use toml::Spanned;
 
+use strum::VariantNames;
+
 use crate::algebra::angle::AngleForm;
 use crate::kinematics::rotation::{Axes, Axis, Sequence};
 use crate::problem::coords::MAX_STEPS;
@@ -41,14 +43,13 @@ pub(crate) fn axis_field(src: &Source, a: &Spanned<String>, field: &str) -> Resu
 
 /// The `axes` field: fixed or moving.
 pub(crate) fn axes_field(src: &Source, a: &Spanned<String>, field: &str) -> Result<Axes, Diagnostic> {
-    match a.get_ref().as_str() {
-        "fixed" => Ok(Axes::Fixed),
-        "moving" | "current" => Ok(Axes::Moving),
-        other => Err(src
-            .error(a.span(), format!("unknown axes `{other}`"))
+    match a.get_ref().parse::<Axes>() {
+        Ok(axes) => Ok(axes),
+        Err(_) => Err(src
+            .error(a.span(), format!("unknown axes `{}`", a.get_ref()))
             .field(field)
             .expected("\"fixed\" (about the axes of the first frame) or \"moving\" (about the axes of the rotated frame)")
-            .maybe_hint(nearest(other, &["fixed", "moving"]).map(|n| format!("did you mean `{n}`?")))),
+            .maybe_hint(nearest(a.get_ref(), Axes::VARIANTS).map(|n| format!("did you mean `{n}`?")))),
     }
 }
 
