@@ -40,7 +40,7 @@ fn solve_kind<K: Kind>(l: &Loaded<K>) -> Result<Solution, SolveError> {
             m.insert("result".into(), other);
             m
         }
-        Err(e) => return Err(SolveError::Results(e.to_string())),
+        Err(e) => return Err(SolveError::Results(e)),
     };
     Ok(Solution {
         title: l.header.title.clone(),

@@ -149,15 +149,16 @@ pub enum Cell {
 /// Why a problem could not be solved.
 #[derive(Debug, thiserror::Error)]
 pub enum SolveError {
-    /// Too large to derive within the documented budget (bad input: exit 2).
-    #[error("{0}")]
-    TooLarge(String),
+    /// A value beyond the range of floating point met by the numeric check (bad input: exit 2,
+    /// not a failed check).
+    #[error(transparent)]
+    OutOfRange(crate::verify::VerifyError),
     /// A derived result failed its check (exit 1).
     #[error(transparent)]
     Verify(crate::verify::VerifyError),
     /// The results could not be written as JSON (a bug).
     #[error("the results cannot be written as JSON: {0}")]
-    Results(String),
+    Results(#[from] serde_json::Error),
     /// A DH chain whose product passes a budget of the exact expansion (bad input: exit 2).
     #[error("{}", chain_too_large(.0))]
     Chain(crate::algebra::matrix::ProductError),
@@ -263,7 +264,7 @@ impl From<crate::verify::VerifyError> for SolveError {
     /// A value beyond the range of floating point is bad input (exit 2), not a failed check.
     fn from(e: crate::verify::VerifyError) -> Self {
         match e {
-            crate::verify::VerifyError::OutOfRange { .. } => SolveError::TooLarge(e.to_string()),
+            crate::verify::VerifyError::OutOfRange { .. } => SolveError::OutOfRange(e),
             e => SolveError::Verify(e),
         }
     }
