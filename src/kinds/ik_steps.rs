@@ -9,6 +9,7 @@ use crate::algebra::expr::Expr;
 use crate::algebra::number::Number;
 use crate::algebra::poly::TooLarge;
 use crate::algebra::symbol::Symbol;
+use crate::kinds::ik_planar::input::Values;
 use crate::kinematics::ik::{
     BOUNDARY_TOLERANCE, Branch, PlanarIk, Reach, Side, TwoLink, Verdict, exact_value,
 };
@@ -564,6 +565,67 @@ pub(crate) fn reach_result(
             r_max: round12(ik.r_max),
             cos_theta2: round12(e.c2.1),
         }),
+    }
+}
+
+/// The symbols a derivation uses for an arm's lengths: a length's own symbol, or `name(i)`
+/// for any other length (unless a length already uses that name), or the expression itself.
+pub(crate) fn derivation_lengths(given: &[Expr], name: impl Fn(usize) -> String) -> Vec<Expr> {
+    let taken: Vec<Symbol> = given.iter().flat_map(Expr::symbols).collect();
+    given
+        .iter()
+        .enumerate()
+        .map(|(i, e)| match e {
+            Expr::Param(_) => e.clone(),
+            _ => {
+                let s = Symbol::new(&name(i));
+                if taken.contains(&s) {
+                    e.clone()
+                } else {
+                    Expr::Param(s)
+                }
+            }
+        })
+        .collect()
+}
+
+/// The values of a derivation's symbols: the symbol of a length (see [`derivation_lengths`])
+/// has the given length's value, any other symbol its value in the file.
+pub(crate) struct SymbolValues<'a> {
+    sym: &'a [Expr],
+    values: &'a Values,
+    /// Each given length, exactly where possible, and in floating point.
+    pub(crate) exact: Vec<Option<Number>>,
+    pub(crate) float: Vec<f64>,
+}
+
+impl<'a> SymbolValues<'a> {
+    pub(crate) fn new(sym: &'a [Expr], given: &[Expr], values: &'a Values) -> SymbolValues<'a> {
+        SymbolValues {
+            sym,
+            values,
+            exact: given.iter().map(|e| values.exact(e)).collect(),
+            float: given.iter().map(|e| values.float(e)).collect(),
+        }
+    }
+
+    fn length(&self, s: &Symbol) -> Option<usize> {
+        self.sym
+            .iter()
+            .position(|e| matches!(e, Expr::Param(t) if t == s))
+    }
+
+    /// The exact value of a symbol, if it has one.
+    pub(crate) fn exact_of(&self, s: &Symbol) -> Option<Number> {
+        self.length(s)
+            .and_then(|i| self.exact[i].clone())
+            .or_else(|| self.values.get(s))
+    }
+
+    /// The value of a symbol in floating point.
+    pub(crate) fn float_of(&self, s: &Symbol) -> f64 {
+        self.length(s)
+            .map_or_else(|| self.values.float_of(s), |i| self.float[i])
     }
 }
 

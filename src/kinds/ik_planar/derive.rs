@@ -15,7 +15,8 @@ use crate::kinematics::dh::{Chain, Convention, Joint, Link};
 use crate::kinematics::ik::{DeriveError, PlanarIk, ShapeError, TwoLink, derive_two_link, planar_from};
 use crate::kinds::ik_planar::input::{IkPlanar, joint_names};
 use crate::kinds::ik_steps::{
-    ElbowWork, Exactly, ReachResult, derive_error, elbow_steps, reach_result,
+    ElbowWork, Exactly, ReachResult, SymbolValues, derivation_lengths, derive_error, elbow_steps,
+    reach_result,
 };
 use crate::kinds::kind::Derivation;
 use crate::print::latex::Legend;
@@ -66,27 +67,6 @@ pub(crate) struct PlanarWork {
     pub(crate) legend: Legend,
 }
 
-/// The symbols the derivation uses for the lengths: the length's own symbol, or `L{i}` for a
-/// number (unless that name is taken), or the expression itself.
-fn derivation_lengths(given: &[Expr]) -> Vec<Expr> {
-    let taken: Vec<Symbol> = given.iter().flat_map(Expr::symbols).collect();
-    given
-        .iter()
-        .enumerate()
-        .map(|(i, e)| match e {
-            Expr::Param(_) => e.clone(),
-            _ => {
-                let s = Symbol::new(&format!("L{}", i + 1));
-                if taken.contains(&s) {
-                    e.clone()
-                } else {
-                    Expr::Param(s)
-                }
-            }
-        })
-        .collect()
-}
-
 /// The planar arm as a standard DH chain: a = L_i, α = 0, d = 0, θ = θ_i.
 pub fn planar_chain(lengths: &[Expr]) -> Chain {
     let names = joint_names(lengths.len());
@@ -113,7 +93,7 @@ pub fn planar_chain(lengths: &[Expr]) -> Chain {
 /// Derives, evaluates and checks an ik-planar problem.
 pub(crate) fn derive(p: &IkPlanar) -> Result<Derivation<PlanarResult>, SolveError> {
     let n = p.lengths.len();
-    let sym = derivation_lengths(&p.lengths);
+    let sym = derivation_lengths(&p.lengths, |i| format!("L{}", i + 1));
     let chain = planar_chain(&sym);
     let names = joint_names(n);
     let fwd = chain.forward()?;
@@ -143,19 +123,9 @@ pub(crate) fn derive(p: &IkPlanar) -> Result<Derivation<PlanarResult>, SolveErro
 
     // Numbers: exact where the inputs are exact.
     let v = &p.values;
-    let len_exact: Vec<_> = p.lengths.iter().map(|e| v.exact(e)).collect();
-    let len_f: Vec<f64> = p.lengths.iter().map(|e| v.float(e)).collect();
-    let sym_value = |s: &Symbol| {
-        sym.iter()
-            .position(|e| matches!(e, Expr::Param(t) if t == s))
-            .and_then(|i| len_exact[i].clone())
-            .or_else(|| v.get(s))
-    };
-    let sym_float = |s: &Symbol| {
-        sym.iter()
-            .position(|e| matches!(e, Expr::Param(t) if t == s))
-            .map_or_else(|| v.float_of(s), |i| len_f[i])
-    };
+    let values = SymbolValues::new(&sym, &p.lengths, v);
+    let (len_exact, len_f) = (&values.exact, &values.float);
+    let sym_float = |s: &Symbol| values.float_of(s);
     let (x_f, y_f) = (v.float(&p.x), v.float(&p.y));
     let phi_f = p.phi.as_ref().map(|f| f.eval(&|_| 0.0));
     let mut wrist = Exactly::pair(v.exact(&p.x), v.exact(&p.y), x_f, y_f);
@@ -163,9 +133,9 @@ pub(crate) fn derive(p: &IkPlanar) -> Result<Derivation<PlanarResult>, SolveErro
         let l3 = (len_exact[2].clone(), len_f[2]);
         wrist = wrist.minus_polar(l3, phi, pf);
     }
-    let elbow = elbow_steps(&two, &wrist, &|s| sym_value(s), &|s| sym_float(s));
+    let elbow = elbow_steps(&two, &wrist, &|s| values.exact_of(s), &sym_float);
     let ik: PlanarIk = planar_from(
-        &len_f,
+        len_f,
         (wrist.x.1, wrist.y.1),
         phi_f,
         elbow.c2.1,
@@ -205,7 +175,7 @@ pub(crate) fn derive(p: &IkPlanar) -> Result<Derivation<PlanarResult>, SolveErro
             transform: t.clone(),
             orientation,
             wrist_form: (n == 3).then(|| (compact(&wx), compact(&wy))),
-            length_values: len_exact.into_iter().zip(len_f).collect(),
+            length_values: len_exact.iter().cloned().zip(len_f.iter().copied()).collect(),
             x: (v.exact(&p.x), x_f),
             y: (v.exact(&p.y), y_f),
             phi: phi_f,

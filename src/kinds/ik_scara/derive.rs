@@ -17,7 +17,10 @@ use crate::kinematics::ik::{
     DeriveError, PlanarIk, ShapeError, TwoLink, coefficient_of, derive_two_link, planar_from, wrap,
 };
 use crate::kinds::ik_scara::input::{IkScara, JOINTS};
-use crate::kinds::ik_steps::{ElbowWork, Exactly, ReachResult, derive_error, elbow_steps, reach_result};
+use crate::kinds::ik_steps::{
+    ElbowWork, Exactly, ReachResult, SymbolValues, derivation_lengths, derive_error, elbow_steps,
+    reach_result,
+};
 use crate::kinds::kind::Derivation;
 use crate::print::latex::Legend;
 use crate::solution::SolveError;
@@ -68,18 +71,8 @@ const NAMES: [&str; 4] = ["L11", "L12", "L2", "L4"];
 
 /// The notes' SCARA with the given lengths (symbols kept; numbers named L11 … L4).
 pub(crate) fn scara_chain(lengths: &[Expr; 4]) -> ([Expr; 4], Chain) {
-    let taken: Vec<Symbol> = lengths.iter().flat_map(Expr::symbols).collect();
-    let sym: [Expr; 4] = std::array::from_fn(|i| match &lengths[i] {
-        Expr::Param(_) => lengths[i].clone(),
-        e => {
-            let s = Symbol::new(NAMES[i]);
-            if taken.contains(&s) {
-                e.clone()
-            } else {
-                Expr::Param(s)
-            }
-        }
-    });
+    let named = derivation_lengths(lengths, |i| NAMES[i].to_string());
+    let sym: [Expr; 4] = std::array::from_fn(|i| named[i].clone());
     let row = |joint, a: Expr, alpha: &str, d: Expr, theta: &str| {
         Link::new(
             joint,
@@ -159,22 +152,13 @@ pub(crate) fn derive(p: &IkScara) -> Result<Derivation<ScaraResult>, SolveError>
         .ok_or_else(not_in)?;
 
     let v = &p.values;
-    let len_f: Vec<f64> = p.lengths.iter().map(|e| v.float(e)).collect();
-    let len_exact: Vec<_> = p.lengths.iter().map(|e| v.exact(e)).collect();
-    let pos = |s: &Symbol| {
-        sym.iter()
-            .position(|e| matches!(e, Expr::Param(t) if t == s))
-    };
-    let sym_value = |s: &Symbol| {
-        pos(s)
-            .and_then(|i| len_exact[i].clone())
-            .or_else(|| v.get(s))
-    };
-    let sym_float = |s: &Symbol| pos(s).map_or_else(|| v.float_of(s), |i| len_f[i]);
+    let values = SymbolValues::new(&sym, &p.lengths, v);
+    let len_f = &values.float;
+    let sym_float = |s: &Symbol| values.float_of(s);
     let (x, y, z) = (v.float(&p.x), v.float(&p.y), v.float(&p.z));
     let phi = p.phi.eval(&|_| 0.0);
     let point = Exactly::pair(v.exact(&p.x), v.exact(&p.y), x, y);
-    let elbow = elbow_steps(&two, &point, &|s| sym_value(s), &|s| sym_float(s));
+    let elbow = elbow_steps(&two, &point, &|s| values.exact_of(s), &sym_float);
     let arm = [len_f[0], len_f[2]];
     let mut ik = planar_from(&arm, (x, y), None, elbow.c2.1, elbow.verdict());
     // θ4 = (φ − n1θ1 − …)/n4 follows θ1 when the shoulder is free (n1/n4 = −1 for the notes'
