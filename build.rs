@@ -71,8 +71,9 @@ fn keys_of(lang: &str) -> Vec<String> {
         match value {
             toml::Value::String(s) => placeholders(s, &at),
             toml::Value::Table(t) => {
-                let by = t.get("by").and_then(toml::Value::as_str);
-                let by = by.unwrap_or_else(|| panic!("{at}: a plural table needs `by`"));
+                if t.get("by").and_then(toml::Value::as_str).is_none() {
+                    panic!("{at}: a plural table needs `by`, the name of its count");
+                }
                 if !t.contains_key("other") {
                     panic!("{at}: a plural table needs an `other` form");
                 }
@@ -88,7 +89,6 @@ fn keys_of(lang: &str) -> Vec<String> {
                         .unwrap_or_else(|| panic!("{at}.{form}: a string"));
                     placeholders(s, &at);
                 }
-                let _ = by;
             }
             _ => panic!("{at}: a string or a plural table"),
         }

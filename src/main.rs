@@ -300,13 +300,18 @@ fn check(paths: &[PathBuf], dir: Option<&Path>, lang: Lang) -> ExitCode {
                 } else {
                     String::new()
                 };
-                let count = |m: Msg, n: usize| Words::new(m).count("n", n);
                 Words::new(Msg::CliVerified)
                     .with("file", f.display().to_string())
-                    .with_words("entries", count(Msg::CountEntries, v.exact_entries))
-                    .with_words("samples", count(Msg::CountSamples, v.numeric_samples))
+                    .with_words(
+                        "entries",
+                        Words::counted(Msg::CountEntries, v.exact_entries),
+                    )
+                    .with_words(
+                        "samples",
+                        Words::counted(Msg::CountSamples, v.numeric_samples),
+                    )
                     .with("error", format!("{:.1e}", v.max_error))
-                    .with_words("printed", count(Msg::CountPrinted, v.printed))
+                    .with_words("printed", Words::counted(Msg::CountPrinted, v.printed))
                     .with("note", note)
                     .say(lang)
                     + "\n"
@@ -333,10 +338,7 @@ fn check(paths: &[PathBuf], dir: Option<&Path>, lang: Lang) -> ExitCode {
         }
     }
     let line = Words::new(Msg::CliSummary)
-        .with_words(
-            "problems",
-            Words::new(Msg::CountProblems).count("n", files.len()),
-        )
+        .with_words("problems", Words::counted(Msg::CountProblems, files.len()))
         .with("verified", (files.len() - failed - bad_input).to_string())
         .with("failed", failed.to_string())
         .with("refused", bad_input.to_string())

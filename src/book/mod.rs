@@ -673,12 +673,17 @@ pub(crate) fn write(book: &Book, out: &Path) -> Result<(), BuildError> {
 impl Book {
     /// The summary line: pages and chapters (the caller adds the time).
     pub fn summary(&self, lang: Lang) -> String {
-        let count = |m: Msg, n: usize| Words::new(m).count("n", n);
         Words::new(Msg::CliBookSummary)
-            .with_words("pages", count(Msg::CountPages, self.problems + 1))
-            .with_words("problems", count(Msg::CountProblems, self.problems))
-            .with_words("chapters", count(Msg::CountChapters, self.chapters))
-            .with_words("files", count(Msg::CountFiles, self.files.len()))
+            .with_words("pages", Words::counted(Msg::CountPages, self.problems + 1))
+            .with_words(
+                "problems",
+                Words::counted(Msg::CountProblems, self.problems),
+            )
+            .with_words(
+                "chapters",
+                Words::counted(Msg::CountChapters, self.chapters),
+            )
+            .with_words("files", Words::counted(Msg::CountFiles, self.files.len()))
             .say(lang)
     }
 }

@@ -68,34 +68,12 @@ macro_rules! registry {
         pub(crate) const KINDS: &[&str] = &[$(<$module::$kind as Kind>::NAME),*];
 
         /// The kinds whose files may say `expect = "unreachable"`.
-        pub(crate) const MAY_BE_UNREACHABLE: &[&str] = {
-            const ALL: [(&str, bool); KINDS.len()] =
-                [$((<$module::$kind as Kind>::NAME, <$module::$kind as Kind>::MAY_BE_UNREACHABLE)),*];
-            const N: usize = {
-                let mut n = 0;
-                let mut i = 0;
-                while i < ALL.len() {
-                    if ALL[i].1 {
-                        n += 1;
-                    }
-                    i += 1;
-                }
-                n
-            };
-            const LIST: [&str; N] = {
-                let mut out = [""; N];
-                let (mut i, mut k) = (0, 0);
-                while i < ALL.len() {
-                    if ALL[i].1 {
-                        out[k] = ALL[i].0;
-                        k += 1;
-                    }
-                    i += 1;
-                }
-                out
-            };
-            &LIST
-        };
+        fn may_be_unreachable() -> Vec<&'static str> {
+            [$((<$module::$kind as Kind>::NAME, <$module::$kind as Kind>::MAY_BE_UNREACHABLE)),*]
+                .into_iter()
+                .filter_map(|(name, may)| may.then_some(name))
+                .collect()
+        }
 
         /// Loads the kind named `name`, or `None` if there is no such kind.
         fn load_kind(name: &str, header: Header, src: &Source) -> Option<Result<Problem, Diagnostic>> {
@@ -177,7 +155,7 @@ pub fn load_file(path: &std::path::Path) -> Result<Problem, Diagnostic> {
 /// Loads a problem from its text; `file` names it in diagnostics.
 pub fn parse(file: &str, text: &str) -> Result<Problem, Diagnostic> {
     let src = Source { file, text };
-    let name = crate::problem::check_header(&src, KINDS, MAY_BE_UNREACHABLE)?;
+    let name = crate::problem::check_header(&src, KINDS, &may_be_unreachable())?;
     let header = header::read(&src)?;
     match load_kind(&name, header, &src) {
         Some(p) => p,

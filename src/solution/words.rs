@@ -133,6 +133,12 @@ impl Words {
         self
     }
 
+    /// A number of things said with their noun: a `count-*` message (`1 page`, `2 pages`),
+    /// whose count is `n`.
+    pub fn counted(msg: Msg, n: usize) -> Words {
+        Words::new(msg).count("n", n)
+    }
+
     /// A count: a value that also chooses the form of a message that depends on it.
     pub fn count(self, name: &'static str, n: usize) -> Words {
         self.with(name, n.to_string())
