@@ -4,6 +4,7 @@
 //! A new kind is a folder `src/kinds/<kind>/` with a type that implements [`Kind`], one line
 //! in [`registry!`] below and its messages in the catalog.
 
+pub(crate) mod hand;
 pub(crate) mod ik_steps;
 pub(crate) mod kind;
 

@@ -7,7 +7,8 @@ use crate::algebra::matrix::Matrix;
 use crate::kinds::frames_3d::input::Frames3d;
 use crate::kinds::frames_3d::derive::{Framed, problem_exprs};
 use crate::kinds::frames_3d::dot_products;
-use crate::kinds::frames_3d::points::{ijk, point_blocks};
+use crate::kinds::frames_3d::points::{by_hand, ijk, point_blocks};
+use crate::kinds::hand;
 use crate::kinds::kind::Derivation;
 use crate::kinematics::frames::Motion;
 use crate::kinematics::rotation::Axes;
@@ -56,6 +57,9 @@ pub(crate) fn present(p: &Frames3d, d: &Derivation<Framed>) -> Vec<Step> {
             motion_name(m, &lg),
             matrix(h, &lg)
         )));
+        if let Motion::Rotate(_, f) = m {
+            blocks.extend(hand::special_values(f, &lg));
+        }
     }
     let order: Vec<String> = match p.axes {
         Axes::Fixed => (1..=n).rev().map(|k| format!("H_{{{k}}}")).collect(),
@@ -111,7 +115,12 @@ pub(crate) fn present(p: &Frames3d, d: &Derivation<Framed>) -> Vec<Step> {
     if !r.points.is_empty() {
         let mut blocks = vec![Block::Text(Words::new(Msg::FrPointsIntro))];
         for (it, mp) in p.points.iter().zip(&r.points) {
-            point_blocks(it, mp, &mut blocks, &lg);
+            let m = if it.given_in == 2 {
+                &r.transform
+            } else {
+                &r.inverse
+            };
+            point_blocks(it, mp, m, &motion_mats, &mut blocks, &lg);
         }
         steps.push(Step {
             heading: Words::new(Msg::FrPoints),
@@ -145,6 +154,24 @@ pub(crate) fn present(p: &Frames3d, d: &Derivation<Framed>) -> Vec<Step> {
                 hom(0),
                 with_w(free, 0)
             )));
+            let m = if it.given_in == 2 {
+                &r.transform
+            } else {
+                &r.inverse
+            };
+            let given = |w: i64| {
+                let mut v: Vec<Expr> = it.coords.to_vec();
+                v.push(Expr::int(w));
+                v
+            };
+            let result = |c: &[Expr], w: i64| {
+                let mut v = c.to_vec();
+                v.push(Expr::int(w));
+                v
+            };
+            if let Some(lines) = by_hand(m, &given(0), &result(free, 0), to, name, &lg) {
+                blocks.push(Block::Math(lines));
+            }
             blocks.push(Block::Text(
                 Words::new(Msg::FrVectorPosition).with("v", name.as_str()),
             ));
@@ -153,6 +180,9 @@ pub(crate) fn present(p: &Frames3d, d: &Derivation<Framed>) -> Vec<Step> {
                 hom(1),
                 with_w(pos, 1)
             )));
+            if let Some(lines) = by_hand(m, &given(1), &result(pos, 1), to, name, &lg) {
+                blocks.push(Block::Math(lines));
+            }
             blocks.push(Block::Text(
                 Words::new(Msg::FrVectorComponents)
                     .with("v", name.as_str())

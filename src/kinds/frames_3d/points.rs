@@ -2,6 +2,8 @@
 //! as the derivation compared them (a slip gets a remark), and vectors in components.
 
 use crate::algebra::expr::Expr;
+use crate::algebra::matrix::Matrix;
+use crate::kinds::hand;
 use crate::kinds::frames_3d::derive::MappedPoint;
 use crate::kinds::frames_3d::input::Item;
 use crate::print::latex::Legend;
@@ -37,8 +39,49 @@ pub(crate) fn ijk(v: &[Expr], lg: &Legend) -> String {
     format!("${out}$")
 }
 
-/// The blocks of a mapped point: the product, the result, its track and the notes' answer.
-pub(crate) fn point_blocks(it: &Item, mp: &MappedPoint, blocks: &mut Vec<Block>, lg: &Legend) {
+/// The rows x, y, z of `m` times `column`, by hand, as `aligned` lines named `{}^{to}P_x` …;
+/// `None` unless every number is a number.
+pub(crate) fn by_hand(
+    m: &Matrix<Expr>,
+    column: &[Expr],
+    result: &[Expr],
+    to: u8,
+    name: &str,
+    lg: &Legend,
+) -> Option<String> {
+    let names: Vec<String> = ["x", "y", "z"]
+        .iter()
+        .map(|c| format!("{{}}^{{{to}}}{name}_{{{c}}}"))
+        .collect();
+    rows_by_hand(m, column, result, &names, lg)
+}
+
+/// The rows x, y, z of `m` times `column`, by hand, named `names`.
+fn rows_by_hand(
+    m: &Matrix<Expr>,
+    column: &[Expr],
+    result: &[Expr],
+    names: &[String],
+    lg: &Legend,
+) -> Option<String> {
+    if !hand::numeric(m.entries()) || !hand::numeric(column) {
+        return None;
+    }
+    let names: Vec<&str> = names.iter().map(String::as_str).collect();
+    hand::product_lines(m, column, result, &names, lg)
+}
+
+/// The blocks of a mapped point: the product and its rows by hand, the result, its track
+/// (each motion by hand too) and the notes' answer. `m` is the matrix that maps it, `motions`
+/// the motions' matrices.
+pub(crate) fn point_blocks(
+    it: &Item,
+    mp: &MappedPoint,
+    m: &Matrix<Expr>,
+    motions: &[Matrix<Expr>],
+    blocks: &mut Vec<Block>,
+    lg: &Legend,
+) {
     let result = &mp.mapped.coords;
     let (to, from) = if it.given_in == 2 { (1, 2) } else { (2, 1) };
     let name = &it.name;
@@ -60,6 +103,10 @@ pub(crate) fn point_blocks(it: &Item, mp: &MappedPoint, blocks: &mut Vec<Block>,
         column_tex(&given, lg),
         column_tex(&res, lg)
     )));
+    if let Some(lines) = by_hand(m, &given, &res, to, name, lg) {
+        blocks.push(Block::Text(Words::new(Msg::HandRowsFrame)));
+        blocks.push(Block::Math(lines));
+    }
     let mut answer = point(result, lg);
     if let Some(a) = approx_point(result) {
         answer = format!("{answer} {a}");
@@ -80,6 +127,21 @@ pub(crate) fn point_blocks(it: &Item, mp: &MappedPoint, blocks: &mut Vec<Block>,
         blocks.push(Block::Text(
             Words::new(Msg::FrPointStages).with("stages", list.join(", ")),
         ));
+        // Each motion by hand, on the point as the motion before left it.
+        let mut at = given.clone();
+        for (k, (s, h)) in mp.stages.iter().zip(motions).enumerate() {
+            let mut after = s.coords.clone();
+            after.push(Expr::int(1));
+            let names: Vec<String> = ["x", "y", "z"].iter().map(|c| c.to_string()).collect();
+            let Some(lines) = rows_by_hand(h, &at, &after, &names, lg) else {
+                break;
+            };
+            blocks.push(Block::Text(
+                Words::new(Msg::HandMotion).with("k", (k + 1).to_string()),
+            ));
+            blocks.push(Block::Math(lines));
+            at = after;
+        }
     }
     if let Some(w) = &it.notes_w
         && w.expand().ok() != Expr::int(1).expand().ok()

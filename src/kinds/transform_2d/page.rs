@@ -5,7 +5,9 @@
 use crate::algebra::expr::Expr;
 use crate::kinds::kind::Derivation;
 use crate::kinds::transform_2d::input::Transform2d;
-use crate::kinds::transform_2d::derive::{StagePart, Transformed, problem_exprs};
+use crate::kinds::hand;
+use crate::kinds::transform_2d::derive::{StagePart, StageResult, Transformed, problem_exprs};
+use crate::kinematics::transform2d::{Op, Turn};
 use crate::kinds::transform_2d::ops_page::{heading, main_name, rule};
 use crate::print::latex::Legend;
 use crate::solution::present::{approx_point, matrix, point, verification_step};
@@ -62,9 +64,12 @@ pub(crate) fn present(p: &Transform2d, d: &Derivation<Transformed>) -> Vec<Step>
     });
 
     // 2. Each operation.
+    // The points each stage acts on: the shape first, then the images of the stage before.
+    let mut before: Vec<Vec<Expr>> = p.shape.points.iter().map(|(_, q)| q.to_vec()).collect();
     for (k, (op, res)) in ops.iter().zip(&r.operations).enumerate() {
         let name = main_name(op, &lg);
         let mut blocks = rule(op, &lg);
+        blocks.extend(special_values(op, &lg));
         if let Some(l) = &res.about_origin {
             blocks.push(Block::Text(Words::new(Msg::T2Linear)));
             blocks.push(Block::Math(format!("{name} = {}", matrix(l, &lg))));
@@ -118,6 +123,16 @@ pub(crate) fn present(p: &Transform2d, d: &Derivation<Transformed>) -> Vec<Step>
             .collect();
         blocks.push(Block::Text(Words::new(Msg::T2StageImages)));
         blocks.push(Block::Table { head, rows });
+        // By hand: each stage's matrix row by the point's column.
+        let labels: Vec<&str> = p.shape.points.iter().map(|(l, _)| l.as_str()).collect();
+        let mut first = true;
+        for s in stages {
+            if let Some(b) = by_hand(s, &before, &labels, k + 1, first, &lg) {
+                blocks.extend(b);
+                first = false;
+            }
+            before = s.points.iter().map(|q| q.coords.clone()).collect();
+        }
         steps.push(Step {
             heading: heading(k + 1, op, &lg),
             blocks,
@@ -208,6 +223,66 @@ pub(crate) fn present(p: &Transform2d, d: &Derivation<Transformed>) -> Vec<Step>
         Msg::T2VerifiedNumeric,
     ));
     steps
+}
+
+/// The values of a rotation's special angle, as a student writes them before filling in the
+/// matrix: `cos 90° = 0, sin 90° = 1`.
+fn special_values(op: &Op, lg: &Legend) -> Vec<Block> {
+    match op {
+        Op::Rotate {
+            turn: Turn::Angle(f),
+            ..
+        } => hand::special_values(f, lg),
+        _ => Vec::new(),
+    }
+}
+
+/// The row-by-column products of one stage for every point, if the stage and the points are
+/// numbers: `x' = 3(0.8) + 2(0.6) + 1(0) = 2.4 + 1.2 = 3.6` (the third row gives 1).
+fn by_hand(
+    s: &StageResult,
+    before: &[Vec<Expr>],
+    labels: &[&str],
+    k: usize,
+    first: bool,
+    lg: &Legend,
+) -> Option<Vec<Block>> {
+    if !hand::numeric(s.matrix.entries()) || !before.iter().all(|q| hand::numeric(q)) {
+        return None;
+    }
+    let mut lines = Vec::new();
+    for ((q, after), label) in before.iter().zip(&s.points).zip(labels) {
+        let column = [q[0].clone(), q[1].clone(), Expr::int(1)];
+        for (i, name) in ["x'", "y'"].iter().enumerate() {
+            let row: Vec<Expr> = (0..3).map(|j| s.matrix.get(i, j).clone()).collect();
+            let rc = hand::row_by_column(&row, &column, &after.coords[i], lg)?;
+            let lead = if i == 0 {
+                format!("{label}:\\quad ")
+            } else {
+                String::new()
+            };
+            lines.push(format!("{lead}{name} &= {}", rc.line()));
+        }
+    }
+    let stage = match s.part {
+        StagePart::ToOrigin => Words::new(Msg::T2ColToOrigin),
+        StagePart::Main => Words::new(Msg::T2ColAfter).with("k", k.to_string()),
+        StagePart::Back => Words::new(Msg::T2ColBack),
+    };
+    Some(vec![
+        Block::Text(
+            Words::new(if first {
+                Msg::HandRowByColumn
+            } else {
+                Msg::HandRowByColumnNext
+            })
+            .with_words("stage", stage),
+        ),
+        Block::Math(format!(
+            "\\begin{{aligned}} {} \\end{{aligned}}",
+            lines.join(" \\\\ ")
+        )),
+    ])
 }
 
 /// The figure of the shape before and after, drawn at the problem's numbers, if it has them.

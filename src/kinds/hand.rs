@@ -1,0 +1,321 @@
+//! Hand arithmetic: the lines a student writes in a timed exam, built from the verified values
+//! and proven as printed.
+//!
+//! - A row by a column, each coordinate times the entry of the row it meets, as the notes write
+//!   it: `3(0.8) + 2(0.6) = 2.4 + 1.2 = 3.6`. Every side of the line is read back from its
+//!   LaTeX and proven equal to the verified entry of the product (inside the solve's audit
+//!   scope; a side that differs fails the verification).
+//! - Numbers as a person writes them: an exact number as the printers write it (a short decimal
+//!   as given, 0.4318; a surd as √3/2); a number known only in floating point at
+//!   [`PLACES`] decimals with the trailing zeros dropped, after ≈ (1.3, not 1.300000); an angle
+//!   in radians at [`PLACES`] decimals and in degrees at [`DEGREE_PLACES`]
+//!   (0.9273 rad = 53.13°).
+
+use crate::algebra::angle::AngleForm;
+use crate::algebra::expr::Expr;
+use crate::print::latex::Legend;
+use crate::print::sympy::signed_sum;
+use crate::solution::Block;
+use crate::solution::present::tex;
+use crate::solution::words::{Msg, Words};
+
+/// Decimals of a value known only in floating point.
+pub(crate) const PLACES: usize = 4;
+
+/// Decimals of an angle in degrees.
+pub(crate) const DEGREE_PLACES: usize = 2;
+
+/// `x` rounded to `places` decimals, trailing zeros (and a bare point) dropped, never `-0`:
+/// 1.3, 0.9273, −6.
+pub(crate) fn rounded(x: f64, places: usize) -> String {
+    let s = format!("{x:.places$}");
+    let s = if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        &s
+    };
+    if s == "-0" { "0".into() } else { s.to_string() }
+}
+
+/// A value known only in floating point, at [`PLACES`] decimals.
+pub(crate) fn approx(x: f64) -> String {
+    rounded(x, PLACES)
+}
+
+/// Whether `x` is written exactly by [`approx`] (so `=` rather than `≈` goes before it).
+pub(crate) fn is_whole_at_places(x: f64) -> bool {
+    let scale = 10f64.powi(PLACES as i32);
+    ((x * scale).round() / scale - x).abs() <= 1e-12 * x.abs().max(1.0)
+}
+
+/// An angle as inline LaTeX: `0.9273\ \mathrm{rad} = 53.13^\circ`.
+pub(crate) fn angle(a: f64) -> String {
+    format!(
+        "{}\\ \\mathrm{{rad}} = {}^\\circ",
+        approx(a),
+        rounded(a.to_degrees(), DEGREE_PLACES)
+    )
+}
+
+/// An angle as a short cell: `0.9273 (53.13°)`.
+pub(crate) fn angle_cell(a: f64) -> String {
+    format!(
+        "{}\\ ({}^\\circ)",
+        approx(a),
+        rounded(a.to_degrees(), DEGREE_PLACES)
+    )
+}
+
+/// A factor in parentheses, the way a student writes it after a number: `(0.8)`, `(-0.6)`,
+/// `\left(-\frac{\sqrt{3}}{2}\right)`.
+pub(crate) fn bracketed(e: &Expr, lg: &Legend) -> String {
+    let t = tex(e, lg);
+    if t.contains("\\frac") || t.contains("\\sqrt") || t.contains(' ') {
+        format!("\\left({t}\\right)")
+    } else {
+        format!("({t})")
+    }
+}
+
+/// A coordinate in front of a bracket: bare (`3`, and `-5` first), bracketed when it is
+/// negative after a plus or not a single number (`(-2)`, `\\left(…\\right)`).
+fn leading(e: &Expr, first: bool, lg: &Legend) -> String {
+    let t = tex(e, lg);
+    let compound = t.contains(' ') || t.contains("\\frac") || t.contains("\\sqrt");
+    if compound {
+        bracketed(e, lg)
+    } else if t.starts_with('-') && !first {
+        format!("({t})")
+    } else {
+        t
+    }
+}
+
+/// One row of a matrix times a column, as the three sides a student writes: the products
+/// written out, their values, and the entry of the result.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct RowByColumn {
+    /// `3(0.8) + 2(0.6) + 1(0)`.
+    pub(crate) written: String,
+    /// `2.4 + 1.2`, or `None` when it would only repeat a side.
+    pub(crate) products: Option<String>,
+    /// `3.6`.
+    pub(crate) result: String,
+}
+
+impl RowByColumn {
+    /// `written = products = result`.
+    pub(crate) fn line(&self) -> String {
+        match &self.products {
+            Some(p) => format!("{} = {p} = {}", self.written, self.result),
+            None => format!("{} = {}", self.written, self.result),
+        }
+    }
+}
+
+/// `row · column`, proven as printed: each side is read back and proven equal to `want`, the
+/// verified entry of the product (a mismatch fails the verification of the solve it is part
+/// of). `None` if the expansion of a product passes the budgets (then no line is written).
+pub(crate) fn row_by_column(
+    row: &[Expr],
+    column: &[Expr],
+    want: &Expr,
+    lg: &Legend,
+) -> Option<RowByColumn> {
+    let written: Vec<String> = row
+        .iter()
+        .zip(column)
+        .enumerate()
+        .map(|(j, (entry, coord))| {
+            format!("{}{}", leading(coord, j == 0, lg), bracketed(entry, lg))
+        })
+        .collect();
+    let written = written.join(" + ");
+    // A product's value in the printers' form: expanded exactly, then written back.
+    let mut values = Vec::new();
+    for (entry, coord) in row.iter().zip(column) {
+        let p = Expr::mul(vec![coord.clone(), entry.clone()])
+            .expand()
+            .ok()?;
+        if !p.is_zero() {
+            values.push(Expr::from_poly(&p));
+        }
+    }
+    let result = tex(want, lg);
+    let products = match values.len() {
+        0 => None,
+        _ => {
+            let s = signed_sum(&values, |e| tex(e, lg));
+            (s != result && s != written).then_some(s)
+        }
+    };
+    for side in [Some(&written), products.as_ref(), Some(&result)]
+        .into_iter()
+        .flatten()
+    {
+        crate::print::audit::latex_printed(want, side, lg);
+    }
+    Some(RowByColumn {
+        written,
+        products,
+        result,
+    })
+}
+
+/// The rows `x'`, `y'` (and `z'`) of a matrix times a column, as `aligned` lines; the
+/// homogeneous row is left out (it gives w). `names` are the left sides (`x'`, `y'` …), one a
+/// row shown.
+pub(crate) fn product_lines(
+    m: &crate::algebra::matrix::Matrix<Expr>,
+    column: &[Expr],
+    result: &[Expr],
+    names: &[&str],
+    lg: &Legend,
+) -> Option<String> {
+    let mut lines = Vec::new();
+    for (i, name) in names.iter().enumerate() {
+        let row: Vec<Expr> = (0..m.cols()).map(|j| m.get(i, j).clone()).collect();
+        let rc = row_by_column(&row, column, &result[i], lg)?;
+        lines.push(format!("{name} &= {}", rc.line()));
+    }
+    Some(format!(
+        "\\begin{{aligned}} {} \\end{{aligned}}",
+        lines.join(" \\\\ ")
+    ))
+}
+
+/// The cosine and sine of a constant angle as a student writes them before filling in a
+/// matrix, with the decimal the approximate matrices use where the value is a surd:
+/// `\cos 30^{\circ} = \frac{\sqrt{3}}{2} \approx 0.866, \quad \sin 30^{\circ} = 0.5`, then a
+/// sentence on how surds are written. Nothing for an angle with symbols or a value that is
+/// not a number.
+pub(crate) fn special_values(f: &AngleForm, lg: &Legend) -> Vec<Block> {
+    if !f.is_constant() {
+        return Vec::new();
+    }
+    let a = crate::print::latex::angle(f);
+    let mut parts = Vec::new();
+    for (name, v) in [("\\cos", Expr::cos(f)), ("\\sin", Expr::sin(f))] {
+        if !matches!(v, Expr::Num(_)) {
+            return Vec::new();
+        }
+        let near = crate::solution::present::approx(&v)
+            .map(|d| format!(" \\approx {d}"))
+            .unwrap_or_default();
+        parts.push(format!("{name} {a} = {}{near}", tex(&v, lg)));
+    }
+    let math = parts.join(", \\quad ");
+    let mut out = vec![
+        Block::Text(Words::new(Msg::HandSpecialValues)),
+        Block::Math(math.clone()),
+    ];
+    if math.contains("\\sqrt") {
+        out.push(Block::Text(Words::new(Msg::HandSurds)));
+    }
+    out
+}
+
+/// Whether every entry is a number (hand arithmetic is written for numbers only).
+pub(crate) fn numeric<'a>(es: impl IntoIterator<Item = &'a Expr>) -> bool {
+    es.into_iter().all(|e| e.symbols().is_empty())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algebra::lower::value;
+
+    fn e(s: &str) -> Expr {
+        value(s).unwrap()
+    }
+
+    #[test]
+    fn rounded_drops_padding_and_negative_zero() {
+        for (x, places, want) in [
+            (1.3, 4, "1.3"),
+            (1.300000001, 4, "1.3"),
+            (0.9272952180016122, 4, "0.9273"),
+            (53.13010235415598, 2, "53.13"),
+            (-6.0, 4, "-6"),
+            (-0.00001, 4, "0"),
+            (0.03125, 6, "0.03125"),
+            (100.0, 2, "100"),
+            (-1.5395408, 4, "-1.5395"),
+        ] {
+            assert_eq!(rounded(x, places), want, "{x} at {places}");
+        }
+    }
+
+    #[test]
+    fn exactness_at_the_places() {
+        for (x, want) in [(1.3, true), (0.03125, false), (0.4318, true), (2.0, true)] {
+            assert_eq!(is_whole_at_places(x), want, "{x}");
+        }
+    }
+
+    #[test]
+    fn angles_in_radians_and_degrees() {
+        assert_eq!(
+            angle(0.9272952180016122),
+            "0.9273\\ \\mathrm{rad} = 53.13^\\circ"
+        );
+        assert_eq!(angle_cell(-1.5395408), "-1.5395\\ (-88.21^\\circ)");
+        assert_eq!(angle(0.0), "0\\ \\mathrm{rad} = 0^\\circ");
+    }
+
+    #[test]
+    fn rows_by_columns_as_the_notes_write_them() {
+        let lg = Legend::default();
+        let cases: [(&[&str], &[&str], &str, &str); 6] = [
+            (
+                &["0.8", "0.6"],
+                &["3", "2"],
+                "3.6",
+                "3(0.8) + 2(0.6) = 2.4 + 1.2 = 3.6",
+            ),
+            (
+                &["-0.6", "0.8"],
+                &["3", "2"],
+                "-0.2",
+                "3(-0.6) + 2(0.8) = -1.8 + 1.6 = -0.2",
+            ),
+            (
+                &["1", "0", "-1"],
+                &["4", "5", "1"],
+                "3",
+                "4(1) + 5(0) + 1(-1) = 4 - 1 = 3",
+            ),
+            (&["0", "-1"], &["2", "5"], "-5", "2(0) + 5(-1) = -5"),
+            (
+                &["0", "0.5", "-sqrt(3)/2", "5"],
+                &["2", "4", "6", "1"],
+                "7 - 3*sqrt(3)",
+                "2(0) + 4(0.5) + 6\\left(-\\frac{\\sqrt{3}}{2}\\right) + 1(5) = 2 - 3\\sqrt{3} + 5 = 7 - 3\\sqrt{3}",
+            ),
+            (&["1", "0"], &["-5", "-2"], "-5", "-5(1) + (-2)(0) = -5"),
+        ];
+        for (row, col, want, line) in cases {
+            let row: Vec<Expr> = row.iter().map(|s| e(s)).collect();
+            let col: Vec<Expr> = col.iter().map(|s| e(s)).collect();
+            let rc = row_by_column(&row, &col, &e(want), &lg).unwrap();
+            assert_eq!(rc.line(), line);
+        }
+    }
+
+    #[test]
+    fn every_side_is_read_back_and_a_wrong_result_is_caught() {
+        let lg = Legend::default();
+        let row = [e("0.8"), e("0.6")];
+        let col = [e("3"), e("2")];
+        let ((), audit) = crate::print::audit::scope(|| {
+            row_by_column(&row, &col, &e("3.6"), &lg).unwrap();
+        });
+        assert!(audit.mismatches.is_empty(), "{:?}", audit.mismatches);
+        assert!(audit.proven >= 3, "{}", audit.proven);
+        // A result that is not the product: every side that reads as 3.6 is refused.
+        let ((), audit) = crate::print::audit::scope(|| {
+            row_by_column(&row, &col, &e("3.5"), &lg).unwrap();
+        });
+        assert_eq!(audit.mismatches.len(), 2, "{:?}", audit.mismatches);
+    }
+}
