@@ -13,6 +13,7 @@
 
 use crate::algebra::angle::AngleForm;
 use crate::algebra::expr::Expr;
+use crate::algebra::symbol::Symbol;
 use crate::print::latex::Legend;
 use crate::print::sympy::signed_sum;
 use crate::solution::Block;
@@ -40,12 +41,6 @@ pub(crate) fn rounded(x: f64, places: usize) -> String {
 /// A value known only in floating point, at [`PLACES`] decimals.
 pub(crate) fn approx(x: f64) -> String {
     rounded(x, PLACES)
-}
-
-/// Whether `x` is written exactly by [`approx`] (so `=` rather than `≈` goes before it).
-pub(crate) fn is_whole_at_places(x: f64) -> bool {
-    let scale = 10f64.powi(PLACES as i32);
-    ((x * scale).round() / scale - x).abs() <= 1e-12 * x.abs().max(1.0)
 }
 
 /// An angle as inline LaTeX: `0.9273\ \mathrm{rad} = 53.13^\circ`.
@@ -215,6 +210,66 @@ pub(crate) fn special_values(f: &AngleForm, lg: &Legend) -> Vec<Block> {
     out
 }
 
+/// An expression of numbers and symbols with each symbol's number put in, in the
+/// expression's own order, as a student writes the substitution: `L_{12} - L_{4}` with
+/// L12 = 0.4 and L4 = 0.1 is `0.4 - 0.1`. `number` gives a symbol's number as written
+/// (`None`: no number, no line). Sines, cosines and nested powers are not written.
+pub(crate) fn substituted(e: &Expr, number: &dyn Fn(&Symbol) -> Option<String>) -> Option<String> {
+    let atom = |e: &Expr| -> Option<String> {
+        match e {
+            Expr::Param(s) => number(s),
+            Expr::Num(_) => Some(tex(e, &Legend::default())),
+            Expr::Pow(b, k) => match b.as_ref() {
+                Expr::Param(s) => {
+                    let v = number(s)?;
+                    Some(if v.starts_with('-') {
+                        format!("({v})^{{{k}}}")
+                    } else {
+                        format!("{v}^{{{k}}}")
+                    })
+                }
+                _ => None,
+            },
+            _ => None,
+        }
+    };
+    let product = |e: &Expr| -> Option<String> {
+        match e {
+            Expr::Mul(fs) => {
+                let mut out = String::new();
+                for (i, f) in fs.iter().enumerate() {
+                    let t = atom(f)?;
+                    if i == 0 && matches!(f, Expr::Num(_)) {
+                        out.push_str(&t);
+                    } else {
+                        out.push_str(&format!("({t})"));
+                    }
+                }
+                Some(out)
+            }
+            e => atom(e),
+        }
+    };
+    match e {
+        Expr::Add(ts) => {
+            let mut out = String::new();
+            for t in ts {
+                let neg = crate::print::sympy::reads_negative(t);
+                let body = product(&if neg { t.clone().negate() } else { t.clone() })?;
+                match (out.is_empty(), neg) {
+                    (true, true) => out.push('-'),
+                    (true, false) => {}
+                    (false, true) => out.push_str(" - "),
+                    (false, false) => out.push_str(" + "),
+                }
+                out.push_str(&body);
+            }
+            Some(out)
+        }
+        e => product(e),
+    }
+}
+
 /// Whether every entry is a number (hand arithmetic is written for numbers only).
 pub(crate) fn numeric<'a>(es: impl IntoIterator<Item = &'a Expr>) -> bool {
     es.into_iter().all(|e| e.symbols().is_empty())
@@ -243,13 +298,6 @@ mod tests {
             (-1.5395408, 4, "-1.5395"),
         ] {
             assert_eq!(rounded(x, places), want, "{x} at {places}");
-        }
-    }
-
-    #[test]
-    fn exactness_at_the_places() {
-        for (x, want) in [(1.3, true), (0.03125, false), (0.4318, true), (2.0, true)] {
-            assert_eq!(is_whole_at_places(x), want, "{x}");
         }
     }
 
@@ -299,6 +347,25 @@ mod tests {
             let col: Vec<Expr> = col.iter().map(|s| e(s)).collect();
             let rc = row_by_column(&row, &col, &e(want), &lg).unwrap();
             assert_eq!(rc.line(), line);
+        }
+    }
+
+    #[test]
+    fn substitution_in_the_expressions_order() {
+        let number = |s: &Symbol| match s.name() {
+            "L12" => Some("0.4".to_string()),
+            "L4" => Some("0.1".to_string()),
+            "a" => Some("-2".to_string()),
+            _ => None,
+        };
+        for (src, want) in [
+            ("L12 - L4", Some("0.4 - 0.1")),
+            ("2*L12*L4 + a^2", Some("2(0.4)(0.1) + (-2)^{2}")),
+            ("-L4 + L12", Some("-0.1 + 0.4")),
+            ("L12 + b", None),
+            ("cos(L12)", None),
+        ] {
+            assert_eq!(substituted(&e(src), &number).as_deref(), want, "{src}");
         }
     }
 

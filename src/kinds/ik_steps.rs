@@ -9,32 +9,77 @@ use crate::algebra::expr::Expr;
 use crate::algebra::number::Number;
 use crate::algebra::poly::TooLarge;
 use crate::algebra::symbol::Symbol;
+use crate::kinds::hand;
 use crate::kinds::ik_planar::input::Values;
 use crate::kinematics::ik::{
-    BOUNDARY_TOLERANCE, Branch, PlanarIk, Reach, Side, TwoLink, Verdict, exact_value,
+    BOUNDARY_TOLERANCE, Branch, PlanarIk, Reach, ShapeError, Side, TwoLink, Verdict, exact_value,
 };
 use crate::print::latex::number;
 use crate::solution::words::{Lang, Msg, Words};
 use crate::solution::{Block, Cell, Outcome, SolveError, Step, Unreachable};
 use crate::verify::{Verification, tolerance_tex};
 
-pub(crate) use crate::solution::numbers::{fixed, round12};
+pub(crate) use crate::solution::numbers::round12;
 
-/// An angle in radians and degrees, as inline LaTeX.
+/// An angle in radians and degrees, as a cell: `1.0573\ (60.58^\circ)` (see [`hand`]).
 pub(crate) fn radians_degrees(a: f64) -> String {
-    format!("{}\\ (= {}^\\circ)", fixed(a, 6), fixed(a.to_degrees(), 4))
+    hand::angle_cell(a)
 }
 
-/// An exact value (if known) and its floating-point value, in LaTeX: `\frac{1}{32} ≈ 0.031250`.
-pub(crate) fn exact_tex(v: &(Option<Number>, f64)) -> String {
-    let decimal = v.0.as_ref().and_then(|n| short_decimal(&n.as_rational()?));
-    if let Some(d) = decimal {
-        return d;
+/// A number as the hand arithmetic writes it, and whether that is exact: an integer or a short
+/// decimal as given (0.4318), another rational as a fraction (1/21); a surd or a value known
+/// only in floating point at [`hand::PLACES`] decimals (not exact).
+pub(crate) fn hand_number(v: &(Option<Number>, f64)) -> (String, bool) {
+    match v.0.as_ref().and_then(Number::as_rational) {
+        Some(q) if q.is_integer() => (q.to_integer().to_string(), true),
+        Some(q) => match short_decimal(&q) {
+            Some(d) => (d, true),
+            None => (number(v.0.as_ref().expect("a rational")), true),
+        },
+        None => (hand::approx(v.1), false),
     }
-    match &v.0 {
-        Some(n) if n.as_i64().is_some() => number(n),
-        Some(n) => format!("{} \\approx {}", number(n), fixed(v.1, 6)),
-        None => format!("\\approx {}", fixed(v.1, 6)),
+}
+
+/// A number as it is carried into the next lines of hand arithmetic: exact when it is an
+/// integer or a short decimal, else at [`hand::PLACES`] decimals.
+pub(crate) fn carried(v: &(Option<Number>, f64)) -> String {
+    match v.0.as_ref().and_then(Number::as_rational) {
+        Some(q) if q.is_integer() || short_decimal(&q).is_some() => hand_number(v).0,
+        _ => hand::approx(v.1),
+    }
+}
+
+/// `= v` or `\approx v`, as the value is written exactly or not.
+pub(crate) fn equals_tex(v: &(Option<Number>, f64)) -> String {
+    let shown = exact_tex(v);
+    if shown.starts_with("\\approx") {
+        shown
+    } else {
+        format!("= {shown}")
+    }
+}
+
+/// A factor in parentheses: `(0.8)`, `\left(\frac{1}{21}\right)`.
+fn paren(v: &str) -> String {
+    if v.contains('\\') {
+        format!("\\left({v}\\right)")
+    } else {
+        format!("({v})")
+    }
+}
+
+/// An exact value (if known) and its floating-point value, in LaTeX: `0.03125`,
+/// `\frac{1}{21} \approx 0.0476`, `\approx 0.9402`.
+pub(crate) fn exact_tex(v: &(Option<Number>, f64)) -> String {
+    let (shown, exact) = hand_number(v);
+    if !exact {
+        return format!("\\approx {shown}");
+    }
+    match v.0.as_ref().and_then(Number::as_rational) {
+        Some(q) if !q.is_integer() && short_decimal(&q).is_none() => {
+            format!("{shown} \\approx {}", hand::approx(v.1))
+        }
+        _ => shown,
     }
 }
 
@@ -76,14 +121,6 @@ impl Exactly {
             x: (sub(&self.x.0, &mul(&l.0, &c)), self.x.1 - l.1 * pf.cos()),
             y: (sub(&self.y.0, &mul(&l.0, &s)), self.y.1 - l.1 * pf.sin()),
         }
-    }
-
-    pub(crate) fn x_tex(&self) -> String {
-        exact_tex(&self.x)
-    }
-
-    pub(crate) fn y_tex(&self) -> String {
-        exact_tex(&self.y)
     }
 }
 
@@ -196,8 +233,8 @@ pub(crate) fn free_shoulder_cell(free: bool, k: usize, a: f64, follows: &Follows
         c => format!("{c}\\,\\theta_{{1}}"),
     };
     Some(Cell::Math(match term.strip_prefix('-') {
-        Some(t) => format!("{} - {t}", fixed(a, 6)),
-        None => format!("{} + {term}", fixed(a, 6)),
+        Some(t) => format!("{} - {t}", hand::approx(a)),
+        None => format!("{} + {term}", hand::approx(a)),
     }))
 }
 
@@ -257,61 +294,268 @@ pub(crate) fn branch_cell(b: Branch) -> Vec<Cell> {
     ]
 }
 
+/// The textbook's squaring and adding for a two-link arm, as the notes group it: with
+/// x = L1c1 + L2C12 and y = L1s1 + L2S12,
+/// x² + y² = L1²(c1² + s1²) + L2²(C12² + S12²) + 2L1L2(c1C12 + s1S12) = L1² + L2² + 2L1L2c2.
+/// Every line is proven equal to the next, and the last to the engine's identity.
+#[derive(Clone, Debug)]
+pub(crate) struct Textbook {
+    /// The two lengths, as the derivation names them.
+    pub(crate) l: [Expr; 2],
+    /// x and y in the angles θ1 and θ1 + θ2.
+    pub(crate) x: Expr,
+    pub(crate) y: Expr,
+    /// The squares written out, grouped by the lengths.
+    pub(crate) grouped: Expr,
+    /// c1² + s1², C12² + S12² and c1C12 + s1S12, each proven equal to 1, 1 and c2.
+    pub(crate) groups: [Expr; 3],
+    /// L1² + L2² + 2L1L2c2.
+    pub(crate) result: Expr,
+    /// How many identities were proven.
+    pub(crate) proven: usize,
+}
+
+impl Textbook {
+    /// Every expression the page prints, for the legend.
+    pub(crate) fn exprs(&self) -> Vec<&Expr> {
+        let mut v = vec![&self.x, &self.y, &self.grouped, &self.result];
+        v.extend(&self.groups);
+        v
+    }
+}
+
+/// The textbook route for lengths `l` and joint angles `t`, each line proven (against the
+/// engine's own derivation `two` too). A line that does not hold is a failed check.
+pub(crate) fn textbook(
+    l: [&Expr; 2],
+    t: [&Symbol; 2],
+    two: &TwoLink,
+) -> Result<Textbook, SolveError> {
+    let (l1, l2) = (l[0].clone(), l[1].clone());
+    let a1 = AngleForm::symbol(t[0].clone());
+    let a12 = AngleForm::of_symbols(vec![(t[0].clone(), 1), (t[1].clone(), 1)]);
+    let a2 = AngleForm::symbol(t[1].clone());
+    let (c1, s1, c12, s12) = (
+        Expr::cos(&a1),
+        Expr::sin(&a1),
+        Expr::cos(&a12),
+        Expr::sin(&a12),
+    );
+    let sq = |e: Expr| Expr::Pow(Box::new(e), 2);
+    let x = Expr::add(vec![
+        Expr::mul(vec![l1.clone(), c1.clone()]),
+        Expr::mul(vec![l2.clone(), c12.clone()]),
+    ]);
+    let y = Expr::add(vec![
+        Expr::mul(vec![l1.clone(), s1.clone()]),
+        Expr::mul(vec![l2.clone(), s12.clone()]),
+    ]);
+    let groups = [
+        Expr::add(vec![sq(c1.clone()), sq(s1.clone())]),
+        Expr::add(vec![sq(c12.clone()), sq(s12.clone())]),
+        Expr::add(vec![
+            Expr::mul(vec![c1.clone(), c12.clone()]),
+            Expr::mul(vec![s1.clone(), s12.clone()]),
+        ]),
+    ];
+    let grouped = Expr::add(vec![
+        Expr::mul(vec![sq(l1.clone()), groups[0].clone()]),
+        Expr::mul(vec![sq(l2.clone()), groups[1].clone()]),
+        Expr::mul(vec![
+            Expr::int(2),
+            l1.clone(),
+            l2.clone(),
+            groups[2].clone(),
+        ]),
+    ]);
+    let result = Expr::add(vec![
+        sq(l1.clone()),
+        sq(l2.clone()),
+        Expr::mul(vec![Expr::int(2), l1, l2, Expr::cos(&a2)]),
+    ]);
+    let squares = Expr::add(vec![sq(x.clone()), sq(y.clone())]);
+    let claims: [(&Expr, &Expr); 7] = [
+        (&x, &two.x_expanded),
+        (&y, &two.y_expanded),
+        (&squares, &grouped),
+        (&grouped, &result),
+        (&result, &two.squared_compact),
+        (&groups[0], &Expr::int(1)),
+        (&groups[1], &Expr::int(1)),
+    ];
+    let c2 = Expr::cos(&a2);
+    let mut proven = 0;
+    for (a, b) in claims.into_iter().chain([(&groups[2], &c2)]) {
+        if a.expand().map_err(derive_error)? != b.expand().map_err(derive_error)? {
+            return Err(SolveError::IkShape(ShapeError::TwoLink(
+                crate::kinematics::ik::DeriveError::NoSplit(t[0].to_string()),
+            )));
+        }
+        proven += 1;
+    }
+    Ok(Textbook {
+        l: [l[0].clone(), l[1].clone()],
+        x,
+        y,
+        grouped,
+        groups,
+        result,
+        proven,
+    })
+}
+
+/// The numbers of a two-link step: the point and the two lengths, exactly where known.
+pub(crate) struct TwoNumbers<'a> {
+    pub(crate) point: &'a Exactly,
+    pub(crate) lengths: [&'a (Option<Number>, f64); 2],
+}
+
+/// `v²` as a student writes it: `1.2^2`, `(-0.5)^2`.
+fn squared_tex(v: &str) -> String {
+    if v.starts_with('-') || v.contains('\\') {
+        format!("\\left({v}\\right)^2")
+    } else {
+        format!("{v}^2")
+    }
+}
+
+fn exact_pair(a: &(Option<Number>, f64), b: &(Option<Number>, f64)) -> (Option<Number>, f64) {
+    (mul(&a.0, &b.0), a.1 * b.1)
+}
+
+/// `c2 = (x² + y² − L1² − L2²)/(2 L1 L2)` with the numbers put in, line by line:
+/// the formula, the numbers, their squares, the difference over the product, c2. Exact lines
+/// are read back and proven equal to the verified c2; a line with a rounded number is
+/// written with ≈.
+fn c2_lines(
+    e: &ElbowWork,
+    tb: &Textbook,
+    n: &TwoNumbers,
+    names: (&str, &str),
+    tex: &dyn Fn(&Expr) -> String,
+) -> Vec<String> {
+    let (x, y) = names;
+    let (l1, l2) = (tex(&tb.l[0]), tex(&tb.l[1]));
+    let p = n.point;
+    let vals = [&p.x, &p.y, n.lengths[0], n.lengths[1]];
+    let shown: Vec<(String, bool)> = vals.iter().map(|v| hand_number(v)).collect();
+    let exact = shown.iter().all(|(_, e)| *e);
+    let rel = |exact: bool| if exact { "=" } else { "\\approx" };
+    let mut lines = vec![format!(
+        "c_{{2}} &= \\frac{{{x}^2 + {y}^2 - {l1}^2 - {l2}^2}}{{2 {l1} {l2}}}"
+    )];
+    let sqs: Vec<String> = shown.iter().map(|(t, _)| squared_tex(t)).collect();
+    let numbers = format!(
+        "\\frac{{{} + {} - {} - {}}}{{2{}{}}}",
+        sqs[0],
+        sqs[1],
+        sqs[2],
+        sqs[3],
+        paren(&shown[2].0),
+        paren(&shown[3].0)
+    );
+    lines.push(format!("&{} {numbers}", rel(exact)));
+    // The squares and the product, then the difference over the product.
+    let squares: Vec<(Option<Number>, f64)> = vals.iter().map(|v| exact_pair(v, v)).collect();
+    // The difference over the product: the very numbers the verdict was decided on.
+    let product = e.coefficient.clone();
+    let show = |v: &(Option<Number>, f64)| hand_number(v).0;
+    let sq_line = format!(
+        "\\frac{{{} + {} - {} - {}}}{{{}}}",
+        show(&squares[0]),
+        show(&squares[1]),
+        show(&squares[2]),
+        show(&squares[3]),
+        show(&product)
+    );
+    let top = (sub(&e.r2.0, &e.constant.0), e.r2.1 - e.constant.1);
+    let top_line = format!("\\frac{{{}}}{{{}}}", show(&top), show(&product));
+    let value = if exact {
+        exact_tex(&e.c2)
+    } else {
+        carried(&e.c2)
+    };
+    let mut audited = vec![numbers.clone()];
+    for side in [sq_line, top_line] {
+        if !lines.iter().any(|l| l.ends_with(&side)) {
+            lines.push(format!("&{} {side}", rel(exact)));
+            audited.push(side);
+        }
+    }
+    lines.push(format!("&{} {value}", rel(exact)));
+    if exact && let Some(c) = &e.c2.0 {
+        let want = Expr::Num(c.clone());
+        let lg = crate::print::latex::Legend::default();
+        for side in audited {
+            crate::print::audit::latex_printed(&want, &side, &lg);
+        }
+    }
+    lines
+}
+
 impl ElbowWork {
-    /// Squaring and adding, the elbow, the branches and the shoulder, as steps.
+    /// Squaring and adding (the textbook's route, then the engine's check), the elbow with the
+    /// numbers put in, the branches and the shoulder by the notes' ★, as steps.
     pub(crate) fn steps(
         &self,
         two: &TwoLink,
+        tb: &Textbook,
+        nums: &TwoNumbers,
         ik: &PlanarIk,
         tex: &dyn Fn(&Expr) -> String,
         wrist: bool,
     ) -> Vec<Step> {
         let (x, y) = if wrist { ("x_w", "y_w") } else { ("x", "y") };
+        let (l1, l2) = (tex(&tb.l[0]), tex(&tb.l[1]));
         let mut steps = Vec::new();
         steps.push(Step {
             heading: Words::new(Msg::IkSquare),
             blocks: vec![
                 Block::Text(Words::new(Msg::IkSquareIntro)),
                 Block::Math(format!(
-                    "\\begin{{aligned}} {x} &= {} \\\\ {y} &= {} \\end{{aligned}}",
-                    tex(&two.x_expanded),
-                    tex(&two.y_expanded)
+                    "\\begin{{aligned}} {x}^2 + {y}^2 &= \\left({}\\right)^2 + \\left({}\\right)^2 \\\\ &= {} \\\\ &= {} \\end{{aligned}}",
+                    tex(&tb.x),
+                    tex(&tb.y),
+                    tex(&tb.grouped),
+                    tex(&tb.result)
                 )),
-                Block::Text(Words::new(Msg::IkSquareEach)),
+                Block::Text(
+                    Words::new(Msg::IkSquareGroups)
+                        .with("g1", tex(&tb.groups[0]))
+                        .with("g2", tex(&tb.groups[1]))
+                        .with("g3", tex(&tb.groups[2])),
+                ),
+            ],
+        });
+        steps.push(Step {
+            heading: Words::new(Msg::IkEngineCheck),
+            blocks: vec![
+                Block::Text(Words::new(Msg::IkEngineCheckIntro)),
                 Block::Math(format!(
-                    "\\begin{{aligned}} {x}^2 &= {} \\\\ {y}^2 &= {} \\end{{aligned}}",
+                    "\\begin{{aligned}} {x} &= {} \\\\ {y} &= {} \\\\ {x}^2 &= {} \\\\ {y}^2 &= {} \\end{{aligned}}",
+                    tex(&two.x_expanded),
+                    tex(&two.y_expanded),
                     tex(&two.x_squared),
                     tex(&two.y_squared)
                 )),
-                Block::Text(Words::new(Msg::IkSquareSum)),
+                Block::Text(Words::new(Msg::IkEngineCheckSum)),
                 Block::Math(format!("{x}^2 + {y}^2 = {}", tex(&two.squared_compact))),
             ],
         });
-        let (a, b) = (tex(&two.constant), tex(&two.coefficient));
-        let a_sub = if matches!(two.constant, Expr::Add(_)) {
-            format!("\\left({a}\\right)")
-        } else {
-            a.clone()
-        };
         let mut blocks = vec![
             Block::Text(Words::new(Msg::IkElbowIntro)),
             Block::Math(format!(
-                "c_{{2}} = \\frac{{{x}^2 + {y}^2 - {a_sub}}}{{{b}}}"
-            )),
-            Block::Text(Words::new(Msg::IkElbowValue)),
-            Block::Math(format!(
-                "\\begin{{aligned}} {x}^2 + {y}^2 &= {} \\\\ {a} &= {} \\\\ {b} &= {} \\\\ c_{{2}} &= {} \\end{{aligned}}",
-                exact_tex(&self.r2),
-                exact_tex(&self.constant),
-                exact_tex(&self.coefficient),
-                exact_tex(&self.c2)
+                "\\begin{{aligned}} {} \\end{{aligned}}",
+                c2_lines(self, tb, nums, (x, y), tex).join(" \\\\ ")
             )),
         ];
         let numbers = |w: Words| {
-            w.with("r", fixed(ik.r, 6))
-                .with("rmin", fixed(ik.r_min, 6))
-                .with("rmax", fixed(ik.r_max, 6))
-                .with("c2", fixed(self.c2.1, 6))
+            w.with("r", hand::approx(ik.r))
+                .with("rmin", hand::approx(ik.r_min))
+                .with("rmax", hand::approx(ik.r_max))
+                .with("c2", exact_tex(&self.c2))
+                .with("l1", l1.clone())
+                .with("l2", l2.clone())
         };
         let how = if self.exact {
             Words::new(Msg::IkDecidedExact)
@@ -345,14 +589,33 @@ impl ElbowWork {
         if self.reach == Reach::Outside {
             return steps;
         }
-        // The branches.
+        // The branches: s2 from c2, θ2 by atan2, with the numbers.
+        let c2_shown = carried(&self.c2);
+        // Inside the annulus s2 is a rounded root, and what is computed from it is ≈.
+        let rel = if self.reach == Reach::Inside {
+            "\\approx"
+        } else {
+            "="
+        };
         let mut lines = Vec::new();
         for (branch, q) in &ik.solutions {
             let name = format!("\\text{{{}}}", said(branch_tag(*branch)));
+            let s2 = q[1].sin();
+            let sign = if self.reach != Reach::Inside {
+                ""
+            } else if s2 < 0.0 {
+                "-"
+            } else {
+                "+"
+            };
             lines.push(format!(
-                "{name}: & \\quad s_{{2}} = {}, & \\theta_{{2}} &= \\operatorname{{atan2}}(s_{{2}}, c_{{2}}) = {}",
-                fixed(q[1].sin(), 6),
-                radians_degrees(q[1])
+                "{name}: & \\quad s_{{2}} = {sign}\\sqrt{{1 - {}}} {} {}, & \\theta_{{2}} &= \\operatorname{{atan2}}\\left({}, {c2_shown}\\right) {} {}",
+                squared_tex(&c2_shown),
+                rel,
+                hand::approx(s2),
+                hand::approx(s2),
+                rel,
+                hand::angle(q[1])
             ));
         }
         steps.push(Step {
@@ -369,12 +632,106 @@ impl ElbowWork {
                 )),
             ],
         });
-        // The shoulder.
+        steps.push(self.shoulder_step(two, tb, nums, ik, tex, (x, y)));
+        if self.free_shoulder {
+            steps.push(Step {
+                heading: Words::new(Msg::IkDegenerate),
+                blocks: vec![Block::Text(Words::new(Msg::IkDegenerateText))],
+            });
+        }
+        steps
+    }
+
+    /// θ1 by the notes' ★ with the numbers put in, branch by branch, then the β − α route as
+    /// a table that agrees.
+    fn shoulder_step(
+        &self,
+        two: &TwoLink,
+        tb: &Textbook,
+        nums: &TwoNumbers,
+        ik: &PlanarIk,
+        tex: &dyn Fn(&Expr) -> String,
+        (x, y): (&str, &str),
+    ) -> Step {
+        let (l1, l2) = (tex(&tb.l[0]), tex(&tb.l[1]));
+        let mut blocks = vec![
+            Block::Text(Words::new(Msg::IkShoulderIntro)),
+            Block::Math(format!(
+                "\\begin{{aligned}} {x} &= k_1 c_{{1}} - k_2 s_{{1}} \\\\ {y} &= k_1 s_{{1}} + k_2 c_{{1}} \\end{{aligned}} \\qquad k_1 = {}, \\quad k_2 = {}",
+                tex(&two.k1),
+                tex(&two.k2)
+            )),
+            Block::Text(Words::new(Msg::IkShoulderStar)),
+            Block::Math(format!(
+                "\\tan\\theta_{{1}} = \\frac{{{y}\\,k_1 - {x}\\,k_2}}{{{x}\\,k_1 + {y}\\,k_2}} = \\frac{{{y}\\left({l1} + {l2} c_{{2}}\\right) - {x}\\,{l2} s_{{2}}}}{{{x}\\left({l1} + {l2} c_{{2}}\\right) + {y}\\,{l2} s_{{2}}}}"
+            )),
+        ];
+        if !self.free_shoulder {
+            let (xs, _) = hand_number(&nums.point.x);
+            let (ys, _) = hand_number(&nums.point.y);
+            let (a, _) = hand_number(nums.lengths[0]);
+            let (b, _) = hand_number(nums.lengths[1]);
+            let (c2s, _) = hand_number(&self.c2);
+            let (xf, yf) = (nums.point.x.1, nums.point.y.1);
+            // k1 = L1 + L2 c2, exact when the inputs are.
+            let k1 = (
+                mul(&nums.lengths[1].0, &self.c2.0)
+                    .and_then(|p| Some(nums.lengths[0].0.as_ref()? + &p)),
+                nums.lengths[0].1 + nums.lengths[1].1 * self.c2.1,
+            );
+            let (_, k1_exact) = hand_number(&k1);
+            let k1_written = format!("{a} + {b}{}", paren(&c2s));
+            let k1_value = equals_tex(&k1);
+            let k1s = carried(&k1);
+            blocks.push(Block::Text(Words::new(Msg::IkShoulderNumbers)));
+            let mut lines = vec![format!(
+                "k_1 &= {l1} + {l2} c_{{2}} = {k1_written} {k1_value}"
+            )];
+            if k1_exact && let Some(k) = &k1.0 {
+                let lg = crate::print::latex::Legend::default();
+                crate::print::audit::latex_printed(&Expr::Num(k.clone()), &k1_written, &lg);
+            }
+            let bracket = |v: &str| paren(v);
+            for (branch, q) in &ik.solutions {
+                let name = format!("\\text{{{}}}", said(branch_tag(*branch)));
+                let s2 = q[1].sin();
+                let k2 = nums.lengths[1].1 * s2;
+                let (s2s, k2s) = (hand::approx(s2), hand::approx(k2));
+                // On the boundary s2 = 0 exactly.
+                let k2_value = if self.reach == Reach::Inside {
+                    format!("{b}{} \\approx {k2s}", bracket(&s2s))
+                } else {
+                    "0".to_string()
+                };
+                let top = yf * k1.1 - xf * k2;
+                let bottom = xf * k1.1 + yf * k2;
+                lines.push(format!("{name}: \\quad k_2 &= {l2} s_{{2}} = {k2_value}"));
+                lines.push(format!(
+                    "\\tan\\theta_{{1}} &= \\frac{{{ys}{} - {xs}{}}}{{{xs}{} + {ys}{}}} \\approx \\frac{{{}}}{{{}}}",
+                    bracket(&k1s),
+                    bracket(&k2s),
+                    bracket(&k1s),
+                    bracket(&k2s),
+                    hand::approx(top),
+                    hand::approx(bottom)
+                ));
+                lines.push(format!(
+                    "\\theta_{{1}} &= \\operatorname{{atan2}}\\left({}, {}\\right) \\approx {}",
+                    hand::approx(top),
+                    hand::approx(bottom),
+                    hand::angle(q[0])
+                ));
+            }
+            blocks.push(Block::Math(format!(
+                "\\begin{{aligned}} {} \\end{{aligned}}",
+                lines.join(" \\\\ ")
+            )));
+        }
+        // The notes' other route: θ1 = β − α.
         let rows: Vec<Vec<Cell>> = ik
             .solutions
             .iter()
             .map(|(branch, q)| {
-                // θ1 = β − α, so α is what separates the shoulder from the target direction.
                 let beta = ik.wrist.1.atan2(ik.wrist.0);
                 let alpha = crate::kinematics::ik::wrap(beta - q[0]);
                 let mut row = branch_cell(*branch);
@@ -384,44 +741,26 @@ impl ElbowWork {
                 row
             })
             .collect();
-        steps.push(Step {
-            heading: Words::new(Msg::IkShoulder),
-            blocks: vec![
-                Block::Text(Words::new(Msg::IkShoulderIntro)),
-                Block::Math(format!(
-                    "\\begin{{aligned}} {x} &= k_1 c_{{1}} - k_2 s_{{1}} \\\\ {y} &= k_1 s_{{1}} + k_2 c_{{1}} \\end{{aligned}} \\qquad k_1 = {}, \\quad k_2 = {}",
-                    tex(&two.k1),
-                    tex(&two.k2)
-                )),
-                Block::Text(Words::new(Msg::IkShoulderAngles)),
-                Block::Math(format!(
-                    "\\tan\\beta = \\frac{{{y}}}{{{x}}}, \\quad \\tan\\alpha = \\frac{{{}}}{{{}}}, \\quad \\theta_{{1}} = \\beta - \\alpha",
-                    tex(&two.k2),
-                    tex(&two.k1)
-                )),
-                Block::Text(Words::new(Msg::IkShoulderStar)),
-                Block::Math(format!(
-                    "\\tan\\theta_{{1}} = \\frac{{{y}\\,k_1 - {x}\\,k_2}}{{{x}\\,k_1 + {y}\\,k_2}}"
-                )),
-                Block::Table {
-                    head: vec![
-                        Cell::Words(Words::new(Msg::IkColBranch)),
-                        Cell::Words(Words::new(Msg::IkColVal)),
-                        Cell::Math("\\beta".into()),
-                        Cell::Math("\\alpha".into()),
-                        Cell::Math("\\theta_{1}".into()),
-                    ],
-                    rows,
-                },
+        blocks.push(Block::Text(Words::new(Msg::IkShoulderAngles)));
+        blocks.push(Block::Math(format!(
+            "\\tan\\beta = \\frac{{{y}}}{{{x}}}, \\quad \\tan\\alpha = \\frac{{{}}}{{{}}}, \\quad \\theta_{{1}} = \\beta - \\alpha",
+            tex(&two.k2),
+            tex(&two.k1)
+        )));
+        blocks.push(Block::Table {
+            head: vec![
+                Cell::Words(Words::new(Msg::IkColBranch)),
+                Cell::Words(Words::new(Msg::IkColVal)),
+                Cell::Math("\\beta".into()),
+                Cell::Math("\\alpha".into()),
+                Cell::Math("\\theta_{1}".into()),
             ],
+            rows,
         });
-        if self.free_shoulder {
-            steps.push(Step {
-                heading: Words::new(Msg::IkDegenerate),
-                blocks: vec![Block::Text(Words::new(Msg::IkDegenerateText))],
-            });
+        Step {
+            heading: Words::new(Msg::IkShoulder),
+            blocks,
         }
-        steps
     }
 }
 

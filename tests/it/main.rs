@@ -1,6 +1,7 @@
 //! The integration tests, one binary: each module is one feature. See tests/README.md.
 
 mod angles;
+mod arithmetic;
 mod book;
 mod budgets;
 mod chapters;

@@ -15,8 +15,8 @@ use crate::kinematics::dh::{Chain, Convention, Joint, Link};
 use crate::kinematics::ik::{DeriveError, PlanarIk, ShapeError, TwoLink, derive_two_link, planar_from};
 use crate::kinds::ik_planar::input::{IkPlanar, joint_names};
 use crate::kinds::ik_steps::{
-    ElbowWork, Exactly, ReachResult, SymbolValues, derivation_lengths, derive_error, elbow_steps,
-    reach_result,
+    ElbowWork, Exactly, ReachResult, SymbolValues, Textbook, derivation_lengths, derive_error,
+    elbow_steps, reach_result, textbook,
 };
 use crate::kinds::kind::Derivation;
 use crate::print::latex::Legend;
@@ -59,6 +59,8 @@ pub(crate) struct PlanarWork {
     /// The wrist point (the target with two links), with its numbers.
     pub(crate) wrist: Exactly,
     pub(crate) two: TwoLink,
+    /// The textbook's squaring and adding, each line proven.
+    pub(crate) textbook: Textbook,
     pub(crate) elbow: ElbowWork,
     pub(crate) ik: PlanarIk,
     /// The joints that follow a free θ1.
@@ -116,6 +118,7 @@ pub(crate) fn derive(p: &IkPlanar) -> Result<Derivation<PlanarResult>, SolveErro
         DeriveError::TooLarge(t) => derive_error(t),
         e => SolveError::IkShape(ShapeError::TwoLink(e)),
     })?;
+    let textbook = textbook([&sym[0], &sym[1]], [&names[0], &names[1]], &two)?;
     let orientation = match t.get(0, 0) {
         Expr::Cos(f) => Some(f.clone()),
         _ => None,
@@ -150,7 +153,7 @@ pub(crate) fn derive(p: &IkPlanar) -> Result<Derivation<PlanarResult>, SolveErro
         position: &[x_f, y_f],
         heading: phi_f,
     };
-    let exact = (two.identities, two.canonical_terms);
+    let exact = (two.identities + textbook.proven, two.canonical_terms);
     let verification = verify_ik(&chain, &names, &sym_float, &ik.solutions, target, exact)?;
 
     let mut all: Vec<&Expr> = vec![t.get(0, 3), t.get(1, 3)];
@@ -161,6 +164,7 @@ pub(crate) fn derive(p: &IkPlanar) -> Result<Derivation<PlanarResult>, SolveErro
         &two.y_squared,
     ]);
     all.extend([&two.squared_compact, &two.k1, &two.k2]);
+    all.extend(textbook.exprs());
     let legend = Legend::for_exprs(all);
 
     let reach = reach_result(&ik, &elbow, &names, follows);
@@ -181,6 +185,7 @@ pub(crate) fn derive(p: &IkPlanar) -> Result<Derivation<PlanarResult>, SolveErro
             phi: phi_f,
             wrist,
             two,
+            textbook,
             elbow,
             ik,
             follows: follows.to_vec(),

@@ -8,8 +8,13 @@ use crate::kinematics::ik::{PlanarIk, Reach, wrap};
 use crate::kinds::ik_planar::derive::PlanarResult;
 use crate::kinds::ik_planar::input::IkPlanar;
 use crate::kinds::ik_steps::{
-    exact_tex, fixed, free_shoulder_cell, radians_degrees, solutions_table, verification_step,
+    TwoNumbers, equals_tex, exact_tex, free_shoulder_cell, hand_number, radians_degrees,
+    solutions_table, verification_step,
 };
+use crate::algebra::angle::AngleForm;
+use crate::kinds::hand;
+use crate::kinds::ik_steps::branch_tag;
+use crate::print::latex::{Legend, number};
 use crate::kinds::kind::Derivation;
 use crate::print::latex::{Notation, latex};
 use crate::problem::header::Header;
@@ -41,14 +46,14 @@ pub(crate) fn present(p: &IkPlanar, header: &Header, d: &Derivation<PlanarResult
         })
         .collect();
     let target = Words::new(Msg::IkTarget)
-        .with("x", format!("${}$", exact_tex(&w.x)))
-        .with("y", format!("${}$", exact_tex(&w.y)));
+        .with("x", equals_tex(&w.x))
+        .with("y", equals_tex(&w.y));
     let target = match (&p.phi, phi_f) {
         (Some(f), Some(pf)) => target.with_words(
             "phi",
             Words::new(Msg::IkTargetPhi)
                 .with("phi", f.latex())
-                .with("rad", fixed(pf, 6)),
+                .with("rad", crate::kinds::hand::approx(pf)),
         ),
         _ => target.with("phi", ""),
     };
@@ -99,17 +104,18 @@ pub(crate) fn present(p: &IkPlanar, header: &Header, d: &Derivation<PlanarResult
                     tex(wy),
                     l = tex(&sym[2])
                 )),
-                Block::Text(
-                    Words::new(Msg::IkWristValue)
-                        .with("xw", wrist.x_tex())
-                        .with("yw", wrist.y_tex()),
-                ),
+                Block::Text(Words::new(Msg::IkWristValue)),
+                Block::Math(wrist_numbers(w, p.phi.as_ref())),
             ],
         });
     }
 
     // 4–6. Squaring and adding, the elbow, the branches and the shoulder.
-    steps.extend(elbow.steps(two, ik, &tex, n == 3));
+    let nums = TwoNumbers {
+        point: wrist,
+        lengths: [&w.length_values[0], &w.length_values[1]],
+    };
+    steps.extend(elbow.steps(two, &w.textbook, &nums, ik, &tex, n == 3));
 
     // 7. The last angle (three links) and the solutions.
     let mut blocks = Vec::new();
@@ -118,6 +124,9 @@ pub(crate) fn present(p: &IkPlanar, header: &Header, d: &Derivation<PlanarResult
         blocks.push(Block::Math(
             "\\theta_{3} = \\varphi - \\theta_{1} - \\theta_{2}".into(),
         ));
+        if let (Some(pf), false) = (phi_f, ik.reach == Reach::Outside || ik.free_shoulder) {
+            blocks.push(Block::Math(last_angle_lines(ik, pf)));
+        }
     }
     if ik.reach != Reach::Outside {
         blocks.push(Block::Text(Words::new(Msg::IkSolutionsIntro)));
@@ -159,6 +168,78 @@ pub(crate) fn present(p: &IkPlanar, header: &Header, d: &Derivation<PlanarResult
     steps.push(verification_step(verification, elbow));
 
     steps
+}
+
+/// The wrist point with the numbers put in, as a student writes it:
+/// `x_w = 1.2 - 0.3\cos 30^{\circ} = 1.2 - 0.3\left(\frac{\sqrt{3}}{2}\right) \approx 0.9402`; the exact
+/// sides are read back and proven equal to the wrist point.
+fn wrist_numbers(w: &crate::kinds::ik_planar::derive::PlanarWork, phi: Option<&AngleForm>) -> String {
+    let l3 = hand_number(&w.length_values[2]).0;
+    let lg = Legend::default();
+    let mut lines = Vec::new();
+    for (name, given, at, trig, cos) in [
+        ("x_w", &w.x, &w.wrist.x, "\\cos", true),
+        ("y_w", &w.y, &w.wrist.y, "\\sin", false),
+    ] {
+        let (g, g_exact) = hand_number(given);
+        let mut line = format!("{name} &= {}", equals_tex(at));
+        if let Some(f) = phi {
+            let value = if cos { Expr::cos(f) } else { Expr::sin(f) };
+            let angle = crate::print::latex::angle(f);
+            let mut sides = vec![format!("{g} - {l3}{trig} {angle}")];
+            if let Expr::Num(v) = &value {
+                let written = format!("{g} - {l3}{}", paren_tex(&number(v)));
+                if g_exact
+                    && hand_number(&w.length_values[2]).1
+                    && let Some(x) = &at.0
+                {
+                    crate::print::audit::latex_printed(&Expr::Num(x.clone()), &written, &lg);
+                }
+                sides.push(written);
+            }
+            line = format!("{name} &= {} {}", sides.join(" = "), equals_tex(at));
+        }
+        lines.push(line);
+    }
+    format!("\\begin{{aligned}} {} \\end{{aligned}}", lines.join(" \\\\ "))
+}
+
+/// θ3 = φ − θ1 − θ2 with each branch's numbers, in radians; a sum beyond ±π is brought back
+/// by a turn (≡).
+fn last_angle_lines(ik: &PlanarIk, phi: f64) -> String {
+    let lines: Vec<String> = ik
+        .solutions
+        .iter()
+        .map(|(b, q)| {
+            let signed = |v: f64| {
+                let t = hand::approx(v);
+                if t.starts_with('-') { format!("({t})") } else { t }
+            };
+            let raw = phi - q[0] - q[1];
+            let value = if (raw - q[2]).abs() < 1e-9 {
+                format!("\\approx {}", hand::angle(q[2]))
+            } else {
+                format!("\\approx {} \\equiv {}", hand::approx(raw), hand::angle(q[2]))
+            };
+            format!(
+                "\\text{{{}}}: \\quad \\theta_{{3}} &= {} - {} - {} {value}",
+                branch_tag(*b).say(crate::solution::Lang::En),
+                hand::approx(phi),
+                signed(q[0]),
+                signed(q[1])
+            )
+        })
+        .collect();
+    format!("\\begin{{aligned}} {} \\end{{aligned}}", lines.join(" \\\\ "))
+}
+
+/// A factor in parentheses: `(0.5)`, `\left(\frac{\sqrt{3}}{2}\right)`.
+fn paren_tex(v: &str) -> String {
+    if v.contains('\\') {
+        format!("\\left({v}\\right)")
+    } else {
+        format!("({v})")
+    }
 }
 
 /// The poses to draw: each branch, or, out of reach, the arm stretched towards the wrist.

@@ -18,8 +18,8 @@ use crate::kinematics::ik::{
 };
 use crate::kinds::ik_scara::input::{IkScara, JOINTS};
 use crate::kinds::ik_steps::{
-    ElbowWork, Exactly, ReachResult, SymbolValues, derivation_lengths, derive_error, elbow_steps,
-    reach_result,
+    ElbowWork, Exactly, ReachResult, SymbolValues, Textbook, derivation_lengths, derive_error,
+    elbow_steps, reach_result, textbook,
 };
 use crate::kinds::kind::Derivation;
 use crate::print::latex::Legend;
@@ -59,6 +59,13 @@ pub(crate) struct ScaraWork {
     pub(crate) n4: i64,
     pub(crate) without_theta4: AngleForm,
     pub(crate) two: TwoLink,
+    /// The textbook's squaring and adding, each line proven.
+    pub(crate) textbook: Textbook,
+    /// The target's (x, y) and the lengths L11 and L2, exactly where possible.
+    pub(crate) point: Exactly,
+    pub(crate) arm_values: [(Option<Number>, f64); 2],
+    /// Each length's symbol and its value, exactly where possible.
+    pub(crate) lengths: Vec<(Symbol, (Option<Number>, f64))>,
     pub(crate) elbow: ElbowWork,
     pub(crate) ik: PlanarIk,
     /// The joints that follow a free θ1.
@@ -159,6 +166,11 @@ pub(crate) fn derive(p: &IkScara) -> Result<Derivation<ScaraResult>, SolveError>
     let phi = p.phi.eval(&|_| 0.0);
     let point = Exactly::pair(v.exact(&p.x), v.exact(&p.y), x, y);
     let elbow = elbow_steps(&two, &point, &|s| values.exact_of(s), &sym_float);
+    let textbook = textbook([&sym[0], &sym[2]], [&names[0], &names[1]], &two)?;
+    let arm_values = [
+        (values.exact[0].clone(), len_f[0]),
+        (values.exact[2].clone(), len_f[2]),
+    ];
     let arm = [len_f[0], len_f[2]];
     let mut ik = planar_from(&arm, (x, y), None, elbow.c2.1, elbow.verdict());
     // θ4 = (φ − n1θ1 − …)/n4 follows θ1 when the shoulder is free (n1/n4 = −1 for the notes'
@@ -186,7 +198,10 @@ pub(crate) fn derive(p: &IkScara) -> Result<Derivation<ScaraResult>, SolveError>
         position: &[x, y, z],
         heading: Some(phi),
     };
-    let exact = (two.identities + 1, two.canonical_terms + c.get(2, 3).len());
+    let exact = (
+        two.identities + 1 + textbook.proven,
+        two.canonical_terms + c.get(2, 3).len(),
+    );
     let verification = verify_ik(&chain, &names, &sym_float, &ik.solutions, target, exact)?;
 
     let mut all: Vec<&Expr> = t.entries().collect();
@@ -198,6 +213,7 @@ pub(crate) fn derive(p: &IkScara) -> Result<Derivation<ScaraResult>, SolveError>
         &two.k1,
         &two.k2,
     ]);
+    all.extend(textbook.exprs());
     let legend = Legend::for_exprs(all);
 
     let reach = reach_result(&ik, &elbow, &names, follows);
@@ -218,6 +234,17 @@ pub(crate) fn derive(p: &IkScara) -> Result<Derivation<ScaraResult>, SolveError>
             n4,
             without_theta4,
             two,
+            textbook,
+            point,
+            arm_values,
+            lengths: sym
+                .iter()
+                .zip(values.exact.iter().zip(len_f))
+                .filter_map(|(e, (x, f))| match e {
+                    Expr::Param(s) => Some((s.clone(), (x.clone(), *f))),
+                    _ => None,
+                })
+                .collect(),
             elbow,
             ik,
             follows: follows.to_vec(),

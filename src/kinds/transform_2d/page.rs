@@ -247,7 +247,7 @@ fn by_hand(
     first: bool,
     lg: &Legend,
 ) -> Option<Vec<Block>> {
-    if !hand::numeric(s.matrix.entries()) || !before.iter().all(|q| hand::numeric(q)) {
+    if !hand::numeric(s.matrix.entries()) || !before.iter().all(hand::numeric) {
         return None;
     }
     let mut lines = Vec::new();
@@ -265,9 +265,9 @@ fn by_hand(
         }
     }
     let stage = match s.part {
-        StagePart::ToOrigin => Words::new(Msg::T2ColToOrigin),
-        StagePart::Main => Words::new(Msg::T2ColAfter).with("k", k.to_string()),
-        StagePart::Back => Words::new(Msg::T2ColBack),
+        StagePart::ToOrigin => Words::new(Msg::HandStageToOrigin),
+        StagePart::Main => Words::new(Msg::HandStageMain).with("k", k.to_string()),
+        StagePart::Back => Words::new(Msg::HandStageBack),
     };
     Some(vec![
         Block::Text(

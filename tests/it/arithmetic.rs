@@ -1,0 +1,281 @@
+//! The hand arithmetic on the numeric pages: every numeric bundled problem of the
+//! transformation and inverse-kinematics kinds shows its substitution step (the formula with
+//! the problem's numbers in, each row by column), and the rounded lines of the inverse
+//! kinematics add up to what they claim.
+
+use kinematex::Lang;
+use kinematex::render::markdown::markdown;
+
+use crate::chapters::has;
+use crate::common::{names_in, root, solve_bundled};
+
+/// The kinds whose numeric pages carry hand arithmetic.
+const KINDS: [&str; 4] = ["transform-2d", "frames-3d", "ik-planar", "ik-scara"];
+
+/// Each bundled problem of those kinds, with what its page must say by hand; `&[]` for a
+/// problem whose matrices are symbolic (nothing to put numbers into).
+const PAGES: &[(&str, &[&str])] = &[
+    (
+        "transform-2d/01-gate-2014-rotation-about-origin.toml",
+        &[
+            "\\cos 90^{\\circ} = 0, \\quad \\sin 90^{\\circ} = 1",
+            "P:\\quad x' &= 2(0) + 5(-1) + 1(0) = -5",
+            "y' &= 2(1) + 5(0) + 1(0) = 2",
+        ],
+    ),
+    (
+        "transform-2d/02-gate-2016-rotation-about-a-point.toml",
+        &[
+            "Q:\\quad x' &= 4(1) + 5(0) + 1(-1) = 4 - 1 = 3",
+            "x' &= 3(0.8) + 2(0.6) + 1(0) = 2.4 + 1.2 = 3.6",
+            "y' &= 3(-0.6) + 2(0.8) + 1(0) = -1.8 + 1.6 = -0.2",
+            "x' &= 3.6(1) + (-0.2)(0) + 1(1) = 3.6 + 1 = 4.6",
+            "y' &= 3.6(0) + (-0.2)(1) + 1(3) = -0.2 + 3 = 2.8",
+        ],
+    ),
+    (
+        "transform-2d/03-rotation-about-an-arbitrary-point.toml",
+        &[],
+    ),
+    ("transform-2d/04-scaling.toml", &[]),
+    ("transform-2d/05-shear-x.toml", &[]),
+    ("transform-2d/06-shear-y.toml", &[]),
+    ("transform-2d/07-shear-both.toml", &[]),
+    (
+        "transform-2d/08-reflection-x-axis.toml",
+        &["y' &= 4(0) + 1(-1) + 1(0) = -1"],
+    ),
+    (
+        "transform-2d/09-reflection-y-axis.toml",
+        &["B:\\quad x' &= 4(-1) + 1(0) + 1(0) = -4"],
+    ),
+    (
+        "transform-2d/10-reflection-origin.toml",
+        &["y' &= 1(0) + 3(-1) + 1(0) = -3"],
+    ),
+    (
+        "transform-2d/11-reflection-y-equals-x.toml",
+        &["y' &= 4(1) + 1(0) + 1(0) = 4"],
+    ),
+    (
+        "transform-2d/12-reflection-y-equals-minus-x.toml",
+        &["y' &= 4(-1) + 1(0) + 1(0) = -4"],
+    ),
+    (
+        "transform-2d/13-reflection-in-a-line.toml",
+        &[
+            "A:\\quad x' &= 1(0.6) + 1(0.8) + 1(-1.6) = 0.6 + 0.8 - 1.6 = -0.2",
+            "y' &= 1.2(0) + 9.6(1) + 1(1) = 9.6 + 1 = 10.6",
+        ],
+    ),
+    (
+        "frames/01-pure-translation.toml",
+        &["{}^{1}p_{y} &= 0(0) + 2(1) + 3(0) + 1(2) = 2 + 2 = 4"],
+    ),
+    (
+        "frames/02-translation-of-a-vector.toml",
+        &[
+            "{}^{1}v_{x} &= 25(1) + 10(0) + 20(0) + 1(8) = 25 + 8 = 33",
+            "{}^{1}v_{x} &= 25(1) + 10(0) + 20(0) + 0(8) = 25",
+        ],
+    ),
+    ("rotations/01-principal-rotations.toml", &[]),
+    (
+        "rotations/02-pure-rotation.toml",
+        &[
+            "\\cos 30^{\\circ} = \\frac{\\sqrt{3}}{2} \\approx 0.866, \\quad \\sin 30^{\\circ} = 0.5",
+        ],
+    ),
+    (
+        "rotations/03-gate-2016-translate-then-rotate.toml",
+        &[
+            "x &= 1(1) + 3(0) + (-5)(0) + 1(2) = 1 + 2 = 3",
+            "x &= 3(0) + 6(-1) + (-9)(0) + 1(0) = -6",
+        ],
+    ),
+    (
+        "rotations/04-rotation-and-translation.toml",
+        &[
+            "\\cos 60^{\\circ} = 0.5, \\quad \\sin 60^{\\circ} = \\frac{\\sqrt{3}}{2} \\approx 0.866",
+            "{}^{1}P_{y} &= 2(0) + 4(0.5) + 6\\left(-\\frac{\\sqrt{3}}{2}\\right) + 1(5) = 2 - 3\\sqrt{3} + 5 = 7 - 3\\sqrt{3}",
+        ],
+    ),
+    (
+        "kinematics/02-ik-2r-notes.toml",
+        &[
+            "L_{1}^{2} \\left(c_{1}^{2} + s_{1}^{2}\\right)",
+            "&= \\frac{1.2^2 + 0.5^2 - 1^2 - 0.8^2}{2(1)(0.8)} \\\\ &= \\frac{1.44 + 0.25 - 1 - 0.64}{1.6} \\\\ &= \\frac{0.05}{1.6} \\\\ &= 0.03125",
+            "k_1 &= L_{1} + L_{2} c_{2} = 1 + 0.8(0.03125) = 1.025",
+        ],
+    ),
+    (
+        "kinematics/03-ik-2r-boundary.toml",
+        &[
+            "&= \\frac{0.84^2 + 1.12^2 - 0.6^2 - 0.8^2}{2(0.6)(0.8)}",
+            "s_{2} = \\sqrt{1 - 1^2} = 0",
+        ],
+    ),
+    (
+        "kinematics/04-ik-2r-unreachable.toml",
+        &[
+            "&= \\frac{1.5^2 + 1.2^2 - 1^2 - 0.8^2}{2(1)(0.8)}",
+            "&= 1.28125",
+        ],
+    ),
+    (
+        "kinematics/06-ik-3r-notes.toml",
+        &[
+            "x_w &= 1.2 - 0.3\\cos 30^{\\circ} = 1.2 - 0.3\\left(\\frac{\\sqrt{3}}{2}\\right) \\approx 0.9402",
+            "y_w &= 0.9 - 0.3\\sin 30^{\\circ} = 0.9 - 0.3\\left(\\frac{1}{2}\\right) = 0.75",
+            "&\\approx \\frac{0.9402^2 + 0.75^2 - 1^2 - 0.8^2}{2(1)(0.8)}",
+        ],
+    ),
+    (
+        "beyond/01-scara-ik.toml",
+        &[
+            "&= \\frac{0.4^2 + 0.25^2 - 0.35^2 - 0.3^2}{2(0.35)(0.3)}",
+            "d_{3} = 0.45 - \\left(0.4 - 0.1\\right) = 0.15",
+        ],
+    ),
+];
+
+/// The kind a problem file names.
+fn kind_of(path: &std::path::Path) -> Option<String> {
+    let text = std::fs::read_to_string(path).ok()?;
+    let line = text.lines().find(|l| l.starts_with("kind = "))?;
+    Some(
+        line.trim_start_matches("kind = ")
+            .trim_matches('"')
+            .to_string(),
+    )
+}
+
+#[test]
+fn every_numeric_page_shows_its_substitution_step() {
+    // Every bundled problem of these kinds is listed, so a new one cannot go unchecked.
+    let problems = root().join("problems");
+    for chapter in names_in(&problems) {
+        let dir = problems.join(&chapter);
+        if !dir.is_dir() {
+            continue;
+        }
+        for name in names_in(&dir).iter().filter(|n| n.ends_with(".toml")) {
+            let rel = format!("{chapter}/{name}");
+            let kind = kind_of(&dir.join(name)).unwrap_or_default();
+            if KINDS.contains(&kind.as_str()) {
+                assert!(
+                    PAGES.iter().any(|(p, _)| *p == rel),
+                    "{rel} ({kind}) is not listed here"
+                );
+            }
+        }
+    }
+    for (rel, parts) in PAGES {
+        let md = markdown(&solve_bundled(&format!("problems/{rel}")), Lang::En);
+        has(&md, parts, rel);
+        if parts.is_empty() {
+            assert!(!md.contains("By hand"), "{rel}: by hand on a symbolic page");
+        }
+    }
+}
+
+/// The numbers of a LaTeX fragment, in order: `atan2\left(-0.447, 1.6298\right)` gives
+/// −0.447 and 1.6298.
+fn numbers(s: &str) -> Vec<f64> {
+    let mut out = Vec::new();
+    let mut cur = String::new();
+    let chars: Vec<char> = s.chars().collect();
+    for (i, c) in chars.iter().enumerate() {
+        let starts_negative = *c == '-'
+            && chars.get(i + 1).is_some_and(|d| d.is_ascii_digit())
+            && (i == 0 || matches!(chars[i - 1], '(' | ' ' | '{'));
+        if c.is_ascii_digit() || *c == '.' || (starts_negative && cur.is_empty()) {
+            cur.push(*c);
+        } else if !cur.is_empty() {
+            out.extend(cur.parse::<f64>().ok());
+            cur.clear();
+        }
+    }
+    out.extend(cur.parse::<f64>().ok());
+    out
+}
+
+/// The text between `from` and the next `until`, for every `from` in `md`.
+fn pieces<'a>(md: &'a str, from: &str, until: &str) -> Vec<&'a str> {
+    md.match_indices(from)
+        .map(|(i, _)| {
+            let rest = &md[i + from.len()..];
+            &rest[..rest.find(until).unwrap_or(rest.len())]
+        })
+        .collect()
+}
+
+#[test]
+fn the_rounded_lines_of_inverse_kinematics_add_up() {
+    // Rounded to 4 decimals, a line's result may differ from what its rounded operands give
+    // by a few units in the last place.
+    let close = |a: f64, b: f64, what: &str| {
+        assert!((a - b).abs() <= 2e-3, "{what}: {a} against {b}");
+    };
+    for rel in [
+        "kinematics/02-ik-2r-notes.toml",
+        "kinematics/03-ik-2r-boundary.toml",
+        "kinematics/06-ik-3r-notes.toml",
+        "beyond/01-scara-ik.toml",
+    ] {
+        let md = markdown(&solve_bundled(&format!("problems/{rel}")), Lang::En);
+        // θ = atan2(a, b) ≈ r rad: the angle of the printed pair.
+        let atan2 = pieces(&md, "\\operatorname{atan2}\\left(", "\\ \\mathrm{rad}");
+        assert!(atan2.len() >= 2, "{rel}: no atan2 lines");
+        for p in atan2 {
+            let n = numbers(p);
+            assert_eq!(n.len(), 3, "{rel}: {p}");
+            close(n[0].atan2(n[1]), n[2], &format!("{rel}: atan2 in {p}"));
+        }
+        // tan θ1 = (y(k1) − x(k2)) / (x(k1) + y(k2)) ≈ top / bottom.
+        for p in pieces(&md, "\\tan\\theta_{1} &= \\frac{", "\\\\") {
+            let n = numbers(p);
+            assert_eq!(n.len(), 10, "{rel}: {p}");
+            close(
+                n[0] * n[1] - n[2] * n[3],
+                n[8],
+                &format!("{rel}: numerator in {p}"),
+            );
+            close(
+                n[4] * n[5] + n[6] * n[7],
+                n[9],
+                &format!("{rel}: denominator in {p}"),
+            );
+        }
+        // k2 = L2(s2) ≈ k2.
+        for p in pieces(&md, "k_2 &= L_{2} s_{2} = ", "\\\\") {
+            let n = numbers(p);
+            if n.len() == 3 {
+                close(n[0] * n[1], n[2], &format!("{rel}: k2 in {p}"));
+            }
+        }
+        // θ3 and θ4: a sum of rounded angles ≈ the angle.
+        for from in ["\\theta_{3} &= ", "\\theta_{4} &= "] {
+            for p in pieces(&md, from, "\\ \\mathrm{rad}") {
+                let n = numbers(p);
+                let sum = match from {
+                    "\\theta_{3} &= " => n[0] - n[1] - n[2],
+                    _ => n[0] + n[1] - n[2],
+                };
+                close(sum, n[n.len() - 1], &format!("{rel}: {from}{p}"));
+            }
+        }
+    }
+}
+
+#[test]
+fn numbers_are_read_off_in_order() {
+    assert_eq!(
+        numbers("\\left(-0.447, 1.6298\\right) \\approx -0.2677"),
+        vec![-0.447, 1.6298, -0.2677]
+    );
+    assert_eq!(
+        numbers("0.5(1.025) - 1.2(-0.7996)"),
+        vec![0.5, 1.025, 1.2, -0.7996]
+    );
+}
