@@ -46,16 +46,17 @@ pub(crate) fn approx(x: f64) -> String {
 /// An angle as inline LaTeX: `0.9273\ \mathrm{rad} = 53.13^\circ`.
 pub(crate) fn angle(a: f64) -> String {
     format!(
-        "{}\\ \\mathrm{{rad}} = {}^\\circ",
+        "{}\\,\\mathrm{{rad}} = {}^\\circ",
         approx(a),
         rounded(a.to_degrees(), DEGREE_PLACES)
     )
 }
 
-/// An angle as a short cell: `0.9273 (53.13°)`.
+/// An angle as a short cell: `0.9273 (53.13°)`. (Spaces are `\\,` and `\\;`: the HTML
+/// renderer writes a control space `\\ ` as an escaped entity.)
 pub(crate) fn angle_cell(a: f64) -> String {
     format!(
-        "{}\\ ({}^\\circ)",
+        "{}\\;({}^\\circ)",
         approx(a),
         rounded(a.to_degrees(), DEGREE_PLACES)
     )
@@ -305,10 +306,10 @@ mod tests {
     fn angles_in_radians_and_degrees() {
         assert_eq!(
             angle(0.9272952180016122),
-            "0.9273\\ \\mathrm{rad} = 53.13^\\circ"
+            "0.9273\\,\\mathrm{rad} = 53.13^\\circ"
         );
-        assert_eq!(angle_cell(-1.5395408), "-1.5395\\ (-88.21^\\circ)");
-        assert_eq!(angle(0.0), "0\\ \\mathrm{rad} = 0^\\circ");
+        assert_eq!(angle_cell(-1.5395408), "-1.5395\\;(-88.21^\\circ)");
+        assert_eq!(angle(0.0), "0\\,\\mathrm{rad} = 0^\\circ");
     }
 
     #[test]

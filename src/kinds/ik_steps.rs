@@ -609,7 +609,7 @@ impl ElbowWork {
                 "+"
             };
             lines.push(format!(
-                "{name}: & \\quad s_{{2}} = {sign}\\sqrt{{1 - {}}} {} {}, & \\theta_{{2}} &= \\operatorname{{atan2}}\\left({}, {c2_shown}\\right) {} {}",
+                "{name}: \\quad s_{{2}} &= {sign}\\sqrt{{1 - {}}} {} {} \\\\ \\theta_{{2}} &= \\operatorname{{atan2}}\\left({}, {c2_shown}\\right) {} {}",
                 squared_tex(&c2_shown),
                 rel,
                 hand::approx(s2),

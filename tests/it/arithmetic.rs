@@ -112,7 +112,7 @@ const PAGES: &[(&str, &[&str])] = &[
         "kinematics/03-ik-2r-boundary.toml",
         &[
             "&= \\frac{0.84^2 + 1.12^2 - 0.6^2 - 0.8^2}{2(0.6)(0.8)}",
-            "s_{2} = \\sqrt{1 - 1^2} = 0",
+            "s_{2} &= \\sqrt{1 - 1^2} = 0",
         ],
     ),
     (
@@ -225,7 +225,7 @@ fn the_rounded_lines_of_inverse_kinematics_add_up() {
     ] {
         let md = markdown(&solve_bundled(&format!("problems/{rel}")), Lang::En);
         // θ = atan2(a, b) ≈ r rad: the angle of the printed pair.
-        let atan2 = pieces(&md, "\\operatorname{atan2}\\left(", "\\ \\mathrm{rad}");
+        let atan2 = pieces(&md, "\\operatorname{atan2}\\left(", "\\,\\mathrm{rad}");
         assert!(atan2.len() >= 2, "{rel}: no atan2 lines");
         for p in atan2 {
             let n = numbers(p);
@@ -256,7 +256,7 @@ fn the_rounded_lines_of_inverse_kinematics_add_up() {
         }
         // θ3 and θ4: a sum of rounded angles ≈ the angle.
         for from in ["\\theta_{3} &= ", "\\theta_{4} &= "] {
-            for p in pieces(&md, from, "\\ \\mathrm{rad}") {
+            for p in pieces(&md, from, "\\,\\mathrm{rad}") {
                 let n = numbers(p);
                 let sum = match from {
                     "\\theta_{3} &= " => n[0] - n[1] - n[2],
