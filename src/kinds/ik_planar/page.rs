@@ -164,7 +164,8 @@ pub(crate) fn present(p: &IkPlanar, header: &Header, d: &Derivation<PlanarResult
         }],
     });
 
-    // 9. The verification.
+    // 9. The abbreviations and the verification.
+    steps.extend(crate::solution::legend_step(&legend.entries()));
     steps.push(verification_step(verification, elbow));
 
     steps

@@ -41,6 +41,14 @@ pub(crate) fn present(p: &IkScara, header: &Header, d: &Derivation<ScaraResult>)
                 "{{}}^{{0}}T_{{4}} = {}",
                 bmatrix(&t.map(tex).to_rows())
             )),
+            Block::Text(Words::new(Msg::IkSums)),
+            Block::Legend(
+                legend
+                    .entries()
+                    .into_iter()
+                    .filter(|e| e.latex.starts_with("C_") || e.latex.starts_with("S_"))
+                    .collect(),
+            ),
             Block::Text(
                 Words::new(Msg::ScaraTarget)
                     .with("x", exact_tex(&w.x))
@@ -124,6 +132,7 @@ pub(crate) fn present(p: &IkScara, header: &Header, d: &Derivation<ScaraResult>)
             alt: Words::new(Msg::ScaraFigureAlt),
         }],
     });
+    steps.extend(crate::solution::legend_step(&legend.entries()));
     steps.push(verification_step(verification, elbow));
     steps
 }
