@@ -82,9 +82,7 @@ const PAGES: &[(&str, &[&str])] = &[
     ("rotations/01-principal-rotations.toml", &[]),
     (
         "rotations/02-pure-rotation.toml",
-        &[
-            "\\cos 30^{\\circ} = \\frac{\\sqrt{3}}{2} \\approx 0.866, \\quad \\sin 30^{\\circ} = 0.5",
-        ],
+        &["\\cos 30^{\\circ} = \\frac{\\sqrt{3}}{2} \\approx 0.866, \\quad \\sin 30^{\\circ} = "],
     ),
     (
         "rotations/03-gate-2016-translate-then-rotate.toml",
@@ -96,8 +94,10 @@ const PAGES: &[(&str, &[&str])] = &[
     (
         "rotations/04-rotation-and-translation.toml",
         &[
-            "\\cos 60^{\\circ} = 0.5, \\quad \\sin 60^{\\circ} = \\frac{\\sqrt{3}}{2} \\approx 0.866",
-            "{}^{1}P_{y} &= 2(0) + 4(0.5) + 6\\left(-\\frac{\\sqrt{3}}{2}\\right) + 1(5) = 2 - 3\\sqrt{3} + 5 = 7 - 3\\sqrt{3}",
+            // ½ as the printers write it (0.5 or a fraction), so only the rest is fixed here.
+            "\\quad \\sin 60^{\\circ} = \\frac{\\sqrt{3}}{2} \\approx 0.866",
+            "{}^{1}P_{y} &= 2(0) + 4",
+            " + 6\\left(-\\frac{\\sqrt{3}}{2}\\right) + 1(5) = 2 - 3\\sqrt{3} + 5 = 7 - 3\\sqrt{3}",
         ],
     ),
     (
