@@ -196,9 +196,13 @@ fn wrist_numbers(w: &crate::kinds::ik_planar::derive::PlanarWork, phi: Option<&A
                 {
                     crate::print::audit::latex_printed(&Expr::Num(x.clone()), &written, &lg);
                 }
-                sides.push(written);
+                sides.push(format!("= {written}"));
+            } else {
+                // An angle without an exact cosine: its value at the decimals of the page.
+                let v = hand::approx(value.eval(&|_| f64::NAN));
+                sides.push(format!("\\approx {g} - {l3}({v})"));
             }
-            line = format!("{name} &= {} {}", sides.join(" = "), equals_tex(at));
+            line = format!("{name} &= {} {}", sides.join(" "), equals_tex(at));
         }
         lines.push(line);
     }
