@@ -6,6 +6,7 @@ use crate::algebra::angle::AngleForm;
 use crate::algebra::expr::Expr;
 use crate::algebra::number::Number;
 pub(crate) use crate::print::legend::Legend;
+use num_traits::Signed;
 
 /// How sines and cosines are written.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -72,8 +73,9 @@ pub fn latex(e: &Expr, notation: Notation, legend: &Legend) -> String {
     text
 }
 
-/// A number in LaTeX: `3`, `-\frac{1}{2}`, `\frac{\sqrt{3}}{2}`; read back and proven inside an
-/// audit scope.
+/// A number in LaTeX: `3`, `-\frac{1}{2}`, `\frac{\sqrt{3}}{2}`, `0.4318` (a rational is a decimal
+/// by the book's rule, [`crate::solution::numbers::written_decimal`]); read back and proven
+/// inside an audit scope.
 pub(crate) fn number(n: &Number) -> String {
     let text = write_number(n);
     crate::print::audit::latex_printed(&Expr::Num(n.clone()), &text, &Legend::default());
@@ -91,6 +93,14 @@ fn write_number(n: &Number) -> String {
             out.push_str(if neg { " - " } else { " + " });
         } else if neg {
             out.push('-');
+        }
+        // A decimal of the problem (0.4318) is written as given: see the book's number rule.
+        if let Some(d) = crate::solution::numbers::written_decimal(&q.abs()) {
+            out.push_str(&d);
+            if *k != 1 {
+                out.push_str(&format!("\\sqrt{{{k}}}"));
+            }
+            continue;
         }
         let num = q.numer().magnitude().to_string();
         let den = q.denom().to_string();
@@ -226,6 +236,30 @@ mod tests {
         ];
         for (src, compact, full) in cases {
             assert_eq!(both(src), (compact.to_string(), full.to_string()), "{src}");
+        }
+    }
+
+    #[test]
+    fn decimals_of_the_problem_are_written_as_given() {
+        // (input, compact LaTeX): a denominator with a factor 5 is a decimal, halves and
+        // quarters stay fractions; each text is read back and proven (the audit scope).
+        let cases = [
+            ("0.4318*cos(q2)", "0.4318 c_{2}"),
+            ("-0.0203*x + 0.15005", "-0.0203 x + 0.15005"),
+            ("x/2 + 3/4*y", "\\frac{1}{2} x + \\frac{3}{4} y"),
+            ("0.8*sqrt(2)", "0.8\\sqrt{2}"),
+            ("-sqrt(3)/20", "-0.05\\sqrt{3}"),
+            ("1/3*a", "\\frac{1}{3} a"),
+            ("1.64 - sqrt(3)/2", "1.64 - \\frac{\\sqrt{3}}{2}"),
+        ];
+        for (src, want) in cases {
+            let e = value(src).unwrap();
+            let legend = Legend::for_exprs([&e]);
+            let (text, audit) =
+                crate::print::audit::scope(|| latex(&e, Notation::Compact, &legend));
+            assert_eq!(text, want, "{src}");
+            assert!(audit.mismatches.is_empty(), "{src}: {:?}", audit.mismatches);
+            assert_eq!(audit.proven, 1, "{src}");
         }
     }
 

@@ -63,11 +63,12 @@ pub struct Unreachable {
 }
 
 impl Unreachable {
-    /// Why, with the numbers (six decimals; a value beyond floating point is named so).
+    /// Why, with the numbers (to six decimals, as a person writes them; a value beyond floating
+    /// point is named so).
     pub(crate) fn explain(&self, lang: Lang) -> String {
         let show = |x: f64| {
             if x.is_finite() {
-                numbers::fixed(x, 6)
+                numbers::trimmed(x, 6)
             } else {
                 Words::new(Msg::UnreachableBeyondFloat).say(lang)
             }
