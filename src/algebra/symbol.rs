@@ -189,9 +189,15 @@ impl Symbol {
         self.0.name.split_at(self.0.stem)
     }
 
-    /// LaTeX: `theta1` → `\theta_{1}`, `L11` → `L_{11}`, `d3` → `d_{3}`, `Lab` → `\mathit{Lab}`.
+    /// LaTeX: `theta1` → `\theta_{1}`, `L11` → `L_{11}`, `d3` → `d_{3}`, `xp` → `x_{p}`,
+    /// `Lab` → `\mathit{Lab}`.
     pub(crate) fn latex(&self) -> String {
         let (stem, digits) = self.split();
+        if digits.is_empty()
+            && let Some((base, sub)) = subscripted(stem)
+        {
+            return format!("{base}_{{{sub}}}");
+        }
         let stem_tex = if GREEK.iter().any(|(g, _)| *g == stem) {
             format!("\\{stem}")
         } else if stem.chars().count() == 1 {
@@ -226,6 +232,26 @@ impl Symbol {
             && chars.all(|c| c.is_alphanumeric() || c == '_')
             && spelling(text).is_ok()
     }
+}
+
+/// Two-letter names that are words, constants or function names (ln, tg, sh), not a letter with a
+/// subscript.
+const WORDS: &[&str] = &[
+    "an", "as", "at", "be", "by", "ch", "do", "id", "if", "in", "is", "it", "lg", "ln", "no", "of",
+    "on", "or", "pi", "sh", "so", "tg", "th", "to", "up", "us", "we",
+];
+
+/// The notes' subscript rule: a name of two ASCII letters, the second lower case, that is not a
+/// Greek letter's name, a function's or a word (`xp` → x_p, `dx` → d_x, `Sx` → S_x), is the
+/// first letter with the second as its subscript. `None` for any other name.
+pub(crate) fn subscripted(name: &str) -> Option<(char, char)> {
+    let mut chars = name.chars();
+    let (Some(base), Some(sub), None) = (chars.next(), chars.next(), chars.next()) else {
+        return None;
+    };
+    let letters = base.is_ascii_alphabetic() && sub.is_ascii_lowercase();
+    let reserved = GREEK.iter().any(|(g, _)| *g == name) || WORDS.contains(&name);
+    (letters && !reserved).then_some((base, sub))
 }
 
 impl Ord for Symbol {
@@ -325,6 +351,13 @@ mod tests {
             ("d3", "d_{3}", "3"),
             ("psi", "\\psi", "\\psi"),
             ("len", "\\mathit{len}", "\\mathit{len}"),
+            ("xp", "x_{p}", "x_{p}"),
+            ("Sy", "S_{y}", "S_{y}"),
+            ("dx", "d_{x}", "d_{x}"),
+            ("xp1", "\\mathit{xp}_{1}", "1"),
+            ("mu", "\\mu", "\\mu"),
+            ("ln", "\\mathit{ln}", "\\mathit{ln}"),
+            ("xY", "\\mathit{xY}", "\\mathit{xY}"),
             ("a_b1", "\\mathit{a\\_b}_{1}", "1"),
         ];
         for (name, tex, label) in cases {

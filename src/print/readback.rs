@@ -359,6 +359,13 @@ impl Reader<'_> {
         }
         Ok(match sub {
             Some(s) if s.chars().all(|c| c.is_ascii_digit()) => format!("{base}{s}"),
+            // A letter with a letter as its subscript: a two-letter name (`x_{p}` is `xp`).
+            Some(s)
+                if !stem.starts_with('\\')
+                    && crate::algebra::symbol::subscripted(&format!("{base}{s}")).is_some() =>
+            {
+                format!("{base}{s}")
+            }
             Some(s) => {
                 return Err(format!(
                     "`{stem}_{{{s}}}` is neither a symbol nor in the legend"
@@ -385,6 +392,7 @@ mod tests {
             ("1.2\\,\\mathrm{rad}", "1.2rad"),
             ("\\tfrac{1}{3}^{\\circ}", "((1)/(3))*(1deg)"),
             ("\\mathit{Lab}^{-1}", "Lab^(-1)"),
+            ("x_{p} - S_{y}^{2}", "xp-Sy^(2)"),
             (
                 "- \\frac{3\\sqrt{2}}{16} - \\frac{\\sqrt{6}}{16}",
                 "-((3*sqrt(2))/(16))-((sqrt(6))/(16))",
@@ -398,7 +406,14 @@ mod tests {
     #[test]
     fn refuses_what_it_cannot_read() {
         let legend = Legend::default();
-        for tex in ["\\frac{1}", "c_{x}", "\\begin{bmatrix}", "a & b"] {
+        for tex in [
+            "\\frac{1}",
+            "c_{X}",
+            "\\theta_{p}",
+            "l_{n}",
+            "\\begin{bmatrix}",
+            "a & b",
+        ] {
             assert!(to_input(tex, &legend).is_err(), "{tex}");
         }
     }
