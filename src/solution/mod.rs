@@ -282,6 +282,66 @@ pub(crate) fn legend_step(entries: &[LegendEntry]) -> Option<Step> {
     })
 }
 
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sums_are_defined_where_first_used() {
+        let e = crate::algebra::lower::value(
+            "cos(t1) + cos(t1 + t2) + sin(t1 + t2 - t4) + cos(t1 + t2 - t4)",
+        )
+        .unwrap();
+        let legend = crate::print::latex::Legend::for_exprs([&e]);
+        let entries = legend.entries();
+        let mut defined = std::collections::BTreeSet::new();
+        let said = |b: Option<Block>| match b {
+            Some(Block::Text(w)) => Some(w.say(Lang::En)),
+            _ => None,
+        };
+        // (formula, the line under it): a single angle is not a sum; each sum once.
+        let cases = [
+            (
+                "c_{1} + C_{12}",
+                Some("where $C_{12} = \\cos(t_{1}+t_{2})$."),
+            ),
+            ("C_{12}^{2}", None),
+            (
+                "S_{124} - C_{12} C_{124}",
+                Some(
+                    "where $C_{124} = \\cos(t_{1}+t_{2}-t_{4})$, $S_{124} = \\sin(t_{1}+t_{2}-t_{4})$.",
+                ),
+            ),
+            ("c_{1}", None),
+        ];
+        for (tex, want) in cases {
+            assert_eq!(
+                said(sums_where(tex, &entries, &mut defined)).as_deref(),
+                want,
+                "{tex}"
+            );
+        }
+    }
+}
+
+/// The line to set under a formula that defines the abbreviations of sums of angles it uses
+/// (`C_{124}`, `S_{12}`) which the page has not defined yet, so that a sign such as the −θ4 in
+/// C₁₂₄ is seen where it is first used, not only in the legend at the end. Each one defined is
+/// added to `defined`. `None` if the formula uses no new one.
+pub(crate) fn sums_where(
+    tex: &str,
+    entries: &[LegendEntry],
+    defined: &mut std::collections::BTreeSet<String>,
+) -> Option<Block> {
+    let new: Vec<String> = entries
+        .iter()
+        .filter(|e| e.latex.starts_with("C_{") || e.latex.starts_with("S_{"))
+        .filter(|e| tex.contains(&e.latex) && defined.insert(e.latex.clone()))
+        .map(|e| format!("${} = {}$", e.latex, e.definition))
+        .collect();
+    (!new.is_empty()).then(|| Block::Text(Words::new(Msg::SumsWhere).with("list", new.join(", "))))
+}
+
 /// A LaTeX bmatrix of rows of LaTeX entries.
 pub(crate) fn bmatrix(rows: &[Vec<String>]) -> String {
     let body: Vec<String> = rows.iter().map(|r| r.join(" & ")).collect();

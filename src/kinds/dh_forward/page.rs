@@ -9,7 +9,7 @@ use crate::kinds::kind::Derivation;
 use crate::kinematics::dh::{Convention, Joint};
 use crate::print::latex::{Notation, latex};
 use crate::solution::words::{Msg, Words};
-use crate::solution::{Block, Cell, Step, bmatrix, legend_step};
+use crate::solution::{Block, Cell, Step, bmatrix, legend_step, sums_where};
 
 /// Entries longer than this (in LaTeX) are listed one by one under the matrix.
 const WIDE_ENTRY: usize = 48;
@@ -112,25 +112,32 @@ pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Vec<Step>
         blocks,
     });
 
-    // 3. The product and the partial products.
-    let factors: Vec<String> = (0..n)
-        .map(|i| format!("{{}}^{{{}}}T_{{{}}}", i, i + 1))
-        .collect();
-    let mut blocks = vec![
-        Block::Text(Words::new(Msg::ProductIntro)),
-        Block::Math(format!("{{}}^{{0}}T_{{{n}}} = {}", factors.join("\\,"))),
-    ];
-    for (k, m) in shown.iter().enumerate() {
-        let i = k + 2;
-        blocks.push(Block::Text(
-            Words::new(Msg::PartialProduct).with("i", i.to_string()),
-        ));
-        blocks.push(Block::Math(format!("{{}}^{{0}}T_{{{i}}} = {}", mat(m))));
+    // 3. The product and the partial products; a product of one factor is no equation.
+    // Each abbreviation of a sum of angles is defined under the first matrix that uses it.
+    let mut defined = std::collections::BTreeSet::new();
+    if n > 1 {
+        let factors: Vec<String> = (0..n)
+            .map(|i| format!("{{}}^{{{}}}T_{{{}}}", i, i + 1))
+            .collect();
+        let mut blocks = vec![
+            Block::Text(Words::new(Msg::ProductIntro)),
+            Block::Math(format!("{{}}^{{0}}T_{{{n}}} = {}", factors.join("\\,"))),
+        ];
+        for (k, m) in shown.iter().enumerate() {
+            let i = k + 2;
+            blocks.push(Block::Text(
+                Words::new(Msg::PartialProduct).with("i", i.to_string()),
+            ));
+            let tex = mat(m);
+            let sums = sums_where(&tex, &r.abbreviations, &mut defined);
+            blocks.push(Block::Math(format!("{{}}^{{0}}T_{{{i}}} = {tex}")));
+            blocks.extend(sums);
+        }
+        steps.push(Step {
+            heading: Words::new(Msg::Product),
+            blocks,
+        });
     }
-    steps.push(Step {
-        heading: Words::new(Msg::Product),
-        blocks,
-    });
 
     // 4. The closed form.
     let names = [
@@ -139,7 +146,11 @@ pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Vec<Step>
         ["r_{31}", "r_{32}", "r_{33}", "p_z"],
     ];
     let wide = t.entries().any(|e| tex(e).len() > WIDE_ENTRY);
-    let mut blocks = vec![Block::Text(Words::new(Msg::ClosedFormIntro))];
+    let mut blocks = vec![Block::Text(Words::new(if n > 1 {
+        Msg::ClosedFormIntro
+    } else {
+        Msg::ClosedFormOneLink
+    }))];
     if wide {
         let mut rows: Vec<Vec<String>> = names
             .iter()
@@ -157,12 +168,17 @@ pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Vec<Step>
                 lines.push(format!("{name} &= {}", tex(t.get(i, j))));
             }
         }
+        let tex = lines.join(" \\\\ ");
+        let sums = sums_where(&tex, &r.abbreviations, &mut defined);
         blocks.push(Block::Math(format!(
-            "\\begin{{aligned}} {} \\end{{aligned}}",
-            lines.join(" \\\\ ")
+            "\\begin{{aligned}} {tex} \\end{{aligned}}"
         )));
+        blocks.extend(sums);
     } else {
-        blocks.push(Block::Math(format!("{{}}^{{0}}T_{{{n}}} = {}", mat(t))));
+        let tex = mat(t);
+        let sums = sums_where(&tex, &r.abbreviations, &mut defined);
+        blocks.push(Block::Math(format!("{{}}^{{0}}T_{{{n}}} = {tex}")));
+        blocks.extend(sums);
     }
     steps.push(Step {
         heading: Words::new(Msg::ClosedForm),
@@ -208,14 +224,21 @@ mod tests {
     fn the_table_counts_its_links() {
         let say = |n| {
             Words::new(Msg::DhTableIntro)
-                .with("robot", "R")
+                .with("robot", "SCARA")
                 .with("convention", "standard")
                 .count("n", n)
                 .say(Lang::En)
         };
-        assert!(say(1).starts_with("The robot R has 1 link, given by its "), "{}", say(1));
+        // One link is not "1 link" of a robot: the chain is that link.
+        assert!(say(1).starts_with("The chain is a single link, given by its "), "{}", say(1));
         assert!(say(1).contains("of the row is"));
-        assert!(say(2).starts_with("The robot R has 2 links, given by their "), "{}", say(2));
+        assert!(say(2).starts_with("The SCARA has 2 links, given by their "), "{}", say(2));
         assert!(say(2).contains("of each row is"));
+        let unnamed = Words::new(Msg::DhTableIntro)
+            .with_words("robot", Words::new(Msg::RobotUnnamed))
+            .with("convention", "standard")
+            .count("n", 3)
+            .say(Lang::En);
+        assert!(unnamed.starts_with("The robot has 3 links"), "{unnamed}");
     }
 }
