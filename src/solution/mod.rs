@@ -282,6 +282,33 @@ pub(crate) fn legend_step(entries: &[LegendEntry]) -> Option<Step> {
     })
 }
 
+/// The line to set under a formula that defines the abbreviations of sums of angles it uses
+/// (`C_{124}`, `S_{12}`) which the page has not defined yet, so that a sign such as the −θ4 in
+/// C₁₂₄ is seen where it is first used, not only in the legend at the end. Each one defined is
+/// added to `defined`. `None` if the formula uses no new one.
+pub(crate) fn sums_where(
+    tex: &str,
+    entries: &[LegendEntry],
+    defined: &mut std::collections::BTreeSet<String>,
+) -> Option<Block> {
+    let new: Vec<String> = entries
+        .iter()
+        .filter(|e| e.latex.starts_with("C_{") || e.latex.starts_with("S_{"))
+        .filter(|e| tex.contains(&e.latex) && defined.insert(e.latex.clone()))
+        .map(|e| format!("${} = {}$", e.latex, e.definition))
+        .collect();
+    (!new.is_empty()).then(|| Block::Text(Words::new(Msg::SumsWhere).with("list", new.join(", "))))
+}
+
+/// A LaTeX bmatrix of rows of LaTeX entries.
+pub(crate) fn bmatrix(rows: &[Vec<String>]) -> String {
+    let body: Vec<String> = rows.iter().map(|r| r.join(" & ")).collect();
+    format!(
+        "\\begin{{bmatrix}} {} \\end{{bmatrix}}",
+        body.join(" \\\\ ")
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -322,31 +349,4 @@ mod tests {
             );
         }
     }
-}
-
-/// The line to set under a formula that defines the abbreviations of sums of angles it uses
-/// (`C_{124}`, `S_{12}`) which the page has not defined yet, so that a sign such as the −θ4 in
-/// C₁₂₄ is seen where it is first used, not only in the legend at the end. Each one defined is
-/// added to `defined`. `None` if the formula uses no new one.
-pub(crate) fn sums_where(
-    tex: &str,
-    entries: &[LegendEntry],
-    defined: &mut std::collections::BTreeSet<String>,
-) -> Option<Block> {
-    let new: Vec<String> = entries
-        .iter()
-        .filter(|e| e.latex.starts_with("C_{") || e.latex.starts_with("S_{"))
-        .filter(|e| tex.contains(&e.latex) && defined.insert(e.latex.clone()))
-        .map(|e| format!("${} = {}$", e.latex, e.definition))
-        .collect();
-    (!new.is_empty()).then(|| Block::Text(Words::new(Msg::SumsWhere).with("list", new.join(", "))))
-}
-
-/// A LaTeX bmatrix of rows of LaTeX entries.
-pub(crate) fn bmatrix(rows: &[Vec<String>]) -> String {
-    let body: Vec<String> = rows.iter().map(|r| r.join(" & ")).collect();
-    format!(
-        "\\begin{{bmatrix}} {} \\end{{bmatrix}}",
-        body.join(" \\\\ ")
-    )
 }
