@@ -10,6 +10,7 @@
 
 pub(crate) mod config;
 pub mod site;
+pub(crate) mod verification;
 
 use std::collections::BTreeMap;
 use std::fmt;
@@ -127,6 +128,7 @@ pub(crate) fn assemble(
     check_folders(problems, &config)?;
     let mut files: BTreeMap<String, Vec<u8>> = BTreeMap::new();
     let mut chapters = Vec::new();
+    let mut verified = Vec::new();
     for (i, ch) in config.chapters.iter().enumerate() {
         let field = format!("chapter[{}].folder", i + 1);
         let dir = problems.join(&ch.folder);
@@ -162,6 +164,8 @@ pub(crate) fn assemble(
         let mut pages = Vec::new();
         for path in paths {
             let page = problem_page(&path, &ch.folder, templates, lang, solve, &mut files)?;
+            verified.extend(page.1);
+            let page = page.0;
             pages.push(page);
         }
         chapters.push(Chapter {
@@ -193,10 +197,25 @@ pub(crate) fn assemble(
         figures: Vec::new(),
         typeset: None,
     };
+    // The verification page: the details of every page's footer, after the chapters.
+    let folders: Vec<(&str, &str)> = (config.chapters.iter())
+        .map(|c| (c.folder.as_str(), c.title.as_str()))
+        .collect();
+    let verification = verification::page(&folders, &verified, lang).map_err(|e| {
+        BuildError::Page(PageError {
+            file: verification::PAGE.to_string(),
+            message: e.to_string(),
+        })
+    })?;
+    files.insert(
+        verification.md_path.clone(),
+        verification.markdown.clone().into_bytes(),
+    );
     files.insert(MARKER.to_string(), MARKER_TEXT.as_bytes().to_vec());
     files.insert(
         "SUMMARY.md".to_string(),
-        summary(&config, &chapters, lang).into_bytes(),
+        (summary(&config, &chapters, lang) + &verification::summary_line(&verification))
+            .into_bytes(),
     );
     files.insert(intro.md_path.clone(), intro.markdown.clone().into_bytes());
     for page in chapters.iter().flat_map(|c| &c.pages) {
@@ -209,6 +228,7 @@ pub(crate) fn assemble(
             .iter()
             .map(|c| (c.title.as_str(), c.pages.as_slice()))
             .collect(),
+        appendix: std::slice::from_ref(&verification),
     };
     for (path, bytes) in site::site(&outline, templates, lang).map_err(BuildError::Page)? {
         files.insert(format!("html/{path}"), bytes);
@@ -233,6 +253,8 @@ pub struct Checked {
     /// Why the file is refused although its page could be written: an unreachable target that
     /// the file does not expect. `solve` prints the page, then this.
     pub(crate) refusal: Option<BuildError>,
+    /// In the book: the page's verification step, moved to the verification page.
+    pub(crate) details: Option<verification::Details>,
 }
 
 impl Checked {
@@ -297,13 +319,15 @@ pub fn check_file(
             }
         }
     }
-    let markdown = templates.markdown(&solution, lang);
+    let (markdown, details) =
+        verification::page_markdown(templates, &mut solution, lang, figure_prefix.map(|_| path));
     let typeset = page_checks(&src, &markdown, 1)?;
     Ok(Checked {
         solution,
         markdown,
         typeset,
         refusal,
+        details,
     })
 }
 
@@ -354,7 +378,8 @@ fn locate(src: &Source, needle: &str, message: String) -> Diagnostic {
     }
 }
 
-/// Loads, solves and renders one problem; its figures go into `files` beside the page.
+/// Loads, solves and renders one problem; its figures go into `files` beside the page. With the
+/// page, the details of its verification footer.
 fn problem_page(
     path: &Path,
     folder: &str,
@@ -362,7 +387,7 @@ fn problem_page(
     lang: Lang,
     solve: &dyn Fn(&Problem) -> Result<Solution, SolveError>,
     files: &mut BTreeMap<String, Vec<u8>>,
-) -> Result<SitePage, BuildError> {
+) -> Result<(SitePage, Option<verification::Details>), BuildError> {
     let file = path.display().to_string();
     let stem = path
         .file_stem()
@@ -372,7 +397,8 @@ fn problem_page(
             Diagnostic::file(&file, "this file name cannot be a page of the book")
                 .expected("a name of letters, digits, `-`, `_` and `.`, ending in .toml")
         })?;
-    let checked = check_file(path, templates, lang, solve, Some(stem))?.verdict()?;
+    let mut checked = check_file(path, templates, lang, solve, Some(stem))?.verdict()?;
+    let details = checked.details.take();
     let solution = checked.solution;
     let figures = site::figures(&solution, lang);
     for (name, svg) in &figures {
@@ -407,14 +433,15 @@ fn problem_page(
         }
         files.insert(at, svg.as_bytes().to_vec());
     }
-    Ok(SitePage {
+    let page = SitePage {
         md_path: format!("{folder}/{stem}.md"),
         source: file,
         title: solution.title.clone(),
         markdown: checked.markdown,
         figures,
         typeset: Some(checked.typeset),
-    })
+    };
+    Ok((page, details))
 }
 
 fn safe_name(s: &str) -> bool {
@@ -674,7 +701,8 @@ impl Book {
     /// The summary line: pages and chapters (the caller adds the time).
     pub fn summary(&self, lang: Lang) -> String {
         Words::new(Msg::CliBookSummary)
-            .with_words("pages", Words::counted(Msg::CountPages, self.problems + 1))
+            // The introduction and the verification page besides the problems.
+            .with_words("pages", Words::counted(Msg::CountPages, self.problems + 2))
             .with_words(
                 "problems",
                 Words::counted(Msg::CountProblems, self.problems),

@@ -48,6 +48,8 @@ pub(crate) struct Outline<'a> {
     pub(crate) book_title: &'a str,
     pub(crate) intro: &'a SitePage,
     pub(crate) chapters: Vec<(&'a str, &'a [SitePage])>,
+    /// Pages after the chapters (the verification page).
+    pub(crate) appendix: &'a [SitePage],
 }
 
 /// A page of the site that could not be written: its math could not be typeset, it would
@@ -126,6 +128,7 @@ pub(crate) fn site(
 ) -> Result<Vec<(String, Vec<u8>)>, PageError> {
     let order: Vec<&SitePage> = std::iter::once(outline.intro)
         .chain(outline.chapters.iter().flat_map(|(_, pages)| pages.iter()))
+        .chain(outline.appendix)
         .collect();
     let mut files = Vec::new();
     for (i, page) in order.iter().enumerate() {
@@ -246,6 +249,7 @@ fn sidebar(outline: &Outline, current: &str, root: &str, lang: Lang) -> String {
             pages: pages.iter().map(entry).collect(),
         }));
     }
+    items.extend(outline.appendix.iter().map(|p| Item::Page(entry(p))));
     SidebarView {
         root,
         book_title: outline.book_title,
