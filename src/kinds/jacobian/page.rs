@@ -9,7 +9,7 @@ use crate::kinds::kind::Derivation;
 use crate::kinematics::dh::{Convention, Joint};
 use crate::print::latex::{Notation, latex};
 use crate::solution::words::{Msg, Words};
-use crate::solution::{Block, Cell, Step, bmatrix, legend_step};
+use crate::solution::{Block, Cell, Step, bmatrix, legend_step, sums_where};
 use crate::verify::SAMPLES;
 
 const ROWS: [&str; 6] = ["v_x", "v_y", "v_z", "\\omega_x", "\\omega_y", "\\omega_z"];
@@ -51,10 +51,17 @@ pub(crate) fn present(p: &Jacobian, d: &Derivation<JacobianResult>) -> Vec<Step>
             ]
         })
         .collect();
-    steps.push(Step {
-        heading: Words::new(Msg::JacAxes),
-        blocks: vec![
-            Block::Text(
+    // Each abbreviation of a sum of angles is defined under the first formula that uses it.
+    let mut defined = std::collections::BTreeSet::new();
+    let table_tex: Vec<String> = (rows.iter().flatten())
+        .filter_map(|c| match c {
+            Cell::Math(m) => Some(m.clone()),
+            Cell::Words(_) => None,
+        })
+        .collect();
+    let table_sums = sums_where(&table_tex.join(" "), &r.abbreviations, &mut defined);
+    let mut axes = vec![
+        Block::Text(
                 Words::new(Msg::JacAxesIntro)
                     .with("robot", p.robot.clone().unwrap_or_default())
                     .count("n", n),
@@ -74,10 +81,15 @@ pub(crate) fn present(p: &Jacobian, d: &Derivation<JacobianResult>) -> Vec<Step>
                 ],
                 rows,
             },
-        ],
+    ];
+    axes.extend(table_sums);
+    steps.push(Step {
+        heading: Words::new(Msg::JacAxes),
+        blocks: axes,
     });
 
     // 2. The Jacobian.
+    let position = vec3(&r.position);
     let mut blocks = vec![
         Block::Text(Words::new(Msg::JacColumnsIntro)),
         Block::MathWords {
@@ -87,11 +99,9 @@ pub(crate) fn present(p: &Jacobian, d: &Derivation<JacobianResult>) -> Vec<Step>
                 ("prismatic", Words::new(Msg::JacPrismaticColumn)),
             ],
         },
-        Block::Math(format!(
-            "p_n = {}",
-            vec3(&r.position)
-        )),
+        Block::Math(format!("p_n = {position}")),
     ];
+    blocks.extend(sums_where(&position, &r.abbreviations, &mut defined));
     let wide = j.compact.entries().any(|e| tex(e).len() > WIDE_ENTRY);
     if wide {
         blocks.push(Block::Text(Words::new(Msg::JacEntries)));
@@ -109,15 +119,15 @@ pub(crate) fn present(p: &Jacobian, d: &Derivation<JacobianResult>) -> Vec<Step>
                 }
             }
         }
+        let body = lines.join(" \\\\ ");
         blocks.push(Block::Math(format!(
-            "\\begin{{aligned}} {} \\end{{aligned}}",
-            lines.join(" \\\\ ")
+            "\\begin{{aligned}} {body} \\end{{aligned}}"
         )));
+        blocks.extend(sums_where(&body, &r.abbreviations, &mut defined));
     } else {
-        blocks.push(Block::Math(format!(
-            "J = {}",
-            bmatrix(&j.compact.map(tex).to_rows())
-        )));
+        let jt = bmatrix(&j.compact.map(tex).to_rows());
+        blocks.push(Block::Math(format!("J = {jt}")));
+        blocks.extend(sums_where(&jt, &r.abbreviations, &mut defined));
     }
     steps.push(Step {
         heading: Words::new(Msg::JacMatrix),

@@ -8,9 +8,16 @@ use crate::kinds::rotation_sequence::input::RotationSequence;
 use crate::kinds::rotation_sequence::derive::RotationResult;
 use crate::kinematics::euler::Convention;
 use crate::kinematics::rotation::{Axes, homogeneous};
-use crate::solution::present::{approx_matrix, decimal, matrix, verification_step};
+use crate::algebra::matrix::Matrix;
+use crate::print::latex::{Legend, Notation, latex};
+use crate::solution::present::{approx_matrix, decimal, verification_step};
 use crate::solution::words::{Msg, Words};
-use crate::solution::{Block, Cell, Step};
+use crate::solution::{Block, Cell, Step, bmatrix};
+
+/// A matrix in the notes' notation, numbers by the book's rule (sin 30° is ½ beside √3/2).
+fn matrix(m: &Matrix<Expr>, legend: &Legend) -> String {
+    bmatrix(&m.map(|e| latex(e, Notation::Compact, legend)).to_rows())
+}
 
 fn name(axis: &str, angle: &str) -> String {
     format!("R_{{{axis}}}\\left({angle}\\right)")
@@ -37,8 +44,14 @@ pub(crate) fn present(p: &RotationSequence, d: &Derivation<RotationResult>) -> V
     let mut steps = Vec::new();
 
     // 1. The rotations.
+    // The c_i, s_i of the notation are named only where the page uses them.
+    let intro = if res.abbreviations.is_empty() {
+        Msg::RsIntroNumeric
+    } else {
+        Msg::RsIntro
+    };
     let mut blocks = vec![Block::Text(
-        Words::new(Msg::RsIntro).count("n", seq.rotations.len()),
+        Words::new(intro).count("n", seq.rotations.len()),
     )];
     for (nm, f) in names.iter().zip(factors) {
         blocks.push(Block::Math(format!("{nm} = {}", matrix(f, lg))));
@@ -84,7 +97,12 @@ pub(crate) fn present(p: &RotationSequence, d: &Derivation<RotationResult>) -> V
         blocks.push(Block::Math(format!("{{}}^{{1}}R_{{2}} \\approx {a}")));
     }
     if !res.abbreviations.is_empty() {
-        blocks.push(Block::Text(Words::new(Msg::RsNotation)));
+        let sums = (res.abbreviations.iter()).any(|e| e.latex.starts_with("C_{"));
+        blocks.push(Block::Text(Words::new(if sums {
+            Msg::RsNotationSums
+        } else {
+            Msg::RsNotation
+        })));
         blocks.push(Block::Legend(res.abbreviations.clone()));
     }
     let htm = homogeneous(
