@@ -215,7 +215,7 @@ fn bad_problem_exits_2_and_keeps_the_book() {
         .keys()
         .filter(|k| k.contains('/') && k.ends_with(".toml"))
         .count()
-        + 1;
+        + 2; // the introduction and the verification page
     assert!(
         line.contains(&format!(" {pages} pages")) && line.trim_end().ends_with(" s"),
         "{line}"

@@ -140,9 +140,7 @@ fn row_04_rotation_about_an_arbitrary_point_symbolically() {
     }
     has(
         &md,
-        &[
-            "T(\\mathit{xp}, \\mathit{yp}) \\, R\\left(\\theta\\right) \\, T(-\\mathit{xp}, -\\mathit{yp})",
-        ],
+        &["T(x_{p}, y_{p}) \\, R\\left(\\theta\\right) \\, T(-x_{p}, -y_{p})"],
         "row 4",
     );
 }

@@ -233,7 +233,7 @@ fn reach_cases() {
     let s = solve_bundled("problems/kinematics/04-ik-2r-unreachable.toml");
     let why = s.unreachable().unwrap();
     assert!(
-        why.contains("r = 1.920937") && why.contains("0.200000 <= r <= 1.800000"),
+        why.contains("r = 1.920937") && why.contains("0.2 <= r <= 1.8"),
         "{why}"
     );
     let md = markdown::markdown(&s, Lang::En);

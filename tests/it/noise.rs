@@ -242,3 +242,60 @@ fn no_page_of_the_book_is_noisy() {
         noisy.join("\n")
     );
 }
+
+/// The verification section a page had is now one footer line linked to its details: every
+/// problem page ends with the line, its link resolves to a section of the verification page
+/// (an anchor in the Markdown and an id in the site), and that section says what `solve FILE`
+/// says under "Verification" for the same file, word for word.
+#[test]
+fn every_page_has_a_footer_linked_to_its_verification() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("book");
+    let book = build_into(&root().join("problems"), &out);
+    let text = |p: &str| String::from_utf8(book.files[p].clone()).unwrap();
+    let details = text("verification.md");
+    let site = text("html/verification.html");
+    assert!(text("SUMMARY.md").contains("\n---\n\n[Verification](verification.md)\n"));
+    assert!(text("html/index.html").contains("href=\"verification.html\""));
+    let mut pages = 0;
+    for (path, _) in book
+        .files
+        .iter()
+        .filter(|(p, _)| p.ends_with(".md") && p.contains('/') && !p.starts_with("html/"))
+    {
+        let md = text(path);
+        let last = md.trim_end().lines().last().unwrap();
+        let (folder, file) = path.split_once('/').unwrap();
+        let anchor = format!("{folder}-{}", file.strip_suffix(".md").unwrap());
+        assert!(
+            last.starts_with("**Verified** exactly (")
+                && last.ends_with(&format!("[Details](../verification.md#{anchor})")),
+            "{path}: {last}"
+        );
+        assert!(!md.contains("## Verification"), "{path}");
+        assert!(
+            details.contains(&format!("<a id=\"{anchor}\"></a>\n\n### [")),
+            "{path}"
+        );
+        assert!(site.contains(&format!("<h3 id=\"{anchor}\">")), "{path}");
+        pages += 1;
+    }
+    assert!(pages >= 40, "only {pages} pages");
+
+    let solved = crate::common::run(&["solve", "problems/dh/scara.toml"]);
+    assert!(solved.status.success());
+    let solved = String::from_utf8(solved.stdout).unwrap();
+    let on_page = solved
+        .split("## Verification\n")
+        .nth(1)
+        .expect("a section")
+        .trim();
+    let section = details
+        .split("<a id=\"dh-scara\"></a>\n")
+        .nth(1)
+        .and_then(|s| s.split("\n<a id=").next())
+        .unwrap();
+    let section = section.split_once("\n\n").unwrap().1.trim();
+    assert!(section.starts_with("**Exact.**"), "{section}");
+    assert_eq!(section.split("\n## ").next().unwrap().trim(), on_page);
+}

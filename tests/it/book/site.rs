@@ -158,7 +158,7 @@ fn every_formula_became_mathml() {
             .keys()
             .filter(|k| k.contains('/') && k.ends_with(".toml"))
             .count()
-            + 1
+            + 2 // the introduction and the verification page
     );
 }
 
