@@ -6,6 +6,8 @@
 //! single page with nothing to link to, so there the step stays on the page, as the last
 //! section.
 //!
+//! The footer follows the page as its template wrote it (a `page.md` override too).
+//!
 //! The anchors are set as `<a id="…"></a>` before each section of the Markdown (read by mdBook
 //! and by code hosts) and as the `id` of the section's heading in the site (whose Markdown
 //! escapes raw HTML).

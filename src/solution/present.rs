@@ -44,9 +44,7 @@ pub(crate) fn point(v: &[Expr], legend: &Legend) -> String {
 
 /// A number at three decimals, trailing zeros dropped: 13.464, 0.5, −6.
 pub(crate) fn decimal(x: f64) -> String {
-    let s = format!("{x:.3}");
-    let s = s.trim_end_matches('0').trim_end_matches('.');
-    if s == "-0" { "0".into() } else { s.to_string() }
+    crate::solution::numbers::trimmed(x, 3)
 }
 
 /// The approximate value of a numeric expression that is not already a short decimal.
