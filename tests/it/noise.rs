@@ -258,11 +258,12 @@ fn every_page_has_a_footer_linked_to_its_verification() {
     assert!(text("SUMMARY.md").contains("\n---\n\n[Verification](verification.md)\n"));
     assert!(text("html/index.html").contains("href=\"verification.html\""));
     let mut pages = 0;
-    for (path, _) in book
-        .files
-        .iter()
-        .filter(|(p, _)| p.ends_with(".md") && p.contains('/') && !p.starts_with("html/"))
-    {
+    // The pages of problem files (a lesson has no verification section to move).
+    let problems = root().join("problems");
+    for (path, _) in book.files.iter().filter(|(p, _)| {
+        p.strip_suffix(".md")
+            .is_some_and(|stem| problems.join(format!("{stem}.toml")).is_file())
+    }) {
         let md = text(path);
         let last = md.trim_end().lines().last().unwrap();
         let (folder, file) = path.split_once('/').unwrap();
