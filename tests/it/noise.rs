@@ -1,7 +1,7 @@
 //! Less noise: no page of the built book says what a generator says and a person does not. Over
 //! every Markdown page of the book built from `problems/`:
-//! - no "(s)" plural, no "has 1 link" and no count of one with a plural noun ("1 links",
-//!   "1 motions");
+//! - no "(s)" plural, no "has 1 link", no count of one with a plural noun ("1 links",
+//!   "1 motions") and no "the 1 joint";
 //! - no self-evident display equation: two neighbouring sides of an `=` that are the same text
 //!   (`{}^{0}T_{1} = {}^{0}T_{1}`);
 //! - no number with padded zeros: a decimal whose last digit after the point is a zero
@@ -58,6 +58,13 @@ fn plural_noise(text: &str) -> Vec<String> {
         let count = pair[0].trim_start_matches(['(', '$', '*']);
         if count == "1" && NOUNS.contains(&noun) {
             found.push(format!("{} {}", pair[0], pair[1]));
+        }
+    }
+    // "the 1 joint": a count of one said as a number before its noun.
+    for triple in words.windows(3) {
+        let noun = triple[2].chars().next().is_some_and(char::is_alphabetic);
+        if triple[0].eq_ignore_ascii_case("the") && triple[1] == "1" && noun {
+            found.push(triple.join(" "));
         }
     }
     found
@@ -195,6 +202,8 @@ fn the_detectors_find_noise_and_pass_plain_text() {
         ("It has 1 link, given by", &["plural: has 1 link"]),
         ("after (1 motions)", &["plural: (1 motions)"]),
         ("The SCARA has 4 links and 1 joint.", &[]),
+        ("The 1 principal rotation", &["plural: The 1 principal"]),
+        ("the 1 × 1 block, the 2 joints", &[]),
         (
             "$$\n{}^{0}T_{1} = {}^{0}T_{1}\n$$",
             &["self-evident: {}^{0}T_{1} = {}^{0}T_{1}"],

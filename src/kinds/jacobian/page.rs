@@ -259,7 +259,7 @@ mod tests {
     fn one_joint_is_said_in_the_singular() {
         let ps = paragraphs(LINK);
         assert!(
-            ps.iter().any(|p| p.starts_with("The Jacobian maps the rate of the 1 joint ")
+            ps.iter().any(|p| p.starts_with("The Jacobian maps the rate of the single joint ")
                 && p.ends_with("Its column comes from the joint axis.")),
             "{ps:#?}"
         );

@@ -201,7 +201,13 @@ mod tests {
 
     #[test]
     fn one_rotation_is_said_in_the_singular() {
-        assert!(intro(&["theta1"]).starts_with("The 1 principal rotation, with "));
+        assert!(intro(&["theta1"]).starts_with("The principal rotation, with "));
+        // A numeric rotation names no c_i, s_i.
+        assert_eq!(intro(&["30deg"]), "The principal rotation:");
+        assert_eq!(
+            intro(&["30deg", "45deg"]),
+            "The 2 principal rotations, in the order they are made:"
+        );
         assert!(
             intro(&["theta1", "theta2"])
                 .starts_with("The 2 principal rotations, in the order they are made, with ")
