@@ -162,6 +162,40 @@ mod tests {
     use super::*;
 
     #[test]
+    fn a_book_page_gets_the_footer_and_a_single_page_keeps_its_section() {
+        let text = "title = \"t\"\nkind = \"dh-forward\"\n[robot]\nname = \"R\"\n[[robot.links]]\njoint = \"revolute\"\na = \"L1\"\nalpha = \"0\"\nd = \"0\"\ntheta = \"theta1\"\n";
+        let p = crate::kinds::parse("t.toml", text).expect("loads");
+        let solved = crate::kinds::solve(&p).expect("solves");
+        let t = Templates::builtin();
+
+        let mut single = solved.clone();
+        let (md, details) = page_markdown(&t, &mut single, Lang::En, None);
+        assert!(
+            details.is_none() && md.contains("## Verification\n"),
+            "{md}"
+        );
+        assert!(!md.contains("**Verified**"), "{md}");
+
+        let mut in_book = solved.clone();
+        let path = Path::new("problems/dh/one.toml");
+        let (md, details) = page_markdown(&t, &mut in_book, Lang::En, Some(path));
+        let d = details.expect("the details");
+        assert!(!md.contains("## Verification"), "{md}");
+        let v = &solved.verification;
+        let footer = format!(
+            "\n\n---\n\n**Verified** exactly ({} entries) and numerically ({} samples, to within $10^{{-12}}$); every formula on the page read back and proven ({} printed forms). [Details](../verification.md#dh-one)\n",
+            v.exact_entries, v.numeric_samples, v.printed
+        );
+        assert!(md.ends_with(&footer), "{md}");
+        assert_eq!(
+            (d.anchor.as_str(), d.md_path.as_str()),
+            ("dh-one", "dh/one.md")
+        );
+        assert_eq!(d.step.heading.msg, Msg::Verification);
+        assert_eq!(in_book.steps.len() + 1, solved.steps.len());
+    }
+
+    #[test]
     fn headings_get_the_anchors_in_order() {
         let html = "<h2>c</h2><h3>a</h3><p>x</p><h3>b</h3>";
         assert_eq!(
