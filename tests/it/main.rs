@@ -13,6 +13,7 @@ mod files;
 mod fuzz_regressions;
 mod ik;
 mod layers;
+mod noise;
 mod ops;
 mod printed;
 mod properties;
