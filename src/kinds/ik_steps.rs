@@ -614,7 +614,8 @@ impl ElbowWork {
                 rel,
                 hand::approx(s2),
                 hand::approx(s2),
-                rel,
+                // Folded back θ2 = π, which four decimals only approximate.
+                if rel == "=" && q[1] == 0.0 { "=" } else { "\\approx" },
                 hand::angle(q[1])
             ));
         }
