@@ -13,7 +13,7 @@ use crate::common::{names_in, root, solve_bundled};
 const KINDS: [&str; 4] = ["transform-2d", "frames-3d", "ik-planar", "ik-scara"];
 
 /// Each bundled problem of those kinds, with what its page must say by hand; `&[]` for a
-/// problem whose matrices are symbolic (nothing to put numbers into).
+/// symbolic problem with no numbers to put in (a sine of a symbol, or no figure values).
 const PAGES: &[(&str, &[&str])] = &[
     (
         "transform-2d/01-gate-2014-rotation-about-origin.toml",
@@ -37,10 +37,23 @@ const PAGES: &[(&str, &[&str])] = &[
         "transform-2d/03-rotation-about-an-arbitrary-point.toml",
         &[],
     ),
-    ("transform-2d/04-scaling.toml", &[]),
-    ("transform-2d/05-shear-x.toml", &[]),
-    ("transform-2d/06-shear-y.toml", &[]),
-    ("transform-2d/07-shear-both.toml", &[]),
+    // Symbolic factors: the images at the figure's values, by hand.
+    (
+        "transform-2d/04-scaling.toml",
+        &["B' &= (3 S_{x}, S_{y}) = (3(2), 1.5) = (6, 1.5)"],
+    ),
+    (
+        "transform-2d/05-shear-x.toml",
+        &["C' &= (a + 1, 1) = (1.5 + 1, 1) = (2.5, 1)"],
+    ),
+    (
+        "transform-2d/06-shear-y.toml",
+        &["C' &= (1, b + 1) = (1, 0.5 + 1) = (1, 1.5)"],
+    ),
+    (
+        "transform-2d/07-shear-both.toml",
+        &["C' &= (a + 1, b + 1) = (1 + 1, 0.5 + 1) = (2, 1.5)"],
+    ),
     (
         "transform-2d/08-reflection-x-axis.toml",
         &["y' &= 4(0) + 1(-1) + 1(0) = -1"],
@@ -174,7 +187,10 @@ fn every_numeric_page_shows_its_substitution_step() {
         let md = markdown(&solve_bundled(&format!("problems/{rel}")), Lang::En);
         has(&md, parts, rel);
         if parts.is_empty() {
-            assert!(!md.contains("By hand"), "{rel}: by hand on a symbolic page");
+            assert!(
+                !md.to_lowercase().contains("by hand"),
+                "{rel}: by hand on a symbolic page"
+            );
         }
     }
 }

@@ -5,6 +5,7 @@
 use crate::algebra::expr::Expr;
 use crate::kinds::kind::Derivation;
 use crate::kinds::transform_2d::input::Transform2d;
+use crate::algebra::symbol::Symbol;
 use crate::kinds::hand;
 use crate::kinds::transform_2d::derive::{StagePart, StageResult, Transformed, problem_exprs};
 use crate::kinematics::transform2d::{Op, Turn};
@@ -285,6 +286,55 @@ fn by_hand(
     ])
 }
 
+/// The images at the figure's values, by hand: `B' = (3 S_x, S_y) = (3(2), 1.5) = (6, 1.5)`.
+/// Each substitution is read back from its LaTeX and evaluated; `None` (no lines) if one does
+/// not give the image's value at those numbers, or an image has a sine or cosine in it.
+fn figure_by_hand(p: &Transform2d, images: &[[Expr; 2]], values: &[(Symbol, f64)]) -> Option<String> {
+    use crate::solution::present::decimal;
+    let lg = Legend::default();
+    let value = |s: &Symbol| values.iter().find(|(t, _)| t == s).map(|(_, v)| *v);
+    let number = |s: &Symbol| value(s).map(decimal);
+    let mut lines = Vec::new();
+    for ((label, _), img) in p.shape.points.iter().zip(images) {
+        // An image without symbols is its own value: nothing to put in.
+        if hand::numeric(img) {
+            continue;
+        }
+        let mut put = Vec::new();
+        let mut got = Vec::new();
+        for c in img {
+            let text = hand::substituted(c, &number)?;
+            let want = c.eval(&|s| value(s).unwrap_or(f64::NAN));
+            let read = crate::print::audit::read_latex(&text, &lg).ok()?;
+            let back = read.eval(&|_| f64::NAN);
+            // NaN (an unread value) fails this too.
+            let close = (back - want).abs() <= 1e-9 * want.abs().max(1.0);
+            if !close {
+                return None;
+            }
+            put.push(text);
+            got.push(decimal(want));
+        }
+        let written = format!("({})", put.join(", "));
+        let result = format!("({})", got.join(", "));
+        let middle = if written == result {
+            String::new()
+        } else {
+            format!(" = {written}")
+        };
+        lines.push(format!(
+            "{label}' &= {}{middle} = {result}",
+            crate::solution::present::point(img, &lg)
+        ));
+    }
+    (!lines.is_empty()).then(|| {
+        format!(
+            "\\begin{{aligned}} {} \\end{{aligned}}",
+            lines.join(" \\\\ ")
+        )
+    })
+}
+
 /// The figure of the shape before and after, drawn at the problem's numbers, if it has them.
 fn figure_step(p: &Transform2d, r: &Transformed, images: &[[Expr; 2]]) -> Option<Step> {
     let values = p.figure_values.as_ref()?;
@@ -339,6 +389,10 @@ fn figure_step(p: &Transform2d, r: &Transformed, images: &[[Expr; 2]]) -> Option
         blocks.push(Block::Text(
             Words::new(Msg::T2FigureValues).with("values", list.join(", ")),
         ));
+        if let Some(lines) = figure_by_hand(p, images, values) {
+            blocks.push(Block::Text(Words::new(Msg::HandFigureValues)));
+            blocks.push(Block::Math(lines));
+        }
     }
     blocks.push(Block::Figure {
         name: "transform-2d".into(),
