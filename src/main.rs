@@ -190,6 +190,9 @@ fn solve(file: &Path, format: Format, dir: Option<&Path>, lang: Lang) -> ExitCod
         Ok(t) => t,
         Err(code) => return code,
     };
+    if is_lesson(file) {
+        return solve_lesson(file, format, &templates, lang);
+    }
     // The book's verdict: loaded, solved, verified, its page typeset and its links checked.
     let checked = match book::check_file(file, &templates, lang, &kinematex::solve, None) {
         Ok(c) => c,
@@ -231,6 +234,35 @@ fn solve(file: &Path, format: Format, dir: Option<&Path>, lang: Lang) -> ExitCod
             ExitCode::from(e.exit_code())
         }
     }
+}
+
+/// A lesson's page: its Markdown, or one standalone HTML page.
+fn solve_lesson(file: &Path, format: Format, templates: &Templates, lang: Lang) -> ExitCode {
+    let checked = match book::check_lesson(file, lang) {
+        Ok(c) => c,
+        Err(e) => {
+            err(&e.to_string());
+            return ExitCode::from(e.exit_code());
+        }
+    };
+    let text = match format {
+        Format::Markdown => checked.lesson.markdown.clone(),
+        Format::Html => match site::lesson_page(&checked.lesson, templates, lang) {
+            Ok(page) => page,
+            Err(e) => {
+                err(&format!("error: {}\n  --> {}\n", e.message, file.display()));
+                return ExitCode::from(2);
+            }
+        },
+        Format::Latex | Format::Json => {
+            err(&format!(
+                "error: a lesson is written as Markdown or HTML: use --format markdown or --format html\n  --> {}\n",
+                file.display()
+            ));
+            return ExitCode::from(2);
+        }
+    };
+    out(&text).err().unwrap_or(ExitCode::SUCCESS)
 }
 
 /// Problem files under the given paths, sorted, each real file once. Folders are walked
@@ -276,10 +308,24 @@ fn collect(p: &Path, seen: &mut HashSet<PathBuf>, found: &mut Vec<PathBuf>) {
         let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
         if path.is_dir() {
             collect(&path, seen, found);
-        } else if book::toml_name(name) && name != "book.toml" {
+        } else if (book::toml_name(name) && name != "book.toml")
+            || (book::md_name(name) && has_blocks(&path))
+        {
             found.push(path);
         }
     }
+}
+
+/// Whether a Markdown file is a lesson to check: it has a block of kinematex input.
+fn has_blocks(path: &Path) -> bool {
+    std::fs::read_to_string(path).is_ok_and(|t| kinematex::lesson::has_blocks(&t))
+}
+
+/// Whether a path names a lesson (`*.md`, in any case).
+fn is_lesson(path: &Path) -> bool {
+    path.file_name()
+        .and_then(|n| n.to_str())
+        .is_some_and(book::md_name)
 }
 
 fn check(paths: &[PathBuf], dir: Option<&Path>, lang: Lang) -> ExitCode {
@@ -290,6 +336,46 @@ fn check(paths: &[PathBuf], dir: Option<&Path>, lang: Lang) -> ExitCode {
     let files = problem_files(paths);
     let (mut bad_input, mut failed) = (0, 0);
     for f in &files {
+        if is_lesson(f) {
+            let line = match book::check_lesson(f, lang) {
+                Ok(c) => {
+                    Words::new(Msg::CliLessonVerified)
+                        .with("file", f.display().to_string())
+                        .with_words(
+                            "statements",
+                            Words::counted(Msg::CountStatements, c.lesson.statements),
+                        )
+                        .with_words(
+                            "samples",
+                            Words::counted(Msg::CountSampledValues, c.lesson.samples),
+                        )
+                        .with_words(
+                            "printed",
+                            Words::counted(Msg::CountPrinted, c.lesson.printed),
+                        )
+                        .say(lang)
+                        + "\n"
+                }
+                Err(e) => {
+                    err(&e.to_string());
+                    let msg = if e.exit_code() == 1 {
+                        failed += 1;
+                        Msg::CliFailed
+                    } else {
+                        bad_input += 1;
+                        Msg::CliRefused
+                    };
+                    Words::new(msg)
+                        .with("file", f.display().to_string())
+                        .say(lang)
+                        + "\n"
+                }
+            };
+            if let Err(code) = out(&line) {
+                return code;
+            }
+            continue;
+        }
         let line = match book::check_file(f, &templates, lang, &kinematex::solve, None)
             .and_then(book::Checked::verdict)
         {
@@ -337,8 +423,19 @@ fn check(paths: &[PathBuf], dir: Option<&Path>, lang: Lang) -> ExitCode {
             return code;
         }
     }
+    let lessons = files.iter().filter(|f| is_lesson(f)).count();
+    let problems = Words::counted(Msg::CountProblems, files.len() - lessons);
+    let checked = if lessons == 0 {
+        problems
+    } else if lessons == files.len() {
+        Words::counted(Msg::CountLessons, lessons)
+    } else {
+        Words::new(Msg::CliTheseAndThose)
+            .with_words("these", problems)
+            .with_words("those", Words::counted(Msg::CountLessons, lessons))
+    };
     let line = Words::new(Msg::CliSummary)
-        .with_words("problems", Words::counted(Msg::CountProblems, files.len()))
+        .with_words("problems", checked)
         .with("verified", (files.len() - failed - bad_input).to_string())
         .with("failed", failed.to_string())
         .with("refused", bad_input.to_string())

@@ -5,8 +5,10 @@
 //! temporary folder beside the output and swapped in, so a failed build leaves the old book.
 //!
 //! Chapters come only from `book.toml`: a listed folder that does not exist, a folder of
-//! problems that is not listed, or a problem file outside a chapter folder is an error, so a
-//! chapter is never silently left out. Pages of a chapter are in file-name order.
+//! problems or lessons that is not listed, or a problem file outside a chapter folder is an
+//! error, so a chapter is never silently left out. Pages of a chapter, problems (`*.toml`) and
+//! lessons (`*.md`, see [`crate::lesson`]) together, are in file-name order; a chapter of
+//! lessons only is a chapter.
 
 pub(crate) mod config;
 pub mod site;
@@ -31,6 +33,8 @@ pub struct Book {
     pub files: BTreeMap<String, Vec<u8>>,
     /// Problem pages written.
     pub(crate) problems: usize,
+    /// Lesson pages written.
+    pub(crate) lessons: usize,
     pub(crate) chapters: usize,
 }
 
@@ -46,6 +50,9 @@ pub enum BuildError {
     /// A page's math could not be typeset, or a page is too large (exit 2).
     #[error("error: {0}\n")]
     Page(PageError),
+    /// A formula of a lesson does not hold (exit 1).
+    #[error("{0}")]
+    Lesson(Diagnostic),
     /// An inverse-kinematics target is out of reach and the file does not say
     /// `expect = "unreachable"` (exit 2; `solve` still prints the page that explains why).
     #[error(
@@ -62,7 +69,17 @@ impl BuildError {
     pub fn exit_code(&self) -> u8 {
         match self {
             BuildError::Solve { error, .. } if error.is_failed_check() => 1,
+            BuildError::Lesson(_) => 1,
             _ => 2,
+        }
+    }
+}
+
+impl From<crate::lesson::LessonError> for BuildError {
+    fn from(e: crate::lesson::LessonError) -> Self {
+        match e {
+            crate::lesson::LessonError::Input(d) => BuildError::Input(d),
+            crate::lesson::LessonError::False(d) => BuildError::Lesson(d),
         }
     }
 }
@@ -127,6 +144,7 @@ pub(crate) fn assemble(
     check_folders(problems, &config)?;
     let mut files: BTreeMap<String, Vec<u8>> = BTreeMap::new();
     let mut chapters = Vec::new();
+    let mut lessons = 0;
     for (i, ch) in config.chapters.iter().enumerate() {
         let field = format!("chapter[{}].folder", i + 1);
         let dir = problems.join(&ch.folder);
@@ -137,7 +155,9 @@ pub(crate) fn assemble(
                     format!("cannot read {}: there is no such folder", dir.display()),
                 )
                 .field(field)
-                .hint("create the folder with at least one problem, or remove the chapter")
+                .hint(
+                    "create the folder with at least one problem or lesson, or remove the chapter",
+                )
                 .into());
         }
         if let Err(d) = inside(&dir, &real_problems) {
@@ -153,15 +173,20 @@ pub(crate) fn assemble(
             return Err(config
                 .error(
                     ch.span.clone(),
-                    format!("{} holds no problem files", dir.display()),
+                    format!("{} holds no problem files and no lessons", dir.display()),
                 )
                 .field(field)
-                .hint("add a problem (*.toml) to the folder, or remove the chapter")
+                .hint("add a problem (*.toml) or a lesson (*.md) to the folder, or remove the chapter")
                 .into());
         }
         let mut pages = Vec::new();
         for path in paths {
-            let page = problem_page(&path, &ch.folder, templates, lang, solve, &mut files)?;
+            let page = if md_name(path.file_name().and_then(|n| n.to_str()).unwrap_or("")) {
+                lessons += 1;
+                lesson_page(&path, &ch.folder, lang, &mut files)?
+            } else {
+                problem_page(&path, &ch.folder, templates, lang, solve, &mut files)?
+            };
             pages.push(page);
         }
         chapters.push(Chapter {
@@ -215,7 +240,8 @@ pub(crate) fn assemble(
     }
     Ok(Book {
         files,
-        problems: chapters.iter().map(|c| c.pages.len()).sum(),
+        problems: chapters.iter().map(|c| c.pages.len()).sum::<usize>() - lessons,
+        lessons,
         chapters: chapters.len(),
     })
 }
@@ -354,6 +380,75 @@ fn locate(src: &Source, needle: &str, message: String) -> Diagnostic {
     }
 }
 
+/// A lesson read, derived, proven and written, and its page typeset as the book would: what
+/// `check` and `build` share.
+pub struct CheckedLesson {
+    pub lesson: crate::lesson::Lesson,
+    /// The page's Markdown typeset to HTML with MathML.
+    pub(crate) typeset: String,
+}
+
+/// Reads, derives, proves and typesets one lesson; its images are read from its folder. Bad
+/// LaTeX or a link that leaves the site is located in the lesson.
+pub fn check_lesson(path: &Path, lang: Lang) -> Result<CheckedLesson, BuildError> {
+    let file = path.display().to_string();
+    lower_case_md(path)?;
+    let bytes = problem::read_bounded(path, problem::MAX_FILE_BYTES, "lesson files")?;
+    let text = String::from_utf8(bytes).map_err(|_| {
+        Diagnostic::file(&file, "the file is not valid UTF-8").hint("save the file as UTF-8")
+    })?;
+    let dir = path.parent().unwrap_or(Path::new("."));
+    let lesson = crate::lesson::lesson(&file, &text, dir, lang)?;
+    let src = Source {
+        file: &file,
+        text: &text,
+    };
+    let typeset = page_checks(&src, &lesson.markdown, 1)?;
+    Ok(CheckedLesson { lesson, typeset })
+}
+
+/// Reads and writes one lesson; its images go into `files` beside the page.
+fn lesson_page(
+    path: &Path,
+    folder: &str,
+    lang: Lang,
+    files: &mut BTreeMap<String, Vec<u8>>,
+) -> Result<SitePage, BuildError> {
+    let file = path.display().to_string();
+    let stem = path
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .filter(|s| safe_name(s))
+        .ok_or_else(|| {
+            Diagnostic::file(&file, "this file name cannot be a page of the book")
+                .expected("a name of letters, digits, `-`, `_` and `.`, ending in .md")
+        })?;
+    let checked = check_lesson(path, lang)?;
+    let lesson = checked.lesson;
+    for (name, svg) in &lesson.figures {
+        let at = format!("{folder}/{name}.svg");
+        if let Some(old) = files.get(&at)
+            && old != svg.as_bytes()
+        {
+            return Err(Diagnostic::file(
+                &file,
+                format!("another page of the chapter already wrote a different {at}"),
+            )
+            .hint("figure names must be unique within a chapter")
+            .into());
+        }
+        files.insert(at, svg.as_bytes().to_vec());
+    }
+    Ok(SitePage {
+        md_path: format!("{folder}/{stem}.md"),
+        source: file,
+        title: lesson.title.clone(),
+        markdown: lesson.markdown,
+        figures: lesson.figures,
+        typeset: Some(checked.typeset),
+    })
+}
+
 /// Loads, solves and renders one problem; its figures go into `files` beside the page.
 fn problem_page(
     path: &Path,
@@ -377,16 +472,7 @@ fn problem_page(
     let figures = site::figures(&solution, lang);
     for (name, svg) in &figures {
         let at = format!("{folder}/{name}.svg");
-        let lower = svg.to_ascii_lowercase();
-        let unsafe_svg = [
-            "<script",
-            "<foreignobject",
-            "javascript:",
-            "href=\"http",
-            "href=\"//",
-        ]
-        .iter()
-        .any(|bad| lower.contains(bad));
+        let unsafe_svg = !crate::lesson::safe_svg(svg);
         if !safe_name(name) || unsafe_svg {
             return Err(Diagnostic::file(
                 &file,
@@ -429,6 +515,25 @@ pub fn toml_name(name: &str) -> bool {
     name.len() > 5 && name[name.len() - 5..].eq_ignore_ascii_case(".toml")
 }
 
+/// Whether a file name ends in `.md` in any case (`.MD`).
+pub fn md_name(name: &str) -> bool {
+    name.len() > 3 && name[name.len() - 3..].eq_ignore_ascii_case(".md")
+}
+
+/// A lesson named `*.MD` (the extension in another case) is refused, rather than skipped.
+pub(crate) fn lower_case_md(path: &Path) -> Result<(), Diagnostic> {
+    let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
+    if md_name(name) && !name.ends_with(".md") {
+        return Err(Diagnostic::file(
+            &path.display().to_string(),
+            "a lesson must end in `.md`, in lower case",
+        )
+        .expected("a name such as 00-reading-the-book.md")
+        .hint(format!("rename it to {}.md", &name[..name.len() - 3])));
+    }
+    Ok(())
+}
+
 /// A problem file named `*.TOML` (the extension in another case) is refused by every command,
 /// rather than skipped by one and read by another.
 pub(crate) fn lower_case_toml(path: &Path) -> Result<(), Diagnostic> {
@@ -444,18 +549,23 @@ pub(crate) fn lower_case_toml(path: &Path) -> Result<(), Diagnostic> {
     Ok(())
 }
 
-/// Whether a folder holds problem files (`*.toml` in any case), directly.
-fn has_toml(dir: &Path) -> bool {
+/// Whether a folder holds pages: problem files (`*.toml`) or lessons (`*.md`), in any case,
+/// directly.
+fn has_pages(dir: &Path) -> bool {
     std::fs::read_dir(dir).is_ok_and(|rd| {
-        rd.flatten()
-            .any(|e| e.file_name().to_str().is_some_and(toml_name))
+        rd.flatten().any(|e| {
+            e.file_name()
+                .to_str()
+                .is_some_and(|n| toml_name(n) || md_name(n))
+        })
     })
 }
 
-/// The problem files of a chapter folder, sorted by name. A file `*.TOML` (the extension in
-/// another case), a folder of problems inside the chapter, a file that resolves outside the
-/// chapter through a symbolic link, or two files that would write one page (`a.toml` and
-/// `A.toml`, `index.toml` and `README.toml`) are located errors; other folders are ignored.
+/// The problem files and lessons of a chapter folder, sorted by name. A file `*.TOML` or
+/// `*.MD` (the extension in another case), a folder of problems or lessons inside the chapter,
+/// a file that resolves outside the chapter through a symbolic link, or two files that would
+/// write one page (`a.toml` and `A.toml`, `a.toml` and `a.md`, `index.toml` and `README.md`)
+/// are located errors; other folders and files (images) are ignored.
 fn chapter_files(dir: &Path) -> Result<Vec<PathBuf>, BuildError> {
     let shown = dir.display().to_string();
     let unreadable =
@@ -467,21 +577,24 @@ fn chapter_files(dir: &Path) -> Result<Vec<PathBuf>, BuildError> {
         let file = path.display().to_string();
         let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
         if path.is_dir() {
-            if has_toml(&path) {
+            if has_pages(&path) {
                 return Err(Diagnostic::file(
                     &file,
-                    "a folder of problems inside a chapter: its problems would not be in the book",
+                    "a folder of problems or lessons inside a chapter: its pages would not be in the book",
                 )
-                .expected("problem files directly in the chapter folder; chapters do not nest")
+                .expected("problem files and lessons directly in the chapter folder; chapters do not nest")
                 .hint("move the files up into the chapter, or make the folder a chapter of its own beside the others")
                 .into());
             }
             continue;
         }
-        if !toml_name(name) {
+        if md_name(name) {
+            lower_case_md(&path)?;
+        } else if toml_name(name) {
+            lower_case_toml(&path)?;
+        } else {
             continue;
         }
-        lower_case_toml(&path)?;
         inside(&path, &real_dir)?;
         out.push(path);
     }
@@ -529,13 +642,15 @@ fn check_folders(problems: &Path, config: &BookConfig) -> Result<(), BuildError>
         let shown = path.display().to_string();
         if path.is_dir() {
             let listed = config.chapters.iter().any(|c| c.folder == name);
-            let has_problems = has_toml(&path);
+            let has_problems = has_pages(&path);
             if !listed && has_problems {
                 return Err(Diagnostic::file(
                     &config.file,
                     format!("the folder {shown} is not a chapter of the book"),
                 )
-                .expected("every folder of problems listed in book.toml, in reading order")
+                .expected(
+                    "every folder of problems or lessons listed in book.toml, in reading order",
+                )
                 .hint(format!(
                     "add [[chapter]] folder = \"{name}\" title = \"…\" to {}",
                     config.file
@@ -673,12 +788,20 @@ pub(crate) fn write(book: &Book, out: &Path) -> Result<(), BuildError> {
 impl Book {
     /// The summary line: pages and chapters (the caller adds the time).
     pub fn summary(&self, lang: Lang) -> String {
+        let problems = Words::counted(Msg::CountProblems, self.problems);
+        let problems = if self.lessons == 0 {
+            problems
+        } else {
+            Words::new(Msg::CliTheseAndThose)
+                .with_words("these", problems)
+                .with_words("those", Words::counted(Msg::CountLessons, self.lessons))
+        };
         Words::new(Msg::CliBookSummary)
-            .with_words("pages", Words::counted(Msg::CountPages, self.problems + 1))
             .with_words(
-                "problems",
-                Words::counted(Msg::CountProblems, self.problems),
+                "pages",
+                Words::counted(Msg::CountPages, self.problems + self.lessons + 1),
             )
+            .with_words("problems", problems)
             .with_words(
                 "chapters",
                 Words::counted(Msg::CountChapters, self.chapters),

@@ -195,6 +195,25 @@ pub fn solution_page(s: &Solution, templates: &Templates, lang: Lang) -> Result<
     Ok(html)
 }
 
+/// A lesson as one standalone HTML page (for `solve --format html`), its images inline.
+pub fn lesson_page(
+    l: &crate::lesson::Lesson,
+    templates: &Templates,
+    lang: Lang,
+) -> Result<String, PageError> {
+    let page = SitePage {
+        md_path: "page.md".to_string(),
+        source: String::new(),
+        title: l.title.clone(),
+        markdown: l.markdown.clone(),
+        figures: l.figures.clone(),
+        typeset: None,
+    };
+    let html = standalone(&page, templates, lang).map_err(|e| PageError::math("", e))?;
+    check_html(&html, "", 1, templates)?;
+    Ok(html)
+}
+
 /// One standalone page: no sidebar, the stylesheet inline.
 pub(crate) fn standalone(
     page: &SitePage,

@@ -1,0 +1,398 @@
+//! Lessons: Markdown pages of a chapter whose formulas are fenced blocks of kinematex input
+//! (```` ```kinematex ````). Each block is read ([`syntax`]), derived and proven exactly and
+//! numerically ([`derive`]), and replaced on the page by its display math ([`render`]); the page
+//! ends with the legend of its abbreviations and a line saying what was proven. A lesson's title
+//! is its first `# ` heading; its images are SVG files of its chapter folder, checked and
+//! inlined like the book's generated figures.
+
+pub(crate) mod derive;
+pub(crate) mod render;
+pub(crate) mod syntax;
+
+use std::collections::BTreeSet;
+use std::ops::Range;
+use std::path::Path;
+
+use pulldown_cmark::{CodeBlockKind, Event, HeadingLevel, Options, Parser, Tag, TagEnd};
+
+use crate::lesson::derive::{Derived, Deriver, Failure};
+use crate::print::latex::Legend;
+use crate::problem::diag::{Diagnostic, Source};
+use crate::solution::{Block, Lang, Msg, Words};
+
+/// The info string of a block of kinematex input.
+pub const INFO: &str = "kinematex";
+
+/// The largest image a lesson may embed, in bytes.
+pub(crate) const MAX_IMAGE_BYTES: usize = 1 << 20;
+
+/// A lesson read, derived, proven and written.
+#[derive(Clone, Debug)]
+pub struct Lesson {
+    pub title: String,
+    /// The page: the lesson's Markdown with each block replaced by its formulas.
+    pub markdown: String,
+    /// `(name, svg)`: the images of the page (`name.svg`), read from its folder.
+    pub(crate) figures: Vec<(String, String)>,
+    /// Statements proven (a `with` is not one).
+    pub statements: usize,
+    /// The most samples one statement's numeric check took.
+    pub samples: usize,
+    /// Printed forms read back and proven.
+    pub printed: usize,
+}
+
+/// Why a lesson is refused.
+#[derive(Debug, thiserror::Error)]
+pub enum LessonError {
+    /// It cannot be read: a bad block, a missing title or image (exit 2).
+    #[error("{0}")]
+    Input(Diagnostic),
+    /// A block does not hold (exit 1).
+    #[error("{0}")]
+    False(Diagnostic),
+}
+
+impl From<Diagnostic> for LessonError {
+    fn from(d: Diagnostic) -> Self {
+        LessonError::Input(d)
+    }
+}
+
+impl From<Failure> for LessonError {
+    fn from(f: Failure) -> Self {
+        match f {
+            Failure::Input(d) => LessonError::Input(d),
+            Failure::False(d) => LessonError::False(d),
+        }
+    }
+}
+
+fn options() -> Options {
+    Options::ENABLE_MATH | Options::ENABLE_TABLES
+}
+
+fn is_kinematex(kind: &CodeBlockKind) -> bool {
+    matches!(kind, CodeBlockKind::Fenced(info) if info.split_whitespace().next() == Some(INFO))
+}
+
+/// Whether a Markdown text has at least one block of kinematex input.
+pub fn has_blocks(text: &str) -> bool {
+    Parser::new_ext(text, options())
+        .any(|e| matches!(e, Event::Start(Tag::CodeBlock(k)) if is_kinematex(&k)))
+}
+
+/// What the page parse finds.
+struct Outline {
+    title: Option<String>,
+    /// Each block: its whole range (fences included) and its content's ranges.
+    blocks: Vec<(Range<usize>, Vec<Range<usize>>)>,
+    /// Each image: its address and the range of its markup.
+    images: Vec<(String, Range<usize>)>,
+}
+
+fn outline(text: &str) -> Outline {
+    let mut out = Outline {
+        title: None,
+        blocks: Vec::new(),
+        images: Vec::new(),
+    };
+    let mut heading: Option<String> = None;
+    let mut block: Option<(Range<usize>, Vec<Range<usize>>)> = None;
+    for (event, range) in Parser::new_ext(text, options()).into_offset_iter() {
+        match event {
+            Event::Start(Tag::Heading {
+                level: HeadingLevel::H1,
+                ..
+            }) if out.title.is_none() => heading = Some(String::new()),
+            Event::End(TagEnd::Heading(HeadingLevel::H1)) if heading.is_some() => {
+                out.title = heading.take().map(|h| h.trim().to_string());
+            }
+            Event::Start(Tag::CodeBlock(kind)) if is_kinematex(&kind) => {
+                block = Some((range, Vec::new()));
+            }
+            Event::End(TagEnd::CodeBlock) => {
+                if let Some(b) = block.take() {
+                    out.blocks.push(b);
+                }
+            }
+            Event::Text(t) | Event::Code(t) | Event::InlineMath(t) => {
+                if let Some((_, content)) = &mut block {
+                    // The content as the file writes it; a block inside a list or a quote has
+                    // its indentation or `>` outside the range.
+                    let r = match text[range.clone()].find(t.as_ref()) {
+                        Some(at) => range.start + at..range.start + at + t.len(),
+                        None => range.clone(),
+                    };
+                    content.push(r);
+                } else if let Some(h) = &mut heading {
+                    h.push_str(&t);
+                }
+            }
+            Event::Start(Tag::Image { dest_url, .. }) => {
+                out.images.push((dest_url.to_string(), range));
+            }
+            _ => {}
+        }
+    }
+    out
+}
+
+/// Whether an SVG is safe to inline: no script, no foreign object, no link out of the book.
+pub(crate) fn safe_svg(svg: &str) -> bool {
+    let lower = svg.to_ascii_lowercase();
+    ![
+        "<script",
+        "<foreignobject",
+        "javascript:",
+        "href=\"http",
+        "href=\"//",
+        "href='http",
+        "href='//",
+        "<iframe",
+        "<embed",
+        "<object",
+    ]
+    .iter()
+    .any(|bad| lower.contains(bad))
+        && !has_event_attribute(&lower)
+}
+
+/// An event attribute (`onload=`, `onclick=`) in an SVG.
+fn has_event_attribute(lower: &str) -> bool {
+    let bytes = lower.as_bytes();
+    lower.match_indices("on").any(|(i, _)| {
+        let before = i.checked_sub(1).map(|j| bytes[j]);
+        let word: String = lower[i + 2..]
+            .chars()
+            .take_while(|c| c.is_ascii_alphabetic())
+            .collect();
+        matches!(before, Some(b' ' | b'\n' | b'\t' | b'\r'))
+            && !word.is_empty()
+            && lower[i + 2 + word.len()..].trim_start().starts_with('=')
+    })
+}
+
+fn safe_name(s: &str) -> bool {
+    !s.is_empty()
+        && !s.starts_with('.')
+        && s.chars()
+            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.'))
+}
+
+/// Reads a lesson file and makes its page; images are read from the file's folder.
+pub fn read(path: &Path, lang: Lang) -> Result<Lesson, LessonError> {
+    let file = path.display().to_string();
+    let bytes = crate::problem::read_bounded(path, crate::problem::MAX_FILE_BYTES, "lesson files")?;
+    let text = String::from_utf8(bytes).map_err(|_| {
+        Diagnostic::file(&file, "the file is not valid UTF-8").hint("save the file as UTF-8")
+    })?;
+    let dir = path.parent().unwrap_or(Path::new("."));
+    lesson(&file, &text, dir, lang)
+}
+
+/// Makes the page of a lesson: every block derived, proven and typeset. `file` names it in
+/// errors; its images are read from `dir`.
+pub fn lesson(file: &str, text: &str, dir: &Path, lang: Lang) -> Result<Lesson, LessonError> {
+    let src = Source { file, text };
+    let found = outline(text);
+    let Some(title) = found.title.clone().filter(|t| !t.is_empty()) else {
+        return Err(src
+            .error(0..0, "a lesson needs a title: its first `# ` heading")
+            .expected("a first line such as `# Rotations about the axes`")
+            .into());
+    };
+    let figures = images(&src, &found.images, dir)?;
+    // The statements' text: the file with everything outside the blocks blanked, so that
+    // offsets are the file's.
+    let mut masked: Vec<u8> = text
+        .bytes()
+        .map(|b| if b == b'\n' { b'\n' } else { b' ' })
+        .collect();
+    for (_, content) in &found.blocks {
+        for r in content {
+            masked[r.clone()].copy_from_slice(&text.as_bytes()[r.clone()]);
+        }
+    }
+    let mut ranges = Vec::new();
+    for (_, content) in &found.blocks {
+        let mut block = Vec::new();
+        for r in content {
+            block.extend(syntax::lines(&mut masked, r.clone()));
+        }
+        ranges.push(block);
+    }
+    let masked = String::from_utf8(masked)
+        .map_err(|_| Diagnostic::file(file, "the blocks are not valid UTF-8"))?;
+
+    let (derived, audit) = crate::print::audit::scope(|| -> Result<_, LessonError> {
+        let mut deriver = Deriver::new(&src, &masked);
+        let mut blocks: Vec<Vec<Derived>> = Vec::new();
+        let mut lets = BTreeSet::new();
+        for block in &ranges {
+            deriver.end_block();
+            let mut out = Vec::new();
+            for range in block {
+                let st = syntax::statement(&src, &masked, range.clone())?;
+                if let syntax::Statement::Let { name, .. } = &st.statement {
+                    lets.insert(name.clone());
+                }
+                out.push(deriver.statement(&st)?);
+            }
+            blocks.push(out);
+        }
+        // The page's legend, then each block in its notation.
+        let mut exprs = Vec::new();
+        for b in &blocks {
+            render::printed(b, &mut exprs);
+        }
+        let legend = Legend::for_exprs(exprs);
+        let rendered: Vec<String> = blocks
+            .iter()
+            .map(|b| render::block(b, &masked, &lets, &legend, lang))
+            .collect();
+        let entries = legend.entries();
+        Ok((blocks, rendered, entries))
+    });
+    let (blocks, rendered, entries) = derived?;
+    if let Some(m) = audit.mismatches.first() {
+        return Err(LessonError::False(Diagnostic::file(
+            file,
+            format!(
+                "a printed formula does not read back to its value ({}): `{}`: {}",
+                m.printer,
+                crate::print::audit::shorten(&m.text),
+                m.reason
+            ),
+        )));
+    }
+
+    let mut page = String::new();
+    let mut at = 0;
+    for ((whole, _), md) in found.blocks.iter().zip(&rendered) {
+        page.push_str(&text[at..whole.start]);
+        page.push_str(md);
+        if !text[whole.end..].starts_with('\n') {
+            page.push('\n');
+        }
+        at = whole.end;
+    }
+    page.push_str(&text[at..]);
+    let mut page = page.trim_end().to_string();
+    let statements = blocks
+        .iter()
+        .flatten()
+        .filter(|d| matches!(d, Derived::Formula(_)))
+        .count();
+    let samples = blocks
+        .iter()
+        .flatten()
+        .filter_map(|d| match d {
+            Derived::Formula(f) => Some(f.samples),
+            Derived::With(_) => None,
+        })
+        .max()
+        .unwrap_or(0);
+    if !entries.is_empty() {
+        page.push_str(&format!(
+            "\n\n## {}\n\n{}\n\n{}",
+            Words::new(Msg::Legend).say(lang),
+            Words::new(Msg::LegendIntro).say(lang),
+            crate::render::markdown::block(&Block::Legend(entries), lang)
+        ));
+    }
+    if statements > 0 {
+        page.push_str("\n\n");
+        page.push_str(
+            &Words::new(Msg::LessonProven)
+                .count("n", statements)
+                .with_words("samples", Words::counted(Msg::CountSampledValues, samples))
+                .say(lang),
+        );
+    }
+    page.push('\n');
+    Ok(Lesson {
+        title,
+        markdown: page,
+        figures,
+        statements,
+        samples,
+        printed: audit.proven,
+    })
+}
+
+/// The images of a lesson: each relative `name.svg` read from `dir` and checked.
+fn images(
+    src: &Source,
+    list: &[(String, Range<usize>)],
+    dir: &Path,
+) -> Result<Vec<(String, String)>, Diagnostic> {
+    let mut out: Vec<(String, String)> = Vec::new();
+    for (url, range) in list {
+        // Links out of the book are refused by the page checks, with their own message.
+        if url.contains(':') || url.starts_with('/') || url.starts_with("//") {
+            continue;
+        }
+        let expected =
+            "an SVG file in the chapter folder, as ![the common normal](common-normal.svg)";
+        let Some(stem) = url.strip_suffix(".svg").filter(|s| safe_name(s)) else {
+            return Err(src
+                .error(range.clone(), format!("the image `{url}` cannot be part of the book"))
+                .expected(expected)
+                .hint("a lesson's images are SVG files beside it, named with letters, digits, `-`, `_` and `.`"));
+        };
+        if out.iter().any(|(n, _)| n == stem) {
+            continue;
+        }
+        let path = dir.join(url);
+        let bytes =
+            crate::problem::read_bounded(&path, MAX_IMAGE_BYTES, "images").map_err(|d| {
+                src.error(
+                    range.clone(),
+                    format!("the image `{url}` cannot be read: {}", d.message),
+                )
+                .expected(expected)
+                .hint("put the SVG file in the chapter folder, beside the lesson")
+            })?;
+        let Ok(svg) = String::from_utf8(bytes) else {
+            return Err(src
+                .error(
+                    range.clone(),
+                    format!("the image `{url}` is not UTF-8 text"),
+                )
+                .expected(expected));
+        };
+        if !svg.contains("<svg") || !safe_svg(&svg) {
+            return Err(src
+                .error(range.clone(), format!("the image `{url}` cannot be part of the book: it is not an SVG without scripts or links outside the book"))
+                .expected("an SVG without <script>, <foreignObject>, event attributes or links outside the book")
+                .hint("remove the script, the foreign object or the external link from the drawing"));
+        }
+        out.push((stem.to_string(), svg));
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn unsafe_drawings_are_found() {
+        // (svg, safe)
+        let cases = [
+            ("<svg><text>a</text></svg>", true),
+            ("<svg><script>alert(1)</script></svg>", false),
+            ("<svg><foreignObject/></svg>", false),
+            ("<svg><a href=\"https://x.org\">a</a></svg>", false),
+            ("<svg onload=\"x()\"></svg>", false),
+            (
+                "<svg><rect fill=\"currentColor\" font=\"only\"/></svg>",
+                true,
+            ),
+        ];
+        for (svg, safe) in cases {
+            assert_eq!(safe_svg(svg), safe, "{svg}");
+        }
+    }
+}
