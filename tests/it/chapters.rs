@@ -423,6 +423,7 @@ fn every_2d_page_carries_a_figure_of_both_shapes() {
         .unwrap()
         .flatten()
         .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
         .collect();
     files.sort();
     assert!(files.len() >= 13);
