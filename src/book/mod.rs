@@ -549,14 +549,20 @@ pub(crate) fn lower_case_toml(path: &Path) -> Result<(), Diagnostic> {
     Ok(())
 }
 
-/// Whether a folder holds pages: problem files (`*.toml`) or lessons (`*.md`), in any case,
-/// directly.
+/// Whether a folder holds pages: problem files (`*.toml`, in any case) or lessons, directly.
+/// Outside a chapter a Markdown file is a lesson when it has a block of kinematex input (as
+/// `check` finds them), so that a folder of notes or drafts is no chapter and no error.
 fn has_pages(dir: &Path) -> bool {
     std::fs::read_dir(dir).is_ok_and(|rd| {
         rd.flatten().any(|e| {
-            e.file_name()
-                .to_str()
-                .is_some_and(|n| toml_name(n) || md_name(n))
+            let name = e.file_name();
+            let name = name.to_str().unwrap_or("");
+            toml_name(name)
+                || (md_name(name)
+                    && problem::read_bounded(&e.path(), problem::MAX_FILE_BYTES, "lesson files")
+                        .ok()
+                        .and_then(|b| String::from_utf8(b).ok())
+                        .is_some_and(|t| crate::lesson::has_blocks(&t)))
         })
     })
 }

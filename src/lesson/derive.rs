@@ -24,7 +24,7 @@ use crate::algebra::matrix::{Matrix, ProductError};
 use crate::algebra::parse::{self as scalar, ExprError};
 use crate::algebra::poly::{MAX_TERMS, Poly, TooLarge};
 use crate::algebra::symbol::Symbol;
-use crate::kinematics::dh::{Convention, Joint, Link};
+use crate::kinematics::dh::{Convention, Joint, Link, MAX_CHAIN_TERMS};
 use crate::kinematics::rotation::{Axis, principal};
 use crate::kinematics::transform2d::{Mirror, Op, Sense, Turn, reciprocal, translation};
 use crate::lesson::syntax::{Arg, Ast, IDENTITIES, Located, Node, Statement};
@@ -54,9 +54,17 @@ impl From<Diagnostic> for Failure {
 #[derive(Clone, Debug)]
 pub(crate) struct Value {
     pub(crate) scalar: bool,
-    /// As a factor is written out: a constructor's matrix, a literal's entries, else the result.
-    pub(crate) shown: Matrix<Expr>,
+    /// As a factor is written out: a constructor's matrix, a literal's entries; `None` for a
+    /// computed value, shown compacted (compaction is the slow part: only what is shown is).
+    shown: Option<Matrix<Expr>>,
     pub(crate) exact: Matrix<Poly>,
+}
+
+/// A factor as it is written out on the page.
+#[derive(Clone, Debug)]
+pub(crate) struct Shown {
+    pub(crate) scalar: bool,
+    pub(crate) shown: Matrix<Expr>,
 }
 
 impl Value {
@@ -71,7 +79,7 @@ impl Value {
             .map_err(|t| too_large(src, span, &t.to_string()))?;
         Ok(Value {
             scalar,
-            shown,
+            shown: Some(shown),
             exact,
         })
     }
@@ -79,8 +87,16 @@ impl Value {
     fn of_exact(exact: Matrix<Poly>, scalar: bool) -> Value {
         Value {
             scalar,
-            shown: exact.compact(),
+            shown: None,
             exact,
+        }
+    }
+
+    /// The form written out: as built, or compacted.
+    pub(crate) fn shown(&self) -> Matrix<Expr> {
+        match &self.shown {
+            Some(m) => m.clone(),
+            None => self.exact.compact(),
         }
     }
 
@@ -128,7 +144,7 @@ pub(crate) struct Formula {
     /// The `with` values in force, as written (shown substituted).
     pub(crate) subs: Vec<(String, Ast)>,
     /// The written-out factors of the first side, when it is a product of matrices.
-    pub(crate) factors: Option<Vec<Value>>,
+    pub(crate) factors: Option<Vec<Shown>>,
     /// The result: the first side's canonical form, compacted.
     pub(crate) result: Matrix<Expr>,
     pub(crate) scalar: bool,
@@ -516,7 +532,7 @@ impl<'a> Deriver<'a> {
         right_ast: &Ast,
         right: &Value,
     ) -> Result<(), Failure> {
-        let text = |a: &Ast| self.src.text[a.span.clone()].trim().to_string();
+        let text = |a: &Ast| crate::print::audit::shorten(&self.written(a));
         if left.shape() != right.shape() || left.scalar != right.scalar {
             let mut d = self
                 .src
@@ -624,7 +640,7 @@ impl<'a> Deriver<'a> {
                                 row + 1,
                                 col + 1,
                                 printed.get((row, col)).copied().unwrap_or(f64::NAN),
-                                self.src.text[side.span.clone()].trim(),
+                                crate::print::audit::shorten(&self.written(side)),
                                 numeric.0.get((row, col)).copied().unwrap_or(f64::NAN),
                             ),
                         )
@@ -639,7 +655,10 @@ impl<'a> Deriver<'a> {
                 let mut ok = true;
                 for (_, f) in fs {
                     match self.exact_quiet(f) {
-                        Some(v) => out.push(v),
+                        Some(v) => out.push(Shown {
+                            scalar: v.scalar,
+                            shown: v.shown(),
+                        }),
                         None => ok = false,
                     }
                 }
@@ -687,6 +706,14 @@ impl<'a> Deriver<'a> {
             leaves: Vec::new(),
         };
         again.exact(a).ok()
+    }
+
+    /// A part as written, on one line (a continued statement's lines joined, comments dropped).
+    fn written(&self, a: &Ast) -> String {
+        self.text[a.span.clone()]
+            .split_whitespace()
+            .collect::<Vec<_>>()
+            .join(" ")
     }
 
     /// Whether a part is written in the scalar syntax alone (no matrix, no `let` name).
@@ -745,7 +772,7 @@ impl<'a> Deriver<'a> {
                 )
                 .expected("a number or a scalar expression"));
         }
-        Ok(v.shown.get(0, 0).clone())
+        Ok(v.shown().get(0, 0).clone())
     }
 
     /// An angle argument.
@@ -794,7 +821,7 @@ impl<'a> Deriver<'a> {
                 let v = self.exact(x)?;
                 Ok(Value {
                     scalar: v.scalar,
-                    shown: v.shown.transpose(),
+                    shown: v.shown.as_ref().map(Matrix::transpose),
                     exact: v.exact.transpose(),
                 })
             }
@@ -823,7 +850,7 @@ impl<'a> Deriver<'a> {
                                     .expected(format!(
                                         "{} like `{}`",
                                         left.describe(),
-                                        src.text[lt.span.clone()].trim()
+                                        self.written(lt)
                                     ))
                                     .hint("sums are of values of the same shape"));
                             }
@@ -843,6 +870,7 @@ impl<'a> Deriver<'a> {
                             }
                             let (r, c) = left.shape();
                             let m = Matrix::from_fn(r, c, |i, j| out[i * c + j].clone());
+                            let m = self.guard(m, span)?;
                             (Value::of_exact(m, left.scalar), lt)
                         }
                     });
@@ -883,7 +911,8 @@ impl<'a> Deriver<'a> {
                         .get(0, 0)
                         .pow(n as u32)
                         .map_err(|t| too_large(src, span, &t.to_string()))?;
-                    return Ok(Value::of_exact(Matrix::from_rows(vec![vec![p]]), true));
+                    let p = self.guard(Matrix::from_rows(vec![vec![p]]), span)?;
+                    return Ok(Value::of_exact(p, true));
                 }
                 let (r, c) = base.shape();
                 if r != c {
@@ -966,10 +995,27 @@ impl<'a> Deriver<'a> {
                 ),
             ));
         }
-        a.mul(b).map_err(|e| match e {
+        let m = a.mul(b).map_err(|e| match e {
             ProductError::TooLarge(t) => too_large(self.src, span, &t.to_string()),
             ProductError::Shape(s) => self.src.error(span.clone(), s.to_string()),
-        })
+        })?;
+        self.guard(m, span)
+    }
+
+    /// A value whose entries together hold at most [`MAX_CHAIN_TERMS`] terms: what a page can
+    /// show, and the bound of every running product, so that growth is refused early.
+    fn guard(&self, m: Matrix<Poly>, span: &Range<usize>) -> Result<Matrix<Poly>, Diagnostic> {
+        let terms: usize = m.entries().map(Poly::len).sum();
+        if terms > MAX_CHAIN_TERMS {
+            return Err(too_large(
+                self.src,
+                span,
+                &format!(
+                    "its entries hold {terms} terms together, over the limit of {MAX_CHAIN_TERMS} for a formula of a page"
+                ),
+            ));
+        }
+        Ok(m)
     }
 
     fn multiply(&self, left: Value, right: Value, at: &Ast) -> Result<Value, Diagnostic> {
@@ -1208,7 +1254,8 @@ impl<'a> Deriver<'a> {
             }
             rows.push(row);
         }
-        Ok(Value::of_exact(Matrix::from_rows(rows), false))
+        let m = self.guard(Matrix::from_rows(rows), &at.span)?;
+        Ok(Value::of_exact(m, false))
     }
 
     fn call(&mut self, a: &Ast, name: &str, args: &[Arg]) -> Result<Value, Diagnostic> {
@@ -1296,7 +1343,7 @@ impl<'a> Deriver<'a> {
                         Some(d)
                     }
                 };
-                matrix(homogeneous(&r.shown, d.as_ref().map(|d| &d.shown)))
+                matrix(homogeneous(&r.shown(), d.map(|d| d.shown()).as_ref()))
             }
             "Rot2" => {
                 let [t] = arguments(src, a, name, args, &["t"])?[..] else {
@@ -1364,7 +1411,8 @@ impl<'a> Deriver<'a> {
                 } else {
                     self.square(&v, x, "the determinant")?;
                     let d = self.det(&v.exact, span)?;
-                    Ok(Value::of_exact(Matrix::from_rows(vec![vec![d]]), true))
+                    let d = self.guard(Matrix::from_rows(vec![vec![d]]), span)?;
+                    Ok(Value::of_exact(d, true))
                 }
             }
             "sin" | "cos" | "sqrt" => Err(src

@@ -10,7 +10,7 @@ use std::collections::BTreeSet;
 use crate::algebra::expr::Expr;
 use crate::algebra::matrix::Matrix;
 use crate::algebra::symbol::Symbol;
-use crate::lesson::derive::{Derived, Formula, Value};
+use crate::lesson::derive::{Derived, Formula, Shown};
 use crate::lesson::syntax::{Ast, IDENTITIES, Node};
 use crate::print::latex::Legend;
 use crate::solution::present::{approx, approx_matrix, decimal, tex};
@@ -296,7 +296,7 @@ impl Notation<'_> {
 }
 
 /// A scalar or a matrix value in the page's notation.
-fn value_tex(v: &Value, legend: &Legend) -> String {
+fn value_tex(v: &Shown, legend: &Legend) -> String {
     if v.scalar {
         tex(v.shown.get(0, 0), legend)
     } else {

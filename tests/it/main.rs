@@ -12,6 +12,7 @@ mod files;
 mod fuzz_regressions;
 mod ik;
 mod layers;
+mod lessons;
 mod ops;
 mod printed;
 mod properties;

@@ -1,0 +1,409 @@
+//! Lessons: Markdown pages whose `kinematex` blocks are derived, proven and typeset. A true
+//! lesson builds and its page shows the result; a false claim fails with exit 1 located in the
+//! `.md` file; an unreadable statement exits 2, located at its token; an unsafe or missing image
+//! is refused; `check FILE.md` checks one lesson.
+
+use std::path::{Path, PathBuf};
+
+use crate::common::{root, run};
+
+/// The fixture book: a chapter of a lesson and a problem, and a chapter of lessons only.
+fn fixture() -> PathBuf {
+    root().join("tests/fixtures/lessons")
+}
+
+/// A copy of the fixture book in a temporary folder, to change.
+fn copy_fixture() -> tempfile::TempDir {
+    let tmp = tempfile::tempdir().unwrap();
+    copy_dir(&fixture(), tmp.path());
+    tmp
+}
+
+fn copy_dir(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for e in std::fs::read_dir(from).unwrap().flatten() {
+        let target = to.join(e.file_name());
+        if e.path().is_dir() {
+            copy_dir(&e.path(), &target);
+        } else {
+            std::fs::copy(e.path(), target).unwrap();
+        }
+    }
+}
+
+fn build(problems: &Path, out: &Path) -> std::process::Output {
+    run(&[
+        "build",
+        "--problems",
+        problems.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ])
+}
+
+fn text(out: &[u8]) -> String {
+    String::from_utf8_lossy(out).into_owned()
+}
+
+/// Writes a lesson into a fresh folder and checks it: (exit code, stdout, stderr).
+fn check_lesson(name: &str, body: &str) -> (Option<i32>, String, String, tempfile::TempDir) {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join(name);
+    std::fs::write(&path, body).unwrap();
+    let o = run(&["check", path.to_str().unwrap()]);
+    (o.status.code(), text(&o.stdout), text(&o.stderr), dir)
+}
+
+#[test]
+fn a_true_lesson_builds_and_its_page_shows_the_result() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("book");
+    let o = build(&fixture(), &out);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let summary = text(&o.stdout);
+    assert!(
+        summary.contains("(1 problem and 3 lessons in 2 chapters"),
+        "{summary}"
+    );
+
+    let page = std::fs::read_to_string(out.join("rotations/00-adding-angles.md")).unwrap();
+    // The title, the author's prose, the claim in notation with its result and the other side.
+    assert!(
+        page.starts_with("# Turns about one axis add up\n"),
+        "{page}"
+    );
+    assert!(page.contains("A rotation about $z$ by $a$"), "{page}");
+    assert!(page.contains("R_z(a)\\,R_z(b) &="), "{page}");
+    assert!(page.contains("C_{ab} & -S_{ab} & 0 \\\\\n"), "{page}");
+    assert!(page.contains("&= R_z(a + b)"), "{page}");
+    // Numbers as a person writes them, exact where exact.
+    assert!(page.contains("3 \\cdot 0.8 + 2 \\cdot 0.6 = 3.6"), "{page}");
+    assert!(
+        page.contains("\\cos\\left(30^{\\circ}\\right) = \\frac{\\sqrt{3}}{2} \\approx 0.866"),
+        "{page}"
+    );
+    // No block is left as code; the legend and the footer close the page.
+    assert!(!page.contains("```"), "{page}");
+    assert!(page.contains("- $C_{ab} = \\cos(a+b)$"), "{page}");
+    assert!(
+        page.trim_end().ends_with(
+            "Every formula on this page is proven: 7 statements, exactly and at 24 sampled values."
+        ),
+        "{page}"
+    );
+
+    // The lesson comes before the problem of its chapter (file-name order); a chapter of
+    // lessons only is a chapter.
+    let contents = std::fs::read_to_string(out.join("SUMMARY.md")).unwrap();
+    let lesson = contents.find("rotations/00-adding-angles.md").unwrap();
+    let problem = contents
+        .find("rotations/01-principal-rotations.md")
+        .unwrap();
+    assert!(lesson < problem, "{contents}");
+    assert!(
+        contents.contains("- [The two-link arm, link by link](arm/01-forward.md)"),
+        "{contents}"
+    );
+
+    // The drawing is copied beside the page and inlined in the site; prev/next link the pages.
+    let svg = std::fs::read_to_string(out.join("rotations/two-turns.svg")).unwrap();
+    assert_eq!(
+        svg,
+        std::fs::read_to_string(fixture().join("rotations/two-turns.svg")).unwrap()
+    );
+    let html = std::fs::read_to_string(out.join("html/rotations/00-adding-angles.html")).unwrap();
+    assert!(
+        html.contains("<span class=\"figure\" role=\"img\" aria-label=\"two turns about z\"><svg"),
+        "{html}"
+    );
+    assert!(html.contains("01-principal-rotations.html"), "{html}");
+    assert!(html.contains("<math"), "{html}");
+
+    // The substitution of a `with` is shown, then the values.
+    let arm = std::fs::read_to_string(out.join("arm/02-at-a-pose.md")).unwrap();
+    assert!(
+        arm.contains("With $L_{1} = 2$, $L_{2} = 1$, $\\theta_{1} = 45^{\\circ}$, $\\theta_{2} = 30^{\\circ}$:"),
+        "{arm}"
+    );
+    assert!(
+        arm.contains(
+            "&= 2 \\cos\\left(45^{\\circ}\\right) + 1 \\cos\\left(45^{\\circ} + 30^{\\circ}\\right)"
+        ),
+        "{arm}"
+    );
+    assert!(arm.contains("&\\approx 1.673"), "{arm}");
+
+    // The same book twice is the same bytes.
+    let again = tmp.path().join("again");
+    assert!(build(&fixture(), &again).status.success());
+    for rel in [
+        "rotations/00-adding-angles.md",
+        "arm/01-forward.md",
+        "html/arm/02-at-a-pose.html",
+    ] {
+        assert_eq!(
+            std::fs::read(out.join(rel)).unwrap(),
+            std::fs::read(again.join(rel)).unwrap(),
+            "{rel}"
+        );
+    }
+}
+
+#[test]
+fn a_false_block_fails_the_build_located_in_the_markdown() {
+    let problems = copy_fixture();
+    let lesson = problems.path().join("rotations/00-adding-angles.md");
+    let body = std::fs::read_to_string(&lesson).unwrap();
+    // Line 9 of the file, after four spaces: the wrong sign of the second angle.
+    let body = body.replace(
+        "Rz(a) * Rz(b) = Rz(a + b)\n",
+        "Rz(a) * Rz(b) = Rz(a + b)\n    Rz(a)*Rz(b) = Rz(a-b)\n",
+    );
+    std::fs::write(&lesson, &body).unwrap();
+    let line = body.lines().position(|l| l.contains("Rz(a-b)")).unwrap() + 1;
+    let out = problems.path().join("out");
+    let o = build(problems.path(), &out);
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains(&format!("00-adding-angles.md:{line}:5")),
+        "{err}"
+    );
+    assert!(err.contains("the claim is false"), "{err}");
+    assert!(
+        err.contains("the two sides differ at entry (1, 1): left cos(a + b) … right cos(a - b)"),
+        "{err}"
+    );
+    assert!(!out.exists(), "a failed build writes nothing");
+
+    // `check` of the file says the same, with exit 1.
+    let o = run(&["check", lesson.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1), "{}", text(&o.stderr));
+    assert!(text(&o.stderr).contains(&format!(":{line}:5")));
+    assert!(text(&o.stdout).contains("1 lesson: 0 verified, 1 failed, 0 refused"));
+}
+
+#[test]
+fn an_unreadable_statement_exits_2_located_at_its_token() {
+    // (the block's line, where the error is, words of the message, words of the hint)
+    let cases: &[(&str, &str, &str, &str)] = &[
+        (
+            "Rz(a) * Rzz(b)",
+            ":5:9",
+            "unknown function `Rzz`",
+            "did you mean `Rz`?",
+        ),
+        (
+            "Trans(1, 2)",
+            ":5:1",
+            "`Trans` takes 3 arguments, but 2 are given",
+            "",
+        ),
+        (
+            "Rz(a) * [1; 2]",
+            ":5:9",
+            "cannot multiply a 3×3 matrix by a 2×1 matrix",
+            "order of the factors",
+        ),
+        (
+            "Rz(a) Rz(b)",
+            ":5:7",
+            "expected an operator",
+            "write products with `*`",
+        ),
+        (
+            "Rz(a) + 1",
+            ":5:9",
+            "cannot add a scalar to a 3×3 matrix",
+            "",
+        ),
+        (
+            "dh(a = L1, alpha = 0, d = 0, tehta = q)",
+            ":5:30",
+            "`dh` has no argument `tehta`",
+            "did you mean `theta`?",
+        ),
+        (
+            "Rz(30)",
+            ":5:4",
+            "no unit where an angle is expected",
+            "deg",
+        ),
+        (
+            "Rz(a) = Trans(0, 0, 0)",
+            ":5:9",
+            "the two sides cannot be equal",
+            "H(R)",
+        ),
+        (
+            "inv([a, b; c, d])",
+            ":5:5",
+            "the inverse cannot be written exactly",
+            "",
+        ),
+    ];
+    for (line, at, msg, hint) in cases {
+        let body = format!("# A lesson\n\nProse.\n\n```kinematex\n{line}\n```\n").replacen(
+            "```kinematex\n",
+            "```kinematex\n",
+            1,
+        );
+        // The statement is on line 6; the table gives columns on that line.
+        let at = at.replace(":5:", ":6:");
+        let (code, _, err, _dir) = check_lesson("l.md", &body);
+        assert_eq!(code, Some(2), "{line}: {err}");
+        assert!(err.contains(&format!("l.md{at}")), "{line}: {err}");
+        assert!(err.contains(msg), "{line}: {err}");
+        assert!(err.contains(hint), "{line}: {err}");
+    }
+}
+
+#[test]
+fn a_lesson_needs_a_title_and_its_images_safe_svg_beside_it() {
+    let (code, _, err, _d) = check_lesson("l.md", "Prose.\n\n```kinematex\nRz(a)\n```\n");
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("a lesson needs a title"), "{err}");
+
+    let dir = tempfile::tempdir().unwrap();
+    let lesson = dir.path().join("l.md");
+    let check = || {
+        let o = run(&["check", lesson.to_str().unwrap()]);
+        (o.status.code(), text(&o.stderr))
+    };
+    // (the drawing, or none; what the error says)
+    let cases: &[(Option<&str>, &str)] = &[
+        (None, "the image `d.svg` cannot be read"),
+        (
+            Some("<svg xmlns=\"http://www.w3.org/2000/svg\"><script>alert(1)</script></svg>"),
+            "it is not an SVG without scripts",
+        ),
+        (
+            Some("<svg xmlns=\"http://www.w3.org/2000/svg\"><foreignObject/></svg>"),
+            "it is not an SVG without scripts",
+        ),
+        (
+            Some(
+                "<svg xmlns=\"http://www.w3.org/2000/svg\"><image href=\"https://x.org/a.png\"/></svg>",
+            ),
+            "it is not an SVG without scripts",
+        ),
+        (
+            Some("<svg xmlns=\"http://www.w3.org/2000/svg\" onload=\"x()\"></svg>"),
+            "it is not an SVG without scripts",
+        ),
+    ];
+    std::fs::write(&lesson, "# L\n\nProse.\n\n![a drawing](d.svg)\n").unwrap();
+    for (svg, msg) in cases {
+        let _ = std::fs::remove_file(dir.path().join("d.svg"));
+        if let Some(svg) = svg {
+            std::fs::write(dir.path().join("d.svg"), svg).unwrap();
+        }
+        let (code, err) = check();
+        assert_eq!(code, Some(2), "{err}");
+        assert!(err.contains(msg), "{err}");
+        assert!(err.contains("l.md:5:1"), "{err}");
+    }
+    // An image that is not SVG is refused too.
+    std::fs::write(&lesson, "# L\n\n![a photo](p.png)\n").unwrap();
+    let (code, err) = check();
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("cannot be part of the book"), "{err}");
+
+    // In a book, an unsafe drawing fails the build.
+    let problems = copy_fixture();
+    std::fs::write(
+        problems.path().join("rotations/two-turns.svg"),
+        "<svg><script>alert(1)</script></svg>",
+    )
+    .unwrap();
+    let o = build(problems.path(), &problems.path().join("out"));
+    assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
+    assert!(text(&o.stderr).contains("two-turns.svg"));
+}
+
+#[test]
+fn check_finds_lessons_and_solve_prints_one() {
+    // One lesson: proven, exit 0.
+    let lesson = fixture().join("arm/01-forward.md");
+    let o = run(&["check", lesson.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let out = text(&o.stdout);
+    assert!(out.contains("verified"), "{out}");
+    assert!(
+        out.contains("1 lesson: 1 verified, 0 failed, 0 refused"),
+        "{out}"
+    );
+
+    // A folder: its problems and the Markdown files with a block; notes without one are not
+    // lessons to check.
+    let problems = copy_fixture();
+    std::fs::write(problems.path().join("rotations/notes.md"), "later").unwrap();
+    let o = run(&["check", problems.path().to_str().unwrap()]);
+    let out = text(&o.stdout);
+    assert!(o.status.success(), "{out}{}", text(&o.stderr));
+    assert!(out.contains("1 problem and 3 lessons: 4 verified"), "{out}");
+    assert!(!out.contains("notes.md"), "{out}");
+
+    // `solve` prints the page; its HTML inlines the drawing.
+    let page = fixture().join("rotations/00-adding-angles.md");
+    let o = run(&["solve", page.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert!(text(&o.stdout).contains("&= R_z(a + b)"));
+    let o = run(&["solve", page.to_str().unwrap(), "--format", "html"]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert!(text(&o.stdout).contains("<span class=\"figure\""));
+}
+
+#[test]
+fn lesson_folders_follow_the_chapter_rules() {
+    // A folder of lessons that is not listed is an error, as a folder of problems is.
+    let problems = copy_fixture();
+    let extra = problems.path().join("extra");
+    std::fs::create_dir(&extra).unwrap();
+    std::fs::copy(
+        fixture().join("arm/01-forward.md"),
+        extra.join("01-forward.md"),
+    )
+    .unwrap();
+    let o = build(problems.path(), &problems.path().join("out"));
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("is not a chapter of the book"), "{err}");
+    std::fs::remove_dir_all(&extra).unwrap();
+
+    // A lesson and a problem of one name would write one page.
+    std::fs::copy(
+        fixture().join("rotations/01-principal-rotations.toml"),
+        problems.path().join("rotations/00-adding-angles.toml"),
+    )
+    .unwrap();
+    let o = build(problems.path(), &problems.path().join("out"));
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("would write the same page"), "{err}");
+    std::fs::remove_file(problems.path().join("rotations/00-adding-angles.toml")).unwrap();
+
+    // A lesson named in upper case is refused, not skipped.
+    std::fs::rename(
+        problems.path().join("arm/01-forward.md"),
+        problems.path().join("arm/01-forward.MD"),
+    )
+    .unwrap();
+    let o = build(problems.path(), &problems.path().join("out"));
+    let err = text(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("must end in `.md`, in lower case"), "{err}");
+}
+
+#[test]
+fn an_adversarial_block_is_refused_not_left_to_run() {
+    let started = std::time::Instant::now();
+    let (code, _, err, _d) = check_lesson(
+        "l.md",
+        "# Big\n\n```kinematex\nlet A = Rx(a)*Ry(b)*Rz(c)*Rx(d)*Ry(e)*Rz(f)\nlet B = A*A*A\nB*B*B*B\n```\n",
+    );
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("too large to expand exactly"), "{err}");
+    assert!(err.contains("l.md:5:13"), "{err}");
+    assert!(started.elapsed().as_secs() < 60, "{:?}", started.elapsed());
+}
