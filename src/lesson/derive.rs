@@ -125,6 +125,31 @@ struct Defined {
     subs: Subs,
     /// The inputs it was built from (for the symbols to sample).
     leaves: Vec<Expr>,
+    /// The symbols of its inputs.
+    symbols: Vec<String>,
+    /// How many names were defined before it (the names its definition can see).
+    order: usize,
+}
+
+/// The `with` values a `let` is evaluated with: its own, then those in force for the symbols it
+/// left free.
+fn merged(own: &Subs, now: &Subs) -> Subs {
+    let mut out = own.clone();
+    out.extend(
+        now.iter()
+            .filter(|(n, _)| !own.iter().any(|(m, _)| m == n))
+            .cloned(),
+    );
+    out
+}
+
+/// What tells substitutions apart: the names and where their values are written.
+fn fingerprint(name: &str, subs: &Subs) -> String {
+    let mut out = name.to_string();
+    for (n, v) in subs {
+        out.push_str(&format!("|{n}@{}", v.span.start));
+    }
+    out
 }
 
 /// A derived statement, ready to be shown.
@@ -160,10 +185,15 @@ pub(crate) struct Deriver<'a> {
     src: &'a Source<'a>,
     /// The page's statement text (everything outside the blocks blanked, comments too).
     text: &'a str,
-    lets: BTreeMap<String, Defined>,
+    lets: std::rc::Rc<BTreeMap<String, Defined>>,
+    /// The names defined before this many are seen (all at the top; fewer where a `let` is
+    /// evaluated again).
+    horizon: usize,
     subs: Subs,
     shown_subs: Vec<(String, Ast)>,
     leaves: Vec<Expr>,
+    /// The `let` names evaluated again under the `with` in force, in this statement.
+    memo: BTreeMap<String, (Value, Vec<Expr>)>,
 }
 
 fn too_large(src: &Source, span: &Range<usize>, why: &str) -> Diagnostic {
@@ -405,11 +435,39 @@ impl<'a> Deriver<'a> {
         Deriver {
             src,
             text,
-            lets: BTreeMap::new(),
+            lets: std::rc::Rc::new(BTreeMap::new()),
+            horizon: usize::MAX,
             subs: Vec::new(),
             shown_subs: Vec::new(),
             leaves: Vec::new(),
+            memo: BTreeMap::new(),
         }
+    }
+
+    /// A deriver that sees only the names defined before the `order`-th, with `subs` in force:
+    /// where a `let` is evaluated again.
+    fn scoped(&self, order: usize, subs: Subs) -> Deriver<'a> {
+        Deriver {
+            src: self.src,
+            text: self.text,
+            lets: std::rc::Rc::clone(&self.lets),
+            horizon: order.min(self.horizon),
+            subs,
+            shown_subs: Vec::new(),
+            leaves: Vec::new(),
+            memo: BTreeMap::new(),
+        }
+    }
+
+    /// A `let` name this deriver sees.
+    fn get_let(&self, n: &str) -> Option<&Defined> {
+        self.lets.get(n).filter(|d| d.order < self.horizon)
+    }
+
+    /// Whether the `with` in force gives a value to a symbol of a `let`: it is then evaluated
+    /// again with the values.
+    fn touches(&self, d: &Defined) -> bool {
+        self.subs.iter().any(|(n, _)| d.symbols.contains(n))
     }
 
     /// A new block: the `with` of the last one ends.
@@ -450,7 +508,7 @@ impl<'a> Deriver<'a> {
                             .hint("`with` gives numbers for symbols; write the number")
                             .into());
                     }
-                    if IDENTITIES.contains(&name.as_str()) || self.lets.contains_key(name) {
+                    if IDENTITIES.contains(&name.as_str()) || self.get_let(name).is_some() {
                         return Err(self
                             .src
                             .error(span.clone(), format!("`{name}` is a name, not a symbol"))
@@ -471,7 +529,7 @@ impl<'a> Deriver<'a> {
                 name_span,
                 expr,
             } => {
-                if self.lets.contains_key(name) {
+                if self.get_let(name).is_some() {
                     return Err(self
                         .src
                         .error(
@@ -482,16 +540,28 @@ impl<'a> Deriver<'a> {
                         .into());
                 }
                 self.leaves.clear();
+                self.memo.clear();
                 let value = self.exact(expr)?;
-                let leaves = std::mem::take(&mut self.leaves);
+                let mut leaves = std::mem::take(&mut self.leaves);
+                // A name used twice brings its inputs twice: once is enough.
+                leaves.sort();
+                leaves.dedup();
                 let f = self.prove(st, std::slice::from_ref(expr), &value, &leaves)?;
-                self.lets.insert(
+                let symbols = symbols_of(leaves.iter())
+                    .0
+                    .iter()
+                    .map(|s| s.name().to_string())
+                    .collect();
+                let order = self.lets.len();
+                std::rc::Rc::make_mut(&mut self.lets).insert(
                     name.clone(),
                     Defined {
                         value: value.clone(),
                         ast: expr.clone(),
                         subs: self.subs.clone(),
                         leaves,
+                        symbols,
+                        order,
                     },
                 );
                 Ok(Derived::Formula(Formula {
@@ -501,6 +571,7 @@ impl<'a> Deriver<'a> {
             }
             Statement::Show(expr) => {
                 self.leaves.clear();
+                self.memo.clear();
                 let value = self.exact(expr)?;
                 let leaves = std::mem::take(&mut self.leaves);
                 Ok(Derived::Formula(self.prove(
@@ -512,6 +583,7 @@ impl<'a> Deriver<'a> {
             }
             Statement::Claim(sides) => {
                 self.leaves.clear();
+                self.memo.clear();
                 let first = self.exact(&sides[0])?;
                 for side in &sides[1..] {
                     let other = self.exact(side)?;
@@ -700,10 +772,12 @@ impl<'a> Deriver<'a> {
         let mut again = Deriver {
             src: self.src,
             text: self.text,
-            lets: self.lets.clone(),
+            lets: std::rc::Rc::clone(&self.lets),
+            horizon: self.horizon,
             subs: self.subs.clone(),
             shown_subs: Vec::new(),
             leaves: Vec::new(),
+            memo: BTreeMap::new(),
         };
         again.exact(a).ok()
     }
@@ -720,7 +794,7 @@ impl<'a> Deriver<'a> {
     pub(crate) fn pure(&self, a: &Ast) -> bool {
         match &a.node {
             Node::Num => true,
-            Node::Name(n) => !self.lets.contains_key(n) && !IDENTITIES.contains(&n.as_str()),
+            Node::Name(n) => self.get_let(n).is_none() && !IDENTITIES.contains(&n.as_str()),
             Node::Call { name, args, .. } => {
                 matches!(name.as_str(), "sin" | "cos" | "sqrt")
                     && args.len() == 1
@@ -798,15 +872,34 @@ impl<'a> Deriver<'a> {
             return Value::of_shown(Matrix::from_rows(vec![vec![e]]), true, span, src);
         }
         match &a.node {
-            Node::Num | Node::Name(_) if !matches!(&a.node, Node::Name(n) if self.lets.contains_key(n) || IDENTITIES.contains(&n.as_str())) =>
+            Node::Num | Node::Name(_) if !matches!(&a.node, Node::Name(n) if self.get_let(n).is_some() || IDENTITIES.contains(&n.as_str())) =>
             {
                 unreachable!("pure")
             }
             Node::Name(n) => {
-                if let Some(d) = self.lets.get(n) {
-                    let d = d.clone();
-                    self.leaves.extend(d.leaves.iter().cloned());
-                    return Ok(d.value);
+                let lets = std::rc::Rc::clone(&self.lets);
+                if let Some(d) = lets.get(n).filter(|d| d.order < self.horizon) {
+                    if !self.touches(d) {
+                        self.leaves.extend(d.leaves.iter().cloned());
+                        return Ok(d.value.clone());
+                    }
+                    // Evaluated again with the values of the `with` in force.
+                    let subs = merged(&d.subs, &self.subs);
+                    let key = fingerprint(n, &subs);
+                    if let Some((v, leaves)) = self.memo.get(&key) {
+                        let v = v.clone();
+                        self.leaves.extend(leaves.iter().cloned());
+                        return Ok(v);
+                    }
+                    let (ast, order) = (d.ast.clone(), d.order);
+                    let mut sub = self.scoped(order, subs);
+                    sub.memo = std::mem::take(&mut self.memo);
+                    let v = sub.exact(&ast);
+                    self.memo = std::mem::take(&mut sub.memo);
+                    let v = v?;
+                    self.leaves.extend(sub.leaves.iter().cloned());
+                    self.memo.insert(key, (v.clone(), sub.leaves));
+                    return Ok(v);
                 }
                 let k: usize = n[1..].parse().unwrap_or(3);
                 Value::of_shown(Matrix::<Expr>::identity(k), false, span, src)
@@ -1462,12 +1555,15 @@ impl<'a> Deriver<'a> {
         };
         Ok(match &a.node {
             Node::Name(n) => {
-                if let Some(f) = memo.get(n) {
-                    return Ok(f.clone());
-                }
-                if let Some(d) = self.lets.get(n) {
-                    let f = self.float(&d.ast, &d.subs, value, memo)?;
-                    memo.insert(n.clone(), f.clone());
+                if let Some(d) = self.get_let(n) {
+                    let subs = merged(&d.subs, subs);
+                    let key = fingerprint(n, &subs);
+                    if let Some(f) = memo.get(&key) {
+                        return Ok(f.clone());
+                    }
+                    let sub = self.scoped(d.order, subs.clone());
+                    let f = sub.float(&d.ast, &subs, value, memo)?;
+                    memo.insert(key, f.clone());
                     return Ok(f);
                 }
                 let k: usize = n[1..].parse().unwrap_or(3);

@@ -377,6 +377,101 @@ fn images(
 mod tests {
     use super::*;
 
+    fn page(block: &str) -> Result<Lesson, LessonError> {
+        let text = format!("# T\n\n```kinematex\n{block}\n```\n");
+        lesson("t.md", &text, Path::new("."), Lang::En)
+    }
+
+    #[test]
+    fn the_constructors_mean_what_the_contract_says() {
+        // Each a claim that must hold.
+        let cases = [
+            "dh(a, alpha, d, t) = Rz(t) * Tz(d) * Tx(a) * Rx(alpha)",
+            "mdh(a, alpha, d, t) = Rx(alpha) * Tx(a) * Rz(t) * Tz(d)",
+            "dh(a = L1, alpha = 0, d = 0, theta = q) = dh(L1, 0, 0, q)",
+            "Trans(x, y, z) = Tx(x) * Ty(y) * Tz(z)",
+            "H(Rz(t), [x; y; z]) = Trans(x, y, z) * Rz(t)",
+            "H(Rx(t)) = Rx(t) * I4",
+            "Rx(90deg) * [0; 1; 0] = [0; 0; 1]",
+            "Ry(90deg) * [0; 0; 1] = [1; 0; 0]",
+            "Rz(90deg) * [1; 0; 0] = [0; 1; 0]",
+            "Rot2(90deg) * [1; 0; 1] = [0; 1; 1]",
+            "Trans2(2, 3) * [x; y; 1] = [x + 2; y + 3; 1]",
+            "Scale2(2, 3) * [x; y; 1] = [2*x; 3*y; 1]",
+            "ShearX2(k) * [x; y; 1] = [x + k*y; y; 1]",
+            "ShearY2(k) * [x; y; 1] = [x; y + k*x; 1]",
+            "Reflect2(x) * [x; y; 1] = [x; -y; 1]",
+            "Reflect2(y) * [x; y; 1] = [-x; y; 1]",
+            "Reflect2(origin) * [x; y; 1] = [-x; -y; 1]",
+            "Reflect2(y = x) * [x; y; 1] = [y; x; 1]",
+            "Reflect2(y = -x) * [x; y; 1] = [-y; -x; 1]",
+            "inv(Trans(x, y, z) * Rz(t)) = Rz(-t) * Trans(-x, -y, -z)",
+            "inv(Rot2(t)) = Rot2(-t)",
+            "inv(Scale2(2, k)) = Scale2(1/2, 1/k)",
+            "Rx(t)^T = inv(Rx(t)) = Rx(-t)",
+            "Rz(t)^2 = Rz(2*t)",
+            "Rz(t)^-1 = Rz(-t)",
+            "det(Rz(t)) = 1",
+            "det([a, b; c, d]) = a*d - b*c",
+            "2 * Rz(t) - Rz(t) = Rz(t)",
+            "Rz(t) / 2 * 2 = Rz(t)",
+            "I3 * Rz(t) = Rz(t) * I3",
+            "cos(a)^2 + sin(a)^2 = 1",
+            "sin(a + b) = sin(a)*cos(b) + cos(a)*sin(b)",
+            "cos(30deg) = sqrt(3)/2",
+            "3*0.8 + 2*0.6 = 3.6",
+            "cos(pi/3) = 0.5",
+        ];
+        for case in cases {
+            let l = page(case).unwrap_or_else(|e| panic!("{case}: {e}"));
+            assert_eq!(l.statements, 1, "{case}");
+        }
+    }
+
+    #[test]
+    fn false_claims_are_failed_checks() {
+        let cases = [
+            "Rz(a) * Rz(b) = Rz(a - b)",
+            "Rx(a) * Ry(b) = Ry(b) * Rx(a)",
+            "dh(a, alpha, d, t) = mdh(a, alpha, d, t)",
+            "Rot2(90deg) * [1; 0; 1] = [0; -1; 1]",
+            "cos(30deg) = 0.866",
+            "3*0.8 + 2*0.6 = 3.5",
+            "Rz(t) = Rz(t) = Rz(-t)",
+        ];
+        for case in cases {
+            match page(case) {
+                Err(LessonError::False(d)) => {
+                    assert!(d.message.contains("the claim is false"), "{case}: {d}");
+                    assert_eq!(
+                        d.at.as_ref().map(|a| (a.line, a.column)),
+                        Some((4, 1)),
+                        "{case}"
+                    );
+                }
+                other => panic!("{case}: {other:?}"),
+            }
+        }
+    }
+
+    #[test]
+    fn with_substitutes_until_the_next_with_or_the_block_end() {
+        let l = page("with a = 90deg\nRz(a) * [1; 0; 0] = [0; 1; 0]\nwith a = 0deg\nRz(a) = I3")
+            .unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(l.statements, 2);
+        // The next block has no `with`: `a` is a symbol again.
+        let text = "# T\n\n```kinematex\nwith a = 0deg\nRz(a) = I3\n```\n\n```kinematex\nRz(a) = I3\n```\n";
+        assert!(matches!(
+            lesson("t.md", text, Path::new("."), Lang::En),
+            Err(LessonError::False(_))
+        ));
+        // A value with a symbol in it is refused.
+        assert!(matches!(
+            page("with a = b\nRz(a)"),
+            Err(LessonError::Input(_))
+        ));
+    }
+
     #[test]
     fn unsafe_drawings_are_found() {
         // (svg, safe)

@@ -291,6 +291,7 @@ impl Reader<'_> {
                     Ok(format!("sqrt({a})"))
                 }
                 "cos" | "sin" => self.function(&c),
+                "pi" => Ok("pi".into()),
                 "mathit" | "mathrm" => {
                     let name = self.raw_group()?;
                     if c == "mathrm" && name == "rad" {

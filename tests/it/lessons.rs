@@ -132,6 +132,8 @@ fn a_true_lesson_builds_and_its_page_shows_the_result() {
         "{arm}"
     );
     assert!(arm.contains("&\\approx 1.673"), "{arm}");
+    // A `with` gives its values to a name defined before it.
+    assert!(arm.contains("0 & 1 & 0 & 2 \\\\\n"), "{arm}");
 
     // The same book twice is the same bytes.
     let again = tmp.path().join("again");
