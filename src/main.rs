@@ -316,9 +316,20 @@ fn collect(p: &Path, seen: &mut HashSet<PathBuf>, found: &mut Vec<PathBuf>) {
     }
 }
 
-/// Whether a Markdown file is a lesson to check: it has a block of kinematex input.
+/// Whether a Markdown file is a lesson to check: it has a block of kinematex input. A file
+/// that is not a regular one, or larger than a lesson may be, is listed, so that `check`
+/// refuses it with a message (it is never opened to be read whole).
 fn has_blocks(path: &Path) -> bool {
-    std::fs::read_to_string(path).is_ok_and(|t| kinematex::lesson::has_blocks(&t))
+    use std::io::Read;
+    const MAX: u64 = 1 << 20;
+    match std::fs::metadata(path) {
+        Ok(m) if m.is_file() && m.len() <= MAX => {}
+        _ => return true,
+    }
+    let mut text = String::new();
+    std::fs::File::open(path)
+        .and_then(|f| f.take(MAX + 1).read_to_string(&mut text))
+        .is_ok_and(|_| kinematex::lesson::has_blocks(&text))
 }
 
 /// Whether a path names a lesson (`*.md`, in any case).

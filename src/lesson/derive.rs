@@ -459,6 +459,41 @@ impl<'a> Deriver<'a> {
         }
     }
 
+    /// Every name is a `let` name, an identity or a symbol: the name of a function without its
+    /// arguments (`Rz * Rz(b)`) would be read as a symbol, and is refused.
+    fn names(&self, a: &Ast) -> Result<(), Diagnostic> {
+        match &a.node {
+            Node::Name(n) => {
+                if self.get_let(n).is_none()
+                    && let Some((_, usage)) = crate::lesson::syntax::CONSTRUCTORS
+                        .iter()
+                        .find(|(c, _)| c == n)
+                {
+                    return Err(self
+                        .src
+                        .error(
+                            a.span.clone(),
+                            format!("`{n}` is a function, written with its arguments"),
+                        )
+                        .expected(usage.to_string())
+                        .hint(format!(
+                            "write {usage}, or define `{n}` first with `let {n} = …`"
+                        )));
+                }
+                Ok(())
+            }
+            Node::Num => Ok(()),
+            Node::Call { args, .. } => args.iter().try_for_each(|x| self.names(&x.value)),
+            Node::Matrix(rows) => rows.iter().flatten().try_for_each(|x| self.names(x)),
+            Node::Neg(x) | Node::Group(x) | Node::Transpose(x) => self.names(x),
+            Node::Sum(v) | Node::Product(v) => v.iter().try_for_each(|(_, x)| self.names(x)),
+            Node::Pow(x, y) => {
+                self.names(x)?;
+                self.names(y)
+            }
+        }
+    }
+
     /// A `let` name this deriver sees.
     fn get_let(&self, n: &str) -> Option<&Defined> {
         self.lets.get(n).filter(|d| d.order < self.horizon)
@@ -478,6 +513,14 @@ impl<'a> Deriver<'a> {
 
     /// Derives and proves one statement.
     pub(crate) fn statement(&mut self, st: &Located) -> Result<Derived, Failure> {
+        let parts: Vec<&Ast> = match &st.statement {
+            Statement::Show(a) | Statement::Let { expr: a, .. } => vec![a],
+            Statement::Claim(sides) => sides.iter().collect(),
+            Statement::With(list) => list.iter().map(|(_, _, v)| v).collect(),
+        };
+        for a in parts {
+            self.names(a)?;
+        }
         match &st.statement {
             Statement::With(list) => {
                 let mut subs = Vec::new();
@@ -495,7 +538,11 @@ impl<'a> Deriver<'a> {
                     let a = self.scalar_ast(value, false)?;
                     let constant = match lower_value(&a) {
                         Ok(e) => e.symbols().iter().all(|s| s.name() == "pi"),
-                        Err(_) => lower_angle(&a).is_ok_and(|f| f.is_constant()),
+                        Err(value_error) => match lower_angle(&a) {
+                            Ok(f) => f.is_constant(),
+                            // Neither a value nor an angle: the value's own error.
+                            Err(_) => return Err(expr_error(self.src, value_error, 0).into()),
+                        },
                     };
                     if !constant {
                         return Err(self

@@ -243,6 +243,42 @@ fn an_unreadable_statement_exits_2_located_at_its_token() {
             "the inverse cannot be written exactly",
             "",
         ),
+        (
+            "Rz * Rz(b)",
+            ":5:1",
+            "`Rz` is a function, written with its arguments",
+            "Rz(angle)",
+        ),
+        (
+            "Rz(a, b)",
+            ":5:1",
+            "`Rz` takes 1 argument, but 2 are given",
+            "",
+        ),
+        (
+            "Reflect2(z)",
+            ":5:1",
+            "`Reflect2` reflects in x, y, origin",
+            "",
+        ),
+        (
+            "cos(Rz(a))",
+            ":5:1",
+            "`cos()` takes an expression of the scalar syntax",
+            "",
+        ),
+        (
+            "Rz(a) / Rz(b)",
+            ":5:9",
+            "cannot divide by a 3×3 matrix",
+            "inv(A)",
+        ),
+        (
+            "det(Trans2(1, 2) * [1; 2; 1])",
+            ":5:5",
+            "not a square matrix",
+            "",
+        ),
     ];
     for (line, at, msg, hint) in cases {
         let body = format!("# A lesson\n\nProse.\n\n```kinematex\n{line}\n```\n").replacen(
