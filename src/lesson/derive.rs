@@ -231,7 +231,8 @@ fn shift(a: &mut scalar::Ast, offset: usize) {
 fn substitute(a: &mut scalar::Ast, subs: &Subs) {
     match &mut a.node {
         scalar::Node::Sym(name) => {
-            if let Some((_, v)) = subs.iter().find(|(n, _)| n == name) {
+            let name = Symbol::new(name);
+            if let Some((_, v)) = subs.iter().find(|(n, _)| n == name.name()) {
                 let span = a.span.clone();
                 *a = v.clone();
                 // Errors about the value point at the use; its text is the value's.
@@ -562,7 +563,8 @@ impl<'a> Deriver<'a> {
                             .hint("`with` gives values to the symbols of the statements")
                             .into());
                     }
-                    subs.push((name.clone(), a));
+                    // By the symbol's name (`θ1` is `theta1`).
+                    subs.push((Symbol::new(name).name().to_string(), a));
                 }
                 self.subs = subs;
                 self.shown_subs = list

@@ -465,6 +465,8 @@ mod tests {
             lesson("t.md", text, Path::new("."), Lang::En),
             Err(LessonError::False(_))
         ));
+        // `θ1` is the symbol `theta1`.
+        assert!(page("with θ1 = 90deg\nRz(theta1) = Rz(90deg)").is_ok());
         // A value with a symbol in it is refused.
         assert!(matches!(
             page("with a = b\nRz(a)"),

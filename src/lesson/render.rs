@@ -108,7 +108,10 @@ impl Notation<'_> {
         match &a.node {
             Node::Num => (number(self.text[a.span.clone()].trim()), Prec::Atom),
             Node::Name(n) => {
-                if let Some((_, v)) = self.subs.iter().find(|(s, _)| s == n)
+                if let Some((_, v)) = self
+                    .subs
+                    .iter()
+                    .find(|(s, _)| Symbol::new(s).name() == Symbol::new(n).name())
                     && !self.lets.contains(n)
                 {
                     let plain = Notation {

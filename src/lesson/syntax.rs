@@ -267,10 +267,12 @@ fn lex(
             while at(j).is_some_and(ident_char) {
                 j += 1;
             }
-            out.push((
-                Tok::Ident(s[chars[i].0..off(j) - span.start].to_string()),
-                start..off(j),
-            ));
+            let name = crate::algebra::symbol::spelling(&s[chars[i].0..off(j) - span.start])
+                .map_err(|e| {
+                    src.error(start + e.at.start..start + e.at.end, e.message)
+                        .hint(e.hint)
+                })?;
+            out.push((Tok::Ident(name), start..off(j)));
             i = j;
         } else if c == '*' && at(i + 1) == Some('*') {
             out.push((Tok::Op('^'), start..off(i + 2)));
