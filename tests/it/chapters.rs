@@ -367,14 +367,14 @@ fn row_12_sequence_about_fixed_axes_first_goes_last() {
 fn rows_13_15_16_17_direct_kinematics_and_dh_pages() {
     let cases: &[(&str, usize, usize, &str, &str)] = &[
         (
-            "problems/kinematics/01-direct-2r.toml",
+            "problems/dh/dh-planar-2r.toml",
             0,
             3,
             "L1*cos(theta1) + L2*cos(theta1 + theta2)",
             "L_{1} c_{1} + L_{2} C_{12}",
         ),
         (
-            "problems/kinematics/05-direct-3r.toml",
+            "problems/dh/dh-planar-3r.toml",
             1,
             3,
             "L1*sin(theta1) + L2*sin(theta1 + theta2) + L3*sin(theta1 + theta2 + theta3)",

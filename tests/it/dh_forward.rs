@@ -12,8 +12,8 @@ use crate::common::{root, run, solve_bundled};
 
 const BUNDLED: &[&str] = &[
     "problems/dh/scara.toml",
-    "problems/kinematics/01-direct-2r.toml",
-    "problems/kinematics/05-direct-3r.toml",
+    "problems/dh/dh-planar-2r.toml",
+    "problems/dh/dh-planar-3r.toml",
     "problems/dh/spong-scara.toml",
     "problems/dh/puma560-craig.toml",
     "problems/dh/puma560-corke.toml",

@@ -276,7 +276,7 @@ fn two_link_jacobian_determinant() {
     let v = results(&s);
     assert_eq!(v["determinant"], "L1*L2*sin(theta2)");
     assert_eq!(v["determinant_rows"], serde_json::json!([0, 1]));
-    let j = jacobian(&chain_of("problems/kinematics/01-direct-2r.toml")).unwrap();
+    let j = jacobian(&chain_of("problems/dh/dh-planar-2r.toml")).unwrap();
     let b = square_block(&j, &square_rows(&j).unwrap()).unwrap();
     assert_eq!(b.det, value("L1*L2*sin(theta2)").unwrap().expand().unwrap());
     let md = markdown::markdown(&s, Lang::En);

@@ -202,7 +202,7 @@ fn templates_override_file_by_file() {
     )]);
     for file in [
         "problems/dh/scara.toml",
-        "problems/kinematics/01-direct-2r.toml",
+        "problems/dh/dh-planar-2r.toml",
         "problems/dh/stanford.toml",
     ] {
         let stem = file;
