@@ -213,7 +213,7 @@ fn bad_problem_exits_2_and_keeps_the_book() {
     let line = String::from_utf8_lossy(&first.stdout);
     let pages = read_tree(problems.path())
         .keys()
-        .filter(|k| k.contains('/') && k.ends_with(".toml"))
+        .filter(|k| k.contains('/') && (k.ends_with(".toml") || k.ends_with(".md")))
         .count()
         + 1;
     assert!(

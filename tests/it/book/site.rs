@@ -156,7 +156,7 @@ fn every_formula_became_mathml() {
         pages,
         problems
             .keys()
-            .filter(|k| k.contains('/') && k.ends_with(".toml"))
+            .filter(|k| k.contains('/') && (k.ends_with(".toml") || k.ends_with(".md")))
             .count()
             + 1
     );
