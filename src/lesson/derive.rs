@@ -696,7 +696,16 @@ impl<'a> Deriver<'a> {
                                 text(right_ast)
                             ),
                         )
-                        .hint(format!("{at}: left {} … right {}", show(a), show(b)));
+                        .hint(format!(
+                            "{at}: left {} … right {}{}",
+                            show(a),
+                            show(b),
+                            if left.scalar {
+                                ""
+                            } else {
+                                "; check the order of the factors and the signs of the angles"
+                            }
+                        ));
                     return Err(Failure::False(d));
                 }
             }

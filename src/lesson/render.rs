@@ -174,11 +174,18 @@ impl Notation<'_> {
                 let top: Vec<&Ast> = factors.iter().filter(|(d, _)| !d).map(|(_, f)| f).collect();
                 let bottom: Vec<&Ast> =
                     factors.iter().filter(|(d, _)| *d).map(|(_, f)| f).collect();
-                let num = self.joined(&top);
                 if bottom.is_empty() {
-                    return (num, Prec::Product);
+                    return (self.joined(&top), Prec::Product);
                 }
-                let den = self.joined(&bottom);
+                // A fraction's bar groups: no parentheses around a whole numerator or denominator.
+                let bare = |v: &[&Ast]| match v {
+                    [one] => match &one.node {
+                        Node::Group(inner) => self.tex(inner).0,
+                        _ => self.tex(one).0,
+                    },
+                    _ => self.joined(v),
+                };
+                let (num, den) = (bare(&top), bare(&bottom));
                 (format!("\\frac{{{num}}}{{{den}}}"), Prec::Atom)
             }
             Node::Matrix(rows) => {
@@ -242,8 +249,15 @@ impl Notation<'_> {
                         return (format!("{x}^{{-1}}"), Prec::Pow);
                     }
                     "det" => {
-                        let x = first().map(|x| self.tex(x).0).unwrap_or_default();
-                        format!("\\det\\left({x}\\right)")
+                        let x = first()
+                            .map(|x| self.tex(x))
+                            .unwrap_or(("".into(), Prec::Atom));
+                        let name = first().is_some_and(|a| matches!(a.node, Node::Name(_)));
+                        return if name {
+                            (format!("\\det {}", x.0), Prec::Pow)
+                        } else {
+                            (format!("\\det\\left({}\\right)", x.0), Prec::Pow)
+                        };
                     }
                     other => format!("\\mathrm{{{other}}}({})", self.args(args)),
                 };
