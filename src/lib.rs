@@ -13,6 +13,8 @@
 //!   solution, the book; [`Problem`], [`Solution`], [`Outcome`], [`SolveError`],
 //!   [`Diagnostic`], [`Book`], [`BuildOptions`], [`BuildError`].
 //! - [`kinds::Kind`]: what a problem kind is (the registry in [`kinds`] lists them).
+//! - [`lesson`]: Markdown lessons whose `kinematex` blocks are derived, proven and typeset
+//!   ([`lesson::lesson`], [`lesson::has_blocks`]), and [`book::check_lesson`].
 //! - [`render`]: [`render::markdown::markdown`], [`render::json::json`], the templates.
 //! - The engine, for checks from outside: [`Expr`], [`Poly`], [`Matrix`], [`compact`],
 //!   [`algebra::lower::value`] and [`algebra::lower::angle`] (the input syntax),
