@@ -445,3 +445,123 @@ fn an_adversarial_block_is_refused_not_left_to_run() {
     assert!(err.contains("l.md:5:13"), "{err}");
     assert!(started.elapsed().as_secs() < 60, "{:?}", started.elapsed());
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig { cases: 128, ..Default::default() })]
+
+    /// Any sequence of the language's tokens is proven, refused or found false: never a panic
+    /// or a hang.
+    #[test]
+    fn any_statement_gets_a_verdict(
+        words in proptest::collection::vec(0usize..TOKENS.len(), 1..14)
+    ) {
+        let line: Vec<&str> = words.iter().map(|&i| TOKENS[i]).collect();
+        let text = format!("# T\n\n```kinematex\n{}\n```\n", line.join(" "));
+        let r = kinematex::lesson::lesson("t.md", &text, Path::new("."), kinematex::Lang::En);
+        if let Err(e) = r {
+            let shown = e.to_string();
+            proptest::prop_assert!(shown.contains("t.md"), "{}", shown);
+        }
+    }
+
+    /// Well-formed statements (operands joined by operators, perhaps a claim) too.
+    #[test]
+    fn any_formula_gets_a_verdict(
+        parts in proptest::collection::vec((0usize..OPERANDS.len(), 0usize..OPERATORS.len()), 1..6)
+    ) {
+        let mut line = String::new();
+        for (i, (a, o)) in parts.iter().enumerate() {
+            if i > 0 {
+                line.push_str(OPERATORS[*o]);
+            }
+            line.push_str(OPERANDS[*a]);
+        }
+        let text = format!("# T\n\n```kinematex\n{line}\n```\n");
+        let r = kinematex::lesson::lesson("t.md", &text, Path::new("."), kinematex::Lang::En);
+        if let Err(e) = r {
+            let shown = e.to_string();
+            proptest::prop_assert!(shown.contains("t.md"), "{}", shown);
+        }
+    }
+}
+
+const OPERANDS: &[&str] = &[
+    "Rz(a)",
+    "Rx(b)",
+    "Ry(30deg)",
+    "Trans(x, y, z)",
+    "Tz(d)",
+    "dh(a, alpha, d, t)",
+    "mdh(a, 0, d, t)",
+    "H(Rz(t))",
+    "Rot2(t)",
+    "Trans2(1, 2)",
+    "Scale2(2, k)",
+    "ShearX2(k)",
+    "Reflect2(y = -x)",
+    "[a, b; c, d]",
+    "[x; y; 1]",
+    "[1; 0; 0; 1]",
+    "I3",
+    "I4",
+    "inv(Rz(a))",
+    "det([a, b; c, d])",
+    "Rz(a)^T",
+    "Rot2(t)^2",
+    "inv(Scale2(2, k))",
+    "cos(a)",
+    "2",
+    "0.5",
+    "k",
+];
+
+const OPERATORS: &[&str] = &[" * ", " + ", " - ", " / ", " = "];
+
+/// The tokens the property test draws statements from.
+const TOKENS: &[&str] = &[
+    "Rz(a)",
+    "Rx(b)",
+    "Ry(30deg)",
+    "Trans(x, y, z)",
+    "Tz(d)",
+    "dh(a, alpha, d, t)",
+    "mdh(a, 0, d, t)",
+    "H(Rz(t))",
+    "H(Rz(t), [x; y; z])",
+    "Rot2(t)",
+    "Trans2(1, 2)",
+    "Scale2(2, k)",
+    "ShearX2(k)",
+    "Reflect2(y = -x)",
+    "[a, b; c, d]",
+    "[x; y; 1]",
+    "I3",
+    "I4",
+    "inv(",
+    "det(",
+    ")",
+    "(",
+    "*",
+    "+",
+    "-",
+    "/",
+    "^T",
+    "^2",
+    "^-1",
+    "=",
+    ",",
+    ";",
+    "[",
+    "]",
+    "cos(a)",
+    "sin(30deg)",
+    "sqrt(3)",
+    "2",
+    "0.5",
+    "a",
+    "pi",
+    "let",
+    "with",
+    "H",
+    "x",
+];
