@@ -138,7 +138,8 @@ fn outline(text: &str) -> Outline {
     out
 }
 
-/// Whether an SVG is safe to inline: no script, no foreign object, no link out of the book.
+/// Whether an SVG is safe to inline: no script, no foreign object, no event attribute, no link
+/// or stylesheet request out of the book.
 pub(crate) fn safe_svg(svg: &str) -> bool {
     let lower = svg.to_ascii_lowercase();
     ![
@@ -152,6 +153,13 @@ pub(crate) fn safe_svg(svg: &str) -> bool {
         "<iframe",
         "<embed",
         "<object",
+        "url(http",
+        "url(//",
+        "url('http",
+        "url(\"http",
+        "url('//",
+        "url(\"//",
+        "@import",
     ]
     .iter()
     .any(|bad| lower.contains(bad))
@@ -178,17 +186,6 @@ fn safe_name(s: &str) -> bool {
         && !s.starts_with('.')
         && s.chars()
             .all(|c| c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.'))
-}
-
-/// Reads a lesson file and makes its page; images are read from the file's folder.
-pub fn read(path: &Path, lang: Lang) -> Result<Lesson, LessonError> {
-    let file = path.display().to_string();
-    let bytes = crate::problem::read_bounded(path, crate::problem::MAX_FILE_BYTES, "lesson files")?;
-    let text = String::from_utf8(bytes).map_err(|_| {
-        Diagnostic::file(&file, "the file is not valid UTF-8").hint("save the file as UTF-8")
-    })?;
-    let dir = path.parent().unwrap_or(Path::new("."));
-    lesson(&file, &text, dir, lang)
 }
 
 /// Makes the page of a lesson: every block derived, proven and typeset. `file` names it in
@@ -483,6 +480,14 @@ mod tests {
             ("<svg><foreignObject/></svg>", false),
             ("<svg><a href=\"https://x.org\">a</a></svg>", false),
             ("<svg onload=\"x()\"></svg>", false),
+            (
+                "<svg><rect style=\"fill: url(https://x.org/p)\"/></svg>",
+                false,
+            ),
+            (
+                "<svg><style>@import 'https://x.org/a.css';</style></svg>",
+                false,
+            ),
             (
                 "<svg><rect fill=\"currentColor\" font=\"only\"/></svg>",
                 true,

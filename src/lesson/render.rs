@@ -359,7 +359,7 @@ pub(crate) fn formula(f: &Formula, text: &str, lets: &BTreeSet<String>, legend: 
             .iter()
             .map(|v| {
                 let t = value_tex(v, legend);
-                if v.scalar && matches!(v.shown.get(0, 0), Expr::Add(_)) {
+                if v.scalar && (matches!(v.shown.get(0, 0), Expr::Add(_)) || t.starts_with('-')) {
                     paren(t)
                 } else {
                     t
