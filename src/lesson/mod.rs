@@ -175,7 +175,10 @@ fn has_event_attribute(lower: &str) -> bool {
             .chars()
             .take_while(|c| c.is_ascii_alphabetic())
             .collect();
-        matches!(before, Some(b' ' | b'\n' | b'\t' | b'\r'))
+        // Inside a tag: the last `<` before it comes after the last `>`.
+        let in_tag = lower[..i].rfind('<') > lower[..i].rfind('>');
+        in_tag
+            && matches!(before, Some(b' ' | b'\n' | b'\t' | b'\r'))
             && !word.is_empty()
             && lower[i + 2 + word.len()..].trim_start().starts_with('=')
     })
@@ -492,6 +495,7 @@ mod tests {
                 "<svg><rect fill=\"currentColor\" font=\"only\"/></svg>",
                 true,
             ),
+            ("<svg><text>on = off</text></svg>", true),
         ];
         for (svg, safe) in cases {
             assert_eq!(safe_svg(svg), safe, "{svg}");
