@@ -410,6 +410,33 @@ fn mirror(src: &Source, call: &Ast, args: &[Arg]) -> Result<(Mirror, &'static st
     }
 }
 
+/// The factors of a product as it multiplies them: a 3×3 rotation next to a 4×4 transform is
+/// lifted to [[R, 0], [0, 1]] (the running product of rotations before a 4×4 factor, or a
+/// rotation after one), and shown so.
+fn lift_shown(factors: &mut [Shown]) {
+    let mut running: Option<(usize, usize)> = None;
+    for k in 0..factors.len() {
+        if factors[k].scalar {
+            continue;
+        }
+        let shape = factors[k].shown.shape();
+        running = Some(match running {
+            None => shape,
+            Some((3, 3)) if shape.0 == 4 => {
+                for f in factors[..k].iter_mut().filter(|f| !f.scalar) {
+                    f.shown = homogeneous(&f.shown, None);
+                }
+                (4, shape.1)
+            }
+            Some((r, 4)) if shape == (3, 3) => {
+                factors[k].shown = homogeneous(&factors[k].shown, None);
+                (r, 4)
+            }
+            Some((r, _)) => (r, shape.1),
+        });
+    }
+}
+
 /// A floating-point value at sampled values, and whether it is a scalar.
 #[derive(Clone, Debug)]
 struct Float(DMatrix<f64>, bool);
@@ -792,6 +819,7 @@ impl<'a> Deriver<'a> {
                         None => ok = false,
                     }
                 }
+                lift_shown(&mut out);
                 ok.then_some(out)
             }
             _ => None,

@@ -429,6 +429,24 @@ mod tests {
     }
 
     #[test]
+    fn a_rotation_multiplied_with_a_transform_is_shown_lifted() {
+        let l = page("Rz(t) * Tz(d)").unwrap_or_else(|e| panic!("{e}"));
+        assert!(
+            l.markdown.contains("c_{t} & -s_{t} & 0 & 0 \\\\\n"),
+            "{}",
+            l.markdown
+        );
+        // Without a 4×4 factor nothing is lifted.
+        let l = page("Rz(t) * Rz(u) * [1, 0, 0, 0; 0, 1, 0, 0; 0, 0, 1, 0]")
+            .unwrap_or_else(|e| panic!("{e}"));
+        assert!(
+            l.markdown.contains("c_{t} & -s_{t} & 0 \\\\\n"),
+            "{}",
+            l.markdown
+        );
+    }
+
+    #[test]
     fn false_claims_are_failed_checks() {
         let cases = [
             "Rz(a) * Rz(b) = Rz(a - b)",
