@@ -204,7 +204,6 @@ pub(crate) fn statement(
     let toks = lex(src, text, span.clone())?;
     let mut p = Parser {
         src,
-        text,
         toks,
         pos: 0,
         depth: 0,
@@ -298,8 +297,6 @@ fn lex(
 
 struct Parser<'a> {
     src: &'a Source<'a>,
-    #[allow(dead_code)]
-    text: &'a str,
     toks: Vec<(Tok, Range<usize>)>,
     pos: usize,
     depth: usize,
@@ -425,7 +422,17 @@ impl Parser<'_> {
                 }
                 Statement::With(subs)
             }
-            _ => {
+            Some(k) => {
+                let usage = if k == "let" {
+                    "let NAME = EXPR, as let H = Trans2(2, 3) * Rot2(30deg)"
+                } else {
+                    "with SYMBOL = VALUE, …, as with L1 = 2, theta1 = 45deg"
+                };
+                return Err(self
+                    .error(self.here(), format!("a `{k}` statement is written {usage}"))
+                    .expected(usage));
+            }
+            None => {
                 let first = self.expr()?;
                 let mut sides = vec![first];
                 while self.is_op('=') {
@@ -832,6 +839,14 @@ mod tests {
             ("\nRz(a) * * Rz(b)", "l.md:2:9", "expected a value", ""),
             ("let I3 = 2", "l.md:1:5", "a name of the language", ""),
             ("Rz(a))", "l.md:1:6", "expected an operator", "has no `(`"),
+            ("with a", "l.md:1:1", "a `with` statement is written", ""),
+            ("let = 2", "l.md:1:1", "a `let` statement is written", ""),
+            (
+                "let H",
+                "l.md:1:6",
+                "expected `=` after the name of a `let`",
+                "",
+            ),
         ];
         for (text, at, msg, hint) in cases {
             let d = parse(text).expect_err(text).to_string();
