@@ -421,6 +421,10 @@ mod tests {
             "cos(30deg) = sqrt(3)/2",
             "3*0.8 + 2*0.6 = 3.6",
             "cos(pi/3) = 0.5",
+            // Fractions are printed so that they read back as written.
+            "(a + b)/2 = a/2 + b/2",
+            "x/L1/L2/3 * 3 = x/L1/L2",
+            "x/2/L1 * L1 = x/2",
         ];
         for case in cases {
             let l = page(case).unwrap_or_else(|e| panic!("{case}: {e}"));

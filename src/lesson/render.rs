@@ -185,8 +185,28 @@ impl Notation<'_> {
                     },
                     _ => self.joined(v),
                 };
-                let (num, den) = (bare(&top), bare(&bottom));
-                (format!("\\frac{{{num}}}{{{den}}}"), Prec::Atom)
+                // One denominator of the numbers, or of one symbol alone; a further divisor is
+                // a factor `\frac{1}{L}` of its own, as the scalar syntax divides (by numbers
+                // and by single symbols), so that the fraction reads back as written.
+                let (numbers, others): (Vec<&Ast>, Vec<&Ast>) =
+                    bottom.iter().partition(|f| matches!(f.node, Node::Num));
+                let (den, rest): (Vec<&Ast>, Vec<&Ast>) = if numbers.is_empty() {
+                    (others[..1].to_vec(), others[1..].to_vec())
+                } else {
+                    (numbers, others)
+                };
+                let mut out = format!("\\frac{{{}}}{{{}}}", bare(&top), bare(&den));
+                for r in rest {
+                    out.push_str(&format!(" \\cdot \\frac{{1}}{{{}}}", self.tex(r).0));
+                }
+                (
+                    out,
+                    if bottom.len() == den.len() {
+                        Prec::Atom
+                    } else {
+                        Prec::Product
+                    },
+                )
             }
             Node::Matrix(rows) => {
                 let rows: Vec<Vec<String>> = rows
