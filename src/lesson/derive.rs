@@ -437,6 +437,47 @@ fn lift_shown(factors: &mut [Shown]) {
     }
 }
 
+/// The floating-point values of the `let` names at one sample (each evaluated once), and the
+/// largest magnitude an evaluation met (the scale of its rounding).
+#[derive(Default)]
+struct Floats {
+    values: BTreeMap<String, Float>,
+    peak: f64,
+}
+
+/// The value of an expression with every term taken positive: the scale of the rounding of its
+/// evaluation.
+fn magnitude(e: &Expr, value: &dyn Fn(&Symbol) -> f64) -> f64 {
+    match e {
+        Expr::Num(n) => n.to_f64().abs(),
+        Expr::Param(s) => value(s).abs(),
+        Expr::Cos(_) | Expr::Sin(_) => 1.0,
+        Expr::Pow(b, k) => magnitude(b, value).powi(*k),
+        Expr::Mul(v) => v.iter().map(|x| magnitude(x, value)).product(),
+        Expr::Add(v) => v.iter().map(|x| magnitude(x, value)).sum(),
+    }
+}
+
+/// The largest relative difference between the printed result (evaluated) and the numeric
+/// value, entry by entry: relative to the entry, with a floor of a thousandth of the largest
+/// magnitude the evaluation met, so that an entry that cancels to zero (x·x²/x² − x) is held to
+/// the rounding of its terms; NaN counts as a failure.
+fn difference(printed: &DMatrix<f64>, numeric: &DMatrix<f64>, peak: f64) -> (f64, usize, usize) {
+    let scale = numeric.iter().fold(peak, |m, x| m.max(x.abs()));
+    let mut worst = (0.0, 0, 0);
+    for i in 0..numeric.nrows() {
+        for j in 0..numeric.ncols() {
+            let (e, n) = (printed[(i, j)], numeric[(i, j)]);
+            let d = (e - n).abs() / n.abs().max(1e-3 * scale).max(f64::MIN_POSITIVE);
+            let d = if d.is_nan() { f64::INFINITY } else { d };
+            if d > worst.0 {
+                worst = (d, i, j);
+            }
+        }
+    }
+    worst
+}
+
 /// A floating-point value at sampled values, and whether it is a scalar.
 #[derive(Clone, Debug)]
 struct Float(DMatrix<f64>, bool);
@@ -775,11 +816,12 @@ impl<'a> Deriver<'a> {
             let values = sample_values(&symbols, &angles, &mut rng);
             let value_of = lookup(&values);
             let printed = crate::verify::models::dmatrix(&result, &value_of);
-            let mut memo = BTreeMap::new();
+            let mut memo = Floats::default();
             for side in sides {
+                memo.peak = 0.0;
                 let numeric = self.float(side, &self.subs, &value_of, &mut memo)?;
                 let (error, row, col) = if numeric.0.shape() == printed.shape() {
-                    crate::verify::models::difference(&printed, &numeric.0)
+                    difference(&printed, &numeric.0, memo.peak)
                 } else {
                     (f64::INFINITY, 0, 0)
                 };
@@ -1616,7 +1658,20 @@ impl<'a> Deriver<'a> {
         a: &Ast,
         subs: &Subs,
         value: &dyn Fn(&Symbol) -> f64,
-        memo: &mut BTreeMap<String, Float>,
+        memo: &mut Floats,
+    ) -> Result<Float, Failure> {
+        let f = self.float_node(a, subs, value, memo)?;
+        let largest = f.0.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        memo.peak = memo.peak.max(largest);
+        Ok(f)
+    }
+
+    fn float_node(
+        &self,
+        a: &Ast,
+        subs: &Subs,
+        value: &dyn Fn(&Symbol) -> f64,
+        memo: &mut Floats,
     ) -> Result<Float, Failure> {
         let scalar = |x: f64| Float(DMatrix::from_element(1, 1, x), true);
         let bug = |what: &str| {
@@ -1628,6 +1683,7 @@ impl<'a> Deriver<'a> {
         if self.pure(a) {
             let e = lower_value(&self.scalar_ast_with(a, subs)?)
                 .map_err(|e| expr_error(self.src, e, 0))?;
+            memo.peak = memo.peak.max(magnitude(&e, value));
             return Ok(scalar(e.eval(value)));
         }
         let angle = |x: &Ast| -> Result<f64, Failure> {
@@ -1635,7 +1691,7 @@ impl<'a> Deriver<'a> {
                 .map_err(|e| expr_error(self.src, e, 0))?;
             Ok(f.eval(value))
         };
-        let num = |x: &Ast, memo: &mut BTreeMap<String, Float>| -> Result<f64, Failure> {
+        let num = |x: &Ast, memo: &mut Floats| -> Result<f64, Failure> {
             let v = self.float(x, subs, value, memo)?;
             Ok(v.0[(0, 0)])
         };
@@ -1644,12 +1700,12 @@ impl<'a> Deriver<'a> {
                 if let Some(d) = self.get_let(n) {
                     let subs = merged(&d.subs, subs);
                     let key = fingerprint(n, &subs);
-                    if let Some(f) = memo.get(&key) {
+                    if let Some(f) = memo.values.get(&key) {
                         return Ok(f.clone());
                     }
                     let sub = self.scoped(d.order, subs.clone());
                     let f = sub.float(&d.ast, &subs, value, memo)?;
-                    memo.insert(key, f.clone());
+                    memo.values.insert(key, f.clone());
                     return Ok(f);
                 }
                 let k: usize = n[1..].parse().unwrap_or(3);

@@ -447,7 +447,7 @@ fn an_adversarial_block_is_refused_not_left_to_run() {
 }
 
 proptest::proptest! {
-    #![proptest_config(proptest::prelude::ProptestConfig { cases: 128, ..Default::default() })]
+    #![proptest_config(proptest::prelude::ProptestConfig { cases: 256, ..Default::default() })]
 
     /// Any sequence of the language's tokens is proven, refused or found false: never a panic
     /// or a hang.
@@ -478,12 +478,68 @@ proptest::proptest! {
         }
         let text = format!("# T\n\n```kinematex\n{line}\n```\n");
         let r = kinematex::lesson::lesson("t.md", &text, Path::new("."), kinematex::Lang::En);
+        // Only a claim can be false: what a statement shows is proven.
+        proptest::prop_assert!(
+            line.contains('=') || !matches!(r, Err(kinematex::lesson::LessonError::False(_))),
+            "{}: {:?}", line, r.as_ref().err()
+        );
         if let Err(e) = r {
             let shown = e.to_string();
             proptest::prop_assert!(shown.contains("t.md"), "{}", shown);
         }
     }
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig { cases: 256, ..Default::default() })]
+
+    /// A statement to show cannot be false: whatever scalar expression it is, what the page
+    /// prints reads back to its value (or the statement is refused as input).
+    #[test]
+    fn a_shown_scalar_reads_back(
+        parts in proptest::collection::vec((0usize..SCALARS.len(), 0usize..4), 1..6)
+    ) {
+        let mut line = String::new();
+        for (i, (a, o)) in parts.iter().enumerate() {
+            if i > 0 {
+                line.push_str([" * ", " + ", " - ", " / "][*o]);
+            }
+            line.push_str(SCALARS[*a]);
+        }
+        let text = format!("# T\n\n```kinematex\n{line}\n```\n");
+        let r = kinematex::lesson::lesson("t.md", &text, Path::new("."), kinematex::Lang::En);
+        proptest::prop_assert!(
+            !matches!(r, Err(kinematex::lesson::LessonError::False(_))),
+            "{}: {:?}", line, r.err()
+        );
+    }
+}
+
+const SCALARS: &[&str] = &[
+    "2",
+    "0.5",
+    "0.4318",
+    "x",
+    "L1",
+    "theta1",
+    "pi",
+    "cos(a)",
+    "sin(30deg)",
+    "sqrt(3)",
+    "cos(theta1 + theta2)",
+    "(a + b)",
+    "(x - 1)",
+    "-y",
+    "x^2",
+    "cos(a)^2",
+    "2^-1",
+    "sin(pi/2 - a)",
+    "1e-3",
+    "45°",
+    "cos(45°)",
+    "det([a, b; c, d])",
+    "(-x)",
+];
 
 const OPERANDS: &[&str] = &[
     "Rz(a)",
