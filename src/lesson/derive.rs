@@ -178,6 +178,9 @@ pub(crate) struct Formula {
     /// Each side written in the scalar syntax, as its value: as written, and with the `with`
     /// values substituted (what the printed notation must read back to).
     pub(crate) readings: Vec<(Option<Expr>, Option<Expr>)>,
+    /// The special values of the sines and cosines the `with` values make constant, by where
+    /// each call is written.
+    pub(crate) specials: Vec<(usize, Expr)>,
 }
 
 /// The derivation of a page: `let` names and the `with` in force.
@@ -883,8 +886,17 @@ impl<'a> Deriver<'a> {
                 )
             })
             .collect();
+        // With values given, the sines and cosines of the angles they make are special
+        // values a student writes down (cos 45° = √2/2): each, by where it is written.
+        let mut specials = Vec::new();
+        if !self.subs.is_empty() {
+            for side in sides.iter().filter(|x| self.pure(x)) {
+                self.specials(side, &mut specials);
+            }
+        }
         Ok(Formula {
             readings,
+            specials,
             name: None,
             sides: sides.to_vec(),
             subs: self.shown_subs.clone(),
@@ -893,6 +905,38 @@ impl<'a> Deriver<'a> {
             scalar: value.scalar,
             samples,
         })
+    }
+
+    /// The sine or cosine calls of a part whose angle the `with` makes a constant with an exact
+    /// value: (where the call starts, its value).
+    fn specials(&self, a: &Ast, out: &mut Vec<(usize, Expr)>) {
+        match &a.node {
+            Node::Call { name, args, .. } if matches!(name.as_str(), "sin" | "cos") => {
+                if let [arg] = args.as_slice()
+                    && let Ok(ast) = self.scalar_ast(&arg.value, true)
+                    && let Ok(f) = lower_angle(&ast)
+                    && f.is_constant()
+                {
+                    let e = if name == "cos" {
+                        Expr::cos(&f)
+                    } else {
+                        Expr::sin(&f)
+                    };
+                    if matches!(e, Expr::Num(_)) {
+                        out.push((a.span.start, e));
+                    }
+                }
+            }
+            Node::Call { args, .. } => args.iter().for_each(|x| self.specials(&x.value, out)),
+            Node::Neg(x) | Node::Group(x) | Node::Transpose(x) => self.specials(x, out),
+            Node::Sum(v) | Node::Product(v) => v.iter().for_each(|(_, x)| self.specials(x, out)),
+            Node::Pow(x, y) => {
+                self.specials(x, out);
+                self.specials(y, out);
+            }
+            Node::Matrix(rows) => rows.iter().flatten().for_each(|x| self.specials(x, out)),
+            Node::Num | Node::Name(_) => {}
+        }
     }
 
     /// A factor evaluated again for its written-out form (it was evaluated once already).

@@ -52,6 +52,10 @@ pub(crate) struct Notation<'a> {
     pub(crate) lets: &'a BTreeSet<String>,
     /// The `with` values to print in place of their symbols, if any.
     pub(crate) subs: &'a [(String, Ast)],
+    /// The values to print in place of sine and cosine calls (by where each is written), and
+    /// the legend they are printed with.
+    pub(crate) specials: &'a [(usize, Expr)],
+    pub(crate) legend: Option<&'a Legend>,
 }
 
 fn number(text: &str) -> String {
@@ -118,6 +122,8 @@ impl Notation<'_> {
                         text: self.text,
                         lets: self.lets,
                         subs: &[],
+                        specials: &[],
+                        legend: None,
                     };
                     let (s, p) = plain.tex(v);
                     return if p < Prec::Atom || s.starts_with('-') {
@@ -219,6 +225,20 @@ impl Notation<'_> {
                 let first = || args.first().map(|a| &a.value);
                 let s = match name.as_str() {
                     "sin" | "cos" => {
+                        if let Some((_, e)) =
+                            self.specials.iter().find(|(at, _)| *at == a.span.start)
+                            && let Some(legend) = self.legend
+                        {
+                            let t = tex(e, legend);
+                            // A value of several terms or with a sign is bracketed.
+                            let bare =
+                                !t.starts_with('-') && !t.contains(" + ") && !t.contains(" - ");
+                            return if bare {
+                                (t, Prec::Atom)
+                            } else {
+                                (paren(t), Prec::Atom)
+                            };
+                        }
                         let arg = first().map(|x| self.trig_arg(x)).unwrap_or_default();
                         return (format!("\\{name}{arg}"), Prec::Pow);
                     }
@@ -311,12 +331,13 @@ impl Notation<'_> {
                 s
             };
             if let Some(p) = prev {
+                // A number next to a number or a fraction takes a dot: 3 \cdot 0.8, 2 \cdot \frac{1}{2}.
+                let left_number = out.ends_with(|c: char| c.is_ascii_digit() || c == '}');
                 let digit = s.starts_with(|c: char| c.is_ascii_digit())
                     || matches!(f.node, Node::Num)
-                    || (matches!(p.node, Node::Num)
+                    || (left_number
                         && !self.matrix_like(f)
-                        && s.starts_with('\\')
-                        && s.starts_with("\\frac"));
+                        && (s.starts_with("\\frac") || s.starts_with("\\sqrt")));
                 if digit {
                     out.push_str(" \\cdot ");
                 } else if self.matrix_like(f) || self.matrix_like(p) {
@@ -347,11 +368,22 @@ pub(crate) fn formula(f: &Formula, text: &str, lets: &BTreeSet<String>, legend: 
         text,
         lets,
         subs: &[],
+        specials: &[],
+        legend: None,
     };
     let with = Notation {
         text,
         lets,
         subs: &f.subs,
+        specials: &[],
+        legend: None,
+    };
+    let special = Notation {
+        text,
+        lets,
+        subs: &f.subs,
+        specials: &f.specials,
+        legend: Some(legend),
     };
     let mut chain: Vec<(&str, String)> = Vec::new();
     if let Some(n) = &f.name {
@@ -366,11 +398,13 @@ pub(crate) fn formula(f: &Formula, text: &str, lets: &BTreeSet<String>, legend: 
         }
         chain.push(("=", written));
         if !f.subs.is_empty() {
-            let s = with.tex(&f.sides[i]).0;
-            if let Some(e) = substituted {
-                crate::print::audit::latex_printed(e, &s, legend);
+            for n in [&with, &special] {
+                let s = n.tex(&f.sides[i]).0;
+                if let Some(e) = substituted {
+                    crate::print::audit::latex_printed(e, &s, legend);
+                }
+                chain.push(("=", s));
             }
-            chain.push(("=", s));
         }
     };
     side(0, &mut chain);
@@ -454,6 +488,8 @@ pub(crate) fn block(
                     text,
                     lets,
                     subs: &[],
+                    specials: &[],
+                    legend: None,
                 };
                 let shown: Vec<String> = values
                     .iter()

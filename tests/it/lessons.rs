@@ -131,6 +131,11 @@ fn a_true_lesson_builds_and_its_page_shows_the_result() {
         ),
         "{arm}"
     );
+    // The special angles' values, as a student writes them down, then the value.
+    assert!(
+        arm.contains("&= 2 \\cdot \\frac{\\sqrt{2}}{2} + 1 \\left(-\\frac{\\sqrt{2}}{4} + \\frac{\\sqrt{6}}{4}\\right) \\\\\n"),
+        "{arm}"
+    );
     assert!(arm.contains("&\\approx 1.673"), "{arm}");
     // A `with` gives its values to a name defined before it.
     assert!(arm.contains("0 & 1 & 0 & 2 \\\\\n"), "{arm}");
@@ -497,7 +502,8 @@ proptest::proptest! {
     /// prints reads back to its value (or the statement is refused as input).
     #[test]
     fn a_shown_scalar_reads_back(
-        parts in proptest::collection::vec((0usize..SCALARS.len(), 0usize..4), 1..6)
+        parts in proptest::collection::vec((0usize..SCALARS.len(), 0usize..4), 1..6),
+        with in proptest::bool::ANY,
     ) {
         let mut line = String::new();
         for (i, (a, o)) in parts.iter().enumerate() {
@@ -506,7 +512,9 @@ proptest::proptest! {
             }
             line.push_str(SCALARS[*a]);
         }
-        let text = format!("# T\n\n```kinematex\n{line}\n```\n");
+        // With values, the page shows the substitution and the special values too.
+        let values = if with { "with a = 30deg, x = 0.5, theta2 = 45deg, L1 = 2\n" } else { "" };
+        let text = format!("# T\n\n```kinematex\n{values}{line}\n```\n");
         let r = kinematex::lesson::lesson("t.md", &text, Path::new("."), kinematex::Lang::En);
         proptest::prop_assert!(
             !matches!(r, Err(kinematex::lesson::LessonError::False(_))),
