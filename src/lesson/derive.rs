@@ -178,6 +178,9 @@ pub(crate) struct Formula {
     /// Each side written in the scalar syntax, as its value: as written, and with the `with`
     /// values substituted (what the printed notation must read back to).
     pub(crate) readings: Vec<(Option<Expr>, Option<Expr>)>,
+    /// The special values of the sines and cosines the `with` values make constant, by where
+    /// each call is written.
+    pub(crate) specials: Vec<(usize, Expr)>,
 }
 
 /// The derivation of a page: `let` names and the `with` in force.
@@ -408,6 +411,74 @@ fn mirror(src: &Source, call: &Ast, args: &[Arg]) -> Result<(Mirror, &'static st
         },
         _ => Err(bad()),
     }
+}
+
+/// The factors of a product as it multiplies them: a 3×3 rotation next to a 4×4 transform is
+/// lifted to [[R, 0], [0, 1]] (the running product of rotations before a 4×4 factor, or a
+/// rotation after one), and shown so.
+fn lift_shown(factors: &mut [Shown]) {
+    let mut running: Option<(usize, usize)> = None;
+    for k in 0..factors.len() {
+        if factors[k].scalar {
+            continue;
+        }
+        let shape = factors[k].shown.shape();
+        running = Some(match running {
+            None => shape,
+            Some((3, 3)) if shape.0 == 4 => {
+                for f in factors[..k].iter_mut().filter(|f| !f.scalar) {
+                    f.shown = homogeneous(&f.shown, None);
+                }
+                (4, shape.1)
+            }
+            Some((r, 4)) if shape == (3, 3) => {
+                factors[k].shown = homogeneous(&factors[k].shown, None);
+                (r, 4)
+            }
+            Some((r, _)) => (r, shape.1),
+        });
+    }
+}
+
+/// The floating-point values of the `let` names at one sample (each evaluated once), and the
+/// largest magnitude an evaluation met (the scale of its rounding).
+#[derive(Default)]
+struct Floats {
+    values: BTreeMap<String, Float>,
+    peak: f64,
+}
+
+/// The value of an expression with every term taken positive: the scale of the rounding of its
+/// evaluation.
+fn magnitude(e: &Expr, value: &dyn Fn(&Symbol) -> f64) -> f64 {
+    match e {
+        Expr::Num(n) => n.to_f64().abs(),
+        Expr::Param(s) => value(s).abs(),
+        Expr::Cos(_) | Expr::Sin(_) => 1.0,
+        Expr::Pow(b, k) => magnitude(b, value).powi(*k),
+        Expr::Mul(v) => v.iter().map(|x| magnitude(x, value)).product(),
+        Expr::Add(v) => v.iter().map(|x| magnitude(x, value)).sum(),
+    }
+}
+
+/// The largest relative difference between the printed result (evaluated) and the numeric
+/// value, entry by entry: relative to the entry, with a floor of a thousandth of the largest
+/// magnitude the evaluation met, so that an entry that cancels to zero (x·x²/x² − x) is held to
+/// the rounding of its terms; NaN counts as a failure.
+fn difference(printed: &DMatrix<f64>, numeric: &DMatrix<f64>, peak: f64) -> (f64, usize, usize) {
+    let scale = numeric.iter().fold(peak, |m, x| m.max(x.abs()));
+    let mut worst = (0.0, 0, 0);
+    for i in 0..numeric.nrows() {
+        for j in 0..numeric.ncols() {
+            let (e, n) = (printed[(i, j)], numeric[(i, j)]);
+            let d = (e - n).abs() / n.abs().max(1e-3 * scale).max(f64::MIN_POSITIVE);
+            let d = if d.is_nan() { f64::INFINITY } else { d };
+            if d > worst.0 {
+                worst = (d, i, j);
+            }
+        }
+    }
+    worst
 }
 
 /// A floating-point value at sampled values, and whether it is a scalar.
@@ -696,7 +767,16 @@ impl<'a> Deriver<'a> {
                                 text(right_ast)
                             ),
                         )
-                        .hint(format!("{at}: left {} … right {}", show(a), show(b)));
+                        .hint(format!(
+                            "{at}: left {} … right {}{}",
+                            show(a),
+                            show(b),
+                            if left.scalar {
+                                ""
+                            } else {
+                                "; check the order of the factors and the signs of the angles"
+                            }
+                        ));
                     return Err(Failure::False(d));
                 }
             }
@@ -739,11 +819,12 @@ impl<'a> Deriver<'a> {
             let values = sample_values(&symbols, &angles, &mut rng);
             let value_of = lookup(&values);
             let printed = crate::verify::models::dmatrix(&result, &value_of);
-            let mut memo = BTreeMap::new();
+            let mut memo = Floats::default();
             for side in sides {
+                memo.peak = 0.0;
                 let numeric = self.float(side, &self.subs, &value_of, &mut memo)?;
                 let (error, row, col) = if numeric.0.shape() == printed.shape() {
-                    crate::verify::models::difference(&printed, &numeric.0)
+                    difference(&printed, &numeric.0, memo.peak)
                 } else {
                     (f64::INFINITY, 0, 0)
                 };
@@ -783,6 +864,7 @@ impl<'a> Deriver<'a> {
                         None => ok = false,
                     }
                 }
+                lift_shown(&mut out);
                 ok.then_some(out)
             }
             _ => None,
@@ -804,8 +886,17 @@ impl<'a> Deriver<'a> {
                 )
             })
             .collect();
+        // With values given, the sines and cosines of the angles they make are special
+        // values a student writes down (cos 45° = √2/2): each, by where it is written.
+        let mut specials = Vec::new();
+        if !self.subs.is_empty() {
+            for side in sides.iter().filter(|x| self.pure(x)) {
+                self.specials(side, &mut specials);
+            }
+        }
         Ok(Formula {
             readings,
+            specials,
             name: None,
             sides: sides.to_vec(),
             subs: self.shown_subs.clone(),
@@ -814,6 +905,38 @@ impl<'a> Deriver<'a> {
             scalar: value.scalar,
             samples,
         })
+    }
+
+    /// The sine or cosine calls of a part whose angle the `with` makes a constant with an exact
+    /// value: (where the call starts, its value).
+    fn specials(&self, a: &Ast, out: &mut Vec<(usize, Expr)>) {
+        match &a.node {
+            Node::Call { name, args, .. } if matches!(name.as_str(), "sin" | "cos") => {
+                if let [arg] = args.as_slice()
+                    && let Ok(ast) = self.scalar_ast(&arg.value, true)
+                    && let Ok(f) = lower_angle(&ast)
+                    && f.is_constant()
+                {
+                    let e = if name == "cos" {
+                        Expr::cos(&f)
+                    } else {
+                        Expr::sin(&f)
+                    };
+                    if matches!(e, Expr::Num(_)) {
+                        out.push((a.span.start, e));
+                    }
+                }
+            }
+            Node::Call { args, .. } => args.iter().for_each(|x| self.specials(&x.value, out)),
+            Node::Neg(x) | Node::Group(x) | Node::Transpose(x) => self.specials(x, out),
+            Node::Sum(v) | Node::Product(v) => v.iter().for_each(|(_, x)| self.specials(x, out)),
+            Node::Pow(x, y) => {
+                self.specials(x, out);
+                self.specials(y, out);
+            }
+            Node::Matrix(rows) => rows.iter().flatten().for_each(|x| self.specials(x, out)),
+            Node::Num | Node::Name(_) => {}
+        }
     }
 
     /// A factor evaluated again for its written-out form (it was evaluated once already).
@@ -1579,7 +1702,20 @@ impl<'a> Deriver<'a> {
         a: &Ast,
         subs: &Subs,
         value: &dyn Fn(&Symbol) -> f64,
-        memo: &mut BTreeMap<String, Float>,
+        memo: &mut Floats,
+    ) -> Result<Float, Failure> {
+        let f = self.float_node(a, subs, value, memo)?;
+        let largest = f.0.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        memo.peak = memo.peak.max(largest);
+        Ok(f)
+    }
+
+    fn float_node(
+        &self,
+        a: &Ast,
+        subs: &Subs,
+        value: &dyn Fn(&Symbol) -> f64,
+        memo: &mut Floats,
     ) -> Result<Float, Failure> {
         let scalar = |x: f64| Float(DMatrix::from_element(1, 1, x), true);
         let bug = |what: &str| {
@@ -1591,6 +1727,7 @@ impl<'a> Deriver<'a> {
         if self.pure(a) {
             let e = lower_value(&self.scalar_ast_with(a, subs)?)
                 .map_err(|e| expr_error(self.src, e, 0))?;
+            memo.peak = memo.peak.max(magnitude(&e, value));
             return Ok(scalar(e.eval(value)));
         }
         let angle = |x: &Ast| -> Result<f64, Failure> {
@@ -1598,7 +1735,7 @@ impl<'a> Deriver<'a> {
                 .map_err(|e| expr_error(self.src, e, 0))?;
             Ok(f.eval(value))
         };
-        let num = |x: &Ast, memo: &mut BTreeMap<String, Float>| -> Result<f64, Failure> {
+        let num = |x: &Ast, memo: &mut Floats| -> Result<f64, Failure> {
             let v = self.float(x, subs, value, memo)?;
             Ok(v.0[(0, 0)])
         };
@@ -1607,12 +1744,12 @@ impl<'a> Deriver<'a> {
                 if let Some(d) = self.get_let(n) {
                     let subs = merged(&d.subs, subs);
                     let key = fingerprint(n, &subs);
-                    if let Some(f) = memo.get(&key) {
+                    if let Some(f) = memo.values.get(&key) {
                         return Ok(f.clone());
                     }
                     let sub = self.scoped(d.order, subs.clone());
                     let f = sub.float(&d.ast, &subs, value, memo)?;
-                    memo.insert(key, f.clone());
+                    memo.values.insert(key, f.clone());
                     return Ok(f);
                 }
                 let k: usize = n[1..].parse().unwrap_or(3);

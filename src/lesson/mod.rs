@@ -138,7 +138,8 @@ fn outline(text: &str) -> Outline {
     out
 }
 
-/// Whether an SVG is safe to inline: no script, no foreign object, no link out of the book.
+/// Whether an SVG is safe to inline: no script, no foreign object, no event attribute, no link
+/// or stylesheet request out of the book.
 pub(crate) fn safe_svg(svg: &str) -> bool {
     let lower = svg.to_ascii_lowercase();
     ![
@@ -152,6 +153,13 @@ pub(crate) fn safe_svg(svg: &str) -> bool {
         "<iframe",
         "<embed",
         "<object",
+        "url(http",
+        "url(//",
+        "url('http",
+        "url(\"http",
+        "url('//",
+        "url(\"//",
+        "@import",
     ]
     .iter()
     .any(|bad| lower.contains(bad))
@@ -167,7 +175,10 @@ fn has_event_attribute(lower: &str) -> bool {
             .chars()
             .take_while(|c| c.is_ascii_alphabetic())
             .collect();
-        matches!(before, Some(b' ' | b'\n' | b'\t' | b'\r'))
+        // Inside a tag: the last `<` before it comes after the last `>`.
+        let in_tag = lower[..i].rfind('<') > lower[..i].rfind('>');
+        in_tag
+            && matches!(before, Some(b' ' | b'\n' | b'\t' | b'\r'))
             && !word.is_empty()
             && lower[i + 2 + word.len()..].trim_start().starts_with('=')
     })
@@ -178,17 +189,6 @@ fn safe_name(s: &str) -> bool {
         && !s.starts_with('.')
         && s.chars()
             .all(|c| c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.'))
-}
-
-/// Reads a lesson file and makes its page; images are read from the file's folder.
-pub fn read(path: &Path, lang: Lang) -> Result<Lesson, LessonError> {
-    let file = path.display().to_string();
-    let bytes = crate::problem::read_bounded(path, crate::problem::MAX_FILE_BYTES, "lesson files")?;
-    let text = String::from_utf8(bytes).map_err(|_| {
-        Diagnostic::file(&file, "the file is not valid UTF-8").hint("save the file as UTF-8")
-    })?;
-    let dir = path.parent().unwrap_or(Path::new("."));
-    lesson(&file, &text, dir, lang)
 }
 
 /// Makes the page of a lesson: every block derived, proven and typeset. `file` names it in
@@ -421,11 +421,33 @@ mod tests {
             "cos(30deg) = sqrt(3)/2",
             "3*0.8 + 2*0.6 = 3.6",
             "cos(pi/3) = 0.5",
+            // Fractions are printed so that they read back as written.
+            "(a + b)/2 = a/2 + b/2",
+            "x/L1/L2/3 * 3 = x/L1/L2",
+            "x/2/L1 * L1 = x/2",
         ];
         for case in cases {
             let l = page(case).unwrap_or_else(|e| panic!("{case}: {e}"));
             assert_eq!(l.statements, 1, "{case}");
         }
+    }
+
+    #[test]
+    fn a_rotation_multiplied_with_a_transform_is_shown_lifted() {
+        let l = page("Rz(t) * Tz(d)").unwrap_or_else(|e| panic!("{e}"));
+        assert!(
+            l.markdown.contains("c_{t} & -s_{t} & 0 & 0 \\\\\n"),
+            "{}",
+            l.markdown
+        );
+        // Without a 4×4 factor nothing is lifted.
+        let l = page("Rz(t) * Rz(u) * [1, 0, 0, 0; 0, 1, 0, 0; 0, 0, 1, 0]")
+            .unwrap_or_else(|e| panic!("{e}"));
+        assert!(
+            l.markdown.contains("c_{t} & -s_{t} & 0 \\\\\n"),
+            "{}",
+            l.markdown
+        );
     }
 
     #[test]
@@ -484,9 +506,18 @@ mod tests {
             ("<svg><a href=\"https://x.org\">a</a></svg>", false),
             ("<svg onload=\"x()\"></svg>", false),
             (
+                "<svg><rect style=\"fill: url(https://x.org/p)\"/></svg>",
+                false,
+            ),
+            (
+                "<svg><style>@import 'https://x.org/a.css';</style></svg>",
+                false,
+            ),
+            (
                 "<svg><rect fill=\"currentColor\" font=\"only\"/></svg>",
                 true,
             ),
+            ("<svg><text>on = off</text></svg>", true),
         ];
         for (svg, safe) in cases {
             assert_eq!(safe_svg(svg), safe, "{svg}");

@@ -52,6 +52,10 @@ pub(crate) struct Notation<'a> {
     pub(crate) lets: &'a BTreeSet<String>,
     /// The `with` values to print in place of their symbols, if any.
     pub(crate) subs: &'a [(String, Ast)],
+    /// The values to print in place of sine and cosine calls (by where each is written), and
+    /// the legend they are printed with.
+    pub(crate) specials: &'a [(usize, Expr)],
+    pub(crate) legend: Option<&'a Legend>,
 }
 
 fn number(text: &str) -> String {
@@ -118,6 +122,8 @@ impl Notation<'_> {
                         text: self.text,
                         lets: self.lets,
                         subs: &[],
+                        specials: &[],
+                        legend: None,
                     };
                     let (s, p) = plain.tex(v);
                     return if p < Prec::Atom || s.starts_with('-') {
@@ -174,12 +180,39 @@ impl Notation<'_> {
                 let top: Vec<&Ast> = factors.iter().filter(|(d, _)| !d).map(|(_, f)| f).collect();
                 let bottom: Vec<&Ast> =
                     factors.iter().filter(|(d, _)| *d).map(|(_, f)| f).collect();
-                let num = self.joined(&top);
                 if bottom.is_empty() {
-                    return (num, Prec::Product);
+                    return (self.joined(&top), Prec::Product);
                 }
-                let den = self.joined(&bottom);
-                (format!("\\frac{{{num}}}{{{den}}}"), Prec::Atom)
+                // A fraction's bar groups: no parentheses around a whole numerator or denominator.
+                let bare = |v: &[&Ast]| match v {
+                    [one] => match &one.node {
+                        Node::Group(inner) => self.tex(inner).0,
+                        _ => self.tex(one).0,
+                    },
+                    _ => self.joined(v),
+                };
+                // One denominator of the numbers, or of one symbol alone; a further divisor is
+                // a factor `\frac{1}{L}` of its own, as the scalar syntax divides (by numbers
+                // and by single symbols), so that the fraction reads back as written.
+                let (numbers, others): (Vec<&Ast>, Vec<&Ast>) =
+                    bottom.iter().partition(|f| matches!(f.node, Node::Num));
+                let (den, rest): (Vec<&Ast>, Vec<&Ast>) = if numbers.is_empty() {
+                    (others[..1].to_vec(), others[1..].to_vec())
+                } else {
+                    (numbers, others)
+                };
+                let mut out = format!("\\frac{{{}}}{{{}}}", bare(&top), bare(&den));
+                for r in rest {
+                    out.push_str(&format!(" \\cdot \\frac{{1}}{{{}}}", self.tex(r).0));
+                }
+                (
+                    out,
+                    if bottom.len() == den.len() {
+                        Prec::Atom
+                    } else {
+                        Prec::Product
+                    },
+                )
             }
             Node::Matrix(rows) => {
                 let rows: Vec<Vec<String>> = rows
@@ -192,6 +225,20 @@ impl Notation<'_> {
                 let first = || args.first().map(|a| &a.value);
                 let s = match name.as_str() {
                     "sin" | "cos" => {
+                        if let Some((_, e)) =
+                            self.specials.iter().find(|(at, _)| *at == a.span.start)
+                            && let Some(legend) = self.legend
+                        {
+                            let t = tex(e, legend);
+                            // A value of several terms or with a sign is bracketed.
+                            let bare =
+                                !t.starts_with('-') && !t.contains(" + ") && !t.contains(" - ");
+                            return if bare {
+                                (t, Prec::Atom)
+                            } else {
+                                (paren(t), Prec::Atom)
+                            };
+                        }
                         let arg = first().map(|x| self.trig_arg(x)).unwrap_or_default();
                         return (format!("\\{name}{arg}"), Prec::Pow);
                     }
@@ -242,8 +289,15 @@ impl Notation<'_> {
                         return (format!("{x}^{{-1}}"), Prec::Pow);
                     }
                     "det" => {
-                        let x = first().map(|x| self.tex(x).0).unwrap_or_default();
-                        format!("\\det\\left({x}\\right)")
+                        let x = first()
+                            .map(|x| self.tex(x))
+                            .unwrap_or(("".into(), Prec::Atom));
+                        let name = first().is_some_and(|a| matches!(a.node, Node::Name(_)));
+                        return if name {
+                            (format!("\\det {}", x.0), Prec::Pow)
+                        } else {
+                            (format!("\\det\\left({}\\right)", x.0), Prec::Pow)
+                        };
                     }
                     other => format!("\\mathrm{{{other}}}({})", self.args(args)),
                 };
@@ -277,12 +331,13 @@ impl Notation<'_> {
                 s
             };
             if let Some(p) = prev {
+                // A number next to a number or a fraction takes a dot: 3 \cdot 0.8, 2 \cdot \frac{1}{2}.
+                let left_number = out.ends_with(|c: char| c.is_ascii_digit() || c == '}');
                 let digit = s.starts_with(|c: char| c.is_ascii_digit())
                     || matches!(f.node, Node::Num)
-                    || (matches!(p.node, Node::Num)
+                    || (left_number
                         && !self.matrix_like(f)
-                        && s.starts_with('\\')
-                        && s.starts_with("\\frac"));
+                        && (s.starts_with("\\frac") || s.starts_with("\\sqrt")));
                 if digit {
                     out.push_str(" \\cdot ");
                 } else if self.matrix_like(f) || self.matrix_like(p) {
@@ -313,11 +368,22 @@ pub(crate) fn formula(f: &Formula, text: &str, lets: &BTreeSet<String>, legend: 
         text,
         lets,
         subs: &[],
+        specials: &[],
+        legend: None,
     };
     let with = Notation {
         text,
         lets,
         subs: &f.subs,
+        specials: &[],
+        legend: None,
+    };
+    let special = Notation {
+        text,
+        lets,
+        subs: &f.subs,
+        specials: &f.specials,
+        legend: Some(legend),
     };
     let mut chain: Vec<(&str, String)> = Vec::new();
     if let Some(n) = &f.name {
@@ -332,11 +398,13 @@ pub(crate) fn formula(f: &Formula, text: &str, lets: &BTreeSet<String>, legend: 
         }
         chain.push(("=", written));
         if !f.subs.is_empty() {
-            let s = with.tex(&f.sides[i]).0;
-            if let Some(e) = substituted {
-                crate::print::audit::latex_printed(e, &s, legend);
+            for n in [&with, &special] {
+                let s = n.tex(&f.sides[i]).0;
+                if let Some(e) = substituted {
+                    crate::print::audit::latex_printed(e, &s, legend);
+                }
+                chain.push(("=", s));
             }
-            chain.push(("=", s));
         }
     };
     side(0, &mut chain);
@@ -345,7 +413,7 @@ pub(crate) fn formula(f: &Formula, text: &str, lets: &BTreeSet<String>, legend: 
             .iter()
             .map(|v| {
                 let t = value_tex(v, legend);
-                if v.scalar && matches!(v.shown.get(0, 0), Expr::Add(_)) {
+                if v.scalar && (matches!(v.shown.get(0, 0), Expr::Add(_)) || t.starts_with('-')) {
                     paren(t)
                 } else {
                     t
@@ -420,6 +488,8 @@ pub(crate) fn block(
                     text,
                     lets,
                     subs: &[],
+                    specials: &[],
+                    legend: None,
                 };
                 let shown: Vec<String> = values
                     .iter()

@@ -131,6 +131,11 @@ fn a_true_lesson_builds_and_its_page_shows_the_result() {
         ),
         "{arm}"
     );
+    // The special angles' values, as a student writes them down, then the value.
+    assert!(
+        arm.contains("&= 2 \\cdot \\frac{\\sqrt{2}}{2} + 1 \\left(-\\frac{\\sqrt{2}}{4} + \\frac{\\sqrt{6}}{4}\\right) \\\\\n"),
+        "{arm}"
+    );
     assert!(arm.contains("&\\approx 1.673"), "{arm}");
     // A `with` gives its values to a name defined before it.
     assert!(arm.contains("0 & 1 & 0 & 2 \\\\\n"), "{arm}");
@@ -445,3 +450,182 @@ fn an_adversarial_block_is_refused_not_left_to_run() {
     assert!(err.contains("l.md:5:13"), "{err}");
     assert!(started.elapsed().as_secs() < 60, "{:?}", started.elapsed());
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig { cases: 256, ..Default::default() })]
+
+    /// Any sequence of the language's tokens is proven, refused or found false: never a panic
+    /// or a hang.
+    #[test]
+    fn any_statement_gets_a_verdict(
+        words in proptest::collection::vec(0usize..TOKENS.len(), 1..14)
+    ) {
+        let line: Vec<&str> = words.iter().map(|&i| TOKENS[i]).collect();
+        let text = format!("# T\n\n```kinematex\n{}\n```\n", line.join(" "));
+        let r = kinematex::lesson::lesson("t.md", &text, Path::new("."), kinematex::Lang::En);
+        if let Err(e) = r {
+            let shown = e.to_string();
+            proptest::prop_assert!(shown.contains("t.md"), "{}", shown);
+        }
+    }
+
+    /// Well-formed statements (operands joined by operators, perhaps a claim) too.
+    #[test]
+    fn any_formula_gets_a_verdict(
+        parts in proptest::collection::vec((0usize..OPERANDS.len(), 0usize..OPERATORS.len()), 1..6)
+    ) {
+        let mut line = String::new();
+        for (i, (a, o)) in parts.iter().enumerate() {
+            if i > 0 {
+                line.push_str(OPERATORS[*o]);
+            }
+            line.push_str(OPERANDS[*a]);
+        }
+        let text = format!("# T\n\n```kinematex\n{line}\n```\n");
+        let r = kinematex::lesson::lesson("t.md", &text, Path::new("."), kinematex::Lang::En);
+        // Only a claim can be false: what a statement shows is proven.
+        proptest::prop_assert!(
+            line.contains('=') || !matches!(r, Err(kinematex::lesson::LessonError::False(_))),
+            "{}: {:?}", line, r.as_ref().err()
+        );
+        if let Err(e) = r {
+            let shown = e.to_string();
+            proptest::prop_assert!(shown.contains("t.md"), "{}", shown);
+        }
+    }
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig { cases: 256, ..Default::default() })]
+
+    /// A statement to show cannot be false: whatever scalar expression it is, what the page
+    /// prints reads back to its value (or the statement is refused as input).
+    #[test]
+    fn a_shown_scalar_reads_back(
+        parts in proptest::collection::vec((0usize..SCALARS.len(), 0usize..4), 1..6),
+        with in proptest::bool::ANY,
+    ) {
+        let mut line = String::new();
+        for (i, (a, o)) in parts.iter().enumerate() {
+            if i > 0 {
+                line.push_str([" * ", " + ", " - ", " / "][*o]);
+            }
+            line.push_str(SCALARS[*a]);
+        }
+        // With values, the page shows the substitution and the special values too.
+        let values = if with { "with a = 30deg, x = 0.5, theta2 = 45deg, L1 = 2\n" } else { "" };
+        let text = format!("# T\n\n```kinematex\n{values}{line}\n```\n");
+        let r = kinematex::lesson::lesson("t.md", &text, Path::new("."), kinematex::Lang::En);
+        proptest::prop_assert!(
+            !matches!(r, Err(kinematex::lesson::LessonError::False(_))),
+            "{}: {:?}", line, r.err()
+        );
+    }
+}
+
+const SCALARS: &[&str] = &[
+    "2",
+    "0.5",
+    "0.4318",
+    "x",
+    "L1",
+    "theta1",
+    "pi",
+    "cos(a)",
+    "sin(30deg)",
+    "sqrt(3)",
+    "cos(theta1 + theta2)",
+    "(a + b)",
+    "(x - 1)",
+    "-y",
+    "x^2",
+    "cos(a)^2",
+    "2^-1",
+    "sin(pi/2 - a)",
+    "1e-3",
+    "45°",
+    "cos(45°)",
+    "det([a, b; c, d])",
+    "(-x)",
+];
+
+const OPERANDS: &[&str] = &[
+    "Rz(a)",
+    "Rx(b)",
+    "Ry(30deg)",
+    "Trans(x, y, z)",
+    "Tz(d)",
+    "dh(a, alpha, d, t)",
+    "mdh(a, 0, d, t)",
+    "H(Rz(t))",
+    "Rot2(t)",
+    "Trans2(1, 2)",
+    "Scale2(2, k)",
+    "ShearX2(k)",
+    "Reflect2(y = -x)",
+    "[a, b; c, d]",
+    "[x; y; 1]",
+    "[1; 0; 0; 1]",
+    "I3",
+    "I4",
+    "inv(Rz(a))",
+    "det([a, b; c, d])",
+    "Rz(a)^T",
+    "Rot2(t)^2",
+    "inv(Scale2(2, k))",
+    "cos(a)",
+    "2",
+    "0.5",
+    "k",
+];
+
+const OPERATORS: &[&str] = &[" * ", " + ", " - ", " / ", " = "];
+
+/// The tokens the property test draws statements from.
+const TOKENS: &[&str] = &[
+    "Rz(a)",
+    "Rx(b)",
+    "Ry(30deg)",
+    "Trans(x, y, z)",
+    "Tz(d)",
+    "dh(a, alpha, d, t)",
+    "mdh(a, 0, d, t)",
+    "H(Rz(t))",
+    "H(Rz(t), [x; y; z])",
+    "Rot2(t)",
+    "Trans2(1, 2)",
+    "Scale2(2, k)",
+    "ShearX2(k)",
+    "Reflect2(y = -x)",
+    "[a, b; c, d]",
+    "[x; y; 1]",
+    "I3",
+    "I4",
+    "inv(",
+    "det(",
+    ")",
+    "(",
+    "*",
+    "+",
+    "-",
+    "/",
+    "^T",
+    "^2",
+    "^-1",
+    "=",
+    ",",
+    ";",
+    "[",
+    "]",
+    "cos(a)",
+    "sin(30deg)",
+    "sqrt(3)",
+    "2",
+    "0.5",
+    "a",
+    "pi",
+    "let",
+    "with",
+    "H",
+    "x",
+];
