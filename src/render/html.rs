@@ -35,8 +35,237 @@ pub(crate) fn markdown_to_html(md: &str) -> Result<String, MathError> {
     let events = Parser::new_ext(md, options)
         .map(convert_event)
         .collect::<Result<Vec<_>, _>>()?;
+    let events = scroll_boxes(keep_punctuation(prose_notation(events)?));
     let mut out = String::with_capacity(md.len() * 4);
     html::push_html(&mut out, events.into_iter());
+    Ok(out)
+}
+
+/// The class of a box that scrolls sideways (with a shadow on the side that has more) when its
+/// contents are wider than the column: the stylesheet's `.scroll`.
+pub(crate) const SCROLL_CLASS: &str = "scroll";
+
+/// The classes of display math.
+const DISPLAY_CLASS: &str = "math-display scroll";
+
+/// Wide blocks in boxes of their own that scroll: a paragraph that is only display math becomes
+/// the display box itself (a block, no longer held to the prose width of a paragraph), and
+/// tables and code blocks are wrapped in one.
+fn scroll_boxes(events: Vec<Event<'_>>) -> Vec<Event<'_>> {
+    let open_display = format!("<span class=\"{DISPLAY_CLASS}\">");
+    let mut out: Vec<Event<'_>> = Vec::with_capacity(events.len());
+    let mut it = events.into_iter().peekable();
+    while let Some(e) = it.next() {
+        match e {
+            Event::Start(Tag::Paragraph) => {
+                let lone_display =
+                    matches!(it.peek(), Some(Event::InlineHtml(h)) if h.starts_with(&open_display));
+                if !lone_display {
+                    out.push(e);
+                    continue;
+                }
+                let Some(Event::InlineHtml(h)) = it.next() else {
+                    unreachable!("peeked display math")
+                };
+                if matches!(it.peek(), Some(Event::End(TagEnd::Paragraph))) {
+                    it.next();
+                    let inner = &h[open_display.len()..h.len() - "</span>".len()];
+                    out.push(Event::InlineHtml(CowStr::from(format!(
+                        "<div class=\"{DISPLAY_CLASS}\">{inner}</div>\n"
+                    ))));
+                } else {
+                    out.push(e);
+                    out.push(Event::InlineHtml(h));
+                }
+            }
+            Event::Start(Tag::Table(_)) => {
+                out.push(Event::InlineHtml(CowStr::from(format!(
+                    "<div class=\"table {SCROLL_CLASS}\">"
+                ))));
+                out.push(e);
+            }
+            Event::Start(Tag::CodeBlock(_)) => {
+                out.push(Event::InlineHtml(CowStr::from(format!(
+                    "<div class=\"code {SCROLL_CLASS}\">"
+                ))));
+                out.push(e);
+            }
+            Event::End(TagEnd::Table | TagEnd::CodeBlock) => {
+                out.push(e);
+                out.push(Event::InlineHtml(CowStr::from("</div>\n")));
+            }
+            e => out.push(e),
+        }
+    }
+    out
+}
+
+/// The characters a formula keeps on its line when they follow it.
+const TRAILING_PUNCTUATION: &[char] = &[',', '.', ';', ':', '!', '?', ')'];
+
+/// An inline formula and the punctuation right after it (`$x$,`) in one unbreakable span, so
+/// that a line never starts with the comma of the formula before it.
+fn keep_punctuation(events: Vec<Event<'_>>) -> Vec<Event<'_>> {
+    let mut out = Vec::with_capacity(events.len());
+    let mut it = events.into_iter().peekable();
+    while let Some(e) = it.next() {
+        let is_inline_math =
+            matches!(&e, Event::InlineHtml(h) if h.starts_with("<math display=\"inline\""));
+        // (prose notation is inline math too: `<math display="inline" class="notation">`)
+        let punct = match (&e, it.peek()) {
+            (Event::InlineHtml(_), Some(Event::Text(t))) if is_inline_math => t
+                .find(|c: char| !TRAILING_PUNCTUATION.contains(&c))
+                .unwrap_or(t.len()),
+            _ => 0,
+        };
+        if punct == 0 {
+            out.push(e);
+            continue;
+        }
+        let Some(Event::Text(text)) = it.next() else {
+            unreachable!("peeked a text")
+        };
+        let Event::InlineHtml(math) = e else {
+            unreachable!("matched inline math")
+        };
+        out.push(Event::InlineHtml(CowStr::from(format!(
+            "<span class=\"nowrap\">{math}{}</span>",
+            escape_text(&text[..punct])
+        ))));
+        if punct < text.len() {
+            out.push(Event::Text(CowStr::from(text[punct..].to_string())));
+        }
+    }
+    out
+}
+
+/// Text for HTML: `&`, `<`, `>` and `"` escaped.
+fn escape_text(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+const SUPERSCRIPT_DIGITS: &str = "⁰¹²³⁴⁵⁶⁷⁸⁹";
+const SUBSCRIPT_DIGITS: &str = "₀₁₂₃₄₅₆₇₈₉";
+
+/// The digit a Unicode superscript or subscript digit stands for.
+fn script_digit(c: char, digits: &str) -> Option<char> {
+    digits
+        .chars()
+        .position(|d| d == c)
+        .map(|i| char::from(b'0' + i as u8))
+}
+
+/// Notation written in prose with Unicode scripts (`⁰T₄`, `¹D₂`, `⁰T₁·¹T₂`) as the LaTeX of
+/// the same formula (`{}^{0}T_{4}`), or `None` when the word is not such notation: single
+/// letters with at least one script digit, joined by `·`.
+fn notation_latex(word: &str) -> Option<String> {
+    let mut out = String::new();
+    let mut scripts = 0;
+    let mut chars = word.chars().peekable();
+    while chars.peek().is_some() {
+        let mut sup = String::new();
+        while let Some(d) = chars
+            .peek()
+            .and_then(|&c| script_digit(c, SUPERSCRIPT_DIGITS))
+        {
+            sup.push(d);
+            chars.next();
+        }
+        let letter = chars.next().filter(|c| c.is_alphabetic())?;
+        let mut sub = String::new();
+        while let Some(d) = chars
+            .peek()
+            .and_then(|&c| script_digit(c, SUBSCRIPT_DIGITS))
+        {
+            sub.push(d);
+            chars.next();
+        }
+        scripts += sup.len() + sub.len();
+        if !sup.is_empty() {
+            out.push_str(&format!("{{}}^{{{sup}}}"));
+        }
+        out.push(letter);
+        if !sub.is_empty() {
+            out.push_str(&format!("_{{{sub}}}"));
+        }
+        match chars.next() {
+            None => break,
+            Some('·') if chars.peek().is_some() => out.push_str(" \\cdot "),
+            Some(_) => return None,
+        }
+    }
+    (scripts > 0).then_some(out)
+}
+
+/// Prose notation (`⁰T₄` in a sentence or a heading) typeset as the inline formula it is, so
+/// that it reads in the math font like the same symbol in the formulas. Image descriptions are
+/// left as written (they are attribute text).
+fn prose_notation(events: Vec<Event<'_>>) -> Result<Vec<Event<'_>>, MathError> {
+    let mut out = Vec::with_capacity(events.len());
+    let mut in_image = 0usize;
+    for e in events {
+        match &e {
+            Event::Start(Tag::Image { .. }) => in_image += 1,
+            Event::End(TagEnd::Image) => in_image -= 1,
+            _ => {}
+        }
+        let text = match &e {
+            Event::Text(t) if in_image == 0 => t,
+            _ => {
+                out.push(e);
+                continue;
+            }
+        };
+        let is_word = |c: char| {
+            c.is_alphabetic()
+                || c == '·'
+                || script_digit(c, SUPERSCRIPT_DIGITS).is_some()
+                || script_digit(c, SUBSCRIPT_DIGITS).is_some()
+        };
+        let mut pieces = Vec::new();
+        let mut plain = String::new();
+        let mut rest = text.as_ref();
+        while !rest.is_empty() {
+            let start = rest.find(is_word).unwrap_or(rest.len());
+            plain.push_str(&rest[..start]);
+            rest = &rest[start..];
+            let end = rest.find(|c: char| !is_word(c)).unwrap_or(rest.len());
+            let word = &rest[..end];
+            rest = &rest[end..];
+            match notation_latex(word) {
+                Some(latex) => {
+                    if !plain.is_empty() {
+                        pieces.push(Event::Text(CowStr::from(std::mem::take(&mut plain))));
+                    }
+                    let mathml = latex_to_mathml(&latex, false)?.replacen(
+                        "<math display=\"inline\"",
+                        "<math display=\"inline\" class=\"notation\"",
+                        1,
+                    );
+                    pieces.push(Event::InlineHtml(CowStr::from(mathml)));
+                }
+                None => plain.push_str(word),
+            }
+        }
+        if pieces.is_empty() {
+            out.push(e);
+            continue;
+        }
+        if !plain.is_empty() {
+            pieces.push(Event::Text(CowStr::from(plain)));
+        }
+        out.extend(pieces);
+    }
     Ok(out)
 }
 
@@ -48,7 +277,7 @@ fn convert_event(event: Event<'_>) -> Result<Event<'_>, MathError> {
         Event::DisplayMath(latex) => {
             let mathml = latex_to_mathml(&latex, true)?;
             Event::InlineHtml(CowStr::from(format!(
-                "<span class=\"math-display\">{mathml}</span>"
+                "<span class=\"{DISPLAY_CLASS}\">{mathml}</span>"
             )))
         }
         // Text events are escaped by push_html; this is what neutralises user HTML.
@@ -196,9 +425,11 @@ pub(crate) fn latex_to_mathml(latex: &str, block: bool) -> Result<String, MathEr
         message,
     };
     let storage = Storage::new();
+    let source = plain_parentheses(latex);
     // push_mathml renders parser errors inline as <merror> and carries on, so collect the
     // events first to turn the first error into a hard failure.
-    let events = pulldown_latex::Parser::new(latex, &storage)
+    let events = pulldown_latex::Parser::new(&source, &storage)
+        .map(|e| e.map(space_as_space))
         .collect::<Result<Vec<_>, _>>()
         .map_err(|e| error(e.to_string()))?;
     let config = RenderConfig {
@@ -221,7 +452,116 @@ pub(crate) fn latex_to_mathml(latex: &str, block: bool) -> Result<String, MathEr
     if mathml.contains("<merror") {
         return Err(error(format!("renderer produced an error: {mathml}")));
     }
-    Ok(mathml)
+    Ok(signs_as_operators(&mathml.replace("&nbsp;", "\u{a0}")))
+}
+
+/// The width of LaTeX's interword space `\ ` (and of `~`): a third of a quad.
+const INTERWORD_SPACE_EM: f32 = 0.3333;
+
+/// `\ ` and `~`, which pulldown-latex reads as the text `&nbsp;` (and then escapes, so the page
+/// would show the entity), become a space of the interword width.
+fn space_as_space(event: pulldown_latex::Event<'_>) -> pulldown_latex::Event<'_> {
+    use pulldown_latex::event::{Content, Dimension, DimensionUnit, Event};
+    match event {
+        Event::Content(Content::Text("&nbsp;")) => Event::Space {
+            width: Some(Dimension::new(INTERWORD_SPACE_EM, DimensionUnit::Em)),
+            height: None,
+            depth: None,
+        },
+        other => other,
+    }
+}
+
+/// A sign with nothing on its left (`-s_{1}` in a matrix cell, `= -2`), which pulldown-latex
+/// writes as an identifier `<mi>−</mi>`, written as the operator it is, in prefix form (no space
+/// between it and its operand).
+fn signs_as_operators(mathml: &str) -> String {
+    let mut out = mathml.to_string();
+    for sign in ['−', '+', '±', '∓'] {
+        out = out.replace(
+            &format!("<mi>{sign}</mi>"),
+            &format!("<mo form=\"prefix\">{sign}</mo>"),
+        );
+    }
+    out
+}
+
+/// Commands that make a formula taller than a line: parentheses around them may stretch.
+const TALL: &[&str] = &[
+    "frac", "dfrac", "tfrac", "cfrac", "binom", "begin", "sum", "prod", "int", "oint", "over",
+];
+
+/// `\left(` … `\right)` around contents no taller than a line (`\cos\left(\theta_{1}+\theta_{2}\right)`)
+/// become plain parentheses: stretchy fences are for fractions and matrices, and around a line
+/// of text they only add space. Pairs that hold a fraction, a matrix or a kept pair stay.
+pub(crate) fn plain_parentheses(latex: &str) -> std::borrow::Cow<'_, str> {
+    if !latex.contains("\\left") {
+        return std::borrow::Cow::Borrowed(latex);
+    }
+    let bytes = latex.as_bytes();
+    let command_at = |i: usize| -> &str {
+        let end = latex[i + 1..]
+            .find(|c: char| !c.is_ascii_alphabetic())
+            .map_or(latex.len(), |k| i + 1 + k);
+        &latex[i + 1..end]
+    };
+    // (position of `\left`, whether a tall command is inside so far)
+    let mut open: Vec<(usize, bool)> = Vec::new();
+    // (start of `\left(`, start of `\right)`) of the pairs to write plain.
+    let mut plain = Vec::new();
+    let mut i = 0;
+    while i < bytes.len() {
+        if bytes[i] != b'\\' {
+            i += 1;
+            continue;
+        }
+        let name = command_at(i);
+        match name {
+            "" => {
+                // `\\`, `\,`, `\{` …: a one-character command.
+                i += 2;
+                continue;
+            }
+            "left" => open.push((i, false)),
+            "right" => {
+                let Some((start, tall)) = open.pop() else {
+                    // Unbalanced: leave it to the parser to report.
+                    return std::borrow::Cow::Borrowed(latex);
+                };
+                let round = latex[start + 5..].starts_with('(') && latex[i + 6..].starts_with(')');
+                if round && !tall {
+                    plain.push((start, i));
+                } else if let Some(outer) = open.last_mut() {
+                    // A kept pair makes the pair around it tall too.
+                    outer.1 = true;
+                }
+            }
+            name if TALL.contains(&name) => {
+                if let Some(outer) = open.last_mut() {
+                    outer.1 = true;
+                }
+                // Every enclosing pair holds it.
+                for o in &mut open {
+                    o.1 = true;
+                }
+            }
+            _ => {}
+        }
+        i += 1 + name.len();
+    }
+    if !open.is_empty() {
+        return std::borrow::Cow::Borrowed(latex);
+    }
+    let mut out = latex.to_string();
+    let mut cuts: Vec<(usize, usize)> = plain
+        .iter()
+        .flat_map(|&(l, r)| [(l, l + 5), (r, r + 6)])
+        .collect();
+    cuts.sort_unstable();
+    for (from, to) in cuts.into_iter().rev() {
+        out.replace_range(from..to, "");
+    }
+    std::borrow::Cow::Owned(out)
 }
 
 #[cfg(test)]
@@ -290,11 +630,155 @@ mod tests {
         let md = "Before\n\n$$\n{}^{0}T_{1} = \\begin{bmatrix}\nc_{1} & -s_{1} \\\\\ns_{1} & c_{1}\n\\end{bmatrix}\n$$\n\nAfter\n";
         let html = markdown_to_html(md).unwrap();
         assert_clean_math("multiline", &html);
-        assert!(html.contains("<span class=\"math-display\"><math display=\"block\">"));
+        // A paragraph of display math alone is the display box itself, not held in a <p>.
+        assert!(
+            html.contains(
+                "<p>Before</p>\n<div class=\"math-display scroll\"><math display=\"block\">"
+            ),
+            "{html}"
+        );
         assert!(html.contains("<mtable"), "{html}");
         // Both rows survive, i.e. `\\` reached pulldown-latex intact.
         assert_eq!(html.matches("<mtr").count(), 2, "{html}");
-        assert!(html.starts_with("<p>Before</p>") && html.ends_with("<p>After</p>\n"));
+        assert!(html.ends_with("</math></div>\n<p>After</p>\n"), "{html}");
+        // Display math sharing a paragraph with text stays a (block) span inside it.
+        let html = markdown_to_html("See\n$$x = 1$$\nhere.").unwrap();
+        assert!(
+            html.starts_with("<p>See\n<span class=\"math-display scroll\"><math"),
+            "{html}"
+        );
+    }
+
+    #[test]
+    fn tables_and_code_scroll_in_their_own_box() {
+        let html = markdown_to_html("| a |\n|---|\n| 1 |\n\n```\ncode\n```\n").unwrap();
+        assert!(
+            html.starts_with("<div class=\"table scroll\"><table>"),
+            "{html}"
+        );
+        assert!(html.contains("</table>\n</div>\n"), "{html}");
+        assert!(
+            html.contains("<div class=\"code scroll\">\n<pre><code>code\n</code></pre>\n</div>"),
+            "{html}"
+        );
+    }
+
+    #[test]
+    fn control_space_and_tie_are_spaces_not_entities() {
+        for latex in [r"a\ b", r"a~b", r"\text{if } x", r"x \ \text{(revolute)}"] {
+            let mathml = latex_to_mathml(latex, false).unwrap();
+            assert!(
+                !mathml.contains("&amp;") && !mathml.contains("&nbsp;"),
+                "{latex}: {mathml}"
+            );
+            assert!(!mathml.contains('\\'), "{latex}: {mathml}");
+        }
+        assert!(
+            latex_to_mathml(r"a\ b", false)
+                .unwrap()
+                .contains("<mspace width=\"0.3333em\""),
+        );
+        // A row break followed by a blank is not a control space.
+        let rows =
+            latex_to_mathml(r"\begin{aligned} a &= 1 \\ b &= 2 \end{aligned}", true).unwrap();
+        assert_eq!(rows.matches("<mtr").count(), 2, "{rows}");
+        assert!(!rows.contains("<mspace"), "{rows}");
+        // The trailing blank of `\text{if }` is a no-break space character.
+        assert!(
+            latex_to_mathml(r"\text{if } x", false)
+                .unwrap()
+                .contains("if\u{a0}")
+        );
+    }
+
+    #[test]
+    fn a_leading_minus_is_a_prefix_operator() {
+        let mathml = latex_to_mathml(
+            r"\begin{bmatrix} -s_{1} & c_{1} \end{bmatrix} = -2 + x",
+            true,
+        )
+        .unwrap();
+        assert!(!mathml.contains("<mi>−</mi>"), "{mathml}");
+        assert_eq!(
+            mathml.matches("<mo form=\"prefix\">−</mo>").count(),
+            2,
+            "{mathml}"
+        );
+        // A minus between two operands stays the binary operator.
+        assert!(mathml.contains("<mo>+</mo>"), "{mathml}");
+        let binary = latex_to_mathml("a - b", false).unwrap();
+        assert!(binary.contains("<mo>−</mo>"), "{binary}");
+    }
+
+    #[test]
+    fn parentheses_stretch_only_around_tall_contents() {
+        // (LaTeX, what it becomes)
+        let cases: &[(&str, &str)] = &[
+            (
+                r"\cos\left(\theta_{1}+\theta_{2}\right)",
+                r"\cos(\theta_{1}+\theta_{2})",
+            ),
+            (r"\left(a\right)^2 + \left(b\right)", r"(a)^2 + (b)"),
+            (r"\left(\frac{1}{2}\right)", r"\left(\frac{1}{2}\right)"),
+            // A pair around a kept pair is kept; a flat pair inside a tall one is plain.
+            (
+                r"\left(x \left(\frac{a}{b}\right)\right) \left(\frac{1}{2} (c)\right)",
+                r"\left(x \left(\frac{a}{b}\right)\right) \left(\frac{1}{2} (c)\right)",
+            ),
+            (
+                r"\left(\frac{1}{2} \left(c\right)\right)",
+                r"\left(\frac{1}{2} (c)\right)",
+            ),
+            (
+                r"\left(\begin{bmatrix} a \\ b \end{bmatrix}\right)",
+                r"\left(\begin{bmatrix} a \\ b \end{bmatrix}\right)",
+            ),
+            // Other fences, arrows and unbalanced input are left alone.
+            (
+                r"\left[a\right] \leftarrow \rightarrow",
+                r"\left[a\right] \leftarrow \rightarrow",
+            ),
+            (r"\left(a", r"\left(a"),
+        ];
+        for &(latex, plain) in cases {
+            assert_eq!(plain_parentheses(latex), plain, "{latex}");
+        }
+        let mathml = latex_to_mathml(r"\cos\left(\theta_{1}+\theta_{2}\right)", false).unwrap();
+        assert!(!mathml.contains("stretchy=\"true\""), "{mathml}");
+    }
+
+    #[test]
+    fn punctuation_stays_with_the_formula_before_it() {
+        let html = markdown_to_html("with $a_{2}$, $a_{3}$. Then $x$ and $y$).").unwrap();
+        assert_eq!(html.matches("<span class=\"nowrap\">").count(), 3, "{html}");
+        assert!(
+            html.contains("</math>,</span> <span class=\"nowrap\"><math"),
+            "{html}"
+        );
+        assert!(html.contains("</math>.</span> Then <math"), "{html}");
+        assert!(html.contains("</math>).</span></p>"), "{html}");
+    }
+
+    #[test]
+    fn prose_notation_is_typeset_as_math() {
+        let html = markdown_to_html(
+            "## The inverse ²T₁\n\nFind ⁰T₄ = ⁰T₁·¹T₂, not T or x₁y.\n\n![the frame ¹D₂](f.svg)\n",
+        )
+        .unwrap();
+        assert!(
+            html.starts_with("<h2>The inverse <math display=\"inline\" class=\"notation\"><msup><mrow></mrow><mrow><mn>2</mn></mrow></msup><msub><mi>T</mi><mrow><mn>1</mn></mrow></msub></math></h2>"),
+            "{html}"
+        );
+        assert!(html.contains("<mo>⋅</mo>"), "{html}");
+        assert_eq!(html.matches("<math").count(), 3, "{html}");
+        // The comma stays with the product; words and image descriptions stay text.
+        assert!(html.contains("</math>,</span> not T or x₁y.</p>"), "{html}");
+        assert!(html.contains("alt=\"the frame ¹D₂\""), "{html}");
+        assert_eq!(notation_latex("¹D₂").as_deref(), Some("{}^{1}D_{2}"));
+        assert_eq!(notation_latex("θ₁₂").as_deref(), Some("θ_{12}"));
+        for word in ["Find", "T", "x₁y", "₁", "a·"] {
+            assert_eq!(notation_latex(word), None, "{word}");
+        }
     }
 
     #[test]

@@ -126,11 +126,15 @@ fn every_formula_became_mathml() {
         let md = String::from_utf8(bytes.clone()).unwrap();
         let html_path = format!("html/{}", kinematex::book::site::html_path(md_path));
         let html = String::from_utf8(book.files[&html_path].clone()).unwrap();
-        let main = &html[html.find("<main>").expect("main")..html.find("</main>").expect("/main")];
+        let main = &html[html.find("<main").expect("main")..html.find("</main>").expect("/main")];
         let (spans, matrices) = math_in_markdown(&md);
         assert!(spans > 0, "{md_path}: no math at all?");
+        // Besides the formulas, prose notation (⁰T₄) is typeset as math, marked as such.
         assert_eq!(
-            main.matches("<math").count(),
+            main.matches("<math").count()
+                - main
+                    .matches("<math display=\"inline\" class=\"notation\">")
+                    .count(),
             spans,
             "{md_path}: a formula was not typeset"
         );
@@ -160,6 +164,43 @@ fn every_formula_became_mathml() {
             .count()
             + 2 // the introduction and the verification page
     );
+}
+
+/// The `<math>…</math>` elements of an HTML page.
+fn math_elements(html: &str) -> Vec<&str> {
+    let mut out = Vec::new();
+    let mut rest = html;
+    while let Some(start) = rest.find("<math") {
+        let end = rest[start..].find("</math>").expect("a closed <math>") + start + 7;
+        out.push(&rest[start..end]);
+        rest = &rest[end..];
+    }
+    out
+}
+
+#[test]
+fn mathml_holds_no_entity_escape_or_signed_identifier() {
+    let site = site();
+    let mut elements = 0;
+    for (path, bytes) in site.iter().filter(|(p, _)| p.ends_with(".html")) {
+        let html = std::str::from_utf8(bytes).unwrap();
+        for math in math_elements(html) {
+            elements += 1;
+            // An entity shown as text (`\ ` became `&amp;nbsp;`), an entity at all, or a LaTeX
+            // command that reached the page as text.
+            for bad in ["&amp;", "&nbsp;", "\\"] {
+                assert!(!math.contains(bad), "{path}: `{bad}` in {math}");
+            }
+            // A sign is an operator, never an identifier.
+            for sign in ["−", "+", "±", "-"] {
+                let mi = format!("<mi>{sign}</mi>");
+                assert!(!math.contains(&mi), "{path}: `{mi}` in {math}");
+            }
+            // A control space is a space, not text.
+            assert!(!math.contains("<mtext>\u{a0}</mtext>"), "{path}: {math}");
+        }
+    }
+    assert!(elements > 2000, "only {elements} <math> elements?");
 }
 
 #[test]
