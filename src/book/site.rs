@@ -366,6 +366,8 @@ fn layout(templates: &Templates, p: Parts) -> String {
     let Some(custom) = templates.layout() else {
         return LayoutView {
             lang: lang_code(p.lang),
+            skip: Words::new(Msg::BookSkip).say(p.lang),
+            contents: Words::new(Msg::BookContents).say(p.lang),
             title: p.title,
             book_title: p.book_title,
             style: &p.style,
@@ -404,6 +406,10 @@ fn escape(s: &str) -> String {
 #[template(path = "layout.html")]
 struct LayoutView<'a> {
     lang: &'a str,
+    /// The skip link's words: the first thing a keyboard reaches.
+    skip: String,
+    /// The top bar's link to the contents, which follow the page.
+    contents: String,
     title: &'a str,
     book_title: Option<&'a str>,
     style: &'a Style<'a>,
