@@ -45,6 +45,28 @@ pub(crate) fn markdown_to_html(md: &str) -> Result<String, MathError> {
 /// contents are wider than the column: the stylesheet's `.scroll`.
 pub(crate) const SCROLL_CLASS: &str = "scroll";
 
+/// An inline formula of more characters than this may be wider than a phone's line.
+const LONG_INLINE: usize = 24;
+
+/// The characters of `MathML` that are shown (its text, without the markup).
+fn visible_length(mathml: &str) -> usize {
+    let mut in_tag = false;
+    mathml
+        .chars()
+        .filter(|&c| {
+            match c {
+                '<' => in_tag = true,
+                '>' => {
+                    in_tag = false;
+                    return false;
+                }
+                _ => {}
+            }
+            !in_tag
+        })
+        .count()
+}
+
 /// The classes of display math.
 const DISPLAY_CLASS: &str = "math-display scroll";
 
@@ -109,8 +131,8 @@ fn keep_punctuation(events: Vec<Event<'_>>) -> Vec<Event<'_>> {
     let mut out = Vec::with_capacity(events.len());
     let mut it = events.into_iter().peekable();
     while let Some(e) = it.next() {
-        let is_inline_math =
-            matches!(&e, Event::InlineHtml(h) if h.starts_with("<math display=\"inline\""));
+        let is_inline_math = matches!(&e, Event::InlineHtml(h)
+            if h.starts_with("<math display=\"inline\"") || h.starts_with("<span class=\"math-inline "));
         // (prose notation is inline math too: `<math display="inline" class="notation">`)
         let punct = match (&e, it.peek()) {
             (Event::InlineHtml(_), Some(Event::Text(t))) if is_inline_math => t
@@ -128,10 +150,14 @@ fn keep_punctuation(events: Vec<Event<'_>>) -> Vec<Event<'_>> {
         let Event::InlineHtml(math) = e else {
             unreachable!("matched inline math")
         };
-        out.push(Event::InlineHtml(CowStr::from(format!(
-            "<span class=\"nowrap\">{math}{}</span>",
-            escape_text(&text[..punct])
-        ))));
+        let punctuation = escape_text(&text[..punct]);
+        out.push(Event::InlineHtml(CowStr::from(
+            match math.strip_suffix("</span>") {
+                // A long formula's own box scrolls: the punctuation goes in it, at its end.
+                Some(boxed) => format!("{boxed}{punctuation}</span>"),
+                None => format!("<span class=\"nowrap\">{math}{punctuation}</span>"),
+            },
+        )));
         if punct < text.len() {
             out.push(Event::Text(CowStr::from(text[punct..].to_string())));
         }
@@ -272,7 +298,16 @@ fn prose_notation(events: Vec<Event<'_>>) -> Result<Vec<Event<'_>>, MathError> {
 fn convert_event(event: Event<'_>) -> Result<Event<'_>, MathError> {
     Ok(match event {
         Event::InlineMath(latex) => {
-            Event::InlineHtml(CowStr::from(latex_to_mathml(&latex, false)?))
+            let mathml = latex_to_mathml(&latex, false)?;
+            if visible_length(&mathml) > LONG_INLINE {
+                // Too long for a phone's line, maybe: it scrolls in a box of its own rather
+                // than widening the paragraph (math does not break across lines).
+                Event::InlineHtml(CowStr::from(format!(
+                    "<span class=\"math-inline {SCROLL_CLASS}\">{mathml}</span>"
+                )))
+            } else {
+                Event::InlineHtml(CowStr::from(mathml))
+            }
         }
         Event::DisplayMath(latex) => {
             let mathml = latex_to_mathml(&latex, true)?;
@@ -757,6 +792,23 @@ mod tests {
         );
         assert!(html.contains("</math>.</span> Then <math"), "{html}");
         assert!(html.contains("</math>).</span></p>"), "{html}");
+    }
+
+    #[test]
+    fn a_long_inline_formula_scrolls_in_its_own_box() {
+        let html = markdown_to_html(
+            "It is $(x, y) \\mapsto (0.6x + 0.8y - 1.6, 0.8x + 3.2 - 0.6y)$. And $x$ is short.",
+        )
+        .unwrap();
+        assert!(
+            html.starts_with(
+                "<p>It is <span class=\"math-inline scroll\"><math display=\"inline\">"
+            ),
+            "{html}"
+        );
+        // Its punctuation scrolls with it, inside the box.
+        assert!(html.contains("</math>.</span> And <math"), "{html}");
+        assert_eq!(html.matches("math-inline").count(), 1, "{html}");
     }
 
     #[test]

@@ -81,6 +81,96 @@ const PROBE: &str = r#"<script>
 </script>
 "#;
 
+/// The widths the layout is checked at: a phone, a laptop, a wide desktop screen.
+const WIDTHS: [u32; 3] = [390, 1280, 1920];
+
+/// A page of the test's own (never shipped) that opens every page of the site in a frame of
+/// each width and measures it from outside, so the book's pages stay free of script. Chromium
+/// lets a `file:` page read its frames only with `--allow-file-access-from-files`. `PAGES` and
+/// `WIDTHS` are filled in by the test.
+const LAYOUT_HARNESS: &str = r##"<!DOCTYPE html>
+<html><head><meta charset="utf-8"><title>layout</title></head><body style="margin:0">
+<script>
+(async () => {
+  const pages = PAGES, widths = WIDTHS;
+  const out = { errors: [], measured: 0, scrolling: [] };
+  const fail = (m) => out.errors.push(m);
+  const describe = (el) => `<${el.localName}${el.id ? "#" + el.id : ""}${el.className && typeof el.className === "string" ? "." + el.className.trim().split(/\s+/).join(".") : ""}>`;
+  for (const w of widths) for (const page of pages) {
+    const at = `${page} at ${w}px`;
+    try {
+      const frame = document.createElement("iframe");
+      frame.style.cssText = `width:${w}px;height:900px;border:0;display:block`;
+      const loaded = new Promise((r) => (frame.onload = r));
+      frame.src = page;
+      document.body.appendChild(frame);
+      await loaded;
+      const doc = frame.contentDocument, win = frame.contentWindow;
+      await doc.fonts.ready;
+      const root = doc.documentElement;
+      // The page itself never scrolls sideways.
+      if (root.clientWidth !== w) fail(`${at}: the viewport is ${root.clientWidth}px wide`);
+      if (root.scrollWidth > root.clientWidth) fail(`${at}: the page scrolls sideways (${root.scrollWidth}px for ${root.clientWidth}px)`);
+      const main = doc.querySelector("main");
+      if (!main) { fail(`${at}: no <main>`); frame.remove(); continue; }
+      // Nothing is wider than its box unless the box scrolls and shows it (the cue), or the
+      // element sits inside such a box.
+      for (const el of [main, ...main.querySelectorAll("*")]) {
+        if (el.clientWidth === 0 || el.scrollWidth <= el.clientWidth + 1) continue;
+        const box = el.closest(".scroll");
+        if (box === el) {
+          const cs = win.getComputedStyle(el);
+          if (!["auto", "scroll"].includes(cs.overflowX)) fail(`${at}: ${describe(el)} is cut (overflow-x ${cs.overflowX})`);
+          if (!cs.backgroundImage.includes("gradient")) fail(`${at}: ${describe(el)} scrolls without a shadow cue`);
+          out.scrolling.push(`${at}: ${describe(el)} ${el.scrollWidth}/${el.clientWidth}px`);
+        } else if (!box) {
+          fail(`${at}: ${describe(el)} is ${el.scrollWidth}px wide in ${el.clientWidth}px, clipped or spilling without a scroll cue: "${el.textContent.slice(0, 80)}"`);
+        }
+      }
+      // The skip link is the first thing a keyboard reaches, hidden until focused.
+      const first = doc.querySelector("a[href], button, input, select, textarea, summary, [tabindex]");
+      if (!first || !first.classList.contains("skip-link") || first.getAttribute("href") !== "#page") fail(`${at}: the first focusable element is ${first && describe(first)}, not the skip link`);
+      else if (doc.getElementById("page") !== main) fail(`${at}: the skip link's target is not the page`);
+      else {
+        if (first.getBoundingClientRect().bottom > 0) fail(`${at}: the skip link shows before it is focused`);
+        first.focus();
+        if (first.getBoundingClientRect().top < 0) fail(`${at}: the focused skip link is not shown`);
+        first.blur();
+      }
+      const nav = doc.querySelector("nav.sidebar"), title = main.querySelector("h1");
+      if (!nav || !title) fail(`${at}: no sidebar or no title`);
+      else if (w < 800) {
+        // A phone: the title first, in the first screen; the contents after the page,
+        // linked from the top bar.
+        const t = title.getBoundingClientRect(), n = nav.getBoundingClientRect();
+        if (t.top > 300 || n.top < t.bottom) fail(`${at}: the title (at ${t.top}px) does not come first (the contents at ${n.top}px)`);
+        const to = doc.querySelector(".topbar a[href='#contents']");
+        if (!to || to.getBoundingClientRect().height === 0 || nav.id !== "contents") fail(`${at}: no visible link to the contents`);
+      } else {
+        const s = nav.getBoundingClientRect(), m = main.getBoundingClientRect();
+        if (s.left !== 0 || s.width < 150 || m.left < s.right - 1) fail(`${at}: the sidebar is not beside the text`);
+        const bar = doc.querySelector(".topbar");
+        if (bar && bar.getBoundingClientRect().height > 0) fail(`${at}: the top bar shows on a wide screen`);
+        // Prose keeps its measure; display math and tables may use the whole width.
+        const p = main.querySelector(":scope > p"), box = main.querySelector(":scope > .scroll");
+        if (p && box && w >= 1920 && box.clientWidth < p.clientWidth + 200) fail(`${at}: wide content is held to the prose width (${box.clientWidth}px, prose ${p.clientWidth}px)`);
+        if (p && p.clientWidth > 900) fail(`${at}: prose lines are ${p.clientWidth}px long`);
+      }
+      out.measured += 1;
+      frame.remove();
+    } catch (e) {
+      fail(`${at}: probe: ${e}`);
+    }
+  }
+  const pre = document.createElement("pre");
+  pre.id = "kx-probe";
+  pre.textContent = JSON.stringify(out);
+  document.body.appendChild(pre);
+})();
+</script>
+</body></html>
+"##;
+
 /// Chromium, if installed.
 fn chromium() -> Option<PathBuf> {
     let fixed = PathBuf::from("/usr/bin/chromium");
@@ -164,6 +254,11 @@ fn probe(exe: &Path, site: &Path, page: &str) -> serde_json::Value {
             "--dump-dom".into(),
         ],
     );
+    verdict(page, &out)
+}
+
+/// The JSON a probe or the harness appended to the page, after checking the console is quiet.
+fn verdict(page: &str, out: &Output) -> serde_json::Value {
     let console = console_messages(&out.stderr);
     assert!(
         console.is_empty(),
@@ -180,6 +275,112 @@ fn probe(exe: &Path, site: &Path, page: &str) -> serde_json::Value {
         .replace("&gt;", ">")
         .replace("&amp;", "&");
     serde_json::from_str(&json).unwrap_or_else(|e| panic!("{page}: {e}: {json}"))
+}
+
+/// The layout of every page of the site at every width in [`WIDTHS`], measured by the harness.
+fn layout_report(exe: &Path, site: &Path) -> (usize, serde_json::Value) {
+    let mut pages: Vec<String> = super::read_tree(site)
+        .into_keys()
+        .filter(|p| p.ends_with(".html") && !p.contains(".probe."))
+        .collect();
+    pages.sort();
+    let harness = site.join("layout.probe.html");
+    std::fs::write(
+        &harness,
+        LAYOUT_HARNESS
+            .replacen("PAGES", &serde_json::to_string(&pages).unwrap(), 1)
+            .replacen("WIDTHS", &serde_json::to_string(&WIDTHS).unwrap(), 1),
+    )
+    .expect("written");
+    let out = chromium_run(
+        exe,
+        &harness,
+        &[
+            "--window-size=2000,1000".into(),
+            "--allow-file-access-from-files".into(),
+            "--virtual-time-budget=600000".into(),
+            "--dump-dom".into(),
+        ],
+    );
+    (pages.len(), verdict("the layout harness", &out))
+}
+
+/// Screenshots a student would look at: the SCARA, PUMA and 2R inverse kinematics pages, light
+/// and dark, on a phone and a laptop (the window's height is the picture's).
+const SHOTS: &[(&str, &str)] = &[
+    ("dh/scara.html", "scara"),
+    ("dh/puma560-craig.html", "puma560-craig"),
+    ("kinematics/02-ik-2r-notes.html", "ik-2r"),
+];
+
+#[test]
+fn chromium_lays_out_every_page_at_every_width() {
+    let Some(exe) = chromium() else {
+        require_or_skip(
+            "Chromium",
+            "chromium_lays_out_every_page_at_every_width: no Chromium at /usr/bin/chromium or on \
+             PATH (apt-get install -y chromium)",
+        );
+        return;
+    };
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("book");
+    build_into(&root().join("problems"), &out);
+    let site = out.join("html");
+
+    let (pages, report) = layout_report(&exe, &site);
+    assert_eq!(report["errors"], serde_json::json!([]), "{report:#}");
+    assert_eq!(
+        report["measured"].as_u64(),
+        Some((pages * WIDTHS.len()) as u64),
+        "{report}"
+    );
+    // The checks saw wide content: some boxes do scroll on a phone, and the measurement of
+    // those boxes is not vacuous.
+    let scrolling = report["scrolling"].as_array().expect("a list");
+    assert!(
+        scrolling
+            .iter()
+            .any(|s| s.as_str().unwrap_or("").contains("at 390px")),
+        "no box scrolls on a phone? {report}"
+    );
+    eprintln!(
+        "{pages} pages at {WIDTHS:?} px: {} boxes scroll sideways, each with its cue",
+        scrolling.len()
+    );
+
+    let shots = Path::new(env!("CARGO_TARGET_TMPDIR")).join("book-screenshots");
+    std::fs::create_dir_all(&shots).unwrap();
+    for &(page, name) in SHOTS {
+        for (width, height) in [(390, 2400), (1280, 1600)] {
+            for dark in [false, true] {
+                let scheme = if dark { "dark" } else { "light" };
+                let png = shots.join(format!("{name}-{width}-{scheme}.png"));
+                let _ = std::fs::remove_file(&png);
+                let mut args = vec![
+                    format!("--window-size={width},{height}"),
+                    format!("--screenshot={}", png.display()),
+                ];
+                if dark {
+                    args.push("--force-dark-mode".into());
+                }
+                let o = chromium_run(&exe, &site.join(page), &args);
+                let console = console_messages(&o.stderr);
+                assert!(
+                    console.is_empty(),
+                    "{page}: console messages:\n{}",
+                    console.join("\n")
+                );
+                let size = std::fs::metadata(&png).map(|m| m.len()).unwrap_or(0);
+                assert!(
+                    size > 10_000,
+                    "{}: no screenshot ({size} bytes)",
+                    png.display()
+                );
+            }
+        }
+    }
+    eprintln!("screenshots in {}", shots.display());
 }
 
 #[test]
