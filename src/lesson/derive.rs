@@ -414,6 +414,99 @@ fn mirror(src: &Source, call: &Ast, args: &[Arg]) -> Result<(Mirror, &'static st
 #[derive(Clone, Debug)]
 struct Float(DMatrix<f64>, bool);
 
+/// The floating-point values of the `let` names met while a statement is evaluated at one
+/// sample, and the largest magnitude of the terms behind any value computed (the sum of the
+/// terms taken positive): the scale an entry that should vanish is judged at, so that a true 0
+/// computed as about 1e−16 from terms of size 1 passes, as it does in the problems' checks.
+#[derive(Default)]
+struct FloatMemo {
+    lets: BTreeMap<String, Float>,
+    magnitude: f64,
+}
+
+impl FloatMemo {
+    fn record(&mut self, m: f64) {
+        if m.is_finite() && m > self.magnitude {
+            self.magnitude = m;
+        }
+    }
+}
+
+/// The written-out factors of a product as the product takes them: a 3×3 matrix next to a 4×4
+/// one is lifted to [[R, 0], [0, 1]] (as [`Deriver::product`] lifts it), so `Rz(θ)·Tz(d)` is
+/// written out as two 4×4 matrices. `None` when a factor would be lifted after factors that are
+/// not 3×3 (nothing a lesson writes; then no factors are written out).
+fn lifted(mut factors: Vec<Shown>) -> Option<Vec<Shown>> {
+    let mut lift = vec![false; factors.len()];
+    let mut acc: Option<(usize, usize)> = None;
+    for k in 0..factors.len() {
+        if factors[k].scalar {
+            continue;
+        }
+        let shape = factors[k].shown.shape();
+        acc = Some(match acc {
+            None => shape,
+            Some(a) => {
+                if a == (3, 3) && shape.0 == 4 {
+                    for (j, f) in factors[..k].iter().enumerate() {
+                        if f.scalar {
+                            continue;
+                        }
+                        if f.shown.shape() != (3, 3) {
+                            return None;
+                        }
+                        lift[j] = true;
+                    }
+                    (4, shape.1)
+                } else if shape == (3, 3) && a.1 == 4 {
+                    lift[k] = true;
+                    (a.0, 4)
+                } else {
+                    (a.0, shape.1)
+                }
+            }
+        });
+    }
+    for (f, l) in factors.iter_mut().zip(lift) {
+        if l {
+            let r = &f.shown;
+            f.shown = Matrix::from_fn(4, 4, |i, j| {
+                if i < 3 && j < 3 {
+                    r.get(i, j).clone()
+                } else {
+                    Expr::int((i == j) as i64)
+                }
+            });
+        }
+    }
+    Some(factors)
+}
+
+/// The largest absolute entry of a matrix (0 for an empty one).
+fn largest(m: &DMatrix<f64>) -> f64 {
+    m.iter().fold(0.0, |a, x| a.max(x.abs()))
+}
+
+/// The worst entry of `numeric` against `printed`, by the problems' relative error with the
+/// scale at least `magnitude`.
+fn worst_entry(
+    printed: &DMatrix<f64>,
+    numeric: &DMatrix<f64>,
+    magnitude: f64,
+) -> (f64, usize, usize) {
+    let scale = largest(numeric).max(magnitude);
+    let mut worst = (0.0, 0, 0);
+    for i in 0..numeric.nrows() {
+        for j in 0..numeric.ncols() {
+            let d = crate::verify::numeric::relative_error(printed[(i, j)], numeric[(i, j)], scale);
+            if d > worst.0 {
+                worst = (d, i, j);
+            }
+        }
+    }
+    worst
+}
+
 fn rotation3(axis: Axis, t: f64) -> Matrix3<f64> {
     let unit = match axis {
         Axis::X => nalgebra::Vector3::x_axis(),
@@ -739,11 +832,11 @@ impl<'a> Deriver<'a> {
             let values = sample_values(&symbols, &angles, &mut rng);
             let value_of = lookup(&values);
             let printed = crate::verify::models::dmatrix(&result, &value_of);
-            let mut memo = BTreeMap::new();
+            let mut memo = FloatMemo::default();
             for side in sides {
                 let numeric = self.float(side, &self.subs, &value_of, &mut memo)?;
                 let (error, row, col) = if numeric.0.shape() == printed.shape() {
-                    crate::verify::models::difference(&printed, &numeric.0)
+                    worst_entry(&printed, &numeric.0, memo.magnitude)
                 } else {
                     (f64::INFINITY, 0, 0)
                 };
@@ -783,7 +876,7 @@ impl<'a> Deriver<'a> {
                         None => ok = false,
                     }
                 }
-                ok.then_some(out)
+                ok.then(|| lifted(out)).flatten()
             }
             _ => None,
         };
@@ -1579,7 +1672,20 @@ impl<'a> Deriver<'a> {
         a: &Ast,
         subs: &Subs,
         value: &dyn Fn(&Symbol) -> f64,
-        memo: &mut BTreeMap<String, Float>,
+        memo: &mut FloatMemo,
+    ) -> Result<Float, Failure> {
+        let v = self.float_inner(a, subs, value, memo)?;
+        memo.record(largest(&v.0));
+        Ok(v)
+    }
+
+    /// [`Self::float`] without the recording of the value's own size.
+    fn float_inner(
+        &self,
+        a: &Ast,
+        subs: &Subs,
+        value: &dyn Fn(&Symbol) -> f64,
+        memo: &mut FloatMemo,
     ) -> Result<Float, Failure> {
         let scalar = |x: f64| Float(DMatrix::from_element(1, 1, x), true);
         let bug = |what: &str| {
@@ -1591,6 +1697,7 @@ impl<'a> Deriver<'a> {
         if self.pure(a) {
             let e = lower_value(&self.scalar_ast_with(a, subs)?)
                 .map_err(|e| expr_error(self.src, e, 0))?;
+            memo.record(crate::verify::numeric::magnitude(&e, value));
             return Ok(scalar(e.eval(value)));
         }
         let angle = |x: &Ast| -> Result<f64, Failure> {
@@ -1598,7 +1705,7 @@ impl<'a> Deriver<'a> {
                 .map_err(|e| expr_error(self.src, e, 0))?;
             Ok(f.eval(value))
         };
-        let num = |x: &Ast, memo: &mut BTreeMap<String, Float>| -> Result<f64, Failure> {
+        let num = |x: &Ast, memo: &mut FloatMemo| -> Result<f64, Failure> {
             let v = self.float(x, subs, value, memo)?;
             Ok(v.0[(0, 0)])
         };
@@ -1607,12 +1714,12 @@ impl<'a> Deriver<'a> {
                 if let Some(d) = self.get_let(n) {
                     let subs = merged(&d.subs, subs);
                     let key = fingerprint(n, &subs);
-                    if let Some(f) = memo.get(&key) {
+                    if let Some(f) = memo.lets.get(&key) {
                         return Ok(f.clone());
                     }
                     let sub = self.scoped(d.order, subs.clone());
                     let f = sub.float(&d.ast, &subs, value, memo)?;
-                    memo.insert(key, f.clone());
+                    memo.lets.insert(key, f.clone());
                     return Ok(f);
                 }
                 let k: usize = n[1..].parse().unwrap_or(3);
@@ -1630,8 +1737,10 @@ impl<'a> Deriver<'a> {
             }
             Node::Sum(terms) => {
                 let mut acc: Option<Float> = None;
+                let mut size = 0.0;
                 for (minus, t) in terms {
                     let v = self.float(t, subs, value, memo)?;
+                    size += largest(&v.0);
                     let v = if *minus { Float(-v.0, v.1) } else { v };
                     acc = Some(match acc {
                         None => v,
@@ -1639,6 +1748,7 @@ impl<'a> Deriver<'a> {
                         Some(_) => return Err(bug("a sum of different shapes")),
                     });
                 }
+                memo.record(size);
                 acc.ok_or_else(|| bug("an empty sum"))?
             }
             Node::Product(factors) => {
@@ -1664,6 +1774,8 @@ impl<'a> Deriver<'a> {
                                 if x.ncols() != v.nrows() {
                                     return Err(bug("a product of shapes that do not conform"));
                                 }
+                                // Each entry is a sum of ncols products.
+                                memo.record(x.ncols() as f64 * largest(&x) * largest(&v));
                                 (x * v, false)
                             }
                         }
@@ -1804,7 +1916,14 @@ impl<'a> Deriver<'a> {
                             )
                         }
                     }
-                    "det" => scalar(self.float(arg(0), subs, value, memo)?.0.determinant()),
+                    "det" => {
+                        let m = self.float(arg(0), subs, value, memo)?.0;
+                        // n! products of n entries.
+                        let n = m.nrows();
+                        let terms: f64 = (1..=n).map(|k| k as f64).product();
+                        memo.record(terms * largest(&m).powi(n as i32));
+                        scalar(m.determinant())
+                    }
                     _ => return Err(bug("a function outside the scalar syntax")),
                 }
             }

@@ -474,6 +474,119 @@ mod tests {
         ));
     }
 
+    /// The display math of a one-statement block, squeezed of spacing.
+    fn shown(block: &str) -> String {
+        let l = page(block).unwrap_or_else(|e| panic!("{block}: {e}"));
+        let start = l.markdown.find("$$").expect("display math");
+        let end = l.markdown.rfind("$$").expect("display math");
+        l.markdown[start + 2..end]
+            .replace("\\,", "")
+            .split_whitespace()
+            .collect::<Vec<_>>()
+            .join(" ")
+    }
+
+    /// How many sides a display formula has (`=` and `\approx` outside braces).
+    fn sides(tex: &str) -> Vec<String> {
+        let mut parts = vec![String::new()];
+        let mut depth = 0i32;
+        let body = tex.replace("\\approx", "=").replace('&', "");
+        for c in body.chars() {
+            match c {
+                '{' => depth += 1,
+                '}' => depth -= 1,
+                _ => {}
+            }
+            if c == '=' && depth == 0 {
+                parts.push(String::new());
+            } else {
+                parts.last_mut().unwrap().push(c);
+            }
+        }
+        parts
+            .iter()
+            .map(|p| {
+                p.replace("\\begin{aligned}", "")
+                    .replace("\\end{aligned}", "")
+                    .trim()
+                    .trim_end_matches("\\\\")
+                    .trim()
+                    .chars()
+                    .filter(|c| !c.is_whitespace())
+                    .collect()
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_true_zero_computed_as_rounding_noise_holds() {
+        // det(J) of the 2R arm at θ2 = 0 is exactly 0; in floating point it is about 1e-16.
+        let jacobian = "let J = [-L1*sin(theta1) - L2*sin(theta1 + theta2), -L2*sin(theta1 + theta2); \\\n  L1*cos(theta1) + L2*cos(theta1 + theta2), L2*cos(theta1 + theta2)]";
+        for claim in ["det(J) = 0", "det(J) = L1*L2*sin(theta2)"] {
+            let block = format!("{jacobian}\nwith theta2 = 0\n{claim}");
+            page(&block).unwrap_or_else(|e| panic!("{claim}: {e}"));
+        }
+        for claim in [
+            "Rz(90deg) * [1; 0; 0] - [0; 1; 0] = [0; 0; 0]",
+            "cos(90deg) = 0",
+        ] {
+            page(claim).unwrap_or_else(|e| panic!("{claim}: {e}"));
+        }
+        // Still false when it is not 0.
+        let block = format!("{jacobian}\nwith theta2 = 1deg\ndet(J) = 0");
+        assert!(matches!(page(&block), Err(LessonError::False(_))));
+        assert!(matches!(
+            page("cos(89.9999deg) = 0"),
+            Err(LessonError::False(_))
+        ));
+    }
+
+    #[test]
+    fn no_side_repeats_its_neighbour_or_a_written_side() {
+        // The engine's closed form is left out where a written side says it.
+        let worked = shown(
+            "with L1 = 2, L2 = 1, theta1 = 30deg\nL1*cos(theta1) + L2*cos(90deg) = 2*(sqrt(3)/2) + 1*0 = sqrt(3)",
+        );
+        let s = sides(&worked);
+        assert_eq!(
+            s.iter().filter(|x| *x == "\\sqrt{3}").count(),
+            1,
+            "{worked}"
+        );
+        for pair in s.windows(2) {
+            assert_ne!(pair[0], pair[1], "{worked}");
+        }
+        // A literal's written-out factors are the literal: not written twice.
+        let literal = shown("[1, a; 0, 1] * [x; y]");
+        assert_eq!(sides(&literal).len(), 2, "{literal}");
+        let literal = shown("[1, a; 0, 1] * [x; y] = [x + a*y; y]");
+        assert_eq!(sides(&literal).len(), 3, "{literal}");
+        // A constructor's are not: they are written out, then the result.
+        let product = shown("Rot2(t) * [x; y; 1]");
+        assert_eq!(sides(&product).len(), 3, "{product}");
+    }
+
+    #[test]
+    fn a_rotation_next_to_a_4x4_is_written_out_lifted() {
+        let tex = shown("Rz(t) * Tz(d)");
+        let s = sides(&tex);
+        assert_eq!(s.len(), 3, "{tex}");
+        // Two 4×4 matrices written out: each has 4 rows, so 3 row breaks inside it.
+        let factors = &s[1];
+        let matrices: Vec<&str> = factors
+            .split("\\end{bmatrix}")
+            .filter(|m| m.contains("bmatrix"))
+            .collect();
+        assert_eq!(matrices.len(), 2, "{tex}");
+        for m in matrices {
+            assert_eq!(m.matches("\\\\").count(), 3, "{m}");
+        }
+        // A 2D product stays 3×3.
+        let tex = shown("Rot2(t) * Trans2(a, b)");
+        let s = sides(&tex);
+        assert_eq!(s[1].matches("\\\\").count(), 4, "{tex}");
+    }
+
     #[test]
     fn unsafe_drawings_are_found() {
         // (svg, safe)

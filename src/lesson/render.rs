@@ -307,6 +307,18 @@ fn value_tex(v: &Shown, legend: &Legend) -> String {
     }
 }
 
+/// Whether two printed sides are the same text but for spacing (`A\,B` and `A B`).
+fn same_text(a: &str, b: &str) -> bool {
+    let squeeze = |s: &str| -> String {
+        s.replace("\\,", "")
+            .replace("\\;", "")
+            .chars()
+            .filter(|c| !c.is_whitespace())
+            .collect()
+    };
+    squeeze(a) == squeeze(b)
+}
+
 /// The display math of a formula.
 pub(crate) fn formula(f: &Formula, text: &str, lets: &BTreeSet<String>, legend: &Legend) -> String {
     let plain = Notation {
@@ -359,10 +371,19 @@ pub(crate) fn formula(f: &Formula, text: &str, lets: &BTreeSet<String>, legend: 
     } else {
         matrix(&f.result, legend)
     };
-    chain.push(("=", result));
+    // The engine's closed form is shown unless a written side already says it.
+    let mut written = Vec::new();
     for i in 1..f.sides.len() {
-        side(i, &mut chain);
+        side(i, &mut written);
     }
+    if !chain
+        .iter()
+        .chain(&written)
+        .any(|(_, s)| same_text(s, &result))
+    {
+        chain.push(("=", result));
+    }
+    chain.extend(written);
     let approximate = if f.scalar {
         approx(f.result.get(0, 0))
     } else {
@@ -379,7 +400,8 @@ pub(crate) fn formula(f: &Formula, text: &str, lets: &BTreeSet<String>, legend: 
     if let Some(a) = approximate {
         chain.push(("\\approx", a));
     }
-    chain.dedup_by(|b, a| a.1 == b.1);
+    // No side next to the same text (a literal's factors are the literal).
+    chain.dedup_by(|b, a| same_text(&a.1, &b.1));
     let multiline =
         chain.len() > 2 && (chain.iter().any(|(_, s)| s.contains('\n')) || chain.len() > 3);
     let mut out = String::new();

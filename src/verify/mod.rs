@@ -20,7 +20,7 @@ mod finite_difference;
 mod forward;
 mod ik;
 pub mod models;
-mod numeric;
+pub(crate) mod numeric;
 mod report;
 mod sample;
 mod tally;

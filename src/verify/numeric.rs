@@ -30,6 +30,12 @@ pub(crate) fn eval_accurately(e: &Expr, value: &dyn Fn(&Symbol) -> f64) -> f64 {
     }
 }
 
+/// The value of an expression with every term taken positive: the scale of the rounding of
+/// its f64 evaluation.
+pub(crate) fn magnitude(e: &Expr, value: &dyn Fn(&Symbol) -> f64) -> f64 {
+    with_magnitude(e, value).1
+}
+
 /// The f64 value and the value with every term taken positive (the scale of the rounding).
 fn with_magnitude(e: &Expr, value: &dyn Fn(&Symbol) -> f64) -> (f64, f64) {
     match e {

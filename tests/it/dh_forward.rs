@@ -327,3 +327,34 @@ fn huge_constants_are_reduced_exactly() {
         "{r33}"
     );
 }
+
+#[test]
+fn every_bundled_robot_is_named_by_a_noun() {
+    // Pages and JSON say "the {robot}": a name such as "of one general link" reads as a
+    // fragment ("the of one general link"), as does one that brings its own article.
+    for chapter in ["problems/dh", "problems/beyond"] {
+        for entry in std::fs::read_dir(root().join(chapter)).unwrap().flatten() {
+            let path = entry.path();
+            if path.extension().is_none_or(|e| e != "toml") {
+                continue;
+            }
+            let Ok(p) = kinematex::load(&path) else {
+                panic!("{} loads", path.display());
+            };
+            let s = kinematex::solve(&p).unwrap_or_else(|e| panic!("{e}"));
+            let v: serde_json::Value = serde_json::from_str(&json::json(&s)).expect("JSON");
+            let Some(name) = v["robot"].as_str() else {
+                continue;
+            };
+            let first = name.split_whitespace().next().unwrap_or_default();
+            assert!(
+                ![
+                    "of", "with", "for", "in", "on", "by", "the", "a", "an", "one"
+                ]
+                .contains(&first.to_lowercase().as_str()),
+                "{}: the robot is named {name:?}",
+                path.display()
+            );
+        }
+    }
+}

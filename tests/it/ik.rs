@@ -753,3 +753,48 @@ fn an_inexact_input_states_the_tolerances_it_was_held_to() {
         assert!(md.contains(said), "{said}\n{md}");
     }
 }
+
+#[test]
+fn the_inverse_kinematics_pages_before_the_dh_chapter_do_not_rely_on_it() {
+    // The kinematics chapter comes before the DH chapter: its worked pages derive the arm's
+    // position by forward kinematics, not from a DH table the reader has not met yet.
+    let dir = root().join("problems/kinematics");
+    let mut seen = 0;
+    for entry in std::fs::read_dir(&dir).unwrap().flatten() {
+        let name = entry.file_name().to_string_lossy().into_owned();
+        if !name.ends_with(".toml") {
+            continue;
+        }
+        seen += 1;
+        let md = markdown::markdown(
+            &solve_bundled(&format!("problems/kinematics/{name}")),
+            Lang::En,
+        );
+        assert!(!md.contains("DH"), "{name} speaks of DH before its chapter");
+        assert!(md.contains("forward kinematics"), "{name}");
+    }
+    assert!(seen >= 4, "{seen} pages");
+}
+
+#[test]
+fn the_command_line_writes_numbers_without_padded_zeros() {
+    // A length known only in floating point (2.1415926 − π ≈ −1.0000001), and a target out of reach: every number of the
+    // messages as a person writes it (-1, not -1.000000; 1.920937, 0.2, 1.8).
+    let (_dir, path) = temp_problem(
+        "short.toml",
+        b"title = \"t\"\nkind = \"ik-planar\"\n[arm]\nlinks = [\"L1 - pi\", \"L2\"]\n\
+          [target]\nx = \"0.5\"\ny = \"0.5\"\n[values]\nL1 = \"2.1415926\"\nL2 = \"1\"\n",
+    );
+    let short = run(&["check", path.to_str().unwrap()]);
+    let far = run(&["solve", "tests/fixtures/verdict/unreachable.toml"]);
+    for (out, what) in [(&short, "the length is -1;"), (&far, "r = 1.920937")] {
+        assert_eq!(out.status.code(), Some(2));
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(what), "{err}");
+        let padded = err
+            .split(|c: char| !(c.is_ascii_digit() || c == '.'))
+            .filter(|w| w.contains('.') && w.chars().any(|c| c.is_ascii_digit()))
+            .find(|w| w.ends_with('0'));
+        assert_eq!(padded, None, "{err}");
+    }
+}

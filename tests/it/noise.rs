@@ -53,10 +53,12 @@ fn plural_noise(text: &str) -> Vec<String> {
         }
     }
     let words: Vec<&str> = text.split_whitespace().collect();
-    for pair in words.windows(2) {
+    for (i, pair) in words.windows(2).enumerate() {
         let noun = pair[1].trim_end_matches(|c: char| !c.is_alphanumeric());
         let count = pair[0].trim_start_matches(['(', '$', '*']);
-        if count == "1" && NOUNS.contains(&noun) {
+        // "n + 1 frames" is a count of n + 1, not of one.
+        let term = i > 0 && matches!(words[i - 1], "+" | "-" | "−");
+        if count == "1" && NOUNS.contains(&noun) && !term {
             found.push(format!("{} {}", pair[0], pair[1]));
         }
     }
@@ -204,6 +206,7 @@ fn the_detectors_find_noise_and_pass_plain_text() {
         ("The SCARA has 4 links and 1 joint.", &[]),
         ("The 1 principal rotation", &["plural: The 1 principal"]),
         ("the 1 × 1 block, the 2 joints", &[]),
+        ("## n joints, n + 1 frames; 1 frames", &["plural: 1 frames"]),
         (
             "$$\n{}^{0}T_{1} = {}^{0}T_{1}\n$$",
             &["self-evident: {}^{0}T_{1} = {}^{0}T_{1}"],
