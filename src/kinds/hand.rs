@@ -64,8 +64,8 @@ pub(crate) fn angle_cell(a: f64) -> String {
 
 /// A factor in parentheses, the way a student writes it after a number: `(0.8)`, `(-0.6)`,
 /// `\left(-\frac{\sqrt{3}}{2}\right)`.
-pub(crate) fn bracketed(e: &Expr, lg: &Legend) -> String {
-    let t = tex(e, lg);
+fn bracketed_in(e: &Expr, print: &dyn Fn(&Expr) -> String) -> String {
+    let t = print(e);
     if t.contains("\\frac") || t.contains("\\sqrt") || t.contains(' ') {
         format!("\\left({t}\\right)")
     } else {
@@ -75,11 +75,11 @@ pub(crate) fn bracketed(e: &Expr, lg: &Legend) -> String {
 
 /// A coordinate in front of a bracket: bare (`3`, and `-5` first), bracketed when it is
 /// negative after a plus or not a single number (`(-2)`, `\\left(…\\right)`).
-fn leading(e: &Expr, first: bool, lg: &Legend) -> String {
-    let t = tex(e, lg);
+fn leading(e: &Expr, first: bool, print: &dyn Fn(&Expr) -> String) -> String {
+    let t = print(e);
     let compound = t.contains(' ') || t.contains("\\frac") || t.contains("\\sqrt");
     if compound {
-        bracketed(e, lg)
+        bracketed_in(e, print)
     } else if t.starts_with('-') && !first {
         format!("({t})")
     } else {
@@ -109,6 +109,37 @@ impl RowByColumn {
     }
 }
 
+/// The signed terms of a printed sum, sorted: `a - b + c` gives `+a`, `+c`, `-b` (a sign
+/// inside braces or brackets is part of its term).
+fn terms(s: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let (mut depth, mut cur, mut sign) = (0i32, String::new(), '+');
+    let mut rest = s.trim();
+    if let Some(r) = rest.strip_prefix('-') {
+        sign = '-';
+        rest = r;
+    }
+    while let Some(c) = rest.chars().next() {
+        if depth == 0 && (rest.starts_with(" + ") || rest.starts_with(" - ")) {
+            out.push(format!("{sign}{}", cur.trim()));
+            cur.clear();
+            sign = if rest.starts_with(" + ") { '+' } else { '-' };
+            rest = &rest[3..];
+            continue;
+        }
+        match c {
+            '{' | '(' => depth += 1,
+            '}' | ')' => depth -= 1,
+            _ => {}
+        }
+        cur.push(c);
+        rest = &rest[c.len_utf8()..];
+    }
+    out.push(format!("{sign}{}", cur.trim()));
+    out.sort();
+    out
+}
+
 /// `row · column`, proven as printed: each side is read back and proven equal to `want`, the
 /// verified entry of the product (a mismatch fails the verification of the solve it is part
 /// of). `None` if the expansion of a product passes the budgets (then no line is written).
@@ -118,12 +149,28 @@ pub(crate) fn row_by_column(
     want: &Expr,
     lg: &Legend,
 ) -> Option<RowByColumn> {
+    row_by_column_in(row, column, want, lg, &|e| tex(e, lg))
+}
+
+/// [`row_by_column`] with the numbers printed by `print` (a page whose matrices write ½ as a
+/// fraction writes its hand arithmetic so too).
+pub(crate) fn row_by_column_in(
+    row: &[Expr],
+    column: &[Expr],
+    want: &Expr,
+    lg: &Legend,
+    print: &dyn Fn(&Expr) -> String,
+) -> Option<RowByColumn> {
     let written: Vec<String> = row
         .iter()
         .zip(column)
         .enumerate()
         .map(|(j, (entry, coord))| {
-            format!("{}{}", leading(coord, j == 0, lg), bracketed(entry, lg))
+            format!(
+                "{}{}",
+                leading(coord, j == 0, print),
+                bracketed_in(entry, print)
+            )
         })
         .collect();
     let written = written.join(" + ");
@@ -137,12 +184,14 @@ pub(crate) fn row_by_column(
             values.push(Expr::from_poly(&p));
         }
     }
-    let result = tex(want, lg);
+    let result = print(want);
+    // The products are a step of their own only where adding them does something: the
+    // result's own terms in another order are not written twice.
     let products = match values.len() {
         0 => None,
         _ => {
-            let s = signed_sum(&values, |e| tex(e, lg));
-            (s != result && s != written).then_some(s)
+            let s = signed_sum(&values, |e| print(e));
+            (s != result && s != written && terms(&s) != terms(&result)).then_some(s)
         }
     };
     for side in [Some(&written), products.as_ref(), Some(&result)]
@@ -186,6 +235,15 @@ pub(crate) fn product_lines(
 /// sentence on how surds are written. Nothing for an angle with symbols or a value that is
 /// not a number.
 pub(crate) fn special_values(f: &AngleForm, lg: &Legend) -> Vec<Block> {
+    special_values_in(f, lg, &|e| tex(e, lg))
+}
+
+/// [`special_values`] with the values printed by `print`.
+pub(crate) fn special_values_in(
+    f: &AngleForm,
+    lg: &Legend,
+    print: &dyn Fn(&Expr) -> String,
+) -> Vec<Block> {
     if !f.is_constant() {
         return Vec::new();
     }
@@ -198,7 +256,9 @@ pub(crate) fn special_values(f: &AngleForm, lg: &Legend) -> Vec<Block> {
         let near = crate::solution::present::approx(&v)
             .map(|d| format!(" \\approx {d}"))
             .unwrap_or_default();
-        parts.push(format!("{name} {a} = {}{near}", tex(&v, lg)));
+        let shown = print(&v);
+        crate::print::audit::latex_printed(&v, &shown, lg);
+        parts.push(format!("{name} {a} = {shown}{near}"));
     }
     let math = parts.join(", \\quad ");
     let mut out = vec![
@@ -349,6 +409,24 @@ mod tests {
             let rc = row_by_column(&row, &col, &e(want), &lg).unwrap();
             assert_eq!(rc.line(), line);
         }
+    }
+
+    #[test]
+    fn a_sum_of_the_results_own_terms_is_not_a_step() {
+        let lg = Legend::default();
+        // (√6/4)(1/2) + (−1/2)(√3/2) + (√6/4)(0): the products are the result's two terms.
+        let row = [e("1/2"), e("sqrt(3)/2"), e("0")];
+        let col = [e("sqrt(6)/4"), e("-1/2"), e("sqrt(6)/4")];
+        let rc = row_by_column(&row, &col, &e("sqrt(6)/8 - sqrt(3)/4"), &lg).unwrap();
+        assert_eq!(rc.products, None, "{}", rc.line());
+        assert_eq!(terms("a - b + c"), ["+a", "+c", "-b"]);
+        assert_eq!(terms("-\\frac{1}{4} - x"), ["-\\frac{1}{4}", "-x"]);
+        assert_eq!(terms("(a - b)"), ["+(a - b)"]);
+        // Printed by another rule: ½ as a fraction.
+        let print =
+            |x: &Expr| crate::print::latex::latex(x, crate::print::latex::Notation::Compact, &lg);
+        let rc = row_by_column_in(&[e("1/2")], &[e("3")], &e("3/2"), &lg, &print).unwrap();
+        assert_eq!(rc.line(), "3\\left(\\frac{1}{2}\\right) = \\frac{3}{2}");
     }
 
     #[test]

@@ -1,7 +1,18 @@
-//! The hand arithmetic on the numeric pages: every numeric bundled problem of the
-//! transformation and inverse-kinematics kinds shows its substitution step (the formula with
-//! the problem's numbers in, each row by column), and the rounded lines of the inverse
+//! The hand arithmetic on the numeric pages: every numeric bundled problem, whatever its kind,
+//! shows its substitution step (the formula with the problem's numbers in, each row by column,
+//! the special angles as a student writes them), and the rounded lines of the inverse
 //! kinematics add up to what they claim.
+//!
+//! **Which problems are numeric.** A problem is numeric when no symbol of its inputs is left
+//! free: every expression of the file (the points, angles, translations, joint values, link
+//! lengths, targets, DH parameters, matrix entries …, that is every string field but the words:
+//! titles, statements, names, labels, kinds, axes, ops, joint types, conventions, directions,
+//! mirrors) has only numbers and the symbols the file's own `[values]` table gives a number.
+//! The values a `[figure]` is drawn at do not make a problem numeric: they place the drawing of
+//! a symbolic result (those pages show their images at the figure's values, checked below too,
+//! but need not). So `theta = "q1"` in a DH row, `angle = "theta"`, `factors = ["Sx", "Sy"]`
+//! make a page symbolic; `angle = "30deg"`, `links = ["L1", "L2"]` with `[values] L1 = "1"`
+//! make it numeric.
 
 use kinematex::Lang;
 use kinematex::render::markdown::markdown;
@@ -9,12 +20,138 @@ use kinematex::render::markdown::markdown;
 use crate::chapters::has;
 use crate::common::{names_in, root, solve_bundled};
 
-/// The kinds whose numeric pages carry hand arithmetic.
-const KINDS: [&str; 4] = ["transform-2d", "frames-3d", "ik-planar", "ik-scara"];
+/// The string fields that are words, not expressions.
+const WORDS: &[&str] = &[
+    "title",
+    "statement",
+    "kind",
+    "name",
+    "labels",
+    "axes",
+    "axis",
+    "rotate",
+    "op",
+    "joint",
+    "convention",
+    "direction",
+    "mirror",
+    "expect",
+];
 
-/// Each bundled problem of those kinds, with what its page must say by hand; `&[]` for a
-/// symbolic problem with no numbers to put in (a sine of a symbol, or no figure values).
+/// The names an expression may use that are not symbols.
+const NOT_SYMBOLS: &[&str] = &["sin", "cos", "tan", "sqrt", "pi", "deg", "rad"];
+
+/// The free symbols of an expression: identifiers not preceded by a digit (`30deg`, `1e-3`
+/// are numbers) that are not function names or units.
+fn symbols_in(expr: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let chars: Vec<char> = expr.chars().collect();
+    let mut i = 0;
+    while i < chars.len() {
+        let c = chars[i];
+        if c.is_ascii_alphabetic() || c == '_' {
+            let start = i;
+            while i < chars.len() && (chars[i].is_ascii_alphanumeric() || chars[i] == '_') {
+                i += 1;
+            }
+            let after_digit = start > 0 && chars[start - 1].is_ascii_digit();
+            let word: String = chars[start..i].iter().collect();
+            if !after_digit && !NOT_SYMBOLS.contains(&word.as_str()) {
+                out.push(word);
+            }
+        } else {
+            i += 1;
+        }
+    }
+    out
+}
+
+/// Every expression of a problem file with the key it is under, and the symbols its
+/// `[values]` table gives numbers.
+fn expressions(v: &toml::Value, key: &str, out: &mut Vec<String>, bound: &mut Vec<String>) {
+    match v {
+        toml::Value::String(s) if !WORDS.contains(&key) => out.push(s.clone()),
+        toml::Value::Array(xs) => {
+            for x in xs {
+                expressions(x, key, out, bound);
+            }
+        }
+        toml::Value::Table(t) => {
+            for (k, x) in t {
+                // The figure's values only place the drawing.
+                if key == "figure" && k == "values" {
+                    continue;
+                }
+                if k == "values"
+                    && let toml::Value::Table(vals) = x
+                {
+                    bound.extend(vals.keys().cloned());
+                }
+                expressions(x, k, out, bound);
+            }
+        }
+        _ => {}
+    }
+}
+
+/// Whether a problem file is numeric, by the rule of this module.
+fn is_numeric(text: &str) -> bool {
+    let v: toml::Value = toml::from_str(text).expect("a problem file");
+    let (mut exprs, mut bound) = (Vec::new(), Vec::new());
+    expressions(&v, "", &mut exprs, &mut bound);
+    exprs
+        .iter()
+        .flat_map(|e| symbols_in(e))
+        .all(|s| bound.contains(&s))
+}
+
+#[test]
+fn the_numeric_rule_reads_the_files() {
+    let cases = [
+        (
+            "kind = \"rotation-sequence\"\naxes = \"moving\"\n[[rotations]]\naxis = \"z\"\nangle = \"30deg\"\n",
+            true,
+        ),
+        (
+            "kind = \"rotation-sequence\"\naxes = \"fixed\"\n[[rotations]]\naxis = \"x\"\nangle = \"theta1\"\n",
+            false,
+        ),
+        (
+            "kind = \"ik-planar\"\n[arm]\nlinks = [\"L1\", \"L2\"]\n[target]\nx = \"1.2\"\ny = \"sqrt(3)/2\"\n[values]\nL1 = \"1\"\nL2 = \"0.8\"\n",
+            true,
+        ),
+        (
+            "kind = \"ik-planar\"\n[arm]\nlinks = [\"L1\", \"L2\"]\n[target]\nx = \"1.2\"\ny = \"0.5\"\n[values]\nL1 = \"1\"\n",
+            false,
+        ),
+        (
+            "kind = \"transform-2d\"\n[[operations]]\nop = \"scale\"\nfactors = [\"Sx\", \"2\"]\n[figure]\nvalues = { Sx = \"2\" }\n",
+            false,
+        ),
+        (
+            "kind = \"dh-forward\"\n[robot]\nname = \"arm\"\n[[robot.links]]\njoint = \"revolute\"\na = \"0.4318\"\nalpha = \"-pi/2\"\nd = \"0\"\ntheta = \"q1\"\n",
+            false,
+        ),
+        (
+            "kind = \"frames-3d\"\n[[frame.motions]]\nrotate = \"z\"\nangle = \"1e-3rad\"\n",
+            true,
+        ),
+    ];
+    for (text, numeric) in cases {
+        assert_eq!(is_numeric(text), numeric, "{text}");
+    }
+}
+
+/// Each numeric bundled problem, with what its page must say by hand; and the symbolic pages
+/// with checks of their own (`&[]`: a symbolic page, with no "by hand" on it).
 const PAGES: &[(&str, &[&str])] = &[
+    (
+        "transform-2d/00b-translating-a-triangle.toml",
+        &[
+            "A:\\quad x' &= 1(1) + 1(0) + 1(3) = 1 + 3 = 4",
+            "C:\\quad x' &= 1(1) + 3(0) + 1(3) = 1 + 3 = 4 \\\\ y' &= 1(0) + 3(1) + 1(2) = 3 + 2 = 5",
+        ],
+    ),
     (
         "transform-2d/01-gate-2014-rotation-about-origin.toml",
         &[
@@ -113,6 +250,22 @@ const PAGES: &[(&str, &[&str])] = &[
             " + 6\\left(-\\frac{\\sqrt{3}}{2}\\right) + 1(5) = 2 - 3\\sqrt{3} + 5 = 7 - 3\\sqrt{3}",
         ],
     ),
+    ("rotations/05-sequence-about-x-then-y.toml", &[]),
+    (
+        "rotations/06-zyz-euler-angles.toml",
+        &[
+            // The special angles, ½ as the page's matrices write it.
+            "\\cos 30^{\\circ} = \\frac{\\sqrt{3}}{2} \\approx 0.866, \\quad \\sin 30^{\\circ} = \\frac{1}{2}",
+            "\\cos 45^{\\circ} = \\frac{\\sqrt{2}}{2} \\approx 0.707, \\quad \\sin 45^{\\circ} = \\frac{\\sqrt{2}}{2} \\approx 0.707",
+            // The substitution into the product.
+            "{}^{1}R_{2} = R_{z}\\left(30^{\\circ}\\right)\\,R_{y}\\left(45^{\\circ}\\right)\\,R_{z}\\left(60^{\\circ}\\right) = \\begin{bmatrix} \\frac{\\sqrt{3}}{2} & -\\frac{1}{2} & 0",
+            // Each entry, row by column, two matrices at a time.
+            "m_{11} &= \\left(\\frac{\\sqrt{3}}{2}\\right)\\left(\\frac{\\sqrt{2}}{2}\\right) + \\left(-\\frac{1}{2}\\right)(0) + 0\\left(-\\frac{\\sqrt{2}}{2}\\right) = \\frac{\\sqrt{6}}{4}",
+            "m_{32} &= 0(0) + 0(1) + 1(0) = 0",
+            "r_{11} &= \\left(\\frac{\\sqrt{6}}{4}\\right)\\left(\\frac{1}{2}\\right) + \\left(-\\frac{1}{2}\\right)\\left(\\frac{\\sqrt{3}}{2}\\right) + \\left(\\frac{\\sqrt{6}}{4}\\right)(0) = -\\frac{\\sqrt{3}}{4} + \\frac{\\sqrt{6}}{8}",
+            "r_{21} &= \\left(\\frac{\\sqrt{2}}{4}\\right)\\left(\\frac{1}{2}\\right) + \\left(\\frac{\\sqrt{3}}{2}\\right)\\left(\\frac{\\sqrt{3}}{2}\\right) + \\left(\\frac{\\sqrt{2}}{4}\\right)(0) = \\frac{3}{4} + \\frac{\\sqrt{2}}{8}",
+        ],
+    ),
     (
         "kinematics/02-ik-2r-notes.toml",
         &[
@@ -152,21 +305,12 @@ const PAGES: &[(&str, &[&str])] = &[
     ),
 ];
 
-/// The kind a problem file names.
-fn kind_of(path: &std::path::Path) -> Option<String> {
-    let text = std::fs::read_to_string(path).ok()?;
-    let line = text.lines().find(|l| l.starts_with("kind = "))?;
-    Some(
-        line.trim_start_matches("kind = ")
-            .trim_matches('"')
-            .to_string(),
-    )
-}
-
 #[test]
 fn every_numeric_page_shows_its_substitution_step() {
-    // Every bundled problem of these kinds is listed, so a new one cannot go unchecked.
+    // Every numeric bundled problem, of any kind, is listed with its lines, so that a new one
+    // cannot go unchecked.
     let problems = root().join("problems");
+    let mut numeric = Vec::new();
     for chapter in names_in(&problems) {
         let dir = problems.join(&chapter);
         if !dir.is_dir() {
@@ -174,19 +318,24 @@ fn every_numeric_page_shows_its_substitution_step() {
         }
         for name in names_in(&dir).iter().filter(|n| n.ends_with(".toml")) {
             let rel = format!("{chapter}/{name}");
-            let kind = kind_of(&dir.join(name)).unwrap_or_default();
-            if KINDS.contains(&kind.as_str()) {
+            let text = std::fs::read_to_string(dir.join(name)).unwrap();
+            if is_numeric(&text) {
+                let listed = PAGES.iter().find(|(p, _)| *p == rel);
                 assert!(
-                    PAGES.iter().any(|(p, _)| *p == rel),
-                    "{rel} ({kind}) is not listed here"
+                    listed.is_some_and(|(_, parts)| !parts.is_empty()),
+                    "{rel} is numeric: list its substitution step here"
                 );
+                numeric.push(rel);
             }
         }
     }
+    // The rule finds the numeric pages of every kind that has them.
+    assert!(numeric.len() >= 20, "{numeric:?}");
     for (rel, parts) in PAGES {
         let md = markdown(&solve_bundled(&format!("problems/{rel}")), Lang::En);
         has(&md, parts, rel);
         if parts.is_empty() {
+            assert!(!numeric.contains(&rel.to_string()), "{rel}");
             assert!(
                 !md.to_lowercase().contains("by hand"),
                 "{rel}: by hand on a symbolic page"

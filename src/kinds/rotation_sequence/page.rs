@@ -3,6 +3,7 @@
 //! ZYZ Euler and roll–pitch–yaw angles (both solutions where two exist).
 
 use crate::algebra::expr::Expr;
+use crate::kinds::hand;
 use crate::kinds::kind::Derivation;
 use crate::kinds::rotation_sequence::input::RotationSequence;
 use crate::kinds::rotation_sequence::derive::RotationResult;
@@ -31,6 +32,122 @@ fn angle_cell(rad: f64, exact: Option<&crate::algebra::angle::AngleForm>) -> Str
     }
 }
 
+/// The cosine and sine of each constant angle, once each, as a student writes them before
+/// filling in the matrices (nothing when an angle has symbols).
+fn special_values(seq: &crate::kinematics::rotation::Sequence, lg: &Legend) -> Vec<Block> {
+    let mut lines: Vec<String> = Vec::new();
+    let mut surds = false;
+    for (_, f) in &seq.rotations {
+        let blocks = hand::special_values_in(f, lg, &|e| latex(e, Notation::Compact, lg));
+        if blocks.is_empty() {
+            return Vec::new();
+        }
+        for b in blocks {
+            match b {
+                Block::Math(m) if !lines.contains(&m) => lines.push(m),
+                Block::Text(w) if w == Words::new(Msg::HandSurds) => surds = true,
+                _ => {}
+            }
+        }
+    }
+    let mut out = vec![Block::Text(Words::new(Msg::RsHandSpecial))];
+    out.extend(lines.into_iter().map(Block::Math));
+    if surds {
+        out.push(Block::Text(Words::new(Msg::HandSurds)));
+    }
+    out
+}
+
+/// One product `a·b` by hand: each entry a row of `a` times a column of `b`, every side read
+/// back and proven equal to the entry of `want` (the verified product). `entry` names an
+/// entry (`m_{11}`).
+fn product_lines(
+    a: &Matrix<Expr>,
+    b: &Matrix<Expr>,
+    want: &Matrix<Expr>,
+    entry: &dyn Fn(usize, usize) -> String,
+    lg: &Legend,
+) -> Option<String> {
+    let mut lines = Vec::new();
+    for i in 0..a.rows() {
+        for j in 0..b.cols() {
+            let row: Vec<Expr> = (0..a.cols()).map(|k| a.get(i, k).clone()).collect();
+            let col: Vec<Expr> = (0..b.rows()).map(|k| b.get(k, j).clone()).collect();
+            // Written a_ik(b_kj): the column's entries are the bracketed ones.
+            let print = |e: &Expr| latex(e, Notation::Compact, lg);
+            let rc = hand::row_by_column_in(&col, &row, want.get(i, j), lg, &print)?;
+            lines.push(format!("{} &= {}", entry(i, j), rc.line()));
+        }
+    }
+    Some(format!(
+        "\\begin{{aligned}} {} \\end{{aligned}}",
+        lines.join(" \\\\ ")
+    ))
+}
+
+/// The product of numeric rotations by hand, two at a time in the order of the product: the
+/// partial product named `M` (`M_1`, `M_2` … for more than one), then the overall rotation,
+/// whose entries are the page's closed form. `None` for rotations with symbols.
+fn by_hand(seq: &crate::kinematics::rotation::Sequence, res: &RotationResult) -> Option<Step> {
+    let (factors, lg) = (&res.factors, &res.legend);
+    if factors.len() < 2 || !factors.iter().all(|f| hand::numeric(f.entries())) {
+        return None;
+    }
+    let order = seq.product_order();
+    let names: Vec<String> = seq
+        .rotations
+        .iter()
+        .map(|(a, f)| name(a.name(), &f.latex()))
+        .collect();
+    let exact = |m: &Matrix<Expr>| m.try_map(Expr::expand).ok();
+    let partials = factors.len() - 2;
+    let partial_name = |k: usize| {
+        if partials == 1 {
+            ("M".to_string(), "m".to_string())
+        } else {
+            (format!("M_{{{}}}", k + 1), format!("(M_{{{}}})", k + 1))
+        }
+    };
+    let mut blocks = vec![Block::Text(Words::new(Msg::RsHandIntro))];
+    let mut left = factors[order[0]].clone();
+    let mut left_name = names[order[0]].clone();
+    let mut left_exact = exact(&left)?;
+    for (k, &next) in order.iter().enumerate().skip(1) {
+        let right = &factors[next];
+        let product = left_exact.mul(&exact(right)?).ok()?;
+        let last = k + 1 == order.len();
+        let shown = if last { res.closed.clone() } else { product.compact() };
+        let product_tex = format!("{left_name}\\,{}", names[next]);
+        let lines = if last {
+            let entry = |i: usize, j: usize| format!("r_{{{}{}}}", i + 1, j + 1);
+            blocks.push(Block::Text(
+                Words::new(Msg::RsHandNext).with("product", product_tex),
+            ));
+            product_lines(&left, right, &shown, &entry, lg)?
+        } else {
+            let (big, small) = partial_name(k - 1);
+            let entry = |i: usize, j: usize| format!("{small}_{{{}{}}}", i + 1, j + 1);
+            blocks.push(Block::Text(
+                Words::new(Msg::RsHandFirst)
+                    .with("product", product_tex)
+                    .with("name", big.clone()),
+            ));
+            let lines = product_lines(&left, right, &shown, &entry, lg)?;
+            blocks.push(Block::Math(lines));
+            blocks.push(Block::Math(format!("{big} = {}", matrix(&shown, lg))));
+            left_name = big;
+            left = shown;
+            left_exact = product;
+            continue;
+        };
+        blocks.push(Block::Math(lines));
+    }
+    Some(Step {
+        heading: Words::new(Msg::RsHand),
+        blocks,
+    })
+}
+
 /// The steps of a derived rotation-sequence problem.
 pub(crate) fn present(p: &RotationSequence, d: &Derivation<RotationResult>) -> Vec<Step> {
     let seq = &p.sequence;
@@ -56,6 +173,7 @@ pub(crate) fn present(p: &RotationSequence, d: &Derivation<RotationResult>) -> V
     for (nm, f) in names.iter().zip(factors) {
         blocks.push(Block::Math(format!("{nm} = {}", matrix(f, lg))));
     }
+    blocks.extend(special_values(seq, lg));
     steps.push(Step {
         heading: Words::new(Msg::RsRotations),
         blocks,
@@ -87,6 +205,11 @@ pub(crate) fn present(p: &RotationSequence, d: &Derivation<RotationResult>) -> V
             )),
         ],
     });
+
+    // 2b. The product by hand, for numeric rotations.
+    if let Some(step) = by_hand(seq, res) {
+        steps.push(step);
+    }
 
     // 3. The closed form, its legend and the HTM.
     let mut blocks = vec![
