@@ -322,6 +322,34 @@ mod tests {
         }
     }
 
+    /// The Markdown page of a sequence about fixed axes.
+    fn page(rotations: &[(&str, &str)]) -> String {
+        let mut text = "title = \"t\"\nkind = \"rotation-sequence\"\naxes = \"fixed\"\n".to_string();
+        for (axis, a) in rotations {
+            text.push_str(&format!("[[rotations]]\naxis = \"{axis}\"\nangle = \"{a}\"\n"));
+        }
+        let p = crate::kinds::parse("t.toml", &text).expect("loads");
+        let s = crate::kinds::solve(&p).expect("solves");
+        crate::render::markdown::markdown(&s, Lang::En)
+    }
+
+    #[test]
+    fn numeric_rotations_are_multiplied_by_hand() {
+        // About fixed axes Rx(90°) then Rz(90°) is Rz(90°)·Rx(90°): one product, its entries
+        // named r_ij, no partial product.
+        let md = page(&[("x", "90deg"), ("z", "90deg")]);
+        assert!(md.contains("## The product by hand"), "{md}");
+        assert!(md.contains("\\cos 90^{\\circ} = 0, \\quad \\sin 90^{\\circ} = 1"), "{md}");
+        assert!(md.contains("r_{11} &= 0(1) + (-1)(0) + 0(0) = 0"), "{md}");
+        assert!(!md.contains("m_{11}"), "{md}");
+        // Four rotations: two partial products, M_1 and M_2.
+        let md = page(&[("x", "30deg"), ("y", "45deg"), ("z", "60deg"), ("x", "90deg")]);
+        assert!(md.contains("(M_{1})_{11} &= ") && md.contains("(M_{2})_{33} &= "), "{md}");
+        // A symbol: nothing by hand.
+        let md = page(&[("x", "theta1"), ("z", "30deg")]);
+        assert!(!md.contains("by hand"), "{md}");
+    }
+
     #[test]
     fn one_rotation_is_said_in_the_singular() {
         assert!(intro(&["theta1"]).starts_with("The principal rotation, with "));
