@@ -448,16 +448,10 @@ struct Floats {
     peak: f64,
 }
 
-/// The value of an expression with every term taken positive: the scale of the rounding of its
-/// evaluation.
-fn magnitude(e: &Expr, value: &dyn Fn(&Symbol) -> f64) -> f64 {
-    match e {
-        Expr::Num(n) => n.to_f64().abs(),
-        Expr::Param(s) => value(s).abs(),
-        Expr::Cos(_) | Expr::Sin(_) => 1.0,
-        Expr::Pow(b, k) => magnitude(b, value).powi(*k),
-        Expr::Mul(v) => v.iter().map(|x| magnitude(x, value)).product(),
-        Expr::Add(v) => v.iter().map(|x| magnitude(x, value)).sum(),
+impl Floats {
+    /// Notes a magnitude the evaluation met.
+    fn record(&mut self, size: f64) {
+        self.peak = self.peak.max(size);
     }
 }
 
@@ -484,6 +478,11 @@ fn difference(printed: &DMatrix<f64>, numeric: &DMatrix<f64>, peak: f64) -> (f64
 /// A floating-point value at sampled values, and whether it is a scalar.
 #[derive(Clone, Debug)]
 struct Float(DMatrix<f64>, bool);
+
+/// The largest absolute entry of a matrix (0 for an empty one).
+fn largest(m: &DMatrix<f64>) -> f64 {
+    m.iter().fold(0.0, |a, x| a.max(x.abs()))
+}
 
 fn rotation3(axis: Axis, t: f64) -> Matrix3<f64> {
     let unit = match axis {
@@ -1727,7 +1726,7 @@ impl<'a> Deriver<'a> {
         if self.pure(a) {
             let e = lower_value(&self.scalar_ast_with(a, subs)?)
                 .map_err(|e| expr_error(self.src, e, 0))?;
-            memo.peak = memo.peak.max(magnitude(&e, value));
+            memo.record(crate::verify::numeric::magnitude(&e, value));
             return Ok(scalar(e.eval(value)));
         }
         let angle = |x: &Ast| -> Result<f64, Failure> {
@@ -1767,8 +1766,10 @@ impl<'a> Deriver<'a> {
             }
             Node::Sum(terms) => {
                 let mut acc: Option<Float> = None;
+                let mut size = 0.0;
                 for (minus, t) in terms {
                     let v = self.float(t, subs, value, memo)?;
+                    size += largest(&v.0);
                     let v = if *minus { Float(-v.0, v.1) } else { v };
                     acc = Some(match acc {
                         None => v,
@@ -1776,6 +1777,7 @@ impl<'a> Deriver<'a> {
                         Some(_) => return Err(bug("a sum of different shapes")),
                     });
                 }
+                memo.record(size);
                 acc.ok_or_else(|| bug("an empty sum"))?
             }
             Node::Product(factors) => {
@@ -1801,6 +1803,8 @@ impl<'a> Deriver<'a> {
                                 if x.ncols() != v.nrows() {
                                     return Err(bug("a product of shapes that do not conform"));
                                 }
+                                // Each entry is a sum of ncols products.
+                                memo.record(x.ncols() as f64 * largest(&x) * largest(&v));
                                 (x * v, false)
                             }
                         }
@@ -1941,7 +1945,14 @@ impl<'a> Deriver<'a> {
                             )
                         }
                     }
-                    "det" => scalar(self.float(arg(0), subs, value, memo)?.0.determinant()),
+                    "det" => {
+                        let m = self.float(arg(0), subs, value, memo)?.0;
+                        // n! products of n entries.
+                        let n = m.nrows();
+                        let terms: f64 = (1..=n).map(|k| k as f64).product();
+                        memo.record(terms * largest(&m).powi(n as i32));
+                        scalar(m.determinant())
+                    }
                     _ => return Err(bug("a function outside the scalar syntax")),
                 }
             }
