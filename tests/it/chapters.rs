@@ -447,7 +447,10 @@ fn every_2d_page_carries_a_figure_of_both_shapes() {
         for class in ["before", "after"] {
             let g = doc
                 .descendants()
-                .find(|n| n.attribute("class") == Some(class))
+                .find(|n| {
+                    n.attribute("class")
+                        .is_some_and(|c| c.split(' ').any(|w| w == class))
+                })
                 .unwrap_or_else(|| panic!("{rel}: no {class} group"));
             let marks = g
                 .children()

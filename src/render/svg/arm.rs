@@ -5,26 +5,17 @@
 use std::fmt::Write;
 
 use crate::render::svg::text::escape;
+use crate::render::svg::{num, open};
 use crate::solution::figure::ArmFigure;
 use crate::solution::words::Lang;
 
-const COLOURS: [&str; 3] = ["#1f5fa8", "#c0392b", "#2e8b57"];
+const COLOURS: [&str; 3] = ["kx-accent", "kx-accent2", "kx-accent3"];
+/// The figure's width and height in CSS pixels.
 const SIZE: f64 = 360.0;
 
 /// A number at fixed precision, without a negative zero.
 fn n(v: f64) -> String {
-    let s = format!("{v:.3}");
-    if s == "-0.000" { "0.000".into() } else { s }
-}
-
-fn circle_path(r: f64) -> String {
-    format!(
-        "M {} 0 A {r} {r} 0 1 0 {} 0 A {r} {r} 0 1 0 {} 0 Z",
-        n(r),
-        n(-r),
-        n(r),
-        r = n(r)
-    )
+    num(v)
 }
 
 /// The joints of the arm at `q`: base, each joint, and the end (y pointing up).
@@ -40,6 +31,32 @@ fn points(lengths: &[f64], q: &[f64]) -> Vec<(f64, f64)> {
     out
 }
 
+/// World coordinates (y up, base in the middle) to the figure's pixels (y down).
+#[derive(Clone, Copy)]
+struct View {
+    k: f64,
+}
+
+impl View {
+    fn at(self, (x, y): (f64, f64)) -> (f64, f64) {
+        (SIZE / 2.0 + x * self.k, SIZE / 2.0 - y * self.k)
+    }
+    fn xy(self, p: (f64, f64)) -> String {
+        let (x, y) = self.at(p);
+        format!("{},{}", n(x), n(y))
+    }
+}
+
+fn circle(s: &mut String, class: &str, (cx, cy): (f64, f64), r: f64, extra: &str) {
+    let _ = writeln!(
+        s,
+        "<circle class=\"{class}\" cx=\"{}\" cy=\"{}\" r=\"{}\"{extra}/>",
+        n(cx),
+        n(cy),
+        n(r)
+    );
+}
+
 /// The figure as an SVG document, its key in `lang`. World y points up; SVG y is flipped.
 pub(crate) fn arm_svg(f: &ArmFigure, lang: Lang) -> String {
     let reach: f64 = f.lengths.iter().sum();
@@ -48,84 +65,75 @@ pub(crate) fn arm_svg(f: &ArmFigure, lang: Lang) -> String {
         .max(f.annulus.1)
         .max(1e-9)
         * 1.2;
-    let unit = extent / 60.0;
-    let mut s = String::new();
-    let _ = write!(
-        s,
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{w}\" viewBox=\"{} {} {} {}\" role=\"img\">\n<title>{}</title>\n",
-        n(-extent),
-        n(-extent),
-        n(2.0 * extent),
-        n(2.0 * extent),
-        escape(&f.title),
-        w = SIZE
-    );
-    let _ = writeln!(s, "<g transform=\"scale(1,-1)\">");
+    let v = View {
+        k: SIZE / 2.0 / extent,
+    };
+    let mut s = open(SIZE, SIZE, Some(&f.title));
+    let centre = v.at((0.0, 0.0));
     // The reachable annulus of the wrist.
-    let mut d = circle_path(f.annulus.1);
+    let ring = |r: f64| {
+        let r = r * v.k;
+        format!(
+            "M {} {y} A {r} {r} 0 1 0 {} {y} A {r} {r} 0 1 0 {} {y} Z",
+            n(centre.0 + r),
+            n(centre.0 - r),
+            n(centre.0 + r),
+            r = n(r),
+            y = n(centre.1)
+        )
+    };
+    let mut d = ring(f.annulus.1);
     if f.annulus.0 > 0.0 {
         d.push(' ');
-        d.push_str(&circle_path(f.annulus.0));
+        d.push_str(&ring(f.annulus.0));
     }
     let _ = writeln!(
         s,
-        "<path d=\"{d}\" fill=\"#e8f0fa\" fill-rule=\"evenodd\" stroke=\"#9db7d5\" stroke-width=\"{}\"/>",
-        n(unit * 0.3)
+        "<path class=\"kx-accent kx-fill\" d=\"{d}\" fill=\"currentColor\" fill-opacity=\"0.12\" fill-rule=\"evenodd\" stroke=\"currentColor\" stroke-opacity=\"0.55\" stroke-width=\"1\"/>"
     );
     // Axes.
     let _ = writeln!(
         s,
-        "<path d=\"M {a} 0 L {b} 0 M 0 {a} L 0 {b}\" stroke=\"#b0b0b0\" stroke-width=\"{}\"/>",
-        n(unit * 0.25),
-        a = n(-extent),
-        b = n(extent)
+        "<path class=\"kx-faint\" d=\"M 0 {c1} L {w} {c1} M {c0} 0 L {c0} {w}\" stroke=\"currentColor\" stroke-width=\"1\"/>",
+        c0 = n(centre.0),
+        c1 = n(centre.1),
+        w = n(SIZE)
     );
     // Each pose: links as a polyline, joints as small circles.
     for (k, p) in f.poses.iter().enumerate() {
         let colour = COLOURS[k % COLOURS.len()];
         let pts = points(&f.lengths, &p.joints);
-        let line: Vec<String> = pts
-            .iter()
-            .map(|(x, y)| format!("{},{}", n(*x), n(*y)))
-            .collect();
+        let line: Vec<String> = pts.iter().map(|q| v.xy(*q)).collect();
         let dash = if p.dashed {
-            format!(" stroke-dasharray=\"{} {}\"", n(unit * 1.5), n(unit))
+            " stroke-dasharray=\"8 5\""
         } else {
-            String::new()
+            ""
         };
         let _ = writeln!(
             s,
-            "<polyline points=\"{}\" fill=\"none\" stroke=\"{colour}\" stroke-width=\"{}\" stroke-linejoin=\"round\"{dash}/>",
-            line.join(" "),
-            n(unit * 0.9)
+            "<g class=\"{colour}\" stroke=\"currentColor\">\n<polyline points=\"{}\" fill=\"none\" stroke-width=\"3\" stroke-linejoin=\"round\" stroke-linecap=\"round\"{dash}/>",
+            line.join(" ")
         );
-        for (x, y) in &pts[..pts.len() - 1] {
-            let _ = writeln!(
-                s,
-                "<circle cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"#ffffff\" stroke=\"{colour}\" stroke-width=\"{}\"/>",
-                n(*x),
-                n(*y),
-                n(unit * 1.1),
-                n(unit * 0.5)
+        for q in &pts[..pts.len() - 1] {
+            circle(
+                &mut s,
+                "kx-paper",
+                v.at(*q),
+                4.0,
+                " fill=\"none\" stroke-width=\"2\"",
             );
         }
+        s.push_str("</g>\n");
     }
-    if let Some((x, y)) = f.wrist {
-        let _ = writeln!(
-            s,
-            "<circle cx=\"{}\" cy=\"{}\" r=\"{}\" fill=\"#555555\"/>",
-            n(x),
-            n(y),
-            n(unit * 0.8)
-        );
+    if let Some(w) = f.wrist {
+        circle(&mut s, "kx-ink", v.at(w), 3.0, " fill=\"currentColor\"");
     }
     // The target: a cross in a circle, and the end orientation as an arrow.
-    let (tx, ty) = f.target;
-    let c = unit * 2.0;
+    let (tx, ty) = v.at(f.target);
+    let c = 7.0;
     let _ = writeln!(
         s,
-        "<g stroke=\"#000000\" stroke-width=\"{}\" fill=\"none\"><circle cx=\"{}\" cy=\"{}\" r=\"{}\"/><path d=\"M {} {} L {} {} M {} {} L {} {}\"/></g>",
-        n(unit * 0.4),
+        "<g class=\"kx-ink\" stroke=\"currentColor\" stroke-width=\"1.4\" fill=\"none\"><circle cx=\"{}\" cy=\"{}\" r=\"{}\"/><path d=\"M {} {} L {} {} M {} {} L {} {}\"/></g>",
         n(tx),
         n(ty),
         n(c),
@@ -139,13 +147,14 @@ pub(crate) fn arm_svg(f: &ArmFigure, lang: Lang) -> String {
         n(ty + c)
     );
     if let Some(h) = f.heading {
-        let len = extent * 0.18;
-        let (ex, ey) = (tx + len * h.cos(), ty + len * h.sin());
+        let len = SIZE * 0.09;
+        // Pixels: y down, so the heading's sine changes sign.
+        let (ex, ey) = (tx + len * h.cos(), ty - len * h.sin());
         let (l, r) = (h + 2.6, h - 2.6);
-        let head = unit * 2.5;
+        let head = 9.0;
         let _ = writeln!(
             s,
-            "<path d=\"M {} {} L {} {} M {} {} L {} {} M {} {} L {} {}\" stroke=\"#000000\" stroke-width=\"{}\" fill=\"none\"/>",
+            "<path class=\"kx-ink\" d=\"M {} {} L {} {} M {} {} L {} {} M {} {} L {} {}\" stroke=\"currentColor\" stroke-width=\"1.4\" fill=\"none\"/>",
             n(tx),
             n(ty),
             n(ex),
@@ -153,26 +162,24 @@ pub(crate) fn arm_svg(f: &ArmFigure, lang: Lang) -> String {
             n(ex),
             n(ey),
             n(ex + head * l.cos()),
-            n(ey + head * l.sin()),
+            n(ey - head * l.sin()),
             n(ex),
             n(ey),
             n(ex + head * r.cos()),
-            n(ey + head * r.sin()),
-            n(unit * 0.4)
+            n(ey - head * r.sin())
         );
     }
-    let _ = writeln!(s, "</g>");
     // The key, upright, in the top left corner.
-    let font = unit * 3.2;
+    let font = 13.0;
     for (k, p) in f.poses.iter().enumerate() {
-        let y = -extent + font * (1.4 + 1.3 * k as f64);
+        let y = font * (1.6 + 1.35 * k as f64);
         let _ = writeln!(
             s,
-            "<text x=\"{}\" y=\"{}\" font-family=\"sans-serif\" font-size=\"{}\" fill=\"{}\">{}</text>",
-            n(-extent + font * 0.6),
+            "<text class=\"{} kx-halo\" x=\"{}\" y=\"{}\" font-size=\"{}\" fill=\"currentColor\">{}</text>",
+            COLOURS[k % COLOURS.len()],
+            n(font * 0.7),
             n(y),
             n(font),
-            COLOURS[k % COLOURS.len()],
             escape(&p.label.say(lang))
         );
     }
@@ -206,5 +213,6 @@ mod tests {
         assert!(a.starts_with("<svg") && a.ends_with("</svg>\n"));
         assert!(a.contains(">ABOVE: θ₂ &lt; 0</text>") && !a.contains("-0.000"));
         assert_eq!(a.matches("<circle").count(), 3);
+        assert_eq!(crate::render::svg::lint(&a), Vec::<String>::new());
     }
 }

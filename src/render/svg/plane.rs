@@ -5,16 +5,11 @@
 use std::fmt::Write;
 
 use crate::render::svg::text::escape;
+use crate::render::svg::{num, open};
 use crate::solution::figure::Figure2d;
 
 const WIDTH: f64 = 480.0;
 const MARGIN: f64 = 28.0;
-
-/// A number at fixed precision, without a negative zero.
-fn num(x: f64) -> String {
-    let s = format!("{x:.2}");
-    if s == "-0.00" { "0.00".into() } else { s }
-}
 
 /// A tick label: at most two decimals, trailing zeros dropped.
 fn tick(x: f64) -> String {
@@ -59,16 +54,8 @@ pub(crate) fn plane_svg(f: &Figure2d) -> String {
     let h = (y1 - y0) * scale + 2.0 * MARGIN;
     let px = |x: f64| MARGIN + (x - x0) * scale;
     let py = |y: f64| MARGIN + (y1 - y) * scale;
-    let mut s = String::new();
-    let _ = writeln!(
-        s,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 {} {}" width="{}" height="{}" font-family="serif" font-size="12">"#,
-        num(w),
-        num(h),
-        num(w),
-        num(h)
-    );
-    s.push_str("<g class=\"grid\" stroke=\"#d8d8d8\" stroke-width=\"0.6\">\n");
+    let mut s = open(w, h, None);
+    s.push_str("<g class=\"grid kx-grid\" stroke=\"currentColor\" stroke-opacity=\"0.5\" stroke-width=\"0.8\">\n");
     let lines = |lo: f64, hi: f64| {
         let n = ((hi - lo) / st).round() as i64;
         (0..=n).map(move |k| lo + k as f64 * st)
@@ -93,7 +80,7 @@ pub(crate) fn plane_svg(f: &Figure2d) -> String {
             num(py(y))
         );
     }
-    s.push_str("</g>\n<g class=\"axes\" stroke=\"#333\" stroke-width=\"1.2\">\n");
+    s.push_str("</g>\n<g class=\"axes kx-ink\" stroke=\"currentColor\" stroke-width=\"1.2\">\n");
     let _ = writeln!(
         s,
         r#"<line x1="{}" y1="{}" x2="{}" y2="{}"/>"#,
@@ -110,13 +97,13 @@ pub(crate) fn plane_svg(f: &Figure2d) -> String {
         num(px(0.0)),
         num(py(y1))
     );
-    s.push_str("</g>\n<g class=\"ticks\" fill=\"#555\" font-size=\"9\">\n");
+    s.push_str("</g>\n<g class=\"ticks kx-faint\" fill=\"currentColor\" font-size=\"12\">\n");
     for x in lines(x0, x1).filter(|x| x.abs() > st / 2.0) {
         let _ = writeln!(
             s,
             r#"<text x="{}" y="{}" text-anchor="middle">{}</text>"#,
             num(px(x)),
-            num(py(0.0) + 11.0),
+            num(py(0.0) + 14.0),
             tick(x)
         );
     }
@@ -124,31 +111,36 @@ pub(crate) fn plane_svg(f: &Figure2d) -> String {
         let _ = writeln!(
             s,
             r#"<text x="{}" y="{}" text-anchor="end">{}</text>"#,
-            num(px(0.0) - 3.0),
-            num(py(y) + 3.0),
+            num(px(0.0) - 4.0),
+            num(py(y) + 4.0),
             tick(y)
         );
     }
-    let _ = writeln!(
-        s,
-        r#"<text x="{}" y="{}">x</text>"#,
-        num(px(x1) - 10.0),
-        num(py(0.0) - 4.0)
-    );
-    let _ = writeln!(
-        s,
-        r#"<text x="{}" y="{}">y</text>"#,
-        num(px(0.0) + 4.0),
-        num(py(y1) + 10.0)
-    );
     s.push_str("</g>\n");
+    let _ = writeln!(
+        s,
+        r#"<text class="kx-ink kx-math" x="{}" y="{}" font-size="15">x</text>"#,
+        num(px(x1) - 12.0),
+        num(py(0.0) - 6.0)
+    );
+    let _ = writeln!(
+        s,
+        r#"<text class="kx-ink kx-math" x="{}" y="{}" font-size="15">y</text>"#,
+        num(px(0.0) + 6.0),
+        num(py(y1) + 14.0)
+    );
     for (class, pts, colour, dash) in [
-        ("before", &f.before, "#1f5fbf", ""),
-        ("after", &f.after, "#c0392b", r#" stroke-dasharray="5 3""#),
+        ("before", &f.before, "kx-accent", ""),
+        (
+            "after",
+            &f.after,
+            "kx-accent2",
+            r#" stroke-dasharray="6 3""#,
+        ),
     ] {
         let _ = writeln!(
             s,
-            r#"<g class="{class}" stroke="{colour}" fill="{colour}">"#
+            r#"<g class="{class} {colour}" stroke="currentColor" fill="currentColor">"#
         );
         if f.polygon && pts.len() > 1 {
             let list: Vec<String> = pts
@@ -179,7 +171,7 @@ pub(crate) fn plane_svg(f: &Figure2d) -> String {
         s.push_str("</g>\n");
     }
     if !f.pivots.is_empty() {
-        s.push_str("<g class=\"pivot\" stroke=\"#333\" stroke-width=\"1.2\">\n");
+        s.push_str("<g class=\"pivot kx-ink\" stroke=\"currentColor\" stroke-width=\"1.4\">\n");
         for (x, y) in &f.pivots {
             let (cx, cy) = (px(*x), py(*y));
             let _ = writeln!(
@@ -233,5 +225,9 @@ mod tests {
         };
         assert_eq!(plane_svg(&f), plane_svg(&f));
         assert!(plane_svg(&f).contains("<polygon"));
+        assert_eq!(
+            crate::render::svg::lint(&plane_svg(&f)),
+            Vec::<String>::new()
+        );
     }
 }
