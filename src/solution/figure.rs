@@ -13,6 +13,14 @@ pub enum Figure {
     Plane(Figure2d),
 }
 
+impl Figure {
+    /// A figure in the plane (an arm's top view or a 2D transformation), as opposed to one
+    /// of frames in space.
+    pub fn planar(&self) -> bool {
+        matches!(self, Figure::Arm(_) | Figure::Plane(_))
+    }
+}
+
 /// One configuration of the arm to draw.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct Pose {
@@ -38,6 +46,10 @@ pub struct ArmFigure {
     pub(crate) wrist: Option<(f64, f64)>,
     /// The annulus the wrist can reach: inner and outer radius about the base.
     pub(crate) annulus: (f64, f64),
+    /// Mark the notes' triangle of a two-link arm on the annotated pose: β, the direction of
+    /// the target from the base, and α, between that direction and the first link
+    /// (θ₁ = β ∓ α).
+    pub(crate) triangle: bool,
 }
 
 /// A 2D transformation: the labelled points before and after, and any pivots.
@@ -48,4 +60,23 @@ pub struct Figure2d {
     pub(crate) before: Vec<(String, (f64, f64))>,
     pub(crate) after: Vec<(String, (f64, f64))>,
     pub(crate) pivots: Vec<(f64, f64)>,
+    /// The mirrors of the reflections, in the order of the operations.
+    pub(crate) mirrors: Vec<Mirror2d>,
+    /// When the figure is one rotation: its centre and signed angle (radians, anticlockwise
+    /// positive), drawn as an arc from each point to its image.
+    pub(crate) turn: Option<((f64, f64), f64)>,
+}
+
+/// The mirror of a reflection, at the figure's numbers.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) enum Mirror2d {
+    /// The line a·x + b·y + c = 0, labelled with its equation as the problem gives it.
+    Line {
+        a: f64,
+        b: f64,
+        c: f64,
+        label: String,
+    },
+    /// A point mirror (a half turn about the point), labelled.
+    Point { at: (f64, f64), label: String },
 }

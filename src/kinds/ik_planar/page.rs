@@ -150,6 +150,8 @@ pub(crate) fn present(p: &IkPlanar, header: &Header, d: &Derivation<PlanarResult
         heading: phi_f,
         wrist: (n == 3).then_some((wrist.x.1, wrist.y.1)),
         annulus: (ik.r_min, ik.r_max),
+        // The notes' β/α triangle belongs to the two-link page (θ₁ = β ∓ α).
+        triangle: n == 2 && ik.reach != Reach::Outside,
     };
     steps.push(Step {
         heading: Words::new(Msg::IkFigure),

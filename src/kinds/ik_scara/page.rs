@@ -123,6 +123,7 @@ pub(crate) fn present(p: &IkScara, header: &Header, d: &Derivation<ScaraResult>)
         heading: Some(phi),
         wrist: None,
         annulus: (ik.r_min, ik.r_max),
+        triangle: false,
     };
     steps.push(Step {
         heading: Words::new(Msg::ScaraFigure),

@@ -8,11 +8,11 @@ use crate::kinds::transform_2d::input::Transform2d;
 use crate::algebra::symbol::Symbol;
 use crate::kinds::hand;
 use crate::kinds::transform_2d::derive::{StagePart, StageResult, Transformed, problem_exprs};
-use crate::kinematics::transform2d::{Op, Turn};
+use crate::kinematics::transform2d::{Mirror, Op, Turn};
 use crate::kinds::transform_2d::ops_page::{heading, main_name, rule};
 use crate::print::latex::Legend;
 use crate::solution::present::{approx_point, matrix, point, verification_step};
-use crate::solution::figure::{Figure, Figure2d};
+use crate::solution::figure::{Figure, Figure2d, Mirror2d};
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, Step, legend_step};
 
@@ -335,6 +335,59 @@ fn figure_by_hand(p: &Transform2d, images: &[[Expr; 2]], values: &[(Symbol, f64)
     })
 }
 
+/// A mirror at the figure's numbers, labelled with its equation (a given line as given:
+/// `x − 2y + 4 = 0`), or the origin as a point mirror.
+fn mirror(m: &Mirror, value: &dyn Fn(&Expr) -> f64) -> Mirror2d {
+    let line = |a: f64, b: f64, c: f64, label: &str| Mirror2d::Line {
+        a,
+        b,
+        c,
+        label: label.to_string(),
+    };
+    match m {
+        Mirror::XAxis => line(0.0, 1.0, 0.0, "y = 0"),
+        Mirror::YAxis => line(1.0, 0.0, 0.0, "x = 0"),
+        Mirror::YEqualsX => line(1.0, -1.0, 0.0, "y = x"),
+        Mirror::YEqualsMinusX => line(1.0, 1.0, 0.0, "y = −x"),
+        Mirror::Origin => Mirror2d::Point {
+            at: (0.0, 0.0),
+            label: "O".into(),
+        },
+        Mirror::Line { a, b, c } => {
+            let (a, b, c) = (value(a), value(b), value(c));
+            line(a, b, c, &line_equation(a, b, c))
+        }
+    }
+}
+
+/// `a·x + b·y + c = 0` as a student writes it: `x − 2y + 4 = 0` (unit coefficients dropped,
+/// zero terms left out, a minus sign for a negative term).
+fn line_equation(a: f64, b: f64, c: f64) -> String {
+    let mut out = String::new();
+    for (k, name) in [(a, "x"), (b, "y"), (c, "")] {
+        if k == 0.0 || !k.is_finite() {
+            continue;
+        }
+        let size = crate::solution::present::decimal(k.abs());
+        let term = match (name, size.as_str()) {
+            ("", _) => size.clone(),
+            (_, "1") => name.to_string(),
+            _ => format!("{size}{name}"),
+        };
+        match (out.is_empty(), k < 0.0) {
+            (true, false) => out.push_str(&term),
+            (true, true) => out.push_str(&format!("−{term}")),
+            (false, false) => out.push_str(&format!(" + {term}")),
+            (false, true) => out.push_str(&format!(" − {term}")),
+        }
+    }
+    if out.is_empty() {
+        out.push('0');
+    }
+    out.push_str(" = 0");
+    out
+}
+
 /// The figure of the shape before and after, drawn at the problem's numbers, if it has them.
 fn figure_step(p: &Transform2d, r: &Transformed, images: &[[Expr; 2]]) -> Option<Step> {
     let values = p.figure_values.as_ref()?;
@@ -365,6 +418,22 @@ fn figure_step(p: &Transform2d, r: &Transformed, images: &[[Expr; 2]]) -> Option
             .map(|((l, _), img)| (format!("{l}′"), at(img)))
             .collect(),
         pivots: p.ops.iter().filter_map(|o| o.pivot().map(at)).collect(),
+        mirrors: p
+            .ops
+            .iter()
+            .filter_map(|o| match o {
+                Op::Reflect(m) => Some(mirror(m, &|e: &Expr| e.eval(&value))),
+                _ => None,
+            })
+            .collect(),
+        turn: match p.ops.as_slice() {
+            [Op::Rotate { turn, sense, about }] => {
+                let (c, s) = crate::kinematics::transform2d::cos_sin(turn, *sense);
+                let angle = s.eval(&value).atan2(c.eval(&value));
+                Some((about.as_ref().map_or((0.0, 0.0), at), angle)).filter(|_| angle.is_finite())
+            }
+            _ => None,
+        },
     };
     let mut blocks = Vec::new();
     if !values.is_empty() {
@@ -403,4 +472,17 @@ fn figure_step(p: &Transform2d, r: &Transformed, images: &[[Expr; 2]]) -> Option
         heading: Words::new(Msg::T2Figure),
         blocks,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_given_line_is_written_as_given() {
+        assert_eq!(line_equation(1.0, -2.0, 4.0), "x − 2y + 4 = 0");
+        assert_eq!(line_equation(-1.0, 0.0, 2.5), "−x + 2.5 = 0");
+        assert_eq!(line_equation(0.0, 3.0, -1.0), "3y − 1 = 0");
+        assert_eq!(line_equation(2.0, 1.0, 0.0), "2x + y = 0");
+    }
 }

@@ -4,14 +4,15 @@
 
 use std::fmt::Write;
 
+use crate::render::svg::label::{Label, Placer, around, towards};
+use crate::render::svg::style::{num, open};
 use crate::render::svg::text::escape;
-use crate::render::svg::{num, open};
 use crate::solution::figure::ArmFigure;
-use crate::solution::words::Lang;
+use crate::solution::words::{Lang, Msg, Words};
 
 const COLOURS: [&str; 3] = ["kx-accent", "kx-accent2", "kx-accent3"];
 /// The figure's width and height in CSS pixels.
-const SIZE: f64 = 360.0;
+const SIZE: f64 = 440.0;
 
 /// A number at fixed precision, without a negative zero.
 fn n(v: f64) -> String {
@@ -170,21 +171,184 @@ pub(crate) fn arm_svg(f: &ArmFigure, lang: Lang) -> String {
         );
     }
     // The key, upright, in the top left corner.
+    let mut labels = Placer::new(SIZE, SIZE);
     let font = 13.0;
     for (k, p) in f.poses.iter().enumerate() {
         let y = font * (1.6 + 1.35 * k as f64);
+        let text = p.label.say(lang);
+        let x = font * 0.7;
+        labels.taken((
+            x - 2.0,
+            y - font,
+            x + text.chars().count() as f64 * font * 0.62 + 2.0,
+            y + 4.0,
+        ));
         let _ = writeln!(
             s,
             "<text class=\"{} kx-halo\" x=\"{}\" y=\"{}\" font-size=\"{}\" fill=\"currentColor\">{}</text>",
             COLOURS[k % COLOURS.len()],
-            n(font * 0.7),
+            n(x),
             n(y),
             n(font),
-            escape(&p.label.say(lang))
+            escape(&text)
         );
     }
+    s.push_str(&annotations(f, v, &mut labels, lang));
     s.push_str("</svg>\n");
     s
+}
+
+/// An arc about `c` (pixels) of radius `r` from the world angle `from` to `to`, with an
+/// arrowhead at `to` for the sense; nothing for an angle too small to see.
+fn arc(c: (f64, f64), r: f64, from: f64, to: f64, class: &str) -> String {
+    let d = to - from;
+    if d.abs() < 0.03 {
+        return String::new();
+    }
+    let p = |a: f64| (c.0 + r * a.cos(), c.1 - r * a.sin());
+    let (a, b) = (p(from), p(to));
+    // World anticlockwise is anticlockwise on the page too: SVG's sweep flag 0.
+    let sweep = if d > 0.0 { 0 } else { 1 };
+    let large = if d.abs() > std::f64::consts::PI { 1 } else { 0 };
+    // The tangent at the end, in pixels, pointing along the sense.
+    let sg = d.signum();
+    let (tx, ty) = (-to.sin() * sg, -to.cos() * sg);
+    let (nx, ny) = (-ty, tx);
+    let head = 6.0f64.min(r * d.abs() * 0.5);
+    format!(
+        "<g class=\"{class}\" stroke=\"currentColor\" fill=\"none\" stroke-width=\"1.3\"><path d=\"M {} {} A {r} {r} 0 {large} {sweep} {} {}\"/><path d=\"M {} {} L {} {} L {} {}\"/></g>\n",
+        n(a.0),
+        n(a.1),
+        n(b.0),
+        n(b.1),
+        n(b.0 - head * tx + head * 0.6 * nx),
+        n(b.1 - head * ty + head * 0.6 * ny),
+        n(b.0),
+        n(b.1),
+        n(b.0 - head * tx - head * 0.6 * nx),
+        n(b.1 - head * ty - head * 0.6 * ny),
+        r = n(r)
+    )
+}
+
+/// A dashed guide line between two points (pixels).
+fn guide(a: (f64, f64), b: (f64, f64)) -> String {
+    format!(
+        "<line class=\"kx-faint\" x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"currentColor\" stroke-width=\"1\" stroke-dasharray=\"4 3\"/>\n",
+        n(a.0),
+        n(a.1),
+        n(b.0),
+        n(b.1)
+    )
+}
+
+/// The pose the angles are marked on: the first with θ₂ > 0 (the notes' figure, where
+/// θ₁ = β − α with α > 0), else the first.
+fn annotated(f: &ArmFigure) -> usize {
+    f.poses
+        .iter()
+        .position(|p| !p.dashed && p.joints.get(1).is_some_and(|t| *t > 1e-9))
+        .unwrap_or(0)
+}
+
+/// The annotations: the base labelled, on one pose each joint angle's arc with its name
+/// (θ₁ from the x-axis, θᵢ from the previous link produced), the links' names, and on a
+/// two-link page the notes' β (the target's direction) and α (from the
+/// first link to it). Labels are placed clear of each other and of the joints.
+fn annotations(f: &ArmFigure, v: View, labels: &mut Placer, lang: Lang) -> String {
+    let mut marks = String::new();
+    let mut texts = String::new();
+    for p in &f.poses {
+        let pts = points(&f.lengths, &p.joints);
+        for q in &pts {
+            labels.mark(v.at(*q), 6.0);
+        }
+        for w in pts.windows(2) {
+            labels.segment(v.at(w[0]), v.at(w[1]));
+        }
+    }
+    let target = v.at(f.target);
+    labels.mark(target, 9.0);
+    if let Some(w) = f.wrist {
+        labels.mark(v.at(w), 5.0);
+    }
+    if let Some(h) = f.heading {
+        let len = SIZE * 0.09;
+        labels.segment(target, (target.0 + len * h.cos(), target.1 - len * h.sin()));
+    }
+    let Some(pose) = f.poses.get(annotated(f)) else {
+        return String::new();
+    };
+    let colour = COLOURS[annotated(f) % COLOURS.len()];
+    let pts = points(&f.lengths, &pose.joints);
+    let base = v.at((0.0, 0.0));
+    // Angles: θ₁ from the x-axis at the base, each next one from the link before produced.
+    let mut dir = 0.0f64;
+    let mut pending = Vec::new();
+    for (i, (t, l)) in pose.joints.iter().zip(&f.lengths).enumerate() {
+        let c = v.at(pts[i]);
+        let lp = l * v.k;
+        let r = (lp * 0.32).clamp(18.0, 34.0);
+        if i > 0 {
+            let prev = f.lengths[i - 1] * v.k;
+            let ext = (r + 14.0).min(prev);
+            marks.push_str(&guide(c, (c.0 + ext * dir.cos(), c.1 - ext * dir.sin())));
+        }
+        marks.push_str(&arc(c, r, dir, dir + t, colour));
+        if t.abs() >= 0.03 {
+            pending.push((
+                Label::sub("θ", &(i + 1).to_string()),
+                c,
+                dir + t / 2.0,
+                r,
+                colour,
+            ));
+        }
+        dir += t;
+    }
+    // The notes' triangle: β to the target, α from the first link to it (θ₁ = β − α).
+    if f.triangle {
+        let beta = f.target.1.atan2(f.target.0);
+        let t1 = pose.joints.first().copied().unwrap_or(0.0);
+        let r1 = (f.lengths[0] * v.k * 0.32).clamp(18.0, 34.0);
+        marks.push_str(&guide(base, target));
+        labels.segment(base, target);
+        marks.push_str(&arc(base, r1 + 22.0, 0.0, beta, "kx-ink"));
+        marks.push_str(&arc(base, r1 + 44.0, t1, beta, "kx-ink"));
+        if beta.abs() >= 0.03 {
+            pending.push((Label::math("β"), base, beta / 2.0, r1 + 22.0, "kx-ink"));
+        }
+        if (beta - t1).abs() >= 0.03 {
+            pending.push((
+                Label::math("α"),
+                base,
+                (t1 + beta) / 2.0,
+                r1 + 44.0,
+                "kx-ink",
+            ));
+        }
+    }
+    for (l, c, mid, r, class) in pending {
+        // Pixel angles: y down, so the world angle changes sign.
+        let corner = labels.place(c, l.size(), &towards(l.size(), -mid, r + 3.0));
+        texts.push_str(&l.svg(corner, class));
+    }
+    // The links' names beside their middles, on the side away from the base where free.
+    for (i, w) in pts.windows(2).enumerate() {
+        let (a, b) = (v.at(w[0]), v.at(w[1]));
+        let mid = ((a.0 + b.0) / 2.0, (a.1 + b.1) / 2.0);
+        let l = Label::sub("L", &(i + 1).to_string());
+        let normal = (b.1 - a.1).atan2(b.0 - a.0) - std::f64::consts::FRAC_PI_2;
+        let mut offsets = towards(l.size(), normal, 4.0);
+        offsets.extend(towards(l.size(), normal + std::f64::consts::PI, 4.0));
+        let corner = labels.place(mid, l.size(), &offsets);
+        texts.push_str(&l.svg(corner, colour));
+    }
+    // The base.
+    let l = Label::plain(&Words::new(Msg::FigureBase).say(lang));
+    let corner = labels.place(base, l.size(), &around(l.size(), 7.0));
+    texts.push_str(&l.svg(corner, "kx-ink"));
+    marks + &texts
 }
 
 #[cfg(test)]
@@ -207,12 +371,73 @@ mod tests {
             heading: Some(0.3),
             wrist: None,
             annulus: (0.2, 1.8),
+            triangle: true,
         };
         let a = arm_svg(&f, Lang::En);
         assert_eq!(a, arm_svg(&f, Lang::En));
         assert!(a.starts_with("<svg") && a.ends_with("</svg>\n"));
         assert!(a.contains(">ABOVE: θ₂ &lt; 0</text>") && !a.contains("-0.000"));
         assert_eq!(a.matches("<circle").count(), 3);
-        assert_eq!(crate::render::svg::lint(&a), Vec::<String>::new());
+        assert_eq!(crate::render::svg::style::lint(&a), Vec::<String>::new());
+        // θ₁ and θ₂ named beside their arcs, the links named, the base labelled, and the
+        // notes' β and α.
+        for want in [
+            "θ<tspan dy=\"4.00\" font-size=\"12.00\">1</tspan>",
+            "θ<tspan dy=\"4.00\" font-size=\"12.00\">2</tspan>",
+            "L<tspan dy=\"4.00\" font-size=\"12.00\">1</tspan>",
+            ">β</text>",
+            ">α</text>",
+            ">base</text>",
+        ] {
+            assert_eq!(a.matches(want).count(), 1, "{want}");
+        }
+        // One arc each for θ₁, θ₂, β and α.
+        assert_eq!(
+            a.matches("stroke-width=\"1.3\"><path d=\"M ").count(),
+            4,
+            "{a}"
+        );
+    }
+
+    #[test]
+    fn the_arcs_span_their_angles_in_their_sense() {
+        // θ₁ = 90° from the x-axis at the base, anticlockwise; θ₂ = −90°, clockwise.
+        let c = (100.0, 100.0);
+        let up = arc(c, 20.0, 0.0, std::f64::consts::FRAC_PI_2, "kx-ink");
+        assert!(
+            up.contains("M 120.00 100.00 A 20.00 20.00 0 0 0 100.00 80.00"),
+            "{up}"
+        );
+        let down = arc(c, 20.0, 0.0, -std::f64::consts::FRAC_PI_2, "kx-ink");
+        assert!(
+            down.contains("M 120.00 100.00 A 20.00 20.00 0 0 1 100.00 120.00"),
+            "{down}"
+        );
+        let big = arc(c, 20.0, 0.0, 4.0, "kx-ink");
+        assert!(big.contains(" 0 1 0 "), "{big}");
+        assert!(arc(c, 20.0, 1.0, 1.01, "kx-ink").is_empty());
+    }
+
+    #[test]
+    fn the_notes_pose_is_marked() {
+        let pose = |j: Vec<f64>| Pose {
+            label: Words::new(Msg::ArmFigureAbove),
+            joints: j,
+            dashed: false,
+        };
+        let mut f = ArmFigure {
+            title: String::new(),
+            lengths: vec![1.0, 0.8],
+            poses: vec![pose(vec![1.06, -1.54]), pose(vec![-0.27, 1.54])],
+            target: (1.2, 0.5),
+            heading: None,
+            wrist: None,
+            annulus: (0.2, 1.8),
+            triangle: false,
+        };
+        // θ₂ > 0 where there is one (θ₁ = β − α with α > 0), else the first pose.
+        assert_eq!(annotated(&f), 1);
+        f.poses.pop();
+        assert_eq!(annotated(&f), 0);
     }
 }
