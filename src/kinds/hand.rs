@@ -52,11 +52,11 @@ pub(crate) fn angle(a: f64) -> String {
     )
 }
 
-/// An angle as a short cell: `0.9273 (53.13°)`. (Spaces are `\\,` and `\\;`: the HTML
-/// renderer writes a control space `\\ ` as an escaped entity.)
+/// An angle as a short cell: `0.9273 (53.13°)`. The space is `\\enspace`: a code host's
+/// Markdown would read `\\;` as an escaped `;` (the Markdown rule in the README).
 pub(crate) fn angle_cell(a: f64) -> String {
     format!(
-        "{}\\;({}^\\circ)",
+        "{}\\enspace({}^\\circ)",
         approx(a),
         rounded(a.to_degrees(), DEGREE_PLACES)
     )
@@ -308,7 +308,7 @@ mod tests {
             angle(0.9272952180016122),
             "0.9273\\,\\mathrm{rad} = 53.13^\\circ"
         );
-        assert_eq!(angle_cell(-1.5395408), "-1.5395\\;(-88.21^\\circ)");
+        assert_eq!(angle_cell(-1.5395408), "-1.5395\\enspace(-88.21^\\circ)");
         assert_eq!(angle(0.0), "0\\,\\mathrm{rad} = 0^\\circ");
     }
 

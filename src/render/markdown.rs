@@ -63,6 +63,65 @@ pub(crate) fn md_text(s: &str) -> String {
     out
 }
 
+/// Environments whose rows end in `\\`.
+const ROW_ENVIRONMENTS: [&str; 7] = [
+    "bmatrix", "pmatrix", "vmatrix", "matrix", "aligned", "cases", "gathered",
+];
+
+/// Display math laid out one row a line, the way a code host's renderer reads it safely:
+/// `\begin{bmatrix}` (and the other row environments) ends its line, every `\\` ends its line,
+/// `\end{…}` begins its line. Only spaces at the breaks change; the formula is the same.
+pub(crate) fn one_row_a_line(tex: &str) -> String {
+    let mut out = String::with_capacity(tex.len() + 16);
+    let mut rest = tex;
+    let break_line = |out: &mut String| {
+        let kept = out.trim_end_matches([' ', '\t']).len();
+        out.truncate(kept);
+        if !out.is_empty() && !out.ends_with('\n') {
+            out.push('\n');
+        }
+    };
+    while let Some(c) = rest.chars().next() {
+        if let Some(after) = rest.strip_prefix("\\\\") {
+            out.push_str("\\\\");
+            rest = after.trim_start_matches([' ', '\t']);
+            if !rest.is_empty() && !rest.starts_with('\n') {
+                out.push('\n');
+            }
+        } else if let Some(env) = environment(rest, "\\begin{") {
+            let token = format!("\\begin{{{env}}}");
+            out.push_str(&token);
+            rest = rest[token.len()..].trim_start_matches([' ', '\t']);
+            if !rest.starts_with('\n') {
+                out.push('\n');
+            }
+        } else if let Some(env) = environment(rest, "\\end{") {
+            let token = format!("\\end{{{env}}}");
+            break_line(&mut out);
+            out.push_str(&token);
+            rest = &rest[token.len()..];
+        } else if c == '\\' {
+            // Any other command (`\{`, `\,`, `\alpha`): its next character is never a break.
+            let len = rest[1..].chars().next().map_or(0, char::len_utf8) + 1;
+            out.push_str(&rest[..len]);
+            rest = &rest[len..];
+        } else {
+            out.push(c);
+            rest = &rest[c.len_utf8()..];
+        }
+    }
+    out
+}
+
+/// The row environment `rest` opens with `prefix` (`\begin{` or `\end{`), if any.
+fn environment<'a>(rest: &'a str, prefix: &str) -> Option<&'a str> {
+    let name = rest.strip_prefix(prefix)?;
+    ROW_ENVIRONMENTS
+        .into_iter()
+        .find(|env| name.strip_prefix(env).is_some_and(|t| t.starts_with('}')))
+        .map(|env| &name[..env.len()])
+}
+
 fn cell(c: &Cell, lang: Lang) -> String {
     match c {
         Cell::Words(w) => w.say(lang),
@@ -73,9 +132,10 @@ fn cell(c: &Cell, lang: Lang) -> String {
 pub(crate) fn block(b: &Block, lang: Lang) -> String {
     match b {
         Block::Text(w) => w.say(lang),
-        Block::Math(m) => format!("$$\n{m}\n$$"),
+        Block::Math(m) => format!("$$\n{}\n$$", one_row_a_line(m)),
         Block::MathWords { tex, words } => {
-            format!("$$\n{}\n$$", crate::solution::math_words(tex, words, lang))
+            let tex = crate::solution::math_words(tex, words, lang);
+            format!("$$\n{}\n$$", one_row_a_line(&tex))
         }
         Block::Table { head, rows } => {
             let mut out = String::new();
@@ -93,5 +153,24 @@ pub(crate) fn block(b: &Block, lang: Lang) -> String {
             .map(|e| format!("- ${} = {}$", e.latex, e.definition))
             .collect::<Vec<_>>()
             .join("\n"),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn display_math_is_laid_out_one_row_a_line() {
+        let one_line = "T = \\begin{bmatrix} a & b \\\\ c & d \\end{bmatrix} = \\begin{aligned} x &= 1 \\\\ y &= 2 \\end{aligned}";
+        let want = "T = \\begin{bmatrix}\na & b \\\\\nc & d\n\\end{bmatrix} = \\begin{aligned}\nx &= 1 \\\\\ny &= 2\n\\end{aligned}";
+        assert_eq!(one_row_a_line(one_line), want);
+        // Already laid out: unchanged; commands such as `\{` or `\,` are left alone.
+        assert_eq!(one_row_a_line(want), want);
+        let other = "\\lbrace 1 \\rbrace\\,x \\begin{bmatrix} 1 & 2 \\end{bmatrix}^{T}";
+        assert_eq!(
+            one_row_a_line(other),
+            "\\lbrace 1 \\rbrace\\,x \\begin{bmatrix}\n1 & 2\n\\end{bmatrix}^{T}"
+        );
     }
 }

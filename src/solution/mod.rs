@@ -300,12 +300,23 @@ pub(crate) fn sums_where(
     (!new.is_empty()).then(|| Block::Text(Words::new(Msg::SumsWhere).with("list", new.join(", "))))
 }
 
-/// A LaTeX bmatrix of rows of LaTeX entries.
+/// A LaTeX bmatrix of rows of LaTeX entries, one row a line: `\begin{bmatrix}` ends its line,
+/// each row but the last ends in `\\` at the line's end, `\end{bmatrix}` begins its line (the
+/// Markdown rule: a code host's renderer keeps rows that sit one a line).
 pub(crate) fn bmatrix(rows: &[Vec<String>]) -> String {
     let body: Vec<String> = rows.iter().map(|r| r.join(" & ")).collect();
     format!(
-        "\\begin{{bmatrix}} {} \\end{{bmatrix}}",
-        body.join(" \\\\ ")
+        "\\begin{{bmatrix}}\n{}\n\\end{{bmatrix}}",
+        body.join(" \\\\\n")
+    )
+}
+
+/// A column vector written inline (in a sentence or a table cell) as a transposed row,
+/// `\begin{bmatrix} a & b & c \end{bmatrix}^{T}`: inline math holds no `\\` (the Markdown rule).
+pub(crate) fn column_inline(entries: &[String]) -> String {
+    format!(
+        "\\begin{{bmatrix}} {} \\end{{bmatrix}}^{{T}}",
+        entries.join(" & ")
     )
 }
 

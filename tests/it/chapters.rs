@@ -188,9 +188,10 @@ fn row_05_scaling_shear_and_reflections_in_both_forms() {
                         .join(" & ")
                 })
                 .collect();
+            // One row a line (the Markdown rule).
             format!(
-                "\\begin{{bmatrix}} {} \\end{{bmatrix}}",
-                rows.join(" \\\\ ")
+                "\\begin{{bmatrix}}\n{}\n\\end{{bmatrix}}",
+                rows.join(" \\\\\n")
             )
         };
         has(&md, &[&tex(&l), &tex(&h)], file);
@@ -320,8 +321,8 @@ fn row_11_principal_rotations_from_dot_products() {
         &[
             "\\cos\\left(90^{\\circ} + \\theta\\right)",
             "\\cos\\left(90^{\\circ} - \\theta\\right)",
-            "R_{x}(\\theta) = \\begin{bmatrix} 1 & 0 & 0 \\\\ 0 & \\cos \\theta & -\\sin \\theta \\\\ 0 & \\sin \\theta & \\cos \\theta \\end{bmatrix}",
-            "R_{y}(\\theta) = \\begin{bmatrix} \\cos \\theta & 0 & \\sin \\theta \\\\ 0 & 1 & 0 \\\\ -\\sin \\theta & 0 & \\cos \\theta \\end{bmatrix}",
+            "R_{x}(\\theta) = \\begin{bmatrix}\n1 & 0 & 0 \\\\\n0 & \\cos \\theta & -\\sin \\theta \\\\\n0 & \\sin \\theta & \\cos \\theta\n\\end{bmatrix}",
+            "R_{y}(\\theta) = \\begin{bmatrix}\n\\cos \\theta & 0 & \\sin \\theta \\\\\n0 & 1 & 0 \\\\\n-\\sin \\theta & 0 & \\cos \\theta\n\\end{bmatrix}",
         ],
         "row 11",
     );

@@ -14,6 +14,7 @@ mod fuzz_regressions;
 mod ik;
 mod layers;
 mod lessons;
+mod markdown_host;
 mod noise;
 mod ops;
 mod printed;

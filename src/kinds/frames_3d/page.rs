@@ -71,7 +71,7 @@ pub(crate) fn present(p: &Frames3d, d: &Derivation<Framed>) -> Vec<Step> {
             Axes::Moving => Msg::FrMovingRule,
         };
         blocks.push(Block::Text(
-            Words::new(msg).with("order", order.join("\\,")),
+            Words::new(msg).with("order", order.join("\\thinspace ")),
         ));
     }
     blocks.push(Block::Text(Words::new(Msg::FrHtm)));

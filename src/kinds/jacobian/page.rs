@@ -9,7 +9,7 @@ use crate::kinds::kind::Derivation;
 use crate::kinematics::dh::{Convention, Joint};
 use crate::print::latex::{Notation, latex};
 use crate::solution::words::{Msg, Words};
-use crate::solution::{Block, Cell, Step, bmatrix, legend_step, sums_where};
+use crate::solution::{Block, Cell, Step, bmatrix, column_inline, legend_step, sums_where};
 use crate::verify::SAMPLES;
 
 const ROWS: [&str; 6] = ["v_x", "v_y", "v_z", "\\omega_x", "\\omega_y", "\\omega_z"];
@@ -28,6 +28,7 @@ pub(crate) fn present(p: &Jacobian, d: &Derivation<JacobianResult>) -> Vec<Step>
     let n = j.axes.len();
     let tex = |e: &Expr| latex(e, Notation::Compact, legend);
     let vec3 = |v: &[Expr]| bmatrix(&v.iter().map(|e| vec![tex(e)]).collect::<Vec<_>>());
+    let cell3 = |v: &[Expr]| column_inline(&v.iter().map(tex).collect::<Vec<_>>());
     let mut steps = Vec::new();
 
     // 1. The axes.
@@ -46,8 +47,8 @@ pub(crate) fn present(p: &Jacobian, d: &Derivation<JacobianResult>) -> Vec<Step>
                     Msg::JointRevolute
                 })),
                 Cell::Math(a.frame.to_string()),
-                Cell::Math(vec3(z)),
-                Cell::Math(vec3(o)),
+                Cell::Math(cell3(z)),
+                Cell::Math(cell3(o)),
             ]
         })
         .collect();

@@ -155,7 +155,12 @@ pub(crate) fn rule(op: &Op, lg: &Legend) -> Vec<Block> {
         }
         Op::Scale { .. } => out.push(Block::Text(Words::new(Msg::T2RuleScale))),
         Op::Shear { .. } => out.push(Block::Text(Words::new(Msg::T2RuleShear))),
-        Op::Reflect(Mirror::Line { .. }) => out.push(Block::Text(Words::new(Msg::T2RuleLine))),
+        Op::Reflect(Mirror::Line { .. }) => {
+            out.push(Block::Text(Words::new(Msg::T2RuleLine)));
+            out.push(Block::Math(
+                "M_L = \\frac{1}{a^2 + b^2}\\begin{bmatrix}\nb^2 - a^2 & -2ab & -2ac \\\\\n-2ab & a^2 - b^2 & -2bc \\\\\n0 & 0 & a^2 + b^2\n\\end{bmatrix}".into(),
+            ));
+        }
         Op::Reflect(_) => {}
     }
     if let Op::Reflect(_) = op {

@@ -148,7 +148,7 @@ pub(crate) fn present(p: &Transform2d, d: &Derivation<Transformed>) -> Vec<Step>
         } else {
             Msg::T2CompositeRule
         })
-        .with("order", order.join("\\,")),
+        .with("order", order.join("\\thinspace ")),
     )];
     blocks.push(Block::Math(format!(
         "M = {} = {}",
@@ -190,7 +190,7 @@ pub(crate) fn present(p: &Transform2d, d: &Derivation<Transformed>) -> Vec<Step>
     if let Some(mi) = &r.inverse {
         let order: Vec<String> = (1..=n).map(|k| format!("H_{{{k}}}^{{-1}}")).collect();
         let mut blocks = vec![Block::Text(
-            Words::new(Msg::T2InverseRule).with("order", order.join("\\,")),
+            Words::new(Msg::T2InverseRule).with("order", order.join("\\thinspace ")),
         )];
         for (k, h) in r.inverses.iter().enumerate() {
             blocks.push(Block::Math(format!(
