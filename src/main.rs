@@ -15,6 +15,7 @@ use kinematex::Lang;
 use kinematex::book::site;
 use kinematex::book::{self, BuildOptions};
 use kinematex::render::json;
+use kinematex::render::latex;
 use kinematex::render::templates::Templates;
 use kinematex::solution::{Msg, Words};
 
@@ -65,6 +66,10 @@ enum Command {
         file: PathBuf,
         #[arg(long, value_enum, default_value = "markdown")]
         format: Format,
+        /// With `--format latex`: a whole document (preamble, `\begin{document}` …
+        /// `\end{document}`) that pdflatex compiles, instead of a fragment.
+        #[arg(long)]
+        standalone: bool,
         /// A folder whose page.md, layout.html, fragment.tex or book.css replace the built-in.
         #[arg(long)]
         templates: Option<PathBuf>,
@@ -111,8 +116,17 @@ fn main() -> ExitCode {
         Command::Solve {
             file,
             format,
+            standalone,
             templates,
-        } => solve(&file, format, templates.as_deref(), lang),
+        } => {
+            if standalone && !matches!(format, Format::Latex) {
+                err(
+                    "error: --standalone makes a whole LaTeX document: use it with --format latex\n",
+                );
+                return ExitCode::from(2);
+            }
+            solve(&file, format, standalone, templates.as_deref(), lang)
+        }
         Command::Check { paths, templates } => check(&paths, templates.as_deref(), lang),
     }
 }
@@ -185,13 +199,19 @@ fn build(problems: &Path, out_dir: &Path, dir: Option<&Path>, lang: Lang) -> Exi
     }
 }
 
-fn solve(file: &Path, format: Format, dir: Option<&Path>, lang: Lang) -> ExitCode {
+fn solve(
+    file: &Path,
+    format: Format,
+    standalone: bool,
+    dir: Option<&Path>,
+    lang: Lang,
+) -> ExitCode {
     let templates = match templates(dir) {
         Ok(t) => t,
         Err(code) => return code,
     };
     if is_lesson(file) {
-        return solve_lesson(file, format, &templates, lang);
+        return solve_lesson(file, format, standalone, &templates, lang);
     }
     // The book's verdict: loaded, solved, verified, its page typeset and its links checked.
     let checked = match book::check_file(file, &templates, lang, &kinematex::solve, None) {
@@ -204,6 +224,7 @@ fn solve(file: &Path, format: Format, dir: Option<&Path>, lang: Lang) -> ExitCod
     let s = &checked.solution;
     let text = match format {
         Format::Markdown => checked.markdown.clone(),
+        Format::Latex if standalone => latex::standalone(&templates.latex(s, lang), lang),
         Format::Latex => templates.latex(s, lang),
         Format::Json => json::json(s),
         Format::Html => match site::solution_page(s, &templates, lang) {
@@ -236,8 +257,14 @@ fn solve(file: &Path, format: Format, dir: Option<&Path>, lang: Lang) -> ExitCod
     }
 }
 
-/// A lesson's page: its Markdown, or one standalone HTML page.
-fn solve_lesson(file: &Path, format: Format, templates: &Templates, lang: Lang) -> ExitCode {
+/// A lesson's page: its Markdown, its LaTeX, or one standalone HTML page.
+fn solve_lesson(
+    file: &Path,
+    format: Format,
+    standalone: bool,
+    templates: &Templates,
+    lang: Lang,
+) -> ExitCode {
     let checked = match book::check_lesson(file, lang) {
         Ok(c) => c,
         Err(e) => {
@@ -254,9 +281,17 @@ fn solve_lesson(file: &Path, format: Format, templates: &Templates, lang: Lang) 
                 return ExitCode::from(2);
             }
         },
-        Format::Latex | Format::Json => {
+        Format::Latex => {
+            let body = latex::page(&checked.lesson.markdown, lang);
+            if standalone {
+                latex::standalone(&body, lang)
+            } else {
+                body
+            }
+        }
+        Format::Json => {
             err(&format!(
-                "error: a lesson is written as Markdown or HTML: use --format markdown or --format html\n  --> {}\n",
+                "error: a lesson is written as Markdown, LaTeX or HTML: use --format markdown, latex or html\n  --> {}\n",
                 file.display()
             ));
             return ExitCode::from(2);

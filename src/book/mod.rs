@@ -256,6 +256,23 @@ pub(crate) fn assemble(
             .collect(),
         appendix: std::slice::from_ref(&verification),
     };
+    // The whole book as one LaTeX document, from the same Markdown pages.
+    let latex_book = crate::render::latex::book(
+        &crate::render::latex::BookParts {
+            title: &config.title,
+            introduction_title: &config.introduction.title,
+            introduction: &config.introduction.markdown,
+            chapters: (chapters.iter())
+                .map(|c| {
+                    let pages = c.pages.iter().map(|p| p.markdown.as_str()).collect();
+                    (c.title.as_str(), pages)
+                })
+                .collect(),
+            appendix: vec![verification.markdown.as_str()],
+        },
+        lang,
+    );
+    files.insert(LATEX_BOOK.to_string(), latex_book.into_bytes());
     for (path, bytes) in site::site(&outline, templates, lang).map_err(BuildError::Page)? {
         files.insert(format!("html/{path}"), bytes);
     }
@@ -733,6 +750,9 @@ fn introduction(config: &BookConfig, chapters: &[Chapter], lang: Lang) -> String
     }
     out
 }
+
+/// The whole book as one LaTeX document, inside the book's folder.
+pub const LATEX_BOOK: &str = "latex/book.tex";
 
 /// The file that marks a folder as written by kinematex: only such a folder (or an empty one)
 /// is ever replaced by a build.

@@ -1,7 +1,20 @@
-//! A solution as a LaTeX fragment (a `\section*` with its steps), for notes written in LaTeX.
+//! A solution or a page as LaTeX that pdflatex compiles: a fragment (a `\section*` with its
+//! steps) for notes written in LaTeX, a whole document (`--standalone`), and the whole book as
+//! one document (`book/latex/book.tex`).
+//!
+//! pdflatex reads UTF-8 but has no glyphs for most of the prose's notation, so the text is
+//! mapped (see [`prose`] and [`math`]): prose notation such as ⁰T₄ or θ₁ is written as math
+//! (`${}^{0}T_{4}$`, `$\theta_{1}$`), symbols by a table of LaTeX commands (`−` is `$-$`, `★`
+//! is `$\star$`, `①` is `\circled{1}`), a run of Devanagari (the glossary's Hindi) is
+//! `\hindi{…}`, a macro of the preamble that prints a note instead (pdflatex has no Devanagari
+//! font; with XeLaTeX it can be redefined to print its argument), and any other character
+//! outside the table as `\uchar{XXXX}` (its code point, printed visibly). Figures are left out
+//! with a sentence naming the figure and its SVG file in the HTML book.
 
 use askama::Template;
+use pulldown_cmark::{Alignment, Event, HeadingLevel, Options, Parser, Tag, TagEnd};
 
+use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, Lang, Solution};
 
 #[derive(Template)]
@@ -23,7 +36,7 @@ struct StepView {
 pub fn latex(s: &Solution, lang: Lang) -> String {
     let view = FragmentView {
         title: text(&s.title),
-        statement: s.statement.as_deref().map(|t| text(t.trim())),
+        statement: s.statement.as_deref().map(|t| statement(t, lang)),
         kind: s.kind,
         steps: s
             .steps
@@ -34,46 +47,380 @@ pub fn latex(s: &Solution, lang: Lang) -> String {
             })
             .collect(),
     };
-    let mut out = view.render().expect("the fragment template renders");
+    let out = view.render().expect("the fragment template renders");
+    tidy(&out)
+}
+
+/// A problem's statement (Markdown: paragraphs, lists, inline math) as LaTeX.
+pub(crate) fn statement(md: &str, lang: Lang) -> String {
+    markdown(md, Headings::Fragment, lang).trim().to_string()
+}
+
+/// One blank line between blocks, one newline at the end.
+fn tidy(s: &str) -> String {
+    let mut out = s.to_string();
     while out.contains("\n\n\n") {
         out = out.replace("\n\n\n", "\n\n");
     }
     format!("{}\n", out.trim())
 }
 
-/// Prose with inline math: LaTeX specials outside `$…$` escaped, `**bold**` as \textbf and
-/// `*emphasis*` as \emph.
+/// The packages and macros every fragment needs; `--standalone` and the book start with it.
+pub fn preamble(class: &str, lang: Lang) -> String {
+    let hindi = text(&Words::new(Msg::LatexHindi).say(lang));
+    format!(
+        "\\documentclass[11pt]{{{class}}}\n\
+         \\usepackage[utf8]{{inputenc}}\n\
+         \\usepackage{{amsmath}}\n\
+         \\usepackage{{amssymb}}\n\
+         \\usepackage{{array}}\n\
+         \\usepackage{{longtable}}\n\
+         \\usepackage[margin=2cm]{{geometry}}\n\
+         \\setlength{{\\parindent}}{{0pt}}\n\
+         \\setlength{{\\parskip}}{{0.5em}}\n\
+         % The list bullet from the math fonts (the text one would be a bitmap font).\n\
+         \\renewcommand{{\\labelitemi}}{{$\\bullet$}}\n\
+         % Devanagari (the glossary's Hindi) has no pdflatex font: a note is printed instead.\n\
+         \\providecommand{{\\hindi}}[1]{{\\textit{{{hindi}}}}}\n\
+         % A digit in a circle (the notes' numbered steps), from Type 1 glyphs.\n\
+         \\providecommand{{\\circled}}[1]{{\\mbox{{\\ooalign{{$\\bigcirc$\\cr\\hidewidth\\footnotesize#1\\hidewidth\\cr}}}}}}\n\
+         % A character pdflatex cannot typeset, by its code point.\n\
+         \\providecommand{{\\uchar}}[1]{{\\textsf{{[U+#1]}}}}\n"
+    )
+}
+
+/// A whole document around a fragment or a page: `\documentclass{article}` … `\end{document}`.
+pub fn standalone(body: &str, lang: Lang) -> String {
+    format!(
+        "{}\n\\begin{{document}}\n\n{}\n\\end{{document}}\n",
+        preamble("article", lang),
+        body.trim()
+    )
+}
+
+/// How a page's Markdown headings become LaTeX.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Headings {
+    /// A page alone: `#` is `\section*`, `##` `\subsection*`, deeper `\subsubsection*`.
+    Fragment,
+    /// A page of the book: `#` is a numbered `\section` (in the table of contents).
+    Book,
+    /// A page that is a chapter of the book (the verification details): `#` is `\chapter`,
+    /// `##` `\section*`, deeper `\subsection*`.
+    Chapter,
+    /// The introduction, under the book's title page: its `#` (the title) is left out.
+    Introduction,
+}
+
+/// A lesson's (or any page's) Markdown as a LaTeX fragment.
+pub fn page(md: &str, lang: Lang) -> String {
+    markdown(md, Headings::Fragment, lang)
+}
+
+/// The parts of the book, for [`book`]: Markdown pages, in reading order.
+pub struct BookParts<'a> {
+    pub title: &'a str,
+    pub introduction_title: &'a str,
+    pub introduction: &'a str,
+    /// Each chapter's title and its pages.
+    pub chapters: Vec<(&'a str, Vec<&'a str>)>,
+    /// Pages after the chapters, each a chapter of its own.
+    pub appendix: Vec<&'a str>,
+}
+
+/// The whole book as one LaTeX document (`book/latex/book.tex`): a title, the table of
+/// contents, the introduction, a `\chapter` a chapter with a `\section` a page, then the
+/// appendix pages.
+pub fn book(parts: &BookParts, lang: Lang) -> String {
+    let mut out = preamble("report", lang);
+    out.push_str(&format!(
+        "\\title{{{}}}\n\\author{{}}\n\\date{{}}\n\n\\begin{{document}}\n\\maketitle\n\\tableofcontents\n\n",
+        text(parts.title)
+    ));
+    let intro = text(parts.introduction_title);
+    out.push_str(&format!(
+        "\\chapter*{{{intro}}}\n\\addcontentsline{{toc}}{{chapter}}{{{intro}}}\n\n"
+    ));
+    out.push_str(&markdown(parts.introduction, Headings::Introduction, lang));
+    for (title, pages) in &parts.chapters {
+        out.push_str(&format!("\n\\chapter{{{}}}\n\n", text(title)));
+        for page in pages {
+            out.push_str(&markdown(page, Headings::Book, lang));
+            out.push('\n');
+        }
+    }
+    for page in &parts.appendix {
+        out.push('\n');
+        out.push_str(&markdown(page, Headings::Chapter, lang));
+    }
+    out.push_str("\n\\end{document}\n");
+    tidy(&out)
+}
+
+/// A Markdown page (a lesson, the introduction, a problem's page in the book) as LaTeX.
+pub(crate) fn markdown(md: &str, headings: Headings, lang: Lang) -> String {
+    let opts = Options::ENABLE_MATH | Options::ENABLE_TABLES | Options::ENABLE_STRIKETHROUGH;
+    let mut w = Writer {
+        out: String::new(),
+        headings,
+        lang,
+        lists: Vec::new(),
+        table: None,
+        image: None,
+        code: None,
+    };
+    for event in Parser::new_ext(md, opts) {
+        w.event(event);
+    }
+    tidy(&w.out)
+}
+
+struct Table {
+    columns: usize,
+    row: Vec<String>,
+    cell: String,
+    head: bool,
+}
+
+struct Writer {
+    out: String,
+    headings: Headings,
+    lang: Lang,
+    /// Ordered (`enumerate`) or not, a list per level.
+    lists: Vec<bool>,
+    table: Option<Table>,
+    /// The alt text of the figure being read.
+    image: Option<(String, String)>,
+    /// The lines of the code block being read.
+    code: Option<String>,
+}
+
+impl Writer {
+    /// Where inline text goes: the table cell, the figure's alt text, or the page.
+    fn sink(&mut self) -> &mut String {
+        if let Some((_, alt)) = &mut self.image {
+            return alt;
+        }
+        if let Some(t) = &mut self.table {
+            return &mut t.cell;
+        }
+        &mut self.out
+    }
+
+    fn event(&mut self, event: Event<'_>) {
+        if let Some(code) = &mut self.code {
+            match event {
+                Event::Text(t) => code.push_str(&t),
+                Event::End(TagEnd::CodeBlock) => {
+                    let code = self.code.take().unwrap_or_default();
+                    let lines: Vec<String> = code
+                        .trim_end()
+                        .lines()
+                        .map(|l| {
+                            let mut s = String::new();
+                            plain(&mut s, l);
+                            s.replace(' ', "~")
+                        })
+                        .collect();
+                    self.out.push_str(&format!(
+                        "\n\n\\begin{{flushleft}}\\ttfamily\n{}\n\\end{{flushleft}}\n\n",
+                        lines.join("\\\\\n")
+                    ));
+                }
+                _ => {}
+            }
+            return;
+        }
+        match event {
+            Event::Start(tag) => self.start(tag),
+            Event::End(tag) => self.end(tag),
+            Event::Text(t) => {
+                let mut s = String::new();
+                plain(&mut s, &t);
+                self.sink().push_str(&s);
+            }
+            Event::Code(c) => {
+                let mut s = String::new();
+                plain(&mut s, &c);
+                let s = format!("\\texttt{{{s}}}");
+                self.sink().push_str(&s);
+            }
+            Event::InlineMath(m) => push_math(self.sink(), &math(&m)),
+            Event::DisplayMath(m) => {
+                let s = format!("\n\\[\n{}\n\\]\n", math(m.trim()));
+                self.sink().push_str(&s);
+            }
+            Event::SoftBreak => self.sink().push('\n'),
+            Event::HardBreak => self.sink().push_str("\\\\\n"),
+            Event::Rule => self.out.push_str("\n\n\\medskip\\hrule\\medskip\n\n"),
+            // Raw HTML, footnotes and task boxes are not in the book's pages.
+            _ => {}
+        }
+    }
+
+    fn start(&mut self, tag: Tag<'_>) {
+        match tag {
+            Tag::Paragraph => self.sink().push_str("\n\n"),
+            Tag::Heading { .. } => self.out.push_str("\n\n"),
+            Tag::BlockQuote(_) => self.out.push_str("\n\n\\begin{quote}\n"),
+            Tag::CodeBlock(_) => self.code = Some(String::new()),
+            Tag::List(first) => {
+                self.lists.push(first.is_some());
+                let env = if first.is_some() {
+                    "enumerate"
+                } else {
+                    "itemize"
+                };
+                self.out.push_str(&format!("\n\n\\begin{{{env}}}\n"));
+            }
+            Tag::Item => self.out.push_str("\n\\item "),
+            Tag::Table(align) => {
+                let columns = align.len();
+                let width = format!("{:.3}", 0.92 / columns.max(1) as f64);
+                let spec: String = align
+                    .iter()
+                    .map(|a| {
+                        let ragged = match a {
+                            Alignment::Right => "\\raggedleft",
+                            Alignment::Center => "\\centering",
+                            _ => "\\raggedright",
+                        };
+                        format!(">{{{ragged}\\arraybackslash}}p{{{width}\\linewidth}}")
+                    })
+                    .collect();
+                self.out
+                    .push_str(&format!("\n\n\\begin{{longtable}}{{{spec}}}\n"));
+                self.table = Some(Table {
+                    columns,
+                    row: Vec::new(),
+                    cell: String::new(),
+                    head: false,
+                });
+            }
+            Tag::TableHead => {
+                if let Some(t) = &mut self.table {
+                    t.head = true;
+                }
+            }
+            Tag::Emphasis => self.sink().push_str("\\emph{"),
+            Tag::Strong => self.sink().push_str("\\textbf{"),
+            Tag::Strikethrough => self.sink().push('{'),
+            Tag::Image { dest_url, .. } => self.image = Some((dest_url.to_string(), String::new())),
+            _ => {}
+        }
+    }
+
+    fn end(&mut self, tag: TagEnd) {
+        match tag {
+            TagEnd::Paragraph => self.sink().push_str("\n\n"),
+            TagEnd::Heading(level) => {
+                // The heading's text is what was written since the heading began.
+                let start = self.out.rfind("\n\n").map_or(0, |i| i + 2);
+                let title = self.out[start..].trim().to_string();
+                self.out.truncate(start);
+                let command = match (level, self.headings) {
+                    (HeadingLevel::H1, Headings::Introduction) => continue_without(),
+                    (HeadingLevel::H1, Headings::Book) => "\\section",
+                    (HeadingLevel::H1, Headings::Fragment) => "\\section*",
+                    (HeadingLevel::H1, Headings::Chapter) => "\\chapter",
+                    (HeadingLevel::H2, Headings::Chapter | Headings::Introduction) => "\\section*",
+                    (HeadingLevel::H2, _) => "\\subsection*",
+                    (_, Headings::Chapter | Headings::Introduction) => "\\subsection*",
+                    _ => "\\subsubsection*",
+                };
+                if !command.is_empty() {
+                    self.out.push_str(&format!("{command}{{{title}}}\n\n"));
+                }
+            }
+            TagEnd::BlockQuote(_) => self.out.push_str("\n\\end{quote}\n\n"),
+            TagEnd::List(_) => {
+                let ordered = self.lists.pop().unwrap_or(false);
+                let env = if ordered { "enumerate" } else { "itemize" };
+                self.out.push_str(&format!("\n\\end{{{env}}}\n\n"));
+            }
+            TagEnd::TableCell => {
+                if let Some(t) = &mut self.table {
+                    let cell = std::mem::take(&mut t.cell);
+                    t.row.push(cell.trim().to_string());
+                }
+            }
+            TagEnd::TableHead | TagEnd::TableRow => {
+                if let Some(t) = &mut self.table {
+                    let mut row = std::mem::take(&mut t.row);
+                    row.resize(t.columns, String::new());
+                    let line = format!("{} \\\\\n", row.join(" & "));
+                    let head = std::mem::replace(&mut t.head, false);
+                    let line = if head {
+                        // The head is repeated on each page the table runs over.
+                        format!("{line}\\hline\n\\endhead\n")
+                    } else {
+                        line
+                    };
+                    self.out.push_str(&line);
+                }
+            }
+            TagEnd::Table => {
+                self.table = None;
+                self.out.push_str("\\end{longtable}\n\n");
+            }
+            TagEnd::Emphasis | TagEnd::Strong | TagEnd::Strikethrough => self.sink().push('}'),
+            TagEnd::Image => {
+                if let Some((url, alt)) = self.image.take() {
+                    let note = figure_note(&url, alt.trim(), self.lang);
+                    self.sink().push_str(&note);
+                }
+            }
+            _ => {}
+        }
+    }
+}
+
+/// No heading command: the heading is left out.
+fn continue_without() -> &'static str {
+    ""
+}
+
+/// What the LaTeX says where the HTML book has a figure: its caption and its file.
+fn figure_note(file: &str, alt_latex: &str, lang: Lang) -> String {
+    let mut name = String::new();
+    plain(&mut name, file);
+    let words = text(&Words::new(Msg::LatexFigure).with("file", "\u{1}").say(lang));
+    let words = words.replace('\u{1}', &format!("\\texttt{{{name}}}"));
+    format!("\\begin{{quote}}\\small\\textit{{{words}}} {alt_latex}\\end{{quote}}")
+}
+
+/// Prose with inline math (catalog words): LaTeX specials outside `$…$` escaped, the notation
+/// and symbols mapped (see the module's text), `**bold**` as \textbf and `*emphasis*` as \emph.
 pub(crate) fn text(s: &str) -> String {
     let mut out = String::new();
-    let mut in_math = false;
     let mut bold = false;
     let mut emph = false;
-    let mut chars = s.chars().peekable();
-    while let Some(c) = chars.next() {
+    let mut rest = s;
+    while let Some(c) = rest.chars().next() {
         if c == '$' {
-            in_math = !in_math;
-            out.push(c);
-        } else if in_math {
-            out.push(c);
-        } else if c == '*' && chars.peek() == Some(&'*') {
-            chars.next();
+            // An inline formula up to the next `$`.
+            let body = &rest[1..];
+            let end = body.find('$').unwrap_or(body.len());
+            push_math(&mut out, &math(&body[..end]));
+            rest = body.get(end + 1..).unwrap_or("");
+            continue;
+        }
+        if let Some(after) = rest.strip_prefix("**") {
             out.push_str(if bold { "}" } else { "\\textbf{" });
             bold = !bold;
-        } else if c == '*' {
+            rest = after;
+            continue;
+        }
+        if c == '*' {
             out.push_str(if emph { "}" } else { "\\emph{" });
             emph = !emph;
-        } else {
-            match c {
-                '&' | '%' | '#' | '_' | '{' | '}' => {
-                    out.push('\\');
-                    out.push(c);
-                }
-                '\\' => out.push_str("\\textbackslash{}"),
-                '~' => out.push_str("\\textasciitilde{}"),
-                '^' => out.push_str("\\textasciicircum{}"),
-                c => out.push(c),
-            }
+            rest = &rest[1..];
+            continue;
         }
+        // Plain text up to the next `$` or `*`.
+        let end = rest.find(['$', '*']).unwrap_or(rest.len());
+        plain(&mut out, &rest[..end]);
+        rest = &rest[end..];
     }
     for open in [bold, emph] {
         if open {
@@ -83,41 +430,442 @@ pub(crate) fn text(s: &str) -> String {
     out
 }
 
+/// Superscript characters and what they stand for.
+fn superscript(c: char) -> Option<char> {
+    Some(match c {
+        '⁰' => '0',
+        '¹' => '1',
+        '²' => '2',
+        '³' => '3',
+        '⁴' => '4',
+        '⁵' => '5',
+        '⁶' => '6',
+        '⁷' => '7',
+        '⁸' => '8',
+        '⁹' => '9',
+        '⁺' => '+',
+        '⁻' => '-',
+        'ⁱ' => 'i',
+        'ⁿ' => 'n',
+        'ᵀ' => 'T',
+        _ => return None,
+    })
+}
+
+/// Subscript characters and what they stand for.
+fn subscript(c: char) -> Option<char> {
+    Some(match c {
+        '₀' => '0',
+        '₁' => '1',
+        '₂' => '2',
+        '₃' => '3',
+        '₄' => '4',
+        '₅' => '5',
+        '₆' => '6',
+        '₇' => '7',
+        '₈' => '8',
+        '₉' => '9',
+        '₊' => '+',
+        '₋' => '-',
+        'ᵢ' => 'i',
+        'ⱼ' => 'j',
+        'ₖ' => 'k',
+        'ₙ' => 'n',
+        _ => return None,
+    })
+}
+
+/// A Greek letter as its LaTeX command.
+fn greek(c: char) -> Option<&'static str> {
+    Some(match c {
+        'α' => "\\alpha",
+        'β' => "\\beta",
+        'γ' => "\\gamma",
+        'δ' => "\\delta",
+        'ε' => "\\varepsilon",
+        'ζ' => "\\zeta",
+        'η' => "\\eta",
+        'θ' => "\\theta",
+        'κ' => "\\kappa",
+        'λ' => "\\lambda",
+        'μ' => "\\mu",
+        'ν' => "\\nu",
+        'ξ' => "\\xi",
+        'π' => "\\pi",
+        'ρ' => "\\rho",
+        'σ' => "\\sigma",
+        'τ' => "\\tau",
+        'φ' => "\\varphi",
+        'ϕ' => "\\phi",
+        'χ' => "\\chi",
+        'ψ' => "\\psi",
+        'ω' => "\\omega",
+        'Γ' => "\\Gamma",
+        'Δ' => "\\Delta",
+        'Θ' => "\\Theta",
+        'Λ' => "\\Lambda",
+        'Π' => "\\Pi",
+        'Σ' => "\\Sigma",
+        'Φ' => "\\Phi",
+        'Ψ' => "\\Psi",
+        'Ω' => "\\Omega",
+        _ => return None,
+    })
+}
+
+/// A symbol as math (`−` is `-`, `≤` is `\le`), the same in prose (inside `$…$`) and in math.
+fn math_symbol(c: char) -> Option<&'static str> {
+    Some(match c {
+        '−' => "-",
+        '×' => "\\times",
+        '·' | '⋅' => "\\cdot",
+        '≤' => "\\le",
+        '≥' => "\\ge",
+        '≠' => "\\ne",
+        '≈' => "\\approx",
+        '±' => "\\pm",
+        '∓' => "\\mp",
+        '√' => "\\surd",
+        '∞' => "\\infty",
+        '→' => "\\to",
+        '←' => "\\leftarrow",
+        '↦' => "\\mapsto",
+        '↔' => "\\leftrightarrow",
+        '⇒' => "\\Rightarrow",
+        '⇔' => "\\Leftrightarrow",
+        '∈' => "\\in",
+        '∑' => "\\sum",
+        '∏' => "\\prod",
+        '∂' => "\\partial",
+        '∘' => "\\circ",
+        '⊥' => "\\perp",
+        '‖' => "\\|",
+        '∥' => "\\parallel",
+        '★' => "\\star",
+        '☆' => "\\star",
+        '✓' | '✔' => "\\checkmark",
+        '′' => "'",
+        '″' => "''",
+        '°' => "^{\\circ}",
+        '∠' => "\\angle",
+        '≡' => "\\equiv",
+        '∝' => "\\propto",
+        '…' => "\\dots",
+        '⋯' => "\\cdots",
+        _ => return None,
+    })
+}
+
+/// Characters outside ASCII that pdflatex (UTF-8 input, the OT1 fonts) typesets as they are.
+fn text_passthrough(c: char) -> bool {
+    // Latin-1 letters (OT1 composes their accents), but the eth and thorn it has no glyph for.
+    let latin = matches!(c, 'À'..='ÿ') && !matches!(c, '×' | '÷' | 'Ð' | 'Þ' | 'ð' | 'þ');
+    latin || matches!(c, '–' | '—' | '‘' | '’' | '“' | '”')
+}
+
+fn is_devanagari(c: char) -> bool {
+    matches!(c, '\u{0900}'..='\u{097F}' | '\u{A8E0}'..='\u{A8FF}' | '\u{200C}' | '\u{200D}')
+}
+
+/// Plain prose (no math delimiters) as LaTeX: specials escaped, notation as math, symbols by
+/// the table, Devanagari as `\hindi{…}`.
+pub(crate) fn plain(out: &mut String, s: &str) {
+    let chars: Vec<char> = s.chars().collect();
+    let mut i = 0;
+    while i < chars.len() {
+        let c = chars[i];
+        // Prose notation: ⁰T₄, θ₁, Rᵀ, p′, x², a lone θ.
+        if let Some((end, tex)) = notation(&chars, i) {
+            push_math(out, &tex);
+            i = end;
+            continue;
+        }
+        if is_devanagari(c) {
+            let mut j = i;
+            while j < chars.len() && (is_devanagari(chars[j]) || chars[j] == ' ') {
+                j += 1;
+            }
+            while j > i && chars[j - 1] == ' ' {
+                j -= 1;
+            }
+            let run: String = chars[i..j].iter().collect();
+            out.push_str(&format!("\\hindi{{{run}}}"));
+            i = j;
+            continue;
+        }
+        match c {
+            '&' | '%' | '#' | '_' | '{' | '}' | '$' => {
+                out.push('\\');
+                out.push(c);
+            }
+            '\\' => out.push_str("\\textbackslash{}"),
+            '~' => out.push_str("\\textasciitilde{}"),
+            '^' => out.push_str("\\textasciicircum{}"),
+            // OT1 has no glyphs for these: the math ones.
+            '<' | '>' | '|' => push_math(out, &c.to_string()),
+            '…' => out.push_str("\\dots{}"),
+            '°' => push_math(out, "^{\\circ}"),
+            '①'..='⑨' => {
+                let n = c as u32 - '①' as u32 + 1;
+                out.push_str(&format!("\\circled{{{n}}}"));
+            }
+            c if c.is_ascii() || text_passthrough(c) => out.push(c),
+            c => match math_symbol(c) {
+                Some(m) => push_math(out, m),
+                None => out.push_str(&format!("\\uchar{{{:04X}}}", c as u32)),
+            },
+        }
+        i += 1;
+    }
+}
+
+/// Inline math after text: a formula that follows another directly joins it (`$a$$b$` would
+/// open display math).
+fn push_math(out: &mut String, tex: &str) {
+    if out.ends_with('$') && !out.ends_with("\\$") {
+        out.pop();
+        // A command name before a letter needs a space.
+        if out.ends_with(|c: char| c.is_ascii_alphabetic())
+            && tex.starts_with(|c: char| c.is_ascii_alphabetic())
+        {
+            out.push(' ');
+        }
+    } else {
+        out.push('$');
+    }
+    out.push_str(tex);
+    out.push('$');
+}
+
+/// A run of prose notation starting at `i`: superscripts, a letter, subscripts, superscripts
+/// (`⁰T₄` is `{}^{0}T_{4}`), or a Greek letter alone; as math text, with where it ends.
+fn notation(chars: &[char], i: usize) -> Option<(usize, String)> {
+    let mut j = i;
+    let mut tex = String::new();
+    let pre: String = chars[j..].iter().map_while(|&c| superscript(c)).collect();
+    j += pre.chars().count();
+    if !pre.is_empty() {
+        tex.push_str(&format!("{{}}^{{{pre}}}"));
+    }
+    let base = chars.get(j).copied();
+    let greek_base = base.and_then(greek);
+    let letter = base.is_some_and(|b| b.is_ascii_alphabetic()) || greek_base.is_some();
+    let after = |k: usize| {
+        chars
+            .get(k)
+            .is_some_and(|&c| subscript(c).is_some() || superscript(c).is_some() || c == '′')
+    };
+    // A Latin letter is notation only with an index or a mark; a Greek letter always is.
+    if letter && (greek_base.is_some() || after(j + 1) || !pre.is_empty()) {
+        match greek_base {
+            Some(g) => {
+                tex.push_str(g);
+                tex.push(' ');
+            }
+            None => tex.push(chars[j]),
+        }
+        j += 1;
+    } else if pre.is_empty() {
+        return None;
+    }
+    loop {
+        let sub: String = chars[j..].iter().map_while(|&c| subscript(c)).collect();
+        if !sub.is_empty() {
+            j += sub.chars().count();
+            tex = format!("{}_{{{sub}}}", tex.trim_end());
+            continue;
+        }
+        let sup: String = chars[j..].iter().map_while(|&c| superscript(c)).collect();
+        if !sup.is_empty() {
+            j += sup.chars().count();
+            tex = format!("{}^{{{sup}}}", tex.trim_end());
+            continue;
+        }
+        if chars.get(j) == Some(&'′') {
+            j += 1;
+            tex = format!("{}'", tex.trim_end());
+            continue;
+        }
+        break;
+    }
+    Some((j, tex.trim_end().to_string()))
+}
+
+/// Math text with its Unicode written as LaTeX: `θ₁` is `\theta_{1}`, `30°` is `30^{\circ}`,
+/// `−` is `-`; anything else pdflatex cannot read is `\text{\uchar{…}}`.
+pub(crate) fn math(tex: &str) -> String {
+    if tex.is_ascii() {
+        return tex.to_string();
+    }
+    let mut out = String::with_capacity(tex.len() + 8);
+    let mut chars = tex.chars().peekable();
+    while let Some(c) = chars.next() {
+        if c.is_ascii() {
+            out.push(c);
+            continue;
+        }
+        if let Some(d) = subscript(c) {
+            let mut run = d.to_string();
+            while let Some(d) = chars.peek().and_then(|&c| subscript(c)) {
+                run.push(d);
+                chars.next();
+            }
+            out.push_str(&format!("_{{{run}}}"));
+            continue;
+        }
+        if let Some(d) = superscript(c) {
+            let mut run = d.to_string();
+            while let Some(d) = chars.peek().and_then(|&c| superscript(c)) {
+                run.push(d);
+                chars.next();
+            }
+            out.push_str(&format!("^{{{run}}}"));
+            continue;
+        }
+        let command = greek(c).or_else(|| math_symbol(c));
+        match command {
+            Some(m) => {
+                out.push_str(m);
+                // A command name ends at a letter only with a space.
+                if m.ends_with(|l: char| l.is_ascii_alphabetic())
+                    && chars.peek().is_some_and(|n| n.is_ascii_alphabetic())
+                {
+                    out.push(' ');
+                }
+            }
+            None if is_devanagari(c) => {
+                let mut run = c.to_string();
+                while let Some(&n) = chars.peek() {
+                    if !(is_devanagari(n) || n == ' ') {
+                        break;
+                    }
+                    run.push(n);
+                    chars.next();
+                }
+                out.push_str(&format!("\\text{{\\hindi{{{}}}}}", run.trim_end()));
+            }
+            None => out.push_str(&format!("\\text{{\\uchar{{{:04X}}}}}", c as u32)),
+        }
+    }
+    out
+}
+
 fn cell(c: &Cell, lang: Lang) -> String {
     match c {
         Cell::Words(w) => text(&w.say(lang)),
-        Cell::Math(m) => format!("${m}$"),
+        Cell::Math(m) => format!("${}$", math(m)),
     }
 }
 
 pub(crate) fn block(b: &Block, lang: Lang) -> String {
     match b {
         Block::Text(w) => text(&w.say(lang)),
-        Block::Math(m) => format!("\\[\n{m}\n\\]"),
+        Block::Math(m) => format!("\\[\n{}\n\\]", math(&super::markdown::one_row_a_line(m))),
         Block::MathWords { tex, words } => {
-            format!(
-                "\\[\n{}\n\\]",
-                crate::solution::math_words(tex, words, lang)
-            )
+            let tex = crate::solution::math_words(tex, words, lang);
+            format!("\\[\n{}\n\\]", math(&super::markdown::one_row_a_line(&tex)))
         }
         Block::Table { head, rows } => {
-            let mut out = format!("\\begin{{tabular}}{{{}}}\n", "c".repeat(head.len()));
+            let mut out = format!("\\begin{{longtable}}{{{}}}\n", "l".repeat(head.len()));
             let line = |cells: Vec<String>| format!("{} \\\\\n", cells.join(" & "));
             out.push_str(&line(head.iter().map(|c| cell(c, lang)).collect()));
-            out.push_str("\\hline\n");
+            out.push_str("\\hline\n\\endhead\n");
             for r in rows {
                 out.push_str(&line(r.iter().map(|c| cell(c, lang)).collect()));
             }
-            out.push_str("\\end{tabular}");
+            out.push_str("\\end{longtable}");
             out
         }
-        Block::Figure { name, .. } => format!("% figure: {name}.svg"),
+        Block::Figure { name, alt, .. } => {
+            let mut alt_tex = String::new();
+            plain(&mut alt_tex, &alt.say(lang));
+            figure_note(&format!("{name}.svg"), &alt_tex, lang)
+        }
         Block::Legend(entries) => {
             let items: Vec<String> = entries
                 .iter()
-                .map(|e| format!("  \\item ${} = {}$", e.latex, e.definition))
+                .map(|e| format!("  \\item ${} = {}$", math(&e.latex), math(&e.definition)))
                 .collect();
             format!("\\begin{{itemize}}\n{}\n\\end{{itemize}}", items.join("\n"))
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn prose_notation_is_math() {
+        let cases = [
+            (
+                "the pose ⁰T₄ of the tool",
+                "the pose ${}^{0}T_{4}$ of the tool",
+            ),
+            (
+                "θ₁ and θ₂ = 30°",
+                "$\\theta_{1}$ and $\\theta_{2}$ = 30$^{\\circ}$",
+            ),
+            ("Rᵀ and p′", "$R^{T}$ and $p'$"),
+            ("a − b ≤ c", "a $-$ b $\\le$ c"),
+            ("★ ① 50% & x_1", "$\\star$ \\circled{1} 50\\% \\& x\\_1"),
+            (
+                "⁰T₄ = ⁰T₁·¹T₂",
+                "${}^{0}T_{4}$ = ${}^{0}T_{1}\\cdot{}^{1}T_{2}$",
+            ),
+            ("x² costs", "$x^{2}$ costs"),
+            ("plain text — fine", "plain text — fine"),
+            (
+                "पहले वाला बाद में, the first",
+                "\\hindi{पहले वाला बाद में}, the first",
+            ),
+            ("☃", "\\uchar{2603}"),
+        ];
+        for (src, want) in cases {
+            let mut out = String::new();
+            plain(&mut out, src);
+            assert_eq!(out, want, "{src}");
+        }
+    }
+
+    #[test]
+    fn math_unicode_is_latex() {
+        assert_eq!(math("\\cos 30° = θ₁"), "\\cos 30^{\\circ} = \\theta_{1}");
+        assert_eq!(math("a − b"), "a - b");
+        assert_eq!(math("θx"), "\\theta x");
+        assert_eq!(math("x_{1}"), "x_{1}");
+    }
+
+    #[test]
+    fn words_keep_math_and_emphasis() {
+        assert_eq!(
+            text("**Exact.** Frame $\\lbrace 1 \\rbrace$ at 90° is *moved*"),
+            "\\textbf{Exact.} Frame $\\lbrace 1 \\rbrace$ at 90$^{\\circ}$ is \\emph{moved}"
+        );
+    }
+
+    #[test]
+    fn a_page_of_markdown_becomes_latex() {
+        let md = "# Title ⁰T₁\n\nSome *text* with $x_1$ and `code`.\n\n$$\nA = \\begin{bmatrix}\n1 & 2\n\\end{bmatrix}\n$$\n\n- one\n- two\n\n| a | b |\n|---|---|\n| $1$ | x |\n\n![A figure](arm.svg)\n";
+        let tex = markdown(md, Headings::Book, Lang::En);
+        assert!(tex.starts_with("\\section{Title ${}^{0}T_{1}$}"), "{tex}");
+        assert!(
+            tex.contains("Some \\emph{text} with $x_1$ and \\texttt{code}."),
+            "{tex}"
+        );
+        assert!(
+            tex.contains("\\[\nA = \\begin{bmatrix}\n1 & 2\n\\end{bmatrix}\n\\]"),
+            "{tex}"
+        );
+        assert!(
+            tex.contains("\\begin{itemize}\n\n\\item one\n\\item two\n\\end{itemize}"),
+            "{tex}"
+        );
+        assert!(
+            tex.contains("a & b \\\\\n\\hline\n\\endhead\n$1$ & x \\\\\n"),
+            "{tex}"
+        );
+        assert!(tex.contains("\\texttt{arm.svg}"), "{tex}");
+        assert!(tex.contains("A figure"), "{tex}");
     }
 }

@@ -161,7 +161,7 @@ impl Templates {
                         out
                     })
                     .collect();
-                let statement = s.statement.as_deref().map(|t| latex::text(t.trim()));
+                let statement = s.statement.as_deref().map(|t| latex::statement(t, lang));
                 tidy(&c.fill(&[
                     ("title", &latex::text(&s.title)),
                     ("statement", statement.as_deref().unwrap_or("")),

@@ -12,6 +12,7 @@ mod diagnostics;
 mod files;
 mod fuzz_regressions;
 mod ik;
+mod latex_compiles;
 mod layers;
 mod lessons;
 mod markdown_host;

@@ -1,0 +1,128 @@
+//! LaTeX that compiles: every bundled page's `solve --format latex --standalone` (problems and
+//! lessons) and the whole book, `book/latex/book.tex`, go through pdflatex in a temporary folder.
+//!
+//! Without pdflatex the test says so and is skipped; with the environment variable `CI` set,
+//! a missing pdflatex fails it (CI installs a TeX distribution: see `.ci/run`).
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use crate::book::read_tree;
+use crate::common::{require_or_skip, root, run};
+
+/// pdflatex, if installed.
+fn pdflatex() -> Option<PathBuf> {
+    let path = std::env::var_os("PATH")?;
+    std::env::split_paths(&path)
+        .map(|d| d.join("pdflatex"))
+        .find(|p| p.is_file())
+}
+
+/// Compiles `name.tex` in `dir` once; the first error of the log on failure.
+fn compile(exe: &Path, dir: &Path, name: &str) -> Result<(), String> {
+    let out = Command::new(exe)
+        .args([
+            "-interaction=nonstopmode",
+            "-halt-on-error",
+            "-no-shell-escape",
+            &format!("{name}.tex"),
+        ])
+        .current_dir(dir)
+        .output()
+        .expect("pdflatex runs");
+    let log = std::fs::read_to_string(dir.join(format!("{name}.log"))).unwrap_or_default();
+    if out.status.success() && dir.join(format!("{name}.pdf")).is_file() {
+        // Only the Type 1 fonts of the distribution: no glyph made as a bitmap (a `.pk` font,
+        // the sign of a font encoding or symbol outside the preamble's fonts).
+        return match log.lines().find(|l| l.contains("pk>")) {
+            Some(l) => Err(format!("{name}.tex needed a bitmap font: {l}")),
+            None => Ok(()),
+        };
+    }
+    // pdflatex's error lines start with `!`; the lines after name the place.
+    let first: Vec<&str> = log
+        .lines()
+        .skip_while(|l| !l.starts_with('!'))
+        .take(6)
+        .collect();
+    Err(format!("{name}.tex: {}", first.join("\n    ")))
+}
+
+/// The bundled pages: every problem file and every lesson in the book's chapter folders.
+fn bundled_pages() -> Vec<String> {
+    let mut pages: Vec<String> = read_tree(&root().join("problems"))
+        .into_keys()
+        .filter(|rel| rel.contains('/'))
+        .filter(|rel| rel.ends_with(".toml") || rel.ends_with(".md"))
+        .map(|rel| format!("problems/{rel}"))
+        .collect();
+    pages.sort();
+    pages
+}
+
+#[test]
+fn every_page_and_the_book_compile_with_pdflatex() {
+    let Some(exe) = pdflatex() else {
+        require_or_skip(
+            "pdflatex",
+            "every page's LaTeX and book/latex/book.tex were not compiled",
+        );
+        return;
+    };
+    let tmp = tempfile::tempdir().unwrap();
+    let pages = bundled_pages();
+    assert!(pages.len() > 50, "only {} bundled pages", pages.len());
+    let mut failed = Vec::new();
+    let (mut problems, mut lessons) = (0, 0);
+    for (i, page) in pages.iter().enumerate() {
+        let o = run(&["solve", "--format", "latex", "--standalone", page]);
+        let tex = String::from_utf8(o.stdout).expect("UTF-8");
+        assert!(
+            tex.starts_with("\\documentclass") && tex.trim_end().ends_with("\\end{document}"),
+            "{page}: not a whole document (status {:?}): {}",
+            o.status.code(),
+            String::from_utf8_lossy(&o.stderr)
+        );
+        if page.ends_with(".md") {
+            lessons += 1;
+        } else {
+            problems += 1;
+        }
+        let name = format!("page-{i:02}");
+        std::fs::write(tmp.path().join(format!("{name}.tex")), tex).unwrap();
+        if let Err(e) = compile(&exe, tmp.path(), &name) {
+            failed.push(format!("{page} ({e})"));
+        }
+    }
+    assert!(
+        lessons > 10 && problems > 30,
+        "{lessons} lessons, {problems} problems"
+    );
+
+    // The whole book, twice: the second run writes the table of contents the first collected.
+    let book = std::fs::read(root().join("book/latex/book.tex")).expect("book/latex/book.tex");
+    std::fs::write(tmp.path().join("book.tex"), book).unwrap();
+    for pass in 1..=2 {
+        if let Err(e) = compile(&exe, tmp.path(), "book") {
+            failed.push(format!("book/latex/book.tex, pass {pass} ({e})"));
+            break;
+        }
+    }
+    assert!(
+        failed.is_empty(),
+        "pdflatex failed on:\n{}",
+        failed.join("\n")
+    );
+    let toc = std::fs::read_to_string(tmp.path().join("book.toc")).expect("a table of contents");
+    let entries = toc.matches("\\contentsline {section}").count();
+    assert!(
+        entries >= problems + lessons,
+        "the table of contents lists {entries} pages, the book has {}",
+        problems + lessons
+    );
+    let log = std::fs::read_to_string(tmp.path().join("book.log")).unwrap();
+    assert!(
+        !log.contains("There were undefined references") && !log.contains("Rerun to get"),
+        "the book's cross-references did not settle"
+    );
+}
