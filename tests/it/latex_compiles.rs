@@ -126,3 +126,44 @@ fn every_page_and_the_book_compile_with_pdflatex() {
         "the book's cross-references did not settle"
     );
 }
+
+#[test]
+fn standalone_is_for_latex_and_a_fragment_is_no_document() {
+    let o = run(&[
+        "solve",
+        "--format",
+        "markdown",
+        "--standalone",
+        "problems/dh/scara.toml",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("--format latex"),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    for page in [
+        "problems/dh/scara.toml",
+        "problems/matrices/00-the-row-by-column-rule.md",
+        "problems/reference/02-glossary.md",
+    ] {
+        let o = run(&["solve", "--format", "latex", page]);
+        assert!(o.status.success(), "{page}");
+        let tex = String::from_utf8(o.stdout).unwrap();
+        assert!(
+            tex.starts_with("% ") || tex.starts_with("\\section*"),
+            "{page}: {tex}"
+        );
+        assert!(!tex.contains("\\documentclass") && !tex.contains("\\begin{document}"));
+        // Nothing pdflatex cannot read is left: the prose's Unicode is written as LaTeX
+        // (Devanagari only inside \hindi{…}, which prints a note).
+        let mut pieces = tex.split("\\hindi{");
+        let mut outside: String = pieces.next().unwrap_or("").to_string();
+        for p in pieces {
+            outside.push_str(p.split_once('}').map_or("", |(_, rest)| rest));
+        }
+        let readable = |c: char| c.is_ascii() || "–—‘’“”".contains(c) || ('À'..='ÿ').contains(&c);
+        let bad: String = outside.chars().filter(|&c| !readable(c)).collect();
+        assert!(bad.is_empty(), "{page}: characters left as they are: {bad}");
+    }
+}
