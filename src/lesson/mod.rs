@@ -368,9 +368,42 @@ fn images(
                 .expected("an SVG without <script>, <foreignObject>, event attributes or links outside the book")
                 .hint("remove the script, the foreign object or the external link from the drawing"));
         }
-        out.push((stem.to_string(), svg));
+        out.push((stem.to_string(), in_figure_style(&svg)));
     }
     Ok(out)
+}
+
+/// A drawing given in the figures' shared style: a root without the class `kx-fig` gets it,
+/// with the style block and the paper behind the drawing that the generated figures have, so
+/// that a drawing in `currentColor` takes the page's ink in the site and, as a file beside the
+/// Markdown, reads on a light or a dark page of a code host (where `currentColor` alone is
+/// black). A drawing that already has the class is kept as drawn.
+fn in_figure_style(svg: &str) -> String {
+    let Some(at) = svg.find("<svg") else {
+        return svg.to_string();
+    };
+    let Some(close) = svg[at..].find('>').map(|k| at + k) else {
+        return svg.to_string();
+    };
+    let root = &svg[at..close];
+    if root.contains("kx-fig") {
+        return svg.to_string();
+    }
+    let root = match root.find(" class=\"") {
+        Some(k) => format!(
+            "{} class=\"kx-fig {}",
+            &root[..k],
+            &root[k + " class=\"".len()..]
+        ),
+        None => format!("{root} class=\"kx-fig\""),
+    };
+    let paper = "<rect class=\"kx-paper\" x=\"-100000\" y=\"-100000\" width=\"200000\" height=\"200000\" fill=\"none\"/>";
+    format!(
+        "{}{root}>\n<style>\n{}</style>\n{paper}{}",
+        &svg[..at],
+        crate::render::svg::style::STYLE,
+        &svg[close + 1..]
+    )
 }
 
 #[cfg(test)]
@@ -607,6 +640,25 @@ mod tests {
         let tex = shown("Rot2(t) * Trans2(a, b)");
         let s = sides(&tex);
         assert_eq!(s[1].matches("\\\\").count(), 4, "{tex}");
+    }
+
+    #[test]
+    fn a_drawing_is_given_the_figures_style_once() {
+        let svg = "<?xml version=\"1.0\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 10 10\"><line stroke=\"currentColor\"/></svg>";
+        let styled = in_figure_style(svg);
+        assert!(styled.starts_with("<?xml version=\"1.0\"?>\n<svg xmlns"));
+        assert!(styled.contains("viewBox=\"0 0 10 10\" class=\"kx-fig\">"));
+        assert!(styled.contains("prefers-color-scheme:dark"));
+        assert!(styled.contains("class=\"kx-paper\""));
+        assert!(styled.ends_with("<line stroke=\"currentColor\"/></svg>"));
+        assert!(
+            crate::render::svg::style::lint(&styled).is_empty(),
+            "{:?}",
+            crate::render::svg::style::lint(&styled)
+        );
+        assert_eq!(in_figure_style(&styled), styled);
+        let classed = in_figure_style("<svg class=\"wide\"><g/></svg>");
+        assert!(classed.starts_with("<svg class=\"kx-fig wide\">"));
     }
 
     #[test]
