@@ -1,5 +1,6 @@
 //! Building the whole bundled book: load, solve and verify every problem, render Markdown and
-//! the HTML site with MathML, and write it to a fresh folder (the swap included).
+//! the HTML site with MathML, and write it to a fresh folder (the swap included); and the
+//! largest lesson alone.
 
 use std::path::Path;
 
@@ -21,6 +22,12 @@ fn book(c: &mut Criterion) {
     };
     c.bench_function("build the bundled book", |b| {
         b.iter(|| kinematex::build(&opts).expect("the bundled book builds"))
+    });
+    // The largest lesson: every formula of the book derived, proven exactly and at sampled
+    // values, typeset and read back.
+    let sheet = problems.join("reference/01-formula-sheet.md");
+    c.bench_function("check the formula sheet lesson", |b| {
+        b.iter(|| kinematex::book::check_lesson(&sheet, Lang::En).expect("the formula sheet holds"))
     });
 }
 
