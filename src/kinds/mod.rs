@@ -7,6 +7,7 @@
 pub(crate) mod hand;
 pub(crate) mod ik_steps;
 pub(crate) mod kind;
+pub(crate) mod space;
 
 pub(crate) use kind::Kind;
 

@@ -3,7 +3,7 @@
 //! JSON carries) and the verification record. Steps carry message keys and values; the words
 //! come from a catalog at rendering, so a second language needs no change to a solver.
 
-pub(crate) mod figure;
+pub mod figure;
 pub(crate) mod numbers;
 pub(crate) mod present;
 pub(crate) mod words;

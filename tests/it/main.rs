@@ -9,6 +9,7 @@ mod common;
 mod compactness;
 mod dh_forward;
 mod diagnostics;
+mod figures3d;
 mod files;
 mod fuzz_regressions;
 mod ik;

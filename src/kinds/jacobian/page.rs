@@ -83,6 +83,7 @@ pub(crate) fn present(p: &Jacobian, d: &Derivation<JacobianResult>) -> Vec<Step>
             },
     ];
     axes.extend(table_sums);
+    axes.push(crate::kinds::space::chain_block(chain, p.robot.as_deref()));
     steps.push(Step {
         heading: Words::new(Msg::JacAxes),
         blocks: axes,

@@ -56,6 +56,7 @@ pub(crate) fn present(p: &RotationSequence, d: &Derivation<RotationResult>) -> V
     for (nm, f) in names.iter().zip(factors) {
         blocks.push(Block::Math(format!("{nm} = {}", matrix(f, lg))));
     }
+    blocks.push(crate::kinds::space::rotations_block(seq));
     steps.push(Step {
         heading: Words::new(Msg::RsRotations),
         blocks,

@@ -3,6 +3,7 @@
 
 pub(crate) mod arm;
 pub(crate) mod plane;
+pub(crate) mod space;
 pub mod text;
 
 use crate::solution::figure::Figure;
@@ -13,5 +14,6 @@ pub fn svg(figure: &Figure, lang: Lang) -> String {
     match figure {
         Figure::Arm(f) => arm::arm_svg(f, lang),
         Figure::Plane(f) => plane::plane_svg(f),
+        Figure::Space(f) => space::space_svg(f, lang),
     }
 }

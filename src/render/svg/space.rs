@@ -1,0 +1,735 @@
+//! The SVG of a figure in space: frames, chains and rotations in an orthographic oblique view.
+//!
+//! The view is chosen per figure from a fixed list of candidate directions by a deterministic
+//! score ([`choose`]): the smallest angle between the projected axes that start near each other,
+//! the least foreshortened axis, and how well distinct origins stay apart once projected; the
+//! first candidate with the best score wins. Axes are drawn over links, labels are placed
+//! greedily so that no two overlap, and every colour is `currentColor` (lighter lines by
+//! opacity), so the figure reads in light and dark.
+
+use std::fmt::Write;
+
+use crate::render::svg::text::escape;
+use crate::solution::figure::{JointShape, Label, P3, Scene, SpaceFigure};
+use crate::solution::words::Lang;
+
+/// Candidate views: (azimuth, elevation) of the eye in degrees, world z up. The first is the
+/// usual textbook view (x towards the reader, y to the right).
+pub(crate) const CANDIDATES: [(f64, f64); 18] = [
+    (30.0, 25.0),
+    (55.0, 25.0),
+    (15.0, 20.0),
+    (40.0, 40.0),
+    (120.0, 25.0),
+    (145.0, 25.0),
+    (-30.0, 25.0),
+    (-55.0, 25.0),
+    (-120.0, 25.0),
+    (-145.0, 25.0),
+    (70.0, 20.0),
+    (20.0, 40.0),
+    (130.0, 40.0),
+    (-40.0, 40.0),
+    (-130.0, 40.0),
+    (60.0, 50.0),
+    (-60.0, 50.0),
+    (160.0, 15.0),
+];
+
+/// Pixels per figure panel (the longer side of the drawing).
+const PANEL: f64 = 400.0;
+const SMALL_PANEL: f64 = 210.0;
+const MARGIN: f64 = 34.0;
+const FONT: f64 = 15.0;
+const SUB: f64 = 12.0;
+const NOTE: f64 = 13.0;
+
+fn dot(a: P3, b: P3) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+fn cross(a: P3, b: P3) -> P3 {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+fn sub(a: P3, b: P3) -> P3 {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+fn add(a: P3, b: P3, k: f64) -> P3 {
+    [a[0] + k * b[0], a[1] + k * b[1], a[2] + k * b[2]]
+}
+
+fn norm(a: P3) -> f64 {
+    dot(a, a).sqrt()
+}
+
+/// A point or a vector on the screen.
+type Px = (f64, f64);
+
+/// An orthographic view: the screen's right and up directions in space.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct View {
+    pub(crate) right: P3,
+    pub(crate) up: P3,
+}
+
+impl View {
+    pub(crate) fn new(azimuth: f64, elevation: f64) -> View {
+        let (a, e) = (azimuth.to_radians(), elevation.to_radians());
+        let eye = [e.cos() * a.cos(), e.cos() * a.sin(), e.sin()];
+        let right = [-a.sin(), a.cos(), 0.0];
+        View {
+            right,
+            up: cross(eye, right),
+        }
+    }
+    /// A point on the screen: (right, up).
+    pub(crate) fn at(&self, p: P3) -> (f64, f64) {
+        (dot(p, self.right), dot(p, self.up))
+    }
+}
+
+/// One axis as drawn: where it starts, its unit direction, its length.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Arrow {
+    pub(crate) from: P3,
+    pub(crate) dir: P3,
+    pub(crate) len: f64,
+}
+
+/// The length axes are drawn at in a scene: a third of its extent (1 for a scene of frames at
+/// one point).
+fn axis_length(scene: &Scene) -> f64 {
+    let pts: Vec<P3> = scene
+        .frames
+        .iter()
+        .map(|f| f.origin)
+        .chain(scene.links.iter().flatten().copied())
+        .chain(scene.points.iter().map(|p| p.at))
+        .collect();
+    let mut extent: f64 = 0.0;
+    for a in &pts {
+        for b in &pts {
+            extent = extent.max(norm(sub(*a, *b)));
+        }
+    }
+    if extent > 1e-9 {
+        (extent / 3.0).min(extent)
+    } else {
+        1.0
+    }
+}
+
+/// The axes of a scene as drawn, each with the frame index, the axis index (0 x, 1 y, 2 z).
+/// Frames at the same origin draw shorter axes in turn; an axis whose ray passes through
+/// another frame's origin stops before it (two collinear axes meet, they do not overlap).
+pub(crate) fn arrows(scene: &Scene) -> Vec<(usize, usize, Arrow)> {
+    let l = axis_length(scene);
+    let close = 1e-6 * l;
+    let mut out = Vec::new();
+    for (i, f) in scene.frames.iter().enumerate() {
+        let before = scene.frames[..i]
+            .iter()
+            .filter(|g| norm(sub(g.origin, f.origin)) < close)
+            .count();
+        let base = l * (1.0 - 0.2 * before as f64).max(0.4);
+        for k in [0, 2, 1] {
+            if k == 1 && !f.show_y {
+                continue;
+            }
+            let dir = f.axes[k];
+            let mut len = base;
+            for g in &scene.frames {
+                let v = sub(g.origin, f.origin);
+                let along = dot(v, dir);
+                let off = norm(add(v, dir, -along));
+                if along > close && off < 1e-6 * l.max(along) {
+                    len = len.min(0.45 * along);
+                }
+            }
+            out.push((
+                i,
+                k,
+                Arrow {
+                    from: f.origin,
+                    dir,
+                    len,
+                },
+            ));
+        }
+    }
+    out
+}
+
+/// The score of a view (higher is better), and its parts: the smallest angle (radians) between
+/// projected axes whose starts are near each other, the least ratio of projected to true axis
+/// length, and the least ratio of projected to true distance between distinct origins.
+pub(crate) fn score(view: &View, scenes: &[Scene]) -> (f64, [f64; 3]) {
+    let mut angle = std::f64::consts::PI;
+    let mut short: f64 = 1.0;
+    let mut apart: f64 = 1.0;
+    for scene in scenes {
+        let l = axis_length(scene);
+        let all = arrows(scene);
+        let drawn: Vec<(Px, Px, Arrow)> = all
+            .iter()
+            .map(|(_, _, a)| {
+                let o = view.at(a.from);
+                let t = view.at(add(a.from, a.dir, a.len));
+                (o, (t.0 - o.0, t.1 - o.1), *a)
+            })
+            .collect();
+        for (_, v, a) in &drawn {
+            short = short.min(v.0.hypot(v.1) / a.len);
+        }
+        for (i, (o1, v1, a1)) in drawn.iter().enumerate() {
+            for (o2, v2, a2) in &drawn[i + 1..] {
+                let same_start = norm(sub(a1.from, a2.from)) < 1e-6 * l;
+                if same_start && dot(a1.dir, a2.dir) > 0.999 {
+                    continue; // the same direction in space: no view separates them
+                }
+                if (o1.0 - o2.0).hypot(o1.1 - o2.1) > 0.35 * l {
+                    continue;
+                }
+                let (n1, n2) = (v1.0.hypot(v1.1), v2.0.hypot(v2.1));
+                if n1 < 1e-12 || n2 < 1e-12 {
+                    angle = 0.0;
+                    continue;
+                }
+                let c = ((v1.0 * v2.0 + v1.1 * v2.1) / (n1 * n2)).clamp(-1.0, 1.0);
+                angle = angle.min(c.acos());
+            }
+        }
+        let origins: Vec<P3> = scene.frames.iter().map(|f| f.origin).collect();
+        for (i, p) in origins.iter().enumerate() {
+            for q in &origins[i + 1..] {
+                let d = norm(sub(*p, *q));
+                if d > 1e-6 * l {
+                    let (a, b) = (view.at(*p), view.at(*q));
+                    apart = apart.min((a.0 - b.0).hypot(a.1 - b.1) / d);
+                }
+            }
+        }
+    }
+    let parts = [angle, short, apart];
+    let s = (angle / 25f64.to_radians()).min(1.0)
+        + (short / 0.6).min(1.0)
+        + (apart / 0.5).min(1.0)
+        + 0.01 * (angle + short + apart);
+    (s, parts)
+}
+
+/// The view of a figure: the first candidate with the highest score.
+pub(crate) fn choose(scenes: &[Scene]) -> (usize, View) {
+    let mut best = (0, View::new(CANDIDATES[0].0, CANDIDATES[0].1), f64::MIN);
+    for (i, (az, el)) in CANDIDATES.iter().enumerate() {
+        let v = View::new(*az, *el);
+        let (s, _) = score(&v, scenes);
+        if s > best.2 + 1e-9 {
+            best = (i, v, s);
+        }
+    }
+    (best.0, best.1)
+}
+
+/// A number at fixed precision, without a negative zero.
+fn n(v: f64) -> String {
+    let s = format!("{v:.2}");
+    if s == "-0.00" { "0.00".into() } else { s }
+}
+
+/// A label as SVG text: the base italic (a letter) or upright (a number), the subscript
+/// lowered, centred at (x, y).
+fn text(x: f64, y: f64, label: &Label, size: f64, extra: &str) -> String {
+    let mut s = format!(
+        "<text x=\"{}\" y=\"{}\" font-size=\"{}\" text-anchor=\"middle\"{extra}>",
+        n(x),
+        n(y + size * 0.35),
+        n(size)
+    );
+    let letter = label.base.chars().next().is_some_and(char::is_alphabetic);
+    if letter && label.base.chars().count() <= 2 {
+        let _ = write!(
+            s,
+            "<tspan font-style=\"italic\">{}</tspan>",
+            escape(&label.base)
+        );
+    } else {
+        s.push_str(&escape(&label.base));
+    }
+    if !label.sub.is_empty() {
+        let _ = write!(
+            s,
+            "<tspan dy=\"{}\" font-size=\"{}\">{}</tspan>",
+            n(size * 0.3),
+            n(SUB.max(size * 0.8)),
+            escape(&label.sub)
+        );
+    }
+    if !label.tail.is_empty() {
+        let dy = if label.sub.is_empty() {
+            0.0
+        } else {
+            -size * 0.3
+        };
+        let _ = write!(
+            s,
+            "<tspan dy=\"{}\" font-size=\"{}\">{}</tspan>",
+            n(dy),
+            n(size),
+            escape(&label.tail)
+        );
+    }
+    s.push_str("</text>");
+    s
+}
+
+/// The box a label takes, centred at (x, y): half width and half height.
+fn extent(label: &Label, size: f64) -> (f64, f64) {
+    let chars = |s: &str| s.chars().count() as f64;
+    let w =
+        0.62 * size * (chars(&label.base) + chars(&label.tail)) + 0.62 * SUB * chars(&label.sub);
+    (w / 2.0 + 2.0, size * 0.62)
+}
+
+/// Labels placed so that none overlaps another: each tries positions around its anchor,
+/// starting in its preferred direction.
+#[derive(Default)]
+struct Placer {
+    boxes: Vec<(f64, f64, f64, f64)>,
+}
+
+impl Placer {
+    fn free(&self, b: (f64, f64, f64, f64)) -> bool {
+        self.boxes
+            .iter()
+            .all(|o| b.2 <= o.0 || o.2 <= b.0 || b.3 <= o.1 || o.3 <= b.1)
+    }
+    /// The centre for a label of half size `h` near `anchor`, preferring direction `dir`
+    /// (screen pixels, y down).
+    fn place(&mut self, anchor: (f64, f64), dir: (f64, f64), h: (f64, f64)) -> (f64, f64) {
+        let len = dir.0.hypot(dir.1);
+        let base = if len > 1e-9 {
+            dir.1.atan2(dir.0)
+        } else {
+            -std::f64::consts::FRAC_PI_4
+        };
+        let mut first = None;
+        for r in [1.0, 1.6, 2.3] {
+            for k in [0.0, 1.0, -1.0, 2.0, -2.0, 3.0, -3.0, 4.0, -4.0, 6.0] {
+                let a = base + k * std::f64::consts::PI / 6.0;
+                // From the anchor to the box's edge in that direction, then a gap.
+                let reach = r * (4.0 + (h.0 * a.cos()).abs().max((h.1 * a.sin()).abs()));
+                let c = (anchor.0 + reach * a.cos(), anchor.1 + reach * a.sin());
+                let b = (c.0 - h.0, c.1 - h.1, c.0 + h.0, c.1 + h.1);
+                first.get_or_insert((c, b));
+                if self.free(b) {
+                    self.boxes.push(b);
+                    return c;
+                }
+            }
+        }
+        let (c, b) = first.unwrap_or(((anchor.0, anchor.1), (0.0, 0.0, 0.0, 0.0)));
+        self.boxes.push(b);
+        c
+    }
+    /// Reserve the box of a mark (an origin dot) so that no label covers it.
+    fn block(&mut self, c: (f64, f64), r: f64) {
+        self.boxes.push((c.0 - r, c.1 - r, c.0 + r, c.1 + r));
+    }
+}
+
+/// The screen position (pixels, y down) of a point of a scene.
+struct Screen {
+    view: View,
+    scale: f64,
+    dx: f64,
+    dy: f64,
+}
+
+impl Screen {
+    fn at(&self, p: P3) -> (f64, f64) {
+        let (x, y) = self.view.at(p);
+        (self.dx + x * self.scale, self.dy - y * self.scale)
+    }
+}
+
+fn path(pts: &[(f64, f64)], close: bool) -> String {
+    let mut d = String::new();
+    for (i, (x, y)) in pts.iter().enumerate() {
+        let _ = write!(d, "{}{} {} ", if i == 0 { "M" } else { "L" }, n(*x), n(*y));
+    }
+    if close {
+        d.push('Z');
+    }
+    d.trim_end().to_string()
+}
+
+/// An arrowhead at `tip`, pointing from `from` (pixels).
+fn head(from: (f64, f64), tip: (f64, f64), size: f64) -> String {
+    let (vx, vy) = (tip.0 - from.0, tip.1 - from.1);
+    let l = vx.hypot(vy).max(1e-9);
+    let (ux, uy) = (vx / l, vy / l);
+    let size = size.min(l * 0.6);
+    let b = (tip.0 - ux * size, tip.1 - uy * size);
+    let w = size * 0.4;
+    path(
+        &[
+            tip,
+            (b.0 - uy * w, b.1 + ux * w),
+            (b.0 + uy * w, b.1 - ux * w),
+        ],
+        true,
+    )
+}
+
+/// Two unit vectors perpendicular to `a` and to each other.
+fn perpendiculars(a: P3) -> (P3, P3) {
+    let t = if a[2].abs() < 0.9 {
+        [0.0, 0.0, 1.0]
+    } else {
+        [1.0, 0.0, 0.0]
+    };
+    let u = cross(a, t);
+    let u = add([0.0; 3], u, 1.0 / norm(u).max(1e-12));
+    (u, cross(a, u))
+}
+
+fn circle(c: P3, a: P3, r: f64) -> Vec<P3> {
+    let (u, v) = perpendiculars(a);
+    (0..24)
+        .map(|k| {
+            let t = k as f64 * std::f64::consts::PI / 12.0;
+            add(add(c, u, r * t.cos()), v, r * t.sin())
+        })
+        .collect()
+}
+
+/// One scene drawn into `out` at `screen`; the labels go through `placer`.
+fn scene_svg(out: &mut String, scene: &Scene, screen: &Screen, placer: &mut Placer) {
+    let l = axis_length(scene);
+    let all = arrows(scene);
+    let px = |p: P3| screen.at(p);
+    let mut labels: Vec<String> = Vec::new();
+    // Origins first reserve their place.
+    for f in &scene.frames {
+        placer.block(px(f.origin), 4.0);
+    }
+    // Links, lighter and wide, under everything.
+    for link in &scene.links {
+        let pts: Vec<(f64, f64)> = link.iter().map(|p| px(*p)).collect();
+        let _ = writeln!(
+            out,
+            "<path d=\"{}\" fill=\"none\" stroke=\"currentColor\" stroke-opacity=\"0.3\" stroke-width=\"7\" stroke-linecap=\"round\" stroke-linejoin=\"round\"/>",
+            path(&pts, false)
+        );
+    }
+    // Rotation axes, dashed, through their point.
+    for (at, dir) in &scene.axis_lines {
+        let (a, b) = (px(add(*at, *dir, -1.25 * l)), px(add(*at, *dir, 1.25 * l)));
+        let _ = writeln!(
+            out,
+            "<path d=\"{}\" stroke=\"currentColor\" stroke-opacity=\"0.6\" stroke-width=\"1.2\" stroke-dasharray=\"6 4\"/>",
+            path(&[a, b], false)
+        );
+    }
+    // Joints: a cylinder (two ellipses and their two side lines) or a box along the axis.
+    for j in &scene.joints {
+        let (r, h) = (0.09 * l, 0.16 * l);
+        let (top, bottom) = (add(j.at, j.axis, h), add(j.at, j.axis, -h));
+        let mut d = String::new();
+        match j.shape {
+            JointShape::Revolute => {
+                let (c1, c2) = (circle(top, j.axis, r), circle(bottom, j.axis, r));
+                let (p1, p2): (Vec<_>, Vec<_>) = (
+                    c1.iter().map(|p| px(*p)).collect(),
+                    c2.iter().map(|p| px(*p)).collect(),
+                );
+                d.push_str(&path(&p1, true));
+                d.push(' ');
+                d.push_str(&path(&p2, true));
+                // The side lines: the points of the ellipses farthest across the axis.
+                let (a, b) = (px(top), px(bottom));
+                let (ax, ay) = (a.0 - b.0, a.1 - b.1);
+                let across = |p: &(f64, f64)| (p.0 - b.0) * -ay + (p.1 - b.1) * ax;
+                let pick = |max: bool| {
+                    (0..p2.len())
+                        .max_by(|i, k| {
+                            let (x, y) = (across(&p2[*i]), across(&p2[*k]));
+                            if max {
+                                x.total_cmp(&y)
+                            } else {
+                                y.total_cmp(&x)
+                            }
+                        })
+                        .unwrap_or(0)
+                };
+                for k in [pick(true), pick(false)] {
+                    d.push(' ');
+                    d.push_str(&path(&[p1[k], p2[k]], false));
+                }
+            }
+            JointShape::Prismatic => {
+                let (u, v) = perpendiculars(j.axis);
+                let (s, h) = (0.08 * l, 0.22 * l);
+                let corner =
+                    |e: f64, a: f64, b: f64| add(add(add(j.at, j.axis, e * h), u, a * s), v, b * s);
+                let sq = [(1.0, 1.0), (1.0, -1.0), (-1.0, -1.0), (-1.0, 1.0)];
+                for e in [1.0, -1.0] {
+                    let ring: Vec<_> = sq.iter().map(|(a, b)| px(corner(e, *a, *b))).collect();
+                    d.push_str(&path(&ring, true));
+                    d.push(' ');
+                }
+                for (a, b) in sq {
+                    d.push_str(&path(
+                        &[px(corner(1.0, a, b)), px(corner(-1.0, a, b))],
+                        false,
+                    ));
+                    d.push(' ');
+                }
+            }
+        }
+        let _ = writeln!(
+            out,
+            "<path d=\"{}\" fill=\"none\" stroke=\"currentColor\" stroke-opacity=\"0.75\" stroke-width=\"1.1\"/>",
+            d.trim_end()
+        );
+    }
+    // Turns: an arc about the axis with an arrowhead, and the angle beside it.
+    for t in &scene.turns {
+        let r = 0.42 * l;
+        let w = cross(t.axis, t.start);
+        let steps = 24;
+        let pts: Vec<(f64, f64)> = (0..=steps)
+            .map(|k| {
+                let a = t.angle * k as f64 / steps as f64;
+                px(add(add(t.at, t.start, r * a.cos()), w, r * a.sin()))
+            })
+            .collect();
+        let _ = writeln!(
+            out,
+            "<path d=\"{}\" fill=\"none\" stroke=\"currentColor\" stroke-width=\"1.5\"/>",
+            path(&pts, false)
+        );
+        let _ = writeln!(
+            out,
+            "<path d=\"{}\" fill=\"currentColor\"/>",
+            head(pts[steps - 2], pts[steps], 9.0)
+        );
+        let mid = px(add(
+            add(t.at, t.start, r * (t.angle / 2.0).cos()),
+            w,
+            r * (t.angle / 2.0).sin(),
+        ));
+        let c = px(t.at);
+        let h = extent(&t.label, FONT);
+        let at = placer.place(mid, (mid.0 - c.0, mid.1 - c.1), h);
+        labels.push(text(at.0, at.1, &t.label, FONT, ""));
+    }
+    // Measured lengths and vectors: the label beside the segment's middle.
+    let centre = {
+        let o: Vec<(f64, f64)> = scene.frames.iter().map(|f| px(f.origin)).collect();
+        let k = o.len().max(1) as f64;
+        (
+            o.iter().map(|p| p.0).sum::<f64>() / k,
+            o.iter().map(|p| p.1).sum::<f64>() / k,
+        )
+    };
+    for m in &scene.measures {
+        let (a, b) = (px(m.from), px(m.to));
+        if m.arrow {
+            let _ = writeln!(
+                out,
+                "<path d=\"{}\" stroke=\"currentColor\" stroke-width=\"1.3\" stroke-dasharray=\"5 3\"/>",
+                path(&[a, b], false)
+            );
+            let _ = writeln!(
+                out,
+                "<path d=\"{}\" fill=\"currentColor\"/>",
+                head(a, b, 9.0)
+            );
+        }
+        if m.label.plain().is_empty() {
+            continue;
+        }
+        let mid = ((a.0 + b.0) / 2.0, (a.1 + b.1) / 2.0);
+        let (vx, vy) = (b.0 - a.0, b.1 - a.1);
+        let mut side = (vy, -vx);
+        if side.0 * (mid.0 - centre.0) + side.1 * (mid.1 - centre.1) < 0.0 {
+            side = (-side.0, -side.1);
+        }
+        let h = extent(&m.label, FONT);
+        let at = placer.place(mid, side, h);
+        labels.push(text(at.0, at.1, &m.label, FONT, ""));
+    }
+    // Axes over the links: a line and a head, the label past the tip.
+    for (i, k, a) in &all {
+        let f = &scene.frames[*i];
+        let (o, t) = (px(a.from), px(add(a.from, a.dir, a.len)));
+        let (width, opacity) = match (k, f.faded) {
+            (_, true) => ("1.2", " stroke-opacity=\"0.45\" fill-opacity=\"0.45\""),
+            (2, false) => ("2.2", ""),
+            _ => ("1.6", ""),
+        };
+        let _ = writeln!(
+            out,
+            "<g stroke=\"currentColor\" fill=\"currentColor\"{opacity}><path d=\"{}\" stroke-width=\"{width}\"/><path d=\"{}\" stroke=\"none\"/></g>",
+            path(&[o, t], false),
+            head(o, t, 10.0)
+        );
+        let label = Label::new(f.letters[*k], f.name.clone());
+        let h = extent(&label, FONT);
+        let at = placer.place(t, (t.0 - o.0, t.1 - o.1), h);
+        let extra = if f.faded { " fill-opacity=\"0.6\"" } else { "" };
+        labels.push(text(at.0, at.1, &label, FONT, extra));
+    }
+    // Origins and points as dots.
+    for f in &scene.frames {
+        let c = px(f.origin);
+        let _ = writeln!(
+            out,
+            "<circle cx=\"{}\" cy=\"{}\" r=\"2.6\" fill=\"currentColor\"/>",
+            n(c.0),
+            n(c.1)
+        );
+    }
+    for p in &scene.points {
+        let c = px(p.at);
+        let _ = writeln!(
+            out,
+            "<circle cx=\"{}\" cy=\"{}\" r=\"3.6\" fill=\"none\" stroke=\"currentColor\" stroke-width=\"1.6\"/>",
+            n(c.0),
+            n(c.1)
+        );
+        let h = extent(&p.label, FONT);
+        let at = placer.place(c, (1.0, -1.0), h);
+        labels.push(text(at.0, at.1, &p.label, FONT, ""));
+    }
+    for t in labels {
+        out.push_str(&t);
+        out.push('\n');
+    }
+}
+
+/// Words broken into lines of at most `width` characters.
+fn wrap(s: &str, width: usize) -> Vec<String> {
+    let mut lines = vec![String::new()];
+    for w in s.split(' ') {
+        let last = lines.last_mut().expect("one line");
+        if !last.is_empty() && last.chars().count() + 1 + w.chars().count() > width {
+            lines.push(w.to_string());
+        } else {
+            if !last.is_empty() {
+                last.push(' ');
+            }
+            last.push_str(w);
+        }
+    }
+    lines
+}
+
+/// The figure as an SVG document, its notes in `lang`.
+pub(crate) fn space_svg(f: &SpaceFigure, lang: Lang) -> String {
+    let (_, view) = choose(&f.scenes);
+    let panel = if f.scenes.len() > 1 {
+        SMALL_PANEL
+    } else {
+        PANEL
+    };
+    // The extent of each scene on the screen, in its own units.
+    let bounds: Vec<(f64, f64, f64, f64)> = f
+        .scenes
+        .iter()
+        .map(|s| {
+            let l = axis_length(s);
+            let mut pts: Vec<P3> = s.frames.iter().map(|f| f.origin).collect();
+            pts.extend(arrows(s).iter().map(|(_, _, a)| add(a.from, a.dir, a.len)));
+            pts.extend(s.links.iter().flatten().copied());
+            pts.extend(s.points.iter().map(|p| p.at));
+            for (at, dir) in &s.axis_lines {
+                pts.push(add(*at, *dir, 1.25 * l));
+                pts.push(add(*at, *dir, -1.25 * l));
+            }
+            let mut b = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
+            for p in pts {
+                let (x, y) = view.at(p);
+                b = (b.0.min(x), b.1.min(y), b.2.max(x), b.3.max(y));
+            }
+            b
+        })
+        .collect();
+    let size = bounds
+        .iter()
+        .map(|b| (b.2 - b.0).max(b.3 - b.1))
+        .fold(1e-9, f64::max);
+    let scale = panel / size;
+    let mut out = String::new();
+    let mut body = String::new();
+    let mut placer = Placer::default();
+    let mut x = MARGIN;
+    let mut height: f64 = 0.0;
+    for (s, b) in f.scenes.iter().zip(&bounds) {
+        let screen = Screen {
+            view,
+            scale,
+            dx: x - b.0 * scale,
+            dy: MARGIN + b.3 * scale,
+        };
+        scene_svg(&mut body, s, &screen, &mut placer);
+        let (w, h) = ((b.2 - b.0) * scale, (b.3 - b.1) * scale);
+        if let Some(c) = &s.caption {
+            body.push_str(&text(x + w / 2.0, MARGIN + h + 30.0, c, FONT, ""));
+            body.push('\n');
+        }
+        height = height.max(h + if s.caption.is_some() { 42.0 } else { 0.0 });
+        x += w + 2.0 * MARGIN;
+    }
+    let mut width = x - MARGIN;
+    // Labels may reach past the drawing: grow the canvas to hold every one.
+    let (mut left, mut top) = (0.0f64, 0.0f64);
+    let mut bottom = height + 2.0 * MARGIN;
+    for b in &placer.boxes {
+        left = left.min(b.0 - 4.0);
+        top = top.min(b.1 - 4.0);
+        width = width.max(b.2 + 4.0);
+        bottom = bottom.max(b.3 + 4.0);
+    }
+    width = width.max(320.0);
+    let chars = ((width - left - 16.0) / (NOTE * 0.55)).max(30.0) as usize;
+    let mut y = bottom + 4.0;
+    for note in &f.notes {
+        for line in wrap(&note.say(lang), chars) {
+            y += NOTE * 1.45;
+            let _ = writeln!(
+                body,
+                "<text x=\"{}\" y=\"{}\" font-size=\"{}\">{}</text>",
+                n(left + 8.0),
+                n(y),
+                NOTE,
+                escape(&line)
+            );
+        }
+    }
+    let h = y + 10.0 - top;
+    let _ = writeln!(
+        out,
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"{} {} {} {}\" width=\"{}\" height=\"{}\" role=\"img\" font-family=\"serif\" fill=\"currentColor\">",
+        n(left),
+        n(top),
+        n(width - left),
+        n(h),
+        n(width - left),
+        n(h)
+    );
+    if !f.title.is_empty() {
+        let _ = writeln!(out, "<title>{}</title>", escape(&f.title));
+    }
+    out.push_str(&body);
+    out.push_str("</svg>\n");
+    out
+}
