@@ -37,8 +37,8 @@ pub(crate) const CANDIDATES: [(f64, f64); 18] = [
 ];
 
 /// Pixels per figure panel (the longer side of the drawing).
-const PANEL: f64 = 400.0;
-const SMALL_PANEL: f64 = 210.0;
+const PANEL: f64 = 460.0;
+const SMALL_PANEL: f64 = 170.0;
 const MARGIN: f64 = 34.0;
 const FONT: f64 = 15.0;
 const SUB: f64 = 12.0;
@@ -205,7 +205,12 @@ pub(crate) fn score(view: &View, scenes: &[Scene]) -> (f64, [f64; 3]) {
                 angle = angle.min(c.acos());
             }
         }
-        let origins: Vec<P3> = scene.frames.iter().map(|f| f.origin).collect();
+        let origins: Vec<P3> = scene
+            .frames
+            .iter()
+            .map(|f| f.origin)
+            .chain(scene.points.iter().map(|p| p.at))
+            .collect();
         for (i, p) in origins.iter().enumerate() {
             for q in &origins[i + 1..] {
                 let d = norm(sub(*p, *q));
@@ -217,10 +222,7 @@ pub(crate) fn score(view: &View, scenes: &[Scene]) -> (f64, [f64; 3]) {
         }
     }
     let parts = [angle, short, apart];
-    let s = (angle / 25f64.to_radians()).min(1.0)
-        + (short / 0.6).min(1.0)
-        + (apart / 0.5).min(1.0)
-        + 0.01 * (angle + short + apart);
+    let s = (angle / 25f64.to_radians()).min(1.0) + (short / 0.6).min(1.0) + (apart / 0.5).min(1.0);
     (s, parts)
 }
 
@@ -419,6 +421,21 @@ fn scene_svg(out: &mut String, scene: &Scene, screen: &Screen, placer: &mut Plac
     // Origins first reserve their place.
     for f in &scene.frames {
         placer.block(px(f.origin), 4.0);
+    }
+    // No label over an axis or a link: their lines reserve their place too.
+    let mut lines: Vec<((f64, f64), (f64, f64))> = all
+        .iter()
+        .map(|(_, _, a)| (px(a.from), px(add(a.from, a.dir, a.len))))
+        .collect();
+    for link in &scene.links {
+        lines.extend(link.windows(2).map(|w| (px(w[0]), px(w[1]))));
+    }
+    for (a, b) in lines {
+        let steps = ((b.0 - a.0).hypot(b.1 - a.1) / 6.0).ceil().max(1.0) as usize;
+        for k in 0..=steps {
+            let t = k as f64 / steps as f64;
+            placer.block((a.0 + t * (b.0 - a.0), a.1 + t * (b.1 - a.1)), 2.0);
+        }
     }
     // Links, lighter and wide, under everything.
     for link in &scene.links {
@@ -671,9 +688,30 @@ pub(crate) fn space_svg(f: &SpaceFigure, lang: Lang) -> String {
     let mut out = String::new();
     let mut body = String::new();
     let mut placer = Placer::default();
+    let tallest = bounds
+        .iter()
+        .map(|b| (b.3 - b.1) * scale)
+        .fold(0.0, f64::max);
+    // Where each scene goes, left to right; the captions take their place first.
     let mut x = MARGIN;
-    let mut height: f64 = 0.0;
+    let mut lefts = Vec::new();
     for (s, b) in f.scenes.iter().zip(&bounds) {
+        let w = (b.2 - b.0) * scale;
+        if let Some(c) = &s.caption {
+            let y = MARGIN + tallest + 30.0;
+            let h = extent(c, FONT);
+            placer
+                .boxes
+                .push((x + w / 2.0 - h.0, y - h.1, x + w / 2.0 + h.0, y + h.1));
+            body.push_str(&text(x + w / 2.0, y, c, FONT, ""));
+            body.push('\n');
+        }
+        lefts.push(x);
+        x += w + 2.5 * MARGIN;
+    }
+    let captions = f.scenes.iter().any(|s| s.caption.is_some());
+    let height = tallest + if captions { 42.0 } else { 0.0 };
+    for ((s, b), x) in f.scenes.iter().zip(&bounds).zip(lefts) {
         let screen = Screen {
             view,
             scale,
@@ -681,15 +719,8 @@ pub(crate) fn space_svg(f: &SpaceFigure, lang: Lang) -> String {
             dy: MARGIN + b.3 * scale,
         };
         scene_svg(&mut body, s, &screen, &mut placer);
-        let (w, h) = ((b.2 - b.0) * scale, (b.3 - b.1) * scale);
-        if let Some(c) = &s.caption {
-            body.push_str(&text(x + w / 2.0, MARGIN + h + 30.0, c, FONT, ""));
-            body.push('\n');
-        }
-        height = height.max(h + if s.caption.is_some() { 42.0 } else { 0.0 });
-        x += w + 2.0 * MARGIN;
     }
-    let mut width = x - MARGIN;
+    let mut width = x - 1.5 * MARGIN;
     // Labels may reach past the drawing: grow the canvas to hold every one.
     let (mut left, mut top) = (0.0f64, 0.0f64);
     let mut bottom = height + 2.0 * MARGIN;
@@ -732,4 +763,129 @@ pub(crate) fn space_svg(f: &SpaceFigure, lang: Lang) -> String {
     out.push_str(&body);
     out.push_str("</svg>\n");
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::solution::figure::SpaceFrame;
+
+    fn frame(name: &str, origin: P3, axes: [P3; 3]) -> SpaceFrame {
+        SpaceFrame {
+            name: name.into(),
+            origin,
+            axes,
+            letters: ["x", "y", "z"],
+            show_y: true,
+            faded: false,
+        }
+    }
+
+    const I: [P3; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+
+    #[test]
+    fn the_view_is_orthonormal_with_z_up() {
+        for (az, el) in CANDIDATES {
+            let v = View::new(az, el);
+            assert!((norm(v.right) - 1.0).abs() < 1e-12 && (norm(v.up) - 1.0).abs() < 1e-12);
+            assert!(dot(v.right, v.up).abs() < 1e-12);
+            // World z points up the screen, never down.
+            assert!(v.at([0.0, 0.0, 1.0]).1 > 0.5, "{az} {el}");
+        }
+        // The textbook view: y to the right, x towards the reader (to the lower left).
+        let v = View::new(CANDIDATES[0].0, CANDIDATES[0].1);
+        assert!(v.at([0.0, 1.0, 0.0]).0 > 0.5);
+        let x = v.at([1.0, 0.0, 0.0]);
+        assert!(x.0 < 0.0 && x.1 < 0.0);
+    }
+
+    #[test]
+    fn a_single_frame_keeps_the_textbook_view() {
+        let scene = Scene {
+            frames: vec![frame("0", [0.0; 3], I)],
+            ..Scene::default()
+        };
+        let (k, _) = choose(&[scene.clone()]);
+        assert_eq!(k, 0);
+        // Deterministic: the same scene, the same view.
+        assert_eq!(choose(&[scene.clone()]), choose(&[scene]));
+    }
+
+    #[test]
+    fn a_view_that_would_overlap_two_axes_is_not_chosen() {
+        // A frame turned so that its x axis points at the eye of the first candidate, and its
+        // y axis lies where that view draws the other frame's z: the first view scores badly.
+        let (az, el) = (CANDIDATES[0].0.to_radians(), CANDIDATES[0].1.to_radians());
+        let eye = [el.cos() * az.cos(), el.cos() * az.sin(), el.sin()];
+        let v0 = View::new(CANDIDATES[0].0, CANDIDATES[0].1);
+        let z = cross(eye, v0.right);
+        let turned = [eye, v0.right, cross(eye, v0.right)];
+        let scene = Scene {
+            frames: vec![frame("0", [0.0; 3], I), frame("1", [0.0; 3], turned)],
+            ..Scene::default()
+        };
+        let (bad, parts) = score(&v0, std::slice::from_ref(&scene));
+        assert!(parts[1] < 1e-9, "x1 seen end on: {parts:?}");
+        assert!(dot(z, turned[2]) > 0.999);
+        let (k, v) = choose(std::slice::from_ref(&scene));
+        assert_ne!(k, 0);
+        let (good, parts) = score(&v, std::slice::from_ref(&scene));
+        assert!(good > bad, "{good} > {bad}");
+        assert!(parts[0] > 10f64.to_radians() && parts[1] > 0.3, "{parts:?}");
+    }
+
+    #[test]
+    fn origins_apart_in_space_stay_apart_on_the_screen() {
+        // Two frames one behind the other along the first view's line of sight.
+        let (az, el) = (CANDIDATES[0].0.to_radians(), CANDIDATES[0].1.to_radians());
+        let eye = [el.cos() * az.cos(), el.cos() * az.sin(), el.sin()];
+        let scene = Scene {
+            frames: vec![frame("0", [0.0; 3], I), frame("1", eye, I)],
+            ..Scene::default()
+        };
+        let v0 = View::new(CANDIDATES[0].0, CANDIDATES[0].1);
+        assert!(score(&v0, std::slice::from_ref(&scene)).1[2] < 1e-9);
+        let (k, v) = choose(std::slice::from_ref(&scene));
+        assert_ne!(k, 0);
+        assert!(score(&v, std::slice::from_ref(&scene)).1[2] > 0.3);
+    }
+
+    #[test]
+    fn collinear_axes_meet_and_do_not_overlap() {
+        // z0 up from the origin, z1 down from a point above it (a twist of 180°).
+        let down = [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]];
+        let scene = Scene {
+            frames: vec![frame("0", [0.0; 3], I), frame("1", [0.0, 0.0, 1.0], down)],
+            links: vec![vec![[0.0; 3], [0.0, 0.0, 1.0], [3.0, 0.0, 1.0]]],
+            ..Scene::default()
+        };
+        let a = arrows(&scene);
+        let z0 = a.iter().find(|(i, k, _)| *i == 0 && *k == 2).unwrap().2;
+        let z1 = a.iter().find(|(i, k, _)| *i == 1 && *k == 2).unwrap().2;
+        assert!(z0.len + z1.len < 1.0, "{} + {}", z0.len, z1.len);
+    }
+
+    #[test]
+    fn the_svg_is_deterministic_and_its_text_readable() {
+        let scene = Scene {
+            frames: vec![frame("0", [0.0; 3], I), frame("1", [1.0, 0.0, 0.5], I)],
+            links: vec![vec![[0.0; 3], [0.0, 0.0, 0.5], [1.0, 0.0, 0.5]]],
+            ..Scene::default()
+        };
+        let f = SpaceFigure {
+            title: "t".into(),
+            scenes: vec![scene],
+            notes: vec![],
+            values: vec![],
+        };
+        let a = space_svg(&f, Lang::En);
+        assert_eq!(a, space_svg(&f, Lang::En));
+        assert!(a.starts_with("<svg") && a.ends_with("</svg>\n"));
+        assert!(a.contains("<tspan font-style=\"italic\">z</tspan><tspan dy="));
+        assert!(!a.contains("-0.00") && !a.contains("NaN"));
+        for size in a.split("font-size=\"").skip(1) {
+            let px: f64 = size[..size.find('"').unwrap()].parse().unwrap();
+            assert!(px >= 12.0);
+        }
+    }
 }
