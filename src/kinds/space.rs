@@ -316,7 +316,7 @@ pub(crate) fn frames_block(p: &Frames3d) -> Block {
         scene.measures.push(Measure {
             from: o1,
             to: o2,
-            label: Label::new("d", ""),
+            label: Label::new("¹D", "2"),
             arrow: true,
         });
     }
@@ -426,6 +426,19 @@ fn symbol_label(name: &str) -> Label {
     Label::new(base, rest)
 }
 
+/// A label inside other text: its subscript in subscript digits (`θ₁`).
+fn inline(label: &Label) -> String {
+    let sub: String = label
+        .sub
+        .chars()
+        .map(|c| match c.to_digit(10) {
+            Some(d) => char::from_u32(0x2080 + d).unwrap_or(c),
+            None => c,
+        })
+        .collect();
+    format!("{}{sub}{}", label.base, label.tail)
+}
+
 /// An angle as math text: `30°`, or its symbol (`θ₁`) when it has one.
 fn angle_label(f: &AngleForm, angles: &[String]) -> Label {
     match angles {
@@ -440,9 +453,15 @@ pub(crate) fn rotations_block(seq: &Sequence) -> Block {
     let angles = angle_symbols(seq.rotations.iter().map(|(_, f)| f));
     let values = Values::new(stand_in_rule(&angles));
     let value = |s: &Symbol| values.get(s);
+    // The frame after k rotations is primed k times (x, x′, x″, x‴), as textbooks write
+    // successive frames, so that its names do not clash with the page's {1} and {2}.
+    let primed = |k: usize| match k {
+        0..=3 => ["", "′", "″", "‴"][k].to_string(),
+        _ => format!("({k})"),
+    };
     let mut r = Matrix3::identity();
     let mut scenes = vec![Scene {
-        frames: vec![frame("0".into(), &Matrix4::identity(), true, false)],
+        frames: vec![frame(primed(0), &Matrix4::identity(), true, false)],
         ..Scene::default()
     }];
     for (k, (axis, f)) in seq.rotations.iter().enumerate() {
@@ -463,10 +482,10 @@ pub(crate) fn rotations_block(seq: &Sequence) -> Block {
         let own = angle_symbols(std::iter::once(f));
         let label = angle_label(f, &own);
         scenes.push(Scene {
-            caption: Some(Label::new("R", axis.name()).with_tail(format!("({})", label.plain()))),
+            caption: Some(Label::new("R", axis.name()).with_tail(format!("({})", inline(&label)))),
             frames: vec![
-                frame(k.to_string(), &lift(&before), true, true),
-                frame((k + 1).to_string(), &lift(&r), true, false),
+                frame(primed(k), &lift(&before), true, true),
+                frame(primed(k + 1), &lift(&r), true, false),
             ],
             turns: vec![Turn {
                 at: [0.0; 3],
@@ -522,5 +541,6 @@ mod tests {
         assert_eq!(symbol_label("theta1").plain(), "θ1");
         assert_eq!(symbol_label("L11").plain(), "L11");
         assert_eq!(symbol_label("L11").sub, "11");
+        assert_eq!(inline(&symbol_label("theta12")), "θ₁₂");
     }
 }

@@ -149,7 +149,7 @@ pub(crate) fn arrows(scene: &Scene) -> Vec<(usize, usize, Arrow)> {
                 let along = dot(v, dir);
                 let off = norm(add(v, dir, -along));
                 if along > close && off < 1e-6 * l.max(along) {
-                    len = len.min(0.45 * along);
+                    len = len.min(0.4 * along);
                 }
             }
             out.push((
@@ -430,6 +430,13 @@ fn scene_svg(out: &mut String, scene: &Scene, screen: &Screen, placer: &mut Plac
     for link in &scene.links {
         lines.extend(link.windows(2).map(|w| (px(w[0]), px(w[1]))));
     }
+    lines.extend(
+        scene
+            .measures
+            .iter()
+            .filter(|m| m.arrow)
+            .map(|m| (px(m.from), px(m.to))),
+    );
     for (a, b) in lines {
         let steps = ((b.0 - a.0).hypot(b.1 - a.1) / 6.0).ceil().max(1.0) as usize;
         for k in 0..=steps {
@@ -455,8 +462,14 @@ fn scene_svg(out: &mut String, scene: &Scene, screen: &Screen, placer: &mut Plac
             path(&[a, b], false)
         );
     }
-    // Joints: a cylinder (two ellipses and their two side lines) or a box along the axis.
+    // Joints: a cylinder (two ellipses and their two side lines) or a box along the axis;
+    // no label over them either.
     for j in &scene.joints {
+        for e in [-1.0, 0.0, 1.0] {
+            for p in circle(add(j.at, j.axis, e * 0.16 * l), j.axis, 0.09 * l) {
+                placer.block(px(p), 2.0);
+            }
+        }
         let (r, h) = (0.09 * l, 0.16 * l);
         let (top, bottom) = (add(j.at, j.axis, h), add(j.at, j.axis, -h));
         let mut d = String::new();
@@ -599,7 +612,12 @@ fn scene_svg(out: &mut String, scene: &Scene, screen: &Screen, placer: &mut Plac
             path(&[o, t], false),
             head(o, t, 10.0)
         );
-        let label = Label::new(f.letters[*k], f.name.clone());
+        // Primes follow the letter (x′); any other name is its subscript (x₁).
+        let label = if !f.name.is_empty() && f.name.chars().all(|c| "′″‴".contains(c)) {
+            Label::new(f.letters[*k], "").with_tail(f.name.clone())
+        } else {
+            Label::new(f.letters[*k], f.name.clone())
+        };
         let h = extent(&label, FONT);
         let at = placer.place(t, (t.0 - o.0, t.1 - o.1), h);
         let extra = if f.faded { " fill-opacity=\"0.6\"" } else { "" };
@@ -730,7 +748,7 @@ pub(crate) fn space_svg(f: &SpaceFigure, lang: Lang) -> String {
         width = width.max(b.2 + 4.0);
         bottom = bottom.max(b.3 + 4.0);
     }
-    width = width.max(320.0);
+    width = width.max(left + 440.0);
     let chars = ((width - left - 16.0) / (NOTE * 0.55)).max(30.0) as usize;
     let mut y = bottom + 4.0;
     for note in &f.notes {
@@ -805,10 +823,10 @@ mod tests {
             frames: vec![frame("0", [0.0; 3], I)],
             ..Scene::default()
         };
-        let (k, _) = choose(&[scene.clone()]);
+        let (k, _) = choose(std::slice::from_ref(&scene));
         assert_eq!(k, 0);
         // Deterministic: the same scene, the same view.
-        assert_eq!(choose(&[scene.clone()]), choose(&[scene]));
+        assert_eq!(choose(std::slice::from_ref(&scene)), choose(&[scene]));
     }
 
     #[test]
