@@ -4,8 +4,10 @@
 //! score ([`choose`]): the smallest angle between the projected axes that start near each other,
 //! the least foreshortened axis, and how well distinct origins stay apart once projected; the
 //! first candidate with the best score wins. Axes are drawn over links, labels are placed
-//! greedily so that no two overlap, and every colour is `currentColor` (lighter lines by
-//! opacity), so the figure reads in light and dark.
+//! greedily so that no two overlap (nor an axis, a link or a joint), and colours come only from
+//! the shared figure classes of [`super::open`] (x red, y green, z blue, the frame before a
+//! rotation faint) with the marks in `currentColor`, so the figure reads in light, dark and
+//! print.
 
 use std::fmt::Write;
 
@@ -43,6 +45,8 @@ const MARGIN: f64 = 34.0;
 const FONT: f64 = 15.0;
 const SUB: f64 = 12.0;
 const NOTE: f64 = 13.0;
+/// The colour class of each axis: x red, y green, z blue, as most textbooks draw them.
+const AXIS_CLASS: [&str; 3] = ["kx-accent2", "kx-accent3", "kx-accent"];
 
 fn dot(a: P3, b: P3) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
@@ -249,7 +253,7 @@ fn n(v: f64) -> String {
 /// lowered, centred at (x, y).
 fn text(x: f64, y: f64, label: &Label, size: f64, extra: &str) -> String {
     let mut s = format!(
-        "<text x=\"{}\" y=\"{}\" font-size=\"{}\" text-anchor=\"middle\"{extra}>",
+        "<text x=\"{}\" y=\"{}\" font-size=\"{}\" text-anchor=\"middle\" class=\"kx-math{extra}\">",
         n(x),
         n(y + size * 0.35),
         n(size)
@@ -449,7 +453,7 @@ fn scene_svg(out: &mut String, scene: &Scene, screen: &Screen, placer: &mut Plac
         let pts: Vec<(f64, f64)> = link.iter().map(|p| px(*p)).collect();
         let _ = writeln!(
             out,
-            "<path d=\"{}\" fill=\"none\" stroke=\"currentColor\" stroke-opacity=\"0.3\" stroke-width=\"7\" stroke-linecap=\"round\" stroke-linejoin=\"round\"/>",
+            "<path class=\"kx-faint\" d=\"{}\" fill=\"none\" stroke=\"currentColor\" stroke-opacity=\"0.45\" stroke-width=\"7\" stroke-linecap=\"round\" stroke-linejoin=\"round\"/>",
             path(&pts, false)
         );
     }
@@ -458,7 +462,7 @@ fn scene_svg(out: &mut String, scene: &Scene, screen: &Screen, placer: &mut Plac
         let (a, b) = (px(add(*at, *dir, -1.25 * l)), px(add(*at, *dir, 1.25 * l)));
         let _ = writeln!(
             out,
-            "<path d=\"{}\" stroke=\"currentColor\" stroke-opacity=\"0.6\" stroke-width=\"1.2\" stroke-dasharray=\"6 4\"/>",
+            "<path class=\"kx-faint\" d=\"{}\" stroke=\"currentColor\" stroke-width=\"1.2\" stroke-dasharray=\"6 4\"/>",
             path(&[a, b], false)
         );
     }
@@ -526,7 +530,7 @@ fn scene_svg(out: &mut String, scene: &Scene, screen: &Screen, placer: &mut Plac
         }
         let _ = writeln!(
             out,
-            "<path d=\"{}\" fill=\"none\" stroke=\"currentColor\" stroke-opacity=\"0.75\" stroke-width=\"1.1\"/>",
+            "<path class=\"kx-ink\" d=\"{}\" fill=\"none\" stroke=\"currentColor\" stroke-opacity=\"0.75\" stroke-width=\"1.1\"/>",
             d.trim_end()
         );
     }
@@ -543,12 +547,12 @@ fn scene_svg(out: &mut String, scene: &Scene, screen: &Screen, placer: &mut Plac
             .collect();
         let _ = writeln!(
             out,
-            "<path d=\"{}\" fill=\"none\" stroke=\"currentColor\" stroke-width=\"1.5\"/>",
+            "<path class=\"kx-ink\" d=\"{}\" fill=\"none\" stroke=\"currentColor\" stroke-width=\"1.5\"/>",
             path(&pts, false)
         );
         let _ = writeln!(
             out,
-            "<path d=\"{}\" fill=\"currentColor\"/>",
+            "<path class=\"kx-ink\" d=\"{}\" fill=\"currentColor\"/>",
             head(pts[steps - 2], pts[steps], 9.0)
         );
         let mid = px(add(
@@ -559,7 +563,7 @@ fn scene_svg(out: &mut String, scene: &Scene, screen: &Screen, placer: &mut Plac
         let c = px(t.at);
         let h = extent(&t.label, FONT);
         let at = placer.place(mid, (mid.0 - c.0, mid.1 - c.1), h);
-        labels.push(text(at.0, at.1, &t.label, FONT, ""));
+        labels.push(text(at.0, at.1, &t.label, FONT, " kx-ink"));
     }
     // Measured lengths and vectors: the label beside the segment's middle.
     let centre = {
@@ -575,12 +579,12 @@ fn scene_svg(out: &mut String, scene: &Scene, screen: &Screen, placer: &mut Plac
         if m.arrow {
             let _ = writeln!(
                 out,
-                "<path d=\"{}\" stroke=\"currentColor\" stroke-width=\"1.3\" stroke-dasharray=\"5 3\"/>",
+                "<path class=\"kx-ink\" d=\"{}\" stroke=\"currentColor\" stroke-width=\"1.3\" stroke-dasharray=\"5 3\"/>",
                 path(&[a, b], false)
             );
             let _ = writeln!(
                 out,
-                "<path d=\"{}\" fill=\"currentColor\"/>",
+                "<path class=\"kx-ink\" d=\"{}\" fill=\"currentColor\"/>",
                 head(a, b, 9.0)
             );
         }
@@ -595,20 +599,20 @@ fn scene_svg(out: &mut String, scene: &Scene, screen: &Screen, placer: &mut Plac
         }
         let h = extent(&m.label, FONT);
         let at = placer.place(mid, side, h);
-        labels.push(text(at.0, at.1, &m.label, FONT, ""));
+        labels.push(text(at.0, at.1, &m.label, FONT, " kx-ink"));
     }
     // Axes over the links: a line and a head, the label past the tip.
     for (i, k, a) in &all {
         let f = &scene.frames[*i];
         let (o, t) = (px(a.from), px(add(a.from, a.dir, a.len)));
-        let (width, opacity) = match (k, f.faded) {
-            (_, true) => ("1.2", " stroke-opacity=\"0.45\" fill-opacity=\"0.45\""),
-            (2, false) => ("2.2", ""),
-            _ => ("1.6", ""),
+        let (width, class) = match (k, f.faded) {
+            (_, true) => ("1.2", "kx-faint"),
+            (2, false) => ("2.2", AXIS_CLASS[2]),
+            _ => ("1.6", AXIS_CLASS[*k]),
         };
         let _ = writeln!(
             out,
-            "<g stroke=\"currentColor\" fill=\"currentColor\"{opacity}><path d=\"{}\" stroke-width=\"{width}\"/><path d=\"{}\" stroke=\"none\"/></g>",
+            "<g class=\"{class}\" stroke=\"currentColor\" fill=\"currentColor\"><path d=\"{}\" stroke-width=\"{width}\"/><path d=\"{}\" stroke=\"none\"/></g>",
             path(&[o, t], false),
             head(o, t, 10.0)
         );
@@ -620,15 +624,19 @@ fn scene_svg(out: &mut String, scene: &Scene, screen: &Screen, placer: &mut Plac
         };
         let h = extent(&label, FONT);
         let at = placer.place(t, (t.0 - o.0, t.1 - o.1), h);
-        let extra = if f.faded { " fill-opacity=\"0.6\"" } else { "" };
-        labels.push(text(at.0, at.1, &label, FONT, extra));
+        let extra = if f.faded {
+            " kx-faint".to_string()
+        } else {
+            format!(" {}", AXIS_CLASS[*k])
+        };
+        labels.push(text(at.0, at.1, &label, FONT, &extra));
     }
     // Origins and points as dots.
     for f in &scene.frames {
         let c = px(f.origin);
         let _ = writeln!(
             out,
-            "<circle cx=\"{}\" cy=\"{}\" r=\"2.6\" fill=\"currentColor\"/>",
+            "<circle class=\"kx-ink\" cx=\"{}\" cy=\"{}\" r=\"2.6\" fill=\"currentColor\"/>",
             n(c.0),
             n(c.1)
         );
@@ -637,13 +645,13 @@ fn scene_svg(out: &mut String, scene: &Scene, screen: &Screen, placer: &mut Plac
         let c = px(p.at);
         let _ = writeln!(
             out,
-            "<circle cx=\"{}\" cy=\"{}\" r=\"3.6\" fill=\"none\" stroke=\"currentColor\" stroke-width=\"1.6\"/>",
+            "<circle class=\"kx-ink\" cx=\"{}\" cy=\"{}\" r=\"3.6\" fill=\"none\" stroke=\"currentColor\" stroke-width=\"1.6\"/>",
             n(c.0),
             n(c.1)
         );
         let h = extent(&p.label, FONT);
         let at = placer.place(c, (1.0, -1.0), h);
-        labels.push(text(at.0, at.1, &p.label, FONT, ""));
+        labels.push(text(at.0, at.1, &p.label, FONT, " kx-ink"));
     }
     for t in labels {
         out.push_str(&t);
@@ -721,7 +729,7 @@ pub(crate) fn space_svg(f: &SpaceFigure, lang: Lang) -> String {
             placer
                 .boxes
                 .push((x + w / 2.0 - h.0, y - h.1, x + w / 2.0 + h.0, y + h.1));
-            body.push_str(&text(x + w / 2.0, y, c, FONT, ""));
+            body.push_str(&text(x + w / 2.0, y, c, FONT, " kx-ink"));
             body.push('\n');
         }
         lefts.push(x);
@@ -756,7 +764,7 @@ pub(crate) fn space_svg(f: &SpaceFigure, lang: Lang) -> String {
             y += NOTE * 1.45;
             let _ = writeln!(
                 body,
-                "<text x=\"{}\" y=\"{}\" font-size=\"{}\">{}</text>",
+                "<text class=\"kx-ink\" x=\"{}\" y=\"{}\" font-size=\"{}\">{}</text>",
                 n(left + 8.0),
                 n(y),
                 NOTE,
@@ -765,21 +773,12 @@ pub(crate) fn space_svg(f: &SpaceFigure, lang: Lang) -> String {
         }
     }
     let h = y + 10.0 - top;
-    let _ = writeln!(
-        out,
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"{} {} {} {}\" width=\"{}\" height=\"{}\" role=\"img\" font-family=\"serif\" fill=\"currentColor\">",
-        n(left),
-        n(top),
-        n(width - left),
-        n(h),
-        n(width - left),
-        n(h)
-    );
-    if !f.title.is_empty() {
-        let _ = writeln!(out, "<title>{}</title>", escape(&f.title));
-    }
+    let title = (!f.title.is_empty()).then_some(f.title.as_str());
+    out.push_str(&super::open(width - left, h, title));
+    // The drawing was laid out from (left, top); the shared root starts at the origin.
+    let _ = writeln!(out, "<g transform=\"translate({} {})\">", n(-left), n(-top));
     out.push_str(&body);
-    out.push_str("</svg>\n");
+    out.push_str("</g>\n</svg>\n");
     out
 }
 
@@ -899,6 +898,7 @@ mod tests {
         let a = space_svg(&f, Lang::En);
         assert_eq!(a, space_svg(&f, Lang::En));
         assert!(a.starts_with("<svg") && a.ends_with("</svg>\n"));
+        assert_eq!(crate::render::svg::lint(&a), Vec::<String>::new());
         assert!(a.contains("<tspan font-style=\"italic\">z</tspan><tspan dy="));
         assert!(!a.contains("-0.00") && !a.contains("NaN"));
         for size in a.split("font-size=\"").skip(1) {
