@@ -5,12 +5,13 @@
 //! the least foreshortened axis, and how well distinct origins stay apart once projected; the
 //! first candidate with the best score wins. Axes are drawn over links, labels are placed
 //! greedily so that no two overlap (nor an axis, a link or a joint), and colours come only from
-//! the shared figure classes of [`super::open`] (x red, y green, z blue, the frame before a
+//! the shared figure classes of [`open`] (x red, y green, z blue, the frame before a
 //! rotation faint) with the marks in `currentColor`, so the figure reads in light, dark and
 //! print.
 
 use std::fmt::Write;
 
+use crate::render::svg::style::open;
 use crate::render::svg::text::escape;
 use crate::solution::figure::{JointShape, Label, P3, Scene, SpaceFigure};
 use crate::solution::words::Lang;
@@ -774,7 +775,7 @@ pub(crate) fn space_svg(f: &SpaceFigure, lang: Lang) -> String {
     }
     let h = y + 10.0 - top;
     let title = (!f.title.is_empty()).then_some(f.title.as_str());
-    out.push_str(&super::open(width - left, h, title));
+    out.push_str(&open(width - left, h, title));
     // The drawing was laid out from (left, top); the shared root starts at the origin.
     let _ = writeln!(out, "<g transform=\"translate({} {})\">", n(-left), n(-top));
     out.push_str(&body);
@@ -898,7 +899,7 @@ mod tests {
         let a = space_svg(&f, Lang::En);
         assert_eq!(a, space_svg(&f, Lang::En));
         assert!(a.starts_with("<svg") && a.ends_with("</svg>\n"));
-        assert_eq!(crate::render::svg::lint(&a), Vec::<String>::new());
+        assert_eq!(crate::render::svg::style::lint(&a), Vec::<String>::new());
         assert!(a.contains("<tspan font-style=\"italic\">z</tspan><tspan dy="));
         assert!(!a.contains("-0.00") && !a.contains("NaN"));
         for size in a.split("font-size=\"").skip(1) {
