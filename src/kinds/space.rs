@@ -93,7 +93,12 @@ fn frame(name: String, t: &Matrix4<f64>, show_y: bool, faded: bool) -> SpaceFram
 
 /// A value at figure precision: at most 3 decimals, trailing zeros dropped, a proper minus.
 pub(crate) fn number(v: f64) -> String {
-    let s = format!("{v:.3}");
+    number_at(v, 3)
+}
+
+/// A value at most `places` decimals, trailing zeros dropped, a proper minus.
+fn number_at(v: f64, places: usize) -> String {
+    let s = format!("{v:.places$}");
     let s = s.trim_end_matches('0').trim_end_matches('.').to_string();
     match s.as_str() {
         "-0" | "" => "0".into(),
@@ -212,7 +217,7 @@ pub(crate) fn chain(chain: &Chain) -> ChainDrawing {
                 let label = match expr {
                     Expr::Param(sym) => symbol_label(sym.name()),
                     _ => Label::new(letter, index.to_string())
-                        .with_tail(format!(" = {}", number(len))),
+                        .with_tail(format!(" = {}", number_at(len, 4))),
                 };
                 scene.measures.push(Measure {
                     from: seg.0,
@@ -538,6 +543,8 @@ mod tests {
         assert_eq!(number(-0.0001), "0");
         assert_eq!(number(-2.0), "−2");
         assert_eq!(number(0.4318), "0.432");
+        assert_eq!(number_at(0.4318, 4), "0.4318");
+        assert_eq!(number_at(0.0203, 4), "0.0203");
         assert_eq!(symbol_label("theta1").plain(), "θ1");
         assert_eq!(symbol_label("L11").plain(), "L11");
         assert_eq!(symbol_label("L11").sub, "11");
