@@ -325,6 +325,34 @@ pub(crate) fn frames_block(p: &Frames3d) -> Block {
             arrow: true,
         });
     }
+    // Each rotation's sense: an arc about its axis (an axis of frame {1}, or of the frame
+    // moved so far), from the axis after it, by its angle.
+    let mut so_far: Matrix4<f64> = Matrix4::identity();
+    for m in &p.motions {
+        let one = models::motions(p.axes, std::slice::from_ref(m), &value);
+        if let Motion::Rotate(axis, f) = m {
+            let (at, about, start) = match p.axes {
+                Axes::Fixed => ([0.0; 3], unit(*axis), unit(next(*axis))),
+                Axes::Moving => (
+                    origin(&so_far),
+                    column(&so_far, axis_index(*axis)),
+                    column(&so_far, axis_index(next(*axis))),
+                ),
+            };
+            let own = angle_symbols(std::iter::once(f));
+            scene.turns.push(Turn {
+                at,
+                axis: about,
+                start,
+                angle: f.eval(&value),
+                label: angle_label(f, &own),
+            });
+        }
+        so_far = match p.axes {
+            Axes::Fixed => one * so_far,
+            Axes::Moving => so_far * one,
+        };
+    }
     let inverse = t.try_inverse().unwrap_or(Matrix4::identity());
     let map = |m: &Matrix4<f64>, q: P3| {
         let v = m * Vector4::new(q[0], q[1], q[2], 1.0);
@@ -387,6 +415,14 @@ fn unit(axis: Axis) -> P3 {
         Axis::X => [1.0, 0.0, 0.0],
         Axis::Y => [0.0, 1.0, 0.0],
         Axis::Z => [0.0, 0.0, 1.0],
+    }
+}
+
+fn axis_index(axis: Axis) -> usize {
+    match axis {
+        Axis::X => 0,
+        Axis::Y => 1,
+        Axis::Z => 2,
     }
 }
 
