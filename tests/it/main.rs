@@ -10,6 +10,7 @@ mod compactness;
 mod dh_forward;
 mod diagnostics;
 mod figures2d;
+mod figures3d;
 mod files;
 mod fuzz_regressions;
 mod ik;

@@ -17,6 +17,7 @@
 pub(crate) mod arm;
 pub(crate) mod label;
 pub(crate) mod plane;
+pub(crate) mod space;
 pub mod style;
 pub mod text;
 
@@ -30,5 +31,6 @@ pub fn svg(figure: &Figure, lang: Lang) -> String {
     match figure {
         Figure::Arm(f) => arm::arm_svg(f, lang),
         Figure::Plane(f) => plane::plane_svg(f),
+        Figure::Space(f) => space::space_svg(f, lang),
     }
 }
