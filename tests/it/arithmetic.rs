@@ -149,7 +149,7 @@ const PAGES: &[(&str, &[&str])] = &[
         "transform-2d/00b-translating-a-triangle.toml",
         &[
             "A:\\quad x' &= 1(1) + 1(0) + 1(3) = 1 + 3 = 4",
-            "C:\\quad x' &= 1(1) + 3(0) + 1(3) = 1 + 3 = 4 \\\\ y' &= 1(0) + 3(1) + 1(2) = 3 + 2 = 5",
+            "C:\\quad x' &= 1(1) + 3(0) + 1(3) = 1 + 3 = 4 \\\\\ny' &= 1(0) + 3(1) + 1(2) = 3 + 2 = 5",
         ],
     ),
     (
@@ -258,7 +258,7 @@ const PAGES: &[(&str, &[&str])] = &[
             "\\cos 30^{\\circ} = \\frac{\\sqrt{3}}{2} \\approx 0.866, \\quad \\sin 30^{\\circ} = \\frac{1}{2}",
             "\\cos 45^{\\circ} = \\frac{\\sqrt{2}}{2} \\approx 0.707, \\quad \\sin 45^{\\circ} = \\frac{\\sqrt{2}}{2} \\approx 0.707",
             // The substitution into the product.
-            "{}^{1}R_{2} = R_{z}\\left(30^{\\circ}\\right)\\,R_{y}\\left(45^{\\circ}\\right)\\,R_{z}\\left(60^{\\circ}\\right) = \\begin{bmatrix} \\frac{\\sqrt{3}}{2} & -\\frac{1}{2} & 0",
+            "{}^{1}R_{2} = R_{z}\\left(30^{\\circ}\\right)\\,R_{y}\\left(45^{\\circ}\\right)\\,R_{z}\\left(60^{\\circ}\\right) = \\begin{bmatrix}\n\\frac{\\sqrt{3}}{2} & -\\frac{1}{2} & 0",
             // Each entry, row by column, two matrices at a time.
             "m_{11} &= \\left(\\frac{\\sqrt{3}}{2}\\right)\\left(\\frac{\\sqrt{2}}{2}\\right) + \\left(-\\frac{1}{2}\\right)(0) + 0\\left(-\\frac{\\sqrt{2}}{2}\\right) = \\frac{\\sqrt{6}}{4}",
             "m_{32} &= 0(0) + 0(1) + 1(0) = 0",

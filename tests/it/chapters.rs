@@ -43,9 +43,13 @@ fn strings(v: &Value) -> Vec<Vec<String>> {
         .collect()
 }
 
+/// Whether the page holds each part, line breaks read as spaces (display math is laid out one
+/// row a line, which says nothing of what the formula is).
 pub(crate) fn has(md: &str, parts: &[&str], what: &str) {
+    let flat = |s: &str| s.split_whitespace().collect::<Vec<_>>().join(" ");
+    let page = flat(md);
     for p in parts {
-        assert!(md.contains(p), "{what}: the page lacks {p:?}\n{md}");
+        assert!(page.contains(&flat(p)), "{what}: the page lacks {p:?}\n{md}");
     }
 }
 

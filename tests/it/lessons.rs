@@ -105,12 +105,16 @@ fn a_true_lesson_builds_and_its_page_shows_the_result() {
         "{contents}"
     );
 
-    // The drawing is copied beside the page and inlined in the site; prev/next link the pages.
+    // The drawing is copied beside the page in the figures' shared style (its drawing as
+    // drawn, after the style block and the paper) and inlined in the site; prev/next link the
+    // pages.
     let svg = std::fs::read_to_string(out.join("rotations/two-turns.svg")).unwrap();
-    assert_eq!(
-        svg,
-        std::fs::read_to_string(fixture().join("rotations/two-turns.svg")).unwrap()
-    );
+    let drawn = std::fs::read_to_string(fixture().join("rotations/two-turns.svg")).unwrap();
+    let body = &drawn[drawn.find('>').unwrap() + 1..];
+    assert!(svg.starts_with("<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 120 80\" width=\"120\" height=\"80\" class=\"kx-fig\">\n<style>"), "{svg}");
+    assert!(svg.contains("prefers-color-scheme:dark"), "{svg}");
+    assert!(svg.contains("<rect class=\"kx-paper\""), "{svg}");
+    assert!(svg.ends_with(body), "{svg}");
     let html = std::fs::read_to_string(out.join("html/rotations/00-adding-angles.html")).unwrap();
     assert!(
         html.contains("<span class=\"figure\" role=\"img\" aria-label=\"two turns about z\"><svg"),

@@ -117,7 +117,7 @@ fn by_hand(seq: &crate::kinematics::rotation::Sequence, res: &RotationResult) ->
         let product = left_exact.mul(&exact(right)?).ok()?;
         let last = k + 1 == order.len();
         let shown = if last { res.closed.clone() } else { product.compact() };
-        let product_tex = format!("{left_name}\\,{}", names[next]);
+        let product_tex = format!("{left_name}\\thinspace {}", names[next]);
         let lines = if last {
             let entry = |i: usize, j: usize| format!("r_{{{}{}}}", i + 1, j + 1);
             blocks.push(Block::Text(
