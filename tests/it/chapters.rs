@@ -49,7 +49,10 @@ pub(crate) fn has(md: &str, parts: &[&str], what: &str) {
     let flat = |s: &str| s.split_whitespace().collect::<Vec<_>>().join(" ");
     let page = flat(md);
     for p in parts {
-        assert!(page.contains(&flat(p)), "{what}: the page lacks {p:?}\n{md}");
+        assert!(
+            page.contains(&flat(p)),
+            "{what}: the page lacks {p:?}\n{md}"
+        );
     }
 }
 
