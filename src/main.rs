@@ -224,8 +224,14 @@ fn solve(
     let s = &checked.solution;
     let text = match format {
         Format::Markdown => checked.markdown.clone(),
-        Format::Latex if standalone => latex::standalone(&templates.latex(s, lang), lang),
-        Format::Latex => templates.latex(s, lang),
+        Format::Latex => match templates.latex(s, lang) {
+            Ok(body) if standalone => latex::standalone(&body, lang),
+            Ok(body) => body,
+            Err(e) => {
+                err(&format!("error: {e}\n  --> {}\n", file.display()));
+                return ExitCode::from(2);
+            }
+        },
         Format::Json => json::json(s),
         Format::Html => match site::solution_page(s, &templates, lang) {
             Ok(page) => page,
@@ -282,7 +288,19 @@ fn solve_lesson(
             }
         },
         Format::Latex => {
-            let body = latex::page(&checked.lesson.markdown, lang);
+            let figures = |url: &str| {
+                let name = url.strip_suffix(".svg")?;
+                (checked.lesson.figures.iter())
+                    .find(|(n, _)| n == name)
+                    .map(|(_, svg)| svg.clone())
+            };
+            let body = match latex::page(&checked.lesson.markdown, &figures) {
+                Ok(body) => body,
+                Err(e) => {
+                    err(&format!("error: {e}\n  --> {}\n", file.display()));
+                    return ExitCode::from(2);
+                }
+            };
             if standalone {
                 latex::standalone(&body, lang)
             } else {

@@ -256,7 +256,11 @@ pub(crate) fn assemble(
             .collect(),
         appendix: std::slice::from_ref(&verification),
     };
-    // The whole book as one LaTeX document, from the same Markdown pages.
+    // The whole book as one LaTeX document, from the same Markdown pages and figures.
+    let figures = |path: &str| {
+        let bytes = files.get(path)?;
+        String::from_utf8(bytes.clone()).ok()
+    };
     let latex_book = crate::render::latex::book(
         &crate::render::latex::BookParts {
             title: &config.title,
@@ -264,14 +268,26 @@ pub(crate) fn assemble(
             introduction: &config.introduction.markdown,
             chapters: (chapters.iter())
                 .map(|c| {
-                    let pages = c.pages.iter().map(|p| p.markdown.as_str()).collect();
+                    let pages = (c.pages.iter())
+                        .map(|p| {
+                            let folder = p.md_path.rsplit_once('/').map_or("", |(f, _)| f);
+                            (folder, p.markdown.as_str())
+                        })
+                        .collect();
                     (c.title.as_str(), pages)
                 })
                 .collect(),
             appendix: vec![verification.markdown.as_str()],
+            figures: &figures,
         },
         lang,
-    );
+    )
+    .map_err(|message| {
+        BuildError::Page(PageError {
+            file: LATEX_BOOK.to_string(),
+            message,
+        })
+    })?;
     files.insert(LATEX_BOOK.to_string(), latex_book.into_bytes());
     for (path, bytes) in site::site(&outline, templates, lang).map_err(BuildError::Page)? {
         files.insert(format!("html/{path}"), bytes);

@@ -33,7 +33,7 @@ pub struct Lesson {
     /// The page: the lesson's Markdown with each block replaced by its formulas.
     pub markdown: String,
     /// `(name, svg)`: the images of the page (`name.svg`), read from its folder.
-    pub(crate) figures: Vec<(String, String)>,
+    pub figures: Vec<(String, String)>,
     /// Statements proven (a `with` is not one).
     pub statements: usize,
     /// The most samples one statement's numeric check took.

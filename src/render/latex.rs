@@ -8,8 +8,9 @@
 //! is `$\star$`, `①` is `\circled{1}`), a run of Devanagari (the glossary's Hindi) is
 //! `\hindi{…}`, a macro of the preamble that prints a note instead (pdflatex has no Devanagari
 //! font; with XeLaTeX it can be redefined to print its argument), and any other character
-//! outside the table as `\uchar{XXXX}` (its code point, printed visibly). Figures are left out
-//! with a sentence naming the figure and its SVG file in the HTML book.
+//! outside the table as `\uchar{XXXX}` (its code point, printed visibly). Figures are drawn
+//! from their SVG as pictures with their captions (see [`super::tikz`]); a figure that cannot
+//! be drawn is an error naming its file and element.
 
 use askama::Template;
 use pulldown_cmark::{Alignment, Event, HeadingLevel, Options, Parser, Tag, TagEnd};
@@ -33,27 +34,35 @@ struct StepView {
 }
 
 /// The LaTeX fragment of a solution.
-pub fn latex(s: &Solution, lang: Lang) -> String {
+pub fn latex(s: &Solution, lang: Lang) -> Result<String, String> {
+    let mut steps = Vec::new();
+    for st in &s.steps {
+        let blocks = (st.blocks.iter())
+            .map(|b| block(b, lang))
+            .collect::<Result<Vec<_>, _>>()?;
+        steps.push(StepView {
+            heading: text(&st.heading.say(lang)),
+            blocks,
+        });
+    }
     let view = FragmentView {
         title: text(&s.title),
-        statement: s.statement.as_deref().map(|t| statement(t, lang)),
+        statement: match s.statement.as_deref() {
+            Some(t) => Some(statement(t)?),
+            None => None,
+        },
         kind: s.kind,
-        steps: s
-            .steps
-            .iter()
-            .map(|st| StepView {
-                heading: text(&st.heading.say(lang)),
-                blocks: st.blocks.iter().map(|b| block(b, lang)).collect(),
-            })
-            .collect(),
+        steps,
     };
     let out = view.render().expect("the fragment template renders");
-    tidy(&out)
+    Ok(tidy(&out))
 }
 
 /// A problem's statement (Markdown: paragraphs, lists, inline math) as LaTeX.
-pub(crate) fn statement(md: &str, lang: Lang) -> String {
-    markdown(md, Headings::Fragment, lang).trim().to_string()
+pub(crate) fn statement(md: &str) -> Result<String, String> {
+    Ok(markdown(md, Headings::Fragment, &|_| None)?
+        .trim()
+        .to_string())
 }
 
 /// One blank line between blocks, one newline at the end.
@@ -85,7 +94,9 @@ pub fn preamble(class: &str, lang: Lang) -> String {
          % A digit in a circle (the notes' numbered steps), from Type 1 glyphs.\n\
          \\providecommand{{\\circled}}[1]{{\\mbox{{\\ooalign{{$\\bigcirc$\\cr\\hidewidth\\footnotesize#1\\hidewidth\\cr}}}}}}\n\
          % A character pdflatex cannot typeset, by its code point.\n\
-         \\providecommand{{\\uchar}}[1]{{\\textsf{{[U+#1]}}}}\n"
+         \\providecommand{{\\uchar}}[1]{{\\textsf{{[U+#1]}}}}\n\
+         {}",
+        super::tikz::preamble()
     )
 }
 
@@ -112,9 +123,14 @@ pub(crate) enum Headings {
     Introduction,
 }
 
-/// A lesson's (or any page's) Markdown as a LaTeX fragment.
-pub fn page(md: &str, lang: Lang) -> String {
-    markdown(md, Headings::Fragment, lang)
+/// The SVG of a page's image (its link as written), if there is one.
+pub type Figures<'a> = dyn Fn(&str) -> Option<String> + 'a;
+
+/// A lesson's (or any page's) Markdown as a LaTeX fragment; its images are looked up by
+/// `figures` and drawn (see [`super::tikz`]). An image that is missing or not translated is a
+/// located error.
+pub fn page(md: &str, figures: &Figures) -> Result<String, String> {
+    markdown(md, Headings::Fragment, figures)
 }
 
 /// The parts of the book, for [`book`]: Markdown pages, in reading order.
@@ -122,16 +138,18 @@ pub struct BookParts<'a> {
     pub title: &'a str,
     pub introduction_title: &'a str,
     pub introduction: &'a str,
-    /// Each chapter's title and its pages.
-    pub chapters: Vec<(&'a str, Vec<&'a str>)>,
+    /// Each chapter's title and its pages: (its folder, its Markdown).
+    pub chapters: Vec<(&'a str, Vec<(&'a str, &'a str)>)>,
     /// Pages after the chapters, each a chapter of its own.
     pub appendix: Vec<&'a str>,
+    /// The SVG of a figure by its path in the book (`<folder>/<name>.svg`).
+    pub figures: &'a Figures<'a>,
 }
 
 /// The whole book as one LaTeX document (`book/latex/book.tex`): a title, the table of
 /// contents, the introduction, a `\chapter` a chapter with a `\section` a page, then the
 /// appendix pages.
-pub fn book(parts: &BookParts, lang: Lang) -> String {
+pub fn book(parts: &BookParts, lang: Lang) -> Result<String, String> {
     let mut out = preamble("report", lang);
     out.push_str(&format!(
         "\\title{{{}}}\n\\author{{}}\n\\date{{}}\n\n\\begin{{document}}\n\\maketitle\n\\tableofcontents\n\n",
@@ -141,38 +159,44 @@ pub fn book(parts: &BookParts, lang: Lang) -> String {
     out.push_str(&format!(
         "\\chapter*{{{intro}}}\n\\addcontentsline{{toc}}{{chapter}}{{{intro}}}\n\n"
     ));
-    out.push_str(&markdown(parts.introduction, Headings::Introduction, lang));
+    let top = |url: &str| (parts.figures)(url);
+    out.push_str(&markdown(parts.introduction, Headings::Introduction, &top)?);
     for (title, pages) in &parts.chapters {
         out.push_str(&format!("\n\\chapter{{{}}}\n\n", text(title)));
-        for page in pages {
-            out.push_str(&markdown(page, Headings::Book, lang));
+        for (folder, page) in pages {
+            let beside = |url: &str| (parts.figures)(&format!("{folder}/{url}"));
+            out.push_str(&markdown(page, Headings::Book, &beside)?);
             out.push('\n');
         }
     }
     for page in &parts.appendix {
         out.push('\n');
-        out.push_str(&markdown(page, Headings::Chapter, lang));
+        out.push_str(&markdown(page, Headings::Chapter, &top)?);
     }
     out.push_str("\n\\end{document}\n");
-    tidy(&out)
+    Ok(tidy(&out))
 }
 
 /// A Markdown page (a lesson, the introduction, a problem's page in the book) as LaTeX.
-pub(crate) fn markdown(md: &str, headings: Headings, lang: Lang) -> String {
+pub(crate) fn markdown(md: &str, headings: Headings, figures: &Figures) -> Result<String, String> {
     let opts = Options::ENABLE_MATH | Options::ENABLE_TABLES | Options::ENABLE_STRIKETHROUGH;
     let mut w = Writer {
         out: String::new(),
         headings,
-        lang,
         lists: Vec::new(),
         table: None,
         image: None,
         code: None,
+        figures,
+        error: None,
     };
     for event in Parser::new_ext(md, opts) {
         w.event(event);
     }
-    tidy(&w.out)
+    match w.error {
+        Some(e) => Err(e),
+        None => Ok(tidy(&w.out)),
+    }
 }
 
 struct Table {
@@ -182,10 +206,9 @@ struct Table {
     head: bool,
 }
 
-struct Writer {
+struct Writer<'f> {
     out: String,
     headings: Headings,
-    lang: Lang,
     /// Ordered (`enumerate`) or not, a list per level.
     lists: Vec<bool>,
     table: Option<Table>,
@@ -193,9 +216,13 @@ struct Writer {
     image: Option<(String, String)>,
     /// The lines of the code block being read.
     code: Option<String>,
+    /// The SVG of an image by its link.
+    figures: &'f Figures<'f>,
+    /// The first image that could not be drawn.
+    error: Option<String>,
 }
 
-impl Writer {
+impl Writer<'_> {
     /// Where inline text goes: the table cell, the figure's alt text, or the page.
     fn sink(&mut self) -> &mut String {
         if let Some((_, alt)) = &mut self.image {
@@ -366,8 +393,19 @@ impl Writer {
             TagEnd::Emphasis | TagEnd::Strong | TagEnd::Strikethrough => self.sink().push('}'),
             TagEnd::Image => {
                 if let Some((url, alt)) = self.image.take() {
-                    let note = figure_note(&url, alt.trim(), self.lang);
-                    self.sink().push_str(&note);
+                    match (self.figures)(&url) {
+                        None => {
+                            self.error.get_or_insert(format!(
+                                "the figure {url} is not found beside the page"
+                            ));
+                        }
+                        Some(svg) => match figure(&url, &svg, alt.trim()) {
+                            Ok(tex) => self.sink().push_str(&tex),
+                            Err(e) => {
+                                self.error.get_or_insert(e);
+                            }
+                        },
+                    }
                 }
             }
             _ => {}
@@ -380,13 +418,15 @@ fn continue_without() -> &'static str {
     ""
 }
 
-/// What the LaTeX says where the HTML book has a figure: its caption and its file.
-fn figure_note(file: &str, alt_latex: &str, lang: Lang) -> String {
-    let mut name = String::new();
-    plain(&mut name, file);
-    let words = text(&Words::new(Msg::LatexFigure).with("file", "\u{1}").say(lang));
-    let words = words.replace('\u{1}', &format!("\\texttt{{{name}}}"));
-    format!("\\begin{{quote}}\\small\\textit{{{words}}} {alt_latex}\\end{{quote}}")
+/// A figure drawn as a picture with its caption (the alt text, LaTeX) under it; or why not,
+/// naming the figure's file, the line and column of the element and what it is.
+fn figure(file: &str, svg: &str, alt_latex: &str) -> Result<String, String> {
+    let label = |s: &str| {
+        let mut out = String::new();
+        plain(&mut out, s);
+        out
+    };
+    super::tikz::picture(svg, alt_latex, &label).map_err(|e| format!("{file}:{e}"))
 }
 
 /// Prose with inline math (catalog words): LaTeX specials outside `$…$` escaped, the notation
@@ -757,8 +797,8 @@ fn cell(c: &Cell, lang: Lang) -> String {
     }
 }
 
-pub(crate) fn block(b: &Block, lang: Lang) -> String {
-    match b {
+pub(crate) fn block(b: &Block, lang: Lang) -> Result<String, String> {
+    Ok(match b {
         Block::Text(w) => text(&w.say(lang)),
         Block::Math(m) => format!("\\[\n{}\n\\]", math(&super::markdown::one_row_a_line(m))),
         Block::MathWords { tex, words } => {
@@ -776,10 +816,11 @@ pub(crate) fn block(b: &Block, lang: Lang) -> String {
             out.push_str("\\end{longtable}");
             out
         }
-        Block::Figure { name, alt, .. } => {
+        Block::Figure { name, alt, figure } => {
             let mut alt_tex = String::new();
             plain(&mut alt_tex, &alt.say(lang));
-            figure_note(&format!("{name}.svg"), &alt_tex, lang)
+            let svg = super::svg::svg(figure, lang);
+            self::figure(&format!("{name}.svg"), &svg, &alt_tex)?
         }
         Block::Legend(entries) => {
             let items: Vec<String> = entries
@@ -788,7 +829,7 @@ pub(crate) fn block(b: &Block, lang: Lang) -> String {
                 .collect();
             format!("\\begin{{itemize}}\n{}\n\\end{{itemize}}", items.join("\n"))
         }
-    }
+    })
 }
 
 #[cfg(test)]
@@ -847,7 +888,9 @@ mod tests {
     #[test]
     fn a_page_of_markdown_becomes_latex() {
         let md = "# Title ⁰T₁\n\nSome *text* with $x_1$ and `code`.\n\n$$\nA = \\begin{bmatrix}\n1 & 2\n\\end{bmatrix}\n$$\n\n- one\n- two\n\n| a | b |\n|---|---|\n| $1$ | x |\n\n![A figure](arm.svg)\n";
-        let tex = markdown(md, Headings::Book, Lang::En);
+        let arm = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 10 10\"><line x1=\"0\" y1=\"0\" x2=\"10\" y2=\"10\" stroke=\"currentColor\"/><text x=\"1\" y=\"2\">θ₁ &amp; 50%</text></svg>";
+        let figures = |url: &str| (url == "arm.svg").then(|| arm.to_string());
+        let tex = markdown(md, Headings::Book, &figures).expect("the figure is drawn");
         assert!(tex.starts_with("\\section{Title ${}^{0}T_{1}$}"), "{tex}");
         assert!(
             tex.contains("Some \\emph{text} with $x_1$ and \\texttt{code}."),
@@ -865,7 +908,23 @@ mod tests {
             tex.contains("a & b \\\\\n\\hline\n\\endhead\n$1$ & x \\\\\n"),
             "{tex}"
         );
-        assert!(tex.contains("\\texttt{arm.svg}"), "{tex}");
-        assert!(tex.contains("A figure"), "{tex}");
+        assert!(tex.contains("\\begin{picture}(10,10)"), "{tex}");
+        assert!(tex.contains("0 10 m 10 0 l "), "{tex}");
+        // A label's Unicode and specials as the prose's.
+        assert!(tex.contains("{$\\theta_{1}$ \\& 50\\%}"), "{tex}");
+        assert!(tex.contains("{\\small A figure}\n\\end{center}"), "{tex}");
+    }
+
+    #[test]
+    fn a_figure_missing_or_not_translated_is_a_located_error() {
+        let md = "Text.\n\n![A figure](arm.svg)\n";
+        let e = markdown(md, Headings::Book, &|_| None).expect_err("no figure");
+        assert!(e.contains("arm.svg"), "{e}");
+        let bad = |_: &str| {
+            Some("<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 1 1\">\n<foreignObject/></svg>".to_string())
+        };
+        let e = markdown(md, Headings::Book, &bad).expect_err("not translated");
+        assert!(e.starts_with("arm.svg:2:1: "), "{e}");
+        assert!(e.contains("<foreignObject>"), "{e}");
     }
 }

@@ -7,3 +7,4 @@ pub mod latex;
 pub mod markdown;
 pub mod svg;
 pub mod templates;
+pub mod tikz;

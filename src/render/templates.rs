@@ -144,29 +144,30 @@ impl Templates {
     }
 
     /// The LaTeX fragment of a solution.
-    pub fn latex(&self, s: &Solution, lang: Lang) -> String {
+    /// A figure that cannot be drawn is an error naming its file and element.
+    pub fn latex(&self, s: &Solution, lang: Lang) -> Result<String, String> {
         match &self.fragment_tex {
             None => latex::latex(s, lang),
             Some(c) => {
-                let steps: Vec<String> = s
-                    .steps
-                    .iter()
-                    .map(|st| {
-                        let mut out =
-                            format!("\\subsection*{{{}}}", latex::text(&st.heading.say(lang)));
-                        for b in &st.blocks {
-                            out.push_str("\n\n");
-                            out.push_str(&latex::block(b, lang));
-                        }
-                        out
-                    })
-                    .collect();
-                let statement = s.statement.as_deref().map(|t| latex::statement(t, lang));
-                tidy(&c.fill(&[
+                let mut steps = Vec::new();
+                for st in &s.steps {
+                    let mut out =
+                        format!("\\subsection*{{{}}}", latex::text(&st.heading.say(lang)));
+                    for b in &st.blocks {
+                        out.push_str("\n\n");
+                        out.push_str(&latex::block(b, lang)?);
+                    }
+                    steps.push(out);
+                }
+                let statement = match s.statement.as_deref() {
+                    Some(t) => Some(latex::statement(t)?),
+                    None => None,
+                };
+                Ok(tidy(&c.fill(&[
                     ("title", &latex::text(&s.title)),
                     ("statement", statement.as_deref().unwrap_or("")),
                     ("steps", &steps.join("\n\n")),
-                ]))
+                ])))
             }
         }
     }

@@ -110,7 +110,8 @@ fn scara_page_latex_and_json_snapshots() {
         "{md}"
     );
     insta::assert_snapshot!("scara_markdown", md);
-    insta::assert_snapshot!("scara_latex", latex::latex(&s, Lang::En));
+    let tex = latex::latex(&s, Lang::En).expect("the figure is drawn");
+    insta::assert_snapshot!("scara_latex", tex);
     insta::assert_snapshot!("scara_json", json::json(&s));
 }
 
