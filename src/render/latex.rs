@@ -9,7 +9,7 @@
 //! `\hindi{…}`, a macro of the preamble that prints a note instead (pdflatex has no Devanagari
 //! font; with XeLaTeX it can be redefined to print its argument), and any other character
 //! outside the table as `\uchar{XXXX}` (its code point, printed visibly). Figures are drawn
-//! from their SVG as pictures with their captions (see [`super::tikz`]); a figure that cannot
+//! from their SVG as pictures with their captions (see [`super::picture`]); a figure that cannot
 //! be drawn is an error naming its file and element.
 
 use askama::Template;
@@ -96,7 +96,7 @@ pub fn preamble(class: &str, lang: Lang) -> String {
          % A character pdflatex cannot typeset, by its code point.\n\
          \\providecommand{{\\uchar}}[1]{{\\textsf{{[U+#1]}}}}\n\
          {}",
-        super::tikz::preamble()
+        super::picture::preamble()
     )
 }
 
@@ -127,7 +127,7 @@ pub(crate) enum Headings {
 pub type Figures<'a> = dyn Fn(&str) -> Option<String> + 'a;
 
 /// A lesson's (or any page's) Markdown as a LaTeX fragment; its images are looked up by
-/// `figures` and drawn (see [`super::tikz`]). An image that is missing or not translated is a
+/// `figures` and drawn (see [`super::picture`]). An image that is missing or not translated is a
 /// located error.
 pub fn page(md: &str, figures: &Figures) -> Result<String, String> {
     markdown(md, Headings::Fragment, figures)
@@ -426,7 +426,7 @@ fn figure(file: &str, svg: &str, alt_latex: &str) -> Result<String, String> {
         plain(&mut out, s);
         out
     };
-    super::tikz::picture(svg, alt_latex, &label).map_err(|e| format!("{file}:{e}"))
+    super::picture::picture(svg, alt_latex, &label).map_err(|e| format!("{file}:{e}"))
 }
 
 /// Prose with inline math (catalog words): LaTeX specials outside `$…$` escaped, the notation

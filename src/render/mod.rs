@@ -5,6 +5,6 @@ pub(crate) mod html;
 pub mod json;
 pub mod latex;
 pub mod markdown;
+pub mod picture;
 pub mod svg;
 pub mod templates;
-pub mod tikz;
