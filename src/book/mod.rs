@@ -473,29 +473,12 @@ fn lesson_page(
     files: &mut BTreeMap<String, Vec<u8>>,
 ) -> Result<SitePage, BuildError> {
     let file = path.display().to_string();
-    let stem = path
-        .file_stem()
-        .and_then(|s| s.to_str())
-        .filter(|s| safe_name(s))
-        .ok_or_else(|| {
-            Diagnostic::file(&file, "this file name cannot be a page of the book")
-                .expected("a name of letters, digits, `-`, `_` and `.`, ending in .md")
-        })?;
+    let stem = page_stem(path, &file, ".md")?;
     let checked = check_lesson(path, lang)?;
     let lesson = checked.lesson;
     for (name, svg) in &lesson.figures {
         let at = format!("{folder}/{name}.svg");
-        if let Some(old) = files.get(&at)
-            && old != svg.as_bytes()
-        {
-            return Err(Diagnostic::file(
-                &file,
-                format!("another page of the chapter already wrote a different {at}"),
-            )
-            .hint("figure names must be unique within a chapter")
-            .into());
-        }
-        files.insert(at, svg.as_bytes().to_vec());
+        store_figure(files, at, svg, &file)?;
     }
     Ok(SitePage {
         md_path: format!("{folder}/{stem}.md"),
@@ -505,6 +488,40 @@ fn lesson_page(
         figures: lesson.figures,
         typeset: Some(checked.typeset),
     })
+}
+
+/// The stem of a page's file, which names the page: letters, digits, `-`, `_` and `.`.
+fn page_stem<'p>(path: &'p Path, file: &str, ext: &str) -> Result<&'p str, Diagnostic> {
+    path.file_stem()
+        .and_then(|s| s.to_str())
+        .filter(|s| safe_name(s))
+        .ok_or_else(|| {
+            Diagnostic::file(file, "this file name cannot be a page of the book").expected(format!(
+                "a name of letters, digits, `-`, `_` and `.`, ending in {ext}"
+            ))
+        })
+}
+
+/// Keeps a page's figure at `at`, unless another page of the chapter wrote a different one
+/// there.
+fn store_figure(
+    files: &mut BTreeMap<String, Vec<u8>>,
+    at: String,
+    svg: &str,
+    file: &str,
+) -> Result<(), BuildError> {
+    if let Some(old) = files.get(&at)
+        && old != svg.as_bytes()
+    {
+        return Err(Diagnostic::file(
+            file,
+            format!("another page of the chapter already wrote a different {at}"),
+        )
+        .hint("figure names must be unique within a chapter")
+        .into());
+    }
+    files.insert(at, svg.as_bytes().to_vec());
+    Ok(())
 }
 
 /// Loads, solves and renders one problem; its figures go into `files` beside the page. With the
@@ -518,14 +535,7 @@ fn problem_page(
     files: &mut BTreeMap<String, Vec<u8>>,
 ) -> Result<(SitePage, Option<verification::Details>), BuildError> {
     let file = path.display().to_string();
-    let stem = path
-        .file_stem()
-        .and_then(|s| s.to_str())
-        .filter(|s| safe_name(s))
-        .ok_or_else(|| {
-            Diagnostic::file(&file, "this file name cannot be a page of the book")
-                .expected("a name of letters, digits, `-`, `_` and `.`, ending in .toml")
-        })?;
+    let stem = page_stem(path, &file, ".toml")?;
     let mut checked = check_file(path, templates, lang, solve, Some(stem))?.verdict()?;
     let details = checked.details.take();
     let solution = checked.solution;
@@ -541,17 +551,7 @@ fn problem_page(
             .expected("a file name of letters, digits, `-`, `_` and `.`, and an SVG without scripts or links outside the book")
             .into());
         }
-        if let Some(old) = files.get(&at)
-            && old != svg.as_bytes()
-        {
-            return Err(Diagnostic::file(
-                &file,
-                format!("another page of the chapter already wrote a different {at}"),
-            )
-            .hint("figure names must be unique within a chapter")
-            .into());
-        }
-        files.insert(at, svg.as_bytes().to_vec());
+        store_figure(files, at, svg, &file)?;
     }
     let page = SitePage {
         md_path: format!("{folder}/{stem}.md"),

@@ -205,29 +205,10 @@ fn arc(c: (f64, f64), r: f64, from: f64, to: f64, class: &str) -> String {
     if d.abs() < 0.03 {
         return String::new();
     }
-    let p = |a: f64| (c.0 + r * a.cos(), c.1 - r * a.sin());
-    let (a, b) = (p(from), p(to));
-    // World anticlockwise is anticlockwise on the page too: SVG's sweep flag 0.
-    let sweep = if d > 0.0 { 0 } else { 1 };
-    let large = if d.abs() > std::f64::consts::PI { 1 } else { 0 };
-    // The tangent at the end, in pixels, pointing along the sense.
-    let sg = d.signum();
-    let (tx, ty) = (-to.sin() * sg, -to.cos() * sg);
-    let (nx, ny) = (-ty, tx);
     let head = 6.0f64.min(r * d.abs() * 0.5);
+    let (arc, head) = super::style::arc_and_head(c, r, from, to, head);
     format!(
-        "<g class=\"{class}\" stroke=\"currentColor\" fill=\"none\" stroke-width=\"1.3\"><path d=\"M {} {} A {r} {r} 0 {large} {sweep} {} {}\"/><path d=\"M {} {} L {} {} L {} {}\"/></g>\n",
-        n(a.0),
-        n(a.1),
-        n(b.0),
-        n(b.1),
-        n(b.0 - head * tx + head * 0.6 * nx),
-        n(b.1 - head * ty + head * 0.6 * ny),
-        n(b.0),
-        n(b.1),
-        n(b.0 - head * tx - head * 0.6 * nx),
-        n(b.1 - head * ty - head * 0.6 * ny),
-        r = n(r)
+        "<g class=\"{class}\" stroke=\"currentColor\" fill=\"none\" stroke-width=\"1.3\"><path d=\"{arc}\"/><path d=\"{head}\"/></g>\n"
     )
 }
 

@@ -379,29 +379,9 @@ pub(crate) fn plane_svg(f: &Figure2d) -> String {
 /// An arc about `c` (pixels) of radius `r` from the angle `from` to `to` (anticlockwise
 /// positive, y up), dashed, with an arrowhead at its end.
 fn turn_arc(c: (f64, f64), r: f64, from: f64, to: f64) -> String {
-    let d = to - from;
-    let p = |a: f64| (c.0 + r * a.cos(), c.1 - r * a.sin());
-    let (a, b) = (p(from), p(to));
-    let sweep = if d > 0.0 { 0 } else { 1 };
-    let large = if d.abs() > std::f64::consts::PI { 1 } else { 0 };
-    let sg = d.signum();
-    let (tx, ty) = (-to.sin() * sg, -to.cos() * sg);
-    let (nx, ny) = (-ty, tx);
-    let head = 7.0f64.min(r * d.abs() * 0.4);
-    format!(
-        "<path d=\"M {} {} A {r} {r} 0 {large} {sweep} {} {}\" stroke-dasharray=\"3 3\"/>\n<path d=\"M {} {} L {} {} L {} {}\"/>\n",
-        num(a.0),
-        num(a.1),
-        num(b.0),
-        num(b.1),
-        num(b.0 - head * tx + head * 0.6 * nx),
-        num(b.1 - head * ty + head * 0.6 * ny),
-        num(b.0),
-        num(b.1),
-        num(b.0 - head * tx - head * 0.6 * nx),
-        num(b.1 - head * ty - head * 0.6 * ny),
-        r = num(r)
-    )
+    let head = 7.0f64.min(r * (to - from).abs() * 0.4);
+    let (arc, head) = super::style::arc_and_head(c, r, from, to, head);
+    format!("<path d=\"{arc}\" stroke-dasharray=\"3 3\"/>\n<path d=\"{head}\"/>\n")
 }
 
 /// A coordinate for a label: at most three decimals, trailing zeros dropped, a true minus.

@@ -40,6 +40,46 @@ pub(crate) fn num(x: f64) -> String {
     if s == "-0.00" { "0.00".into() } else { s }
 }
 
+/// An arc about `c` (pixels, y down) of radius `r` from the angle `from` to `to` (radians,
+/// anticlockwise positive, as in the world), and its arrowhead at `to` pointing along the
+/// sense, of length `head`: the path data of each (`M … A …` and `M … L … L …`).
+pub(crate) fn arc_and_head(
+    c: (f64, f64),
+    r: f64,
+    from: f64,
+    to: f64,
+    head: f64,
+) -> (String, String) {
+    let d = to - from;
+    let p = |a: f64| (c.0 + r * a.cos(), c.1 - r * a.sin());
+    let (a, b) = (p(from), p(to));
+    // World anticlockwise is anticlockwise on the page too: SVG's sweep flag 0.
+    let sweep = if d > 0.0 { 0 } else { 1 };
+    let large = if d.abs() > std::f64::consts::PI { 1 } else { 0 };
+    // The tangent at the end, in pixels, pointing along the sense, and its normal.
+    let sg = d.signum();
+    let (tx, ty) = (-to.sin() * sg, -to.cos() * sg);
+    let (nx, ny) = (-ty, tx);
+    let arc = format!(
+        "M {} {} A {r} {r} 0 {large} {sweep} {} {}",
+        num(a.0),
+        num(a.1),
+        num(b.0),
+        num(b.1),
+        r = num(r)
+    );
+    let head = format!(
+        "M {} {} L {} {} L {} {}",
+        num(b.0 - head * tx + head * 0.6 * nx),
+        num(b.1 - head * ty + head * 0.6 * ny),
+        num(b.0),
+        num(b.1),
+        num(b.0 - head * tx - head * 0.6 * nx),
+        num(b.1 - head * ty - head * 0.6 * ny),
+    );
+    (arc, head)
+}
+
 /// The start of a figure of `w` × `h` CSS pixels (user units are pixels): the root with the
 /// figure class, the title, the style and the paper behind the figure. End it with `</svg>`.
 pub fn open(w: f64, h: f64, title: Option<&str>) -> String {
