@@ -98,6 +98,21 @@ pub(crate) enum Node {
     Call(String, Box<Ast>),
 }
 
+impl Ast {
+    /// Calls `f` on each child of the node, in order (none for a leaf).
+    pub(crate) fn for_each_child_mut(&mut self, mut f: impl FnMut(&mut Ast)) {
+        match &mut self.node {
+            Node::Neg(x) | Node::Call(_, x) => f(x),
+            Node::Pow(x, y) => {
+                f(x);
+                f(y);
+            }
+            Node::Sum(v) | Node::Product(v) => v.iter_mut().for_each(|(_, x)| f(x)),
+            Node::Num(_) | Node::Angle(..) | Node::Pi | Node::Sym(_) => {}
+        }
+    }
+}
+
 #[derive(Debug, Clone, PartialEq)]
 enum Tok {
     Num(BigRational, Option<Unit>),

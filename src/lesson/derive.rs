@@ -215,19 +215,7 @@ fn expr_error(src: &Source, e: ExprError, offset: usize) -> Diagnostic {
 /// Moves every span of a scalar tree by `offset` (from the part's text to the file's).
 fn shift(a: &mut scalar::Ast, offset: usize) {
     a.span = a.span.start + offset..a.span.end + offset;
-    match &mut a.node {
-        scalar::Node::Neg(x) | scalar::Node::Call(_, x) => shift(x, offset),
-        scalar::Node::Pow(x, y) => {
-            shift(x, offset);
-            shift(y, offset);
-        }
-        scalar::Node::Sum(v) | scalar::Node::Product(v) => {
-            for (_, x) in v {
-                shift(x, offset);
-            }
-        }
-        _ => {}
-    }
+    a.for_each_child_mut(|x| shift(x, offset));
 }
 
 /// Replaces the symbols given by a `with` with their values.
@@ -242,17 +230,7 @@ fn substitute(a: &mut scalar::Ast, subs: &Subs) {
                 a.span = span;
             }
         }
-        scalar::Node::Neg(x) | scalar::Node::Call(_, x) => substitute(x, subs),
-        scalar::Node::Pow(x, y) => {
-            substitute(x, subs);
-            substitute(y, subs);
-        }
-        scalar::Node::Sum(v) | scalar::Node::Product(v) => {
-            for (_, x) in v {
-                substitute(x, subs);
-            }
-        }
-        _ => {}
+        _ => a.for_each_child_mut(|x| substitute(x, subs)),
     }
 }
 
