@@ -399,7 +399,8 @@ fn same(file: &str, a: &Problem, b: &Problem) -> Result<(), ConvertError> {
     }
     if let (Problem::Jacobian(x), Problem::Jacobian(y)) = (a, b) {
         let j = |p: &crate::kinds::jacobian::Jacobian| {
-            crate::kinematics::jacobian::jacobian_with(&p.chain, &p.ends).map(|j| j.canonical)
+            crate::kinematics::jacobian::jacobian_with(&p.chain, &p.ends)
+                .and_then(|j| j.in_joint_angles().map_err(Into::into))
         };
         match (j(&x.problem), j(&y.problem)) {
             (Ok(ja), Ok(jb)) => {

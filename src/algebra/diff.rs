@@ -27,10 +27,11 @@ pub(crate) fn diff_poly(p: &Poly, x: &Symbol) -> Result<Poly, TooLarge> {
                     .map(|(_, a)| a.clone())
                     .collect();
             let rest = Poly::from_terms([(Monomial(rest), c.clone())]);
-            out = out.add(&rest.mul(&d_atom)?);
+            // In place: one sum grows, instead of a copy a term.
+            out.add_assign(&rest.mul(&d_atom)?, false);
         }
     }
-    Ok(out)
+    out.within_budget()
 }
 
 /// The derivative of `atom^e`, or `None` when the atom does not depend on `x`.

@@ -14,6 +14,7 @@ use num_traits::Zero;
 
 use crate::algebra::angle::AngleForm;
 use crate::algebra::expr::Expr;
+use crate::algebra::poly::{Poly, TooLarge};
 use crate::algebra::symbol::Symbol;
 
 /// The basis: each φ with its definition in the joint angles, and each joint angle in the φ.
@@ -53,6 +54,19 @@ impl Basis {
     /// A form in the φ, written in the joint angles.
     pub(crate) fn joint_form_of(&self, f: &AngleForm) -> AngleForm {
         substitute(f, &self.phis)
+    }
+
+    /// Each φ symbol with its definition in the joint angles.
+    pub(crate) fn phis(&self) -> impl Iterator<Item = (&Symbol, &AngleForm)> {
+        self.phis.iter().map(|(s, d)| (s, d))
+    }
+
+    /// A canonical form in the φ, written again in the joint angles and expanded there.
+    pub(crate) fn to_joint_angles(&self, p: &Poly) -> Result<Poly, TooLarge> {
+        if self.phis.is_empty() {
+            return Ok(p.clone());
+        }
+        map_angles(&Expr::from_poly(p), &|f| self.joint_form_of(f)).expand()
     }
 
     /// An expression with every angle written in the φ.

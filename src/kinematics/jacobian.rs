@@ -4,14 +4,24 @@
 //!
 //! Joint i turns about z_{i−1} through o_{i−1} in the standard convention, and about z_i
 //! through o_i in the modified (Craig) one, where frame i sits on joint i's axis.
+//!
+//! Both derivations work in the chain's angle basis ([`crate::kinematics::basis`]), where the
+//! frames are the forward kinematics' own partial products, already small. The cross product is
+//! taken in the joint's frame, where the axis is (0, 0, 1) and the point is the position of
+//! the rest of the chain: z × (p − o) = R·(−y, x, 0) with (x, y) from ⁱp = A_{i+1}⋯A_n·p_tool, so
+//! no large products cancel. A base frame rotates the whole Jacobian of frame {0}:
+//! J_W = diag(R_b, R_b)·J_0.
 
-use crate::algebra::compact::compact;
+use crate::algebra::angle::AngleForm;
+use crate::algebra::compact::compact_mapped;
 use crate::algebra::diff::diff_poly;
 use crate::algebra::expr::Expr;
 use crate::algebra::matrix::{Matrix, ProductError};
+use crate::algebra::number::Number;
 use crate::algebra::poly::{Poly, TooLarge};
 use crate::algebra::symbol::Symbol;
-use crate::kinematics::dh::{Chain, Convention, Ends, Joint};
+use crate::kinematics::basis::Basis;
+use crate::kinematics::dh::{Chain, Convention, Ends, Forward, Joint, World};
 
 /// A column of the Jacobian: where its joint's axis comes from.
 #[derive(Clone, Debug)]
@@ -20,9 +30,7 @@ pub(crate) struct Axis {
     pub(crate) joint: Joint,
     /// The frame whose z axis and origin the joint moves about (i − 1 or i).
     pub(crate) frame: usize,
-    /// ∂θ/∂q (revolute) or ∂d/∂q (prismatic): ±1 for the usual tables.
-    pub(crate) rate: Poly,
-    /// The axis z and origin o of that frame, in the base frame, canonical.
+    /// The axis z and origin o of that frame, in the world frame, canonical in the basis.
     pub(crate) z: [Poly; 3],
     pub(crate) origin: [Poly; 3],
 }
@@ -31,12 +39,27 @@ pub(crate) struct Axis {
 #[derive(Clone, Debug)]
 pub struct Jacobian {
     pub(crate) axes: Vec<Axis>,
-    /// 6×n, rows (v_x, v_y, v_z, ω_x, ω_y, ω_z), canonical.
+    /// The chain's angle basis, in which every canonical form here is written.
+    pub(crate) basis: Basis,
+    /// The chain, for the determinant of a six-row block (see [`square_block`]).
+    chain: Chain,
+    /// 6×n, rows (v_x, v_y, v_z, ω_x, ω_y, ω_z), canonical in the basis.
     pub(crate) canonical: Matrix<Poly>,
-    /// The same, compacted.
+    /// With a base frame: the Jacobian of the same point in frame {0} and the base's rotation
+    /// R_b, canonical in the basis, so that `canonical` = diag(R_b, R_b)·J_0.
+    pub(crate) in_frame_zero: Option<(Matrix<Poly>, Matrix<Poly>)>,
+    /// The same, compacted (in the joint angles).
     pub compact: Matrix<Expr>,
-    /// 3×n, ∂p_n/∂q_j by differentiation of the closed form, canonical.
+    /// 3×n, ∂p_n/∂q_j by differentiation of the closed form, canonical in the basis.
     pub by_differentiation: Matrix<Poly>,
+}
+
+impl Jacobian {
+    /// The canonical Jacobian in the joint angles themselves (expanded on demand: larger than
+    /// the form in the basis), to compare the Jacobians of two chains whose bases differ.
+    pub fn in_joint_angles(&self) -> Result<Matrix<Poly>, TooLarge> {
+        self.canonical.try_map(|p| self.basis.to_joint_angles(p))
+    }
 }
 
 /// The two derivations of the linear part disagree (a bug, reported as a failed check).
@@ -70,12 +93,28 @@ fn column(t: &Matrix<Poly>, j: usize) -> [Poly; 3] {
     ]
 }
 
-fn cross(a: &[Poly; 3], b: &[Poly; 3]) -> Result<[Poly; 3], TooLarge> {
-    Ok([
-        a[1].mul(&b[2])?.sub(&a[2].mul(&b[1])?),
-        a[2].mul(&b[0])?.sub(&a[0].mul(&b[2])?),
-        a[0].mul(&b[1])?.sub(&a[1].mul(&b[0])?),
-    ])
+/// a·x + b·y, entry by entry.
+fn combine(a: &Poly, x: &[Poly; 3], b: &Poly, y: &[Poly; 3]) -> Result<[Poly; 3], TooLarge> {
+    let one = |k: usize| -> Result<Poly, TooLarge> {
+        let mut p = a.mul(&x[k])?;
+        p.add_assign(&b.mul(&y[k])?, false);
+        p.within_budget()
+    };
+    Ok([one(0)?, one(1)?, one(2)?])
+}
+
+/// R·v for a 3×3 block R of a canonical matrix.
+fn rotate(r: &Matrix<Poly>, v: &[Poly; 3]) -> Result<[Poly; 3], TooLarge> {
+    let row = |i: usize| -> Result<Poly, TooLarge> {
+        let mut p = Poly::zero();
+        for (k, x) in v.iter().enumerate() {
+            if !x.is_zero() && !r.get(i, k).is_zero() {
+                p.add_assign(&r.get(i, k).mul(x)?, false);
+            }
+        }
+        p.within_budget()
+    };
+    Ok([row(0)?, row(1)?, row(2)?])
 }
 
 /// Derives the Jacobian of a chain with respect to its joint variables, in link order.
@@ -88,78 +127,139 @@ pub fn jacobian(chain: &Chain) -> Result<Jacobian, JacobianError> {
 /// o_w = base·o), the point is the tool origin p = base·⁰T_n·p_tool. The tool's rotation does
 /// not change ω, its offset moves the point.
 pub fn jacobian_with(chain: &Chain, ends: &Ends) -> Result<Jacobian, JacobianError> {
-    // Frames 0 … n in canonical form, in the world frame.
-    let base = match &ends.base {
-        Some(f) => f.matrix().expand()?,
-        None => Matrix::<Poly>::identity(4),
+    let fwd = chain.forward()?;
+    let world = fwd.world(ends)?;
+    jacobian_of(chain, ends, &fwd, &world)
+}
+
+/// [`jacobian_with`] from the chain's forward kinematics and whole transform, already derived.
+pub(crate) fn jacobian_of(
+    chain: &Chain,
+    ends: &Ends,
+    fwd: &Forward,
+    world: &World,
+) -> Result<Jacobian, JacobianError> {
+    let basis = &fwd.basis;
+    let in_basis = |m: Matrix<Expr>| m.map(|e| basis.to_basis(e)).expand();
+    // The position of the tool point in each frame f: ᶠp = A_{f+1}⋯A_n·p_tool, built from the
+    // end, so that each step multiplies one small link matrix by a column.
+    let mut tail = match &ends.tool {
+        Some(f) => {
+            let t = in_basis(f.matrix())?;
+            Matrix::from_fn(4, 1, |i, _| t.get(i, 3).clone())
+        }
+        None => Matrix::from_fn(4, 1, |i, _| Poly::int(i64::from(i == 3))),
     };
-    let mut frames = vec![base];
-    for link in &chain.links {
-        let a = link.matrix(chain.convention).expand()?;
-        // The frames are kept in the joint angles (differentiation needs them there): refuse as
-        // soon as they outgrow the chain budget, before memory runs out.
-        let next = frames
-            .last()
-            .expect("frame 0")
-            .mul(&a)?
-            .within(crate::kinematics::dh::MAX_CHAIN_TERMS)?;
-        frames.push(next);
+    let mut tails = vec![tail.clone()];
+    for link in chain.links.iter().rev() {
+        tail = in_basis(link.matrix(chain.convention))?.mul(&tail)?;
+        tails.push(tail.clone());
     }
-    let end = match &ends.tool {
-        Some(f) => column(
-            &frames.last().expect("frame n").mul(&f.matrix().expand()?)?,
-            3,
-        ),
-        None => column(frames.last().expect("frame n"), 3),
+    tails.reverse();
+    // ⁰T_f for f = 0 … n: the forward kinematics' partial products.
+    let identity = Matrix::<Poly>::identity(4);
+    let frame = |f: usize| {
+        if f == 0 {
+            &identity
+        } else {
+            &fwd.partials[f - 1]
+        }
     };
+
+    // J_0, column by column: the joint's axis and the point in its own frame.
     let mut axes = Vec::new();
+    let mut cols: Vec<[Poly; 6]> = Vec::new();
     for (i, link) in chain.links.iter().enumerate() {
         let Some(var) = &link.variable else { continue };
-        let frame = match chain.convention {
+        let f = match chain.convention {
             Convention::Standard => i,
             Convention::Modified => i + 1,
         };
+        // ∂θ/∂q (revolute) or ∂d/∂q (prismatic): ±1 for the usual tables.
         let rate = match link.joint {
             Joint::Prismatic => diff_poly(&link.d.expand()?, var)?,
             _ => Poly::int(link.theta.coefficient(var)),
         };
-        axes.push(Axis {
-            variable: var.clone(),
-            joint: link.joint,
-            frame,
-            rate,
-            z: column(&frames[frame], 2),
-            origin: column(&frames[frame], 3),
-        });
-    }
-    let mut cols: Vec<[Poly; 6]> = Vec::with_capacity(axes.len());
-    for ax in &axes {
-        let scale = |v: [Poly; 3]| -> Result<[Poly; 3], TooLarge> {
-            let [a, b, c] = v;
-            Ok([a.mul(&ax.rate)?, b.mul(&ax.rate)?, c.mul(&ax.rate)?])
+        let t = frame(f);
+        let z = column(t, 2);
+        let scale = |v: &[Poly; 3]| -> Result<[Poly; 3], TooLarge> {
+            Ok([v[0].mul(&rate)?, v[1].mul(&rate)?, v[2].mul(&rate)?])
         };
-        let zero = || [Poly::zero(), Poly::zero(), Poly::zero()];
-        let (lin, ang) = match ax.joint {
-            Joint::Prismatic => (scale(ax.z.clone())?, zero()),
+        let (lin, ang) = match link.joint {
+            Joint::Prismatic => (scale(&z)?, [Poly::zero(), Poly::zero(), Poly::zero()]),
             _ => {
-                let arm = [
-                    end[0].sub(&ax.origin[0]),
-                    end[1].sub(&ax.origin[1]),
-                    end[2].sub(&ax.origin[2]),
-                ];
-                (scale(cross(&ax.z, &arm)?)?, scale(ax.z.clone())?)
+                // z × (p − o) = R·(e_z × ᶠp) = −y·x̂ + x·ŷ, with x̂, ŷ the frame's axes.
+                let (x, y) = (tails[f].get(0, 0), tails[f].get(1, 0));
+                let v = combine(&y.neg(), &column(t, 0), x, &column(t, 1))?;
+                (scale(&v)?, scale(&z)?)
             }
         };
         let [l0, l1, l2] = lin;
         let [a0, a1, a2] = ang;
         cols.push([l0, l1, l2, a0, a1, a2]);
+        axes.push(Axis {
+            variable: var.clone(),
+            joint: link.joint,
+            frame: f,
+            z,
+            origin: column(t, 3),
+        });
     }
-    let canonical = Matrix::from_fn(6, cols.len(), |r, c| cols[c][r].clone());
+    let j0 = Matrix::from_fn(6, cols.len(), |r, c| cols[c][r].clone());
+
+    // The base frame turns every column (and moves every origin): J_W = diag(R_b, R_b)·J_0.
+    let (canonical, in_frame_zero) = match &ends.base {
+        None => (j0, None),
+        Some(b) => {
+            let b = in_basis(b.matrix())?;
+            let r = Matrix::from_fn(3, 3, |i, k| b.get(i, k).clone());
+            let mut out: Vec<[Poly; 6]> = Vec::with_capacity(j0.cols());
+            for c in 0..j0.cols() {
+                let lin = rotate(&r, &[0, 1, 2].map(|k| j0.get(k, c).clone()))?;
+                let ang = rotate(&r, &[3, 4, 5].map(|k| j0.get(k, c).clone()))?;
+                let [l0, l1, l2] = lin;
+                let [a0, a1, a2] = ang;
+                out.push([l0, l1, l2, a0, a1, a2]);
+            }
+            for ax in &mut axes {
+                let o = rotate(&r, &ax.origin)?;
+                ax.z = rotate(&r, &ax.z)?;
+                ax.origin = [0, 1, 2].map(|k| o[k].add(b.get(k, 3)));
+            }
+            let jw = Matrix::from_fn(6, out.len(), |r, c| out[c][r].clone());
+            (jw, Some((j0, r)))
+        }
+    };
+
+    // The linear part again: the derivative of the whole transform's position. A joint angle
+    // q is a sum of φ's in the basis, so ∂/∂q = Σ_k (∂φ_k/∂q)·∂/∂φ_k (and ∂/∂q itself for a
+    // symbol q outside the basis: a prismatic joint's d, or q also used as a length).
+    let end = column(&world.canonical_basis, 3);
+    let by_phi: Vec<(&AngleForm, [Poly; 3])> = basis
+        .phis()
+        .map(|(phi, def)| {
+            Ok((
+                def,
+                [
+                    diff_poly(&end[0], phi)?,
+                    diff_poly(&end[1], phi)?,
+                    diff_poly(&end[2], phi)?,
+                ],
+            ))
+        })
+        .collect::<Result<_, TooLarge>>()?;
     let mut diff_cols = Vec::with_capacity(axes.len());
     for ax in &axes {
         let mut col = Vec::with_capacity(3);
-        for p in &end {
-            col.push(diff_poly(p, &ax.variable)?);
+        for (k, p) in end.iter().enumerate() {
+            let mut d = diff_poly(p, &ax.variable)?;
+            for (def, dp) in &by_phi {
+                let c = def.coefficient(&ax.variable);
+                if c != 0 {
+                    d.add_assign(&dp[k].scale(&Number::from_int(c)), false);
+                }
+            }
+            col.push(d);
         }
         diff_cols.push(col);
     }
@@ -175,10 +275,14 @@ pub fn jacobian_with(chain: &Chain, ends: &Ends) -> Result<Jacobian, JacobianErr
             }
         }
     }
+    let compact = canonical.map(|p| compact_mapped(p, &|f| basis.joint_form_of(f)));
     Ok(Jacobian {
-        compact: canonical.map(compact),
         axes,
+        basis: basis.clone(),
+        chain: chain.clone(),
         canonical,
+        in_frame_zero,
+        compact,
         by_differentiation,
     })
 }
@@ -188,9 +292,19 @@ pub fn jacobian_with(chain: &Chain, ends: &Ends) -> Result<Jacobian, JacobianErr
 pub struct SquareBlock {
     /// The rows taken (0–5: v_x, v_y, v_z, ω_x, ω_y, ω_z).
     pub rows: Vec<usize>,
-    /// The determinant in canonical and compact form.
-    pub det: Poly,
+    /// The angle basis `det` is written in: the chain's, or the joint angles themselves (the
+    /// empty basis) for a determinant taken in a frame of the chain's middle.
+    pub(crate) basis: Basis,
+    /// The determinant, canonical in `basis`, and compacted (in the joint angles).
+    pub(crate) det: Poly,
     pub(crate) det_compact: Expr,
+}
+
+impl SquareBlock {
+    /// The determinant in canonical form in the joint angles.
+    pub fn determinant(&self) -> Result<Poly, TooLarge> {
+        self.det_compact.expand()
+    }
 }
 
 /// The rows of J that are not identically zero.
@@ -217,16 +331,144 @@ pub fn square_rows(j: &Jacobian) -> Option<Vec<usize>> {
 }
 
 /// The determinant of the chosen square block, by Laplace expansion along the first column
-/// with memoised minors (exact, no division).
+/// with memoised minors (exact, no division), of the smallest of three matrices with the same
+/// determinant:
+///
+/// - all six rows: the Jacobian written in the frame k of the chain where its entries are
+///   fewest, with the linear velocity taken at that frame's origin. A change of frame is
+///   diag(Rᵀ, Rᵀ) and a change of the reference point [[I, −[r]×], [0, I]], both of
+///   determinant 1, so det J is the same for every k, with or without base and tool frames;
+///   in a frame of the chain's middle each column is a short product of link matrices.
+/// - with a base frame and rows that are whole triples (all of v or all of ω): the block of
+///   J_W = diag(R_b, R_b)·J_0 is R_b (or diag(R_b, R_b)) times J_0's, and det R_b = 1
+///   (checked exactly here).
+/// - otherwise the block of J itself.
 pub fn square_block(j: &Jacobian, rows: &[usize]) -> Result<SquareBlock, TooLarge> {
     let n = rows.len();
-    let m = Matrix::from_fn(n, n, |r, c| j.canonical.get(rows[r], c).clone());
-    let det = determinant(&m)?;
+    let whole = |range: std::ops::Range<usize>| {
+        let k = rows.iter().filter(|r| range.contains(r)).count();
+        k == 0 || k == 3
+    };
+    let (det, basis) = if n == 6 {
+        (determinant(&smallest_frame(&j.chain)?)?, Basis::default())
+    } else {
+        let source = match &j.in_frame_zero {
+            Some((j0, r)) if whole(0..3) && whole(3..6) && determinant(r)? == Poly::int(1) => j0,
+            _ => &j.canonical,
+        };
+        let m = Matrix::from_fn(n, n, |r, c| source.get(rows[r], c).clone());
+        (determinant(&m)?, j.basis.clone())
+    };
     Ok(SquareBlock {
         rows: rows.to_vec(),
-        det_compact: compact(&det),
+        det_compact: compact_mapped(&det, &|f| basis.joint_form_of(f)),
         det,
+        basis,
     })
+}
+
+/// The Jacobian of a chain in frame k with the linear velocity at frame k's origin, canonical
+/// in the joint angles: revolute columns (o × z, z), prismatic (z, 0), each joint's axis z and
+/// origin o written in frame k (ᵏT_f = A_{k+1}⋯A_f beyond k, A_k⁻¹⋯A_{f+1}⁻¹ before it,
+/// applied to the axis and the origin as columns), for the k that splits the chain in the
+/// middle, where the entries are fewest.
+fn smallest_frame(chain: &Chain) -> Result<Matrix<Poly>, TooLarge> {
+    let links: Vec<Matrix<Poly>> = chain
+        .links
+        .iter()
+        .map(|l| l.matrix(chain.convention).expand())
+        .collect::<Result<_, _>>()?;
+    let inverses: Vec<Matrix<Poly>> = links
+        .iter()
+        .map(|a| a.htm_inverse().expect("a link matrix is homogeneous"))
+        .collect::<Result<_, _>>()?;
+    let apply = |m: &Matrix<Poly>, v: &[Poly; 4]| -> Result<[Poly; 4], TooLarge> {
+        let row = |i: usize| -> Result<Poly, TooLarge> {
+            let mut p = Poly::zero();
+            for (k, x) in v.iter().enumerate() {
+                if !x.is_zero() && !m.get(i, k).is_zero() {
+                    p.add_assign(&m.get(i, k).mul(x)?, false);
+                }
+            }
+            p.within_budget()
+        };
+        Ok([row(0)?, row(1)?, row(2)?, row(3)?])
+    };
+    let unit = |i: usize| [0, 1, 2, 3].map(|k| Poly::int(i64::from(k == i)));
+    // The frame that splits the chain into two halves of about equal size: a product grows
+    // about as the product of its factors' sizes, so the halves are weighed in logarithms.
+    let weight: Vec<f64> = links
+        .iter()
+        .map(|a| (a.entries().map(Poly::len).sum::<usize>() as f64).ln())
+        .collect();
+    let total: f64 = weight.iter().sum();
+    let k = (0..=links.len())
+        .min_by(|&a, &b| {
+            let side = |k: usize| {
+                let left: f64 = weight[..k].iter().sum();
+                left.max(total - left)
+            };
+            side(a).total_cmp(&side(b))
+        })
+        .unwrap_or(0);
+    let mut cols: Vec<[Poly; 6]> = Vec::new();
+    for (i, link) in chain.links.iter().enumerate() {
+        let Some(var) = &link.variable else { continue };
+        let f = match chain.convention {
+            Convention::Standard => i,
+            Convention::Modified => i + 1,
+        };
+        let (mut z, mut o) = (unit(2), unit(3));
+        if f >= k {
+            for a in links[k..f].iter().rev() {
+                (z, o) = (apply(a, &z)?, apply(a, &o)?);
+            }
+        } else {
+            for a in &inverses[f..k] {
+                (z, o) = (apply(a, &z)?, apply(a, &o)?);
+            }
+        }
+        let rate = match link.joint {
+            Joint::Prismatic => diff_poly(&link.d.expand()?, var)?,
+            _ => Poly::int(link.theta.coefficient(var)),
+        };
+        let zr = [0, 1, 2].map(|r| z[r].clone());
+        let col = match link.joint {
+            Joint::Prismatic => [
+                zr[0].clone(),
+                zr[1].clone(),
+                zr[2].clone(),
+                Poly::zero(),
+                Poly::zero(),
+                Poly::zero(),
+            ],
+            _ => {
+                let cross = |a: usize, b: usize| -> Result<Poly, TooLarge> {
+                    let mut p = o[a].mul(&zr[b])?;
+                    p.add_assign(&o[b].mul(&zr[a])?, true);
+                    Ok(p)
+                };
+                [
+                    cross(1, 2)?,
+                    cross(2, 0)?,
+                    cross(0, 1)?,
+                    zr[0].clone(),
+                    zr[1].clone(),
+                    zr[2].clone(),
+                ]
+            }
+        };
+        let [c0, c1, c2, c3, c4, c5] = col;
+        cols.push([
+            c0.mul(&rate)?,
+            c1.mul(&rate)?,
+            c2.mul(&rate)?,
+            c3.mul(&rate)?,
+            c4.mul(&rate)?,
+            c5.mul(&rate)?,
+        ]);
+    }
+    Ok(Matrix::from_fn(6, cols.len(), |r, c| cols[c][r].clone()))
 }
 
 /// The determinant of a square matrix of polynomials.
@@ -314,9 +556,90 @@ mod tests {
         let rows = square_rows(&j).unwrap();
         assert_eq!(rows, [0, 1]);
         let b = square_block(&j, &rows).unwrap();
-        assert_eq!(b.det, value("L1*L2*sin(theta2)").unwrap().expand().unwrap());
+        assert_eq!(
+            b.determinant().unwrap(),
+            value("L1*L2*sin(theta2)").unwrap().expand().unwrap()
+        );
         let f = singular_factors(&b.det_compact, &c.variables());
         assert_eq!(f, [Expr::Sin(angle("theta2").unwrap())]);
+    }
+
+    #[test]
+    fn a_six_row_determinant_is_the_jacobians_own() {
+        // The determinant taken in the chain's middle frame is the determinant of J itself,
+        // with or without base and tool frames, in either convention, with prismatic joints.
+        use crate::kinematics::dh::Frame;
+        let r = Joint::Revolute;
+        let p = Joint::Prismatic;
+        type Row<'a> = (Joint, &'a str, &'a str, &'a str, &'a str);
+        let chains: &[(Convention, &[Row])] = &[
+            (
+                Convention::Standard,
+                &[
+                    (r, "0", "-90deg", "0.3", "q1"),
+                    (r, "0.4", "0", "0", "q2 + 0.2rad"),
+                    (r, "0.1", "90deg", "0", "q3"),
+                    (r, "0", "-90deg", "0.5", "q4"),
+                    (r, "0", "90deg", "0", "q5"),
+                    (r, "0", "0", "0.2", "q6"),
+                ],
+            ),
+            (
+                Convention::Modified,
+                &[
+                    (r, "0", "0", "0", "q1"),
+                    (r, "0", "-90deg", "0.2", "q2"),
+                    (p, "0", "90deg", "d3", "0"),
+                    (r, "0", "0", "0", "q4"),
+                    (r, "0", "-90deg", "0", "q5"),
+                    (r, "0", "90deg", "0", "q6"),
+                ],
+            ),
+        ];
+        let ends = Ends {
+            base: Some(Frame::xyz_rpy(
+                [
+                    value("0.1").unwrap(),
+                    value("0").unwrap(),
+                    value("1").unwrap(),
+                ],
+                [
+                    angle("0").unwrap(),
+                    angle("30deg").unwrap(),
+                    angle("0").unwrap(),
+                ],
+            )),
+            tool: Some(Frame::xyz_rpy(
+                [
+                    value("0").unwrap(),
+                    value("0").unwrap(),
+                    value("0.3").unwrap(),
+                ],
+                [
+                    angle("0").unwrap(),
+                    angle("0").unwrap(),
+                    angle("0").unwrap(),
+                ],
+            )),
+        };
+        for (convention, rows) in chains {
+            let c = chain(*convention, rows);
+            for e in [Ends::default(), ends.clone()] {
+                let j = jacobian_with(&c, &e).unwrap();
+                let all: Vec<usize> = (0..6).collect();
+                let direct =
+                    determinant(&Matrix::from_fn(6, 6, |r, k| j.canonical.get(r, k).clone()))
+                        .unwrap();
+                let b = square_block(&j, &all).unwrap();
+                assert_eq!(
+                    b.determinant().unwrap(),
+                    j.basis.to_joint_angles(&direct).unwrap(),
+                    "{convention:?}, ends {}",
+                    !e.is_empty()
+                );
+                assert!(!b.det.is_zero());
+            }
+        }
     }
 
     #[test]
@@ -350,5 +673,6 @@ mod tests {
         let j = jacobian(&c).unwrap();
         assert_eq!(j.canonical.get(2, 0), &Poly::int(1));
         assert_eq!(j.canonical.get(5, 1), &Poly::int(-1));
+        assert_eq!(j.in_joint_angles().unwrap().get(5, 1), &Poly::int(-1));
     }
 }

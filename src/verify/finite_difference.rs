@@ -69,6 +69,39 @@ pub(crate) fn finite_differences(
     Ok(worst)
 }
 
+/// Checks a determinant against the determinant of the Jacobian's block computed in floating
+/// point (nalgebra's LU) from the verified entries, at `samples` seeded configurations, to
+/// [`FD_TOLERANCE`] relative to Hadamard's bound (the product of the columns' lengths), which
+/// bounds both determinants whatever the conditioning; returns the largest relative difference.
+pub(crate) fn determinant(
+    chain: &Chain,
+    ends: &Ends,
+    j: &Jacobian,
+    rows: &[usize],
+    det: &crate::algebra::expr::Expr,
+    samples: usize,
+) -> Result<f64, VerifyError> {
+    let (symbols, angles) = super::forward::world_symbols(chain, ends);
+    let mut rng = Sampler::new(0x6465_7465_726D);
+    let mut worst: f64 = 0.0;
+    for sample in 0..samples {
+        let values = sample_values(&symbols, &angles, &mut rng);
+        let value = lookup(&values);
+        let n = rows.len();
+        let m = nalgebra::DMatrix::from_fn(n, n, |r, c| {
+            super::numeric::eval_accurately(j.compact.get(rows[r], c), &value)
+        });
+        let hadamard: f64 = m.column_iter().map(|c| c.norm()).product();
+        let got = super::numeric::eval_accurately(det, &value);
+        let error = (got - m.determinant()).abs() / hadamard.max(f64::MIN_POSITIVE);
+        if !error.is_finite() || error > FD_TOLERANCE {
+            return Err(VerifyError::Determinant { sample, error });
+        }
+        worst = worst.max(error);
+    }
+    Ok(worst)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -26,7 +26,7 @@ mod sample;
 mod tally;
 
 pub(crate) use exact::exact;
-pub(crate) use finite_difference::finite_differences;
+pub(crate) use finite_difference::{determinant, finite_differences};
 pub use forward::{verify_forward, verify_shown, verify_world};
 pub(crate) use ik::{Target, verify_ik};
 pub use sample::{Sampler, chain_symbols, lookup, sample_values, symbols_of};

@@ -49,6 +49,10 @@ pub enum VerifyError {
         sample: usize,
         error: f64,
     },
+    #[error(
+        "numeric check failed: the determinant differs from the determinant of the Jacobian's block by {error:.3e} (relative to the product of the columns' lengths) at sample {sample}"
+    )]
+    Determinant { sample: usize, error: f64 },
     #[error("the closed form is too large to expand for the exact check ({} terms)", .0.terms)]
     TooLarge(TooLarge),
     /// A printed expression is not the result it was printed from.

@@ -278,7 +278,10 @@ fn two_link_jacobian_determinant() {
     assert_eq!(v["determinant_rows"], serde_json::json!([0, 1]));
     let j = jacobian(&chain_of("problems/dh/dh-planar-2r.toml")).unwrap();
     let b = square_block(&j, &square_rows(&j).unwrap()).unwrap();
-    assert_eq!(b.det, value("L1*L2*sin(theta2)").unwrap().expand().unwrap());
+    assert_eq!(
+        b.determinant().unwrap(),
+        value("L1*L2*sin(theta2)").unwrap().expand().unwrap()
+    );
     let md = markdown::markdown(&s, Lang::En);
     assert!(md.contains("links 1 and 2 lie along one line"), "{md}");
 }

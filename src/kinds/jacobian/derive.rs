@@ -11,8 +11,7 @@ use crate::kinds::jacobian::input::Jacobian;
 use crate::kinds::kind::Derivation;
 use crate::kinematics::dh::Convention;
 use crate::kinematics::jacobian::{
-    JacobianError, SquareBlock, jacobian_with,
-    singular_factors, square_block, square_rows,
+    JacobianError, SquareBlock, jacobian_of, singular_factors, square_block, square_rows,
 };
 use crate::print::latex::{Legend, LegendEntry};
 use crate::print::sympy::sympy;
@@ -67,27 +66,36 @@ pub(crate) struct JacobianResult {
 /// Derives and verifies a jacobian problem.
 pub(crate) fn derive(p: &Jacobian) -> Result<Derivation<JacobianResult>, SolveError> {
     let chain = &p.chain;
-    let j = jacobian_with(chain, &p.ends).map_err(|e| match e {
-        JacobianError::Product(e) => SolveError::Product(e),
-        JacobianError::Disagree(d) => SolveError::Disagree(d),
-    })?;
-    // Every compacted entry expands back to the canonical Jacobian.
-    let (entries, terms) = crate::verify::exact(&j.compact, &j.canonical)?;
-    let fd_error = crate::verify::finite_differences(chain, &p.ends, &j, SAMPLES)?;
-    let n = j.axes.len();
     let fwd = chain.forward().map_err(SolveError::Product)?;
     // The point whose velocity J gives: the tool frame's origin in the world frame (the last
     // DH frame's origin in the base frame without base and tool frames).
     let world = fwd.world(&p.ends).map_err(SolveError::Product)?;
+    let j = jacobian_of(chain, &p.ends, &fwd, &world).map_err(|e| match e {
+        JacobianError::Product(e) => SolveError::Product(e),
+        JacobianError::Disagree(d) => SolveError::Disagree(d),
+    })?;
+    // Every compacted entry expands back to the canonical Jacobian (in the chain's angle
+    // basis, where it was derived).
+    let basis = &j.basis;
+    let (entries, terms) =
+        crate::verify::exact(&j.compact.map(|e| basis.to_basis(e)), &j.canonical)?;
+    let fd_error = crate::verify::finite_differences(chain, &p.ends, &j, SAMPLES)?;
+    let n = j.axes.len();
     let t = world.transform();
     let block = square_rows(&j).map(|rows| square_block(&j, &rows).map(|b| (rows, b)));
     // The determinant the page prints (and reads singularities from) is checked too: its
     // compact form must expand back to the exact determinant of the verified Jacobian.
     if let Some(Ok((_, b))) = &block {
-        let back = b.det_compact.expand().map_err(SolveError::Determinant)?;
+        let back = b
+            .basis
+            .to_basis(&b.det_compact)
+            .expand()
+            .map_err(SolveError::Determinant)?;
         if back != b.det {
             return Err(SolveError::DeterminantMismatch);
         }
+        // And numerically against the determinant of the verified Jacobian's block.
+        crate::verify::determinant(chain, &p.ends, &j, &b.rows, &b.det_compact, SAMPLES)?;
     }
 
     let zs: Vec<Expr> = j
@@ -96,7 +104,7 @@ pub(crate) fn derive(p: &Jacobian) -> Result<Derivation<JacobianResult>, SolveEr
         .flat_map(|a| {
             a.z.iter()
                 .chain(&a.origin)
-                .map(crate::algebra::compact::compact)
+                .map(|p| crate::algebra::compact::compact_mapped(p, &|f| basis.joint_form_of(f)))
         })
         .collect();
     let position = [t.get(0, 3).clone(), t.get(1, 3).clone(), t.get(2, 3).clone()];
