@@ -425,8 +425,53 @@ fn add_into(acc: &mut FxHashMap<Monomial, Number>, m: Monomial, c: Number) {
     }
 }
 
-/// (cos f, sin f) expanded by the addition formulas, one term of the form at a time.
+/// The cached expansions of cos f and sin f, and the terms they hold.
+type TrigCache = (FxHashMap<AngleForm, (Poly, Poly)>, usize);
+
+thread_local! {
+    /// The expansions of cos f and sin f already made, for forms of three parts or more (a
+    /// product of matrices, a check and a read-back expand the same cos 17θ thousands of
+    /// times); emptied when it holds more than [`CACHED_TERMS`] terms.
+    static TRIG: std::cell::RefCell<TrigCache> =
+        std::cell::RefCell::new((FxHashMap::default(), 0));
+}
+
+/// The most terms the cache of expansions holds.
+const CACHED_TERMS: usize = 200_000;
+
+/// (cos f, sin f) expanded by the addition formulas, one term of the form at a time (from the
+/// cache for forms of three parts or more).
 fn trig_pair(f: &AngleForm) -> Result<(Poly, Poly), TooLarge> {
+    let parts: u64 = f
+        .terms()
+        .iter()
+        .map(|(_, n)| n.unsigned_abs())
+        .chain(f.consts().iter().map(|(_, n)| n.unsigned_abs()))
+        .fold(0u64, u64::saturating_add);
+    if parts < 3 {
+        return expand_trig_pair(f);
+    }
+    if let Some(hit) = TRIG.with(|c| c.borrow().0.get(f).cloned()) {
+        return Ok(hit);
+    }
+    let pair = expand_trig_pair(f)?;
+    TRIG.with(|c| {
+        let mut c = c.borrow_mut();
+        let size = pair.0.len() + pair.1.len();
+        if c.1 + size > CACHED_TERMS {
+            c.0.clear();
+            c.1 = 0;
+        }
+        if size <= CACHED_TERMS {
+            c.1 += size;
+            c.0.insert(f.clone(), pair.clone());
+        }
+    });
+    Ok(pair)
+}
+
+/// (cos f, sin f) expanded by the addition formulas, one term of the form at a time.
+fn expand_trig_pair(f: &AngleForm) -> Result<(Poly, Poly), TooLarge> {
     // cos of a form with Σ|n_i| = m (symbols and constant atoms) expands to at most 2^(m−1)
     // terms: refuse before expanding.
     let m: u64 = f

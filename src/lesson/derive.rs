@@ -800,6 +800,19 @@ impl<'a> Deriver<'a> {
             for side in sides {
                 memo.peak = 0.0;
                 let numeric = self.float(side, &self.subs, &value_of, &mut memo)?;
+                // A value beyond floating point cannot be checked numerically: bad input.
+                if printed.iter().any(|x| !x.is_finite())
+                    || numeric.0.iter().any(|x| x.is_infinite())
+                    || memo.peak.is_infinite()
+                {
+                    return Err(Failure::Input(self.src.error(
+                        side.span.clone(),
+                        format!(
+                            "a value is out of range for the numeric check: `{}` at the sampled values is beyond the range of floating point (±1.8e308)",
+                            crate::print::audit::shorten(&self.written(side)),
+                        ),
+                    ).hint("use smaller values in `with`, or a smaller power")));
+                }
                 let (error, row, col) = if numeric.0.shape() == printed.shape() {
                     difference(&printed, &numeric.0, memo.peak)
                 } else {

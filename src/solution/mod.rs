@@ -174,6 +174,16 @@ pub enum SolveError {
         crate::algebra::poly::MAX_TERMS
     )]
     ProductBound { name: String, bound: usize },
+    /// The results of a whole problem, bounded before they are computed, pass the budget of
+    /// one problem (bad input: exit 2).
+    #[error(
+        "{what} could hold {bound} canonical terms together, over the budget of {limit} for one problem (see README, Limits)"
+    )]
+    Budget {
+        what: String,
+        bound: usize,
+        limit: usize,
+    },
     /// A determinant too large to expand back for its check (bad input: exit 2).
     #[error("the determinant is too large to expand ({} terms)", .0.terms)]
     Determinant(crate::algebra::poly::TooLarge),

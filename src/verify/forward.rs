@@ -13,13 +13,14 @@ use crate::kinematics::dh_float::{numeric_frame, numeric_link};
 
 use super::exact::exact;
 use super::numeric::U;
-use super::numeric::{eval_exactly, relative_error};
+use super::numeric::{judge, relative_error};
 use super::report::{TOLERANCE, Verification, VerifyError};
+use super::rounding::eval_bounded;
 use super::sample::{Sampler, chain_symbols, lookup, sample_values};
 
 /// A bound on the rounding error of an angle evaluated in f64: a few units of roundoff of the
 /// sum of the magnitudes of its parts, per part.
-fn angle_error(f: &AngleForm, value: &dyn Fn(&Symbol) -> f64) -> f64 {
+pub(super) fn angle_error(f: &AngleForm, value: &dyn Fn(&Symbol) -> f64) -> f64 {
     let c = f.constant_part().eval(&|_| 0.0);
     let mut mag = c.abs();
     let mut error = if f.is_constant_free() {
@@ -185,13 +186,15 @@ fn numeric_prefix_world(
             for j in 0..4 {
                 let scale = entry_scale(i, j, length);
                 let bound = if j == 3 && i < 3 { fp } else { fr };
-                let allow = allowed(num[(i, j)], scale, bound);
+                let mut allow = allowed(num[(i, j)], scale, bound);
                 let mut exact = closed.get(i, j).eval(&value);
                 let mut error = relative_error(exact, num[(i, j)], scale);
                 if error > allow {
-                    // f64 cannot decide: the closed form again, exactly at the same values.
-                    exact = eval_exactly(closed.get(i, j), &value);
-                    error = relative_error(exact, num[(i, j)], scale);
+                    // f64 cannot decide: the closed form again in double-double, with the
+                    // bound on its own error added to the allowance.
+                    let b = eval_bounded(closed.get(i, j), &value);
+                    exact = b.value;
+                    (error, allow) = judge(b.value, b.bound, num[(i, j)], bound, scale);
                 }
                 if !exact.is_finite() {
                     return Err(out_of_range(format!("entry ({}, {})", i + 1, j + 1)));
@@ -385,6 +388,40 @@ mod tests {
             Err(VerifyError::Numeric { row: 1, col: 1, .. })
         ));
         assert!(numeric_prefix(&chain, 2, &good, 1).is_ok());
+    }
+
+    #[test]
+    fn high_multiples_in_twists_pass_and_a_wrong_entry_fails() {
+        // Twists of 11γ and 17β: the closed form's entries expand in powers of cos γ and
+        // cos β; the bound of their evaluation lets the true form through and no more.
+        let link = |a: &str, alpha: &str, theta: &str| {
+            Link::new(
+                Joint::Revolute,
+                value(a).unwrap(),
+                angle(alpha).unwrap(),
+                value("0").unwrap(),
+                angle(theta).unwrap(),
+            )
+            .unwrap()
+        };
+        let chain = Chain {
+            convention: Convention::Standard,
+            links: vec![link("L1", "11*gamma", "q1"), link("L2", "17*beta", "q2")],
+        };
+        let fwd = chain.forward().unwrap();
+        let v = verify_forward(&chain, &fwd).unwrap();
+        assert!(v.tolerance < 1e-9, "{}", v.tolerance);
+        for (i, j, bad) in [(2, 2, "1/1000000000"), (0, 3, "L2/1000000000")] {
+            let mut rows = fwd.transform().to_rows();
+            rows[i][j] = Expr::add(vec![rows[i][j].clone(), value(bad).unwrap()]);
+            assert!(
+                matches!(
+                    numeric_prefix(&chain, 2, &Matrix::from_rows(rows), 4),
+                    Err(VerifyError::Numeric { row, col, .. }) if (row, col) == (i + 1, j + 1)
+                ),
+                "entry ({i}, {j})"
+            );
+        }
     }
 
     fn ends(roll: &str, pitch: &str, yaw: &str) -> Ends {

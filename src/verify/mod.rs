@@ -22,6 +22,7 @@ mod ik;
 pub mod models;
 pub(crate) mod numeric;
 mod report;
+pub(crate) mod rounding;
 mod sample;
 mod tally;
 

@@ -1,32 +1,25 @@
 //! Evaluation for the numeric checks: an expression at sampled values in f64 where that is
-//! accurate, else exactly; and the relative difference an entry is judged by.
+//! accurate, else in double-double ([`super::rounding`]); and the relative difference an entry
+//! is judged by, with the allowance the rounding bounds give it.
 
-use num_rational::BigRational;
-
-use crate::algebra::angle::AngleForm;
 use crate::algebra::expr::Expr;
-use crate::algebra::number::Number;
 use crate::algebra::symbol::Symbol;
+
+use super::rounding::eval_bounded;
 
 /// The unit roundoff of f64.
 pub(super) const U: f64 = f64::EPSILON / 2.0;
 
-/// The value of an expression at sampled values, evaluated exactly: each sample, cosine and
-/// sine is rounded once to f64 (angle sums are added exactly first), then the arithmetic is
-/// exact. Used where f64 evaluation cannot decide (cancellation in large canonical forms).
-pub(crate) fn eval_exactly(e: &Expr, value: &dyn Fn(&Symbol) -> f64) -> f64 {
-    number_at(e, value).map_or(f64::NAN, |n| n.to_f64())
-}
-
-/// The value of an expression at sampled values, in f64 where that is accurate, else exactly
-/// ([`eval_exactly`]): f64 is kept when the sum of the magnitudes of the terms is within 16
-/// times the value (or 1), so that cancellation cannot cost more than a few ulps per operation.
+/// The value of an expression at sampled values, in f64 where that is accurate, else in
+/// double-double ([`eval_bounded`]): f64 is kept when the sum of the magnitudes of the terms is
+/// within 16 times the value (or 1), so that cancellation cannot cost more than a few ulps per
+/// operation.
 pub(crate) fn eval_accurately(e: &Expr, value: &dyn Fn(&Symbol) -> f64) -> f64 {
     let (v, mag) = with_magnitude(e, value);
     if v.is_finite() && mag <= 16.0 * v.abs().max(1.0) {
         v
     } else {
-        eval_exactly(e, value)
+        eval_bounded(e, value).value
     }
 }
 
@@ -66,57 +59,25 @@ fn with_magnitude(e: &Expr, value: &dyn Fn(&Symbol) -> f64) -> (f64, f64) {
     }
 }
 
-fn float(v: f64) -> Option<Number> {
-    BigRational::from_float(v).map(Number::rational)
-}
-
-fn number_at(e: &Expr, value: &dyn Fn(&Symbol) -> f64) -> Option<Number> {
-    Some(match e {
-        Expr::Num(n) => n.clone(),
-        Expr::Param(s) => float(value(s))?,
-        Expr::Cos(f) => float(angle_at(f, value)?.cos())?,
-        Expr::Sin(f) => float(angle_at(f, value)?.sin())?,
-        Expr::Pow(b, k) => {
-            let x = number_at(b, value)?;
-            if *k >= 0 {
-                x.pow(*k as u32)
-            } else {
-                x.inverse()?.pow(k.unsigned_abs())
-            }
-        }
-        Expr::Mul(v) => {
-            let mut p = Number::one();
-            for x in v {
-                p = &p * &number_at(x, value)?;
-            }
-            p
-        }
-        Expr::Add(v) => {
-            let mut t = Number::zero();
-            for x in v {
-                t = &t + &number_at(x, value)?;
-            }
-            t
-        }
-    })
-}
-
-/// An angle at sampled values, summed with compensation (Neumaier), so that a sum of 500
-/// angles is as accurate as its last rounding.
-fn angle_at(f: &AngleForm, value: &dyn Fn(&Symbol) -> f64) -> Option<f64> {
-    let (mut sum, mut comp) = (f.constant_part().eval(&|_| 0.0), 0.0f64);
-    for (s, n) in f.terms() {
-        let x = *n as f64 * value(s);
-        let t = sum + x;
-        comp += if sum.abs() >= x.abs() {
-            (sum - t) + x
-        } else {
-            (x - t) + sum
-        };
-        sum = t;
-    }
-    let v = sum + comp;
-    v.is_finite().then_some(v)
+/// The verdict on one entry: its relative difference ([`relative_error`]) and what it is allowed,
+/// [`TOLERANCE`] plus twice the two rounding bounds relative to the same denominator, so that
+/// the check follows the conditioning of both evaluations; a NaN difference is infinite.
+///
+/// [`TOLERANCE`]: super::report::TOLERANCE
+pub(crate) fn judge(
+    exact: f64,
+    exact_bound: f64,
+    numeric: f64,
+    numeric_bound: f64,
+    scale: f64,
+) -> (f64, f64) {
+    let denominator = numeric.abs().max(1e-3 * scale).max(f64::MIN_POSITIVE);
+    let error = relative_error(exact, numeric, scale);
+    let bounds = [exact_bound, numeric_bound]
+        .iter()
+        .filter(|b| b.is_finite())
+        .sum::<f64>();
+    (error, super::report::TOLERANCE + 2.0 * bounds / denominator)
 }
 
 /// The relative difference of an entry: |exact − numeric| over the larger of |numeric| and a
@@ -141,10 +102,6 @@ mod tests {
         for t in [0.3f64, 1.1, -2.9, 3.1] {
             let v = |_: &Symbol| t;
             let want = (16.0 * t).cos().powi(2) + (10.0 * t).sin();
-            assert!(
-                (eval_exactly(&expanded, &v) - want).abs() < 1e-13,
-                "t = {t}"
-            );
             assert!(
                 (eval_accurately(&expanded, &v) - want).abs() < 1e-13,
                 "t = {t}"

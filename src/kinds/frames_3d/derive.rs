@@ -3,7 +3,6 @@
 //! motion about fixed axes), free and position vectors, the notes' answers compared, and the
 //! independent floating-point model.
 
-use nalgebra::DMatrix;
 use serde::Serialize;
 
 use crate::algebra::expr::Expr;
@@ -13,12 +12,17 @@ use crate::kinds::frames_3d::input::Frames3d;
 use crate::kinds::frames_3d::dot_products::{self, DotProducts};
 use crate::kinds::frames_3d::input::Item;
 use crate::kinematics::frames::{column, compose, inverse_parts};
-use crate::verify::models::{dmatrix, motions as numeric_motions};
+use crate::verify::models::{Approx, bounded, bounded_point, motions_bounded};
 use crate::kinematics::rotation::{Axes, homogeneous};
 use crate::kinds::kind::Derivation;
 use crate::solution::SolveError;
 use crate::verify::{Tally, symbols_of};
 use crate::solution::present::{LabelledPoint, ser_matrix, ser_matrix_values};
+
+/// The most canonical terms the mapped points, their stages and the vectors of one problem may
+/// hold together, bounded from ¹T₂ and the coordinates before any is mapped: each is
+/// compacted, printed and read back, about 25,000 terms a second.
+pub(crate) const MAX_MAPPED_TERMS: usize = 50_000;
 
 /// The results of a frames-3d problem; the JSON `results`.
 #[derive(Clone, Debug, Serialize)]
@@ -141,22 +145,84 @@ pub(crate) fn derive(p: &Frames3d) -> Result<Derivation<Framed>, SolveError> {
     let inv = inv_canon.compact();
     tally.closed(&inv, &inv_canon)?;
 
-    // Points (w = 1): mapped, mapped back, and (about fixed axes) followed motion by motion.
-    let mut mapped: Vec<(Item, [Expr; 3], Vec<[Expr; 3]>)> = Vec::new();
-    for it in &p.points {
-        let col = column(&it.coords, 1)?;
-        let (there, back) = if it.given_in == 2 {
-            (&t_canon, &inv_canon)
+    // The budget of the whole problem, bounded before any point is mapped: every mapped
+    // point, stage and vector holds at most Σ_k |T_ik|·|c_k| terms.
+    let columns: Vec<(u8, Matrix<Poly>, usize)> = p
+        .points
+        .iter()
+        .map(|it| Ok((it.given_in, column(&it.coords, 1)?, 1)))
+        .chain(p.vectors.iter().map(|it| Ok((it.given_in, column(&it.coords, 1)?, 2))))
+        .collect::<Result<_, crate::algebra::poly::TooLarge>>()?;
+    let mut bound = 0usize;
+    for (given_in, col, copies) in &columns {
+        let there = if *given_in == 2 { &t_canon } else { &inv_canon };
+        let mut size = there.product_pairs(col);
+        if *given_in == 2 && p.axes == Axes::Fixed && n > 1 && *copies == 1 {
+            size = partials
+                .iter()
+                .fold(size, |s, m| s.saturating_add(m.product_pairs(col)));
+        }
+        bound = bound.saturating_add(size.saturating_mul(*copies));
+    }
+    if bound > MAX_MAPPED_TERMS {
+        return Err(SolveError::Budget {
+            what: format!(
+                "the {} points and {} vectors, mapped between the frames,",
+                p.points.len(),
+                p.vectors.len()
+            ),
+            bound,
+            limit: MAX_MAPPED_TERMS,
+        });
+    }
+
+    // The motions one by one, and their inverses, to map a column motion by motion: about
+    // fixed axes ¹T₂ = M_n⋯M_1 acts on a column with M_1 first, about moving axes with M_n
+    // first; ²T₁ undoes them in the other order.
+    let steps: Vec<(Matrix<Poly>, Matrix<Poly>)> = p
+        .motions
+        .iter()
+        .map(|m| {
+            let h = m.matrix().expand()?;
+            let inv = h.htm_inverse().expect("a motion is homogeneous")?;
+            Ok((h, inv))
+        })
+        .collect::<Result<_, crate::algebra::poly::TooLarge>>()?;
+    let order: Vec<usize> = match p.axes {
+        Axes::Fixed => (0..n).collect(),
+        Axes::Moving => (0..n).rev().collect(),
+    };
+    let by_motions = |c: &Matrix<Poly>, forward: bool| -> Result<Matrix<Poly>, SolveError> {
+        let mut c = c.clone();
+        if forward {
+            for &k in &order {
+                c = steps[k].0.mul(&c)?;
+            }
         } else {
-            (&inv_canon, &t_canon)
+            for &k in order.iter().rev() {
+                c = steps[k].1.mul(&c)?;
+            }
+        }
+        Ok(c)
+    };
+
+    // Points (w = 1): mapped, mapped back motion by motion (an independent path: the inverse
+    // motions applied to the result one at a time must give the point again), and (about fixed
+    // axes) followed motion by motion.
+    let mut mapped: Vec<(Item, [Expr; 3], Vec<[Expr; 3]>)> = Vec::new();
+    for (it, (_, col, _)) in p.points.iter().zip(&columns) {
+        let there = if it.given_in == 2 {
+            &t_canon
+        } else {
+            &inv_canon
         };
-        let out = there.mul(&col)?;
-        tally.same(&back.mul(&out)?, &col)?;
+        let out = there.mul(col)?;
+        tally.same(&by_motions(&out, it.given_in != 2)?, col)?;
         let mut stages = Vec::new();
         if it.given_in == 2 && p.axes == Axes::Fixed && n > 1 {
             let mut c = col.clone();
-            for m in &p.motions {
-                c = m.matrix().expand()?.mul(&c)?;
+            for (h, _) in &steps {
+                c = h.mul(&c)?;
                 stages.push(xyz(&c));
             }
             tally.same(&c, &out)?;
@@ -193,26 +259,15 @@ pub(crate) fn derive(p: &Frames3d) -> Result<Derivation<Framed>, SolveError> {
         .collect();
     let vecs = vectors.clone();
     let verification = tally.numeric(&symbols, &angles, &|value| {
-        let num = numeric_motions(axes, &motions, value);
-        let ninv = num
-            .try_inverse()
-            .unwrap_or_else(|| nalgebra::Matrix4::from_element(f64::NAN));
-        let d4 = |m: &nalgebra::Matrix4<f64>| DMatrix::from_column_slice(4, 4, m.as_slice());
+        let num = motions_bounded(axes, &motions, value);
+        let ninv = num.inverse();
         let mut pairs = vec![
-            (dmatrix(&t2, value), d4(&num)),
-            (dmatrix(&inv2, value), d4(&ninv)),
+            (bounded(&t2, value), num.clone()),
+            (bounded(&inv2, value), ninv.clone()),
         ];
-        let ev = |v: &[Expr; 3]| {
-            DMatrix::from_column_slice(
-                3,
-                1,
-                &[v[0].eval(value), v[1].eval(value), v[2].eval(value)],
-            )
-        };
-        let apply = |m: &nalgebra::Matrix4<f64>, v: &[Expr; 3], w: f64| {
-            let r =
-                m * nalgebra::Vector4::new(v[0].eval(value), v[1].eval(value), v[2].eval(value), w);
-            DMatrix::from_column_slice(3, 1, &[r[0], r[1], r[2]])
+        let ev = |v: &[Expr; 3]| bounded_point(v, None, value);
+        let apply = |m: &Approx, v: &[Expr; 3], w: f64| {
+            m.mul(&bounded_point(v, Some(w), value)).rows(3)
         };
         for (it, res) in &pts {
             let m = if it.given_in == 2 { &num } else { &ninv };

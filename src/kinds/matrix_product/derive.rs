@@ -13,7 +13,14 @@ use crate::kinds::matrix_product::input::MatrixProduct;
 use crate::print::sympy::sympy;
 use crate::solution::SolveError;
 use crate::solution::present::{matrix_json, matrix_values};
+use crate::verify::models::bounded;
 use crate::verify::{Tally, symbols_of};
+
+/// The most canonical terms the entries of one product of the chain may hold together, counted
+/// before they are compacted: each entry is compacted, checked, printed and read back, some
+/// 5,000 terms a second where sines and cosines of high multiples fill them (three symbolic
+/// 12×12 matrices, 20,736 terms of single symbols, take well under that).
+pub(crate) const MAX_PRODUCT_TERMS: usize = 50_000;
 
 /// The derived product; its JSON is the `results` of the page.
 #[derive(Clone, Debug, Serialize)]
@@ -94,6 +101,16 @@ pub(crate) fn derive(p: &MatrixProduct) -> Result<Derivation<ProductResult>, Sol
         canonical = canonical
             .mul(&right_canonical)
             .map_err(SolveError::Product)?;
+        // What is compacted, checked, printed and read back: refused before that work when
+        // the product's entries hold more than the budget of one problem.
+        let held: usize = canonical.entries().map(|e| e.len()).sum();
+        if held > MAX_PRODUCT_TERMS {
+            return Err(SolveError::Budget {
+                what: format!("the product {name}{right_name}"),
+                bound: held,
+                limit: MAX_PRODUCT_TERMS,
+            });
+        }
         let result = canonical.compact();
         tally.closed(&result, &canonical)?;
         // The sum of the pairs, expanded on its own, is the same product.
@@ -126,11 +143,11 @@ pub(crate) fn derive(p: &MatrixProduct) -> Result<Derivation<ProductResult>, Sol
 
     let matrices: Vec<Matrix<Expr>> = p.matrices.iter().map(|(_, m)| m.clone()).collect();
     let verification = tally.numeric(&symbols, &angles, &|value| {
-        let mut num = crate::verify::models::dmatrix(&matrices[0], value);
+        let mut num = bounded(&matrices[0], value);
         for m in &matrices[1..] {
-            num *= crate::verify::models::dmatrix(m, value);
+            num = num.mul(&bounded(m, value));
         }
-        vec![(crate::verify::models::dmatrix(&result, value), num)]
+        vec![(bounded(&result, value), num)]
     })?;
 
     let expansion = products.last().map(|last| {

@@ -2,7 +2,6 @@
 //! the order of the rule, checked exactly (and R^T R = I) and numerically, and for a numeric
 //! result the ZYZ Euler and roll–pitch–yaw angles, each solution rebuilt.
 
-use nalgebra::DMatrix;
 use serde::Serialize;
 use serde_json::Value;
 
@@ -14,7 +13,8 @@ use crate::kinds::dh_forward::derive::abbreviations;
 use crate::kinds::kind::Derivation;
 use crate::kinds::rotation_sequence::input::RotationSequence;
 use crate::kinematics::euler::{Convention, Extraction, extract};
-use crate::verify::models::{dmatrix, rotation, sequence};
+use crate::verify::models::{angle, bounded, rotation_bounded, sequence_bounded};
+use crate::verify::rounding::Bounded;
 use crate::kinematics::rotation::Axes;
 use crate::print::latex::{Legend, LegendEntry};
 use crate::solution::SolveError;
@@ -137,17 +137,14 @@ pub(crate) fn derive(p: &RotationSequence) -> Result<Derivation<RotationResult>,
     let r2 = r.clone();
     let ex = extractions.clone();
     let verification = tally.numeric(&symbols, &angles, &|value| {
-        let list: Vec<_> = rots.iter().map(|(a, f)| (*a, f.eval(value))).collect();
-        let num = sequence(axes, &list);
-        let d3 = |m: &nalgebra::Matrix3<f64>| DMatrix::from_column_slice(3, 3, m.as_slice());
-        let mut pairs = vec![(dmatrix(&r2, value), d3(&num))];
+        let list: Vec<_> = rots.iter().map(|(a, f)| (*a, angle(f, value))).collect();
+        let num = sequence_bounded(axes, &list);
+        let mut pairs = vec![(bounded(&r2, value), num.clone())];
         for e in &ex {
             for s in &e.solutions {
                 let ax = e.convention.axes();
-                let rebuilt = rotation(ax[0], s.radians[0])
-                    * rotation(ax[1], s.radians[1])
-                    * rotation(ax[2], s.radians[2]);
-                pairs.push((d3(&num), d3(&rebuilt)));
+                let turn = |k: usize| rotation_bounded(ax[k], Bounded::exact(s.radians[k]));
+                pairs.push((num.clone(), turn(0).mul(&turn(1)).mul(&turn(2))));
             }
         }
         pairs

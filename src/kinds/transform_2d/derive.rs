@@ -12,7 +12,7 @@ use crate::algebra::symbol::Symbol;
 use crate::kinds::kind::Derivation;
 use crate::kinds::transform_2d::input::Transform2d;
 use crate::kinds::transform_2d::ops_page::op_exprs;
-use crate::verify::models::{dmatrix, op2d};
+use crate::verify::models::{Approx, bounded, bounded_point, op2d_bounded};
 use crate::kinematics::transform2d::{Op, Part, column, composite};
 use crate::solution::SolveError;
 use crate::verify::{Tally, symbols_of};
@@ -234,35 +234,20 @@ pub(crate) fn derive(p: &Transform2d) -> Result<Derivation<Transformed>, SolveEr
     let pts = p.shape.points.clone();
     let inv_m = inverse.as_ref().map(|(_, mi)| mi.clone());
     let verification = tally.numeric(&symbols, &angles, &|value| {
-        let mut num = nalgebra::Matrix3::identity();
+        let mut num = Approx::exact(nalgebra::DMatrix::identity(3, 3));
         let mut pairs = Vec::new();
         for (op, h) in ops.iter().zip(&homog) {
-            let o = op2d(op, value);
-            pairs.push((
-                dmatrix(h, value),
-                nalgebra::DMatrix::from_column_slice(3, 3, o.as_slice()),
-            ));
-            num = o * num;
+            let o = op2d_bounded(op, value);
+            pairs.push((bounded(h, value), o.clone()));
+            num = o.mul(&num);
         }
-        let num_d = nalgebra::DMatrix::from_column_slice(3, 3, num.as_slice());
-        pairs.push((dmatrix(&m, value), num_d.clone()));
+        pairs.push((bounded(&m, value), num.clone()));
         for ((_, q), img) in pts.iter().zip(&images) {
-            let v = num * nalgebra::Vector3::new(q[0].eval(value), q[1].eval(value), 1.0);
-            let exact = nalgebra::DMatrix::from_column_slice(
-                2,
-                1,
-                &[img[0].eval(value), img[1].eval(value)],
-            );
-            pairs.push((
-                exact,
-                nalgebra::DMatrix::from_column_slice(2, 1, &[v[0], v[1]]),
-            ));
+            let v = num.mul(&bounded_point(q, Some(1.0), value)).rows(2);
+            pairs.push((bounded_point(img, None, value), v));
         }
         if let Some(mi) = &inv_m {
-            let ni = num_d
-                .try_inverse()
-                .unwrap_or_else(|| nalgebra::DMatrix::from_element(3, 3, f64::NAN));
-            pairs.push((dmatrix(mi, value), ni));
+            pairs.push((bounded(mi, value), num.inverse()));
         }
         pairs
     })?;
