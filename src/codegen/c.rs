@@ -1,164 +1,43 @@
 //! C99: `void NAME(const double q[n], const double p[k], double T[16])`, row-major, no
 //! allocation, `<math.h>` only.
 
-use crate::codegen::write::{Program, Writer, identifiers, wrap_lines};
+use crate::codegen::reserved;
+use crate::codegen::write::{
+    Program, Writer, capitalised, identifiers, inert, one_line, wrap_lines,
+};
 
-/// C99's keywords, the identifiers `<math.h>` declares or defines (functions and macros), and
-/// the function's own names.
-const RESERVED: &[&str] = &[
-    "auto",
-    "break",
-    "case",
-    "char",
-    "const",
-    "continue",
-    "default",
-    "do",
-    "double",
-    "else",
-    "enum",
-    "extern",
-    "float",
-    "for",
-    "goto",
-    "if",
-    "inline",
-    "int",
-    "long",
-    "register",
-    "restrict",
-    "return",
-    "short",
-    "signed",
-    "sizeof",
-    "static",
-    "struct",
-    "switch",
-    "typedef",
-    "union",
-    "unsigned",
-    "void",
-    "volatile",
-    "while",
-    "_Bool",
-    "_Complex",
-    "_Imaginary",
-    "bool",
-    "true",
-    "false",
-    "main",
-    "acos",
-    "asin",
-    "atan",
-    "atan2",
-    "cos",
-    "sin",
-    "tan",
-    "acosh",
-    "asinh",
-    "atanh",
-    "cosh",
-    "sinh",
-    "tanh",
-    "exp",
-    "exp2",
-    "expm1",
-    "frexp",
-    "ilogb",
-    "ldexp",
-    "log",
-    "log10",
-    "log1p",
-    "log2",
-    "logb",
-    "modf",
-    "scalbn",
-    "scalbln",
-    "cbrt",
-    "fabs",
-    "hypot",
-    "pow",
-    "sqrt",
-    "erf",
-    "erfc",
-    "lgamma",
-    "tgamma",
-    "ceil",
-    "floor",
-    "nearbyint",
-    "rint",
-    "lrint",
-    "llrint",
-    "round",
-    "lround",
-    "llround",
-    "trunc",
-    "fmod",
-    "remainder",
-    "remquo",
-    "copysign",
-    "nan",
-    "nextafter",
-    "nexttoward",
-    "fdim",
-    "fmax",
-    "fmin",
-    "fma",
-    "fpclassify",
-    "isfinite",
-    "isinf",
-    "isnan",
-    "isnormal",
-    "signbit",
-    "isgreater",
-    "isgreaterequal",
-    "isless",
-    "islessequal",
-    "islessgreater",
-    "isunordered",
-    "HUGE_VAL",
-    "HUGE_VALF",
-    "HUGE_VALL",
-    "INFINITY",
-    "NAN",
-    "FP_INFINITE",
-    "FP_NAN",
-    "FP_NORMAL",
-    "FP_SUBNORMAL",
-    "FP_ZERO",
-    "FP_FAST_FMA",
-    "FP_ILOGB0",
-    "FP_ILOGBNAN",
-    "MATH_ERRNO",
-    "MATH_ERREXCEPT",
-    "math_errhandling",
-    "float_t",
-    "double_t",
-    "j0",
-    "j1",
-    "jn",
-    "y0",
-    "y1",
-    "yn",
-    "gamma",
-    "M_PI",
-    "M_E",
-    "q",
-    "p",
-    "T",
-    "J",
-];
+/// The code's own names: the joint values, the parameters and the matrices.
+const OWN: &[&str] = &["q", "p", "T", "J"];
 
+/// C's reserved words ([`reserved::c`]: keywords, the standard library's names and reserved
+/// patterns) and the code's own names.
 pub(crate) fn is_reserved(s: &str) -> bool {
-    RESERVED.contains(&s)
-        || s.starts_with("__")
-        || (s.starts_with('_') && s[1..].starts_with(|c: char| c.is_ascii_uppercase()))
+    reserved::c(s) || OWN.contains(&s)
+}
+
+/// Text inside a `/* … */` comment: [`inert`], with a space put between `*` and `/` (either
+/// way round: no `*/` ends the comment, no `/*` nests one, which `-Wcomment` refuses) and
+/// between two `?` (no trigraph such as `??/`).
+fn comment(text: &str) -> String {
+    let mut out = String::new();
+    let mut prev = None;
+    for c in inert(text).chars() {
+        if matches!(
+            (prev, c),
+            (Some('*'), '/') | (Some('/'), '*') | (Some('?'), '?')
+        ) {
+            out.push(' ');
+        }
+        out.push(c);
+        prev = Some(c);
+    }
+    out
 }
 
 pub(crate) fn write(p: &Program) -> String {
     let mut out = String::from("/*\n");
     for line in &p.header {
-        out.push_str(&format!(" * {line}\n"));
+        out.push_str(&format!(" * {}\n", comment(line)));
     }
     let n = p.signature.joints.len();
     let k = p.signature.params.len();
@@ -171,8 +50,11 @@ pub(crate) fn write(p: &Program) -> String {
             .map(|(i, x)| format!("p[{i}] = {}", x.name))
             .collect();
         out.push_str(&format!(
-            " * In C the parameters are an array: {}.\n",
-            ps.join(", ")
+            " * {}\n",
+            comment(&format!(
+                "In C the parameters are an array: {}.",
+                ps.join(", ")
+            ))
         ));
     }
     out.push_str(" */\n\n#include <math.h>\n");
@@ -186,9 +68,12 @@ pub(crate) fn write(p: &Program) -> String {
         let m = if f.what == "jacobian" { "J" } else { "T" };
         let size = f.rows * f.cols;
         out.push_str(&format!(
-            "\n/* {}, row-major: {m}[{}*row + col]. */\n",
-            crate::codegen::write::capitalised(&crate::codegen::write::one_line(&f.doc)),
-            f.cols
+            "\n/* {} */\n",
+            comment(&format!(
+                "{}, row-major: {m}[{}*row + col].",
+                capitalised(&one_line(&f.doc)),
+                f.cols
+            ))
         ));
         // A chain without joints (every link fixed) takes no q: C has no empty arrays.
         let mut args = Vec::new();
@@ -230,4 +115,27 @@ pub(crate) fn write(p: &Program) -> String {
         out.push_str("}\n");
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn comments_cannot_end_nest_or_splice() {
+        // (text, inside /* … */)
+        let cases: &[(&str, &str)] = &[
+            ("a */ b", "a * / b"),
+            ("a /* b", "a / * b"),
+            ("*/*/", "* / * /"),
+            ("/*/", "/ * /"),
+            ("??/", "? ?/"),
+            ("???", "? ? ?"),
+            ("a\nb", "a<U+000A>b"),
+            ("// #include \\", "// #include \\"),
+        ];
+        for (text, want) in cases {
+            assert_eq!(comment(text), *want, "{text:?}");
+        }
+    }
 }

@@ -11,6 +11,7 @@
 pub(crate) mod c;
 pub(crate) mod dag;
 pub(crate) mod python;
+pub(crate) mod reserved;
 pub(crate) mod rust;
 pub(crate) mod write;
 
@@ -39,6 +40,17 @@ pub enum Language {
     Python,
     C,
     Rust,
+}
+
+impl Language {
+    /// The language's name, as messages say it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Language::Python => "Python",
+            Language::C => "C",
+            Language::Rust => "Rust",
+        }
+    }
 }
 
 /// How to write the code.
@@ -196,27 +208,7 @@ fn program(src: &Source, problem: &Problem, opts: &Options) -> Result<Program, C
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_else(|| src.file.to_string());
-    let prefix = match &opts.name {
-        Some(n) => {
-            let id = identifier_prefix(n);
-            if id != *n {
-                return Err(CodegenError::Input(Box::new(
-                    Diagnostic::file(src.file, format!("`{n}` is not a name for the functions"))
-                        .field("--name")
-                        .expected("an identifier: a letter, then letters, digits or `_`")
-                        .hint(format!("try `{id}`")),
-                )));
-            }
-            id
-        }
-        None => identifier_prefix(
-            Path::new(&file_name)
-                .file_stem()
-                .map(|s| s.to_string_lossy().into_owned())
-                .as_deref()
-                .unwrap_or("robot"),
-        ),
-    };
+    let prefix = prefix(src.file, &file_name, problem, opts)?;
     let signature = signature_of(chain, ends);
     let inputs: Vec<Symbol> = signature
         .joints
@@ -356,6 +348,73 @@ fn function(
     })
 }
 
+/// The prefix of the function names: `--name`, refused unless it is an identifier whose
+/// functions' names the language does not reserve; by default the file name's stem made an
+/// identifier, with `robot_` before it where any of the languages reserves the names it makes
+/// (C reserves `str…`, `to…`: `tool-arm.toml` → `robot_tool_arm`), so that the functions have
+/// the same names in every language.
+fn prefix(
+    file: &str,
+    file_name: &str,
+    problem: &Problem,
+    opts: &Options,
+) -> Result<String, CodegenError> {
+    let names = |prefix: &str| {
+        let mut v = vec![format!("{prefix}_transform")];
+        if matches!(problem, Problem::Jacobian(_)) {
+            v.push(format!("{prefix}_jacobian"));
+        }
+        v
+    };
+    let reserved_in = |lang: Language, name: &str| match lang {
+        Language::Python => python::is_reserved(name),
+        Language::C => c::is_reserved(name),
+        Language::Rust => rust::is_reserved(name),
+    };
+    let Some(n) = &opts.name else {
+        let stem = Path::new(file_name)
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned());
+        let id = identifier_prefix(stem.as_deref().unwrap_or("robot"));
+        let taken = names(&id).iter().any(|name| {
+            [Language::Python, Language::C, Language::Rust]
+                .into_iter()
+                .any(|l| reserved_in(l, name))
+        });
+        return Ok(if taken { format!("robot_{id}") } else { id });
+    };
+    let id = identifier_prefix(n);
+    if id != *n {
+        return Err(CodegenError::Input(Box::new(
+            Diagnostic::file(file, format!("`{n}` is not a name for the functions"))
+                .field("--name")
+                .expected("an identifier: a letter, then letters, digits or `_`")
+                .hint(format!("try `{id}`")),
+        )));
+    }
+    if let Some(name) = names(&id)
+        .into_iter()
+        .find(|name| reserved_in(opts.lang, name))
+    {
+        return Err(CodegenError::Input(Box::new(
+            Diagnostic::file(
+                file,
+                format!(
+                    "`{n}` makes the function name `{name}`, which {} reserves",
+                    opts.lang.name()
+                ),
+            )
+            .field("--name")
+            .expected(format!(
+                "a prefix whose function names {} does not reserve",
+                opts.lang.name()
+            ))
+            .hint(format!("try `robot_{id}`")),
+        )));
+    }
+    Ok(id)
+}
+
 fn unit(k: InputKind) -> &'static str {
     match k {
         InputKind::Revolute => "revolute, rad",
@@ -430,19 +489,26 @@ mod tests {
         let cases: &[(Reserved, &[&str], &[&str])] = &[
             (
                 python::is_reserved,
-                &["lambda", "def", "None", "math", "as_array", "q"],
+                &[
+                    "lambda", "def", "None", "math", "as_array", "q", "float", "len", "print",
+                    "np", "match",
+                ],
                 &["theta1", "a2", "L11", "double", "fn"],
             ),
             (
                 c::is_reserved,
                 &[
                     "double", "int", "y1", "gamma", "cos", "NAN", "_Bool", "__x", "q", "p", "T",
+                    "NULL", "errno", "EOF", "I", "complex", "strain", "sinf", "new",
                 ],
                 &["theta1", "a2", "lambda", "fn", "_x"],
             ),
             (
                 rust::is_reserved,
-                &["fn", "let", "self", "type", "match", "q"],
+                &[
+                    "fn", "let", "self", "type", "match", "q", "Ok", "Err", "Some", "None", "Box",
+                    "u8", "String",
+                ],
                 &["theta1", "a2", "lambda", "double", "L11"],
             ),
         ];
@@ -451,7 +517,8 @@ mod tests {
                 assert!(reserved(name), "{name}");
                 let got = Namer::new(reserved, &[]).name(name);
                 assert!(!reserved(&got) && got != *name, "{name} → {got}");
-                if !name.starts_with('_') {
+                // `_` added where that frees it, else `v` before it (C's `NAN_` is reserved too).
+                if !name.starts_with('_') && !reserved(&format!("{name}_")) {
                     assert_eq!(got, format!("{name}_"));
                 }
             }

@@ -1,67 +1,35 @@
 //! Python: plain `math`, nested lists by default; `as_array=True` returns a NumPy array.
 
-use crate::codegen::write::{Program, Writer, capitalised, identifiers, wrap_lines};
+use crate::codegen::reserved;
+use crate::codegen::write::{Program, Writer, capitalised, identifiers, inert, wrap_lines};
 
-/// Python's keywords (and the soft keywords), the module's own names and the builtins the
-/// code uses.
-const RESERVED: &[&str] = &[
-    "False",
-    "None",
-    "True",
-    "and",
-    "as",
-    "assert",
-    "async",
-    "await",
-    "break",
-    "class",
-    "continue",
-    "def",
-    "del",
-    "elif",
-    "else",
-    "except",
-    "finally",
-    "for",
-    "from",
-    "global",
-    "if",
-    "import",
-    "in",
-    "is",
-    "lambda",
-    "nonlocal",
-    "not",
-    "or",
-    "pass",
-    "raise",
-    "return",
-    "try",
-    "while",
-    "with",
-    "yield",
-    "match",
-    "case",
-    "type",
-    "_",
-    "math",
-    "numpy",
-    "len",
-    "ValueError",
-    "as_array",
-    "q",
-    "T",
-    "J",
-];
+/// The code's own names: the joint values, the option and the matrix.
+const OWN: &[&str] = &["q", "as_array", "T", "J"];
 
+/// Python's reserved words ([`reserved::python`]: keywords, builtins, `math`, `numpy`) and the
+/// code's own names.
 pub(crate) fn is_reserved(s: &str) -> bool {
-    RESERVED.contains(&s)
+    reserved::python(s) || OWN.contains(&s)
+}
+
+/// A line of a `#` comment: the text made [`inert`], so no line break or other character
+/// ends the comment or hides code.
+fn comment(text: &str) -> String {
+    format!("# {}\n", inert(text))
+}
+
+/// Text inside a `"""` docstring: [`inert`], with `\` and `"` escaped, so that it neither
+/// ends the string nor starts an escape.
+fn docstring(text: &str) -> String {
+    inert(text).replace('\\', "\\\\").replace('"', "\\\"")
 }
 
 pub(crate) fn write(p: &Program) -> String {
-    let mut out = String::new();
+    // The encoding is declared on the first line, as Python reads a declaration on either of
+    // the first two lines: the next one, which names the problem's file, cannot declare another.
+    let mut out = String::from("# -*- coding: utf-8 -*-\n");
     for line in &p.header {
-        out.push_str(&format!("# {line}\n"));
+        out.push_str(&comment(line));
     }
     out.push_str("\nimport math\n");
     for f in &p.functions {
@@ -79,10 +47,13 @@ pub(crate) fn write(p: &Program) -> String {
         out.push_str(&format!("\n\ndef {}({}):\n", f.name, args.join(", ")));
         let joint_list: Vec<&str> = p.signature.joints.iter().map(|j| j.name.as_str()).collect();
         out.push_str(&format!(
-            "    \"\"\"{}: q = [{}]; a list of {} rows, or a numpy.array with as_array=True.\"\"\"\n",
-            capitalised(&f.doc),
-            joint_list.join(", "),
-            f.rows
+            "    \"\"\"{}\"\"\"\n",
+            docstring(&format!(
+                "{}: q = [{}]; a list of {} rows, or a numpy.array with as_array=True.",
+                capitalised(&f.doc),
+                joint_list.join(", "),
+                f.rows
+            ))
         ));
         out.push_str(&format!(
             "    if len(q) != {n}:\n        raise ValueError(\"{} takes {n} joint values, got %d\" % len(q))\n",
@@ -121,4 +92,25 @@ pub(crate) fn write(p: &Program) -> String {
         ));
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn comments_and_docstrings_cannot_end() {
+        assert_eq!(comment("a\nimport os"), "# a<U+000A>import os\n");
+        assert_eq!(comment("a\rb"), "# a<U+000D>b\n");
+        // (text, inside """ … """)
+        let cases: &[(&str, &str)] = &[
+            ("\"\"\"", "\\\"\\\"\\\""),
+            ("a\\", "a\\\\"),
+            ("\\N{x}", "\\\\N{x}"),
+            ("'''", "'''"),
+        ];
+        for (text, want) in cases {
+            assert_eq!(docstring(text), *want, "{text:?}");
+        }
+    }
 }

@@ -1,80 +1,30 @@
 //! Rust: a `pub fn` from `[f64; n]` (and the parameters, by name) to `[[f64; 4]; 4]`; no
 //! dependencies, no `unsafe`.
 
-use crate::codegen::write::{Program, Writer, capitalised, identifiers, wrap_lines};
+use crate::codegen::reserved;
+use crate::codegen::write::{
+    Program, Writer, capitalised, identifiers, inert, one_line, wrap_lines,
+};
 
-/// Rust's keywords (strict, reserved and weak) and the function's own names.
-const RESERVED: &[&str] = &[
-    "as",
-    "break",
-    "const",
-    "continue",
-    "crate",
-    "else",
-    "enum",
-    "extern",
-    "false",
-    "fn",
-    "for",
-    "if",
-    "impl",
-    "in",
-    "let",
-    "loop",
-    "match",
-    "mod",
-    "move",
-    "mut",
-    "pub",
-    "ref",
-    "return",
-    "self",
-    "Self",
-    "static",
-    "struct",
-    "super",
-    "trait",
-    "true",
-    "type",
-    "unsafe",
-    "use",
-    "where",
-    "while",
-    "async",
-    "await",
-    "dyn",
-    "abstract",
-    "become",
-    "box",
-    "do",
-    "final",
-    "macro",
-    "override",
-    "priv",
-    "typeof",
-    "unsized",
-    "virtual",
-    "yield",
-    "try",
-    "gen",
-    "union",
-    "macro_rules",
-    "raw",
-    "safe",
-    "f64",
-    "q",
-    "_q",
-    "_",
-];
+/// The code's own names: the joint values (and their name when unused).
+const OWN: &[&str] = &["q", "_q"];
 
+/// Rust's reserved words ([`reserved::rust`]: keywords, primitive types, the prelude) and the
+/// code's own names.
 pub(crate) fn is_reserved(s: &str) -> bool {
-    RESERVED.contains(&s)
+    reserved::rust(s) || OWN.contains(&s)
+}
+
+/// Text of a `//` or `///` comment: [`inert`], so no line break ends it and no bidirectional
+/// control (which rustc refuses in comments) is in it.
+fn comment(text: &str) -> String {
+    inert(text)
 }
 
 pub(crate) fn write(p: &Program) -> String {
     let mut out = String::new();
     for line in &p.header {
-        out.push_str(&format!("// {line}\n"));
+        out.push_str(&format!("// {}\n", comment(line)));
     }
     let n = p.signature.joints.len();
     for f in &p.functions {
@@ -98,9 +48,12 @@ pub(crate) fn write(p: &Program) -> String {
         }
         let joint_list: Vec<&str> = p.signature.joints.iter().map(|j| j.name.as_str()).collect();
         out.push_str(&format!(
-            "\n/// {}, for the joint values q = [{}].\n",
-            capitalised(&crate::codegen::write::one_line(&f.doc)),
-            joint_list.join(", ")
+            "\n/// {}\n",
+            comment(&format!(
+                "{}, for the joint values q = [{}].",
+                capitalised(&one_line(&f.doc)),
+                joint_list.join(", ")
+            ))
         ));
         out.push_str("#[allow(non_snake_case, clippy::all, clippy::pedantic)]\n");
         out.push_str(&format!(

@@ -64,12 +64,38 @@ pub(crate) fn capitalised(s: &str) -> String {
     }
 }
 
-/// A text on one line, safe inside any comment (no `*/`, no line breaks).
+/// A text on one line: its runs of white space (line breaks and separators too) one space.
 pub(crate) fn one_line(s: &str) -> String {
-    s.split_whitespace()
-        .collect::<Vec<_>>()
-        .join(" ")
-        .replace("*/", "* /")
+    s.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+/// Characters beyond ASCII, letters and digits that a comment keeps as they are: typographic
+/// punctuation and the signs of mathematics that titles and the generated notes use.
+const KEPT: &[char] = &[
+    '·', '×', '÷', '−', '–', '—', '‘', '’', '“', '”', '«', '»', '…', '°', '±', '≤', '≥', '≠', '≈',
+    '→', '←', '↔', '′', '″', '√', '∞', '∂', '∠', '⊥', '∥',
+];
+
+/// A text as it may stand inside a comment of any of the languages, on one line: composed
+/// (NFC), it keeps printable ASCII, letters, digits and [`KEPT`]; every other character (line
+/// breaks and separators, controls, NUL, bidirectional and other invisible format characters,
+/// lone combining marks) is written as `<U+2028>`. Each language's writer adds its own rules
+/// (C's `*/`, a Python docstring's quotes).
+pub(crate) fn inert(s: &str) -> String {
+    use std::fmt::Write;
+    use unicode_normalization::UnicodeNormalization;
+    let mut out = String::with_capacity(s.len());
+    for c in s.nfc() {
+        let kept = c == ' '
+            || c.is_ascii_graphic()
+            || (!c.is_ascii() && (c.is_alphanumeric() || KEPT.contains(&c)));
+        if kept {
+            out.push(c);
+        } else {
+            let _ = write!(out, "<U+{:04X}>", c as u32);
+        }
+    }
+    out
 }
 
 /// A symbol's name as an identifier of the languages: ASCII letters, digits and `_`,
@@ -448,4 +474,32 @@ pub(crate) fn wrap_lines(expr: &str, width: usize, indent: &str) -> String {
     }
     out.push_str(&line);
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn inert_text_has_no_line_breaks_controls_or_invisible_characters() {
+        // (text, as a comment shows it)
+        let cases: &[(&str, &str)] = &[
+            ("PUMA 560 — Craig's θ₁", "PUMA 560 — Craig's θ₁"),
+            ("a\nb", "a<U+000A>b"),
+            ("a\r\nb", "a<U+000D><U+000A>b"),
+            ("a\u{2028}b\u{2029}c\u{85}d", "a<U+2028>b<U+2029>c<U+0085>d"),
+            (
+                "a\u{0}b\u{b}c\u{c}d\te",
+                "a<U+0000>b<U+000B>c<U+000C>d<U+0009>e",
+            ),
+            ("x\u{202e}y\u{2066}z\u{feff}", "x<U+202E>y<U+2066>z<U+FEFF>"),
+            // Composed first: e and a combining acute are é; a lone mark is escaped.
+            ("e\u{301}", "é"),
+            ("\u{301}", "<U+0301>"),
+            ("*/ /* \"\"\" ''' # \\", "*/ /* \"\"\" ''' # \\"),
+        ];
+        for (text, want) in cases {
+            assert_eq!(inert(text), *want, "{text:?}");
+        }
+    }
 }
