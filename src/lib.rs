@@ -16,6 +16,8 @@
 //! - [`lesson`]: Markdown lessons whose `kinematex` blocks are derived, proven and typeset
 //!   ([`lesson::lesson`], [`lesson::has_blocks`]), and [`book::check_lesson`].
 //! - [`render`]: [`render::markdown::markdown`], [`render::json::json`], the templates.
+//! - [`output`]: the files `-o` writes, whole and never the input ([`output::write_whole`],
+//!   [`output::not_the_input`]).
 //! - [`grade`]: a student's answer graded against a problem ([`grade::grade`],
 //!   [`grade::grade_files`]), and the named mistakes ([`grade::mistake`]).
 //! - The engine, for checks from outside: [`Expr`], [`Poly`], [`Matrix`], [`compact`],
@@ -69,6 +71,7 @@ pub mod grade;
 pub mod kinds;
 pub mod kinematics;
 pub mod lesson;
+pub mod output;
 pub mod practice;
 pub mod print;
 pub mod problem;

@@ -265,13 +265,13 @@ fn convert(file: &Path, to: ConventionArg, target: Option<&Path>) -> ExitCode {
         ConventionArg::Modified => Convention::Modified,
     };
     if let Some(t) = target
-        && let (Ok(a), Ok(b)) = (file.canonicalize(), t.canonicalize())
-        && a == b
+        && let Err(d) = kinematex::output::not_the_input(
+            file,
+            t,
+            "the converted file would overwrite the file it is converted from",
+        )
     {
-        err(&format!(
-            "error: the converted file would overwrite the file it is converted from\n  --> {}\n  = hint: give `-o` another file\n",
-            t.display()
-        ));
+        err(&d.to_string());
         return ExitCode::from(2);
     }
     let converted = match kinematex::convert::convert_file(file, to) {
@@ -283,16 +283,7 @@ fn convert(file: &Path, to: ConventionArg, target: Option<&Path>) -> ExitCode {
     };
     match target {
         None => out(&converted.text).err().unwrap_or(ExitCode::SUCCESS),
-        Some(t) => match std::fs::write(t, &converted.text) {
-            Ok(()) => ExitCode::SUCCESS,
-            Err(e) => {
-                err(&format!(
-                    "error: cannot write the converted file: {e}\n  --> {}\n",
-                    t.display()
-                ));
-                ExitCode::from(2)
-            }
-        },
+        Some(t) => write_file(t, converted.text.as_bytes()),
     }
 }
 
@@ -303,6 +294,16 @@ fn codegen(
     to: Option<&Path>,
     name: Option<String>,
 ) -> ExitCode {
+    if let Some(t) = to
+        && let Err(d) = kinematex::output::not_the_input(
+            file,
+            t,
+            "the code would overwrite the problem file it is generated from",
+        )
+    {
+        err(&d.to_string());
+        return ExitCode::from(2);
+    }
     let opts = kinematex::codegen::Options { lang, name };
     let code = match kinematex::codegen::codegen_file(file, &opts) {
         Ok(c) => c,
@@ -313,13 +314,19 @@ fn codegen(
     };
     match to {
         None => out(&code).err().unwrap_or(ExitCode::SUCCESS),
-        Some(path) => match std::fs::write(path, code) {
-            Ok(()) => ExitCode::SUCCESS,
-            Err(e) => {
-                err(&format!("error: cannot write {}: {e}\n", path.display()));
-                ExitCode::from(2)
-            }
-        },
+        Some(path) => write_file(path, code.as_bytes()),
+    }
+}
+
+/// Writes an `-o` file whole (a temporary file beside it, then a rename): 0, or 2 with the
+/// reason where it could not be written (the file left as it was).
+fn write_file(path: &Path, bytes: &[u8]) -> ExitCode {
+    match kinematex::output::write_whole(path, bytes) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(d) => {
+            err(&d.to_string());
+            ExitCode::from(2)
+        }
     }
 }
 

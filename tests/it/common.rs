@@ -74,3 +74,11 @@ pub fn toml_files(dir: &std::path::Path) -> Vec<PathBuf> {
     walk(dir, &mut out);
     out
 }
+
+/// A folder for a book built from a test's problems, outside them (a build refuses an output
+/// inside its problems folder): `out` in a temporary folder, removed with the guard.
+pub fn out_folder() -> (tempfile::TempDir, PathBuf) {
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let out = dir.path().join("out");
+    (dir, out)
+}

@@ -84,7 +84,8 @@ fn devices_and_fifos_are_refused_without_reading_them() {
         let path = problems.path().join(target);
         std::fs::remove_file(&path).unwrap();
         mkfifo(&path);
-        let o = build(problems.path(), &problems.path().join("out"), &[]);
+        let (_outside, out) = crate::common::out_folder();
+        let o = build(problems.path(), &out, &[]);
         assert_eq!(o.status.code(), Some(2), "{target}: {}", stderr(&o));
         assert!(stderr(&o).contains("FIFO"), "{target}: {}", stderr(&o));
     }
@@ -173,7 +174,7 @@ fn build_refuses_links_out_of_their_folder() {
             std::fs::remove_file(&path).unwrap();
         }
         symlink(to, &path).unwrap();
-        let out = problems.path().join("out");
+        let (_outside, out) = crate::common::out_folder();
         let o = build(problems.path(), &out, &[]);
         let err = stderr(&o);
         assert_eq!(o.status.code(), Some(2), "{at}: {err}");
@@ -183,7 +184,8 @@ fn build_refuses_links_out_of_their_folder() {
     // A link inside the folder is fine.
     let problems = copy_problems();
     symlink("scara.toml", problems.path().join("dh/zz-same.toml")).unwrap();
-    let o = build(problems.path(), &problems.path().join("out"), &[]);
+    let (_outside, out) = crate::common::out_folder();
+    let o = build(problems.path(), &out, &[]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     // A template linked from outside.
     let templates = tempfile::tempdir().unwrap();
@@ -396,7 +398,8 @@ fn links_and_images_stay_inside_the_book() {
         "Intro\n\n![logo](http://example.org/logo.png)\n",
     )
     .unwrap();
-    let o = build(problems.path(), &problems.path().join("out"), &[]);
+    let (_outside, out) = crate::common::out_folder();
+    let o = build(problems.path(), &out, &[]);
     assert_eq!(o.status.code(), Some(2));
     assert!(
         stderr(&o).contains("introduction.md:3:") && stderr(&o).contains("outside the book"),
@@ -462,7 +465,7 @@ fn verdicts(path: &Path) -> Vec<(String, Option<i32>)> {
     }
     let name = path.file_name().unwrap().to_str().unwrap();
     let problems = book_of(&[(name, &std::fs::read(path).unwrap())]);
-    let out = problems.path().join("out");
+    let (_outside, out) = crate::common::out_folder();
     codes.push((
         "build".to_string(),
         build(problems.path(), &out, &[]).status.code(),
@@ -531,7 +534,8 @@ fn check_solve_and_build_agree_on_every_file() {
     let o = run(&["solve", s(&unreachable), "--format", "json"]);
     assert!(String::from_utf8_lossy(&o.stdout).contains("\"reachable\": false"));
     let problems = book_of(&[("far.toml", &std::fs::read(&unreachable).unwrap())]);
-    let o = build(problems.path(), &problems.path().join("out"), &[]);
+    let (_outside, out) = crate::common::out_folder();
+    let o = build(problems.path(), &out, &[]);
     assert!(
         stderr(&o).contains("out of reach") && stderr(&o).contains("far.toml"),
         "{}",
@@ -597,7 +601,276 @@ fn check_uses_the_templates_that_build_uses() {
     let o = run(&["check", s(&file), "--templates", t]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(stderr(&o).contains("cannot typeset"), "{}", stderr(&o));
-    let out = problems.path().join("out");
+    let (_outside, out) = crate::common::out_folder();
     let o = build(problems.path(), &out, &["--templates", t]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+}
+
+/// `convert` and `codegen` with `-o OUT`, from the folder of the input.
+fn write_to(cmd: &str, input: &Path, out: &str) -> Output {
+    let dir = input.parent().unwrap();
+    let name = input.file_name().unwrap().to_str().unwrap();
+    let args: Vec<&str> = match cmd {
+        "convert" => vec!["convert", name, "--to", "modified", "-o", out],
+        _ => vec!["codegen", name, "--lang", "c", "-o", out],
+    };
+    Command::new(env!("CARGO_BIN_EXE_kinematex"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .unwrap()
+}
+
+#[cfg(unix)]
+#[test]
+fn dash_o_is_never_the_input_by_any_name() {
+    // The input by its own name, another spelling, a hard link and a symbolic link: refused
+    // before anything is derived (exit 2, at `-o`), the input byte for byte as it was.
+    for cmd in ["convert", "codegen"] {
+        let dir = tempfile::tempdir().unwrap();
+        let input = dir.path().join("x.toml");
+        std::fs::write(&input, scara()).unwrap();
+        std::fs::create_dir(dir.path().join("sub")).unwrap();
+        std::fs::hard_link(&input, dir.path().join("hard.toml")).unwrap();
+        std::os::unix::fs::symlink("x.toml", dir.path().join("soft.toml")).unwrap();
+        for out in [
+            "x.toml",
+            "./x.toml",
+            "sub/../x.toml",
+            "hard.toml",
+            "soft.toml",
+        ] {
+            let o = write_to(cmd, &input, out);
+            let err = stderr(&o);
+            assert_eq!(o.status.code(), Some(2), "{cmd} -o {out}: {err}");
+            assert!(
+                err.contains("would overwrite")
+                    && err.contains(&format!("--> {out}\n"))
+                    && err.contains("field: -o"),
+                "{cmd} -o {out}: {err}"
+            );
+            assert!(o.stdout.is_empty());
+            assert_eq!(
+                std::fs::read_to_string(&input).unwrap(),
+                scara(),
+                "{cmd} -o {out}"
+            );
+        }
+        // Another file is written, whole, and reads back as what standard output gets.
+        let o = write_to(cmd, &input, "other.out");
+        assert_eq!(o.status.code(), Some(0), "{cmd}: {}", stderr(&o));
+        let printed = Command::new(env!("CARGO_BIN_EXE_kinematex"))
+            .args(match cmd {
+                "convert" => vec!["convert", "x.toml", "--to", "modified"],
+                _ => vec!["codegen", "x.toml", "--lang", "c"],
+            })
+            .current_dir(dir.path())
+            .output()
+            .unwrap();
+        assert_eq!(
+            std::fs::read(dir.path().join("other.out")).unwrap(),
+            printed.stdout
+        );
+    }
+}
+
+#[cfg(unix)]
+#[test]
+fn dash_o_is_written_whole_or_not_at_all() {
+    // A write that fails half way (a file-size limit, which binds root too; SIGXFSZ ignored so
+    // that the write returns an error): exit 2 at the file, the old file intact, no temporary
+    // file left.
+    for cmd in ["convert", "codegen"] {
+        let dir = tempfile::tempdir().unwrap();
+        let input = dir.path().join("x.toml");
+        std::fs::write(&input, scara()).unwrap();
+        std::fs::write(dir.path().join("old.out"), "the old file\n").unwrap();
+        let args = match cmd {
+            "convert" => "convert x.toml --to modified -o old.out",
+            _ => "codegen x.toml --lang c -o old.out",
+        };
+        let o = Command::new("sh")
+            .arg("-c")
+            .arg(format!("trap '' XFSZ; ulimit -f 1; exec \"$0\" {args}"))
+            .arg(env!("CARGO_BIN_EXE_kinematex"))
+            .current_dir(dir.path())
+            .output()
+            .unwrap();
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{cmd}: {err}");
+        assert!(
+            err.contains("cannot write the file") && err.contains("--> old.out"),
+            "{cmd}: {err}"
+        );
+        assert_eq!(
+            std::fs::read_to_string(dir.path().join("old.out")).unwrap(),
+            "the old file\n"
+        );
+        assert_eq!(crate::common::names_in(dir.path()), ["old.out", "x.toml"]);
+    }
+    // A folder that cannot be written to (where the test runs without the privilege to write
+    // there anyway): the same.
+    use std::os::unix::fs::PermissionsExt;
+    let dir = tempfile::tempdir().unwrap();
+    let ro = dir.path().join("ro");
+    std::fs::create_dir(&ro).unwrap();
+    std::fs::write(ro.join("old.c"), "the old file\n").unwrap();
+    std::fs::set_permissions(&ro, std::fs::Permissions::from_mode(0o555)).unwrap();
+    if std::fs::write(ro.join("probe"), "").is_ok() {
+        eprintln!("skipped: this process writes into a read-only folder (it runs as root)");
+    } else {
+        let o = run(&[
+            "codegen",
+            "problems/dh/scara.toml",
+            "--lang",
+            "c",
+            "-o",
+            s(&ro.join("old.c")),
+        ]);
+        assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+        assert!(
+            stderr(&o).contains("cannot write the file"),
+            "{}",
+            stderr(&o)
+        );
+        assert_eq!(
+            std::fs::read_to_string(ro.join("old.c")).unwrap(),
+            "the old file\n"
+        );
+    }
+    std::fs::set_permissions(&ro, std::fs::Permissions::from_mode(0o755)).unwrap();
+}
+
+#[test]
+fn a_refused_build_creates_no_lock_and_nothing_in_the_problems_folder() {
+    let problems = book_of(&[("scara.toml", scara().as_bytes())]);
+    let p = problems.path();
+    let before = read_tree(p);
+    let elsewhere = tempfile::tempdir().unwrap();
+    std::fs::write(elsewhere.path().join("notes.txt"), "mine\n").unwrap();
+    let null_lock = Path::new("/dev/.null.lock");
+    let null_lock_before = null_lock.exists();
+    // (--out, what the message says)
+    let cases: Vec<(PathBuf, &str)> = vec![
+        (PathBuf::from("/dev/null"), "is not a folder"),
+        (p.join("introduction.md"), "inside the problems folder"),
+        (p.join("c"), "inside the problems folder"),
+        (p.join("new/book"), "inside the problems folder"),
+        (
+            p.join("c/../c/../introduction.md"),
+            "inside the problems folder",
+        ),
+        (p.to_path_buf(), "holds the problems"),
+        (p.join("c/.."), "the output must be a folder with a name"),
+        (p.parent().unwrap().to_path_buf(), "holds the problems"),
+        (elsewhere.path().join("notes.txt"), "is not a folder"),
+        (elsewhere.path().to_path_buf(), "no .kinematex-book file"),
+    ];
+    for (out, says) in &cases {
+        let o = build(p, out, &[]);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{}: {err}", out.display());
+        assert!(
+            err.contains(says)
+                && err.contains(&format!("--> {}\n", out.display()))
+                && err.contains("field: --out"),
+            "{}: {err}",
+            out.display()
+        );
+        assert!(err.contains("hint:"), "{}: {err}", out.display());
+    }
+    assert_eq!(read_tree(p), before, "the problems folder was changed");
+    assert_eq!(
+        crate::common::names_in(elsewhere.path()),
+        ["notes.txt"],
+        "a lock file was left beside a refused output"
+    );
+    if null_lock_before {
+        eprintln!(
+            "{} was there before the test: not checked",
+            null_lock.display()
+        );
+    } else {
+        assert!(
+            !null_lock.exists(),
+            "a build refused for /dev/null locked /dev/.null.lock"
+        );
+    }
+}
+
+#[test]
+fn the_next_build_removes_what_stopped_builds_left() {
+    let problems = book_of(&[("scara.toml", scara().as_bytes())]);
+    let tmp = tempfile::tempdir().unwrap();
+    let t = tmp.path();
+    let out = t.join("book");
+    assert!(build(problems.path(), &out, &[]).status.success());
+    let book = read_tree(&out);
+    // What a build killed after each step of its swap leaves: the previous book set aside, a
+    // new book written whole or in part (the marker is its first file), an empty folder.
+    let put = |rel: &str, files: &std::collections::BTreeMap<String, Vec<u8>>| {
+        for (name, bytes) in files {
+            let path = t.join(rel).join(name);
+            std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+            std::fs::write(path, bytes).unwrap();
+        }
+    };
+    put(".book.old-a1B2c3/book", &book);
+    put(".book.new-D4e5F6", &book);
+    let marker_only: std::collections::BTreeMap<String, Vec<u8>> = book
+        .iter()
+        .take_while(|(k, _)| *k == ".kinematex-book")
+        .map(|(k, v)| (k.clone(), v.clone()))
+        .collect();
+    assert_eq!(marker_only.len(), 1, "the marker sorts first");
+    put(".book.new-g7H8i9", &marker_only);
+    std::fs::create_dir(t.join(".book.old-j0K1l2")).unwrap();
+    // Not provably a build's: kept.
+    let keep: &[(&str, &str)] = &[
+        (".book.old-m3N4o5/notes.txt", "mine"),
+        (".book.old-p6Q7r8/book/notes.txt", "no marker"),
+        (
+            ".book.old-s9T0u1/book/.kinematex-book",
+            "a marked book, and beside it",
+        ),
+        (".book.old-s9T0u1/other.txt", "another file"),
+        (".book.new-v2W3x4/notes.txt", "no marker"),
+        (".book.old-toolong1/book/.kinematex-book", "another name"),
+        (".notes.old-y5Z6a7/notes/.kinematex-book", "another book's"),
+        (".book.old-b8C9d0", "a file, not a folder"),
+    ];
+    for (rel, text) in keep {
+        let path = t.join(rel);
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        std::fs::write(path, text).unwrap();
+    }
+    // A link that names a stale-looking folder elsewhere is not followed.
+    let target = tempfile::tempdir().unwrap();
+    put(&target.path().join("book").display().to_string(), &book);
+    #[cfg(unix)]
+    std::os::unix::fs::symlink(target.path(), t.join(".book.old-e1F2g3")).unwrap();
+    let kept_before = |t: &Path| {
+        let mut v = crate::common::names_in(t);
+        v.retain(|n| {
+            !matches!(
+                n.as_str(),
+                ".book.old-a1B2c3" | ".book.new-D4e5F6" | ".book.new-g7H8i9" | ".book.old-j0K1l2"
+            )
+        });
+        v
+    };
+    let want = kept_before(t);
+    let o = build(problems.path(), &out, &[]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(crate::common::names_in(t), want);
+    for (rel, text) in keep {
+        assert_eq!(
+            std::fs::read_to_string(t.join(rel)).unwrap(),
+            *text,
+            "{rel}"
+        );
+    }
+    #[cfg(unix)]
+    assert!(t.join(".book.old-e1F2g3/book/.kinematex-book").is_file());
+    assert_eq!(read_tree(&out), book);
 }

@@ -172,7 +172,7 @@ fn a_false_block_fails_the_build_located_in_the_markdown() {
     );
     std::fs::write(&lesson, &body).unwrap();
     let line = body.lines().position(|l| l.contains("Rz(a-b)")).unwrap() + 1;
-    let out = problems.path().join("out");
+    let (_outside, out) = crate::common::out_folder();
     let o = build(problems.path(), &out);
     let err = text(&o.stderr);
     assert_eq!(o.status.code(), Some(1), "{err}");
@@ -363,7 +363,8 @@ fn a_lesson_needs_a_title_and_its_images_safe_svg_beside_it() {
         "<svg><script>alert(1)</script></svg>",
     )
     .unwrap();
-    let o = build(problems.path(), &problems.path().join("out"));
+    let (_outside, out) = crate::common::out_folder();
+    let o = build(problems.path(), &out);
     assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
     assert!(text(&o.stderr).contains("two-turns.svg"));
 }
@@ -412,7 +413,8 @@ fn lesson_folders_follow_the_chapter_rules() {
         extra.join("01-forward.md"),
     )
     .unwrap();
-    let o = build(problems.path(), &problems.path().join("out"));
+    let (_outside, out) = crate::common::out_folder();
+    let o = build(problems.path(), &out);
     let err = text(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{err}");
     assert!(err.contains("is not a chapter of the book"), "{err}");
@@ -424,7 +426,7 @@ fn lesson_folders_follow_the_chapter_rules() {
         problems.path().join("rotations/00-adding-angles.toml"),
     )
     .unwrap();
-    let o = build(problems.path(), &problems.path().join("out"));
+    let o = build(problems.path(), &out);
     let err = text(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{err}");
     assert!(err.contains("would write the same page"), "{err}");
@@ -436,7 +438,7 @@ fn lesson_folders_follow_the_chapter_rules() {
         problems.path().join("arm/01-forward.MD"),
     )
     .unwrap();
-    let o = build(problems.path(), &problems.path().join("out"));
+    let o = build(problems.path(), &out);
     let err = text(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{err}");
     assert!(err.contains("must end in `.md`, in lower case"), "{err}");

@@ -66,7 +66,7 @@ fn book_toml_errors_are_located() {
             std::fs::copy(root().join("problems").join(f), problems.path().join(f)).unwrap();
         }
         std::fs::write(problems.path().join("book.toml"), text).unwrap();
-        let out = problems.path().join("out");
+        let (_outside, out) = crate::common::out_folder();
         let o = run(&[
             "build",
             "--problems",
@@ -97,7 +97,7 @@ fn unlisted_folders_and_stray_problems_are_errors() {
         extra.join("scara.toml"),
     )
     .unwrap();
-    let out = problems.path().join("out");
+    let (_outside, out) = crate::common::out_folder();
     let build = || {
         run(&[
             "build",

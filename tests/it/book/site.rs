@@ -362,7 +362,7 @@ fn bad_templates_are_located_errors() {
     for (name, text, says) in cases {
         let dir = templates(&[(name, text)]);
         let problems = copy_problems();
-        let out = problems.path().join("out");
+        let (_outside, out) = crate::common::out_folder();
         for args in [
             vec![
                 "build",
