@@ -735,27 +735,34 @@ fn c_headers(c11: bool) -> Vec<&'static str> {
         .collect()
 }
 
+/// The headers and flags of one way to compile C.
+type CConfiguration = (Vec<&'static str>, Vec<&'static str>);
+
 /// The ways a C user compiles the code beside the standard headers: C99 and C11 (strict,
 /// every warning an error, `-Wshadow` too: no name may shadow one a header declares), and
-/// GNU C11 with `_GNU_SOURCE` (its macros: `linux`, `unix` …).
-fn c_configurations() -> Vec<(Vec<&'static str>, Vec<&'static str>)> {
-    let strict = ["-Wall", "-Wextra", "-Werror", "-pedantic", "-Wshadow"];
-    let with = |std: &'static str, extra: &[&'static str]| {
-        let mut v = vec![std];
-        v.extend(extra);
-        v
-    };
-    vec![
-        (c_headers(false), with("-std=c99", &strict)),
-        (c_headers(true), with("-std=c11", &strict)),
-        (
-            c_headers(true),
-            with(
-                "-std=gnu11",
-                &["-D_GNU_SOURCE", "-Wall", "-Wextra", "-Werror", "-pedantic"],
+/// GNU C11 with `_GNU_SOURCE` (its macros: `linux`, `unix` …). Found once a run.
+fn c_configurations() -> &'static [CConfiguration] {
+    static FOUND: std::sync::OnceLock<Vec<CConfiguration>> = std::sync::OnceLock::new();
+    FOUND.get_or_init(|| {
+        let strict = ["-Wall", "-Wextra", "-Werror", "-pedantic", "-Wshadow"];
+        let with = |std: &'static str, extra: &[&'static str]| {
+            let mut v = vec![std];
+            v.extend(extra);
+            v
+        };
+        let (c99, c11) = (c_headers(false), c_headers(true));
+        vec![
+            (c99, with("-std=c99", &strict)),
+            (c11.clone(), with("-std=c11", &strict)),
+            (
+                c11,
+                with(
+                    "-std=gnu11",
+                    &["-D_GNU_SOURCE", "-Wall", "-Wextra", "-Werror", "-pedantic"],
+                ),
             ),
-        ),
-    ]
+        ]
+    })
 }
 
 /// Generates, compiles and runs the code of the cases in every language there is a tool for,
@@ -771,7 +778,7 @@ fn compile_run_and_compare(what: &str, cases: &[Case], name: &dyn Fn(usize) -> O
     if available("cc") {
         let code = code_in("c");
         for (headers, flags) in c_configurations() {
-            let output = run_c(cases, &code, &headers, &flags);
+            let output = run_c(cases, &code, headers, flags);
             let worst = compare("C", cases, &output);
             eprintln!(
                 "{what}, C {}: {} files, largest error {worst:.1e}",
