@@ -817,12 +817,8 @@ fn the_next_build_removes_what_stopped_builds_left() {
     };
     put(".book.old-a1B2c3/book", &book);
     put(".book.new-D4e5F6", &book);
-    let marker_only: std::collections::BTreeMap<String, Vec<u8>> = book
-        .iter()
-        .take_while(|(k, _)| *k == ".kinematex-book")
-        .map(|(k, v)| (k.clone(), v.clone()))
-        .collect();
-    assert_eq!(marker_only.len(), 1, "the marker sorts first");
+    let marker = ".kinematex-book".to_string();
+    let marker_only = std::collections::BTreeMap::from([(marker.clone(), book[&marker].clone())]);
     put(".book.new-g7H8i9", &marker_only);
     std::fs::create_dir(t.join(".book.old-j0K1l2")).unwrap();
     // Not provably a build's: kept.
