@@ -717,13 +717,17 @@ pub(crate) fn problem_page_of(
     let figures = site::figures(&solution, lang);
     for (name, svg) in &figures {
         let at = format!("{folder}/{name}.svg");
-        let unsafe_svg = !crate::lesson::safe_svg(svg);
-        if !safe_name(name) || unsafe_svg {
+        // The book's own figures pass the one allowlist every figure of the book passes.
+        let refused = crate::render::svg::sanitise::sanitise(svg).err();
+        if !safe_name(name) || refused.is_some() {
             return Err(Diagnostic::file(
                 &file,
-                format!("the figure `{name}` cannot be part of the book"),
+                format!(
+                    "the figure `{name}` cannot be part of the book{}",
+                    refused.map_or(String::new(), |e| format!(": {e}"))
+                ),
             )
-            .expected("a file name of letters, digits, `-`, `_` and `.`, and an SVG without scripts or links outside the book")
+            .expected("a file name of letters, digits, `-`, `_` and `.`, and an SVG of the figures' allowlist")
             .into());
         }
         store_figure(files, at, svg, &file)?;

@@ -384,9 +384,16 @@ fn lang_code(lang: Lang) -> &'static str {
     }
 }
 
+/// The Content-Security-Policy of every page (defence in depth behind the figures' allowlist
+/// and the escaped Markdown): no script, no frame, no form, no request outside the site. The
+/// stylesheet and the math font are the site's files; inline styles are the figures' style
+/// blocks and a standalone page's stylesheet; images are the site's own.
+pub const CSP: &str = "default-src 'none'; style-src 'self' 'unsafe-inline'; font-src 'self'; img-src 'self'; base-uri 'none'; form-action 'none'";
+
 fn layout(templates: &Templates, p: Parts) -> String {
     let Some(custom) = templates.layout() else {
         return LayoutView {
+            csp: CSP,
             lang: lang_code(p.lang),
             skip: Words::new(Msg::BookSkip).say(p.lang),
             contents: Words::new(Msg::BookContents).say(p.lang),
@@ -400,9 +407,14 @@ fn layout(templates: &Templates, p: Parts) -> String {
         .render()
         .expect("the layout template renders");
     };
+    // A layout of the author's gets the policy with its stylesheet, which it puts in <head>.
+    let csp = format!(
+        "<meta http-equiv=\"Content-Security-Policy\" content=\"{}\">\n",
+        escape(CSP)
+    );
     let style = match &p.style {
-        Style::Link(href) => format!("<link rel=\"stylesheet\" href=\"{}\">", escape(href)),
-        Style::Inline(css) => format!("<style>\n{css}\n</style>"),
+        Style::Link(href) => format!("{csp}<link rel=\"stylesheet\" href=\"{}\">", escape(href)),
+        Style::Inline(css) => format!("{csp}<style>\n{css}\n</style>"),
     };
     custom.fill(&[
         ("lang", lang_code(p.lang)),
@@ -427,6 +439,8 @@ fn escape(s: &str) -> String {
 #[derive(Template)]
 #[template(path = "layout.html")]
 struct LayoutView<'a> {
+    /// The Content-Security-Policy ([`CSP`]).
+    csp: &'a str,
     lang: &'a str,
     /// The skip link's words: the first thing a keyboard reaches.
     skip: String,

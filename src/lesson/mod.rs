@@ -18,6 +18,7 @@ use pulldown_cmark::{CodeBlockKind, Event, HeadingLevel, Options, Parser, Tag, T
 use crate::lesson::derive::{Derived, Deriver, Failure};
 use crate::print::latex::Legend;
 use crate::problem::diag::{Diagnostic, Source};
+use crate::render::svg::sanitise::sanitise;
 use crate::solution::{Block, Lang, Msg, Words};
 
 /// The info string of a block of kinematex input.
@@ -25,6 +26,10 @@ pub const INFO: &str = "kinematex";
 
 /// The largest image a lesson may embed, in bytes.
 pub(crate) const MAX_IMAGE_BYTES: usize = 1 << 20;
+
+/// The most bytes a lesson's images may come to, as written for the book (each page inlines
+/// its images: the page stays well within the size of a page).
+pub(crate) const MAX_FIGURES_BYTES: usize = 2 << 20;
 
 /// A lesson read, derived, proven and written.
 #[derive(Clone, Debug)]
@@ -136,52 +141,6 @@ fn outline(text: &str) -> Outline {
         }
     }
     out
-}
-
-/// Whether an SVG is safe to inline: no script, no foreign object, no event attribute, no link
-/// or stylesheet request out of the book.
-pub(crate) fn safe_svg(svg: &str) -> bool {
-    let lower = svg.to_ascii_lowercase();
-    ![
-        "<script",
-        "<foreignobject",
-        "javascript:",
-        "href=\"http",
-        "href=\"//",
-        "href='http",
-        "href='//",
-        "<iframe",
-        "<embed",
-        "<object",
-        "url(http",
-        "url(//",
-        "url('http",
-        "url(\"http",
-        "url('//",
-        "url(\"//",
-        "@import",
-    ]
-    .iter()
-    .any(|bad| lower.contains(bad))
-        && !has_event_attribute(&lower)
-}
-
-/// An event attribute (`onload=`, `onclick=`) in an SVG.
-fn has_event_attribute(lower: &str) -> bool {
-    let bytes = lower.as_bytes();
-    lower.match_indices("on").any(|(i, _)| {
-        let before = i.checked_sub(1).map(|j| bytes[j]);
-        let word: String = lower[i + 2..]
-            .chars()
-            .take_while(|c| c.is_ascii_alphabetic())
-            .collect();
-        // Inside a tag: the last `<` before it comes after the last `>`.
-        let in_tag = lower[..i].rfind('<') > lower[..i].rfind('>');
-        in_tag
-            && matches!(before, Some(b' ' | b'\n' | b'\t' | b'\r'))
-            && !word.is_empty()
-            && lower[i + 2 + word.len()..].trim_start().starts_with('=')
-    })
 }
 
 fn safe_name(s: &str) -> bool {
@@ -321,13 +280,22 @@ pub fn lesson(file: &str, text: &str, dir: &Path, lang: Lang) -> Result<Lesson, 
     })
 }
 
-/// The images of a lesson: each relative `name.svg` read from `dir` and checked.
+/// The images of a lesson: each relative `name.svg` read from `dir` (the real file inside the
+/// real folder: a symbolic link out of it is refused), checked by the allowlist of
+/// [`sanitise`] and written again in the figures' shared style. A drawing that is refused is
+/// located in its own file.
 fn images(
     src: &Source,
     list: &[(String, Range<usize>)],
     dir: &Path,
 ) -> Result<Vec<(String, String)>, Diagnostic> {
+    let dir = if dir.as_os_str().is_empty() {
+        Path::new(".")
+    } else {
+        dir
+    };
     let mut out: Vec<(String, String)> = Vec::new();
+    let mut total = 0;
     for (url, range) in list {
         // Links out of the book are refused by the page checks, with their own message.
         if url.contains(':') || url.starts_with('/') || url.starts_with("//") {
@@ -345,6 +313,25 @@ fn images(
             continue;
         }
         let path = dir.join(url);
+        if std::fs::symlink_metadata(&path).is_ok() {
+            let real_dir = dir.canonicalize().map_err(|e| {
+                src.error(
+                    range.clone(),
+                    format!("the folder of the image `{url}` cannot be read: {e}"),
+                )
+            })?;
+            crate::render::templates::inside(&path, &real_dir).map_err(|d| {
+                src.error(
+                    range.clone(),
+                    format!(
+                        "the image `{url}` cannot be part of the book: {}",
+                        d.message
+                    ),
+                )
+                .expected(expected)
+                .hint("copy the drawing into the chapter folder instead of linking to it")
+            })?;
+        }
         let bytes =
             crate::problem::read_bounded(&path, MAX_IMAGE_BYTES, "images").map_err(|d| {
                 src.error(
@@ -362,48 +349,37 @@ fn images(
                 )
                 .expected(expected));
         };
-        if !svg.contains("<svg") || !safe_svg(&svg) {
+        let styled = sanitise(&svg).map_err(|e| {
+            let used = src.locate(range.clone());
+            Source {
+                file: &path.display().to_string(),
+                text: &svg,
+            }
+            .error(
+                e.range,
+                format!(
+                    "{} (the image at {}:{}:{})",
+                    e.message, src.file, used.line, used.column
+                ),
+            )
+            .expected(e.expected)
+            .hint(e.hint)
+        })?;
+        total += styled.len();
+        if total > MAX_FIGURES_BYTES {
             return Err(src
-                .error(range.clone(), format!("the image `{url}` cannot be part of the book: it is not an SVG without scripts or links outside the book"))
-                .expected("an SVG without <script>, <foreignObject>, event attributes or links outside the book")
-                .hint("remove the script, the foreign object or the external link from the drawing"));
+                .error(
+                    range.clone(),
+                    format!(
+                        "the lesson's images come to more than {MAX_FIGURES_BYTES} bytes with `{url}`: a page inlines them all"
+                    ),
+                )
+                .expected(format!("images of at most {MAX_FIGURES_BYTES} bytes in all, as written for the book"))
+                .hint("simplify the drawings, or split the lesson"));
         }
-        out.push((stem.to_string(), in_figure_style(&svg)));
+        out.push((stem.to_string(), styled));
     }
     Ok(out)
-}
-
-/// A drawing given in the figures' shared style: a root without the class `kx-fig` gets it,
-/// with the style block and the paper behind the drawing that the generated figures have, so
-/// that a drawing in `currentColor` takes the page's ink in the site and, as a file beside the
-/// Markdown, reads on a light or a dark page of a code host (where `currentColor` alone is
-/// black). A drawing that already has the class is kept as drawn.
-fn in_figure_style(svg: &str) -> String {
-    let Some(at) = svg.find("<svg") else {
-        return svg.to_string();
-    };
-    let Some(close) = svg[at..].find('>').map(|k| at + k) else {
-        return svg.to_string();
-    };
-    let root = &svg[at..close];
-    if root.contains("kx-fig") {
-        return svg.to_string();
-    }
-    let root = match root.find(" class=\"") {
-        Some(k) => format!(
-            "{} class=\"kx-fig {}",
-            &root[..k],
-            &root[k + " class=\"".len()..]
-        ),
-        None => format!("{root} class=\"kx-fig\""),
-    };
-    let paper = "<rect class=\"kx-paper\" x=\"-100000\" y=\"-100000\" width=\"200000\" height=\"200000\" fill=\"none\"/>";
-    format!(
-        "{}{root}>\n<style>\n{}</style>\n{paper}{}",
-        &svg[..at],
-        crate::render::svg::style::STYLE,
-        &svg[close + 1..]
-    )
 }
 
 #[cfg(test)]
@@ -640,52 +616,5 @@ mod tests {
         let tex = shown("Rot2(t) * Trans2(a, b)");
         let s = sides(&tex);
         assert_eq!(s[1].matches("\\\\").count(), 4, "{tex}");
-    }
-
-    #[test]
-    fn a_drawing_is_given_the_figures_style_once() {
-        let svg = "<?xml version=\"1.0\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 10 10\"><line stroke=\"currentColor\"/></svg>";
-        let styled = in_figure_style(svg);
-        assert!(styled.starts_with("<?xml version=\"1.0\"?>\n<svg xmlns"));
-        assert!(styled.contains("viewBox=\"0 0 10 10\" class=\"kx-fig\">"));
-        assert!(styled.contains("prefers-color-scheme:dark"));
-        assert!(styled.contains("class=\"kx-paper\""));
-        assert!(styled.ends_with("<line stroke=\"currentColor\"/></svg>"));
-        assert!(
-            crate::render::svg::style::lint(&styled).is_empty(),
-            "{:?}",
-            crate::render::svg::style::lint(&styled)
-        );
-        assert_eq!(in_figure_style(&styled), styled);
-        let classed = in_figure_style("<svg class=\"wide\"><g/></svg>");
-        assert!(classed.starts_with("<svg class=\"kx-fig wide\">"));
-    }
-
-    #[test]
-    fn unsafe_drawings_are_found() {
-        // (svg, safe)
-        let cases = [
-            ("<svg><text>a</text></svg>", true),
-            ("<svg><script>alert(1)</script></svg>", false),
-            ("<svg><foreignObject/></svg>", false),
-            ("<svg><a href=\"https://x.org\">a</a></svg>", false),
-            ("<svg onload=\"x()\"></svg>", false),
-            (
-                "<svg><rect style=\"fill: url(https://x.org/p)\"/></svg>",
-                false,
-            ),
-            (
-                "<svg><style>@import 'https://x.org/a.css';</style></svg>",
-                false,
-            ),
-            (
-                "<svg><rect fill=\"currentColor\" font=\"only\"/></svg>",
-                true,
-            ),
-            ("<svg><text>on = off</text></svg>", true),
-        ];
-        for (svg, safe) in cases {
-            assert_eq!(safe_svg(svg), safe, "{svg}");
-        }
     }
 }

@@ -14,6 +14,8 @@
 
 use std::fmt::Write as _;
 
+use crate::render::svg::sanitise::{self, MAX_NUMBER};
+
 /// Why a figure is not translated: the element, where it is, and what about it.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct FigureError {
@@ -27,6 +29,12 @@ impl std::fmt::Display for FigureError {
         write!(f, "{}:{}: {}", self.line, self.column, self.message)
     }
 }
+
+/// The narrowest and widest drawing the print draws, in the SVG's units.
+const MIN_VIEW: f64 = 0.1;
+const MAX_VIEW: f64 = 5000.0;
+/// How many times its width a drawing may be tall.
+const MAX_ASPECT: f64 = 40.0;
 
 /// The colours of the figures' classes, for print: (name, r, g, b).
 const COLOURS: [(&str, f64, f64, f64); 7] = [
@@ -96,6 +104,7 @@ impl Default for Style {
 
 struct Out<'t> {
     label: &'t Text<'t>,
+    width: f64,
     height: f64,
     min_x: f64,
     min_y: f64,
@@ -131,25 +140,30 @@ fn err(node: roxmltree::Node, message: String) -> FigureError {
     }
 }
 
+/// A number attribute (optionally in `px`): finite and at most [`MAX_NUMBER`] in size, as it
+/// reaches the PDF's path operators and TeX's dimensions.
 fn number(node: roxmltree::Node, attr: &str) -> Result<f64, FigureError> {
     match node.attribute(attr) {
         None => Ok(0.0),
-        Some(v) => v.trim().trim_end_matches("px").parse().map_err(|_| {
-            err(
-                node,
-                format!(
-                    "<{}> {attr}=\"{v}\" is not a number",
-                    node.tag_name().name()
-                ),
-            )
-        }),
+        Some(v) => {
+            let t = v.trim();
+            sanitise::number(t.strip_suffix("px").unwrap_or(t)).ok_or_else(|| {
+                err(
+                    node,
+                    format!(
+                        "<{}> {attr}=\"{v}\" is not a number of at most {MAX_NUMBER:e} in size",
+                        node.tag_name().name()
+                    ),
+                )
+            })
+        }
     }
 }
 
 fn numbers(s: &str) -> Option<Vec<f64>> {
     s.split(|c: char| c == ',' || c.is_whitespace())
         .filter(|t| !t.is_empty())
-        .map(|t| t.parse().ok())
+        .map(sanitise::number)
         .collect()
 }
 
@@ -183,7 +197,23 @@ pub fn picture(svg: &str, caption: &str, label: &Text) -> Result<String, FigureE
             "the <svg> has no viewBox of a positive size".to_string(),
         ));
     };
+    // TeX's dimensions stay below 16384pt: the picture's size and every label's place, in
+    // units of 0.8 of the line (at most about 390pt) over the width.
+    if !(MIN_VIEW..=MAX_VIEW).contains(&view[2])
+        || view[3] > MAX_VIEW
+        || view[3] > MAX_ASPECT * view[2]
+    {
+        return Err(err(
+            root,
+            format!(
+                "the <svg>'s drawing is {} by {}: the print draws a width from {MIN_VIEW} to {MAX_VIEW} and a height up to {MAX_VIEW} and {MAX_ASPECT} times the width",
+                num(view[2]),
+                num(view[3])
+            ),
+        ));
+    }
     let mut out = Out {
+        width: view[2],
         height: view[3],
         min_x: view[0],
         min_y: view[1],
@@ -355,6 +385,7 @@ fn element(node: roxmltree::Node, parent: &Style, out: &mut Out) -> Result<(), F
         }
         "line" | "polyline" | "polygon" | "path" | "circle" | "ellipse" | "rect" => {
             let mut body = Out {
+                width: out.width,
                 height: out.height,
                 min_x: out.min_x,
                 min_y: out.min_y,
@@ -486,7 +517,12 @@ fn tokens(d: &str) -> Result<Vec<Result<char, f64>>, String> {
     let mut i = 0;
     while i < b.len() {
         let c = b[i] as char;
-        if c.is_ascii_whitespace() || c == ',' {
+        if !c.is_ascii() {
+            return Err(format!(
+                "the character {:?} is not path data",
+                &d[i..].chars().next().unwrap_or(c)
+            ));
+        } else if c.is_ascii_whitespace() || c == ',' {
             i += 1;
         } else if c.is_ascii_alphabetic() && c != 'e' && c != 'E' {
             t.push(Ok(c));
@@ -509,9 +545,9 @@ fn tokens(d: &str) -> Result<Vec<Result<char, f64>>, String> {
                 }
             }
             let s = &d[start..i];
-            t.push(Err(s
-                .parse()
-                .map_err(|_| format!("\"{s}\" is not a number"))?));
+            t.push(Err(sanitise::number(s).ok_or_else(|| {
+                format!("\"{s}\" is not a number of at most {MAX_NUMBER:e} in size")
+            })?));
         }
     }
     Ok(t)
@@ -744,6 +780,18 @@ fn text(node: roxmltree::Node, s: &Style, out: &mut Out) -> Result<(), FigureErr
         _ => 'l',
     };
     let (x, y) = (out.x(s, number(node, "x")?), out.y(s, number(node, "y")?));
+    // A label far outside the picture would be a TeX dimension too large.
+    let (w, h) = (out.width, out.height);
+    if !(-w..=2.0 * w).contains(&x) || !(-h..=2.0 * h).contains(&y) {
+        return Err(err(
+            node,
+            format!(
+                "the <text> at ({}, {}) lies too far outside the drawing: a label stays within the drawing's size of its edges",
+                num(x + out.min_x),
+                num(out.height - y + out.min_y)
+            ),
+        ));
+    }
     let colour = rgb(s.colour, 1.0).replace(' ', ",");
     let _ = writeln!(
         out.labels,
@@ -884,6 +932,37 @@ mod tests {
             ("<line stroke=\"#f00\"/>", "colour"),
             ("<text x=\"1\" y=\"1\"><a>x</a></text>", "<a>"),
             ("<polygon points=\"1,2,3\"/>", "points"),
+            // Numbers beyond floating point, or too large for print, never reach the PDF.
+            ("<line x1=\"NaN\" stroke=\"currentColor\"/>", "not a number"),
+            ("<line x1=\"inf\" stroke=\"currentColor\"/>", "not a number"),
+            (
+                "<circle r=\"1e999\" fill=\"currentColor\"/>",
+                "not a number",
+            ),
+            (
+                "<line stroke-width=\"2e6\" stroke=\"currentColor\"/>",
+                "at most 1e6",
+            ),
+            ("<polygon points=\"0,0 inf,1 1,1\"/>", "points"),
+            (
+                "<path d=\"M0 0 L1e999 0\" stroke=\"currentColor\"/>",
+                "at most 1e6",
+            ),
+            (
+                "<path d=\"M0 0 Lnan 0\" stroke=\"currentColor\"/>",
+                "L needs 2 numbers",
+            ),
+            (
+                "<path d=\"M0 0 L1 \u{e9}\" stroke=\"currentColor\"/>",
+                "not path data",
+            ),
+            ("<g transform=\"translate(1e999)\"><line/></g>", "transform"),
+            // A label beyond TeX's dimensions.
+            ("<text x=\"5\" y=\"0\">far</text>", "too far outside"),
+            (
+                "<g transform=\"translate(0 -9)\"><text x=\"0\" y=\"0\">far</text></g>",
+                "too far outside",
+            ),
         ];
         for (body, what) in cases {
             let doc = format!(
@@ -892,6 +971,12 @@ mod tests {
             let e = picture(&doc, "").expect_err(body);
             assert!(e.message.contains(what), "{body}: {e}");
             assert_eq!(e.line, 2, "{body}: {e}");
+        }
+        // A drawing too large, too small or too tall for TeX's dimensions.
+        for view in ["0 0 20000 10", "0 0 0.01 0.01", "0 0 1 100", "0 0 10 6000"] {
+            let doc = format!("<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"{view}\"/>");
+            let e = picture(&doc, "").expect_err(view);
+            assert!(e.message.contains("the print draws a width"), "{view}: {e}");
         }
         assert!(picture("<svg", "").is_err());
         assert!(picture("<svg xmlns=\"http://www.w3.org/2000/svg\"/>", "").is_err());

@@ -1,8 +1,10 @@
 //! The book: `build` output is committed and current, deterministic, self-contained, escaped,
-//! and a failed build leaves the previous book as it was. Browser checks are in `browser`.
+//! and a failed build leaves the previous book as it was. Browser checks are in `browser`, and
+//! in `hostile` for drawings that look like attacks and for the Content-Security-Policy.
 
 mod browser;
 mod config;
+mod hostile;
 mod site;
 
 use std::collections::BTreeMap;

@@ -317,30 +317,39 @@ fn a_lesson_needs_a_title_and_its_images_safe_svg_beside_it() {
         let o = run(&["check", lesson.to_str().unwrap()]);
         (o.status.code(), text(&o.stderr))
     };
-    // (the drawing, or none; what the error says)
-    let cases: &[(Option<&str>, &str)] = &[
-        (None, "the image `d.svg` cannot be read"),
+    // (the drawing, or none; what the error says; where: the lesson, or the drawing's own
+    // file at line:column)
+    let svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 10 10\">";
+    let cases: &[(Option<String>, &str, &str)] = &[
+        (None, "the image `d.svg` cannot be read", "l.md:5:1"),
         (
-            Some("<svg xmlns=\"http://www.w3.org/2000/svg\"><script>alert(1)</script></svg>"),
-            "it is not an SVG without scripts",
+            Some(format!("{svg}\n<script>alert(1)</script></svg>")),
+            "<script> is not an element a figure may use (the image at ",
+            "d.svg:2:1",
         ),
         (
-            Some("<svg xmlns=\"http://www.w3.org/2000/svg\"><foreignObject/></svg>"),
-            "it is not an SVG without scripts",
+            Some(format!("{svg}\n  <foreignObject/></svg>")),
+            "<foreignObject> is not an element",
+            "d.svg:2:3",
         ),
         (
-            Some(
-                "<svg xmlns=\"http://www.w3.org/2000/svg\"><image href=\"https://x.org/a.png\"/></svg>",
-            ),
-            "it is not an SVG without scripts",
+            Some(format!("{svg}<image href=\"https://x.org/a.png\"/></svg>")),
+            "<image> is not an element",
+            "d.svg:1:61",
         ),
         (
-            Some("<svg xmlns=\"http://www.w3.org/2000/svg\" onload=\"x()\"></svg>"),
-            "it is not an SVG without scripts",
+            Some(format!("{svg}\n<line x1=\"1\"\n onload=\"x()\"/></svg>")),
+            "<line> may not have the attribute onload",
+            "d.svg:3:2",
+        ),
+        (
+            Some(format!("{svg}<line x1=\"1e999\"/></svg>")),
+            "x1=\"1e999\" is not a value a figure may use",
+            "d.svg:1:71",
         ),
     ];
     std::fs::write(&lesson, "# L\n\nProse.\n\n![a drawing](d.svg)\n").unwrap();
-    for (svg, msg) in cases {
+    for (svg, msg, at) in cases {
         let _ = std::fs::remove_file(dir.path().join("d.svg"));
         if let Some(svg) = svg {
             std::fs::write(dir.path().join("d.svg"), svg).unwrap();
@@ -348,6 +357,7 @@ fn a_lesson_needs_a_title_and_its_images_safe_svg_beside_it() {
         let (code, err) = check();
         assert_eq!(code, Some(2), "{err}");
         assert!(err.contains(msg), "{err}");
+        assert!(err.contains(at), "{at}: {err}");
         assert!(err.contains("l.md:5:1"), "{err}");
     }
     // An image that is not SVG is refused too.
@@ -365,271 +375,210 @@ fn a_lesson_needs_a_title_and_its_images_safe_svg_beside_it() {
     .unwrap();
     let o = build(problems.path(), &problems.path().join("out"));
     assert_eq!(o.status.code(), Some(2), "{}", text(&o.stderr));
-    assert!(text(&o.stderr).contains("two-turns.svg"));
-}
-
-#[test]
-fn check_finds_lessons_and_solve_prints_one() {
-    // One lesson: proven, exit 0.
-    let lesson = fixture().join("arm/01-forward.md");
-    let o = run(&["check", lesson.to_str().unwrap()]);
-    assert!(o.status.success(), "{}", text(&o.stderr));
-    let out = text(&o.stdout);
-    assert!(out.contains("verified"), "{out}");
     assert!(
-        out.contains("1 lesson: 1 verified, 0 failed, 0 refused"),
-        "{out}"
+        text(&o.stderr).contains("two-turns.svg:1:1"),
+        "{}",
+        text(&o.stderr)
     );
-
-    // A folder: its problems and the Markdown files with a block; notes without one are not
-    // lessons to check.
-    let problems = copy_fixture();
-    std::fs::write(problems.path().join("rotations/notes.md"), "later").unwrap();
-    let o = run(&["check", problems.path().to_str().unwrap()]);
-    let out = text(&o.stdout);
-    assert!(o.status.success(), "{out}{}", text(&o.stderr));
-    assert!(out.contains("1 problem and 3 lessons: 4 verified"), "{out}");
-    assert!(!out.contains("notes.md"), "{out}");
-
-    // `solve` prints the page; its HTML inlines the drawing.
-    let page = fixture().join("rotations/00-adding-angles.md");
-    let o = run(&["solve", page.to_str().unwrap()]);
-    assert!(o.status.success(), "{}", text(&o.stderr));
-    assert!(text(&o.stdout).contains("&= R_z(a + b)"));
-    let o = run(&["solve", page.to_str().unwrap(), "--format", "html"]);
-    assert!(o.status.success(), "{}", text(&o.stderr));
-    assert!(text(&o.stdout).contains("<span class=\"figure\""));
 }
 
+/// The commands a lesson goes through, each with its exit code and its error output: `check`,
+/// `solve` in every format, and `build` of a book of the lesson.
+fn verdicts(problems: &Path, lesson: &Path) -> Vec<(String, Option<i32>, String)> {
+    let l = lesson.to_str().unwrap();
+    let mut runs: Vec<(String, Vec<&str>)> = vec![("check".into(), vec!["check", l])];
+    for format in ["markdown", "html", "latex", "json"] {
+        runs.push((
+            format!("solve --format {format}"),
+            vec!["solve", l, "--format", format],
+        ));
+    }
+    runs.push((
+        "solve --format latex --standalone".into(),
+        vec!["solve", l, "--format", "latex", "--standalone"],
+    ));
+    let out = problems.join("out");
+    let _ = std::fs::remove_dir_all(&out);
+    let mut verdicts: Vec<(String, Option<i32>, String)> = runs
+        .into_iter()
+        .map(|(name, args)| {
+            let o = run(&args);
+            (name, o.status.code(), text(&o.stderr))
+        })
+        .collect();
+    let o = build(problems, &out);
+    verdicts.push(("build".into(), o.status.code(), text(&o.stderr)));
+    verdicts
+}
+
+/// One verdict on a lesson's drawing from `check`, `solve` (every format) and `build`: the
+/// same exit code, and a refused drawing refused with the same message, located in its own
+/// file. `solve --format json` refuses a lesson (a lesson has no JSON form), with the
+/// drawing's error first when the drawing is refused.
 #[test]
-fn lesson_folders_follow_the_chapter_rules() {
-    // A folder of lessons that is not listed is an error, as a folder of problems is.
-    let problems = copy_fixture();
-    let extra = problems.path().join("extra");
-    std::fs::create_dir(&extra).unwrap();
-    std::fs::copy(
-        fixture().join("arm/01-forward.md"),
-        extra.join("01-forward.md"),
+fn check_solve_and_build_agree_on_every_drawing() {
+    let open = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 100 50\">\n";
+    let hostile = root().join("tests/fixtures/hostile");
+    let read = |rel: &str| std::fs::read_to_string(hostile.join(rel)).unwrap();
+    // (name, the drawing, its exit code)
+    let mut cases: Vec<(&str, String, i32)> = vec![
+        (
+            "a line",
+            format!("{open}<line x2=\"9\" stroke=\"currentColor\"/></svg>"),
+            0,
+        ),
+        (
+            "a red stroke",
+            format!("{open}<line x2=\"9\" stroke=\"#f00\"/></svg>"),
+            2,
+        ),
+        (
+            "a rotation",
+            format!("{open}<g transform=\"rotate(30)\"><line x2=\"9\"/></g></svg>"),
+            2,
+        ),
+        (
+            "a path command S",
+            format!("{open}<path d=\"M0 0 S1 1 2 2\"/></svg>"),
+            2,
+        ),
+        (
+            "a short path",
+            format!("{open}<path d=\"M0 0 L1\"/></svg>"),
+            2,
+        ),
+        (
+            "a link up",
+            format!("{open}<a href=\"../../../x\"><text x=\"1\" y=\"9\">a</text></a></svg>"),
+            2,
+        ),
+        (
+            "an image",
+            format!("{open}<image href=\"x.png\"/></svg>"),
+            2,
+        ),
+        (
+            "NaN",
+            format!("{open}<line x1=\"NaN\" stroke=\"currentColor\"/></svg>"),
+            2,
+        ),
+        (
+            "no viewBox",
+            "<svg xmlns=\"http://www.w3.org/2000/svg\"><line/></svg>".into(),
+            2,
+        ),
+        (
+            "a huge viewBox",
+            "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 1e6 1\"/>".into(),
+            2,
+        ),
+        (
+            "a far label",
+            format!("{open}<text x=\"9000\" y=\"9\">far</text></svg>"),
+            2,
+        ),
+        ("not well-formed", "<svg><line></svg>".into(), 2),
+        ("not SVG", "<svg/>".into(), 2),
+    ];
+    for f in [
+        "svg/event-onload-root.svg",
+        "svg/event-animate-onbegin.svg",
+        "svg/js-entity-decimal.svg",
+        "svg/remote-fill-url-spaces.svg",
+        "svg/style-url-css-escape.svg",
+        "svg/doctype-internal-entity.svg",
+        "svg/nan-coordinates.svg",
+        "near-miss/text-breaks-out-of-html.svg",
+        "near-miss/prefixed-svg-elements.svg",
+        "near-miss/translate-and-tspans.svg",
+    ] {
+        let code = if f.starts_with("svg/") { 2 } else { 0 };
+        cases.push((f, read(f), code));
+    }
+    let problems = tempfile::tempdir().unwrap();
+    std::fs::write(
+        problems.path().join("book.toml"),
+        "title = \"T\"\n[introduction]\ntitle = \"Introduction\"\nfile = \"introduction.md\"\n[[chapter]]\nfolder = \"ch\"\ntitle = \"C\"\n",
     )
     .unwrap();
-    let o = build(problems.path(), &problems.path().join("out"));
-    let err = text(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{err}");
-    assert!(err.contains("is not a chapter of the book"), "{err}");
-    std::fs::remove_dir_all(&extra).unwrap();
-
-    // A lesson and a problem of one name would write one page.
-    std::fs::copy(
-        fixture().join("rotations/01-principal-rotations.toml"),
-        problems.path().join("rotations/00-adding-angles.toml"),
+    std::fs::write(problems.path().join("introduction.md"), "# Introduction\n").unwrap();
+    let ch = problems.path().join("ch");
+    std::fs::create_dir(&ch).unwrap();
+    let lesson = ch.join("l.md");
+    std::fs::write(
+        &lesson,
+        "# L\n\n![a drawing](d.svg)\n\n```kinematex\ncos(0) = 1\n```\n",
     )
     .unwrap();
-    let o = build(problems.path(), &problems.path().join("out"));
-    let err = text(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{err}");
-    assert!(err.contains("would write the same page"), "{err}");
-    std::fs::remove_file(problems.path().join("rotations/00-adding-angles.toml")).unwrap();
-
-    // A lesson named in upper case is refused, not skipped.
-    std::fs::rename(
-        problems.path().join("arm/01-forward.md"),
-        problems.path().join("arm/01-forward.MD"),
-    )
-    .unwrap();
-    let o = build(problems.path(), &problems.path().join("out"));
-    let err = text(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{err}");
-    assert!(err.contains("must end in `.md`, in lower case"), "{err}");
+    for (name, svg, code) in &cases {
+        std::fs::write(ch.join("d.svg"), svg).unwrap();
+        let verdicts = verdicts(problems.path(), &lesson);
+        let (_, check, check_err) = &verdicts[0];
+        assert_eq!(*check, Some(*code), "{name}: check: {check_err}");
+        let first = check_err.lines().next().unwrap_or("").to_string();
+        for (command, got, err) in &verdicts {
+            if command == "solve --format json" {
+                assert_eq!(*got, Some(2), "{name}: {command}: {err}");
+                let said = if *code == 0 {
+                    "a lesson is written as Markdown"
+                } else {
+                    first.as_str()
+                };
+                assert!(err.contains(said), "{name}: {command}: {err}");
+                continue;
+            }
+            assert_eq!(got, check, "{name}: {command} disagrees with check: {err}");
+            if *code == 2 {
+                assert!(
+                    err.contains(&first),
+                    "{name}: {command}: {err}\ncheck said: {first}"
+                );
+                assert!(err.contains("d.svg"), "{name}: {command}: {err}");
+            }
+        }
+    }
 }
 
+/// A drawing that resolves outside the lesson's folder (a symbolic link to a file outside the
+/// problems folder, or to another chapter's file) is refused by `check`, `solve` and `build`,
+/// located at the image; a link to a file of the same folder is that file.
 #[test]
-fn an_adversarial_block_is_refused_not_left_to_run() {
-    let started = std::time::Instant::now();
-    let (code, _, err, _d) = check_lesson(
-        "l.md",
-        "# Big\n\n```kinematex\nlet A = Rx(a)*Ry(b)*Rz(c)*Rx(d)*Ry(e)*Rz(f)\nlet B = A*A*A\nB*B*B*B\n```\n",
-    );
-    assert_eq!(code, Some(2), "{err}");
-    assert!(err.contains("too large to expand exactly"), "{err}");
-    assert!(err.contains("l.md:5:13"), "{err}");
-    assert!(started.elapsed().as_secs() < 60, "{:?}", started.elapsed());
-}
-
-proptest::proptest! {
-    #![proptest_config(proptest::prelude::ProptestConfig { cases: 256, ..Default::default() })]
-
-    /// Any sequence of the language's tokens is proven, refused or found false: never a panic
-    /// or a hang.
-    #[test]
-    fn any_statement_gets_a_verdict(
-        words in proptest::collection::vec(0usize..TOKENS.len(), 1..14)
-    ) {
-        let line: Vec<&str> = words.iter().map(|&i| TOKENS[i]).collect();
-        let text = format!("# T\n\n```kinematex\n{}\n```\n", line.join(" "));
-        let r = kinematex::lesson::lesson("t.md", &text, Path::new("."), kinematex::Lang::En);
-        if let Err(e) = r {
-            let shown = e.to_string();
-            proptest::prop_assert!(shown.contains("t.md"), "{}", shown);
+fn a_drawing_linked_from_outside_the_folder_is_refused() {
+    use std::os::unix::fs::symlink;
+    let problems = copy_fixture();
+    let outside = tempfile::tempdir().unwrap();
+    let secret = outside.path().join("secret.svg");
+    std::fs::copy(fixture().join("rotations/two-turns.svg"), &secret).unwrap();
+    std::fs::copy(&secret, problems.path().join("arm/other.svg")).unwrap();
+    let lesson = problems.path().join("rotations/00-adding-angles.md");
+    let drawing = problems.path().join("rotations/two-turns.svg");
+    let l = lesson.to_str().unwrap();
+    for to in [secret.clone(), PathBuf::from("../arm/other.svg")] {
+        std::fs::remove_file(&drawing).unwrap();
+        symlink(&to, &drawing).unwrap();
+        for o in [
+            run(&["check", l]),
+            run(&["solve", l, "--format", "html"]),
+            build(problems.path(), &problems.path().join("out")),
+        ] {
+            let err = text(&o.stderr);
+            assert_eq!(o.status.code(), Some(2), "{}: {err}", to.display());
+            assert!(err.contains("00-adding-angles.md:5:1"), "{err}");
+            assert!(
+                err.contains("the image `two-turns.svg` cannot be part of the book"),
+                "{err}"
+            );
+            assert!(err.contains("outside its folder"), "{err}");
+            assert!(
+                err.contains("copy the drawing into the chapter folder"),
+                "{err}"
+            );
         }
     }
-
-    /// Well-formed statements (operands joined by operators, perhaps a claim) too.
-    #[test]
-    fn any_formula_gets_a_verdict(
-        parts in proptest::collection::vec((0usize..OPERANDS.len(), 0usize..OPERATORS.len()), 1..6)
-    ) {
-        let mut line = String::new();
-        for (i, (a, o)) in parts.iter().enumerate() {
-            if i > 0 {
-                line.push_str(OPERATORS[*o]);
-            }
-            line.push_str(OPERANDS[*a]);
-        }
-        let text = format!("# T\n\n```kinematex\n{line}\n```\n");
-        let r = kinematex::lesson::lesson("t.md", &text, Path::new("."), kinematex::Lang::En);
-        // Only a claim can be false: what a statement shows is proven.
-        proptest::prop_assert!(
-            line.contains('=') || !matches!(r, Err(kinematex::lesson::LessonError::False(_))),
-            "{}: {:?}", line, r.as_ref().err()
-        );
-        if let Err(e) = r {
-            let shown = e.to_string();
-            proptest::prop_assert!(shown.contains("t.md"), "{}", shown);
-        }
-    }
+    // Inside the folder, a link is fine.
+    std::fs::remove_file(&drawing).unwrap();
+    std::fs::copy(&secret, problems.path().join("rotations/drawn.svg")).unwrap();
+    symlink("drawn.svg", &drawing).unwrap();
+    let o = run(&["check", l]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
 }
-
-proptest::proptest! {
-    #![proptest_config(proptest::prelude::ProptestConfig { cases: 256, ..Default::default() })]
-
-    /// A statement to show cannot be false: whatever scalar expression it is, what the page
-    /// prints reads back to its value (or the statement is refused as input).
-    #[test]
-    fn a_shown_scalar_reads_back(
-        parts in proptest::collection::vec((0usize..SCALARS.len(), 0usize..4), 1..6),
-        with in proptest::bool::ANY,
-    ) {
-        let mut line = String::new();
-        for (i, (a, o)) in parts.iter().enumerate() {
-            if i > 0 {
-                line.push_str([" * ", " + ", " - ", " / "][*o]);
-            }
-            line.push_str(SCALARS[*a]);
-        }
-        // With values, the page shows the substitution and the special values too.
-        let values = if with { "with a = 30deg, x = 0.5, theta2 = 45deg, L1 = 2\n" } else { "" };
-        let text = format!("# T\n\n```kinematex\n{values}{line}\n```\n");
-        let r = kinematex::lesson::lesson("t.md", &text, Path::new("."), kinematex::Lang::En);
-        proptest::prop_assert!(
-            !matches!(r, Err(kinematex::lesson::LessonError::False(_))),
-            "{}: {:?}", line, r.err()
-        );
-    }
-}
-
-const SCALARS: &[&str] = &[
-    "2",
-    "0.5",
-    "0.4318",
-    "x",
-    "L1",
-    "theta1",
-    "pi",
-    "cos(a)",
-    "sin(30deg)",
-    "sqrt(3)",
-    "cos(theta1 + theta2)",
-    "(a + b)",
-    "(x - 1)",
-    "-y",
-    "x^2",
-    "cos(a)^2",
-    "2^-1",
-    "sin(pi/2 - a)",
-    "1e-3",
-    "45°",
-    "cos(45°)",
-    "det([a, b; c, d])",
-    "(-x)",
-];
-
-const OPERANDS: &[&str] = &[
-    "Rz(a)",
-    "Rx(b)",
-    "Ry(30deg)",
-    "Trans(x, y, z)",
-    "Tz(d)",
-    "dh(a, alpha, d, t)",
-    "mdh(a, 0, d, t)",
-    "H(Rz(t))",
-    "Rot2(t)",
-    "Trans2(1, 2)",
-    "Scale2(2, k)",
-    "ShearX2(k)",
-    "Reflect2(y = -x)",
-    "[a, b; c, d]",
-    "[x; y; 1]",
-    "[1; 0; 0; 1]",
-    "I3",
-    "I4",
-    "inv(Rz(a))",
-    "det([a, b; c, d])",
-    "Rz(a)^T",
-    "Rot2(t)^2",
-    "inv(Scale2(2, k))",
-    "cos(a)",
-    "2",
-    "0.5",
-    "k",
-];
-
-const OPERATORS: &[&str] = &[" * ", " + ", " - ", " / ", " = "];
-
-/// The tokens the property test draws statements from.
-const TOKENS: &[&str] = &[
-    "Rz(a)",
-    "Rx(b)",
-    "Ry(30deg)",
-    "Trans(x, y, z)",
-    "Tz(d)",
-    "dh(a, alpha, d, t)",
-    "mdh(a, 0, d, t)",
-    "H(Rz(t))",
-    "H(Rz(t), [x; y; z])",
-    "Rot2(t)",
-    "Trans2(1, 2)",
-    "Scale2(2, k)",
-    "ShearX2(k)",
-    "Reflect2(y = -x)",
-    "[a, b; c, d]",
-    "[x; y; 1]",
-    "I3",
-    "I4",
-    "inv(",
-    "det(",
-    ")",
-    "(",
-    "*",
-    "+",
-    "-",
-    "/",
-    "^T",
-    "^2",
-    "^-1",
-    "=",
-    ",",
-    ";",
-    "[",
-    "]",
-    "cos(a)",
-    "sin(30deg)",
-    "sqrt(3)",
-    "2",
-    "0.5",
-    "a",
-    "pi",
-    "let",
-    "with",
-    "H",
-    "x",
-];

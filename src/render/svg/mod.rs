@@ -17,6 +17,7 @@
 pub(crate) mod arm;
 pub(crate) mod label;
 pub(crate) mod plane;
+pub mod sanitise;
 pub(crate) mod space;
 pub mod style;
 pub mod text;

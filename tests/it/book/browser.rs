@@ -17,7 +17,7 @@ use crate::common::{require_or_skip, root};
 const TIMEOUT: Duration = Duration::from_secs(120);
 
 /// Measures the page after the fonts are in, and appends the verdict as JSON in a `<pre>`.
-const PROBE: &str = r#"<script>
+const PROBE: &str = r#"<script nonce="kx-probe">
 (async () => {
   const out = { errors: [], matrices: 0 };
   const fail = (m) => out.errors.push(m);
@@ -80,6 +80,9 @@ const PROBE: &str = r#"<script>
 })();
 </script>
 "#;
+
+/// The start of the Content-Security-Policy every page carries.
+pub(super) const CSP_META: &str = "<meta http-equiv=\"Content-Security-Policy\" content=\"";
 
 /// The widths the layout is checked at: a phone, a laptop, a wide desktop screen.
 const WIDTHS: [u32; 3] = [390, 1280, 1920];
@@ -172,7 +175,7 @@ const LAYOUT_HARNESS: &str = r##"<!DOCTYPE html>
 "##;
 
 /// Chromium, if installed.
-fn chromium() -> Option<PathBuf> {
+pub(super) fn chromium() -> Option<PathBuf> {
     let fixed = PathBuf::from("/usr/bin/chromium");
     if fixed.is_file() {
         return Some(fixed);
@@ -184,7 +187,7 @@ fn chromium() -> Option<PathBuf> {
 }
 
 /// Runs Chromium headless on a page with a fresh profile; fails the test on a timeout.
-fn chromium_run(exe: &Path, page: &Path, extra: &[String]) -> Output {
+pub(super) fn chromium_run(exe: &Path, page: &Path, extra: &[String]) -> Output {
     let profile = tempfile::tempdir().expect("a profile folder");
     let mut child = Command::new(exe)
         .args([
@@ -240,6 +243,18 @@ fn console_messages(stderr: &[u8]) -> Vec<String> {
 fn probe(exe: &Path, site: &Path, page: &str) -> serde_json::Value {
     let html = std::fs::read_to_string(site.join(page)).expect("the page");
     let copy = site.join(page.replace(".html", ".probe.html"));
+    // The page runs no script (its Content-Security-Policy says so): the probe's copy lets
+    // the probe alone run, by its nonce, and keeps the rest of the policy, so the stylesheet
+    // and the font are measured as they load under it.
+    assert!(
+        html.contains(CSP_META),
+        "{page}: no Content-Security-Policy"
+    );
+    let html = html.replacen(
+        CSP_META,
+        &format!("{CSP_META}script-src &#39;nonce-kx-probe&#39;; "),
+        1,
+    );
     std::fs::write(
         &copy,
         html.replacen("</body>", &format!("{PROBE}</body>"), 1),
