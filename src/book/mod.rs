@@ -573,11 +573,49 @@ pub(crate) fn page_checks(
             .expected("a relative link or image inside the book, such as ../dh/scara.md")
             .hint("the book makes no request outside its folder: remove the link, or copy the image into the chapter folder"));
     }
+    // Math reaches LaTeX only through the allowlist: a formula it refuses is refused here, so
+    // that check, solve and build agree (the LaTeX writer would neutralise it).
+    if let Some((formula, refusal)) = crate::render::latex::refused_math(markdown) {
+        return Err(locate_tex(src, &formula, &refusal));
+    }
     markdown_to_html(markdown).map_err(|e| {
         locate(src, &e.latex, e.to_string())
             .expected("LaTeX that the book can typeset: `$\\frac{1}{2}$`, `$\\theta_1$`")
             .hint("check the braces and the command names of the formula")
     })
+}
+
+/// A formula the TeX allowlist refuses, located at the refused part in the source: in the
+/// formula where it is written (as is, or with the backslashes doubled, as a TOML basic string
+/// writes them), else where the refused part alone is (if it is more than a character), else
+/// about the whole file.
+fn locate_tex(src: &Source, formula: &str, refusal: &crate::render::tex::Refusal) -> Diagnostic {
+    let at = refusal.at.clone();
+    let part = &formula[at.clone()];
+    let doubled = |s: &str| s.replace('\\', "\\\\");
+    let as_written = [
+        (formula.to_string(), at.start, part.len()),
+        (
+            doubled(formula),
+            at.start + formula[..at.start].matches('\\').count(),
+            doubled(part).len(),
+        ),
+    ];
+    let alone = [
+        (part.to_string(), 0, part.len()),
+        (doubled(part), 0, doubled(part).len()),
+    ];
+    let found = (as_written.iter())
+        .filter(|(n, _, _)| !n.trim().is_empty())
+        .chain(alone.iter().filter(|(n, _, _)| n.chars().count() > 1))
+        .find_map(|(n, off, len)| src.text.find(n.as_str()).map(|k| k + off..k + off + len));
+    let message = refusal.message.clone();
+    let d = match found {
+        Some(span) => src.error(span, message),
+        None => Diagnostic::file(src.file, format!("{message}, in `{formula}`")),
+    };
+    d.expected(crate::render::tex::EXPECTED)
+        .hint(refusal.hint.clone())
 }
 
 /// A diagnostic at the first place where `needle` is written in the source (as is, or with the

@@ -15,6 +15,7 @@
 use askama::Template;
 use pulldown_cmark::{Alignment, Event, HeadingLevel, Options, Parser, Tag, TagEnd};
 
+use super::tex;
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, Lang, Solution};
 
@@ -46,7 +47,7 @@ pub fn latex(s: &Solution, lang: Lang) -> Result<String, String> {
         });
     }
     let view = FragmentView {
-        title: text(&s.title),
+        title: tex::text_string(&s.title),
         statement: match s.statement.as_deref() {
             Some(t) => Some(statement(t)?),
             None => None,
@@ -153,16 +154,16 @@ pub fn book(parts: &BookParts, lang: Lang) -> Result<String, String> {
     let mut out = preamble("report", lang);
     out.push_str(&format!(
         "\\title{{{}}}\n\\author{{}}\n\\date{{}}\n\n\\begin{{document}}\n\\maketitle\n\\tableofcontents\n\n",
-        text(parts.title)
+        tex::text_string(parts.title)
     ));
-    let intro = text(parts.introduction_title);
+    let intro = tex::text_string(parts.introduction_title);
     out.push_str(&format!(
         "\\chapter*{{{intro}}}\n\\addcontentsline{{toc}}{{chapter}}{{{intro}}}\n\n"
     ));
     let top = |url: &str| (parts.figures)(url);
     out.push_str(&markdown(parts.introduction, Headings::Introduction, &top)?);
     for (title, pages) in &parts.chapters {
-        out.push_str(&format!("\n\\chapter{{{}}}\n\n", text(title)));
+        out.push_str(&format!("\n\\chapter{{{}}}\n\n", tex::text_string(title)));
         for (folder, page) in pages {
             let beside = |url: &str| (parts.figures)(&format!("{folder}/{url}"));
             out.push_str(&markdown(page, Headings::Book, &beside)?);
@@ -177,9 +178,28 @@ pub fn book(parts: &BookParts, lang: Lang) -> Result<String, String> {
     Ok(tidy(&out))
 }
 
+/// How the LaTeX writer reads a page's Markdown.
+const MARKDOWN: Options = Options::ENABLE_MATH
+    .union(Options::ENABLE_TABLES)
+    .union(Options::ENABLE_STRIKETHROUGH);
+
+/// The first formula of a page's Markdown that the TeX allowlist refuses (see [`tex`]): the
+/// formula as the page writes it (a display formula trimmed) and why. The LaTeX writer would
+/// write it neutralised; the book's checks refuse the page instead.
+pub(crate) fn refused_math(md: &str) -> Option<(String, tex::Refusal)> {
+    Parser::new_ext(md, MARKDOWN).find_map(|event| {
+        let m = match &event {
+            Event::InlineMath(m) => m.as_ref(),
+            Event::DisplayMath(m) => m.trim(),
+            _ => return None,
+        };
+        tex::check_math(m).err().map(|r| (m.to_string(), r))
+    })
+}
+
 /// A Markdown page (a lesson, the introduction, a problem's page in the book) as LaTeX.
 pub(crate) fn markdown(md: &str, headings: Headings, figures: &Figures) -> Result<String, String> {
-    let opts = Options::ENABLE_MATH | Options::ENABLE_TABLES | Options::ENABLE_STRIKETHROUGH;
+    let opts = MARKDOWN;
     let mut w = Writer {
         out: String::new(),
         headings,
@@ -245,7 +265,7 @@ impl Writer<'_> {
                         .lines()
                         .map(|l| {
                             let mut s = String::new();
-                            plain(&mut s, l);
+                            tex::text(&mut s, l);
                             s.replace(' ', "~")
                         })
                         .collect();
@@ -263,18 +283,18 @@ impl Writer<'_> {
             Event::End(tag) => self.end(tag),
             Event::Text(t) => {
                 let mut s = String::new();
-                plain(&mut s, &t);
+                tex::text(&mut s, &t);
                 self.sink().push_str(&s);
             }
             Event::Code(c) => {
                 let mut s = String::new();
-                plain(&mut s, &c);
+                tex::text(&mut s, &c);
                 let s = format!("\\texttt{{{s}}}");
                 self.sink().push_str(&s);
             }
-            Event::InlineMath(m) => push_math(self.sink(), &math(&m)),
+            Event::InlineMath(m) => tex::push_math(self.sink(), &tex::math_string(&m)),
             Event::DisplayMath(m) => {
-                let s = format!("\n\\[\n{}\n\\]\n", math(m.trim()));
+                let s = format!("\n\\[\n{}\n\\]\n", tex::math_string(m.trim()));
                 self.sink().push_str(&s);
             }
             Event::SoftBreak => self.sink().push('\n'),
@@ -421,12 +441,7 @@ fn continue_without() -> &'static str {
 /// A figure drawn as a picture with its caption (the alt text, LaTeX) under it; or why not,
 /// naming the figure's file, the line and column of the element and what it is.
 fn figure(file: &str, svg: &str, alt_latex: &str) -> Result<String, String> {
-    let label = |s: &str| {
-        let mut out = String::new();
-        plain(&mut out, s);
-        out
-    };
-    super::picture::picture(svg, alt_latex, &label).map_err(|e| format!("{file}:{e}"))
+    super::picture::picture(svg, alt_latex).map_err(|e| format!("{file}:{e}"))
 }
 
 /// Prose with inline math (catalog words): LaTeX specials outside `$…$` escaped, the notation
@@ -441,7 +456,7 @@ pub(crate) fn text(s: &str) -> String {
             // An inline formula up to the next `$`.
             let body = &rest[1..];
             let end = body.find('$').unwrap_or(body.len());
-            push_math(&mut out, &math(&body[..end]));
+            tex::push_math(&mut out, &tex::math_string(&body[..end]));
             rest = body.get(end + 1..).unwrap_or("");
             continue;
         }
@@ -459,7 +474,7 @@ pub(crate) fn text(s: &str) -> String {
         }
         // Plain text up to the next `$` or `*`.
         let end = rest.find(['$', '*']).unwrap_or(rest.len());
-        plain(&mut out, &rest[..end]);
+        tex::text(&mut out, &rest[..end]);
         rest = &rest[end..];
     }
     for open in [bold, emph] {
@@ -470,340 +485,30 @@ pub(crate) fn text(s: &str) -> String {
     out
 }
 
-/// Superscript characters and what they stand for.
-fn superscript(c: char) -> Option<char> {
-    Some(match c {
-        '⁰' => '0',
-        '¹' => '1',
-        '²' => '2',
-        '³' => '3',
-        '⁴' => '4',
-        '⁵' => '5',
-        '⁶' => '6',
-        '⁷' => '7',
-        '⁸' => '8',
-        '⁹' => '9',
-        '⁺' => '+',
-        '⁻' => '-',
-        'ⁱ' => 'i',
-        'ⁿ' => 'n',
-        'ᵀ' => 'T',
-        _ => return None,
-    })
-}
-
-/// Subscript characters and what they stand for.
-fn subscript(c: char) -> Option<char> {
-    Some(match c {
-        '₀' => '0',
-        '₁' => '1',
-        '₂' => '2',
-        '₃' => '3',
-        '₄' => '4',
-        '₅' => '5',
-        '₆' => '6',
-        '₇' => '7',
-        '₈' => '8',
-        '₉' => '9',
-        '₊' => '+',
-        '₋' => '-',
-        'ᵢ' => 'i',
-        'ⱼ' => 'j',
-        'ₖ' => 'k',
-        'ₙ' => 'n',
-        _ => return None,
-    })
-}
-
-/// A Greek letter as its LaTeX command.
-fn greek(c: char) -> Option<&'static str> {
-    Some(match c {
-        'α' => "\\alpha",
-        'β' => "\\beta",
-        'γ' => "\\gamma",
-        'δ' => "\\delta",
-        'ε' => "\\varepsilon",
-        'ζ' => "\\zeta",
-        'η' => "\\eta",
-        'θ' => "\\theta",
-        'κ' => "\\kappa",
-        'λ' => "\\lambda",
-        'μ' => "\\mu",
-        'ν' => "\\nu",
-        'ξ' => "\\xi",
-        'π' => "\\pi",
-        'ρ' => "\\rho",
-        'σ' => "\\sigma",
-        'τ' => "\\tau",
-        'φ' => "\\varphi",
-        'ϕ' => "\\phi",
-        'χ' => "\\chi",
-        'ψ' => "\\psi",
-        'ω' => "\\omega",
-        'Γ' => "\\Gamma",
-        'Δ' => "\\Delta",
-        'Θ' => "\\Theta",
-        'Λ' => "\\Lambda",
-        'Π' => "\\Pi",
-        'Σ' => "\\Sigma",
-        'Φ' => "\\Phi",
-        'Ψ' => "\\Psi",
-        'Ω' => "\\Omega",
-        _ => return None,
-    })
-}
-
-/// A symbol as math (`−` is `-`, `≤` is `\le`), the same in prose (inside `$…$`) and in math.
-fn math_symbol(c: char) -> Option<&'static str> {
-    Some(match c {
-        '−' => "-",
-        '×' => "\\times",
-        '·' | '⋅' => "\\cdot",
-        '≤' => "\\le",
-        '≥' => "\\ge",
-        '≠' => "\\ne",
-        '≈' => "\\approx",
-        '±' => "\\pm",
-        '∓' => "\\mp",
-        '√' => "\\surd",
-        '∞' => "\\infty",
-        '→' => "\\to",
-        '←' => "\\leftarrow",
-        '↦' => "\\mapsto",
-        '↔' => "\\leftrightarrow",
-        '⇒' => "\\Rightarrow",
-        '⇔' => "\\Leftrightarrow",
-        '∈' => "\\in",
-        '∑' => "\\sum",
-        '∏' => "\\prod",
-        '∂' => "\\partial",
-        '∘' => "\\circ",
-        '⊥' => "\\perp",
-        '‖' => "\\|",
-        '∥' => "\\parallel",
-        '★' => "\\star",
-        '☆' => "\\star",
-        '✓' | '✔' => "\\checkmark",
-        '′' => "'",
-        '″' => "''",
-        '°' => "^{\\circ}",
-        '∠' => "\\angle",
-        '≡' => "\\equiv",
-        '∝' => "\\propto",
-        '…' => "\\dots",
-        '⋯' => "\\cdots",
-        _ => return None,
-    })
-}
-
-/// Characters outside ASCII that pdflatex (UTF-8 input, the OT1 fonts) typesets as they are.
-fn text_passthrough(c: char) -> bool {
-    // Latin-1 letters (OT1 composes their accents), but the eth and thorn it has no glyph for.
-    let latin = matches!(c, 'À'..='ÿ') && !matches!(c, '×' | '÷' | 'Ð' | 'Þ' | 'ð' | 'þ');
-    latin || matches!(c, '–' | '—' | '‘' | '’' | '“' | '”')
-}
-
-fn is_devanagari(c: char) -> bool {
-    matches!(c, '\u{0900}'..='\u{097F}' | '\u{A8E0}'..='\u{A8FF}' | '\u{200C}' | '\u{200D}')
-}
-
-/// Plain prose (no math delimiters) as LaTeX: specials escaped, notation as math, symbols by
-/// the table, Devanagari as `\hindi{…}`.
-pub(crate) fn plain(out: &mut String, s: &str) {
-    let chars: Vec<char> = s.chars().collect();
-    let mut i = 0;
-    while i < chars.len() {
-        let c = chars[i];
-        // Prose notation: ⁰T₄, θ₁, Rᵀ, p′, x², a lone θ.
-        if let Some((end, tex)) = notation(&chars, i) {
-            push_math(out, &tex);
-            i = end;
-            continue;
-        }
-        if is_devanagari(c) {
-            let mut j = i;
-            while j < chars.len() && (is_devanagari(chars[j]) || chars[j] == ' ') {
-                j += 1;
-            }
-            while j > i && chars[j - 1] == ' ' {
-                j -= 1;
-            }
-            let run: String = chars[i..j].iter().collect();
-            out.push_str(&format!("\\hindi{{{run}}}"));
-            i = j;
-            continue;
-        }
-        match c {
-            '&' | '%' | '#' | '_' | '{' | '}' | '$' => {
-                out.push('\\');
-                out.push(c);
-            }
-            '\\' => out.push_str("\\textbackslash{}"),
-            '~' => out.push_str("\\textasciitilde{}"),
-            '^' => out.push_str("\\textasciicircum{}"),
-            // OT1 has no glyphs for these: the math ones.
-            '<' | '>' | '|' => push_math(out, &c.to_string()),
-            '…' => out.push_str("\\dots{}"),
-            '°' => push_math(out, "^{\\circ}"),
-            '①'..='⑨' => {
-                let n = c as u32 - '①' as u32 + 1;
-                out.push_str(&format!("\\circled{{{n}}}"));
-            }
-            c if c.is_ascii() || text_passthrough(c) => out.push(c),
-            c => match math_symbol(c) {
-                Some(m) => push_math(out, m),
-                None => out.push_str(&format!("\\uchar{{{:04X}}}", c as u32)),
-            },
-        }
-        i += 1;
-    }
-}
-
-/// Inline math after text: a formula that follows another directly joins it (`$a$$b$` would
-/// open display math).
-fn push_math(out: &mut String, tex: &str) {
-    if out.ends_with('$') && !out.ends_with("\\$") {
-        out.pop();
-        // A command name before a letter needs a space.
-        if out.ends_with(|c: char| c.is_ascii_alphabetic())
-            && tex.starts_with(|c: char| c.is_ascii_alphabetic())
-        {
-            out.push(' ');
-        }
-    } else {
-        out.push('$');
-    }
-    out.push_str(tex);
-    out.push('$');
-}
-
-/// A run of prose notation starting at `i`: superscripts, a letter, subscripts, superscripts
-/// (`⁰T₄` is `{}^{0}T_{4}`), or a Greek letter alone; as math text, with where it ends.
-fn notation(chars: &[char], i: usize) -> Option<(usize, String)> {
-    let mut j = i;
-    let mut tex = String::new();
-    let pre: String = chars[j..].iter().map_while(|&c| superscript(c)).collect();
-    j += pre.chars().count();
-    if !pre.is_empty() {
-        tex.push_str(&format!("{{}}^{{{pre}}}"));
-    }
-    let base = chars.get(j).copied();
-    let greek_base = base.and_then(greek);
-    let letter = base.is_some_and(|b| b.is_ascii_alphabetic()) || greek_base.is_some();
-    let after = |k: usize| {
-        chars
-            .get(k)
-            .is_some_and(|&c| subscript(c).is_some() || superscript(c).is_some() || c == '′')
-    };
-    // A Latin letter is notation only with an index or a mark; a Greek letter always is.
-    if letter && (greek_base.is_some() || after(j + 1) || !pre.is_empty()) {
-        match greek_base {
-            Some(g) => {
-                tex.push_str(g);
-                tex.push(' ');
-            }
-            None => tex.push(chars[j]),
-        }
-        j += 1;
-    } else if pre.is_empty() {
-        return None;
-    }
-    loop {
-        let sub: String = chars[j..].iter().map_while(|&c| subscript(c)).collect();
-        if !sub.is_empty() {
-            j += sub.chars().count();
-            tex = format!("{}_{{{sub}}}", tex.trim_end());
-            continue;
-        }
-        let sup: String = chars[j..].iter().map_while(|&c| superscript(c)).collect();
-        if !sup.is_empty() {
-            j += sup.chars().count();
-            tex = format!("{}^{{{sup}}}", tex.trim_end());
-            continue;
-        }
-        if chars.get(j) == Some(&'′') {
-            j += 1;
-            tex = format!("{}'", tex.trim_end());
-            continue;
-        }
-        break;
-    }
-    Some((j, tex.trim_end().to_string()))
-}
-
-/// Math text with its Unicode written as LaTeX: `θ₁` is `\theta_{1}`, `30°` is `30^{\circ}`,
-/// `−` is `-`; anything else pdflatex cannot read is `\text{\uchar{…}}`.
-pub(crate) fn math(tex: &str) -> String {
-    if tex.is_ascii() {
-        return tex.to_string();
-    }
-    let mut out = String::with_capacity(tex.len() + 8);
-    let mut chars = tex.chars().peekable();
-    while let Some(c) = chars.next() {
-        if c.is_ascii() {
-            out.push(c);
-            continue;
-        }
-        if let Some(d) = subscript(c) {
-            let mut run = d.to_string();
-            while let Some(d) = chars.peek().and_then(|&c| subscript(c)) {
-                run.push(d);
-                chars.next();
-            }
-            out.push_str(&format!("_{{{run}}}"));
-            continue;
-        }
-        if let Some(d) = superscript(c) {
-            let mut run = d.to_string();
-            while let Some(d) = chars.peek().and_then(|&c| superscript(c)) {
-                run.push(d);
-                chars.next();
-            }
-            out.push_str(&format!("^{{{run}}}"));
-            continue;
-        }
-        let command = greek(c).or_else(|| math_symbol(c));
-        match command {
-            Some(m) => {
-                out.push_str(m);
-                // A command name ends at a letter only with a space.
-                if m.ends_with(|l: char| l.is_ascii_alphabetic())
-                    && chars.peek().is_some_and(|n| n.is_ascii_alphabetic())
-                {
-                    out.push(' ');
-                }
-            }
-            None if is_devanagari(c) => {
-                let mut run = c.to_string();
-                while let Some(&n) = chars.peek() {
-                    if !(is_devanagari(n) || n == ' ') {
-                        break;
-                    }
-                    run.push(n);
-                    chars.next();
-                }
-                out.push_str(&format!("\\text{{\\hindi{{{}}}}}", run.trim_end()));
-            }
-            None => out.push_str(&format!("\\text{{\\uchar{{{:04X}}}}}", c as u32)),
-        }
-    }
-    out
-}
-
 fn cell(c: &Cell, lang: Lang) -> String {
     match c {
         Cell::Words(w) => text(&w.say(lang)),
-        Cell::Math(m) => format!("${}$", math(m)),
+        Cell::Math(m) => {
+            let mut s = String::new();
+            tex::push_math(&mut s, &tex::math_string(m));
+            s
+        }
     }
 }
 
 pub(crate) fn block(b: &Block, lang: Lang) -> Result<String, String> {
     Ok(match b {
         Block::Text(w) => text(&w.say(lang)),
-        Block::Math(m) => format!("\\[\n{}\n\\]", math(&super::markdown::one_row_a_line(m))),
+        Block::Math(m) => format!(
+            "\\[\n{}\n\\]",
+            tex::math_string(&super::markdown::one_row_a_line(m))
+        ),
         Block::MathWords { tex, words } => {
             let tex = crate::solution::math_words(tex, words, lang);
-            format!("\\[\n{}\n\\]", math(&super::markdown::one_row_a_line(&tex)))
+            format!(
+                "\\[\n{}\n\\]",
+                tex::math_string(&super::markdown::one_row_a_line(&tex))
+            )
         }
         Block::Table { head, rows } => {
             let mut out = format!("\\begin{{longtable}}{{{}}}\n", "l".repeat(head.len()));
@@ -818,14 +523,20 @@ pub(crate) fn block(b: &Block, lang: Lang) -> Result<String, String> {
         }
         Block::Figure { name, alt, figure } => {
             let mut alt_tex = String::new();
-            plain(&mut alt_tex, &alt.say(lang));
+            tex::text(&mut alt_tex, &alt.say(lang));
             let svg = super::svg::svg(figure, lang);
             self::figure(&format!("{name}.svg"), &svg, &alt_tex)?
         }
         Block::Legend(entries) => {
             let items: Vec<String> = entries
                 .iter()
-                .map(|e| format!("  \\item ${} = {}$", math(&e.latex), math(&e.definition)))
+                .map(|e| {
+                    format!(
+                        "  \\item ${} = {}$",
+                        tex::math_string(&e.latex),
+                        tex::math_string(&e.definition)
+                    )
+                })
                 .collect();
             format!("\\begin{{itemize}}\n{}\n\\end{{itemize}}", items.join("\n"))
         }
@@ -835,47 +546,6 @@ pub(crate) fn block(b: &Block, lang: Lang) -> Result<String, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn prose_notation_is_math() {
-        let cases = [
-            (
-                "the pose ⁰T₄ of the tool",
-                "the pose ${}^{0}T_{4}$ of the tool",
-            ),
-            (
-                "θ₁ and θ₂ = 30°",
-                "$\\theta_{1}$ and $\\theta_{2}$ = 30$^{\\circ}$",
-            ),
-            ("Rᵀ and p′", "$R^{T}$ and $p'$"),
-            ("a − b ≤ c", "a $-$ b $\\le$ c"),
-            ("★ ① 50% & x_1", "$\\star$ \\circled{1} 50\\% \\& x\\_1"),
-            (
-                "⁰T₄ = ⁰T₁·¹T₂",
-                "${}^{0}T_{4}$ = ${}^{0}T_{1}\\cdot{}^{1}T_{2}$",
-            ),
-            ("x² costs", "$x^{2}$ costs"),
-            ("plain text — fine", "plain text — fine"),
-            (
-                "पहले वाला बाद में, the first",
-                "\\hindi{पहले वाला बाद में}, the first",
-            ),
-            ("☃", "\\uchar{2603}"),
-        ];
-        for (src, want) in cases {
-            let mut out = String::new();
-            plain(&mut out, src);
-            assert_eq!(out, want, "{src}");
-        }
-    }
-
-    #[test]
-    fn math_unicode_is_latex() {
-        assert_eq!(math("\\cos 30° = θ₁"), "\\cos 30^{\\circ} = \\theta_{1}");
-        assert_eq!(math("a − b"), "a - b");
-        assert_eq!(math("θx"), "\\theta x");
-        assert_eq!(math("x_{1}"), "x_{1}");
-    }
 
     #[test]
     fn words_keep_math_and_emphasis() {

@@ -8,3 +8,4 @@ pub mod markdown;
 pub mod picture;
 pub mod svg;
 pub mod templates;
+pub mod tex;

@@ -154,11 +154,12 @@ fn numbers(s: &str) -> Option<Vec<f64>> {
 }
 
 /// How a label's text becomes LaTeX (specials escaped, Unicode mapped): the LaTeX writer's.
-pub type Text<'a> = dyn Fn(&str) -> String + 'a;
+type Text<'a> = dyn Fn(&str) -> String + 'a;
 
-/// The picture of an SVG, or why not. `caption` (LaTeX) is set under it; `label` writes the
-/// labels' text as LaTeX.
-pub fn picture(svg: &str, caption: &str, label: &Text) -> Result<String, FigureError> {
+/// The picture of an SVG, or why not. `caption` (LaTeX) is set under it; the labels' text is
+/// written by the escaping writer ([`super::tex::text`]).
+pub fn picture(svg: &str, caption: &str) -> Result<String, FigureError> {
+    let label: &Text = &super::tex::text_string;
     let doc = roxmltree::Document::parse(svg).map_err(|e| FigureError {
         line: e.pos().row,
         column: e.pos().col,
@@ -774,15 +775,6 @@ fn run(out: &mut String, label: &Text, text: &str, shift: f64, italic: bool) {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// A stand-in for the LaTeX writer's text mapping.
-    fn label(s: &str) -> String {
-        s.replace('&', "\\&").replace('θ', "$\\theta$")
-    }
-
-    fn picture(svg: &str, caption: &str) -> Result<String, FigureError> {
-        super::picture(svg, caption, &label)
-    }
 
     fn svg(body: &str) -> String {
         format!("<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 100 50\">{body}</svg>")

@@ -11,7 +11,7 @@ use crate::book::read_tree;
 use crate::common::{require_or_skip, root, run};
 
 /// pdflatex, if installed.
-fn pdflatex() -> Option<PathBuf> {
+pub(crate) fn pdflatex() -> Option<PathBuf> {
     let path = std::env::var_os("PATH")?;
     std::env::split_paths(&path)
         .map(|d| d.join("pdflatex"))

@@ -28,3 +28,4 @@ mod practice;
 mod printed;
 mod properties;
 mod robots;
+mod tex_injection;
