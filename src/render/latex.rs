@@ -2,8 +2,12 @@
 //! steps) for notes written in LaTeX, a whole document (`--standalone`), and the whole book as
 //! one document (`book/latex/book.tex`).
 //!
+//! Every piece of a page's text and math is written by the escaping writer, [`super::tex`]:
+//! text escaped, math only through its allowlist of commands (what it refuses, it writes
+//! neutralised; the book's checks refuse the page first). A title is text.
+//!
 //! pdflatex reads UTF-8 but has no glyphs for most of the prose's notation, so the text is
-//! mapped (see [`prose`] and [`math`]): prose notation such as ⁰T₄ or θ₁ is written as math
+//! mapped (by [`super::tex::text`] and [`super::tex::math`]): prose notation such as ⁰T₄ or θ₁ is written as math
 //! (`${}^{0}T_{4}$`, `$\theta_{1}$`), symbols by a table of LaTeX commands (`−` is `$-$`, `★`
 //! is `$\star$`, `①` is `\circled{1}`), a run of Devanagari (the glossary's Hindi) is
 //! `\hindi{…}`, a macro of the preamble that prints a note instead (pdflatex has no Devanagari
@@ -47,7 +51,7 @@ pub fn latex(s: &Solution, lang: Lang) -> Result<String, String> {
         });
     }
     let view = FragmentView {
-        title: tex::text_string(&s.title),
+        title: tex::line_string(&s.title),
         statement: match s.statement.as_deref() {
             Some(t) => Some(statement(t)?),
             None => None,
@@ -154,16 +158,16 @@ pub fn book(parts: &BookParts, lang: Lang) -> Result<String, String> {
     let mut out = preamble("report", lang);
     out.push_str(&format!(
         "\\title{{{}}}\n\\author{{}}\n\\date{{}}\n\n\\begin{{document}}\n\\maketitle\n\\tableofcontents\n\n",
-        tex::text_string(parts.title)
+        tex::line_string(parts.title)
     ));
-    let intro = tex::text_string(parts.introduction_title);
+    let intro = tex::line_string(parts.introduction_title);
     out.push_str(&format!(
         "\\chapter*{{{intro}}}\n\\addcontentsline{{toc}}{{chapter}}{{{intro}}}\n\n"
     ));
     let top = |url: &str| (parts.figures)(url);
     out.push_str(&markdown(parts.introduction, Headings::Introduction, &top)?);
     for (title, pages) in &parts.chapters {
-        out.push_str(&format!("\n\\chapter{{{}}}\n\n", tex::text_string(title)));
+        out.push_str(&format!("\n\\chapter{{{}}}\n\n", tex::line_string(title)));
         for (folder, page) in pages {
             let beside = |url: &str| (parts.figures)(&format!("{folder}/{url}"));
             out.push_str(&markdown(page, Headings::Book, &beside)?);
@@ -264,9 +268,10 @@ impl Writer<'_> {
                         .trim_end()
                         .lines()
                         .map(|l| {
-                            let mut s = String::new();
-                            tex::text(&mut s, l);
-                            s.replace(' ', "~")
+                            // Each space a tie, between words escaped each alone (a space
+                            // inside an escape's argument stays what it was).
+                            let words: Vec<String> = l.split(' ').map(tex::text_string).collect();
+                            words.join("~")
                         })
                         .collect();
                     self.out.push_str(&format!(

@@ -164,7 +164,7 @@ impl Templates {
                     None => None,
                 };
                 Ok(tidy(&c.fill(&[
-                    ("title", &latex::text(&s.title)),
+                    ("title", &super::tex::line_string(&s.title)),
                     ("statement", statement.as_deref().unwrap_or("")),
                     ("steps", &steps.join("\n\n")),
                 ])))

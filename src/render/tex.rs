@@ -260,6 +260,9 @@ pub const CONTROL_SYMBOLS: &[char] = &[
     ',', ':', ';', '!', ' ', '{', '}', '|', '_', '&', '%', '#', '$', '\\',
 ];
 
+/// The longest `{…}` after `\begin` or `\end` read as a name.
+const MAX_NAME: usize = 64;
+
 /// The characters that may follow `\left` and `\right` (besides `\{`, `\}`, `\|` and the
 /// delimiter commands).
 const DELIMITER_CHARS: &[char] = &['(', ')', '[', ']', '.', '|', '/'];
@@ -270,6 +273,19 @@ pub const EXPECTED: &str = "math written with the commands of the book: Greek le
 /// The kind of an allowed command, if it is one.
 pub fn command(name: &str) -> Option<Kind> {
     COMMANDS.iter().find(|(n, _)| *n == name).map(|&(_, k)| k)
+}
+
+/// A use of an allowed command, as math (`\frac{x}{y}`, `a \cdot b`), for the tests that
+/// typeset every command.
+pub fn example(name: &str, kind: Kind) -> String {
+    match kind {
+        Kind::Symbol | Kind::Delimiter => format!("a \\{name} b"),
+        Kind::Args(1) => format!("\\{name}{{x}}"),
+        Kind::Args(_) => format!("\\{name}{{x}}{{y}}"),
+        Kind::Text => format!("\\{name}{{ab}}"),
+        Kind::Left | Kind::Right => "\\left( x \\right)".to_string(),
+        Kind::Begin | Kind::End => "\\begin{bmatrix} a & b \\\\ c & d \\end{bmatrix}".to_string(),
+    }
 }
 
 /// Why math was refused: where in the formula (bytes), what, and what to do.
@@ -342,6 +358,12 @@ pub fn text_string(s: &str) -> String {
     let mut out = String::new();
     text(&mut out, s);
     out
+}
+
+/// A title as LaTeX: [`text`] on one line (a line break is a space, so that a title stays one
+/// line in a comment or a heading).
+pub fn line_string(s: &str) -> String {
+    text_string(&s.replace('\n', " "))
 }
 
 /// Inline math after text: a formula that follows another directly joins it (`$a$$b$` would
@@ -646,20 +668,23 @@ impl MathWriter<'_, '_> {
         let name = &rest[..len];
         let end = i + 1 + len;
         let Some(kind) = command(name) else {
-            // A typo of a command (one edit away) is named; `\input` is no typo of `\int`.
-            let near = (COMMANDS.iter())
-                .map(|(n, _)| (strsim::osa_distance(name, n), *n))
-                .filter(|(d, _)| *d <= 1)
-                .min();
-            let hint = match near {
-                Some((_, n)) => format!("did you mean `\\{n}`?"),
-                None => "the LaTeX output takes only the math commands listed in the README; files, definitions and other TeX primitives are never written".to_string(),
-            };
-            self.refuse(
-                i..end,
-                format!("`\\{name}` is not a command of the book's math"),
-                &hint,
-            );
+            if self.refusal.is_none() {
+                // A typo of a command (one edit away) is named; `\input` is no typo of `\int`.
+                let near = (COMMANDS.iter())
+                    .filter(|(n, _)| n.len().abs_diff(name.len()) <= 1)
+                    .map(|(n, _)| (strsim::osa_distance(name, n), *n))
+                    .filter(|(d, _)| *d <= 1)
+                    .min();
+                let hint = match near {
+                    Some((_, n)) => format!("did you mean `\\{n}`?"),
+                    None => "the LaTeX output takes only the math commands listed in the README; files, definitions and other TeX primitives are never written".to_string(),
+                };
+                self.refuse(
+                    i..end,
+                    format!("`\\{name}` is not a command of the book's math"),
+                    &hint,
+                );
+            }
             self.argument();
             self.neutral(&src[i..end]);
             return end;
@@ -858,8 +883,9 @@ impl MathWriter<'_, '_> {
                 (&src[open + 1..], src.len())
             }
         };
+        // A line break in the argument is a space (a blank line would end the paragraph).
         let mut escaped = String::new();
-        text(&mut escaped, inner);
+        text(&mut escaped, &inner.replace(['\n', '\r'], " "));
         let simple = |s: &str| s.bytes().all(|b| b.is_ascii_alphanumeric() || b == b' ');
         if name == "operatorname" && !simple(inner) {
             // Its argument is set in math: text that is not letters is \text inside it.
@@ -871,21 +897,25 @@ impl MathWriter<'_, '_> {
         after
     }
 
-    /// The environment's name after `\begin` or `\end` (ending at `end`), if it is one in braces:
-    /// the name and where its `}` ends.
-    fn environment_name(&self, end: usize) -> Option<(&'static str, usize)> {
+    /// The `{…}` after `\begin` or `\end` (ending at `end`), if it is one of at most
+    /// [`MAX_NAME`] bytes (a longer one is not looked for, so that the formula is read once):
+    /// its name and where its `}` ends.
+    fn braced_name(&self, end: usize) -> Option<(&str, usize)> {
         let rest = self.src[end..].strip_prefix('{')?;
-        let close = rest.find('}')?;
-        let name = ENVIRONMENTS.iter().find(|e| **e == &rest[..close])?;
-        Some((name, end + 1 + close + 1))
+        let close = rest.bytes().take(MAX_NAME + 1).position(|b| b == b'}')?;
+        Some((&rest[..close], end + 1 + close + 1))
     }
 
-    /// What follows a refused `\begin` or `\end`: its `{…}`, as far as it goes (it is printed).
+    /// The environment's name after `\begin` or `\end`, if it is one of [`ENVIRONMENTS`].
+    fn environment_name(&self, end: usize) -> Option<(&'static str, usize)> {
+        let (name, after) = self.braced_name(end)?;
+        let name = ENVIRONMENTS.iter().find(|e| **e == name)?;
+        Some((name, after))
+    }
+
+    /// What follows a refused `\begin` or `\end`: its `{…}` if it has one (it is printed).
     fn refused_name_end(&self, end: usize) -> usize {
-        match self.src[end..].strip_prefix('{') {
-            Some(rest) => end + 1 + rest.find('}').map_or(rest.len(), |k| k + 1),
-            None => end,
-        }
+        self.braced_name(end).map_or(end, |(_, after)| after)
     }
 
     fn begin(&mut self, i: usize, end: usize) -> usize {
@@ -1432,23 +1462,9 @@ mod tests {
         assert_eq!(math_string("x_{1}"), "x_{1}");
     }
 
-    /// A use of each allowed command, as math.
-    pub(crate) fn sample(name: &str, kind: Kind) -> String {
-        match kind {
-            Kind::Symbol | Kind::Delimiter => format!("a \\{name} b"),
-            Kind::Args(1) => format!("\\{name}{{x}}"),
-            Kind::Args(_) => format!("\\{name}{{x}}{{y}}"),
-            Kind::Text => format!("\\{name}{{ab}}"),
-            Kind::Left | Kind::Right => "\\left( x \\right)".to_string(),
-            Kind::Begin | Kind::End => {
-                "\\begin{bmatrix} a & b \\\\ c & d \\end{bmatrix}".to_string()
-            }
-        }
-    }
-
     #[test]
     fn every_command_and_environment_typesets_as_mathml() {
-        let mut samples: Vec<String> = COMMANDS.iter().map(|&(n, k)| sample(n, k)).collect();
+        let mut samples: Vec<String> = COMMANDS.iter().map(|&(n, k)| example(n, k)).collect();
         for env in ENVIRONMENTS {
             let cells = if *env == "gathered" {
                 "a \\\\ b"
@@ -1625,6 +1641,14 @@ mod tests {
             audit(&got, Context::Text).unwrap();
         }
         assert_eq!(text_string(""), "");
+        assert_eq!(line_string("a title\n\nsplit"), "a title  split");
+        // The argument of a text command is text: accepted, and escaped as text.
+        let src = "\\text{^^5c 50% #1 {a} ~}";
+        assert_eq!(check_math(src), Ok(()));
+        assert_eq!(
+            math_string(src),
+            "\\text{\\textasciicircum{}\\textasciicircum{}5c 50\\% \\#1 \\{a\\} \\textasciitilde{}}"
+        );
         let mut out = "a".to_string();
         push_math(&mut out, "");
         assert_eq!(out, "a", "no empty formula ($$ would open display math)");
@@ -1718,8 +1742,13 @@ mod tests {
             if let Err(e) = audit(&out, Context::Math) {
                 panic!("{src:?} → {out:?}: {e}");
             }
-            let plain = src.is_ascii() && !src.contains('\r') && !src.contains("\n\n") && !src.contains("\n \n");
-            if plain && check_math(&src).is_ok() {
+            // What the writer tidies: a carriage return (a space), a blank line (left out), and
+            // the arguments of text commands (escaped).
+            let lines: Vec<&str> = src.split('\n').collect();
+            let blank = lines.len() > 2 && lines[1..lines.len() - 1].iter().any(|l| l.trim().is_empty());
+            let text_command = src.contains("\\text") || src.contains("\\operatorname");
+            let tidy = src.is_ascii() && !src.contains('\r') && !blank && !text_command;
+            if tidy && check_math(&src).is_ok() {
                 proptest::prop_assert_eq!(&out, &src);
             }
             let t = text_string(&src);

@@ -333,7 +333,11 @@ fn nothing_leaks_through_pdflatex() {
     let title = "Injections \\input{secret.txt} $\\input{secret.txt}$ ^^5cinput{secret.txt} \\immediate\\openout5=pwned.tex";
     let problems = tmp.path().join("problems");
     let problem_text = problem(title, &all);
-    let lesson_text = lesson("A lesson \\input{secret.txt} ^^5cinput{secret.txt}", &all);
+    // The lesson's heading is a \\section of the book, written to its table of contents too.
+    let lesson_text = lesson(
+        "A lesson \\input{secret.txt} ^^5cinput{secret.txt} $\\text{^^5cinput{secret.txt}}$",
+        &all,
+    );
     book_in(
         &problems,
         title,
@@ -357,4 +361,61 @@ fn nothing_leaks_through_pdflatex() {
         leaks.extend(compile_beside_the_secret(&exe, &dir, name, 1, true));
     }
     assert!(leaks.is_empty(), "{}", leaks.join("\n"));
+}
+
+/// Every command of the allowlist, every environment and control symbol compiles with pdflatex
+/// and the preamble (pulldown-latex typesets each too: the crate's unit test).
+#[test]
+fn every_allowed_command_compiles_with_pdflatex() {
+    let Some(exe) = pdflatex() else {
+        require_or_skip("pdflatex", "the allowlist's commands were not compiled");
+        return;
+    };
+    use kinematex::render::tex::{COMMANDS, CONTROL_SYMBOLS, ENVIRONMENTS, example, math_string};
+    let mut formulas: Vec<String> = COMMANDS.iter().map(|&(n, k)| example(n, k)).collect();
+    for env in ENVIRONMENTS {
+        let cells = if *env == "gathered" {
+            "a \\\\ b"
+        } else {
+            "a & b \\\\ c & d"
+        };
+        formulas.push(format!("\\begin{{{env}}} {cells} \\end{{{env}}}"));
+    }
+    for c in CONTROL_SYMBOLS.iter().filter(|&&c| c != '\\') {
+        formulas.push(format!("a \\{c} b"));
+    }
+    let mut body = String::new();
+    for f in &formulas {
+        // Written by the writer as they are (the allowlist accepts them).
+        assert_eq!(math_string(f), *f);
+        body.push_str(&format!("${f}$ and\n\\[\n{f}\n\\]\n\n"));
+    }
+    let tmp = tempfile::tempdir().unwrap();
+    std::fs::write(
+        tmp.path().join("all.tex"),
+        kinematex::render::latex::standalone(&body, kinematex::Lang::En),
+    )
+    .unwrap();
+    let o = std::process::Command::new(exe)
+        .args([
+            "-interaction=nonstopmode",
+            "-halt-on-error",
+            "-no-shell-escape",
+            "all.tex",
+        ])
+        .current_dir(tmp.path())
+        .stdin(std::process::Stdio::null())
+        .output()
+        .expect("pdflatex runs");
+    let log = std::fs::read_to_string(tmp.path().join("all.log")).unwrap_or_default();
+    let error: Vec<&str> = log
+        .lines()
+        .skip_while(|l| !l.starts_with('!'))
+        .take(8)
+        .collect();
+    assert!(o.status.success(), "{}", error.join("\n"));
+    assert!(
+        !log.contains("pk>"),
+        "a command needed a bitmap font (outside the Type 1 fonts)"
+    );
 }
