@@ -311,7 +311,7 @@ fn checked(svg: &str) -> Result<String, SvgError> {
     check(&doc)?;
     let (out, map) = write(&doc);
     // The print draws it (the labels' text is the LaTeX writer's business, not a verdict).
-    if let Err(e) = crate::render::picture::picture(&out, "", &|s: &str| s.to_string()) {
+    if let Err(e) = crate::render::picture::picture(&out, "") {
         let at = offset_of(&out, e.line as usize, e.column as usize);
         let range = map
             .iter()
