@@ -173,7 +173,7 @@ fn formulas_are_refused_in_statements_lessons_and_the_introduction() {
         for (what, intro, name, page, at_file) in books {
             let problems = dir.join(format!("book-{what}"));
             book_in(&problems, "A book", intro, "A chapter", &[(name, page)]);
-            let out = problems.join("out");
+            let out = dir.join(format!("out-{what}"));
             let o = run(&["build", "--problems", s(&problems), "--out", s(&out)]);
             let located = problems.join(at_file).display().to_string();
             let located_text = if what == "introduction" { intro } else { page };
