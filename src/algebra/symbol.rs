@@ -193,6 +193,14 @@ impl Symbol {
     /// `Lab` → `\mathit{Lab}`.
     pub(crate) fn latex(&self) -> String {
         let (stem, digits) = self.split();
+        if let Some((accent, base)) = dotted(stem) {
+            let tex = format!("\\{accent}{{{}}}", letter_latex(base));
+            return if digits.is_empty() {
+                tex
+            } else {
+                format!("{tex}_{{{digits}}}")
+            };
+        }
         if digits.is_empty()
             && let Some((base, sub)) = subscripted(stem)
         {
@@ -231,6 +239,43 @@ impl Symbol {
         matches!(chars.next(), Some(c) if c.is_alphabetic())
             && chars.all(|c| c.is_alphanumeric() || c == '_')
             && spelling(text).is_ok()
+    }
+}
+
+/// The name of the rate (`dot`) or the acceleration (`ddot`) of a variable: its stem, `dot` or
+/// `ddot`, then its digits (`theta1` → `thetadot1`, `thetaddot1`; `d3` → `ddot3`, `dddot3`).
+/// Such a name prints with its accent, $\dot{\theta}_{1}$, when the stem is one letter or a
+/// Greek letter's name ([`dotted`]).
+pub(crate) fn time_derivative(s: &Symbol, order: usize) -> Symbol {
+    let (stem, digits) = s.split();
+    let accent = if order == 1 { "dot" } else { "ddot" };
+    Symbol::new(&format!("{stem}{accent}{digits}"))
+}
+
+/// A stem that names a rate or an acceleration: `thetadot` → (`dot`, `theta`), `qddot` →
+/// (`ddot`, `q`), `ddot` → (`dot`, `d`); the base must be one ASCII letter or a Greek letter's
+/// name, so that the accent sits on a letter.
+pub(crate) fn dotted(stem: &str) -> Option<(&'static str, &str)> {
+    let simple = |b: &str| {
+        (b.len() == 1 && b.chars().all(|c| c.is_ascii_alphabetic()))
+            || GREEK.iter().any(|(g, _)| *g == b)
+    };
+    for accent in ["ddot", "dot"] {
+        if let Some(base) = stem.strip_suffix(accent)
+            && simple(base)
+        {
+            return Some((accent, base));
+        }
+    }
+    None
+}
+
+/// A letter as LaTeX: a Greek letter's name as its command, one ASCII letter as itself.
+fn letter_latex(base: &str) -> String {
+    if GREEK.iter().any(|(g, _)| *g == base) {
+        format!("\\{base}")
+    } else {
+        base.to_string()
     }
 }
 
@@ -359,6 +404,12 @@ mod tests {
             ("ln", "\\mathit{ln}", "\\mathit{ln}"),
             ("xY", "\\mathit{xY}", "\\mathit{xY}"),
             ("a_b1", "\\mathit{a\\_b}_{1}", "1"),
+            ("thetadot1", "\\dot{\\theta}_{1}", "1"),
+            ("thetaddot12", "\\ddot{\\theta}_{12}", "12"),
+            ("qdot", "\\dot{q}", "\\dot{q}"),
+            ("ddot3", "\\dot{d}_{3}", "3"),
+            ("dddot3", "\\ddot{d}_{3}", "3"),
+            ("xpdot1", "\\mathit{xpdot}_{1}", "1"),
         ];
         for (name, tex, label) in cases {
             let s = Symbol::new(name);

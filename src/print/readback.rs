@@ -291,6 +291,7 @@ impl Reader<'_> {
                     Ok(format!("sqrt({a})"))
                 }
                 "cos" | "sin" => self.function(&c),
+                "dot" | "ddot" => self.dotted(&c),
                 "pi" => Ok("pi".into()),
                 "mathit" | "mathrm" => {
                     let name = self.raw_group()?;
@@ -328,6 +329,29 @@ impl Reader<'_> {
             }
         };
         Ok(format!("({name}{arg}{power})"))
+    }
+
+    /// `\dot{…}` or `\ddot{…}` (already past the command) over a letter or a Greek letter,
+    /// with an optional subscript of digits: the rate or acceleration symbol (`thetadot1`).
+    fn dotted(&mut self, accent: &str) -> Result<String, ReadError> {
+        self.expect(Tok::Punct('{'))?;
+        self.skip_space();
+        let base = match self.next() {
+            Some(Tok::Letter(c)) if c.is_ascii_alphabetic() => c.to_string(),
+            Some(Tok::Cmd(g)) if crate::algebra::symbol::GREEK.iter().any(|(n, _)| *n == g) => g,
+            other => return Err(format!("unexpected {other:?} under \\{accent}")),
+        };
+        self.expect(Tok::Punct('}'))?;
+        let mut name = format!("{base}{accent}");
+        if self.peek() == Some(&Tok::Punct('_')) {
+            self.pos += 1;
+            let sub = self.raw_group()?;
+            if sub.is_empty() || !sub.chars().all(|c| c.is_ascii_digit()) {
+                return Err(format!("`\\{accent}{{{base}}}_{{{sub}}}` is not a symbol"));
+            }
+            name.push_str(&sub);
+        }
+        Ok(name)
     }
 
     /// A letter or command name with an optional subscript: a symbol of the input, or (when the
@@ -395,6 +419,11 @@ mod tests {
             ("\\mathit{Lab}^{-1}", "Lab^(-1)"),
             ("x_{p} - S_{y}^{2}", "xp-Sy^(2)"),
             (
+                "\\dot{\\theta}_{1}^{2} \\ddot{q}_{12}",
+                "thetadot1^(2)*qddot12",
+            ),
+            ("\\dot{d}_{3} + \\ddot{d}_{3}", "ddot3+dddot3"),
+            (
                 "- \\frac{3\\sqrt{2}}{16} - \\frac{\\sqrt{6}}{16}",
                 "-((3*sqrt(2))/(16))-((sqrt(6))/(16))",
             ),
@@ -414,6 +443,8 @@ mod tests {
             "l_{n}",
             "\\begin{bmatrix}",
             "a & b",
+            "\\dot{xy}",
+            "\\dot{q}_{a}",
         ] {
             assert!(to_input(tex, &legend).is_err(), "{tex}");
         }
