@@ -13,7 +13,10 @@ use num_rational::BigRational;
 use num_traits::Zero;
 
 use crate::algebra::angle::AngleForm;
+use crate::algebra::diff::diff_poly;
 use crate::algebra::expr::Expr;
+use crate::algebra::number::Number;
+use crate::algebra::poly::{Poly, TooLarge};
 use crate::algebra::symbol::Symbol;
 
 /// The basis: each φ with its definition in the joint angles, and each joint angle in the φ.
@@ -58,6 +61,29 @@ impl Basis {
     /// An expression with every angle written in the φ.
     pub(crate) fn to_basis(&self, e: &Expr) -> Expr {
         map_angles(e, &|f| self.to_basis_form(f))
+    }
+
+    /// ∂p/∂x of a polynomial canonical in the basis: for a joint angle x of the basis, through
+    /// each φ whose definition holds it (∂φ_k/∂x is x's coefficient there), ∂p/∂x =
+    /// Σ_k (∂φ_k/∂x)·∂p/∂φ_k; for any other symbol (a prismatic joint's length, a rate), the
+    /// derivative itself.
+    pub(crate) fn diff(&self, p: &Poly, x: &Symbol) -> Result<Poly, TooLarge> {
+        if !self.inverse.iter().any(|(s, _)| s == x) {
+            return diff_poly(p, x);
+        }
+        let mut out = Poly::zero();
+        for (phi, def) in &self.phis {
+            let k = def.coefficient(x);
+            if k != 0 {
+                out.add_assign(&diff_poly(p, phi)?.scale(&Number::from_int(k)), false);
+            }
+        }
+        Ok(out)
+    }
+
+    /// A polynomial canonical in the joint angles, made canonical in the basis.
+    pub(crate) fn poly_to_basis(&self, p: &Poly) -> Result<Poly, TooLarge> {
+        self.to_basis(&Expr::from_poly(p)).expand()
     }
 
     /// The definitions in LaTeX (empty for a chain without revolute joints), for a page: `$\varphi_{1} = \theta_{1}$, $\varphi_{2} = …$`.
@@ -210,6 +236,26 @@ mod tests {
                 let f = AngleForm::symbol(q.clone());
                 assert_eq!(b.joint_form_of(&b.to_basis_form(&f)), f);
             }
+        }
+    }
+
+    #[test]
+    fn derivatives_in_the_basis_are_those_in_the_joint_angles() {
+        let b = chain(
+            &[("0", "t1"), ("180deg", "t2"), ("0", "t4"), ("90deg", "t5")],
+            Convention::Standard,
+        )
+        .angle_basis();
+        let f = value("L1*cos(t1 + t2 - t4)*sin(t5) + d3^2*sin(t1) - cos(t2)").unwrap();
+        let in_basis = b.to_basis(&f).expand().unwrap();
+        for x in ["t1", "t2", "t4", "t5", "d3", "L1"] {
+            let x = Symbol::new(x);
+            let want = diff_poly(&f.expand().unwrap(), &x).unwrap();
+            assert_eq!(
+                b.diff(&in_basis, &x).unwrap(),
+                b.poly_to_basis(&want).unwrap(),
+                "∂/∂{x}"
+            );
         }
     }
 
