@@ -22,17 +22,46 @@ pub(crate) struct Input {
     robot: Robot,
 }
 
-/// The `[robot]` table, shared by every kind that takes a DH chain (dh-forward, jacobian).
+/// The `[robot]` table, shared by every kind that takes a DH chain (dh-forward, jacobian,
+/// dynamics); its rows are dh-forward's, or a kind's own rows that hold the DH parameters and
+/// more ([`DhRow`]).
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-pub(crate) struct Robot {
+pub(crate) struct Robot<L = LinkRow> {
     pub(crate) name: Option<String>,
     convention: Option<Spanned<String>>,
     /// The pose of DH frame {0} in the world frame.
     base: Option<Spanned<FrameRow>>,
     /// The pose of the tool frame in the last DH frame {n}.
     tool: Option<Spanned<FrameRow>>,
-    links: Spanned<Vec<LinkRow>>,
+    pub(crate) links: Spanned<Vec<L>>,
+}
+
+/// A row of the DH table: its joint type and four parameters, each with its place in the file.
+pub(crate) trait DhRow {
+    fn joint(&self) -> &Spanned<String>;
+    fn a(&self) -> &Spanned<String>;
+    fn alpha(&self) -> &Spanned<String>;
+    fn d(&self) -> &Spanned<String>;
+    fn theta(&self) -> &Spanned<String>;
+}
+
+impl DhRow for LinkRow {
+    fn joint(&self) -> &Spanned<String> {
+        &self.joint
+    }
+    fn a(&self) -> &Spanned<String> {
+        &self.a
+    }
+    fn alpha(&self) -> &Spanned<String> {
+        &self.alpha
+    }
+    fn d(&self) -> &Spanned<String> {
+        &self.d
+    }
+    fn theta(&self) -> &Spanned<String> {
+        &self.theta
+    }
 }
 
 /// The rows of a frame's `matrix`, each entry with its place in the file.
@@ -49,7 +78,7 @@ struct FrameRow {
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-struct LinkRow {
+pub(crate) struct LinkRow {
     joint: Spanned<String>,
     a: Spanned<String>,
     alpha: Spanned<String>,
@@ -81,7 +110,7 @@ pub(crate) fn load(f: Input, src: &Source) -> Result<DhForward, Diagnostic> {
 }
 
 /// The chain of a `[robot]` table, checked row by row (diagnostics name `robot.links[i]`).
-pub(crate) fn robot_chain(src: &Source, robot: &Robot) -> Result<Chain, Diagnostic> {
+pub(crate) fn robot_chain<L: DhRow>(src: &Source, robot: &Robot<L>) -> Result<Chain, Diagnostic> {
     let convention = match &robot.convention {
         None => Convention::Standard,
         Some(c) => match c.get_ref().parse::<Convention>() {
@@ -118,12 +147,12 @@ pub(crate) fn robot_chain(src: &Source, robot: &Robot) -> Result<Chain, Diagnost
     let mut links: Vec<Link> = Vec::with_capacity(rows.len());
     for (i, row) in rows.iter().enumerate() {
         let path = |field: &str| path_of(i, field);
-        let joint = match row.joint.get_ref().parse::<Joint>() {
+        let joint = match row.joint().get_ref().parse::<Joint>() {
             Ok(j) => j,
             Err(_) => {
-                let other = row.joint.get_ref().as_str();
+                let other = row.joint().get_ref().as_str();
                 return Err(src
-                    .error(row.joint.span(), format!("unknown joint type `{other}`"))
+                    .error(row.joint().span(), format!("unknown joint type `{other}`"))
                     .field(path("joint"))
                     .expected("\"revolute\", \"prismatic\" or \"fixed\"")
                     .maybe_hint(
@@ -132,15 +161,15 @@ pub(crate) fn robot_chain(src: &Source, robot: &Robot) -> Result<Chain, Diagnost
                     ));
             }
         };
-        let a = value_field(src, &row.a, &path("a"))?;
-        let alpha = angle_field(src, &row.alpha, &path("alpha"))?;
-        let d = value_field(src, &row.d, &path("d"))?;
-        let theta = angle_field(src, &row.theta, &path("theta"))?;
+        let a = value_field(src, row.a(), &path("a"))?;
+        let alpha = angle_field(src, row.alpha(), &path("alpha"))?;
+        let d = value_field(src, row.d(), &path("d"))?;
+        let theta = angle_field(src, row.theta(), &path("theta"))?;
         let link = Link::new(joint, a, alpha, d, theta).map_err(|e| {
             let span = if e.field == "theta" {
-                row.theta.span()
+                row.theta().span()
             } else {
-                row.d.span()
+                row.d().span()
             };
             let expected = if e.field == "theta" {
                 "for a revolute joint, an angle with one symbol, its variable: \"theta1\" or \"q2 - 90deg\""
@@ -156,9 +185,9 @@ pub(crate) fn robot_chain(src: &Source, robot: &Robot) -> Result<Chain, Diagnost
             && let Some(k) = links.iter().position(|l| l.variable.as_ref() == Some(v))
         {
             let span = if link.joint == Joint::Prismatic {
-                row.d.span()
+                row.d().span()
             } else {
-                row.theta.span()
+                row.theta().span()
             };
             return Err(src
                 .error(
@@ -181,10 +210,10 @@ pub(crate) fn robot_chain(src: &Source, robot: &Robot) -> Result<Chain, Diagnost
         let theta_syms: Vec<_> = l.theta.terms().iter().map(|(s, _)| s.clone()).collect();
         let alpha_syms: Vec<_> = l.alpha.terms().iter().map(|(s, _)| s.clone()).collect();
         let fields = [
-            ("a", &row.a, l.a.symbols(), true),
-            ("alpha", &row.alpha, alpha_syms, true),
-            ("d", &row.d, l.d.symbols(), l.joint != Joint::Prismatic),
-            ("theta", &row.theta, theta_syms, l.joint != Joint::Revolute),
+            ("a", row.a(), l.a.symbols(), true),
+            ("alpha", row.alpha(), alpha_syms, true),
+            ("d", row.d(), l.d.symbols(), l.joint != Joint::Prismatic),
+            ("theta", row.theta(), theta_syms, l.joint != Joint::Revolute),
         ];
         for (name, spanned, syms, constant) in fields {
             if !constant {
@@ -211,7 +240,7 @@ pub(crate) fn robot_chain(src: &Source, robot: &Robot) -> Result<Chain, Diagnost
 /// The base and tool frames of a `[robot]` table, checked (diagnostics name `robot.base.xyz[2]`,
 /// `robot.tool.matrix[1][3]`, counted from 1). A frame that is exactly the identity is kept: it
 /// changes nothing, but the page shows what the file says.
-pub(crate) fn robot_ends(src: &Source, robot: &Robot, chain: &Chain) -> Result<Ends, Diagnostic> {
+pub(crate) fn robot_ends<L>(src: &Source, robot: &Robot<L>, chain: &Chain) -> Result<Ends, Diagnostic> {
     let vars = chain.variables();
     let base = match &robot.base {
         Some(row) => Some(frame(src, row, "base", &vars)?),

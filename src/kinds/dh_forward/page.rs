@@ -6,7 +6,7 @@ use crate::algebra::matrix::Matrix;
 use crate::kinds::dh_forward::input::DhForward;
 use crate::kinds::dh_forward::derive::ForwardResult;
 use crate::kinds::kind::Derivation;
-use crate::kinematics::dh::{Convention, Ends, FrameSpec, Joint, World};
+use crate::kinematics::dh::{Chain, Convention, Ends, FrameSpec, Joint, World};
 use crate::print::latex::{Notation, latex};
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, Step, bmatrix, legend_step, sums_where};
@@ -37,41 +37,7 @@ pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Vec<Step>
         Convention::Standard => Msg::ConventionStandard,
         Convention::Modified => Msg::ConventionModified,
     });
-    let rows: Vec<Vec<Cell>> = chain
-        .links
-        .iter()
-        .enumerate()
-        .map(|(i, l)| {
-            let joint = match l.joint {
-                Joint::Revolute => Msg::JointRevolute,
-                Joint::Prismatic => Msg::JointPrismatic,
-                Joint::Fixed => Msg::JointFixed,
-            };
-            vec![
-                Cell::Math((i + 1).to_string()),
-                Cell::Math(tex(&l.a)),
-                Cell::Math(crate::print::latex::angle(&l.alpha)),
-                Cell::Math(tex(&l.d)),
-                Cell::Math(crate::print::latex::angle(&l.theta)),
-                Cell::Words(Words::new(joint)),
-                l.variable
-                    .as_ref()
-                    .map_or(Cell::Words(Words::new(Msg::NoVariable)), |v| {
-                        Cell::Math(v.latex())
-                    }),
-            ]
-        })
-        .collect();
-    let rule = match chain.convention {
-        Convention::Standard => (
-            Msg::DhStandardRule,
-            "\\begin{bmatrix} c_{\\theta} & -s_{\\theta} c_{\\alpha} & s_{\\theta} s_{\\alpha} & a c_{\\theta} \\\\ s_{\\theta} & c_{\\theta} c_{\\alpha} & -c_{\\theta} s_{\\alpha} & a s_{\\theta} \\\\ 0 & s_{\\alpha} & c_{\\alpha} & d \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
-        ),
-        Convention::Modified => (
-            Msg::DhModifiedRule,
-            "\\begin{bmatrix} c_{\\theta} & -s_{\\theta} & 0 & a \\\\ s_{\\theta} c_{\\alpha} & c_{\\theta} c_{\\alpha} & -s_{\\alpha} & -s_{\\alpha} d \\\\ s_{\\theta} s_{\\alpha} & c_{\\theta} s_{\\alpha} & c_{\\alpha} & c_{\\alpha} d \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
-        ),
-    };
+    let rule = dh_rule(chain.convention);
     steps.push(Step {
         heading: Words::new(Msg::DhTable),
         blocks: vec![
@@ -80,18 +46,7 @@ pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Vec<Step>
                     .count("n", n)
                     .with_words("convention", convention),
             ),
-            Block::Table {
-                head: vec![
-                    Cell::Words(Words::new(Msg::ColLink)),
-                    Cell::Math("a_i".into()),
-                    Cell::Math("\\alpha_i".into()),
-                    Cell::Math("d_i".into()),
-                    Cell::Math("\\theta_i".into()),
-                    Cell::Words(Words::new(Msg::ColJoint)),
-                    Cell::Words(Words::new(Msg::ColVariable)),
-                ],
-                rows,
-            },
+            dh_table(chain, &tex),
             crate::kinds::space::chain_block(chain, &p.ends, p.robot.as_deref()),
             Block::Text(Words::new(rule.0)),
             Block::Math(format!("A_i = {}", rule.1)),
@@ -300,6 +255,61 @@ pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Vec<Step>
     });
 
     steps
+}
+
+/// The DH table of a chain: a row a link with its parameters, its joint type and variable.
+pub(crate) fn dh_table(chain: &Chain, tex: &dyn Fn(&Expr) -> String) -> Block {
+    let rows: Vec<Vec<Cell>> = chain
+        .links
+        .iter()
+        .enumerate()
+        .map(|(i, l)| {
+            let joint = match l.joint {
+                Joint::Revolute => Msg::JointRevolute,
+                Joint::Prismatic => Msg::JointPrismatic,
+                Joint::Fixed => Msg::JointFixed,
+            };
+            vec![
+                Cell::Math((i + 1).to_string()),
+                Cell::Math(tex(&l.a)),
+                Cell::Math(crate::print::latex::angle(&l.alpha)),
+                Cell::Math(tex(&l.d)),
+                Cell::Math(crate::print::latex::angle(&l.theta)),
+                Cell::Words(Words::new(joint)),
+                l.variable
+                    .as_ref()
+                    .map_or(Cell::Words(Words::new(Msg::NoVariable)), |v| {
+                        Cell::Math(v.latex())
+                    }),
+            ]
+        })
+        .collect();
+    Block::Table {
+        head: vec![
+            Cell::Words(Words::new(Msg::ColLink)),
+            Cell::Math("a_i".into()),
+            Cell::Math("\\alpha_i".into()),
+            Cell::Math("d_i".into()),
+            Cell::Math("\\theta_i".into()),
+            Cell::Words(Words::new(Msg::ColJoint)),
+            Cell::Words(Words::new(Msg::ColVariable)),
+        ],
+        rows,
+    }
+}
+
+/// The sentence and the matrix A_i of a convention's link transform.
+pub(crate) fn dh_rule(convention: Convention) -> (Msg, &'static str) {
+    match convention {
+        Convention::Standard => (
+            Msg::DhStandardRule,
+            "\\begin{bmatrix} c_{\\theta} & -s_{\\theta} c_{\\alpha} & s_{\\theta} s_{\\alpha} & a c_{\\theta} \\\\ s_{\\theta} & c_{\\theta} c_{\\alpha} & -c_{\\theta} s_{\\alpha} & a s_{\\theta} \\\\ 0 & s_{\\alpha} & c_{\\alpha} & d \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
+        ),
+        Convention::Modified => (
+            Msg::DhModifiedRule,
+            "\\begin{bmatrix} c_{\\theta} & -s_{\\theta} & 0 & a \\\\ s_{\\theta} c_{\\alpha} & c_{\\theta} c_{\\alpha} & -s_{\\alpha} & -s_{\\alpha} d \\\\ s_{\\theta} s_{\\alpha} & c_{\\theta} s_{\\alpha} & c_{\\alpha} & c_{\\alpha} d \\\\ 0 & 0 & 0 & 1 \\end{bmatrix}",
+        ),
+    }
 }
 
 /// The upper entries one a line, `r_{11} &= …`, as an aligned block.
