@@ -13,8 +13,9 @@ use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{Signed, Zero};
 
-/// The most decimal places a rational is written with as a decimal.
-pub(crate) const MAX_PLACES: u32 = 6;
+/// The most decimal places a rational is written with as a decimal: the products of a
+/// problem's decimals (a mass times a length squared, 17.4·0.3638² = 2.30290306) stay decimals.
+pub(crate) const MAX_PLACES: u32 = 10;
 
 /// A number in fixed precision, without a negative zero (zeros kept: for tables whose columns
 /// line up; pages for reading use [`trimmed`]).
@@ -119,7 +120,7 @@ mod tests {
 
     #[test]
     fn decimals_by_the_rule() {
-        // (numerator, denominator, the exact decimal in six places, the book's rule)
+        // (numerator, denominator, the exact decimal in ten places, the book's rule)
         let cases: &[(i64, i64, Option<&str>, Option<&str>)] = &[
             (2159, 5000, Some("0.4318"), Some("0.4318")),
             (203, 10000, Some("0.0203"), Some("0.0203")),
@@ -130,9 +131,16 @@ mod tests {
             (3, 4, Some("0.75"), None),
             (-1, 8, Some("-0.125"), None),
             (1, 3, None, None),
-            (1, 3_200_000, None, None),
+            (1, 3_200_000, Some("0.0000003125"), Some("0.0000003125")),
             (1, 1_000_000, Some("0.000001"), Some("0.000001")),
-            (1, 10_000_000, None, None),
+            (1, 10_000_000, Some("0.0000001"), Some("0.0000001")),
+            (1, 100_000_000_000, None, None),
+            (
+                42_774_911,
+                31_250_000,
+                Some("1.368797152"),
+                Some("1.368797152"),
+            ),
             (7, 1, Some("7"), None),
             (-12, 5, Some("-2.4"), Some("-2.4")),
         ];
