@@ -239,8 +239,9 @@ impl Expr {
         }
     }
 
-    /// The form of a canonical polynomial written out term by term (no compaction).
-    pub(crate) fn from_poly(p: &Poly) -> Expr {
+    /// The form of a canonical polynomial written out term by term (no compaction): the plain
+    /// expansion that compact forms are measured against.
+    pub fn from_poly(p: &Poly) -> Expr {
         use crate::algebra::poly::Atom;
         let terms = p
             .terms()

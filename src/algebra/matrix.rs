@@ -37,7 +37,7 @@ impl From<TooLarge> for ProductError {
 }
 
 impl<T: Clone> Matrix<T> {
-    pub(crate) fn from_rows(rows: Vec<Vec<T>>) -> Matrix<T> {
+    pub fn from_rows(rows: Vec<Vec<T>>) -> Matrix<T> {
         let r = rows.len();
         let c = rows.first().map_or(0, Vec::len);
         assert!(rows.iter().all(|row| row.len() == c), "ragged rows");
@@ -48,7 +48,7 @@ impl<T: Clone> Matrix<T> {
         }
     }
 
-    pub(crate) fn from_fn(rows: usize, cols: usize, f: impl Fn(usize, usize) -> T) -> Matrix<T> {
+    pub fn from_fn(rows: usize, cols: usize, f: impl Fn(usize, usize) -> T) -> Matrix<T> {
         let mut data = Vec::with_capacity(rows * cols);
         for i in 0..rows {
             for j in 0..cols {

@@ -150,6 +150,7 @@ registry! {
     transform_2d::Transform2d,
     frames_3d::Frames3d,
     rotation_sequence::RotationSequence,
+    dynamics::Dynamics,
 }
 
 impl Problem {

@@ -3,6 +3,7 @@
 pub(crate) mod basis;
 pub mod dh;
 pub mod dh_float;
+pub mod dynamics;
 pub(crate) mod euler;
 pub(crate) mod frames;
 pub mod ik;

@@ -202,6 +202,16 @@ pub enum SolveError {
     /// its orientation not an angle in θ4 (exit 1, like a failed check).
     #[error("exact check failed: {0}")]
     IkShape(crate::kinematics::ik::ShapeError),
+    /// Two derivations of the dynamics disagree, or a property of the equations of motion
+    /// fails (exit 1, like a failed check).
+    #[error("{0}")]
+    DynamicsCheck(String),
+    /// The mass matrix is not positive definite at a sampled configuration: some joint
+    /// motion moves no mass (bad input: exit 2).
+    #[error(
+        "the mass matrix is not positive definite at sampled configuration {sample}: some joint motion moves no mass (a joint whose links carry no mass and no inertia beyond it, or only point masses on its axis); give those links a mass or an inertia"
+    )]
+    SingularMass { sample: usize },
 }
 
 impl SolveError {
@@ -214,6 +224,7 @@ impl SolveError {
                 | SolveError::Disagree(_)
                 | SolveError::DeterminantMismatch
                 | SolveError::IkShape(_)
+                | SolveError::DynamicsCheck(_)
         )
     }
 }

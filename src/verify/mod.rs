@@ -15,6 +15,7 @@
 //! ([`finite_differences`]). Each tolerance is a constant here, and a page states it with
 //! [`tolerance_tex`], never as typed text.
 
+pub mod dynamics;
 mod exact;
 mod finite_difference;
 mod forward;

@@ -80,7 +80,7 @@ pub(crate) fn field_info(keys: &[&str], items: usize) -> Option<FieldInfo> {
             false,
         ),
         ("robot", "links") => info(
-            "a [[robot.links]] table: joint, a, alpha, d, theta",
+            "a [[robot.links]] table: joint, a, alpha, d, theta (and mass, com, inertia in a dynamics file)",
             "[[robot.links]]",
             false,
         ),
@@ -116,6 +116,38 @@ pub(crate) fn field_info(keys: &[&str], items: usize) -> Option<FieldInfo> {
             _ => LENGTH,
         },
         ("links", "a" | "d") => LENGTH,
+        ("links", "mass") => info(
+            "a mass as a string: a number or an expression such as \"m1\" (\"0\" for a link without mass)",
+            "\"m1\"",
+            true,
+        ),
+        ("links", "com") if items == 0 => info(
+            "the centre of mass in the link's DH frame: 3 coordinates, each a string: [\"x\", \"y\", \"z\"]",
+            "[\"0\", \"0\", \"0\"]",
+            true,
+        ),
+        ("links", "com") => LENGTH,
+        ("links", "inertia") if items == 0 => info(
+            "the inertia about the centre of mass in the link's axes: 3 diagonal entries [\"Ixx\", \"Iyy\", \"Izz\"], or 3 rows of 3, each entry a string",
+            "[\"0\", \"0\", \"0\"]",
+            true,
+        ),
+        ("links", "inertia") => info(
+            "an expression as a string, or a row of three",
+            "\"0\"",
+            true,
+        ),
+        ("", "gravity") => info(
+            "a [gravity] table with vector = [\"gx\", \"gy\", \"gz\"]",
+            "[gravity]",
+            false,
+        ),
+        ("gravity", "vector") if items == 0 => info(
+            "the gravitational acceleration in the base frame: 3 entries, each a string: [\"0\", \"0\", \"-9.81\"]",
+            "[\"0\", \"0\", \"-9.81\"]",
+            true,
+        ),
+        ("gravity", "vector") => LENGTH,
         ("links", "alpha") => ANGLE,
         ("links", "theta") => FieldInfo {
             example: "\"theta1\"",
