@@ -82,6 +82,12 @@ struct RawFile {
     kind: Spanned<String>,
     statement: Option<String>,
     robot: Option<Spanned<RawRobot>>,
+    gravity: Option<RawGravity>,
+}
+
+#[derive(Deserialize)]
+struct RawGravity {
+    vector: Option<Vec<String>>,
 }
 
 #[derive(Deserialize)]
@@ -107,6 +113,11 @@ struct RawLink {
     alpha: String,
     d: String,
     theta: String,
+    /// A dynamics file's inertial data, written back as TOML values (`inertia` is three
+    /// entries or three rows).
+    mass: Option<String>,
+    com: Option<Vec<String>>,
+    inertia: Option<toml::Value>,
 }
 
 /// A frame to write: its keys as text.
@@ -129,7 +140,7 @@ pub struct Converted {
 }
 
 /// The kinds whose files hold a DH table.
-const DH_KINDS: &[&str] = &["dh-forward", "jacobian"];
+const DH_KINDS: &[&str] = &["dh-forward", "jacobian", "dynamics"];
 
 fn word(c: Convention) -> &'static str {
     match c {
@@ -146,6 +157,7 @@ pub fn convert(file: &str, text: &str, to: Convention) -> Result<Converted, Conv
     let (chain, ends) = match &problem {
         Problem::DhForward(p) => (&p.problem.chain, &p.problem.ends),
         Problem::Jacobian(p) => (&p.problem.chain, &p.problem.ends),
+        Problem::Dynamics(p) => (&p.problem.arm.chain, &p.problem.arm.ends),
         _ => {
             #[derive(Deserialize)]
             struct KindOnly {
@@ -164,7 +176,7 @@ pub fn convert(file: &str, text: &str, to: Convention) -> Result<Converted, Conv
                     "a file of a kind with a DH table: {}",
                     DH_KINDS.join(", ")
                 ))
-                .hint("only the [robot] table of dh-forward and jacobian files has a convention")
+                .hint("only the [robot] table of dh-forward, jacobian and dynamics files has a convention")
                 .into());
         }
     };
@@ -291,6 +303,29 @@ pub fn convert(file: &str, text: &str, to: Convention) -> Result<Converted, Conv
             )
         }
     };
+    // A dynamics file's links carry their inertial data in their own frames, which move.
+    let mut links = links;
+    if let Problem::Dynamics(p) = &problem {
+        for (i, l) in links.iter_mut().enumerate() {
+            let (a, alpha, forward) = match to {
+                // Modified {i} = standard {i}·(Tx(a_i)·Rx(α_i))⁻¹, with standard link i's a, α.
+                Convention::Modified => (&chain.links[i].a, &chain.links[i].alpha, true),
+                // Standard {i} = modified {i}·Tx(a)·Rx(α), with modified link i+1's a, α.
+                Convention::Standard if i + 1 < n => {
+                    (&chain.links[i + 1].a, &chain.links[i + 1].alpha, false)
+                }
+                Convention::Standard => continue,
+            };
+            if a.is_zero() && *alpha == AngleForm::zero() {
+                continue;
+            }
+            let raw = &r.links[i];
+            let (com, inertia) =
+                rebased(&p.problem.arm.bodies[i], a, alpha, forward, raw).map_err(too_large)?;
+            l.com = Some(com);
+            l.inertia = Some(inertia);
+        }
+    }
     let name = std::path::Path::new(file)
         .file_name()
         .map_or_else(|| file.to_string(), |f| f.to_string_lossy().into_owned());
@@ -313,6 +348,9 @@ pub fn convert(file: &str, text: &str, to: Convention) -> Result<Converted, Conv
         statement = format!(
             "Converted from the {from} (Craig's) DH table of `{name}` to the standard convention by `kinematex convert`: the end-effector transform is the same. {note}"
         );
+    }
+    if matches!(problem, Problem::Dynamics(_)) {
+        statement.push_str(" Each link's centre of mass and inertia tensor are written in its frame of the new convention (standard frame $\\lbrace i \\rbrace$ is modified frame $\\lbrace i \\rbrace$ moved by $T_x(a_i)\\thinspace R_x(\\alpha_i)$, with standard link $i$'s $a_i$ and $\\alpha_i$), and gravity stays in the world frame: the joint torques are the same.");
     }
     if let Some(s) = &raw.statement {
         // The original statement describes the original table: quoted as such.
@@ -342,6 +380,7 @@ pub fn convert(file: &str, text: &str, to: Convention) -> Result<Converted, Conv
         base.as_ref(),
         tool.as_ref(),
         &links,
+        raw.gravity.as_ref().and_then(|g| g.vector.as_deref()),
     );
     // The proof: the converted file loads and gives the same end effector (and Jacobian).
     let back = crate::kinds::parse(&name, &out).map_err(|d| ConvertError::Disproved {
@@ -397,6 +436,27 @@ fn same(file: &str, a: &Problem, b: &Problem) -> Result<(), ConvertError> {
             format!("entry ({}, {}) differs", i + 1, j + 1),
         ));
     }
+    if let (Problem::Dynamics(x), Problem::Dynamics(y)) = (a, b) {
+        let tau = |p: &crate::kinds::dynamics::Dynamics| {
+            crate::kinematics::dynamics::newton_euler::newton_euler(&p.arm).map(|ne| ne.torque)
+        };
+        match (tau(&x.problem), tau(&y.problem)) {
+            (Ok(ta), Ok(tb)) => {
+                if let Some(k) = (0..ta.len()).find(|&k| tb.get(k) != Some(&ta[k])) {
+                    return Err(disproved(
+                        "joint torques",
+                        format!("the torque of joint {} differs", k + 1),
+                    ));
+                }
+            }
+            (Err(e), _) | (_, Err(e)) => {
+                return Err(ConvertError::TooLarge {
+                    file: file.to_string(),
+                    detail: e.to_string(),
+                });
+            }
+        }
+    }
     if let (Problem::Jacobian(x), Problem::Jacobian(y)) = (a, b) {
         let j = |p: &crate::kinds::jacobian::Jacobian| {
             crate::kinematics::jacobian::jacobian_with(&p.chain, &p.ends).map(|j| j.canonical)
@@ -428,6 +488,7 @@ fn in_basis(
     let (chain, ends) = match p {
         Problem::DhForward(p) => (&p.problem.chain, &p.problem.ends),
         Problem::Jacobian(p) => (&p.problem.chain, &p.problem.ends),
+        Problem::Dynamics(p) => (&p.problem.arm.chain, &p.problem.arm.ends),
         _ => return None,
     };
     Some(
@@ -453,6 +514,7 @@ pub fn end_effector(p: &Problem) -> Option<Result<Matrix<Poly>, ProductError>> {
     let (chain, ends) = match p {
         Problem::DhForward(p) => (&p.problem.chain, &p.problem.ends),
         Problem::Jacobian(p) => (&p.problem.chain, &p.problem.ends),
+        Problem::Dynamics(p) => (&p.problem.arm.chain, &p.problem.arm.ends),
         _ => return None,
     };
     Some(whole(chain, ends))
@@ -527,6 +589,12 @@ fn text_of(p: &Poly, candidates: &[&str]) -> String {
         {
             return (*c).to_string();
         }
+    }
+    // A number with a short exact decimal is written as that decimal (0.068, not 17/250).
+    if let Some(q) = p.as_constant().and_then(|n| n.as_rational())
+        && let Some(d) = crate::solution::numbers::exact_decimal(&q, 12)
+    {
+        return d;
     }
     sympy(&crate::algebra::compact::compact(p))
 }
@@ -687,6 +755,7 @@ fn write_toml(
     base: Option<&FrameText>,
     tool: Option<&FrameText>,
     links: &[RawLink],
+    gravity: Option<&[String]>,
 ) -> String {
     let mut out = String::new();
     out.push_str(&format!("title = {}\n", quoted(title)));
@@ -714,8 +783,99 @@ fn write_toml(
         ] {
             out.push_str(&format!("{k} = {}\n", quoted(v)));
         }
+        if let Some(m) = &l.mass {
+            out.push_str(&format!("mass = {}\n", quoted(m)));
+        }
+        if let Some(c) = &l.com {
+            out.push_str(&format!("com = {}\n", list(c)));
+        }
+        if let Some(i) = &l.inertia {
+            out.push_str(&format!("inertia = {i}\n"));
+        }
+    }
+    if let Some(g) = gravity {
+        out.push_str(&format!("\n[gravity]\nvector = {}\n", list(g)));
     }
     out
+}
+
+/// A link's centre of mass and inertia tensor written in the frame of the other convention:
+/// `forward` (standard → modified) c' = Rx(α)·c + (a, 0, 0) and I' = Rx(α)·I·Rx(α)ᵀ, else
+/// (modified → standard) c' = Rx(α)ᵀ·(c − (a, 0, 0)) and I' = Rx(α)ᵀ·I·Rx(α). Entries that keep
+/// their value keep their text; the tensor is written as its diagonal when it stays diagonal.
+fn rebased(
+    body: &crate::kinematics::dynamics::Body,
+    a: &Expr,
+    alpha: &AngleForm,
+    forward: bool,
+    raw: &RawLink,
+) -> Result<(Vec<String>, toml::Value), String> {
+    let (c, s) = (Expr::cos(alpha), Expr::sin(alpha));
+    let rx = Matrix::from_rows(vec![
+        vec![Expr::int(1), Expr::int(0), Expr::int(0)],
+        vec![Expr::int(0), c.clone(), s.clone().negate()],
+        vec![Expr::int(0), s, c],
+    ])
+    .expand()
+    .map_err(|e| e.to_string())?;
+    let rot = if forward { rx.clone() } else { rx.transpose() };
+    let e = |x: &Expr| x.expand().map_err(|e| e.to_string());
+    let shift = if forward { e(a)? } else { e(a)?.neg() };
+    let com: Vec<Poly> = body.com.iter().map(e).collect::<Result<_, _>>()?;
+    let moved: Vec<Poly> = if forward {
+        com.clone()
+    } else {
+        vec![com[0].add(&shift), com[1].clone(), com[2].clone()]
+    };
+    let v = Matrix::from_fn(3, 1, |i, _| moved[i].clone());
+    let mut turned = rot.mul(&v).map_err(|e| e.to_string())?;
+    if forward {
+        turned = Matrix::from_fn(3, 1, |i, _| {
+            if i == 0 {
+                turned.get(0, 0).add(&shift)
+            } else {
+                turned.get(i, 0).clone()
+            }
+        });
+    }
+    let raw_com = raw.com.clone().unwrap_or_default();
+    let cands: Vec<&str> = raw_com.iter().map(String::as_str).collect();
+    let com_text: Vec<String> = (0..3)
+        .map(|i| match raw_com.get(i) {
+            Some(t) if turned.get(i, 0) == &com[i] => t.clone(),
+            _ => text_of(turned.get(i, 0), &cands),
+        })
+        .collect();
+    let inertia = body.inertia_matrix().expand().map_err(|e| e.to_string())?;
+    let turned_i = rot
+        .mul(&inertia)
+        .and_then(|m| m.mul(&rot.transpose()))
+        .map_err(|e| e.to_string())?;
+    // The file's own spellings of the tensor's entries.
+    fn strings(v: &toml::Value, out: &mut Vec<String>) {
+        match v {
+            toml::Value::String(s) => out.push(s.clone()),
+            toml::Value::Array(xs) => xs.iter().for_each(|x| strings(x, out)),
+            _ => {}
+        }
+    }
+    let mut texts = Vec::new();
+    if let Some(v) = &raw.inertia {
+        strings(v, &mut texts);
+    }
+    let cands: Vec<&str> = texts.iter().map(String::as_str).collect();
+    let cell = |i: usize, j: usize| toml::Value::String(text_of(turned_i.get(i, j), &cands));
+    let diagonal = (0..3).all(|i| (0..3).all(|j| i == j || turned_i.get(i, j).is_zero()));
+    let value = if diagonal {
+        toml::Value::Array((0..3).map(|i| cell(i, i)).collect())
+    } else {
+        toml::Value::Array(
+            (0..3)
+                .map(|i| toml::Value::Array((0..3).map(|j| cell(i, j)).collect()))
+                .collect(),
+        )
+    };
+    Ok((com_text, value))
 }
 
 #[cfg(test)]
