@@ -12,6 +12,7 @@ mod compactness;
 mod convert;
 mod dh_forward;
 mod diagnostics;
+mod dynamics;
 mod figures2d;
 mod figures3d;
 mod files;
