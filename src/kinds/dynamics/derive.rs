@@ -452,3 +452,50 @@ pub(crate) fn derive(p: &Dynamics) -> Result<Derivation<DynamicsResult>, SolveEr
     };
     Ok(Derivation::verified(result, verification))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::algebra::lower::value;
+    use crate::kinematics::dh::Joint;
+
+    fn coords() -> Vec<Coordinate> {
+        ["theta1", "d2"]
+            .iter()
+            .enumerate()
+            .map(|(k, q)| {
+                let q = Symbol::new(q);
+                Coordinate {
+                    link: k,
+                    joint: if k == 0 { Joint::Revolute } else { Joint::Prismatic },
+                    qd: crate::algebra::symbol::time_derivative(&q, 1),
+                    qdd: crate::algebra::symbol::time_derivative(&q, 2),
+                    q,
+                    rate: Poly::int(1),
+                }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn terms_are_grouped_by_their_rates_accelerations_first() {
+        // (expression, its form grouped by rates)
+        let cases = [
+            (
+                "g*m*cos(theta1) + m*d2*thetaddot1 - 2*m*d2*ddot2*thetadot1 + m*dddot2 + I*thetaddot1 - m*d2*thetadot1^2",
+                "(I + d2*m)*thetaddot1 + m*dddot2 - d2*m*thetadot1**2 - 2*d2*m*thetadot1*ddot2 + g*m*cos(theta1)",
+            ),
+            // A coefficient whose every term is negative is minus a positive sum.
+            (
+                "-a*thetadot1^2 - b*cos(theta1)*thetadot1^2 + ddot2^2",
+                "-(a + b*cos(theta1))*thetadot1**2 + ddot2**2",
+            ),
+        ];
+        for (src, want) in cases {
+            let p = value(src).unwrap().expand().unwrap();
+            let e = by_rates(&p, &coords(), &|f| f.clone());
+            assert_eq!(sympy(&e), want, "{src}");
+            assert_eq!(e.expand().unwrap(), p, "{src}");
+        }
+    }
+}
