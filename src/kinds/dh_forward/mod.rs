@@ -1,24 +1,18 @@
-//! The `dh-forward` kind: forward kinematics of a DH chain, in the schema DESIGN fixes.
+//! The `dh-forward` kind: forward kinematics of a DH chain.
 //!
 //! ```toml
-//! title = "SCARA robot: forward kinematics"
-//! kind = "dh-forward"
-//! [robot]
-//! name = "SCARA"
-//! convention = "standard"   # or "modified" (Craig); optional, standard by default
-//! [robot.base]              # optional: the pose of frame {0} in the world frame
-//! xyz = ["0", "0", "0.333"]
-//! rpy = ["0", "0", "90deg"] # roll, pitch, yaw: R = Rz(yaw)·Ry(pitch)·Rx(roll)
-//! [robot.tool]              # optional: the pose of the tool in frame {n}; or a 4×4:
-//! matrix = [["1", "0", "0", "0"], ["0", "1", "0", "0"], ["0", "0", "1", "0.1"], ["0", "0", "0", "1"]]
-//! [[robot.links]]
-//! joint = "revolute"        # revolute | prismatic | fixed
-//! a = "L11"
-//! alpha = "0"
-//! d = "L12"
-//! theta = "theta1"
+#![doc = include_str!("../../../guide/files/21-dh-forward.toml")]
 //! ```
-
+//!
+//! With a base and a tool frame:
+//!
+//! ```toml
+#![doc = include_str!("../../../guide/files/23-base-and-tool.toml")]
+//! ```
+//!
+//! The example is the guide's own file, solved when the guide is built and by
+//! `tests/it/guide.rs`; `guide/files/20-dh-forward.md` describes every key, the results and
+//! the refusals.
 //!
 //! `derive` expands and verifies the chain and the whole transform T = base·⁰T_n·tool
 //! ([`derive::ForwardResult`]); `page` writes it up.

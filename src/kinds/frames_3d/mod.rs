@@ -2,25 +2,12 @@
 //! rotations; points (w = 1) and free vectors (w = 0) mapped between the frames.
 //!
 //! ```toml
-//! title = "Rotation and translation combined"
-//! kind = "frames-3d"
-//!
-//! [frame]
-//! axes = "fixed"                 # fixed | moving; needed when there are two or more motions
-//! derive-rotation = false        # optional: derive ¹R₂ from the dot products of unit vectors
-//! [[frame.motions]]
-//! rotate = "x"                   # a principal rotation: x | y | z, with its angle
-//! angle = "60deg"
-//! [[frame.motions]]
-//! translate = ["7", "5", "7"]    # or a translation
-//!
-//! [[points]]                     # optional, any number; [[vectors]] likewise (free vectors)
-//! name = "P"
-//! given-in = 2                   # the frame the coordinates are given in: 1 or 2
-//! coords = ["2", "4", "6"]
-//! notes = ["9", "1.804", "13.467"]   # optional: the answer the notes give, checked
-//! notes-w = "1"                  # optional: the homogeneous coordinate the notes write
+#![doc = include_str!("../../../guide/files/15-frames-3d.toml")]
 //! ```
+//!
+//! The example is the guide's own file, solved when the guide is built and by
+//! `tests/it/guide.rs`; `guide/files/14-frames-3d.md` describes every key, the results and
+//! the refusals.
 
 pub(crate) mod derive;
 pub(crate) mod dot_products;

@@ -2,18 +2,12 @@
 //! is fixed (outside tools write it):
 //!
 //! ```toml
-//! title = "Two-link arm: reach (1.2, 0.5)"
-//! kind = "ik-planar"
-//! [arm]
-//! links = ["L1", "L2"]   # two or three lengths, symbols or numbers
-//! [target]
-//! x = "1.2"
-//! y = "0.5"
-//! # phi = "30deg"       # end orientation, three links only
-//! [values]               # numbers for symbolic lengths (optional)
-//! L1 = "1"
-//! L2 = "0.8"
+#![doc = include_str!("../../../guide/files/31-ik-planar.toml")]
 //! ```
+//!
+//! The example is the guide's own file, solved when the guide is built and by
+//! `tests/it/guide.rs`; `guide/files/30-ik-planar.md` describes every key, the results and
+//! the refusals.
 //!
 //! The joint angles are `theta1`, `theta2` (and `theta3`); lengths may not use those names.
 //!

@@ -2,20 +2,12 @@
 //! (L11, 0, L12, θ1), (L2, 0, 0, θ2), (0, 180°, d3, 0), (0, 0, L4, θ4).
 //!
 //! ```toml
-//! title = "SCARA: reach a pose"
-//! kind = "ik-scara"
-//! [arm]            # the four lengths, numbers or symbols with [values]
-//! L11 = "0.35"     # first arm (a1)
-//! L12 = "0.4"      # height of the first arm above the base (d1)
-//! L2 = "0.3"       # second arm (a2)
-//! L4 = "0.1"       # tool length below the quill (d4)
-//! [target]
-//! x = "0.4"
-//! y = "0.25"
-//! z = "0.2"
-//! phi = "30deg"    # direction of the tool's x axis in the base xy plane
-//! [values]         # optional
+#![doc = include_str!("../../../guide/files/33-ik-scara.toml")]
 //! ```
+//!
+//! The example is the guide's own file, solved when the guide is built and by
+//! `tests/it/guide.rs`; `guide/files/32-ik-scara.md` describes every key, the results and
+//! the refusals.
 //!
 //! `derive` solves and checks the SCARA ([`derive::ScaraResult`]); `page` writes it up.
 

@@ -3,18 +3,12 @@
 //! frame's origin in the world frame).
 //!
 //! ```toml
-//! title = "Two-link arm: Jacobian"
-//! kind = "jacobian"
-//! [robot]
-//! convention = "standard"
-//! [[robot.links]]
-//! joint = "revolute"
-//! a = "L1"
-//! alpha = "0"
-//! d = "0"
-//! theta = "theta1"
+#![doc = include_str!("../../../guide/files/41-jacobian.toml")]
 //! ```
-
+//!
+//! The example is the guide's own file, solved when the guide is built and by
+//! `tests/it/guide.rs`; `guide/files/40-jacobian.md` describes every key, the results and
+//! the refusals.
 //!
 //! `derive` builds and verifies the Jacobian, its determinant and where it vanishes
 //! ([`derive::JacobianResult`]); `page` writes it up.

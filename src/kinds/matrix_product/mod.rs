@@ -2,17 +2,12 @@
 //! multiplied left to right.
 //!
 //! ```toml
-//! title = "The multiplication trick: a 4×3 by a 3×2 product"
-//! kind = "matrix-product"
-//!
-//! [[matrices]]
-//! name = "A"                     # optional: A, B, C, … by default; a letter, then letters or digits
-//! rows = [["a1", "b1", "c1"], ["a2", "b2", "c2"]]
-//!
-//! [[matrices]]
-//! rows = [["m1", "m2"], ["n1", "n2"], ["p1", "p2"]]
+#![doc = include_str!("../../../guide/files/11-matrix-product.toml")]
 //! ```
-
+//!
+//! The example is the guide's own file, solved when the guide is built and by
+//! `tests/it/guide.rs`; `guide/files/10-matrix-product.md` describes every key, the results and
+//! the refusals.
 //!
 //! `derive` multiplies and verifies the chain of products ([`derive::ProductResult`]); `page`
 //! writes the row-by-column trick out.

@@ -2,19 +2,12 @@
 //! of the first frame or about the moving axes of the rotated frame.
 //!
 //! ```toml
-//! title = "A rotation about x, then about y"
-//! kind = "rotation-sequence"
-//! axes = "fixed"                 # fixed | moving
-//!
-//! [[rotations]]
-//! axis = "x"                     # x | y | z
-//! angle = "theta1"               # an angle: "30deg", "pi/2", a symbol …
-//!
-//! [[rotations]]
-//! axis = "y"
-//! angle = "theta2"
+#![doc = include_str!("../../../guide/files/17-rotation-sequence.toml")]
 //! ```
-
+//!
+//! The example is the guide's own file, solved when the guide is built and by
+//! `tests/it/guide.rs`; `guide/files/16-rotation-sequence.md` describes every key, the results and
+//! the refusals.
 //!
 //! `derive` multiplies and verifies the rotations and extracts the angles of a numeric result
 //! ([`derive::RotationResult`]); `page` writes it up.

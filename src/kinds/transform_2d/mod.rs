@@ -2,30 +2,12 @@
 //! operations, each applied after the one before.
 //!
 //! ```toml
-//! title = "GATE 2016: rotating a point about another point"
-//! kind = "transform-2d"
-//! inverse = false                # optional: also derive the inverse transformation
-//!
-//! [shape]                        # `points` or `polygon` (joined in order), not both
-//! points = [["4", "5"]]
-//! labels = ["Q"]                 # optional; default P (or P1, P2, …; A, B, … for a polygon)
-//!
-//! [[operations]]
-//! op = "rotate"                  # translate | rotate | scale | shear | reflect
-//! cos = "0.8"                    # or angle = "90deg" (cos and sin must give c² + s² = 1)
-//! sin = "0.6"
-//! direction = "clockwise"        # optional; anticlockwise by default
-//! about = ["1", "3"]             # optional pivot; the origin by default
-//!
-//! # op = "translate": by = ["dx", "dy"]
-//! # op = "scale":     factors = ["Sx", "Sy"] or factor = "k"; about = [x, y] (optional)
-//! # op = "shear":     x = "a" (x' = x + a·y) and/or y = "b" (y' = y + b·x)
-//! # op = "reflect":   mirror = "x-axis" | "y-axis" | "origin" | "y = x" | "y = -x",
-//! #                   or line = ["a", "b", "c"] for the line a·x + b·y + c = 0
-//!
-//! [figure]                       # optional: numbers for the symbols, to draw a symbolic problem
-//! values = { theta = "60deg" }
+#![doc = include_str!("../../../guide/files/13-transform-2d.toml")]
 //! ```
+//!
+//! The example is the guide's own file, solved when the guide is built and by
+//! `tests/it/guide.rs`; `guide/files/12-transform-2d.md` describes every key, the results and
+//! the refusals.
 
 pub(crate) mod derive;
 pub(crate) mod input;
