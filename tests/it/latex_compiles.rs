@@ -11,7 +11,7 @@ use crate::book::read_tree;
 use crate::common::{require_or_skip, root, run};
 
 /// pdflatex, if installed.
-fn pdflatex() -> Option<PathBuf> {
+pub fn pdflatex() -> Option<PathBuf> {
     let path = std::env::var_os("PATH")?;
     std::env::split_paths(&path)
         .map(|d| d.join("pdflatex"))
@@ -19,7 +19,7 @@ fn pdflatex() -> Option<PathBuf> {
 }
 
 /// Compiles `name.tex` in `dir` once; the first error of the log on failure.
-fn compile(exe: &Path, dir: &Path, name: &str) -> Result<(), String> {
+pub fn compile(exe: &Path, dir: &Path, name: &str) -> Result<(), String> {
     let out = Command::new(exe)
         .args([
             "-interaction=nonstopmode",

@@ -17,6 +17,7 @@ mod figures3d;
 mod files;
 mod fuzz_regressions;
 mod grade;
+mod guide;
 mod ik;
 mod latex_compiles;
 mod layers;
