@@ -19,7 +19,7 @@ pub(crate) fn pdflatex() -> Option<PathBuf> {
 }
 
 /// Compiles `name.tex` in `dir` once; the first error of the log on failure.
-fn compile(exe: &Path, dir: &Path, name: &str) -> Result<(), String> {
+pub fn compile(exe: &Path, dir: &Path, name: &str) -> Result<(), String> {
     let out = Command::new(exe)
         .args([
             "-interaction=nonstopmode",
