@@ -2,6 +2,7 @@
 //! expression trees, compaction and matrices.
 
 pub mod angle;
+pub(crate) mod budget;
 pub mod compact;
 pub mod cse;
 pub(crate) mod diff;

@@ -99,6 +99,21 @@ pub(crate) enum Node {
 }
 
 impl Ast {
+    /// Calls `f` with each symbol as it is written and where, in order: the names of the text,
+    /// before lowering drops any (`0*theta3`).
+    pub(crate) fn symbols(&self, f: &mut dyn FnMut(&str, &Range<usize>)) {
+        match &self.node {
+            Node::Sym(name) => f(name, &self.span),
+            Node::Neg(x) | Node::Call(_, x) => x.symbols(f),
+            Node::Pow(x, y) => {
+                x.symbols(f);
+                y.symbols(f);
+            }
+            Node::Sum(v) | Node::Product(v) => v.iter().for_each(|(_, x)| x.symbols(f)),
+            Node::Num(_) | Node::Angle(..) | Node::Pi => {}
+        }
+    }
+
     /// Calls `f` on each child of the node, in order (none for a leaf).
     pub(crate) fn for_each_child_mut(&mut self, mut f: impl FnMut(&mut Ast)) {
         match &mut self.node {

@@ -6,6 +6,7 @@ use num_rational::BigRational;
 use rustc_hash::FxHashMap;
 
 use crate::algebra::angle::{AngleForm, AngleVar};
+use crate::algebra::budget::{self, Spent};
 use crate::algebra::number::{Number, OutOfRange};
 use crate::algebra::symbol::Symbol;
 
@@ -49,6 +50,10 @@ pub(crate) enum Limit {
     Degree,
     /// A limit of the exact numbers (radicand or size).
     Number(OutOfRange),
+    /// The work budget of the whole file ([`budget`]).
+    ///
+    /// [`budget`]: crate::algebra::budget
+    Budget(Spent),
 }
 
 impl TooLarge {
@@ -57,6 +62,14 @@ impl TooLarge {
         TooLarge {
             terms,
             limit: Limit::Terms,
+        }
+    }
+
+    /// The file's work budget ran out.
+    pub(crate) fn budget(spent: Spent) -> TooLarge {
+        TooLarge {
+            terms: usize::try_from(spent.reached).unwrap_or(usize::MAX),
+            limit: Limit::Budget(spent),
         }
     }
 
@@ -88,6 +101,7 @@ impl std::fmt::Display for TooLarge {
                 self.terms
             ),
             Limit::Number(why) => write!(f, "a coefficient became {why}"),
+            Limit::Budget(spent) => write!(f, "{spent}"),
         }
     }
 }
@@ -293,8 +307,9 @@ impl Poly {
     }
 
     /// The product, refused before any work when the factors have more than [`MAX_PAIRS`]
-    /// pairs of terms, and as soon as the result holds more than [`MAX_TERMS`] terms, an
-    /// exponent passes [`MAX_DEGREE`] or a coefficient passes a limit of the exact numbers.
+    /// pairs of terms or the pairs do not fit in the file's budget, and as soon as the result
+    /// holds more than [`MAX_TERMS`] terms, an exponent passes [`MAX_DEGREE`] or a coefficient
+    /// passes a limit of the exact numbers.
     pub(crate) fn mul(&self, o: &Poly) -> Result<Poly, TooLarge> {
         let bound = self.terms.len().saturating_mul(o.terms.len());
         if bound > MAX_PAIRS {
@@ -303,6 +318,7 @@ impl Poly {
                 limit: Limit::Pairs,
             });
         }
+        budget::charge(bound as u64).map_err(TooLarge::budget)?;
         let mut acc: FxHashMap<Monomial, Number> = FxHashMap::default();
         acc.reserve(bound.min(MAX_TERMS));
         for (ma, ca) in &self.terms {
@@ -371,14 +387,18 @@ impl Poly {
         }
         let t = self.terms.len() as u128;
         if t > 1 && n > 1 {
-            // C(t + n − 1, n), built up factor by factor and stopped once past the limit.
+            // C(t + n − 1, n), built up factor by factor and stopped once past the limit; the
+            // product by self at each step multiplies t pairs a term of the power so far.
             let mut bound: u128 = 1;
+            let mut pairs: u128 = 0;
             for i in 1..=n as u128 {
+                pairs = pairs.saturating_add(bound.saturating_mul(t));
                 bound = bound.saturating_mul(t + i - 1) / i;
                 if bound > MAX_TERMS as u128 {
                     return Err(TooLarge::terms(MAX_TERMS + 1));
                 }
             }
+            budget::fits(u64::try_from(pairs).unwrap_or(u64::MAX)).map_err(TooLarge::budget)?;
         }
         let mut out = Poly::int(1);
         for _ in 0..n {

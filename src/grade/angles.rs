@@ -14,6 +14,7 @@ use num_rational::BigRational;
 use num_traits::{Signed, ToPrimitive, Zero};
 
 use crate::algebra::number::Number;
+use crate::algebra::parse::MAX_LEN;
 
 /// An evaluation error at a byte range of the text, with a hint.
 #[derive(Clone, Debug)]
@@ -299,6 +300,17 @@ struct P<'a> {
 
 /// Evaluates an answer's text; `names` gives the value of a name (a length, another joint).
 pub(crate) fn eval(src: &str, names: &Lookup) -> Result<Val, EvalError> {
+    // The limit of every expression of the input (the problem files' parser's).
+    if src.len() > MAX_LEN {
+        return Err(error(
+            0..src.len(),
+            format!(
+                "the value is {} bytes long; at most {MAX_LEN} are accepted",
+                src.len()
+            ),
+        )
+        .hint("write the angle in a shorter form"));
+    }
     let toks = lex(src)?;
     if toks.is_empty() {
         return Err(error(0..src.len(), "the value is empty")

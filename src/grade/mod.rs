@@ -27,8 +27,11 @@ use serde_json::{Map, Value, json};
 use toml::Spanned;
 
 use crate::algebra::angle::AngleForm;
+use crate::algebra::budget::{self, Budget};
 use crate::algebra::expr::Expr;
 use crate::algebra::number::Number;
+use crate::algebra::parse::ExprError;
+use crate::algebra::poly::{Limit, Poly};
 use crate::algebra::symbol::Symbol;
 use crate::kinds::Problem;
 use crate::problem::diag::{Diagnostic, Source, nearest};
@@ -312,11 +315,16 @@ pub fn grade(
     let target = target_of(kind, key, results)
         .map_err(|why| src.error(key_span.clone(), why).field(key).expected(wanted))?;
     let tshape = (target.len(), target.first().map_or(0, Vec::len));
-    let right: Vec<Vec<Expr>> = target
+    // The shape is known from the file: an answer that cannot be the result (nor its
+    // transpose) is refused before any entry is read.
+    if shape != tshape && shape != (tshape.1, tshape.0) {
+        return Err(wrong_shape(&src, whole, key, shape, tshape).into());
+    }
+    let right: Vec<Vec<Valued>> = target
         .iter()
         .map(|r| {
             r.iter()
-                .map(|s| read_printed(s))
+                .map(|s| read_printed(s).map(Valued::new))
                 .collect::<Option<Vec<_>>>()
         })
         .collect::<Option<_>>()
@@ -326,58 +334,70 @@ pub fn grade(
                 "the problem's result cannot be read back to grade against",
             )
         })?;
-    let names = Names::new(results, right.iter().flatten());
-    let mut student = Vec::new();
-    for e in &entries {
-        student.push((e, read_entry(&src, e, &names)?));
-    }
+    let names = Names::new(results, right.iter().flatten().map(|r| &r.value));
+    // The entries of one answer file share one budget: many entries, each within the limits
+    // of one expression, are refused where the total runs out.
+    let (student, _) = budget::with(Budget::new(budget::ANSWER_WORK), || {
+        (entries.iter())
+            .map(|e| Ok((e, read_entry(&src, e, &names)?)))
+            .collect::<Result<Vec<_>, Diagnostic>>()
+    });
+    let student = student?;
     if shape != tshape {
         // A matrix of the transposed shape that is the transpose: the mistake, not bad input.
-        let transposed = shape == (tshape.1, tshape.0)
-            && student.iter().all(|(e, v)| {
-                compare(&e.text, v, &right[e.at[1] - 1][e.at[0] - 1]) != Match::Differs
-            });
-        if transposed {
-            let wrong: Vec<[usize; 2]> = student
-                .iter()
-                .filter(|(e, v)| {
-                    right
-                        .get(e.at[0] - 1)
-                        .and_then(|r| r.get(e.at[1] - 1))
-                        .is_none_or(|r| compare(&e.text, v, r) == Match::Differs)
-                })
-                .map(|(e, _)| e.at)
-                .collect();
-            let m = Mistake::Transposed;
-            return Ok(Verdict {
-                correct: false,
-                exact: false,
-                wrong_entries: wrong,
-                mistake: Some(m),
-                explanation: format!(
-                    "the answer is {}×{} where the result is {}×{}. {}",
-                    shape.0,
-                    shape.1,
-                    tshape.0,
-                    tshape.1,
-                    m.explanation()
-                ),
-                branch: None,
-            });
+        let transposed = student
+            .iter()
+            .all(|(e, v)| compare(&e.text, v, &right[e.at[1] - 1][e.at[0] - 1]) != Match::Differs);
+        if !transposed {
+            return Err(wrong_shape(&src, whole, key, shape, tshape).into());
         }
-        return Err(src
-            .error(
-                whole,
-                format!(
-                    "the answer is {}×{}; the result is {}×{}",
-                    shape.0, shape.1, tshape.0, tshape.1
-                ),
-            )
-            .field(key)
-            .expected(format!("{} rows of {} entries", tshape.0, tshape.1))
-            .into());
+        let wrong: Vec<[usize; 2]> = student
+            .iter()
+            .filter(|(e, v)| {
+                right
+                    .get(e.at[0] - 1)
+                    .and_then(|r| r.get(e.at[1] - 1))
+                    .is_none_or(|r| compare(&e.text, v, r) == Match::Differs)
+            })
+            .map(|(e, _)| e.at)
+            .collect();
+        let m = Mistake::Transposed;
+        return Ok(Verdict {
+            correct: false,
+            exact: false,
+            wrong_entries: wrong,
+            mistake: Some(m),
+            explanation: format!(
+                "the answer is {}×{} where the result is {}×{}. {}",
+                shape.0,
+                shape.1,
+                tshape.0,
+                tshape.1,
+                m.explanation()
+            ),
+            branch: None,
+        });
     }
     grade_matrix(p, results, kind, key, &right, &student)
+}
+
+/// An answer whose shape is not the result's.
+fn wrong_shape(
+    src: &Source,
+    whole: Range<usize>,
+    key: &str,
+    shape: (usize, usize),
+    tshape: (usize, usize),
+) -> Diagnostic {
+    src.error(
+        whole,
+        format!(
+            "the answer is {}×{}; the result is {}×{}",
+            shape.0, shape.1, tshape.0, tshape.1
+        ),
+    )
+    .field(key)
+    .expected(format!("{} rows of {} entries", tshape.0, tshape.1))
 }
 
 /// A printed result (SymPy text) read back (every printed result reads back: the audit of
@@ -558,10 +578,25 @@ impl Names {
     }
 }
 
-/// Reads one entry of the answer: parsed, located on error, abbreviations expanded.
-fn read_entry(src: &Source, e: &Entry, names: &Names) -> Result<Expr, Diagnostic> {
+/// A value and its canonical form, expanded once (None: too large to expand, so that nothing
+/// equals it exactly).
+struct Valued {
+    value: Expr,
+    exact: Option<Poly>,
+}
+
+impl Valued {
+    fn new(value: Expr) -> Valued {
+        let exact = value.expand().ok();
+        Valued { value, exact }
+    }
+}
+
+/// Reads one entry of the answer: parsed, its names checked as written (before anything
+/// cancels), located on error, abbreviations expanded, and expanded to its canonical form.
+fn read_entry(src: &Source, e: &Entry, names: &Names) -> Result<Valued, Diagnostic> {
     let inner = inner_offset(src, e);
-    let parsed = crate::algebra::lower::value(&e.text).map_err(|x| {
+    let located = |x: ExprError| {
         let span = match inner {
             Some(o) => o + x.span.start..o + x.span.end,
             None => e.span.clone(),
@@ -570,18 +605,24 @@ fn read_entry(src: &Source, e: &Entry, names: &Names) -> Result<Expr, Diagnostic
             .field(&e.field)
             .expected("an expression in the problem files' syntax: \"c1*c2 - s1*s2\", \"cos(theta1 + theta2)\", \"sqrt(3)/2\"")
             .maybe_hint(x.hint)
-    })?;
+    };
+    let ast = crate::algebra::parse::parse(&e.text).map_err(located)?;
+    let mut written: Vec<(Symbol, Range<usize>)> = Vec::new();
+    ast.symbols(&mut |name, span| {
+        let s = Symbol::new(name);
+        if !written.iter().any(|(w, _)| *w == s) {
+            written.push((s, span.clone()));
+        }
+    });
     let mut meanings: Vec<(Symbol, Expr)> = Vec::new();
-    for s in parsed.symbols() {
+    for (s, at) in written {
         if names.symbols.contains(&s) {
             continue;
         }
         match names.abbreviation(s.name()) {
             Some(m) => meanings.push((s, m)),
             None => {
-                let span = inner
-                    .and_then(|o| word_at(&e.text, s.name()).map(|r| o + r.start..o + r.end))
-                    .unwrap_or_else(|| e.span.clone());
+                let span = inner.map_or_else(|| e.span.clone(), |o| o + at.start..o + at.end);
                 let known: Vec<&str> = names.symbols.iter().map(Symbol::name).collect();
                 let hint = match nearest(s.name(), &known) {
                     Some(n) => format!("did you mean `{n}`?"),
@@ -605,17 +646,29 @@ fn read_entry(src: &Source, e: &Entry, names: &Names) -> Result<Expr, Diagnostic
             }
         }
     }
+    let parsed = crate::algebra::lower::lower_value(&ast).map_err(located)?;
     let value = substitute(&parsed, &meanings);
-    if let Err(t) = value.expand() {
-        return Err(src
-            .error(
-                e.span.clone(),
-                format!("the expression is too large to compare exactly: {t}"),
-            )
-            .field(&e.field)
-            .hint("write the entry in a shorter form"));
+    match value.expand() {
+        Ok(exact) => Ok(Valued {
+            value,
+            exact: Some(exact),
+        }),
+        Err(t) => {
+            let hint = match t.limit {
+                Limit::Budget(_) => {
+                    "the budget is for all the entries of the answer together (README, Limits): write them in a shorter form"
+                }
+                _ => "write the entry in a shorter form",
+            };
+            Err(src
+                .error(
+                    e.span.clone(),
+                    format!("the expression is too large to compare exactly: {t}"),
+                )
+                .field(&e.field)
+                .hint(hint))
+        }
     }
-    Ok(value)
 }
 
 /// The byte offset of a string value's first character, when the file holds it as written
@@ -667,11 +720,13 @@ enum Match {
 }
 
 /// Compares a student's entry (its text and value) with a right one.
-fn compare(text: &str, student: &Expr, right: &Expr) -> Match {
-    match (student.expand(), right.expand()) {
-        (Ok(a), Ok(b)) if a == b => return Match::Exact,
-        _ => {}
+fn compare(text: &str, student: &Valued, right: &Valued) -> Match {
+    if let (Some(a), Some(b)) = (&student.exact, &right.exact)
+        && a == b
+    {
+        return Match::Exact;
     }
+    let (student, right) = (&student.value, &right.value);
     if angles::is_decimal_answer(text) && right.symbols().is_empty() {
         let (a, b) = (student.eval(&|_| 0.0), right.eval(&|_| 0.0));
         if (a - b).abs() <= DECIMAL_TOLERANCE * b.abs().max(1.0) {
@@ -711,8 +766,8 @@ fn grade_matrix(
     results: &Map<String, Value>,
     kind: &str,
     key: &str,
-    right: &[Vec<Expr>],
-    student: &[(&Entry, Expr)],
+    right: &[Vec<Valued>],
+    student: &[(&Entry, Valued)],
 ) -> Result<Verdict, GradeError> {
     let mut wrong = Vec::new();
     let mut rounded = false;
@@ -720,7 +775,7 @@ fn grade_matrix(
         let r = &right[e.at[0] - 1][e.at[1] - 1];
         match compare(&e.text, v, r) {
             Match::Exact => {
-                if !numerically_equal(v, r) {
+                if !numerically_equal(&v.value, &r.value) {
                     wrong.push(e.at);
                 }
             }
@@ -765,7 +820,7 @@ fn grade_matrix(
         }
         student.iter().all(|(e, s)| {
             read_printed(&t[e.at[0] - 1][e.at[1] - 1])
-                .is_some_and(|r| compare(&e.text, s, &r) != Match::Differs)
+                .is_some_and(|r| compare(&e.text, s, &Valued::new(r)) != Match::Differs)
         })
     });
     let list: Vec<String> = wrong.iter().map(|[i, j]| format!("[{i}, {j}]")).collect();

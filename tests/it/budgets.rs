@@ -2,13 +2,15 @@
 //! grow without bound are answered (exit 0) or refused with a message that names the limit
 //! (exit 2). Each case runs `kinematex check` on a small file in a temporary folder, in a child
 //! process limited to 600 MB of address space, so that runaway memory is a failed case and not
-//! a stalled test run.
+//! a stalled test run. The budgets of a whole file too: an answer's entries, a lesson's
+//! statements, a practice page's questions, each within its own limits, refused together
+//! (located, exit 2) where the file's total runs out.
 
 use std::io::Read;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use crate::common::temp_problem;
+use crate::common::{root, temp_problem};
 
 /// A matrix-product problem whose first factor is the 1×1 matrix [entry].
 fn entry(e: &str) -> String {
@@ -214,11 +216,16 @@ fn cases() -> Vec<(&'static str, String, Want)> {
 /// Runs `kinematex check FILE` under a 600 MB address-space limit; (exit code, stderr + stdout).
 /// A run that does not end within a minute is killed and reported as a hang.
 fn check_limited(path: &std::path::Path) -> (Option<i32>, String) {
+    limited(&["check".as_ref(), path.as_os_str()])
+}
+
+/// Runs `kinematex ARGS…` under a 600 MB address-space limit, killed after a minute.
+fn limited(args: &[&std::ffi::OsStr]) -> (Option<i32>, String) {
     let mut child = Command::new("sh")
         .arg("-c")
-        .arg("ulimit -v 600000; exec \"$0\" check \"$1\"")
+        .arg("ulimit -v 600000; exec \"$0\" \"$@\"")
         .arg(env!("CARGO_BIN_EXE_kinematex"))
-        .arg(path)
+        .args(args)
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
@@ -270,4 +277,63 @@ fn every_case_is_answered_or_refused_within_the_budgets() {
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n---\n"));
+}
+
+/// The PUMA 560 of the robot library: six joints `q1`…`q6`, ⁰T₆ a 4×4.
+const PUMA: &str = "problems/robots/40-puma560-standard.toml";
+
+/// An entry whose canonical form takes some 74,000 pairs of terms to build (the power of a
+/// sum of the six joints: 6,188 terms), well within the limits of one expression.
+const HEAVY: &str = "(q1 + q2 + q3 + q4 + q5 + q6)^12";
+
+/// A `matrix` answer of `rows`×`cols` entries, `heavy` of them [`HEAVY`] and the rest 0.
+fn answer(rows: usize, cols: usize, heavy: usize) -> String {
+    let rows: Vec<String> = (0..rows)
+        .map(|i| {
+            let row: Vec<String> = (0..cols)
+                .map(|j| format!("\"{}\"", if i * cols + j < heavy { HEAVY } else { "0" }))
+                .collect();
+            format!("[{}]", row.join(", "))
+        })
+        .collect();
+    format!("matrix = [\n{}\n]\n", rows.join(",\n"))
+}
+
+/// `kinematex grade PUMA ANSWER` under the limits of [`limited`].
+fn grade_limited(answer: &str) -> (Option<i32>, String) {
+    let (_dir, path) = temp_problem("answer.toml", answer.as_bytes());
+    let problem = root().join(PUMA);
+    limited(&["grade".as_ref(), problem.as_os_str(), path.as_os_str()])
+}
+
+#[test]
+fn an_answer_has_one_budget_for_all_its_entries() {
+    // One heavy entry is graded (wrong, exit 1): it fits in the answer's budget.
+    let (code, out) = grade_limited(&answer(4, 4, 1));
+    assert_eq!(code, Some(1), "{out}");
+    // Sixteen (sixteen times the work, 1.2 million pairs; before the budget each was expanded
+    // again for every comparison, minutes in a debug build) are refused where the budget runs
+    // out: the third entry, before its work, located at it.
+    let (code, out) = grade_limited(&answer(4, 4, 16));
+    assert_eq!(code, Some(2), "{out}");
+    assert!(out.contains("work budget of 200000"), "{out}");
+    assert!(out.contains("answer.toml:2:74"), "{out}");
+    assert!(out.contains("field: matrix[1][3]"), "{out}");
+    assert!(
+        out.contains("all the entries of the answer together"),
+        "{out}"
+    );
+}
+
+#[test]
+fn a_wrong_shape_is_refused_before_an_entry_is_read() {
+    // 10,000 heavy entries: refused for the shape, read from the file alone.
+    let (code, out) = grade_limited(&answer(100, 100, 10_000));
+    assert_eq!(code, Some(2), "{out}");
+    assert!(
+        out.contains("the answer is 100×100; the result is 4×4"),
+        "{out}"
+    );
+    assert!(out.contains("answer.toml:1:10"), "{out}");
+    assert!(out.contains("expected: 4 rows of 4 entries"), "{out}");
 }

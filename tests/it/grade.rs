@@ -442,6 +442,35 @@ fn bad_input_is_located_and_exits_2() {
             "matrix = [[\"C124\", \"S124\", \"0\", \"0\"], [\"0\"]]",
             &["answer.toml:1:", "row 2 has 1 entries"],
         ),
+        // A symbol the problem has not is found as written, though it cancels.
+        (
+            "problems/dh/dh-planar-2r.toml",
+            "point = [\"L1*c1 + L2*C12 + 0*theta3\", \"L1*s1 + L2*S12\", \"0\"]",
+            &[
+                "answer.toml:1:30",
+                "unknown symbol `theta3`",
+                "field: point[1]",
+                "did you mean `theta1`?",
+            ],
+        ),
+        (
+            "problems/dh/dh-planar-2r.toml",
+            "point = [\"L1*c1 + L2*C12\", \"L1*s1 + L2*S12 + q1 - q1\", \"0\"]",
+            &["answer.toml:1:46", "unknown symbol `q1`", "field: point[2]"],
+        ),
+        // The angles of an inverse-kinematics answer have the limit of every expression.
+        (
+            IK_2R,
+            &format!(
+                "angles = {{ theta1 = \"{}\", theta2 = \"0\" }}",
+                vec!["0"; 5001].join("+")
+            ),
+            &[
+                "answer.toml:1:22",
+                "field: angles.theta1",
+                "10001 bytes long; at most 10000",
+            ],
+        ),
     ];
     for (problem, answer, wants) in cases {
         let (code, json, err) = grade_path(problem, answer);
