@@ -13,11 +13,26 @@
 
 use std::cell::Cell;
 
-/// The work budget of an answer to grade (all its entries together), in units of a pair of
-/// terms multiplied (about a microsecond): about 600 times what the bundled answers spend (the
-/// SCARA's and the PUMA 560's ⁰T₄ written out, at most about 300), and a fifth of a second of
-/// work.
+/// The work budget of a lesson, in units of a pair of terms multiplied (about a microsecond):
+/// 20 times what the largest bundled lesson spends (the DH conventions page, about 100,000;
+/// the formula sheet's 65 statements about 50,000), half of what one product may multiply on
+/// its own ([`MAX_PAIRS`]), and a few seconds of work at most.
+///
+/// [`MAX_PAIRS`]: crate::algebra::poly::MAX_PAIRS
+pub(crate) const LESSON_WORK: u64 = 2_000_000;
+
+/// The work budget of an answer to grade (all its entries together): about 600 times what
+/// the bundled answers spend (the SCARA's and the PUMA 560's ⁰T₄ written out, at most about
+/// 300), and a fifth of a second of work.
 pub(crate) const ANSWER_WORK: u64 = 200_000;
+
+/// The units a term costs where it is compacted (and its compact form read back and written):
+/// a product's pair of terms is one.
+pub(crate) const COMPACT_TERM: u64 = 8;
+
+/// The units a node costs where it is evaluated exactly at one sample
+/// ([`crate::algebra::expr::Expr::eval_cost`]).
+pub(crate) const EVAL_NODE: u64 = 2;
 
 /// A budget that ran out: what it allows, and what the refused charge would have reached.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -210,6 +210,24 @@ impl Expr {
         }
     }
 
+    /// What evaluating the tree exactly costs, in nodes: a node under a power counts the square
+    /// of the power (the digits of an exact value grow with the power, and the work on them
+    /// with the square of the digits), an angle form its terms.
+    pub(crate) fn eval_cost(&self) -> u64 {
+        fn cost(e: &Expr, power: u64) -> u64 {
+            let leaf = power.saturating_mul(power);
+            match e {
+                Expr::Num(_) | Expr::Param(_) => leaf,
+                Expr::Cos(f) | Expr::Sin(f) => leaf.saturating_mul(1 + f.terms().len() as u64),
+                Expr::Pow(b, k) => cost(b, power.saturating_mul(u64::from(k.unsigned_abs()))),
+                Expr::Mul(v) | Expr::Add(v) => {
+                    v.iter().fold(1u64, |n, x| n.saturating_add(cost(x, power)))
+                }
+            }
+        }
+        cost(self, 1)
+    }
+
     /// Every symbol in the expression, sorted.
     pub(crate) fn symbols(&self) -> Vec<Symbol> {
         let mut out = Vec::new();

@@ -17,6 +17,7 @@ use std::ops::Range;
 use nalgebra::{DMatrix, Matrix3, Matrix4, Rotation2, Rotation3, Translation2, Translation3};
 
 use crate::algebra::angle::AngleForm;
+use crate::algebra::budget;
 use crate::algebra::compact::compact;
 use crate::algebra::expr::Expr;
 use crate::algebra::lower::{MAX_POWER, lower_angle, lower_value};
@@ -204,7 +205,7 @@ fn too_large(src: &Source, span: &Range<usize>, why: &str) -> Diagnostic {
         span.clone(),
         format!("the expression is too large to expand exactly: {why}"),
     )
-    .hint("see README, Limits; split the statement or use smaller matrices")
+    .hint("see README, Limits: a statement and the whole page have budgets; split the statement or the page, or use smaller matrices")
 }
 
 fn expr_error(src: &Source, e: ExprError, offset: usize) -> Diagnostic {
@@ -769,6 +770,11 @@ impl<'a> Deriver<'a> {
         value: &Value,
         leaves: &[Expr],
     ) -> Result<Formula, Failure> {
+        // Compaction, the read-back of its form and the page's writing grow with the terms of
+        // the value: charged before.
+        let terms: usize = value.exact.entries().map(Poly::len).sum();
+        budget::charge((terms as u64).saturating_mul(budget::COMPACT_TERM))
+            .map_err(|s| too_large(self.src, &st.span, &s.to_string()))?;
         let result = value.exact.compact();
         // The printed result expands to the canonical form it was compacted from.
         for i in 0..result.rows() {
@@ -791,6 +797,14 @@ impl<'a> Deriver<'a> {
         } else {
             SAMPLES
         };
+        // The numeric check evaluates the printed result at every sample (exactly where f64
+        // cancels): charged before.
+        let cost: u64 = result.entries().map(Expr::eval_cost).sum();
+        budget::charge(
+            cost.saturating_mul(samples as u64)
+                .saturating_mul(budget::EVAL_NODE),
+        )
+        .map_err(|s| too_large(self.src, &st.span, &s.to_string()))?;
         let mut rng = Sampler::new(0x6c65_7373_6f6e_7321);
         for _ in 0..samples {
             let values = sample_values(&symbols, &angles, &mut rng);

@@ -15,6 +15,7 @@ use std::path::Path;
 
 use pulldown_cmark::{CodeBlockKind, Event, HeadingLevel, Options, Parser, Tag, TagEnd};
 
+use crate::algebra::budget::{self, Budget};
 use crate::lesson::derive::{Derived, Deriver, Failure};
 use crate::print::latex::Legend;
 use crate::problem::diag::{Diagnostic, Source};
@@ -225,34 +226,38 @@ pub fn lesson(file: &str, text: &str, dir: &Path, lang: Lang) -> Result<Lesson, 
     let masked = String::from_utf8(masked)
         .map_err(|_| Diagnostic::file(file, "the blocks are not valid UTF-8"))?;
 
-    let (derived, audit) = crate::print::audit::scope(|| -> Result<_, LessonError> {
-        let mut deriver = Deriver::new(&src, &masked);
-        let mut blocks: Vec<Vec<Derived>> = Vec::new();
-        let mut lets = BTreeSet::new();
-        for block in &ranges {
-            deriver.end_block();
-            let mut out = Vec::new();
-            for range in block {
-                let st = syntax::statement(&src, &masked, range.clone())?;
-                if let syntax::Statement::Let { name, .. } = &st.statement {
-                    lets.insert(name.clone());
+    // One budget for the whole page: its statements, each within the limits of one formula,
+    // are refused where their total runs out (README, Limits).
+    let ((derived, audit), _) = budget::with(Budget::new(budget::LESSON_WORK), || {
+        crate::print::audit::scope(|| -> Result<_, LessonError> {
+            let mut deriver = Deriver::new(&src, &masked);
+            let mut blocks: Vec<Vec<Derived>> = Vec::new();
+            let mut lets = BTreeSet::new();
+            for block in &ranges {
+                deriver.end_block();
+                let mut out = Vec::new();
+                for range in block {
+                    let st = syntax::statement(&src, &masked, range.clone())?;
+                    if let syntax::Statement::Let { name, .. } = &st.statement {
+                        lets.insert(name.clone());
+                    }
+                    out.push(deriver.statement(&st)?);
                 }
-                out.push(deriver.statement(&st)?);
+                blocks.push(out);
             }
-            blocks.push(out);
-        }
-        // The page's legend, then each block in its notation.
-        let mut exprs = Vec::new();
-        for b in &blocks {
-            render::printed(b, &mut exprs);
-        }
-        let legend = Legend::for_exprs(exprs);
-        let rendered: Vec<String> = blocks
-            .iter()
-            .map(|b| render::block(b, &masked, &lets, &legend, lang))
-            .collect();
-        let entries = legend.entries();
-        Ok((blocks, rendered, entries))
+            // The page's legend, then each block in its notation.
+            let mut exprs = Vec::new();
+            for b in &blocks {
+                render::printed(b, &mut exprs);
+            }
+            let legend = Legend::for_exprs(exprs);
+            let rendered: Vec<String> = blocks
+                .iter()
+                .map(|b| render::block(b, &masked, &lets, &legend, lang))
+                .collect();
+            let entries = legend.entries();
+            Ok((blocks, rendered, entries))
+        })
     });
     let (blocks, rendered, entries) = derived?;
     if let Some(m) = audit.mismatches.first() {

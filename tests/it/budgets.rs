@@ -337,3 +337,27 @@ fn a_wrong_shape_is_refused_before_an_entry_is_read() {
     assert!(out.contains("answer.toml:1:10"), "{out}");
     assert!(out.contains("expected: 4 rows of 4 entries"), "{out}");
 }
+
+/// A lesson of the statements, one a line, in one block.
+fn lesson(statements: &[String]) -> String {
+    format!("# Powers\n\n```kinematex\n{}\n```\n", statements.join("\n"))
+}
+
+#[test]
+fn a_lesson_has_one_budget_for_all_its_statements() {
+    // A power of a sum of four symbols, 455 terms: within every limit of one statement, and
+    // proven on its own.
+    let power = |i: usize| format!("(a{i} + b + c + d)^12");
+    let (_dir, one) = temp_problem("one.md", lesson(&[power(0)]).as_bytes());
+    let (code, out) = check_limited(&one);
+    assert_eq!(code, Some(0), "{out}");
+    // 200 of them (4.3 KB; minutes in a debug build without the budget) are refused where the
+    // page's budget runs out, at the second, before its numeric check.
+    let all: Vec<String> = (0..200).map(power).collect();
+    let (_dir, path) = temp_problem("many.md", lesson(&all).as_bytes());
+    let (code, out) = check_limited(&path);
+    assert_eq!(code, Some(2), "{out}");
+    assert!(out.contains("work budget of 2000000"), "{out}");
+    assert!(out.contains("many.md:5:1"), "{out}");
+    assert!(out.contains("the whole page have budgets"), "{out}");
+}
