@@ -52,6 +52,20 @@ pub(crate) const CONSTRUCTORS: &[(&str, &str)] = &[
 /// Names with a fixed meaning: the identities.
 pub(crate) const IDENTITIES: &[&str] = &["I2", "I3", "I4"];
 
+/// What a name of the language is (a function, an identity, the constant π), if it is one:
+/// such a name is neither a `let` name nor a symbol a `with` gives a value.
+fn builtin(name: &str) -> Option<&'static str> {
+    if name == "pi" || name == "π" {
+        Some("the constant π")
+    } else if IDENTITIES.contains(&name) {
+        Some("an identity matrix of the language")
+    } else if CONSTRUCTORS.iter().any(|(c, _)| *c == name) {
+        Some("a function of the language")
+    } else {
+        None
+    }
+}
+
 /// A node of an expression, with its span in the Markdown file.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct Ast {
@@ -371,15 +385,15 @@ impl Parser<'_> {
                     unreachable!("checked above")
                 };
                 self.pos += 1;
-                // `H` may name a matrix (`let H = …`): a call needs its parentheses.
-                if IDENTITIES.contains(&name.as_str())
-                    || name == "pi"
-                    || name == "let"
-                    || name == "with"
+                // A name of the language keeps its meaning: a `let Rz` would stand for the
+                // matrix where `Rz` is written alone and for the rotation where it is called.
+                if let Some(what) = builtin(&name).or(["let", "with"]
+                    .contains(&name.as_str())
+                    .then_some("a keyword of the language"))
                 {
                     return Err(self
-                        .error(name_span, format!("`{name}` is a name of the language"))
-                        .expected("a name of your own, such as H or T01")
+                        .error(name_span, format!("`{name}` is {what}"))
+                        .expected("a name of your own, such as M or T01")
                         .hint("choose another name"));
                 }
                 self.expect('=', "after the name of a `let`")?;
@@ -405,6 +419,12 @@ impl Parser<'_> {
                             .expected("with SYMBOL = VALUE, SYMBOL = VALUE …")
                             .hint("e.g. with L1 = 2, theta1 = 45deg"));
                     };
+                    if let Some(what) = builtin(&name) {
+                        return Err(self
+                            .error(span, format!("`{name}` is {what}, not a symbol"))
+                            .expected("with SYMBOL = VALUE, for the symbols of the statements")
+                            .hint("`with` gives values to symbols such as L1 or theta1"));
+                    }
                     self.pos += 1;
                     self.expect('=', "after the symbol")?;
                     let value = self.expr()?;
@@ -424,7 +444,7 @@ impl Parser<'_> {
             }
             Some(k) => {
                 let usage = if k == "let" {
-                    "let NAME = EXPR, as let H = Trans2(2, 3) * Rot2(30deg)"
+                    "let NAME = EXPR, as let M = Trans2(2, 3) * Rot2(30deg)"
                 } else {
                     "with SYMBOL = VALUE, …, as with L1 = 2, theta1 = 45deg"
                 };
@@ -799,8 +819,8 @@ mod tests {
             ("x/2", "prod(*x/#)"),
             ("(a + b) * c", "prod(*(sum(+a+b))*c)"),
             (
-                "let H = Trans2(2, 3) * Rot2(30deg)",
-                "let H = prod(*Trans2(#,#)*Rot2(#))",
+                "let M = Trans2(2, 3) * Rot2(30deg)",
+                "let M = prod(*Trans2(#,#)*Rot2(#))",
             ),
             ("with L1 = 2, theta1 = 45deg", "with L1=#,theta1=#"),
             ("Rz(a) * \\\n  Rz(b)", "prod(*Rz(a)*Rz(b))"),
@@ -837,12 +857,46 @@ mod tests {
             ("[a, b; c]", "l.md:1:8", "this row has 1 entries", ""),
             ("x $ y", "l.md:1:3", "unexpected character", ""),
             ("\nRz(a) * * Rz(b)", "l.md:2:9", "expected a value", ""),
-            ("let I3 = 2", "l.md:1:5", "a name of the language", ""),
+            (
+                "let I3 = 2",
+                "l.md:1:5",
+                "an identity matrix",
+                "another name",
+            ),
+            // A built-in name is not shadowed: `Rz` alone and `Rz(b)` would mean two things.
+            (
+                "let Rz = Rx(a)",
+                "l.md:1:5",
+                "`Rz` is a function",
+                "another name",
+            ),
+            (
+                "let H = I4",
+                "l.md:1:5",
+                "`H` is a function",
+                "another name",
+            ),
+            ("let pi = 3", "l.md:1:5", "the constant π", "another name"),
+            ("let with = 3", "l.md:1:5", "a keyword", "another name"),
+            // `with` gives values to symbols only: pi and the functions are not symbols.
+            (
+                "with pi = 3",
+                "l.md:1:6",
+                "`pi` is the constant π",
+                "values to symbols",
+            ),
+            (
+                "with a = 1, π = 3",
+                "l.md:1:13",
+                "the constant π, not a symbol",
+                "",
+            ),
+            ("with cos = 1", "l.md:1:6", "a function of the language", ""),
             ("Rz(a))", "l.md:1:6", "expected an operator", "has no `(`"),
             ("with a", "l.md:1:1", "a `with` statement is written", ""),
             ("let = 2", "l.md:1:1", "a `let` statement is written", ""),
             (
-                "let H",
+                "let M",
                 "l.md:1:6",
                 "expected `=` after the name of a `let`",
                 "",

@@ -288,6 +288,28 @@ fn an_unreadable_statement_exits_2_located_at_its_token() {
             "not a square matrix",
             "",
         ),
+        // π is a constant and the functions are the language's: a `with` cannot give them a
+        // value (it was ignored), nor a `let` another meaning (`Rz` alone would have been the
+        // name, `Rz(b)` the rotation).
+        (
+            "with pi = 3",
+            ":5:6",
+            "`pi` is the constant π, not a symbol",
+            "gives values to symbols",
+        ),
+        (
+            "with L1 = 2, cos = 1",
+            ":5:14",
+            "`cos` is a function of the language, not a symbol",
+            "",
+        ),
+        (
+            "let Rz = Rx(a)",
+            ":5:5",
+            "`Rz` is a function of the language",
+            "choose another name",
+        ),
+        ("let I3 = Rx(a)", ":5:5", "`I3` is an identity matrix", ""),
     ];
     for (line, at, msg, hint) in cases {
         let body = format!("# A lesson\n\nProse.\n\n```kinematex\n{line}\n```\n").replacen(
