@@ -576,6 +576,17 @@ fn lin(ast: &Ast, mode: Mode) -> Result<Lin, ExprError> {
             }
             acc.unwrap_or_default()
         }
+        // A power of numbers is a number (`2*10^(1)*(1deg)`, as `2e1deg` is printed).
+        Node::Pow(..) if let Ok(Expr::Num(n)) = lower_value_in(ast, mode) => {
+            let Some(q) = n.as_rational() else {
+                return Err(ExprError::new(span, "an irrational number in an angle")
+                    .with_hint("write the angle in degrees or as a multiple of pi"));
+            };
+            Lin {
+                plain: q,
+                ..Lin::default()
+            }
+        }
         Node::Pow(..) | Node::Call(..) => {
             return Err(ExprError::new(span, "the angle is not linear in its symbols")
                 .with_hint("an angle is a sum of whole multiples of angle symbols plus a constant, such as `q2 - 90deg`"));
@@ -635,6 +646,9 @@ mod tests {
             ("0", "0"),
             ("theta1 + theta2 - theta4", "theta1 + theta2 - theta4"),
             ("(theta1 + 30deg)*2", "2*theta1 + pi/3"),
+            // Powers of numbers are numbers: `2e1deg` is printed as 2·10¹°.
+            ("(2*10^(1))*(1deg)", "pi/9"),
+            ("2^2*theta1", "4*theta1"),
         ];
         for (src, want) in cases {
             assert_eq!(angle(src).unwrap().sympy(), want, "{src}");
@@ -650,6 +664,8 @@ mod tests {
             ("theta1/2", "coefficient 1/2", None),
             ("theta1*theta2", "product of two angles", None),
             ("theta1^2", "not linear", None),
+            ("2^theta1", "not linear", None),
+            ("sqrt(2)^3*theta1", "irrational", None),
             ("theta1/0", "division by zero", None),
             (huge.as_str(), "out of range", None),
         ];

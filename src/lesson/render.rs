@@ -71,7 +71,9 @@ fn number(text: &str) -> String {
     let body = match body.find(['e', 'E']) {
         Some(i) => {
             let exp = body[i + 1..].trim_start_matches('+');
-            format!("{} \\cdot 10^{{{exp}}}", &body[..i])
+            let power = format!("{} \\cdot 10^{{{exp}}}", &body[..i]);
+            // A unit after the power is a second superscript: the number is bracketed.
+            if unit.is_empty() { power } else { paren(power) }
         }
         None => body.to_string(),
     };
@@ -560,6 +562,11 @@ mod tests {
             ("45°", "45^{\\circ}"),
             ("1.2rad", "1.2\\,\\mathrm{rad}"),
             ("1e-3", "1 \\cdot 10^{-3}"),
+            ("2e1deg", "\\left(2 \\cdot 10^{1}\\right)^{\\circ}"),
+            (
+                "1.5E+2rad",
+                "\\left(1.5 \\cdot 10^{2}\\right)\\,\\mathrm{rad}",
+            ),
             ("0.4318", "0.4318"),
         ];
         for (text, want) in cases {

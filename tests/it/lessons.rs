@@ -465,6 +465,31 @@ fn lesson_folders_follow_the_chapter_rules() {
 }
 
 #[test]
+fn an_angle_written_with_an_exponent_is_proven_and_reads_back() {
+    // `2e1deg` was printed 2·10¹ with the degree sign as a second superscript, which did not
+    // read back (exit 1).
+    let (code, out, err, _d) = check_lesson(
+        "l.md",
+        "# Exponents\n\n```kinematex\ncos(2e1deg) = cos(20deg)\nwith a = 1.5e2deg\nsin(a) = 1/2\n```\n",
+    );
+    assert_eq!(code, Some(0), "{out}{err}");
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("l.md");
+    std::fs::write(
+        &path,
+        "# E\n\n```kinematex\ncos(2e1deg) = cos(20deg)\n```\n",
+    )
+    .unwrap();
+    let o = run(&["solve", path.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let page = text(&o.stdout);
+    assert!(
+        page.contains("\\cos\\left(\\left(2 \\cdot 10^{1}\\right)^{\\circ}\\right) = \\cos\\left(20^{\\circ}\\right)"),
+        "{page}"
+    );
+}
+
+#[test]
 fn an_adversarial_block_is_refused_not_left_to_run() {
     let started = std::time::Instant::now();
     let (code, _, err, _d) = check_lesson(
