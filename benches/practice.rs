@@ -1,11 +1,14 @@
-//! Benchmark of `kinematex practice`: generating 1,000 questions of every topic in turn (each
+//! Benchmarks of `kinematex practice`: generating 1,000 questions of every topic in turn (each
 //! problem written, derived and verified exactly and numerically, its answer taken from the
-//! results, the distractors of the multiple-choice ones derived from their mistaken problems).
+//! results, the distractors of the multiple-choice ones derived from their mistaken problems),
+//! and writing sets of 40, 80 and 160 questions as one HTML page (`--format html`: the worked
+//! solutions as MathML, the figures inline), whose time grows with the count, not its square.
 
 use std::hint::black_box;
 
-use criterion::{Criterion, criterion_group, criterion_main};
-use kinematex::practice::{Options, generate};
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use kinematex::Lang;
+use kinematex::practice::{Options, PracticeSet, generate, html};
 
 fn practice(c: &mut Criterion) {
     let mut g = c.benchmark_group("practice");
@@ -25,5 +28,26 @@ fn practice(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, practice);
+fn practice_html(c: &mut Criterion) {
+    let all = generate(&Options {
+        topics: Vec::new(),
+        count: 160,
+        seed: 1,
+    })
+    .expect("generates");
+    let mut g = c.benchmark_group("practice html");
+    g.sample_size(10);
+    for n in [40, 80, 160] {
+        let set = PracticeSet {
+            questions: all.questions[..n].to_vec(),
+            ..all.clone()
+        };
+        g.bench_with_input(BenchmarkId::new("page of", n), &set, |b, set| {
+            b.iter(|| html(black_box(set), Lang::En).expect("fits in a page"))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, practice, practice_html);
 criterion_main!(benches);

@@ -367,6 +367,13 @@ fn practice(
         ));
         return ExitCode::from(2);
     }
+    // One HTML page holds a bounded number of questions: refused before any is made.
+    if matches!(format, PracticeFormat::Html)
+        && let Err(e) = practice::html_fits(&chosen, count)
+    {
+        err(&e.to_string());
+        return ExitCode::from(e.exit_code);
+    }
     let set = match practice::generate(&Options {
         topics: chosen,
         count,

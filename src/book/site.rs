@@ -331,27 +331,45 @@ fn rewrite_links(html: &str) -> String {
     out
 }
 
-/// `<img src="NAME.svg" alt="…" />` of a figure becomes the SVG inside a labelled span.
+/// `<img src="NAME.svg" alt="…" />` of a figure becomes the SVG inside a labelled span: one
+/// pass over the page (a page of a thousand figures is one walk, not a search a figure).
 fn inline_figures(html: &str, figures: &[(String, String)]) -> String {
-    let mut out = html.to_string();
+    const OPEN: &str = "<img src=\"";
+    let mut by_name: std::collections::HashMap<&str, &str> = std::collections::HashMap::new();
     for (name, svg) in figures {
-        let open = format!("<img src=\"{name}.svg\" alt=\"");
-        while let Some(at) = out.find(&open) {
-            let alt_start = at + open.len();
-            let Some(alt_len) = out[alt_start..].find('"') else {
-                break;
-            };
-            let alt = out[alt_start..alt_start + alt_len].to_string();
-            let Some(close) = out[alt_start..].find("/>").map(|i| alt_start + i + 2) else {
-                break;
-            };
-            let figure = format!(
-                "<span class=\"figure\" role=\"img\" aria-label=\"{alt}\">{}</span>",
-                svg_element(svg)
-            );
-            out.replace_range(at..close, &figure);
+        by_name.entry(name.as_str()).or_insert(svg.as_str());
+    }
+    let extra: usize = figures.iter().map(|(_, svg)| svg.len() + 64).sum();
+    let mut out = String::with_capacity(html.len() + extra);
+    let mut rest = html;
+    while let Some(at) = rest.find(OPEN) {
+        let tail = &rest[at + OPEN.len()..];
+        // The image's name, its alt text and the end of the tag, if it is a figure's.
+        let found = tail.find('"').and_then(|q| {
+            let svg = by_name.get(tail[..q].strip_suffix(".svg")?)?;
+            let after = tail[q..].strip_prefix("\" alt=\"")?;
+            let alt_len = after.find('"')?;
+            // The tag ends at its `>`, which closes it as `/>`.
+            let end = after[alt_len..].find('>')? + alt_len;
+            after[..end].ends_with('/').then_some(())?;
+            Some((svg, &after[..alt_len], after.len() - end - 1))
+        });
+        match found {
+            Some((svg, alt, left)) => {
+                out.push_str(&rest[..at]);
+                out.push_str(&format!(
+                    "<span class=\"figure\" role=\"img\" aria-label=\"{alt}\">{}</span>",
+                    svg_element(svg)
+                ));
+                rest = &tail[tail.len() - left..];
+            }
+            None => {
+                out.push_str(&rest[..at + OPEN.len()]);
+                rest = tail;
+            }
         }
     }
+    out.push_str(rest);
     out
 }
 
@@ -504,6 +522,28 @@ mod tests {
         assert_eq!(
             out,
             "<p><span class=\"figure\" role=\"img\" aria-label=\"The frames\"><svg xmlns=\"http://www.w3.org/2000/svg\"><circle r=\"1\"/></svg></span></p>"
+        );
+    }
+
+    #[test]
+    fn every_use_of_every_figure_is_inlined_and_nothing_else() {
+        let figures = [
+            ("a".to_string(), "<svg>A</svg>".to_string()),
+            ("b".into(), "<svg>B</svg>".into()),
+        ];
+        let html = "<img src=\"b.svg\" alt=\"1\" /><img src=\"c.svg\" alt=\"2\" />\
+                    <img src=\"a.svg\" alt=\"3\" /><img src=\"a.svg\" alt=\"4\"><img src=\"b.svg\" alt=\"5\" />";
+        let span = |alt: &str, svg: &str| {
+            format!("<span class=\"figure\" role=\"img\" aria-label=\"{alt}\">{svg}</span>")
+        };
+        assert_eq!(
+            inline_figures(html, &figures),
+            format!(
+                "{}<img src=\"c.svg\" alt=\"2\" />{}<img src=\"a.svg\" alt=\"4\">{}",
+                span("1", "<svg>B</svg>"),
+                span("3", "<svg>A</svg>"),
+                span("5", "<svg>B</svg>")
+            )
         );
     }
 }

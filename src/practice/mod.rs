@@ -20,7 +20,9 @@ pub(crate) mod value;
 
 pub use choices::Choice;
 pub use derive::solve_text;
-pub use render::{html, json as to_json, markdown};
+pub use render::{
+    HTML_PAGE_BYTES, html, html_fits, html_question_bytes, json as to_json, markdown,
+};
 pub use set::{MAX_COUNT, Options, PracticeError, PracticeSet, Question, generate, question};
 pub use topic::{Topic, UnknownTopic};
 pub use value::same_value;

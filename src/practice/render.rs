@@ -4,6 +4,7 @@
 
 use serde_json::Value;
 
+use crate::algebra::budget::Budget;
 use crate::render::templates::Templates;
 use crate::solution::{Block, Lang, Msg, Words};
 
@@ -290,9 +291,88 @@ pub fn markdown(set: &PracticeSet, lang: Lang) -> Result<String, PracticeError> 
     Ok(document(set, lang)?.0)
 }
 
+/// The most bytes the HTML page of a set takes without its questions (the layout, the
+/// stylesheet, the headings): about 9,000, measured.
+pub const HTML_PAGE_BYTES: usize = 10_000;
+
+/// The most bytes one question of a topic adds to the HTML page of a set (its statement,
+/// choices, answer and worked solution as MathML, its figures inline): the largest of 1,200
+/// questions of six seeds, measured, and some 15% more (a test holds every question of three
+/// other seeds to it). A page of a set is bounded by these before anything is made.
+pub fn html_question_bytes(t: Topic) -> usize {
+    match t {
+        Topic::MatrixProduct => 13_000,
+        Topic::Transform2d => 79_000,
+        Topic::Frames3d => 45_000,
+        Topic::RotationSequence => 66_000,
+        Topic::Forward2r => 29_000,
+        Topic::Forward3r => 37_000,
+        Topic::Ik2r => 47_000,
+        Topic::ScaraForward => 61_000,
+        Topic::DhForward => 102_000,
+        Topic::Jacobian2r => 39_000,
+    }
+}
+
+/// Whether `count` questions on `topics` (in turn; none: every topic) fit in one HTML page
+/// ([`MAX_PAGE_BYTES`]), from the bound of each question's topic: checked before a question
+/// is made, so that a set too large for one page is refused at once, with the largest count
+/// that fits.
+///
+/// [`MAX_PAGE_BYTES`]: crate::book::site::MAX_PAGE_BYTES
+pub fn html_fits(topics: &[Topic], count: usize) -> Result<(), PracticeError> {
+    let topics = if topics.is_empty() {
+        Topic::ALL
+    } else {
+        topics
+    };
+    let limit = crate::book::site::MAX_PAGE_BYTES;
+    let mut page = Budget::new(limit as u64);
+    let fits = page.charge(HTML_PAGE_BYTES as u64).is_ok();
+    let fitting = (0..count)
+        .take_while(|i| {
+            fits && page
+                .charge(html_question_bytes(topics[i % topics.len()]) as u64)
+                .is_ok()
+        })
+        .count();
+    if fitting == count {
+        return Ok(());
+    }
+    // The topics in the order they take turns.
+    let mut used: Vec<Topic> = Vec::new();
+    for t in topics {
+        if !used.contains(t) {
+            used.push(*t);
+        }
+    }
+    let names: Vec<&str> = used.iter().map(|t| t.name()).collect();
+    let bytes: Vec<usize> = used.iter().map(|&t| html_question_bytes(t)).collect();
+    let (least, most) = (
+        bytes.iter().min().copied().unwrap_or(0),
+        bytes.iter().max().copied().unwrap_or(0),
+    );
+    Err(PracticeError {
+        id: String::new(),
+        problem: String::new(),
+        error: format!(
+            "--count {count}: the HTML page of {count} questions could pass the page limit of {limit} bytes\n  = expected: at most {fitting} questions with --format html ({} in turn; a question adds at most {least} to {most} bytes to the page, by its topic)\n  = hint: ask for --count {fitting} or fewer, or write the set with --format markdown or --format json",
+            if used.len() == Topic::ALL.len() {
+                "every topic".to_string()
+            } else {
+                names.join(", ")
+            },
+        ),
+        exit_code: 2,
+    })
+}
+
 /// The set as one standalone HTML page (the layout of `solve --format html`), the figures
-/// inline.
+/// inline; refused before it is written when its questions could pass the page limit
+/// ([`html_fits`]).
 pub fn html(set: &PracticeSet, lang: Lang) -> Result<String, PracticeError> {
+    let topics: Vec<Topic> = set.questions.iter().map(|q| q.topic).collect();
+    html_fits(&topics, topics.len())?;
     let (markdown, figures) = document(set, lang)?;
     crate::book::site::markdown_page(
         &Words::new(Msg::PracticeTitle).say(lang),

@@ -361,3 +361,26 @@ fn a_lesson_has_one_budget_for_all_its_statements() {
     assert!(out.contains("many.md:5:1"), "{out}");
     assert!(out.contains("the whole page have budgets"), "{out}");
 }
+
+#[test]
+fn a_practice_page_too_large_is_refused_before_a_question_is_made() {
+    // 2,000 questions as one HTML page (73 s before, refused at the end): refused at once,
+    // with the largest count that fits.
+    let (code, out) = limited(&[
+        "practice".as_ref(),
+        "--count".as_ref(),
+        "2000".as_ref(),
+        "--format".as_ref(),
+        "html".as_ref(),
+    ]);
+    assert_eq!(code, Some(2), "{out}");
+    assert!(out.contains("--count 2000"), "{out}");
+    assert!(
+        out.contains("at most 161 questions with --format html"),
+        "{out}"
+    );
+    assert!(out.contains("--format markdown"), "{out}");
+    // The stated count is the largest that fits.
+    assert!(kinematex::practice::html_fits(&[], 161).is_ok());
+    assert!(kinematex::practice::html_fits(&[], 162).is_err());
+}

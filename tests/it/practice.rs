@@ -367,6 +367,55 @@ fn html_is_one_standalone_page() {
 }
 
 #[test]
+fn every_question_fits_in_the_html_bound_of_its_topic() {
+    // The bound of a set's page, known before a question is made, holds for every question of
+    // the three seeds (other seeds than those the bounds were measured on), and for a page.
+    let empty = PracticeSet {
+        seed: 1,
+        topics: Vec::new(),
+        questions: Vec::new(),
+    };
+    let page = |set: &PracticeSet| practice::html(set, kinematex::Lang::En).expect("a page");
+    let base = page(&empty).len();
+    assert!(base <= practice::HTML_PAGE_BYTES, "{base}");
+    let over = each_question(|s, q| {
+        let one = PracticeSet {
+            seed: s.seed,
+            topics: vec![q.topic],
+            questions: vec![q.clone()],
+        };
+        let bytes = page(&one).len() - base;
+        let bound = practice::html_question_bytes(q.topic);
+        if bytes > bound {
+            [(
+                format!(
+                    "{} {} of seed {}: {bytes} > {bound}",
+                    q.topic.name(),
+                    q.id,
+                    s.seed
+                ),
+                1,
+            )]
+            .into()
+        } else {
+            BTreeMap::new()
+        }
+    });
+    assert!(over.is_empty(), "{over:?}");
+    let first: Vec<Question> = sets()[0].questions[..100].to_vec();
+    let bound = practice::HTML_PAGE_BYTES
+        + first
+            .iter()
+            .map(|q| practice::html_question_bytes(q.topic))
+            .sum::<usize>();
+    let set = PracticeSet {
+        questions: first,
+        ..sets()[0].clone()
+    };
+    assert!(page(&set).len() <= bound);
+}
+
+#[test]
 fn bad_flags_are_refused_with_exit_2() {
     let cases: &[(&[&str], &str)] = &[
         (
