@@ -654,19 +654,21 @@ fn read_entry(src: &Source, e: &Entry, names: &Names) -> Result<Valued, Diagnost
             exact: Some(exact),
         }),
         Err(t) => {
-            let hint = match t.limit {
-                Limit::Budget(_) => {
-                    "the budget is for all the entries of the answer together (README, Limits): write them in a shorter form"
-                }
-                _ => "write the entry in a shorter form",
-            };
-            Err(src
+            let d = src
                 .error(
                     e.span.clone(),
                     format!("the expression is too large to compare exactly: {t}"),
                 )
-                .field(&e.field)
-                .hint(hint))
+                .field(&e.field);
+            Err(match t.limit {
+                Limit::Budget(spent) => d
+                    .expected(format!(
+                        "entries that together take at most {} term operations to expand",
+                        spent.limit
+                    ))
+                    .hint("the budget is for all the entries of the answer together (README, Limits): write them in a shorter form"),
+                _ => d.hint("write the entry in a shorter form"),
+            })
         }
     }
 }

@@ -320,6 +320,10 @@ fn an_answer_has_one_budget_for_all_its_entries() {
     assert!(out.contains("answer.toml:2:74"), "{out}");
     assert!(out.contains("field: matrix[1][3]"), "{out}");
     assert!(
+        out.contains("expected: entries that together take at most 200000"),
+        "{out}"
+    );
+    assert!(
         out.contains("all the entries of the answer together"),
         "{out}"
     );
