@@ -288,6 +288,28 @@ fn an_unreadable_statement_exits_2_located_at_its_token() {
             "not a square matrix",
             "",
         ),
+        // π is a constant and the functions are the language's: a `with` cannot give them a
+        // value (it was ignored), nor a `let` another meaning (`Rz` alone would have been the
+        // name, `Rz(b)` the rotation).
+        (
+            "with pi = 3",
+            ":5:6",
+            "`pi` is the constant π, not a symbol",
+            "gives values to symbols",
+        ),
+        (
+            "with L1 = 2, cos = 1",
+            ":5:14",
+            "`cos` is a function of the language, not a symbol",
+            "",
+        ),
+        (
+            "let Rz = Rx(a)",
+            ":5:5",
+            "`Rz` is a function of the language",
+            "choose another name",
+        ),
+        ("let I3 = Rx(a)", ":5:5", "`I3` is an identity matrix", ""),
     ];
     for (line, at, msg, hint) in cases {
         let body = format!("# A lesson\n\nProse.\n\n```kinematex\n{line}\n```\n").replacen(
@@ -657,6 +679,31 @@ fn lesson_folders_follow_the_chapter_rules() {
     let err = text(&o.stderr);
     assert_eq!(o.status.code(), Some(2), "{err}");
     assert!(err.contains("must end in `.md`, in lower case"), "{err}");
+}
+
+#[test]
+fn an_angle_written_with_an_exponent_is_proven_and_reads_back() {
+    // `2e1deg` was printed 2·10¹ with the degree sign as a second superscript, which did not
+    // read back (exit 1).
+    let (code, out, err, _d) = check_lesson(
+        "l.md",
+        "# Exponents\n\n```kinematex\ncos(2e1deg) = cos(20deg)\nwith a = 1.5e2deg\nsin(a) = 1/2\n```\n",
+    );
+    assert_eq!(code, Some(0), "{out}{err}");
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("l.md");
+    std::fs::write(
+        &path,
+        "# E\n\n```kinematex\ncos(2e1deg) = cos(20deg)\n```\n",
+    )
+    .unwrap();
+    let o = run(&["solve", path.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let page = text(&o.stdout);
+    assert!(
+        page.contains("\\cos\\left(\\left(2 \\cdot 10^{1}\\right)^{\\circ}\\right) = \\cos\\left(20^{\\circ}\\right)"),
+        "{page}"
+    );
 }
 
 #[test]
