@@ -36,7 +36,7 @@ pub(crate) struct Robot {
 }
 
 /// The rows of a frame's `matrix`, each entry with its place in the file.
-type Cells = Spanned<Vec<Spanned<Vec<Spanned<String>>>>>;
+pub(crate) type Cells = Spanned<Vec<Spanned<Vec<Spanned<String>>>>>;
 
 /// A `[robot.base]` or `[robot.tool]` table: `xyz` and/or `rpy`, or `matrix`.
 #[derive(Deserialize)]
@@ -55,6 +55,27 @@ struct LinkRow {
     alpha: Spanned<String>,
     d: Spanned<String>,
     theta: Spanned<String>,
+}
+
+impl Robot {
+    /// Where the table of links is.
+    pub(crate) fn links_span(&self) -> std::ops::Range<usize> {
+        self.links.span()
+    }
+
+    /// Where a field of link `i` (counted from 0) is written: `joint`, `a`, `alpha`, `d` or
+    /// `theta`.
+    pub(crate) fn field_span(&self, i: usize, field: &str) -> Option<std::ops::Range<usize>> {
+        let row = self.links.get_ref().get(i)?;
+        Some(match field {
+            "joint" => row.joint.span(),
+            "a" => row.a.span(),
+            "alpha" => row.alpha.span(),
+            "d" => row.d.span(),
+            "theta" => row.theta.span(),
+            _ => return None,
+        })
+    }
 }
 
 /// A loaded dh-forward problem.
@@ -268,9 +289,42 @@ fn frame(
     name: &str,
     vars: &[Symbol],
 ) -> Result<Frame, Diagnostic> {
-    let table = format!("robot.{name}");
     let r = row.get_ref();
-    if let Some(m) = &r.matrix {
+    let parts = FrameParts {
+        xyz: r.xyz.as_ref(),
+        rpy: r.rpy.as_ref(),
+        matrix: r.matrix.as_ref(),
+        span: row.span(),
+    };
+    frame_from(src, &parts, &format!("robot.{name}"), vars, LastRow::Required)
+}
+
+/// The keys of a table that gives a pose (a base or tool frame, an inverse-kinematics
+/// target) and where the table is.
+pub(crate) struct FrameParts<'a> {
+    pub(crate) xyz: Option<&'a Spanned<Vec<Spanned<String>>>>,
+    pub(crate) rpy: Option<&'a Spanned<Vec<Spanned<String>>>>,
+    pub(crate) matrix: Option<&'a Cells>,
+    pub(crate) span: std::ops::Range<usize>,
+}
+
+/// Whether a pose's `matrix` must give its last row `0 0 0 1` or may leave it out.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub(crate) enum LastRow {
+    Required,
+    Optional,
+}
+
+/// A pose from `xyz` and/or `rpy`, or `matrix` (diagnostics name `table.xyz[2]`,
+/// `table.matrix[1][3]`, counted from 1), with no joint variable of `vars` in it.
+pub(crate) fn frame_from(
+    src: &Source,
+    r: &FrameParts,
+    table: &str,
+    vars: &[Symbol],
+    last_row: LastRow,
+) -> Result<Frame, Diagnostic> {
+    if let Some(m) = r.matrix {
         if r.xyz.is_some() || r.rpy.is_some() {
             return Err(src
                 .error(m.span(), format!("[{table}] gives both `matrix` and `xyz`/`rpy`"))
@@ -278,18 +332,18 @@ fn frame(
                 .expected(format!("one way of giving the frame: {FRAME_KEYS}"))
                 .hint("keep `matrix`, or remove it and keep `xyz`/`rpy`"));
         }
-        return matrix_frame(src, m, &table, vars);
+        return matrix_frame(src, m, table, vars, last_row);
     }
     if r.xyz.is_none() && r.rpy.is_none() {
         return Err(src
-            .error(row.span(), format!("[{table}] gives no transform"))
-            .field(table.clone())
+            .error(r.span.clone(), format!("[{table}] gives no transform"))
+            .field(table.to_string())
             .expected(FRAME_KEYS)
             .hint(format!("remove [{table}] if the frame is the identity")));
     }
     let zero = || Expr::int(0);
     let mut xyz = [zero(), zero(), zero()];
-    if let Some(v) = &r.xyz {
+    if let Some(v) = r.xyz {
         let field = format!("{table}.xyz");
         for (k, e) in triple(src, v, &field, "three expressions, the translation x, y, z: [\"0\", \"0\", \"0.333\"]")?.iter().enumerate() {
             let f = format!("{field}[{}]", k + 1);
@@ -300,7 +354,7 @@ fn frame(
     }
     let z = crate::algebra::angle::AngleForm::zero;
     let mut rpy = [z(), z(), z()];
-    if let Some(v) = &r.rpy {
+    if let Some(v) = r.rpy {
         let field = format!("{table}.rpy");
         for (k, e) in triple(src, v, &field, "three angles, roll (about x), pitch (about y), yaw (about z): [\"0\", \"0\", \"90deg\"]")?.iter().enumerate() {
             let f = format!("{field}[{}]", k + 1);
@@ -317,13 +371,20 @@ fn matrix_frame(
     m: &Cells,
     table: &str,
     vars: &[Symbol],
+    last_row: LastRow,
 ) -> Result<Frame, Diagnostic> {
     let field = format!("{table}.matrix");
-    let expected = "a 4×4 homogeneous transform: 4 rows of 4 expressions, [R p; 0 0 0 1] with R a rotation";
+    let expected = match last_row {
+        LastRow::Required => "a 4×4 homogeneous transform: 4 rows of 4 expressions, [R p; 0 0 0 1] with R a rotation",
+        LastRow::Optional => "a homogeneous transform: 3 or 4 rows of 4 expressions, [R p] or [R p; 0 0 0 1] with R a rotation",
+    };
     let rows = m.get_ref();
-    if rows.len() != 4 {
+    if rows.len() != 4 && !(last_row == LastRow::Optional && rows.len() == 3) {
         return Err(src
-            .error(m.span(), format!("the matrix has {} rows; it takes 4", rows.len()))
+            .error(m.span(), format!("the matrix has {} rows; it takes {}", rows.len(), match last_row {
+                LastRow::Required => "4",
+                LastRow::Optional => "3 or 4",
+            }))
             .field(field)
             .expected(expected)
             .hint("write the last row too: [\"0\", \"0\", \"0\", \"1\"]"));
@@ -354,6 +415,9 @@ fn matrix_frame(
             r.push(x);
         }
         out.push(r);
+    }
+    if out.len() == 3 {
+        out.push(vec![Expr::int(0), Expr::int(0), Expr::int(0), Expr::int(1)]);
     }
     let matrix = Matrix::from_rows(out);
     rotation_check(src, m, &field, &matrix)?;

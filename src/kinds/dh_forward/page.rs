@@ -6,7 +6,7 @@ use crate::algebra::matrix::Matrix;
 use crate::kinds::dh_forward::input::DhForward;
 use crate::kinds::dh_forward::derive::ForwardResult;
 use crate::kinds::kind::Derivation;
-use crate::kinematics::dh::{Convention, Ends, FrameSpec, Joint, World};
+use crate::kinematics::dh::{Chain, Convention, Ends, FrameSpec, Joint, World};
 use crate::print::latex::{Notation, latex};
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, Step, bmatrix, legend_step, sums_where};
@@ -14,29 +14,8 @@ use crate::solution::{Block, Cell, Step, bmatrix, legend_step, sums_where};
 /// Entries longer than this (in LaTeX) are listed one by one under the matrix.
 const WIDE_ENTRY: usize = 48;
 
-/// The steps of a derived dh-forward problem.
-pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Vec<Step> {
-    let chain = &p.chain;
-    let r = &d.result;
-    let (fwd, shown, legend) = (&r.forward, &r.shown, &r.legend);
-    let verification = &d.verification;
-    let n = chain.links.len();
-    let t = fwd.transform();
-    let tex = |e: &Expr| latex(e, Notation::Compact, legend);
-    let mat = |m: &Matrix<Expr>| bmatrix(&m.map(tex).to_rows());
-
-    let mut steps = Vec::new();
-
-    // 1. The table.
-    let intro = Words::new(Msg::DhTableIntro);
-    let intro = match &p.robot {
-        Some(name) => intro.with("robot", name.clone()),
-        None => intro.with_words("robot", Words::new(Msg::RobotUnnamed)),
-    };
-    let convention = Words::new(match chain.convention {
-        Convention::Standard => Msg::ConventionStandard,
-        Convention::Modified => Msg::ConventionModified,
-    });
+/// The DH table of a chain: a row a link (a, α, d, θ, the joint type and its variable).
+pub(crate) fn table(chain: &Chain, tex: &dyn Fn(&Expr) -> String) -> Block {
     let rows: Vec<Vec<Cell>> = chain
         .links
         .iter()
@@ -62,6 +41,43 @@ pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Vec<Step>
             ]
         })
         .collect();
+    Block::Table {
+        head: vec![
+            Cell::Words(Words::new(Msg::ColLink)),
+            Cell::Math("a_i".into()),
+            Cell::Math("\\alpha_i".into()),
+            Cell::Math("d_i".into()),
+            Cell::Math("\\theta_i".into()),
+            Cell::Words(Words::new(Msg::ColJoint)),
+            Cell::Words(Words::new(Msg::ColVariable)),
+        ],
+        rows,
+    }
+}
+
+/// The steps of a derived dh-forward problem.
+pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Vec<Step> {
+    let chain = &p.chain;
+    let r = &d.result;
+    let (fwd, shown, legend) = (&r.forward, &r.shown, &r.legend);
+    let verification = &d.verification;
+    let n = chain.links.len();
+    let t = fwd.transform();
+    let tex = |e: &Expr| latex(e, Notation::Compact, legend);
+    let mat = |m: &Matrix<Expr>| bmatrix(&m.map(tex).to_rows());
+
+    let mut steps = Vec::new();
+
+    // 1. The table.
+    let intro = Words::new(Msg::DhTableIntro);
+    let intro = match &p.robot {
+        Some(name) => intro.with("robot", name.clone()),
+        None => intro.with_words("robot", Words::new(Msg::RobotUnnamed)),
+    };
+    let convention = Words::new(match chain.convention {
+        Convention::Standard => Msg::ConventionStandard,
+        Convention::Modified => Msg::ConventionModified,
+    });
     let rule = match chain.convention {
         Convention::Standard => (
             Msg::DhStandardRule,
@@ -80,18 +96,7 @@ pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Vec<Step>
                     .count("n", n)
                     .with_words("convention", convention),
             ),
-            Block::Table {
-                head: vec![
-                    Cell::Words(Words::new(Msg::ColLink)),
-                    Cell::Math("a_i".into()),
-                    Cell::Math("\\alpha_i".into()),
-                    Cell::Math("d_i".into()),
-                    Cell::Math("\\theta_i".into()),
-                    Cell::Words(Words::new(Msg::ColJoint)),
-                    Cell::Words(Words::new(Msg::ColVariable)),
-                ],
-                rows,
-            },
+            table(chain, &tex),
             crate::kinds::space::chain_block(chain, &p.ends, p.robot.as_deref()),
             Block::Text(Words::new(rule.0)),
             Block::Math(format!("A_i = {}", rule.1)),
