@@ -16,7 +16,7 @@ use crate::kinematics::ik::{
 };
 use crate::print::latex::number;
 use crate::solution::words::{Lang, Msg, Words};
-use crate::solution::{Block, Cell, Outcome, SolveError, Step, Unreachable};
+use crate::solution::{Annulus, Block, Cell, Outcome, SolveError, Step, Unreachable};
 use crate::verify::{Verification, tolerance_tex};
 
 pub(crate) use crate::solution::numbers::round12;
@@ -976,14 +976,14 @@ pub(crate) fn outcome(ik: &PlanarIk, e: &ElbowWork, wrist: bool) -> Outcome {
     if ik.reach != Reach::Outside {
         return Outcome::Verified;
     }
-    Outcome::Unreachable(Unreachable {
+    Outcome::Unreachable(Unreachable::Annulus(Annulus {
         wrist,
         side: e.side,
         r: round12(ik.r),
         r_min: round12(ik.r_min),
         r_max: round12(ik.r_max),
         cos_theta2: round12(e.c2.1),
-    })
+    }))
 }
 
 #[cfg(test)]

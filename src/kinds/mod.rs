@@ -145,6 +145,7 @@ registry! {
     dh_forward::DhForward,
     ik_planar::IkPlanar,
     ik_scara::IkScara,
+    ik_spatial::IkSpatial,
     jacobian::Jacobian,
     matrix_product::MatrixProduct,
     transform_2d::Transform2d,

@@ -6,6 +6,7 @@ pub mod dh_float;
 pub(crate) mod euler;
 pub(crate) mod frames;
 pub mod ik;
+pub(crate) mod ik_spatial;
 pub mod jacobian;
 pub mod numeric_ik;
 pub(crate) mod rotation;

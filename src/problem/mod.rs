@@ -156,10 +156,14 @@ pub(crate) fn check_header(
                     format!("a `{kind_name}` problem has no `expect` key"),
                 )
                 .field("expect")
-                .expected(format!(
-                    "`expect` only in {} problems",
-                    expecting.join(" and ")
-                ))
+                .expected(format!("`expect` only in {} problems", {
+                    let (last, rest) = expecting.split_last().unwrap_or((&"", &[]));
+                    if rest.is_empty() {
+                        last.to_string()
+                    } else {
+                        format!("{} and {last}", rest.join(", "))
+                    }
+                }))
                 .hint("remove the line"));
         }
         if e.get_ref().as_str() != Some("unreachable") {

@@ -49,7 +49,16 @@ pub enum Outcome {
 
 /// A target out of reach of an arm, with the numbers that show it.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Unreachable {
+pub enum Unreachable {
+    /// A planar arm's point outside the annulus it reaches.
+    Annulus(Annulus),
+    /// A six-joint arm's wrist point out of reach (or no solution on the asked branch).
+    Spatial(Spatial),
+}
+
+/// A planar arm's point outside the annulus it reaches.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Annulus {
     /// The point that must be reached is the wrist point (a three-link arm), not the target.
     pub(crate) wrist: bool,
     /// Beyond the outer circle of the reachable annulus or inside the inner one (decided
@@ -60,6 +69,19 @@ pub struct Unreachable {
     pub(crate) r_min: f64,
     pub(crate) r_max: f64,
     pub(crate) cos_theta2: f64,
+}
+
+/// Why a six-joint arm reaches no solution, with the numbers.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Spatial {
+    /// The wrist point is nearer to axis 1 than the arm's offset from it: A·cos q1 + B·sin q1 =
+    /// C has no root (√(A² + B²) < |C|).
+    Shoulder { rho: f64, offset: f64 },
+    /// The arm point is at distance r from the shoulder, outside [r_min, r_max] (r_max is
+    /// infinite for a boom).
+    Arm { r: f64, r_min: f64, r_max: f64 },
+    /// The target is reached, but on none of the branches the file asks for.
+    Branch { asked: String, reached: Vec<String> },
 }
 
 impl Unreachable {
@@ -73,22 +95,46 @@ impl Unreachable {
                 Words::new(Msg::UnreachableBeyondFloat).say(lang)
             }
         };
-        let msg = match self.side {
-            crate::kinematics::ik::Side::Outer => Msg::UnreachableOuter,
-            crate::kinematics::ik::Side::Inner => Msg::UnreachableInner,
-        };
-        let point = Words::new(if self.wrist {
-            Msg::UnreachableWrist
-        } else {
-            Msg::UnreachableTarget
-        });
-        Words::new(msg)
-            .with_words("point", point)
-            .with("r", show(self.r))
-            .with("rmin", show(self.r_min))
-            .with("rmax", show(self.r_max))
-            .with("c2", show(self.cos_theta2))
-            .say(lang)
+        match self {
+            Unreachable::Annulus(a) => {
+                let msg = match a.side {
+                    crate::kinematics::ik::Side::Outer => Msg::UnreachableOuter,
+                    crate::kinematics::ik::Side::Inner => Msg::UnreachableInner,
+                };
+                let point = Words::new(if a.wrist {
+                    Msg::UnreachableWrist
+                } else {
+                    Msg::UnreachableTarget
+                });
+                Words::new(msg)
+                    .with_words("point", point)
+                    .with("r", show(a.r))
+                    .with("rmin", show(a.r_min))
+                    .with("rmax", show(a.r_max))
+                    .with("c2", show(a.cos_theta2))
+                    .say(lang)
+            }
+            Unreachable::Spatial(Spatial::Shoulder { rho, offset }) => {
+                Words::new(Msg::UnreachableSpatialShoulder)
+                    .with("rho", show(*rho))
+                    .with("offset", show(*offset))
+                    .say(lang)
+            }
+            Unreachable::Spatial(Spatial::Arm { r, r_min, r_max }) => {
+                let w = if r_max.is_finite() {
+                    Words::new(Msg::UnreachableSpatialArm).with("rmax", show(*r_max))
+                } else {
+                    Words::new(Msg::UnreachableSpatialBoom)
+                };
+                w.with("r", show(*r)).with("rmin", show(*r_min)).say(lang)
+            }
+            Unreachable::Spatial(Spatial::Branch { asked, reached }) => {
+                Words::new(Msg::UnreachableSpatialBranch)
+                    .with("asked", asked.clone())
+                    .with("reached", reached.join(", "))
+                    .say(lang)
+            }
+        }
     }
 }
 

@@ -2,12 +2,14 @@
 //! computed independently with nalgebra ([`numeric_chain`]), must reach the target to
 //! [`FK_TOLERANCE`].
 
+use nalgebra::Matrix4;
+
 use crate::algebra::symbol::Symbol;
-use crate::kinematics::dh::Chain;
-use crate::kinematics::dh_float::numeric_chain;
+use crate::kinematics::dh::{Chain, Ends};
+use crate::kinematics::dh_float::{numeric_chain, numeric_world};
 use crate::kinematics::ik::{Branch, wrap};
 
-use super::report::{FK_TOLERANCE, Values, Verification, VerifyError};
+use super::report::{FK_TOLERANCE, TOLERANCE, Values, Verification, VerifyError};
 
 /// The target every solution must reach: the end's position (x, y, or x, y, z) and, if fixed,
 /// its heading (the angle of the tool's x axis from x0, in the base's xy plane).
@@ -78,6 +80,63 @@ pub(crate) fn verify_ik(
         canonical_terms: exact.1,
         numeric_samples: solutions.len(),
         tolerance: FK_TOLERANCE,
+        printed: 0,
+        max_error,
+    })
+}
+
+/// Forward kinematics of each joint vector of a six-joint arm (base·⁰T₆·tool computed with
+/// nalgebra from the table's rows, not from any closed form) against the whole target pose:
+/// every rotation entry to [`TOLERANCE`] and every position entry to [`TOLERANCE`] relative to
+/// the arm's size (Σ|a| + |d| at the solution, or the target's largest coordinate if larger).
+/// `exact` is the (entries, terms) compared exactly; the largest error is reported.
+pub(crate) fn verify_pose(
+    chain: &Chain,
+    ends: &Ends,
+    joints: &[Symbol],
+    others: Values,
+    solutions: &[Vec<f64>],
+    target: &Matrix4<f64>,
+    exact: (usize, usize),
+) -> Result<Verification, VerifyError> {
+    let mut max_error: f64 = 0.0;
+    for (k, q) in solutions.iter().enumerate() {
+        let value = |s: &Symbol| {
+            joints
+                .iter()
+                .position(|t| t == s)
+                .map_or_else(|| others(s), |i| q[i])
+        };
+        let m = numeric_world(chain, ends, &value);
+        let size: f64 = chain
+            .links
+            .iter()
+            .map(|l| l.a.eval(&value).abs() + l.d.eval(&value).abs())
+            .sum();
+        let scale = (0..3)
+            .fold(size, |s, i| s.max(target[(i, 3)].abs()))
+            .max(f64::MIN_POSITIVE);
+        for i in 0..3 {
+            for j in 0..4 {
+                let d = (m[(i, j)] - target[(i, j)]).abs();
+                let err = if j == 3 { d / scale } else { d };
+                if err.is_nan() || err > TOLERANCE {
+                    return Err(VerifyError::Numeric {
+                        row: i + 1,
+                        col: j + 1,
+                        sample: k,
+                        error: err,
+                    });
+                }
+                max_error = max_error.max(err);
+            }
+        }
+    }
+    Ok(Verification {
+        exact_entries: exact.0,
+        canonical_terms: exact.1,
+        numeric_samples: solutions.len(),
+        tolerance: TOLERANCE,
         printed: 0,
         max_error,
     })

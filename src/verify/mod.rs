@@ -28,7 +28,7 @@ mod tally;
 pub(crate) use exact::exact;
 pub(crate) use finite_difference::finite_differences;
 pub use forward::{verify_forward, verify_shown, verify_world};
-pub(crate) use ik::{Target, verify_ik};
+pub(crate) use ik::{Target, verify_ik, verify_pose};
 pub use sample::{Sampler, chain_symbols, lookup, sample_values, symbols_of};
 pub(crate) use tally::Tally;
 

@@ -18,6 +18,7 @@ mod files;
 mod fuzz_regressions;
 mod grade;
 mod ik;
+mod ik_spatial;
 mod latex_compiles;
 mod layers;
 mod lessons;
