@@ -1,12 +1,14 @@
-//! Benchmarks of the inverse-kinematics derivations (2R, 3R: load, derive, verify, write up)
-//! and of the PUMA 560 (Craig) Jacobian.
+//! Benchmarks of the inverse-kinematics derivations (2R, 3R: load, derive, verify, write up),
+//! of the six-joint pages (ik-spatial: the file read and the method chosen, every solution
+//! derived, verified exactly and numerically, the page written and every printed form read
+//! back) and of the PUMA 560 (Craig) Jacobian.
 
 use std::hint::black_box;
 use std::path::Path;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use kinematex::kinematics::jacobian::jacobian;
-use kinematex::{Problem, load, solve};
+use kinematex::{Problem, load, parse, solve};
 
 fn problem(rel: &str) -> Problem {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(rel);
@@ -37,5 +39,32 @@ fn derivations(c: &mut Criterion) {
     slow.finish();
 }
 
-criterion_group!(benches, derivations);
+fn six_joints(c: &mut Criterion) {
+    for (name, file) in [
+        (
+            "PUMA 560 (standard)",
+            "problems/ik-spatial/10-puma560-standard.toml",
+        ),
+        (
+            "PUMA 560 (Craig)",
+            "problems/ik-spatial/11-puma560-modified.toml",
+        ),
+        ("UR5", "problems/ik-spatial/40-ur5.toml"),
+    ] {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(file);
+        let text = std::fs::read_to_string(&path).expect("the page's file");
+        c.bench_function(&format!("ik-spatial {name}: parse and solve"), |b| {
+            b.iter(|| {
+                let p = parse(file, black_box(&text)).unwrap_or_else(|d| panic!("{d}"));
+                solve(&p).expect("solves")
+            })
+        });
+    }
+    let p = problem("problems/ik-spatial/10-puma560-standard.toml");
+    c.bench_function("ik-spatial PUMA 560 (standard): solve", |b| {
+        b.iter(|| solve(black_box(&p)).expect("solves"))
+    });
+}
+
+criterion_group!(benches, derivations, six_joints);
 criterion_main!(benches);

@@ -682,3 +682,64 @@ fn the_json_results_name_the_method_the_branches_and_the_joints() {
     );
     assert_eq!(r["wrist_point"], serde_json::json!([0.5, 0.2, 0.3]));
 }
+
+#[test]
+fn the_base_and_tool_frames_are_taken_off_the_target() {
+    // The PUMA on its pedestal (Corke's 0.67183 m, turned 30°) with a 0.2 m tool: the chain must
+    // reach base⁻¹·T·tool⁻¹, and every solution, put back with the frames, reaches T.
+    let robot = robot_text("40-puma560-standard.toml").replacen(
+        "\n[[robot.links]]",
+        "\n[robot.base]\nxyz = [\"0\", \"0\", \"0.67183\"]\nrpy = [\"0\", \"0\", \"30deg\"]\n[robot.tool]\nxyz = [\"0\", \"0\", \"0.2\"]\n\n[[robot.links]]",
+        1,
+    );
+    let chain = chain_of("40-puma560-standard.toml");
+    let names: Vec<String> = chain
+        .variables()
+        .iter()
+        .map(|v| v.name().to_string())
+        .collect();
+    let base = Matrix4::new_translation(&nalgebra::Vector3::new(0.0, 0.0, 0.67183))
+        * Rotation3::from_axis_angle(&nalgebra::Vector3::z_axis(), 30f64.to_radians())
+            .to_homogeneous();
+    let tool = Matrix4::new_translation(&nalgebra::Vector3::new(0.0, 0.0, 0.2));
+    let mut rng = Sampler::new(11);
+    for _ in 0..10 {
+        let q = joint_vector(&mut rng, &names);
+        let t = base * fk(&chain, &[], &q) * tool;
+        let r = results_of(&problem_text(&robot, &t, &[], ""));
+        let sols = solutions(&r, &names);
+        assert_eq!(sols.len(), 8);
+        assert!(sols.iter().any(|s| same(s, &q, &names, 1e-9)));
+        for s in &sols {
+            assert!((base * fk(&chain, &[], s) * tool - t).abs().max() < 1e-9);
+        }
+    }
+}
+
+#[test]
+fn an_arm_without_a_sideways_offset_has_its_shoulder_front_or_back() {
+    // The KR5 at q1 = 0 with its wrist centre ahead of axis 1 (x > 0, the side of the shoulder's
+    // offset a1 = 0.18 along x1): the shoulder faces the wrist. The other root of q1, turned by
+    // 180°, reaches over backwards.
+    let chain = chain_of("60-kuka-kr5.toml");
+    let names: Vec<String> = chain
+        .variables()
+        .iter()
+        .map(|v| v.name().to_string())
+        .collect();
+    let q = [0.0, -0.5, 0.3, 0.2, 0.8, 0.1];
+    let r = results_of(&problem_text(
+        &robot_text("60-kuka-kr5.toml"),
+        &fk(&chain, &[], &q),
+        &[],
+        "",
+    ));
+    assert!(r["wrist_point"][0].as_f64().unwrap() > 0.0);
+    let sols = solutions(&r, &names);
+    let k = sols.iter().position(|s| same(s, &q, &names, 1e-9)).unwrap();
+    assert_eq!(r["solutions"][k]["shoulder"], "front");
+    for (s, v) in sols.iter().zip(r["solutions"].as_array().unwrap()) {
+        let back = wrap(s[0] - std::f64::consts::PI).abs() < 1e-9;
+        assert_eq!(v["shoulder"] == "back", back, "{v}");
+    }
+}
