@@ -743,3 +743,59 @@ fn an_arm_without_a_sideways_offset_has_its_shoulder_front_or_back() {
         assert_eq!(v["shoulder"] == "back", back, "{v}");
     }
 }
+
+#[test]
+fn the_bundled_pages_find_their_joint_vector_exactly() {
+    // (page, the joint vector its pose was made from, in degrees, the boom in metres; the count)
+    let pages: &[(&str, [f64; 6], usize)] = &[
+        (
+            "10-puma560-standard.toml",
+            [60.0, 30.0, -30.0, 30.0, 60.0, 0.0],
+            8,
+        ),
+        (
+            "11-puma560-modified.toml",
+            [60.0, 30.0, -30.0, 30.0, 60.0, 0.0],
+            8,
+        ),
+        (
+            "20-stanford-arm.toml",
+            [30.0, 60.0, 0.5, 30.0, 60.0, 0.0],
+            8,
+        ),
+        ("30-kuka-kr5.toml", [30.0, -45.0, 45.0, 30.0, 60.0, 0.0], 8),
+        (
+            "31-abb-irb140.toml",
+            [30.0, -45.0, 45.0, 30.0, 60.0, 0.0],
+            8,
+        ),
+        ("40-ur5.toml", [30.0, -60.0, 90.0, -30.0, 60.0, 0.0], 8),
+        ("50-puma560-wrist-lined-up.toml", [0.0; 6], 7),
+    ];
+    for (page, q, count) in pages {
+        let s = crate::common::solve_bundled(&format!("problems/ik-spatial/{page}"));
+        let r = &s.results;
+        assert_eq!(r["count"], *count, "{page}");
+        let names: Vec<String> = r["solutions"][0]["joints"]
+            .as_object()
+            .unwrap()
+            .keys()
+            .cloned()
+            .collect();
+        let q: Vec<f64> = q
+            .iter()
+            .zip(&names)
+            .map(|(v, n)| if is_length(n) { *v } else { v.to_radians() })
+            .collect();
+        let hit = r["solutions"].as_array().unwrap().iter().find(|v| {
+            let js: Vec<f64> = names
+                .iter()
+                .map(|n| v["joints"][n].as_f64().unwrap_or(0.0))
+                .collect();
+            same(&js, &q, &names, 1e-9)
+        });
+        let hit = hit.unwrap_or_else(|| panic!("{page}: {q:?} is not among the solutions"));
+        assert_eq!(hit["exact"], true, "{page}: {hit}");
+        assert!(s.verification.exact_entries > 12, "{page}");
+    }
+}
