@@ -7,6 +7,7 @@ pub mod dynamics;
 pub(crate) mod euler;
 pub(crate) mod frames;
 pub mod ik;
+pub(crate) mod ik_spatial;
 pub mod jacobian;
 pub mod numeric_ik;
 pub(crate) mod rotation;

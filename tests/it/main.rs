@@ -20,6 +20,7 @@ mod fuzz_regressions;
 mod grade;
 mod guide;
 mod ik;
+mod ik_spatial;
 mod latex_compiles;
 mod layers;
 mod lessons;
