@@ -6,6 +6,7 @@ pub mod compact;
 pub mod cse;
 pub(crate) mod diff;
 pub mod expr;
+pub(crate) mod factor;
 pub mod lower;
 pub(crate) mod matrix;
 pub(crate) mod number;

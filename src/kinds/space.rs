@@ -125,7 +125,7 @@ fn values_text(values: &[(String, f64)], angles: &[String], skip: &[String]) -> 
 }
 
 /// The largest numeric length of a chain (its a and d that hold no symbol), else 1.
-fn length_scale(chain: &Chain) -> f64 {
+pub(crate) fn length_scale(chain: &Chain) -> f64 {
     let numeric = |e: &Expr| e.symbols().is_empty().then(|| e.eval(&|_| 0.0).abs());
     let s = chain
         .links
@@ -153,6 +153,12 @@ pub(crate) struct ChainDrawing {
 /// the chain, and the tool frame {t} after {n}, each end joined to its frame by a segment (a
 /// symbolic angle of a frame at 30°, any other symbol at the length scale).
 pub(crate) fn chain(chain: &Chain, ends: &Ends) -> ChainDrawing {
+    chain_at(chain, ends, &BTreeMap::new())
+}
+
+/// The chain as [`chain`] draws it, with the joint variables named in `at` at those values
+/// (radians, or lengths for prismatic joints) instead of the home position.
+pub(crate) fn chain_at(chain: &Chain, ends: &Ends, at: &BTreeMap<String, f64>) -> ChainDrawing {
     let scale = length_scale(chain);
     let (_, end_angles) = ends.symbols();
     let joints: BTreeMap<String, Joint> = chain
@@ -161,6 +167,7 @@ pub(crate) fn chain(chain: &Chain, ends: &Ends) -> ChainDrawing {
         .filter_map(|l| l.variable.as_ref().map(|v| (v.name().to_string(), l.joint)))
         .collect();
     let values = Values::new(|s: &Symbol| match joints.get(s.name()) {
+        Some(_) if at.contains_key(s.name()) => at[s.name()],
         Some(Joint::Prismatic) => 0.75 * scale,
         Some(_) => 0.0,
         None if end_angles.contains(s) => STAND_IN_DEG.to_radians(),
@@ -486,7 +493,7 @@ fn lift(r: &Matrix3<f64>) -> Matrix4<f64> {
 }
 
 /// A symbol's name as math text: `theta1` is θ with subscript 1.
-fn symbol_label(name: &str) -> Label {
+pub(crate) fn symbol_label(name: &str) -> Label {
     const GREEK: [(&str, &str); 8] = [
         ("theta", "θ"),
         ("alpha", "α"),

@@ -10,4 +10,5 @@ pub mod ik;
 pub mod jacobian;
 pub mod numeric_ik;
 pub(crate) mod rotation;
+pub(crate) mod singular;
 pub mod transform2d;

@@ -23,6 +23,7 @@ mod latex_compiles;
 mod layers;
 mod lessons;
 mod markdown_host;
+mod motion;
 mod noise;
 mod ops;
 mod practice;

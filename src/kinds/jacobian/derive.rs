@@ -53,6 +53,17 @@ pub(crate) struct JacobianResult {
     /// error when its determinant is too large to expand.
     #[serde(skip)]
     pub(crate) block: Option<Result<(Vec<usize>, SquareBlock), TooLarge>>,
+    /// The determinant's factors, constant included, with their meanings: their product is
+    /// the determinant ([`super::singular`]).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub(crate) singularities: Vec<super::singular::SingularJson>,
+    /// With no square block: the maximal minors, all of which vanish where the rank drops.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub(crate) rank_conditions: Vec<String>,
+    #[serde(skip)]
+    pub(crate) named: Option<super::singular::Named>,
+    #[serde(skip)]
+    pub(crate) minors: Option<super::singular::Minors>,
     /// The factors of the determinant that vanish for some joint values.
     #[serde(skip)]
     pub(crate) singular: Vec<Expr>,
@@ -90,6 +101,16 @@ pub(crate) fn derive(p: &Jacobian) -> Result<Derivation<JacobianResult>, SolveEr
         }
     }
 
+    let named = match &block {
+        Some(Ok((rows, b))) => Some(super::singular::name(p, &j, rows, &b.det)?),
+        _ => None,
+    };
+    let minors = match &block {
+        None => super::singular::minors(p, &j),
+        _ => None,
+    };
+    let shown = super::singular::shown(named.as_ref(), minors.as_ref());
+
     let zs: Vec<Expr> = j
         .axes
         .iter()
@@ -109,6 +130,7 @@ pub(crate) fn derive(p: &Jacobian) -> Result<Derivation<JacobianResult>, SolveEr
     if let Some(Ok((_, b))) = &block {
         all.push(&b.det_compact);
     }
+    all.extend(&shown);
     let legend = Legend::for_exprs(all);
 
     let vars = chain.variables();
@@ -150,6 +172,13 @@ pub(crate) fn derive(p: &Jacobian) -> Result<Derivation<JacobianResult>, SolveEr
         position,
         world: world.clone(),
         block,
+        singularities: named.as_ref().map(|n| n.json.clone()).unwrap_or_default(),
+        rank_conditions: minors
+            .as_ref()
+            .map(|m| m.minors.iter().map(|x| sympy(&x.expr)).collect())
+            .unwrap_or_default(),
+        named,
+        minors,
         singular,
         planar,
         legend,

@@ -22,6 +22,7 @@
 pub(crate) mod derive;
 pub(crate) mod input;
 pub(crate) mod page;
+pub(crate) mod singular;
 
 pub(crate) use input::*;
 

@@ -177,12 +177,15 @@ pub(crate) fn present(p: &Jacobian, d: &Derivation<JacobianResult>) -> Vec<Step>
             ));
             blocks.push(Block::Math(format!("\\det J = {}", tex(&b.det_compact))));
             let (factors, planar) = (&r.singular, r.planar);
-            if b.det.is_zero() {
+            let named = r.named.as_ref().filter(|_| !b.det.is_zero());
+            if let Some(n) = named {
+                blocks.extend(super::singular::blocks(p, n, &tex));
+            } else if b.det.is_zero() {
                 blocks.push(Block::Text(Words::new(Msg::JacDetZero)));
             } else if factors.is_empty() {
                 blocks.push(Block::Text(Words::new(Msg::JacDetNever)));
             }
-            for f in factors {
+            for f in factors.iter().filter(|_| named.is_none()) {
                 let w = match f {
                     Expr::Sin(form) if form.terms().len() == 1 && form.is_constant_free() => {
                         let s = &form.terms()[0].0;
@@ -211,15 +214,20 @@ pub(crate) fn present(p: &Jacobian, d: &Derivation<JacobianResult>) -> Vec<Step>
         Some(Err(e)) => blocks.push(Block::Text(
             Words::new(Msg::JacDetTooLarge).with("terms", e.terms.to_string()),
         )),
-        None => blocks.push(Block::Text(
-            Words::new(Msg::JacNotSquare)
-                .with_words(
-                    "rows",
-                    Words::new(Msg::JacLiveRows)
-                        .count("n", crate::kinematics::jacobian::live_rows(j).len()),
-                )
-                .with_words("cols", Words::new(Msg::JacColumns).count("n", n)),
-        )),
+        None => {
+            blocks.push(Block::Text(
+                Words::new(Msg::JacNotSquare)
+                    .with_words(
+                        "rows",
+                        Words::new(Msg::JacLiveRows)
+                            .count("n", crate::kinematics::jacobian::live_rows(j).len()),
+                    )
+                    .with_words("cols", Words::new(Msg::JacColumns).count("n", n)),
+            ));
+            if let Some(m) = &r.minors {
+                blocks.extend(super::singular::minor_blocks(m, &tex));
+            }
+        }
     }
     steps.push(Step {
         heading: Words::new(Msg::JacSingular),
