@@ -151,6 +151,7 @@ registry! {
     frames_3d::Frames3d,
     rotation_sequence::RotationSequence,
     dynamics::Dynamics,
+    trajectory::Trajectory,
 }
 
 impl Problem {

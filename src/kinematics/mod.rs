@@ -11,4 +11,5 @@ pub mod jacobian;
 pub mod numeric_ik;
 pub(crate) mod rotation;
 pub(crate) mod singular;
+pub(crate) mod trajectory;
 pub mod transform2d;

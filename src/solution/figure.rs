@@ -14,13 +14,48 @@ pub enum Figure {
     /// Frames, chains and rotations in space, in a projection chosen so that no two axes
     /// overlap.
     Space(SpaceFigure),
+    /// Curves in panels side by side: a trajectory's q, q̇ and q̈ against t, or a planar arm
+    /// with its manipulability ellipses.
+    Chart(Chart),
+}
+
+/// Panels of curves side by side.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Chart {
+    pub(crate) title: String,
+    pub(crate) panels: Vec<Panel>,
+}
+
+/// One panel of a chart: its axes' names, its curves, and vertical marks (the times where
+/// segments meet).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Panel {
+    pub(crate) x_label: String,
+    pub(crate) y_label: String,
+    pub(crate) series: Vec<Series>,
+    pub(crate) marks: Vec<f64>,
+    /// One unit is as long on both axes (an arm and its ellipses).
+    pub(crate) equal: bool,
+}
+
+/// A curve of a panel, in data coordinates.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Series {
+    pub(crate) points: Vec<(f64, f64)>,
+    /// 0, 1, 2: the three accents; 3: ink.
+    pub(crate) colour: usize,
+    pub(crate) dashed: bool,
+    /// Dots at the points (an arm's joints).
+    pub(crate) dots: bool,
+    /// Its name in the key, if any.
+    pub(crate) label: Option<String>,
 }
 
 impl Figure {
     /// A figure in the plane (an arm's top view or a 2D transformation), as opposed to one
     /// of frames in space.
     pub fn planar(&self) -> bool {
-        matches!(self, Figure::Arm(_) | Figure::Plane(_))
+        matches!(self, Figure::Arm(_) | Figure::Plane(_) | Figure::Chart(_))
     }
 }
 

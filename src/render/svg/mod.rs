@@ -15,6 +15,7 @@
 //! - a renderer without CSS still draws everything in black (`currentColor`).
 
 pub(crate) mod arm;
+pub(crate) mod chart;
 pub(crate) mod label;
 pub(crate) mod plane;
 pub mod sanitise;
@@ -33,5 +34,6 @@ pub fn svg(figure: &Figure, lang: Lang) -> String {
         Figure::Arm(f) => arm::arm_svg(f, lang),
         Figure::Plane(f) => plane::plane_svg(f),
         Figure::Space(f) => space::space_svg(f, lang),
+        Figure::Chart(f) => chart::chart_svg(f),
     }
 }
