@@ -186,8 +186,13 @@ pub(crate) fn present(p: &Trajectory, d: &Derivation<TrajectoryResult>) -> Vec<S
             })
         })
         .collect();
-    let name = p.joint.label();
-    let labels = [name.clone(), format!("{name}\u{307}"), format!("{name}\u{308}")];
+    let name = crate::kinds::space::symbol_label(p.joint.name()).plain();
+    let labels = [
+        Words::new(Msg::TrajPlotPosition).with("q", name.clone()),
+        Words::new(Msg::TrajPlotVelocity),
+        Words::new(Msg::TrajPlotAcceleration),
+    ]
+    .map(|w| w.say(crate::solution::words::Lang::En));
     let panels = (0..3)
         .map(|o| Panel {
             x_label: "t".into(),

@@ -41,7 +41,12 @@ fn range(p: &Panel) -> ((f64, f64), (f64, f64)) {
             (a - m, b + m)
         }
     };
-    let ((x0, x1), (y0, y1)) = (widen(x0, x1), widen(y0, y1));
+    let (x0, x1) = if p.equal || (x1 - x0).abs() < 1e-12 {
+        widen(x0, x1)
+    } else {
+        (x0, x1)
+    };
+    let (y0, y1) = widen(y0, y1);
     if p.equal {
         let (cx, cy) = ((x0 + x1) / 2.0, (y0 + y1) / 2.0);
         let h = (x1 - x0).max(y1 - y0) / 2.0;
