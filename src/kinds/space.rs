@@ -257,9 +257,10 @@ pub(crate) fn chain_at(chain: &Chain, ends: &Ends, at: &BTreeMap<String, f64>) -
         scene.frames.push(frame("t".into(), &end, false, false));
     }
     let list = values.list();
+    // The joints at home (zero) and those given in `at` are said by the caller, not stand-ins.
     let home: Vec<String> = list
         .iter()
-        .filter(|(k, v)| joints.contains_key(k) && *v == 0.0)
+        .filter(|(k, v)| joints.contains_key(k) && (*v == 0.0 || at.contains_key(k)))
         .map(|(k, _)| k.clone())
         .collect();
     let stand_in = list.len() > home.len();
