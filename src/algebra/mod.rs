@@ -2,10 +2,12 @@
 //! expression trees, compaction and matrices.
 
 pub mod angle;
+pub(crate) mod budget;
 pub mod compact;
 pub mod cse;
 pub(crate) mod diff;
 pub mod expr;
+pub(crate) mod factor;
 pub mod lower;
 pub(crate) mod matrix;
 pub(crate) mod number;

@@ -145,11 +145,14 @@ registry! {
     dh_forward::DhForward,
     ik_planar::IkPlanar,
     ik_scara::IkScara,
+    ik_spatial::IkSpatial,
     jacobian::Jacobian,
     matrix_product::MatrixProduct,
     transform_2d::Transform2d,
     frames_3d::Frames3d,
     rotation_sequence::RotationSequence,
+    dynamics::Dynamics,
+    trajectory::Trajectory,
 }
 
 impl Problem {

@@ -30,6 +30,9 @@ pub(crate) struct Axis {
     pub(crate) joint: Joint,
     /// The frame whose z axis and origin the joint moves about (i − 1 or i).
     pub(crate) frame: usize,
+    /// ∂θ/∂q (revolute) or ∂d/∂q (prismatic): ±1 for the usual tables; the column is the
+    /// axis's velocity times this rate. Free of joint angles, so the same in every basis.
+    pub(crate) rate: Poly,
     /// The axis z and origin o of that frame, in the world frame, canonical in the basis.
     pub(crate) z: [Poly; 3],
     pub(crate) origin: [Poly; 3],
@@ -59,6 +62,28 @@ impl Jacobian {
     /// the form in the basis), to compare the Jacobians of two chains whose bases differ.
     pub fn in_joint_angles(&self) -> Result<Matrix<Poly>, TooLarge> {
         self.canonical.try_map(|p| self.basis.to_joint_angles(p))
+    }
+
+    /// The axes with z and o written in the joint angles (expanded like
+    /// [`Jacobian::in_joint_angles`]), for reasoning whose sines and cosines must be the joints'.
+    pub(crate) fn axes_in_joint_angles(&self) -> Result<Vec<Axis>, TooLarge> {
+        let expand = |v: &[Poly; 3]| -> Result<[Poly; 3], TooLarge> {
+            Ok([
+                self.basis.to_joint_angles(&v[0])?,
+                self.basis.to_joint_angles(&v[1])?,
+                self.basis.to_joint_angles(&v[2])?,
+            ])
+        };
+        self.axes
+            .iter()
+            .map(|a| {
+                Ok(Axis {
+                    z: expand(&a.z)?,
+                    origin: expand(&a.origin)?,
+                    ..a.clone()
+                })
+            })
+            .collect()
     }
 }
 
@@ -201,6 +226,7 @@ pub(crate) fn jacobian_of(
             variable: var.clone(),
             joint: link.joint,
             frame: f,
+            rate,
             z,
             origin: column(t, 3),
         });

@@ -15,6 +15,7 @@
 //! ([`finite_differences`]). Each tolerance is a constant here, and a page states it with
 //! [`tolerance_tex`], never as typed text.
 
+pub mod dynamics;
 mod exact;
 mod finite_difference;
 mod forward;
@@ -29,7 +30,7 @@ mod tally;
 pub(crate) use exact::exact;
 pub(crate) use finite_difference::{determinant, finite_differences};
 pub use forward::{verify_forward, verify_shown, verify_world};
-pub(crate) use ik::{Target, verify_ik};
+pub(crate) use ik::{Target, verify_ik, verify_pose};
 pub use sample::{Sampler, chain_symbols, lookup, sample_values, symbols_of};
 pub(crate) use tally::Tally;
 

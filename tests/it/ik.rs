@@ -283,7 +283,10 @@ fn two_link_jacobian_determinant() {
         value("L1*L2*sin(theta2)").unwrap().expand().unwrap()
     );
     let md = markdown::markdown(&s, Lang::En);
-    assert!(md.contains("links 1 and 2 lie along one line"), "{md}");
+    assert!(
+        md.contains("**Links 1 and 2 in line.** $s_{2} = 0$"),
+        "{md}"
+    );
 }
 
 #[test]

@@ -22,21 +22,50 @@ pub(crate) struct Input {
     robot: Robot,
 }
 
-/// The `[robot]` table, shared by every kind that takes a DH chain (dh-forward, jacobian).
+/// The `[robot]` table, shared by every kind that takes a DH chain (dh-forward, jacobian,
+/// dynamics); its rows are dh-forward's, or a kind's own rows that hold the DH parameters and
+/// more ([`DhRow`]).
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-pub(crate) struct Robot {
+pub(crate) struct Robot<L = LinkRow> {
     pub(crate) name: Option<String>,
     convention: Option<Spanned<String>>,
     /// The pose of DH frame {0} in the world frame.
     base: Option<Spanned<FrameRow>>,
     /// The pose of the tool frame in the last DH frame {n}.
     tool: Option<Spanned<FrameRow>>,
-    links: Spanned<Vec<LinkRow>>,
+    pub(crate) links: Spanned<Vec<L>>,
+}
+
+/// A row of the DH table: its joint type and four parameters, each with its place in the file.
+pub(crate) trait DhRow {
+    fn joint(&self) -> &Spanned<String>;
+    fn a(&self) -> &Spanned<String>;
+    fn alpha(&self) -> &Spanned<String>;
+    fn d(&self) -> &Spanned<String>;
+    fn theta(&self) -> &Spanned<String>;
+}
+
+impl DhRow for LinkRow {
+    fn joint(&self) -> &Spanned<String> {
+        &self.joint
+    }
+    fn a(&self) -> &Spanned<String> {
+        &self.a
+    }
+    fn alpha(&self) -> &Spanned<String> {
+        &self.alpha
+    }
+    fn d(&self) -> &Spanned<String> {
+        &self.d
+    }
+    fn theta(&self) -> &Spanned<String> {
+        &self.theta
+    }
 }
 
 /// The rows of a frame's `matrix`, each entry with its place in the file.
-type Cells = Spanned<Vec<Spanned<Vec<Spanned<String>>>>>;
+pub(crate) type Cells = Spanned<Vec<Spanned<Vec<Spanned<String>>>>>;
 
 /// A `[robot.base]` or `[robot.tool]` table: `xyz` and/or `rpy`, or `matrix`.
 #[derive(Deserialize)]
@@ -49,12 +78,33 @@ struct FrameRow {
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-struct LinkRow {
+pub(crate) struct LinkRow {
     joint: Spanned<String>,
     a: Spanned<String>,
     alpha: Spanned<String>,
     d: Spanned<String>,
     theta: Spanned<String>,
+}
+
+impl Robot {
+    /// Where the table of links is.
+    pub(crate) fn links_span(&self) -> std::ops::Range<usize> {
+        self.links.span()
+    }
+
+    /// Where a field of link `i` (counted from 0) is written: `joint`, `a`, `alpha`, `d` or
+    /// `theta`.
+    pub(crate) fn field_span(&self, i: usize, field: &str) -> Option<std::ops::Range<usize>> {
+        let row = self.links.get_ref().get(i)?;
+        Some(match field {
+            "joint" => row.joint.span(),
+            "a" => row.a.span(),
+            "alpha" => row.alpha.span(),
+            "d" => row.d.span(),
+            "theta" => row.theta.span(),
+            _ => return None,
+        })
+    }
 }
 
 /// A loaded dh-forward problem.
@@ -81,7 +131,7 @@ pub(crate) fn load(f: Input, src: &Source) -> Result<DhForward, Diagnostic> {
 }
 
 /// The chain of a `[robot]` table, checked row by row (diagnostics name `robot.links[i]`).
-pub(crate) fn robot_chain(src: &Source, robot: &Robot) -> Result<Chain, Diagnostic> {
+pub(crate) fn robot_chain<L: DhRow>(src: &Source, robot: &Robot<L>) -> Result<Chain, Diagnostic> {
     let convention = match &robot.convention {
         None => Convention::Standard,
         Some(c) => match c.get_ref().parse::<Convention>() {
@@ -118,12 +168,12 @@ pub(crate) fn robot_chain(src: &Source, robot: &Robot) -> Result<Chain, Diagnost
     let mut links: Vec<Link> = Vec::with_capacity(rows.len());
     for (i, row) in rows.iter().enumerate() {
         let path = |field: &str| path_of(i, field);
-        let joint = match row.joint.get_ref().parse::<Joint>() {
+        let joint = match row.joint().get_ref().parse::<Joint>() {
             Ok(j) => j,
             Err(_) => {
-                let other = row.joint.get_ref().as_str();
+                let other = row.joint().get_ref().as_str();
                 return Err(src
-                    .error(row.joint.span(), format!("unknown joint type `{other}`"))
+                    .error(row.joint().span(), format!("unknown joint type `{other}`"))
                     .field(path("joint"))
                     .expected("\"revolute\", \"prismatic\" or \"fixed\"")
                     .maybe_hint(
@@ -132,15 +182,15 @@ pub(crate) fn robot_chain(src: &Source, robot: &Robot) -> Result<Chain, Diagnost
                     ));
             }
         };
-        let a = value_field(src, &row.a, &path("a"))?;
-        let alpha = angle_field(src, &row.alpha, &path("alpha"))?;
-        let d = value_field(src, &row.d, &path("d"))?;
-        let theta = angle_field(src, &row.theta, &path("theta"))?;
+        let a = value_field(src, row.a(), &path("a"))?;
+        let alpha = angle_field(src, row.alpha(), &path("alpha"))?;
+        let d = value_field(src, row.d(), &path("d"))?;
+        let theta = angle_field(src, row.theta(), &path("theta"))?;
         let link = Link::new(joint, a, alpha, d, theta).map_err(|e| {
             let span = if e.field == "theta" {
-                row.theta.span()
+                row.theta().span()
             } else {
-                row.d.span()
+                row.d().span()
             };
             let expected = if e.field == "theta" {
                 "for a revolute joint, an angle with one symbol, its variable: \"theta1\" or \"q2 - 90deg\""
@@ -156,9 +206,9 @@ pub(crate) fn robot_chain(src: &Source, robot: &Robot) -> Result<Chain, Diagnost
             && let Some(k) = links.iter().position(|l| l.variable.as_ref() == Some(v))
         {
             let span = if link.joint == Joint::Prismatic {
-                row.d.span()
+                row.d().span()
             } else {
-                row.theta.span()
+                row.theta().span()
             };
             return Err(src
                 .error(
@@ -181,10 +231,10 @@ pub(crate) fn robot_chain(src: &Source, robot: &Robot) -> Result<Chain, Diagnost
         let theta_syms: Vec<_> = l.theta.terms().iter().map(|(s, _)| s.clone()).collect();
         let alpha_syms: Vec<_> = l.alpha.terms().iter().map(|(s, _)| s.clone()).collect();
         let fields = [
-            ("a", &row.a, l.a.symbols(), true),
-            ("alpha", &row.alpha, alpha_syms, true),
-            ("d", &row.d, l.d.symbols(), l.joint != Joint::Prismatic),
-            ("theta", &row.theta, theta_syms, l.joint != Joint::Revolute),
+            ("a", row.a(), l.a.symbols(), true),
+            ("alpha", row.alpha(), alpha_syms, true),
+            ("d", row.d(), l.d.symbols(), l.joint != Joint::Prismatic),
+            ("theta", row.theta(), theta_syms, l.joint != Joint::Revolute),
         ];
         for (name, spanned, syms, constant) in fields {
             if !constant {
@@ -211,7 +261,7 @@ pub(crate) fn robot_chain(src: &Source, robot: &Robot) -> Result<Chain, Diagnost
 /// The base and tool frames of a `[robot]` table, checked (diagnostics name `robot.base.xyz[2]`,
 /// `robot.tool.matrix[1][3]`, counted from 1). A frame that is exactly the identity is kept: it
 /// changes nothing, but the page shows what the file says.
-pub(crate) fn robot_ends(src: &Source, robot: &Robot, chain: &Chain) -> Result<Ends, Diagnostic> {
+pub(crate) fn robot_ends<L>(src: &Source, robot: &Robot<L>, chain: &Chain) -> Result<Ends, Diagnostic> {
     let vars = chain.variables();
     let base = match &robot.base {
         Some(row) => Some(frame(src, row, "base", &vars)?),
@@ -268,9 +318,42 @@ fn frame(
     name: &str,
     vars: &[Symbol],
 ) -> Result<Frame, Diagnostic> {
-    let table = format!("robot.{name}");
     let r = row.get_ref();
-    if let Some(m) = &r.matrix {
+    let parts = FrameParts {
+        xyz: r.xyz.as_ref(),
+        rpy: r.rpy.as_ref(),
+        matrix: r.matrix.as_ref(),
+        span: row.span(),
+    };
+    frame_from(src, &parts, &format!("robot.{name}"), vars, LastRow::Required)
+}
+
+/// The keys of a table that gives a pose (a base or tool frame, an inverse-kinematics
+/// target) and where the table is.
+pub(crate) struct FrameParts<'a> {
+    pub(crate) xyz: Option<&'a Spanned<Vec<Spanned<String>>>>,
+    pub(crate) rpy: Option<&'a Spanned<Vec<Spanned<String>>>>,
+    pub(crate) matrix: Option<&'a Cells>,
+    pub(crate) span: std::ops::Range<usize>,
+}
+
+/// Whether a pose's `matrix` must give its last row `0 0 0 1` or may leave it out.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub(crate) enum LastRow {
+    Required,
+    Optional,
+}
+
+/// A pose from `xyz` and/or `rpy`, or `matrix` (diagnostics name `table.xyz[2]`,
+/// `table.matrix[1][3]`, counted from 1), with no joint variable of `vars` in it.
+pub(crate) fn frame_from(
+    src: &Source,
+    r: &FrameParts,
+    table: &str,
+    vars: &[Symbol],
+    last_row: LastRow,
+) -> Result<Frame, Diagnostic> {
+    if let Some(m) = r.matrix {
         if r.xyz.is_some() || r.rpy.is_some() {
             return Err(src
                 .error(m.span(), format!("[{table}] gives both `matrix` and `xyz`/`rpy`"))
@@ -278,18 +361,18 @@ fn frame(
                 .expected(format!("one way of giving the frame: {FRAME_KEYS}"))
                 .hint("keep `matrix`, or remove it and keep `xyz`/`rpy`"));
         }
-        return matrix_frame(src, m, &table, vars);
+        return matrix_frame(src, m, table, vars, last_row);
     }
     if r.xyz.is_none() && r.rpy.is_none() {
         return Err(src
-            .error(row.span(), format!("[{table}] gives no transform"))
-            .field(table.clone())
+            .error(r.span.clone(), format!("[{table}] gives no transform"))
+            .field(table.to_string())
             .expected(FRAME_KEYS)
             .hint(format!("remove [{table}] if the frame is the identity")));
     }
     let zero = || Expr::int(0);
     let mut xyz = [zero(), zero(), zero()];
-    if let Some(v) = &r.xyz {
+    if let Some(v) = r.xyz {
         let field = format!("{table}.xyz");
         for (k, e) in triple(src, v, &field, "three expressions, the translation x, y, z: [\"0\", \"0\", \"0.333\"]")?.iter().enumerate() {
             let f = format!("{field}[{}]", k + 1);
@@ -300,7 +383,7 @@ fn frame(
     }
     let z = crate::algebra::angle::AngleForm::zero;
     let mut rpy = [z(), z(), z()];
-    if let Some(v) = &r.rpy {
+    if let Some(v) = r.rpy {
         let field = format!("{table}.rpy");
         for (k, e) in triple(src, v, &field, "three angles, roll (about x), pitch (about y), yaw (about z): [\"0\", \"0\", \"90deg\"]")?.iter().enumerate() {
             let f = format!("{field}[{}]", k + 1);
@@ -317,13 +400,20 @@ fn matrix_frame(
     m: &Cells,
     table: &str,
     vars: &[Symbol],
+    last_row: LastRow,
 ) -> Result<Frame, Diagnostic> {
     let field = format!("{table}.matrix");
-    let expected = "a 4×4 homogeneous transform: 4 rows of 4 expressions, [R p; 0 0 0 1] with R a rotation";
+    let expected = match last_row {
+        LastRow::Required => "a 4×4 homogeneous transform: 4 rows of 4 expressions, [R p; 0 0 0 1] with R a rotation",
+        LastRow::Optional => "a homogeneous transform: 3 or 4 rows of 4 expressions, [R p] or [R p; 0 0 0 1] with R a rotation",
+    };
     let rows = m.get_ref();
-    if rows.len() != 4 {
+    if rows.len() != 4 && !(last_row == LastRow::Optional && rows.len() == 3) {
         return Err(src
-            .error(m.span(), format!("the matrix has {} rows; it takes 4", rows.len()))
+            .error(m.span(), format!("the matrix has {} rows; it takes {}", rows.len(), match last_row {
+                LastRow::Required => "4",
+                LastRow::Optional => "3 or 4",
+            }))
             .field(field)
             .expected(expected)
             .hint("write the last row too: [\"0\", \"0\", \"0\", \"1\"]"));
@@ -354,6 +444,9 @@ fn matrix_frame(
             r.push(x);
         }
         out.push(r);
+    }
+    if out.len() == 3 {
+        out.push(vec![Expr::int(0), Expr::int(0), Expr::int(0), Expr::int(1)]);
     }
     let matrix = Matrix::from_rows(out);
     rotation_check(src, m, &field, &matrix)?;
