@@ -54,7 +54,7 @@ pub enum ConvertError {
     /// The proof needs a product beyond the limits of the canonical form (exit 2, as for a
     /// chain too large to solve).
     #[error(
-        "error: the conversion cannot be proven: {detail}\n  --> {file}\n  = hint: see README, Limits\n"
+        "error: the conversion cannot be proven: {detail}\n  --> {file}\n  = hint: see the guide, Budgets and limits\n"
     )]
     TooLarge { file: String, detail: String },
 }

@@ -167,7 +167,7 @@ enum ConventionArg {
 enum PracticeFormat {
     Markdown,
     Html,
-    /// The schema of the README: {"seed", "questions": [{"id", "topic", "statement", "problem",
+    /// The schema of the guide (Practice): {"seed", "questions": [{"id", "topic", "statement", "problem",
     /// "answer", "choices", "correct"}]}.
     Json,
 }

@@ -666,7 +666,7 @@ fn read_entry(src: &Source, e: &Entry, names: &Names) -> Result<Valued, Diagnost
                         "entries that together take at most {} term operations to expand",
                         spent.limit
                     ))
-                    .hint("the budget is for all the entries of the answer together (README, Limits): write them in a shorter form"),
+                    .hint("the budget is for all the entries of the answer together (the guide, Budgets and limits): write them in a shorter form"),
                 _ => d.hint("write the entry in a shorter form"),
             })
         }

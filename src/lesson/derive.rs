@@ -205,7 +205,7 @@ fn too_large(src: &Source, span: &Range<usize>, why: &str) -> Diagnostic {
         span.clone(),
         format!("the expression is too large to expand exactly: {why}"),
     )
-    .hint("see README, Limits: a statement and the whole page have budgets; split the statement or the page, or use smaller matrices")
+    .hint("see the guide, Budgets and limits: a statement and the whole page have budgets; split the statement or the page, or use smaller matrices")
 }
 
 fn expr_error(src: &Source, e: ExprError, offset: usize) -> Diagnostic {

@@ -186,7 +186,7 @@ pub fn lesson(file: &str, text: &str, dir: &Path, lang: Lang) -> Result<Lesson, 
         .map_err(|_| Diagnostic::file(file, "the blocks are not valid UTF-8"))?;
 
     // One budget for the whole page: its statements, each within the limits of one formula,
-    // are refused where their total runs out (README, Limits).
+    // are refused where their total runs out (the guide, Budgets and limits).
     let ((derived, audit), _) = budget::with(Budget::new(budget::LESSON_WORK), || {
         crate::print::audit::scope(|| -> Result<_, LessonError> {
             let mut deriver = Deriver::new(&src, &masked);

@@ -389,7 +389,7 @@ pub fn html(set: &PracticeSet, lang: Lang) -> Result<String, PracticeError> {
     })
 }
 
-/// The set as JSON, with the schema of the README.
+/// The set as JSON, with the schema of the guide (Practice).
 pub fn json(set: &PracticeSet) -> String {
     let mut out =
         serde_json::to_string_pretty(&super::set::set_json(set)).expect("a set serialises");

@@ -184,7 +184,7 @@ impl Question {
     }
 }
 
-/// The JSON document of a set, with the schema of the README (`practice --format json`).
+/// The JSON document of a set, with the schema of the guide (Practice; `practice --format json`).
 pub(crate) fn set_json(set: &PracticeSet) -> Value {
     let questions: Vec<Value> = set
         .questions

@@ -268,7 +268,7 @@ const MAX_NAME: usize = 64;
 const DELIMITER_CHARS: &[char] = &['(', ')', '[', ']', '.', '|', '/'];
 
 /// What the refusals expect.
-pub const EXPECTED: &str = "math written with the commands of the book: Greek letters, \\frac, \\sqrt, \\cos, \\operatorname{…}, \\left(…\\right), \\begin{bmatrix}…\\end{bmatrix}, \\cdot, \\times, \\quad, \\hat{…}, \\mathrm{…}, \\text{…} (the whole list: README, \"TeX in the LaTeX output\")";
+pub const EXPECTED: &str = "math written with the commands of the book: Greek letters, \\frac, \\sqrt, \\cos, \\operatorname{…}, \\left(…\\right), \\begin{bmatrix}…\\end{bmatrix}, \\cdot, \\times, \\quad, \\hat{…}, \\mathrm{…}, \\text{…} (the whole list: the guide, LaTeX, \"TeX in the LaTeX output\")";
 
 /// The kind of an allowed command, if it is one.
 pub fn command(name: &str) -> Option<Kind> {
@@ -677,7 +677,7 @@ impl MathWriter<'_, '_> {
                     .min();
                 let hint = match near {
                     Some((_, n)) => format!("did you mean `\\{n}`?"),
-                    None => "the LaTeX output takes only the math commands listed in the README; files, definitions and other TeX primitives are never written".to_string(),
+                    None => "the LaTeX output takes only the math commands listed in the guide (LaTeX); files, definitions and other TeX primitives are never written".to_string(),
                 };
                 self.refuse(
                     i..end,
@@ -1698,20 +1698,21 @@ mod tests {
     }
 
     #[test]
-    fn readme_lists_the_allowlist() {
-        let readme = include_str!("../../README.md");
-        let section = readme
-            .split("### TeX in the LaTeX output")
+    fn the_guide_lists_the_allowlist() {
+        let page = include_str!("../../guide/book/04-latex.md");
+        let section = page
+            .split("## TeX in the LaTeX output")
             .nth(1)
-            .expect("the README's section on the TeX allowlist");
+            .expect("the guide's section on the TeX allowlist");
+        // The list: the section's items, from the first `- ` line to the end of the list.
         let list: String = section
             .lines()
-            .skip_while(|l| !l.starts_with("    "))
-            .take_while(|l| l.starts_with("    ") || l.is_empty())
+            .skip_while(|l| !l.starts_with("- "))
+            .take_while(|l| l.starts_with("- ") || l.starts_with("  "))
             .collect::<Vec<_>>()
             .join(" ");
         let mut listed: Vec<&str> = list
-            .split_whitespace()
+            .split(|c: char| c.is_whitespace() || c == '`')
             .filter_map(|w| w.strip_prefix('\\'))
             .filter(|w| !w.is_empty() && w.chars().all(|c| c.is_ascii_alphabetic()))
             .collect();
@@ -1720,12 +1721,18 @@ mod tests {
         ours.sort_unstable();
         assert_eq!(
             listed, ours,
-            "the README lists the commands of tex::COMMANDS"
+            "guide/book/04-latex.md lists the commands of tex::COMMANDS"
         );
         for env in ENVIRONMENTS {
             assert!(
                 list.contains(&format!("{{{env}}}")),
-                "the README lists {env}"
+                "guide/book/04-latex.md lists {env}"
+            );
+        }
+        for c in CONTROL_SYMBOLS {
+            assert!(
+                list.contains(&format!("\\{c}")),
+                "guide/book/04-latex.md lists \\{c}"
             );
         }
     }

@@ -216,7 +216,7 @@ pub enum SolveError {
     /// A product whose size, bounded from its factors before multiplying, passes the term
     /// budget (bad input: exit 2).
     #[error(
-        "the product {name} is too large to expand exactly: its entries could hold {bound} terms together (Σ|a_ik|·|b_kj| over its factors), over the limit of {} (see README, Limits)",
+        "the product {name} is too large to expand exactly: its entries could hold {bound} terms together (Σ|a_ik|·|b_kj| over its factors), over the limit of {} (see the guide, Budgets and limits)",
         crate::algebra::poly::MAX_TERMS
     )]
     ProductBound { name: String, bound: usize },
@@ -282,10 +282,10 @@ fn chain_too_large(e: &crate::algebra::matrix::ProductError) -> String {
     use crate::algebra::poly::Limit;
     match e {
         ProductError::TooLarge(t) if t.limit != Limit::Terms => {
-            format!("the chain cannot be expanded exactly: {t} (see README, Limits)")
+            format!("the chain cannot be expanded exactly: {t} (see the guide, Budgets and limits)")
         }
         ProductError::TooLarge(t) => format!(
-            "the chain is too large to expand exactly: its partial product reached {} canonical terms, over the limit of {} (see README, Limits); chains with many revolute joints on twisted axes grow exponentially",
+            "the chain is too large to expand exactly: its partial product reached {} canonical terms, over the limit of {} (see the guide, Budgets and limits); chains with many revolute joints on twisted axes grow exponentially",
             t.terms,
             crate::kinematics::dh::MAX_CHAIN_TERMS
         ),
@@ -297,7 +297,9 @@ fn chain_too_large(e: &crate::algebra::matrix::ProductError) -> String {
 /// budgets as the algebra says them.
 fn expansion_too_large(t: &crate::algebra::poly::TooLarge) -> String {
     if t.limit != crate::algebra::poly::Limit::Terms {
-        return format!("the expressions cannot be expanded exactly: {t} (see README, Limits)");
+        return format!(
+            "the expressions cannot be expanded exactly: {t} (see the guide, Budgets and limits)"
+        );
     }
     format!(
         "the expressions are too large to expand exactly (about {} terms)",

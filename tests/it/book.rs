@@ -179,7 +179,7 @@ fn failed_verification_fails_the_build_and_keeps_the_book() {
         "{shown}"
     );
     assert_eq!(read_tree(&out), before, "the previous book was changed");
-    // The book and its lock file (which stays, see README): nothing else.
+    // The book and its lock file (which stays, see the guide, The book): nothing else.
     let left = crate::common::names_in(tmp.path());
     assert_eq!(
         left,

@@ -164,7 +164,7 @@ fn closed_forms_are_at_least_as_compact_as_published() {
         4 * shared <= 3 * plain,
         "shared {shared} ops > 75% of plain {plain}"
     );
-    // (robot, convention, the published form's count, ours plain and shared as the README
+    // (robot, convention, the published form's count, ours plain and shared as the guide
     // gives them)
     let cases = [
         ("PUMA 560", "modified", 265, 261, 167),     // Craig eq. 3.14
@@ -183,7 +183,7 @@ fn closed_forms_are_at_least_as_compact_as_published() {
         assert_eq!(
             (*p, *s),
             (ours_plain, ours),
-            "{problem}: {p} ops plain, {s} shared; the README says {ours_plain} and {ours} \
+            "{problem}: {p} ops plain, {s} shared; the guide says {ours_plain} and {ours} \
              (update it if the form changed)"
         );
     }

@@ -1,4 +1,4 @@
-//! Inputs that crashed, hung or exhausted a fuzz target (`fuzz/`, see the README), minimised,
+//! Inputs that crashed, hung or exhausted a fuzz target (`fuzz/`, see the guide, Fuzzing), minimised,
 //! one line a case. Each is run through the binary (`kinematex check`), so that a stack
 //! overflow or an abort fails the case instead of the whole test run: the answer must be a
 //! verified result (exit 0) or a located refusal (exit 2), never a failed verification (1), a

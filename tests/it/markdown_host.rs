@@ -1,4 +1,4 @@
-//! Markdown a code host renders: the book's pages keep the rule in the README ("Math on a code
+//! Markdown a code host renders: the book's pages keep the rule of the guide ("Math on a code
 //! host"). A code host's Markdown reads a backslash before ASCII punctuation as an escape before
 //! its math renderer sees the formula, so inline math holds no `\\`, `\{`, `\,`, `\;` (nor any
 //! other backslash before punctuation), and display math has one matrix row a line.

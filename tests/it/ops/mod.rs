@@ -1,6 +1,6 @@
 //! SymPy's `count_ops`, in Rust, for the strings kinematex prints (`solve --format json`).
 //!
-//! The compactness figures of the README are SymPy's `count_ops(parse_expr(s, evaluate=False))`
+//! The compactness figures of the guide are SymPy's `count_ops(parse_expr(s, evaluate=False))`
 //! summed over the entries of a closed form. This module reproduces that count without Python,
 //! so that the compactness test runs from a clone alone; `compactness.rs` cross-checks it
 //! against SymPy wherever SymPy is installed.
