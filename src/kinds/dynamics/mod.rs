@@ -4,32 +4,12 @@
 //! frames included), each link also carrying its inertial data in its own DH frame {i}:
 //!
 //! ```toml
-//! title = "Two-link planar arm with point masses: equations of motion"
-//! kind = "dynamics"
-//! [robot]
-//! convention = "standard"       # or "modified" (Craig)
-//! [[robot.links]]
-//! joint = "revolute"
-//! a = "l1"
-//! alpha = "0"
-//! d = "0"
-//! theta = "theta1"
-//! mass = "m1"                   # a number or an expression; "0" for a link without mass
-//! com = ["0", "0", "0"]         # the centre of mass in frame {1} (standard: at the link's end)
-//! inertia = ["0", "0", "0"]     # about the centre of mass, in frame {1}'s axes: the diagonal
-//!                               # [Ixx, Iyy, Izz], or three rows of three (symmetric)
-//! [[robot.links]]
-//! joint = "revolute"
-//! a = "l2"
-//! alpha = "0"
-//! d = "0"
-//! theta = "theta2"
-//! mass = "m2"
-//! com = ["0", "0", "0"]
-//! inertia = ["0", "0", "0"]
-//! [gravity]
-//! vector = ["0", "-g", "0"]     # the gravitational acceleration in the base frame
+#![doc = include_str!("../../../guide/files/51-dynamics.toml")]
 //! ```
+//!
+//! The example is the guide's own file, solved when the guide is built and by
+//! `tests/it/guide.rs`; `guide/files/50-dynamics.md` describes every key, the results and
+//! the refusals.
 //!
 //! Every link needs `mass`, `com` and `inertia`; a tensor must be symmetric and positive
 //! semi-definite (checked by its eigenvalues when numeric; with symbols, as far as its form

@@ -4,26 +4,12 @@
 //! kinematics, the degenerate poses and a target out of reach explained.
 //!
 //! ```toml
-//! title = "PUMA 560: reach a pose"
-//! kind = "ik-spatial"
-//! expect = "unreachable"     # optional: a target out of reach on purpose
-//! [robot]                    # exactly as dh-forward: convention, base, tool, links
-//! name = "PUMA 560"
-//! convention = "modified"
-//! [[robot.links]]
-//! joint = "revolute"
-//! a = "0"
-//! alpha = "0"
-//! d = "0"
-//! theta = "theta1"
-//! # … six links in all
-//! [target]                   # the pose of the tool frame in the world frame
-//! matrix = [["0", "0", "1", "0.6"], ["0", "-1", "0", "0.15"], ["1", "0", "0", "0.3"]]
-//! # or: xyz = ["0.6", "0.15", "0.3"] and rpy = ["0", "90deg", "0"]; the last row may be left out
-//! branch = "shoulder-right/elbow-up/no-flip"   # optional: any of the three parts
-//! [values]                   # numbers for the table's symbols
-//! a2 = "0.4318"
+#![doc = include_str!("../../../guide/files/35-ik-spatial.toml")]
 //! ```
+//!
+//! The example is the guide's own file, solved when the guide is built and by
+//! `tests/it/guide.rs`; `guide/files/34-ik-spatial.md` describes every key, the results and
+//! the refusals.
 //!
 //! The table's twists and angle offsets must be numbers; its lengths may be symbols with
 //! values. The results ([`derive::SpatialResult`]) are the method, the wrist point, and

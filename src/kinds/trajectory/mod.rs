@@ -2,24 +2,12 @@
 //! boundary conditions and proven exactly.
 //!
 //! ```toml
-//! title = "A cubic from rest to rest"
-//! kind = "trajectory"
-//! profile = "cubic"       # "cubic", "quintic" or "lspb"
-//! joint = "theta1"        # the joint's name on the page (default q)
-//! q0 = "15"               # numbers or expressions in symbols (not t, the time)
-//! qf = "75"
-//! tf = "3"                # a positive number, or a positive multiple of one symbol
-//! v0 = "0"                # cubic and quintic; 0 when left out
-//! vf = "0"
-//! # a0 = "0"              # quintic only: the accelerations at the ends
-//! # af = "0"
-//! # cruise = "15"         # lspb only: the velocity of the linear segment (numbers only)
-//! # [[via]]               # cubic only: via points, times increasing inside (0, tf)
-//! # t = "1"
-//! # q = "40"
-//! # v = "10"              # optional with numbers: Craig's rule (0 where the slopes change
-//! #                       # sign, else their average)
+#![doc = include_str!("../../../guide/files/61-trajectory.toml")]
 //! ```
+//!
+//! The example is the guide's own file, solved when the guide is built and by
+//! `tests/it/guide.rs`; `guide/files/60-trajectory.md` describes every key, the results and
+//! the refusals.
 //!
 //! A cubic meets q and q̇ at both ends (4 conditions), a quintic q, q̇ and q̈ (6); each
 //! polynomial's coefficients solve the linear system M a = b (Cramer's rule, det M a monomial
