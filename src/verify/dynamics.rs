@@ -281,6 +281,67 @@ mod tests {
     use super::*;
     use crate::kinematics::dynamics::tests::{CRAIG_6_60, craig_2r};
 
+    /// The numeric check of Craig's two-link arm (M, C q̇ and G written out by hand, τ his
+    /// eq. 6.60), with `delta` added to one entry of one form.
+    fn check(delta: Option<(&str, usize, &str)>) -> Result<Verification, VerifyError> {
+        let v = |e: &str| crate::algebra::lower::value(e).unwrap();
+        let mut mass = [
+            "m2*l2^2 + 2*m2*l1*l2*cos(theta2) + (m1 + m2)*l1^2",
+            "m2*l2^2 + m2*l1*l2*cos(theta2)",
+            "m2*l2^2 + m2*l1*l2*cos(theta2)",
+            "m2*l2^2",
+        ]
+        .map(v);
+        let mut velocity = [
+            "-m2*l1*l2*sin(theta2)*thetadot2^2 - 2*m2*l1*l2*sin(theta2)*thetadot1*thetadot2",
+            "m2*l1*l2*sin(theta2)*thetadot1^2",
+        ]
+        .map(v);
+        let mut gravity = [
+            "m2*l2*g*cos(theta1 + theta2) + (m1 + m2)*l1*g*cos(theta1)",
+            "m2*l2*g*cos(theta1 + theta2)",
+        ]
+        .map(v);
+        let mut torque = CRAIG_6_60.map(v);
+        if let Some((form, k, d)) = delta {
+            let e = match form {
+                "M" => &mut mass[k],
+                "C" => &mut velocity[k],
+                "G" => &mut gravity[k],
+                _ => &mut torque[k],
+            };
+            *e = Expr::add(vec![e.clone(), v(d)]);
+        }
+        let [m11, m12, m21, m22] = mass;
+        let mass = Matrix::from_rows(vec![vec![m11, m12], vec![m21, m22]]);
+        let arm = craig_2r(Convention::Standard);
+        let coords = arm.coordinates().unwrap();
+        let forms = Forms {
+            mass: &mass,
+            velocity: &velocity,
+            gravity: &gravity,
+            torque: &torque,
+        };
+        verify_dynamics(&arm, &coords, &forms, Tally::default())
+    }
+
+    #[test]
+    fn the_forms_pass_and_a_wrong_entry_fails() {
+        let v = check(None).unwrap();
+        assert!(v.max_error < 1e-12, "{}", v.max_error);
+        for (form, k, d) in [
+            ("M", 1, "m2*l2^2/1000000000"),
+            ("C", 0, "thetadot1/1000000000"),
+            ("G", 1, "g*l1/1000000000"),
+            ("tau", 0, "m1/1000000000"),
+        ] {
+            assert!(
+                matches!(check(Some((form, k, d))), Err(VerifyError::Numeric { .. })),
+                "{form}[{k}] off by {d}"
+            );
+        }
+    }
+
     #[test]
     fn the_numeric_recursion_gives_craigs_two_link_arm() {
         for convention in [Convention::Standard, Convention::Modified] {
