@@ -15,6 +15,12 @@
 //! Every split is proven by multiplying back to the determinant exactly; the named factors'
 //! product, constant included, is proven equal to the determinant by the caller.
 //!
+//! The Jacobian is derived in the chain's angle basis; the factors are named in the joint
+//! angles (a sine of θ_k is a joint's, a sine of a φ may not be), so the axes, the wrist
+//! block and the determinant are written in the joint angles first
+//! ([`Jacobian::axes_in_joint_angles`]); the maximal minors are taken in the basis, where the
+//! entries are smaller, and each is written in the joint angles after.
+//!
 //! For a Jacobian with no square block the rank drops where every maximal minor vanishes: the
 //! minors are taken and factored, and their common factors named.
 
@@ -25,7 +31,7 @@ use crate::algebra::number::Number;
 use crate::algebra::poly::{Atom, Poly, TooLarge};
 use crate::algebra::symbol::Symbol;
 use crate::kinematics::dh::Joint;
-use crate::kinematics::jacobian::{Jacobian, determinant};
+use crate::kinematics::jacobian::{Axis, Jacobian, determinant};
 
 /// What a factor of the determinant means for the arm.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -126,13 +132,13 @@ fn is_zero3(a: &[Poly; 3]) -> bool {
 }
 
 /// The wrist centre: the point the last three (revolute) axes pass through, checked exactly.
-fn wrist_centre(j: &Jacobian) -> Result<Option<[Poly; 3]>, TooLarge> {
-    let n = j.axes.len();
-    if n != 6 || j.axes[3..].iter().any(|a| a.joint == Joint::Prismatic) {
+fn wrist_centre(axes: &[Axis]) -> Result<Option<[Poly; 3]>, TooLarge> {
+    let n = axes.len();
+    if n != 6 || axes[3..].iter().any(|a| a.joint == Joint::Prismatic) {
         return Ok(None);
     }
-    let w = j.axes[4].origin.clone();
-    for a in &j.axes[3..] {
+    let w = axes[4].origin.clone();
+    for a in &axes[3..] {
         if !is_zero3(&cross(&minus(&w, &a.origin), &a.z)?) {
             return Ok(None);
         }
@@ -140,24 +146,25 @@ fn wrist_centre(j: &Jacobian) -> Result<Option<[Poly; 3]>, TooLarge> {
     Ok(Some(w))
 }
 
-/// The factors of the determinant `det` of the whole (6×6) or a square block of `j`, with
-/// `rows` the block's rows; `scale` is the stand-in length of the figures.
+/// The factors of the determinant `det` (canonical in the joint angles) of the whole (6×6) or
+/// a square block of `j`, with `rows` the block's rows; `scale` is the stand-in length of the
+/// figures.
 pub(crate) fn singularities(
     j: &Jacobian,
     rows: &[usize],
     det: &Poly,
     scale: f64,
 ) -> Result<Singularities, TooLarge> {
-    let n = j.axes.len();
+    let axes = j.axes_in_joint_angles()?;
+    let n = axes.len();
     // (factorisation, the role its joint-dependent factors take when none simpler is found)
     let mut parts: Vec<(Factors, Option<Role>)> = Vec::new();
     let mut split = Split::None;
     let mut named: Vec<(&'static str, Poly)> = Vec::new();
     let full = rows == [0, 1, 2, 3, 4, 5];
-    if let (true, Some(w)) = (full, wrist_centre(j)?) {
+    if let (true, Some(w)) = (full, wrist_centre(&axes)?) {
         // J at the wrist centre: the linear part of each column for the point w.
-        let lin: Vec<[Poly; 3]> = j
-            .axes
+        let lin: Vec<[Poly; 3]> = axes
             .iter()
             .map(|a| -> Result<[Poly; 3], TooLarge> {
                 let v = match a.joint {
@@ -168,7 +175,13 @@ pub(crate) fn singularities(
             })
             .collect::<Result<_, _>>()?;
         let j11 = Matrix::from_fn(3, 3, |r, c| lin[c][r].clone());
-        let j22 = Matrix::from_fn(3, 3, |r, c| j.canonical.get(3 + r, 3 + c).clone());
+        let mut wrist_block = Vec::with_capacity(9);
+        for r in 3..6 {
+            for c in 3..6 {
+                wrist_block.push(j.basis.to_joint_angles(j.canonical.get(r, c))?);
+            }
+        }
+        let j22 = Matrix::from_fn(3, 3, |r, c| wrist_block[3 * r + c].clone());
         let (d11, d22) = (determinant(&j11)?, determinant(&j22)?);
         if d11.mul(&d22)? == *det {
             let mid = 5; // the middle wrist joint, 1-based
@@ -179,8 +192,8 @@ pub(crate) fn singularities(
             split = Split::Wrist;
             named.push(("j11", d11.clone()));
             named.push(("j22", d22.clone()));
-            let (a1, a2, a3) = (&j.axes[0], &j.axes[1], &j.axes[2]);
-            let revolute = |a: &crate::kinematics::jacobian::Axis| a.joint != Joint::Prismatic;
+            let (a1, a2, a3) = (&axes[0], &axes[1], &axes[2]);
+            let revolute = |a: &Axis| a.joint != Joint::Prismatic;
             let mut arm = None;
             if revolute(a1) && revolute(a2) && revolute(a3) {
                 let sigma = if a3.z == a2.z {
@@ -220,7 +233,7 @@ pub(crate) fn singularities(
     if parts.is_empty() {
         parts.push((factor(det), None));
     }
-    let vars: Vec<Symbol> = j.axes.iter().map(|a| a.variable.clone()).collect();
+    let vars: Vec<Symbol> = axes.iter().map(|a| a.variable.clone()).collect();
     let mut out = Singularities {
         constant: Number::one(),
         factors: Vec::new(),
@@ -234,10 +247,10 @@ pub(crate) fn singularities(
                 f.power += e;
                 continue;
             }
-            let (role, joint) = classify(j, &vars, &p, role.clone());
+            let (role, joint) = classify(&axes, &vars, &p, role.clone());
             let config = match role {
                 Role::Length => None,
-                _ => vanishing(j, &vars, &p, joint, scale),
+                _ => vanishing(&axes, &vars, &p, joint, scale),
             };
             out.factors.push(Singular {
                 poly: p,
@@ -275,7 +288,7 @@ pub(crate) fn joints_of(p: &Poly, vars: &[Symbol]) -> Vec<usize> {
 }
 
 /// The role of one factor: a single atom of a joint by its geometry, else the part's role.
-fn classify(j: &Jacobian, vars: &[Symbol], p: &Poly, part: Option<Role>) -> (Role, Option<usize>) {
+fn classify(axes: &[Axis], vars: &[Symbol], p: &Poly, part: Option<Role>) -> (Role, Option<usize>) {
     let on = joints_of(p, vars);
     if on.is_empty() {
         return (Role::Length, None);
@@ -291,19 +304,19 @@ fn classify(j: &Jacobian, vars: &[Symbol], p: &Poly, part: Option<Role>) -> (Rol
     };
     let k = on[0];
     let role = match (&atom, part) {
-        (Some(Atom::Param(_)), _) if j.axes[k].joint == Joint::Prismatic => Role::Prismatic,
+        (Some(Atom::Param(_)), _) if axes[k].joint == Joint::Prismatic => Role::Prismatic,
         (Some(Atom::Cos(_)), None) => Role::Cos,
         (Some(Atom::Sin(_)), Some(Role::Wrist { a, b })) => Role::Wrist { a, b },
         (Some(Atom::Sin(_)), None) => {
             if k > 0
-                && j.axes[k - 1].joint != Joint::Prismatic
-                && (j.axes[k].z == j.axes[k - 1].z || j.axes[k].z == neg3(&j.axes[k - 1].z))
+                && axes[k - 1].joint != Joint::Prismatic
+                && (axes[k].z == axes[k - 1].z || axes[k].z == neg3(&axes[k - 1].z))
             {
                 Role::Aligned {
                     prev: k,
                     joint: k + 1,
                 }
-            } else if k > 0 && k + 1 < j.axes.len() && parallel_at_zero(j, vars, k) {
+            } else if k > 0 && k + 1 < axes.len() && parallel_at_zero(axes, vars, k) {
                 Role::Parallel { a: k, b: k + 2 }
             } else {
                 Role::Sin
@@ -339,13 +352,13 @@ fn cross_norm(a: [f64; 3], b: [f64; 3]) -> f64 {
 
 /// Whether the axes of joints k − 1 and k + 1 (0-based k) are parallel where q_k = 0 and
 /// q_k = π, and not at a generic q_k, at a generic configuration of the others.
-fn parallel_at_zero(j: &Jacobian, vars: &[Symbol], k: usize) -> bool {
+fn parallel_at_zero(axes: &[Axis], vars: &[Symbol], k: usize) -> bool {
     let at = |qk: f64| {
         let q: Vec<f64> = (0..vars.len())
             .map(|i| if i == k { qk } else { 0.3 + 0.7 * i as f64 })
             .collect();
         let f = |s: &Symbol| generic(vars, s, 1.0, &q);
-        cross_norm(eval3(&j.axes[k - 1].z, &f), eval3(&j.axes[k + 1].z, &f))
+        cross_norm(eval3(&axes[k - 1].z, &f), eval3(&axes[k + 1].z, &f))
     };
     at(0.0) < 1e-9 && at(std::f64::consts::PI) < 1e-9 && at(0.9) > 1e-6
 }
@@ -354,14 +367,13 @@ fn parallel_at_zero(j: &Jacobian, vars: &[Symbol], k: usize) -> bool {
 /// drawing's home (revolute 0, prismatic ¾ of the scale): the atom's zero for a one-joint
 /// factor, else a root in one joint found by a 1° scan and bisection.
 fn vanishing(
-    j: &Jacobian,
+    axes: &[Axis],
     vars: &[Symbol],
     p: &Poly,
     joint: Option<usize>,
     scale: f64,
 ) -> Option<Vec<f64>> {
-    let mut q: Vec<f64> = j
-        .axes
+    let mut q: Vec<f64> = axes
         .iter()
         .map(|a| {
             if a.joint == Joint::Prismatic {
@@ -383,7 +395,7 @@ fn vanishing(
         }
     }
     for k in joints_of(p, vars).into_iter().rev() {
-        if j.axes[k].joint == Joint::Prismatic {
+        if axes[k].joint == Joint::Prismatic {
             continue;
         }
         let base = q.clone();
@@ -430,7 +442,8 @@ fn vanishing(
 pub(crate) type MaximalMinor = (Vec<usize>, Vec<usize>, Poly);
 
 /// The maximal minors of the live rows of a Jacobian with no square block: (rows, columns,
-/// the minor), each k×k with k = min(rows, columns).
+/// the minor), each k×k with k = min(rows, columns), taken in the chain's angle basis and
+/// written canonical in the joint angles.
 pub(crate) fn maximal_minors(j: &Jacobian, live: &[usize]) -> Result<Vec<MaximalMinor>, TooLarge> {
     let n = j.canonical.cols();
     let k = live.len().min(n);
@@ -438,7 +451,7 @@ pub(crate) fn maximal_minors(j: &Jacobian, live: &[usize]) -> Result<Vec<Maximal
     for rows in subsets(live.len(), k) {
         for cols in subsets(n, k) {
             let m = Matrix::from_fn(k, k, |r, c| j.canonical.get(live[rows[r]], cols[c]).clone());
-            let d = determinant(&m)?;
+            let d = j.basis.to_joint_angles(&determinant(&m)?)?;
             out.push((rows.iter().map(|&r| live[r]).collect(), cols, d));
         }
     }

@@ -23,11 +23,12 @@ mod ik;
 pub mod models;
 pub(crate) mod numeric;
 mod report;
+pub(crate) mod rounding;
 mod sample;
 mod tally;
 
 pub(crate) use exact::exact;
-pub(crate) use finite_difference::finite_differences;
+pub(crate) use finite_difference::{determinant, finite_differences};
 pub use forward::{verify_forward, verify_shown, verify_world};
 pub(crate) use ik::{Target, verify_ik, verify_pose};
 pub use sample::{Sampler, chain_symbols, lookup, sample_values, symbols_of};
