@@ -370,7 +370,12 @@ pub fn convert(file: &str, text: &str, to: Convention) -> Result<Converted, Conv
             quoted.join("\n")
         );
     }
-    let title = format!("{} ({} DH)", raw.title, word(to));
+    // A title that already names a convention (a file converted before) has it replaced.
+    let bare = ["standard", "modified"]
+        .iter()
+        .find_map(|w| raw.title.strip_suffix(&format!(" ({w} DH)")))
+        .unwrap_or(&raw.title);
+    let title = format!("{bare} ({} DH)", word(to));
     let out = write_toml(
         &title,
         raw.kind.get_ref(),

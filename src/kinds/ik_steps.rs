@@ -83,6 +83,17 @@ pub(crate) fn exact_tex(v: &(Option<Number>, f64)) -> String {
     }
 }
 
+/// A value after its relation sign: `= 0.5`, `= 1/3 \\approx 0.3333`, or `\\approx 4.2206` when
+/// only the rounded value is known (never `= \\approx`).
+pub(crate) fn relation_tex(v: &(Option<Number>, f64)) -> String {
+    let shown = exact_tex(v);
+    if shown.starts_with("\\approx") {
+        shown
+    } else {
+        format!("= {shown}")
+    }
+}
+
 /// An expansion of the derivation beyond a budget, as the typed failure (bad input: exit 2).
 pub(crate) fn derive_error(t: TooLarge) -> SolveError {
     SolveError::Expansion(t)
@@ -553,7 +564,15 @@ impl ElbowWork {
             w.with("r", hand::approx(ik.r))
                 .with("rmin", hand::approx(ik.r_min))
                 .with("rmax", hand::approx(ik.r_max))
-                .with("c2", exact_tex(&self.c2))
+                .with("c2", relation_tex(&self.c2))
+                .with_words(
+                    "point",
+                    Words::new(if wrist {
+                        Msg::UnreachableWrist
+                    } else {
+                        Msg::UnreachableTarget
+                    }),
+                )
                 .with("l1", l1.clone())
                 .with("l2", l2.clone())
         };

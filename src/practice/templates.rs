@@ -687,7 +687,7 @@ pub(crate) fn scara_forward(r: &mut Rng) -> Draft {
     ];
     let statement = format!(
         "The SCARA of the notes (DH rows $(L_{{11}}, 0, L_{{12}}, \\theta_1)$, $(L_2, 0, 0, \\theta_2)$, \
-         $(0, 180^{{\\circ}}, d_3, 0)$, $(0, 0, L_4, \\theta_4)$) has $L_{{11}} = {}$ m, $L_{{12}} = {}$ m, \
+         $(0, 180^{{\\circ}}, d_3, 0)$, $(0, 0, L_4, \\theta_4)$), with lengths chosen for this question: $L_{{11}} = {}$ m, $L_{{12}} = {}$ m, \
          $L_2 = {}$ m and $L_4 = {}$ m. Find ${{}}^{{0}}T_{{4}}$ for $\\theta_1 = {}$, $\\theta_2 = {}$, \
          $d_3 = {}$ m and $\\theta_4 = {}$ (the joints held there, so each row is a fixed one).",
         tex(l11),

@@ -82,6 +82,12 @@ fn every_bundled_chain_round_trips_with_the_same_end_effector() {
             .unwrap_or_else(|e| panic!("{name}: back: {e}"));
         let round = kinematex::parse("back.toml", &back.text).unwrap_or_else(|d| panic!("{d}"));
         assert_eq!(convention(&round), from);
+        // The title names one convention, the last: a round trip does not stack them.
+        let title = |t: &str| {
+            let line = t.lines().find(|l| l.starts_with("title")).expect("a title");
+            line.matches(" DH)").count()
+        };
+        assert_eq!(title(&back.text), title(text) + 1, "{name}: {}", back.text);
         // The same end effector, exactly, as canonical forms in the joint angles.
         let t = |p: &Problem| end_effector(p).expect("a DH file").expect("small");
         let t0 = t(original);

@@ -33,3 +33,4 @@ mod printed;
 mod properties;
 mod robots;
 mod tex_injection;
+mod words;

@@ -44,7 +44,14 @@ pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Vec<Step>
             Block::Text(
                 intro
                     .count("n", n)
-                    .with_words("convention", convention),
+                    .with_words("convention", convention)
+                    .with_words(
+                        "params",
+                        Words::new(match chain.convention {
+                            Convention::Standard => Msg::DhParamsStandard,
+                            Convention::Modified => Msg::DhParamsModified,
+                        }),
+                    ),
             ),
             dh_table(chain, &tex),
             crate::kinds::space::chain_block(chain, &p.ends, p.robot.as_deref()),
@@ -284,11 +291,16 @@ pub(crate) fn dh_table(chain: &Chain, tex: &dyn Fn(&Expr) -> String) -> Block {
             ]
         })
         .collect();
+    // A modified (Craig) row i holds a_{i−1} and α_{i−1}, measured along x_{i−1}.
+    let (a, alpha) = match chain.convention {
+        Convention::Standard => ("a_i", "\\alpha_i"),
+        Convention::Modified => ("a_{i-1}", "\\alpha_{i-1}"),
+    };
     Block::Table {
         head: vec![
             Cell::Words(Words::new(Msg::ColLink)),
-            Cell::Math("a_i".into()),
-            Cell::Math("\\alpha_i".into()),
+            Cell::Math(a.into()),
+            Cell::Math(alpha.into()),
             Cell::Math("d_i".into()),
             Cell::Math("\\theta_i".into()),
             Cell::Words(Words::new(Msg::ColJoint)),
