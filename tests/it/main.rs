@@ -35,3 +35,4 @@ mod printed;
 mod properties;
 mod robots;
 mod tex_injection;
+mod words;
