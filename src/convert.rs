@@ -35,6 +35,7 @@ use crate::algebra::expr::Expr;
 use crate::algebra::matrix::{Matrix, ProductError};
 use crate::algebra::poly::Poly;
 use crate::kinds::Problem;
+use crate::kinds::capability::{DhTable, Kept};
 use crate::kinematics::dh::{Chain, Convention, Ends, Frame, FrameSpec};
 use crate::print::sympy::sympy;
 use crate::problem::diag::{Diagnostic, Source};
@@ -139,9 +140,6 @@ pub struct Converted {
     pub absorbed: Option<String>,
 }
 
-/// The kinds whose files hold a DH table.
-const DH_KINDS: &[&str] = &["dh-forward", "jacobian", "dynamics"];
-
 fn word(c: Convention) -> &'static str {
     match c {
         Convention::Standard => "standard",
@@ -154,11 +152,9 @@ fn word(c: Convention) -> &'static str {
 pub fn convert(file: &str, text: &str, to: Convention) -> Result<Converted, ConvertError> {
     let src = Source { file, text };
     let problem = crate::kinds::parse(file, text)?;
-    let (chain, ends) = match &problem {
-        Problem::DhForward(p) => (&p.problem.chain, &p.problem.ends),
-        Problem::Jacobian(p) => (&p.problem.chain, &p.problem.ends),
-        Problem::Dynamics(p) => (&p.problem.arm.chain, &p.problem.arm.ends),
-        _ => {
+    let table = match problem.dh_table() {
+        Some(t) => t,
+        None => {
             #[derive(Deserialize)]
             struct KindOnly {
                 kind: Spanned<String>,
@@ -174,12 +170,13 @@ pub fn convert(file: &str, text: &str, to: Convention) -> Result<Converted, Conv
                 .field("kind")
                 .expected(format!(
                     "a file of a kind with a DH table: {}",
-                    DH_KINDS.join(", ")
+                    crate::kinds::converted_kinds().join(", ")
                 ))
                 .hint("only the [robot] table of dh-forward, jacobian and dynamics files has a convention")
                 .into());
         }
     };
+    let (chain, ends) = (table.chain, table.ends);
     let raw: RawFile = toml::from_str(text).map_err(|e| Diagnostic::file(file, e.to_string()))?;
     let Some(robot) = raw.robot.as_ref() else {
         return Err(Diagnostic::file(file, "the file has no [robot] table").into());
@@ -305,7 +302,7 @@ pub fn convert(file: &str, text: &str, to: Convention) -> Result<Converted, Conv
     };
     // A dynamics file's links carry their inertial data in their own frames, which move.
     let mut links = links;
-    if let Problem::Dynamics(p) = &problem {
+    if let Some(bodies) = table.bodies {
         for (i, l) in links.iter_mut().enumerate() {
             let (a, alpha, forward) = match to {
                 // Modified {i} = standard {i}·(Tx(a_i)·Rx(α_i))⁻¹, with standard link i's a, α.
@@ -320,8 +317,7 @@ pub fn convert(file: &str, text: &str, to: Convention) -> Result<Converted, Conv
                 continue;
             }
             let raw = &r.links[i];
-            let (com, inertia) =
-                rebased(&p.problem.arm.bodies[i], a, alpha, forward, raw).map_err(too_large)?;
+            let (com, inertia) = rebased(&bodies[i], a, alpha, forward, raw).map_err(too_large)?;
             l.com = Some(com);
             l.inertia = Some(inertia);
         }
@@ -349,7 +345,7 @@ pub fn convert(file: &str, text: &str, to: Convention) -> Result<Converted, Conv
             "Converted from the {from} (Craig's) DH table of `{name}` to the standard convention by `kinematex convert`: the end-effector transform is the same. {note}"
         );
     }
-    if matches!(problem, Problem::Dynamics(_)) {
+    if table.bodies.is_some() {
         statement.push_str(" Each link's centre of mass and inertia tensor are written in its frame of the new convention (standard frame $\\lbrace i \\rbrace$ is modified frame $\\lbrace i \\rbrace$ moved by $T_x(a_i)\\thinspace R_x(\\alpha_i)$, with standard link $i$'s $a_i$ and $\\alpha_i$), and gravity stays in the world frame: the joint torques are the same.");
     }
     if let Some(s) = &raw.statement {
@@ -436,47 +432,37 @@ fn same(file: &str, a: &Problem, b: &Problem) -> Result<(), ConvertError> {
             format!("entry ({}, {}) differs", i + 1, j + 1),
         ));
     }
-    if let (Problem::Dynamics(x), Problem::Dynamics(y)) = (a, b) {
-        let tau = |p: &crate::kinds::dynamics::Dynamics| {
-            crate::kinematics::dynamics::newton_euler::newton_euler(&p.arm).map(|ne| ne.torque)
-        };
-        match (tau(&x.problem), tau(&y.problem)) {
-            (Ok(ta), Ok(tb)) => {
-                if let Some(k) = (0..ta.len()).find(|&k| tb.get(k) != Some(&ta[k])) {
-                    return Err(disproved(
-                        "joint torques",
-                        format!("the torque of joint {} differs", k + 1),
-                    ));
+    match (a.kept(), b.kept()) {
+        (Some(Ok(ka)), Some(Ok(kb))) => {
+            for (x, y) in ka.iter().zip(&kb) {
+                match (x, y) {
+                    (Kept::Matrix(what, ma), Kept::Matrix(_, mb)) => {
+                        if let Some((i, k)) = first_difference(ma, mb) {
+                            return Err(disproved(
+                                what,
+                                format!("entry ({}, {}) differs", i + 1, k + 1),
+                            ));
+                        }
+                    }
+                    (Kept::Torques(ta), Kept::Torques(tb)) => {
+                        if let Some(k) = (0..ta.len()).find(|&k| tb.get(k) != Some(&ta[k])) {
+                            return Err(disproved(
+                                "joint torques",
+                                format!("the torque of joint {} differs", k + 1),
+                            ));
+                        }
+                    }
+                    _ => return Err(disproved("problem", "its kind changed".into())),
                 }
             }
-            (Err(e), _) | (_, Err(e)) => {
-                return Err(ConvertError::TooLarge {
-                    file: file.to_string(),
-                    detail: e.to_string(),
-                });
-            }
         }
-    }
-    if let (Problem::Jacobian(x), Problem::Jacobian(y)) = (a, b) {
-        let j = |p: &crate::kinds::jacobian::Jacobian| {
-            crate::kinematics::jacobian::jacobian_with(&p.chain, &p.ends).map(|j| j.canonical)
-        };
-        match (j(&x.problem), j(&y.problem)) {
-            (Ok(ja), Ok(jb)) => {
-                if let Some((i, k)) = first_difference(&ja, &jb) {
-                    return Err(disproved(
-                        "Jacobian",
-                        format!("entry ({}, {}) differs", i + 1, k + 1),
-                    ));
-                }
-            }
-            (Err(e), _) | (_, Err(e)) => {
-                return Err(ConvertError::TooLarge {
-                    file: file.to_string(),
-                    detail: e.to_string(),
-                });
-            }
+        (Some(Err(detail)), _) | (_, Some(Err(detail))) => {
+            return Err(ConvertError::TooLarge {
+                file: file.to_string(),
+                detail,
+            });
         }
+        _ => {}
     }
     Ok(())
 }
@@ -485,12 +471,7 @@ fn same(file: &str, a: &Problem, b: &Problem) -> Result<(), ConvertError> {
 fn in_basis(
     p: &Problem,
 ) -> Option<Result<(crate::kinematics::basis::Basis, Matrix<Poly>), ProductError>> {
-    let (chain, ends) = match p {
-        Problem::DhForward(p) => (&p.problem.chain, &p.problem.ends),
-        Problem::Jacobian(p) => (&p.problem.chain, &p.problem.ends),
-        Problem::Dynamics(p) => (&p.problem.arm.chain, &p.problem.arm.ends),
-        _ => return None,
-    };
+    let DhTable { chain, ends, .. } = p.dh_table()?;
     Some(
         chain
             .forward()
@@ -511,12 +492,7 @@ fn first_difference(a: &Matrix<Poly>, b: &Matrix<Poly>) -> Option<(usize, usize)
 /// canonical form in the joint angles (so that two conventions, whose angle bases differ,
 /// compare entry by entry); `None` for a problem of another kind.
 pub fn end_effector(p: &Problem) -> Option<Result<Matrix<Poly>, ProductError>> {
-    let (chain, ends) = match p {
-        Problem::DhForward(p) => (&p.problem.chain, &p.problem.ends),
-        Problem::Jacobian(p) => (&p.problem.chain, &p.problem.ends),
-        Problem::Dynamics(p) => (&p.problem.arm.chain, &p.problem.arm.ends),
-        _ => return None,
-    };
+    let DhTable { chain, ends, .. } = p.dh_table()?;
     Some(whole(chain, ends))
 }
 

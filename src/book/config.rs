@@ -273,7 +273,7 @@ fn practice(src: &Source, p: &RawPractice, field: &str) -> Result<PracticeConfig
         }
     }
     if topics.is_empty() {
-        topics = crate::practice::Topic::ALL.to_vec();
+        topics = crate::practice::Topic::all();
     }
     Ok(PracticeConfig {
         seed: p.seed,

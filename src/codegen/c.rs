@@ -65,7 +65,7 @@ pub(crate) fn write(p: &Program) -> String {
             names: &names,
             call: &|func, arg| format!("{func}({arg})"),
         };
-        let m = if f.what == "jacobian" { "J" } else { "T" };
+        let m = f.symbol;
         let size = f.rows * f.cols;
         out.push_str(&format!(
             "\n/* {} */\n",

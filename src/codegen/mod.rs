@@ -1,6 +1,7 @@
-//! Code export: the verified closed form of a dh-forward or jacobian problem as a function in
-//! Python, C99 or Rust, from the joint values (and the values of the problem's other symbols)
-//! to the 4×4 transform, and for a jacobian problem also to the 6×n geometric Jacobian.
+//! Code export: the verified closed form of a problem whose kind declares it (its `code.rs`:
+//! the 4×4 transform of a DH chain, and the 6×n geometric Jacobian of a jacobian problem) as
+//! functions in Python, C99 or Rust, from the joint values (and the values of the problem's
+//! other symbols) to the matrices.
 //!
 //! The entries are the compact forms the kind derived and proved; they are lowered into one
 //! hash-consed graph a function ([`dag`]), repeated products and sums are pulled out, and each
@@ -27,7 +28,6 @@ use crate::algebra::expr::Expr;
 use crate::algebra::matrix::Matrix;
 use crate::algebra::symbol::Symbol;
 use crate::kinds::Problem;
-use crate::kinds::dh_forward::DhForward;
 use crate::kinematics::dh::{Chain, Convention, Ends, Joint};
 use crate::problem::diag::{Diagnostic, Source};
 use crate::solution::SolveError;
@@ -83,9 +83,6 @@ impl CodegenError {
     }
 }
 
-/// The kinds code can be generated for.
-const KINDS: &[&str] = &["dh-forward", "jacobian"];
-
 /// Reads a problem file and writes its code.
 pub fn codegen_file(path: &Path, opts: &Options) -> Result<String, CodegenError> {
     let text = crate::problem::read_problem(path).map_err(|d| CodegenError::Input(Box::new(d)))?;
@@ -108,15 +105,9 @@ pub fn codegen(file: &str, text: &str, opts: &Options) -> Result<String, Codegen
 /// The inputs of the functions generated for a problem (`None` for a kind without a
 /// transform).
 pub fn signature(problem: &Problem) -> Option<Signature> {
-    chain_of(problem).map(|(c, e)| signature_of(c, e))
-}
-
-fn chain_of(problem: &Problem) -> Option<(&Chain, &Ends)> {
-    match problem {
-        Problem::DhForward(l) => Some((&l.problem.chain, &l.problem.ends)),
-        Problem::Jacobian(l) => Some((&l.problem.chain, &l.problem.ends)),
-        _ => None,
-    }
+    problem
+        .export_table()
+        .map(|t| signature_of(t.chain, t.ends))
 }
 
 fn signature_of(chain: &Chain, ends: &Ends) -> Signature {
@@ -169,7 +160,7 @@ struct KindKey {
 }
 
 fn program(src: &Source, problem: &Problem, opts: &Options) -> Result<Program, CodegenError> {
-    let Some((chain, ends)) = chain_of(problem) else {
+    let (Some(table), Some(derived)) = (problem.export_table(), problem.export_functions()) else {
         let span = toml::from_str::<KindKey>(src.text)
             .map(|k| k.kind.span())
             .unwrap_or(0..0);
@@ -182,27 +173,18 @@ fn program(src: &Source, problem: &Problem, opts: &Options) -> Result<Program, C
                 ),
             )
             .field("kind")
-            .expected(format!("a problem of kind {}", KINDS.join(" or ")))
+            .expected(format!(
+                "a problem of kind {}",
+                crate::kinds::exported_kinds().join(" or ")
+            ))
             .hint("code is written for the closed forms of DH chains: the 4×4 transform of a dh-forward problem, and the Jacobian too of a jacobian problem");
         return Err(CodegenError::Input(Box::new(d)));
     };
-    let solve_err = |error: SolveError| CodegenError::Solve {
+    let (chain, ends, robot) = (table.chain, table.ends, table.robot);
+    let derived = derived.map_err(|error| CodegenError::Solve {
         file: src.file.to_string(),
         error,
-    };
-    let robot = match problem {
-        Problem::DhForward(l) => l.problem.robot.clone(),
-        Problem::Jacobian(l) => l.problem.robot.clone(),
-        _ => None,
-    };
-    let forward = DhForward {
-        robot: robot.clone(),
-        chain: chain.clone(),
-        ends: ends.clone(),
-    };
-    let derived = crate::kinds::dh_forward::derive::derive(&forward).map_err(solve_err)?;
-    // The result's final matrix: base · ⁰Tₙ · tool (⁰Tₙ where no frames are given).
-    let transform: Matrix<Expr> = derived.result.world_transform();
+    })?;
 
     let file_name = Path::new(src.file)
         .file_name()
@@ -216,52 +198,10 @@ fn program(src: &Source, problem: &Problem, opts: &Options) -> Result<Program, C
         .chain(&signature.params)
         .map(|i| Symbol::new(&i.name))
         .collect();
-    let n = chain.links.len();
-    let mut functions = vec![function(
-        "transform",
-        &prefix,
-        &transform,
-        &inputs,
-        match (&ends.base, &ends.tool) {
-            (None, None) => format!(
-                "the 4×4 homogeneous transform ⁰T{} (frame {{{n}}} in the base frame)",
-                subscript(n)
-            ),
-            (Some(_), None) => format!(
-                "the 4×4 homogeneous transform ᵂT{} = base·⁰T{} (frame {{{n}}} in the world frame)",
-                subscript(n),
-                subscript(n)
-            ),
-            (None, Some(_)) => format!(
-                "the 4×4 homogeneous transform ⁰Tₜ = ⁰T{}·tool (the tool frame in the base frame)",
-                subscript(n)
-            ),
-            (Some(_), Some(_)) => format!(
-                "the 4×4 homogeneous transform ᵂTₜ = base·⁰T{}·tool (the tool frame in the world frame)",
-                subscript(n)
-            ),
-        },
-    )?];
-    if let Problem::Jacobian(l) = problem {
-        let derived = crate::kinds::jacobian::derive::derive(&l.problem).map_err(solve_err)?;
-        let j = &derived.result.jacobian_matrix.compact;
-        functions.push(function(
-            "jacobian",
-            &prefix,
-            j,
-            &inputs,
-            format!(
-                "the 6×{} geometric Jacobian of {}, rows v_x, v_y, v_z, ω_x, ω_y, ω_z",
-                j.cols(),
-                match (&ends.base, &ends.tool) {
-                    (None, None) => format!("frame {{{n}}}'s origin"),
-                    (Some(_), None) => format!("frame {{{n}}}'s origin in the world frame"),
-                    (None, Some(_)) => "the tool frame's origin".to_string(),
-                    (Some(_), Some(_)) => "the tool frame's origin in the world frame".to_string(),
-                }
-            ),
-        )?);
-    }
+    let functions = derived
+        .into_iter()
+        .map(|f| function(f.what, f.symbol, &prefix, &f.matrix, &inputs, f.doc))
+        .collect::<Result<Vec<_>, _>>()?;
     let convention = match chain.convention {
         Convention::Standard => "standard DH: A_i = Rz(theta_i)·Tz(d_i)·Tx(a_i)·Rx(alpha_i)",
         Convention::Modified => {
@@ -274,7 +214,7 @@ fn program(src: &Source, problem: &Problem, opts: &Options) -> Result<Program, C
             env!("CARGO_PKG_VERSION"),
             one_line(problem.title())
         ),
-        match &robot {
+        match robot {
             Some(r) => format!("Robot: {}. Convention: {convention}.", one_line(r)),
             None => format!("Convention: {convention}."),
         },
@@ -321,6 +261,7 @@ fn program(src: &Source, problem: &Problem, opts: &Options) -> Result<Program, C
 
 fn function(
     what: &'static str,
+    symbol: &'static str,
     prefix: &str,
     m: &Matrix<Expr>,
     inputs: &[Symbol],
@@ -338,7 +279,7 @@ fn function(
     dag.share();
     let schedule = dag.schedule();
     Ok(Function {
-        what,
+        symbol,
         name: format!("{prefix}_{what}"),
         rows: m.rows(),
         cols: m.cols(),
@@ -359,12 +300,10 @@ fn prefix(
     problem: &Problem,
     opts: &Options,
 ) -> Result<String, CodegenError> {
-    let names = |prefix: &str| {
-        let mut v = vec![format!("{prefix}_transform")];
-        if matches!(problem, Problem::Jacobian(_)) {
-            v.push(format!("{prefix}_jacobian"));
-        }
-        v
+    let names = |prefix: &str| -> Vec<String> {
+        (problem.export_names().iter())
+            .map(|what| format!("{prefix}_{what}"))
+            .collect()
     };
     let reserved_in = |lang: Language, name: &str| match lang {
         Language::Python => python::is_reserved(name),
@@ -422,24 +361,6 @@ fn unit(k: InputKind) -> &'static str {
         InputKind::Length => "length",
         InputKind::Angle => "angle, rad",
     }
-}
-
-fn subscript(n: usize) -> String {
-    n.to_string()
-        .chars()
-        .map(|c| match c {
-            '0' => '₀',
-            '1' => '₁',
-            '2' => '₂',
-            '3' => '₃',
-            '4' => '₄',
-            '5' => '₅',
-            '6' => '₆',
-            '7' => '₇',
-            '8' => '₈',
-            _ => '₉',
-        })
-        .collect()
 }
 
 /// A name made an identifier: letters, digits and `_`, starting with a letter (leading digits

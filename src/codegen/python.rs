@@ -74,7 +74,7 @@ pub(crate) fn write(p: &Program) -> String {
                 out.push_str(&format!("    {name} = {def}\n"));
             }
         }
-        let m = if f.what == "jacobian" { "J" } else { "T" };
+        let m = f.symbol;
         out.push_str(&format!("    {m} = [\n"));
         for r in 0..f.rows {
             let row: Vec<String> = (0..f.cols)

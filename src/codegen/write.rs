@@ -37,8 +37,8 @@ pub struct Signature {
 
 /// One generated function: its graph and schedule.
 pub(crate) struct Function {
-    /// `transform` or `jacobian`: the suffix of the name.
-    pub(crate) what: &'static str,
+    /// The matrix's symbol in the comments (`T`, `J`).
+    pub(crate) symbol: &'static str,
     pub(crate) name: String,
     pub(crate) rows: usize,
     pub(crate) cols: usize,

@@ -29,11 +29,11 @@ use toml::Spanned;
 use crate::algebra::angle::AngleForm;
 use crate::algebra::budget::{self, Budget};
 use crate::algebra::expr::Expr;
-use crate::algebra::number::Number;
 use crate::algebra::parse::ExprError;
 use crate::algebra::poly::{Limit, Poly};
 use crate::algebra::symbol::Symbol;
 use crate::kinds::Problem;
+use crate::kinds::capability::{AnswerKey, IkFacts};
 use crate::problem::diag::{Diagnostic, Source, nearest};
 use crate::solution::SolveError;
 use angles::{Angle, EvalError, Val};
@@ -195,7 +195,7 @@ pub fn grade(
     .into_iter()
     .flatten()
     .collect();
-    let ik = matches!(kind, "ik-planar" | "ik-scara");
+    let ik = p.grader().is_some_and(|g| g.angles);
     let wanted = if ik {
         "`angles = { theta1 = \"…\", … }`"
     } else {
@@ -312,7 +312,7 @@ pub fn grade(
         }
     };
     let ((entries, shape), whole) = entries;
-    let target = target_of(kind, key, results)
+    let target = target_of(p, key, results)
         .map_err(|why| src.error(key_span.clone(), why).field(key).expected(wanted))?;
     let tshape = (target.len(), target.first().map_or(0, Vec::len));
     // The shape is known from the file: an answer that cannot be the result (nor its
@@ -361,7 +361,7 @@ pub fn grade(
             })
             .map(|(e, _)| e.at)
             .collect();
-        let m = Mistake::Transposed;
+        let m = crate::kinds::common::mistakes::TRANSPOSED;
         return Ok(Verdict {
             correct: false,
             exact: false,
@@ -378,7 +378,7 @@ pub fn grade(
             branch: None,
         });
     }
-    grade_matrix(p, results, kind, key, &right, &student)
+    grade_matrix(p, results, key, &right, &student)
 }
 
 /// An answer whose shape is not the result's.
@@ -406,85 +406,18 @@ fn read_printed(s: &str) -> Option<Expr> {
     crate::algebra::lower::printed_value(s).ok()
 }
 
-/// The result an answer key is graded against, as rows of SymPy strings.
-fn target_of(kind: &str, key: &str, r: &Map<String, Value>) -> Result<Vec<Vec<String>>, String> {
-    let strings = |v: &Value| -> Option<Vec<Vec<String>>> {
-        v.as_array()?
-            .iter()
-            .map(|row| {
-                row.as_array()?
-                    .iter()
-                    .map(|e| e.as_str().map(str::to_string))
-                    .collect()
-            })
-            .collect()
+/// The result an answer key is graded against, as rows of SymPy strings: as the problem's
+/// kind declares it, or none of a kind that is not graded.
+fn target_of(p: &Problem, key: &str, r: &Map<String, Value>) -> Result<Vec<Vec<String>>, String> {
+    let k = match key {
+        "matrix" => AnswerKey::Matrix,
+        "inverse" => AnswerKey::Inverse,
+        "value" => AnswerKey::Value,
+        _ => AnswerKey::Point,
     };
-    let column = |v: &Value| -> Option<Vec<Vec<String>>> {
-        v.as_array()?
-            .iter()
-            .map(|e| Some(vec![e.as_str()?.to_string()]))
-            .collect()
-    };
-    let field = |f: &str| r.get(f).and_then(strings);
-    let none = |what: &str| format!("a {kind} problem has no {what} to grade");
-    match key {
-        "matrix" => {
-            let f = match kind {
-                "dh-forward" => "transform",
-                "jacobian" => "jacobian",
-                "matrix-product" => "product",
-                "transform-2d" => "composite",
-                "frames-3d" => "transform",
-                "rotation-sequence" => "rotation",
-                _ => return Err(none("matrix")),
-            };
-            field(f).ok_or_else(|| none("matrix"))
-        }
-        "inverse" => r
-            .get("inverse")
-            .and_then(strings)
-            .ok_or_else(|| none("inverse (the problem does not ask for it)")),
-        "value" => match kind {
-            "jacobian" => r
-                .get("determinant")
-                .and_then(Value::as_str)
-                .map(|s| vec![vec![s.to_string()]])
-                .ok_or_else(|| none("determinant")),
-            "matrix-product" => field("product")
-                .filter(|m| m.len() == 1 && m[0].len() == 1)
-                .ok_or_else(|| "the product is a matrix: answer with `matrix`".to_string()),
-            _ => Err(none("scalar result")),
-        },
-        _ => match kind {
-            "transform-2d" => {
-                let images = r.get("images").and_then(Value::as_array);
-                match images.map(Vec::as_slice) {
-                    Some([one]) => one.get("coords").and_then(column),
-                    _ => None,
-                }
-                .ok_or_else(|| "the problem maps more than one point: answer with `matrix`".into())
-            }
-            "frames-3d" => {
-                let mut all = Vec::new();
-                for k in ["points", "vectors"] {
-                    if let Some(a) = r.get(k).and_then(Value::as_array) {
-                        all.extend(a.iter());
-                    }
-                }
-                match all.as_slice() {
-                    [one] => one
-                        .get("mapped")
-                        .and_then(|m| m.get("coords"))
-                        .and_then(column),
-                    _ => None,
-                }
-                .ok_or_else(|| "the problem does not map exactly one point".into())
-            }
-            "dh-forward" => field("transform")
-                .map(|t| t.iter().take(3).map(|row| vec![row[3].clone()]).collect())
-                .ok_or_else(|| none("point")),
-            _ => Err(none("point")),
-        },
+    match p.grader() {
+        Some(g) => (g.target)(r, k),
+        None => crate::kinds::common::mistakes::generic_target(r, k, p.kind()),
     }
 }
 
@@ -766,7 +699,6 @@ fn numerically_equal(a: &Expr, b: &Expr) -> bool {
 fn grade_matrix(
     p: &Problem,
     results: &Map<String, Value>,
-    kind: &str,
     key: &str,
     right: &[Vec<Valued>],
     student: &[(&Entry, Valued)],
@@ -810,11 +742,11 @@ fn grade_matrix(
             branch: None,
         });
     }
-    let mistake = Mistake::ALL.iter().copied().find(|&m| {
+    let mistake = Mistake::all().iter().copied().find(|&m| {
         let Some(Value::Object(v)) = mistake::mistaken_from(p, results, m) else {
             return false;
         };
-        let Ok(t) = target_of(kind, key, &v) else {
+        let Ok(t) = target_of(p, key, &v) else {
             return false;
         };
         if t.len() != right.len() || t.first().map(Vec::len) != right.first().map(Vec::len) {
@@ -837,77 +769,6 @@ fn grade_matrix(
         list.join(", ")
     );
     Ok(Verdict::wrong(wrong, mistake, explanation, None))
-}
-
-/// The exact and floating-point facts of an inverse-kinematics problem that an answer's
-/// angles are checked by (forward kinematics, exactly).
-struct IkFacts {
-    /// The links in the plane (L1, L2[, L3]) or the SCARA's arm (L11, L2).
-    lengths: Vec<(Option<Number>, f64)>,
-    names: Vec<(String, usize)>,
-    target: [Option<Number>; 2],
-    /// The end orientation: cos φ, sin φ exactly (three links, the SCARA).
-    phi: Option<Option<(Number, Number)>>,
-    /// The SCARA's d3, exactly.
-    d3: Option<Option<Number>>,
-}
-
-fn ik_facts(p: &Problem) -> Option<IkFacts> {
-    let cs = |f: &AngleForm| -> Option<(Number, Number)> {
-        let none = |_: &Symbol| None;
-        Some((
-            crate::kinematics::ik::exact_value(&Expr::cos(f), &none)?,
-            crate::kinematics::ik::exact_value(&Expr::sin(f), &none)?,
-        ))
-    };
-    match p {
-        Problem::IkPlanar(l) => {
-            let d = crate::kinds::Kind::derive(&l.problem).ok()?;
-            let w = &d.result.work;
-            let names = d
-                .result
-                .links
-                .iter()
-                .enumerate()
-                .map(|(i, n)| (n.clone(), i))
-                .chain((0..w.length_values.len()).map(|i| (format!("L{}", i + 1), i)))
-                .collect();
-            Some(IkFacts {
-                lengths: w.length_values.clone(),
-                names,
-                target: [w.x.0.clone(), w.y.0.clone()],
-                phi: l.problem.phi.as_ref().map(cs),
-                d3: None,
-            })
-        }
-        Problem::IkScara(l) => {
-            let q = &l.problem;
-            let d = crate::kinds::Kind::derive(q).ok()?;
-            let w = &d.result.work;
-            let (sym, _) = crate::kinds::ik_scara::derive::scara_chain(&q.lengths);
-            let sv = crate::kinds::ik_steps::SymbolValues::new(&sym, &q.lengths, &q.values);
-            let rest = crate::kinematics::ik::exact_value(&w.rest, &|s| sv.exact_of(s));
-            let d3 = (|| Some(&(&w.z.0.clone()? - &rest?) * &w.k_d3.inverse()?))();
-            let all = ["L11", "L12", "L2", "L4"];
-            Some(IkFacts {
-                lengths: vec![
-                    (sv.exact[0].clone(), sv.float[0]),
-                    (sv.exact[2].clone(), sv.float[2]),
-                    (sv.exact[1].clone(), sv.float[1]),
-                    (sv.exact[3].clone(), sv.float[3]),
-                ],
-                names: all
-                    .iter()
-                    .zip([0, 2, 1, 3])
-                    .map(|(n, i)| (n.to_string(), i))
-                    .collect(),
-                target: [w.x.0.clone(), w.y.0.clone()],
-                phi: Some(cs(&q.phi)),
-                d3: Some(d3),
-            })
-        }
-        _ => None,
-    }
 }
 
 /// The student's joint values, evaluated.
@@ -994,7 +855,7 @@ fn grade_angles(
             .expected(format!("a value for each joint: {list}"))
             .into());
     }
-    let facts = ik_facts(p);
+    let facts = p.ik_facts();
     let joints = evaluate_joints(src, &joint_names, &texts, facts.as_ref())?;
     // A rounded joint, and a joint whose formula uses one (θ1 through a rounded θ2), is judged
     // within the decimal tolerance.
@@ -1085,10 +946,10 @@ fn grade_angles(
         wrong = (1..=joints.names.len()).map(|i| [i, 1]).collect();
     }
     let mistake = if matched.is_some() {
-        Some(Mistake::OtherElbow)
+        Some(crate::kinds::common::mistakes::OTHER_ELBOW)
     } else {
-        Mistake::ALL.iter().copied().find(|&m| {
-            m != Mistake::OtherElbow
+        Mistake::all().iter().copied().find(|&m| {
+            m != crate::kinds::common::mistakes::OTHER_ELBOW
                 && mistake::mistaken_from(p, results, m).is_some_and(|v| {
                     v["solutions"]
                         .as_array()

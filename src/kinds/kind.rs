@@ -5,6 +5,7 @@
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 
+use crate::kinds::capability::Capabilities;
 use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::header::Header;
 use crate::solution::{Outcome, SolveError, Step};
@@ -28,6 +29,11 @@ pub(crate) trait Kind: Clone + std::fmt::Debug + Sized + 'static {
     fn derive(&self) -> Result<Derivation<Self::Result>, SolveError>;
     /// The steps of the worked solution of a derivation.
     fn present(&self, header: &Header, d: &Derivation<Self::Result>) -> Vec<Step>;
+    /// What else the kind can do (grading, practice, code export, conversion); one line of
+    /// its `impl Kind`: `Capabilities::NONE.graded().practised()`.
+    fn capabilities() -> Capabilities<Self> {
+        Capabilities::NONE
+    }
 }
 
 /// A derived, verified result with what was checked and how it ended.
@@ -48,3 +54,65 @@ impl<R> Derivation<R> {
         }
     }
 }
+
+/// The `impl Kind` of a kind whose folder has the usual parts: `input::Input` read by
+/// `input::load`, `derive::derive`, and `page::present` (given the header where the kind's
+/// page uses it: `present: with_header`). A kind whose parts differ writes its `impl Kind`.
+///
+/// ```ignore
+/// kind_in_folder! {
+///     DhForward, "dh-forward", result: derive::ForwardResult,
+///     present: without_header,
+///     capabilities: Capabilities::NONE.graded().practised(),
+/// }
+/// ```
+macro_rules! kind_in_folder {
+    (
+        $ty:ty, $name:literal, result: $result:ty,
+        $(may_be_unreachable: $unreachable:literal,)?
+        present: $present:ident,
+        capabilities: $caps:expr $(,)?
+    ) => {
+        impl $crate::kinds::Kind for $ty {
+            const NAME: &'static str = $name;
+            $(const MAY_BE_UNREACHABLE: bool = $unreachable;)?
+            type Input = input::Input;
+            type Result = $result;
+
+            fn load(
+                input: Self::Input,
+                src: &$crate::problem::diag::Source,
+            ) -> Result<Self, $crate::problem::diag::Diagnostic> {
+                input::load(input, src)
+            }
+
+            fn derive(
+                &self,
+            ) -> Result<$crate::kinds::kind::Derivation<Self::Result>, $crate::solution::SolveError>
+            {
+                derive::derive(self)
+            }
+
+            fn present(
+                &self,
+                header: &$crate::problem::header::Header,
+                d: &$crate::kinds::kind::Derivation<Self::Result>,
+            ) -> Vec<$crate::solution::Step> {
+                kind_in_folder!(@present $present, self, header, d)
+            }
+
+            fn capabilities() -> $crate::kinds::capability::Capabilities<Self> {
+                use $crate::kinds::capability::Capabilities;
+                $caps
+            }
+        }
+    };
+    (@present with_header, $s:expr, $h:expr, $d:expr) => {
+        page::present($s, $h, $d)
+    };
+    (@present without_header, $s:expr, $h:expr, $d:expr) => {{
+        let _ = $h;
+        page::present($s, $d)
+    }};
+}
+pub(crate) use kind_in_folder;

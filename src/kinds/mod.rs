@@ -4,12 +4,17 @@
 //! A new kind is a folder `src/kinds/<kind>/` with a type that implements [`Kind`], one line
 //! in [`registry!`] below and its messages in the catalog.
 
+pub(crate) mod capability;
+pub(crate) mod common;
 pub(crate) mod hand;
 pub(crate) mod ik_steps;
 pub(crate) mod kind;
 pub(crate) mod space;
 
+pub use capability::{Mistake, TopicDef};
 pub(crate) use kind::Kind;
+
+use capability::{DhTable, ExportFn, ExportTable, Grader, IkFacts, Kept, Results};
 
 use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::header::{self, Header};
@@ -104,7 +109,115 @@ macro_rules! registry {
             None
         }
 
+        /// Every named mistake of the kinds, in the order a diagnosis tries them.
+        pub(crate) fn all_mistakes() -> &'static [Mistake] {
+            static ALL: std::sync::LazyLock<Vec<Mistake>> = std::sync::LazyLock::new(|| {
+                let mut all: Vec<Mistake> = Vec::new();
+                $(
+                    if let Some(g) = <$module::$kind as Kind>::capabilities().graded {
+                        for m in g.mistakes {
+                            if !all.contains(m) {
+                                all.push(*m);
+                            }
+                        }
+                    }
+                )*
+                all.sort_by_key(|m| m.rank);
+                all
+            });
+            &ALL
+        }
+
+        /// Every practice topic of the kinds, in the order of the book's practice chapter.
+        pub(crate) fn all_topics() -> &'static [&'static TopicDef] {
+            static ALL: std::sync::LazyLock<Vec<&'static TopicDef>> = std::sync::LazyLock::new(|| {
+                let mut all: Vec<&'static TopicDef> = Vec::new();
+                $(all.extend(<$module::$kind as Kind>::capabilities().topics.iter());)*
+                all.sort_by_key(|t| t.rank);
+                all
+            });
+            &ALL
+        }
+
+        /// The kinds whose closed form code export writes.
+        pub(crate) fn exported_kinds() -> Vec<&'static str> {
+            let mut v = Vec::new();
+            $(
+                if <$module::$kind as Kind>::capabilities().exported.is_some() {
+                    v.push(<$module::$kind as Kind>::NAME);
+                }
+            )*
+            v
+        }
+
+        /// The kinds whose files hold a DH table that converts between the conventions.
+        pub(crate) fn converted_kinds() -> Vec<&'static str> {
+            let mut v = Vec::new();
+            $(
+                if <$module::$kind as Kind>::capabilities().converted.is_some() {
+                    v.push(<$module::$kind as Kind>::NAME);
+                }
+            )*
+            v
+        }
+
         impl Problem {
+            /// How answers to the problem are graded, if they are.
+            pub(crate) fn grader(&self) -> Option<Grader> {
+                match self {
+                    $(Problem::$kind(_) => <$module::$kind as Kind>::capabilities().graded.map(|g| g.grader()),)*
+                }
+            }
+
+            /// The results with mistake `m` made on the answer, from the right ones.
+            pub(crate) fn mistaken_results(&self, right: &Results, m: Mistake) -> Option<Results> {
+                match self {
+                    $(Problem::$kind(l) => (<$module::$kind as Kind>::capabilities().graded?.mistaken_results)(&l.problem, right, m),)*
+                }
+            }
+
+            /// The facts the angles of an answer are checked by.
+            pub(crate) fn ik_facts(&self) -> Option<IkFacts> {
+                match self {
+                    $(Problem::$kind(l) => (<$module::$kind as Kind>::capabilities().graded?.ik_facts)(&l.problem),)*
+                }
+            }
+
+            /// What code is written from, for a kind that code export writes.
+            pub(crate) fn export_table(&self) -> Option<ExportTable<'_>> {
+                match self {
+                    $(Problem::$kind(l) => <$module::$kind as Kind>::capabilities().exported.map(|e| (e.table)(&l.problem)),)*
+                }
+            }
+
+            /// The suffixes of the names of the functions code export writes.
+            pub(crate) fn export_names(&self) -> &'static [&'static str] {
+                match self {
+                    $(Problem::$kind(_) => <$module::$kind as Kind>::capabilities().exported.map_or(&[], |e| e.functions),)*
+                }
+            }
+
+            /// The functions code export writes, derived and verified.
+            pub(crate) fn export_functions(&self) -> Option<Result<Vec<ExportFn>, SolveError>> {
+                match self {
+                    $(Problem::$kind(l) => <$module::$kind as Kind>::capabilities().exported.map(|e| (e.derive)(&l.problem)),)*
+                }
+            }
+
+            /// The DH table a conversion rewrites.
+            pub(crate) fn dh_table(&self) -> Option<DhTable<'_>> {
+                match self {
+                    $(Problem::$kind(l) => <$module::$kind as Kind>::capabilities().converted.map(|c| (c.table)(&l.problem)),)*
+                }
+            }
+
+            /// What a conversion keeps beyond the end-effector transform.
+            pub(crate) fn kept(&self) -> Option<Result<Vec<Kept>, String>> {
+                match self {
+                    $(Problem::$kind(l) => <$module::$kind as Kind>::capabilities().converted.map(|c| (c.kept)(&l.problem)),)*
+                }
+            }
+
             /// The shared header.
             pub(crate) fn header(&self) -> &Header {
                 match self {
@@ -155,6 +268,11 @@ registry! {
     trajectory::Trajectory,
 }
 
+/// The names of the registered kinds (their `kind` key), in the registry's order.
+pub fn names() -> &'static [&'static str] {
+    KINDS
+}
+
 impl Problem {
     pub fn title(&self) -> &str {
         &self.header().title
@@ -193,5 +311,27 @@ pub fn parse(file: &str, text: &str) -> Result<Problem, Diagnostic> {
     match load_kind(&name, header, &src) {
         Some(p) => p,
         None => Err(crate::problem::unknown_kind(&src, 0..0, &name, KINDS)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_kind_near_a_registered_one_is_suggested() {
+        // (word, the suggestion)
+        let cases: &[(&str, Option<&str>)] = &[
+            ("dh-forwards", Some("dh-forward")),
+            ("dhforward", Some("dh-forward")),
+            ("ik_scara", Some("ik-scara")),
+            ("Jacobian", Some("jacobian")),
+            ("transform-2d-ops", Some("transform-2d")),
+            ("rotation", None),
+            ("", None),
+        ];
+        for (word, want) in cases {
+            assert_eq!(crate::problem::nearest(word, KINDS), *want, "{word}");
+        }
     }
 }

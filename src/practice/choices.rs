@@ -14,9 +14,9 @@ use serde_json::{Map, Value};
 use crate::grade::mistake::{self, Mistake};
 use crate::kinds::Problem;
 
-use super::rng::Rng;
 use super::topic::Topic;
 use super::value::{same_value, value_text};
+use crate::kinds::common::rng::Rng;
 
 /// One choice of a multiple-choice question.
 #[derive(Clone, Debug)]
@@ -28,17 +28,6 @@ pub struct Choice {
     /// The named mistake that gives this value; `None` for the right answer.
     pub mistake: Option<&'static str>,
 }
-
-/// The mistakes that [`mistake::mistaken`] computes from the right results rather than from a
-/// mistaken problem file (the answer transposed, the inverse without Rᵀ, the other elbow,
-/// atan for atan2). For the others, no mistaken problem file means no mistaken value, so
-/// they are not derived again.
-const RESULT_FORM: &[Mistake] = &[
-    Mistake::Transposed,
-    Mistake::InverseWithoutTranspose,
-    Mistake::OtherElbow,
-    Mistake::AtanQuadrant,
-];
 
 /// The derived results of problem files already seen in a set, by their text: a problem file
 /// derives to the same results every time, and small parameter ranges repeat problems.
@@ -80,7 +69,7 @@ pub(crate) fn choices(
         value: right,
         mistake: None,
     }];
-    let mut order: Vec<Mistake> = Mistake::ALL.to_vec();
+    let mut order: Vec<Mistake> = Mistake::all().to_vec();
     r.shuffle(&mut order);
     for m in order {
         if cs.len() == MAX_CHOICES {
@@ -122,7 +111,10 @@ fn distractor(
     if let Some(wrong) = mistake::mistaken_problem(text, problem, m) {
         return Some(topic.key(&memo.results(&wrong)?));
     }
-    if !RESULT_FORM.contains(&m) {
+    // The mistakes made on the answer (the answer transposed, the inverse without Rᵀ, the
+    // other elbow, atan for atan2) have a result form; for the others, no mistaken problem file
+    // means no mistaken value, so they are not derived again.
+    if !m.on_answer {
         return None;
     }
     // From the answer already derived: the problem is not derived again.

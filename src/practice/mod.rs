@@ -1,7 +1,7 @@
 //! Practice: exam-style question sets whose answers kinematex derives and proves.
 //!
-//! A question is a problem file of an existing kind, written by a template of its topic
-//! ([`templates`]) from a seeded generator ([`rng`]); `kinematex solve` of that file gives the
+//! A question is a problem file of an existing kind, written by a template of its topic (the
+//! topics are declared by the kinds, in their `practice.rs`) from a seeded generator; `kinematex solve` of that file gives the
 //! question's answer (the solution's `results`), which is derived and verified like every
 //! page of the book. A question is numerical-answer, or multiple-choice with distractors that
 //! come from named mistakes ([`choices`]): each wrong choice is the result of a problem
@@ -12,9 +12,7 @@
 pub(crate) mod choices;
 pub(crate) mod derive;
 pub(crate) mod render;
-pub(crate) mod rng;
 pub(crate) mod set;
-pub(crate) mod templates;
 pub(crate) mod topic;
 pub(crate) mod value;
 

@@ -9,26 +9,13 @@ use crate::render::templates::Templates;
 use crate::solution::{Block, Lang, Msg, Words};
 
 use super::set::{PracticeError, PracticeSet, Question};
-use super::templates::{matrix_tex, tex};
 use super::topic::Topic;
+use crate::kinds::capability::Shown;
+use crate::kinds::common::practice::{matrix_tex, tex};
 
 /// The letter of choice `i`: a, b, c, …
 pub(crate) fn letter(i: usize) -> char {
     (b'a' + (i % 26) as u8) as char
-}
-
-/// What the choices of a topic's questions show.
-fn subject(t: Topic) -> Msg {
-    match t {
-        Topic::MatrixProduct => Msg::PracticeSubjectMatrixProduct,
-        Topic::Transform2d => Msg::PracticeSubjectTransform2d,
-        Topic::Frames3d => Msg::PracticeSubjectFrames3d,
-        Topic::RotationSequence => Msg::PracticeSubjectRotationSequence,
-        Topic::Forward2r | Topic::Forward3r => Msg::PracticeSubjectForwardPlanar,
-        Topic::Ik2r => Msg::PracticeSubjectIk2r,
-        Topic::ScaraForward | Topic::DhForward => Msg::PracticeSubjectTransform,
-        Topic::Jacobian2r => Msg::PracticeSubjectJacobian2r,
-    }
 }
 
 /// A matrix of SymPy strings, if the value is one.
@@ -75,13 +62,13 @@ fn point_tex(v: &Value) -> String {
 
 /// A key value of a topic as Markdown: points inline, matrices as display math.
 pub(crate) fn value_markdown(t: Topic, v: &Value) -> String {
-    match t {
-        Topic::Transform2d => {
+    match t.shown() {
+        Shown::Points => {
             let pts: Vec<String> = v.as_array().into_iter().flatten().map(point_tex).collect();
             pts.join(", ")
         }
-        Topic::Frames3d | Topic::Forward2r | Topic::Forward3r => point_tex(v),
-        Topic::Ik2r => {
+        Shown::Point => point_tex(v),
+        Shown::Joints => {
             let mut out = Vec::new();
             for s in v.as_array().into_iter().flatten() {
                 let branch = s["branch"].as_str().unwrap_or("");
@@ -105,7 +92,7 @@ pub(crate) fn value_markdown(t: Topic, v: &Value) -> String {
             }
             out.join("; ")
         }
-        Topic::Jacobian2r => {
+        Shown::Jacobian => {
             let j = rows(&v["jacobian"]).map(|r| matrix_tex(Some("J"), &r));
             let det = v["determinant"]
                 .as_str()
@@ -113,7 +100,7 @@ pub(crate) fn value_markdown(t: Topic, v: &Value) -> String {
                 .unwrap_or_default();
             format!("{}\n\n$\\det J = {det}$", j.unwrap_or_default())
         }
-        _ => rows(v)
+        Shown::Matrix => rows(v)
             .map(|r| matrix_tex(None, &r))
             .unwrap_or_else(|| super::value::value_text(v)),
     }
@@ -139,7 +126,7 @@ pub(crate) fn choices_markdown(q: &Question, lang: Lang) -> String {
         out.push_str(&format!(
             "\n{}\n",
             Words::new(Msg::PracticeWhich)
-                .with_words("subject", Words::new(subject(q.topic)))
+                .with_words("subject", Words::new(q.topic.subject()))
                 .say(lang)
         ));
         for (i, c) in cs.iter().enumerate() {
@@ -300,18 +287,7 @@ pub const HTML_PAGE_BYTES: usize = 10_000;
 /// questions of six seeds, measured, and some 15% more (a test holds every question of three
 /// other seeds to it). A page of a set is bounded by these before anything is made.
 pub fn html_question_bytes(t: Topic) -> usize {
-    match t {
-        Topic::MatrixProduct => 13_000,
-        Topic::Transform2d => 79_000,
-        Topic::Frames3d => 45_000,
-        Topic::RotationSequence => 66_000,
-        Topic::Forward2r => 29_000,
-        Topic::Forward3r => 37_000,
-        Topic::Ik2r => 47_000,
-        Topic::ScaraForward => 61_000,
-        Topic::DhForward => 102_000,
-        Topic::Jacobian2r => 39_000,
-    }
+    t.html_bytes()
 }
 
 /// Whether `count` questions on `topics` (in turn; none: every topic) fit in one HTML page
@@ -321,11 +297,8 @@ pub fn html_question_bytes(t: Topic) -> usize {
 ///
 /// [`MAX_PAGE_BYTES`]: crate::book::site::MAX_PAGE_BYTES
 pub fn html_fits(topics: &[Topic], count: usize) -> Result<(), PracticeError> {
-    let topics = if topics.is_empty() {
-        Topic::ALL
-    } else {
-        topics
-    };
+    let every = Topic::all();
+    let topics = if topics.is_empty() { &every } else { topics };
     let limit = crate::book::site::MAX_PAGE_BYTES;
     let mut page = Budget::new(limit as u64);
     let fits = page.charge(HTML_PAGE_BYTES as u64).is_ok();
@@ -357,7 +330,7 @@ pub fn html_fits(topics: &[Topic], count: usize) -> Result<(), PracticeError> {
         problem: String::new(),
         error: format!(
             "--count {count}: the HTML page of {count} questions could pass the page limit of {limit} bytes\n  = expected: at most {fitting} questions with --format html ({} in turn; a question adds at most {least} to {most} bytes to the page, by its topic)\n  = hint: ask for --count {fitting} or fewer, or write the set with --format markdown or --format json",
-            if used.len() == Topic::ALL.len() {
+            if used.len() == every.len() {
                 "every topic".to_string()
             } else {
                 names.join(", ")

@@ -7,8 +7,8 @@ use crate::solution::Solution;
 
 use super::choices::{self, Choice};
 use super::derive::{derived, solve_text};
-use super::rng::Rng;
 use super::topic::Topic;
+use crate::kinds::common::rng::Rng;
 
 /// One question with its proven answer.
 #[derive(Clone, Debug)]
@@ -88,7 +88,7 @@ impl PracticeError {
 /// set is the same whatever the number of cores.
 pub fn generate(opts: &Options) -> Result<PracticeSet, PracticeError> {
     let topics = if opts.topics.is_empty() {
-        Topic::ALL.to_vec()
+        Topic::all()
     } else {
         opts.topics.clone()
     };

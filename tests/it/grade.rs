@@ -341,7 +341,7 @@ fn each_named_mistake_is_diagnosed() {
         );
         named.insert(mistake.to_string());
     }
-    let all: std::collections::BTreeSet<String> = kinematex::grade::mistake::Mistake::ALL
+    let all: std::collections::BTreeSet<String> = kinematex::grade::mistake::Mistake::all()
         .iter()
         .map(|m| m.name().to_string())
         .collect();

@@ -105,7 +105,7 @@ fn every_question_of_three_seeds_solves_to_its_answer_and_is_verified() {
     for s in sets() {
         assert_eq!(s.questions.len(), 1000);
     }
-    for t in Topic::ALL {
+    for t in Topic::all() {
         assert_eq!(tally.get(t.name()), Some(&300), "{}", t.name());
     }
     eprintln!("questions by topic: {tally:?}");
@@ -195,7 +195,7 @@ fn the_cli_solves_a_question_to_its_answer() {
     // One question of every topic, through `kinematex solve --format json`.
     let s = practice::generate(&Options {
         topics: Vec::new(),
-        count: Topic::ALL.len(),
+        count: Topic::all().len(),
         seed: 5,
     })
     .unwrap();
@@ -447,7 +447,7 @@ fn bad_flags_are_refused_with_exit_2() {
     let help = run(&["practice", "--help"]);
     assert!(help.status.success());
     let text = String::from_utf8_lossy(&help.stdout).replace('\n', " ");
-    for t in Topic::ALL {
+    for t in Topic::all() {
         assert!(text.contains(t.name()), "{} in --help", t.name());
     }
 }
@@ -455,7 +455,7 @@ fn bad_flags_are_refused_with_exit_2() {
 #[test]
 fn the_committed_book_has_a_set_a_topic_and_every_question_links_to_its_answer() {
     let dir = root().join("book/practice");
-    for t in Topic::ALL {
+    for t in Topic::all() {
         let set = std::fs::read_to_string(dir.join(format!("{}.md", t.name())))
             .unwrap_or_else(|e| panic!("{}: {e}", t.name()));
         let questions = set.matches("\n## Question ").count();

@@ -17,31 +17,23 @@
 //! `derive` expands and verifies the chain and the whole transform T = base·⁰T_n·tool
 //! ([`derive::ForwardResult`]); `page` writes it up.
 
+pub(crate) mod code;
+pub(crate) mod convert;
 pub(crate) mod derive;
+pub(crate) mod grade;
 pub(crate) mod input;
 pub(crate) mod page;
+pub(crate) mod practice;
 
 pub(crate) use input::*;
 
-use crate::kinds::kind::{Derivation, Kind};
-use crate::problem::diag::{Diagnostic, Source};
-use crate::problem::header::Header;
-use crate::solution::{SolveError, Step};
+use crate::kinds::kind::kind_in_folder;
 
-impl Kind for DhForward {
-    const NAME: &'static str = "dh-forward";
-    type Input = input::Input;
-    type Result = derive::ForwardResult;
 
-    fn load(input: Self::Input, src: &Source) -> Result<Self, Diagnostic> {
-        input::load(input, src)
-    }
-
-    fn derive(&self) -> Result<Derivation<Self::Result>, SolveError> {
-        derive::derive(self)
-    }
-
-    fn present(&self, _header: &Header, d: &Derivation<Self::Result>) -> Vec<Step> {
-        page::present(self, d)
-    }
+kind_in_folder! {
+    DhForward,
+    "dh-forward",
+    result: derive::ForwardResult,
+    present: without_header,
+    capabilities: Capabilities::NONE.graded().practised().exported().converted(),
 }

@@ -46,31 +46,20 @@
 //! independent numeric recursive Newton–Euler ([`derive::DynamicsResult`]); `page` writes it
 //! up.
 
+pub(crate) mod convert;
 pub(crate) mod derive;
 pub(crate) mod input;
 pub(crate) mod page;
 
 pub(crate) use input::*;
 
-use crate::kinds::kind::{Derivation, Kind};
-use crate::problem::diag::{Diagnostic, Source};
-use crate::problem::header::Header;
-use crate::solution::{SolveError, Step};
+use crate::kinds::kind::kind_in_folder;
 
-impl Kind for Dynamics {
-    const NAME: &'static str = "dynamics";
-    type Input = input::Input;
-    type Result = derive::DynamicsResult;
 
-    fn load(input: Self::Input, src: &Source) -> Result<Self, Diagnostic> {
-        input::load(input, src)
-    }
-
-    fn derive(&self) -> Result<Derivation<Self::Result>, SolveError> {
-        derive::derive(self)
-    }
-
-    fn present(&self, _header: &Header, d: &Derivation<Self::Result>) -> Vec<Step> {
-        page::present(self, d)
-    }
+kind_in_folder! {
+    Dynamics,
+    "dynamics",
+    result: derive::DynamicsResult,
+    present: without_header,
+    capabilities: Capabilities::NONE.converted(),
 }

@@ -11,31 +11,21 @@
 
 pub(crate) mod derive;
 pub(crate) mod dot_products;
+pub(crate) mod grade;
 pub(crate) mod input;
 pub(crate) mod page;
 pub(crate) mod points;
+pub(crate) mod practice;
 
 pub(crate) use input::*;
 
-use crate::kinds::kind::{Derivation, Kind};
-use crate::problem::diag::{Diagnostic, Source};
-use crate::problem::header::Header;
-use crate::solution::{SolveError, Step};
+use crate::kinds::kind::kind_in_folder;
 
-impl Kind for Frames3d {
-    const NAME: &'static str = "frames-3d";
-    type Input = input::Input;
-    type Result = derive::Framed;
 
-    fn load(input: Self::Input, src: &Source) -> Result<Self, Diagnostic> {
-        input::load(input, src)
-    }
-
-    fn derive(&self) -> Result<Derivation<derive::Framed>, SolveError> {
-        derive::derive(self)
-    }
-
-    fn present(&self, _header: &Header, d: &Derivation<derive::Framed>) -> Vec<Step> {
-        page::present(self, d)
-    }
+kind_in_folder! {
+    Frames3d,
+    "frames-3d",
+    result: derive::Framed,
+    present: without_header,
+    capabilities: Capabilities::NONE.graded().practised(),
 }

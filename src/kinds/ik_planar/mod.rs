@@ -14,31 +14,21 @@
 //! `derive` solves and checks the arm ([`derive::PlanarResult`]); `page` writes it up.
 
 pub mod derive;
+pub(crate) mod grade;
 pub(crate) mod input;
 pub(crate) mod page;
+pub(crate) mod practice;
 
 pub(crate) use input::*;
 
-use crate::kinds::kind::{Derivation, Kind};
-use crate::problem::diag::{Diagnostic, Source};
-use crate::problem::header::Header;
-use crate::solution::{SolveError, Step};
+use crate::kinds::kind::kind_in_folder;
 
-impl Kind for IkPlanar {
-    const NAME: &'static str = "ik-planar";
-    const MAY_BE_UNREACHABLE: bool = true;
-    type Input = input::Input;
-    type Result = derive::PlanarResult;
 
-    fn load(input: Self::Input, src: &Source) -> Result<Self, Diagnostic> {
-        input::load(input, src)
-    }
-
-    fn derive(&self) -> Result<Derivation<Self::Result>, SolveError> {
-        derive::derive(self)
-    }
-
-    fn present(&self, header: &Header, d: &Derivation<Self::Result>) -> Vec<Step> {
-        page::present(self, header, d)
-    }
+kind_in_folder! {
+    IkPlanar,
+    "ik-planar",
+    result: derive::PlanarResult,
+    may_be_unreachable: true,
+    present: with_header,
+    capabilities: Capabilities::NONE.graded().practised(),
 }

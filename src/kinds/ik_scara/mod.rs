@@ -12,31 +12,20 @@
 //! `derive` solves and checks the SCARA ([`derive::ScaraResult`]); `page` writes it up.
 
 pub(crate) mod derive;
+pub(crate) mod grade;
 pub(crate) mod input;
 pub(crate) mod page;
 
 pub(crate) use input::*;
 
-use crate::kinds::kind::{Derivation, Kind};
-use crate::problem::diag::{Diagnostic, Source};
-use crate::problem::header::Header;
-use crate::solution::{SolveError, Step};
+use crate::kinds::kind::kind_in_folder;
 
-impl Kind for IkScara {
-    const NAME: &'static str = "ik-scara";
-    const MAY_BE_UNREACHABLE: bool = true;
-    type Input = input::Input;
-    type Result = derive::ScaraResult;
 
-    fn load(input: Self::Input, src: &Source) -> Result<Self, Diagnostic> {
-        input::load(input, src)
-    }
-
-    fn derive(&self) -> Result<Derivation<Self::Result>, SolveError> {
-        derive::derive(self)
-    }
-
-    fn present(&self, header: &Header, d: &Derivation<Self::Result>) -> Vec<Step> {
-        page::present(self, header, d)
-    }
+kind_in_folder! {
+    IkScara,
+    "ik-scara",
+    result: derive::ScaraResult,
+    may_be_unreachable: true,
+    present: with_header,
+    capabilities: Capabilities::NONE.graded(),
 }

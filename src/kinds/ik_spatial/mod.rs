@@ -39,26 +39,14 @@ pub(crate) mod page;
 
 pub(crate) use input::*;
 
-use crate::kinds::kind::{Derivation, Kind};
-use crate::problem::diag::{Diagnostic, Source};
-use crate::problem::header::Header;
-use crate::solution::{SolveError, Step};
+use crate::kinds::kind::kind_in_folder;
 
-impl Kind for IkSpatial {
-    const NAME: &'static str = "ik-spatial";
-    const MAY_BE_UNREACHABLE: bool = true;
-    type Input = input::Input;
-    type Result = derive::SpatialResult;
 
-    fn load(input: Self::Input, src: &Source) -> Result<Self, Diagnostic> {
-        input::load(input, src)
-    }
-
-    fn derive(&self) -> Result<Derivation<Self::Result>, SolveError> {
-        derive::derive(self)
-    }
-
-    fn present(&self, header: &Header, d: &Derivation<Self::Result>) -> Vec<Step> {
-        page::present(self, header, d)
-    }
+kind_in_folder! {
+    IkSpatial,
+    "ik-spatial",
+    result: derive::SpatialResult,
+    may_be_unreachable: true,
+    present: with_header,
+    capabilities: Capabilities::NONE,
 }

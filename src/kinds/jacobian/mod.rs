@@ -13,32 +13,24 @@
 //! `derive` builds and verifies the Jacobian, its determinant and where it vanishes
 //! ([`derive::JacobianResult`]); `page` writes it up.
 
+pub(crate) mod code;
+pub(crate) mod convert;
 pub(crate) mod derive;
+pub(crate) mod grade;
 pub(crate) mod input;
 pub(crate) mod page;
+pub(crate) mod practice;
 pub(crate) mod singular;
 
 pub(crate) use input::*;
 
-use crate::kinds::kind::{Derivation, Kind};
-use crate::problem::diag::{Diagnostic, Source};
-use crate::problem::header::Header;
-use crate::solution::{SolveError, Step};
+use crate::kinds::kind::kind_in_folder;
 
-impl Kind for Jacobian {
-    const NAME: &'static str = "jacobian";
-    type Input = input::Input;
-    type Result = derive::JacobianResult;
 
-    fn load(input: Self::Input, src: &Source) -> Result<Self, Diagnostic> {
-        input::load(input, src)
-    }
-
-    fn derive(&self) -> Result<Derivation<Self::Result>, SolveError> {
-        derive::derive(self)
-    }
-
-    fn present(&self, _header: &Header, d: &Derivation<Self::Result>) -> Vec<Step> {
-        page::present(self, d)
-    }
+kind_in_folder! {
+    Jacobian,
+    "jacobian",
+    result: derive::JacobianResult,
+    present: without_header,
+    capabilities: Capabilities::NONE.graded().practised().exported().converted(),
 }

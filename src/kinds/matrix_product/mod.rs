@@ -13,30 +13,20 @@
 //! writes the row-by-column trick out.
 
 pub(crate) mod derive;
+pub(crate) mod grade;
 pub(crate) mod input;
 pub(crate) mod page;
+pub(crate) mod practice;
 
 pub(crate) use input::*;
 
-use crate::kinds::kind::{Derivation, Kind};
-use crate::problem::diag::{Diagnostic, Source};
-use crate::problem::header::Header;
-use crate::solution::{SolveError, Step};
+use crate::kinds::kind::kind_in_folder;
 
-impl Kind for MatrixProduct {
-    const NAME: &'static str = "matrix-product";
-    type Input = input::Input;
-    type Result = derive::ProductResult;
 
-    fn load(input: Self::Input, src: &Source) -> Result<Self, Diagnostic> {
-        input::load(input, src)
-    }
-
-    fn derive(&self) -> Result<Derivation<Self::Result>, SolveError> {
-        derive::derive(self)
-    }
-
-    fn present(&self, _header: &Header, d: &Derivation<Self::Result>) -> Vec<Step> {
-        page::present(self, d)
-    }
+kind_in_folder! {
+    MatrixProduct,
+    "matrix-product",
+    result: derive::ProductResult,
+    present: without_header,
+    capabilities: Capabilities::NONE.graded().practised(),
 }

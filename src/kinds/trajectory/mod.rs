@@ -37,25 +37,13 @@ pub(crate) mod page;
 
 pub(crate) use input::*;
 
-use crate::kinds::kind::{Derivation, Kind};
-use crate::problem::diag::{Diagnostic, Source};
-use crate::problem::header::Header;
-use crate::solution::{SolveError, Step};
+use crate::kinds::kind::kind_in_folder;
 
-impl Kind for Trajectory {
-    const NAME: &'static str = "trajectory";
-    type Input = input::Input;
-    type Result = derive::TrajectoryResult;
 
-    fn load(input: Self::Input, src: &Source) -> Result<Self, Diagnostic> {
-        input::load(input, src)
-    }
-
-    fn derive(&self) -> Result<Derivation<Self::Result>, SolveError> {
-        derive::derive(self)
-    }
-
-    fn present(&self, _header: &Header, d: &Derivation<Self::Result>) -> Vec<Step> {
-        page::present(self, d)
-    }
+kind_in_folder! {
+    Trajectory,
+    "trajectory",
+    result: derive::TrajectoryResult,
+    present: without_header,
+    capabilities: Capabilities::NONE,
 }

@@ -10,32 +10,22 @@
 //! the refusals.
 
 pub(crate) mod derive;
+pub(crate) mod grade;
 pub(crate) mod input;
 pub(crate) mod ops_input;
 pub(crate) mod ops_page;
 pub(crate) mod page;
+pub(crate) mod practice;
 
 pub(crate) use input::*;
 
-use crate::kinds::kind::{Derivation, Kind};
-use crate::problem::diag::{Diagnostic, Source};
-use crate::problem::header::Header;
-use crate::solution::{SolveError, Step};
+use crate::kinds::kind::kind_in_folder;
 
-impl Kind for Transform2d {
-    const NAME: &'static str = "transform-2d";
-    type Input = input::Input;
-    type Result = derive::Transformed;
 
-    fn load(input: Self::Input, src: &Source) -> Result<Self, Diagnostic> {
-        input::load(input, src)
-    }
-
-    fn derive(&self) -> Result<Derivation<derive::Transformed>, SolveError> {
-        derive::derive(self)
-    }
-
-    fn present(&self, _header: &Header, d: &Derivation<derive::Transformed>) -> Vec<Step> {
-        page::present(self, d)
-    }
+kind_in_folder! {
+    Transform2d,
+    "transform-2d",
+    result: derive::Transformed,
+    present: without_header,
+    capabilities: Capabilities::NONE.graded().practised(),
 }

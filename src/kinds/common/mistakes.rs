@@ -1,0 +1,490 @@
+//! The named mistakes that several kinds share, and the pieces the kinds' mistakes are made
+//! of: TOML edits of a problem file (the order reversed, angles negated, degrees read as
+//! radians) and transformations of results (a matrix transposed, points mapped by a wrong
+//! matrix). A mistake of one kind only is declared in that kind's `grade.rs`.
+
+use serde_json::Value;
+
+use crate::algebra::compact::compact;
+use crate::algebra::poly::Poly;
+use crate::kinds::capability::{Mistake, Results};
+
+/// The answer matrix transposed.
+pub(crate) const TRANSPOSED: Mistake = Mistake {
+    id: "transposed",
+    rank: 0,
+    on_answer: true,
+    explanation: "Your matrix is the transpose of the right one: rows and columns are swapped.",
+};
+
+/// Every rotation angle taken clockwise (negated).
+pub(crate) const CLOCKWISE: Mistake = Mistake {
+    id: "clockwise",
+    rank: 1,
+    on_answer: false,
+    explanation: "Your angles are taken clockwise: every rotation angle has the wrong sign (positive angles turn anticlockwise).",
+};
+
+/// The product of the operations (matrices, links, rotations) in the reverse order.
+pub(crate) const REVERSED_ORDER: Mistake = Mistake {
+    id: "reversed-order",
+    rank: 2,
+    on_answer: false,
+    explanation: "You multiplied in the reverse order: the matrices (operations, links or rotations) are composed the other way round.",
+};
+
+/// An angle in degrees read as radians (`30deg` as 30 rad).
+pub(crate) const DEGREES_AS_RADIANS: Mistake = Mistake {
+    id: "degrees-as-radians",
+    rank: 3,
+    on_answer: false,
+    explanation: "You read an angle given in degrees as radians (30° is pi/6 rad, not 30 rad).",
+};
+
+/// The translation and the rotation swapped (a rotation about a point taken as T(−p)·R·T(p),
+/// or a translate-then-rotate composition the other way round).
+pub(crate) const ROTATE_THEN_TRANSLATE: Mistake = Mistake {
+    id: "rotate-then-translate",
+    rank: 4,
+    on_answer: false,
+    explanation: "You swapped the translation and the rotation: a rotation about a point p is T(p)·R·T(−p), and the order of translate and rotate matters.",
+};
+
+/// The standard and the modified (Craig's) DH conventions confused.
+pub(crate) const DH_CONVENTION: Mistake = Mistake {
+    id: "dh-convention",
+    rank: 6,
+    on_answer: false,
+    explanation: "You used the other DH convention: standard DH is Rz(θ)·Tz(d)·Tx(a)·Rx(α), modified (Craig's) is Rx(α)·Tx(a)·Rz(θ)·Tz(d).",
+};
+
+/// Inverse kinematics: the joint angles of the other elbow branch.
+pub(crate) const OTHER_ELBOW: Mistake = Mistake {
+    id: "other-elbow",
+    rank: 7,
+    on_answer: true,
+    explanation: "Your angles are those of the other elbow branch (elbow up and elbow down swapped).",
+};
+
+/// Inverse kinematics: θ1 from atan(y/x) instead of atan2(y, x) (the quadrant lost).
+pub(crate) const ATAN_QUADRANT: Mistake = Mistake {
+    id: "atan-quadrant",
+    rank: 8,
+    on_answer: true,
+    explanation: "You took atan(y/x) where atan2(y, x) is needed: the angle lands in the wrong quadrant (off by 180°).",
+};
+
+/// The mistakes of a DH table (dh-forward and jacobian files), made on the file.
+pub(crate) fn dh_file(t: &mut toml::Table, m: Mistake) -> Option<()> {
+    if m == CLOCKWISE {
+        for l in robot_links(t)? {
+            negate_key(l, "theta")?;
+            negate_key(l, "alpha")?;
+        }
+    } else if m == REVERSED_ORDER {
+        robot_links(t)?.reverse();
+    } else if m == DEGREES_AS_RADIANS {
+        degrees_in_body(t);
+    } else if m == DH_CONVENTION {
+        let robot = t.get_mut("robot")?.as_table_mut()?;
+        let modified = robot.get("convention").and_then(|v| v.as_str()) == Some("modified");
+        let other = if modified { "standard" } else { "modified" };
+        robot.insert("convention".into(), other.into());
+    } else {
+        return None;
+    }
+    Some(())
+}
+
+/// The mistakes of an inverse-kinematics target (ik-planar and ik-scara files), made on the
+/// file.
+pub(crate) fn ik_file(t: &mut toml::Table, m: Mistake) -> Option<()> {
+    if m == CLOCKWISE {
+        let target = t.get_mut("target")?;
+        negate_key(target, "y")?;
+        if target.get("phi").is_some() {
+            negate_key(target, "phi")?;
+        }
+    } else if m == DEGREES_AS_RADIANS {
+        degrees_in_body(t);
+    } else {
+        return None;
+    }
+    Some(())
+}
+
+/// The mistakes of inverse kinematics made on the answer: the other elbow, atan for atan2.
+pub(crate) fn ik_results(right: &Results, m: Mistake, g: Option<IkGeometry>) -> Option<Results> {
+    if m == OTHER_ELBOW {
+        other_elbow(right)
+    } else if m == ATAN_QUADRANT {
+        atan_quadrant(&g?, right)
+    } else {
+        None
+    }
+}
+
+/// Every degree literal of the kind's keys (not the header's) read as radians.
+pub(crate) fn degrees_in_body(t: &mut toml::Table) {
+    for (k, v) in t.iter_mut() {
+        if !crate::problem::header::KEYS.contains(&k.as_str()) {
+            degrees_to_radians(v);
+        }
+    }
+}
+
+/// The results with the matrix `fields` transposed (with their numeric twins), and the shared
+/// form of a transform (named subexpressions) with them.
+pub(crate) fn transposed(right: &Results, fields: &[&str]) -> Option<Results> {
+    let mut wrong = right.clone();
+    for f in fields {
+        if let Some(v) = right.get(*f) {
+            wrong.insert((*f).into(), transpose_json(v)?);
+        }
+    }
+    // The shared form of a dh-forward result (named subexpressions) transposes with it.
+    if let Some(Value::Object(shared)) = right.get("shared")
+        && let Some(tr) = shared.get("transform")
+    {
+        let mut s = shared.clone();
+        s.insert("transform".into(), transpose_json(tr)?);
+        wrong.insert("shared".into(), Value::Object(s));
+    }
+    Some(wrong)
+}
+
+/// A results field as rows of strings.
+pub(crate) fn strings(v: &Value) -> Option<Vec<Vec<String>>> {
+    v.as_array()?
+        .iter()
+        .map(|row| {
+            row.as_array()?
+                .iter()
+                .map(|e| e.as_str().map(str::to_string))
+                .collect()
+        })
+        .collect()
+}
+
+/// A results field (an array of strings) as a column.
+pub(crate) fn column(v: &Value) -> Option<Vec<Vec<String>>> {
+    v.as_array()?
+        .iter()
+        .map(|e| Some(vec![e.as_str()?.to_string()]))
+        .collect()
+}
+
+/// The matrix under `field` of the results, or why the kind has none.
+pub(crate) fn matrix_at(
+    r: &Results,
+    field: &str,
+    none: String,
+) -> Result<Vec<Vec<String>>, String> {
+    r.get(field).and_then(strings).ok_or(none)
+}
+
+fn other_elbow(right: &Results) -> Option<Results> {
+    let sols = right.get("solutions")?.as_array()?;
+    if sols.len() != 2 {
+        return None;
+    }
+    let mut swapped = sols.clone();
+    let (j0, j1) = (
+        sols[0].get("joints")?.clone(),
+        sols[1].get("joints")?.clone(),
+    );
+    swapped[0].as_object_mut()?.insert("joints".into(), j1);
+    swapped[1].as_object_mut()?.insert("joints".into(), j0);
+    let mut wrong = right.clone();
+    wrong.insert("solutions".into(), Value::Array(swapped));
+    Some(wrong)
+}
+
+fn atan_quadrant(g: &IkGeometry, right: &Results) -> Option<Results> {
+    let (x, y) = g.wrist;
+    let (l1, l2) = g.arm;
+    if x == 0.0 {
+        return None;
+    }
+    let sols = right.get("solutions")?.as_array()?;
+    let mut out = Vec::new();
+    for s in sols {
+        let joints = s.get("joints")?.as_object()?;
+        let t2 = joints.get("theta2")?.as_f64()?;
+        let t1 = joints.get("theta1")?.as_f64()?;
+        let (k1, k2) = (l1 + l2 * t2.cos(), l2 * t2.sin());
+        if k1 == 0.0 {
+            return None;
+        }
+        // atan(y/x) − atan(k2/k1) in place of atan2(y, x) − atan2(k2, k1).
+        let shift = ((y / x).atan() - y.atan2(x)) - ((k2 / k1).atan() - k2.atan2(k1));
+        let mut j = joints.clone();
+        let t1w = round12(wrap(t1 + shift));
+        j.insert("theta1".into(), t1w.into());
+        // The joints that follow θ1 carry the slip: θ3 = φ − θ1 − θ2, θ4 = θ1 + θ2 − φ.
+        let d1 = t1w - t1;
+        if let Some(t3) = joints.get("theta3").and_then(Value::as_f64) {
+            j.insert("theta3".into(), round12(wrap(t3 - d1)).into());
+        }
+        if let Some(t4) = joints.get("theta4").and_then(Value::as_f64) {
+            j.insert("theta4".into(), round12(wrap(t4 + d1)).into());
+        }
+        let mut s2 = s.as_object()?.clone();
+        s2.insert("joints".into(), Value::Object(j));
+        out.push(Value::Object(s2));
+    }
+    let mut wrong = right.clone();
+    wrong.insert("solutions".into(), Value::Array(out));
+    Some(wrong)
+}
+
+pub(crate) fn array<'a>(t: &'a mut toml::Table, key: &str) -> Option<&'a mut Vec<toml::Value>> {
+    t.get_mut(key)?.as_array_mut()
+}
+
+pub(crate) fn frame_motions(t: &mut toml::Table) -> Option<&mut Vec<toml::Value>> {
+    t.get_mut("frame")?.get_mut("motions")?.as_array_mut()
+}
+
+pub(crate) fn robot_links(t: &mut toml::Table) -> Option<&mut Vec<toml::Value>> {
+    t.get_mut("robot")?.get_mut("links")?.as_array_mut()
+}
+
+/// Replaces the string under `key` by its negation.
+pub(crate) fn negate_key(v: &mut toml::Value, key: &str) -> Option<()> {
+    let tbl = v.as_table_mut()?;
+    let s = tbl.get(key)?.as_str()?.to_string();
+    tbl.insert(key.into(), negated(&s).into());
+    Some(())
+}
+
+/// The negation of an expression as a person writes it: `0` stays, `-x` is `x`, a single
+/// name or number gets a sign, anything else is parenthesised.
+pub(crate) fn negated(s: &str) -> String {
+    let t = s.trim();
+    let simple = |u: &str| {
+        !u.is_empty()
+            && u.chars()
+                .all(|c| c.is_alphanumeric() || c == '_' || c == '.' || c == '°')
+    };
+    if t == "0" {
+        return "0".into();
+    }
+    if let Some(rest) = t.strip_prefix('-')
+        && simple(rest.trim())
+    {
+        return rest.trim().to_string();
+    }
+    if simple(t) {
+        format!("-{t}")
+    } else {
+        format!("-({t})")
+    }
+}
+
+/// Every angle literal in degrees (`30deg`, `30°`) in the strings of `v` written in radians.
+pub(crate) fn degrees_to_radians(v: &mut toml::Value) {
+    match v {
+        toml::Value::String(s) => *s = deg_literals_to_rad(s),
+        toml::Value::Array(a) => a.iter_mut().for_each(degrees_to_radians),
+        toml::Value::Table(t) => t.iter_mut().for_each(|(_, v)| degrees_to_radians(v)),
+        _ => {}
+    }
+}
+
+/// `theta1 - 90deg` → `theta1 - 90rad`; `30°` → `30rad`.
+pub(crate) fn deg_literals_to_rad(s: &str) -> String {
+    let chars: Vec<char> = s.chars().collect();
+    let mut out = String::new();
+    let mut i = 0;
+    while i < chars.len() {
+        let c = chars[i];
+        let starts_number = (c.is_ascii_digit() || c == '.')
+            && (i == 0 || !(chars[i - 1].is_alphanumeric() || chars[i - 1] == '_'));
+        if starts_number {
+            let mut j = i;
+            while j < chars.len() && (chars[j].is_ascii_digit() || chars[j] == '.') {
+                j += 1;
+            }
+            let num: String = chars[i..j].iter().collect();
+            let rest: String = chars[j..].iter().collect();
+            let after_ok = |k: usize| {
+                chars
+                    .get(k)
+                    .is_none_or(|c| !(c.is_alphanumeric() || *c == '_'))
+            };
+            if rest.starts_with("deg") && after_ok(j + 3) {
+                out.push_str(&num);
+                out.push_str("rad");
+                i = j + 3;
+                continue;
+            }
+            if rest.starts_with('°') {
+                out.push_str(&num);
+                out.push_str("rad");
+                i = j + 1;
+                continue;
+            }
+            out.push_str(&num);
+            i = j;
+            continue;
+        }
+        out.push(c);
+        i += 1;
+    }
+    out
+}
+
+/// Swaps each adjacent pair whose keys are `a` and `b` (either order), left to right.
+pub(crate) fn swap_pairs(
+    items: &mut [toml::Value],
+    key: impl Fn(&toml::Value) -> Option<String>,
+    a: &str,
+    b: &str,
+) {
+    let mut i = 0;
+    while i + 1 < items.len() {
+        let (k1, k2) = (key(&items[i]), key(&items[i + 1]));
+        let pair = matches!((k1.as_deref(), k2.as_deref()), (Some(x), Some(y)) if (x == a && y == b) || (x == b && y == a));
+        if pair {
+            items.swap(i, i + 1);
+            i += 2;
+        } else {
+            i += 1;
+        }
+    }
+}
+
+/// Rows (each `None` where a row is no array) transposed; `None` when they are not all arrays
+/// of one length, or there are none.
+fn transpose_rows<'a, T: Clone + 'a>(
+    rows: impl IntoIterator<Item = Option<&'a Vec<T>>>,
+) -> Option<Vec<Vec<T>>> {
+    let mut out: Option<Vec<Vec<T>>> = None;
+    for r in rows {
+        let r = r?;
+        let cols = out.get_or_insert_with(|| vec![Vec::new(); r.len()]);
+        if r.len() != cols.len() {
+            return None;
+        }
+        for (j, e) in r.iter().enumerate() {
+            cols[j].push(e.clone());
+        }
+    }
+    out
+}
+
+/// A TOML array of rows transposed.
+pub(crate) fn transpose_value(rows: &toml::Value) -> Option<toml::Value> {
+    let t = transpose_rows(rows.as_array()?.iter().map(toml::Value::as_array))?;
+    Some(toml::Value::Array(
+        t.into_iter().map(toml::Value::Array).collect(),
+    ))
+}
+
+/// A JSON matrix (array of rows) transposed; `null` stays.
+pub(crate) fn transpose_json(v: &Value) -> Option<Value> {
+    if v.is_null() {
+        return Some(Value::Null);
+    }
+    let t = transpose_rows(v.as_array()?.iter().map(Value::as_array))?;
+    Some(Value::Array(t.into_iter().map(Value::Array).collect()))
+}
+
+/// Reads a results matrix (SymPy strings) into canonical forms.
+pub(crate) fn read_matrix(v: &Value) -> Option<Vec<Vec<Poly>>> {
+    v.as_array()?
+        .iter()
+        .map(|r| {
+            r.as_array()?
+                .iter()
+                .map(|e| {
+                    crate::algebra::lower::printed_value(e.as_str()?)
+                        .ok()?
+                        .expand()
+                        .ok()
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// Each point (its coordinates at `coords`) mapped by the homogeneous matrix `m`, labelled as
+/// the corresponding `labels` item, in the results' point form; `w`: points (1) or vectors (0).
+pub(crate) fn mapped_by(
+    m: &[Vec<Poly>],
+    points: &[Value],
+    labels: &[Value],
+    coords: impl Fn(&Value) -> Option<&Value>,
+    label: impl Fn(&Value) -> Option<&Value>,
+    w: bool,
+) -> Option<Vec<Value>> {
+    let n = m.len().checked_sub(1)?;
+    let mut out = Vec::new();
+    for (p, l) in points.iter().zip(labels) {
+        let mut v: Vec<Poly> = coords(p)?
+            .as_array()?
+            .iter()
+            .map(|e| {
+                crate::algebra::lower::printed_value(e.as_str()?)
+                    .ok()?
+                    .expand()
+                    .ok()
+            })
+            .collect::<Option<_>>()?;
+        if v.len() != n {
+            return None;
+        }
+        v.push(if w { Poly::int(1) } else { Poly::zero() });
+        let mut image = Vec::new();
+        for row in m.iter().take(n) {
+            let mut sum = Poly::zero();
+            for (a, b) in row.iter().zip(&v) {
+                sum = sum.add(&a.mul(b).ok()?);
+            }
+            image.push(compact(&sum));
+        }
+        let label = label(l)?.as_str()?.to_string();
+        let point = crate::solution::present::LabelledPoint::new(label, &image);
+        out.push(serde_json::to_value(point).ok()?);
+    }
+    Some(out)
+}
+
+/// The target (the wrist point for three links), the two arm lengths and the tool angle φ
+/// of an inverse-kinematics problem, in floating point.
+pub(crate) struct IkGeometry {
+    pub(crate) wrist: (f64, f64),
+    pub(crate) arm: (f64, f64),
+}
+
+/// Rounds as the results do (12 decimals).
+pub(crate) fn round12(x: f64) -> f64 {
+    (x * 1e12).round() / 1e12
+}
+
+/// Wraps an angle into (−π, π].
+pub(crate) fn wrap(a: f64) -> f64 {
+    let t = std::f64::consts::TAU;
+    let mut r = a.rem_euclid(t);
+    if r > std::f64::consts::PI {
+        r -= t;
+    }
+    r
+}
+
+/// The result of an answer form that the kind does not declare: the inverse where the results
+/// have one, else why there is none.
+pub(crate) fn generic_target(
+    r: &Results,
+    key: crate::kinds::capability::AnswerKey,
+    kind: &str,
+) -> Result<Vec<Vec<String>>, String> {
+    match key {
+        crate::kinds::capability::AnswerKey::Inverse => r
+            .get("inverse")
+            .and_then(strings)
+            .ok_or_else(|| key.missing(kind)),
+        _ => Err(key.missing(kind)),
+    }
+}

@@ -1,0 +1,74 @@
+//! Grading an ik-planar answer: the joint `angles` of a branch, checked by exact forward
+//! kinematics, and the mistakes of inverse kinematics.
+
+use super::IkPlanar;
+use crate::algebra::angle::AngleForm;
+use crate::algebra::expr::Expr;
+use crate::algebra::number::Number;
+use crate::algebra::symbol::Symbol;
+use crate::kinds::Kind;
+use crate::kinds::capability::{AnswerKey, Graded, IkFacts, Mistake, Results};
+use crate::kinds::common::mistakes::{self as m, IkGeometry};
+
+impl Graded for IkPlanar {
+    const MISTAKES: &'static [Mistake] = &[
+        m::CLOCKWISE,
+        m::DEGREES_AS_RADIANS,
+        m::OTHER_ELBOW,
+        m::ATAN_QUADRANT,
+    ];
+    const ANSWER_FIELDS: &'static [&'static str] = &["solutions"];
+    const ANGLES: bool = true;
+
+    fn target(r: &Results, key: AnswerKey) -> Result<Vec<Vec<String>>, String> {
+        m::generic_target(r, key, Self::NAME)
+    }
+
+    fn mistaken_results(&self, right: &Results, mistake: Mistake) -> Option<Results> {
+        m::ik_results(right, mistake, geometry(self))
+    }
+
+    fn mistaken_file(t: &mut toml::Table, mistake: Mistake) -> Option<()> {
+        m::ik_file(t, mistake)
+    }
+
+    fn ik_facts(&self) -> Option<IkFacts> {
+        let d = self.derive().ok()?;
+        let w = &d.result.work;
+        let names = d
+            .result
+            .links
+            .iter()
+            .enumerate()
+            .map(|(i, n)| (n.clone(), i))
+            .chain((0..w.length_values.len()).map(|i| (format!("L{}", i + 1), i)))
+            .collect();
+        Some(IkFacts {
+            lengths: w.length_values.clone(),
+            names,
+            target: [w.x.0.clone(), w.y.0.clone()],
+            phi: self.phi.as_ref().map(cos_sin),
+            d3: None,
+        })
+    }
+}
+
+/// cos φ and sin φ exactly.
+fn cos_sin(f: &AngleForm) -> Option<(Number, Number)> {
+    let none = |_: &Symbol| None;
+    Some((
+        crate::kinematics::ik::exact_value(&Expr::cos(f), &none)?,
+        crate::kinematics::ik::exact_value(&Expr::sin(f), &none)?,
+    ))
+}
+
+/// The wrist point and the two arm lengths, in floating point.
+fn geometry(p: &IkPlanar) -> Option<IkGeometry> {
+    let d = p.derive().ok()?;
+    let w = &d.result.work;
+    let lv = &w.length_values;
+    Some(IkGeometry {
+        wrist: (w.wrist.x.1, w.wrist.y.1),
+        arm: (lv.first()?.1, lv.get(1)?.1),
+    })
+}

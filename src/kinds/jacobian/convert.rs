@@ -1,0 +1,21 @@
+//! Convention conversion of a jacobian problem: its DH table, and its Jacobian, which a
+//! conversion keeps.
+
+use super::Jacobian;
+use crate::kinds::capability::{Converted, DhTable, Kept};
+
+impl Converted for Jacobian {
+    fn dh_table(&self) -> DhTable<'_> {
+        DhTable {
+            chain: &self.chain,
+            ends: &self.ends,
+            bodies: None,
+        }
+    }
+
+    fn kept(&self) -> Result<Vec<Kept>, String> {
+        let j = crate::kinematics::jacobian::jacobian_with(&self.chain, &self.ends)
+            .map_err(|e| e.to_string())?;
+        Ok(vec![Kept::Matrix("Jacobian", j.canonical)])
+    }
+}
