@@ -35,7 +35,7 @@ use crate::algebra::expr::Expr;
 use crate::algebra::matrix::{Matrix, ProductError};
 use crate::algebra::poly::Poly;
 use crate::kinds::Problem;
-use crate::kinds::capability::{DhTable, Kept};
+use crate::kinds::kind::{DhTable, Kept};
 use crate::kinematics::dh::{Chain, Convention, Ends, Frame, FrameSpec};
 use crate::print::sympy::sympy;
 use crate::problem::diag::{Diagnostic, Source};

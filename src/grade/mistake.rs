@@ -12,8 +12,20 @@
 use serde_json::{Map, Value};
 
 use crate::kinds::Problem;
-pub use crate::kinds::capability::Mistake;
 pub(crate) use crate::kinds::common::mistakes::wrap;
+pub use crate::kinds::kind::Mistake;
+
+impl Mistake {
+    /// Every named mistake of every kind, in the order a diagnosis tries them.
+    pub fn all() -> &'static [Mistake] {
+        crate::kinds::all_mistakes()
+    }
+
+    /// The mistake with this id.
+    pub fn from_name(name: &str) -> Option<Mistake> {
+        Mistake::all().iter().copied().find(|m| m.id == name)
+    }
+}
 
 /// The derived results of a problem, in the kind's JSON results form (without the page, the
 /// audit or the verification record); `None` when it does not derive.

@@ -33,7 +33,7 @@ use crate::algebra::parse::ExprError;
 use crate::algebra::poly::{Limit, Poly};
 use crate::algebra::symbol::Symbol;
 use crate::kinds::Problem;
-use crate::kinds::capability::{AnswerKey, IkFacts};
+use crate::kinds::kind::{AnswerKey, IkFacts};
 use crate::problem::diag::{Diagnostic, Source, nearest};
 use crate::solution::SolveError;
 use angles::{Angle, EvalError, Val};

@@ -1,15 +1,35 @@
 //! What a problem kind is: its name, its strict input, how it is loaded, derived (and
 //! verified) and presented. The registry in [`crate::kinds`] lists the kinds; everything else
 //! (the `kind` key's choices, loading, solving, JSON) is generated from that list.
+//!
+//! What a kind can do beyond being solved: optional capabilities beside [`Kind`], each
+//! implemented in the kind's folder (`grade.rs`, `practice.rs`, `code.rs`, `convert.rs`) and
+//! declared by [`Kind::capabilities`]. The registry ([`crate::kinds`]) erases their types into
+//! methods on [`crate::kinds::Problem`], so that the commands above (grade, practice, codegen,
+//! convert) never name a kind.
+//!
+//! - [`Graded`]: what a student answers (the result each answer form is graded against) and the
+//!   kind's named [`Mistake`]s.
+//! - [`Practised`]: the kind's practice topics ([`TopicDef`]: a parameter draw that writes a
+//!   problem file, and the part of its results a student writes down).
+//! - [`Exported`]: the functions code export writes for a problem.
+//! - [`Converted`]: the DH table a convention conversion rewrites, and what else it must keep.
 
-use serde::Serialize;
-use serde::de::DeserializeOwned;
-
-use crate::kinds::capability::Capabilities;
+use crate::algebra::expr::Expr;
+use crate::algebra::matrix::Matrix;
+use crate::algebra::number::Number;
+use crate::algebra::poly::Poly;
+use crate::kinds::common::practice::Draft;
+use crate::kinds::common::rng::Rng;
+use crate::kinematics::dh::{Chain, Ends};
+use crate::kinematics::dynamics::Body;
 use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::header::Header;
-use crate::solution::{Outcome, SolveError, Step};
+use crate::solution::{Msg, Outcome, SolveError, Step};
 use crate::verify::Verification;
+use serde::Serialize;
+use serde::de::DeserializeOwned;
+use serde_json::{Map, Value};
 
 /// A problem kind. The type is the loaded problem; the header (`title`, `statement`) is read
 /// once for every kind and handed to [`Kind::present`].
@@ -73,7 +93,7 @@ macro_rules! kind_in_folder {
         present: $present:ident,
         capabilities: $caps:expr $(,)?
     ) => {
-        impl $crate::kinds::Kind for $ty {
+        impl $crate::kinds::kind::Kind for $ty {
             const NAME: &'static str = $name;
             $(const MAY_BE_UNREACHABLE: bool = $unreachable;)?
             type Input = input::Input;
@@ -101,8 +121,8 @@ macro_rules! kind_in_folder {
                 kind_in_folder!(@present $present, self, header, d)
             }
 
-            fn capabilities() -> $crate::kinds::capability::Capabilities<Self> {
-                use $crate::kinds::capability::Capabilities;
+            fn capabilities() -> $crate::kinds::kind::Capabilities<Self> {
+                use $crate::kinds::kind::Capabilities;
                 $caps
             }
         }
@@ -116,3 +136,324 @@ macro_rules! kind_in_folder {
     }};
 }
 pub(crate) use kind_in_folder;
+
+/// A derived result in the kind's JSON form (the `results` object of `solve --format json`).
+pub(crate) type Results = Map<String, Value>;
+
+/// A named mistake: the wrong answer a student gets by a known slip. Shared mistakes are
+/// declared in [`crate::kinds::common::mistakes`], a kind's own in its `grade.rs`; grading and
+/// practice name them alike.
+#[derive(Clone, Copy, Debug)]
+pub struct Mistake {
+    /// The kebab-case id (`transposed`).
+    pub id: &'static str,
+    /// Its place in the order a diagnosis tries the mistakes (the first that explains an answer
+    /// names it) and in which practice draws its distractors.
+    pub rank: u8,
+    /// Made on the answer (its result transformed: a matrix transposed), not on the input (a
+    /// mistaken problem file solved).
+    pub on_answer: bool,
+    /// One sentence a student reads.
+    pub explanation: &'static str,
+}
+
+impl Mistake {
+    /// The kebab-case id.
+    pub fn name(self) -> &'static str {
+        self.id
+    }
+
+    /// One sentence a student reads.
+    pub fn explanation(self) -> &'static str {
+        self.explanation
+    }
+}
+
+impl PartialEq for Mistake {
+    fn eq(&self, other: &Mistake) -> bool {
+        self.id == other.id
+    }
+}
+
+impl Eq for Mistake {}
+
+/// Rows of SymPy texts: a result as an answer is graded against it.
+pub(crate) type Rows = Vec<Vec<String>>;
+
+/// The forms of an answer file (its one key).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum AnswerKey {
+    Matrix,
+    Inverse,
+    Value,
+    Point,
+}
+
+impl AnswerKey {
+    /// Why a problem of `kind` has no result of this form.
+    pub(crate) fn missing(self, kind: &str) -> String {
+        let what = match self {
+            AnswerKey::Matrix => "matrix",
+            AnswerKey::Inverse => "inverse (the problem does not ask for it)",
+            AnswerKey::Value => "scalar result",
+            AnswerKey::Point => "point",
+        };
+        format!("a {kind} problem has no {what} to grade")
+    }
+}
+
+/// The exact and floating-point facts of an inverse-kinematics problem that an answer's
+/// angles are checked by (forward kinematics, exactly).
+pub(crate) struct IkFacts {
+    /// The links in the plane (L1, L2[, L3]) or the SCARA's arm (L11, L2).
+    pub(crate) lengths: Vec<(Option<Number>, f64)>,
+    pub(crate) names: Vec<(String, usize)>,
+    pub(crate) target: [Option<Number>; 2],
+    /// The end orientation: cos φ, sin φ exactly (three links, the SCARA).
+    pub(crate) phi: Option<Option<(Number, Number)>>,
+    /// The SCARA's d3, exactly.
+    pub(crate) d3: Option<Option<Number>>,
+}
+
+/// Grading: what a student answers and the mistakes that explain a wrong answer.
+pub(crate) trait Graded: Kind {
+    /// The kind's named mistakes.
+    const MISTAKES: &'static [Mistake];
+    /// The fields of the results that hold the answer (what a mistake changes).
+    const ANSWER_FIELDS: &'static [&'static str];
+    /// Answered with joint `angles` (inverse kinematics), not a matrix, value or point.
+    const ANGLES: bool = false;
+    /// The result an answer of form `key` is graded against, as rows of SymPy texts, or why
+    /// the kind has none.
+    fn target(results: &Results, key: AnswerKey) -> Result<Rows, String>;
+    /// The results with a mistake made on the answer ([`Mistake::on_answer`]), from the right
+    /// ones; `None` where it does not apply.
+    fn mistaken_results(&self, _right: &Results, _m: Mistake) -> Option<Results> {
+        None
+    }
+    /// The problem file (its TOML table) changed by a mistake made on the input; `None` where
+    /// it does not apply.
+    fn mistaken_file(_t: &mut toml::Table, _m: Mistake) -> Option<()> {
+        None
+    }
+    /// What a mistaken file drops (the notes' answers, which are the right ones).
+    fn tidy_mistaken(_t: &mut toml::Table) {}
+    /// The facts the angles of an answer are checked by (kinds answered with `angles`).
+    fn ik_facts(&self) -> Option<IkFacts> {
+        None
+    }
+}
+
+/// How a topic's key value is written on a page.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Shown {
+    /// A matrix as display math.
+    Matrix,
+    /// One point inline.
+    Point,
+    /// Several points inline.
+    Points,
+    /// The joint angles of each branch.
+    Joints,
+    /// A matrix under a key (its symbol on the page: `J`) with its `determinant`.
+    WithDeterminant {
+        matrix: &'static str,
+        symbol: &'static str,
+    },
+}
+
+/// A practice topic: one template of problem files and what a student writes down.
+#[derive(Debug)]
+pub struct TopicDef {
+    /// The name, as `--topic` takes it.
+    pub name: &'static str,
+    /// Its place in the book's practice chapter and in the default set.
+    pub rank: u8,
+    pub(crate) title: Msg,
+    /// What the choices of its questions show.
+    pub(crate) subject: Msg,
+    /// Draws the parameters and writes the problem file.
+    pub(crate) draw: fn(&mut Rng) -> Draft,
+    /// What a student writes down, taken from a solution's `results`.
+    pub(crate) key: fn(&Results) -> Value,
+    pub(crate) shown: Shown,
+    /// Whether the questions may be multiple-choice (their key values exact).
+    pub(crate) multiple_choice: bool,
+    /// The most bytes one question adds to the HTML page of a set (measured, with a margin).
+    pub(crate) html_bytes: usize,
+}
+
+/// Practice: the kind's topics.
+pub(crate) trait Practised: Kind {
+    const TOPICS: &'static [TopicDef];
+}
+
+/// One function code export writes: its name's suffix, the matrix symbol of its
+/// comments, the matrix and what it returns.
+pub(crate) struct ExportFn {
+    pub(crate) what: &'static str,
+    pub(crate) symbol: &'static str,
+    pub(crate) matrix: Matrix<Expr>,
+    pub(crate) doc: String,
+}
+
+/// What code is written from: the DH chain, its ends and the robot's name.
+pub(crate) struct ExportTable<'a> {
+    pub(crate) chain: &'a Chain,
+    pub(crate) ends: &'a Ends,
+    pub(crate) robot: Option<&'a str>,
+}
+
+/// Code export.
+pub(crate) trait Exported: Kind {
+    /// The suffixes of the functions' names, in order.
+    const FUNCTIONS: &'static [&'static str];
+    fn table(&self) -> ExportTable<'_>;
+    /// The functions, derived and verified.
+    fn functions(&self) -> Result<Vec<ExportFn>, SolveError>;
+}
+
+/// A DH table to convert: the chain, its ends, and the links' inertial data where the file
+/// has them (they move with the frames).
+pub(crate) struct DhTable<'a> {
+    pub(crate) chain: &'a Chain,
+    pub(crate) ends: &'a Ends,
+    pub(crate) bodies: Option<&'a [Body]>,
+}
+
+/// What a conversion keeps beyond the end-effector transform, in canonical form.
+pub(crate) enum Kept {
+    /// A matrix (the Jacobian), by the name a message gives it.
+    Matrix(&'static str, Matrix<Poly>),
+    /// The joint torques.
+    Torques(Vec<Poly>),
+}
+
+/// Convention conversion.
+pub(crate) trait Converted: Kind {
+    fn dh_table(&self) -> DhTable<'_>;
+    /// What else a converted problem must keep (its Jacobian, its torques).
+    fn kept(&self) -> Result<Vec<Kept>, String> {
+        Ok(Vec::new())
+    }
+}
+
+/// The grading of a kind, its types erased.
+pub(crate) struct Grading<K> {
+    pub(crate) mistakes: &'static [Mistake],
+    pub(crate) answer_fields: &'static [&'static str],
+    pub(crate) angles: bool,
+    pub(crate) target: fn(&Results, AnswerKey) -> Result<Rows, String>,
+    pub(crate) mistaken_results: fn(&K, &Results, Mistake) -> Option<Results>,
+    pub(crate) mistaken_file: fn(&mut toml::Table, Mistake) -> Option<()>,
+    pub(crate) tidy_mistaken: fn(&mut toml::Table),
+    pub(crate) ik_facts: fn(&K) -> Option<IkFacts>,
+}
+
+/// The kind-independent part of a grading.
+#[derive(Clone, Copy)]
+pub(crate) struct Grader {
+    pub(crate) mistakes: &'static [Mistake],
+    pub(crate) answer_fields: &'static [&'static str],
+    pub(crate) angles: bool,
+    pub(crate) target: fn(&Results, AnswerKey) -> Result<Rows, String>,
+    pub(crate) mistaken_file: fn(&mut toml::Table, Mistake) -> Option<()>,
+    pub(crate) tidy_mistaken: fn(&mut toml::Table),
+}
+
+impl<K> Grading<K> {
+    pub(crate) fn grader(&self) -> Grader {
+        Grader {
+            mistakes: self.mistakes,
+            answer_fields: self.answer_fields,
+            angles: self.angles,
+            target: self.target,
+            mistaken_file: self.mistaken_file,
+            tidy_mistaken: self.tidy_mistaken,
+        }
+    }
+}
+
+/// Code export, its types erased.
+pub(crate) struct Exporting<K> {
+    pub(crate) functions: &'static [&'static str],
+    pub(crate) table: for<'a> fn(&'a K) -> ExportTable<'a>,
+    pub(crate) derive: fn(&K) -> Result<Vec<ExportFn>, SolveError>,
+}
+
+/// Convention conversion, its types erased.
+pub(crate) struct Converting<K> {
+    pub(crate) table: for<'a> fn(&'a K) -> DhTable<'a>,
+    pub(crate) kept: fn(&K) -> Result<Vec<Kept>, String>,
+}
+
+/// What a kind can do beyond being solved: [`Capabilities::NONE`], and a method a capability
+/// that exists only where the kind implements its trait.
+pub(crate) struct Capabilities<K> {
+    pub(crate) graded: Option<Grading<K>>,
+    pub(crate) topics: &'static [TopicDef],
+    pub(crate) exported: Option<Exporting<K>>,
+    pub(crate) converted: Option<Converting<K>>,
+}
+
+impl<K: Kind> Capabilities<K> {
+    /// Nothing beyond being solved.
+    pub(crate) const NONE: Capabilities<K> = Capabilities {
+        graded: None,
+        topics: &[],
+        exported: None,
+        converted: None,
+    };
+
+    /// Answers of the kind are graded.
+    pub(crate) fn graded(mut self) -> Self
+    where
+        K: Graded,
+    {
+        self.graded = Some(Grading {
+            mistakes: K::MISTAKES,
+            answer_fields: K::ANSWER_FIELDS,
+            angles: K::ANGLES,
+            target: K::target,
+            mistaken_results: K::mistaken_results,
+            mistaken_file: K::mistaken_file,
+            tidy_mistaken: K::tidy_mistaken,
+            ik_facts: K::ik_facts,
+        });
+        self
+    }
+
+    /// The kind has practice topics.
+    pub(crate) fn practised(mut self) -> Self
+    where
+        K: Practised,
+    {
+        self.topics = K::TOPICS;
+        self
+    }
+
+    /// Its closed form is written as code.
+    pub(crate) fn exported(mut self) -> Self
+    where
+        K: Exported,
+    {
+        self.exported = Some(Exporting {
+            functions: K::FUNCTIONS,
+            table: K::table,
+            derive: K::functions,
+        });
+        self
+    }
+
+    /// Its DH table converts between the conventions.
+    pub(crate) fn converted(mut self) -> Self
+    where
+        K: Converted,
+    {
+        self.converted = Some(Converting {
+            table: K::dh_table,
+            kept: K::kept,
+        });
+        self
+    }
+}

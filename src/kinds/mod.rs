@@ -4,17 +4,16 @@
 //! A new kind is a folder `src/kinds/<kind>/` with a type that implements [`Kind`], one line
 //! in [`registry!`] below and its messages in the catalog.
 
-pub(crate) mod capability;
 pub(crate) mod common;
 pub(crate) mod hand;
 pub(crate) mod ik_steps;
 pub(crate) mod kind;
 pub(crate) mod space;
 
-pub use capability::{Mistake, TopicDef};
 pub(crate) use kind::Kind;
+pub use kind::{Mistake, TopicDef};
 
-use capability::{DhTable, ExportFn, ExportTable, Grader, IkFacts, Kept, Results};
+use kind::{DhTable, ExportFn, ExportTable, Grader, IkFacts, Kept, Results};
 
 use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::header::{self, Header};

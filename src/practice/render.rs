@@ -10,8 +10,8 @@ use crate::solution::{Block, Lang, Msg, Words};
 
 use super::set::{PracticeError, PracticeSet, Question};
 use super::topic::Topic;
-use crate::kinds::capability::Shown;
 use crate::kinds::common::practice::{matrix_tex, tex};
+use crate::kinds::kind::Shown;
 
 /// The letter of choice `i`: a, b, c, …
 pub(crate) fn letter(i: usize) -> char {
@@ -92,13 +92,13 @@ pub(crate) fn value_markdown(t: Topic, v: &Value) -> String {
             }
             out.join("; ")
         }
-        Shown::Jacobian => {
-            let j = rows(&v["jacobian"]).map(|r| matrix_tex(Some("J"), &r));
+        Shown::WithDeterminant { matrix, symbol } => {
+            let j = rows(&v[matrix]).map(|r| matrix_tex(Some(symbol), &r));
             let det = v["determinant"]
                 .as_str()
                 .map(|d| inline_safe(&tex(d)))
                 .unwrap_or_default();
-            format!("{}\n\n$\\det J = {det}$", j.unwrap_or_default())
+            format!("{}\n\n$\\det {symbol} = {det}$", j.unwrap_or_default())
         }
         Shown::Matrix => rows(v)
             .map(|r| matrix_tex(None, &r))

@@ -4,9 +4,9 @@
 use serde_json::Value;
 
 use crate::kinds::TopicDef;
-use crate::kinds::capability::{Results, Shown};
 use crate::kinds::common::practice::Draft;
 use crate::kinds::common::rng::Rng;
+use crate::kinds::kind::{Results, Shown};
 use crate::solution::Msg;
 
 /// A topic of questions: one template, declared by its kind ([`TopicDef`]).

@@ -21,6 +21,7 @@ mod grade;
 mod guide;
 mod ik;
 mod ik_spatial;
+mod kind_names;
 mod latex_compiles;
 mod layers;
 mod lessons;

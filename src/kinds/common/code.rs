@@ -3,7 +3,7 @@
 
 use crate::algebra::expr::Expr;
 use crate::algebra::matrix::Matrix;
-use crate::kinds::capability::ExportFn;
+use crate::kinds::kind::ExportFn;
 use crate::kinematics::dh::{Chain, Ends};
 
 /// A subscript number: ₀ … ₉.

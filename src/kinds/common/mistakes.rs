@@ -7,7 +7,7 @@ use serde_json::Value;
 
 use crate::algebra::compact::compact;
 use crate::algebra::poly::Poly;
-use crate::kinds::capability::{Mistake, Results};
+use crate::kinds::kind::{Mistake, Results};
 
 /// The answer matrix transposed.
 pub(crate) const TRANSPOSED: Mistake = Mistake {
@@ -477,11 +477,11 @@ pub(crate) fn wrap(a: f64) -> f64 {
 /// have one, else why there is none.
 pub(crate) fn generic_target(
     r: &Results,
-    key: crate::kinds::capability::AnswerKey,
+    key: crate::kinds::kind::AnswerKey,
     kind: &str,
 ) -> Result<Vec<Vec<String>>, String> {
     match key {
-        crate::kinds::capability::AnswerKey::Inverse => r
+        crate::kinds::kind::AnswerKey::Inverse => r
             .get("inverse")
             .and_then(strings)
             .ok_or_else(|| key.missing(kind)),

@@ -7,10 +7,9 @@
 //! A template only writes the problem; the engine solves and verifies it, and its `results`
 //! are the answer. Nothing here computes an answer.
 
-use serde_json::Value;
+use serde_json::{Map, Value};
 
 use crate::algebra::lower;
-use crate::kinds::capability::Results;
 use crate::print::latex::{Notation, latex};
 use crate::print::legend::Legend;
 use crate::print::sympy::sympy;
@@ -118,7 +117,7 @@ pub(crate) fn exact(src: &str) -> String {
 }
 
 /// A field of a solution's results (`null` where it has none).
-pub(crate) fn at(results: &Results, key: &str) -> Value {
+pub(crate) fn at(results: &Map<String, Value>, key: &str) -> Value {
     results.get(key).cloned().unwrap_or(Value::Null)
 }
 

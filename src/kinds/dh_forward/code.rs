@@ -1,7 +1,7 @@
 //! Code export of a dh-forward problem: the transform T = base·⁰Tₙ·tool.
 
 use super::DhForward;
-use crate::kinds::capability::{ExportFn, ExportTable, Exported};
+use crate::kinds::kind::{ExportFn, ExportTable, Exported};
 use crate::solution::SolveError;
 
 impl Exported for DhForward {

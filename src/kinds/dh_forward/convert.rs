@@ -1,7 +1,7 @@
 //! Convention conversion of a dh-forward problem: its DH table.
 
 use super::DhForward;
-use crate::kinds::capability::{Converted, DhTable};
+use crate::kinds::kind::{Converted, DhTable};
 
 impl Converted for DhForward {
     fn dh_table(&self) -> DhTable<'_> {

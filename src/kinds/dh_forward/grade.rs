@@ -2,8 +2,8 @@
 //! mistakes of a DH table.
 
 use super::DhForward;
-use crate::kinds::Kind;
-use crate::kinds::capability::{AnswerKey, Graded, Mistake, Results};
+use crate::kinds::kind::Kind;
+use crate::kinds::kind::{AnswerKey, Graded, Mistake, Results};
 use crate::kinds::common::mistakes::{self as m, matrix_at};
 
 impl Graded for DhForward {

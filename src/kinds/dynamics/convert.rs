@@ -2,7 +2,7 @@
 //! and its joint torques, which a conversion keeps.
 
 use super::Dynamics;
-use crate::kinds::capability::{Converted, DhTable, Kept};
+use crate::kinds::kind::{Converted, DhTable, Kept};
 
 impl Converted for Dynamics {
     fn dh_table(&self) -> DhTable<'_> {

@@ -7,8 +7,8 @@ use serde_json::Value;
 use super::Frames3d;
 use crate::algebra::compact::compact;
 use crate::algebra::poly::Poly;
-use crate::kinds::Kind;
-use crate::kinds::capability::{AnswerKey, Graded, Mistake, Results};
+use crate::kinds::kind::Kind;
+use crate::kinds::kind::{AnswerKey, Graded, Mistake, Results};
 use crate::kinds::common::mistakes::{self as m, matrix_at};
 use crate::print::sympy::sympy;
 

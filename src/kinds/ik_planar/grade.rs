@@ -6,8 +6,8 @@ use crate::algebra::angle::AngleForm;
 use crate::algebra::expr::Expr;
 use crate::algebra::number::Number;
 use crate::algebra::symbol::Symbol;
-use crate::kinds::Kind;
-use crate::kinds::capability::{AnswerKey, Graded, IkFacts, Mistake, Results};
+use crate::kinds::kind::Kind;
+use crate::kinds::kind::{AnswerKey, Graded, IkFacts, Mistake, Results};
 use crate::kinds::common::mistakes::{self as m, IkGeometry};
 
 impl Graded for IkPlanar {

@@ -3,8 +3,8 @@
 use serde_json::Value;
 
 use super::IkPlanar;
-use crate::kinds::Kind;
-use crate::kinds::capability::{Practised, Results, Shown, TopicDef};
+use crate::kinds::kind::Kind;
+use crate::kinds::kind::{Practised, Results, Shown, TopicDef};
 use crate::kinds::common::practice::*;
 use crate::kinds::common::rng::Rng;
 use crate::solution::Msg;

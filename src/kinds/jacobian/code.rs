@@ -2,7 +2,7 @@
 //! Jacobian.
 
 use super::Jacobian;
-use crate::kinds::capability::{ExportFn, ExportTable, Exported};
+use crate::kinds::kind::{ExportFn, ExportTable, Exported};
 use crate::kinds::dh_forward::DhForward;
 use crate::solution::SolveError;
 

@@ -2,7 +2,7 @@
 //! conversion keeps.
 
 use super::Jacobian;
-use crate::kinds::capability::{Converted, DhTable, Kept};
+use crate::kinds::kind::{Converted, DhTable, Kept};
 
 impl Converted for Jacobian {
     fn dh_table(&self) -> DhTable<'_> {

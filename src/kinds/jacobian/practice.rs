@@ -3,8 +3,8 @@
 use serde_json::{Value, json};
 
 use super::Jacobian;
-use crate::kinds::Kind;
-use crate::kinds::capability::{Practised, Results, Shown, TopicDef};
+use crate::kinds::kind::Kind;
+use crate::kinds::kind::{Practised, Results, Shown, TopicDef};
 use crate::kinds::common::practice::*;
 use crate::kinds::common::rng::Rng;
 use crate::solution::Msg;
@@ -18,7 +18,10 @@ impl Practised for Jacobian {
             subject: Msg::PracticeSubjectJacobian2r,
             draw: jacobian_2r,
             key: jacobian_2r_key,
-            shown: Shown::Jacobian,
+            shown: Shown::WithDeterminant {
+                matrix: "jacobian",
+                symbol: "J",
+            },
             multiple_choice: true,
             html_bytes: 39_000,
         },

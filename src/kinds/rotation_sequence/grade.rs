@@ -3,8 +3,8 @@
 //! too.
 
 use super::RotationSequence;
-use crate::kinds::Kind;
-use crate::kinds::capability::{AnswerKey, Graded, Mistake, Results};
+use crate::kinds::kind::Kind;
+use crate::kinds::kind::{AnswerKey, Graded, Mistake, Results};
 use crate::kinds::common::mistakes::{self as m, matrix_at};
 
 impl Graded for RotationSequence {

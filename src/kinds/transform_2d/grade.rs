@@ -4,8 +4,8 @@
 use serde_json::Value;
 
 use super::Transform2d;
-use crate::kinds::Kind;
-use crate::kinds::capability::{AnswerKey, Graded, Mistake, Results};
+use crate::kinds::kind::Kind;
+use crate::kinds::kind::{AnswerKey, Graded, Mistake, Results};
 use crate::kinds::common::mistakes::{self as m, matrix_at};
 
 impl Graded for Transform2d {

@@ -259,26 +259,10 @@ mod tests {
 
     #[test]
     fn nearest_names_are_close_ones() {
-        let kinds = &[
-            "dh-forward",
-            "ik-planar",
-            "ik-scara",
-            "jacobian",
-            "matrix-product",
-            "transform-2d",
-            "frames-3d",
-            "rotation-sequence",
-        ];
+        // The kinds' names: `crate::kinds`' test of the `kind` key.
         let links = ["joint", "a", "alpha", "d", "theta"];
         // (word, names, the suggestion)
         let cases: &[(&str, &[&str], Option<&str>)] = &[
-            ("dh-forwards", kinds, Some("dh-forward")),
-            ("dhforward", kinds, Some("dh-forward")),
-            ("ik_scara", kinds, Some("ik-scara")),
-            ("Jacobian", kinds, Some("jacobian")),
-            ("transform-2d-ops", kinds, Some("transform-2d")),
-            ("rotation", kinds, None),
-            ("", kinds, None),
             ("thetta", &links, Some("theta")),
             ("jiont", &links, Some("joint")),
             ("xd", &links, Some("d")),
