@@ -9,8 +9,8 @@ use crate::algebra::expr::Expr;
 use crate::algebra::number::Number;
 use crate::algebra::poly::TooLarge;
 use crate::algebra::symbol::Symbol;
+use crate::kinds::common::values::Values;
 use crate::kinds::hand;
-use crate::kinds::ik_planar::input::Values;
 use crate::kinematics::ik::{
     BOUNDARY_TOLERANCE, Branch, PlanarIk, Reach, ShapeError, Side, TwoLink, Verdict, exact_value,
 };

@@ -14,20 +14,17 @@
 use std::cell::RefCell;
 use std::collections::BTreeMap;
 
-use nalgebra::{Matrix3, Matrix4, Vector4};
+use nalgebra::{Matrix3, Matrix4};
 
 use crate::algebra::angle::AngleForm;
 use crate::algebra::expr::Expr;
 use crate::algebra::symbol::Symbol;
-use crate::kinds::frames_3d::input::Frames3d;
 use crate::kinematics::dh::{Chain, Convention, Ends, Joint};
 use crate::kinematics::dh_float::{numeric_frame, numeric_link};
-use crate::kinematics::frames::Motion;
 use crate::kinematics::rotation::{Axes, Axis, Sequence};
 use crate::solution::Block;
 use crate::solution::figure::{
-    Figure, JointShape, Label, Measure, P3, Scene, SpaceFigure, SpaceFrame, SpaceJoint, SpacePoint,
-    Turn,
+    Figure, JointShape, Label, Measure, P3, Scene, SpaceFigure, SpaceFrame, SpaceJoint, Turn,
 };
 use crate::solution::words::{Msg, Words};
 use crate::verify::models;
@@ -35,27 +32,27 @@ use crate::verify::models;
 /// The stand-in of a symbolic angle, in degrees.
 pub(crate) const STAND_IN_DEG: f64 = 30.0;
 /// Lengths shorter than this (relative to the scale) are not drawn or marked.
-const TINY: f64 = 1e-9;
+pub(crate) const TINY: f64 = 1e-9;
 
 /// The values the symbols of a figure are drawn at, recorded as they are asked for.
-struct Values<F: Fn(&Symbol) -> f64> {
+pub(crate) struct Values<F: Fn(&Symbol) -> f64> {
     rule: F,
     used: RefCell<BTreeMap<String, f64>>,
 }
 
 impl<F: Fn(&Symbol) -> f64> Values<F> {
-    fn new(rule: F) -> Self {
+    pub(crate) fn new(rule: F) -> Self {
         Values {
             rule,
             used: RefCell::new(BTreeMap::new()),
         }
     }
-    fn get(&self, s: &Symbol) -> f64 {
+    pub(crate) fn get(&self, s: &Symbol) -> f64 {
         let v = (self.rule)(s);
         self.used.borrow_mut().insert(s.name().to_string(), v);
         v
     }
-    fn list(&self) -> Vec<(String, f64)> {
+    pub(crate) fn list(&self) -> Vec<(String, f64)> {
         self.used
             .borrow()
             .iter()
@@ -64,23 +61,23 @@ impl<F: Fn(&Symbol) -> f64> Values<F> {
     }
 }
 
-fn origin(t: &Matrix4<f64>) -> P3 {
+pub(crate) fn origin(t: &Matrix4<f64>) -> P3 {
     [t[(0, 3)], t[(1, 3)], t[(2, 3)]]
 }
 
-fn column(t: &Matrix4<f64>, j: usize) -> P3 {
+pub(crate) fn column(t: &Matrix4<f64>, j: usize) -> P3 {
     [t[(0, j)], t[(1, j)], t[(2, j)]]
 }
 
-fn add(p: P3, q: P3, k: f64) -> P3 {
+pub(crate) fn add(p: P3, q: P3, k: f64) -> P3 {
     [p[0] + k * q[0], p[1] + k * q[1], p[2] + k * q[2]]
 }
 
-fn dist(p: P3, q: P3) -> f64 {
+pub(crate) fn dist(p: P3, q: P3) -> f64 {
     ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
 }
 
-fn frame(name: String, t: &Matrix4<f64>, show_y: bool, faded: bool) -> SpaceFrame {
+pub(crate) fn frame(name: String, t: &Matrix4<f64>, show_y: bool, faded: bool) -> SpaceFrame {
     SpaceFrame {
         name,
         origin: origin(t),
@@ -97,7 +94,7 @@ pub(crate) fn number(v: f64) -> String {
 }
 
 /// A value at most `places` decimals, trailing zeros dropped, a proper minus.
-fn number_at(v: f64, places: usize) -> String {
+pub(crate) fn number_at(v: f64, places: usize) -> String {
     let s = format!("{v:.places$}");
     let s = s.trim_end_matches('0').trim_end_matches('.').to_string();
     match s.as_str() {
@@ -108,7 +105,7 @@ fn number_at(v: f64, places: usize) -> String {
 
 /// The values a figure is drawn at, written out (`L11 = 1, d3 = 0.75`, `θ = 30°`), but for
 /// those in `skip` (the home position's zero angles, said in the alt text).
-fn values_text(values: &[(String, f64)], angles: &[String], skip: &[String]) -> String {
+pub(crate) fn values_text(values: &[(String, f64)], angles: &[String], skip: &[String]) -> String {
     values
         .iter()
         .filter(|(k, _)| !skip.contains(k))
@@ -306,7 +303,7 @@ pub(crate) fn chain_block(c: &Chain, ends: &Ends, robot: Option<&str>) -> Block 
 }
 
 /// The symbols of the angles of some angle forms, recorded by evaluating them.
-fn angle_symbols<'a>(forms: impl Iterator<Item = &'a AngleForm>) -> Vec<String> {
+pub(crate) fn angle_symbols<'a>(forms: impl Iterator<Item = &'a AngleForm>) -> Vec<String> {
     let seen = Values::new(|_: &Symbol| 0.0);
     for f in forms {
         f.eval(&|s| seen.get(s));
@@ -315,7 +312,7 @@ fn angle_symbols<'a>(forms: impl Iterator<Item = &'a AngleForm>) -> Vec<String> 
 }
 
 /// The stand-in rule of the frames and rotations: a symbolic angle is 30°, any other symbol 1.
-fn stand_in_rule(angles: &[String]) -> impl Fn(&Symbol) -> f64 + '_ {
+pub(crate) fn stand_in_rule(angles: &[String]) -> impl Fn(&Symbol) -> f64 + '_ {
     move |s: &Symbol| {
         if angles.iter().any(|a| a == s.name()) {
             STAND_IN_DEG.to_radians()
@@ -325,106 +322,14 @@ fn stand_in_rule(angles: &[String]) -> impl Fn(&Symbol) -> f64 + '_ {
     }
 }
 
-fn coords_text(p: P3) -> String {
+pub(crate) fn coords_text(p: P3) -> String {
     format!("({}, {}, {})", number(p[0]), number(p[1]), number(p[2]))
-}
-
-/// Frames {1} and {2} of a frames-3d problem: both frames' axes, the vector between their
-/// origins, and each point (and vector) drawn where it is, with its coordinates in each frame.
-pub(crate) fn frames_block(p: &Frames3d) -> Block {
-    let angles = angle_symbols(p.motions.iter().filter_map(|m| match m {
-        Motion::Rotate(_, f) => Some(f),
-        Motion::Translate(_) => None,
-    }));
-    let values = Values::new(stand_in_rule(&angles));
-    let value = |s: &Symbol| values.get(s);
-    let t = models::motions(p.axes, &p.motions, &value);
-    let eval3 = |c: &[Expr; 3]| [c[0].eval(&value), c[1].eval(&value), c[2].eval(&value)];
-    let mut scene = Scene::default();
-    let one = Matrix4::identity();
-    scene.frames.push(frame("1".into(), &one, true, false));
-    scene.frames.push(frame("2".into(), &t, true, false));
-    let (o1, o2) = (origin(&one), origin(&t));
-    if dist(o1, o2) > TINY {
-        scene.measures.push(Measure {
-            from: o1,
-            to: o2,
-            label: Label::new("¹D", "2"),
-            arrow: true,
-        });
-    }
-    // Each rotation's sense: an arc about its axis (an axis of frame {1}, or of the frame
-    // moved so far), from the axis after it, by its angle.
-    let mut so_far: Matrix4<f64> = Matrix4::identity();
-    for m in &p.motions {
-        let one = models::motions(p.axes, std::slice::from_ref(m), &value);
-        if let Motion::Rotate(axis, f) = m {
-            let (at, about, start) = match p.axes {
-                Axes::Fixed => ([0.0; 3], unit(*axis), unit(next(*axis))),
-                Axes::Moving => (
-                    origin(&so_far),
-                    column(&so_far, axis_index(*axis)),
-                    column(&so_far, axis_index(next(*axis))),
-                ),
-            };
-            let own = angle_symbols(std::iter::once(f));
-            scene.turns.push(Turn {
-                at,
-                axis: about,
-                start,
-                angle: f.eval(&value),
-                label: angle_label(f, &own),
-            });
-        }
-        so_far = match p.axes {
-            Axes::Fixed => one * so_far,
-            Axes::Moving => so_far * one,
-        };
-    }
-    let inverse = t.try_inverse().unwrap_or(Matrix4::identity());
-    let map = |m: &Matrix4<f64>, q: P3| {
-        let v = m * Vector4::new(q[0], q[1], q[2], 1.0);
-        [v[0], v[1], v[2]]
-    };
-    let mut notes = Vec::new();
-    for item in p.points.iter().chain(&p.vectors) {
-        let given = eval3(&item.coords);
-        let (in1, in2) = if item.given_in == 1 {
-            (given, map(&inverse, given))
-        } else {
-            (map(&t, given), given)
-        };
-        let from = if item.given_in == 1 { o1 } else { o2 };
-        scene.measures.push(Measure {
-            from,
-            to: in1,
-            label: Label::new("", ""),
-            arrow: true,
-        });
-        scene.points.push(SpacePoint {
-            at: in1,
-            label: Label::new(item.name.clone(), ""),
-        });
-        notes.push(
-            Words::new(Msg::SpacePointIn)
-                .with("name", item.name.clone())
-                .with("one", coords_text(in1))
-                .with("two", coords_text(in2)),
-        );
-    }
-    stand_in_figure(
-        vec![scene],
-        notes,
-        values.list(),
-        &angles,
-        Words::new(Msg::SpaceFramesAlt),
-    )
 }
 
 /// The figure block of the frames and rotations, with the values its symbols were drawn at:
 /// where a symbol is drawn at a stand-in value, a note under the figure and the alt text give
 /// every such value.
-fn stand_in_figure(
+pub(crate) fn stand_in_figure(
     scenes: Vec<Scene>,
     mut notes: Vec<Words>,
     list: Vec<(String, f64)>,
@@ -449,7 +354,7 @@ fn stand_in_figure(
 }
 
 /// An alt text, with the stand-in values said after it where there are any.
-fn with_stand_ins(alt: Words, stand_in: bool, values: String) -> Words {
+pub(crate) fn with_stand_ins(alt: Words, stand_in: bool, values: String) -> Words {
     if stand_in {
         Words::new(Msg::SpaceAltStandIn)
             .with_words("alt", alt)
@@ -459,7 +364,7 @@ fn with_stand_ins(alt: Words, stand_in: bool, values: String) -> Words {
     }
 }
 
-fn unit(axis: Axis) -> P3 {
+pub(crate) fn unit(axis: Axis) -> P3 {
     match axis {
         Axis::X => [1.0, 0.0, 0.0],
         Axis::Y => [0.0, 1.0, 0.0],
@@ -467,7 +372,7 @@ fn unit(axis: Axis) -> P3 {
     }
 }
 
-fn axis_index(axis: Axis) -> usize {
+pub(crate) fn axis_index(axis: Axis) -> usize {
     match axis {
         Axis::X => 0,
         Axis::Y => 1,
@@ -475,7 +380,7 @@ fn axis_index(axis: Axis) -> usize {
     }
 }
 
-fn next(axis: Axis) -> Axis {
+pub(crate) fn next(axis: Axis) -> Axis {
     match axis {
         Axis::X => Axis::Y,
         Axis::Y => Axis::Z,
@@ -483,12 +388,12 @@ fn next(axis: Axis) -> Axis {
     }
 }
 
-fn times(r: &Matrix3<f64>, v: P3) -> P3 {
+pub(crate) fn times(r: &Matrix3<f64>, v: P3) -> P3 {
     let w = r * nalgebra::Vector3::new(v[0], v[1], v[2]);
     [w[0], w[1], w[2]]
 }
 
-fn lift(r: &Matrix3<f64>) -> Matrix4<f64> {
+pub(crate) fn lift(r: &Matrix3<f64>) -> Matrix4<f64> {
     r.to_homogeneous()
 }
 
@@ -517,7 +422,7 @@ pub(crate) fn symbol_label(name: &str) -> Label {
 }
 
 /// A label inside other text: its subscript in subscript digits (`θ₁`).
-fn inline(label: &Label) -> String {
+pub(crate) fn inline(label: &Label) -> String {
     let sub: String = label
         .sub
         .chars()
@@ -530,7 +435,7 @@ fn inline(label: &Label) -> String {
 }
 
 /// An angle as math text: `30°`, or its symbol (`θ₁`) when it has one.
-fn angle_label(f: &AngleForm, angles: &[String]) -> Label {
+pub(crate) fn angle_label(f: &AngleForm, angles: &[String]) -> Label {
     match angles {
         [one] if f.eval(&|_| 0.0) == 0.0 => symbol_label(one),
         _ => Label::new(format!("{}°", number(f.eval(&|_| 0.0).to_degrees())), ""),

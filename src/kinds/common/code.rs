@@ -5,6 +5,18 @@ use crate::algebra::expr::Expr;
 use crate::algebra::matrix::Matrix;
 use crate::kinds::kind::ExportFn;
 use crate::kinematics::dh::{Chain, Ends};
+use crate::solution::SolveError;
+use crate::verify::{verify_forward, verify_world};
+
+/// The transform T = base·⁰Tₙ·tool of a chain (⁰Tₙ where no frames are given), proven
+/// exactly and numerically as the kinds' pages prove it.
+pub(crate) fn proven_transform(chain: &Chain, ends: &Ends) -> Result<Matrix<Expr>, SolveError> {
+    let fwd = chain.forward().map_err(SolveError::Chain)?;
+    let mut verification = verify_forward(chain, &fwd)?;
+    let world = fwd.world(ends).map_err(SolveError::Chain)?;
+    verify_world(chain, ends, &fwd, &world, &mut verification)?;
+    Ok(world.transform().clone())
+}
 
 /// A subscript number: ₀ … ₉.
 pub(crate) fn subscript(n: usize) -> String {

@@ -4,6 +4,7 @@
 
 use serde::Serialize;
 
+use crate::kinds::common::legend::abbreviations;
 use crate::algebra::cse::{Shared, share_proven_in};
 use crate::algebra::expr::Expr;
 use crate::algebra::matrix::Matrix;
@@ -146,20 +147,6 @@ impl ForwardResult {
     pub(crate) fn world_transform(&self) -> Matrix<Expr> {
         self.world.transform().clone()
     }
-}
-
-/// The abbreviations of a legend as a JSON object: each name and its SymPy definition, in the
-/// legend's order.
-pub(crate) fn abbreviations<S: serde::Serializer>(
-    entries: &[LegendEntry],
-    s: S,
-) -> Result<S::Ok, S::Error> {
-    use serde::ser::SerializeMap;
-    let mut map = s.serialize_map(Some(entries.len()))?;
-    for e in entries {
-        map.serialize_entry(&e.name, &e.sympy)?;
-    }
-    map.end()
 }
 
 /// Derives and verifies a dh-forward problem.

@@ -1,15 +1,16 @@
 //! The worked solution of a dh-forward problem: the DH table, each A_i, the product, the
 //! closed form with its legend, and what was verified.
 
+use crate::kinds::common::page::{dh_table, ends_step};
 use crate::algebra::expr::Expr;
 use crate::algebra::matrix::Matrix;
 use crate::kinds::dh_forward::input::DhForward;
 use crate::kinds::dh_forward::derive::ForwardResult;
 use crate::kinds::kind::Derivation;
-use crate::kinematics::dh::{Chain, Convention, Ends, FrameSpec, Joint, World};
+use crate::kinematics::dh::Convention;
 use crate::print::latex::{Notation, latex};
 use crate::solution::words::{Msg, Words};
-use crate::solution::{Block, Cell, Step, bmatrix, legend_step, sums_where};
+use crate::solution::{Block, Step, bmatrix, legend_step, sums_where};
 
 /// Entries longer than this (in LaTeX) are listed one by one under the matrix.
 const WIDE_ENTRY: usize = 48;
@@ -257,47 +258,6 @@ pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Vec<Step>
     steps
 }
 
-/// The DH table of a chain: a row a link with its parameters, its joint type and variable.
-pub(crate) fn dh_table(chain: &Chain, tex: &dyn Fn(&Expr) -> String) -> Block {
-    let rows: Vec<Vec<Cell>> = chain
-        .links
-        .iter()
-        .enumerate()
-        .map(|(i, l)| {
-            let joint = match l.joint {
-                Joint::Revolute => Msg::JointRevolute,
-                Joint::Prismatic => Msg::JointPrismatic,
-                Joint::Fixed => Msg::JointFixed,
-            };
-            vec![
-                Cell::Math((i + 1).to_string()),
-                Cell::Math(tex(&l.a)),
-                Cell::Math(crate::print::latex::angle(&l.alpha)),
-                Cell::Math(tex(&l.d)),
-                Cell::Math(crate::print::latex::angle(&l.theta)),
-                Cell::Words(Words::new(joint)),
-                l.variable
-                    .as_ref()
-                    .map_or(Cell::Words(Words::new(Msg::NoVariable)), |v| {
-                        Cell::Math(v.latex())
-                    }),
-            ]
-        })
-        .collect();
-    Block::Table {
-        head: vec![
-            Cell::Words(Words::new(Msg::ColLink)),
-            Cell::Math("a_i".into()),
-            Cell::Math("\\alpha_i".into()),
-            Cell::Math("d_i".into()),
-            Cell::Math("\\theta_i".into()),
-            Cell::Words(Words::new(Msg::ColJoint)),
-            Cell::Words(Words::new(Msg::ColVariable)),
-        ],
-        rows,
-    }
-}
-
 /// The sentence and the matrix A_i of a convention's link transform.
 pub(crate) fn dh_rule(convention: Convention) -> (Msg, &'static str) {
     match convention {
@@ -349,64 +309,6 @@ pub(crate) fn world_names(p: &DhForward, n: usize) -> (String, String) {
         factors.push(format!("{{}}^{{{n}}}T_{{t}}"));
     }
     (format!("{{}}^{{{from}}}T_{{{to}}}"), factors.join("\\,"))
-}
-
-/// The LaTeX of how a frame is built from its translation and roll, pitch, yaw, leaving out
-/// the factors that are the identity: `T(0, 0, 0.333)\,R_z(90^\circ)`.
-fn built_from(xyz: &[Expr; 3], rpy: &[crate::algebra::angle::AngleForm; 3], legend: &crate::print::latex::Legend) -> String {
-    let mut parts = Vec::new();
-    if xyz.iter().any(|e| !e.is_zero()) {
-        let v: Vec<String> = xyz.iter().map(|e| latex(e, Notation::Compact, legend)).collect();
-        parts.push(format!("T({})", v.join(", ")));
-    }
-    for (k, axis) in [(2, "z"), (1, "y"), (0, "x")] {
-        if rpy[k] != crate::algebra::angle::AngleForm::zero() {
-            parts.push(format!("R_{axis}({})", crate::print::latex::angle(&rpy[k])));
-        }
-    }
-    if parts.is_empty() {
-        "I".into()
-    } else {
-        parts.join("\\,")
-    }
-}
-
-/// The step of the base and tool frames: each matrix, how it is built, and where it sits.
-pub(crate) fn ends_step(
-    ends: &Ends,
-    n: usize,
-    world: &World,
-    legend: &crate::print::latex::Legend,
-    mat: &dyn Fn(&Matrix<Expr>) -> String,
-) -> Option<Step> {
-    if ends.is_empty() {
-        return None;
-    }
-    let mut blocks = Vec::new();
-    let frames = [
-        (&ends.base, &world.base, "{}^{W}T_{0}".to_string(), Msg::EndsBase, Msg::EndsBaseMatrix),
-        (&ends.tool, &world.tool, format!("{{}}^{{{n}}}T_{{t}}"), Msg::EndsTool, Msg::EndsToolMatrix),
-    ];
-    for (frame, shown, name, xyz_msg, matrix_msg) in frames {
-        let (Some(f), Some(m)) = (frame, shown) else {
-            continue;
-        };
-        match &f.spec {
-            FrameSpec::XyzRpy { xyz, rpy } => {
-                blocks.push(Block::Text(Words::new(xyz_msg).with("n", n.to_string())));
-                let how = built_from(xyz, rpy, legend);
-                blocks.push(Block::Math(format!("{name} = {how} = {}", mat(m))));
-            }
-            FrameSpec::Matrix(_) => {
-                blocks.push(Block::Text(Words::new(matrix_msg).with("n", n.to_string())));
-                blocks.push(Block::Math(format!("{name} = {}", mat(m))));
-            }
-        }
-    }
-    Some(Step {
-        heading: Words::new(Msg::Ends),
-        blocks,
-    })
 }
 
 #[cfg(test)]

@@ -14,7 +14,7 @@ use crate::algebra::matrix::Matrix;
 use crate::algebra::number::Number;
 use crate::algebra::poly::{Atom, Monomial, Poly, TooLarge};
 use crate::algebra::symbol::Symbol;
-use crate::kinds::dh_forward::derive::abbreviations;
+use crate::kinds::common::legend::abbreviations;
 use crate::kinds::dynamics::input::Dynamics;
 use crate::kinds::kind::Derivation;
 use crate::kinematics::basis::Basis;

@@ -7,7 +7,7 @@ use toml::Spanned;
 
 use crate::algebra::expr::Expr;
 use crate::algebra::symbol::Symbol;
-use crate::kinds::dh_forward::input::{DhRow, Robot, robot_chain, robot_ends};
+use crate::kinds::common::robot::{DhRow, Robot, robot_chain, robot_ends};
 use crate::kinematics::dh::Chain;
 use crate::kinematics::dynamics::inertial::{Definiteness, InertiaError, check_inertia};
 use crate::kinematics::dynamics::{Arm, Body};

@@ -7,7 +7,7 @@ use std::collections::BTreeSet;
 
 use crate::algebra::expr::Expr;
 use crate::algebra::matrix::Matrix;
-use crate::kinds::dh_forward::page::dh_table;
+use crate::kinds::common::page::dh_table;
 use crate::kinds::dynamics::derive::DynamicsResult;
 use crate::kinds::dynamics::input::Dynamics;
 use crate::kinds::kind::Derivation;

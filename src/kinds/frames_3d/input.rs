@@ -9,7 +9,7 @@ use crate::kinematics::frames::Motion;
 use crate::kinematics::rotation::Axes;
 use crate::problem::coords::{Entries, MAX_POINTS, MAX_STEPS, label, only, vector};
 use crate::problem::diag::{Diagnostic, Source};
-use crate::kinds::rotation_sequence::input::{axes_field, axis_field};
+use crate::kinds::common::axes::{axes_field, axis_field};
 use crate::problem::{angle_field, value_field};
 
 type Coords = Spanned<Vec<Spanned<String>>>;

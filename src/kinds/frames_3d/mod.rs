@@ -11,6 +11,7 @@
 
 pub(crate) mod derive;
 pub(crate) mod dot_products;
+pub(crate) mod figure;
 pub(crate) mod grade;
 pub(crate) mod input;
 pub(crate) mod page;

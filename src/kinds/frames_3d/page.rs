@@ -83,7 +83,7 @@ pub(crate) fn present(p: &Frames3d, d: &Derivation<Framed>) -> Vec<Step> {
     if let Some(a) = approx_matrix(&r.transform) {
         blocks.push(Block::Math(format!("{{}}^{{1}}T_{{2}} \\approx {a}")));
     }
-    blocks.push(crate::kinds::space::frames_block(p));
+    blocks.push(super::figure::frames_block(p));
     steps.push(Step {
         heading: Words::new(Msg::FrFrame),
         blocks,

@@ -2,9 +2,10 @@
 //! wrist point (three links), squaring and adding, the elbow with its branches, the shoulder,
 //! the solutions, the figure and what was verified; or why no solution.
 
+use crate::kinds::common::page::figure_poses;
 use crate::algebra::expr::Expr;
-use crate::solution::figure::{ArmFigure, Figure, Pose};
-use crate::kinematics::ik::{PlanarIk, Reach, wrap};
+use crate::solution::figure::{ArmFigure, Figure};
+use crate::kinematics::ik::{PlanarIk, Reach};
 use crate::kinds::ik_planar::derive::PlanarResult;
 use crate::kinds::ik_planar::input::IkPlanar;
 use crate::kinds::ik_steps::{
@@ -249,43 +250,3 @@ fn paren_tex(v: &str) -> String {
     }
 }
 
-/// The poses to draw: each branch, or, out of reach, the arm stretched towards the wrist.
-pub(crate) fn figure_poses(
-    ik: &PlanarIk,
-    lengths: &[f64],
-    xw: f64,
-    yw: f64,
-    phi: Option<f64>,
-) -> Vec<Pose> {
-    if ik.reach == Reach::Outside {
-        let beta = yw.atan2(xw);
-        let mut q = vec![beta, 0.0];
-        if lengths.len() == 3 {
-            q.push(phi.map_or(0.0, |p| wrap(p - beta)));
-        }
-        return vec![Pose {
-            label: Words::new(Msg::ArmFigureStretched),
-            joints: q,
-            dashed: true,
-        }];
-    }
-    ik.solutions
-        .iter()
-        .map(|(b, q)| Pose {
-            label: figure_label(*b),
-            joints: q.clone(),
-            dashed: false,
-        })
-        .collect()
-}
-
-/// A figure's key for a branch (VAL's words and the notes' symbols, from the catalog).
-pub(crate) fn figure_label(b: crate::kinematics::ik::Branch) -> Words {
-    use crate::kinematics::ik::Branch;
-    Words::new(match b {
-        Branch::ElbowUp => Msg::ArmFigureAbove,
-        Branch::ElbowDown => Msg::ArmFigureBelow,
-        Branch::Stretched => Msg::ArmFigureStretched,
-        Branch::Folded => Msg::ArmFigureFolded,
-    })
-}

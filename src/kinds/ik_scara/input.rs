@@ -9,7 +9,7 @@ use crate::algebra::angle::AngleForm;
 use crate::algebra::expr::Expr;
 use crate::algebra::symbol::Symbol;
 use crate::problem::diag::{Diagnostic, Source};
-use crate::kinds::ik_planar::input::{
+use crate::kinds::common::values::{
     Values, read_values, refuse_unused, require_positive, require_values,
 };
 use crate::problem::{angle_field, value_field};

@@ -5,7 +5,7 @@
 use crate::algebra::expr::Expr;
 use crate::solution::figure::{ArmFigure, Figure};
 use crate::kinematics::ik::Reach;
-use crate::kinds::ik_planar::page::figure_poses;
+use crate::kinds::common::page::figure_poses;
 use crate::kinds::ik_scara::derive::ScaraResult;
 use crate::kinds::ik_scara::input::IkScara;
 use crate::algebra::angle::AngleForm;

@@ -14,10 +14,10 @@ use crate::algebra::symbol::Symbol;
 use crate::kinematics::dh::{Chain, Ends, Frame};
 use crate::kinematics::ik_spatial::classify::{Arm, Failed, Refusal, classify};
 use crate::kinematics::ik_spatial::{RESERVED, symbolize};
-use crate::kinds::dh_forward::input::{
+use crate::kinds::common::robot::{
     Cells, FrameParts, LastRow, Robot, frame_from, robot_chain, robot_ends,
 };
-use crate::kinds::ik_planar::input::{Values, read_values, refuse_unused};
+use crate::kinds::common::values::{Values, read_values, refuse_unused};
 use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::nearest;
 

@@ -258,7 +258,7 @@ pub(crate) fn present(p: &IkSpatial, _h: &Header, d: &Derivation<SpatialResult>)
                 }),
             ),
     )];
-    blocks.push(crate::kinds::dh_forward::page::dh_table(&p.chain, &tex));
+    blocks.push(crate::kinds::common::page::dh_table(&p.chain, &tex));
     let mut given: Vec<String> = w
         .named
         .iter()

@@ -3,7 +3,6 @@
 
 use super::Jacobian;
 use crate::kinds::kind::{ExportFn, ExportTable, Exported};
-use crate::kinds::dh_forward::DhForward;
 use crate::solution::SolveError;
 
 impl Exported for Jacobian {
@@ -18,14 +17,8 @@ impl Exported for Jacobian {
     }
 
     fn functions(&self) -> Result<Vec<ExportFn>, SolveError> {
-        let forward = DhForward {
-            robot: self.robot.clone(),
-            chain: self.chain.clone(),
-            ends: self.ends.clone(),
-        };
-        let t = crate::kinds::dh_forward::derive::derive(&forward)?;
         let transform = crate::kinds::common::code::transform(
-            t.result.world_transform(),
+            crate::kinds::common::code::proven_transform(&self.chain, &self.ends)?,
             &self.chain,
             &self.ends,
         );

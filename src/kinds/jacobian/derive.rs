@@ -6,7 +6,7 @@ use serde::Serialize;
 
 use crate::algebra::expr::Expr;
 use crate::algebra::poly::TooLarge;
-use crate::kinds::dh_forward::derive::abbreviations;
+use crate::kinds::common::legend::abbreviations;
 use crate::kinds::jacobian::input::Jacobian;
 use crate::kinds::kind::Derivation;
 use crate::kinematics::dh::Convention;

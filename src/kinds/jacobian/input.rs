@@ -3,7 +3,7 @@
 use serde::Deserialize;
 
 use crate::kinematics::dh::{Chain, Ends};
-use crate::kinds::dh_forward::input::{Robot, robot_chain, robot_ends};
+use crate::kinds::common::robot::{Robot, robot_chain, robot_ends};
 use crate::problem::diag::{Diagnostic, Source};
 
 #[derive(Deserialize)]

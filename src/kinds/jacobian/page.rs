@@ -97,7 +97,7 @@ pub(crate) fn present(p: &Jacobian, d: &Derivation<JacobianResult>) -> Vec<Step>
     });
     let mat = |m: &crate::algebra::matrix::Matrix<Expr>| bmatrix(&m.map(tex).to_rows());
     if let Some(step) =
-        crate::kinds::dh_forward::page::ends_step(&p.ends, chain.links.len(), &r.world, legend, &mat)
+        crate::kinds::common::page::ends_step(&p.ends, chain.links.len(), &r.world, legend, &mat)
     {
         steps.push(step);
     }

@@ -10,7 +10,7 @@ use crate::algebra::expr::Expr;
 use crate::algebra::matrix::Matrix;
 use crate::algebra::number::Number;
 use crate::algebra::poly::Poly;
-use crate::kinds::dh_forward::derive::abbreviations;
+use crate::kinds::common::legend::abbreviations;
 use crate::kinds::kind::Derivation;
 use crate::kinds::rotation_sequence::input::RotationSequence;
 use crate::kinematics::euler::{Convention, Extraction, extract};

@@ -3,13 +3,13 @@
 use serde::Deserialize;
 use toml::Spanned;
 
-use strum::VariantNames;
 
+use crate::kinds::common::axes::{axes_field, axis_field};
 use crate::algebra::angle::AngleForm;
-use crate::kinematics::rotation::{Axes, Axis, Sequence};
+use crate::kinematics::rotation::{Axis, Sequence};
 use crate::problem::coords::MAX_STEPS;
 use crate::problem::diag::{Diagnostic, Source};
-use crate::problem::{angle_field, nearest};
+use crate::problem::angle_field;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -29,28 +29,6 @@ struct RotationRow {
 #[derive(Clone, Debug)]
 pub struct RotationSequence {
     pub(crate) sequence: Sequence,
-}
-
-/// A principal axis field.
-pub(crate) fn axis_field(src: &Source, a: &Spanned<String>, field: &str) -> Result<Axis, Diagnostic> {
-    Axis::parse(a.get_ref()).ok_or_else(|| {
-        src.error(a.span(), format!("unknown axis `{}`", a.get_ref()))
-            .field(field)
-            .expected("a principal axis: \"x\", \"y\" or \"z\"")
-            .hint("rotations about other axes are sequences of principal rotations")
-    })
-}
-
-/// The `axes` field: fixed or moving.
-pub(crate) fn axes_field(src: &Source, a: &Spanned<String>, field: &str) -> Result<Axes, Diagnostic> {
-    match a.get_ref().parse::<Axes>() {
-        Ok(axes) => Ok(axes),
-        Err(_) => Err(src
-            .error(a.span(), format!("unknown axes `{}`", a.get_ref()))
-            .field(field)
-            .expected("\"fixed\" (about the axes of the first frame) or \"moving\" (about the axes of the rotated frame)")
-            .maybe_hint(nearest(a.get_ref(), Axes::VARIANTS).map(|n| format!("did you mean `{n}`?")))),
-    }
 }
 
 pub(crate) fn load(f: Input, src: &Source) -> Result<RotationSequence, Diagnostic> {
