@@ -26,7 +26,7 @@ pub struct ShapeError {
 pub enum ProductError {
     #[error(transparent)]
     Shape(#[from] ShapeError),
-    #[error("the product is too large to expand exactly: {0} (see README, Limits)")]
+    #[error("the product is too large to expand exactly: {0} (see the guide, Budgets and limits)")]
     TooLarge(TooLarge),
 }
 

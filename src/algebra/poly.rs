@@ -39,7 +39,7 @@ pub struct TooLarge {
     pub(crate) limit: Limit,
 }
 
-/// The budgets of the canonical form (see README, "Limits").
+/// The budgets of the canonical form (see the guide, "Budgets and limits").
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Limit {
     /// [`MAX_TERMS`] terms in one canonical form.
@@ -106,7 +106,7 @@ impl std::fmt::Display for TooLarge {
     }
 }
 
-/// The largest number of terms a canonical form may hold (see README, "Limits"), checked as
+/// The largest number of terms a canonical form may hold (see the guide, "Budgets and limits"), checked as
 /// each term is added.
 pub(crate) const MAX_TERMS: usize = 200_000;
 

@@ -989,7 +989,7 @@ impl<'a> SymbolValues<'a> {
 }
 
 /// How an inverse-kinematics problem ended: verified, or out of reach with the numbers (the
-/// command line refuses such a file with status 2 unless it expects it; see README, Exit
+/// command line refuses such a file with status 2 unless it expects it; see the guide, Exit
 /// codes). `wrist`: the point to reach is the wrist point of a three-link arm.
 pub(crate) fn outcome(ik: &PlanarIk, e: &ElbowWork, wrist: bool) -> Outcome {
     if ik.reach != Reach::Outside {

@@ -275,6 +275,6 @@ fn refusal(src: &Source, robot: &Robot, span: Range<usize>, r: Refusal) -> Diagn
         Refusal::TooLarge(t) => src
             .error(span, format!("the table is too large to read its inverse kinematics exactly: {t}"))
             .field("robot")
-            .expected("a six-joint table within the limits of the canonical form (see README, Limits)"),
+            .expected("a six-joint table within the limits of the canonical form (see the guide, Budgets and limits)"),
     }
 }

@@ -23,7 +23,7 @@ impl Practised for Jacobian {
                 symbol: "J",
             },
             multiple_choice: true,
-            html_bytes: 39_000,
+            html_bytes: 45_000,
         },
     ];
 }
