@@ -113,7 +113,7 @@ fn bench(c: &mut Criterion) {
     for (name, chain) in &cases {
         let f = chain.forward().expect("within the budget");
         g.bench_function(*name, |b| {
-            b.iter(|| kinematex::algebra::cse::share_proven(&f, &[]).expect("proven"))
+            b.iter(|| kinematex::verify::share_proven(&f, &[]).expect("proven"))
         });
     }
     g.finish();

@@ -592,7 +592,7 @@ fn text_of(p: &Poly, candidates: &[&str]) -> String {
     }
     // A number with a short exact decimal is written as that decimal (0.068, not 17/250).
     if let Some(q) = p.as_constant().and_then(|n| n.as_rational())
-        && let Some(d) = crate::solution::numbers::exact_decimal(&q, 12)
+        && let Some(d) = crate::print::numbers::exact_decimal(&q, 12)
     {
         return d;
     }

@@ -12,10 +12,10 @@ use std::time::Instant;
 use clap::{Parser, Subcommand, ValueEnum};
 
 use kinematex::Lang;
-use kinematex::book::site;
 use kinematex::book::{self, BuildOptions};
 use kinematex::render::json;
 use kinematex::render::latex;
+use kinematex::render::site;
 use kinematex::render::templates::Templates;
 use kinematex::solution::{Msg, Words};
 
@@ -556,7 +556,13 @@ fn solve_lesson(
     };
     let text = match format {
         Format::Markdown => checked.lesson.markdown.clone(),
-        Format::Html => match site::lesson_page(&checked.lesson, templates, lang) {
+        Format::Html => match site::markdown_page(
+            &checked.lesson.title,
+            checked.lesson.markdown.clone(),
+            checked.lesson.figures.clone(),
+            templates,
+            lang,
+        ) {
             Ok(page) => page,
             Err(e) => {
                 err(&format!("error: {}\n  --> {}\n", e.message, file.display()));

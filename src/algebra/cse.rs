@@ -14,8 +14,8 @@
 //! number (`u1`, `u2`, … printed u₁, u₂), the letter the first of u, v, w, q, z that no symbol of
 //! the problem uses with a number after it.
 //!
-//! This module only rewrites; the caller proves every entry with the definitions substituted
-//! back equal to the entry without names (see `kinds::dh_forward::derive`).
+//! This module only rewrites; [`crate::verify`] proves every entry with the definitions
+//! substituted back equal to the entry without names (`verify::share_proven`).
 
 use std::collections::BTreeMap;
 
@@ -57,35 +57,6 @@ impl Shared {
         let full = self.full_definitions();
         self.transform.map(|e| substitute(e, &full))
     }
-}
-
-/// The shared form of a chain's end-effector transform `t` (⁰T_n, or base·⁰T_n·tool), with
-/// names avoiding `taken` and the transform's symbols, proven: each entry with the definitions
-/// substituted back has the canonical form `canonical` of `t`'s entry in the chain's angle
-/// `basis`. Returns it with the entries and canonical terms compared.
-pub(crate) fn share_proven_in(
-    t: &Matrix<Expr>,
-    canonical: &Matrix<crate::algebra::poly::Poly>,
-    basis: &crate::kinematics::basis::Basis,
-    taken: &[Symbol],
-) -> Result<(Shared, usize, usize), crate::verify::VerifyError> {
-    let mut taken = taken.to_vec();
-    taken.extend(t.entries().flat_map(Expr::symbols));
-    let shared = share(t, &taken);
-    if shared.definitions.is_empty() {
-        return Ok((shared, 0, 0));
-    }
-    let full = shared.expanded().map(|e| basis.to_basis(e));
-    let (entries, terms) = crate::verify::exact(&full, canonical)?;
-    Ok((shared, entries, terms))
-}
-
-/// The shared form of a chain's ⁰T_n, proven ([`share_proven_in`] without base and tool frames).
-pub fn share_proven(
-    fwd: &crate::kinematics::dh::Forward,
-    taken: &[Symbol],
-) -> Result<(Shared, usize, usize), crate::verify::VerifyError> {
-    share_proven_in(fwd.transform(), &fwd.canonical_basis, &fwd.basis, taken)
 }
 
 /// `e` with each named symbol replaced by its value (values are not substituted again).

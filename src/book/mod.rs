@@ -11,7 +11,6 @@
 //! lessons only is a chapter.
 
 pub(crate) mod config;
-pub mod site;
 pub(crate) mod verification;
 
 use std::collections::BTreeMap;
@@ -19,12 +18,12 @@ use std::fmt;
 use std::path::{Path, PathBuf};
 
 use crate::book::config::BookConfig;
-use crate::book::site::{Outline, PageError, SitePage};
 use crate::kinds::Problem;
 use crate::problem;
 use crate::problem::diag::{Diagnostic, Source};
 use crate::render::html::{leaves_site, link_targets, markdown_to_html};
 use crate::render::markdown::md_text;
+use crate::render::site::{self, Outline, PageError, SitePage};
 use crate::render::templates::{Templates, inside};
 use crate::solution::{Block, Lang, Msg, Solution, SolveError, Words};
 

@@ -14,9 +14,9 @@
 
 use std::path::Path;
 
-use crate::book::site::SitePage;
 use crate::render::html::{MathError, markdown_to_html};
 use crate::render::markdown::{block, md_text};
+use crate::render::site::SitePage;
 use crate::render::templates::Templates;
 use crate::solution::{Lang, Msg, Solution, Step, Words};
 

@@ -19,7 +19,7 @@ use crate::solution::words::{Lang, Msg, Words};
 use crate::solution::{Block, Cell, Outcome, SolveError, Step, Unreachable};
 use crate::verify::{Verification, tolerance_tex};
 
-pub(crate) use crate::solution::numbers::round12;
+pub(crate) use crate::print::numbers::round12;
 
 /// An angle in radians and degrees, as a cell: `1.0573\ (60.58^\circ)` (see [`hand`]).
 pub(crate) fn radians_degrees(a: f64) -> String {

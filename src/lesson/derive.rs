@@ -822,7 +822,7 @@ impl<'a> Deriver<'a> {
                 if error.is_nan() || error > TOLERANCE {
                     let at: Vec<String> = values
                         .iter()
-                        .map(|(s, v)| format!("{s} = {}", crate::solution::numbers::fixed(*v, 6)))
+                        .map(|(s, v)| format!("{s} = {}", crate::print::numbers::fixed(*v, 6)))
                         .collect();
                     let d = self
                         .src

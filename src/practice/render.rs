@@ -94,8 +94,8 @@ pub(crate) fn value_markdown(t: Topic, v: &Value) -> String {
                         match x.as_f64() {
                             Some(f) => format!(
                                 "$\\theta_{{{name}}} = {}$ rad ($\\approx {}^{{\\circ}}$)",
-                                crate::solution::numbers::trimmed(f, 4),
-                                crate::solution::numbers::trimmed(f.to_degrees(), 2)
+                                crate::print::numbers::trimmed(f, 4),
+                                crate::print::numbers::trimmed(f.to_degrees(), 2)
                             ),
                             None => format!("$\\theta_{{{name}}}$ {}", x.as_str().unwrap_or("")),
                         }
@@ -213,7 +213,7 @@ pub(crate) fn worked_markdown(
             *name = format!("{prefix}-{name}");
         }
     }
-    let figures = crate::book::site::figures(&s, lang);
+    let figures = crate::render::site::figures(&s, lang);
     let page = templates.markdown(&s, lang);
     Ok((demote(&page, by), figures))
 }
@@ -319,14 +319,14 @@ pub fn html_question_bytes(t: Topic) -> usize {
 /// is made, so that a set too large for one page is refused at once, with the largest count
 /// that fits.
 ///
-/// [`MAX_PAGE_BYTES`]: crate::book::site::MAX_PAGE_BYTES
+/// [`MAX_PAGE_BYTES`]: crate::render::site::MAX_PAGE_BYTES
 pub fn html_fits(topics: &[Topic], count: usize) -> Result<(), PracticeError> {
     let topics = if topics.is_empty() {
         Topic::ALL
     } else {
         topics
     };
-    let limit = crate::book::site::MAX_PAGE_BYTES;
+    let limit = crate::render::site::MAX_PAGE_BYTES;
     let mut page = Budget::new(limit as u64);
     let fits = page.charge(HTML_PAGE_BYTES as u64).is_ok();
     let fitting = (0..count)
@@ -374,7 +374,7 @@ pub fn html(set: &PracticeSet, lang: Lang) -> Result<String, PracticeError> {
     let topics: Vec<Topic> = set.questions.iter().map(|q| q.topic).collect();
     html_fits(&topics, topics.len())?;
     let (markdown, figures) = document(set, lang)?;
-    crate::book::site::markdown_page(
+    crate::render::site::markdown_page(
         &Words::new(Msg::PracticeTitle).say(lang),
         markdown,
         figures,

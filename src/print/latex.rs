@@ -74,7 +74,7 @@ pub fn latex(e: &Expr, notation: Notation, legend: &Legend) -> String {
 }
 
 /// A number in LaTeX: `3`, `-\frac{1}{2}`, `\frac{\sqrt{3}}{2}`, `0.4318` (a rational is a decimal
-/// by the book's rule, [`crate::solution::numbers::written_decimal`]); read back and proven
+/// by the book's rule, [`crate::print::numbers::written_decimal`]); read back and proven
 /// inside an audit scope.
 pub(crate) fn number(n: &Number) -> String {
     let text = write_number(n);
@@ -95,7 +95,7 @@ fn write_number(n: &Number) -> String {
             out.push('-');
         }
         // A decimal of the problem (0.4318) is written as given: see the book's number rule.
-        if let Some(d) = crate::solution::numbers::written_decimal(&q.abs()) {
+        if let Some(d) = crate::print::numbers::written_decimal(&q.abs()) {
             out.push_str(&d);
             if *k != 1 {
                 out.push_str(&format!("\\sqrt{{{k}}}"));

@@ -14,7 +14,7 @@
 
 use std::fmt::Write as _;
 
-use crate::render::svg::sanitise::{self, MAX_NUMBER};
+use crate::render::svg::number::{self, MAX_NUMBER};
 
 /// Why a figure is not translated: the element, where it is, and what about it.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -147,7 +147,7 @@ fn number(node: roxmltree::Node, attr: &str) -> Result<f64, FigureError> {
         None => Ok(0.0),
         Some(v) => {
             let t = v.trim();
-            sanitise::number(t.strip_suffix("px").unwrap_or(t)).ok_or_else(|| {
+            number::number(t.strip_suffix("px").unwrap_or(t)).ok_or_else(|| {
                 err(
                     node,
                     format!(
@@ -163,7 +163,7 @@ fn number(node: roxmltree::Node, attr: &str) -> Result<f64, FigureError> {
 fn numbers(s: &str) -> Option<Vec<f64>> {
     s.split(|c: char| c == ',' || c.is_whitespace())
         .filter(|t| !t.is_empty())
-        .map(sanitise::number)
+        .map(number::number)
         .collect()
 }
 
@@ -546,7 +546,7 @@ fn tokens(d: &str) -> Result<Vec<Result<char, f64>>, String> {
                 }
             }
             let s = &d[start..i];
-            t.push(Err(sanitise::number(s).ok_or_else(|| {
+            t.push(Err(number::number(s).ok_or_else(|| {
                 format!("\"{s}\" is not a number of at most {MAX_NUMBER:e} in size")
             })?));
         }

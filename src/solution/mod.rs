@@ -4,11 +4,11 @@
 //! come from a catalog at rendering, so a second language needs no change to a solver.
 
 pub mod figure;
-pub(crate) mod numbers;
 pub(crate) mod present;
 pub(crate) mod words;
 
 use crate::print::latex::LegendEntry;
+use crate::print::numbers;
 use crate::verify::Verification;
 pub use words::{Lang, Msg, Words};
 

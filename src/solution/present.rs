@@ -44,7 +44,7 @@ pub(crate) fn point(v: &[Expr], legend: &Legend) -> String {
 
 /// A number at three decimals, trailing zeros dropped: 13.464, 0.5, −6.
 pub(crate) fn decimal(x: f64) -> String {
-    crate::solution::numbers::trimmed(x, 3)
+    crate::print::numbers::trimmed(x, 3)
 }
 
 /// The approximate value of a numeric expression that is not already a short decimal.
@@ -92,7 +92,7 @@ pub(crate) fn expr_json(e: &Expr) -> Value {
 pub(crate) fn value_json(e: &Expr) -> Value {
     if e.symbols().is_empty() {
         // Twelve decimals, so the JSON does not depend on the platform's last bits.
-        json!(crate::solution::numbers::round12(e.eval(&|_| f64::NAN)))
+        json!(crate::print::numbers::round12(e.eval(&|_| f64::NAN)))
     } else {
         Value::Null
     }

@@ -11,9 +11,9 @@
 //!
 //! The checks every kind uses live here: the exact comparisons and their [`Tally`], the
 //! sampling, the nalgebra [`models`], the forward-kinematics checks of a DH chain
-//! ([`verify_forward`]), of inverse-kinematics solutions ([`verify_ik`]) and of a Jacobian
-//! ([`finite_differences`]). Each tolerance is a constant here, and a page states it with
-//! [`tolerance_tex`], never as typed text.
+//! ([`verify_forward`]), of inverse-kinematics solutions ([`verify_ik`]), of a Jacobian
+//! ([`finite_differences`]) and of a shared form ([`share_proven`]). Each tolerance is a
+//! constant here, and a page states it with [`tolerance_tex`], never as typed text.
 
 pub mod dynamics;
 mod exact;
@@ -24,6 +24,7 @@ pub mod models;
 pub(crate) mod numeric;
 mod report;
 mod sample;
+mod shared;
 mod tally;
 
 pub(crate) use exact::exact;
@@ -31,6 +32,8 @@ pub(crate) use finite_difference::finite_differences;
 pub use forward::{verify_forward, verify_shown, verify_world};
 pub(crate) use ik::{Target, verify_ik};
 pub use sample::{Sampler, chain_symbols, lookup, sample_values, symbols_of};
+pub use shared::share_proven;
+pub(crate) use shared::share_proven_in;
 pub(crate) use tally::Tally;
 
 pub use report::{

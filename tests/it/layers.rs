@@ -1,20 +1,40 @@
-//! Layers: no module of the library imports one that imports it back.
+//! Layers: every import of the library goes down the layers, and no module imports one that
+//! imports it back.
 //!
 //! Every `.rs` file under `src/` is one module (`src/a/b.rs` and `src/a/b/mod.rs` are `a::b`,
-//! `src/lib.rs` is the crate root; `src/main.rs` and `src/bin/` are the binary, which sees the
-//! library only as `kinematex::`). A module depends on another when its code names it: a `use`
-//! (groups `{a, b::c}` too, nested), or a path in code, starting with `crate::`, `super::`,
-//! `self::`, a child module's name or a name brought in by a `use`. A path stands for the longest
-//! prefix of it that is a module, so `crate::solve` is the crate root. Comments, string and
-//! character literals and `#[cfg(test)]` items (unit tests may use anything) are not read;
-//! `mod` declarations and `pub(in …)` visibilities are not dependencies. The strongly connected
-//! components of that graph (Tarjan) are the cycles; each is listed with its edges and one place
-//! for each edge.
+//! `src/lib.rs` is the crate root; `src/main.rs`, the modules it declares (`src/cmd/`) and
+//! `src/bin/` are the binary, which sees the library only as `kinematex::`). A module depends on
+//! another when its code names it: a `use` (groups `{a, b::c}` too, nested), or a path in code,
+//! starting with `crate::`, `super::`, `self::`, a child module's name or a name brought in by a
+//! `use`. A path stands for the longest prefix of it that is a module, so `crate::solve` is the
+//! crate root. Comments, string and character literals and `#[cfg(test)]` items (unit tests may
+//! use anything) are not read; `mod` declarations and `pub(in …)` visibilities are not
+//! dependencies.
+//!
+//! Two rules are checked. The top-level modules stand in [`LAYERS`], lowest first: a module may
+//! use modules of the layers below its own only, never one of its own layer or above, and the
+//! crate root (which re-exports the public face) is above them all. Inside a top-level module
+//! the files may use each other, but without cycles: the strongly connected components of the
+//! graph (Tarjan) are listed with their edges and one place for each edge.
 
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::path::Path;
 
 use crate::common::root;
+
+/// The top-level modules of the library, one layer a line, lowest first (ARCHITECTURE.md says
+/// what each is and why it stands where it does). A module may use the layers below its own;
+/// the modules of one layer are independent of each other.
+const LAYERS: &[&[&str]] = &[
+    &["algebra"],
+    &["print", "kinematics"],
+    &["verify"],
+    &["problem", "solution"],
+    &["output", "render", "kinds"],
+    &["lesson", "grade", "codegen", "convert"],
+    &["practice"],
+    &["book"],
+];
 
 /// Cycles that still exist, each as the list of its modules. The test fails on a cycle not
 /// listed here and on a listed cycle that is gone, so the list only shrinks.
@@ -438,11 +458,24 @@ fn module_of(files: &BTreeSet<Module>, path: &[String]) -> Module {
         .unwrap_or_default()
 }
 
-/// A file's module (`None` for the binary's files).
-fn module_path(rel: &str) -> Option<Module> {
+/// The modules `src/main.rs` declares (`mod cmd;`): files of the binary, not of the library.
+fn binary_modules(files: &[(String, String)]) -> Vec<String> {
+    let Some((_, main)) = files.iter().find(|f| f.0 == "src/main.rs") else {
+        return Vec::new();
+    };
+    let (t, _) = without_tests(tokens(main));
+    (0..t.len())
+        .filter(|&i| ident(t.get(i)) == Some("mod") && is_punct(t.get(i + 2), ";"))
+        .filter_map(|i| ident(t.get(i + 1)).map(str::to_string))
+        .collect()
+}
+
+/// A file's module (`None` for the binary's files: `main.rs`, `bin/` and the modules of
+/// `binary`).
+fn module_path(rel: &str, binary: &[String]) -> Option<Module> {
     let rel = rel.strip_prefix("src/")?.strip_suffix(".rs")?;
     let mut parts: Vec<String> = rel.split('/').map(str::to_string).collect();
-    if parts == ["main"] || parts[0] == "bin" {
+    if parts == ["main"] || parts[0] == "bin" || binary.contains(&parts[0]) {
         return None;
     }
     if parts == ["lib"] || parts.last().is_some_and(|p| p == "mod") {
@@ -531,8 +564,11 @@ fn said(file_module: &Module, t: &[Token]) -> Said {
 fn graph(files: &[(String, String)]) -> Graph {
     let mut read: Vec<(String, Module, Vec<Token>)> = Vec::new();
     let mut test_modules: Vec<Module> = Vec::new();
+    let binary = binary_modules(files);
     for (rel, text) in files {
-        let Some(m) = module_path(rel) else { continue };
+        let Some(m) = module_path(rel, &binary) else {
+            continue;
+        };
         let (toks, tests) = without_tests(tokens(text));
         test_modules.extend(tests.into_iter().map(|t| {
             let mut tm = m.clone();
@@ -668,6 +704,70 @@ fn describe(g: &Graph, cycle: &[Module]) -> String {
     text
 }
 
+// ---- Layers -------------------------------------------------------------------------------
+
+/// The layer of a top-level module (its index in `layers`), or `None` if it is in none; the
+/// crate root is above every layer.
+fn layer_of(layers: &[&[&str]], top: &str) -> Option<usize> {
+    if top == "crate" {
+        return Some(layers.len());
+    }
+    layers.iter().position(|l| l.contains(&top))
+}
+
+/// Every import that does not go down the layers, one line each: the two modules, the place,
+/// and the layers they stand in; then every top-level module of the graph that no layer lists,
+/// and every listed module that does not exist.
+fn layer_violations(g: &Graph, layers: &[&[&str]]) -> Vec<String> {
+    let top = |m: &Module| m.first().cloned().unwrap_or_else(|| "crate".to_string());
+    let mut out = Vec::new();
+    let mut tops: BTreeSet<String> = BTreeSet::new();
+    for (from, tos) in &g.edges {
+        tops.insert(top(from));
+        for (to, place) in tos {
+            let (a, b) = (top(from), top(to));
+            if a == b {
+                continue;
+            }
+            let (Some(la), Some(lb)) = (layer_of(layers, &a), layer_of(layers, &b)) else {
+                continue;
+            };
+            if la > lb {
+                continue;
+            }
+            let why = if la == lb {
+                format!("`{a}` and `{b}` are both in layer {}", la + 1)
+            } else {
+                format!(
+                    "`{a}` is in layer {}, `{b}` above it in layer {}",
+                    la + 1,
+                    lb + 1
+                )
+            };
+            out.push(format!(
+                "{} -> {}  ({}:{}): {why}",
+                name(from),
+                name(to),
+                place.file,
+                place.line
+            ));
+        }
+    }
+    for t in &tops {
+        if layer_of(layers, t).is_none() {
+            out.push(format!("`{t}` is in no layer: add it to LAYERS"));
+        }
+    }
+    for l in layers.iter().flat_map(|l| l.iter()) {
+        if !tops.contains(*l) {
+            out.push(format!(
+                "`{l}` is listed in LAYERS but is no module of src/"
+            ));
+        }
+    }
+    out
+}
+
 /// Every `.rs` file under `dir`, as (path from the crate's folder, text), sorted.
 fn rust_files(crate_dir: &Path, dir: &Path, out: &mut Vec<(String, String)>) {
     let mut entries: Vec<_> = std::fs::read_dir(dir)
@@ -688,6 +788,27 @@ fn rust_files(crate_dir: &Path, dir: &Path, out: &mut Vec<(String, String)>) {
             out.push((rel.join("/"), text));
         }
     }
+}
+
+#[test]
+fn every_import_goes_down_the_layers() {
+    let dir = root();
+    let mut files = Vec::new();
+    rust_files(&dir, &dir.join("src"), &mut files);
+    let g = graph(&files);
+    assert!(
+        g.edges
+            .keys()
+            .any(|m| m.first().is_some_and(|t| t == "book")),
+        "the library's files are read"
+    );
+    let found = layer_violations(&g, LAYERS);
+    assert!(
+        found.is_empty(),
+        "imports that do not go down the layers (a module may use only the layers below its \
+         own; see LAYERS and ARCHITECTURE.md):\n    {}",
+        found.join("\n    ")
+    );
 }
 
 #[test]
@@ -890,4 +1011,76 @@ fn the_checker_finds_cycles_and_names_their_places() {
     acyclic[5].1 = "use crate::p::Thing;\n".to_string();
     let g = graph(&acyclic);
     assert_eq!(cycles(&g).len(), 1, "only p <-> p::c is left");
+}
+
+#[test]
+fn the_checker_fails_an_import_that_goes_up_and_names_its_place() {
+    // (name, files, the layers, the violations expected)
+    type Case<'a> = (
+        &'a str,
+        &'a [(&'a str, &'a str)],
+        &'a [&'a [&'a str]],
+        &'a [&'a str],
+    );
+    let lib = "pub mod low;\npub mod mid;\npub mod side;\npub mod high;\n";
+    let cases: &[Case] = &[
+        (
+            "every import goes down: no violation (the root above all, the binary unread)",
+            &[
+                ("src/lib.rs", lib),
+                ("src/low.rs", "pub struct L;\n"),
+                ("src/mid.rs", "use crate::low::L;\n"),
+                ("src/side.rs", "fn f() { crate::low::g(); }\n"),
+                ("src/high.rs", "use crate::{mid, side::S};\n"),
+                ("src/main.rs", "mod cmd;\nfn main() { cmd::run(); }\n"),
+                (
+                    "src/cmd/mod.rs",
+                    "use kinematex::high;\nuse crate::nothing::X;\n",
+                ),
+            ],
+            &[&["low"], &["mid", "side"], &["high"]],
+            &[],
+        ),
+        (
+            "an import up, one between two modules of a layer, one to the crate root",
+            &[
+                ("src/lib.rs", lib),
+                ("src/low.rs", "\n\nfn f() -> crate::high::H { todo!() }\n"),
+                ("src/mid.rs", "use crate::side::S;\n"),
+                ("src/side.rs", "\nuse crate::Re;\n"),
+                ("src/high.rs", "use crate::low;\n"),
+            ],
+            &[&["low"], &["mid", "side"], &["high"]],
+            &[
+                "low -> high  (src/low.rs:3): `low` is in layer 1, `high` above it in layer 3",
+                "mid -> side  (src/mid.rs:1): `mid` and `side` are both in layer 2",
+                "side -> crate  (src/side.rs:2): `side` is in layer 2, `crate` above it in \
+                 layer 4",
+            ],
+        ),
+        (
+            "a module in no layer, a layer's module that does not exist",
+            &[
+                ("src/lib.rs", "pub mod low;\npub mod new;\n"),
+                ("src/low.rs", ""),
+                ("src/new.rs", "use crate::low;\n"),
+            ],
+            &[&["low"], &["gone"]],
+            &[
+                "`new` is in no layer: add it to LAYERS",
+                "`gone` is listed in LAYERS but is no module of src/",
+            ],
+        ),
+    ];
+    for (name, files, layers, expected) in cases {
+        let files: Vec<(String, String)> = files
+            .iter()
+            .map(|(p, t)| (p.to_string(), t.to_string()))
+            .collect();
+        assert_eq!(
+            layer_violations(&graph(&files), layers),
+            *expected,
+            "{name}"
+        );
+    }
 }

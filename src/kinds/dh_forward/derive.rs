@@ -4,7 +4,7 @@
 
 use serde::Serialize;
 
-use crate::algebra::cse::{Shared, share_proven_in};
+use crate::algebra::cse::Shared;
 use crate::algebra::expr::Expr;
 use crate::algebra::matrix::Matrix;
 use crate::algebra::poly::Poly;
@@ -14,7 +14,7 @@ use crate::kinematics::dh::{Convention, Forward, World};
 use crate::print::latex::{Legend, LegendEntry};
 use crate::print::sympy::sympy;
 use crate::solution::SolveError;
-use crate::verify::{verify_forward, verify_shown, verify_world};
+use crate::verify::{share_proven_in, verify_forward, verify_shown, verify_world};
 
 /// Partial products are shown (and so derived and checked) for chains up to this many links.
 pub(crate) const SHOW_PARTIALS: usize = 6;
@@ -66,7 +66,7 @@ pub(crate) struct Definition {
 }
 
 /// The shared form of the end-effector transform T = base·⁰T_n·tool (⁰T_n without frames),
-/// proven ([`crate::algebra::cse::share_proven_in`]); adds the entries and terms it compared to
+/// proven ([`crate::verify::share_proven_in`]); adds the entries and terms it compared to
 /// `verification`.
 pub(crate) fn shared_form(
     fwd: &Forward,

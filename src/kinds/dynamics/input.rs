@@ -238,7 +238,7 @@ pub(crate) fn load(f: Input, src: &Source) -> Result<Dynamics, Diagnostic> {
                     "an inertia tensor is symmetric: I_xy = I_yx, I_xz = I_zx, I_yz = I_zy".to_string(),
                 ),
                 InertiaError::NegativeEigenvalue { eigenvalue } => (
-                    format!("the inertia tensor of link {} is not positive semi-definite: it has the eigenvalue {}", i + 1, crate::solution::numbers::trimmed(eigenvalue, 6)),
+                    format!("the inertia tensor of link {} is not positive semi-definite: it has the eigenvalue {}", i + 1, crate::print::numbers::trimmed(eigenvalue, 6)),
                     "the principal moments of inertia are 0 or more; the products of inertia (off the diagonal) are usually small beside them".to_string(),
                 ),
                 InertiaError::NegativeDiagonal { index } => (

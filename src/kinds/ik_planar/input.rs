@@ -158,7 +158,7 @@ pub(crate) fn require_positive(
         return Ok(());
     }
     let shown = values.exact(e).map_or_else(
-        || crate::solution::numbers::trimmed(values.float(e), 6),
+        || crate::print::numbers::trimmed(values.float(e), 6),
         |n| {
             n.as_rational()
                 .and_then(|q| crate::algebra::angle::short_decimal(&q))

@@ -16,6 +16,7 @@
 
 pub(crate) mod arm;
 pub(crate) mod label;
+pub mod number;
 pub(crate) mod plane;
 pub mod sanitise;
 pub(crate) mod space;

@@ -124,7 +124,7 @@ fn every_formula_became_mathml() {
         .filter(|(p, _)| p.ends_with(".md") && *p != "SUMMARY.md")
     {
         let md = String::from_utf8(bytes.clone()).unwrap();
-        let html_path = format!("html/{}", kinematex::book::site::html_path(md_path));
+        let html_path = format!("html/{}", kinematex::render::site::html_path(md_path));
         let html = String::from_utf8(book.files[&html_path].clone()).unwrap();
         let main = &html[html.find("<main").expect("main")..html.find("</main>").expect("/main")];
         let (spans, matrices) = math_in_markdown(&md);

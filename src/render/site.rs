@@ -9,10 +9,10 @@ use crate::render::svg;
 use crate::render::templates::Templates;
 use crate::solution::{Block, Lang, Msg, Solution, Words};
 
-/// The files shipped with every site besides the stylesheet: the math font and the licenses.
 /// The largest page (Markdown or HTML) a book or `solve` writes, in bytes.
 pub const MAX_PAGE_BYTES: usize = 8 << 20;
 
+/// The files shipped with every site besides the stylesheet: the math font and the licenses.
 pub(crate) const ASSETS: &[(&str, &[u8])] = &[
     (
         "fonts/latinmodern-math.otf",
@@ -213,25 +213,6 @@ pub fn markdown_page(
         title: title.to_string(),
         markdown,
         figures,
-        typeset: None,
-    };
-    let html = standalone(&page, templates, lang).map_err(|e| PageError::math("", e))?;
-    check_html(&html, "", 1, templates)?;
-    Ok(html)
-}
-
-/// A lesson as one standalone HTML page (for `solve --format html`), its images inline.
-pub fn lesson_page(
-    l: &crate::lesson::Lesson,
-    templates: &Templates,
-    lang: Lang,
-) -> Result<String, PageError> {
-    let page = SitePage {
-        md_path: "page.md".to_string(),
-        source: String::new(),
-        title: l.title.clone(),
-        markdown: l.markdown.clone(),
-        figures: l.figures.clone(),
         typeset: None,
     };
     let html = standalone(&page, templates, lang).map_err(|e| PageError::math("", e))?;
