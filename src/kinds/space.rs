@@ -24,6 +24,8 @@ use crate::kinematics::dh::{Chain, Convention, Ends, Joint};
 use crate::kinematics::dh_float::{numeric_frame, numeric_link};
 use crate::kinematics::frames::Motion;
 use crate::kinematics::rotation::{Axes, Axis, Sequence};
+pub(crate) use crate::print::numbers::figure as number;
+use crate::print::numbers::figure_at as number_at;
 use crate::solution::Block;
 use crate::solution::figure::{
     Figure, JointShape, Label, Measure, P3, Scene, SpaceFigure, SpaceFrame, SpaceJoint, SpacePoint,
@@ -91,21 +93,6 @@ fn frame(name: String, t: &Matrix4<f64>, show_y: bool, faded: bool) -> SpaceFram
     }
 }
 
-/// A value at figure precision: at most 3 decimals, trailing zeros dropped, a proper minus.
-pub(crate) fn number(v: f64) -> String {
-    number_at(v, 3)
-}
-
-/// A value at most `places` decimals, trailing zeros dropped, a proper minus.
-fn number_at(v: f64, places: usize) -> String {
-    let s = format!("{v:.places$}");
-    let s = s.trim_end_matches('0').trim_end_matches('.').to_string();
-    match s.as_str() {
-        "-0" | "" => "0".into(),
-        _ => s.replacen('-', "−", 1),
-    }
-}
-
 /// The values a figure is drawn at, written out (`L11 = 1, d3 = 0.75`, `θ = 30°`), but for
 /// those in `skip` (the home position's zero angles, said in the alt text).
 fn values_text(values: &[(String, f64)], angles: &[String], skip: &[String]) -> String {
@@ -125,7 +112,7 @@ fn values_text(values: &[(String, f64)], angles: &[String], skip: &[String]) -> 
 }
 
 /// The largest numeric length of a chain (its a and d that hold no symbol), else 1.
-fn length_scale(chain: &Chain) -> f64 {
+pub(crate) fn length_scale(chain: &Chain) -> f64 {
     let numeric = |e: &Expr| e.symbols().is_empty().then(|| e.eval(&|_| 0.0).abs());
     let s = chain
         .links
@@ -153,6 +140,12 @@ pub(crate) struct ChainDrawing {
 /// the chain, and the tool frame {t} after {n}, each end joined to its frame by a segment (a
 /// symbolic angle of a frame at 30°, any other symbol at the length scale).
 pub(crate) fn chain(chain: &Chain, ends: &Ends) -> ChainDrawing {
+    chain_at(chain, ends, &BTreeMap::new())
+}
+
+/// The chain as [`chain`] draws it, with the joint variables named in `at` at those values
+/// (radians, or lengths for prismatic joints) instead of the home position.
+pub(crate) fn chain_at(chain: &Chain, ends: &Ends, at: &BTreeMap<String, f64>) -> ChainDrawing {
     let scale = length_scale(chain);
     let (_, end_angles) = ends.symbols();
     let joints: BTreeMap<String, Joint> = chain
@@ -161,6 +154,7 @@ pub(crate) fn chain(chain: &Chain, ends: &Ends) -> ChainDrawing {
         .filter_map(|l| l.variable.as_ref().map(|v| (v.name().to_string(), l.joint)))
         .collect();
     let values = Values::new(|s: &Symbol| match joints.get(s.name()) {
+        Some(_) if at.contains_key(s.name()) => at[s.name()],
         Some(Joint::Prismatic) => 0.75 * scale,
         Some(_) => 0.0,
         None if end_angles.contains(s) => STAND_IN_DEG.to_radians(),
@@ -486,7 +480,7 @@ fn lift(r: &Matrix3<f64>) -> Matrix4<f64> {
 }
 
 /// A symbol's name as math text: `theta1` is θ with subscript 1.
-fn symbol_label(name: &str) -> Label {
+pub(crate) fn symbol_label(name: &str) -> Label {
     const GREEK: [(&str, &str); 8] = [
         ("theta", "θ"),
         ("alpha", "α"),
