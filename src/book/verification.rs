@@ -44,11 +44,10 @@ pub(crate) fn page_markdown(
     lang: Lang,
     in_book: Option<&Path>,
 ) -> (String, Option<Details>) {
-    let at = solution
-        .steps
-        .iter()
-        .rposition(|s| s.heading.msg == Msg::Verification);
-    let (Some(path), Some(at)) = (in_book, at) else {
+    let Some(path) = in_book else {
+        return (templates.markdown(solution, lang), None);
+    };
+    let Some(step) = solution.take_verification_step() else {
         return (templates.markdown(solution, lang), None);
     };
     let name = |p: Option<&std::ffi::OsStr>| p.and_then(|s| s.to_str()).unwrap_or("").to_string();
@@ -59,7 +58,7 @@ pub(crate) fn page_markdown(
         md_path: format!("{folder}/{stem}.md"),
         folder,
         title: solution.title.clone(),
-        step: solution.steps.remove(at),
+        step,
     };
     let mut markdown = templates.markdown(solution, lang);
     let link = format!("../{PAGE}#{}", details.anchor);

@@ -765,8 +765,8 @@ impl ElbowWork {
     }
 }
 
-/// The verification step of an inverse-kinematics page.
-pub(crate) fn verification_step(v: &Verification, e: &ElbowWork) -> Step {
+/// The verification of an inverse-kinematics page (the registry makes it the last step).
+pub(crate) fn verification_blocks(v: &Verification, e: &ElbowWork) -> Vec<Block> {
     let mut blocks = vec![Block::Text(
         Words::new(Msg::IkVerifiedExact)
             .with("identities", v.exact_entries.to_string())
@@ -781,10 +781,7 @@ pub(crate) fn verification_step(v: &Verification, e: &ElbowWork) -> Step {
                 .with("tolerance", tolerance_tex(v.tolerance)),
         ));
     }
-    Step {
-        heading: Words::new(Msg::Verification),
-        blocks,
-    }
+    blocks
 }
 
 /// The reach and the solutions of an inverse-kinematics problem, as the results carry them:

@@ -7,7 +7,7 @@ use serde::de::DeserializeOwned;
 
 use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::header::Header;
-use crate::solution::{Outcome, SolveError, Step};
+use crate::solution::{Block, Outcome, SolveError, Step};
 use crate::verify::Verification;
 
 /// A problem kind. The type is the loaded problem; the header (`title`, `statement`) is read
@@ -26,8 +26,18 @@ pub(crate) trait Kind: Clone + std::fmt::Debug + Sized + 'static {
     fn load(input: Self::Input, src: &Source) -> Result<Self, Diagnostic>;
     /// Derives the result and verifies it, exactly and numerically.
     fn derive(&self) -> Result<Derivation<Self::Result>, SolveError>;
-    /// The steps of the worked solution of a derivation.
-    fn present(&self, header: &Header, d: &Derivation<Self::Result>) -> Vec<Step>;
+    /// The worked solution of a derivation: its steps, and what its verification says (the
+    /// registry appends that as the page's last step, so a kind cannot forget it or put it
+    /// elsewhere).
+    fn present(&self, header: &Header, d: &Derivation<Self::Result>) -> Presented;
+}
+
+/// A kind's worked solution: the steps of the derivation, and the blocks of the verification
+/// step, which [`crate::kinds`] appends under its heading as the last step of the page.
+#[derive(Clone, Debug)]
+pub(crate) struct Presented {
+    pub(crate) steps: Vec<Step>,
+    pub(crate) verification: Vec<Block>,
 }
 
 /// A derived, verified result with what was checked and how it ended.

@@ -13,7 +13,7 @@ pub(crate) use kind::Kind;
 
 use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::header::{self, Header};
-use crate::solution::{Outcome, Solution, SolveError};
+use crate::solution::{Msg, Outcome, Solution, SolveError, Step, Words};
 
 /// A loaded problem of kind `K`: the shared header and the kind's own problem.
 #[derive(Clone, Debug)]
@@ -59,7 +59,12 @@ fn derive_kind<K: Kind>(
 /// Derives, verifies and presents a problem of kind `K`.
 fn solve_kind<K: Kind>(l: &Loaded<K>) -> Result<Solution, SolveError> {
     let d = l.problem.derive()?;
-    let steps = l.problem.present(&l.header, &d);
+    let presented = l.problem.present(&l.header, &d);
+    let mut steps = presented.steps;
+    steps.push(Step {
+        heading: Words::new(Msg::Verification),
+        blocks: presented.verification,
+    });
     let results = results_json(&d.result)?;
     Ok(Solution {
         title: l.header.title.clone(),

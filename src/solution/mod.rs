@@ -28,6 +28,13 @@ pub struct Solution {
 }
 
 impl Solution {
+    /// Takes the verification step out of the page (the book moves it to its verification
+    /// page). It is the last step of every solution: the registry appends it
+    /// ([`crate::kinds`]), after the steps a kind presents.
+    pub(crate) fn take_verification_step(&mut self) -> Option<Step> {
+        self.steps.pop()
+    }
+
     /// Why the target is out of reach, with the numbers, in English, if it is.
     pub fn unreachable(&self) -> Option<String> {
         match &self.outcome {

@@ -9,7 +9,7 @@ use crate::algebra::matrix::Matrix;
 use crate::print::latex::{Legend, Notation, latex};
 use crate::print::sympy::sympy;
 use crate::solution::words::{Msg, Words};
-use crate::solution::{Block, Step, bmatrix};
+use crate::solution::{Block, bmatrix};
 use crate::verify::{Verification, tolerance_tex};
 
 /// An expression in the notes' notation; a rational number with a short exact decimal is
@@ -178,21 +178,19 @@ pub(crate) fn point_json(label: &str, v: &[Expr]) -> Value {
     })
 }
 
-/// The last step of every page: what was checked, exactly and numerically.
-pub(crate) fn verification_step(v: &Verification, exact: Msg, numeric: Msg) -> Step {
-    Step {
-        heading: Words::new(Msg::Verification),
-        blocks: vec![
-            Block::Text(
-                Words::new(exact)
-                    .with("entries", v.exact_entries.to_string())
-                    .with("terms", v.canonical_terms.to_string()),
-            ),
-            Block::Text(
-                Words::new(numeric)
-                    .with("samples", v.numeric_samples.to_string())
-                    .with("tolerance", tolerance_tex(v.tolerance)),
-            ),
-        ],
-    }
+/// The verification of a page (the registry makes it the last step): what was checked,
+/// exactly and numerically.
+pub(crate) fn verification_blocks(v: &Verification, exact: Msg, numeric: Msg) -> Vec<Block> {
+    vec![
+        Block::Text(
+            Words::new(exact)
+                .with("entries", v.exact_entries.to_string())
+                .with("terms", v.canonical_terms.to_string()),
+        ),
+        Block::Text(
+            Words::new(numeric)
+                .with("samples", v.numeric_samples.to_string())
+                .with("tolerance", tolerance_tex(v.tolerance)),
+        ),
+    ]
 }

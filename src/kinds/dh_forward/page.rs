@@ -1,6 +1,7 @@
 //! The worked solution of a dh-forward problem: the DH table, each A_i, the product, the
 //! closed form with its legend, and what was verified.
 
+use crate::kinds::kind::Presented;
 use crate::algebra::expr::Expr;
 use crate::algebra::matrix::Matrix;
 use crate::kinds::dh_forward::input::DhForward;
@@ -15,7 +16,7 @@ use crate::solution::{Block, Cell, Step, bmatrix, legend_step, sums_where};
 const WIDE_ENTRY: usize = 48;
 
 /// The steps of a derived dh-forward problem.
-pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Vec<Step> {
+pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Presented {
     let chain = &p.chain;
     let r = &d.result;
     let (fwd, shown, legend) = (&r.forward, &r.shown, &r.legend);
@@ -226,35 +227,33 @@ pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Vec<Step>
         };
         Block::Text(Words::new(Msg::VerifiedShared).with("names", names))
     });
-    steps.push(Step {
-        heading: Words::new(Msg::Verification),
-        blocks: vec![
-            Block::Text(
-                Words::new(if fwd.basis.latex().is_empty() {
-                    Msg::VerifiedExactNoAngles
-                } else {
-                    Msg::VerifiedExact
-                })
-                .with("basis", fwd.basis.latex())
-                .with("entries", verification.exact_entries.to_string())
-                .with("terms", verification.canonical_terms.to_string()),
-            ),
-            Block::Text(
-                Words::new(Msg::VerifiedNumeric)
-                    .with("samples", verification.numeric_samples.to_string())
-                    .with(
-                        "tolerance",
-                        crate::verify::tolerance_tex(verification.tolerance),
-                    ),
-            ),
-        ]
-        .into_iter()
-        .chain(checks)
-        .chain(names_checked)
-        .collect(),
-    });
-
-    steps
+    Presented {
+        steps,
+        verification: vec![
+        Block::Text(
+            Words::new(if fwd.basis.latex().is_empty() {
+                Msg::VerifiedExactNoAngles
+            } else {
+                Msg::VerifiedExact
+            })
+            .with("basis", fwd.basis.latex())
+            .with("entries", verification.exact_entries.to_string())
+            .with("terms", verification.canonical_terms.to_string()),
+        ),
+        Block::Text(
+            Words::new(Msg::VerifiedNumeric)
+                .with("samples", verification.numeric_samples.to_string())
+                .with(
+                    "tolerance",
+                    crate::verify::tolerance_tex(verification.tolerance),
+                ),
+        ),
+    ]
+    .into_iter()
+    .chain(checks)
+    .chain(names_checked)
+    .collect(),
+    }
 }
 
 /// The DH table of a chain: a row a link with its parameters, its joint type and variable.

@@ -5,6 +5,7 @@
 
 use std::collections::BTreeSet;
 
+use crate::kinds::kind::Presented;
 use crate::algebra::expr::Expr;
 use crate::algebra::matrix::Matrix;
 use crate::kinds::dh_forward::page::dh_table;
@@ -151,7 +152,7 @@ impl Writer<'_> {
 }
 
 /// The steps of a derived dynamics problem.
-pub(crate) fn present(p: &Dynamics, d: &Derivation<DynamicsResult>) -> Vec<Step> {
+pub(crate) fn present(p: &Dynamics, d: &Derivation<DynamicsResult>) -> Presented {
     let arm = &p.arm;
     let chain = &arm.chain;
     let r = &d.result;
@@ -527,25 +528,24 @@ pub(crate) fn present(p: &Dynamics, d: &Derivation<DynamicsResult>) -> Vec<Step>
     // 12. The verification.
     let basis = r.lagrange.basis.latex();
     let v = &d.verification;
-    steps.push(Step {
-        heading: Words::new(Msg::Verification),
-        blocks: vec![
-            Block::Text(
-                Words::new(if basis.is_empty() {
-                    Msg::DynVerifiedExactNoAngles
-                } else {
-                    Msg::DynVerifiedExact
-                })
-                .with("basis", basis)
-                .with("entries", v.exact_entries.to_string())
-                .with("terms", v.canonical_terms.to_string()),
-            ),
-            Block::Text(
-                Words::new(Msg::DynVerifiedNumeric)
-                    .count("samples", v.numeric_samples)
-                    .with("tolerance", crate::verify::tolerance_tex(v.tolerance)),
-            ),
-        ],
-    });
-    steps
+    Presented {
+        steps,
+        verification: vec![
+        Block::Text(
+            Words::new(if basis.is_empty() {
+                Msg::DynVerifiedExactNoAngles
+            } else {
+                Msg::DynVerifiedExact
+            })
+            .with("basis", basis)
+            .with("entries", v.exact_entries.to_string())
+            .with("terms", v.canonical_terms.to_string()),
+        ),
+        Block::Text(
+            Words::new(Msg::DynVerifiedNumeric)
+                .count("samples", v.numeric_samples)
+                .with("tolerance", crate::verify::tolerance_tex(v.tolerance)),
+        ),
+    ],
+    }
 }

@@ -17,10 +17,10 @@ pub(crate) mod points;
 
 pub(crate) use input::*;
 
-use crate::kinds::kind::{Derivation, Kind};
+use crate::kinds::kind::{Derivation, Kind, Presented};
 use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::header::Header;
-use crate::solution::{SolveError, Step};
+use crate::solution::SolveError;
 
 impl Kind for Frames3d {
     const NAME: &'static str = "frames-3d";
@@ -35,7 +35,7 @@ impl Kind for Frames3d {
         derive::derive(self)
     }
 
-    fn present(&self, _header: &Header, d: &Derivation<derive::Framed>) -> Vec<Step> {
+    fn present(&self, _header: &Header, d: &Derivation<derive::Framed>) -> Presented {
         page::present(self, d)
     }
 }

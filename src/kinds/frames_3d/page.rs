@@ -2,6 +2,7 @@
 //! products on request, the inverse ²T₁ = [Rᵀ −Rᵀd; 0 1], points mapped both ways (with the
 //! notes' answers compared) and free vectors against position vectors.
 
+use crate::kinds::kind::Presented;
 use crate::algebra::expr::Expr;
 use crate::algebra::matrix::Matrix;
 use crate::kinds::frames_3d::input::Frames3d;
@@ -14,7 +15,7 @@ use crate::kinematics::frames::Motion;
 use crate::kinematics::rotation::Axes;
 use crate::print::latex::Legend;
 use crate::solution::present::{
-    approx_matrix, column as column_tex, matrix, tex, verification_step,
+    approx_matrix, column as column_tex, matrix, tex, verification_blocks,
 };
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Step, legend_step};
@@ -37,7 +38,7 @@ fn motions_intro(n: usize) -> Words {
 }
 
 /// Writes up a derived frames-3d problem.
-pub(crate) fn present(p: &Frames3d, d: &Derivation<Framed>) -> Vec<Step> {
+pub(crate) fn present(p: &Frames3d, d: &Derivation<Framed>) -> Presented {
     let r = &d.result;
     let n = p.motions.len();
     let motion_mats: Vec<Matrix<Expr>> = p.motions.iter().map(|m| m.matrix()).collect();
@@ -201,12 +202,14 @@ pub(crate) fn present(p: &Frames3d, d: &Derivation<Framed>) -> Vec<Step> {
     steps.extend(legend_step(&entries));
 
     // 6. The verification.
-    steps.push(verification_step(
-        &d.verification,
-        Msg::FrVerifiedExact,
-        Msg::FrVerifiedNumeric,
-    ));
-    steps
+    Presented {
+        steps,
+        verification: verification_blocks(
+            &d.verification,
+            Msg::FrVerifiedExact,
+            Msg::FrVerifiedNumeric,
+        ),
+    }
 }
 
 #[cfg(test)]

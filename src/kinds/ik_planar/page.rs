@@ -2,6 +2,7 @@
 //! wrist point (three links), squaring and adding, the elbow with its branches, the shoulder,
 //! the solutions, the figure and what was verified; or why no solution.
 
+use crate::kinds::kind::Presented;
 use crate::algebra::expr::Expr;
 use crate::solution::figure::{ArmFigure, Figure, Pose};
 use crate::kinematics::ik::{PlanarIk, Reach, wrap};
@@ -9,7 +10,7 @@ use crate::kinds::ik_planar::derive::PlanarResult;
 use crate::kinds::ik_planar::input::IkPlanar;
 use crate::kinds::ik_steps::{
     TwoNumbers, equals_tex, exact_tex, free_shoulder_cell, hand_number, radians_degrees,
-    solutions_table, verification_step,
+    solutions_table, verification_blocks,
 };
 use crate::algebra::angle::AngleForm;
 use crate::kinds::hand;
@@ -22,7 +23,7 @@ use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, Step};
 
 /// The steps of a derived ik-planar problem.
-pub(crate) fn present(p: &IkPlanar, header: &Header, d: &Derivation<PlanarResult>) -> Vec<Step> {
+pub(crate) fn present(p: &IkPlanar, header: &Header, d: &Derivation<PlanarResult>) -> Presented {
     let w = &d.result.work;
     let verification = &d.verification;
     let n = p.lengths.len();
@@ -168,9 +169,10 @@ pub(crate) fn present(p: &IkPlanar, header: &Header, d: &Derivation<PlanarResult
 
     // 9. The abbreviations and the verification.
     steps.extend(crate::solution::legend_step(&legend.entries()));
-    steps.push(verification_step(verification, elbow));
-
-    steps
+    Presented {
+        steps,
+        verification: verification_blocks(verification, elbow),
+    }
 }
 
 /// The wrist point with the numbers put in, as a student writes it:

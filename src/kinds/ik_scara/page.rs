@@ -2,6 +2,7 @@
 //! steps for θ1 and θ2, d3 from the height, θ4 from the orientation, the solutions, the top
 //! view and what was verified.
 
+use crate::kinds::kind::Presented;
 use crate::algebra::expr::Expr;
 use crate::solution::figure::{ArmFigure, Figure};
 use crate::kinematics::ik::Reach;
@@ -15,7 +16,7 @@ use crate::kinds::hand;
 use crate::kinds::ik_scara::derive::ScaraWork;
 use crate::kinds::ik_steps::{
     TwoNumbers, branch_tag, exact_tex, free_shoulder_cell, hand_number, radians_degrees,
-    verification_step,
+    verification_blocks,
 };
 use crate::print::latex::Legend;
 use crate::kinds::kind::Derivation;
@@ -25,7 +26,7 @@ use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, Step, bmatrix};
 
 /// The steps of a derived ik-scara problem.
-pub(crate) fn present(p: &IkScara, header: &Header, d: &Derivation<ScaraResult>) -> Vec<Step> {
+pub(crate) fn present(p: &IkScara, header: &Header, d: &Derivation<ScaraResult>) -> Presented {
     let w = &d.result.work;
     let verification = &d.verification;
     let (names, t, legend) = (&w.names, &w.transform, &w.legend);
@@ -134,8 +135,10 @@ pub(crate) fn present(p: &IkScara, header: &Header, d: &Derivation<ScaraResult>)
         }],
     });
     steps.extend(crate::solution::legend_step(&legend.entries()));
-    steps.push(verification_step(verification, elbow));
-    steps
+    Presented {
+        steps,
+        verification: verification_blocks(verification, elbow),
+    }
 }
 
 /// `d3 = z − (rest)` with the numbers put in: `d_3 = 0.45 - (0.4 - 0.1) = 0.15`; the written

@@ -39,10 +39,10 @@ pub(crate) mod page;
 
 pub(crate) use input::*;
 
-use crate::kinds::kind::{Derivation, Kind};
+use crate::kinds::kind::{Derivation, Kind, Presented};
 use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::header::Header;
-use crate::solution::{SolveError, Step};
+use crate::solution::SolveError;
 
 impl Kind for IkSpatial {
     const NAME: &'static str = "ik-spatial";
@@ -58,7 +58,7 @@ impl Kind for IkSpatial {
         derive::derive(self)
     }
 
-    fn present(&self, header: &Header, d: &Derivation<Self::Result>) -> Vec<Step> {
+    fn present(&self, header: &Header, d: &Derivation<Self::Result>) -> Presented {
         page::present(self, header, d)
     }
 }

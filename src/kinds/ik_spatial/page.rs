@@ -4,6 +4,7 @@
 
 use std::cmp::Ordering;
 
+use crate::kinds::kind::Presented;
 use crate::algebra::compact::compact;
 use crate::algebra::expr::Expr;
 use crate::algebra::poly::Poly;
@@ -233,7 +234,7 @@ fn column(v: &[String]) -> String {
 const AXES: [&str; 3] = ["x", "y", "z"];
 
 /// The steps of a derived ik-spatial problem.
-pub(crate) fn present(p: &IkSpatial, _h: &Header, d: &Derivation<SpatialResult>) -> Vec<Step> {
+pub(crate) fn present(p: &IkSpatial, _h: &Header, d: &Derivation<SpatialResult>) -> Presented {
     let arm = &p.arm;
     let r = &d.result;
     let w = &r.work;
@@ -439,14 +440,13 @@ pub(crate) fn present(p: &IkSpatial, _h: &Header, d: &Derivation<SpatialResult>)
                 .with("tolerance", tolerance_tex(v.tolerance)),
         ));
     }
-    steps.push(Step {
-        heading: Words::new(Msg::Verification),
-        blocks,
-    });
     if let Some(l) = legend_step(&legend.entries()) {
         steps.push(l);
     }
-    steps
+    Presented {
+        steps,
+        verification: blocks,
+    }
 }
 
 fn sign_tex(s: i64) -> &'static str {

@@ -20,10 +20,10 @@ pub(crate) mod singular;
 
 pub(crate) use input::*;
 
-use crate::kinds::kind::{Derivation, Kind};
+use crate::kinds::kind::{Derivation, Kind, Presented};
 use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::header::Header;
-use crate::solution::{SolveError, Step};
+use crate::solution::SolveError;
 
 impl Kind for Jacobian {
     const NAME: &'static str = "jacobian";
@@ -38,7 +38,7 @@ impl Kind for Jacobian {
         derive::derive(self)
     }
 
-    fn present(&self, _header: &Header, d: &Derivation<Self::Result>) -> Vec<Step> {
+    fn present(&self, _header: &Header, d: &Derivation<Self::Result>) -> Presented {
         page::present(self, d)
     }
 }

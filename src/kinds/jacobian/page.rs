@@ -2,6 +2,7 @@
 //! Jacobian column by column, the linear part again by differentiating the closed-form
 //! position, the determinant of a square block and where it vanishes, and the checks.
 
+use crate::kinds::kind::Presented;
 use crate::algebra::expr::Expr;
 use crate::kinds::jacobian::derive::JacobianResult;
 use crate::kinds::jacobian::input::Jacobian;
@@ -17,7 +18,7 @@ const ROWS: [&str; 6] = ["v_x", "v_y", "v_z", "\\omega_x", "\\omega_y", "\\omega
 const WIDE_ENTRY: usize = 40;
 
 /// The steps of a derived jacobian problem.
-pub(crate) fn present(p: &Jacobian, d: &Derivation<JacobianResult>) -> Vec<Step> {
+pub(crate) fn present(p: &Jacobian, d: &Derivation<JacobianResult>) -> Presented {
     let chain = &p.chain;
     let r = &d.result;
     let (j, zs, legend, block) = (&r.jacobian_matrix, &r.axes, &r.legend, &r.block);
@@ -236,27 +237,25 @@ pub(crate) fn present(p: &Jacobian, d: &Derivation<JacobianResult>) -> Vec<Step>
 
     // 5. The legend and the verification.
     steps.extend(legend_step(&r.abbreviations));
-    steps.push(Step {
-        heading: Words::new(Msg::Verification),
-        blocks: vec![
-            Block::Text(
-                Words::new(Msg::JacVerifiedExact)
-                    .with("entries", entries.to_string())
-                    .with("terms", terms.to_string())
-                    .with("linear", (3 * n).to_string()),
-            ),
-            Block::Text(
-                Words::new(Msg::JacVerifiedNumeric)
-                    .with("samples", SAMPLES.to_string())
-                    .with(
-                        "tolerance",
-                        crate::verify::tolerance_tex(crate::verify::FD_TOLERANCE),
-                    ),
-            ),
-        ],
-    });
-
-    steps
+    Presented {
+        steps,
+        verification: vec![
+        Block::Text(
+            Words::new(Msg::JacVerifiedExact)
+                .with("entries", entries.to_string())
+                .with("terms", terms.to_string())
+                .with("linear", (3 * n).to_string()),
+        ),
+        Block::Text(
+            Words::new(Msg::JacVerifiedNumeric)
+                .with("samples", SAMPLES.to_string())
+                .with(
+                    "tolerance",
+                    crate::verify::tolerance_tex(crate::verify::FD_TOLERANCE),
+                ),
+        ),
+    ],
+    }
 }
 
 #[cfg(test)]

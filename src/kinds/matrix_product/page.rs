@@ -1,12 +1,13 @@
 //! The worked solution of a matrix-product problem: the shapes, the notes' row-by-column
 //! "trick" written out entry by entry (each pair, then the sum), and the product.
 
+use crate::kinds::kind::Presented;
 use crate::algebra::expr::Expr;
 use crate::kinds::kind::Derivation;
 use crate::kinds::matrix_product::input::MatrixProduct;
 use crate::kinds::matrix_product::derive::{Product, ProductResult};
 use crate::print::latex::Legend;
-use crate::solution::present::{matrix, tex, verification_step};
+use crate::solution::present::{matrix, tex, verification_blocks};
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Step};
 
@@ -33,7 +34,7 @@ fn pair(a: &Expr, b: &Expr, legend: &Legend) -> String {
 }
 
 /// The steps of a derived matrix-product problem.
-pub(crate) fn present(p: &MatrixProduct, d: &Derivation<ProductResult>) -> Vec<Step> {
+pub(crate) fn present(p: &MatrixProduct, d: &Derivation<ProductResult>) -> Presented {
     let (products, result) = (&d.result.products, &d.result.result);
     let mut all: Vec<&Expr> = Vec::new();
     for (_, m) in &p.matrices {
@@ -133,12 +134,14 @@ pub(crate) fn present(p: &MatrixProduct, d: &Derivation<ProductResult>) -> Vec<S
         ],
     });
 
-    steps.push(verification_step(
-        &d.verification,
-        Msg::MpVerifiedExact,
-        Msg::MpVerifiedNumeric,
-    ));
-    steps
+    Presented {
+        steps,
+        verification: verification_blocks(
+            &d.verification,
+            Msg::MpVerifiedExact,
+            Msg::MpVerifiedNumeric,
+        ),
+    }
 }
 
 #[cfg(test)]

@@ -18,10 +18,10 @@ pub(crate) mod page;
 
 pub(crate) use input::*;
 
-use crate::kinds::kind::{Derivation, Kind};
+use crate::kinds::kind::{Derivation, Kind, Presented};
 use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::header::Header;
-use crate::solution::{SolveError, Step};
+use crate::solution::SolveError;
 
 impl Kind for RotationSequence {
     const NAME: &'static str = "rotation-sequence";
@@ -36,7 +36,7 @@ impl Kind for RotationSequence {
         derive::derive(self)
     }
 
-    fn present(&self, _header: &Header, d: &Derivation<Self::Result>) -> Vec<Step> {
+    fn present(&self, _header: &Header, d: &Derivation<Self::Result>) -> Presented {
         page::present(self, d)
     }
 }

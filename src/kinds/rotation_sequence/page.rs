@@ -2,6 +2,7 @@
 //! the product with its rule, the closed form in c1/s1 notation, and for a numeric result the
 //! ZYZ Euler and roll–pitch–yaw angles (both solutions where two exist).
 
+use crate::kinds::kind::Presented;
 use crate::algebra::expr::Expr;
 use crate::kinds::hand;
 use crate::kinds::kind::Derivation;
@@ -11,7 +12,7 @@ use crate::kinematics::euler::Convention;
 use crate::kinematics::rotation::{Axes, homogeneous};
 use crate::algebra::matrix::Matrix;
 use crate::print::latex::{Legend, Notation, latex};
-use crate::solution::present::{approx_matrix, decimal, verification_step};
+use crate::solution::present::{approx_matrix, decimal, verification_blocks};
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, Step, bmatrix};
 
@@ -149,7 +150,7 @@ fn by_hand(seq: &crate::kinematics::rotation::Sequence, res: &RotationResult) ->
 }
 
 /// The steps of a derived rotation-sequence problem.
-pub(crate) fn present(p: &RotationSequence, d: &Derivation<RotationResult>) -> Vec<Step> {
+pub(crate) fn present(p: &RotationSequence, d: &Derivation<RotationResult>) -> Presented {
     let seq = &p.sequence;
     let res = &d.result;
     let (factors, r, lg) = (&res.factors, &res.closed, &res.legend);
@@ -296,12 +297,14 @@ pub(crate) fn present(p: &RotationSequence, d: &Derivation<RotationResult>) -> V
         });
     }
 
-    steps.push(verification_step(
-        &d.verification,
-        Msg::RsVerifiedExact,
-        Msg::RsVerifiedNumeric,
-    ));
-    steps
+    Presented {
+        steps,
+        verification: verification_blocks(
+            &d.verification,
+            Msg::RsVerifiedExact,
+            Msg::RsVerifiedNumeric,
+        ),
+    }
 }
 
 #[cfg(test)]

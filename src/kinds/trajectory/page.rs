@@ -1,6 +1,7 @@
 //! The worked solution of a trajectory problem: the boundary conditions, the linear system of
 //! the coefficients written out and solved, q(t), q̇(t), q̈(t), the plots and the checks.
 
+use crate::kinds::kind::Presented;
 use crate::algebra::compact::compact;
 use crate::algebra::expr::Expr;
 use crate::algebra::poly::Poly;
@@ -24,7 +25,7 @@ fn q_of(joint: &str, order: Order, at: &str) -> String {
 }
 
 /// The steps of a derived trajectory problem.
-pub(crate) fn present(p: &Trajectory, d: &Derivation<TrajectoryResult>) -> Vec<Step> {
+pub(crate) fn present(p: &Trajectory, d: &Derivation<TrajectoryResult>) -> Presented {
     let r = &d.result;
     let lg = &r.legend;
     let t = |e: &Expr| tex(e, lg);
@@ -253,30 +254,29 @@ pub(crate) fn present(p: &Trajectory, d: &Derivation<TrajectoryResult>) -> Vec<S
             ]
         })
         .collect();
-    steps.push(Step {
-        heading: Words::new(Msg::Verification),
-        blocks: vec![
-            Block::Table {
-                head: vec![
-                    Cell::Words(Words::new(Msg::TrajColCheck)),
-                    Cell::Words(Words::new(Msg::TrajColQuantity)),
-                    Cell::Words(Words::new(Msg::TrajColDerived)),
-                    Cell::Words(Words::new(Msg::TrajColRequired)),
-                ],
-                rows,
-            },
-            Block::Text(
-                Words::new(Msg::TrajVerifiedExact).count("n", r.derived.checks.len()),
-            ),
-            Block::Text(
-                Words::new(Msg::TrajVerifiedNumeric)
-                    .with("samples", d.verification.numeric_samples.to_string())
-                    .with(
-                        "tolerance",
-                        crate::verify::tolerance_tex(crate::verify::FD_TOLERANCE),
-                    ),
-            ),
-        ],
-    });
-    steps
+    Presented {
+        steps,
+        verification: vec![
+        Block::Table {
+            head: vec![
+                Cell::Words(Words::new(Msg::TrajColCheck)),
+                Cell::Words(Words::new(Msg::TrajColQuantity)),
+                Cell::Words(Words::new(Msg::TrajColDerived)),
+                Cell::Words(Words::new(Msg::TrajColRequired)),
+            ],
+            rows,
+        },
+        Block::Text(
+            Words::new(Msg::TrajVerifiedExact).count("n", r.derived.checks.len()),
+        ),
+        Block::Text(
+            Words::new(Msg::TrajVerifiedNumeric)
+                .with("samples", d.verification.numeric_samples.to_string())
+                .with(
+                    "tolerance",
+                    crate::verify::tolerance_tex(crate::verify::FD_TOLERANCE),
+                ),
+        ),
+    ],
+    }
 }

@@ -17,10 +17,10 @@ pub(crate) mod page;
 
 pub(crate) use input::*;
 
-use crate::kinds::kind::{Derivation, Kind};
+use crate::kinds::kind::{Derivation, Kind, Presented};
 use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::header::Header;
-use crate::solution::{SolveError, Step};
+use crate::solution::SolveError;
 
 impl Kind for Transform2d {
     const NAME: &'static str = "transform-2d";
@@ -35,7 +35,7 @@ impl Kind for Transform2d {
         derive::derive(self)
     }
 
-    fn present(&self, _header: &Header, d: &Derivation<derive::Transformed>) -> Vec<Step> {
+    fn present(&self, _header: &Header, d: &Derivation<derive::Transformed>) -> Presented {
         page::present(self, d)
     }
 }

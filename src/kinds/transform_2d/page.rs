@@ -2,6 +2,7 @@
 //! linear, homogeneous 3×3 always, a pivot's three stages), the points after every stage, the
 //! composite in the right order, the inverse if asked, and a figure of the shape before and after.
 
+use crate::kinds::kind::Presented;
 use crate::algebra::expr::Expr;
 use crate::kinds::kind::Derivation;
 use crate::kinds::transform_2d::input::Transform2d;
@@ -11,7 +12,7 @@ use crate::kinds::transform_2d::derive::{StagePart, StageResult, Transformed, pr
 use crate::kinematics::transform2d::{Mirror, Op, Turn};
 use crate::kinds::transform_2d::ops_page::{heading, main_name, rule};
 use crate::print::latex::Legend;
-use crate::solution::present::{approx_point, matrix, point, verification_step};
+use crate::solution::present::{approx_point, matrix, point, verification_blocks};
 use crate::solution::figure::{Figure, Figure2d, Mirror2d};
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, Cell, Step, legend_step};
@@ -22,7 +23,7 @@ fn xy(c: &[Expr]) -> [Expr; 2] {
 }
 
 /// Writes up a derived transform-2d problem.
-pub(crate) fn present(p: &Transform2d, d: &Derivation<Transformed>) -> Vec<Step> {
+pub(crate) fn present(p: &Transform2d, d: &Derivation<Transformed>) -> Presented {
     let r = &d.result;
     let ops = &p.ops;
     let n = ops.len();
@@ -218,12 +219,14 @@ pub(crate) fn present(p: &Transform2d, d: &Derivation<Transformed>) -> Vec<Step>
     steps.extend(legend_step(&entries));
 
     // 6. The verification.
-    steps.push(verification_step(
-        &d.verification,
-        Msg::T2VerifiedExact,
-        Msg::T2VerifiedNumeric,
-    ));
-    steps
+    Presented {
+        steps,
+        verification: verification_blocks(
+            &d.verification,
+            Msg::T2VerifiedExact,
+            Msg::T2VerifiedNumeric,
+        ),
+    }
 }
 
 /// The values of a rotation's special angle, as a student writes them before filling in the
