@@ -15,6 +15,7 @@
 //! ([`finite_differences`]) and of a shared form ([`share_proven`]). Each tolerance is a
 //! constant here, and a page states it with [`tolerance_tex`], never as typed text.
 
+mod compare;
 pub mod dynamics;
 mod exact;
 mod finite_difference;
@@ -27,6 +28,7 @@ mod sample;
 mod shared;
 mod tally;
 
+pub(crate) use compare::matrix_difference;
 pub(crate) use exact::exact;
 pub(crate) use finite_difference::finite_differences;
 pub use forward::{verify_forward, verify_shown, verify_world};
