@@ -1,7 +1,6 @@
 //! The allowlist of SVG: the elements a figure may hold, the attributes of each and the grammar
 //! of their values.
 
-
 /// The presentation attributes: the CSS properties a figure sets, written as attributes, each
 /// allowed on every drawing element, and the grammar of its value.
 pub const PRESENTATION: &[(&str, Value)] = &[
