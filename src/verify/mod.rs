@@ -15,6 +15,7 @@
 //! ([`finite_differences`]) and of a shared form ([`share_proven`]). Each tolerance is a
 //! constant here, and a page states it with [`tolerance_tex`], never as typed text.
 
+pub(crate) mod answer;
 mod compare;
 pub mod dynamics;
 mod exact;

@@ -1,0 +1,113 @@
+//! Grading a matrix, vector or value answer: each entry proven equal to the result's exactly,
+//! or confirmed numerically, or within the decimal tolerance.
+
+use super::mistake::Mistake;
+use super::read::Valued;
+use super::result::*;
+use super::verdict::Entry;
+use super::verdict::{DECIMAL_TOLERANCE, GradeError, Verdict};
+use super::{angles, mistake};
+use crate::kinds::Problem;
+use crate::verify::answer::{SAMPLES, numerically_equal};
+use serde_json::{Map, Value};
+
+/// How an entry compares with the result.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub(super) enum Match {
+    Exact,
+    Rounded,
+    Differs,
+}
+
+/// Compares a student's entry (its text and value) with a right one.
+pub(super) fn compare(text: &str, student: &Valued, right: &Valued) -> Match {
+    if let (Some(a), Some(b)) = (&student.exact, &right.exact)
+        && a == b
+    {
+        return Match::Exact;
+    }
+    let (student, right) = (&student.value, &right.value);
+    if angles::is_decimal_answer(text) && right.symbols().is_empty() {
+        let (a, b) = (student.eval(&|_| 0.0), right.eval(&|_| 0.0));
+        if (a - b).abs() <= DECIMAL_TOLERANCE * b.abs().max(1.0) {
+            return Match::Rounded;
+        }
+    }
+    Match::Differs
+}
+
+pub(super) fn grade_matrix(
+    p: &Problem,
+    results: &Map<String, Value>,
+    kind: &str,
+    key: &str,
+    right: &[Vec<Valued>],
+    student: &[(&Entry, Valued)],
+) -> Result<Verdict, GradeError> {
+    let mut wrong = Vec::new();
+    let mut rounded = false;
+    for (e, v) in student {
+        let r = &right[e.at[0] - 1][e.at[1] - 1];
+        match compare(&e.text, v, r) {
+            Match::Exact => {
+                if !numerically_equal(&v.value, &r.value) {
+                    wrong.push(e.at);
+                }
+            }
+            Match::Rounded => rounded = true,
+            Match::Differs => wrong.push(e.at),
+        }
+    }
+    let what = match key {
+        "inverse" => "the inverse",
+        "value" => "the value",
+        "point" => "the point",
+        _ => "the matrix",
+    };
+    if wrong.is_empty() {
+        let explanation = if rounded {
+            format!(
+                "{what} agrees with the result: the exact entries proven equal, the decimal ones within {DECIMAL_TOLERANCE} (rounded values are accepted to three decimals, not proven)."
+            )
+        } else {
+            format!(
+                "{what} is proven equal to the result exactly (canonical forms) and checked numerically at {SAMPLES} sampled values."
+            )
+        };
+        return Ok(Verdict {
+            correct: true,
+            exact: !rounded,
+            wrong_entries: vec![],
+            mistake: None,
+            explanation,
+            branch: None,
+        });
+    }
+    let mistake = Mistake::ALL.iter().copied().find(|&m| {
+        let Some(Value::Object(v)) = mistake::mistaken_from(p, results, m) else {
+            return false;
+        };
+        let Ok(t) = target_of(kind, key, &v) else {
+            return false;
+        };
+        if t.len() != right.len() || t.first().map(Vec::len) != right.first().map(Vec::len) {
+            return false;
+        }
+        student.iter().all(|(e, s)| {
+            read_printed(&t[e.at[0] - 1][e.at[1] - 1])
+                .is_some_and(|r| compare(&e.text, s, &Valued::new(r)) != Match::Differs)
+        })
+    });
+    let list: Vec<String> = wrong.iter().map(|[i, j]| format!("[{i}, {j}]")).collect();
+    let explanation = format!(
+        "{} of {what} differ{} from the result ([row, column] from 1): {}.",
+        if wrong.len() == 1 {
+            "one entry"
+        } else {
+            "entries"
+        },
+        if wrong.len() == 1 { "s" } else { "" },
+        list.join(", ")
+    );
+    Ok(Verdict::wrong(wrong, mistake, explanation, None))
+}

@@ -1,0 +1,120 @@
+//! What grading says: the verdict (right, wrong with the entries that differ and the named
+//! mistake, or refused), its text and JSON and exit code, and the answer file's form.
+
+use super::mistake::Mistake;
+use crate::problem::diag::Diagnostic;
+use crate::solution::SolveError;
+use serde::Deserialize;
+use serde_json::json;
+use std::collections::BTreeMap;
+use std::ops::Range;
+use toml::Spanned;
+
+/// The tolerance for a rounded (decimal) answer: 0.001, relative for values above 1 (three
+/// decimal places; for an angle in radians about 0.06°).
+pub const DECIMAL_TOLERANCE: f64 = 1e-3;
+
+/// Why an answer could not be graded: bad input (exit 2).
+#[derive(Debug, thiserror::Error)]
+pub enum GradeError {
+    #[error("{0}")]
+    Input(#[from] Diagnostic),
+    #[error("error: the problem {file} does not solve: {error}\n")]
+    Problem { file: String, error: SolveError },
+}
+
+/// The verdict on an answer.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Verdict {
+    pub correct: bool,
+    /// Proven exactly (false when accepted as a decimal within [`DECIMAL_TOLERANCE`], or only
+    /// numerically where the value has no exact form, or wrong).
+    pub exact: bool,
+    /// The entries that differ, [row, column] from 1 (a point's or a joint's: [i, 1]).
+    pub wrong_entries: Vec<[usize; 2]>,
+    pub mistake: Option<Mistake>,
+    pub explanation: String,
+    /// Inverse kinematics: the branch the angles are (`elbow-up`, `elbow-down`).
+    pub branch: Option<String>,
+}
+
+impl Verdict {
+    /// A wrong answer: its entries that differ, and what differs said with the named mistake
+    /// that explains them, or that none does.
+    pub(super) fn wrong(
+        wrong_entries: Vec<[usize; 2]>,
+        mistake: Option<Mistake>,
+        mut explanation: String,
+        branch: Option<String>,
+    ) -> Verdict {
+        match mistake {
+            Some(m) => {
+                explanation.push(' ');
+                explanation.push_str(m.explanation());
+            }
+            None => explanation.push_str(" No named mistake explains them."),
+        }
+        Verdict {
+            correct: false,
+            exact: false,
+            wrong_entries,
+            mistake,
+            explanation,
+            branch,
+        }
+    }
+
+    /// 0 right, 1 wrong.
+    pub fn exit_code(&self) -> u8 {
+        if self.correct { 0 } else { 1 }
+    }
+
+    /// `{"correct", "wrong_entries", "mistake", "explanation", "exact", "branch"}`.
+    pub fn json(&self) -> String {
+        let v = json!({
+            "correct": self.correct,
+            "wrong_entries": self.wrong_entries,
+            "mistake": self.mistake.map(Mistake::name),
+            "explanation": self.explanation,
+            "exact": self.exact,
+            "branch": self.branch,
+        });
+        let mut s = serde_json::to_string_pretty(&v).expect("JSON serialises");
+        s.push('\n');
+        s
+    }
+
+    /// A short verdict for a person.
+    pub fn text(&self) -> String {
+        let mut s = String::from(if self.correct { "right: " } else { "wrong: " });
+        s.push_str(&self.explanation);
+        s.push('\n');
+        if let Some(m) = self.mistake {
+            s.push_str(&format!("mistake: {}\n", m.name()));
+        }
+        s
+    }
+}
+
+/// One value of the answer file: its text, where it is, its field and its place.
+pub(super) struct Entry {
+    pub(super) text: String,
+    pub(super) span: Range<usize>,
+    pub(super) field: String,
+    pub(super) at: [usize; 2],
+}
+
+pub(super) type Rows = Spanned<Vec<Spanned<Vec<Spanned<String>>>>>;
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct AnswerFile {
+    pub(super) matrix: Option<Rows>,
+    pub(super) inverse: Option<Rows>,
+    pub(super) value: Option<Spanned<String>>,
+    pub(super) point: Option<Spanned<Vec<Spanned<String>>>>,
+    pub(super) angles: Option<Spanned<BTreeMap<Spanned<String>, Spanned<String>>>>,
+    pub(super) branch: Option<Spanned<String>>,
+}
+
+pub(super) const ANSWER_KEYS: &[&str] = &["matrix", "inverse", "value", "point", "angles"];
