@@ -16,6 +16,9 @@
 //! crate root (which re-exports the public face) is above them all. Inside a top-level module
 //! the files may use each other, but without cycles: the strongly connected components of the
 //! graph (Tarjan) are listed with their edges and one place for each edge.
+//!
+//! And a file is one job: no source file has more than [`MAX_LINES`] lines before its
+//! `#[cfg(test)]` module (the unit tests beside the code do not count).
 
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::path::Path;
@@ -1082,5 +1085,130 @@ fn the_checker_fails_an_import_that_goes_up_and_names_its_place() {
             *expected,
             "{name}"
         );
+    }
+}
+
+// ---- Files by job -------------------------------------------------------------------------
+
+/// The most lines a source file may have before its `#[cfg(test)]` module.
+const MAX_LINES: usize = 800;
+
+/// Files over [`MAX_LINES`] that wait for a change under way, each with the reason. The test
+/// fails on a file over the limit not listed here and on a listed file that is within it, so
+/// the list only shrinks.
+const WAITING: &[(&str, &str)] = &[(
+    "src/convert.rs",
+    "the conversion of a problem with a DH table moves into the kinds' folders (a capability \
+     beside Kind, issue 20); split what is left after that move",
+)];
+
+/// The lines of a file before its test module: before the first `#[cfg(test)]` line that a
+/// `mod` line follows, or all of them.
+fn lines_before_tests(text: &str) -> usize {
+    let lines: Vec<&str> = text.lines().collect();
+    (0..lines.len())
+        .find(|&i| {
+            lines[i].trim() == "#[cfg(test)]"
+                && lines
+                    .get(i + 1)
+                    .is_some_and(|l| l.trim_start().starts_with("mod "))
+        })
+        .unwrap_or(lines.len())
+}
+
+/// Every file over the limit that is not waiting, and every waiting file that is not over it,
+/// one line each.
+fn size_violations(
+    files: &[(String, String)],
+    max: usize,
+    waiting: &[(&str, &str)],
+) -> Vec<String> {
+    let mut out = Vec::new();
+    for (rel, text) in files {
+        let n = lines_before_tests(text);
+        let waits = waiting.iter().any(|w| w.0 == rel);
+        if n > max && !waits {
+            out.push(format!(
+                "{rel}: {n} lines before its tests, more than {max}: split it along its jobs"
+            ));
+        } else if n <= max && waits {
+            out.push(format!(
+                "{rel}: {n} lines before its tests, within {max}: remove it from WAITING"
+            ));
+        }
+    }
+    for (w, _) in waiting {
+        if !files.iter().any(|f| f.0 == *w) {
+            out.push(format!("{w}: listed in WAITING but no file of src/"));
+        }
+    }
+    out
+}
+
+#[test]
+fn no_source_file_is_longer_than_800_lines_before_its_tests() {
+    let dir = root();
+    let mut files = Vec::new();
+    rust_files(&dir, &dir.join("src"), &mut files);
+    assert!(
+        files.iter().any(|f| f.0 == "src/main.rs"),
+        "the crate's files are read"
+    );
+    let found = size_violations(&files, MAX_LINES, WAITING);
+    assert!(
+        found.is_empty(),
+        "files too long (see MAX_LINES and WAITING):\n    {}",
+        found.join("\n    ")
+    );
+}
+
+#[test]
+fn the_size_rule_counts_the_lines_before_the_test_module() {
+    let lines = |n: usize| "x\n".repeat(n);
+    // (name, files, the violations expected), with a limit of 3 lines.
+    type Case<'a> = (
+        &'a str,
+        Vec<(&'a str, String)>,
+        &'a [(&'a str, &'a str)],
+        Vec<&'a str>,
+    );
+    let cases: Vec<Case> = vec![
+        ("at the limit", vec![("src/a.rs", lines(3))], &[], vec![]),
+        (
+            "over it",
+            vec![("src/a.rs", lines(4))],
+            &[],
+            vec!["src/a.rs: 4 lines before its tests, more than 3: split it along its jobs"],
+        ),
+        (
+            "the test module does not count, a cfg(test) item before it does",
+            vec![
+                (
+                    "src/a.rs",
+                    lines(3) + "#[cfg(test)]\nmod tests {\n" + &lines(9) + "}\n",
+                ),
+                ("src/b.rs", "#[cfg(test)]\nuse x;\n".to_string() + &lines(2)),
+            ],
+            &[],
+            vec!["src/b.rs: 4 lines before its tests, more than 3: split it along its jobs"],
+        ),
+        (
+            "a waiting file over the limit; one within it, one that is gone",
+            vec![("src/a.rs", lines(5)), ("src/b.rs", lines(2))],
+            &[
+                ("src/a.rs", "why"),
+                ("src/b.rs", "why"),
+                ("src/c.rs", "why"),
+            ],
+            vec![
+                "src/b.rs: 2 lines before its tests, within 3: remove it from WAITING",
+                "src/c.rs: listed in WAITING but no file of src/",
+            ],
+        ),
+    ];
+    for (name, files, waiting, expected) in cases {
+        let files: Vec<(String, String)> =
+            files.into_iter().map(|(p, t)| (p.to_string(), t)).collect();
+        assert_eq!(size_violations(&files, 3, waiting), expected, "{name}");
     }
 }
