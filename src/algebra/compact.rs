@@ -13,6 +13,7 @@ use crate::algebra::angle::AngleForm;
 use crate::algebra::expr::Expr;
 use crate::algebra::number::Number;
 use crate::algebra::poly::{Atom, Poly};
+use crate::algebra::random::Random;
 use crate::algebra::symbol::Symbol;
 
 /// A factor of a term during compaction, interned: parameters and trig atoms of angle forms.
@@ -37,16 +38,9 @@ impl Table {
         let i = self.factors.len() as u32;
         self.factors.push(f.clone());
         self.ids.insert(f, i);
-        self.hashes.push(splitmix(i as u64 + 1));
+        self.hashes.push(Random::new(i as u64 + 1).next_u64());
         i
     }
-}
-
-fn splitmix(mut x: u64) -> u64 {
-    x = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    x = (x ^ (x >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    x = (x ^ (x >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    x ^ (x >> 31)
 }
 
 /// A term: coefficient times factors (id, exponent), sorted by id.

@@ -13,4 +13,5 @@ pub(crate) mod matrix;
 pub(crate) mod number;
 pub mod parse;
 pub mod poly;
+pub mod random;
 pub mod symbol;

@@ -2,11 +2,13 @@
 //! their ranges), and the symbols of a chain or of some expressions.
 
 use crate::algebra::expr::Expr;
+use crate::algebra::random::Random;
 use crate::algebra::symbol::Symbol;
 use crate::kinematics::dh::Chain;
 
-/// Deterministic pseudo-random numbers (SplitMix64), so that checks repeat exactly.
-pub struct Sampler(u64);
+/// Deterministic pseudo-random numbers (the crate's one generator,
+/// [`crate::algebra::random`]), so that checks repeat exactly.
+pub struct Sampler(Random);
 
 /// How many samples a numeric check takes: one where nothing varies (no symbol but π), else
 /// [`super::report::SAMPLES`].
@@ -20,17 +22,12 @@ pub fn sample_count(symbols: &[Symbol]) -> usize {
 
 impl Sampler {
     pub fn new(seed: u64) -> Sampler {
-        Sampler(seed)
+        Sampler(Random::new(seed))
     }
 
     /// A uniform number in [lo, hi).
     pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        lo + (hi - lo) * ((z >> 11) as f64 / (1u64 << 53) as f64)
+        self.0.uniform(lo, hi)
     }
 }
 

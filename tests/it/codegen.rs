@@ -20,6 +20,7 @@ use std::path::Path;
 use std::process::Command;
 
 use kinematex::Problem;
+use kinematex::algebra::random::Random;
 use kinematex::codegen::{InputKind, Signature};
 use kinematex::kinematics::dh::{Chain, Ends};
 
@@ -42,28 +43,11 @@ struct Case {
     want_j: Vec<Vec<f64>>,
 }
 
-/// splitmix64: a small deterministic generator, seeded per problem.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        (z >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-}
-
-fn sample(kind: InputKind, rng: &mut Rng) -> f64 {
+fn sample(kind: InputKind, rng: &mut Random) -> f64 {
     use std::f64::consts::PI;
     match kind {
-        InputKind::Revolute | InputKind::Angle => rng.range(-PI, PI),
-        InputKind::Prismatic | InputKind::Length => rng.range(0.1, 1.0),
+        InputKind::Revolute | InputKind::Angle => rng.uniform(-PI, PI),
+        InputKind::Prismatic | InputKind::Length => rng.uniform(0.1, 1.0),
     }
 }
 
@@ -106,7 +90,8 @@ fn case_of(f: &Path, rel: String, n: usize) -> Option<Case> {
     let p = kinematex::load(f).unwrap_or_else(|d| panic!("{d}"));
     let signature = kinematex::codegen::signature(&p)?;
     let (chain, ends) = chain(&p);
-    let mut rng = Rng(seed(&rel));
+    // The crate's one generator, seeded per problem.
+    let mut rng = Random::new(seed(&rel));
     let mut samples = Vec::new();
     let (mut want_t, mut want_j) = (Vec::new(), Vec::new());
     for _ in 0..n {

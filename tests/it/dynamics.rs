@@ -7,6 +7,7 @@
 //! located (exit 2).
 
 use kinematex::algebra::lower::printed_value;
+use kinematex::algebra::random::Random;
 use kinematex::algebra::symbol::Symbol;
 use kinematex::convert::convert;
 use kinematex::kinematics::dh::Convention;
@@ -70,24 +71,10 @@ fn both_conventions() -> Vec<(String, Problem)> {
     out
 }
 
-/// SplitMix64, the test's own.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        (z >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
 /// Values for every symbol of a state, drawn on first use: joint variables and rates in
 /// [−π, π), every other symbol (lengths, masses, inertias, g) in [0.5, 2).
 struct State {
-    rng: Rng,
+    rng: Random,
     signed: Vec<String>,
     values: std::cell::RefCell<std::collections::BTreeMap<String, f64>>,
 }
@@ -95,7 +82,7 @@ struct State {
 impl State {
     fn new(seed: u64, signed: Vec<String>) -> State {
         State {
-            rng: Rng(seed),
+            rng: Random::new(seed),
             signed,
             values: Default::default(),
         }
@@ -110,7 +97,7 @@ impl State {
         if let Some(v) = self.values.borrow().get(&name) {
             return *v;
         }
-        let u = self.rng.next();
+        let u = self.rng.uniform(0.0, 1.0);
         let v = if self.signed.contains(&name) {
             std::f64::consts::PI * (2.0 * u - 1.0)
         } else {
