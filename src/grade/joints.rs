@@ -1,5 +1,5 @@
-//! Grading joint angles: the inverse-kinematics facts of the problem, each answered branch
-//! matched to a solution, and the joint values evaluated and proven.
+//! Grading joint angles: each answered branch matched to a solution of the problem, and the
+//! joint values evaluated and proven.
 
 use super::angles::{Angle, EvalError, Val};
 use super::mistake::Mistake;
@@ -7,87 +7,13 @@ use super::read::{inner_offset, word_at};
 use super::verdict::Entry;
 use super::verdict::{DECIMAL_TOLERANCE, GradeError, Verdict};
 use super::{angles, mistake};
-use crate::algebra::angle::AngleForm;
-use crate::algebra::expr::Expr;
-use crate::algebra::number::Number;
-use crate::algebra::symbol::Symbol;
 use crate::kinds::Problem;
+use crate::kinds::kind::IkFacts;
 use crate::problem::diag::{Diagnostic, Source, nearest};
 use crate::verify::answer::NUMERIC_TOLERANCE;
 use serde_json::{Map, Value};
 use std::collections::BTreeMap;
 use toml::Spanned;
-
-/// The exact and floating-point facts of an inverse-kinematics problem that an answer's
-/// angles are checked by (forward kinematics, exactly).
-pub(super) struct IkFacts {
-    /// The links in the plane (L1, L2[, L3]) or the SCARA's arm (L11, L2).
-    pub(super) lengths: Vec<(Option<Number>, f64)>,
-    pub(super) names: Vec<(String, usize)>,
-    pub(super) target: [Option<Number>; 2],
-    /// The end orientation: cos φ, sin φ exactly (three links, the SCARA).
-    pub(super) phi: Option<Option<(Number, Number)>>,
-    /// The SCARA's d3, exactly.
-    pub(super) d3: Option<Option<Number>>,
-}
-
-pub(super) fn ik_facts(p: &Problem) -> Option<IkFacts> {
-    let cs = |f: &AngleForm| -> Option<(Number, Number)> {
-        let none = |_: &Symbol| None;
-        Some((
-            crate::kinematics::ik::exact_value(&Expr::cos(f), &none)?,
-            crate::kinematics::ik::exact_value(&Expr::sin(f), &none)?,
-        ))
-    };
-    match p {
-        Problem::IkPlanar(l) => {
-            let d = crate::kinds::Kind::derive(&l.problem).ok()?;
-            let w = &d.result.work;
-            let names = d
-                .result
-                .links
-                .iter()
-                .enumerate()
-                .map(|(i, n)| (n.clone(), i))
-                .chain((0..w.length_values.len()).map(|i| (format!("L{}", i + 1), i)))
-                .collect();
-            Some(IkFacts {
-                lengths: w.length_values.clone(),
-                names,
-                target: [w.x.0.clone(), w.y.0.clone()],
-                phi: l.problem.phi.as_ref().map(cs),
-                d3: None,
-            })
-        }
-        Problem::IkScara(l) => {
-            let q = &l.problem;
-            let d = crate::kinds::Kind::derive(q).ok()?;
-            let w = &d.result.work;
-            let (sym, _) = crate::kinds::ik_scara::derive::scara_chain(&q.lengths);
-            let sv = crate::kinds::ik_steps::SymbolValues::new(&sym, &q.lengths, &q.values);
-            let rest = crate::kinematics::ik::exact_value(&w.rest, &|s| sv.exact_of(s));
-            let d3 = (|| Some(&(&w.z.0.clone()? - &rest?) * &w.k_d3.inverse()?))();
-            let all = ["L11", "L12", "L2", "L4"];
-            Some(IkFacts {
-                lengths: vec![
-                    (sv.exact[0].clone(), sv.float[0]),
-                    (sv.exact[2].clone(), sv.float[2]),
-                    (sv.exact[1].clone(), sv.float[1]),
-                    (sv.exact[3].clone(), sv.float[3]),
-                ],
-                names: all
-                    .iter()
-                    .zip([0, 2, 1, 3])
-                    .map(|(n, i)| (n.to_string(), i))
-                    .collect(),
-                target: [w.x.0.clone(), w.y.0.clone()],
-                phi: Some(cs(&q.phi)),
-                d3: Some(d3),
-            })
-        }
-        _ => None,
-    }
-}
 
 /// The student's joint values, evaluated.
 pub(super) struct Joints {
@@ -173,7 +99,7 @@ pub(super) fn grade_angles(
             .expected(format!("a value for each joint: {list}"))
             .into());
     }
-    let facts = ik_facts(p);
+    let facts = p.ik_facts();
     let joints = evaluate_joints(src, &joint_names, &texts, facts.as_ref())?;
     // A rounded joint, and a joint whose formula uses one (θ1 through a rounded θ2), is judged
     // within the decimal tolerance.
@@ -264,10 +190,10 @@ pub(super) fn grade_angles(
         wrong = (1..=joints.names.len()).map(|i| [i, 1]).collect();
     }
     let mistake = if matched.is_some() {
-        Some(Mistake::OtherElbow)
+        Some(crate::kinds::common::mistakes::OTHER_ELBOW)
     } else {
-        Mistake::ALL.iter().copied().find(|&m| {
-            m != Mistake::OtherElbow
+        Mistake::all().iter().copied().find(|&m| {
+            m != crate::kinds::common::mistakes::OTHER_ELBOW
                 && mistake::mistaken_from(p, results, m).is_some_and(|v| {
                     v["solutions"]
                         .as_array()

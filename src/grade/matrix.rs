@@ -3,7 +3,7 @@
 
 use super::mistake::Mistake;
 use super::read::Valued;
-use super::result::*;
+use super::result::{read_printed, target_of};
 use super::verdict::Entry;
 use super::verdict::{DECIMAL_TOLERANCE, GradeError, Verdict};
 use super::{angles, mistake};
@@ -39,7 +39,6 @@ pub(super) fn compare(text: &str, student: &Valued, right: &Valued) -> Match {
 pub(super) fn grade_matrix(
     p: &Problem,
     results: &Map<String, Value>,
-    kind: &str,
     key: &str,
     right: &[Vec<Valued>],
     student: &[(&Entry, Valued)],
@@ -83,11 +82,11 @@ pub(super) fn grade_matrix(
             branch: None,
         });
     }
-    let mistake = Mistake::ALL.iter().copied().find(|&m| {
+    let mistake = Mistake::all().iter().copied().find(|&m| {
         let Some(Value::Object(v)) = mistake::mistaken_from(p, results, m) else {
             return false;
         };
-        let Ok(t) = target_of(kind, key, &v) else {
+        let Ok(t) = target_of(p, key, &v) else {
             return false;
         };
         if t.len() != right.len() || t.first().map(Vec::len) != right.first().map(Vec::len) {

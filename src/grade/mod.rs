@@ -24,7 +24,6 @@ use std::path::Path;
 use crate::algebra::budget::{self, Budget};
 use crate::kinds::Problem;
 use crate::problem::diag::{Diagnostic, Source};
-use mistake::Mistake;
 
 mod verdict;
 
@@ -35,6 +34,10 @@ mod read;
 
 use read::{Names, Valued, read_entry};
 
+mod result;
+
+use result::{read_printed, target_of, wrong_shape};
+
 mod matrix;
 
 use matrix::{Match, compare, grade_matrix};
@@ -42,10 +45,6 @@ use matrix::{Match, compare, grade_matrix};
 mod joints;
 
 use joints::grade_angles;
-
-mod result;
-
-use result::{read_printed, target_of, wrong_shape};
 
 /// Grades the answer file `answer` against the problem file `problem`.
 pub fn grade_files(problem: &Path, answer: &Path) -> Result<Verdict, GradeError> {
@@ -90,7 +89,7 @@ pub fn grade(
     .into_iter()
     .flatten()
     .collect();
-    let ik = matches!(kind, "ik-planar" | "ik-scara");
+    let ik = p.grader().is_some_and(|g| g.angles);
     let wanted = if ik {
         "`angles = { theta1 = \"…\", … }`"
     } else {
@@ -207,7 +206,7 @@ pub fn grade(
         }
     };
     let ((entries, shape), whole) = entries;
-    let target = target_of(kind, key, results)
+    let target = target_of(p, key, results)
         .map_err(|why| src.error(key_span.clone(), why).field(key).expected(wanted))?;
     let tshape = (target.len(), target.first().map_or(0, Vec::len));
     // The shape is known from the file: an answer that cannot be the result (nor its
@@ -256,7 +255,7 @@ pub fn grade(
             })
             .map(|(e, _)| e.at)
             .collect();
-        let m = Mistake::Transposed;
+        let m = crate::kinds::common::mistakes::TRANSPOSED;
         return Ok(Verdict {
             correct: false,
             exact: false,
@@ -273,7 +272,7 @@ pub fn grade(
             branch: None,
         });
     }
-    grade_matrix(p, results, kind, key, &right, &student)
+    grade_matrix(p, results, key, &right, &student)
 }
 
 #[cfg(test)]

@@ -58,6 +58,19 @@ impl Basis {
         substitute(f, &self.phis)
     }
 
+    /// Each φ symbol with its definition in the joint angles.
+    pub(crate) fn phis(&self) -> impl Iterator<Item = (&Symbol, &AngleForm)> {
+        self.phis.iter().map(|(s, d)| (s, d))
+    }
+
+    /// A canonical form in the φ, written again in the joint angles and expanded there.
+    pub(crate) fn to_joint_angles(&self, p: &Poly) -> Result<Poly, TooLarge> {
+        if self.phis.is_empty() {
+            return Ok(p.clone());
+        }
+        map_angles(&Expr::from_poly(p), &|f| self.joint_form_of(f)).expand()
+    }
+
     /// An expression with every angle written in the φ.
     pub(crate) fn to_basis(&self, e: &Expr) -> Expr {
         map_angles(e, &|f| self.to_basis_form(f))

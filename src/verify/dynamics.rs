@@ -18,6 +18,7 @@ use crate::kinematics::dh::{Convention, Joint};
 use crate::kinematics::dh_float::{numeric_frame, numeric_link};
 use crate::kinematics::dynamics::{Arm, Coordinate};
 
+use super::models::{Approx, bounded, bounded_point};
 use super::numeric::eval_accurately;
 use super::report::{Values, Verification, VerifyError};
 use super::sample::{Sampler, lookup, sample_values};
@@ -214,14 +215,16 @@ pub(crate) fn verify_dynamics(
         }
         let h = rne(arm, value, &qd, &zero, true) - &g;
         let tau = rne(arm, value, &qd, &qdd, true);
-        let ev = |e: &Expr| eval_accurately(e, value);
-        let mass = DMatrix::from_fn(n, n, |i, j| ev(forms.mass.get(i, j)));
-        let vec_of = |v: &[Expr]| column(&v.iter().map(ev).collect::<Vec<_>>());
+        // The derived forms with the bound on each entry's rounding ([`bounded`]); the numeric
+        // Newton–Euler claims no bound of its own, so its rounding is held to the fixed
+        // tolerance alone.
+        let vec_of = |v: &[Expr]| bounded_point(v, None, value);
+        let rne = |v: &[f64]| Approx::exact(column(v));
         vec![
-            (mass, m),
-            (vec_of(forms.velocity), column(h.as_slice())),
-            (vec_of(forms.gravity), column(g.as_slice())),
-            (vec_of(forms.torque), column(tau.as_slice())),
+            (bounded(forms.mass, value), Approx::exact(m)),
+            (vec_of(forms.velocity), rne(h.as_slice())),
+            (vec_of(forms.gravity), rne(g.as_slice())),
+            (vec_of(forms.torque), rne(tau.as_slice())),
         ]
     };
     tally.numeric(&symbols, &angles, &pairs)
@@ -277,6 +280,67 @@ pub(crate) fn positive_definite(
 mod tests {
     use super::*;
     use crate::kinematics::dynamics::tests::{CRAIG_6_60, craig_2r};
+
+    /// The numeric check of Craig's two-link arm (M, C q̇ and G written out by hand, τ his
+    /// eq. 6.60), with `delta` added to one entry of one form.
+    fn check(delta: Option<(&str, usize, &str)>) -> Result<Verification, VerifyError> {
+        let v = |e: &str| crate::algebra::lower::value(e).unwrap();
+        let mut mass = [
+            "m2*l2^2 + 2*m2*l1*l2*cos(theta2) + (m1 + m2)*l1^2",
+            "m2*l2^2 + m2*l1*l2*cos(theta2)",
+            "m2*l2^2 + m2*l1*l2*cos(theta2)",
+            "m2*l2^2",
+        ]
+        .map(v);
+        let mut velocity = [
+            "-m2*l1*l2*sin(theta2)*thetadot2^2 - 2*m2*l1*l2*sin(theta2)*thetadot1*thetadot2",
+            "m2*l1*l2*sin(theta2)*thetadot1^2",
+        ]
+        .map(v);
+        let mut gravity = [
+            "m2*l2*g*cos(theta1 + theta2) + (m1 + m2)*l1*g*cos(theta1)",
+            "m2*l2*g*cos(theta1 + theta2)",
+        ]
+        .map(v);
+        let mut torque = CRAIG_6_60.map(v);
+        if let Some((form, k, d)) = delta {
+            let e = match form {
+                "M" => &mut mass[k],
+                "C" => &mut velocity[k],
+                "G" => &mut gravity[k],
+                _ => &mut torque[k],
+            };
+            *e = Expr::add(vec![e.clone(), v(d)]);
+        }
+        let [m11, m12, m21, m22] = mass;
+        let mass = Matrix::from_rows(vec![vec![m11, m12], vec![m21, m22]]);
+        let arm = craig_2r(Convention::Standard);
+        let coords = arm.coordinates().unwrap();
+        let forms = Forms {
+            mass: &mass,
+            velocity: &velocity,
+            gravity: &gravity,
+            torque: &torque,
+        };
+        verify_dynamics(&arm, &coords, &forms, Tally::default())
+    }
+
+    #[test]
+    fn the_forms_pass_and_a_wrong_entry_fails() {
+        let v = check(None).unwrap();
+        assert!(v.max_error < 1e-12, "{}", v.max_error);
+        for (form, k, d) in [
+            ("M", 1, "m2*l2^2/1000000000"),
+            ("C", 0, "thetadot1/1000000000"),
+            ("G", 1, "g*l1/1000000000"),
+            ("tau", 0, "m1/1000000000"),
+        ] {
+            assert!(
+                matches!(check(Some((form, k, d))), Err(VerifyError::Numeric { .. })),
+                "{form}[{k}] off by {d}"
+            );
+        }
+    }
 
     #[test]
     fn the_numeric_recursion_gives_craigs_two_link_arm() {

@@ -5,7 +5,7 @@ use super::work::{ElbowWork, Follows, follow_text};
 use crate::algebra::expr::Expr;
 use crate::algebra::number::Number;
 use crate::algebra::symbol::Symbol;
-use crate::kinds::ik_planar::input::Values;
+use crate::kinds::common::values::Values;
 use crate::kinematics::ik::{PlanarIk, Reach, Side};
 pub(crate) use crate::print::numbers::round12;
 use crate::solution::{Annulus, Outcome, Unreachable};
@@ -197,7 +197,7 @@ impl<'a> SymbolValues<'a> {
 }
 
 /// How an inverse-kinematics problem ended: verified, or out of reach with the numbers (the
-/// command line refuses such a file with status 2 unless it expects it; see README, Exit
+/// command line refuses such a file with status 2 unless it expects it; see the guide, Exit
 /// codes). `wrist`: the point to reach is the wrist point of a three-link arm.
 pub(crate) fn outcome(ik: &PlanarIk, e: &ElbowWork, wrist: bool) -> Outcome {
     if ik.reach != Reach::Outside {

@@ -98,7 +98,7 @@ pub(crate) fn present(p: &Jacobian, d: &Derivation<JacobianResult>) -> Presented
     });
     let mat = |m: &crate::algebra::matrix::Matrix<Expr>| bmatrix(&m.map(tex).to_rows());
     if let Some(step) =
-        crate::kinds::dh_forward::page::ends_step(&p.ends, chain.links.len(), &r.world, legend, &mat)
+        crate::kinds::common::page::ends_step(&p.ends, chain.links.len(), &r.world, legend, &mat)
     {
         steps.push(step);
     }

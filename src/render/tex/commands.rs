@@ -246,7 +246,7 @@ pub(super) const MAX_NAME: usize = 64;
 pub(super) const DELIMITER_CHARS: &[char] = &['(', ')', '[', ']', '.', '|', '/'];
 
 /// What the refusals expect.
-pub const EXPECTED: &str = "math written with the commands of the book: Greek letters, \\frac, \\sqrt, \\cos, \\operatorname{…}, \\left(…\\right), \\begin{bmatrix}…\\end{bmatrix}, \\cdot, \\times, \\quad, \\hat{…}, \\mathrm{…}, \\text{…} (the whole list: README, \"TeX in the LaTeX output\")";
+pub const EXPECTED: &str = "math written with the commands of the book: Greek letters, \\frac, \\sqrt, \\cos, \\operatorname{…}, \\left(…\\right), \\begin{bmatrix}…\\end{bmatrix}, \\cdot, \\times, \\quad, \\hat{…}, \\mathrm{…}, \\text{…} (the whole list: the guide, LaTeX, \"TeX in the LaTeX output\")";
 
 /// The kind of an allowed command, if it is one.
 pub fn command(name: &str) -> Option<Kind> {

@@ -1,5 +1,13 @@
-//! A problem draft and the writers its templates share: TOML strings and lists, degrees,
-//! TeX of numbers, columns and matrices, exact values.
+//! What the question templates of the kinds share: the problem file a template writes
+//! ([`Draft`]) and the helpers that write its TOML and its statement's LaTeX. Each kind's
+//! templates (its `practice.rs`) draw a problem file from parameter ranges that keep the hand
+//! arithmetic clean (the special angles 0°, 30°, 45°, 60°, 90° … and small whole numbers or
+//! one decimal), with its statement as an exam writes it.
+//!
+//! A template only writes the problem; the engine solves and verifies it, and its `results`
+//! are the answer. Nothing here computes an answer.
+
+use serde_json::{Map, Value};
 
 use crate::algebra::lower;
 use crate::print::latex::{Notation, latex};
@@ -49,18 +57,18 @@ pub(crate) fn toml_str(s: &str) -> String {
 }
 
 /// A TOML array of strings.
-pub(super) fn toml_list<S: AsRef<str>>(xs: &[S]) -> String {
+pub(crate) fn toml_list<S: AsRef<str>>(xs: &[S]) -> String {
     let items: Vec<String> = xs.iter().map(|x| toml_str(x.as_ref())).collect();
     format!("[{}]", items.join(", "))
 }
 
 /// An angle in degrees, as a problem file writes it.
-pub(super) fn deg(d: i32) -> String {
+pub(crate) fn deg(d: i32) -> String {
     format!("{d}deg")
 }
 
 /// An angle in degrees in LaTeX.
-pub(super) fn deg_tex(d: i32) -> String {
+pub(crate) fn deg_tex(d: i32) -> String {
     format!("{d}^{{\\circ}}")
 }
 
@@ -73,7 +81,7 @@ pub(crate) fn tex(value: &str) -> String {
 }
 
 /// A row vector written as a column in a sentence: `\begin{bmatrix} 2 & 4 & 6 \end{bmatrix}^{T}`.
-pub(super) fn column_tex<S: AsRef<str>>(xs: &[S]) -> String {
+pub(crate) fn column_tex<S: AsRef<str>>(xs: &[S]) -> String {
     let items: Vec<String> = xs.iter().map(|x| tex(x.as_ref())).collect();
     format!(
         "\\begin{{bmatrix}} {} \\end{{bmatrix}}^{{T}}",
@@ -102,11 +110,35 @@ pub(crate) fn matrix_tex<S: AsRef<str>>(name: Option<&str>, rows: &[Vec<S>]) -> 
 }
 
 /// The exact value of an expression of the input syntax, as SymPy text (`sqrt(3) + 1`).
-pub(super) fn exact(src: &str) -> String {
+pub(crate) fn exact(src: &str) -> String {
     let e = lower::value(src).expect("a template writes valid expressions");
     let p = e.expand().expect("a template's numbers are small");
     sympy(&crate::algebra::expr::Expr::from_poly(&p))
 }
 
-// ---------------------------------------------------------------------------------------------
-// Matrix product.
+/// A field of a solution's results (`null` where it has none).
+pub(crate) fn at(results: &Map<String, Value>, key: &str) -> Value {
+    results.get(key).cloned().unwrap_or(Value::Null)
+}
+
+/// The link lengths of the arms' questions.
+pub(crate) const LENGTHS: &[&str] = &["1", "2", "3", "0.5", "1.5"];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn toml_strings_escape_what_toml_needs() {
+        assert_eq!(toml_str("a \"b\" \\c\nd"), "\"a \\\"b\\\" \\\\c\\nd\"");
+        let v: toml::Value =
+            toml::from_str(&format!("x = {}", toml_str("$\\lbrace 1 \\rbrace$\n"))).unwrap();
+        assert_eq!(v["x"].as_str(), Some("$\\lbrace 1 \\rbrace$\n"));
+    }
+
+    #[test]
+    fn exact_values_are_simplified() {
+        assert_eq!(exact("2*cos(60deg) + cos(90deg)"), "1");
+        assert_eq!(exact("2*sin(60deg)"), "sqrt(3)");
+    }
+}
