@@ -1098,8 +1098,8 @@ const MAX_LINES: usize = 800;
 /// the list only shrinks.
 const WAITING: &[(&str, &str)] = &[(
     "src/convert.rs",
-    "the conversion of a problem with a DH table moves into the kinds' folders (a capability \
-     beside Kind, issue 20); split what is left after that move",
+    "the conversion driver, reworked with the kinds' Converted capability (issue 20): its \
+     split goes with that work",
 )];
 
 /// The lines of a file before its test module: before the first `#[cfg(test)]` line that a
