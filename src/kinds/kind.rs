@@ -25,7 +25,7 @@ use crate::kinematics::dh::{Chain, Ends};
 use crate::kinematics::dynamics::Body;
 use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::header::Header;
-use crate::solution::{Msg, Outcome, SolveError, Step};
+use crate::solution::{Block, Msg, Outcome, SolveError, Step};
 use crate::verify::Verification;
 use serde::Serialize;
 use serde::de::DeserializeOwned;
@@ -47,13 +47,23 @@ pub(crate) trait Kind: Clone + std::fmt::Debug + Sized + 'static {
     fn load(input: Self::Input, src: &Source) -> Result<Self, Diagnostic>;
     /// Derives the result and verifies it, exactly and numerically.
     fn derive(&self) -> Result<Derivation<Self::Result>, SolveError>;
-    /// The steps of the worked solution of a derivation.
-    fn present(&self, header: &Header, d: &Derivation<Self::Result>) -> Vec<Step>;
+    /// The worked solution of a derivation: its steps, and what its verification says (the
+    /// registry appends that as the page's last step, so a kind cannot forget it or put it
+    /// elsewhere).
+    fn present(&self, header: &Header, d: &Derivation<Self::Result>) -> Presented;
     /// What else the kind can do (grading, practice, code export, conversion); one line of
     /// its `impl Kind`: `Capabilities::NONE.graded().practised()`.
     fn capabilities() -> Capabilities<Self> {
         Capabilities::NONE
     }
+}
+
+/// A kind's worked solution: the steps of the derivation, and the blocks of the verification
+/// step, which [`crate::kinds`] appends under its heading as the last step of the page.
+#[derive(Clone, Debug)]
+pub(crate) struct Presented {
+    pub(crate) steps: Vec<Step>,
+    pub(crate) verification: Vec<Block>,
 }
 
 /// A derived, verified result with what was checked and how it ended.
@@ -117,7 +127,7 @@ macro_rules! kind_in_folder {
                 &self,
                 header: &$crate::problem::header::Header,
                 d: &$crate::kinds::kind::Derivation<Self::Result>,
-            ) -> Vec<$crate::solution::Step> {
+            ) -> $crate::kinds::kind::Presented {
                 kind_in_folder!(@present $present, self, header, d)
             }
 

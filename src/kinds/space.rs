@@ -22,6 +22,8 @@ use crate::algebra::symbol::Symbol;
 use crate::kinematics::dh::{Chain, Convention, Ends, Joint};
 use crate::kinematics::dh_float::{numeric_frame, numeric_link};
 use crate::kinematics::rotation::{Axes, Axis, Sequence};
+pub(crate) use crate::print::numbers::figure as number;
+pub(crate) use crate::print::numbers::figure_at as number_at;
 use crate::solution::Block;
 use crate::solution::figure::{
     Figure, JointShape, Label, Measure, P3, Scene, SpaceFigure, SpaceFrame, SpaceJoint, Turn,
@@ -85,21 +87,6 @@ pub(crate) fn frame(name: String, t: &Matrix4<f64>, show_y: bool, faded: bool) -
         letters: ["x", "y", "z"],
         show_y,
         faded,
-    }
-}
-
-/// A value at figure precision: at most 3 decimals, trailing zeros dropped, a proper minus.
-pub(crate) fn number(v: f64) -> String {
-    number_at(v, 3)
-}
-
-/// A value at most `places` decimals, trailing zeros dropped, a proper minus.
-pub(crate) fn number_at(v: f64, places: usize) -> String {
-    let s = format!("{v:.places$}");
-    let s = s.trim_end_matches('0').trim_end_matches('.').to_string();
-    match s.as_str() {
-        "-0" | "" => "0".into(),
-        _ => s.replacen('-', "−", 1),
     }
 }
 

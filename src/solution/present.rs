@@ -9,7 +9,7 @@ use crate::algebra::matrix::Matrix;
 use crate::print::latex::{Legend, Notation, latex};
 use crate::print::sympy::sympy;
 use crate::solution::words::{Msg, Words};
-use crate::solution::{Block, Step, bmatrix};
+use crate::solution::{Block, bmatrix};
 use crate::verify::{Verification, tolerance_tex};
 
 /// An expression in the notes' notation; a rational number with a short exact decimal is
@@ -44,7 +44,7 @@ pub(crate) fn point(v: &[Expr], legend: &Legend) -> String {
 
 /// A number at three decimals, trailing zeros dropped: 13.464, 0.5, −6.
 pub(crate) fn decimal(x: f64) -> String {
-    crate::solution::numbers::trimmed(x, 3)
+    crate::print::numbers::trimmed(x, 3)
 }
 
 /// The approximate value of a numeric expression that is not already a short decimal.
@@ -92,7 +92,7 @@ pub(crate) fn expr_json(e: &Expr) -> Value {
 pub(crate) fn value_json(e: &Expr) -> Value {
     if e.symbols().is_empty() {
         // Twelve decimals, so the JSON does not depend on the platform's last bits.
-        json!(crate::solution::numbers::round12(e.eval(&|_| f64::NAN)))
+        json!(crate::print::numbers::round12(e.eval(&|_| f64::NAN)))
     } else {
         Value::Null
     }
@@ -178,21 +178,19 @@ pub(crate) fn point_json(label: &str, v: &[Expr]) -> Value {
     })
 }
 
-/// The last step of every page: what was checked, exactly and numerically.
-pub(crate) fn verification_step(v: &Verification, exact: Msg, numeric: Msg) -> Step {
-    Step {
-        heading: Words::new(Msg::Verification),
-        blocks: vec![
-            Block::Text(
-                Words::new(exact)
-                    .with("entries", v.exact_entries.to_string())
-                    .with("terms", v.canonical_terms.to_string()),
-            ),
-            Block::Text(
-                Words::new(numeric)
-                    .with("samples", v.numeric_samples.to_string())
-                    .with("tolerance", tolerance_tex(v.tolerance)),
-            ),
-        ],
-    }
+/// The verification of a page (the registry makes it the last step): what was checked,
+/// exactly and numerically.
+pub(crate) fn verification_blocks(v: &Verification, exact: Msg, numeric: Msg) -> Vec<Block> {
+    vec![
+        Block::Text(
+            Words::new(exact)
+                .with("entries", v.exact_entries.to_string())
+                .with("terms", v.canonical_terms.to_string()),
+        ),
+        Block::Text(
+            Words::new(numeric)
+                .with("samples", v.numeric_samples.to_string())
+                .with("tolerance", tolerance_tex(v.tolerance)),
+        ),
+    ]
 }

@@ -4,7 +4,6 @@
 
 use nalgebra::Matrix4;
 
-use crate::algebra::angle::AngleForm;
 use crate::algebra::expr::Expr;
 use crate::algebra::matrix::Matrix;
 use crate::algebra::symbol::Symbol;
@@ -15,30 +14,8 @@ use super::exact::exact;
 use super::numeric::U;
 use super::numeric::{judge, relative_error};
 use super::report::{TOLERANCE, Verification, VerifyError};
-use super::rounding::eval_bounded;
+use super::rounding::{angle_error, eval_bounded};
 use super::sample::{Sampler, chain_symbols, lookup, sample_values};
-
-/// A bound on the rounding error of an angle evaluated in f64: a few units of roundoff of the
-/// sum of the magnitudes of its parts, per part.
-pub(super) fn angle_error(f: &AngleForm, value: &dyn Fn(&Symbol) -> f64) -> f64 {
-    let c = f.constant_part().eval(&|_| 0.0);
-    let mut mag = c.abs();
-    let mut error = if f.is_constant_free() {
-        0.0
-    } else {
-        2.0 * U * mag
-    };
-    for (s, n) in f.terms() {
-        let x = (*n as f64 * value(s)).abs();
-        mag += x;
-        if *n != 1 && *n != -1 {
-            error += U * x;
-        }
-    }
-    // One rounding per addition after the first part.
-    let parts = f.terms().len() + usize::from(!f.is_constant_free());
-    error + parts.saturating_sub(1) as f64 * U * mag
-}
 
 /// The chain's transform computed with nalgebra, with first-order bounds on the rounding error
 /// of any rotation entry and of any position entry. The bounds are norm-wise (Frobenius) and

@@ -11,10 +11,12 @@
 //!
 //! The checks every kind uses live here: the exact comparisons and their [`Tally`], the
 //! sampling, the nalgebra [`models`], the forward-kinematics checks of a DH chain
-//! ([`verify_forward`]), of inverse-kinematics solutions ([`verify_ik`]) and of a Jacobian
-//! ([`finite_differences`]). Each tolerance is a constant here, and a page states it with
-//! [`tolerance_tex`], never as typed text.
+//! ([`verify_forward`]), of inverse-kinematics solutions ([`verify_ik`]), of a Jacobian
+//! ([`finite_differences`]) and of a shared form ([`share_proven`]). Each tolerance is a
+//! constant here, and a page states it with [`tolerance_tex`], never as typed text.
 
+pub(crate) mod answer;
+mod compare;
 pub mod dynamics;
 mod exact;
 mod finite_difference;
@@ -25,13 +27,17 @@ pub(crate) mod numeric;
 mod report;
 pub(crate) mod rounding;
 mod sample;
+mod shared;
 mod tally;
 
+pub(crate) use compare::matrix_difference;
 pub(crate) use exact::exact;
 pub(crate) use finite_difference::{determinant, finite_differences};
 pub use forward::{verify_forward, verify_shown, verify_world};
 pub(crate) use ik::{Target, verify_ik, verify_pose};
 pub use sample::{Sampler, chain_symbols, lookup, sample_values, symbols_of};
+pub use shared::share_proven;
+pub(crate) use shared::share_proven_in;
 pub(crate) use tally::Tally;
 
 pub use report::{

@@ -224,7 +224,7 @@ pub(crate) fn bounded_point(coords: &[Expr], w: Option<f64>, value: Values) -> A
 pub(crate) fn angle(f: &crate::algebra::angle::AngleForm, value: Values) -> Bounded {
     Bounded {
         value: f.eval(value),
-        bound: super::forward::angle_error(f, value),
+        bound: super::rounding::angle_error(f, value),
     }
 }
 
@@ -311,7 +311,7 @@ pub(crate) fn op2d_bounded(op: &Op, value: Values) -> Approx {
         Op::Translate { dx, dy } => input(dx) + input(dy),
         Op::Rotate { turn, about, .. } => {
             let t = match turn {
-                Turn::Angle(f) => super::forward::angle_error(f, value),
+                Turn::Angle(f) => super::rounding::angle_error(f, value),
                 Turn::CosSin { cos, sin } => input(cos) + input(sin),
             };
             t + about.as_ref().map_or(0.0, |[x, y]| input(x) + input(y))

@@ -7,8 +7,7 @@ use crate::algebra::symbol::Symbol;
 
 use super::rounding::eval_bounded;
 
-/// The unit roundoff of f64.
-pub(super) const U: f64 = f64::EPSILON / 2.0;
+pub(super) use super::rounding::U;
 
 /// The value of an expression at sampled values, in f64 where that is accurate, else in
 /// double-double ([`eval_bounded`]): f64 is kept when the sum of the magnitudes of the terms is

@@ -29,7 +29,30 @@ use crate::algebra::expr::Expr;
 use crate::algebra::number::Number;
 use crate::algebra::symbol::Symbol;
 
-use super::numeric::U;
+/// The unit roundoff of f64.
+pub(super) const U: f64 = f64::EPSILON / 2.0;
+
+/// A bound on the rounding error of an angle evaluated in f64: a few units of roundoff of the
+/// sum of the magnitudes of its parts, per part.
+pub(super) fn angle_error(f: &AngleForm, value: &dyn Fn(&Symbol) -> f64) -> f64 {
+    let c = f.constant_part().eval(&|_| 0.0);
+    let mut mag = c.abs();
+    let mut error = if f.is_constant_free() {
+        0.0
+    } else {
+        2.0 * U * mag
+    };
+    for (s, n) in f.terms() {
+        let x = (*n as f64 * value(s)).abs();
+        mag += x;
+        if *n != 1 && *n != -1 {
+            error += U * x;
+        }
+    }
+    // One rounding per addition after the first part.
+    let parts = f.terms().len() + usize::from(!f.is_constant_free());
+    error + parts.saturating_sub(1) as f64 * U * mag
+}
 
 /// A value computed in floating point and a bound on its distance from the exact value of the
 /// expression at the same sampled inputs (infinite when no bound is known).
@@ -430,7 +453,7 @@ fn plain(e: &Expr, value: &dyn Fn(&Symbol) -> f64) -> (f64, f64, f64) {
         }
         Expr::Cos(f) | Expr::Sin(f) => {
             let v = e.eval(value);
-            let angle = super::forward::angle_error(f, value);
+            let angle = angle_error(f, value);
             (v, v.abs(), angle + 2.0 * U * v.abs() + TINY)
         }
         Expr::Pow(b, k) => {

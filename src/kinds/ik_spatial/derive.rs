@@ -19,7 +19,7 @@ use crate::kinematics::ik_spatial::value::{Env, Val};
 use crate::kinds::ik_spatial::input::IkSpatial;
 use crate::kinds::ik_steps::JointValue;
 use crate::kinds::kind::Derivation;
-use crate::solution::numbers::round12;
+use crate::print::numbers::round12;
 use crate::solution::{Outcome, SolveError, Spatial, Unreachable};
 use crate::verify::verify_pose;
 

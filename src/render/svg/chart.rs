@@ -16,7 +16,7 @@ const MARGIN: (f64, f64, f64, f64) = (58.0, 14.0, 30.0, 44.0);
 
 /// A value as the axes write it: at most 3 decimals, trailing zeros dropped, a proper minus.
 fn value(v: f64) -> String {
-    crate::kinds::space::number(v)
+    crate::print::numbers::figure(v)
 }
 
 /// The data range of a panel, widened where it is flat: ((x0, x1), (y0, y1)).

@@ -17,6 +17,7 @@
 pub(crate) mod arm;
 pub(crate) mod chart;
 pub(crate) mod label;
+pub mod number;
 pub(crate) mod plane;
 pub mod sanitise;
 pub(crate) mod space;

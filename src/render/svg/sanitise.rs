@@ -26,14 +26,17 @@
 use std::fmt::Write as _;
 use std::ops::Range;
 
+pub use crate::render::svg::number::MAX_NUMBER;
+use crate::render::svg::number::number;
 use crate::render::svg::style::STYLE;
+
+mod allowlist;
+
+use allowlist::{Element, element, value_of};
+pub use allowlist::{PRESENTATION, Value, attributes_of, element_names};
 
 /// The SVG namespace: the only one an element may be in.
 pub const SVG_NS: &str = "http://www.w3.org/2000/svg";
-
-/// The largest size of any number in a figure (a coordinate, a length): beyond it a number is
-/// a mistake or an attack on the print's arithmetic.
-pub const MAX_NUMBER: f64 = 1e6;
 
 /// The deepest nesting of elements a figure may have.
 pub const MAX_DEPTH: usize = 32;
@@ -52,247 +55,6 @@ impl std::fmt::Display for SvgError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(f, "{} (expected {})", self.message, self.expected)
     }
-}
-
-/// The presentation attributes: the CSS properties a figure sets, written as attributes, each
-/// allowed on every drawing element, and the grammar of its value.
-pub const PRESENTATION: &[(&str, Value)] = &[
-    ("class", Value::Classes),
-    ("fill", Value::Paint),
-    ("stroke", Value::Paint),
-    ("stroke-width", Value::Length { min: 0.0 }),
-    ("stroke-dasharray", Value::Dashes),
-    (
-        "stroke-linecap",
-        Value::Keyword(&["butt", "round", "square"]),
-    ),
-    (
-        "stroke-linejoin",
-        Value::Keyword(&["miter", "round", "bevel"]),
-    ),
-    ("stroke-opacity", Value::Opacity),
-    ("fill-opacity", Value::Opacity),
-    ("fill-rule", Value::Keyword(&["nonzero", "evenodd"])),
-    ("font-size", Value::FontSize),
-    ("font-family", Value::FontFamily),
-    ("font-style", Value::Keyword(&["normal", "italic"])),
-    ("font-weight", Value::Keyword(&["normal", "bold"])),
-    ("text-anchor", Value::Keyword(&["start", "middle", "end"])),
-];
-
-/// The grammar of an attribute's value.
-#[derive(Clone, Copy, Debug)]
-pub enum Value {
-    /// A number, optionally in `px`, at least `min` (`f64::MIN` for any sign).
-    Length { min: f64 },
-    /// A font size: a number above 0, optionally in `px`.
-    FontSize,
-    /// A number from 0 to 1.
-    Opacity,
-    /// `none`, `currentColor`, or black (what the print draws).
-    Paint,
-    /// `none` or numbers of at least 0.
-    Dashes,
-    /// One of the words.
-    Keyword(&'static [&'static str]),
-    /// Class names: letters, digits, `-` and `_`.
-    Classes,
-    /// Family names: generic or named, unquoted or in quotes, comma-separated.
-    FontFamily,
-    /// Numbers separated by commas or blanks (a polyline's points, a viewBox).
-    Numbers,
-    /// Path data: the commands the print draws and numbers.
-    PathData,
-    /// `translate(x)` or `translate(x y)`.
-    Translate,
-}
-
-/// Coordinates: any sign.
-const COORD: Value = Value::Length { min: f64::MIN };
-/// Sizes: at least 0.
-const SIZE: Value = Value::Length { min: 0.0 };
-
-/// Each element: where it may be, its own attributes (beside [`PRESENTATION`] when it draws),
-/// and what it may hold.
-struct Element {
-    name: &'static str,
-    /// Its geometry: `(attribute, value)`.
-    own: &'static [(&'static str, Value)],
-    /// Whether the presentation attributes apply (a drawing element).
-    presents: bool,
-    /// Whether `transform` applies.
-    transforms: bool,
-    /// The elements it may contain.
-    holds: &'static [&'static str],
-    /// Whether it may hold text other than blanks.
-    text: bool,
-}
-
-/// What a group or the root may hold.
-const DRAWING: &[&str] = &[
-    "g", "title", "desc", "line", "polyline", "polygon", "path", "circle", "ellipse", "rect",
-    "text",
-];
-/// What a shape may hold: its own description.
-const LABELS: &[&str] = &["title", "desc"];
-
-/// The allowed elements.
-const ELEMENTS: &[Element] = &[
-    Element {
-        name: "svg",
-        own: &[
-            ("viewBox", Value::Numbers),
-            ("width", SIZE),
-            ("height", SIZE),
-            ("role", Value::Keyword(&["img"])),
-        ],
-        presents: true,
-        transforms: false,
-        holds: DRAWING,
-        text: false,
-    },
-    Element {
-        name: "g",
-        own: &[],
-        presents: true,
-        transforms: true,
-        holds: DRAWING,
-        text: false,
-    },
-    Element {
-        name: "title",
-        own: &[],
-        presents: false,
-        transforms: false,
-        holds: &[],
-        text: true,
-    },
-    Element {
-        name: "desc",
-        own: &[],
-        presents: false,
-        transforms: false,
-        holds: &[],
-        text: true,
-    },
-    Element {
-        name: "line",
-        own: &[("x1", COORD), ("y1", COORD), ("x2", COORD), ("y2", COORD)],
-        presents: true,
-        transforms: true,
-        holds: LABELS,
-        text: false,
-    },
-    Element {
-        name: "polyline",
-        own: &[("points", Value::Numbers)],
-        presents: true,
-        transforms: true,
-        holds: LABELS,
-        text: false,
-    },
-    Element {
-        name: "polygon",
-        own: &[("points", Value::Numbers)],
-        presents: true,
-        transforms: true,
-        holds: LABELS,
-        text: false,
-    },
-    Element {
-        name: "path",
-        own: &[("d", Value::PathData)],
-        presents: true,
-        transforms: true,
-        holds: LABELS,
-        text: false,
-    },
-    Element {
-        name: "circle",
-        own: &[("cx", COORD), ("cy", COORD), ("r", SIZE)],
-        presents: true,
-        transforms: true,
-        holds: LABELS,
-        text: false,
-    },
-    Element {
-        name: "ellipse",
-        own: &[("cx", COORD), ("cy", COORD), ("rx", SIZE), ("ry", SIZE)],
-        presents: true,
-        transforms: true,
-        holds: LABELS,
-        text: false,
-    },
-    Element {
-        name: "rect",
-        own: &[
-            ("x", COORD),
-            ("y", COORD),
-            ("width", SIZE),
-            ("height", SIZE),
-            ("rx", SIZE),
-            ("ry", SIZE),
-        ],
-        presents: true,
-        transforms: true,
-        holds: LABELS,
-        text: false,
-    },
-    Element {
-        name: "text",
-        own: &[("x", COORD), ("y", COORD)],
-        presents: true,
-        transforms: true,
-        holds: &["tspan"],
-        text: true,
-    },
-    Element {
-        name: "tspan",
-        own: &[
-            ("dy", COORD),
-            ("baseline-shift", Value::Keyword(&["sub", "super"])),
-        ],
-        presents: true,
-        transforms: false,
-        holds: &[],
-        text: true,
-    },
-];
-
-fn element(name: &str) -> Option<&'static Element> {
-    ELEMENTS.iter().find(|e| e.name == name)
-}
-
-/// The names of the allowed elements, for messages.
-pub fn element_names() -> Vec<&'static str> {
-    ELEMENTS.iter().map(|e| e.name).collect()
-}
-
-/// The attributes allowed on an element (by name), for messages and the fuzz target's check.
-pub fn attributes_of(name: &str) -> Vec<&'static str> {
-    let Some(e) = element(name) else {
-        return Vec::new();
-    };
-    let mut out: Vec<&str> = e.own.iter().map(|(n, _)| *n).collect();
-    if e.presents {
-        out.extend(PRESENTATION.iter().map(|(n, _)| *n));
-    }
-    if e.transforms {
-        out.push("transform");
-    }
-    out
-}
-
-fn value_of(e: &Element, attr: &str) -> Option<Value> {
-    if let Some((_, v)) = e.own.iter().find(|(n, _)| *n == attr) {
-        return Some(*v);
-    }
-    if e.presents
-        && let Some((_, v)) = PRESENTATION.iter().find(|(n, _)| *n == attr)
-    {
-        return Some(*v);
-    }
-    (e.transforms && attr == "transform").then_some(Value::Translate)
 }
 
 /// A drawing checked against the allowlist and written again in the figures' shared style,
@@ -623,43 +385,6 @@ fn attributes(node: roxmltree::Node, spec: &Element) -> Result<(), SvgError> {
         }
     }
     Ok(())
-}
-
-/// A number as SVG writes it (`-1.5`, `.5`, `2e3`): finite and at most [`MAX_NUMBER`].
-pub fn number(s: &str) -> Option<f64> {
-    let b = s.as_bytes();
-    let mut i = 0;
-    if matches!(b.first(), Some(b'+' | b'-')) {
-        i += 1;
-    }
-    let int = b[i..].iter().take_while(|c| c.is_ascii_digit()).count();
-    i += int;
-    let mut frac = 0;
-    if b.get(i) == Some(&b'.') {
-        i += 1;
-        frac = b[i..].iter().take_while(|c| c.is_ascii_digit()).count();
-        i += frac;
-    }
-    if int + frac == 0 {
-        return None;
-    }
-    if matches!(b.get(i), Some(b'e' | b'E')) {
-        i += 1;
-        if matches!(b.get(i), Some(b'+' | b'-')) {
-            i += 1;
-        }
-        let exp = b[i..].iter().take_while(|c| c.is_ascii_digit()).count();
-        if exp == 0 {
-            return None;
-        }
-        i += exp;
-    }
-    if i != b.len() {
-        return None;
-    }
-    s.parse::<f64>()
-        .ok()
-        .filter(|v| v.is_finite() && v.abs() <= MAX_NUMBER)
 }
 
 /// The numbers of a list separated by commas or blanks.

@@ -76,6 +76,21 @@ pub(crate) fn round12(v: f64) -> f64 {
     if r == 0.0 { 0.0 } else { r }
 }
 
+/// A value at figure precision: at most 3 decimals, trailing zeros dropped, a proper minus.
+pub(crate) fn figure(v: f64) -> String {
+    figure_at(v, 3)
+}
+
+/// A value at most `places` decimals, trailing zeros dropped, a proper minus.
+pub(crate) fn figure_at(v: f64, places: usize) -> String {
+    let s = format!("{v:.places$}");
+    let s = s.trim_end_matches('0').trim_end_matches('.').to_string();
+    match s.as_str() {
+        "-0" | "" => "0".into(),
+        _ => s.replacen('-', "−", 1),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -1,0 +1,53 @@
+//! The result an answer is graded against: the problem's printed form of each entry read
+//! back, the target of an answer key, and a shape that does not fit.
+
+use crate::algebra::expr::Expr;
+use crate::kinds::Problem;
+use crate::kinds::kind::AnswerKey;
+use crate::problem::diag::{Diagnostic, Source};
+use serde_json::{Map, Value};
+use std::ops::Range;
+
+/// An answer whose shape is not the result's.
+pub(super) fn wrong_shape(
+    src: &Source,
+    whole: Range<usize>,
+    key: &str,
+    shape: (usize, usize),
+    tshape: (usize, usize),
+) -> Diagnostic {
+    src.error(
+        whole,
+        format!(
+            "the answer is {}×{}; the result is {}×{}",
+            shape.0, shape.1, tshape.0, tshape.1
+        ),
+    )
+    .field(key)
+    .expected(format!("{} rows of {} entries", tshape.0, tshape.1))
+}
+
+/// A printed result (SymPy text) read back (every printed result reads back: the audit of
+/// `solve` proves it; a text that does not is an expression nothing equals).
+pub(super) fn read_printed(s: &str) -> Option<Expr> {
+    crate::algebra::lower::printed_value(s).ok()
+}
+
+/// The result an answer key is graded against, as rows of SymPy strings: as the problem's
+/// kind declares it, or none of a kind that is not graded.
+pub(super) fn target_of(
+    p: &Problem,
+    key: &str,
+    r: &Map<String, Value>,
+) -> Result<Vec<Vec<String>>, String> {
+    let k = match key {
+        "matrix" => AnswerKey::Matrix,
+        "inverse" => AnswerKey::Inverse,
+        "value" => AnswerKey::Value,
+        _ => AnswerKey::Point,
+    };
+    match p.grader() {
+        Some(g) => (g.target)(r, k),
+        None => crate::kinds::common::mistakes::generic_target(r, k, p.kind()),
+    }
+}
