@@ -2,7 +2,7 @@
 //! and a failed build leaves the previous book as it was. Browser checks are in `browser`, and
 //! in `hostile` for drawings that look like attacks and for the Content-Security-Policy.
 
-mod browser;
+pub(crate) mod browser;
 mod config;
 mod hostile;
 mod site;
@@ -50,6 +50,38 @@ pub fn build_into(problems: &Path, out: &Path) -> kinematex::Book {
     kinematex::build(&opts).unwrap_or_else(|e| panic!("{e}"))
 }
 
+/// The bundled book, built once a run with the built-in templates: what the build returned and
+/// every file it wrote (read back from the folder it was built in, which is then removed).
+pub struct Bundled {
+    pub book: kinematex::Book,
+    pub tree: BTreeMap<String, Vec<u8>>,
+}
+
+/// The bundled book, built by the first test that asks for it and shared by every test that
+/// only reads it (building it takes the longest part of a debug build's minute). A test that
+/// needs it on disk writes its own copy ([`Bundled::write_to`]), to change as it likes.
+pub fn bundled() -> &'static Bundled {
+    static BUILT: std::sync::OnceLock<Bundled> = std::sync::OnceLock::new();
+    BUILT.get_or_init(|| {
+        let tmp = tempfile::tempdir().expect("a temporary folder");
+        let out = tmp.path().join("book");
+        let book = build_into(&root().join("problems"), &out);
+        let tree = read_tree(&out);
+        Bundled { book, tree }
+    })
+}
+
+impl Bundled {
+    /// Writes the book's files into `out` (created), as the build wrote them.
+    pub fn write_to(&self, out: &Path) {
+        for (rel, bytes) in &self.tree {
+            let path = out.join(rel);
+            std::fs::create_dir_all(path.parent().expect("a parent")).expect("created");
+            std::fs::write(path, bytes).expect("written");
+        }
+    }
+}
+
 /// A copy of the bundled problems in a temporary folder, to break in a test.
 pub fn copy_problems() -> tempfile::TempDir {
     let dir = tempfile::tempdir().expect("a temporary folder");
@@ -72,10 +104,7 @@ fn markdown_part(files: BTreeMap<String, Vec<u8>>) -> BTreeMap<String, Vec<u8>> 
 
 #[test]
 fn committed_book_is_up_to_date() {
-    let tmp = tempfile::tempdir().unwrap();
-    let out = tmp.path().join("book");
-    build_into(&root().join("problems"), &out);
-    let fresh = markdown_part(read_tree(&out));
+    let fresh = markdown_part(bundled().tree.clone());
     let committed = markdown_part(read_tree(&root().join("book")));
     let mut problems = Vec::new();
     for (path, bytes) in &fresh {
@@ -97,26 +126,27 @@ fn committed_book_is_up_to_date() {
 
 #[test]
 fn two_builds_are_byte_identical() {
+    // The shared build is the first; this one, into another folder, the second.
     let tmp = tempfile::tempdir().unwrap();
-    let (a, b) = (tmp.path().join("a"), tmp.path().join("b"));
-    let built = build_into(&root().join("problems"), &a);
+    let b = tmp.path().join("b");
+    let Bundled {
+        book: built,
+        tree: ta,
+    } = bundled();
     build_into(&root().join("problems"), &b);
-    let (ta, tb) = (read_tree(&a), read_tree(&b));
+    let tb = read_tree(&b);
     assert!(ta.keys().any(|k| k.starts_with("html/")), "no site built");
     assert_eq!(ta.keys().collect::<Vec<_>>(), tb.keys().collect::<Vec<_>>());
-    for (path, bytes) in &ta {
+    for (path, bytes) in ta {
         assert!(tb[path] == *bytes, "{path} differs between two builds");
     }
     // What is on disk is exactly what was assembled: nothing else, nothing missing.
-    assert_eq!(ta, built.files);
+    assert_eq!(*ta, built.files);
 }
 
 #[test]
 fn every_bundled_problem_has_a_page() {
-    let tmp = tempfile::tempdir().unwrap();
-    let out = tmp.path().join("book");
-    build_into(&root().join("problems"), &out);
-    let files = read_tree(&out);
+    let files = &bundled().tree;
     let summary = String::from_utf8(files["SUMMARY.md"].clone()).unwrap();
     let index = String::from_utf8(files["html/index.html"].clone()).unwrap();
     let mut n = 0;
@@ -152,7 +182,7 @@ fn every_bundled_problem_has_a_page() {
 fn failed_verification_fails_the_build_and_keeps_the_book() {
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("book");
-    build_into(&root().join("problems"), &out);
+    bundled().write_to(&out);
     let before = read_tree(&out);
     // A solver that reports a failed check for one problem, as a broken derivation would.
     let solver = |p: &kinematex::Problem| {

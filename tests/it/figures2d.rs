@@ -4,7 +4,7 @@
 
 use std::collections::BTreeMap;
 
-use crate::book::build_into;
+use crate::book::bundled;
 use crate::common::{root, solve_bundled};
 use kinematex::Lang;
 use kinematex::render::svg::{MIN_FONT, lint, svg};
@@ -334,8 +334,7 @@ fn the_collision_check_sees_a_covered_label() {
 /// at 12 px or more and no fixed colour; the generated figures follow the shared style whole.
 #[test]
 fn no_svg_of_the_book_has_small_text_or_a_fixed_colour() {
-    let tmp = tempfile::tempdir().unwrap();
-    let book = build_into(&root().join("problems"), &tmp.path().join("book"));
+    let book = &bundled().book;
     let mut svgs: BTreeMap<String, String> = BTreeMap::new();
     for (path, bytes) in &book.files {
         let text = String::from_utf8_lossy(bytes).into_owned();

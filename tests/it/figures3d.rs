@@ -13,7 +13,6 @@ use kinematex::solution::Block;
 use kinematex::solution::figure::{Figure, SpaceFigure};
 use kinematex::{Problem, Solution};
 
-use crate::book::build_into;
 use crate::common::root;
 
 /// The kinds whose pages draw a figure in space.
@@ -176,8 +175,7 @@ fn a_chain_figure_is_the_numeric_forward_kinematics_of_the_page_chain() {
 
 #[test]
 fn every_page_of_the_3d_kinds_has_a_figure_in_the_built_book() {
-    let out = tempfile::tempdir().expect("a temporary folder");
-    let book = build_into(&root().join("problems"), out.path());
+    let book = &crate::book::bundled().book;
     let pages = bundled();
     assert!(pages.len() >= 20, "{} pages", pages.len());
     for kind in KINDS {

@@ -9,7 +9,7 @@ use std::path::Path;
 
 use pulldown_cmark::{Event, Options, Parser};
 
-use crate::book::{build_into, read_tree};
+use crate::book::{bundled, read_tree};
 use crate::common::root;
 
 /// The environments whose rows end in `\\`.
@@ -133,7 +133,7 @@ fn the_committed_book_renders_on_a_code_host() {
 fn a_fresh_build_renders_on_a_code_host() {
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("book");
-    build_into(&root().join("problems"), &out);
+    bundled().write_to(&out);
     assert_clean("a fresh build", scan_tree(&out));
 }
 

@@ -11,7 +11,7 @@
 
 use pulldown_cmark::{Event, Options, Parser};
 
-use crate::book::build_into;
+use crate::book::bundled;
 use crate::common::root;
 
 /// Nouns that a count says; "1" before one of them in the plural is a wrong plural.
@@ -235,9 +235,7 @@ fn the_detectors_find_noise_and_pass_plain_text() {
 
 #[test]
 fn no_page_of_the_book_is_noisy() {
-    let tmp = tempfile::tempdir().unwrap();
-    let out = tmp.path().join("book");
-    let book = build_into(&root().join("problems"), &out);
+    let book = &bundled().book;
     let mut pages = 0;
     let mut noisy = Vec::new();
     for (path, bytes) in book.files.iter().filter(|(p, _)| p.ends_with(".md")) {
@@ -261,9 +259,7 @@ fn no_page_of_the_book_is_noisy() {
 /// says under "Verification" for the same file, word for word.
 #[test]
 fn every_page_has_a_footer_linked_to_its_verification() {
-    let tmp = tempfile::tempdir().unwrap();
-    let out = tmp.path().join("book");
-    let book = build_into(&root().join("problems"), &out);
+    let book = &bundled().book;
     let text = |p: &str| String::from_utf8(book.files[p].clone()).unwrap();
     let details = text("verification.md");
     let site = text("html/verification.html");

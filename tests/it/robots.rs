@@ -10,7 +10,7 @@ use kinematex::algebra::lower::value;
 use kinematex::algebra::symbol::Symbol;
 use serde_json::Value;
 
-use crate::book::build_into;
+use crate::book::bundled;
 use crate::common::{names_in, root, run};
 
 /// A robot of the library: its file below `problems/robots/`, its joints (R revolute, P
@@ -244,8 +244,7 @@ fn every_robot_is_verified_exactly_and_numerically() {
 
 #[test]
 fn every_robot_has_its_whole_page_and_figure_in_the_book() {
-    let out = tempfile::tempdir().expect("a temporary folder");
-    let book = build_into(&root().join("problems"), out.path());
+    let book = &bundled().book;
     let page = |path: &str| {
         String::from_utf8(
             book.files

@@ -10,8 +10,8 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
-use super::build_into;
-use crate::common::{require_or_skip, root};
+use super::bundled;
+use crate::common::require_or_skip;
 
 /// How long one Chromium run may take before the test gives up.
 const TIMEOUT: Duration = Duration::from_secs(120);
@@ -175,7 +175,7 @@ const LAYOUT_HARNESS: &str = r##"<!DOCTYPE html>
 "##;
 
 /// Chromium, if installed.
-pub(super) fn chromium() -> Option<PathBuf> {
+pub(crate) fn chromium() -> Option<PathBuf> {
     let fixed = PathBuf::from("/usr/bin/chromium");
     if fixed.is_file() {
         return Some(fixed);
@@ -334,13 +334,13 @@ fn chromium_lays_out_every_page_at_every_width() {
         require_or_skip(
             "Chromium",
             "chromium_lays_out_every_page_at_every_width: no Chromium at /usr/bin/chromium or on \
-             PATH (apt-get install -y chromium)",
+             PATH",
         );
         return;
     };
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("book");
-    build_into(&root().join("problems"), &out);
+    bundled().write_to(&out);
     let site = out.join("html");
 
     let (pages, report) = layout_report(&exe, &site);
@@ -403,14 +403,13 @@ fn chromium_typesets_the_book() {
     let Some(exe) = chromium() else {
         require_or_skip(
             "Chromium",
-            "chromium_typesets_the_book: no Chromium at /usr/bin/chromium or on PATH \
-             (apt-get install -y chromium)",
+            "chromium_typesets_the_book: no Chromium at /usr/bin/chromium or on PATH",
         );
         return;
     };
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("book");
-    build_into(&root().join("problems"), &out);
+    bundled().write_to(&out);
     let site = out.join("html");
 
     let shots = Path::new(env!("CARGO_TARGET_TMPDIR")).join("book-screenshots");

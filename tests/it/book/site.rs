@@ -6,15 +6,14 @@ use std::path::Path;
 
 use pulldown_cmark::{Event, Options, Parser};
 
-use super::{build_into, copy_problems, read_tree};
+use super::{bundled, copy_problems, read_tree};
 use crate::common::{root, run};
 
-/// Every file of the bundled book's site, freshly built, by its path under html/.
+/// Every file of the bundled book's site, by its path under html/.
 fn site() -> BTreeMap<String, Vec<u8>> {
-    let tmp = tempfile::tempdir().unwrap();
-    let out = tmp.path().join("book");
-    build_into(&root().join("problems"), &out);
-    read_tree(&out.join("html"))
+    (bundled().tree.iter())
+        .filter_map(|(p, b)| Some((p.strip_prefix("html/")?.to_string(), b.clone())))
+        .collect()
 }
 
 /// The values of `attr="…"` in an HTML text.
@@ -114,9 +113,7 @@ fn math_in_markdown(md: &str) -> (usize, usize) {
 
 #[test]
 fn every_formula_became_mathml() {
-    let tmp = tempfile::tempdir().unwrap();
-    let out = tmp.path().join("book");
-    let book = build_into(&root().join("problems"), &out);
+    let book = &bundled().book;
     let mut pages = 0;
     for (md_path, bytes) in book
         .files
