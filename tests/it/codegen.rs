@@ -23,7 +23,7 @@ use kinematex::Problem;
 use kinematex::codegen::{InputKind, Signature};
 use kinematex::kinematics::dh::{Chain, Ends};
 
-use crate::common::{require_or_skip, root, run, toml_files};
+use crate::common::{python, require_or_skip, root, run, toml_files};
 
 const SAMPLES: usize = 100;
 const TOLERANCE: f64 = 1e-12;
@@ -404,11 +404,6 @@ fn run_rust(cases: &[Case], generated: &[Generated], edition: &str) -> String {
         "the Rust driver",
         Command::new(&exe).output().expect("runs"),
     )
-}
-
-/// The Python that runs the tests: `KINEMATEX_PYTHON`, else `python3`.
-fn python() -> String {
-    std::env::var("KINEMATEX_PYTHON").unwrap_or_else(|_| "python3".to_string())
 }
 
 /// Imports the Python of each case (`k{k}.py`) from a driver that prints every sample (and

@@ -31,13 +31,108 @@ pub fn solve_bundled(rel: &str) -> kinematex::Solution {
     kinematex::solve(&p).unwrap_or_else(|e| panic!("{rel}: {e}"))
 }
 
-/// A test whose tool (SymPy, Chromium) is missing: skipped with the reason printed, except where
-/// the environment variable `CI` is set, where the missing tool fails the test.
+/// The optional tools, how a test finds each, and how to install it. A check that needs one of
+/// them runs where it is found; without it the check is skipped and says so (see
+/// [`require_or_skip`]), except where the environment variable `CI` is set (`.ci/run` installs
+/// every one of them), where a missing tool fails.
+pub const OPTIONAL_TOOLS: &[(&str, fn() -> bool, &str)] = &[
+    (
+        "Python",
+        || runs(&python(), &["--version"]),
+        "apt-get install python3",
+    ),
+    (
+        "SymPy",
+        || runs(&python(), &["-c", "import sympy"]),
+        "pip install sympy, or set KINEMATEX_PYTHON to a Python that has it",
+    ),
+    (
+        "NumPy",
+        || runs(&python(), &["-c", "import numpy"]),
+        "pip install numpy, or set KINEMATEX_PYTHON to a Python that has it",
+    ),
+    ("cc", || runs("cc", &["--version"]), "apt-get install gcc"),
+    (
+        "rustc",
+        || runs("rustc", &["--version"]),
+        "rustup, https://rustup.rs",
+    ),
+    (
+        "Chromium",
+        || crate::book::browser::chromium().is_some(),
+        "apt-get install chromium",
+    ),
+    (
+        "pdflatex",
+        || crate::latex_compiles::pdflatex().is_some(),
+        "apt-get install --no-install-recommends texlive-latex-base",
+    ),
+    (
+        "pdftotext",
+        || runs("pdftotext", &["-v"]),
+        "apt-get install poppler-utils",
+    ),
+];
+
+/// The Python the tests run: `KINEMATEX_PYTHON`, else `python3`.
+pub fn python() -> String {
+    std::env::var("KINEMATEX_PYTHON").unwrap_or_else(|_| "python3".to_string())
+}
+
+/// Whether `program args` runs and exits 0.
+pub fn runs(program: &str, args: &[&str]) -> bool {
+    Command::new(program)
+        .args(args)
+        .output()
+        .is_ok_and(|o| o.status.success())
+}
+
+/// A check whose tool (one of [`OPTIONAL_TOOLS`]) is missing: skipped with the reason and how to
+/// install the tool, written where a plain `cargo test` shows it (see [`say_skipped`]), except
+/// where the environment variable `CI` is set, where the missing tool fails the test.
 pub fn require_or_skip(tool: &str, reason: &str) {
+    let install = OPTIONAL_TOOLS
+        .iter()
+        .find(|(name, _, _)| *name == tool)
+        .map(|(_, _, install)| *install)
+        .unwrap_or_else(|| {
+            panic!("{tool} is not among the optional tools (common::OPTIONAL_TOOLS)")
+        });
     if std::env::var_os("CI").is_some() {
         panic!("CI is set but {tool} is missing: {reason}");
     }
-    eprintln!("SKIPPED ({tool} missing): {reason}");
+    say_skipped(&format!("{reason}: {tool} is missing (install: {install})"));
+}
+
+/// Says that a check was skipped, on the process's standard error itself: the test harness
+/// captures what `eprintln!` writes and shows it only for a failing test (or with
+/// `--nocapture`), which would hide the skip from the developer it concerns.
+pub fn say_skipped(what: &str) {
+    use std::io::Write;
+    let _ = writeln!(std::io::stderr().lock(), "skipped: {what}");
+}
+
+/// Every optional tool is found, or the run says which are missing and how to install them (in
+/// one line a plain `cargo test` shows); where `CI` is set every one must be found.
+#[test]
+fn optional_tools_present_or_reported() {
+    let missing: Vec<String> = OPTIONAL_TOOLS
+        .iter()
+        .filter(|(_, found, _)| !found())
+        .map(|(name, _, install)| format!("{name} ({install})"))
+        .collect();
+    if missing.is_empty() {
+        return;
+    }
+    assert!(
+        std::env::var_os("CI").is_none(),
+        "CI is set but optional tools are missing: {}",
+        missing.join("; ")
+    );
+    say_skipped(&format!(
+        "the checks that need {} (missing; the lines above and below that start with          `skipped:` name each check)",
+        missing.join("; ")
+    ));
 }
 
 /// The names of the entries of a folder, sorted.

@@ -15,7 +15,7 @@ use std::process::{Command, Stdio};
 
 use serde_json::Value;
 
-use crate::common::{require_or_skip, root, run, toml_files};
+use crate::common::{require_or_skip, root, run, runs, toml_files};
 use crate::ops::count_ops;
 
 /// SymPy's count of each string (one line each), read from a JSON list on standard input.
@@ -29,20 +29,13 @@ for s in json.load(sys.stdin):
 
 /// A Python with SymPy, if there is one (see the module doc).
 fn python() -> Option<String> {
-    let py = std::env::var("KINEMATEX_PYTHON").unwrap_or_else(|_| "python3".to_string());
-    let ok = Command::new(&py)
-        .args(["-c", "import sympy"])
-        .output()
-        .is_ok_and(|o| o.status.success());
-    if ok {
+    let py = crate::common::python();
+    if runs(&py, &["-c", "import sympy"]) {
         return Some(py);
     }
     require_or_skip(
         "SymPy",
-        &format!(
-            "no Python with SymPy ({py}); the Rust count was not cross-checked \
-             (set KINEMATEX_PYTHON to a Python with SymPy)"
-        ),
+        &format!("no Python with SymPy ({py}); the Rust count was not cross-checked"),
     );
     None
 }

@@ -270,7 +270,7 @@ fn a_closed_pipe_ends_quietly_and_a_full_disk_is_an_error() {
         assert!(stderr(&o).is_empty(), "{args:?}: {}", stderr(&o));
     }
     let Ok(full) = std::fs::OpenOptions::new().write(true).open("/dev/full") else {
-        eprintln!("skipped: no /dev/full on this system");
+        crate::common::say_skipped("the full disk: no /dev/full on this system");
         return;
     };
     let o = Command::new(env!("CARGO_BIN_EXE_kinematex"))
@@ -717,7 +717,9 @@ fn dash_o_is_written_whole_or_not_at_all() {
     std::fs::write(ro.join("old.c"), "the old file\n").unwrap();
     std::fs::set_permissions(&ro, std::fs::Permissions::from_mode(0o555)).unwrap();
     if std::fs::write(ro.join("probe"), "").is_ok() {
-        eprintln!("skipped: this process writes into a read-only folder (it runs as root)");
+        crate::common::say_skipped(
+            "the read-only folder: this process writes into one (it runs as root)",
+        );
     } else {
         let o = run(&[
             "codegen",

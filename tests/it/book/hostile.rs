@@ -165,7 +165,7 @@ fn no_drawing_runs_a_script_or_loads_anything() {
         require_or_skip(
             "Chromium",
             "no_drawing_runs_a_script_or_loads_anything: no Chromium at /usr/bin/chromium or on \
-             PATH (apt-get install -y chromium)",
+             PATH",
         );
         return;
     };
