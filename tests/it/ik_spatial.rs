@@ -237,77 +237,94 @@ fn joint_vector(rng: &mut Sampler, names: &[String]) -> Vec<f64> {
 
 #[test]
 fn every_covered_arm_solves_200_random_poses_completely() {
-    for arm in ARMS {
-        let chain = chain_of(arm.file);
-        let robot = robot_text(arm.file);
-        let names: Vec<String> = chain
-            .variables()
-            .iter()
-            .map(|v| v.name().to_string())
-            .collect();
-        let mut rng = Sampler::new(22);
-        let mut tally = std::collections::BTreeMap::new();
-        let mut searched_poses = 0;
-        for pose in 0..200 {
-            let q = joint_vector(&mut rng, &names);
-            let t = fk(&chain, arm.values, &q);
-            let text = problem_text(&robot, &t, arm.values, "");
-            let p = parse("pose.toml", &text).unwrap_or_else(|d| panic!("{d}"));
-            let r = kinematex::grade::mistake::results(&p)
-                .unwrap_or_else(|| panic!("{}: pose {pose} does not derive", arm.file));
-            let sols = solutions(&r, &names);
-            for s in &sols {
-                let err = (fk(&chain, arm.values, s) - t).abs().max();
-                assert!(
-                    err < 1e-9,
-                    "{}: pose {pose}: a solution misses by {err:e}",
-                    arm.file
-                );
-            }
+    // The arms are independent: each core takes the next arm (the test is the longest of the
+    // suite, and alone on one core it would be the last to finish).
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let workers = std::thread::available_parallelism().map_or(2, |n| n.get());
+    std::thread::scope(|scope| {
+        for _ in 0..workers.min(ARMS.len()) {
+            scope.spawn(|| {
+                while let Some(arm) =
+                    ARMS.get(next.fetch_add(1, std::sync::atomic::Ordering::Relaxed))
+                {
+                    every_pose_of(arm);
+                }
+            });
+        }
+    });
+}
+
+/// 200 random poses of one arm, solved completely (see the test above).
+fn every_pose_of(arm: &Arm) {
+    let chain = chain_of(arm.file);
+    let robot = robot_text(arm.file);
+    let names: Vec<String> = chain
+        .variables()
+        .iter()
+        .map(|v| v.name().to_string())
+        .collect();
+    let mut rng = Sampler::new(22);
+    let mut tally = std::collections::BTreeMap::new();
+    let mut searched_poses = 0;
+    for pose in 0..200 {
+        let q = joint_vector(&mut rng, &names);
+        let t = fk(&chain, arm.values, &q);
+        let text = problem_text(&robot, &t, arm.values, "");
+        let p = parse("pose.toml", &text).unwrap_or_else(|d| panic!("{d}"));
+        let r = kinematex::grade::mistake::results(&p)
+            .unwrap_or_else(|| panic!("{}: pose {pose} does not derive", arm.file));
+        let sols = solutions(&r, &names);
+        for s in &sols {
+            let err = (fk(&chain, arm.values, s) - t).abs().max();
             assert!(
-                sols.iter().any(|s| same(s, &q, &names, 1e-9)),
-                "{}: pose {pose}: {q:?} is not among {sols:?}",
+                err < 1e-9,
+                "{}: pose {pose}: a solution misses by {err:e}",
                 arm.file
             );
-            assert_eq!(r["count"].as_u64(), Some(sols.len() as u64));
-            assert!(
-                arm.counts.contains(&sols.len()),
-                "{}: pose {pose} has {} solutions",
-                arm.file,
-                sols.len()
+        }
+        assert!(
+            sols.iter().any(|s| same(s, &q, &names, 1e-9)),
+            "{}: pose {pose}: {q:?} is not among {sols:?}",
+            arm.file
+        );
+        assert_eq!(r["count"].as_u64(), Some(sols.len() as u64));
+        assert!(
+            arm.counts.contains(&sols.len()),
+            "{}: pose {pose} has {} solutions",
+            arm.file,
+            sols.len()
+        );
+        *tally.entry(sols.len()).or_insert(0) += 1;
+        // Completeness, independently: a numeric search from many starts finds the same
+        // solutions, on the first pose of each count (the search is slow).
+        if tally[&sols.len()] == 1 {
+            searched_poses += 1;
+            let found = searched(&chain, arm.values, &t, 120);
+            assert_eq!(
+                found.len(),
+                sols.len(),
+                "{}: pose {pose}: the search finds {found:?}, the closed form {sols:?}",
+                arm.file
             );
-            *tally.entry(sols.len()).or_insert(0) += 1;
-            // Completeness, independently: a numeric search from many starts finds the same
-            // solutions, on the first pose of each count (the search is slow).
-            if tally[&sols.len()] == 1 {
-                searched_poses += 1;
-                let found = searched(&chain, arm.values, &t, 120);
-                assert_eq!(
-                    found.len(),
-                    sols.len(),
-                    "{}: pose {pose}: the search finds {found:?}, the closed form {sols:?}",
+            for f in &found {
+                assert!(
+                    sols.iter().any(|s| same(s, f, &names, 1e-6)),
+                    "{}: {f:?} missed",
                     arm.file
                 );
-                for f in &found {
-                    assert!(
-                        sols.iter().any(|s| same(s, f, &names, 1e-6)),
-                        "{}: {f:?} missed",
-                        arm.file
-                    );
-                }
             }
         }
-        // Most poses have all 8.
-        assert!(
-            tally.get(&8).copied().unwrap_or(0) > 100,
-            "{}: {tally:?}",
-            arm.file
-        );
-        eprintln!(
-            "{}: solutions per pose {tally:?}, {searched_poses} searched",
-            arm.file
-        );
     }
+    // Most poses have all 8.
+    assert!(
+        tally.get(&8).copied().unwrap_or(0) > 100,
+        "{}: {tally:?}",
+        arm.file
+    );
+    eprintln!(
+        "{}: solutions per pose {tally:?}, {searched_poses} searched",
+        arm.file
+    );
 }
 
 /// The solutions of a problem text as (branch, joints) sorted by branch.
