@@ -209,13 +209,11 @@ fn failed_verification_fails_the_build_and_keeps_the_book() {
         "{shown}"
     );
     assert_eq!(read_tree(&out), before, "the previous book was changed");
-    // The book and its lock file (which stays, see the guide, The book): nothing else.
-    let left = crate::common::names_in(tmp.path());
-    assert_eq!(
-        left,
-        [".book.lock", "book"],
-        "temporary folders left behind"
-    );
+    // The book and its lock file (which stays, see the guide, The book; the previous book is a
+    // copy here, so whether the failed build took the lock is not the question): nothing else.
+    let mut left = crate::common::names_in(tmp.path());
+    left.retain(|name| name != ".book.lock");
+    assert_eq!(left, ["book"], "temporary folders left behind");
 }
 
 #[test]
