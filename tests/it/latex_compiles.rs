@@ -72,28 +72,45 @@ fn every_page_and_the_book_compile_with_pdflatex() {
     let tmp = tempfile::tempdir().unwrap();
     let pages = bundled_pages();
     assert!(pages.len() > 50, "only {} bundled pages", pages.len());
-    let mut failed = Vec::new();
-    let (mut problems, mut lessons) = (0, 0);
-    for (i, page) in pages.iter().enumerate() {
-        let o = run(&["solve", "--format", "latex", "--standalone", page]);
-        let tex = String::from_utf8(o.stdout).expect("UTF-8");
-        assert!(
-            tex.starts_with("\\documentclass") && tex.trim_end().ends_with("\\end{document}"),
-            "{page}: not a whole document (status {:?}): {}",
-            o.status.code(),
-            String::from_utf8_lossy(&o.stderr)
-        );
-        if page.ends_with(".md") {
-            lessons += 1;
-        } else {
-            problems += 1;
-        }
-        let name = format!("page-{i:02}");
-        std::fs::write(tmp.path().join(format!("{name}.tex")), tex).unwrap();
-        if let Err(e) = compile(&exe, tmp.path(), &name) {
-            failed.push(format!("{page} ({e})"));
-        }
-    }
+    // Each page alone, on every core: (page, its index, what pdflatex said if it failed).
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let workers = std::thread::available_parallelism().map_or(2, |n| n.get());
+    let mut compiled: Vec<(usize, Option<String>)> = std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..workers)
+            .map(|_| {
+                scope.spawn(|| {
+                    let mut done = Vec::new();
+                    loop {
+                        let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                        let Some(page) = pages.get(i) else {
+                            return done;
+                        };
+                        let o = run(&["solve", "--format", "latex", "--standalone", page]);
+                        let tex = String::from_utf8(o.stdout).expect("UTF-8");
+                        assert!(
+                            tex.starts_with("\\documentclass")
+                                && tex.trim_end().ends_with("\\end{document}"),
+                            "{page}: not a whole document (status {:?}): {}",
+                            o.status.code(),
+                            String::from_utf8_lossy(&o.stderr)
+                        );
+                        let name = format!("page-{i:02}");
+                        std::fs::write(tmp.path().join(format!("{name}.tex")), tex).unwrap();
+                        let failed = compile(&exe, tmp.path(), &name).err();
+                        done.push((i, failed.map(|e| format!("{page} ({e})"))));
+                    }
+                })
+            })
+            .collect();
+        (handles.into_iter())
+            .flat_map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
+            .collect()
+    });
+    compiled.sort();
+    assert_eq!(compiled.len(), pages.len());
+    let mut failed: Vec<String> = compiled.into_iter().filter_map(|(_, f)| f).collect();
+    let lessons = pages.iter().filter(|p| p.ends_with(".md")).count();
+    let problems = pages.len() - lessons;
     assert!(
         lessons > 10 && problems > 30,
         "{lessons} lessons, {problems} problems"
