@@ -119,7 +119,7 @@ fn optional_tools_present_or_reported() {
     let missing: Vec<String> = OPTIONAL_TOOLS
         .iter()
         .filter(|(_, found, _)| !found())
-        .map(|(name, _, install)| format!("{name} ({install})"))
+        .map(|(name, _, install)| format!("{name} (install: {install})"))
         .collect();
     if missing.is_empty() {
         return;
@@ -130,7 +130,8 @@ fn optional_tools_present_or_reported() {
         missing.join("; ")
     );
     say_skipped(&format!(
-        "the checks that need {} (missing; the lines above and below that start with          `skipped:` name each check)",
+        "every check that needs one of these missing tools (each such check says so in a \
+         line like this one): {}",
         missing.join("; ")
     ));
 }
