@@ -31,11 +31,14 @@ pub fn solve_bundled(rel: &str) -> kinematex::Solution {
     kinematex::solve(&p).unwrap_or_else(|e| panic!("{rel}: {e}"))
 }
 
+/// An optional tool: its name, whether it is found, and how to install it.
+pub type OptionalTool = (&'static str, fn() -> bool, &'static str);
+
 /// The optional tools, how a test finds each, and how to install it. A check that needs one of
 /// them runs where it is found; without it the check is skipped and says so (see
 /// [`require_or_skip`]), except where the environment variable `CI` is set (`.ci/run` installs
 /// every one of them), where a missing tool fails.
-pub const OPTIONAL_TOOLS: &[(&str, fn() -> bool, &str)] = &[
+pub const OPTIONAL_TOOLS: &[OptionalTool] = &[
     (
         "Python",
         || runs(&python(), &["--version"]),
