@@ -217,6 +217,9 @@ fn expressions(v: &Value, key: &str, out: &mut Vec<String>) {
         "identity",
         "variables",
         "rows",
+        "meaning",
+        "vanishes",
+        "profile",
     ];
     match v {
         Value::String(s) if !PROSE.contains(&key) => out.push(s.clone()),

@@ -48,16 +48,18 @@ fn bundled() -> Vec<(String, &'static str)> {
     out
 }
 
-/// The figures in space of a solution.
-fn space_figures(s: &Solution) -> Vec<&SpaceFigure> {
+/// The figures of the chain itself (its home drawing), not the arm drawn at a singular
+/// configuration.
+fn chain_figures(s: &Solution) -> Vec<&SpaceFigure> {
     s.steps
         .iter()
         .flat_map(|st| &st.blocks)
         .filter_map(|b| match b {
             Block::Figure {
                 figure: Figure::Space(f),
+                name,
                 ..
-            } => Some(f),
+            } if !name.starts_with("singular-") => Some(f),
             _ => None,
         })
         .collect()
@@ -81,7 +83,7 @@ fn a_chain_figure_is_the_numeric_forward_kinematics_of_the_page_chain() {
             _ => unreachable!("{rel} is a chain"),
         };
         let solution = kinematex::solve(&problem).unwrap_or_else(|e| panic!("{rel}: {e}"));
-        let figures = space_figures(&solution);
+        let figures = chain_figures(&solution);
         assert_eq!(figures.len(), 1, "{rel}: one figure of the chain");
         let fig = figures[0];
         let values: BTreeMap<&str, f64> =

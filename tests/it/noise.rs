@@ -91,12 +91,18 @@ fn padded_zeros(text: &str) -> Vec<String> {
         let token = token.trim_end_matches('.');
         let word_before =
             start > 0 && (chars[start - 1].is_alphabetic() || chars[start - 1] == '_');
+        // An equation's or a section's number (Craig's eq. 6.60, §3.30) is not a decimal.
+        let before: String = chars[start.saturating_sub(9)..start].iter().collect();
+        let reference = ["eq. ", "eqs. ", "equation ", "§"]
+            .iter()
+            .any(|r| before.ends_with(r));
         if let Some((int, frac)) = token.split_once('.')
             && !int.is_empty()
             && !frac.is_empty()
             && !frac.contains('.')
             && frac.ends_with('0')
             && !word_before
+            && !reference
         {
             found.push(token.to_string());
         }
@@ -227,6 +233,7 @@ fn the_detectors_find_noise_and_pass_plain_text() {
             ],
         ),
         ("$r = 1.3$, 0.4318, 10, 100.5, 0.05, q10.5", &[]),
+        ("Craig's eq. 6.60 and equation 3.10, §2.30; then 6.60", &["padded zeros: 6.60"]),
     ];
     for (text, want) in cases {
         assert_eq!(noise(text), *want, "{text}");

@@ -277,10 +277,12 @@ fn every_robot_has_its_whole_page_and_figure_in_the_book() {
         );
         // The DH table: its header and one row a link.
         assert!(md.contains("## DH parameters"), "{stem}");
-        assert!(
-            md.contains("| Link | $a_i$ | $\\alpha_i$ | $d_i$ | $\\theta_i$ |"),
-            "{stem}"
-        );
+        // A modified (Craig) row holds a_{i−1} and α_{i−1}.
+        let head = match r.convention {
+            "modified" => "| Link | $a_{i-1}$ | $\\alpha_{i-1}$ | $d_i$ | $\\theta_i$ |",
+            _ => "| Link | $a_i$ | $\\alpha_i$ | $d_i$ | $\\theta_i$ |",
+        };
+        assert!(md.contains(head), "{stem}");
         for (i, joint) in r.joints.chars().enumerate() {
             let start = format!("| ${}$ | ", i + 1);
             let row = md

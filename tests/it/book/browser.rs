@@ -14,7 +14,12 @@ use super::bundled;
 use crate::common::require_or_skip;
 
 /// How long one Chromium run may take before the test gives up.
-const TIMEOUT: Duration = Duration::from_secs(120);
+/// A guard against a hung browser, not a speed limit: generous, since a loaded 2-core machine
+/// lays out the whole book at every width in about a minute.
+const TIMEOUT: Duration = Duration::from_secs(300);
+
+/// One Chromium at a time: two at once on a 2-core machine starve each other's timers.
+static ONE_BROWSER: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
 /// Measures the page after the fonts are in, and appends the verdict as JSON in a `<pre>`.
 const PROBE: &str = r#"<script nonce="kx-probe">
@@ -188,6 +193,7 @@ pub(crate) fn chromium() -> Option<PathBuf> {
 
 /// Runs Chromium headless on a page with a fresh profile; fails the test on a timeout.
 pub(super) fn chromium_run(exe: &Path, page: &Path, extra: &[String]) -> Output {
+    let _one = ONE_BROWSER.lock().unwrap_or_else(|e| e.into_inner());
     let profile = tempfile::tempdir().expect("a profile folder");
     let mut child = Command::new(exe)
         .args([
