@@ -12,7 +12,8 @@ const FORMS: &[&str] = &["zero", "one", "two", "few", "many", "other"];
 
 fn main() {
     println!("cargo::rerun-if-changed={WORDS}");
-    let en = keys_of("en");
+    let en_entries = keys_of("en");
+    let en: Vec<String> = en_entries.iter().map(|(k, _)| k.clone()).collect();
     let mut langs: Vec<String> = std::fs::read_dir(WORDS)
         .expect("templates/words is there")
         .flatten()
@@ -24,7 +25,7 @@ fn main() {
     langs.sort();
     for lang in &langs {
         println!("cargo::rerun-if-changed={WORDS}/{lang}.toml");
-        let keys = keys_of(lang);
+        let keys: Vec<String> = keys_of(lang).into_iter().map(|(k, _)| k).collect();
         let names = |k: &[String]| k.iter().cloned().collect::<BTreeSet<_>>();
         let (a, b) = (names(&en), names(&keys));
         let missing: Vec<_> = a.difference(&b).collect();
@@ -40,7 +41,8 @@ fn main() {
     out.push_str(
         "#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]\npub enum Msg {\n",
     );
-    for k in &en {
+    for (k, text) in &en_entries {
+        writeln!(out, "    /// `{k}`: {}", doc_text(text)).unwrap();
         writeln!(out, "    {},", camel(k)).unwrap();
     }
     out.push_str("}\n\nimpl Msg {\n    /// Every key, in the catalog's order.\n    pub const ALL: &'static [Msg] = &[\n");
@@ -51,7 +53,7 @@ fn main() {
     for k in &en {
         writeln!(out, "            Msg::{} => {k:?},", camel(k)).unwrap();
     }
-    out.push_str("        }\n    }\n}\n\n/// The languages of the catalog, by file name.\npub const LANGS: &[&str] = &[");
+    out.push_str("        }\n    }\n}\n\n/// The languages of the catalog, by file name.\npub(crate) const LANGS: &[&str] = &[");
     for l in &langs {
         write!(out, "{l:?}, ").unwrap();
     }
@@ -60,16 +62,20 @@ fn main() {
     std::fs::write(dest, out).expect("OUT_DIR is writable");
 }
 
-/// The keys of a catalog, in order, after checking each entry.
-fn keys_of(lang: &str) -> Vec<String> {
+/// The keys of a catalog, in order, after checking each entry, each with its text (the
+/// `other` form of a plural table).
+fn keys_of(lang: &str) -> Vec<(String, String)> {
     let path = format!("{WORDS}/{lang}.toml");
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
     let table: toml::Table = toml::from_str(&text).unwrap_or_else(|e| panic!("{path}: {e}"));
     let mut keys = Vec::new();
     for (key, value) in &table {
         let at = format!("{path}: `{key}`");
-        match value {
-            toml::Value::String(s) => placeholders(s, &at),
+        let text = match value {
+            toml::Value::String(s) => {
+                placeholders(s, &at);
+                s.clone()
+            }
             toml::Value::Table(t) => {
                 if t.get("by").and_then(toml::Value::as_str).is_none() {
                     panic!("{at}: a plural table needs `by`, the name of its count");
@@ -89,10 +95,11 @@ fn keys_of(lang: &str) -> Vec<String> {
                         .unwrap_or_else(|| panic!("{at}.{form}: a string"));
                     placeholders(s, &at);
                 }
+                t["other"].as_str().unwrap_or_default().to_string()
             }
             _ => panic!("{at}: a string or a plural table"),
-        }
-        keys.push(key.clone());
+        };
+        keys.push((key.clone(), text));
     }
     keys
 }
@@ -114,6 +121,33 @@ fn placeholders(s: &str, at: &str) {
             panic!("{at}: `{{${name}}}` is not a placeholder name");
         }
     }
+}
+
+/// What Markdown reads inside a line: escapes, code spans, emphasis, links, HTML, entities,
+/// strikethrough.
+const INLINE_MARKS: &str = "\\`*_[]<>&~";
+
+/// A catalog text as one line of a doc comment that rustdoc reads as plain text: every run of
+/// white space or control characters becomes one space, and each of [`INLINE_MARKS`] is escaped
+/// with a backslash, so that the LaTeX and Markdown of the catalog stay literal.
+fn doc_text(text: &str) -> String {
+    let mut out = String::new();
+    let mut space = false;
+    for c in text.trim().chars() {
+        if c.is_whitespace() || c.is_control() {
+            space = true;
+            continue;
+        }
+        if space {
+            out.push(' ');
+            space = false;
+        }
+        if INLINE_MARKS.contains(c) {
+            out.push('\\');
+        }
+        out.push(c);
+    }
+    out
 }
 
 fn camel(key: &str) -> String {

@@ -62,6 +62,7 @@
 
 // Diagnostics are large but rare; boxing them would only add noise at every `?`.
 #![allow(clippy::result_large_err)]
+#![warn(missing_docs, unreachable_pub)]
 
 pub mod algebra;
 pub mod book;

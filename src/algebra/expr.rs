@@ -9,14 +9,19 @@ use crate::algebra::symbol::Symbol;
 /// An expression tree.
 #[derive(Clone, PartialEq, Eq, Hash, Debug, PartialOrd, Ord)]
 pub enum Expr {
+    /// An exact number.
     Num(Number),
+    /// A named symbol: a parameter or a joint variable.
     Param(Symbol),
     /// cos of a form that reads positive (see [`AngleForm::normalised`]).
     Cos(AngleForm),
     /// sin of a form that reads positive.
     Sin(AngleForm),
+    /// A power with an integer exponent.
     Pow(Box<Expr>, i32),
+    /// A product of the factors.
     Mul(Vec<Expr>),
+    /// A sum of the terms.
     Add(Vec<Expr>),
 }
 
@@ -25,6 +30,7 @@ impl Expr {
         Expr::Num(Number::from_int(n))
     }
 
+    /// The symbol of a name.
     pub fn param(name: &str) -> Expr {
         Expr::Param(Symbol::new(name))
     }

@@ -37,6 +37,7 @@ impl From<TooLarge> for ProductError {
 }
 
 impl<T: Clone> Matrix<T> {
+    /// A matrix of its rows; panics on rows of different lengths.
     pub fn from_rows(rows: Vec<Vec<T>>) -> Matrix<T> {
         let r = rows.len();
         let c = rows.first().map_or(0, Vec::len);
@@ -48,6 +49,7 @@ impl<T: Clone> Matrix<T> {
         }
     }
 
+    /// A `rows`×`cols` matrix whose entry (i, j), from 0, is `f(i, j)`.
     pub fn from_fn(rows: usize, cols: usize, f: impl Fn(usize, usize) -> T) -> Matrix<T> {
         let mut data = Vec::with_capacity(rows * cols);
         for i in 0..rows {
@@ -70,6 +72,7 @@ impl<T: Clone> Matrix<T> {
         (self.rows, self.cols)
     }
 
+    /// The entry at row i, column j, from 0.
     pub fn get(&self, i: usize, j: usize) -> &T {
         &self.data[i * self.cols + j]
     }
@@ -203,6 +206,7 @@ impl Matrix<Poly> {
         self.map(compact)
     }
 
+    /// The n×n identity matrix.
     pub fn identity(n: usize) -> Matrix<Poly> {
         Matrix::from_fn(n, n, |i, j| Poly::int((i == j) as i64))
     }

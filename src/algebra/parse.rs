@@ -48,8 +48,11 @@ pub(crate) fn reading_back() -> bool {
 /// An error located in the expression text (byte offsets).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ExprError {
+    /// The bytes of the text in error.
     pub span: Range<usize>,
+    /// What is wrong.
     pub message: String,
+    /// How to fix it, if there is a hint.
     pub hint: Option<String>,
 }
 

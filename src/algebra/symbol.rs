@@ -180,6 +180,7 @@ impl Symbol {
         sym
     }
 
+    /// The symbol's name.
     pub fn name(&self) -> &str {
         &self.0.name
     }

@@ -18,6 +18,7 @@ use crate::solution::{Block, Lang, Solution, SolveError};
 /// A problem file read, solved, written as its Markdown page and typeset as the book would:
 /// the one verdict that `check`, `solve` (every format) and `build` share.
 pub struct Checked {
+    /// The verified solution.
     pub solution: Solution,
     /// The page, with figure names as given (prefixed in the book).
     pub markdown: String,
@@ -209,6 +210,7 @@ pub(super) fn locate(src: &Source, needle: &str, message: String) -> Diagnostic 
 /// A lesson read, derived, proven and written, and its page typeset as the book would: what
 /// `check` and `build` share.
 pub struct CheckedLesson {
+    /// The lesson, its blocks derived and proven.
     pub lesson: crate::lesson::Lesson,
     /// The page's Markdown typeset to HTML with MathML.
     pub(crate) typeset: String,

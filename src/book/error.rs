@@ -12,7 +12,12 @@ pub enum BuildError {
     Input(Diagnostic),
     /// A problem could not be solved: a failed verification (exit 1) or too large (exit 2).
     #[error("error: {error}\n  --> {file}\n")]
-    Solve { file: String, error: SolveError },
+    Solve {
+        /// The problem file.
+        file: String,
+        /// Why it could not be solved.
+        error: SolveError,
+    },
     /// A page's math could not be typeset, or a page is too large (exit 2).
     #[error("error: {0}\n")]
     Page(PageError),
@@ -24,10 +29,20 @@ pub enum BuildError {
     #[error(
         "error: {why}\n  --> {file}\n  = hint: to keep the page, add expect = \"unreachable\" at the top of the file\n"
     )]
-    Unreachable { file: String, why: String },
+    Unreachable {
+        /// The problem file.
+        file: String,
+        /// Why the target is out of reach.
+        why: String,
+    },
     /// The output could not be written (exit 2).
     #[error("error: cannot write the book: {error}\n  --> {path}\n")]
-    Io { path: String, error: std::io::Error },
+    Io {
+        /// The path that could not be written.
+        path: String,
+        /// The error of the file system.
+        error: std::io::Error,
+    },
 }
 
 impl BuildError {

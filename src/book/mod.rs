@@ -39,9 +39,13 @@ use out::{MARKER_TEXT, check_out};
 
 /// What a build is asked to do.
 pub struct BuildOptions<'a> {
+    /// The folder of the problems, with its `book.toml`.
     pub problems: &'a Path,
+    /// The output folder.
     pub out: &'a Path,
+    /// The templates of the pages.
     pub templates: &'a Templates,
+    /// The language of the pages.
     pub lang: Lang,
 }
 

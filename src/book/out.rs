@@ -12,6 +12,7 @@ use crate::solution::{Lang, Msg, Words};
 /// A whole book in memory: every file by its path relative to the output folder (with `/`).
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Book {
+    /// Every file's contents, by its path.
     pub files: BTreeMap<String, Vec<u8>>,
     /// Problem pages written.
     pub(crate) problems: usize,

@@ -37,8 +37,11 @@ use dag::Dag;
 #[derive(Clone, Copy, Debug, PartialEq, Eq, strum::EnumString, strum::VariantNames)]
 #[strum(serialize_all = "kebab-case")]
 pub enum Language {
+    /// Python.
     Python,
+    /// C.
     C,
+    /// Rust.
     Rust,
 }
 
@@ -56,6 +59,7 @@ impl Language {
 /// How to write the code.
 #[derive(Clone, Debug)]
 pub struct Options {
+    /// The language to write.
     pub lang: Language,
     /// The prefix of the function names (`PREFIX_transform`, `PREFIX_jacobian`); by default
     /// the file name's stem, made an identifier (`puma560-craig.toml` → `puma560_craig`).
@@ -70,7 +74,12 @@ pub enum CodegenError {
     Input(Box<Diagnostic>),
     /// The derivation failed its check (exit 1) or passed a budget (exit 2).
     #[error("error: {error}\n  --> {file}\n")]
-    Solve { file: String, error: SolveError },
+    Solve {
+        /// The problem file.
+        file: String,
+        /// Why it could not be solved.
+        error: SolveError,
+    },
 }
 
 impl CodegenError {

@@ -24,6 +24,7 @@ pub enum InputKind {
 pub struct Input {
     /// The symbol's name in the problem (`theta1`, `a2`).
     pub name: String,
+    /// What the input is.
     pub kind: InputKind,
 }
 
@@ -31,7 +32,9 @@ pub struct Input {
 /// problem's other symbols in their natural order (`a2`, `a3`, `d3`, `d4`).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Signature {
+    /// The joint values, in link order.
     pub joints: Vec<Input>,
+    /// The problem's other symbols.
     pub params: Vec<Input>,
 }
 

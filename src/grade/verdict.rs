@@ -17,22 +17,32 @@ pub const DECIMAL_TOLERANCE: f64 = 1e-3;
 /// Why an answer could not be graded: bad input (exit 2).
 #[derive(Debug, thiserror::Error)]
 pub enum GradeError {
+    /// The problem or the answer file is wrong.
     #[error("{0}")]
     Input(#[from] Diagnostic),
+    /// The problem could not be solved.
     #[error("error: the problem {file} does not solve: {error}\n")]
-    Problem { file: String, error: SolveError },
+    Problem {
+        /// The problem file.
+        file: String,
+        /// Why it could not be solved.
+        error: SolveError,
+    },
 }
 
 /// The verdict on an answer.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Verdict {
+    /// Whether the answer is right (exactly, or as a decimal within the tolerance).
     pub correct: bool,
     /// Proven exactly (false when accepted as a decimal within [`DECIMAL_TOLERANCE`], or only
     /// numerically where the value has no exact form, or wrong).
     pub exact: bool,
     /// The entries that differ, [row, column] from 1 (a point's or a joint's: [i, 1]).
     pub wrong_entries: Vec<[usize; 2]>,
+    /// The named mistake the answer makes, if one is recognised.
     pub mistake: Option<Mistake>,
+    /// The verdict explained, in words.
     pub explanation: String,
     /// Inverse kinematics: the branch the angles are (`elbow-up`, `elbow-down`).
     pub branch: Option<String>,

@@ -23,6 +23,7 @@ use crate::solution::{Msg, Outcome, Solution, SolveError, Step, Words};
 #[derive(Clone, Debug)]
 pub struct Loaded<K> {
     pub(crate) header: Header,
+    /// The kind's own problem.
     pub problem: K,
 }
 
@@ -89,7 +90,10 @@ macro_rules! registry {
         /// A loaded problem, of one of the registered kinds.
         #[derive(Clone, Debug)]
         pub enum Problem {
-            $($kind(Box<Loaded<$module::$kind>>),)*
+            $(
+                #[doc = concat!("A problem of the kind `", stringify!($module), "::", stringify!($kind), "`.")]
+                $kind(Box<Loaded<$module::$kind>>),
+            )*
         }
 
         /// The kinds, by their `kind` key.
@@ -278,6 +282,7 @@ pub fn names() -> &'static [&'static str] {
 }
 
 impl Problem {
+    /// The problem's title, from its header.
     pub fn title(&self) -> &str {
         &self.header().title
     }

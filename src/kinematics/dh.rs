@@ -15,7 +15,9 @@ use crate::kinematics::basis::{Basis, Runs};
 )]
 #[serde(rename_all = "kebab-case")]
 #[strum(serialize_all = "kebab-case")]
+/// A Denavit–Hartenberg convention: the order of a link's four motions.
 pub enum Convention {
+    /// The standard (distal) convention: Rz(θ)·Tz(d)·Tx(a)·Rx(α).
     Standard,
     /// Craig's convention, also read as `craig`.
     #[strum(to_string = "modified", serialize = "craig")]
@@ -27,9 +29,13 @@ pub enum Convention {
 )]
 #[serde(rename_all = "kebab-case")]
 #[strum(serialize_all = "kebab-case")]
+/// The type of a joint: what its variable is.
 pub enum Joint {
+    /// A revolute joint: θ is the variable.
     Revolute,
+    /// A prismatic joint: d is the variable.
     Prismatic,
+    /// A fixed joint: no variable.
     Fixed,
 }
 
@@ -194,7 +200,9 @@ impl Link {
 /// A serial chain.
 #[derive(Clone, Debug)]
 pub struct Chain {
+    /// The DH convention of the table.
     pub convention: Convention,
+    /// The links, from the base.
     pub links: Vec<Link>,
 }
 
@@ -303,7 +311,12 @@ impl Chain {
 #[derive(Clone, Debug)]
 pub enum FrameSpec {
     /// T = Trans(x, y, z)·Rz(yaw)·Ry(pitch)·Rx(roll); `rpy` is (roll, pitch, yaw).
-    XyzRpy { xyz: [Expr; 3], rpy: [AngleForm; 3] },
+    XyzRpy {
+        /// The translation (x, y, z).
+        xyz: [Expr; 3],
+        /// The angles (roll, pitch, yaw).
+        rpy: [AngleForm; 3],
+    },
     /// A 4×4 homogeneous transform, checked a rigid motion when loaded.
     Matrix(Matrix<Expr>),
 }
@@ -312,6 +325,7 @@ pub enum FrameSpec {
 /// tool in the last DH frame {n}).
 #[derive(Clone, Debug)]
 pub struct Frame {
+    /// How the file gives the frame.
     pub spec: FrameSpec,
 }
 
@@ -402,7 +416,9 @@ impl Frame {
 /// T = base·⁰T_n·tool (either may be absent).
 #[derive(Clone, Debug, Default)]
 pub struct Ends {
+    /// The base frame, if any.
     pub base: Option<Frame>,
+    /// The tool frame, if any.
     pub tool: Option<Frame>,
 }
 

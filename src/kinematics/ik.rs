@@ -41,12 +41,16 @@ pub(crate) struct TwoLink {
 /// Why the two-link derivation does not apply to the given position.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum DeriveError {
+    /// x² + y² still depends on the named angle.
     #[error("x² + y² still depends on {0}: the arm is not a two-link arm in these angles")]
     NotEliminated(String),
+    /// x² + y² is not linear in the cosine of the named angle.
     #[error("x² + y² is not linear in cos {0}")]
     NotLinear(String),
+    /// x and y do not split as k1·cos − k2·sin and its partner in the named angle.
     #[error("x is not of the form k1·cos {0} − k2·sin {0}, or y does not match it")]
     NoSplit(String),
+    /// The expressions are too large to expand.
     #[error("the expressions are too large to expand ({} terms)", .0.terms)]
     TooLarge(TooLarge),
 }
@@ -235,8 +239,11 @@ fn exact_value_unchecked(e: &Expr, value: &dyn Fn(&Symbol) -> Option<Number>) ->
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Reach {
+    /// Strictly inside the annulus: two branches.
     Inside,
+    /// On its inner or outer circle (within the tolerance): one solution.
     Boundary,
+    /// Outside it: no solution.
     Outside,
 }
 
@@ -293,7 +300,9 @@ impl Side {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Branch {
+    /// Elbow up (ABOVE): θ2 < 0.
     ElbowUp,
+    /// Elbow down (BELOW): θ2 > 0.
     ElbowDown,
     /// On the outer boundary: the arm stretched out, θ2 = 0.
     Stretched,
@@ -394,6 +403,7 @@ pub(crate) fn elbows(
 /// A planar arm's solution in floating point: the joint angles of each branch.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PlanarIk {
+    /// Where the target lies relative to the reachable annulus.
     pub reach: Reach,
     /// The circle a target on or beyond the boundary belongs to (decided exactly when the
     /// inputs are exact); for a target strictly inside, the side it is nearer to in c2.
@@ -406,7 +416,9 @@ pub struct PlanarIk {
     pub r: f64,
     pub(crate) r_min: f64,
     pub(crate) r_max: f64,
+    /// cos θ2 = (r² − L1² − L2²) / (2·L1·L2), not clamped: beyond ±1 when out of reach.
     pub cos_theta2: f64,
+    /// The joint angles of each branch, in radians.
     pub solutions: Vec<(Branch, Vec<f64>)>,
 }
 

@@ -98,8 +98,10 @@ pub struct Disagreement {
 /// Why a Jacobian could not be derived.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum JacobianError {
+    /// A product of matrices that cannot be formed or expanded within the budgets.
     #[error(transparent)]
     Product(#[from] ProductError),
+    /// Two derivations of the linear part disagree.
     #[error(transparent)]
     Disagree(#[from] Disagreement),
 }

@@ -39,6 +39,7 @@ pub struct NumericIk {
     pub(crate) iterations: usize,
     /// ‖(position error, orientation error)‖ at `joints`, recomputed by forward kinematics.
     pub residual: f64,
+    /// The joint values found, one a joint.
     pub joints: Vec<f64>,
 }
 

@@ -27,7 +27,7 @@ impl Axis {
         }
     }
 
-    pub fn parse(s: &str) -> Option<Axis> {
+    pub(crate) fn parse(s: &str) -> Option<Axis> {
         match s {
             "x" | "X" => Some(Axis::X),
             "y" | "Y" => Some(Axis::Y),

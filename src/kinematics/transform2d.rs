@@ -13,15 +13,24 @@ use crate::algebra::poly::{Poly, TooLarge};
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Sense {
+    /// Anticlockwise: a positive angle.
     Anticlockwise,
+    /// Clockwise: a negative angle.
     Clockwise,
 }
 
 /// How much a rotation turns: an angle, or its cosine and sine (which satisfy c² + s² = 1).
 #[derive(Clone, Debug)]
 pub enum Turn {
+    /// An angle, as the problem wrote it.
     Angle(AngleForm),
-    CosSin { cos: Expr, sin: Expr },
+    /// The cosine and the sine of the angle.
+    CosSin {
+        /// The cosine, c.
+        cos: Expr,
+        /// The sine, s.
+        sin: Expr,
+    },
 }
 
 /// The mirror of a reflection.
@@ -29,15 +38,23 @@ pub enum Turn {
 #[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug)]
 pub enum Mirror {
+    /// The x axis: (x, y) → (x, −y).
     XAxis,
+    /// The y axis: (x, y) → (−x, y).
     YAxis,
+    /// The origin: (x, y) → (−x, −y).
     Origin,
+    /// The line y = x: (x, y) → (y, x).
     YEqualsX,
+    /// The line y = −x: (x, y) → (−y, −x).
     YEqualsMinusX,
     /// The line a·x + b·y + c = 0, where a² + b² is a non-zero number.
     Line {
+        /// The coefficient a of x.
         a: Expr,
+        /// The coefficient b of y.
         b: Expr,
+        /// The constant c.
         c: Expr,
     },
 }
@@ -45,25 +62,39 @@ pub enum Mirror {
 /// One operation of a 2D transformation.
 #[derive(Clone, Debug)]
 pub enum Op {
+    /// A translation by (dx, dy).
     Translate {
+        /// The shift along x.
         dx: Expr,
+        /// The shift along y.
         dy: Expr,
     },
+    /// A rotation, about the origin or about a point.
     Rotate {
+        /// How much it turns.
         turn: Turn,
+        /// Which way it turns.
         sense: Sense,
+        /// The point (x, y) it turns about; the origin when `None`.
         about: Option<[Expr; 2]>,
     },
+    /// A scaling by (sx, sy), about the origin or about a point.
     Scale {
+        /// The factor along x.
         sx: Expr,
+        /// The factor along y.
         sy: Expr,
+        /// The point (x, y) that stays fixed; the origin when `None`.
         about: Option<[Expr; 2]>,
     },
     /// x' = x + a·y (shear in x), y' = y + b·x (shear in y), or both.
     Shear {
+        /// The factor a of the shear in x, if any.
         x: Option<Expr>,
+        /// The factor b of the shear in y, if any.
         y: Option<Expr>,
     },
+    /// A reflection in a mirror.
     Reflect(Mirror),
 }
 

@@ -35,6 +35,7 @@ pub(crate) const MAX_FIGURES_BYTES: usize = 2 << 20;
 /// A lesson read, derived, proven and written.
 #[derive(Clone, Debug)]
 pub struct Lesson {
+    /// The lesson's title.
     pub title: String,
     /// The page: the lesson's Markdown with each block replaced by its formulas.
     pub markdown: String,

@@ -15,6 +15,7 @@ use crate::kinds::common::rng::Rng;
 pub struct Question {
     /// `q1`, `q2`, … in the order of the set.
     pub id: String,
+    /// The topic the question is made from.
     pub topic: Topic,
     /// Markdown with math, as a problem's statement.
     pub statement: String,
@@ -29,8 +30,11 @@ pub struct Question {
 /// A question set.
 #[derive(Clone, Debug)]
 pub struct PracticeSet {
+    /// The seed the questions are made from.
     pub seed: u64,
+    /// The topics used, in turn.
     pub topics: Vec<Topic>,
+    /// The questions, in order.
     pub questions: Vec<Question>,
 }
 
@@ -39,7 +43,9 @@ pub struct PracticeSet {
 pub struct Options {
     /// The topics, each question taking the next in turn; empty: every topic.
     pub topics: Vec<Topic>,
+    /// How many questions (at most [`MAX_COUNT`]).
     pub count: usize,
+    /// The seed: the same seed and options give the same set.
     pub seed: u64,
 }
 
@@ -50,8 +56,11 @@ pub const MAX_COUNT: usize = 10_000;
 /// reported with the problem's text.
 #[derive(Debug)]
 pub struct PracticeError {
+    /// The question's id.
     pub id: String,
+    /// The problem's text.
     pub problem: String,
+    /// What the engine said.
     pub error: String,
     /// 1 for a failed verification, 2 otherwise (as `solve`).
     pub exit_code: u8,

@@ -94,7 +94,9 @@ impl Topic {
 /// A `--topic` that names no topic.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct UnknownTopic {
+    /// The name given.
     pub given: String,
+    /// The nearest topic's name, if one is near.
     pub nearest: Option<&'static str>,
 }
 

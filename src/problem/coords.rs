@@ -141,7 +141,7 @@ pub(crate) fn missing(
 
 /// Sample values for drawing a symbolic problem: each symbol of the problem gets a number
 /// (angles with a unit). Every symbol must have one, and no other may be named.
-pub fn sample_values(
+pub(crate) fn sample_values(
     src: &Source,
     values: &Spanned<BTreeMap<String, Spanned<String>>>,
     symbols: &[Symbol],

@@ -140,8 +140,11 @@ pub fn page(md: &str, figures: &Figures) -> Result<String, String> {
 
 /// The parts of the book, for [`book`]: Markdown pages, in reading order.
 pub struct BookParts<'a> {
+    /// The book's title.
     pub title: &'a str,
+    /// The title of the introduction.
     pub introduction_title: &'a str,
+    /// The introduction, Markdown.
     pub introduction: &'a str,
     /// Each chapter's title and its pages: (its folder, its Markdown).
     pub chapters: Vec<(&'a str, Vec<(&'a str, &'a str)>)>,

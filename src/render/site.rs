@@ -59,6 +59,7 @@ pub(crate) struct Outline<'a> {
 pub struct PageError {
     /// The file the page was made from.
     pub(crate) file: String,
+    /// What is wrong with the page.
     pub message: String,
 }
 

@@ -185,7 +185,11 @@ impl Templates {
 
 impl Custom {
     /// Parses a template; `slots` are the placeholder names it may use.
-    pub fn parse(file: &str, text: &str, slots: &[&'static str]) -> Result<Custom, Diagnostic> {
+    pub(crate) fn parse(
+        file: &str,
+        text: &str,
+        slots: &[&'static str],
+    ) -> Result<Custom, Diagnostic> {
         let src = Source { file, text };
         let expected = || {
             if slots.is_empty() {

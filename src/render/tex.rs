@@ -38,8 +38,11 @@ use unicode::{
 /// Why math was refused: where in the formula (bytes), what, and what to do.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Refusal {
+    /// The bytes of the formula refused.
     pub at: Range<usize>,
+    /// What is refused.
     pub message: String,
+    /// What to do.
     pub hint: String,
 }
 

@@ -185,7 +185,9 @@ impl SpaceFrame {
 /// How a joint is drawn: a cylinder about its axis, or a box sliding along it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum JointShape {
+    /// A cylinder about the axis.
     Revolute,
+    /// A box sliding along the axis.
     Prismatic,
 }
 

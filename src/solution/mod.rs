@@ -15,13 +15,16 @@ pub use words::{Lang, Msg, Words};
 /// A worked solution.
 #[derive(Clone, Debug)]
 pub struct Solution {
+    /// The title of the page.
     pub title: String,
     pub(crate) kind: &'static str,
     /// The problem statement, Markdown, as written in the file.
     pub(crate) statement: Option<String>,
+    /// The steps of the derivation, in order.
     pub steps: Vec<Step>,
     /// The results in machine form.
     pub results: serde_json::Map<String, serde_json::Value>,
+    /// The checks that proved the results.
     pub verification: Verification,
     /// How the problem ended: verified, or verified and out of reach.
     pub outcome: Outcome,
@@ -83,12 +86,29 @@ pub struct Annulus {
 pub enum Spatial {
     /// The wrist point is nearer to axis 1 than the arm's offset from it: A·cos q1 + B·sin q1 =
     /// C has no root (√(A² + B²) < |C|).
-    Shoulder { rho: f64, offset: f64 },
+    Shoulder {
+        /// √(A² + B²).
+        rho: f64,
+        /// |C|, the offset.
+        offset: f64,
+    },
     /// The arm point is at distance r from the shoulder, outside [r_min, r_max] (r_max is
     /// infinite for a boom).
-    Arm { r: f64, r_min: f64, r_max: f64 },
+    Arm {
+        /// The distance of the arm point from the shoulder.
+        r: f64,
+        /// The least distance the arm reaches.
+        r_min: f64,
+        /// The greatest distance the arm reaches.
+        r_max: f64,
+    },
     /// The target is reached, but on none of the branches the file asks for.
-    Branch { asked: String, reached: Vec<String> },
+    Branch {
+        /// The branches the file asks for.
+        asked: String,
+        /// The names of the branches that reach the target.
+        reached: Vec<String>,
+    },
 }
 
 impl Unreachable {
@@ -149,6 +169,7 @@ impl Unreachable {
 #[derive(Clone, Debug)]
 pub struct Step {
     pub(crate) heading: Words,
+    /// The blocks of the step, in order.
     pub blocks: Vec<Block>,
 }
 
@@ -162,12 +183,16 @@ pub enum Block {
     /// Display math with words in it: each `{$name}` of the LaTeX is one of the words, said in
     /// the page's language and set as `\text{…}`.
     MathWords {
+        /// The LaTeX, with `{$name}` where a word goes.
         tex: String,
+        /// The words, by name.
         words: Vec<(&'static str, Words)>,
     },
     /// A table of cells, with a header row.
     Table {
+        /// The header row.
         head: Vec<Cell>,
+        /// The rows of the body.
         rows: Vec<Vec<Cell>>,
     },
     /// The abbreviations used, each with its definition.
@@ -175,8 +200,11 @@ pub enum Block {
     /// A figure: what to draw (written out as SVG by the renderer), a file stem to save it
     /// under, and its alternative text.
     Figure {
+        /// The file stem to save it under.
         name: String,
+        /// What to draw.
         figure: figure::Figure,
+        /// The alternative text.
         alt: Words,
     },
 }
@@ -196,7 +224,9 @@ pub(crate) fn math_words(tex: &str, words: &[(&'static str, Words)], lang: Lang)
 /// A table cell: words, or inline math (LaTeX without delimiters).
 #[derive(Clone, Debug)]
 pub enum Cell {
+    /// Words.
     Words(Words),
+    /// Inline math (LaTeX without delimiters).
     Math(String),
 }
 
@@ -226,15 +256,23 @@ pub enum SolveError {
         "the product {name} is too large to expand exactly: its entries could hold {bound} terms together (Σ|a_ik|·|b_kj| over its factors), over the limit of {} (see the guide, Budgets and limits)",
         crate::algebra::poly::MAX_TERMS
     )]
-    ProductBound { name: String, bound: usize },
+    ProductBound {
+        /// The name of the product.
+        name: String,
+        /// The bound on its terms.
+        bound: usize,
+    },
     /// The results of a whole problem, bounded before they are computed, pass the budget of
     /// one problem (bad input: exit 2).
     #[error(
         "{what} could hold {bound} canonical terms together, over the budget of {limit} for one problem (see the guide, Budgets and limits)"
     )]
     Budget {
+        /// What is bounded.
         what: String,
+        /// The bound on its canonical terms.
         bound: usize,
+        /// The budget of one problem.
         limit: usize,
     },
     /// A determinant too large to expand back for its check (bad input: exit 2).
@@ -255,7 +293,10 @@ pub enum SolveError {
     /// A derivation that could not produce what it promises, such as a frame without motions
     /// (a bug, not a failed check; exit 2).
     #[error("the derivation failed: {what} (a bug)")]
-    Derivation { what: &'static str },
+    Derivation {
+        /// What the derivation could not produce.
+        what: &'static str,
+    },
     /// The expressions of an inverse-kinematics derivation, too large to expand exactly within
     /// the budgets (bad input: exit 2).
     #[error("{}", expansion_too_large(.0))]
@@ -274,7 +315,10 @@ pub enum SolveError {
     #[error(
         "the mass matrix is not positive definite at sampled configuration {sample}: some joint motion moves no mass (a joint whose links carry no mass and no inertia beyond it, or only point masses on its axis); give those links a mass or an inertia"
     )]
-    SingularMass { sample: usize },
+    SingularMass {
+        /// The index of the sampled configuration.
+        sample: usize,
+    },
 }
 
 impl SolveError {

@@ -22,12 +22,13 @@ include!(concat!(env!("OUT_DIR"), "/msg.rs"));
 /// A language of the catalog.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Lang {
+    /// English.
     #[default]
     En,
 }
 
 impl Lang {
-    /// Every language, in the order of [`LANGS`].
+    /// Every language, in the order of the catalog's files (`LANGS`).
     pub const ALL: &'static [Lang] = &[Lang::En];
 
     /// The language's code: the catalog's file name and the HTML `lang`.
@@ -114,6 +115,7 @@ pub struct Words {
 }
 
 impl Words {
+    /// The message, with no values yet.
     pub fn new(msg: Msg) -> Words {
         Words {
             msg,
@@ -122,6 +124,7 @@ impl Words {
         }
     }
 
+    /// The message with the value of the placeholder `{$name}`.
     pub fn with(mut self, name: &'static str, value: impl Into<String>) -> Words {
         self.args.push((name, value.into()));
         self

@@ -36,37 +36,63 @@ pub struct Verification {
 /// A failed check.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum VerifyError {
+    /// The closed form does not expand to the product, at an entry.
     #[error(
         "exact check failed: entry ({row}, {col}) of the closed form does not expand to the product"
     )]
-    Exact { row: usize, col: usize },
+    Exact {
+        /// The row of the entry (from 1).
+        row: usize,
+        /// The column of the entry (from 1).
+        col: usize,
+    },
+    /// An entry of the closed form differs numerically from the product at a sample.
     #[error(
         "numeric check failed: entry ({row}, {col}) differs by {error:.3e} (relative) at sample {sample}"
     )]
     Numeric {
+        /// The row of the entry (from 1).
         row: usize,
+        /// The column of the entry (from 1).
         col: usize,
+        /// The index of the sample.
         sample: usize,
+        /// The relative error.
         error: f64,
     },
+    /// The determinant differs numerically from that of the Jacobian's block at a sample.
     #[error(
         "numeric check failed: the determinant differs from the determinant of the Jacobian's block by {error:.3e} (relative to the product of the columns' lengths) at sample {sample}"
     )]
-    Determinant { sample: usize, error: f64 },
+    Determinant {
+        /// The index of the sample.
+        sample: usize,
+        /// The error, relative to the product of the columns' lengths.
+        error: f64,
+    },
+    /// The closed form is too large to expand for the exact check.
     #[error("the closed form is too large to expand for the exact check ({} terms)", .0.terms)]
     TooLarge(TooLarge),
     /// A printed expression is not the result it was printed from.
     #[error("printed {printer} text `{text}` is not the derived result: it {reason}")]
     Printed {
+        /// The printer's name.
         printer: &'static str,
+        /// The printed text.
         text: String,
+        /// How it differs from the derived result.
         reason: String,
     },
     /// A value does not fit in floating point (beyond ±1.8e308): bad input, exit 2.
     #[error(
         "a value is out of range for the numeric check: {what} at sample {sample} is beyond the range of floating point (±1.8e308)"
     )]
-    OutOfRange { what: String, sample: usize },
+    OutOfRange {
+        /// The value that does not fit.
+        what: String,
+        /// The index of the sample.
+        sample: usize,
+    },
 }
 
 /// A tolerance as a page states it, rounded up to one digit: `$10^{-12}$` for [`TOLERANCE`],

@@ -12,7 +12,7 @@ pub struct Sampler(Random);
 
 /// How many samples a numeric check takes: one where nothing varies (no symbol but π), else
 /// [`super::report::SAMPLES`].
-pub fn sample_count(symbols: &[Symbol]) -> usize {
+pub(super) fn sample_count(symbols: &[Symbol]) -> usize {
     if symbols.iter().all(|s| s.name() == "pi") {
         1
     } else {
@@ -21,6 +21,7 @@ pub fn sample_count(symbols: &[Symbol]) -> usize {
 }
 
 impl Sampler {
+    /// The sampler whose stream starts after the state `seed`.
     pub fn new(seed: u64) -> Sampler {
         Sampler(Random::new(seed))
     }

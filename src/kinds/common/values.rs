@@ -15,7 +15,7 @@ use crate::problem::value_field;
 
 /// The numbers given under `[values]` for symbols, exact.
 #[derive(Clone, Debug, Default)]
-pub struct Values(pub Vec<(Symbol, Number)>);
+pub(crate) struct Values(pub Vec<(Symbol, Number)>);
 
 impl Values {
     pub(crate) fn get(&self, s: &Symbol) -> Option<Number> {

@@ -10,6 +10,7 @@ use crate::algebra::poly::Poly;
 /// A link's inertial data, in the link's DH frame {i}.
 #[derive(Clone, Debug)]
 pub struct Body {
+    /// The mass m_i.
     pub mass: Expr,
     /// The centre of mass, from the origin of frame {i}, in its axes.
     pub com: [Expr; 3],
@@ -59,14 +60,30 @@ pub enum Definiteness {
 #[derive(Clone, Debug, PartialEq)]
 pub enum InertiaError {
     /// Entry (row, col) differs from entry (col, row), counted from 0.
-    NotSymmetric { row: usize, col: usize },
+    NotSymmetric {
+        /// The row of the entry.
+        row: usize,
+        /// The column of the entry.
+        col: usize,
+    },
     /// A numeric tensor with a negative eigenvalue.
-    NegativeEigenvalue { eigenvalue: f64 },
+    NegativeEigenvalue {
+        /// The eigenvalue.
+        eigenvalue: f64,
+    },
     /// A diagonal entry (counted from 0) that is negative: a number below 0, or a form whose
     /// every coefficient is negative (negative for any positive values of its symbols).
-    NegativeDiagonal { index: usize },
+    NegativeDiagonal {
+        /// The index of the entry on the diagonal.
+        index: usize,
+    },
     /// A numeric 2×2 block (rows and columns i, j) with a negative determinant.
-    NegativeMinor { i: usize, j: usize },
+    NegativeMinor {
+        /// The first row and column of the block.
+        i: usize,
+        /// The second row and column of the block.
+        j: usize,
+    },
 }
 
 /// Whether an expression is a number, and its value.

@@ -31,11 +31,13 @@ pub struct LinkTerms {
     pub link: usize,
     /// ⁰R_i and o_i.
     pub rotation: Matrix<Poly>,
+    /// The origin o_i of frame {i}.
     pub origin: V3,
     /// The centre of mass p_ci.
     pub com: V3,
     /// 3×n: ∂p_ci/∂q_j, and the angular velocity Jacobian.
     pub jv: Matrix<Poly>,
+    /// 3×n: the angular velocity Jacobian J_ωi.
     pub jw: Matrix<Poly>,
     /// The inertia tensor in the axes of frame {0}: R_i I_i R_iᵀ.
     pub inertia_base: Matrix<Poly>,
@@ -49,15 +51,19 @@ pub struct LinkTerms {
 #[derive(Clone, Debug)]
 pub struct Lagrange {
     pub(crate) basis: Basis,
+    /// The joint coordinates, one a moving joint.
     pub coords: Vec<Coordinate>,
     /// g in frame {0}.
     pub gravity0: V3,
+    /// The terms of each link.
     pub links: Vec<LinkTerms>,
     /// n×n.
     pub mass: Matrix<Poly>,
     /// ∂M/∂q_i for each coordinate i.
     pub mass_partials: Vec<Matrix<Poly>>,
+    /// The kinetic energy T = ½ q̇ᵀ M q̇.
     pub kinetic: Poly,
+    /// The potential energy P = Σ −m_i gᵀ p_ci.
     pub potential: Poly,
     /// c_ijk, indexed [i][j][k].
     pub christoffel: Vec<Vec<Vec<Poly>>>,
@@ -76,6 +82,7 @@ pub struct Lagrange {
 /// Why the derivation stopped.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum DynamicsError {
+    /// A product of matrices that cannot be formed or expanded within the budgets.
     #[error(transparent)]
     Product(#[from] ProductError),
     /// The Jacobian of a centre of mass from differentiation and from the axes differ (a bug,
@@ -83,7 +90,14 @@ pub enum DynamicsError {
     #[error(
         "exact check failed: the velocity Jacobian of the centre of mass of link {link} from differentiation and from the joint axes differ at row {row}, column {col}"
     )]
-    Disagree { link: usize, row: usize, col: usize },
+    Disagree {
+        /// The link (from 1).
+        link: usize,
+        /// The row of the entry (from 1).
+        row: usize,
+        /// The column of the entry, the joint (from 1).
+        col: usize,
+    },
 }
 
 impl From<TooLarge> for DynamicsError {

@@ -33,6 +33,7 @@ pub use inertial::Body;
 /// An arm: its chain, the frames at its ends, a body for each link and the gravity vector.
 #[derive(Clone, Debug)]
 pub struct Arm {
+    /// The DH chain.
     pub chain: Chain,
     /// The base frame places frame {0} in the world; the tool frame carries no mass and does
     /// not enter the dynamics.
@@ -49,9 +50,13 @@ pub struct Arm {
 pub struct Coordinate {
     /// The link (from 0) whose joint this is.
     pub link: usize,
+    /// The type of the joint.
     pub joint: Joint,
+    /// The joint variable q.
     pub q: Symbol,
+    /// Its rate q̇.
     pub qd: Symbol,
+    /// Its acceleration q̈.
     pub qdd: Symbol,
     /// ∂θ/∂q (revolute) or ∂d/∂q (prismatic): ±1 for the usual tables.
     pub rate: Poly,

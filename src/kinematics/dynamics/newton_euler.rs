@@ -48,28 +48,36 @@ use crate::kinematics::dynamics::{
 pub struct NeLink {
     /// ^{i−1}R_i and ^{i−1}p_i of the link's transform.
     pub rotation: Matrix<Poly>,
+    /// ^{i−1}p_i, the origin of {i} in {i−1}.
     pub offset: V3,
     /// The joint axis in {i}: b_i = R_iᵀ z (standard) or z (modified).
     pub axis: V3,
     /// Outward: ω_i, ω̇_i, the acceleration v̇_i of the origin of {i}, and v̇_ci.
     pub omega: V3,
+    /// ω̇_i.
     pub omega_dot: V3,
+    /// v̇_i, the acceleration of the origin of {i}.
     pub accel: V3,
+    /// v̇_ci, the acceleration of the centre of mass.
     pub accel_com: V3,
     /// The link's inertial force m_i v̇_ci and moment I_i ω̇_i + ω_i × I_i ω_i.
     pub force_inertial: V3,
+    /// I_i ω̇_i + ω_i × I_i ω_i.
     pub moment_inertial: V3,
     /// Inward: the force and moment of link i − 1 on link i.
     pub force: V3,
+    /// The moment of link i − 1 on link i.
     pub moment: V3,
 }
 
 /// The recursion and the joint torques.
 #[derive(Clone, Debug)]
 pub struct NewtonEuler {
+    /// The DH convention of the chain.
     pub convention: Convention,
     /// g in frame {0}; the base accelerates by −g.
     pub gravity0: V3,
+    /// The links of the recursion, from the base.
     pub links: Vec<NeLink>,
     /// τ, one a joint coordinate, canonical in the joint angles.
     pub torque: Vec<Poly>,

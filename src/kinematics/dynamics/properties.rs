@@ -20,24 +20,46 @@ pub struct Proofs {
     pub torque_ne: Vec<Poly>,
     /// How many entries and canonical terms the proofs compared.
     pub entries: usize,
+    /// The canonical terms compared.
     pub terms: usize,
 }
 
 /// A property that does not hold (a bug of a derivation: a failed check).
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum PropertyFailure {
+    /// The mass matrix is not symmetric at an entry.
     #[error("exact check failed: the mass matrix is not symmetric at ({row}, {col})")]
-    NotSymmetric { row: usize, col: usize },
+    NotSymmetric {
+        /// The row of the entry (from 1).
+        row: usize,
+        /// The column of the entry (from 1).
+        col: usize,
+    },
+    /// Ṁ − 2C is not skew-symmetric at an entry.
     #[error("exact check failed: Ṁ − 2C is not skew-symmetric at ({row}, {col})")]
-    NotSkew { row: usize, col: usize },
+    NotSkew {
+        /// The row of the entry (from 1).
+        row: usize,
+        /// The column of the entry (from 1).
+        col: usize,
+    },
+    /// Newton–Euler and Euler–Lagrange give a joint different torques.
     #[error(
         "exact check failed: the torque of joint {joint} by Newton–Euler differs from the one by Euler–Lagrange"
     )]
-    Methods { joint: usize },
+    Methods {
+        /// The joint (from 1).
+        joint: usize,
+    },
+    /// The torque from the Christoffel symbols differs from Lagrange's equations taken directly.
     #[error(
         "exact check failed: the torque of joint {joint} from the Christoffel symbols differs from the one by Lagrange's equations taken directly"
     )]
-    Direct { joint: usize },
+    Direct {
+        /// The joint (from 1).
+        joint: usize,
+    },
+    /// The properties are too large to prove exactly.
     #[error("the properties are too large to prove exactly: {0}")]
     TooLarge(TooLarge),
 }

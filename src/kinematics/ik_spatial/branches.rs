@@ -34,7 +34,7 @@ pub(crate) use solved::{
     ArmStep, Family, JointValue, LinearStep, PlanarStep, Pose, ReachRoots, ReachStep,
     ShoulderParallel, Solution, Solved, Steps, WristStep,
 };
-pub use solved::{Beyond, Branch, Elbow, Shoulder, Wrist};
+pub(crate) use solved::{Beyond, Branch, Elbow, Shoulder, Wrist};
 
 fn env_with_target(pose: &Pose) -> Env {
     let mut env = pose.params.clone();

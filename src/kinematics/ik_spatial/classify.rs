@@ -26,7 +26,7 @@ use super::{rotation_polys, wrist_symbols};
 /// The closed-form method a table allows.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "kebab-case")]
-pub enum Method {
+pub(crate) enum Method {
     SphericalWrist,
     ParallelAxes,
 }

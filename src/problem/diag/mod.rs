@@ -15,14 +15,18 @@ use unicode_width::UnicodeWidthChar;
 /// A located error in a problem file.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub struct Diagnostic {
+    /// The file, as named to the user.
     pub file: String,
     /// 1-based line and column (in characters) and the length of the marked part; `None` when
     /// the error is about the file as a whole.
     pub at: Option<Location>,
     /// The field, as a path: `robot.links[3].alpha` (links counted from 1).
     pub field: Option<String>,
+    /// What is wrong.
     pub message: String,
+    /// What was expected, if there is something to say.
     pub expected: Option<String>,
+    /// How to fix it, if there is a hint.
     pub hint: Option<String>,
 }
 

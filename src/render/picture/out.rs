@@ -7,8 +7,11 @@ use std::fmt::Write as _;
 /// Why a figure is not translated: the element, where it is, and what about it.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct FigureError {
+    /// The line of the element, from 1.
     pub line: u32,
+    /// The column of the element, from 1.
     pub column: u32,
+    /// What about it is not translated.
     pub message: String,
 }
 

@@ -45,9 +45,13 @@ pub const MAX_DEPTH: usize = 32;
 /// allowed, and a hint.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct SvgError {
+    /// The bytes of the author's text in error.
     pub range: Range<usize>,
+    /// What is refused.
     pub message: String,
+    /// What is allowed.
     pub expected: String,
+    /// How to fix it.
     pub hint: String,
 }
 

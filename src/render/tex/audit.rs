@@ -9,8 +9,11 @@ use super::unicode::{is_devanagari, text_passthrough};
 /// writer (whose structure adds headings, lists, tables, code and display math).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Context {
+    /// The output of `text`.
     Text,
+    /// The output of `math`.
     Math,
+    /// A whole page of the LaTeX writer.
     Page,
 }
 

@@ -249,7 +249,7 @@ pub(super) const DELIMITER_CHARS: &[char] = &['(', ')', '[', ']', '.', '|', '/']
 pub const EXPECTED: &str = "math written with the commands of the book: Greek letters, \\frac, \\sqrt, \\cos, \\operatorname{…}, \\left(…\\right), \\begin{bmatrix}…\\end{bmatrix}, \\cdot, \\times, \\quad, \\hat{…}, \\mathrm{…}, \\text{…} (the whole list: the guide, LaTeX, \"TeX in the LaTeX output\")";
 
 /// The kind of an allowed command, if it is one.
-pub fn command(name: &str) -> Option<Kind> {
+pub(super) fn command(name: &str) -> Option<Kind> {
     COMMANDS.iter().find(|(n, _)| *n == name).map(|&(_, k)| k)
 }
 

@@ -8,7 +8,7 @@ use crate::algebra::symbol::Symbol;
 /// The shoulder branch: the two roots of joint 1.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "kebab-case")]
-pub enum Shoulder {
+pub(crate) enum Shoulder {
     Left,
     Right,
     Front,
@@ -22,7 +22,7 @@ pub enum Shoulder {
 /// The elbow branch: the two roots of joint 3.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "kebab-case")]
-pub enum Elbow {
+pub(crate) enum Elbow {
     Up,
     Down,
     /// One root, the point at the largest distance: the arm stretched out.
@@ -38,7 +38,7 @@ pub enum Elbow {
 /// The wrist branch.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
 #[serde(rename_all = "kebab-case")]
-pub enum Wrist {
+pub(crate) enum Wrist {
     NoFlip,
     Flip,
     /// The wrist lined up (sin θ5 = 0 for ZYZ): only a combination of the outer joints is
@@ -47,7 +47,7 @@ pub enum Wrist {
 }
 
 impl Shoulder {
-    pub fn name(self) -> &'static str {
+    pub(crate) fn name(self) -> &'static str {
         match self {
             Shoulder::Left => "shoulder-left",
             Shoulder::Right => "shoulder-right",
@@ -60,7 +60,7 @@ impl Shoulder {
 }
 
 impl Elbow {
-    pub fn name(self) -> &'static str {
+    pub(crate) fn name(self) -> &'static str {
         match self {
             Elbow::Up => "elbow-up",
             Elbow::Down => "elbow-down",
@@ -74,7 +74,7 @@ impl Elbow {
 }
 
 impl Wrist {
-    pub fn name(self) -> &'static str {
+    pub(crate) fn name(self) -> &'static str {
         match self {
             Wrist::NoFlip => "no-flip",
             Wrist::Flip => "flip",
@@ -85,7 +85,7 @@ impl Wrist {
 
 /// A branch: shoulder, elbow, wrist.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Branch {
+pub(crate) struct Branch {
     pub shoulder: Shoulder,
     pub elbow: Elbow,
     pub wrist: Wrist,
@@ -93,7 +93,7 @@ pub struct Branch {
 
 impl Branch {
     /// `shoulder-right/elbow-up/no-flip`.
-    pub fn name(&self) -> String {
+    pub(crate) fn name(&self) -> String {
         format!(
             "{}/{}/{}",
             self.shoulder.name(),
@@ -238,7 +238,7 @@ pub(crate) enum Steps {
 
 /// Why the target is out of reach, with the numbers.
 #[derive(Clone, Debug, PartialEq)]
-pub enum Beyond {
+pub(crate) enum Beyond {
     /// A·cos q1 + B·sin q1 = C has no root: √(A² + B²) < |C|, the wrist point nearer to
     /// axis 1 than the arm's offset from it.
     Shoulder { rho: f64, offset: f64 },

@@ -31,7 +31,10 @@ pub const PRESENTATION: &[(&str, Value)] = &[
 #[derive(Clone, Copy, Debug)]
 pub enum Value {
     /// A number, optionally in `px`, at least `min` (`f64::MIN` for any sign).
-    Length { min: f64 },
+    Length {
+        /// The least value allowed.
+        min: f64,
+    },
     /// A font size: a number above 0, optionally in `px`.
     FontSize,
     /// A number from 0 to 1.
