@@ -12,7 +12,7 @@
 //! - [`parse`], [`load`], [`solve`], [`build`]: a problem from text or a file, its verified
 //!   solution, the book; [`Problem`], [`Solution`], [`Outcome`], [`SolveError`],
 //!   [`Diagnostic`], [`Book`], [`BuildOptions`], [`BuildError`].
-//! - [`kinds::Kind`]: what a problem kind is (the registry in [`kinds`] lists them).
+//! - `kinds::Kind`: what a problem kind is (the registry in [`kinds`] lists them).
 //! - [`lesson`]: Markdown lessons whose `kinematex` blocks are derived, proven and typeset
 //!   ([`lesson::lesson`], [`lesson::has_blocks`]), and [`book::check_lesson`].
 //! - [`render`]: [`render::markdown::markdown`], [`render::json::json`], the templates.

@@ -3,7 +3,7 @@
 //! cosines take angle forms as their arguments.
 //!
 //! Multiples of 7.5° are exact (15°-multiples have exact sines and cosines, the odd 7.5°-multiples
-//! one atom cos 7.5°, see `algebra::poly`). Every other constant is its own atom ([`Constant`]):
+//! one atom cos 7.5°, see `algebra::poly`). Every other constant is its own atom (`Constant`):
 //! degrees reduced into (−180°, 180°] with the sign moved to its integer coefficient, and radians
 //! (> 0) as written. Constants are never folded into one number, so cos(θ + 0.1 rad + 0.2 rad)
 //! expands by the addition formulas into the sines and cosines of 0.1 rad and 0.2 rad, the same

@@ -4,7 +4,7 @@
 //! coefficients ±k whose trig parts are cₓc_y / sₓs_y become k·C_{x∓y}, and sₓc_y / cₓs_y become
 //! k·S_{x±y}, for any angle forms x, y, pass after pass until no pair is left. (3) Factor
 //! recursively by the atom that occurs in the most terms (greedy Horner), trying each tied
-//! atom on small sums and keeping the cheapest by [`cost`]. The result expands back to the
+//! atom on small sums and keeping the cheapest by `cost`. The result expands back to the
 //! same canonical form; callers check that (see `verify`).
 
 use rustc_hash::FxHashMap;

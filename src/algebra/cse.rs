@@ -5,7 +5,7 @@
 //! A subtree is matched up to the order of its terms and factors and up to its sign (−X is a use
 //! of X). Names are chosen greedily: each round takes the sum or product whose naming lowers the
 //! total operation count the most (the entries, plus each definition counted once, by SymPy's
-//! `count_ops` as [`compact::cost`] models it), until no naming lowers it; a name that ends up
+//! `count_ops` as `compact::cost` models it), until no naming lowers it; a name that ends up
 //! used once is written back in full. Sines and cosines are never named: the legend already
 //! abbreviates them (c₁, C₂₃).
 //!

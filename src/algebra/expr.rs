@@ -13,7 +13,7 @@ pub enum Expr {
     Num(Number),
     /// A named symbol: a parameter or a joint variable.
     Param(Symbol),
-    /// cos of a form that reads positive (see [`AngleForm::normalised`]).
+    /// cos of a form that reads positive (see `AngleForm::normalised`).
     Cos(AngleForm),
     /// sin of a form that reads positive.
     Sin(AngleForm),

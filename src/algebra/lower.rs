@@ -2,10 +2,10 @@
 //!
 //! Angles need a unit: `90deg`, `90°`, `pi/2`, `1.2rad` or a symbol; a bare non-zero number
 //! where an angle is expected is an error, not a guess. Powers are limited to |n| ≤
-//! [`MAX_POWER`], powers of powers to a total exponent of [`MAX_DEGREE`]; division is by
+//! `MAX_POWER`, powers of powers to a total exponent of `MAX_DEGREE`; division is by
 //! non-zero numbers and by parameters only. A number that passes a limit of the exact numbers
-//! (a radicand above [`MAX_RADICAND`], products of square roots included, or more than
-//! [`MAX_BITS`] bits) is refused at the part of the expression that formed it.
+//! (a radicand above `MAX_RADICAND`, products of square roots included, or more than
+//! `MAX_BITS` bits) is refused at the part of the expression that formed it.
 
 use std::collections::BTreeMap;
 use std::ops::Range;

@@ -152,8 +152,8 @@ impl Matrix<Poly> {
     }
 
     /// The exact product, refused before any work when it would multiply more than
-    /// [`MAX_PAIRS`] pairs of terms, and as soon as its entries together hold more than
-    /// [`MAX_TERMS`] terms.
+    /// `MAX_PAIRS` pairs of terms, and as soon as its entries together hold more than
+    /// `MAX_TERMS` terms.
     pub fn mul(&self, other: &Matrix<Poly>) -> Result<Matrix<Poly>, ProductError> {
         check(self.shape(), other.shape())?;
         let pairs = self.product_pairs(other);

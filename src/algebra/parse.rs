@@ -3,8 +3,8 @@
 //!
 //! Numbers (`2`, `0.8`, `1e-3`), angles with a unit (`90deg`, `90°`, `1.2rad`), `pi`, symbols
 //! (`L11`, `L_11`, `theta1`, `θ1`), `+ - * / ^` (also `**`), parentheses and the functions
-//! `sin`, `cos`, `sqrt`. Limits: [`MAX_DEPTH`] levels of nesting, [`MAX_LEN`] characters,
-//! [`MAX_DIGITS`] digits in a number, exponents of numbers within ±[`MAX_EXP10`]. Sums and
+//! `sin`, `cos`, `sqrt`. Limits: `MAX_DEPTH` levels of nesting, `MAX_LEN` characters,
+//! `MAX_DIGITS` digits in a number, exponents of numbers within ±`MAX_EXP10`. Sums and
 //! products are n-ary nodes built in a loop, so a flat `x + x + … + x` is one level deep and no
 //! walk over the tree (lowering, dropping it) recurses per term.
 

@@ -23,7 +23,7 @@ pub(crate) enum Atom {
 #[derive(Clone, PartialEq, Eq, Hash, Debug, PartialOrd, Ord, Default)]
 pub(crate) struct Monomial(pub Vec<(Atom, i32)>);
 
-/// A polynomial in canonical form. Terms are stored unordered for speed; [`Poly::terms`]
+/// A polynomial in canonical form. Terms are stored unordered for speed; `Poly::terms`
 /// gives them in the canonical order (by monomial).
 #[derive(Clone, PartialEq, Eq, Debug, Default)]
 pub struct Poly {

@@ -6,7 +6,7 @@
 //! An identifier as written is first brought to Unicode's compatibility form (NFKC), so that
 //! the full-width `Ｌ1` is `L1`, the ligature `ﬁ` is `fi` and a subscript `θ₁` is `theta1`; then
 //! every character must be an ASCII letter or digit, `_` or `θ` (`π` is pi, a word of its own)
-//! ([`spelling`]). Anything else (the Cyrillic `а` that looks like a Latin `a`, a Greek `ν`
+//! (`spelling`). Anything else (the Cyrillic `а` that looks like a Latin `a`, a Greek `ν`
 //! that looks like `v`, a superscript `L²`) is refused with its position, so look-alikes never
 //! become distinct symbols silently.
 

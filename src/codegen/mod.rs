@@ -4,10 +4,10 @@
 //! other symbols) to the matrices.
 //!
 //! The entries are the compact forms the kind derived and proved; they are lowered into one
-//! hash-consed graph a function ([`dag`]), repeated products and sums are pulled out, and each
+//! hash-consed graph a function (`dag`), repeated products and sums are pulled out, and each
 //! subexpression used more than once is computed once, as a temporary (`c1 = cos(theta1)`,
 //! `C23 = cos(theta2 + theta3)`, `t4 = a2*c1`), in a deterministic order. The languages differ
-//! only in their syntax ([`python`], [`c`], [`rust`]).
+//! only in their syntax (`python`, `c`, `rust`).
 
 pub(crate) mod c;
 pub(crate) mod dag;

@@ -1,7 +1,7 @@
 //! Named mistakes: the wrong answers a student gets by a known slip (the answer transposed,
 //! angles taken clockwise, the product in the reverse order, degrees read as radians, …).
 //! Each kind declares the mistakes its answers may show and how each is made (its `grade.rs`;
-//! shared ones in [`crate::kinds::common::mistakes`]); this module makes them on a problem.
+//! shared ones in `crate::kinds::common::mistakes`); this module makes them on a problem.
 //!
 //! [`mistaken`] gives the result of problem `p` with the mistake made, in the kind's JSON
 //! results form; [`mistaken_problem`] gives, where the mistake is one of the input (the order,

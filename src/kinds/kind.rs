@@ -151,7 +151,7 @@ pub(crate) use kind_in_folder;
 pub(crate) type Results = Map<String, Value>;
 
 /// A named mistake: the wrong answer a student gets by a known slip. Shared mistakes are
-/// declared in [`crate::kinds::common::mistakes`], a kind's own in its `grade.rs`; grading and
+/// declared in `crate::kinds::common::mistakes`, a kind's own in its `grade.rs`; grading and
 /// practice name them alike.
 #[derive(Clone, Copy, Debug)]
 pub struct Mistake {

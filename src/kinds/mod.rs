@@ -1,8 +1,8 @@
 //! The problem kinds, one folder each, and the registry: the one list of kinds from which the
 //! `kind` key's choices, the loaded [`Problem`], loading and solving are generated.
 //!
-//! A new kind is a folder `src/kinds/<kind>/` with a type that implements [`Kind`], one line
-//! in [`registry!`] below and its messages in the catalog.
+//! A new kind is a folder `src/kinds/<kind>/` with a type that implements `Kind`, one line
+//! in `registry!` below and its messages in the catalog.
 
 pub(crate) mod common;
 pub(crate) mod hand;
@@ -290,7 +290,7 @@ impl Problem {
 
 /// Solves a loaded problem: derives, verifies and writes up the steps. Every expression
 /// printed on the way (SymPy text and LaTeX) is read back and proven equal to the result it
-/// shows ([`crate::print::audit`]); a printed text that is not its result fails the
+/// shows (`crate::print::audit`); a printed text that is not its result fails the
 /// verification.
 pub fn solve(p: &Problem) -> Result<Solution, SolveError> {
     let (solved, audit) = crate::print::audit::scope(|| p.solve_unaudited());

@@ -276,7 +276,7 @@ impl Chain {
     }
 
     /// Multiplies the link matrices (in the chain's angle basis) and compacts the product.
-    /// Refused as soon as a partial product exceeds [`MAX_CHAIN_TERMS`] terms.
+    /// Refused as soon as a partial product exceeds `MAX_CHAIN_TERMS` terms.
     pub fn forward(&self) -> Result<Forward, ProductError> {
         let basis = self.angle_basis();
         let mut links = Vec::with_capacity(self.links.len());

@@ -5,7 +5,7 @@
 //! Joint i turns about z_{i−1} through o_{i−1} in the standard convention, and about z_i
 //! through o_i in the modified (Craig) one, where frame i sits on joint i's axis.
 //!
-//! Both derivations work in the chain's angle basis ([`crate::kinematics::basis`]), where the
+//! Both derivations work in the chain's angle basis (`crate::kinematics::basis`), where the
 //! frames are the forward kinematics' own partial products, already small. The cross product is
 //! taken in the joint's frame, where the axis is (0, 0, 1) and the point is the position of
 //! the rest of the chain: z × (p − o) = R·(−y, x, 0) with (x, y) from ⁱp = A_{i+1}⋯A_n·p_tool, so
@@ -364,7 +364,7 @@ pub fn square_rows(j: &Jacobian) -> Option<Vec<usize>> {
 ///
 /// - all six rows: the Jacobian written in the frame k of the chain where its entries are
 ///   fewest, with the linear velocity taken at that frame's origin. A change of frame is
-///   diag(Rᵀ, Rᵀ) and a change of the reference point [[I, −[r]×], [0, I]], both of
+///   diag(Rᵀ, Rᵀ) and a change of the reference point `[[I, −[r]×], [0, I]]`, both of
 ///   determinant 1, so det J is the same for every k, with or without base and tool frames;
 ///   in a frame of the chain's middle each column is a short product of link matrices.
 /// - with a base frame and rows that are whole triples (all of v or all of ω): the block of

@@ -1,6 +1,6 @@
 //! Lessons: Markdown pages of a chapter whose formulas are fenced blocks of kinematex input
-//! (```` ```kinematex ````). Each block is read ([`syntax`]), derived and proven exactly and
-//! numerically ([`derive`]), and replaced on the page by its display math ([`render`]); the page
+//! (```` ```kinematex ````). Each block is read (`syntax`), derived and proven exactly and
+//! numerically ([`derive`]), and replaced on the page by its display math (`render`); the page
 //! ends with the legend of its abbreviations and a line saying what was proven. A lesson's title
 //! is its first `# ` heading; its images are SVG files of its chapter folder, checked and
 //! inlined like the book's generated figures.

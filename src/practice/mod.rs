@@ -4,7 +4,7 @@
 //! topics are declared by the kinds, in their `practice.rs`) from a seeded generator; `kinematex solve` of that file gives the
 //! question's answer (the solution's `results`), which is derived and verified like every
 //! page of the book. A question is numerical-answer, or multiple-choice with distractors that
-//! come from named mistakes ([`choices`]): each wrong choice is the result of a problem
+//! come from named mistakes (`choices`): each wrong choice is the result of a problem
 //! with that mistake made, solved the same way.
 //!
 //! The set is deterministic: the same topics, count and seed give byte-identical output.

@@ -1,6 +1,6 @@
 //! LaTeX in the notes' notation: c_{1}, s_{1} for a single joint, C_{12}, S_{124} for sums
 //! and differences of joint angles, with a legend that defines every abbreviation; or in full
-//! (\cos\theta_{1}). The names are the [`Legend`]'s.
+//! (\cos\theta_{1}). The names are the `Legend`'s.
 
 use crate::algebra::angle::AngleForm;
 use crate::algebra::expr::Expr;

@@ -71,7 +71,7 @@ impl Templates {
         Templates::default()
     }
 
-    /// The built-in templates, replaced by the files of `dir` (see [`OVERRIDES`]). Any other
+    /// The built-in templates, replaced by the files of `dir` (see `OVERRIDES`). Any other
     /// file in the folder is an error, so that a misspelt name is not silently ignored.
     pub fn load(dir: &Path) -> Result<Templates, Diagnostic> {
         let shown = dir.display().to_string();

@@ -1,13 +1,13 @@
 //! The independent side of the dynamics checks: a numeric recursive Newton–Euler written with
 //! nalgebra from the table's numbers (each link's transform built from its row by
-//! [`numeric_link`], the inertial data evaluated), in a form of its own: every vector in the
+//! `numeric_link`, the inertial data evaluated), in a form of its own: every vector in the
 //! world frame, the accelerations carried from one joint axis to the next (not the symbolic
 //! recursion's link frames), so that it shares no code path with the derivation it checks.
 //!
 //! From it: G = RNE(q, 0, 0), column j of M = RNE(q, 0, e_j) − G, C q̇ = RNE(q, q̇, 0) − G and
-//! τ = RNE(q, q̇, q̈), compared with the derived forms at sampled states ([`verify_dynamics`]);
+//! τ = RNE(q, q̇, q̈), compared with the derived forms at sampled states (`verify_dynamics`);
 //! and M positive definite at the sampled configurations, by a Cholesky factorisation
-//! ([`positive_definite`]).
+//! (`positive_definite`).
 
 use nalgebra::{DMatrix, DVector, Matrix3, Matrix4, Vector3};
 

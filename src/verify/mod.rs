@@ -6,13 +6,13 @@
 //! running bound on its rounding error (norm-wise, linear in the chain's length), which is added
 //! to the tolerance; and where the closed form evaluated in f64 disagrees (cancellation in
 //! cos(10θ) written in powers of cos θ, or the rounding of a 500-term angle sum), it is
-//! evaluated again exactly at the same sampled values ([`eval_exactly`]) before a verdict.
+//! evaluated again exactly at the same sampled values (`eval_exactly`) before a verdict.
 //! Values beyond the f64 range are refused ([`VerifyError::OutOfRange`]), not compared.
 //!
-//! The checks every kind uses live here: the exact comparisons and their [`Tally`], the
+//! The checks every kind uses live here: the exact comparisons and their `Tally`, the
 //! sampling, the nalgebra [`models`], the forward-kinematics checks of a DH chain
-//! ([`verify_forward`]), of inverse-kinematics solutions ([`verify_ik`]), of a Jacobian
-//! ([`finite_differences`]) and of a shared form ([`share_proven`]). Each tolerance is a
+//! ([`verify_forward`]), of inverse-kinematics solutions (`verify_ik`), of a Jacobian
+//! (`finite_differences`) and of a shared form ([`share_proven`]). Each tolerance is a
 //! constant here, and a page states it with [`tolerance_tex`], never as typed text.
 
 pub(crate) mod answer;

@@ -8,7 +8,7 @@ pub const TOLERANCE: f64 = 1e-12;
 /// How closely forward kinematics must reproduce an inverse-kinematics target, relative to its
 /// size.
 pub const FK_TOLERANCE: f64 = 1e-9;
-/// How closely central differences ([`finite_differences`]) must match a Jacobian, relative.
+/// How closely central differences (`finite_differences`) must match a Jacobian, relative.
 pub const FD_TOLERANCE: f64 = 1e-6;
 /// How many sampled configurations the numeric check uses.
 pub const SAMPLES: usize = 24;

@@ -34,7 +34,7 @@ pub(crate) fn share_proven_in(
     Ok((shared, entries, terms))
 }
 
-/// The shared form of a chain's ⁰T_n, proven ([`share_proven_in`] without base and tool frames).
+/// The shared form of a chain's ⁰T_n, proven (`share_proven_in` without base and tool frames).
 pub fn share_proven(
     fwd: &Forward,
     taken: &[Symbol],

@@ -15,7 +15,7 @@
 //! the refusals.
 //!
 //! `derive` expands and verifies the chain and the whole transform T = base·⁰T_n·tool
-//! ([`derive::ForwardResult`]); `page` writes it up.
+//! (`derive::ForwardResult`); `page` writes it up.
 
 pub(crate) mod code;
 pub(crate) mod convert;

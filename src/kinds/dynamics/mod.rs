@@ -23,7 +23,7 @@
 //! velocity torques), `gravity` and `torque` are in SymPy syntax.
 //!
 //! `derive` builds both derivations, proves the properties and checks the forms against an
-//! independent numeric recursive Newton–Euler ([`derive::DynamicsResult`]); `page` writes it
+//! independent numeric recursive Newton–Euler (`derive::DynamicsResult`); `page` writes it
 //! up.
 
 pub(crate) mod convert;

@@ -11,7 +11,7 @@
 //!
 //! The joint angles are `theta1`, `theta2` (and `theta3`); lengths may not use those names.
 //!
-//! `derive` solves and checks the arm ([`derive::PlanarResult`]); `page` writes it up.
+//! `derive` solves and checks the arm (`derive::PlanarResult`); `page` writes it up.
 
 pub mod derive;
 pub(crate) mod grade;

@@ -9,7 +9,7 @@
 //! `tests/it/guide.rs`; `guide/files/32-ik-scara.md` describes every key, the results and
 //! the refusals.
 //!
-//! `derive` solves and checks the SCARA ([`derive::ScaraResult`]); `page` writes it up.
+//! `derive` solves and checks the SCARA (`derive::ScaraResult`); `page` writes it up.
 
 pub(crate) mod derive;
 pub(crate) mod grade;

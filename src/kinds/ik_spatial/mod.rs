@@ -12,7 +12,7 @@
 //! the refusals.
 //!
 //! The table's twists and angle offsets must be numbers; its lengths may be symbols with
-//! values. The results ([`derive::SpatialResult`]) are the method, the wrist point, and
+//! values. The results (`derive::SpatialResult`) are the method, the wrist point, and
 //! `solutions`: `[{"branch": "shoulder-right/elbow-up/no-flip", "shoulder": …, "elbow": …,
 //! "wrist": …, "exact": true, "joints": {"q1": 0.5, …}}]`, each joint in radians (a length for a
 //! prismatic joint), a free joint of a degenerate pose `"arbitrary"` and one that follows it an

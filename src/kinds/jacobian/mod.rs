@@ -11,7 +11,7 @@
 //! the refusals.
 //!
 //! `derive` builds and verifies the Jacobian, its determinant and where it vanishes
-//! ([`derive::JacobianResult`]); `page` writes it up.
+//! (`derive::JacobianResult`); `page` writes it up.
 
 pub(crate) mod code;
 pub(crate) mod convert;

@@ -9,7 +9,7 @@
 //! `tests/it/guide.rs`; `guide/files/10-matrix-product.md` describes every key, the results and
 //! the refusals.
 //!
-//! `derive` multiplies and verifies the chain of products ([`derive::ProductResult`]); `page`
+//! `derive` multiplies and verifies the chain of products (`derive::ProductResult`); `page`
 //! writes the row-by-column trick out.
 
 pub(crate) mod derive;

@@ -10,7 +10,7 @@
 //! the refusals.
 //!
 //! `derive` multiplies and verifies the rotations and extracts the angles of a numeric result
-//! ([`derive::RotationResult`]); `page` writes it up.
+//! (`derive::RotationResult`); `page` writes it up.
 
 pub(crate) mod derive;
 pub(crate) mod grade;

@@ -65,7 +65,7 @@ pub struct Lagrange {
     pub kinetic: Poly,
     /// The potential energy P = Σ −m_i gᵀ p_ci.
     pub potential: Poly,
-    /// c_ijk, indexed [i][j][k].
+    /// c_ijk, indexed `[i][j][k]`.
     pub christoffel: Vec<Vec<Vec<Poly>>>,
     /// n×n, C_kj = Σ_i c_ijk q̇_i.
     pub coriolis: Matrix<Poly>,

@@ -11,10 +11,10 @@
 //!   the canonical forms.
 //!
 //! Joint rates and accelerations are symbols of their own, named after the joint variable
-//! ([`crate::algebra::symbol::time_derivative`]: θ1 → `thetadot1`, `thetaddot1`, printed
+//! (`crate::algebra::symbol::time_derivative`: θ1 → `thetadot1`, `thetaddot1`, printed
 //! θ̇₁, θ̈₁), and a time derivative is the chain rule, d/dt f = Σ ∂f/∂q_j q̇_j + ∂f/∂q̇_j q̈_j.
 //! The world-frame quantities of the Lagrangian route are canonical in the chain's angle basis
-//! ([`crate::kinematics::basis`]); the link-frame quantities of Newton–Euler in the joint angles.
+//! (`crate::kinematics::basis`); the link-frame quantities of Newton–Euler in the joint angles.
 
 pub mod inertial;
 pub mod lagrange;

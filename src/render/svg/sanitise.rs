@@ -11,7 +11,7 @@
 //! format) and `build`. Anything else is refused with the place in the author's own file, the
 //! element or attribute, what is allowed and a hint.
 //!
-//! The allowlist ([`ELEMENTS`], [`PRESENTATION`] and each element's geometry):
+//! The allowlist (`ELEMENTS`, [`PRESENTATION`] and each element's geometry):
 //! - elements: `svg` (the root only), `g`, `title`, `desc`, `line`, `polyline`, `polygon`,
 //!   `path`, `circle`, `ellipse`, `rect`, `text`, `tspan` (in a `text`), and `style` only as
 //!   the shared style block of a figure the book wrote (dropped and written again);

@@ -5,7 +5,7 @@
 use super::commands::{CONTROL_SYMBOLS, ENVIRONMENTS, Kind, command};
 use super::unicode::{is_devanagari, text_passthrough};
 
-/// What [`audit`] reads: the output of [`text`], of [`math`], or a whole page of the LaTeX
+/// What [`audit`] reads: the output of `text`, of `math`, or a whole page of the LaTeX
 /// writer (whose structure adds headings, lists, tables, code and display math).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Context {
@@ -69,8 +69,8 @@ pub(super) enum Frame {
     TextArgument,
 }
 
-/// Whether LaTeX written by [`text`], [`math`] or the LaTeX writer holds a forbidden construct:
-/// a command outside the allowlist (in math [`COMMANDS`], in text only the escapes [`text`]
+/// Whether LaTeX written by `text`, `math` or the LaTeX writer holds a forbidden construct:
+/// a command outside the allowlist (in math `COMMANDS`, in text only the escapes `text`
 /// writes), an environment outside [`ENVIRONMENTS`], TeX's `^^`, an unescaped special in text
 /// (`\ { } $ & # ^ _ % ~`, `&` and `~` but in a page's tables and code), `%` or `#` anywhere, a
 /// control character, a brace or `$` unpaired, or `$$`. It reads the LaTeX with a tokenizer of
