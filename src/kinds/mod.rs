@@ -1,8 +1,8 @@
 //! The problem kinds, one folder each, and the registry: the one list of kinds from which the
 //! `kind` key's choices, the loaded [`Problem`], loading and solving are generated.
 //!
-//! A new kind is a folder `src/kinds/<kind>/` with a type that implements [`Kind`], one line
-//! in [`registry!`] below and its messages in the catalog.
+//! A new kind is a folder `src/kinds/<kind>/` with a type that implements `Kind`, one line
+//! in `registry!` below and its messages in the catalog.
 
 pub(crate) mod common;
 pub(crate) mod hand;
@@ -23,6 +23,7 @@ use crate::solution::{Msg, Outcome, Solution, SolveError, Step, Words};
 #[derive(Clone, Debug)]
 pub struct Loaded<K> {
     pub(crate) header: Header,
+    /// The kind's own problem.
     pub problem: K,
 }
 
@@ -89,7 +90,10 @@ macro_rules! registry {
         /// A loaded problem, of one of the registered kinds.
         #[derive(Clone, Debug)]
         pub enum Problem {
-            $($kind(Box<Loaded<$module::$kind>>),)*
+            $(
+                #[doc = concat!("A problem of the kind `", stringify!($module), "::", stringify!($kind), "`.")]
+                $kind(Box<Loaded<$module::$kind>>),
+            )*
         }
 
         /// The kinds, by their `kind` key.
@@ -278,6 +282,7 @@ pub fn names() -> &'static [&'static str] {
 }
 
 impl Problem {
+    /// The problem's title, from its header.
     pub fn title(&self) -> &str {
         &self.header().title
     }
@@ -285,7 +290,7 @@ impl Problem {
 
 /// Solves a loaded problem: derives, verifies and writes up the steps. Every expression
 /// printed on the way (SymPy text and LaTeX) is read back and proven equal to the result it
-/// shows ([`crate::print::audit`]); a printed text that is not its result fails the
+/// shows (`crate::print::audit`); a printed text that is not its result fails the
 /// verification.
 pub fn solve(p: &Problem) -> Result<Solution, SolveError> {
     let (solved, audit) = crate::print::audit::scope(|| p.solve_unaudited());

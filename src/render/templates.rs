@@ -71,7 +71,7 @@ impl Templates {
         Templates::default()
     }
 
-    /// The built-in templates, replaced by the files of `dir` (see [`OVERRIDES`]). Any other
+    /// The built-in templates, replaced by the files of `dir` (see `OVERRIDES`). Any other
     /// file in the folder is an error, so that a misspelt name is not silently ignored.
     pub fn load(dir: &Path) -> Result<Templates, Diagnostic> {
         let shown = dir.display().to_string();
@@ -185,7 +185,11 @@ impl Templates {
 
 impl Custom {
     /// Parses a template; `slots` are the placeholder names it may use.
-    pub fn parse(file: &str, text: &str, slots: &[&'static str]) -> Result<Custom, Diagnostic> {
+    pub(crate) fn parse(
+        file: &str,
+        text: &str,
+        slots: &[&'static str],
+    ) -> Result<Custom, Diagnostic> {
         let src = Source { file, text };
         let expected = || {
             if slots.is_empty() {

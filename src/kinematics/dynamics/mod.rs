@@ -11,10 +11,10 @@
 //!   the canonical forms.
 //!
 //! Joint rates and accelerations are symbols of their own, named after the joint variable
-//! ([`crate::algebra::symbol::time_derivative`]: θ1 → `thetadot1`, `thetaddot1`, printed
+//! (`crate::algebra::symbol::time_derivative`: θ1 → `thetadot1`, `thetaddot1`, printed
 //! θ̇₁, θ̈₁), and a time derivative is the chain rule, d/dt f = Σ ∂f/∂q_j q̇_j + ∂f/∂q̇_j q̈_j.
 //! The world-frame quantities of the Lagrangian route are canonical in the chain's angle basis
-//! ([`crate::kinematics::basis`]); the link-frame quantities of Newton–Euler in the joint angles.
+//! (`crate::kinematics::basis`); the link-frame quantities of Newton–Euler in the joint angles.
 
 pub mod inertial;
 pub mod lagrange;
@@ -33,6 +33,7 @@ pub use inertial::Body;
 /// An arm: its chain, the frames at its ends, a body for each link and the gravity vector.
 #[derive(Clone, Debug)]
 pub struct Arm {
+    /// The DH chain.
     pub chain: Chain,
     /// The base frame places frame {0} in the world; the tool frame carries no mass and does
     /// not enter the dynamics.
@@ -49,9 +50,13 @@ pub struct Arm {
 pub struct Coordinate {
     /// The link (from 0) whose joint this is.
     pub link: usize,
+    /// The type of the joint.
     pub joint: Joint,
+    /// The joint variable q.
     pub q: Symbol,
+    /// Its rate q̇.
     pub qd: Symbol,
+    /// Its acceleration q̈.
     pub qdd: Symbol,
     /// ∂θ/∂q (revolute) or ∂d/∂q (prismatic): ±1 for the usual tables.
     pub rate: Poly,

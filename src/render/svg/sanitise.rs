@@ -11,7 +11,7 @@
 //! format) and `build`. Anything else is refused with the place in the author's own file, the
 //! element or attribute, what is allowed and a hint.
 //!
-//! The allowlist ([`ELEMENTS`], [`PRESENTATION`] and each element's geometry):
+//! The allowlist (`ELEMENTS`, [`PRESENTATION`] and each element's geometry):
 //! - elements: `svg` (the root only), `g`, `title`, `desc`, `line`, `polyline`, `polygon`,
 //!   `path`, `circle`, `ellipse`, `rect`, `text`, `tspan` (in a `text`), and `style` only as
 //!   the shared style block of a figure the book wrote (dropped and written again);
@@ -45,9 +45,13 @@ pub const MAX_DEPTH: usize = 32;
 /// allowed, and a hint.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct SvgError {
+    /// The bytes of the author's text in error.
     pub range: Range<usize>,
+    /// What is refused.
     pub message: String,
+    /// What is allowed.
     pub expected: String,
+    /// How to fix it.
     pub hint: String,
 }
 
