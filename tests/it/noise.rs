@@ -233,7 +233,10 @@ fn the_detectors_find_noise_and_pass_plain_text() {
             ],
         ),
         ("$r = 1.3$, 0.4318, 10, 100.5, 0.05, q10.5", &[]),
-        ("Craig's eq. 6.60 and equation 3.10, §2.30; then 6.60", &["padded zeros: 6.60"]),
+        (
+            "Craig's eq. 6.60 and equation 3.10, §2.30; then 6.60",
+            &["padded zeros: 6.60"],
+        ),
     ];
     for (text, want) in cases {
         assert_eq!(noise(text), *want, "{text}");

@@ -14,8 +14,8 @@ use super::bundled;
 use crate::common::require_or_skip;
 
 /// How long one Chromium run may take before the test gives up.
-/// A guard against a hung browser, not a speed limit: generous, since a loaded 2-core machine
-/// lays out the whole book at every width in about a minute.
+/// A guard against a hung browser, not a speed limit (the whole book at every width takes
+/// about 25 s on an idle 2-core machine).
 const TIMEOUT: Duration = Duration::from_secs(300);
 
 /// One Chromium at a time: two at once on a 2-core machine starve each other's timers.
@@ -216,8 +216,25 @@ pub(super) fn chromium_run(exe: &Path, page: &Path, extra: &[String]) -> Output 
         .stderr(Stdio::piped())
         .spawn()
         .expect("Chromium starts");
+    // Both pipes are drained while Chromium runs: a dumped DOM or a log beyond the pipe's
+    // buffer (64 KiB) would otherwise block it for ever.
+    let drain = |pipe: Option<Box<dyn std::io::Read + Send>>| {
+        std::thread::spawn(move || {
+            use std::io::Read;
+            let mut bytes = Vec::new();
+            if let Some(mut p) = pipe {
+                let _ = p.read_to_end(&mut bytes);
+            }
+            bytes
+        })
+    };
+    let stdout = drain(child.stdout.take().map(|p| Box::new(p) as _));
+    let stderr = drain(child.stderr.take().map(|p| Box::new(p) as _));
     let start = Instant::now();
-    while child.try_wait().expect("waitable").is_none() {
+    let status = loop {
+        if let Some(status) = child.try_wait().expect("waitable") {
+            break status;
+        }
         if start.elapsed() > TIMEOUT {
             let _ = child.kill();
             panic!(
@@ -226,8 +243,12 @@ pub(super) fn chromium_run(exe: &Path, page: &Path, extra: &[String]) -> Output 
             );
         }
         std::thread::sleep(Duration::from_millis(50));
-    }
-    let out = child.wait_with_output().expect("output");
+    };
+    let out = Output {
+        status,
+        stdout: stdout.join().expect("stdout read"),
+        stderr: stderr.join().expect("stderr read"),
+    };
     assert!(
         out.status.success(),
         "Chromium failed: {}",
