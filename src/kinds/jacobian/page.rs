@@ -176,11 +176,12 @@ pub(crate) fn present(p: &Jacobian, d: &Derivation<JacobianResult>) -> Presented
                     .with("rows", names.join(", "))
                     .count("n", n),
             ));
-            blocks.push(Block::Math(format!("\\det J = {}", tex(&b.det_compact))));
+            let det_shown = tex(&b.det_compact);
+            blocks.push(Block::Math(format!("\\det J = {det_shown}")));
             let (factors, planar) = (&r.singular, r.planar);
             let named = r.named.as_ref().filter(|_| !b.det.is_zero());
             if let Some(n) = named {
-                blocks.extend(super::singular::blocks(p, n, &tex));
+                blocks.extend(super::singular::blocks(p, n, &det_shown, &tex));
             } else if b.det.is_zero() {
                 blocks.push(Block::Text(Words::new(Msg::JacDetZero)));
             } else if factors.is_empty() {

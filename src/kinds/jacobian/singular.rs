@@ -243,13 +243,27 @@ pub(crate) fn shown(named: Option<&Named>, minors: Option<&Minors>) -> Vec<Expr>
 }
 
 /// The blocks of the singular configurations of a square block.
-pub(crate) fn blocks(p: &Jacobian, n: &Named, tex: &dyn Fn(&Expr) -> String) -> Vec<Block> {
+/// `shown`: the determinant as the page printed it just before; a factored form that prints
+/// the same is not printed again.
+pub(crate) fn blocks(
+    p: &Jacobian,
+    n: &Named,
+    shown: &str,
+    tex: &dyn Fn(&Expr) -> String,
+) -> Vec<Block> {
     let vars = p.chain.variables();
     let joint_count = n.sing.factors.iter().filter(|f| f.role != Role::Length).count();
-    let mut out = vec![
-        Block::Text(Words::new(Msg::SingFactored).count("n", joint_count)),
-        Block::Math(format!("\\det J = {}", tex(&n.product))),
-    ];
+    let product = tex(&n.product);
+    let mut out = if product == shown {
+        vec![Block::Text(
+            Words::new(Msg::SingFactoredAlready).count("n", joint_count),
+        )]
+    } else {
+        vec![
+            Block::Text(Words::new(Msg::SingFactored).count("n", joint_count)),
+            Block::Math(format!("\\det J = {product}")),
+        ]
+    };
     let part = |k: &str| n.parts.iter().find(|(name, _)| *name == k).map(|(_, e)| tex(e));
     if n.sing.split != Split::None {
         out.push(Block::Text(Words::new(Msg::SingSplitWrist)));
