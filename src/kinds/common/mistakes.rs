@@ -74,6 +74,20 @@ pub(crate) const ATAN_QUADRANT: Mistake = Mistake {
     explanation: "You took atan(y/x) where atan2(y, x) is needed: the angle lands in the wrong quadrant (off by 180°).",
 };
 
+/// The mistakes of a DH table's answer (a transform or a Jacobian), as the kinds of a chain
+/// declare them.
+pub(crate) const DH_TABLE: &[Mistake] = &[
+    TRANSPOSED,
+    CLOCKWISE,
+    REVERSED_ORDER,
+    DEGREES_AS_RADIANS,
+    DH_CONVENTION,
+];
+
+/// The mistakes of planar inverse kinematics (the two-link arm, and the SCARA's arm).
+pub(crate) const INVERSE_KINEMATICS: &[Mistake] =
+    &[CLOCKWISE, DEGREES_AS_RADIANS, OTHER_ELBOW, ATAN_QUADRANT];
+
 /// The mistakes of a DH table (dh-forward and jacobian files), made on the file.
 pub(crate) fn dh_file(t: &mut toml::Table, m: Mistake) -> Option<()> {
     if m == CLOCKWISE {

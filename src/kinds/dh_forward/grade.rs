@@ -7,13 +7,7 @@ use crate::kinds::kind::{AnswerKey, Graded, Mistake, Results};
 use crate::kinds::common::mistakes::{self as m, matrix_at};
 
 impl Graded for DhForward {
-    const MISTAKES: &'static [Mistake] = &[
-        m::TRANSPOSED,
-        m::CLOCKWISE,
-        m::REVERSED_ORDER,
-        m::DEGREES_AS_RADIANS,
-        m::DH_CONVENTION,
-    ];
+    const MISTAKES: &'static [Mistake] = m::DH_TABLE;
     const ANSWER_FIELDS: &'static [&'static str] = &["transform"];
 
     fn target(r: &Results, key: AnswerKey) -> Result<Vec<Vec<String>>, String> {

@@ -11,12 +11,7 @@ use crate::kinds::kind::{AnswerKey, Graded, IkFacts, Mistake, Results};
 use crate::kinds::common::mistakes::{self as m, IkGeometry};
 
 impl Graded for IkScara {
-    const MISTAKES: &'static [Mistake] = &[
-        m::CLOCKWISE,
-        m::DEGREES_AS_RADIANS,
-        m::OTHER_ELBOW,
-        m::ATAN_QUADRANT,
-    ];
+    const MISTAKES: &'static [Mistake] = m::INVERSE_KINEMATICS;
     const ANSWER_FIELDS: &'static [&'static str] = &["solutions"];
     const ANGLES: bool = true;
 
