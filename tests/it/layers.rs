@@ -1096,11 +1096,7 @@ const MAX_LINES: usize = 800;
 /// Files over [`MAX_LINES`] that wait for a change under way, each with the reason. The test
 /// fails on a file over the limit not listed here and on a listed file that is within it, so
 /// the list only shrinks.
-const WAITING: &[(&str, &str)] = &[(
-    "src/convert.rs",
-    "the conversion driver, reworked with the kinds' Converted capability (issue 20): its \
-     split goes with that work",
-)];
+const WAITING: &[(&str, &str)] = &[];
 
 /// The lines of a file before its test module: before the first `#[cfg(test)]` line that a
 /// `mod` line follows, or all of them.
