@@ -12,6 +12,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand, ValueEnum};
 
 use kinematex::Lang;
+use kinematex::problem::diag::Diagnostic;
 
 #[derive(Parser)]
 #[command(
@@ -224,7 +225,10 @@ fn main() -> ExitCode {
         } => {
             if standalone && !matches!(format, Format::Latex) {
                 cmd::err(
-                    "error: --standalone makes a whole LaTeX document: use it with --format latex\n",
+                    &Diagnostic::general(
+                        "--standalone makes a whole LaTeX document: use it with --format latex",
+                    )
+                    .to_string(),
                 );
                 return ExitCode::from(2);
             }

@@ -11,7 +11,7 @@ pub enum BuildError {
     #[error("{0}")]
     Input(Diagnostic),
     /// A problem could not be solved: a failed verification (exit 1) or too large (exit 2).
-    #[error("error: {error}\n  --> {file}\n")]
+    #[error("{}", Diagnostic::file(.file, .error.to_string()))]
     Solve {
         /// The problem file.
         file: String,
@@ -19,16 +19,15 @@ pub enum BuildError {
         error: SolveError,
     },
     /// A page's math could not be typeset, or a page is too large (exit 2).
-    #[error("error: {0}\n")]
+    #[error("{0}")]
     Page(PageError),
     /// A formula of a lesson does not hold (exit 1).
     #[error("{0}")]
     Lesson(Diagnostic),
     /// An inverse-kinematics target is out of reach and the file does not say
     /// `expect = "unreachable"` (exit 2; `solve` still prints the page that explains why).
-    #[error(
-        "error: {why}\n  --> {file}\n  = hint: to keep the page, add expect = \"unreachable\" at the top of the file\n"
-    )]
+    #[error("{}", Diagnostic::file(.file, .why.as_str())
+        .hint("to keep the page, add expect = \"unreachable\" at the top of the file"))]
     Unreachable {
         /// The problem file.
         file: String,
@@ -36,7 +35,7 @@ pub enum BuildError {
         why: String,
     },
     /// The output could not be written (exit 2).
-    #[error("error: cannot write the book: {error}\n  --> {path}\n")]
+    #[error("{}", Diagnostic::file(.path, format!("cannot write the book: {}", .error)))]
     Io {
         /// The path that could not be written.
         path: String,

@@ -15,6 +15,7 @@ use std::path::Path;
 use std::process::ExitCode;
 
 use kinematex::book;
+use kinematex::problem::diag::Diagnostic;
 use kinematex::render::templates::Templates;
 
 /// Writes to standard output. A reader that stops reading (`| head -1`: a broken pipe) ends
@@ -29,10 +30,15 @@ pub(crate) fn out(text: &str) -> Result<(), ExitCode> {
         Ok(()) => Ok(()),
         Err(e) if e.kind() == ErrorKind::BrokenPipe => Err(ExitCode::SUCCESS),
         Err(e) => {
-            err(&format!("error: cannot write to standard output: {e}\n"));
+            err(&Diagnostic::general(format!("cannot write to standard output: {e}")).to_string());
             Err(ExitCode::from(2))
         }
     }
+}
+
+/// An error about a file as a whole, as the one diagnostic renderer prints it.
+pub(crate) fn file_error(file: &Path, message: impl std::fmt::Display) {
+    err(&Diagnostic::file(&file.display().to_string(), message.to_string()).to_string());
 }
 
 /// Writes to standard error; a failure there has nowhere to be reported.

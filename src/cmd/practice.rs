@@ -3,6 +3,7 @@
 use std::process::ExitCode;
 
 use kinematex::Lang;
+use kinematex::problem::diag::Diagnostic;
 
 use super::{err, out};
 use crate::PracticeFormat;
@@ -26,10 +27,14 @@ pub(crate) fn run(
         }
     }
     if count == 0 || count > practice::MAX_COUNT {
-        err(&format!(
-            "error: --count {count} is out of range\n  = expected: a number of questions from 1 to {}\n",
-            practice::MAX_COUNT
-        ));
+        err(
+            &Diagnostic::general(format!("--count {count} is out of range"))
+                .expected(format!(
+                    "a number of questions from 1 to {}",
+                    practice::MAX_COUNT
+                ))
+                .to_string(),
+        );
         return ExitCode::from(2);
     }
     // One HTML page holds a bounded number of questions: refused before any is made.

@@ -10,7 +10,7 @@ use kinematex::render::latex;
 use kinematex::render::site;
 use kinematex::render::templates::Templates;
 
-use super::{err, is_lesson, out, templates};
+use super::{err, file_error, is_lesson, out, templates};
 use crate::Format;
 
 pub(crate) fn run(
@@ -42,7 +42,7 @@ pub(crate) fn run(
             Ok(body) if standalone => latex::standalone(&body, lang),
             Ok(body) => body,
             Err(e) => {
-                err(&format!("error: {e}\n  --> {}\n", file.display()));
+                file_error(file, &e);
                 return ExitCode::from(2);
             }
         },
@@ -50,18 +50,20 @@ pub(crate) fn run(
         Format::Html => match site::solution_page(s, &templates, lang) {
             Ok(page) => page,
             Err(e) => {
-                err(&format!("error: {}\n  --> {}\n", e.message, file.display()));
+                file_error(file, &e.message);
                 return ExitCode::from(2);
             }
         },
     };
     if text.len() > book::MAX_PAGE_BYTES {
-        err(&format!(
-            "error: the page is {} bytes; pages are at most {}\n  --> {}\n",
-            text.len(),
-            book::MAX_PAGE_BYTES,
-            file.display()
-        ));
+        file_error(
+            file,
+            format!(
+                "the page is {} bytes; pages are at most {}",
+                text.len(),
+                book::MAX_PAGE_BYTES
+            ),
+        );
         return ExitCode::from(2);
     }
     if let Err(code) = out(&text) {
@@ -103,7 +105,7 @@ fn solve_lesson(
         ) {
             Ok(page) => page,
             Err(e) => {
-                err(&format!("error: {}\n  --> {}\n", e.message, file.display()));
+                file_error(file, &e.message);
                 return ExitCode::from(2);
             }
         },
@@ -117,7 +119,7 @@ fn solve_lesson(
             let body = match latex::page(&checked.lesson.markdown, &figures) {
                 Ok(body) => body,
                 Err(e) => {
-                    err(&format!("error: {e}\n  --> {}\n", file.display()));
+                    file_error(file, &e);
                     return ExitCode::from(2);
                 }
             };
@@ -128,10 +130,10 @@ fn solve_lesson(
             }
         }
         Format::Json => {
-            err(&format!(
-                "error: a lesson is written as Markdown, LaTeX or HTML: use --format markdown, latex or html\n  --> {}\n",
-                file.display()
-            ));
+            file_error(
+                file,
+                "a lesson is written as Markdown, LaTeX or HTML: use --format markdown, latex or html",
+            );
             return ExitCode::from(2);
         }
     };

@@ -73,7 +73,7 @@ pub enum CodegenError {
     #[error("{0}")]
     Input(Box<Diagnostic>),
     /// The derivation failed its check (exit 1) or passed a budget (exit 2).
-    #[error("error: {error}\n  --> {file}\n")]
+    #[error("{}", Diagnostic::file(.file, .error.to_string()))]
     Solve {
         /// The problem file.
         file: String,

@@ -10,7 +10,7 @@ pub enum ConvertError {
     #[error("{0}")]
     Input(Box<Diagnostic>),
     /// The converted file does not load back, or does not give the original's result (exit 1).
-    #[error("error: the converted file does not give the same {what}: {detail}\n  --> {file}\n")]
+    #[error("{}", Diagnostic::file(.file, format!("the converted file does not give the same {}: {}", .what, .detail)))]
     Disproved {
         /// The problem file.
         file: String,
@@ -21,9 +21,8 @@ pub enum ConvertError {
     },
     /// The proof needs a product beyond the limits of the canonical form (exit 2, as for a
     /// chain too large to solve).
-    #[error(
-        "error: the conversion cannot be proven: {detail}\n  --> {file}\n  = hint: see the guide, Budgets and limits\n"
-    )]
+    #[error("{}", Diagnostic::file(.file, format!("the conversion cannot be proven: {}", .detail))
+        .hint("see the guide, Budgets and limits"))]
     TooLarge {
         /// The problem file.
         file: String,

@@ -21,7 +21,7 @@ pub enum GradeError {
     #[error("{0}")]
     Input(#[from] Diagnostic),
     /// The problem could not be solved.
-    #[error("error: the problem {file} does not solve: {error}\n")]
+    #[error("{}", Diagnostic::file(.file, format!("the problem does not solve: {}", .error)))]
     Problem {
         /// The problem file.
         file: String,

@@ -329,14 +329,20 @@ pub fn html_fits(topics: &[Topic], count: usize) -> Result<(), PracticeError> {
         id: String::new(),
         problem: String::new(),
         error: format!(
-            "--count {count}: the HTML page of {count} questions could pass the page limit of {limit} bytes\n  = expected: at most {fitting} questions with --format html ({} in turn; a question adds at most {least} to {most} bytes to the page, by its topic)\n  = hint: ask for --count {fitting} or fewer, or write the set with --format markdown or --format json",
+            "--count {count}: the HTML page of {count} questions could pass the page limit of {limit} bytes"
+        ),
+        exit_code: 2,
+        expected: Some(format!(
+            "at most {fitting} questions with --format html ({} in turn; a question adds at most {least} to {most} bytes to the page, by its topic)",
             if used.len() == every.len() {
                 "every topic".to_string()
             } else {
                 names.join(", ")
             },
-        ),
-        exit_code: 2,
+        )),
+        hint: Some(format!(
+            "ask for --count {fitting} or fewer, or write the set with --format markdown or --format json"
+        )),
     })
 }
 
@@ -359,6 +365,8 @@ pub fn html(set: &PracticeSet, lang: Lang) -> Result<String, PracticeError> {
         problem: String::new(),
         error: e.message,
         exit_code: 2,
+        expected: None,
+        hint: None,
     })
 }
 

@@ -3,6 +3,7 @@
 
 use serde_json::{Map, Value, json};
 
+use crate::problem::diag::Diagnostic;
 use crate::solution::Solution;
 
 use super::choices::{self, Choice};
@@ -64,18 +65,28 @@ pub struct PracticeError {
     pub error: String,
     /// 1 for a failed verification, 2 otherwise (as `solve`).
     pub exit_code: u8,
+    /// What was expected, for an error of the command line (`--count`).
+    pub expected: Option<String>,
+    /// How to fix it, if there is a hint.
+    pub hint: Option<String>,
 }
 
 impl std::fmt::Display for PracticeError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        if self.id.is_empty() {
-            return writeln!(f, "error: {}", self.error);
-        }
-        write!(
-            f,
-            "error: practice question {} could not be solved: {}\n  = problem:\n{}",
-            self.id, self.error, self.problem
-        )
+        let d = if self.id.is_empty() {
+            Diagnostic::general(self.error.as_str())
+        } else {
+            Diagnostic::general(format!(
+                "practice question {} could not be solved: {}",
+                self.id, self.error
+            ))
+            .note("problem", self.problem.as_str())
+        };
+        let d = match &self.expected {
+            Some(e) => d.expected(e.as_str()),
+            None => d,
+        };
+        write!(f, "{}", d.maybe_hint(self.hint.clone()))
     }
 }
 
@@ -88,6 +99,8 @@ impl PracticeError {
             problem: problem.to_string(),
             error,
             exit_code,
+            expected: None,
+            hint: None,
         }
     }
 }

@@ -7,6 +7,7 @@ use crate::kinds::TopicDef;
 use crate::kinds::common::practice::Draft;
 use crate::kinds::common::rng::Rng;
 use crate::kinds::kind::{Results, Shown};
+use crate::problem::diag::Diagnostic;
 use crate::solution::Msg;
 
 /// A topic of questions: one template, declared by its kind ([`TopicDef`]).
@@ -102,17 +103,13 @@ pub struct UnknownTopic {
 
 impl std::fmt::Display for UnknownTopic {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let names = Topic::names();
-        write!(
-            f,
-            "error: there is no practice topic `{}`\n  = expected: one of {}\n",
-            shown(&self.given),
-            names.join(", ")
-        )?;
-        if let Some(n) = self.nearest {
-            writeln!(f, "  = hint: did you mean `{n}`?")?;
-        }
-        Ok(())
+        let d = Diagnostic::general(format!(
+            "there is no practice topic `{}`",
+            shown(&self.given)
+        ))
+        .expected(format!("one of {}", Topic::names().join(", ")))
+        .maybe_hint(self.nearest.map(|n| format!("did you mean `{n}`?")));
+        write!(f, "{d}")
     }
 }
 

@@ -3,7 +3,7 @@
 //! names the file, the line and column, the field, what was expected and a hint.
 
 pub(crate) mod coords;
-pub(crate) mod diag;
+pub mod diag;
 pub(crate) mod header;
 
 use std::ops::Range;

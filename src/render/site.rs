@@ -55,7 +55,7 @@ pub(crate) struct Outline<'a> {
 /// A page of the site that could not be written: its math could not be typeset, it would
 /// be larger than [`MAX_PAGE_BYTES`], or it would make a request outside the site's folder.
 #[derive(Debug, thiserror::Error)]
-#[error("{message}\n  --> {file}")]
+#[error("{}", crate::problem::diag::Diagnostic::file(.file, .message.as_str()))]
 pub struct PageError {
     /// The file the page was made from.
     pub(crate) file: String,

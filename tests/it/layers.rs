@@ -1208,3 +1208,101 @@ fn the_size_rule_counts_the_lines_before_the_test_module() {
         assert_eq!(size_violations(&files, 3, waiting), expected, "{name}");
     }
 }
+
+// ---- One diagnostic renderer --------------------------------------------------------------
+
+/// What an error written by hand looks like: the renderer's own marks, spelt out in a string.
+const HAND_WRITTEN: &[&str] = &[
+    "\"error: ",
+    "\\n  --> ",
+    "= hint: ",
+    "= expected: ",
+    "= field: ",
+];
+
+/// Every line of a source (before its tests, outside comments) that writes an error by hand
+/// instead of through `problem::diag::Diagnostic`, as `file:line: text`.
+fn hand_written_errors(files: &[(String, String)]) -> Vec<String> {
+    let mut out = Vec::new();
+    for (rel, text) in files {
+        if rel.starts_with("src/problem/diag/") {
+            continue;
+        }
+        for (i, line) in text.lines().take(lines_before_tests(text)).enumerate() {
+            let code = line.trim_start();
+            if code.starts_with("//") {
+                continue;
+            }
+            if HAND_WRITTEN.iter().any(|m| code.contains(m)) {
+                out.push(format!("{rel}:{}: {}", i + 1, code));
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn every_error_is_printed_through_the_one_diagnostic_renderer() {
+    let dir = root();
+    let mut files = Vec::new();
+    rust_files(&dir, &dir.join("src"), &mut files);
+    let found = hand_written_errors(&files);
+    assert!(
+        found.is_empty(),
+        "errors written by hand (build a Diagnostic: Diagnostic::file, Diagnostic::general):\n    {}",
+        found.join("\n    ")
+    );
+}
+
+#[test]
+fn the_renderer_rule_finds_errors_written_by_hand() {
+    // (name, file, text, how many lines it finds)
+    let cases: &[(&str, &str, &str, usize)] = &[
+        (
+            "a message by format",
+            "src/a.rs",
+            "err(&format!(\"error: {e}\\n\"));\n",
+            1,
+        ),
+        (
+            "a location by hand",
+            "src/a.rs",
+            "#[error(\"{m}\\n  --> {file}\")]\n",
+            1,
+        ),
+        (
+            "a hint by hand",
+            "src/a.rs",
+            "writeln!(f, \"  = hint: {h}\")?;\n",
+            1,
+        ),
+        (
+            "a comment may show one",
+            "src/a.rs",
+            "/// error: x\n// \"error: x\"\n",
+            0,
+        ),
+        (
+            "the renderer itself",
+            "src/problem/diag/mod.rs",
+            "\"error: \"\n",
+            0,
+        ),
+        (
+            "in the tests",
+            "src/a.rs",
+            "fn f() {}\n#[cfg(test)]\nmod tests {\n\"error: x\"\n}\n",
+            0,
+        ),
+        (
+            "a Diagnostic",
+            "src/a.rs",
+            "Diagnostic::file(f, \"the file is empty\")\n",
+            0,
+        ),
+    ];
+    for (name, file, text, n) in cases {
+        let files = vec![(file.to_string(), text.to_string())];
+        assert_eq!(hand_written_errors(&files).len(), *n, "{name}");
+    }
+}

@@ -28,13 +28,20 @@ pub struct Diagnostic {
     pub expected: Option<String>,
     /// How to fix it, if there is a hint.
     pub hint: Option<String>,
+    /// Further notes, each with its name (`problem`), shown before the hint.
+    pub notes: Vec<(&'static str, String)>,
 }
 
+/// Where in a file: the line, the column and the width of the marked part, and the line.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Location {
+    /// The line, from 1.
     pub line: usize,
+    /// The column, in characters, from 1.
     pub column: usize,
+    /// The marked part's width, in characters.
     pub width: usize,
+    /// The text of the line.
     pub source_line: String,
 }
 
@@ -78,6 +85,7 @@ impl Source<'_> {
             message: message.into(),
             expected: None,
             hint: None,
+            notes: Vec::new(),
         }
     }
 }
@@ -91,7 +99,7 @@ fn floor_char(s: &str, mut i: usize) -> usize {
 
 impl Diagnostic {
     /// A diagnostic about a whole file (unreadable, empty, not UTF-8 at a known line).
-    pub(crate) fn file(file: &str, message: impl Into<String>) -> Diagnostic {
+    pub fn file(file: &str, message: impl Into<String>) -> Diagnostic {
         Diagnostic {
             file: file.to_string(),
             at: None,
@@ -99,7 +107,19 @@ impl Diagnostic {
             message: message.into(),
             expected: None,
             hint: None,
+            notes: Vec::new(),
         }
+    }
+
+    /// A diagnostic about the command line or the run, not about a file (`--count 0`).
+    pub fn general(message: impl Into<String>) -> Diagnostic {
+        Diagnostic::file("", message)
+    }
+
+    /// A further note, shown as `= name: text` before the hint.
+    pub(crate) fn note(mut self, name: &'static str, text: impl Into<String>) -> Self {
+        self.notes.push((name, text.into()));
+        self
     }
 
     pub(crate) fn field(mut self, field: impl Into<String>) -> Self {
@@ -107,12 +127,14 @@ impl Diagnostic {
         self
     }
 
-    pub(crate) fn expected(mut self, e: impl Into<String>) -> Self {
+    /// What was expected.
+    pub fn expected(mut self, e: impl Into<String>) -> Self {
         self.expected = Some(e.into());
         self
     }
 
-    pub(crate) fn hint(mut self, h: impl Into<String>) -> Self {
+    /// How to fix it.
+    pub fn hint(mut self, h: impl Into<String>) -> Self {
         self.hint = Some(h.into());
         self
     }
@@ -232,12 +254,24 @@ impl fmt::Display for Diagnostic {
                 // The line's number and ` | ` stand before the line.
                 width += at.line.to_string().len() + 3;
             }
+            None if file.is_empty() => {}
             None => report = report.element(Origin::path(&file)),
         }
-        for (level, name, text) in &notes {
+        let further: Vec<(&str, String)> = (self.notes.iter())
+            .map(|(name, text)| (*name, safe(text, MAX_TEXT)))
+            .collect();
+        let [field, expected, hint] = &notes;
+        for (level, name, text) in [field, expected] {
             if let Some(text) = text {
                 report = report.element(level.clone().with_name(*name).message(text));
             }
+        }
+        for (name, text) in &further {
+            report = report.element(Level::NOTE.with_name(*name).message(text));
+        }
+        let (level, name, text) = hint;
+        if let Some(text) = text {
+            report = report.element(level.clone().with_name(*name).message(text));
         }
         let renderer = Renderer::plain().term_width(width);
         writeln!(f, "{}", renderer.render(&[report]))
@@ -321,6 +355,7 @@ mod tests {
             }),
             field: Some("f".into()),
             message: "m\u{1b}".into(),
+            notes: Vec::new(),
             expected: Some("e".into()),
             hint: Some("h".into()),
         }
