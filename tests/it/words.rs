@@ -222,3 +222,50 @@ fn standard_tables_keep_i() {
         "{heads:?}"
     );
 }
+
+/// The chapters that go past the lecture notes (six-joint inverse kinematics, motion, dynamics):
+/// their lessons say so at the start, and every sentence of them that speaks of the notes says
+/// where the notes end or that the page goes beyond them, never that the notes teach it.
+#[test]
+fn lessons_past_the_notes_say_so() {
+    let mut lessons = 0;
+    let mut wrong = Vec::new();
+    for (path, text) in pages() {
+        let chapter = path
+            .parent()
+            .and_then(|p| p.file_name())
+            .and_then(|n| n.to_str());
+        if !matches!(chapter, Some("ik-spatial" | "motion" | "dynamics"))
+            || !text.contains("Every formula on this page is proven")
+        {
+            continue;
+        }
+        lessons += 1;
+        let opening = sentences(&text)
+            .into_iter()
+            .skip(1)
+            .take(2)
+            .collect::<String>();
+        if !opening.to_lowercase().contains("beyond the notes") {
+            wrong.push(format!(
+                "{}: does not open by going beyond the notes",
+                path.display()
+            ));
+        }
+        for s in sentences(&text).iter().filter(|s| s.contains("notes")) {
+            let l = s.to_lowercase();
+            if !l.contains("beyond the notes") && !l.contains("notes end") {
+                wrong.push(format!("{}: {s}", path.display()));
+            }
+        }
+    }
+    assert!(
+        lessons >= 6,
+        "only {lessons} lessons in the chapters past the notes"
+    );
+    assert!(
+        wrong.is_empty(),
+        "lessons past the notes that speak of the notes otherwise:\n{}",
+        wrong.join("\n")
+    );
+}
