@@ -76,6 +76,10 @@ enum Command {
         file: PathBuf,
         #[arg(long, value_enum, default_value = "markdown")]
         format: Format,
+        /// The file to write (default: standard output). A Markdown page's figures are written
+        /// beside it; on standard output they are named, not linked.
+        #[arg(short = 'o', long = "out")]
+        out: Option<PathBuf>,
         /// With `--format latex`: a whole document (preamble, `\begin{document}` …
         /// `\end{document}`) that pdflatex compiles, instead of a fragment.
         #[arg(long)]
@@ -219,6 +223,7 @@ fn main() -> ExitCode {
         Command::Solve {
             file,
             format,
+            out: to,
             standalone,
             templates,
             page,
@@ -232,7 +237,14 @@ fn main() -> ExitCode {
                 );
                 return ExitCode::from(2);
             }
-            cmd::solve::run(&file, format, standalone, templates.as_deref(), page.into())
+            cmd::solve::run(
+                &file,
+                format,
+                to.as_deref(),
+                standalone,
+                templates.as_deref(),
+                page.into(),
+            )
         }
         Command::Check {
             paths,

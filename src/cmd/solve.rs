@@ -10,22 +10,33 @@ use kinematex::render::latex;
 use kinematex::render::site;
 use kinematex::render::templates::Templates;
 
-use super::{err, file_error, is_lesson, out, templates};
+use super::{err, file_error, is_lesson, out, templates, write_file};
 use crate::Format;
 
 pub(crate) fn run(
     file: &Path,
     format: Format,
+    to: Option<&Path>,
     standalone: bool,
     dir: Option<&Path>,
     lang: Lang,
 ) -> ExitCode {
+    if let Some(t) = to
+        && let Err(d) = kinematex::output::not_the_input(
+            file,
+            t,
+            "the page would overwrite the file it is made from",
+        )
+    {
+        err(&d.to_string());
+        return ExitCode::from(2);
+    }
     let templates = match templates(dir) {
         Ok(t) => t,
         Err(code) => return code,
     };
     if is_lesson(file) {
-        return solve_lesson(file, format, standalone, &templates, lang);
+        return solve_lesson(file, format, to, standalone, &templates, lang);
     }
     // The book's verdict: loaded, solved, verified, its page typeset and its links checked.
     let checked = match book::check_file(file, &templates, lang, &kinematex::solve, None) {
@@ -66,7 +77,11 @@ pub(crate) fn run(
         );
         return ExitCode::from(2);
     }
-    if let Err(code) = out(&text) {
+    let figures = match format {
+        Format::Markdown => site::page_figures(s, lang),
+        _ => Vec::new(),
+    };
+    if let Err(code) = emit(file, &text, &figures, None, to, lang) {
         return code;
     }
     // An unreachable target still has a page that explains why, but it is bad input.
@@ -83,6 +98,7 @@ pub(crate) fn run(
 fn solve_lesson(
     file: &Path,
     format: Format,
+    to: Option<&Path>,
     standalone: bool,
     templates: &Templates,
     lang: Lang,
@@ -137,5 +153,81 @@ fn solve_lesson(
             return ExitCode::from(2);
         }
     };
-    out(&text).err().unwrap_or(ExitCode::SUCCESS)
+    let figures = match format {
+        Format::Markdown => checked.lesson.figures.clone(),
+        _ => Vec::new(),
+    };
+    let folder = file.parent().unwrap_or(Path::new("."));
+    emit(file, &text, &figures, Some(folder), to, lang)
+        .err()
+        .unwrap_or(ExitCode::SUCCESS)
+}
+
+/// Writes a page: to standard output, its figures named and not linked (a Markdown page); or
+/// to the file `to`, its figures (`name`, SVG) written beside it first, each whole, as
+/// `<stem>-<name>.svg` after the page's file name (so pages written into one folder keep their
+/// own figures), none over the problem file or a lesson's own figure in `sources`.
+fn emit(
+    file: &Path,
+    text: &str,
+    figures: &[(String, String)],
+    sources: Option<&Path>,
+    to: Option<&Path>,
+    lang: Lang,
+) -> Result<(), ExitCode> {
+    let Some(to) = to else {
+        return if figures.is_empty() {
+            out(text)
+        } else {
+            out(&kinematex::render::markdown::without_figure_files(
+                text, lang,
+            ))
+        };
+    };
+    let beside = to.parent().unwrap_or(Path::new("."));
+    let stem: String = (to
+        .file_stem()
+        .map(|s| s.to_string_lossy())
+        .unwrap_or_default())
+    .chars()
+    .map(|c| match c {
+        'a'..='z' | 'A'..='Z' | '0'..='9' | '-' | '_' | '.' => c,
+        _ => '-',
+    })
+    .collect();
+    let mut page = text.to_string();
+    for (name, svg) in figures {
+        let written = format!("{stem}-{name}.svg");
+        page = page.replace(&format!("]({name}.svg)"), &format!("]({written})"));
+        let path = beside.join(&written);
+        let kept = kinematex::output::not_the_input(
+            file,
+            &path,
+            "a figure would overwrite the file the page is made from",
+        )
+        .and_then(|()| match sources {
+            Some(folder) => figures.iter().try_for_each(|(own, _)| {
+                kinematex::output::not_the_input(
+                    &folder.join(format!("{own}.svg")),
+                    &path,
+                    "a figure would overwrite one of the lesson's own figures: write the page into another folder",
+                )
+            }),
+            None => Ok(()),
+        });
+        if let Err(d) = kept {
+            err(&d.to_string());
+            return Err(ExitCode::from(2));
+        }
+        let code = write_file(&path, svg.as_bytes());
+        if code != ExitCode::SUCCESS {
+            return Err(code);
+        }
+    }
+    let code = write_file(to, page.as_bytes());
+    if code == ExitCode::SUCCESS {
+        Ok(())
+    } else {
+        Err(code)
+    }
 }

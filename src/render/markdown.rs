@@ -19,6 +19,43 @@ struct StepView {
     blocks: Vec<String>,
 }
 
+/// A page for standard output, where no file is written beside it: every image whose link is a
+/// file of the page's folder (its figures: `3d.svg`, a lesson's `common-normal.svg`) becomes a
+/// line that says what the figure shows and how to get it (`solve FILE -o PAGE.md` writes it),
+/// so the page links nothing that does not exist. Links with a scheme (`https:`) or to a page
+/// (`.md`) are kept.
+pub fn without_figure_files(md: &str, lang: Lang) -> String {
+    use pulldown_cmark::{Event, Options, Parser, Tag};
+    let mut out = String::with_capacity(md.len());
+    let mut last = 0;
+    let parser = Parser::new_ext(md, Options::all()).into_offset_iter();
+    for (event, range) in parser {
+        let Event::Start(Tag::Image { dest_url, .. }) = event else {
+            continue;
+        };
+        let url = dest_url.to_string();
+        if url.contains(':') || url.starts_with('/') || url.starts_with('#') || range.start < last {
+            continue;
+        }
+        let whole = &md[range.clone()];
+        // `![ALT](URL)`: the alt text as its author wrote it, Markdown kept.
+        let alt = whole
+            .strip_prefix("![")
+            .and_then(|w| w.rfind("](").map(|i| &w[..i]))
+            .unwrap_or("");
+        out.push_str(&md[last..range.start]);
+        out.push_str(
+            &crate::solution::Words::new(crate::solution::Msg::SolveFigureNotWritten)
+                .with("file", url)
+                .with("alt", alt)
+                .say(lang),
+        );
+        last = range.end;
+    }
+    out.push_str(&md[last..]);
+    out
+}
+
 /// The Markdown page of a solution.
 pub fn markdown(s: &Solution, lang: Lang) -> String {
     let title = md_text(&s.title);

@@ -170,6 +170,11 @@ pub(crate) fn site(
     Ok(files)
 }
 
+/// The figures of a solution's Markdown page, `(name, svg)`: each is linked as `name.svg`.
+pub fn page_figures(s: &Solution, lang: Lang) -> Vec<(String, String)> {
+    figures(s, lang)
+}
+
 /// The figures of a solution, `(name, svg)`, in the order of the page, written in `lang`.
 pub(crate) fn figures(s: &Solution, lang: Lang) -> Vec<(String, String)> {
     s.steps

@@ -35,5 +35,6 @@ mod practice;
 mod printed;
 mod properties;
 mod robots;
+mod solve_out;
 mod tex_injection;
 mod words;
