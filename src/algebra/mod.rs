@@ -8,6 +8,7 @@ pub mod cse;
 pub(crate) mod diff;
 pub mod expr;
 pub(crate) mod factor;
+pub(crate) mod lex;
 pub mod lower;
 pub(crate) mod matrix;
 pub(crate) mod number;

@@ -7,43 +7,23 @@
 //! `MAX_DIGITS` digits in a number, exponents of numbers within ±`MAX_EXP10`. Sums and
 //! products are n-ary nodes built in a loop, so a flat `x + x + … + x` is one level deep and no
 //! walk over the tree (lowering, dropping it) recurses per term.
+//!
+//! The tokens are the one lexer's ([`crate::algebra::lex`], in its [`lex::SCALAR`] syntax); its
+//! refusals are worded here ([`lex_error`]), for the lessons and the answers too.
 
 use std::ops::Range;
 
-use num_bigint::BigInt;
 use num_rational::BigRational;
+
+use crate::algebra::lex::{self, LexError, Token};
+pub(crate) use crate::algebra::lex::{MAX_DIGITS, MAX_EXP10, Unit, read_back, reading_back};
 
 /// The deepest nesting of parentheses, functions and operators accepted.
 pub(crate) const MAX_DEPTH: usize = 64;
 /// The longest expression accepted, in bytes.
 pub(crate) const MAX_LEN: usize = 10_000;
-/// The most digits a number literal may have.
-pub(crate) const MAX_DIGITS: usize = 60;
-/// The largest decimal exponent of a number literal (`1e40`).
-pub(crate) const MAX_EXP10: i64 = 40;
-
 /// The nesting limit while reading back text that kinematex printed itself (see [`read_back`]).
 pub(crate) const READ_BACK_DEPTH: usize = 512;
-
-thread_local! {
-    static READING_BACK: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
-}
-
-/// Runs `f` with the limits for reading back kinematex's own printed text: no limit on the
-/// length, the digits of a number, the exponent of a power or the size of a constant angle
-/// (the printed form of a result can be larger than any input), and nesting up to
-/// [`READ_BACK_DEPTH`] levels. Inputs always get the documented limits.
-pub(crate) fn read_back<T>(f: impl FnOnce() -> T) -> T {
-    let before = READING_BACK.with(|r| r.replace(true));
-    let out = f();
-    READING_BACK.with(|r| r.set(before));
-    out
-}
-
-/// Whether the input limits are lifted (inside [`read_back`]).
-pub(crate) fn reading_back() -> bool {
-    READING_BACK.with(|r| r.get())
-}
 
 /// An error located in the expression text (byte offsets).
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -69,13 +49,6 @@ impl ExprError {
         self.hint = Some(hint.into());
         self
     }
-}
-
-/// The unit written after a number.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Unit {
-    Deg,
-    Rad,
 }
 
 /// A parsed expression with the byte span of each node.
@@ -131,15 +104,6 @@ impl Ast {
     }
 }
 
-#[derive(Debug, Clone, PartialEq)]
-enum Tok {
-    Num(BigRational, Option<Unit>),
-    Ident(String),
-    Op(char),
-    Open,
-    Close,
-}
-
 /// Function names the syntax knows.
 pub(crate) const FUNCTIONS: &[&str] = &["sin", "cos", "sqrt"];
 
@@ -154,7 +118,7 @@ pub fn parse(src: &str) -> Result<Ast, ExprError> {
             ),
         ));
     }
-    let toks = lex(src)?;
+    let toks = lex::tokens(src, &lex::SCALAR).map_err(|e| lex_error(src, e))?;
     if toks.is_empty() {
         return Err(ExprError::new(0..src.len(), "the expression is empty")
             .with_hint("write a number, a symbol or an angle such as \"0\", \"L1\" or \"90deg\""));
@@ -168,11 +132,11 @@ pub fn parse(src: &str) -> Result<Ast, ExprError> {
     let ast = p.expr()?;
     if let Some((t, span)) = p.toks.get(p.pos) {
         let msg = match t {
-            Tok::Close => "unbalanced parenthesis: this `)` has no `(`".to_string(),
+            Token::Op(')') => "unbalanced parenthesis: this `)` has no `(`".to_string(),
             _ => "expected an operator (`+ - * / ^`) or the end of the expression".to_string(),
         };
         let mut e = ExprError::new(span.clone(), msg);
-        if matches!(t, Tok::Ident(_) | Tok::Num(..) | Tok::Open) {
+        if matches!(t, Token::Name(_) | Token::Num(..) | Token::Op('(')) {
             e = e.with_hint("write products with `*`, e.g. `2*L1`");
         }
         return Err(e);
@@ -180,178 +144,59 @@ pub fn parse(src: &str) -> Result<Ast, ExprError> {
     Ok(ast)
 }
 
-fn lex(src: &str) -> Result<Vec<(Tok, Range<usize>)>, ExprError> {
-    let mut out = Vec::new();
-    let chars: Vec<(usize, char)> = src.char_indices().collect();
-    let at = |i: usize| chars.get(i).map(|c| c.1);
-    let off = |i: usize| chars.get(i).map_or(src.len(), |c| c.0);
-    let mut i = 0;
-    while i < chars.len() {
-        let c = chars[i].1;
-        let start = off(i);
-        if c.is_whitespace() {
-            i += 1;
-        } else if c.is_ascii_digit() || (c == '.' && at(i + 1).is_some_and(|d| d.is_ascii_digit()))
-        {
-            let mut j = i;
-            while at(j).is_some_and(|d| d.is_ascii_digit() || d == '.') {
-                j += 1;
-            }
-            let mantissa = &src[start..off(j)];
-            let mut exp10: i64 = 0;
-            // An exponent: e or E, an optional sign, digits (but not the `e` of a unit or name).
-            if matches!(at(j), Some('e' | 'E')) {
-                let mut k = j + 1;
-                if matches!(at(k), Some('+' | '-')) {
-                    k += 1;
-                }
-                if at(k).is_some_and(|d| d.is_ascii_digit()) {
-                    while at(k).is_some_and(|d| d.is_ascii_digit()) {
-                        k += 1;
-                    }
-                    let text = &src[off(j) + 1..off(k)];
-                    exp10 = text.parse::<i64>().unwrap_or(i64::MAX);
-                    if exp10.abs() > MAX_EXP10 && !reading_back() {
-                        return Err(ExprError::new(
-                            start..off(k),
-                            format!(
-                                "the number `{}` is out of range: exponents go up to ±{MAX_EXP10}",
-                                &src[start..off(k)]
-                            ),
-                        ));
-                    }
-                    j = k;
-                }
-            }
-            let value = decimal(mantissa, exp10).map_err(|m| ExprError::new(start..off(j), m))?;
-            // A unit directly after the number.
-            let rest = &src[off(j)..];
-            let (unit, len) = if rest.starts_with("deg") && !ident_continues(&rest[3..]) {
-                (Some(Unit::Deg), 3)
-            } else if rest.starts_with('°') {
-                (Some(Unit::Deg), 1)
-            } else if rest.starts_with("rad") && !ident_continues(&rest[3..]) {
-                (Some(Unit::Rad), 3)
-            } else {
-                (None, 0)
-            };
-            j += len;
-            if unit.is_none() && at(j).is_some_and(|d| d.is_alphabetic() || d == '_') {
-                let mut k = j;
-                while at(k).is_some_and(|d| d.is_alphanumeric() || d == '_') {
-                    k += 1;
-                }
-                return Err(ExprError::new(
-                    start..off(k),
-                    format!(
-                        "`{}` is not a number, a unit or a symbol",
-                        &src[start..off(k)]
-                    ),
-                )
-                .with_hint(format!(
-                    "write products with `*` (`{}*{}`); the units are `deg`, `°` and `rad`",
-                    &src[start..off(j)],
-                    &src[off(j)..off(k)]
-                )));
-            }
-            if unit.is_none()
-                && let Some(e) = spaced_unit(src, start..off(j), &src[off(j)..])
-            {
-                return Err(e);
-            }
-            out.push((Tok::Num(value, unit), start..off(j)));
-            i = j;
-        } else if c.is_alphabetic() || c == '_' {
-            let mut j = i;
-            while at(j).is_some_and(|d| d.is_alphanumeric() || d == '_') {
-                j += 1;
-            }
-            let name = crate::algebra::symbol::spelling(&src[start..off(j)]).map_err(|e| {
-                ExprError::new(start + e.at.start..start + e.at.end, e.message).with_hint(e.hint)
-            })?;
-            out.push((Tok::Ident(name), start..off(j)));
-            i = j;
-        } else if c == '*' && at(i + 1) == Some('*') {
-            out.push((Tok::Op('^'), start..off(i + 2)));
-            i += 2;
-        } else if "+-*/^".contains(c) {
-            out.push((Tok::Op(c), start..off(i + 1)));
-            i += 1;
-        } else if c == '−' {
-            out.push((Tok::Op('-'), start..off(i + 1)));
-            i += 1;
-        } else if c == '(' {
-            out.push((Tok::Open, start..off(i + 1)));
-            i += 1;
-        } else if c == ')' {
-            out.push((Tok::Close, start..off(i + 1)));
-            i += 1;
-        } else {
-            return Err(
-                ExprError::new(start..off(i + 1), format!("unexpected character `{c}`")).with_hint(
-                    "expressions use numbers, symbols, `+ - * / ^`, parentheses, sin, cos and sqrt",
-                ),
-            );
+/// The scalar syntax's wording of a lexer's refusal.
+pub(crate) fn lex_error(src: &str, e: LexError) -> ExprError {
+    match e {
+        LexError::Unexpected { at, c } => ExprError::new(at, format!("unexpected character `{c}`"))
+            .with_hint(
+                "expressions use numbers, symbols, `+ - * / ^`, parentheses, sin, cos and sqrt",
+            ),
+        LexError::TwoPoints { at, mantissa } => ExprError::new(
+            at,
+            format!(
+                "`{}` is not a number: it has two decimal points",
+                &src[mantissa]
+            ),
+        ),
+        LexError::Digits { at, digits } => ExprError::new(
+            at,
+            format!("the number has {digits} digits; at most {MAX_DIGITS} are accepted"),
+        ),
+        LexError::NoDigits { at } => {
+            let text = src[at.clone()].to_string();
+            ExprError::new(at, format!("`{text}` is not a number"))
         }
+        LexError::Exponent { at } => {
+            let text = src[at.clone()].to_string();
+            ExprError::new(
+                at,
+                format!("the number `{text}` is out of range: exponents go up to ±{MAX_EXP10}"),
+            )
+        }
+        LexError::Letters { at, number } => {
+            let (text, num, letters) = (
+                &src[at.clone()],
+                &src[number.clone()],
+                &src[number.end..at.end],
+            );
+            ExprError::new(
+                at.clone(),
+                format!("`{text}` is not a number, a unit or a symbol"),
+            )
+            .with_hint(format!(
+                "write products with `*` (`{num}*{letters}`); the units are `deg`, `°` and `rad`"
+            ))
+        }
+        LexError::SpacedUnit { at, number, unit } => {
+            let num = &src[number];
+            ExprError::new(
+                at,
+                format!("a space between the number {num} and its unit `{unit}`"),
+            )
+            .with_hint(format!("write `{num}{unit}`, with no space"))
+        }
+        LexError::Spelling { at, message, hint } => ExprError::new(at, message).with_hint(hint),
     }
-    Ok(out)
-}
-
-/// `90 deg`: a unit after a space, which would otherwise read as a second symbol.
-fn spaced_unit(src: &str, number: Range<usize>, rest: &str) -> Option<ExprError> {
-    let unit_at = rest.len() - rest.trim_start().len();
-    let after = &rest[unit_at..];
-    if unit_at == 0 {
-        return None;
-    }
-    let unit = ["deg", "rad", "°"]
-        .into_iter()
-        .find(|u| after.starts_with(u) && (*u == "°" || !ident_continues(&after[u.len()..])))?;
-    let end = number.end + unit_at + unit.len();
-    let num = &src[number.clone()];
-    Some(
-        ExprError::new(
-            number.start..end,
-            format!("a space between the number {num} and its unit `{unit}`"),
-        )
-        .with_hint(format!("write `{num}{unit}`, with no space")),
-    )
-}
-
-fn ident_continues(rest: &str) -> bool {
-    rest.chars()
-        .next()
-        .is_some_and(|c| c.is_alphanumeric() || c == '_')
-}
-
-/// The exact value of a decimal literal `123.45` times 10^exp10.
-fn decimal(text: &str, exp10: i64) -> Result<BigRational, String> {
-    let (int, frac) = match text.split_once('.') {
-        Some((a, b)) => (a, b),
-        None => (text, ""),
-    };
-    if frac.contains('.') {
-        return Err(format!(
-            "`{text}` is not a number: it has two decimal points"
-        ));
-    }
-    let digits = format!("{int}{frac}");
-    if digits.len() > MAX_DIGITS && !reading_back() {
-        return Err(format!(
-            "the number has {} digits; at most {MAX_DIGITS} are accepted",
-            digits.len()
-        ));
-    }
-    let n: BigInt = digits
-        .parse()
-        .map_err(|_| format!("`{text}` is not a number"))?;
-    let scale = exp10 - frac.len() as i64;
-    let ten = BigInt::from(10);
-    Ok(if scale >= 0 {
-        BigRational::from_integer(n * ten.pow(scale as u32))
-    } else {
-        BigRational::new(n, ten.pow((-scale) as u32))
-    })
 }
 
 /// One operand as itself, several as one n-ary node spanning them all.
@@ -370,14 +215,14 @@ fn flat(mut parts: Vec<(bool, Ast)>, node: fn(Vec<(bool, Ast)>) -> Node) -> Ast 
 }
 
 struct Parser {
-    toks: Vec<(Tok, Range<usize>)>,
+    toks: Vec<(Token, Range<usize>)>,
     pos: usize,
     depth: usize,
     end: usize,
 }
 
 impl Parser {
-    fn peek(&self) -> Option<&Tok> {
+    fn peek(&self) -> Option<&Token> {
         self.toks.get(self.pos).map(|t| &t.0)
     }
 
@@ -407,7 +252,7 @@ impl Parser {
         self.enter()?;
         let first = self.term()?;
         let mut terms = vec![(false, first)];
-        while let Some(Tok::Op(op @ ('+' | '-'))) = self.peek() {
+        while let Some(Token::Op(op @ ('+' | '-'))) = self.peek() {
             let minus = *op == '-';
             self.pos += 1;
             terms.push((minus, self.term()?));
@@ -419,7 +264,7 @@ impl Parser {
     fn term(&mut self) -> Result<Ast, ExprError> {
         let first = self.unary()?;
         let mut factors = vec![(false, first)];
-        while let Some(Tok::Op(op @ ('*' | '/'))) = self.peek() {
+        while let Some(Token::Op(op @ ('*' | '/'))) = self.peek() {
             let divides = *op == '/';
             self.pos += 1;
             factors.push((divides, self.unary()?));
@@ -429,7 +274,7 @@ impl Parser {
 
     fn unary(&mut self) -> Result<Ast, ExprError> {
         match self.peek() {
-            Some(Tok::Op('-')) => {
+            Some(Token::Op('-')) => {
                 let start = self.here().start;
                 self.pos += 1;
                 self.enter()?;
@@ -440,7 +285,7 @@ impl Parser {
                     node: Node::Neg(Box::new(inner)),
                 })
             }
-            Some(Tok::Op('+')) => {
+            Some(Token::Op('+')) => {
                 self.pos += 1;
                 self.enter()?;
                 let inner = self.unary()?;
@@ -453,7 +298,7 @@ impl Parser {
 
     fn power(&mut self) -> Result<Ast, ExprError> {
         let base = self.atom()?;
-        if let Some(Tok::Op('^')) = self.peek() {
+        if let Some(Token::Op('^')) = self.peek() {
             self.pos += 1;
             self.enter()?;
             let exp = self.unary()?;
@@ -477,16 +322,19 @@ impl Parser {
         };
         self.pos += 1;
         match tok {
-            Tok::Num(q, None) => Ok(Ast {
+            Token::Num(Some(q), None) => Ok(Ast {
                 span,
                 node: Node::Num(q),
             }),
-            Tok::Num(q, Some(u)) => Ok(Ast {
+            Token::Num(Some(q), Some(u)) => Ok(Ast {
                 span,
                 node: Node::Angle(q, u),
             }),
-            Tok::Ident(name) => {
-                if let Some(Tok::Open) = self.peek() {
+            // The scalar syntax reads every number's value; a number without one is not a
+            // number of it.
+            Token::Num(None, _) => Err(ExprError::new(span, "expected a number")),
+            Token::Name(name) => {
+                if let Some(Token::Op('(')) = self.peek() {
                     if !FUNCTIONS.contains(&name.as_str()) {
                         return Err(ExprError::new(span, format!("unknown function `{name}`"))
                             .with_hint(format!("the functions are {}", FUNCTIONS.join(", "))));
@@ -494,7 +342,7 @@ impl Parser {
                     self.pos += 1;
                     let arg = self.expr()?;
                     let close = self.here();
-                    if self.peek() != Some(&Tok::Close) {
+                    if self.peek() != Some(&Token::Op(')')) {
                         return Err(ExprError::new(
                             close,
                             format!("unbalanced parenthesis: `{name}(` is not closed"),
@@ -532,10 +380,10 @@ impl Parser {
                     node: Node::Sym(name),
                 })
             }
-            Tok::Open => {
+            Token::Op('(') => {
                 let inner = self.expr()?;
                 let close = self.here();
-                if self.peek() != Some(&Tok::Close) {
+                if self.peek() != Some(&Token::Op(')')) {
                     return Err(ExprError::new(
                         span,
                         "unbalanced parenthesis: this `(` is not closed",
@@ -548,11 +396,11 @@ impl Parser {
                     node: inner.node,
                 })
             }
-            Tok::Close => Err(ExprError::new(
+            Token::Op(')') => Err(ExprError::new(
                 span,
                 "unbalanced parenthesis: `)` where a value was expected",
             )),
-            Tok::Op(c) => Err(ExprError::new(
+            Token::Op(c) => Err(ExprError::new(
                 span,
                 format!("`{c}` where a value was expected"),
             )),

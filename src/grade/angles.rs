@@ -13,6 +13,7 @@ use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{Signed, ToPrimitive, Zero};
 
+use crate::algebra::lex::{self, LexError, Token, Unit};
 use crate::algebra::number::Number;
 use crate::algebra::parse::MAX_LEN;
 
@@ -187,84 +188,27 @@ fn scale(a: Angle, k: &Scalar) -> Angle {
     }
 }
 
-#[derive(Clone, Debug, PartialEq)]
-enum Tok {
-    Num(BigRational, Option<&'static str>),
-    Ident(String),
-    Op(char),
-}
-
-fn lex(src: &str) -> Result<Vec<(Tok, Range<usize>)>, EvalError> {
-    let mut out = Vec::new();
-    let b: Vec<(usize, char)> = src.char_indices().collect();
-    let off = |i: usize| b.get(i).map_or(src.len(), |c| c.0);
-    let mut i = 0;
-    while i < b.len() {
-        let c = b[i].1;
-        let start = off(i);
-        if c.is_whitespace() {
-            i += 1;
-        } else if c.is_ascii_digit() || c == '.' {
-            let mut j = i;
-            while j < b.len() && (b[j].1.is_ascii_digit() || b[j].1 == '.') {
-                j += 1;
-            }
-            let text = &src[start..off(j)];
-            let q = decimal(text)
-                .ok_or_else(|| error(start..off(j), format!("`{text}` is not a number")))?;
-            let rest = &src[off(j)..];
-            let unit = if rest.starts_with("deg")
-                && !rest[3..].starts_with(|c: char| c.is_alphanumeric() || c == '_')
-            {
-                j += 3;
-                Some("deg")
-            } else if rest.starts_with('°') {
-                j += 1;
-                Some("deg")
-            } else if rest.starts_with("rad")
-                && !rest[3..].starts_with(|c: char| c.is_alphanumeric() || c == '_')
-            {
-                j += 3;
-                Some("rad")
-            } else {
-                None
-            };
-            out.push((Tok::Num(q, unit), start..off(j)));
-            i = j;
-        } else if c.is_alphabetic() || c == '_' {
-            let mut j = i;
-            while j < b.len() && (b[j].1.is_alphanumeric() || b[j].1 == '_') {
-                j += 1;
-            }
-            let word = src[start..off(j)].replace('θ', "theta");
-            out.push((Tok::Ident(word), start..off(j)));
-            i = j;
-        } else if "+-*/^(),".contains(c) {
-            out.push((Tok::Op(c), start..off(i + 1)));
-            i += 1;
-        } else if c == '−' {
-            out.push((Tok::Op('-'), start..off(i + 1)));
-            i += 1;
-        } else {
-            return Err(
-                error(start..off(i + 1), format!("unexpected character `{c}`"))
-                    .hint("write numbers, angles (30deg, pi/6), names and + - * / ^ ( )"),
-            );
+/// The tokens of an answer; a refusal in the answers' words.
+fn answer_tokens(src: &str) -> Result<Vec<(Token, Range<usize>)>, EvalError> {
+    lex::tokens(src, &lex::ANSWER).map_err(|e| match e {
+        LexError::Unexpected { at, c } => error(at, format!("unexpected character `{c}`"))
+            .hint("write numbers, angles (30deg, pi/6), names and + - * / ^ ( )"),
+        LexError::TwoPoints { at, .. }
+        | LexError::Digits { at, .. }
+        | LexError::NoDigits { at } => {
+            let text = &src[at.clone()];
+            error(at.clone(), format!("`{text}` is not a number"))
         }
-    }
-    Ok(out)
-}
-
-/// A decimal literal exactly (`0.8` is 4/5).
-fn decimal(text: &str) -> Option<BigRational> {
-    let (int, frac) = text.split_once('.').unwrap_or((text, ""));
-    if frac.contains('.') || (int.is_empty() && frac.is_empty()) || text.len() > 60 {
-        return None;
-    }
-    let digits = format!("{int}{frac}");
-    let n: BigInt = digits.parse().ok()?;
-    let d = num_traits::pow(BigInt::from(10), frac.len());
-    Some(BigRational::new(n, d))
+        // Refusals of other syntaxes' rules, in the scalar syntax's words.
+        e => {
+            let e = crate::algebra::parse::lex_error(src, e);
+            EvalError {
+                span: e.span,
+                message: e.message,
+                hint: e.hint,
+            }
+        }
+    })
 }
 
 /// Whether a text is a decimal answer: one number written with decimals, signed, in degrees
@@ -291,7 +235,7 @@ pub(crate) fn is_decimal_answer(text: &str) -> bool {
 pub(crate) type Lookup<'a> = dyn Fn(&str) -> Option<Result<Val, EvalError>> + 'a;
 
 struct P<'a> {
-    toks: Vec<(Tok, Range<usize>)>,
+    toks: Vec<(Token, Range<usize>)>,
     pos: usize,
     end: usize,
     depth: usize,
@@ -311,7 +255,7 @@ pub(crate) fn eval(src: &str, names: &Lookup) -> Result<Val, EvalError> {
         )
         .hint("write the angle in a shorter form"));
     }
-    let toks = lex(src)?;
+    let toks = answer_tokens(src)?;
     if toks.is_empty() {
         return Err(error(0..src.len(), "the value is empty")
             .hint("write an angle such as \"30deg\", \"pi/6\" or \"acos(1/32)\""));
@@ -334,7 +278,7 @@ pub(crate) fn eval(src: &str, names: &Lookup) -> Result<Val, EvalError> {
 }
 
 impl P<'_> {
-    fn peek(&self) -> Option<&Tok> {
+    fn peek(&self) -> Option<&Token> {
         self.toks.get(self.pos).map(|t| &t.0)
     }
 
@@ -345,7 +289,7 @@ impl P<'_> {
     }
 
     fn eat(&mut self, c: char) -> bool {
-        if self.peek() == Some(&Tok::Op(c)) {
+        if self.peek() == Some(&Token::Op(c)) {
             self.pos += 1;
             true
         } else {
@@ -477,27 +421,28 @@ impl P<'_> {
         };
         self.pos += 1;
         match tok {
-            Tok::Num(q, unit) => {
+            Token::Num(None, _) => Err(error(span, "expected a number")),
+            Token::Num(Some(q), unit) => {
                 let n = Number::rational(q.clone());
                 Ok(match unit {
-                    Some("deg") => Val::A(Angle {
+                    Some(Unit::Deg) => Val::A(Angle {
                         float: q.to_f64().unwrap_or(f64::NAN).to_radians(),
                         cs: None,
                         deg: Some(q),
                     }),
-                    Some(_) => Val::A(Angle::of_radians(&num(n))),
+                    Some(Unit::Rad) => Val::A(Angle::of_radians(&num(n))),
                     None => Val::S(num(n)),
                 })
             }
-            Tok::Op('(') => {
+            Token::Op('(') => {
                 let v = self.sum()?;
                 if !self.eat(')') {
                     return Err(error(self.span(), "expected `)`").hint("every `(` needs its `)`"));
                 }
                 Ok(v)
             }
-            Tok::Op(c) => Err(error(span, format!("unexpected `{c}`"))),
-            Tok::Ident(w) => self.word(&w, span),
+            Token::Op(c) => Err(error(span, format!("unexpected `{c}`"))),
+            Token::Name(w) => self.word(&w, span),
         }
     }
 
@@ -746,5 +691,24 @@ mod tests {
         // A power too large for the exact numbers is only inexact, never a hang.
         let v = eval("((((1.5^32)^32)^32)^32)^32", &none).unwrap().scalar();
         assert!(v.exact.is_none_or(|n| n.is_out_of_range()));
+    }
+
+    #[test]
+    fn numbers_have_the_input_syntax_limit_of_digits() {
+        // 60 digits, the limit of every number of the input syntax, the point not counted.
+        let sixty = format!("{}.{}", "1".repeat(30), "5".repeat(30));
+        assert!(eval(&sixty, &none).is_ok(), "{sixty}");
+        let e = eval(&format!("2*{sixty}5"), &none).unwrap_err();
+        assert_eq!(e.span, 2..64);
+        assert_eq!(e.message, format!("`{sixty}5` is not a number"));
+        // A number's refusals in the answers' words, at the number.
+        for (text, span, message) in [
+            ("1 + 1.2.3", 4..9, "`1.2.3` is not a number"),
+            ("2 * .", 4..5, "`.` is not a number"),
+            ("30deg $", 6..7, "unexpected character `$`"),
+        ] {
+            let e = eval(text, &none).unwrap_err();
+            assert_eq!((e.span, e.message.as_str()), (span, message), "{text}");
+        }
     }
 }

@@ -12,6 +12,8 @@
 
 use std::ops::Range;
 
+use crate::algebra::lex::{self, LexError, Token};
+use crate::algebra::parse as scalar;
 use crate::problem::diag::{Diagnostic, Source, nearest};
 
 /// The deepest nesting accepted (as in the scalar syntax).
@@ -126,13 +128,6 @@ pub(crate) struct Located {
     pub(crate) statement: Statement,
 }
 
-#[derive(Clone, Debug, PartialEq)]
-enum Tok {
-    Num,
-    Ident(String),
-    Op(char),
-}
-
 /// The statements of a block, for tests: `text` is the file, `content` the block's content.
 #[cfg(test)]
 pub(crate) fn statements(
@@ -215,7 +210,7 @@ pub(crate) fn statement(
             )
             .hint("split it with `let` names"));
     }
-    let toks = lex(src, text, span.clone())?;
+    let toks = statement_tokens(src, text, span.clone())?;
     let mut p = Parser {
         src,
         toks,
@@ -227,102 +222,46 @@ pub(crate) fn statement(
     Ok(Located { span, statement })
 }
 
-fn ident_char(c: char) -> bool {
-    c.is_alphanumeric() || c == '_'
-}
-
-fn lex(
+/// The tokens of a statement, at their spans in the file; a refusal in the lesson's words.
+fn statement_tokens(
     src: &Source,
     text: &str,
     span: Range<usize>,
-) -> Result<Vec<(Tok, Range<usize>)>, Diagnostic> {
-    let mut out = Vec::new();
-    let s = &text[span.clone()];
-    let chars: Vec<(usize, char)> = s.char_indices().collect();
-    let at = |i: usize| chars.get(i).map(|c| c.1);
-    let off = |i: usize| span.start + chars.get(i).map_or(s.len(), |c| c.0);
-    let mut i = 0;
-    while i < chars.len() {
-        let c = chars[i].1;
-        let start = off(i);
-        if c.is_whitespace() {
-            i += 1;
-        } else if c.is_ascii_digit() || (c == '.' && at(i + 1).is_some_and(|d| d.is_ascii_digit()))
-        {
-            let mut j = i;
-            while at(j).is_some_and(|d| d.is_ascii_digit() || d == '.') {
-                j += 1;
-            }
-            if matches!(at(j), Some('e' | 'E')) {
-                let mut k = j + 1;
-                if matches!(at(k), Some('+' | '-')) {
-                    k += 1;
-                }
-                if at(k).is_some_and(|d| d.is_ascii_digit()) {
-                    while at(k).is_some_and(|d| d.is_ascii_digit()) {
-                        k += 1;
-                    }
-                    j = k;
-                }
-            }
-            // A unit, or letters that the scalar parser refuses with its own message.
-            if at(j) == Some('°') {
-                j += 1;
-            } else {
-                while at(j).is_some_and(ident_char) {
-                    j += 1;
-                }
-            }
-            out.push((Tok::Num, start..off(j)));
-            i = j;
-        } else if c.is_alphabetic() || c == '_' {
-            let mut j = i;
-            while at(j).is_some_and(ident_char) {
-                j += 1;
-            }
-            let name = crate::algebra::symbol::spelling(&s[chars[i].0..off(j) - span.start])
-                .map_err(|e| {
-                    src.error(start + e.at.start..start + e.at.end, e.message)
-                        .hint(e.hint)
-                })?;
-            out.push((Tok::Ident(name), start..off(j)));
-            i = j;
-        } else if c == '*' && at(i + 1) == Some('*') {
-            out.push((Tok::Op('^'), start..off(i + 2)));
-            i += 2;
-        } else if "+-*/^()[],;=".contains(c) {
-            out.push((Tok::Op(c), start..off(i + 1)));
-            i += 1;
-        } else if c == '−' {
-            out.push((Tok::Op('-'), start..off(i + 1)));
-            i += 1;
-        } else if c == '·' || c == '×' {
-            out.push((Tok::Op('*'), start..off(i + 1)));
-            i += 1;
-        } else {
-            return Err(src
-                .error(start..off(i + 1), format!("unexpected character `{c}`"))
-                .expected("a number, a name, `+ - * / ^`, parentheses, `[ ; ]`, `,` or `=`")
-                .hint("one statement a line; `#` starts a comment"));
+) -> Result<Vec<(Token, Range<usize>)>, Diagnostic> {
+    let shift = |r: Range<usize>| r.start + span.start..r.end + span.start;
+    match lex::tokens(&text[span.clone()], &lex::LESSON) {
+        Ok(toks) => Ok(toks.into_iter().map(|(t, r)| (t, shift(r))).collect()),
+        Err(LexError::Unexpected { at, c }) => Err(src
+            .error(shift(at), format!("unexpected character `{c}`"))
+            .expected("a number, a name, `+ - * / ^`, parentheses, `[ ; ]`, `,` or `=`")
+            .hint("one statement a line; `#` starts a comment")),
+        // A misspelt name, and (should the lesson's syntax read numbers) a number's refusal,
+        // in the scalar syntax's words.
+        Err(e) => {
+            let e = scalar::lex_error(text, e.shifted(span.start));
+            let d = src.error(e.span, e.message);
+            Err(match e.hint {
+                Some(h) => d.hint(h),
+                None => d,
+            })
         }
     }
-    Ok(out)
 }
 
 struct Parser<'a> {
     src: &'a Source<'a>,
-    toks: Vec<(Tok, Range<usize>)>,
+    toks: Vec<(Token, Range<usize>)>,
     pos: usize,
     depth: usize,
     end: usize,
 }
 
 impl Parser<'_> {
-    fn peek(&self) -> Option<&Tok> {
+    fn peek(&self) -> Option<&Token> {
         self.toks.get(self.pos).map(|t| &t.0)
     }
 
-    fn peek_at(&self, k: usize) -> Option<&Tok> {
+    fn peek_at(&self, k: usize) -> Option<&Token> {
         self.toks.get(self.pos + k).map(|t| &t.0)
     }
 
@@ -333,7 +272,7 @@ impl Parser<'_> {
     }
 
     fn is_op(&self, c: char) -> bool {
-        self.peek() == Some(&Tok::Op(c))
+        self.peek() == Some(&Token::Op(c))
     }
 
     fn error(&self, span: Range<usize>, message: impl Into<String>) -> Diagnostic {
@@ -374,14 +313,14 @@ impl Parser<'_> {
 
     fn statement(&mut self) -> Result<Statement, Diagnostic> {
         let keyword = match self.peek() {
-            Some(Tok::Ident(k)) if (k == "let" || k == "with") => Some(k.clone()),
+            Some(Token::Name(k)) if (k == "let" || k == "with") => Some(k.clone()),
             _ => None,
         };
         let statement = match keyword.as_deref() {
-            Some("let") if matches!(self.peek_at(1), Some(Tok::Ident(_))) => {
+            Some("let") if matches!(self.peek_at(1), Some(Token::Name(_))) => {
                 self.pos += 1;
                 let name_span = self.here();
-                let Some(Tok::Ident(name)) = self.peek().cloned() else {
+                let Some(Token::Name(name)) = self.peek().cloned() else {
                     unreachable!("checked above")
                 };
                 self.pos += 1;
@@ -405,14 +344,14 @@ impl Parser<'_> {
                 }
             }
             Some("with")
-                if matches!(self.peek_at(1), Some(Tok::Ident(_)))
-                    && self.peek_at(2) == Some(&Tok::Op('=')) =>
+                if matches!(self.peek_at(1), Some(Token::Name(_)))
+                    && self.peek_at(2) == Some(&Token::Op('=')) =>
             {
                 self.pos += 1;
                 let mut subs = Vec::new();
                 loop {
                     let span = self.here();
-                    let Some(Tok::Ident(name)) = self.peek().cloned() else {
+                    let Some(Token::Name(name)) = self.peek().cloned() else {
                         let found = self.found();
                         return Err(self
                             .error(span, format!("expected a symbol, found {found}"))
@@ -474,9 +413,9 @@ impl Parser<'_> {
                 format!("expected an operator or the end of the statement, found {found}"),
             );
             d = match self.peek() {
-                Some(Tok::Op(')')) => d.hint("this `)` has no `(`"),
-                Some(Tok::Op(']')) => d.hint("this `]` has no `[`"),
-                Some(Tok::Op(',' | ';')) => {
+                Some(Token::Op(')')) => d.hint("this `)` has no `(`"),
+                Some(Token::Op(']')) => d.hint("this `]` has no `[`"),
+                Some(Token::Op(',' | ';')) => {
                     d.hint("`,` and `;` separate arguments and the entries of a matrix `[a, b; c, d]`")
                 }
                 _ => d.hint("write products with `*` (juxtaposition is not a product): `Rz(a) * Rz(b)`; one statement a line"),
@@ -551,7 +490,7 @@ impl Parser<'_> {
             return Ok(base);
         }
         self.pos += 1;
-        if let Some(Tok::Ident(t)) = self.peek()
+        if let Some(Token::Name(t)) = self.peek()
             && t == "T"
         {
             let end = self.here().end;
@@ -579,14 +518,14 @@ impl Parser<'_> {
     fn atom(&mut self) -> Result<Ast, Diagnostic> {
         let span = self.here();
         match self.peek().cloned() {
-            Some(Tok::Num) => {
+            Some(Token::Num(..)) => {
                 self.pos += 1;
                 Ok(Ast {
                     span,
                     node: Node::Num,
                 })
             }
-            Some(Tok::Ident(name)) => {
+            Some(Token::Name(name)) => {
                 self.pos += 1;
                 if !self.is_op('(') {
                     return Ok(Ast {
@@ -600,7 +539,7 @@ impl Parser<'_> {
                 if !self.is_op(')') {
                     loop {
                         let named = match (self.peek(), self.peek_at(1)) {
-                            (Some(Tok::Ident(n)), Some(Tok::Op('='))) => {
+                            (Some(Token::Name(n)), Some(Token::Op('='))) => {
                                 let n = n.clone();
                                 let s = self.here();
                                 self.pos += 2;
@@ -646,7 +585,7 @@ impl Parser<'_> {
                     },
                 })
             }
-            Some(Tok::Op('(')) => {
+            Some(Token::Op('(')) => {
                 self.pos += 1;
                 self.enter()?;
                 let inner = self.expr()?;
@@ -657,7 +596,7 @@ impl Parser<'_> {
                     node: Node::Group(Box::new(inner)),
                 })
             }
-            Some(Tok::Op('[')) => {
+            Some(Token::Op('[')) => {
                 self.pos += 1;
                 self.enter()?;
                 let mut rows: Vec<Vec<Ast>> = vec![Vec::new()];

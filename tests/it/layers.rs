@@ -1306,3 +1306,170 @@ fn the_renderer_rule_finds_errors_written_by_hand() {
         assert_eq!(hand_written_errors(&files).len(), *n, "{name}");
     }
 }
+
+// ---- One lexer of the expression syntax ---------------------------------------------------
+
+/// The one lexer of the expression syntax (numbers, units, names, operators).
+const LEXER: &str = "algebra::lex";
+
+/// The modules that read the expression syntax, each through [`LEXER`] with its own `Syntax`.
+const EXPRESSION_READERS: &[&str] = &["algebra::parse", "lesson::syntax", "grade::angles"];
+
+/// Lexers of other languages, each with what it reads.
+const OTHER_LEXERS: &[(&str, &str)] = &[
+    (
+        "src/print/readback.rs",
+        "printed LaTeX: commands, braces, one letter a symbol, spaces between factors",
+    ),
+    (
+        "src/render/picture.rs",
+        "an SVG path's `d`: commands and numbers",
+    ),
+];
+
+/// The names a lexer goes by: its function and its token type.
+const LEXER_FNS: &[&str] = &["lex", "lexer", "tokens", "tokenize", "tokenise"];
+const TOKEN_TYPES: &[&str] = &["Tok", "Token", "Lexeme", "Lexer"];
+
+/// Every lexer outside the one (a `fn lex`, a token type), as `file:line: what`, unless it
+/// reads another language ([`OTHER_LEXERS`]); and every listed file that has no lexer left.
+fn second_lexers(
+    files: &[(String, String)],
+    lexer_file: &str,
+    others: &[(&str, &str)],
+) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut seen: BTreeSet<&str> = BTreeSet::new();
+    for (rel, text) in files {
+        if rel == lexer_file || !rel.starts_with("src/") {
+            continue;
+        }
+        let (toks, _) = without_tests(tokens(text));
+        for w in toks.windows(2) {
+            let (Some(kw), Some(name)) = (ident(Some(&w[0])), ident(Some(&w[1]))) else {
+                continue;
+            };
+            let is_lexer = (kw == "fn" && LEXER_FNS.contains(&name))
+                || (matches!(kw, "enum" | "struct" | "type") && TOKEN_TYPES.contains(&name));
+            if !is_lexer {
+                continue;
+            }
+            if others.iter().any(|o| o.0 == rel) {
+                seen.insert(rel.as_str());
+            } else {
+                out.push(format!(
+                    "{rel}:{}: `{kw} {name}`: a second lexer; read the expression syntax with \
+                     `{LEXER}::tokens` and a `Syntax`",
+                    w[0].line
+                ));
+            }
+        }
+    }
+    for (o, _) in others {
+        if !seen.contains(o) {
+            out.push(format!("{o}: listed in OTHER_LEXERS but has no lexer"));
+        }
+    }
+    out
+}
+
+/// Every reader of the expression syntax that does not use the one lexer.
+fn readers_without_the_lexer(g: &Graph, readers: &[&str], lexer: &str) -> Vec<String> {
+    let lexer: Module = lexer.split("::").map(String::from).collect();
+    readers
+        .iter()
+        .filter(|r| {
+            let m: Module = r.split("::").map(String::from).collect();
+            !g.edges.get(&m).is_some_and(|e| e.contains_key(&lexer))
+        })
+        .map(|r| {
+            format!(
+                "`{r}` reads the expression syntax without `{}`",
+                name(&lexer)
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn the_expression_syntax_has_one_lexer() {
+    let dir = root();
+    let mut files = Vec::new();
+    rust_files(&dir, &dir.join("src"), &mut files);
+    let lexer_file = format!("src/{}.rs", LEXER.replace("::", "/"));
+    assert!(
+        files.iter().any(|f| f.0 == lexer_file),
+        "{lexer_file} exists"
+    );
+    let mut found = readers_without_the_lexer(&graph(&files), EXPRESSION_READERS, LEXER);
+    found.extend(second_lexers(&files, &lexer_file, OTHER_LEXERS));
+    assert!(
+        found.is_empty(),
+        "the expression syntax is read by one lexer (see ARCHITECTURE.md):\n    {}",
+        found.join("\n    ")
+    );
+}
+
+#[test]
+fn the_one_lexer_rule_finds_a_second_lexer() {
+    // (name, files, the violations expected), with `a::lex` the lexer, `b` and `c` its
+    // readers and `src/o.rs` a lexer of another language.
+    type Case<'a> = (&'a str, &'a [(&'a str, &'a str)], &'a [&'a str]);
+    let lib = "pub mod a;\npub mod b;\npub mod c;\npub mod o;\n";
+    let cases: &[Case] = &[
+        (
+            "the readers use the lexer; another language's lexer; tests may lex",
+            &[
+                ("src/lib.rs", lib),
+                ("src/a/mod.rs", "pub mod lex;\n"),
+                ("src/a/lex.rs", "pub enum Token {}\npub fn tokens() {}\n"),
+                ("src/b.rs", "use crate::a::lex::{self, Token};\n"),
+                (
+                    "src/c.rs",
+                    "fn f() { crate::a::lex::tokens(); }\n// fn lex\n",
+                ),
+                ("src/o.rs", "enum Tok {}\n"),
+                (
+                    "src/d.rs",
+                    "#[cfg(test)]\nmod tests {\n    fn lex() {}\n}\n",
+                ),
+            ],
+            &[],
+        ),
+        (
+            "a reader with a lexer of its own; a lexer elsewhere; the other language's gone",
+            &[
+                ("src/lib.rs", lib),
+                ("src/a/mod.rs", "pub mod lex;\n"),
+                ("src/a/lex.rs", "pub fn tokens() {}\n"),
+                ("src/b.rs", "use crate::a::lex;\n"),
+                ("src/c.rs", "\nenum Tok { Num }\nfn lex() {}\n"),
+                ("src/d.rs", "pub(crate) fn tokenize() {}\n"),
+                ("src/o.rs", ""),
+            ],
+            &[
+                "`c` reads the expression syntax without `a::lex`",
+                "src/c.rs:2: `enum Tok`: a second lexer; read the expression syntax with \
+                 `algebra::lex::tokens` and a `Syntax`",
+                "src/c.rs:3: `fn lex`: a second lexer; read the expression syntax with \
+                 `algebra::lex::tokens` and a `Syntax`",
+                "src/d.rs:1: `fn tokenize`: a second lexer; read the expression syntax with \
+                 `algebra::lex::tokens` and a `Syntax`",
+                "src/o.rs: listed in OTHER_LEXERS but has no lexer",
+            ],
+        ),
+    ];
+    for (name, files, expected) in cases {
+        let files: Vec<(String, String)> = files
+            .iter()
+            .map(|(p, t)| (p.to_string(), t.to_string()))
+            .collect();
+        let mut found = readers_without_the_lexer(&graph(&files), &["b", "c"], "a::lex");
+        found.extend(second_lexers(
+            &files,
+            "src/a/lex.rs",
+            &[("src/o.rs", "why")],
+        ));
+        assert_eq!(found, *expected, "{name}");
+    }
+}
