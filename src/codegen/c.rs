@@ -2,8 +2,9 @@
 //! allocation, `<math.h>` only.
 
 use crate::codegen::reserved;
+use crate::codegen::solver::{RootNames, SolverProgram, Syntax, Walk};
 use crate::codegen::write::{
-    Program, Writer, capitalised, identifiers, inert, one_line, wrap_lines,
+    Namer, Program, Writer, capitalised, identifiers, inert, literal, one_line, wrap_lines,
 };
 
 /// The code's own names: the joint values, the parameters and the matrices.
@@ -114,6 +115,130 @@ pub(crate) fn write(p: &Program) -> String {
         }
         out.push_str("}\n");
     }
+    out
+}
+
+/// The code's own names in a solver: the pose, the solutions and their count.
+const SOLVER_OWN: &[&str] = &["T", "q", "count"];
+
+/// C's syntax; `most` bounds the solutions written.
+struct CSyntax {
+    most: usize,
+}
+
+impl Syntax for CSyntax {
+    fn call(&self, f: &str, arg: &str) -> String {
+        format!("{f}({arg})")
+    }
+    fn define(&self, name: &str, value: &str) -> String {
+        format!("const double {name} = {value};")
+    }
+    fn assign(&self, name: &str, value: &str) -> String {
+        format!("{name} = {value};")
+    }
+    fn declare(&self, names: &[String]) -> Vec<String> {
+        vec![format!("double {};", names.join(", "))]
+    }
+    fn atan2(&self, y: &str, x: &str) -> String {
+        format!("atan2({y}, {x})")
+    }
+    fn open_if(&self, cond: &str) -> String {
+        format!("if ({cond}) {{")
+    }
+    fn else_line(&self) -> String {
+        "} else {".into()
+    }
+    fn close(&self) -> Option<String> {
+        Some("}".into())
+    }
+    fn empty(&self) -> Option<String> {
+        None
+    }
+    fn roots(&self, r: &RootNames) -> (Vec<(usize, String)>, usize, usize) {
+        let RootNames {
+            disc,
+            tol,
+            count,
+            sqrt,
+            k,
+            root,
+        } = r;
+        (
+            vec![
+                (0, format!("if ({disc} >= -{tol}) {{")),
+                (1, format!("const int {count} = {disc} > {tol} ? 2 : 1;")),
+                (
+                    1,
+                    format!("const double {sqrt} = {count} == 2 ? sqrt({disc}) : 0.0;"),
+                ),
+                (1, format!("int {k};")),
+                (1, format!("for ({k} = 0; {k} < {count}; {k}++) {{")),
+                (
+                    2,
+                    format!("const double {root} = {k} == 0 ? {sqrt} : -{sqrt};"),
+                ),
+            ],
+            2,
+            2,
+        )
+    }
+    fn push(&self, names: &[String]) -> Vec<String> {
+        let mut v = vec![format!("if (count < {}) {{", self.most)];
+        for (i, n) in names.iter().enumerate() {
+            v.push(format!("    q[count][{i}] = {n};"));
+        }
+        v.push("    count++;".into());
+        v.push("}".into());
+        v
+    }
+}
+
+/// A solver: `int NAME(const double T[16], double q[most][n])` from a row-major 4×4 pose to
+/// the joint vectors in `q`, returning their count.
+pub(crate) fn write_solver(p: &SolverProgram) -> String {
+    let s = &p.solver;
+    let mut out = String::from("/*\n");
+    for line in &p.header {
+        out.push_str(&format!(" * {}\n", comment(line)));
+    }
+    out.push_str(" */\n\n#include <math.h>\n");
+    let reserved = |n: &str| is_reserved(n) || SOLVER_OWN.contains(&n);
+    let namer = Namer::new(&reserved, &[p.name.as_str()]);
+    let syntax = CSyntax { most: s.most };
+    let mut walk = Walk::new(&syntax, s, namer);
+    out.push_str("\n/*\n");
+    for line in &s.doc {
+        out.push_str(&format!(" * {}\n", comment(line)));
+    }
+    out.push_str(" */\n");
+    let (most, n) = (s.most, s.joints.len());
+    out.push_str(&format!(
+        "int {}(const double T[16], double q[{most}][{n}])\n{{\n",
+        p.name
+    ));
+    let used = s.used();
+    for (v, i, j) in &s.pose {
+        if used.contains(v) {
+            out.push_str(&format!(
+                "    const double {} = T[{}];\n",
+                walk.names[*v],
+                4 * i + j
+            ));
+        }
+    }
+    for (v, x) in &s.constants {
+        if used.contains(v) {
+            out.push_str(&format!(
+                "    const double {} = {};\n",
+                walk.names[*v],
+                literal(*x)
+            ));
+        }
+    }
+    out.push_str("    int count = 0;\n");
+    walk.body(&s.body, 1);
+    out.push_str(&walk.out);
+    out.push_str("    return count;\n}\n");
     out
 }
 

@@ -1,7 +1,10 @@
 //! Python: plain `math`, nested lists by default; `as_array=True` returns a NumPy array.
 
 use crate::codegen::reserved;
-use crate::codegen::write::{Program, Writer, capitalised, identifiers, inert, wrap_lines};
+use crate::codegen::solver::{RootNames, SolverProgram, Syntax, Walk};
+use crate::codegen::write::{
+    Namer, Program, Writer, capitalised, identifiers, inert, literal, wrap_lines,
+};
 
 /// The code's own names: the joint values, the option and the matrix.
 const OWN: &[&str] = &["q", "as_array", "T", "J"];
@@ -91,6 +94,111 @@ pub(crate) fn write(p: &Program) -> String {
             "    if as_array:\n        import numpy\n\n        return numpy.array({m}, dtype=float)\n    return {m}\n"
         ));
     }
+    out
+}
+
+/// The code's own names in a solver: the pose and the list of solutions.
+const SOLVER_OWN: &[&str] = &["T", "solutions"];
+
+struct PythonSyntax;
+
+impl Syntax for PythonSyntax {
+    fn call(&self, f: &str, arg: &str) -> String {
+        format!("math.{f}({arg})")
+    }
+    fn define(&self, name: &str, value: &str) -> String {
+        if value.contains('\n') {
+            format!("{name} = ({value})")
+        } else {
+            format!("{name} = {value}")
+        }
+    }
+    fn assign(&self, name: &str, value: &str) -> String {
+        self.define(name, value)
+    }
+    fn declare(&self, _names: &[String]) -> Vec<String> {
+        Vec::new()
+    }
+    fn atan2(&self, y: &str, x: &str) -> String {
+        format!("math.atan2({y}, {x})")
+    }
+    fn open_if(&self, cond: &str) -> String {
+        format!("if {cond}:")
+    }
+    fn else_line(&self) -> String {
+        "else:".into()
+    }
+    fn close(&self) -> Option<String> {
+        None
+    }
+    fn empty(&self) -> Option<String> {
+        Some("pass".into())
+    }
+    fn roots(&self, r: &RootNames) -> (Vec<(usize, String)>, usize, usize) {
+        let RootNames {
+            disc,
+            tol,
+            count,
+            sqrt,
+            k,
+            root,
+        } = r;
+        (
+            vec![
+                (0, format!("if {disc} >= -{tol}:")),
+                (1, format!("{count} = 2 if {disc} > {tol} else 1")),
+                (
+                    1,
+                    format!("{sqrt} = math.sqrt({disc}) if {count} == 2 else 0.0"),
+                ),
+                (1, format!("for {k} in range({count}):")),
+                (2, format!("{root} = {sqrt} if {k} == 0 else -{sqrt}")),
+            ],
+            2,
+            0,
+        )
+    }
+    fn push(&self, names: &[String]) -> Vec<String> {
+        vec![format!("solutions.append([{}])", names.join(", "))]
+    }
+}
+
+/// A solver: `def NAME(T)` from a 4×4 pose (nested lists or a NumPy array) to a list of joint
+/// vectors (lists).
+pub(crate) fn write_solver(p: &SolverProgram) -> String {
+    let s = &p.solver;
+    let mut out = String::from("# -*- coding: utf-8 -*-\n");
+    for line in &p.header {
+        out.push_str(&comment(line));
+    }
+    out.push_str("\nimport math\n");
+    let reserved = |n: &str| is_reserved(n) || SOLVER_OWN.contains(&n);
+    let namer = Namer::new(&reserved, &[p.name.as_str()]);
+    let mut walk = Walk::new(&PythonSyntax, s, namer);
+    out.push_str(&format!("\n\ndef {}(T):\n", p.name));
+    out.push_str("    \"\"\"");
+    for (k, line) in s.doc.iter().enumerate() {
+        if k > 0 {
+            out.push_str("\n\n    ");
+        }
+        out.push_str(&docstring(line));
+    }
+    out.push_str("\n    \"\"\"\n");
+    let used = s.used();
+    for (v, i, j) in &s.pose {
+        if used.contains(v) {
+            out.push_str(&format!("    {} = T[{i}][{j}]\n", walk.names[*v]));
+        }
+    }
+    for (v, x) in &s.constants {
+        if used.contains(v) {
+            out.push_str(&format!("    {} = {}\n", walk.names[*v], literal(*x)));
+        }
+    }
+    out.push_str("    solutions = []\n");
+    walk.body(&s.body, 1);
+    out.push_str(&walk.out);
+    out.push_str("    return solutions\n");
     out
 }
 

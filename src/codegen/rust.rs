@@ -2,8 +2,9 @@
 //! dependencies, no `unsafe`.
 
 use crate::codegen::reserved;
+use crate::codegen::solver::{RootNames, SolverProgram, Syntax, Walk};
 use crate::codegen::write::{
-    Program, Writer, capitalised, identifiers, inert, one_line, wrap_lines,
+    Namer, Program, Writer, capitalised, identifiers, inert, literal, one_line, wrap_lines,
 };
 
 /// The code's own names: the joint values (and their name when unused).
@@ -86,5 +87,121 @@ pub(crate) fn write(p: &Program) -> String {
         }
         out.push_str("    ]\n}\n");
     }
+    out
+}
+
+/// The code's own names in a solver: the pose and the solutions.
+const SOLVER_OWN: &[&str] = &["T", "solutions"];
+
+struct RustSyntax;
+
+impl Syntax for RustSyntax {
+    fn call(&self, f: &str, arg: &str) -> String {
+        format!("f64::{f}({arg})")
+    }
+    fn define(&self, name: &str, value: &str) -> String {
+        format!("let {name} = {value};")
+    }
+    fn assign(&self, name: &str, value: &str) -> String {
+        format!("{name} = {value};")
+    }
+    fn declare(&self, names: &[String]) -> Vec<String> {
+        names.iter().map(|n| format!("let {n}: f64;")).collect()
+    }
+    fn atan2(&self, y: &str, x: &str) -> String {
+        format!("f64::atan2({y}, {x})")
+    }
+    fn open_if(&self, cond: &str) -> String {
+        format!("if {cond} {{")
+    }
+    fn else_line(&self) -> String {
+        "} else {".into()
+    }
+    fn close(&self) -> Option<String> {
+        Some("}".into())
+    }
+    fn empty(&self) -> Option<String> {
+        None
+    }
+    fn roots(&self, r: &RootNames) -> (Vec<(usize, String)>, usize, usize) {
+        let RootNames {
+            disc,
+            tol,
+            count,
+            sqrt,
+            k,
+            root,
+        } = r;
+        (
+            vec![
+                (0, format!("if {disc} >= -{tol} {{")),
+                (
+                    1,
+                    format!("let {count} = if {disc} > {tol} {{ 2 }} else {{ 1 }};"),
+                ),
+                (
+                    1,
+                    format!("let {sqrt} = if {count} == 2 {{ f64::sqrt({disc}) }} else {{ 0.0 }};"),
+                ),
+                (1, format!("for {k} in 0..{count} {{")),
+                (
+                    2,
+                    format!("let {root} = if {k} == 0 {{ {sqrt} }} else {{ -{sqrt} }};"),
+                ),
+            ],
+            2,
+            2,
+        )
+    }
+    fn push(&self, names: &[String]) -> Vec<String> {
+        vec![format!("solutions.push([{}]);", names.join(", "))]
+    }
+}
+
+/// A solver: `pub fn NAME(T: &[[f64; 4]; 4]) -> Vec<[f64; n]>`, no dependencies.
+pub(crate) fn write_solver(p: &SolverProgram) -> String {
+    let s = &p.solver;
+    let mut out = String::new();
+    for line in &p.header {
+        out.push_str(&format!("// {}\n", comment(line)));
+    }
+    let reserved = |n: &str| is_reserved(n) || SOLVER_OWN.contains(&n);
+    let namer = Namer::new(&reserved, &[p.name.as_str()]);
+    let mut walk = Walk::new(&RustSyntax, s, namer);
+    out.push('\n');
+    for (k, line) in s.doc.iter().enumerate() {
+        if k > 0 {
+            out.push_str("///\n");
+        }
+        out.push_str(&format!("/// {}\n", comment(line)));
+    }
+    out.push_str("#[allow(non_snake_case, clippy::all, clippy::pedantic)]\n");
+    out.push_str(&format!(
+        "pub fn {}(T: &[[f64; 4]; 4]) -> Vec<[f64; {}]> {{\n",
+        p.name,
+        s.joints.len()
+    ));
+    let used = s.used();
+    for (v, i, j) in &s.pose {
+        if used.contains(v) {
+            out.push_str(&format!("    let {} = T[{i}][{j}];\n", walk.names[*v]));
+        }
+    }
+    for (v, x) in &s.constants {
+        if used.contains(v) {
+            out.push_str(&format!(
+                "    let {}: f64 = {};\n",
+                walk.names[*v],
+                literal(*x)
+            ));
+        }
+    }
+    out.push_str(&format!(
+        "    let mut solutions = Vec::with_capacity({});\n",
+        s.most
+    ));
+    walk.body(&s.body, 1);
+    out.push_str(&walk.out);
+    out.push_str("    solutions\n}\n");
     out
 }

@@ -314,13 +314,22 @@ pub(crate) struct ExportTable<'a> {
     pub(crate) robot: Option<&'a str>,
 }
 
-/// Code export.
+/// Code export: functions from the joint values to matrices of closed-form entries (the
+/// matrix shape), or one solver from a pose to every joint vector (the solver shape, where
+/// [`Exported::SOLVER`] is set).
 pub(crate) trait Exported: Kind {
     /// The suffixes of the functions' names, in order.
     const FUNCTIONS: &'static [&'static str];
+    /// Whether the export is a solver (inverse kinematics) rather than matrices.
+    const SOLVER: bool = false;
     fn table(&self) -> ExportTable<'_>;
-    /// The functions, derived and verified.
+    /// The functions of the matrix shape, derived and verified.
     fn functions(&self) -> Result<Vec<ExportFn>, SolveError>;
+    /// The program of the solver shape, derived and verified (asked only where
+    /// [`Exported::SOLVER`] is set; by default the solver of nothing, with no joint vector).
+    fn solver(&self) -> Result<crate::codegen::solver::Solver, SolveError> {
+        Ok(crate::codegen::solver::Solver::new("solver"))
+    }
 }
 
 /// A DH table to convert: the chain, its ends, and the links' inertial data where the file
@@ -389,7 +398,12 @@ pub(crate) struct Exporting<K> {
     pub(crate) functions: &'static [&'static str],
     pub(crate) table: for<'a> fn(&'a K) -> ExportTable<'a>,
     pub(crate) derive: fn(&K) -> Result<Vec<ExportFn>, SolveError>,
+    /// The solver shape's program, for a kind whose export is a solver.
+    pub(crate) solver: Option<SolverFn<K>>,
 }
+
+/// How a kind of the solver shape derives its program.
+pub(crate) type SolverFn<K> = fn(&K) -> Result<crate::codegen::solver::Solver, SolveError>;
 
 /// Convention conversion, its types erased.
 pub(crate) struct Converting<K> {
@@ -451,6 +465,7 @@ impl<K: Kind> Capabilities<K> {
             functions: K::FUNCTIONS,
             table: K::table,
             derive: K::functions,
+            solver: K::SOLVER.then_some(K::solver),
         });
         self
     }

@@ -205,6 +205,20 @@ macro_rules! registry {
                 }
             }
 
+            /// The solver code export writes (a kind of the solver shape), derived and verified.
+            pub(crate) fn export_solver(&self) -> Option<Result<crate::codegen::solver::Solver, SolveError>> {
+                match self {
+                    $(Problem::$kind(l) => <$module::$kind as Kind>::capabilities().exported.and_then(|e| e.solver).map(|f| f(&l.problem)),)*
+                }
+            }
+
+            /// Whether code export writes a solver (not matrices) for the problem.
+            pub(crate) fn exports_solver(&self) -> bool {
+                match self {
+                    $(Problem::$kind(_) => <$module::$kind as Kind>::capabilities().exported.is_some_and(|e| e.solver.is_some()),)*
+                }
+            }
+
             /// The functions code export writes, derived and verified.
             pub(crate) fn export_functions(&self) -> Option<Result<Vec<ExportFn>, SolveError>> {
                 match self {

@@ -22,6 +22,7 @@ mod fuzz_regressions;
 mod grade;
 mod guide;
 mod ik;
+mod ik_codegen;
 mod ik_spatial;
 mod kind_names;
 mod latex_compiles;

@@ -19,6 +19,7 @@
 //! expression in it; `degenerate` lists the degenerate cases met, `unreachable` the reason when
 //! there is no solution.
 
+pub(crate) mod code;
 pub(crate) mod derive;
 pub(crate) mod input;
 pub(crate) mod page;
@@ -34,5 +35,5 @@ kind_in_folder! {
     result: derive::SpatialResult,
     may_be_unreachable: true,
     present: with_header,
-    capabilities: Capabilities::NONE,
+    capabilities: Capabilities::NONE.exported(),
 }
