@@ -7,6 +7,8 @@ use std::hint::black_box;
 use std::path::Path;
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use kinematex::algebra::symbol::Symbol;
+use kinematex::kinematics::dh_float::numeric_world;
 use kinematex::kinematics::jacobian::jacobian;
 use kinematex::{Problem, load, parse, solve};
 
@@ -66,5 +68,30 @@ fn six_joints(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, derivations, six_joints);
+/// The PUMA 560's solver as `codegen --lang rust` writes it (tests/it/ik_codegen.rs checks that
+/// the committed file is what codegen writes now).
+mod generated {
+    include!("generated/puma560_ik.rs");
+}
+
+fn generated_solver(c: &mut Criterion) {
+    // The pose of the PUMA 560 page: q = (60°, 30°, −30°, 30°, 60°, 0), by the nalgebra chain.
+    let Problem::DhForward(puma) = problem("problems/robots/40-puma560-standard.toml") else {
+        panic!("a dh-forward problem");
+    };
+    let q = [60.0f64, 30.0, -30.0, 30.0, 60.0, 0.0].map(f64::to_radians);
+    let chain = &puma.problem.chain;
+    let vars = chain.variables();
+    let t = numeric_world(chain, &puma.problem.ends, &|s: &Symbol| {
+        vars.iter().position(|v| v == s).map_or(f64::NAN, |i| q[i])
+    });
+    let pose: [[f64; 4]; 4] = std::array::from_fn(|i| std::array::from_fn(|j| t[(i, j)]));
+    assert_eq!(generated::puma560_ik(&pose).len(), 8);
+    c.bench_function(
+        "ik-spatial PUMA 560 (standard): generated Rust solver, one pose, all 8 branches",
+        |b| b.iter(|| generated::puma560_ik(black_box(&pose))),
+    );
+}
+
+criterion_group!(benches, derivations, six_joints, generated_solver);
 criterion_main!(benches);

@@ -85,9 +85,10 @@ enum Command {
         #[command(flatten)]
         page: PageLang,
     },
-    /// Write the verified closed form of a dh-forward or jacobian problem as code: a function
-    /// from the joint values (and the other symbols' values) to the 4×4 transform, and to the
-    /// 6×n Jacobian for a jacobian problem.
+    /// Write the verified closed form of a dh-forward, jacobian or ik-spatial problem as code: a
+    /// function from the joint values (and the other symbols' values) to the 4×4 transform, and
+    /// to the 6×n Jacobian for a jacobian problem; for an ik-spatial problem, one function from a
+    /// pose to every joint vector that reaches it.
     Codegen {
         file: PathBuf,
         /// The language of the code.

@@ -198,7 +198,7 @@ fn program(src: &Source, problem: &Problem, opts: &Options) -> Result<Program, C
                 "a problem of kind {}",
                 crate::kinds::exported_kinds().join(" or ")
             ))
-            .hint("code is written for the closed forms of DH chains: the 4×4 transform of a dh-forward problem, and the Jacobian too of a jacobian problem");
+            .hint("code is written for the closed forms of DH chains: the 4×4 transform of a dh-forward problem, the Jacobian too of a jacobian problem, and the inverse kinematics of a six-joint arm (an ik-spatial problem)");
         return Err(CodegenError::Input(Box::new(d)));
     };
     let (chain, ends, robot) = (table.chain, table.ends, table.robot);

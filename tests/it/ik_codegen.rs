@@ -1,7 +1,7 @@
 //! Code export of six-joint inverse kinematics (`kinematex codegen` on an ik-spatial file): for
 //! every bundled six-joint arm the methods cover (the robot library's PUMA 560 in both
-//! conventions, Stanford arm, KUKA KR5, ABB IRB 140, UR3, UR5, UR10, and the PUMA with a base
-//! and a tool frame), the solver is generated once per language and run once on 200 poses made
+//! conventions, Stanford arm, KUKA KR5, ABB IRB 140, UR3, UR5, UR10, the PUMA with a base and a
+//! tool frame, and the PUMA with its lengths named `lambda`, `double` and `fn`), the solver is generated once per language and run once on 200 poses made
 //! by the forward kinematics of random joint vectors, computed here by the crate's nalgebra chain
 //! of the table (not by the code under test). In Python, C and Rust: every solution reproduces
 //! the pose to 1e-9, the joint vector the pose was made from is among them (mod 2π for revolute
@@ -34,6 +34,8 @@ struct Arm {
     values: &'static [(&'static str, &'static str)],
     frames: &'static str,
     counts: &'static [usize],
+    /// Substitutions made in the robot's text (symbols named like the languages' keywords).
+    rename: &'static [(&'static str, &'static str)],
     /// Positions out of reach (the tool frame unturned): beyond the arm, or nearer to axis 1
     /// than the shoulder's offset (the Stanford arm's boom reaches any distance).
     far: &'static [[f64; 3]],
@@ -57,6 +59,7 @@ const ARMS: &[Arm] = &[
         values: &[],
         frames: "",
         counts: &[8],
+        rename: &[],
         far: &[BEYOND, NEAR_AXIS_1],
     },
     Arm {
@@ -64,6 +67,7 @@ const ARMS: &[Arm] = &[
         values: PUMA_CRAIG,
         frames: "",
         counts: &[8],
+        rename: &[],
         far: &[BEYOND, NEAR_AXIS_1],
     },
     Arm {
@@ -71,6 +75,7 @@ const ARMS: &[Arm] = &[
         values: &[("d2", "0.154"), ("d6", "0.263")],
         frames: "",
         counts: &[8],
+        rename: &[],
         far: &[NEAR_AXIS_1],
     },
     Arm {
@@ -78,6 +83,7 @@ const ARMS: &[Arm] = &[
         values: &[],
         frames: "",
         counts: &[8, 4],
+        rename: &[],
         far: &[BEYOND],
     },
     Arm {
@@ -85,6 +91,7 @@ const ARMS: &[Arm] = &[
         values: &[],
         frames: "",
         counts: &[8, 4],
+        rename: &[],
         far: &[BEYOND],
     },
     Arm {
@@ -92,6 +99,7 @@ const ARMS: &[Arm] = &[
         values: &[],
         frames: "",
         counts: &[8, 6, 4, 2],
+        rename: &[],
         far: &[BEYOND, NEAR_AXIS_1],
     },
     Arm {
@@ -99,6 +107,7 @@ const ARMS: &[Arm] = &[
         values: &[],
         frames: "",
         counts: &[8, 6, 4, 2],
+        rename: &[],
         far: &[BEYOND, NEAR_AXIS_1],
     },
     Arm {
@@ -106,6 +115,7 @@ const ARMS: &[Arm] = &[
         values: &[],
         frames: "",
         counts: &[8, 6, 4, 2],
+        rename: &[],
         far: &[BEYOND, NEAR_AXIS_1],
     },
     Arm {
@@ -113,6 +123,25 @@ const ARMS: &[Arm] = &[
         values: &[],
         frames: BASE_AND_TOOL,
         counts: &[8],
+        rename: &[],
+        far: &[BEYOND],
+    },
+    // The PUMA with its lengths named like keywords and builtins of the three languages.
+    Arm {
+        file: "40-puma560-standard.toml",
+        values: &[
+            ("lambda", "0.4318"),
+            ("double", "0.15005"),
+            ("fn", "0.0203"),
+        ],
+        frames: "",
+        counts: &[8],
+        rename: &[
+            ("a = \"0.4318\"", "a = \"lambda\""),
+            ("d = \"0.4318\"", "d = \"lambda\""),
+            ("d = \"0.15005\"", "d = \"double\""),
+            ("a = \"0.0203\"", "a = \"fn\""),
+        ],
         far: &[BEYOND],
     },
 ];
@@ -220,7 +249,11 @@ fn cases() -> Vec<Case> {
     ARMS.iter()
         .enumerate()
         .map(|(k, arm)| {
-            let robot = format!("{}{}", robot_text(arm.file), arm.frames);
+            let mut robot = format!("{}{}", robot_text(arm.file), arm.frames);
+            for (from, to) in arm.rename {
+                assert!(robot.contains(from), "{}: no {from}", arm.file);
+                robot = robot.replace(from, to);
+            }
             // The file's own target (codegen solves it first): the pose of the first vector.
             let head = |target: &str| {
                 format!(
@@ -242,7 +275,12 @@ fn cases() -> Vec<Case> {
                 .map(|v| v.name().to_string())
                 .collect();
             let mut case = Case {
-                label: format!("{}{}", arm.file, if arm.frames.is_empty() { "" } else { " with base and tool" }),
+                label: format!(
+                    "{}{}{}",
+                    arm.file,
+                    if arm.frames.is_empty() { "" } else { " with base and tool" },
+                    if arm.rename.is_empty() { "" } else { " with keyword names" }
+                ),
                 path,
                 _dir: dir,
                 chain,
@@ -554,4 +592,28 @@ fn python_solvers_find_every_joint_vector() {
         );
     }
     compare("Python", &cases, &output);
+}
+
+#[test]
+fn the_benchmarked_solver_is_what_codegen_writes() {
+    // benches/ik.rs times this file; it must be the code `codegen` writes today.
+    let committed = std::fs::read_to_string(root().join("benches/generated/puma560_ik.rs"))
+        .expect("the benchmark's solver");
+    let out = run(&[
+        "codegen",
+        "problems/ik-spatial/10-puma560-standard.toml",
+        "--lang",
+        "rust",
+        "--name",
+        "puma560",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        String::from_utf8_lossy(&out.stdout) == committed,
+        "benches/generated/puma560_ik.rs is not what codegen writes now; regenerate it: kinematex codegen problems/ik-spatial/10-puma560-standard.toml --lang rust --name puma560 -o benches/generated/puma560_ik.rs"
+    );
 }

@@ -933,9 +933,14 @@ fn doc(p: &IkSpatial) -> Vec<String> {
         WristPart::Spherical { euler, .. } => {
             let name = |q: &Symbol| q.name().to_string();
             let col = euler.col.as_ref().map_or_else(String::new, |c| name(&c.joint));
+            let at = match euler.trig {
+                Trig::Cos => "0 or π, sin = 0",
+                Trig::Sin => "±π/2, cos = 0",
+            };
             format!(
-                "the wrist lined up ({m} where its sine (ZYZ) or cosine (ZYX) is 0): one member of the family, {col} = 0 and {r} from the angle they turn together by",
+                "the wrist lined up ({m} = {at}, a {set} wrist): one member of the family, {col} = 0 and {r} from the angle the two turn together by",
                 m = name(&euler.middle),
+                set = euler.name(),
                 r = name(&euler.row.joint)
             )
         }
@@ -952,7 +957,7 @@ fn doc(p: &IkSpatial) -> Vec<String> {
         ),
         "Returns up to 8 vectors in the table's joint order (radians for a revolute joint, a length for a prismatic one), each root taken + then −; none when the pose is out of reach.".into(),
         format!(
-            "Degenerate poses give one representative each: {wrist}; the wrist point on axis 1 (joint 1 free): {} = 0; a double root (the elbow stretched, |D| within 10⁻¹²·S^k of 0, S the arm's size) once.",
+            "Degenerate poses give one representative each: {wrist}; the wrist point on axis 1 (joint 1 free): {} = 0; a double root (the elbow stretched, |D| within 1e-12·S^k of 0, S the arm's size) once.",
             arm.joints[0].name()
         ),
     ]

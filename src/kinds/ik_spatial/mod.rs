@@ -18,6 +18,9 @@
 //! prismatic joint), a free joint of a degenerate pose `"arbitrary"` and one that follows it an
 //! expression in it; `degenerate` lists the degenerate cases met, `unreachable` the reason when
 //! there is no solution.
+//!
+//! Code export (`code.rs`) writes the solver of the arm, `PREFIX_ik(T)`: every joint vector of a
+//! pose, by the same formulas (guide/code/01-code-export.md).
 
 pub(crate) mod code;
 pub(crate) mod derive;
