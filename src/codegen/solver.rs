@@ -512,3 +512,88 @@ pub(crate) struct SolverProgram {
     pub(crate) name: String,
     pub(crate) solver: Solver,
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::codegen::{c, python, rust};
+
+    /// The roots of x (±√x, one root 0 within the tolerance, none below): a program whose
+    /// first block also computes a value nothing reads.
+    fn roots_of_x() -> SolverProgram {
+        let mut s = Solver::new("roots");
+        s.joints = vec![("q1".into(), false)];
+        s.most = 2;
+        let x = s.var("x");
+        s.pose.push((x, 0, 3));
+        let d = s.var("d");
+        let unused = s.var("unused");
+        let r = s.var("r");
+        s.body = vec![
+            block(vec![
+                (d, Solver::expr(x), false),
+                (
+                    unused,
+                    Expr::mul(vec![Solver::expr(x), Solver::expr(x)]),
+                    false,
+                ),
+            ]),
+            Stmt::Roots {
+                disc: d,
+                tol: 1e-12,
+                root: r,
+                body: vec![Stmt::Push(vec![r])],
+            },
+        ];
+        s.finish().unwrap();
+        SolverProgram {
+            header: vec!["h".into()],
+            name: "f_roots".into(),
+            solver: s,
+        }
+    }
+
+    #[test]
+    fn what_nothing_reads_is_dropped() {
+        let p = roots_of_x();
+        let Stmt::Let(b) = &p.solver.body[0] else {
+            panic!("a block first")
+        };
+        assert_eq!(b.outputs.len(), 1);
+        for code in [
+            python::write_solver(&p),
+            c::write_solver(&p),
+            rust::write_solver(&p),
+        ] {
+            assert!(!code.contains("unused"), "{code}");
+        }
+    }
+
+    #[test]
+    fn roots_are_written_in_each_language() {
+        let p = roots_of_x();
+        // (language, the roots as written)
+        let cases = [
+            (
+                python::write_solver(&p),
+                "    d = x\n    if d >= -1e-12:\n        n_r = 2 if d > 1e-12 else 1\n        sq_r = math.sqrt(d) if n_r == 2 else 0.0\n        for k_r in range(n_r):\n            r = sq_r if k_r == 0 else -sq_r\n            solutions.append([r])\n    return solutions\n",
+            ),
+            (
+                c::write_solver(&p),
+                "    const double d = x;\n    if (d >= -1e-12) {\n        const int n_r = d > 1e-12 ? 2 : 1;\n        const double sq_r = n_r == 2 ? sqrt(d) : 0.0;\n        int k_r;\n        for (k_r = 0; k_r < n_r; k_r++) {\n            const double r = k_r == 0 ? sq_r : -sq_r;\n            if (count < 2) {\n                q[count][0] = r;\n                count++;\n            }\n        }\n    }\n    return count;\n",
+            ),
+            (
+                rust::write_solver(&p),
+                "    let d = x;\n    if d >= -1e-12 {\n        let n_r = if d > 1e-12 { 2 } else { 1 };\n        let sq_r = if n_r == 2 { f64::sqrt(d) } else { 0.0 };\n        for k_r in 0..n_r {\n            let r = if k_r == 0 { sq_r } else { -sq_r };\n            solutions.push([r]);\n        }\n    }\n    solutions\n",
+            ),
+        ];
+        for (code, want) in cases {
+            assert!(code.contains(want), "{code}");
+        }
+        assert!(c::write_solver(&p).contains("int f_roots(const double T[16], double q[2][1])"));
+        assert!(
+            rust::write_solver(&p).contains("pub fn f_roots(T: &[[f64; 4]; 4]) -> Vec<[f64; 1]>")
+        );
+        assert!(python::write_solver(&p).contains("def f_roots(T):"));
+    }
+}

@@ -5,7 +5,8 @@
 //! by the forward kinematics of random joint vectors, computed here by the crate's nalgebra chain
 //! of the table (not by the code under test). In Python, C and Rust: every solution reproduces
 //! the pose to 1e-9, the joint vector the pose was made from is among them (mod 2π for revolute
-//! joints), and their number is one of the arm's. Three poses with the wrist lined up (the
+//! joints), and their number is one of the arm's (on the first 5 poses, the number `solve`
+//! finds). Three poses with the wrist lined up (the
 //! middle wrist joint at 0) give solutions that each reproduce the pose, and a pose far out of
 //! reach gives none. The Python runs with nested lists and, where NumPy imports, with a NumPy
 //! array too (the same solutions). A missing compiler or Python skips that language with a
@@ -168,6 +169,23 @@ struct Case {
     names: Vec<String>,
     counts: &'static [usize],
     poses: Vec<(Kind, Vec<f64>, Matrix4<f64>)>,
+    /// The number of solutions `solve` finds for the first poses.
+    solve_counts: Vec<usize>,
+}
+
+/// How many of the random poses are also solved by `solve`, whose count the code must give.
+const SOLVED: usize = 5;
+
+/// The `[target]` of a pose: xyz and roll–pitch–yaw in radians to 17 digits.
+fn target_text(t: &Matrix4<f64>) -> String {
+    let r = Rotation3::from_matrix(&t.fixed_view::<3, 3>(0, 0).into_owned());
+    let (roll, pitch, yaw) = r.euler_angles();
+    format!(
+        "xyz = [\"{:.17}\", \"{:.17}\", \"{:.17}\"]\nrpy = [\"{roll:.17}rad\", \"{pitch:.17}rad\", \"{yaw:.17}rad\"]\n",
+        t[(0, 3)],
+        t[(1, 3)],
+        t[(2, 3)]
+    )
 }
 
 fn robot_text(file: &str) -> String {
@@ -278,8 +296,16 @@ fn cases() -> Vec<Case> {
                 label: format!(
                     "{}{}{}",
                     arm.file,
-                    if arm.frames.is_empty() { "" } else { " with base and tool" },
-                    if arm.rename.is_empty() { "" } else { " with keyword names" }
+                    if arm.frames.is_empty() {
+                        ""
+                    } else {
+                        " with base and tool"
+                    },
+                    if arm.rename.is_empty() {
+                        ""
+                    } else {
+                        " with keyword names"
+                    }
                 ),
                 path,
                 _dir: dir,
@@ -289,6 +315,7 @@ fn cases() -> Vec<Case> {
                 names,
                 counts: arm.counts,
                 poses: Vec::new(),
+                solve_counts: Vec::new(),
             };
             let mut rng = Sampler::new(22 + k as u64);
             for _ in 0..POSES {
@@ -309,15 +336,14 @@ fn cases() -> Vec<Case> {
                 }
                 case.poses.push((Kind::Far, Vec::new(), far));
             }
-            let t = case.poses[0].2;
-            let r = Rotation3::from_matrix(&t.fixed_view::<3, 3>(0, 0).into_owned());
-            let (roll, pitch, yaw) = r.euler_angles();
-            let target = format!(
-                "xyz = [\"{:.17}\", \"{:.17}\", \"{:.17}\"]\nrpy = [\"{roll:.17}rad\", \"{pitch:.17}rad\", \"{yaw:.17}rad\"]\n",
-                t[(0, 3)],
-                t[(1, 3)],
-                t[(2, 3)]
-            );
+            for (_, _, t) in case.poses.iter().take(SOLVED) {
+                let p = kinematex::parse("pose.toml", &head(&target_text(t)))
+                    .unwrap_or_else(|d| panic!("{d}"));
+                let r = kinematex::grade::mistake::results(&p).expect("derives");
+                case.solve_counts
+                    .push(r["count"].as_u64().expect("a count") as usize);
+            }
+            let target = target_text(&case.poses[0].2);
             std::fs::write(&case.path, head(&target)).unwrap();
             case
         })
@@ -417,6 +443,13 @@ fn compare(lang: &str, cases: &[Case], output: &str) {
                         "{lang} {}: pose {s} has {n} solutions",
                         case.label
                     );
+                    if let Some(want) = case.solve_counts.get(s) {
+                        assert_eq!(
+                            n, *want,
+                            "{lang} {}: pose {s}: solve finds {want}",
+                            case.label
+                        );
+                    }
                     *tally.entry(n).or_insert(0) += 1;
                 }
                 Kind::Lined => assert!(n > 0, "{lang} {}: a lined-up pose unsolved", case.label),
