@@ -18,7 +18,11 @@
 //! prismatic joint), a free joint of a degenerate pose `"arbitrary"` and one that follows it an
 //! expression in it; `degenerate` lists the degenerate cases met, `unreachable` the reason when
 //! there is no solution.
+//!
+//! Code export (`code.rs`) writes the solver of the arm, `PREFIX_ik(T)`: every joint vector of a
+//! pose, by the same formulas (guide/code/01-code-export.md).
 
+pub(crate) mod code;
 pub(crate) mod derive;
 pub(crate) mod input;
 pub(crate) mod page;
@@ -34,5 +38,5 @@ kind_in_folder! {
     result: derive::SpatialResult,
     may_be_unreachable: true,
     present: with_header,
-    capabilities: Capabilities::NONE,
+    capabilities: Capabilities::NONE.exported(),
 }
