@@ -87,7 +87,8 @@ enum Command {
     },
     /// Write the verified closed form of a dh-forward or jacobian problem as code: a function
     /// from the joint values (and the other symbols' values) to the 4×4 transform, and to the
-    /// 6×n Jacobian for a jacobian problem.
+    /// 6×n Jacobian for a jacobian problem; for a dynamics problem, τ(q, q̇, q̈), M(q), C(q, q̇)
+    /// and G(q).
     Codegen {
         file: PathBuf,
         /// The language of the code.

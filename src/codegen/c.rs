@@ -40,14 +40,11 @@ pub(crate) fn write(p: &Program) -> String {
         out.push_str(&format!(" * {}\n", comment(line)));
     }
     let n = p.signature.joints.len();
-    let k = p.signature.params.len();
+    let k = p.signature.scalars();
     if k > 0 {
-        let ps: Vec<String> = p
-            .signature
-            .params
-            .iter()
+        let ps: Vec<String> = (p.signature.names()[n..n + k].iter())
             .enumerate()
-            .map(|(i, x)| format!("p[{i}] = {}", x.name))
+            .map(|(i, x)| format!("p[{i}] = {x}"))
             .collect();
         out.push_str(&format!(
             " * {}\n",
@@ -67,18 +64,32 @@ pub(crate) fn write(p: &Program) -> String {
         };
         let m = f.symbol;
         let size = f.rows * f.cols;
+        let layout = if f.takes.vector {
+            format!("{m}[i]")
+        } else {
+            format!("row-major: {m}[{}*row + col]", f.cols)
+        };
         out.push_str(&format!(
             "\n/* {} */\n",
-            comment(&format!(
-                "{}, row-major: {m}[{}*row + col].",
-                capitalised(&one_line(&f.doc)),
-                f.cols
-            ))
+            comment(&format!("{}, {layout}.", capitalised(&one_line(&f.doc)),))
         ));
         // A chain without joints (every link fixed) takes no q: C has no empty arrays.
         let mut args = Vec::new();
         if n > 0 {
             args.push(format!("const double q[{n}]"));
+        }
+        // The arrays of the dynamics: the rates and accelerations, where the function takes them.
+        let rates = n + k..n + k + p.signature.rates.len();
+        let accels = rates.end..inputs.len();
+        let mut arrays = Vec::new();
+        if f.takes.rates && !rates.is_empty() {
+            arrays.push(("qd", rates.clone()));
+        }
+        if f.takes.accels && !accels.is_empty() {
+            arrays.push(("qdd", accels.clone()));
+        }
+        for (a, r) in &arrays {
+            args.push(format!("const double {a}[{}]", r.len()));
         }
         if k > 0 {
             args.push(format!("const double p[{k}]"));
@@ -89,7 +100,12 @@ pub(crate) fn write(p: &Program) -> String {
         if n > 0 && !used[..n].iter().any(|u| *u) {
             out.push_str("    (void)q;\n");
         }
-        if k > 0 && !used[n..].iter().any(|u| *u) {
+        for (a, r) in &arrays {
+            if !used[r.clone()].iter().any(|u| *u) {
+                out.push_str(&format!("    (void){a};\n"));
+            }
+        }
+        if k > 0 && !used[n..n + k].iter().any(|u| *u) {
             out.push_str("    (void)p;\n");
         }
         for (i, name) in inputs.iter().enumerate() {
@@ -98,8 +114,12 @@ pub(crate) fn write(p: &Program) -> String {
             }
             let src = if i < n {
                 format!("q[{i}]")
-            } else {
+            } else if i < n + k {
                 format!("p[{}]", i - n)
+            } else if rates.contains(&i) {
+                format!("qd[{}]", i - rates.start)
+            } else {
+                format!("qdd[{}]", i - accels.start)
             };
             out.push_str(&format!("    const double {name} = {src};\n"));
         }

@@ -16,8 +16,8 @@ pub(crate) mod reserved;
 pub(crate) mod rust;
 pub(crate) mod write;
 
-pub(crate) use write::{Function, Program, one_line};
-pub use write::{Input, InputKind, Signature};
+pub use write::{Constant, Input, InputKind, Signature};
+pub(crate) use write::{Function, Program, Takes, one_line};
 
 use std::collections::BTreeSet;
 use std::path::Path;
@@ -28,6 +28,7 @@ use crate::algebra::expr::Expr;
 use crate::algebra::matrix::Matrix;
 use crate::algebra::symbol::Symbol;
 use crate::kinds::Problem;
+use crate::kinds::kind::Motion;
 use crate::kinematics::dh::{Chain, Convention, Ends, Joint};
 use crate::problem::diag::{Diagnostic, Source};
 use crate::solution::SolveError;
@@ -114,9 +115,44 @@ pub fn codegen(file: &str, text: &str, opts: &Options) -> Result<String, Codegen
 /// The inputs of the functions generated for a problem (`None` for a kind without a
 /// transform).
 pub fn signature(problem: &Problem) -> Option<Signature> {
-    problem
-        .export_table()
-        .map(|t| signature_of(t.chain, t.ends))
+    (problem.export_names().contains(&"transform"))
+        .then(|| inputs(problem))
+        .flatten()
+}
+
+/// The inputs of the functions generated for a problem of any kind code export writes (the
+/// dynamics' too: its rates, accelerations and constants); `None` for a kind it does not write.
+pub fn inputs(problem: &Problem) -> Option<Signature> {
+    let t = problem.export_table()?;
+    let mut sig = signature_of(t.chain, t.ends);
+    if let Some(m) = problem.export_motion() {
+        with_motion(&mut sig, &m);
+    }
+    Some(sig)
+}
+
+/// A signature with the rates, accelerations and constants of a kind of motion; each rate
+/// and acceleration of the kind of its joint.
+fn with_motion(sig: &mut Signature, m: &Motion) {
+    let kinds: Vec<InputKind> = sig.joints.iter().map(|j| j.kind).collect();
+    let of = |names: &[Symbol]| -> Vec<Input> {
+        (names.iter().zip(&kinds))
+            .map(|(s, k)| Input {
+                name: s.name().to_string(),
+                kind: *k,
+            })
+            .collect()
+    };
+    sig.rates = of(&m.rates);
+    sig.accels = of(&m.accels);
+    let taken: BTreeSet<&str> = sig.params.iter().map(|p| p.name.as_str()).collect();
+    sig.constants = (m.constants.iter())
+        .filter(|(s, _)| !taken.contains(s.name()))
+        .map(|(s, what)| Constant {
+            name: s.name().to_string(),
+            what,
+        })
+        .collect();
 }
 
 fn signature_of(chain: &Chain, ends: &Ends) -> Signature {
@@ -160,7 +196,13 @@ fn signature_of(chain: &Chain, ends: &Ends) -> Signature {
             name: s.name().to_string(),
         })
         .collect();
-    Signature { joints, params }
+    Signature {
+        joints,
+        params,
+        constants: Vec::new(),
+        rates: Vec::new(),
+        accels: Vec::new(),
+    }
 }
 
 #[derive(Deserialize)]
@@ -177,7 +219,7 @@ fn program(src: &Source, problem: &Problem, opts: &Options) -> Result<Program, C
             .error(
                 span,
                 format!(
-                    "a problem of kind `{}` has no transform to write as code",
+                    "a problem of kind `{}` has no closed form to write as code",
                     problem.kind()
                 ),
             )
@@ -186,7 +228,7 @@ fn program(src: &Source, problem: &Problem, opts: &Options) -> Result<Program, C
                 "a problem of kind {}",
                 crate::kinds::exported_kinds().join(" or ")
             ))
-            .hint("code is written for the closed forms of DH chains: the 4×4 transform of a dh-forward problem, and the Jacobian too of a jacobian problem");
+            .hint("code is written for the closed forms of DH chains: the 4×4 transform of a dh-forward problem, the Jacobian too of a jacobian problem, and the inverse dynamics of a dynamics problem");
         return Err(CodegenError::Input(Box::new(d)));
     };
     let (chain, ends, robot) = (table.chain, table.ends, table.robot);
@@ -200,17 +242,37 @@ fn program(src: &Source, problem: &Problem, opts: &Options) -> Result<Program, C
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_else(|| src.file.to_string());
     let prefix = prefix(src.file, &file_name, problem, opts)?;
-    let signature = signature_of(chain, ends);
-    let inputs: Vec<Symbol> = signature
-        .joints
-        .iter()
-        .chain(&signature.params)
-        .map(|i| Symbol::new(&i.name))
-        .collect();
+    let mut signature = signature_of(chain, ends);
+    let motion = problem.export_motion();
+    if let Some(m) = &motion {
+        with_motion(&mut signature, m);
+    }
+    let inputs: Vec<Symbol> = signature.names().into_iter().map(Symbol::new).collect();
     let functions = derived
         .into_iter()
-        .map(|f| function(f.what, f.symbol, &prefix, &f.matrix, &inputs, f.doc))
+        .map(|f| {
+            let takes = motion
+                .as_ref()
+                .map_or(Takes::default(), |m| (m.takes)(f.what));
+            function(f.what, f.symbol, &prefix, &f.matrix, &inputs, f.doc, takes)
+        })
         .collect::<Result<Vec<_>, _>>()?;
+    // A function takes the rates or accelerations only where it says so.
+    let (n, k) = (signature.joints.len(), signature.scalars());
+    for f in &functions {
+        let used = &f.schedule.used_inputs;
+        if (!f.takes.rates && used[n + k..n + k + signature.rates.len()].contains(&true))
+            || (!f.takes.accels && used[n + k + signature.rates.len()..].contains(&true))
+        {
+            return Err(CodegenError::Input(Box::new(Diagnostic::file(
+                src.file,
+                format!(
+                    "`{}` uses a joint rate or acceleration it does not take",
+                    f.name
+                ),
+            ))));
+        }
+    }
     let convention = match chain.convention {
         Convention::Standard => "standard DH: A_i = Rz(theta_i)·Tz(d_i)·Tx(a_i)·Rx(alpha_i)",
         Convention::Modified => {
@@ -238,13 +300,31 @@ fn program(src: &Source, problem: &Problem, opts: &Options) -> Result<Program, C
                 .join(", ")
         ),
     ];
-    if !signature.params.is_empty() {
+    if !signature.rates.is_empty() {
         header.push(format!(
-            "Parameters, after the joints: {}.",
-            signature
-                .params
-                .iter()
+            "Joint rates and accelerations, in the same order: {}.",
+            (signature.rates.iter().zip(&signature.accels).enumerate())
+                .map(|(i, (r, a))| format!("qd[{i}] = {}, qdd[{i}] = {}", r.name, a.name))
+                .collect::<Vec<_>>()
+                .join("; ")
+        ));
+    }
+    if signature.scalars() > 0 {
+        let after = if signature.rates.is_empty() {
+            "the joints"
+        } else {
+            "the joint arrays"
+        };
+        header.push(format!(
+            "Parameters, after {after}: {}.",
+            (signature.params.iter())
                 .map(|p| format!("{} ({})", p.name, unit(p.kind)))
+                .chain(
+                    signature
+                        .constants
+                        .iter()
+                        .map(|c| format!("{} ({})", c.name, c.what))
+                )
                 .collect::<Vec<_>>()
                 .join(", ")
         ));
@@ -275,6 +355,7 @@ fn function(
     m: &Matrix<Expr>,
     inputs: &[Symbol],
     doc: String,
+    takes: Takes,
 ) -> Result<Function, CodegenError> {
     let mut dag = Dag::new(inputs.to_vec());
     for e in m.entries() {
@@ -295,6 +376,7 @@ fn function(
         doc,
         dag,
         schedule,
+        takes,
     })
 }
 

@@ -40,30 +40,59 @@ pub(crate) fn write(p: &Program) -> String {
             call: &|func, arg| format!("math.{func}({arg})"),
         };
         let n = p.signature.joints.len();
-        let params = &inputs[n..];
-        let mut args = vec!["q".to_string()];
+        let k = p.signature.scalars();
+        let params = &inputs[n..n + k];
+        // The arrays the function takes: (name, what, its inputs' names, their names here).
+        let mut arrays = vec![("q", "joint values", &p.signature.joints, &inputs[..n])];
+        if f.takes.rates {
+            arrays.push((
+                "qd",
+                "joint rates",
+                &p.signature.rates,
+                &inputs[n + k..n + k + n],
+            ));
+        }
+        if f.takes.accels {
+            arrays.push((
+                "qdd",
+                "joint accelerations",
+                &p.signature.accels,
+                &inputs[n + k + n..],
+            ));
+        }
+        let mut args: Vec<String> = arrays.iter().map(|a| a.0.to_string()).collect();
         args.extend(params.iter().cloned());
         args.push("as_array=False".into());
         out.push_str(&format!("\n\ndef {}({}):\n", f.name, args.join(", ")));
-        let joint_list: Vec<&str> = p.signature.joints.iter().map(|j| j.name.as_str()).collect();
+        let lists: Vec<String> = (arrays.iter())
+            .map(|(a, _, ins, _)| {
+                let names: Vec<&str> = ins.iter().map(|j| j.name.as_str()).collect();
+                format!("{a} = [{}]", names.join(", "))
+            })
+            .collect();
+        let shape = if f.takes.vector {
+            format!("a list of {} values", f.rows)
+        } else {
+            format!("a list of {} rows", f.rows)
+        };
         out.push_str(&format!(
             "    \"\"\"{}\"\"\"\n",
             docstring(&format!(
-                "{}: q = [{}]; a list of {} rows, or a numpy.array with as_array=True.",
+                "{}: {}; {shape}, or a numpy.array with as_array=True.",
                 capitalised(&f.doc),
-                joint_list.join(", "),
-                f.rows
+                lists.join(", "),
             ))
         ));
-        out.push_str(&format!(
-            "    if len(q) != {n}:\n        raise ValueError(\"{} takes {n} joint values, got %d\" % len(q))\n",
-            f.name
-        ));
-        let joints = &inputs[..n];
-        match n {
-            0 => {}
-            1 => out.push_str(&format!("    ({},) = q\n", joints[0])),
-            _ => out.push_str(&format!("    {} = q\n", joints.join(", "))),
+        for (a, what, _, names) in &arrays {
+            out.push_str(&format!(
+                "    if len({a}) != {n}:\n        raise ValueError(\"{} takes {n} {what}, got %d\" % len({a}))\n",
+                f.name
+            ));
+            match n {
+                0 => {}
+                1 => out.push_str(&format!("    ({},) = {a}\n", names[0])),
+                _ => out.push_str(&format!("    {} = {a}\n", names.join(", "))),
+            }
         }
         for &t in &f.schedule.temps {
             let name = names[t].as_deref().unwrap_or_default();
@@ -80,7 +109,11 @@ pub(crate) fn write(p: &Program) -> String {
             let row: Vec<String> = (0..f.cols)
                 .map(|c| w.entry(f.dag.outputs[r * f.cols + c]))
                 .collect();
-            let text = format!("[{}],", row.join(", "));
+            let text = if f.takes.vector {
+                format!("{},", row.join(", "))
+            } else {
+                format!("[{}],", row.join(", "))
+            };
             out.push_str(&format!(
                 "        {}\n",
                 wrap_lines(&text, 88, "            ")

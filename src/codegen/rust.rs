@@ -41,31 +41,62 @@ pub(crate) fn write(p: &Program) -> String {
             "_q"
         };
         let mut args = vec![format!("{q}: [f64; {n}]")];
-        for (i, name) in inputs.iter().enumerate().skip(n) {
+        // The arrays of the dynamics: the rates and accelerations, where the function takes them.
+        let k = p.signature.scalars();
+        let rates = n + k..n + k + p.signature.rates.len();
+        let accels = rates.end..inputs.len();
+        let mut arrays = Vec::new();
+        if f.takes.rates && !rates.is_empty() {
+            arrays.push(("qd", rates.clone()));
+        }
+        if f.takes.accels && !accels.is_empty() {
+            arrays.push(("qdd", accels.clone()));
+        }
+        for (a, r) in &arrays {
+            let mark = if used[r.clone()].iter().any(|u| *u) {
+                ""
+            } else {
+                "_"
+            };
+            args.push(format!("{mark}{a}: [f64; {}]", r.len()));
+        }
+        for (i, name) in inputs.iter().enumerate().skip(n).take(k) {
             // An unused parameter keeps its place, marked unused.
             let mark = if used[i] { "" } else { "_" };
             args.push(format!("{mark}{name}: f64"));
         }
         let joint_list: Vec<&str> = p.signature.joints.iter().map(|j| j.name.as_str()).collect();
+        let mut lists = format!("the joint values q = [{}]", joint_list.join(", "));
+        for (a, r) in &arrays {
+            let what = if *a == "qd" { "rates" } else { "accelerations" };
+            let names: Vec<&str> = inputs[r.clone()].iter().map(String::as_str).collect();
+            lists.push_str(&format!(", the {what} {a} = [{}]", names.join(", ")));
+        }
         out.push_str(&format!(
             "\n/// {}\n",
-            comment(&format!(
-                "{}, for the joint values q = [{}].",
-                capitalised(&one_line(&f.doc)),
-                joint_list.join(", ")
-            ))
+            comment(&format!("{}, for {lists}.", capitalised(&one_line(&f.doc)),))
         ));
         out.push_str("#[allow(non_snake_case, clippy::all, clippy::pedantic)]\n");
+        let returns = if f.takes.vector {
+            format!("[f64; {}]", f.rows)
+        } else {
+            format!("[[f64; {}]; {}]", f.cols, f.rows)
+        };
         out.push_str(&format!(
-            "pub fn {}({}) -> [[f64; {}]; {}] {{\n",
+            "pub fn {}({}) -> {returns} {{\n",
             f.name,
             args.join(", "),
-            f.cols,
-            f.rows
         ));
         for (i, name) in inputs.iter().enumerate().take(n) {
             if used[i] {
                 out.push_str(&format!("    let {name} = q[{i}];\n"));
+            }
+        }
+        for (a, r) in &arrays {
+            for i in r.clone() {
+                if used[i] {
+                    out.push_str(&format!("    let {} = {a}[{}];\n", inputs[i], i - r.start));
+                }
             }
         }
         for &t in &f.schedule.temps {
@@ -78,7 +109,11 @@ pub(crate) fn write(p: &Program) -> String {
             let row: Vec<String> = (0..f.cols)
                 .map(|c| w.entry(f.dag.outputs[r * f.cols + c]))
                 .collect();
-            let text = format!("[{}],", row.join(", "));
+            let text = if f.takes.vector {
+                format!("{},", row.join(", "))
+            } else {
+                format!("[{}],", row.join(", "))
+            };
             out.push_str(&format!(
                 "        {}\n",
                 wrap_lines(&text, 88, "            ")

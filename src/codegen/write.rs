@@ -5,6 +5,7 @@
 use std::collections::BTreeSet;
 
 use crate::codegen::dag::{Dag, Id, Node, Ref, Schedule};
+pub(crate) use crate::kinds::kind::Takes;
 
 /// What a function's input is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -28,14 +29,57 @@ pub struct Input {
     pub kind: InputKind,
 }
 
+/// A constant of the dynamics beyond the chain's symbols: a mass, a centre of mass's
+/// coordinate, an inertia, gravity.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Constant {
+    /// The symbol's name in the problem (`m1`, `Izz2`, `g`).
+    pub name: String,
+    /// What it is, as the code's header says it (`mass`).
+    pub what: &'static str,
+}
+
 /// The inputs of the generated functions: the joint values in link order (`q`), then the
-/// problem's other symbols in their natural order (`a2`, `a3`, `d3`, `d4`).
+/// problem's other symbols in their natural order (`a2`, `a3`, `d3`, `d4`); the dynamics'
+/// functions also take the joint rates (`qd`) and accelerations (`qdd`), and its constants
+/// after the chain's symbols.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Signature {
     /// The joint values, in link order.
     pub joints: Vec<Input>,
     /// The problem's other symbols.
     pub params: Vec<Input>,
+    /// The constants of the dynamics, after the parameters (none for a chain's transform).
+    pub constants: Vec<Constant>,
+    /// The joint rates, in link order (none for a chain's transform).
+    pub rates: Vec<Input>,
+    /// The joint accelerations, in link order (none for a chain's transform).
+    pub accels: Vec<Input>,
+}
+
+impl Signature {
+    /// The names of every input in the order of a function's graph: the joints, the
+    /// parameters, the constants, the rates, the accelerations.
+    pub(crate) fn names(&self) -> Vec<&str> {
+        (self
+            .joints
+            .iter()
+            .chain(&self.params)
+            .map(|i| i.name.as_str()))
+        .chain(self.constants.iter().map(|c| c.name.as_str()))
+        .chain(
+            self.rates
+                .iter()
+                .chain(&self.accels)
+                .map(|i| i.name.as_str()),
+        )
+        .collect()
+    }
+
+    /// How many scalar inputs follow the joint values: the parameters and the constants.
+    pub(crate) fn scalars(&self) -> usize {
+        self.params.len() + self.constants.len()
+    }
 }
 
 /// One generated function: its graph and schedule.
@@ -49,6 +93,8 @@ pub(crate) struct Function {
     pub(crate) doc: String,
     pub(crate) dag: Dag,
     pub(crate) schedule: Schedule,
+    /// What it takes beyond the joint values and the scalars, and whether it returns a vector.
+    pub(crate) takes: Takes,
 }
 
 /// Everything a language writer needs.
@@ -166,14 +212,15 @@ pub(crate) fn identifiers(
     f: &Function,
     reserved: &dyn Fn(&str) -> bool,
 ) -> (Vec<String>, Vec<Option<String>>) {
-    let fn_names: Vec<&str> = p.functions.iter().map(|f| f.name.as_str()).collect();
-    let mut namer = Namer::new(reserved, &fn_names);
-    let inputs: Vec<String> = p
-        .signature
-        .joints
-        .iter()
-        .chain(&p.signature.params)
-        .map(|i| namer.name(&i.name))
+    let mut fixed: Vec<&str> = p.functions.iter().map(|f| f.name.as_str()).collect();
+    // The dynamics' own names: its arrays and the matrices and vectors it returns.
+    if !p.signature.rates.is_empty() {
+        fixed.extend(["qd", "qdd", "_qd", "_qdd"]);
+        fixed.extend(p.functions.iter().map(|f| f.symbol));
+    }
+    let mut namer = Namer::new(reserved, &fixed);
+    let inputs: Vec<String> = (p.signature.names().into_iter())
+        .map(|i| namer.name(i))
         .collect();
     let names = names(f, &p.signature, &inputs, &mut namer);
     (inputs, names)
@@ -191,13 +238,9 @@ fn names(
     for (i, n) in inputs.iter().enumerate() {
         out[i] = Some(n.clone());
     }
-    let labels: Vec<Option<String>> = sig
-        .joints
-        .iter()
-        .chain(&sig.params)
-        .map(|i| {
-            let digits: String = i
-                .name
+    let labels: Vec<Option<String>> = (sig.names().into_iter())
+        .map(|name| {
+            let digits: String = name
                 .chars()
                 .rev()
                 .take_while(|c| c.is_ascii_digit())

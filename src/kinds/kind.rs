@@ -19,6 +19,7 @@ use crate::algebra::expr::Expr;
 use crate::algebra::matrix::Matrix;
 use crate::algebra::number::Number;
 use crate::algebra::poly::Poly;
+use crate::algebra::symbol::Symbol;
 use crate::kinds::common::practice::Draft;
 use crate::kinds::common::rng::Rng;
 use crate::kinematics::dh::{Chain, Ends};
@@ -314,6 +315,32 @@ pub(crate) struct ExportTable<'a> {
     pub(crate) robot: Option<&'a str>,
 }
 
+/// What a function of a kind of motion takes beyond the joint values and the parameters, and
+/// what it returns.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(crate) struct Takes {
+    /// The joint rates `qd`.
+    pub(crate) rates: bool,
+    /// The joint accelerations `qdd`.
+    pub(crate) accels: bool,
+    /// A vector (its matrix n×1), not a matrix.
+    pub(crate) vector: bool,
+}
+
+/// The inputs of functions of motion (the dynamics) beyond the chain's: the joint rates and
+/// accelerations, and the problem's other constants.
+pub(crate) struct Motion {
+    /// The joint rates, in joint order.
+    pub(crate) rates: Vec<Symbol>,
+    /// The joint accelerations, in joint order.
+    pub(crate) accels: Vec<Symbol>,
+    /// The constants beyond the chain's symbols (masses, centres of mass, inertias, gravity),
+    /// each with what it is (`mass`).
+    pub(crate) constants: Vec<(Symbol, &'static str)>,
+    /// What each function (by its suffix) takes and returns.
+    pub(crate) takes: fn(&str) -> Takes,
+}
+
 /// Code export.
 pub(crate) trait Exported: Kind {
     /// The suffixes of the functions' names, in order.
@@ -321,6 +348,11 @@ pub(crate) trait Exported: Kind {
     fn table(&self) -> ExportTable<'_>;
     /// The functions, derived and verified.
     fn functions(&self) -> Result<Vec<ExportFn>, SolveError>;
+    /// The rates, accelerations and constants the functions take, for a kind of motion;
+    /// `None` (the joint values and the chain's symbols only) by default.
+    fn motion(&self) -> Option<Motion> {
+        None
+    }
 }
 
 /// A DH table to convert: the chain, its ends, and the links' inertial data where the file
@@ -389,6 +421,7 @@ pub(crate) struct Exporting<K> {
     pub(crate) functions: &'static [&'static str],
     pub(crate) table: for<'a> fn(&'a K) -> ExportTable<'a>,
     pub(crate) derive: fn(&K) -> Result<Vec<ExportFn>, SolveError>,
+    pub(crate) motion: fn(&K) -> Option<Motion>,
 }
 
 /// Convention conversion, its types erased.
@@ -451,6 +484,7 @@ impl<K: Kind> Capabilities<K> {
             functions: K::FUNCTIONS,
             table: K::table,
             derive: K::functions,
+            motion: K::motion,
         });
         self
     }

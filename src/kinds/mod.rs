@@ -13,7 +13,7 @@ pub(crate) mod space;
 pub(crate) use kind::Kind;
 pub use kind::{Mistake, TopicDef};
 
-use kind::{DhTable, ExportFn, ExportTable, Grader, IkFacts, Kept, Results};
+use kind::{DhTable, ExportFn, ExportTable, Grader, IkFacts, Kept, Motion, Results};
 
 use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::header::{self, Header};
@@ -209,6 +209,14 @@ macro_rules! registry {
             pub(crate) fn export_functions(&self) -> Option<Result<Vec<ExportFn>, SolveError>> {
                 match self {
                     $(Problem::$kind(l) => <$module::$kind as Kind>::capabilities().exported.map(|e| (e.derive)(&l.problem)),)*
+                }
+            }
+
+            /// The rates, accelerations and constants the exported functions take (a kind of
+            /// motion).
+            pub(crate) fn export_motion(&self) -> Option<Motion> {
+                match self {
+                    $(Problem::$kind(l) => <$module::$kind as Kind>::capabilities().exported.and_then(|e| (e.motion)(&l.problem)),)*
                 }
             }
 

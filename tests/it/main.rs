@@ -15,6 +15,7 @@ mod convert;
 mod dh_forward;
 mod diagnostics;
 mod dynamics;
+mod dynamics_code;
 mod figures2d;
 mod figures3d;
 mod files;

@@ -26,6 +26,7 @@
 //! independent numeric recursive Newton–Euler (`derive::DynamicsResult`); `page` writes it
 //! up.
 
+pub(crate) mod code;
 pub(crate) mod convert;
 pub(crate) mod derive;
 pub(crate) mod input;
@@ -35,11 +36,10 @@ pub(crate) use input::*;
 
 use crate::kinds::kind::kind_in_folder;
 
-
 kind_in_folder! {
     Dynamics,
     "dynamics",
     result: derive::DynamicsResult,
     present: without_header,
-    capabilities: Capabilities::NONE.converted(),
+    capabilities: Capabilities::NONE.converted().exported(),
 }
