@@ -210,18 +210,27 @@ pub(crate) fn verify_dynamics(
         for j in 0..n {
             let mut e = zero.clone();
             e[j] = 1.0;
-            let col = rne(arm, value, &zero, &e, true) - &g;
+            // Without gravity, not τ − G: the difference would leave G's rounding in M.
+            let col = rne(arm, value, &zero, &e, false);
             m.set_column(j, &col);
         }
-        let h = rne(arm, value, &qd, &zero, true) - &g;
+        let h = rne(arm, value, &qd, &zero, false);
         let tau = rne(arm, value, &qd, &qdd, true);
-        // The derived forms with the bound on each entry's rounding ([`bounded`]); the numeric
-        // Newton–Euler claims no bound of its own, so its rounding is held to the fixed
-        // tolerance alone.
+        // The derived forms with the bound on each entry's rounding ([`bounded`]). The numeric
+        // Newton–Euler has no bound of its own: its sums of forces and moments cancel, so an
+        // entry can be far smaller than what it was summed from. Its rounding is taken as
+        // 64·n ulps of the largest quantity at the state (M, C q̇, G, τ), on every entry.
+        let largest = (m.iter().chain(h.iter()).chain(g.iter()).chain(tau.iter()))
+            .fold(0.0f64, |a, x| a.max(x.abs()));
+        let ulps = 64.0 * n as f64 * (f64::EPSILON / 2.0) * largest;
+        let with_bound = |value: DMatrix<f64>| Approx {
+            error: DMatrix::from_element(value.nrows(), value.ncols(), ulps),
+            value,
+        };
         let vec_of = |v: &[Expr]| bounded_point(v, None, value);
-        let rne = |v: &[f64]| Approx::exact(column(v));
+        let rne = |v: &[f64]| with_bound(column(v));
         vec![
-            (bounded(forms.mass, value), Approx::exact(m)),
+            (bounded(forms.mass, value), with_bound(m)),
             (vec_of(forms.velocity), rne(h.as_slice())),
             (vec_of(forms.gravity), rne(g.as_slice())),
             (vec_of(forms.torque), rne(tau.as_slice())),
