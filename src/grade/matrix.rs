@@ -61,6 +61,8 @@ pub(super) fn grade_matrix(
         "inverse" => "the inverse",
         "value" => "the value",
         "point" => "the point",
+        "torque" => "the torque vector",
+        "gravity" => "the gravity vector",
         _ => "the matrix",
     };
     if wrong.is_empty() {

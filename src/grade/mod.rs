@@ -84,6 +84,8 @@ pub fn grade(
         a.inverse.as_ref().map(|m| ("inverse", m.span())),
         a.value.as_ref().map(|m| ("value", m.span())),
         a.point.as_ref().map(|m| ("point", m.span())),
+        a.torque.as_ref().map(|m| ("torque", m.span())),
+        a.gravity.as_ref().map(|m| ("gravity", m.span())),
         a.angles.as_ref().map(|m| ("angles", m.span())),
     ]
     .into_iter()
@@ -93,7 +95,7 @@ pub fn grade(
     let wanted = if ik {
         "`angles = { theta1 = \"…\", … }`"
     } else {
-        "`matrix = [[…], …]` (or `value`, `point`, `inverse` where the problem has one)"
+        "`matrix = [[…], …]` (or `value`, `point`, `inverse`, `torque`, `gravity` where the problem has one)"
     };
     let Some((key, key_span)) = given.first().cloned() else {
         return Err(src
@@ -192,12 +194,17 @@ pub fn grade(
             )
         }
         _ => {
-            let v = a.point.expect("given");
+            let v = match key {
+                "torque" => a.torque,
+                "gravity" => a.gravity,
+                _ => a.point,
+            }
+            .expect("given");
             let out: Vec<Entry> = (v.get_ref().iter().enumerate())
                 .map(|(i, e)| Entry {
                     text: e.get_ref().clone(),
                     span: e.span(),
-                    field: format!("point[{}]", i + 1),
+                    field: format!("{key}[{}]", i + 1),
                     at: [i + 1, 1],
                 })
                 .collect();

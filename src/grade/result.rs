@@ -44,6 +44,8 @@ pub(super) fn target_of(
         "matrix" => AnswerKey::Matrix,
         "inverse" => AnswerKey::Inverse,
         "value" => AnswerKey::Value,
+        "torque" => AnswerKey::Torque,
+        "gravity" => AnswerKey::Gravity,
         _ => AnswerKey::Point,
     };
     match p.grader() {

@@ -123,8 +123,14 @@ pub(super) struct AnswerFile {
     pub(super) inverse: Option<Rows>,
     pub(super) value: Option<Spanned<String>>,
     pub(super) point: Option<Spanned<Vec<Spanned<String>>>>,
+    /// The joint torques of a dynamics problem.
+    pub(super) torque: Option<Spanned<Vec<Spanned<String>>>>,
+    /// The gravity vector of a dynamics problem.
+    pub(super) gravity: Option<Spanned<Vec<Spanned<String>>>>,
     pub(super) angles: Option<Spanned<BTreeMap<Spanned<String>, Spanned<String>>>>,
     pub(super) branch: Option<Spanned<String>>,
 }
 
-pub(super) const ANSWER_KEYS: &[&str] = &["matrix", "inverse", "value", "point", "angles"];
+pub(super) const ANSWER_KEYS: &[&str] = &[
+    "matrix", "inverse", "value", "point", "torque", "gravity", "angles",
+];

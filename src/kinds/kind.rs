@@ -198,6 +198,10 @@ pub(crate) enum AnswerKey {
     Inverse,
     Value,
     Point,
+    /// The joint torques τ of a dynamics problem.
+    Torque,
+    /// The gravity vector G of a dynamics problem.
+    Gravity,
 }
 
 impl AnswerKey {
@@ -208,6 +212,8 @@ impl AnswerKey {
             AnswerKey::Inverse => "inverse (the problem does not ask for it)",
             AnswerKey::Value => "scalar result",
             AnswerKey::Point => "point",
+            AnswerKey::Torque => "torque vector",
+            AnswerKey::Gravity => "gravity vector",
         };
         format!("a {kind} problem has no {what} to grade")
     }

@@ -207,6 +207,7 @@ fn each_named_mistake_is_diagnosed() {
     const FRAMES: &str = "problems/rotations/04-rotation-and-translation.toml";
     const X_THEN_Y: &str = "problems/rotations/05-sequence-about-x-then-y.toml";
     const PLANAR_2R: &str = "problems/dh/dh-planar-2r.toml";
+    const DYN_2R: &str = "problems/dynamics/02-planar-2r-point-masses.toml";
     let left_ik = "title = \"t\"\nkind = \"ik-planar\"\n[arm]\nlinks = [\"1\", \"0.8\"]\n[target]\nx = \"-1.2\"\ny = \"0.5\"\n";
     let cases: Vec<(&str, String, Option<&str>, &str, Value)> = vec![
         (
@@ -299,6 +300,37 @@ fn each_named_mistake_is_diagnosed() {
             "angles = { theta1 = \"atan(0.5/(-1.2)) + atan(0.8*sqrt(1023)/32/(1 + 0.8/32))\", theta2 = \"-acos(1/32)\" }".into(),
             None,
             left_ik,
+            serde_json::json!([[1, 1]]),
+        ),
+        (
+            // Craig's 2R arm with point masses, T without its ½: M doubled.
+            "kinetic-energy-half",
+            "matrix = [[\"2*((m1 + m2)*l1^2 + m2*l2^2 + 2*m2*l1*l2*c2)\", \"2*m2*(l2^2 + l1*l2*c2)\"], [\"2*m2*(l2^2 + l1*l2*c2)\", \"2*m2*l2^2\"]]".into(),
+            Some(DYN_2R),
+            "",
+            serde_json::json!([[1, 1], [1, 2], [2, 1], [2, 2]]),
+        ),
+        (
+            // The rods' M11 without m1 l1²/4 + m2 l2²/4, M12 without m2 l2²/4, M22 without m2 l2²/4.
+            "parallel-axis",
+            "matrix = [[\"m1*l1^2/12 + m2*(l1^2 + l2^2/12 + l1*l2*c2)\", \"m2*(l2^2/12 + l1*l2*c2/2)\"], [\"m2*(l2^2/12 + l1*l2*c2/2)\", \"m2*l2^2/12\"]]".into(),
+            Some("problems/dynamics/03-planar-2r-rods.toml"),
+            "",
+            serde_json::json!([[1, 1], [1, 2], [2, 1], [2, 2]]),
+        ),
+        (
+            "gravity-sign",
+            "gravity = [\"-m2*l2*g*C12 - (m1 + m2)*l1*g*c1\", \"-m2*l2*g*C12\"]".into(),
+            Some(DYN_2R),
+            "",
+            serde_json::json!([[1, 1], [2, 1]]),
+        ),
+        (
+            // −m2 l1 l2 s2 θ̇1θ̇2 where Craig has −2 m2 l1 l2 s2 θ̇1θ̇2.
+            "coriolis-once",
+            "torque = [\"(m1 + m2)*l1^2*thetaddot1 + m2*l2^2*(thetaddot1 + thetaddot2) + m2*l1*l2*c2*(2*thetaddot1 + thetaddot2) - m2*l1*l2*s2*thetadot2^2 - m2*l1*l2*s2*thetadot1*thetadot2 + m2*l2*g*C12 + (m1 + m2)*l1*g*c1\", \"m2*(l2^2 + l1*l2*c2)*thetaddot1 + m2*l2^2*thetaddot2 + m2*l1*l2*s2*thetadot1^2 + m2*l2*g*C12\"]".into(),
+            Some(DYN_2R),
+            "",
             serde_json::json!([[1, 1]]),
         ),
     ];

@@ -16,6 +16,7 @@ mod dh_forward;
 mod diagnostics;
 mod dynamics;
 mod dynamics_code;
+mod dynamics_grade;
 mod figures2d;
 mod figures3d;
 mod files;

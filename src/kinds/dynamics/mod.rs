@@ -29,6 +29,7 @@
 pub(crate) mod code;
 pub(crate) mod convert;
 pub(crate) mod derive;
+pub(crate) mod grade;
 pub(crate) mod input;
 pub(crate) mod page;
 
@@ -41,5 +42,5 @@ kind_in_folder! {
     "dynamics",
     result: derive::DynamicsResult,
     present: without_header,
-    capabilities: Capabilities::NONE.converted().exported(),
+    capabilities: Capabilities::NONE.graded().converted().exported(),
 }
