@@ -105,8 +105,16 @@ fn every_question_of_three_seeds_solves_to_its_answer_and_is_verified() {
     for s in sets() {
         assert_eq!(s.questions.len(), 1000);
     }
+    // Each set of 1000 takes the topics in turn: ⌊1000/k⌋ or ⌈1000/k⌉ questions a topic.
+    let k = Topic::all().len();
+    let fewest = 3 * (1000 / k);
     for t in Topic::all() {
-        assert_eq!(tally.get(t.name()), Some(&300), "{}", t.name());
+        let got = tally.get(t.name()).copied().unwrap_or(0);
+        assert!(
+            (fewest..=fewest + 3).contains(&got),
+            "{}: {got} questions",
+            t.name()
+        );
     }
     eprintln!("questions by topic: {tally:?}");
     // About half of the questions of the topics with exact answers are multiple-choice.

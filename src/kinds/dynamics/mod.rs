@@ -32,6 +32,7 @@ pub(crate) mod derive;
 pub(crate) mod grade;
 pub(crate) mod input;
 pub(crate) mod page;
+pub(crate) mod practice;
 
 pub(crate) use input::*;
 
@@ -42,5 +43,5 @@ kind_in_folder! {
     "dynamics",
     result: derive::DynamicsResult,
     present: without_header,
-    capabilities: Capabilities::NONE.graded().converted().exported(),
+    capabilities: Capabilities::NONE.graded().practised().converted().exported(),
 }
