@@ -90,10 +90,11 @@ enum Command {
         #[command(flatten)]
         page: PageLang,
     },
-    /// Write the verified closed form of a dh-forward, jacobian or ik-spatial problem as code: a
-    /// function from the joint values (and the other symbols' values) to the 4×4 transform, and
-    /// to the 6×n Jacobian for a jacobian problem; for an ik-spatial problem, one function from a
-    /// pose to every joint vector that reaches it.
+    /// Write the verified closed form of a dh-forward, jacobian, ik-spatial or dynamics problem
+    /// as code: a function from the joint values (and the other symbols' values) to the 4×4
+    /// transform, and to the 6×n Jacobian for a jacobian problem; for an ik-spatial problem, one
+    /// function from a pose to every joint vector that reaches it; for a dynamics problem,
+    /// τ(q, q̇, q̈), M(q), C(q, q̇) and G(q).
     Codegen {
         file: PathBuf,
         /// The language of the code.
@@ -132,7 +133,7 @@ enum Command {
         /// A topic of the questions (repeat for several; each question takes the next in
         /// turn; default: every topic): matrix-product, transform-2d, frames-3d,
         /// rotation-sequence, forward-2r, forward-3r, ik-2r, scara-forward, dh-forward,
-        /// jacobian-2r.
+        /// jacobian-2r, dynamics-2r.
         #[arg(long = "topic", value_name = "T")]
         topics: Vec<String>,
         /// How many questions (1 to 10000).

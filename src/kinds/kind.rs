@@ -19,6 +19,7 @@ use crate::algebra::expr::Expr;
 use crate::algebra::matrix::Matrix;
 use crate::algebra::number::Number;
 use crate::algebra::poly::Poly;
+use crate::algebra::symbol::Symbol;
 use crate::kinds::common::practice::Draft;
 use crate::kinds::common::rng::Rng;
 use crate::kinematics::dh::{Chain, Ends};
@@ -197,6 +198,10 @@ pub(crate) enum AnswerKey {
     Inverse,
     Value,
     Point,
+    /// The joint torques τ of a dynamics problem.
+    Torque,
+    /// The gravity vector G of a dynamics problem.
+    Gravity,
 }
 
 impl AnswerKey {
@@ -207,6 +212,8 @@ impl AnswerKey {
             AnswerKey::Inverse => "inverse (the problem does not ask for it)",
             AnswerKey::Value => "scalar result",
             AnswerKey::Point => "point",
+            AnswerKey::Torque => "torque vector",
+            AnswerKey::Gravity => "gravity vector",
         };
         format!("a {kind} problem has no {what} to grade")
     }
@@ -314,6 +321,32 @@ pub(crate) struct ExportTable<'a> {
     pub(crate) robot: Option<&'a str>,
 }
 
+/// What a function of a kind of motion takes beyond the joint values and the parameters, and
+/// what it returns.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(crate) struct Takes {
+    /// The joint rates `qd`.
+    pub(crate) rates: bool,
+    /// The joint accelerations `qdd`.
+    pub(crate) accels: bool,
+    /// A vector (its matrix n×1), not a matrix.
+    pub(crate) vector: bool,
+}
+
+/// The inputs of functions of motion (the dynamics) beyond the chain's: the joint rates and
+/// accelerations, and the problem's other constants.
+pub(crate) struct Motion {
+    /// The joint rates, in joint order.
+    pub(crate) rates: Vec<Symbol>,
+    /// The joint accelerations, in joint order.
+    pub(crate) accels: Vec<Symbol>,
+    /// The constants beyond the chain's symbols (masses, centres of mass, inertias, gravity),
+    /// each with what it is (`mass`).
+    pub(crate) constants: Vec<(Symbol, &'static str)>,
+    /// What each function (by its suffix) takes and returns.
+    pub(crate) takes: fn(&str) -> Takes,
+}
+
 /// Code export: functions from the joint values to matrices of closed-form entries (the
 /// matrix shape), or one solver from a pose to every joint vector (the solver shape, where
 /// [`Exported::SOLVER`] is set).
@@ -329,6 +362,11 @@ pub(crate) trait Exported: Kind {
     /// [`Exported::SOLVER`] is set; by default the solver of nothing, with no joint vector).
     fn solver(&self) -> Result<crate::codegen::solver::Solver, SolveError> {
         Ok(crate::codegen::solver::Solver::new("solver"))
+    }
+    /// The rates, accelerations and constants the functions take, for a kind of motion;
+    /// `None` (the joint values and the chain's symbols only) by default.
+    fn motion(&self) -> Option<Motion> {
+        None
     }
 }
 
@@ -400,6 +438,7 @@ pub(crate) struct Exporting<K> {
     pub(crate) derive: fn(&K) -> Result<Vec<ExportFn>, SolveError>,
     /// The solver shape's program, for a kind whose export is a solver.
     pub(crate) solver: Option<SolverFn<K>>,
+    pub(crate) motion: fn(&K) -> Option<Motion>,
 }
 
 /// How a kind of the solver shape derives its program.
@@ -466,6 +505,7 @@ impl<K: Kind> Capabilities<K> {
             table: K::table,
             derive: K::functions,
             solver: K::SOLVER.then_some(K::solver),
+            motion: K::motion,
         });
         self
     }

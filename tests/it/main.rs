@@ -15,6 +15,8 @@ mod convert;
 mod dh_forward;
 mod diagnostics;
 mod dynamics;
+mod dynamics_code;
+mod dynamics_grade;
 mod figures2d;
 mod figures3d;
 mod files;

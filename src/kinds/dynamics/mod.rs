@@ -26,20 +26,22 @@
 //! independent numeric recursive Newton–Euler (`derive::DynamicsResult`); `page` writes it
 //! up.
 
+pub(crate) mod code;
 pub(crate) mod convert;
 pub(crate) mod derive;
+pub(crate) mod grade;
 pub(crate) mod input;
 pub(crate) mod page;
+pub(crate) mod practice;
 
 pub(crate) use input::*;
 
 use crate::kinds::kind::kind_in_folder;
-
 
 kind_in_folder! {
     Dynamics,
     "dynamics",
     result: derive::DynamicsResult,
     present: without_header,
-    capabilities: Capabilities::NONE.converted(),
+    capabilities: Capabilities::NONE.graded().practised().converted().exported(),
 }
