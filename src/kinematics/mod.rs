@@ -14,3 +14,4 @@ pub(crate) mod rotation;
 pub(crate) mod singular;
 pub(crate) mod trajectory;
 pub mod transform2d;
+pub(crate) mod velocity;

@@ -300,3 +300,236 @@ fn an_impossible_lspb_is_refused_with_its_bounds() {
         Some(0)
     );
 }
+
+// Velocity and statics on a jacobian problem: J q̇, Jᵀ F and J⁻¹ẋ against the printed
+// Jacobian, the refusals, and the ellipses.
+
+/// A small deterministic generator for the configurations of the tests.
+struct Lcg(u64);
+
+impl Lcg {
+    fn next(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+    /// A decimal in [-2, 2) with two places, as text.
+    fn decimal(&mut self) -> String {
+        format!("{:.2}", self.next() * 4.0 - 2.0)
+    }
+}
+
+/// The JSON of `solve --format json` of a problem text, or the failed output.
+fn solve_text(text: &str) -> Result<serde_json::Value, std::process::Output> {
+    let (_dir, path) = crate::common::temp_problem("m.toml", text.as_bytes());
+    let out = run(&["solve", path.to_str().unwrap(), "--format", "json"]);
+    if out.status.success() {
+        Ok(serde_json::from_slice(&out.stdout).expect("JSON"))
+    } else {
+        Err(out)
+    }
+}
+
+/// A JSON string (SymPy syntax) evaluated with the values of `at`.
+fn eval(s: &serde_json::Value, at: &[(String, f64)]) -> f64 {
+    let e = value(s.as_str().expect("a string")).unwrap_or_else(|e| panic!("{s}: {e:?}"));
+    e.eval(&|sym| {
+        at.iter()
+            .find(|(n, _)| n == sym.name())
+            .map_or(f64::NAN, |(_, v)| *v)
+    })
+}
+
+fn column(j: &serde_json::Value, key: &str, at: &[(String, f64)]) -> Vec<f64> {
+    j[key]
+        .as_array()
+        .unwrap_or_else(|| panic!("no {key}"))
+        .iter()
+        .map(|s| eval(s, at))
+        .collect()
+}
+
+fn close(got: f64, want: f64, what: &str) {
+    assert!(
+        (got - want).abs() <= 1e-9 * want.abs().max(1.0),
+        "{what}: {got} against {want}"
+    );
+}
+
+#[test]
+fn rates_wrench_and_twist_agree_with_the_printed_jacobian_at_random_configurations() {
+    // (file, its lengths' symbols, its prismatic joint variables)
+    let cases: &[(&str, &[&str], &[&str])] = &[
+        ("problems/beyond/02-jacobian-planar-2r.toml", &["L1", "L2"], &[]),
+        ("problems/beyond/03-jacobian-planar-3r.toml", &["L1", "L2", "L3"], &[]),
+        ("problems/beyond/04-jacobian-scara.toml", &["L11", "L12", "L2", "L4"], &["d3"]),
+        ("problems/beyond/06-jacobian-stanford.toml", &["d2", "d6"], &["d3"]),
+    ];
+    let mut rng = Lcg(0x6a71);
+    for (rel, lengths, prismatic) in cases {
+        let base = std::fs::read_to_string(root().join(rel)).unwrap();
+        let plain = json(rel);
+        let vars: Vec<String> = plain["variables"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_str().unwrap().to_string())
+            .collect();
+        let rows: Vec<usize> = plain["determinant_rows"]
+            .as_array()
+            .expect("a square block")
+            .iter()
+            .map(|r| r.as_u64().unwrap() as usize)
+            .collect();
+        let n = vars.len();
+        for round in 0..3 {
+            let mut at = String::from("\n[at]\n");
+            let mut values: Vec<(String, f64)> = Vec::new();
+            for v in &vars {
+                if prismatic.contains(&v.as_str()) {
+                    let d = format!("{:.2}", 0.3 + rng.next());
+                    values.push((v.clone(), d.parse().unwrap()));
+                    at.push_str(&format!("{v} = \"{d}\"\n"));
+                } else {
+                    // Whole degrees off the multiples of 90°, away from the singularities.
+                    let deg = 5 + (rng.next() * 80.0) as i64 + 90 * (rng.next() * 4.0) as i64;
+                    values.push((v.clone(), (deg as f64).to_radians()));
+                    at.push_str(&format!("{v} = \"{deg}deg\"\n"));
+                }
+            }
+            let mut given = String::from("\n[values]\n");
+            for l in *lengths {
+                let x = format!("{:.2}", 0.5 + rng.next());
+                values.push((l.to_string(), x.parse().unwrap()));
+                given.push_str(&format!("{l} = \"{x}\"\n"));
+            }
+            if lengths.is_empty() {
+                given.clear();
+            }
+            let rates: Vec<String> = (0..n).map(|_| rng.decimal()).collect();
+            let wrench: Vec<String> = (0..6).map(|_| rng.decimal()).collect();
+            let mut twist: Vec<String> = vec!["0".into(); 6];
+            for &r in &rows {
+                twist[r] = rng.decimal();
+            }
+            let list = |v: &[String]| {
+                v.iter()
+                    .map(|x| format!("\"{x}\""))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            };
+            let text = format!(
+                "{base}{given}{at}\n[joint_rates]\nrates = [{}]\n\n[twist]\nlinear = [{}]\nangular = [{}]\n\n[wrench]\nforce = [{}]\nmoment = [{}]\n",
+                list(&rates),
+                list(&twist[..3]),
+                list(&twist[3..]),
+                list(&wrench[..3]),
+                list(&wrench[3..]),
+            );
+            let j = solve_text(&text).unwrap_or_else(|o| {
+                panic!("{rel} round {round}: {}", String::from_utf8_lossy(&o.stderr))
+            });
+            // The printed (symbolic) Jacobian, evaluated.
+            let jac: Vec<Vec<f64>> = j["jacobian"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|row| row.as_array().unwrap().iter().map(|s| eval(s, &values)).collect())
+                .collect();
+            let num = |v: &[String]| -> Vec<f64> { v.iter().map(|x| x.parse().unwrap()).collect() };
+            let (q, f, x) = (num(&rates), num(&wrench), num(&twist));
+            let v = column(&j, "twist", &values);
+            for r in 0..6 {
+                let want: f64 = (0..n).map(|c| jac[r][c] * q[c]).sum();
+                close(v[r], want, &format!("{rel}: (J q̇)[{r}]"));
+            }
+            let tau = column(&j, "torques", &values);
+            for c in 0..n {
+                let want: f64 = (0..6).map(|r| jac[r][c] * f[r]).sum();
+                close(tau[c], want, &format!("{rel}: (Jᵀ F)[{c}]"));
+            }
+            let back = column(&j, "joint_rates", &values);
+            for &r in &rows {
+                let got: f64 = (0..n).map(|c| jac[r][c] * back[c]).sum();
+                close(got, x[r], &format!("{rel}: (J J⁻¹ẋ)[{r}]"));
+            }
+        }
+    }
+}
+
+/// A 2R velocity file with one line replaced.
+fn velocity_with(from: &str, to: &str) -> String {
+    let base = std::fs::read_to_string(root().join("problems/motion/10-velocity-2r.toml")).unwrap();
+    assert!(base.contains(from), "{from}");
+    base.replacen(from, to, 1)
+}
+
+#[test]
+fn bad_motion_tables_are_refused_where_they_stand() {
+    // (the line replaced, its replacement, words of the message, the line of the error)
+    let cases: &[(&str, &str, &str, &str)] = &[
+        ("theta2 = \"60deg\"", "theta2 = \"0deg\"", "sin(theta2) = 0 (the elbow", "[at]"),
+        ("theta2 = \"60deg\"", "theta2 = \"180deg\"", "det J = 0 because sin(theta2)", "[at]"),
+        ("rates = [\"0.5\", \"-0.2\"]", "rates = [\"0.5\"]", "has 1 entry, not 2", "rates ="),
+        ("rates = [\"0.5\", \"-0.2\"]", "rates = [\"0.5\", \"1\", \"2\"]", "has 3 entries, not 2", "rates ="),
+        ("linear = [\"-0.49\", \"sqrt(3)/4\", \"0\"]", "linear = [\"1\", \"2\"]", "the linear velocity has 2 entries, not 3", "linear ="),
+        ("linear = [\"-0.49\", \"sqrt(3)/4\", \"0\"]", "linear = [\"1\", \"2\", \"3\"]", "cannot move in v_z at all", "linear ="),
+        ("linear = [\"-0.49\", \"sqrt(3)/4\", \"0\"]", "linear = [\"1\", \"2\", \"0\"]\nangular = [\"0\", \"0\", \"1\"]", "omega_z then follows", "angular ="),
+        ("linear = [\"-0.49\", \"sqrt(3)/4\", \"0\"]", "linear = [\"1\", \"2\", \"0\"]\nspeed = \"1\"", "unknown field `speed`", "speed ="),
+        ("rates = [\"0.5\", \"-0.2\"]", "rates = [\"0.5\", \"nan\"]", "not a finite number", "rates ="),
+        ("rates = [\"0.5\", \"-0.2\"]", "rates = [\"0.5\", \"inf\"]", "not a finite number", "rates ="),
+        ("theta1 = \"30deg\"", "theta1 = \"30deg\"\ntheta3 = \"1deg\"", "`theta3` is not a joint variable", "theta3 ="),
+        ("theta1 = \"30deg\"", "", "no value for the joint variable `theta1`", "[at]"),
+        ("theta1 = \"30deg\"", "theta1 = \"a + 30deg\"", "the value of `theta1` is not a number", "theta1 ="),
+        ("L2 = \"0.8\"", "L2 = \"0.8\"\nL3 = \"1\"", "`L3` has a value but is not used", "L3 ="),
+        ("L2 = \"0.8\"", "L2 = \"0.8\"\ntheta2 = \"1\"", "`theta2` is a joint variable, not a length", "theta2 = \"1\""),
+    ];
+    for (from, to, words, at) in cases {
+        let text = velocity_with(from, to);
+        let out = solve_text(&text).expect_err(to);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{to}: {err}");
+        assert!(err.contains(words), "{to}: {err}");
+        let line = text
+            .lines()
+            .position(|l| l.starts_with(at))
+            .unwrap_or_else(|| panic!("{at}"))
+            + 1;
+        assert!(err.contains(&format!("m.toml:{line}:")), "{to}: not at line {line}: {err}");
+    }
+}
+
+#[test]
+fn the_ellipses_axes_are_eigenvectors_of_j_jt() {
+    let j = json("problems/motion/12-ellipses-2r.toml");
+    let at = [
+        ("theta1".to_string(), 30f64.to_radians()),
+        ("theta2".to_string(), 60f64.to_radians()),
+        ("L1".to_string(), 1.0),
+        ("L2".to_string(), 0.8),
+    ];
+    let jac: Vec<Vec<f64>> = j["jacobian"].as_array().unwrap()[..2]
+        .iter()
+        .map(|row| row.as_array().unwrap().iter().map(|s| eval(s, &at)).collect())
+        .collect();
+    let a = |r: usize, c: usize| (0..2).map(|k| jac[r][k] * jac[c][k]).sum::<f64>();
+    let e = &j["ellipses"];
+    let f = |v: &serde_json::Value| v.as_f64().unwrap();
+    let det = a(0, 0) * a(1, 1) - a(0, 1) * a(1, 0);
+    close(eval(&e["det_jjt"], &at), det, "det(J Jᵀ)");
+    close(f(&e["manipulability"]), det.sqrt(), "w");
+    for k in 0..2 {
+        let l = f(&e["eigenvalues"][k]);
+        let v = [f(&e["eigenvectors"][k][0]), f(&e["eigenvectors"][k][1])];
+        for r in 0..2 {
+            let av = a(r, 0) * v[0] + a(r, 1) * v[1];
+            assert!((av - l * v[r]).abs() < 1e-6, "A v = λ v, axis {k}, row {r}");
+        }
+        close(v[0].hypot(v[1]), 1.0, "a unit axis");
+        close(f(&e["velocity_axes"][k]), l.sqrt(), "√λ");
+        close(f(&e["force_axes"][k]), 1.0 / l.sqrt(), "1/√λ");
+    }
+    assert!(f(&e["eigenvalues"][0]) >= f(&e["eigenvalues"][1]));
+}

@@ -72,6 +72,55 @@ pub(crate) struct JacobianResult {
     /// The abbreviations of every expression shown.
     #[serde(skip)]
     pub(crate) legend: Legend,
+    /// The tool's twist J q̇ (v, then ω) of `[joint_rates]`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) twist: Option<Vec<String>>,
+    /// The joint rates of `[twist]`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) joint_rates: Option<Vec<String>>,
+    /// The joint torques Jᵀ F of `[wrench]`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) torques: Option<Vec<String>>,
+    /// τ·q̇ = F·v, when both rates and a wrench are given.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) virtual_work: Option<String>,
+    /// The manipulability ellipses of a planar arm at the configuration.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) ellipses: Option<EllipsesJson>,
+    #[serde(skip)]
+    pub(crate) motion: super::velocity::MotionResult,
+}
+
+/// The ellipses of a planar arm in the JSON.
+#[derive(Clone, Debug, Serialize)]
+pub(crate) struct EllipsesJson {
+    /// det(J Jᵀ) of the position rows, exact.
+    pub(crate) det_jjt: String,
+    /// √det(J Jᵀ).
+    pub(crate) manipulability: f64,
+    /// The eigenvalues of J Jᵀ, largest first, and their unit eigenvectors.
+    pub(crate) eigenvalues: [f64; 2],
+    pub(crate) eigenvectors: [[f64; 2]; 2],
+    /// The semi-axes of the velocity ellipse (√λ) and of the force ellipse (1/√λ).
+    pub(crate) velocity_axes: [f64; 2],
+    pub(crate) force_axes: [f64; 2],
+}
+
+/// A float of the JSON at 9 decimals, so that the last bits of a platform's arithmetic do not
+/// show.
+fn rounded(x: f64) -> f64 {
+    (x * 1e9).round() / 1e9
+}
+
+/// Each expression as SymPy text, read back.
+fn sympy_all(v: &[Expr]) -> Vec<String> {
+    v.iter()
+        .map(|e| {
+            let s = sympy(e);
+            crate::print::audit::sympy_printed(e, &s);
+            s
+        })
+        .collect()
 }
 
 /// Derives and verifies a jacobian problem.
@@ -146,6 +195,9 @@ pub(crate) fn derive(p: &Jacobian) -> Result<Derivation<JacobianResult>, SolveEr
         all.push(&b.det_compact);
     }
     all.extend(&shown);
+    let motion = super::velocity::derive(p, &j)?;
+    let motion_shown = motion.shown();
+    all.extend(&motion_shown);
     let legend = Legend::for_exprs(all);
 
     let vars = chain.variables();
@@ -197,6 +249,19 @@ pub(crate) fn derive(p: &Jacobian) -> Result<Derivation<JacobianResult>, SolveEr
         singular,
         planar,
         legend,
+        twist: motion.twist.as_deref().map(sympy_all),
+        joint_rates: motion.rates.as_ref().map(|r| sympy_all(&r.values)),
+        torques: motion.torques.as_deref().map(sympy_all),
+        virtual_work: motion.power.as_ref().map(|e| sympy_all(std::slice::from_ref(e)).remove(0)),
+        ellipses: motion.ellipses.as_ref().map(|e| EllipsesJson {
+            det_jjt: sympy_all(std::slice::from_ref(&e.det)).remove(0),
+            manipulability: rounded(e.e.manipulability()),
+            eigenvalues: e.e.values.map(rounded),
+            eigenvectors: e.e.vectors.map(|v| v.map(rounded)),
+            velocity_axes: e.e.velocity_axes().map(rounded),
+            force_axes: e.e.force_axes().map(rounded),
+        }),
+        motion,
     };
     Ok(Derivation::verified(result, verification))
 }

@@ -10,6 +10,11 @@ use crate::problem::diag::{Diagnostic, Source};
 #[serde(deny_unknown_fields)]
 pub(crate) struct Input {
     robot: Robot,
+    at: Option<toml::Spanned<std::collections::BTreeMap<String, toml::Spanned<String>>>>,
+    values: Option<std::collections::BTreeMap<String, toml::Spanned<String>>>,
+    joint_rates: Option<toml::Spanned<super::motion::RatesIn>>,
+    twist: Option<toml::Spanned<super::motion::TwistIn>>,
+    wrench: Option<toml::Spanned<super::motion::WrenchIn>>,
 }
 
 /// A loaded jacobian problem.
@@ -19,6 +24,8 @@ pub struct Jacobian {
     pub chain: Chain,
     /// The base and tool frames: J is the tool frame origin's, in the world frame.
     pub ends: Ends,
+    /// The configuration, the lengths' numbers, and the rates, twist and wrench asked for.
+    pub(crate) motion: super::motion::Motion,
 }
 
 pub(crate) fn load(f: Input, src: &Source) -> Result<Jacobian, Diagnostic> {
@@ -33,9 +40,23 @@ pub(crate) fn load(f: Input, src: &Source) -> Result<Jacobian, Diagnostic> {
             .expected("at least one revolute or prismatic joint"));
     }
     let ends = robot_ends(src, &f.robot, &chain)?;
-    Ok(Jacobian {
+    let motion = super::motion::load(
+        src,
+        &chain,
+        super::motion::MotionIn {
+            at: f.at,
+            values: f.values,
+            joint_rates: f.joint_rates,
+            twist: f.twist,
+            wrench: f.wrench,
+        },
+    )?;
+    let p = Jacobian {
         robot: f.robot.name,
         chain,
         ends,
-    })
+        motion,
+    };
+    super::velocity::check_twist(&p, src)?;
+    Ok(p)
 }

@@ -18,9 +18,12 @@ pub(crate) mod convert;
 pub(crate) mod derive;
 pub(crate) mod grade;
 pub(crate) mod input;
+pub(crate) mod motion;
 pub(crate) mod page;
 pub(crate) mod practice;
 pub(crate) mod singular;
+pub(crate) mod velocity;
+pub(crate) mod velocity_page;
 
 pub(crate) use input::*;
 

@@ -236,7 +236,12 @@ pub(crate) fn present(p: &Jacobian, d: &Derivation<JacobianResult>) -> Presented
         blocks,
     });
 
-    // 5. The legend and the verification.
+    // 5. Velocity, statics and the ellipses.
+    let (motion_steps, motion_checks) =
+        super::velocity_page::steps(p, j, &r.motion, legend, &tex);
+    steps.extend(motion_steps);
+
+    // 6. The legend and the verification.
     steps.extend(legend_step(&r.abbreviations));
     Presented {
         steps,
@@ -255,7 +260,10 @@ pub(crate) fn present(p: &Jacobian, d: &Derivation<JacobianResult>) -> Presented
                     crate::verify::tolerance_tex(crate::verify::FD_TOLERANCE),
                 ),
         ),
-    ],
+    ]
+    .into_iter()
+    .chain(motion_checks)
+    .collect(),
     }
 }
 
