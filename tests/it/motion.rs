@@ -362,10 +362,26 @@ fn close(got: f64, want: f64, what: &str) {
 fn rates_wrench_and_twist_agree_with_the_printed_jacobian_at_random_configurations() {
     // (file, its lengths' symbols, its prismatic joint variables)
     let cases: &[(&str, &[&str], &[&str])] = &[
-        ("problems/beyond/02-jacobian-planar-2r.toml", &["L1", "L2"], &[]),
-        ("problems/beyond/03-jacobian-planar-3r.toml", &["L1", "L2", "L3"], &[]),
-        ("problems/beyond/04-jacobian-scara.toml", &["L11", "L12", "L2", "L4"], &["d3"]),
-        ("problems/beyond/06-jacobian-stanford.toml", &["d2", "d6"], &["d3"]),
+        (
+            "problems/beyond/02-jacobian-planar-2r.toml",
+            &["L1", "L2"],
+            &[],
+        ),
+        (
+            "problems/beyond/03-jacobian-planar-3r.toml",
+            &["L1", "L2", "L3"],
+            &[],
+        ),
+        (
+            "problems/beyond/04-jacobian-scara.toml",
+            &["L11", "L12", "L2", "L4"],
+            &["d3"],
+        ),
+        (
+            "problems/beyond/06-jacobian-stanford.toml",
+            &["d2", "d6"],
+            &["d3"],
+        ),
     ];
     let mut rng = Lcg(0x6a71);
     for (rel, lengths, prismatic) in cases {
@@ -394,7 +410,12 @@ fn rates_wrench_and_twist_agree_with_the_printed_jacobian_at_random_configuratio
                     at.push_str(&format!("{v} = \"{d}\"\n"));
                 } else {
                     // Whole degrees off the multiples of 90°, away from the singularities.
-                    let deg = 5 + (rng.next() * 80.0) as i64 + 90 * (rng.next() * 4.0) as i64;
+                    // The first round at multiples of 15° (exact sines: rates in numbers).
+                    let deg = if round == 0 {
+                        15 * (1 + (rng.next() * 5.0) as i64)
+                    } else {
+                        5 + (rng.next() * 80.0) as i64 + 90 * (rng.next() * 4.0) as i64
+                    };
                     values.push((v.clone(), (deg as f64).to_radians()));
                     at.push_str(&format!("{v} = \"{deg}deg\"\n"));
                 }
@@ -429,14 +450,23 @@ fn rates_wrench_and_twist_agree_with_the_printed_jacobian_at_random_configuratio
                 list(&wrench[3..]),
             );
             let j = solve_text(&text).unwrap_or_else(|o| {
-                panic!("{rel} round {round}: {}", String::from_utf8_lossy(&o.stderr))
+                panic!(
+                    "{rel} round {round}: {}",
+                    String::from_utf8_lossy(&o.stderr)
+                )
             });
             // The printed (symbolic) Jacobian, evaluated.
             let jac: Vec<Vec<f64>> = j["jacobian"]
                 .as_array()
                 .unwrap()
                 .iter()
-                .map(|row| row.as_array().unwrap().iter().map(|s| eval(s, &values)).collect())
+                .map(|row| {
+                    row.as_array()
+                        .unwrap()
+                        .iter()
+                        .map(|s| eval(s, &values))
+                        .collect()
+                })
                 .collect();
             let num = |v: &[String]| -> Vec<f64> { v.iter().map(|x| x.parse().unwrap()).collect() };
             let (q, f, x) = (num(&rates), num(&wrench), num(&twist));
@@ -450,7 +480,13 @@ fn rates_wrench_and_twist_agree_with_the_printed_jacobian_at_random_configuratio
                 let want: f64 = (0..6).map(|r| jac[r][c] * f[r]).sum();
                 close(tau[c], want, &format!("{rel}: (Jᵀ F)[{c}]"));
             }
-            let back = column(&j, "joint_rates", &values);
+            let over = j
+                .get("joint_rates_denominator")
+                .map_or(1.0, |d| eval(d, &values));
+            let back: Vec<f64> = column(&j, "joint_rates", &values)
+                .iter()
+                .map(|x| x / over)
+                .collect();
             for &r in &rows {
                 let got: f64 = (0..n).map(|c| jac[r][c] * back[c]).sum();
                 close(got, x[r], &format!("{rel}: (J J⁻¹ẋ)[{r}]"));
@@ -470,21 +506,96 @@ fn velocity_with(from: &str, to: &str) -> String {
 fn bad_motion_tables_are_refused_where_they_stand() {
     // (the line replaced, its replacement, words of the message, the line of the error)
     let cases: &[(&str, &str, &str, &str)] = &[
-        ("theta2 = \"60deg\"", "theta2 = \"0deg\"", "sin(theta2) = 0 (the elbow", "[at]"),
-        ("theta2 = \"60deg\"", "theta2 = \"180deg\"", "det J = 0 because sin(theta2)", "[at]"),
-        ("rates = [\"0.5\", \"-0.2\"]", "rates = [\"0.5\"]", "has 1 entry, not 2", "rates ="),
-        ("rates = [\"0.5\", \"-0.2\"]", "rates = [\"0.5\", \"1\", \"2\"]", "has 3 entries, not 2", "rates ="),
-        ("linear = [\"-0.49\", \"sqrt(3)/4\", \"0\"]", "linear = [\"1\", \"2\"]", "the linear velocity has 2 entries, not 3", "linear ="),
-        ("linear = [\"-0.49\", \"sqrt(3)/4\", \"0\"]", "linear = [\"1\", \"2\", \"3\"]", "cannot move in v_z at all", "linear ="),
-        ("linear = [\"-0.49\", \"sqrt(3)/4\", \"0\"]", "linear = [\"1\", \"2\", \"0\"]\nangular = [\"0\", \"0\", \"1\"]", "omega_z then follows", "angular ="),
-        ("linear = [\"-0.49\", \"sqrt(3)/4\", \"0\"]", "linear = [\"1\", \"2\", \"0\"]\nspeed = \"1\"", "unknown field `speed`", "speed ="),
-        ("rates = [\"0.5\", \"-0.2\"]", "rates = [\"0.5\", \"nan\"]", "not a finite number", "rates ="),
-        ("rates = [\"0.5\", \"-0.2\"]", "rates = [\"0.5\", \"inf\"]", "not a finite number", "rates ="),
-        ("theta1 = \"30deg\"", "theta1 = \"30deg\"\ntheta3 = \"1deg\"", "`theta3` is not a joint variable", "theta3 ="),
-        ("theta1 = \"30deg\"", "", "no value for the joint variable `theta1`", "[at]"),
-        ("theta1 = \"30deg\"", "theta1 = \"a + 30deg\"", "the value of `theta1` is not a number", "theta1 ="),
-        ("L2 = \"0.8\"", "L2 = \"0.8\"\nL3 = \"1\"", "`L3` has a value but is not used", "L3 ="),
-        ("L2 = \"0.8\"", "L2 = \"0.8\"\ntheta2 = \"1\"", "`theta2` is a joint variable, not a length", "theta2 = \"1\""),
+        (
+            "theta2 = \"60deg\"",
+            "theta2 = \"0deg\"",
+            "sin(theta2) = 0 (the elbow",
+            "[at]",
+        ),
+        (
+            "theta2 = \"60deg\"",
+            "theta2 = \"180deg\"",
+            "det J = 0 because sin(theta2)",
+            "[at]",
+        ),
+        (
+            "rates = [\"0.5\", \"-0.2\"]",
+            "rates = [\"0.5\"]",
+            "has 1 entry, not 2",
+            "rates =",
+        ),
+        (
+            "rates = [\"0.5\", \"-0.2\"]",
+            "rates = [\"0.5\", \"1\", \"2\"]",
+            "has 3 entries, not 2",
+            "rates =",
+        ),
+        (
+            "linear = [\"-0.49\", \"sqrt(3)/4\", \"0\"]",
+            "linear = [\"1\", \"2\"]",
+            "the linear velocity has 2 entries, not 3",
+            "linear =",
+        ),
+        (
+            "linear = [\"-0.49\", \"sqrt(3)/4\", \"0\"]",
+            "linear = [\"1\", \"2\", \"3\"]",
+            "cannot move in v_z at all",
+            "linear =",
+        ),
+        (
+            "linear = [\"-0.49\", \"sqrt(3)/4\", \"0\"]",
+            "linear = [\"1\", \"2\", \"0\"]\nangular = [\"0\", \"0\", \"1\"]",
+            "omega_z then follows",
+            "angular =",
+        ),
+        (
+            "linear = [\"-0.49\", \"sqrt(3)/4\", \"0\"]",
+            "linear = [\"1\", \"2\", \"0\"]\nspeed = \"1\"",
+            "unknown field `speed`",
+            "speed =",
+        ),
+        (
+            "rates = [\"0.5\", \"-0.2\"]",
+            "rates = [\"0.5\", \"nan\"]",
+            "not a finite number",
+            "rates =",
+        ),
+        (
+            "rates = [\"0.5\", \"-0.2\"]",
+            "rates = [\"0.5\", \"inf\"]",
+            "not a finite number",
+            "rates =",
+        ),
+        (
+            "theta1 = \"30deg\"",
+            "theta1 = \"30deg\"\ntheta3 = \"1deg\"",
+            "`theta3` is not a joint variable",
+            "theta3 =",
+        ),
+        (
+            "theta1 = \"30deg\"",
+            "",
+            "no value for the joint variable `theta1`",
+            "[at]",
+        ),
+        (
+            "theta1 = \"30deg\"",
+            "theta1 = \"a + 30deg\"",
+            "the value of `theta1` is not a number",
+            "theta1 =",
+        ),
+        (
+            "L2 = \"0.8\"",
+            "L2 = \"0.8\"\nL3 = \"1\"",
+            "`L3` has a value but is not used",
+            "L3 =",
+        ),
+        (
+            "L2 = \"0.8\"",
+            "L2 = \"0.8\"\ntheta2 = \"1\"",
+            "`theta2` is a joint variable, not a length",
+            "theta2 = \"1\"",
+        ),
     ];
     for (from, to, words, at) in cases {
         let text = velocity_with(from, to);
@@ -497,7 +608,10 @@ fn bad_motion_tables_are_refused_where_they_stand() {
             .position(|l| l.starts_with(at))
             .unwrap_or_else(|| panic!("{at}"))
             + 1;
-        assert!(err.contains(&format!("m.toml:{line}:")), "{to}: not at line {line}: {err}");
+        assert!(
+            err.contains(&format!("m.toml:{line}:")),
+            "{to}: not at line {line}: {err}"
+        );
     }
 }
 
@@ -512,7 +626,13 @@ fn the_ellipses_axes_are_eigenvectors_of_j_jt() {
     ];
     let jac: Vec<Vec<f64>> = j["jacobian"].as_array().unwrap()[..2]
         .iter()
-        .map(|row| row.as_array().unwrap().iter().map(|s| eval(s, &at)).collect())
+        .map(|row| {
+            row.as_array()
+                .unwrap()
+                .iter()
+                .map(|s| eval(s, &at))
+                .collect()
+        })
         .collect();
     let a = |r: usize, c: usize| (0..2).map(|k| jac[r][k] * jac[c][k]).sum::<f64>();
     let e = &j["ellipses"];

@@ -75,9 +75,12 @@ pub(crate) struct JacobianResult {
     /// The tool's twist J q̇ (v, then ω) of `[joint_rates]`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) twist: Option<Vec<String>>,
-    /// The joint rates of `[twist]`.
+    /// The joint rates of `[twist]`; in symbols, their numerators over `joint_rates_denominator`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) joint_rates: Option<Vec<String>>,
+    /// The denominator of the joint rates in symbols (det B, or det(B Bᵀ)).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) joint_rates_denominator: Option<String>,
     /// The joint torques Jᵀ F of `[wrench]`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) torques: Option<Vec<String>>,
@@ -251,6 +254,11 @@ pub(crate) fn derive(p: &Jacobian) -> Result<Derivation<JacobianResult>, SolveEr
         legend,
         twist: motion.twist.as_deref().map(sympy_all),
         joint_rates: motion.rates.as_ref().map(|r| sympy_all(&r.values)),
+        joint_rates_denominator: motion
+            .rates
+            .as_ref()
+            .filter(|r| !r.numbers)
+            .map(|r| sympy_all(std::slice::from_ref(&r.det)).remove(0)),
         torques: motion.torques.as_deref().map(sympy_all),
         virtual_work: motion.power.as_ref().map(|e| sympy_all(std::slice::from_ref(e)).remove(0)),
         ellipses: motion.ellipses.as_ref().map(|e| EllipsesJson {

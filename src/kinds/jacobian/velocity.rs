@@ -36,9 +36,9 @@ pub(crate) struct Rates {
     /// Its determinant, and its adjugate times the twist's rows.
     pub(crate) det: Expr,
     pub(crate) adj_x: Vec<Expr>,
-    /// The rates: exact numbers, or adj·ẋ / det in symbols.
+    /// The rates: exact numbers, or in symbols their numerators (adj·ẋ, over `det`).
     pub(crate) values: Vec<Expr>,
-    /// Whether `values` are numbers (else each is `adj_x[k] / det`).
+    /// Whether `values` are numbers (else each is `values[k] / det`).
     pub(crate) numbers: bool,
     /// The other live rows of the twist the rates give (J q̇ there), with numbers.
     pub(crate) follows: Vec<(usize, Expr)>,
@@ -279,12 +279,9 @@ pub(crate) fn derive(
                 }
                 (vs.into_iter().map(Expr::Num).collect::<Vec<_>>(), true)
             }
-            _ => (
-                top.iter()
-                    .map(|t| Expr::mul(vec![Expr::Pow(Box::new(compact(&det)), -1), compact(t)]))
-                    .collect(),
-                false,
-            ),
+            // In symbols (or at angles whose sines are not numbers) the rates are the
+            // numerators over det: a negative power of an expression is not written.
+            _ => (top.iter().map(compact).collect(), false),
         };
         out.exact += rows.len();
         let mut follows = Vec::new();
@@ -439,7 +436,8 @@ fn numeric(
         if let (Some(x), Some(r)) = (&out.twist_in, &out.rates) {
             let x = ev(x);
             let xr: Vec<f64> = r.rows.iter().map(|&k| x[k]).collect();
-            let got = ev(&r.values);
+            let d = if r.numbers { 1.0 } else { r.det.eval(&value) };
+            let got: Vec<f64> = ev(&r.values).iter().map(|x| x / d).collect();
             if let Some(want) = rates_of(&jf, &r.rows, &xr) {
                 check(&got, want.as_slice(), 3)?;
             }
