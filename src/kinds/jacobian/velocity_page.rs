@@ -67,7 +67,7 @@ pub(crate) fn steps(
     };
     let column = |v: &[Expr]| bmatrix(&v.iter().map(|e| vec![shown(e)]).collect::<Vec<_>>());
     let inline = |v: &[Expr]| {
-        crate::solution::column_inline(&v.iter().map(|e| shown(e)).collect::<Vec<_>>())
+        crate::solution::column_inline(&v.iter().map(&shown).collect::<Vec<_>>())
     };
     let mut steps = Vec::new();
     let mut verification = Vec::new();
@@ -163,7 +163,7 @@ pub(crate) fn steps(
             .iter()
             .map(|&k| (0..n).map(|c| shown(at.get(k, c))).collect())
             .collect();
-        let inv = |m: &Matrix<Expr>| bmatrix(&m.map(|e| shown(e)).to_rows());
+        let inv = |m: &Matrix<Expr>| bmatrix(&m.map(shown).to_rows());
         if rt.redundant {
             blocks.push(Block::Math(format!(
                 "B = {}, \\quad B B^T = {}, \\quad \\det (B B^T) = {}",
@@ -273,7 +273,7 @@ pub(crate) fn steps(
         let mut blocks = vec![Block::Text(Words::new(Msg::EllIntro))];
         blocks.push(Block::Math(format!(
             "A = J_v J_v^T = {}, \\qquad \\det A = {}",
-            bmatrix(&e.a.map(|x| shown(x)).to_rows()),
+            bmatrix(&e.a.map(shown).to_rows()),
             shown(&e.det)
         )));
         blocks.push(Block::Math(format!(
