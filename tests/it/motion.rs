@@ -653,3 +653,37 @@ fn the_ellipses_axes_are_eigenvectors_of_j_jt() {
     }
     assert!(f(&e["eigenvalues"][0]) >= f(&e["eigenvalues"][1]));
 }
+
+#[test]
+fn a_torque_answer_with_j_for_jt_is_diagnosed() {
+    const STATICS: &str = "problems/motion/11-statics-2r.toml";
+    // (the answer's torques, the mistake named, or none for the right answer)
+    let cases: &[(&[&str], Option<&str>)] = &[
+        (&["-2.6 - sqrt(3)/2", "-1.6"], None),
+        // J F: the rows v_x, v_y of J times F = (2, -1).
+        (&["-1.8", "sqrt(3)"], Some("j-for-jt")),
+        (&["-2.6", "-1.6"], Some("")),
+    ];
+    for (torques, mistake) in cases {
+        let list: Vec<String> = torques.iter().map(|t| format!("\"{t}\"")).collect();
+        let answer = format!("point = [{}]\n", list.join(", "));
+        let (_dir, path) = crate::common::temp_problem("answer.toml", answer.as_bytes());
+        let out = run(&["grade", STATICS, path.to_str().unwrap(), "--format", "json"]);
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap_or_default();
+        match mistake {
+            None => {
+                assert_eq!(out.status.code(), Some(0), "{torques:?}: {v}");
+                assert_eq!(v["correct"], true, "{v}");
+            }
+            Some(m) => {
+                assert_eq!(out.status.code(), Some(1), "{torques:?}: {v}");
+                assert_eq!(v["correct"], false, "{v}");
+                if m.is_empty() {
+                    assert_eq!(v["mistake"], serde_json::Value::Null, "{v}");
+                } else {
+                    assert_eq!(v["mistake"], *m, "{v}");
+                }
+            }
+        }
+    }
+}

@@ -1,14 +1,86 @@
-//! Grading a jacobian answer: the Jacobian (`matrix`) or its determinant (`value`), and the
-//! mistakes of a DH table.
+//! Grading a jacobian answer: the Jacobian (`matrix`), its determinant (`value`), or the
+//! vector a velocity or statics problem asks for (`point`: the torques of a `[wrench]`, else
+//! the joint rates of a `[twist]` in numbers, else the twist of `[joint_rates]`); the mistakes
+//! of a DH table, and of velocity and statics: J in place of Jᵀ for the torques, the angular
+//! rows of J left out. Each mistaken answer is computed from the right Jacobian and the
+//! problem's own values, never written down.
 
 use super::Jacobian;
+use crate::algebra::compact::compact;
+use crate::algebra::expr::Expr;
+use crate::algebra::poly::Poly;
+use crate::kinds::common::mistakes::{self as m, matrix_at};
 use crate::kinds::kind::Kind;
 use crate::kinds::kind::{AnswerKey, Graded, Mistake, Results};
-use crate::kinds::common::mistakes::{self as m, matrix_at};
+use crate::print::sympy::sympy;
+
+/// The torques taken as J F instead of Jᵀ F (a square block's rows times the wrench's).
+pub(crate) const J_FOR_JT: Mistake = Mistake {
+    id: "j-for-jt",
+    rank: 20,
+    on_answer: true,
+    explanation: "Your torques are J F, not Jᵀ F: each joint's torque is its column of J dotted with the wrench (τ = Jᵀ F), not a row of J.",
+};
+
+/// The angular rows of J left out: the moment ignored in the torques, ω left out of the twist.
+pub(crate) const ANGULAR_ROWS_LEFT_OUT: Mistake = Mistake {
+    id: "angular-rows-left-out",
+    rank: 21,
+    on_answer: true,
+    explanation: "You left out the angular rows of J: a moment at the tool reaches the joints through them (τ = J_vᵀ F + J_ωᵀ M), and the twist's angular velocity is ω = J_ω q̇.",
+};
+
+const MISTAKES: &[Mistake] = &[
+    m::TRANSPOSED,
+    m::CLOCKWISE,
+    m::REVERSED_ORDER,
+    m::DEGREES_AS_RADIANS,
+    m::DH_CONVENTION,
+    J_FOR_JT,
+    ANGULAR_ROWS_LEFT_OUT,
+];
+
+impl Jacobian {
+    /// The right Jacobian of the results with the problem's values put in, exactly.
+    fn jacobian_at(&self, r: &Results) -> Option<Vec<Vec<Poly>>> {
+        m::strings(r.get("jacobian")?)?
+            .iter()
+            .map(|row| {
+                row.iter()
+                    .map(|s| {
+                        let e = crate::algebra::lower::value(s).ok()?;
+                        self.motion.put(&e).expand().ok()
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    fn put_all(&self, v: &[Expr]) -> Option<Vec<Poly>> {
+        v.iter().map(|e| self.motion.put(e).expand().ok()).collect()
+    }
+}
+
+fn texts(v: &[Poly]) -> serde_json::Value {
+    serde_json::Value::Array(
+        v.iter()
+            .map(|p| serde_json::Value::String(sympy(&compact(p))))
+            .collect(),
+    )
+}
+
+/// Σ_k a(k) b(k), exactly.
+fn dot(terms: impl Iterator<Item = (Poly, Poly)>) -> Option<Poly> {
+    let mut acc = Poly::zero();
+    for (a, b) in terms {
+        acc = acc.add(&a.mul(&b).ok()?);
+    }
+    Some(acc)
+}
 
 impl Graded for Jacobian {
-    const MISTAKES: &'static [Mistake] = m::DH_TABLE;
-    const ANSWER_FIELDS: &'static [&'static str] = &["jacobian"];
+    const MISTAKES: &'static [Mistake] = MISTAKES;
+    const ANSWER_FIELDS: &'static [&'static str] = &["jacobian", "torques", "twist"];
 
     fn target(r: &Results, key: AnswerKey) -> Result<Vec<Vec<String>>, String> {
         match key {
@@ -18,15 +90,155 @@ impl Graded for Jacobian {
                 .and_then(serde_json::Value::as_str)
                 .map(|s| vec![vec![s.to_string()]])
                 .ok_or_else(|| format!("a {} problem has no determinant to grade", Self::NAME)),
+            AnswerKey::Point => {
+                let rates = r
+                    .get("joint_rates")
+                    .filter(|_| r.get("joint_rates_denominator").is_none());
+                r.get("torques")
+                    .or(rates)
+                    .or_else(|| r.get("twist"))
+                    .and_then(m::column)
+                    .ok_or_else(|| {
+                        format!(
+                            "a {} problem answers a `point` only with [wrench], [twist] or [joint_rates] (the torques, the joint rates, the twist)",
+                            Self::NAME
+                        )
+                    })
+            }
             _ => m::generic_target(r, key, Self::NAME),
         }
     }
 
     fn mistaken_results(&self, right: &Results, mistake: Mistake) -> Option<Results> {
-        (mistake == m::TRANSPOSED).then(|| m::transposed(right, &["jacobian"]))?
+        if mistake == m::TRANSPOSED {
+            return m::transposed(right, &["jacobian"]);
+        }
+        let j = self.jacobian_at(right)?;
+        let n = j.first()?.len();
+        let mut wrong = right.clone();
+        if mistake == J_FOR_JT {
+            // The rows of the square block times the wrench in those rows.
+            let f = self.put_all(self.motion.wrench.as_ref()?)?;
+            let rows: Vec<usize> = right
+                .get("determinant_rows")?
+                .as_array()?
+                .iter()
+                .map(|v| v.as_u64().map(|k| k as usize))
+                .collect::<Option<_>>()?;
+            if rows.len() != n {
+                return None;
+            }
+            let tau: Vec<Poly> = rows
+                .iter()
+                .map(|&i| dot((0..n).map(|k| (j[i][k].clone(), f[rows[k]].clone()))))
+                .collect::<Option<_>>()?;
+            wrong.insert("torques".into(), texts(&tau));
+            return Some(wrong);
+        }
+        if mistake == ANGULAR_ROWS_LEFT_OUT {
+            let mut any = false;
+            if let Some(f) = &self.motion.wrench {
+                let f = self.put_all(f)?;
+                let tau: Vec<Poly> = (0..n)
+                    .map(|c| dot((0..3).map(|r| (j[r][c].clone(), f[r].clone()))))
+                    .collect::<Option<_>>()?;
+                wrong.insert("torques".into(), texts(&tau));
+                any = true;
+            }
+            if let Some(q) = &self.motion.rates {
+                let q = self.put_all(q)?;
+                let v: Vec<Poly> = (0..6)
+                    .map(|r| {
+                        if r < 3 {
+                            dot((0..n).map(|c| (j[r][c].clone(), q[c].clone())))
+                        } else {
+                            Some(Poly::zero())
+                        }
+                    })
+                    .collect::<Option<_>>()?;
+                wrong.insert("twist".into(), texts(&v));
+                any = true;
+            }
+            return any.then_some(wrong);
+        }
+        None
     }
 
     fn mistaken_file(t: &mut toml::Table, mistake: Mistake) -> Option<()> {
         m::dh_file(t, mistake)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::grade::mistake::mistaken;
+
+    const ARM: &str = r#"
+title = "t"
+kind = "jacobian"
+[robot]
+[[robot.links]]
+joint = "revolute"
+a = "L1"
+alpha = "0"
+d = "0"
+theta = "theta1"
+[[robot.links]]
+joint = "revolute"
+a = "L2"
+alpha = "0"
+d = "0"
+theta = "theta2"
+[values]
+L1 = "1"
+L2 = "0.8"
+[at]
+theta1 = "30deg"
+theta2 = "60deg"
+"#;
+
+    fn field(v: &serde_json::Value, key: &str) -> Vec<String> {
+        v[key]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| s.as_str().unwrap().to_string())
+            .collect()
+    }
+
+    #[test]
+    fn velocity_and_statics_mistakes_are_computed() {
+        // (the tables added, the mistake, the field it changes, its wrong value)
+        let cases: &[(&str, Mistake, &str, &[&str])] = &[
+            // J F with J's rows v_x, v_y = [[-1.3, -0.8], [√3/2, 0]] and F = (2, -1).
+            ("[wrench]\nforce = [\"2\", \"-1\", \"0\"]\n", J_FOR_JT, "torques", &["-9/5", "sqrt(3)"]),
+            // The moment M_z = 0.5 left out: τ = J_vᵀ F only.
+            (
+                "[wrench]\nforce = [\"2\", \"-1\", \"0\"]\nmoment = [\"0\", \"0\", \"0.5\"]\n",
+                ANGULAR_ROWS_LEFT_OUT,
+                "torques",
+                &["-13/5 - sqrt(3)/2", "-8/5"],
+            ),
+            // ω_z = q̇1 + q̇2 = 0.3 left out of the twist.
+            (
+                "[joint_rates]\nrates = [\"0.5\", \"-0.2\"]\n",
+                ANGULAR_ROWS_LEFT_OUT,
+                "twist",
+                &["-49/100", "sqrt(3)/4", "0", "0", "0", "0"],
+            ),
+        ];
+        for (tables, mistake, key, want) in cases {
+            let p = crate::kinds::parse("t.toml", &format!("{ARM}{tables}")).unwrap();
+            let v = mistaken(&p, *mistake).unwrap_or_else(|| panic!("{mistake:?} applies"));
+            assert_eq!(field(&v, key), *want, "{mistake:?}");
+        }
+        // A pure force: leaving the angular rows out changes nothing, so it explains nothing.
+        let p = crate::kinds::parse(
+            "t.toml",
+            &format!("{ARM}[wrench]\nforce = [\"2\", \"-1\", \"0\"]\n"),
+        )
+        .unwrap();
+        assert!(mistaken(&p, ANGULAR_ROWS_LEFT_OUT).is_none());
     }
 }

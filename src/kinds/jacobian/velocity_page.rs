@@ -95,16 +95,6 @@ pub(crate) fn steps(
         }
     };
     let mut blocks = Vec::new();
-    let rows_named: Vec<String> = live.iter().map(|&k| format!("${}$", ROWS[k])).collect();
-    blocks.push(Block::Text(
-        Words::new(if p.motion.configured {
-            Msg::VelAt
-        } else {
-            Msg::VelAtSymbols
-        })
-        .with("config", configuration(p))
-        .with("rows", rows_named.join(", ")),
-    ));
     // The special values of the configuration's angles.
     let mut forms: Vec<AngleForm> = Vec::new();
     for e in j.compact.entries() {
@@ -120,6 +110,16 @@ pub(crate) fn steps(
     for f in &forms {
         blocks.extend(special_values_in(f, legend, tex));
     }
+    let rows_named: Vec<String> = live.iter().map(|&k| format!("${}$", ROWS[k])).collect();
+    blocks.push(Block::Text(
+        Words::new(if p.motion.configured {
+            Msg::VelAt
+        } else {
+            Msg::VelAtSymbols
+        })
+        .with("config", configuration(p))
+        .with("rows", rows_named.join(", ")),
+    ));
     let live_matrix: Vec<Vec<String>> = live
         .iter()
         .map(|&k| (0..n).map(|c| shown(at.get(k, c))).collect())
