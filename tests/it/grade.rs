@@ -207,6 +207,13 @@ fn each_named_mistake_is_diagnosed() {
     const FRAMES: &str = "problems/rotations/04-rotation-and-translation.toml";
     const X_THEN_Y: &str = "problems/rotations/05-sequence-about-x-then-y.toml";
     const PLANAR_2R: &str = "problems/dh/dh-planar-2r.toml";
+    let statics_with_moment =
+        &std::fs::read_to_string(crate::common::root().join("problems/motion/11-statics-2r.toml"))
+            .unwrap()
+            .replace(
+                "force = [\"2\", \"-1\", \"0\"]",
+                "force = [\"2\", \"-1\", \"0\"]\nmoment = [\"0\", \"0\", \"0.5\"]",
+            );
     let left_ik = "title = \"t\"\nkind = \"ik-planar\"\n[arm]\nlinks = [\"1\", \"0.8\"]\n[target]\nx = \"-1.2\"\ny = \"0.5\"\n";
     let cases: Vec<(&str, String, Option<&str>, &str, Value)> = vec![
         (
@@ -300,6 +307,22 @@ fn each_named_mistake_is_diagnosed() {
             None,
             left_ik,
             serde_json::json!([[1, 1]]),
+        ),
+        (
+            // J F for Jᵀ F: the rows v_x, v_y of J at 30°, 60° times F = (2, -1).
+            "j-for-jt",
+            "point = [\"-1.8\", \"sqrt(3)\"]".into(),
+            Some("problems/motion/11-statics-2r.toml"),
+            "",
+            serde_json::json!([[1, 1], [2, 1]]),
+        ),
+        (
+            // The moment M_z = 0.5 left out of the torques.
+            "angular-rows-left-out",
+            "point = [\"-2.6 - sqrt(3)/2\", \"-1.6\"]".into(),
+            None,
+            statics_with_moment,
+            serde_json::json!([[1, 1], [2, 1]]),
         ),
     ];
     // A transposed answer of another shape (the 2×6 of a 6×2 Jacobian) is the mistake too, not
