@@ -7,7 +7,7 @@ use serde::Serialize;
 use crate::algebra::expr::Expr;
 use crate::algebra::poly::TooLarge;
 use crate::kinds::common::legend::abbreviations;
-use crate::kinds::jacobian::input::Jacobian;
+use crate::kinds::jacobian::problem::Jacobian;
 use crate::kinds::kind::Derivation;
 use crate::kinematics::dh::Convention;
 use crate::kinematics::jacobian::{

@@ -2,7 +2,6 @@
 
 use serde::Deserialize;
 
-use crate::kinematics::dh::{Chain, Ends};
 use crate::kinds::common::robot::{Robot, robot_chain, robot_ends};
 use crate::problem::diag::{Diagnostic, Source};
 
@@ -17,16 +16,7 @@ pub(crate) struct Input {
     wrench: Option<toml::Spanned<super::motion::WrenchIn>>,
 }
 
-/// A loaded jacobian problem.
-#[derive(Clone, Debug)]
-pub struct Jacobian {
-    pub(crate) robot: Option<String>,
-    pub chain: Chain,
-    /// The base and tool frames: J is the tool frame origin's, in the world frame.
-    pub ends: Ends,
-    /// The configuration, the lengths' numbers, and the rates, twist and wrench asked for.
-    pub(crate) motion: super::motion::Motion,
-}
+pub(crate) use super::problem::Jacobian;
 
 pub(crate) fn load(f: Input, src: &Source) -> Result<Jacobian, Diagnostic> {
     let chain = robot_chain(src, &f.robot)?;

@@ -21,6 +21,7 @@ pub(crate) mod input;
 pub(crate) mod motion;
 pub(crate) mod page;
 pub(crate) mod practice;
+pub(crate) mod problem;
 pub(crate) mod singular;
 pub(crate) mod velocity;
 pub(crate) mod velocity_page;

@@ -5,7 +5,7 @@
 use crate::kinds::kind::Presented;
 use crate::algebra::expr::Expr;
 use crate::kinds::jacobian::derive::JacobianResult;
-use crate::kinds::jacobian::input::Jacobian;
+use crate::kinds::jacobian::problem::Jacobian;
 use crate::kinds::kind::Derivation;
 use crate::kinematics::dh::{Convention, Joint};
 use crate::print::latex::{Notation, latex};

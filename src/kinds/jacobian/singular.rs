@@ -11,7 +11,7 @@ use crate::algebra::compact::compact;
 use crate::algebra::expr::Expr;
 use crate::algebra::factor::factor;
 use crate::algebra::poly::Poly;
-use crate::kinds::jacobian::input::Jacobian;
+use crate::kinds::jacobian::problem::Jacobian;
 use crate::kinematics::dh::Joint;
 use crate::kinematics::singular::{Role, Singularities, Split, joints_of, maximal_minors};
 use crate::print::sympy::sympy;

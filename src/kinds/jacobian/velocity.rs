@@ -18,7 +18,7 @@ use crate::algebra::matrix::Matrix;
 use crate::algebra::number::Number;
 use crate::algebra::poly::{Poly, TooLarge};
 use crate::algebra::symbol::Symbol;
-use crate::kinds::jacobian::input::Jacobian;
+use crate::kinds::jacobian::problem::Jacobian;
 use crate::kinematics::jacobian::{determinant, live_rows, square_rows};
 use crate::kinematics::velocity::{Ellipses, ellipses, numeric_jacobian, rates_of};
 use crate::solution::SolveError;

@@ -7,7 +7,7 @@ use crate::algebra::angle::AngleForm;
 use crate::algebra::expr::Expr;
 use crate::algebra::matrix::Matrix;
 use crate::kinds::hand::{approx, row_by_column_in, special_values_in};
-use crate::kinds::jacobian::input::Jacobian;
+use crate::kinds::jacobian::problem::Jacobian;
 use crate::kinds::jacobian::velocity::MotionResult;
 use crate::kinematics::jacobian::live_rows;
 use crate::print::latex::Legend;
