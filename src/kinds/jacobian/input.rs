@@ -2,7 +2,6 @@
 
 use serde::Deserialize;
 
-use crate::kinematics::dh::{Chain, Ends};
 use crate::kinds::common::robot::{Robot, robot_chain, robot_ends};
 use crate::problem::diag::{Diagnostic, Source};
 
@@ -10,16 +9,14 @@ use crate::problem::diag::{Diagnostic, Source};
 #[serde(deny_unknown_fields)]
 pub(crate) struct Input {
     robot: Robot,
+    at: Option<toml::Spanned<std::collections::BTreeMap<String, toml::Spanned<String>>>>,
+    values: Option<std::collections::BTreeMap<String, toml::Spanned<String>>>,
+    joint_rates: Option<toml::Spanned<super::motion::RatesIn>>,
+    twist: Option<toml::Spanned<super::motion::TwistIn>>,
+    wrench: Option<toml::Spanned<super::motion::WrenchIn>>,
 }
 
-/// A loaded jacobian problem.
-#[derive(Clone, Debug)]
-pub struct Jacobian {
-    pub(crate) robot: Option<String>,
-    pub chain: Chain,
-    /// The base and tool frames: J is the tool frame origin's, in the world frame.
-    pub ends: Ends,
-}
+pub(crate) use super::problem::Jacobian;
 
 pub(crate) fn load(f: Input, src: &Source) -> Result<Jacobian, Diagnostic> {
     let chain = robot_chain(src, &f.robot)?;
@@ -33,9 +30,23 @@ pub(crate) fn load(f: Input, src: &Source) -> Result<Jacobian, Diagnostic> {
             .expected("at least one revolute or prismatic joint"));
     }
     let ends = robot_ends(src, &f.robot, &chain)?;
-    Ok(Jacobian {
+    let motion = super::motion::load(
+        src,
+        &chain,
+        super::motion::MotionIn {
+            at: f.at,
+            values: f.values,
+            joint_rates: f.joint_rates,
+            twist: f.twist,
+            wrench: f.wrench,
+        },
+    )?;
+    let p = Jacobian {
         robot: f.robot.name,
         chain,
         ends,
-    })
+        motion,
+    };
+    super::velocity::check_twist(&p, src)?;
+    Ok(p)
 }

@@ -5,7 +5,7 @@
 use crate::kinds::kind::Presented;
 use crate::algebra::expr::Expr;
 use crate::kinds::jacobian::derive::JacobianResult;
-use crate::kinds::jacobian::input::Jacobian;
+use crate::kinds::jacobian::problem::Jacobian;
 use crate::kinds::kind::Derivation;
 use crate::kinematics::dh::{Convention, Joint};
 use crate::print::latex::{Notation, latex};
@@ -236,7 +236,12 @@ pub(crate) fn present(p: &Jacobian, d: &Derivation<JacobianResult>) -> Presented
         blocks,
     });
 
-    // 5. The legend and the verification.
+    // 5. Velocity, statics and the ellipses.
+    let (motion_steps, motion_checks) =
+        super::velocity_page::steps(p, j, &r.motion, legend, &tex);
+    steps.extend(motion_steps);
+
+    // 6. The legend and the verification.
     steps.extend(legend_step(&r.abbreviations));
     Presented {
         steps,
@@ -255,7 +260,10 @@ pub(crate) fn present(p: &Jacobian, d: &Derivation<JacobianResult>) -> Presented
                     crate::verify::tolerance_tex(crate::verify::FD_TOLERANCE),
                 ),
         ),
-    ],
+    ]
+    .into_iter()
+    .chain(motion_checks)
+    .collect(),
     }
 }
 
