@@ -308,7 +308,11 @@ fn practice_pages(
             let stem = format!("{name}-{n}");
             md.push('\n');
             md.push_str(&crate::practice::render::question_markdown(
-                q, n, "##", lang,
+                q,
+                n,
+                "##",
+                &format!("{stem}.toml"),
+                lang,
             ));
             md.push_str(&format!(
                 "\n{}\n",

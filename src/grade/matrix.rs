@@ -3,7 +3,7 @@
 
 use super::mistake::Mistake;
 use super::read::Valued;
-use super::result::{read_printed, target_of};
+use super::result::{planar, read_printed, target_of};
 use super::verdict::Entry;
 use super::verdict::{DECIMAL_TOLERANCE, GradeError, Verdict};
 use super::{angles, mistake};
@@ -86,7 +86,7 @@ pub(super) fn grade_matrix(
         let Some(Value::Object(v)) = mistake::mistaken_from(p, results, m) else {
             return false;
         };
-        let Ok(t) = target_of(p, key, &v) else {
+        let Ok(t) = target_of(p, key, &v).map(|t| planar(t, key, right.len())) else {
             return false;
         };
         if t.len() != right.len() || t.first().map(Vec::len) != right.first().map(Vec::len) {

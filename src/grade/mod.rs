@@ -36,7 +36,7 @@ use read::{Names, Valued, read_entry};
 
 mod result;
 
-use result::{read_printed, target_of, wrong_shape};
+use result::{planar, read_printed, target_of, wrong_shape};
 
 mod matrix;
 
@@ -207,6 +207,7 @@ pub fn grade(
     };
     let ((entries, shape), whole) = entries;
     let target = target_of(p, key, results)
+        .map(|t| planar(t, key, shape.0))
         .map_err(|why| src.error(key_span.clone(), why).field(key).expected(wanted))?;
     let tshape = (target.len(), target.first().map_or(0, Vec::len));
     // The shape is known from the file: an answer that cannot be the result (nor its

@@ -33,6 +33,17 @@ pub(super) fn read_printed(s: &str) -> Option<Expr> {
     crate::algebra::lower::printed_value(s).ok()
 }
 
+/// A planar answer to a point in space: a point answered by (x, y) where the result is
+/// (x, y, 0) is graded against (x, y), as a question about a planar arm asks for it. Any other
+/// target is kept.
+pub(super) fn planar(mut target: Vec<Vec<String>>, key: &str, rows: usize) -> Vec<Vec<String>> {
+    let z_zero = target.get(2).is_some_and(|z| z.len() == 1 && z[0] == "0");
+    if key == "point" && rows == 2 && target.len() == 3 && z_zero {
+        target.truncate(2);
+    }
+    target
+}
+
 /// The result an answer key is graded against, as rows of SymPy strings: as the problem's
 /// kind declares it, or none of a kind that is not graded.
 pub(super) fn target_of(

@@ -107,16 +107,72 @@ pub(crate) fn value_markdown(t: Topic, v: &Value) -> String {
 }
 
 /// The question's statement and its choices, under a heading of `level` (`##`).
-pub(crate) fn question_markdown(q: &Question, n: usize, level: &str, lang: Lang) -> String {
+pub(crate) fn question_markdown(
+    q: &Question,
+    n: usize,
+    level: &str,
+    file: &str,
+    lang: Lang,
+) -> String {
     format!(
-        "{level} {}\n\n{}\n{}",
+        "{level} {}\n\n{}\n{}{}",
         Words::new(Msg::PracticeQuestion)
             .with("n", n.to_string())
             .with_words("topic", Words::new(q.topic.msg()))
             .say(lang),
         q.statement.trim(),
-        choices_markdown(q, lang)
+        choices_markdown(q, lang),
+        grade_markdown(q, file, lang)
     )
+}
+
+/// How a student checks an answer with `kinematex grade`: the question's problem file (to save
+/// as `file`), the form of the answer file, and the command line.
+pub(crate) fn grade_markdown(q: &Question, file: &str, lang: Lang) -> String {
+    let answer = format!("{}-answer.toml", file.strip_suffix(".toml").unwrap_or(file));
+    format!(
+        "\n{}\n\n```toml\n{}\n```\n\n```toml\n{}\n```\n\n```console\n$ kinematex grade {file} {answer}\n```\n",
+        Words::new(Msg::PracticeCheckIt)
+            .with("file", file)
+            .with("answer", answer.as_str())
+            .say(lang),
+        q.problem.trim_end(),
+        answer_form(q.topic.shown(), &q.topic.key(&q.answer)),
+    )
+}
+
+/// The answer file a student fills in for a key value of the given form: each entry `…`.
+fn answer_form(shown: Shown, key: &Value) -> String {
+    let list = |n: usize| vec!["\"…\""; n].join(", ");
+    let entries = |v: &Value| v.as_array().map_or(0, Vec::len);
+    let matrix = |v: &Value| {
+        let r = rows(v).unwrap_or_default();
+        let cols = r.first().map_or(0, Vec::len);
+        let lines: Vec<String> = (0..r.len()).map(|_| format!("[{}]", list(cols))).collect();
+        format!("matrix = [{}]", lines.join(",\n          "))
+    };
+    match shown {
+        Shown::Point => format!("point = [{}]", list(entries(key))),
+        Shown::Points => match key.as_array().map(Vec::as_slice) {
+            Some([one]) => format!("point = [{}]", list(entries(one))),
+            _ => format!(
+                "matrix = [[{0}],\n          [{0}],\n          [{0}]]",
+                list(3)
+            ),
+        },
+        Shown::Matrix => matrix(key),
+        Shown::WithDeterminant { matrix: m, .. } => matrix(&key[m]),
+        Shown::Joints => {
+            let first = key.as_array().and_then(|s| s.first());
+            let names: Vec<String> = (first.and_then(|s| s["joints"].as_object()))
+                .map(|j| j.keys().map(|k| format!("{k} = \"…\"")).collect())
+                .unwrap_or_default();
+            let branch = first
+                .and_then(|s| s["branch"].as_str())
+                .unwrap_or("elbow-up");
+            format!("angles = {{ {} }}\nbranch = \"{branch}\"", names.join(", "))
+        }
+    }
 }
 
 /// The choices of a multiple-choice question, lettered; empty for a numerical-answer one.
@@ -250,7 +306,13 @@ fn document(
     );
     for (i, q) in set.questions.iter().enumerate() {
         out.push('\n');
-        out.push_str(&question_markdown(q, i + 1, "##", lang));
+        out.push_str(&question_markdown(
+            q,
+            i + 1,
+            "##",
+            &format!("{}.toml", q.id),
+            lang,
+        ));
     }
     out.push_str(&format!(
         "\n---\n\n# {}\n",

@@ -32,6 +32,7 @@ mod motion;
 mod noise;
 mod ops;
 mod practice;
+mod practice_grade;
 mod printed;
 mod properties;
 mod robots;

@@ -140,16 +140,24 @@ fn every_formula_became_mathml() {
             .matches("<mrow><mo stretchy=\"true\">[</mo><mtable")
             .count();
         assert_eq!(tables, matrices, "{md_path}: a matrix is not a matrix");
+        // Code blocks (a practice question's problem file) keep their text as written.
+        let mut prose = html.clone();
+        while let Some(start) = prose.find("<pre") {
+            let end = prose[start..]
+                .find("</pre>")
+                .map_or(prose.len(), |e| start + e + 6);
+            prose.replace_range(start..end, "");
+        }
         for bad in [
             "$", "\\begin", "\\end", "\\frac", "\\theta", "\\\\", "<merror",
         ] {
             assert!(
-                !html.contains(bad),
+                !prose.contains(bad),
                 "{md_path}: `{bad}` left in {html_path}"
             );
         }
-        // No backslash command at all survives, inside or outside <math>.
-        assert!(!html.contains('\\'), "{html_path}: a backslash is left");
+        // No backslash command at all survives outside code, inside or outside <math>.
+        assert!(!prose.contains('\\'), "{html_path}: a backslash is left");
         pages += 1;
     }
     let problems = read_tree(&root().join("problems"));
