@@ -35,6 +35,7 @@ mod motion;
 mod noise;
 mod ops;
 mod practice;
+mod practice_grade;
 mod printed;
 mod properties;
 mod robots;
