@@ -294,6 +294,8 @@ pub struct TopicDef {
     /// What a student writes down, taken from a solution's `results`.
     pub(crate) key: fn(&Results) -> Value,
     pub(crate) shown: Shown,
+    /// The key of the answer file `grade` takes for it (`point`, `matrix`, `angles`, `torque`).
+    pub(crate) answer: &'static str,
     /// Whether the questions may be multiple-choice (their key values exact).
     pub(crate) multiple_choice: bool,
     /// The most bytes one question adds to the HTML page of a set (measured, with a margin).

@@ -137,12 +137,16 @@ pub(crate) fn grade_markdown(q: &Question, file: &str, lang: Lang) -> String {
             .with("answer", answer.as_str())
             .say(lang),
         q.problem.trim_end(),
-        answer_form(q.topic.shown(), &q.topic.key(&q.answer)),
+        answer_form(
+            q.topic.shown(),
+            q.topic.answer_key(),
+            &q.topic.key(&q.answer)
+        ),
     )
 }
 
 /// The answer file a student fills in for a key value of the given form: each entry `…`.
-fn answer_form(shown: Shown, key: &Value) -> String {
+fn answer_form(shown: Shown, answer: &str, key: &Value) -> String {
     let list = |n: usize| vec!["\"…\""; n].join(", ");
     let entries = |v: &Value| v.as_array().map_or(0, Vec::len);
     let matrix = |v: &Value| {
@@ -152,6 +156,10 @@ fn answer_form(shown: Shown, key: &Value) -> String {
         format!("matrix = [{}]", lines.join(",\n          "))
     };
     match shown {
+        // A vector under its own key (the joint torques), written as a column on the page.
+        Shown::Matrix if !matches!(answer, "matrix" | "inverse") => {
+            format!("{answer} = [{}]", list(entries(key)))
+        }
         Shown::Point => format!("point = [{}]", list(entries(key))),
         Shown::Points => match key.as_array().map(Vec::as_slice) {
             Some([one]) => format!("point = [{}]", list(entries(one))),

@@ -52,6 +52,11 @@ impl Topic {
         self.0.shown
     }
 
+    /// The key of the answer file `grade` takes for a question of the topic.
+    pub(crate) fn answer_key(self) -> &'static str {
+        self.0.answer
+    }
+
     /// The most bytes one question of the topic adds to the HTML page of a set.
     pub(crate) fn html_bytes(self) -> usize {
         self.0.html_bytes

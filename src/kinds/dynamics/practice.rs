@@ -19,6 +19,7 @@ impl Practised for Dynamics {
         draw: dynamics_2r,
         key: torque_key,
         shown: Shown::Matrix,
+        answer: "torque",
         multiple_choice: true,
         html_bytes: 110_000,
     }];

@@ -19,6 +19,7 @@ impl Practised for Frames3d {
             draw: frames_3d,
             key: frames_3d_key,
             shown: Shown::Point,
+            answer: "point",
             multiple_choice: true,
             html_bytes: 45_000,
         },

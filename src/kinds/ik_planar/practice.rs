@@ -19,6 +19,7 @@ impl Practised for IkPlanar {
             draw: ik_2r,
             key: ik_2r_key,
             shown: Shown::Joints,
+            answer: "angles",
             multiple_choice: false,
             html_bytes: 47_000,
         },

@@ -22,6 +22,7 @@ impl Practised for Jacobian {
                 matrix: "jacobian",
                 symbol: "J",
             },
+            answer: "matrix",
             multiple_choice: true,
             html_bytes: 45_000,
         },

@@ -19,6 +19,7 @@ impl Practised for MatrixProduct {
             draw: matrix_product,
             key: matrix_product_key,
             shown: Shown::Matrix,
+            answer: "matrix",
             multiple_choice: true,
             html_bytes: 13_000,
         },

@@ -19,6 +19,7 @@ impl Practised for RotationSequence {
             draw: rotation_sequence,
             key: rotation_sequence_key,
             shown: Shown::Matrix,
+            answer: "matrix",
             multiple_choice: true,
             html_bytes: 66_000,
         },

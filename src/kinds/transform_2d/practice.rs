@@ -19,6 +19,7 @@ impl Practised for Transform2d {
             draw: transform_2d,
             key: transform_2d_key,
             shown: Shown::Points,
+            answer: "point",
             multiple_choice: true,
             html_bytes: 79_000,
         },
