@@ -5,6 +5,7 @@ pub mod angle;
 pub(crate) mod budget;
 pub mod compact;
 pub mod cse;
+pub(crate) mod dag;
 pub(crate) mod diff;
 pub mod expr;
 pub(crate) mod factor;

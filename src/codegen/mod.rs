@@ -4,13 +4,12 @@
 //! other symbols) to the matrices.
 //!
 //! The entries are the compact forms the kind derived and proved; they are lowered into one
-//! hash-consed graph a function (`dag`), repeated products and sums are pulled out, and each
-//! subexpression used more than once is computed once, as a temporary (`c1 = cos(theta1)`,
+//! hash-consed graph a function (`algebra::dag`), repeated products and sums are pulled out, and
+//! each subexpression used more than once is computed once, as a temporary (`c1 = cos(theta1)`,
 //! `C23 = cos(theta2 + theta3)`, `t4 = a2*c1`), in a deterministic order. The languages differ
 //! only in their syntax (`python`, `c`, `rust`).
 
 pub(crate) mod c;
-pub(crate) mod dag;
 pub(crate) mod python;
 pub(crate) mod reserved;
 pub(crate) mod rust;
@@ -25,6 +24,7 @@ use std::path::Path;
 
 use serde::Deserialize;
 
+use crate::algebra::dag::Dag;
 use crate::algebra::expr::Expr;
 use crate::algebra::matrix::Matrix;
 use crate::algebra::symbol::Symbol;
@@ -33,7 +33,6 @@ use crate::kinds::kind::Motion;
 use crate::kinematics::dh::{Chain, Convention, Ends, Joint};
 use crate::problem::diag::{Diagnostic, Source};
 use crate::solution::SolveError;
-use dag::Dag;
 
 /// The languages code is written in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, strum::EnumString, strum::VariantNames)]

@@ -4,7 +4,7 @@
 
 use std::collections::BTreeSet;
 
-use crate::codegen::dag::{Dag, Id, Node, Ref, Schedule};
+use crate::algebra::dag::{Dag, Id, Node, Ref, Schedule};
 pub(crate) use crate::kinds::kind::Takes;
 
 /// What a function's input is.

@@ -362,8 +362,8 @@ pub(crate) trait Exported: Kind {
     fn functions(&self) -> Result<Vec<ExportFn>, SolveError>;
     /// The program of the solver shape, derived and verified (asked only where
     /// [`Exported::SOLVER`] is set; by default the solver of nothing, with no joint vector).
-    fn solver(&self) -> Result<crate::codegen::solver::Solver, SolveError> {
-        Ok(crate::codegen::solver::Solver::new("solver"))
+    fn solver(&self) -> Result<crate::kinds::common::solver::Solver, SolveError> {
+        Ok(crate::kinds::common::solver::Solver::new("solver"))
     }
     /// The rates, accelerations and constants the functions take, for a kind of motion;
     /// `None` (the joint values and the chain's symbols only) by default.
@@ -444,7 +444,7 @@ pub(crate) struct Exporting<K> {
 }
 
 /// How a kind of the solver shape derives its program.
-pub(crate) type SolverFn<K> = fn(&K) -> Result<crate::codegen::solver::Solver, SolveError>;
+pub(crate) type SolverFn<K> = fn(&K) -> Result<crate::kinds::common::solver::Solver, SolveError>;
 
 /// Convention conversion, its types erased.
 pub(crate) struct Converting<K> {

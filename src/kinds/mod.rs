@@ -206,7 +206,7 @@ macro_rules! registry {
             }
 
             /// The solver code export writes (a kind of the solver shape), derived and verified.
-            pub(crate) fn export_solver(&self) -> Option<Result<crate::codegen::solver::Solver, SolveError>> {
+            pub(crate) fn export_solver(&self) -> Option<Result<crate::kinds::common::solver::Solver, SolveError>> {
                 match self {
                     $(Problem::$kind(l) => <$module::$kind as Kind>::capabilities().exported.and_then(|e| e.solver).map(|f| f(&l.problem)),)*
                 }

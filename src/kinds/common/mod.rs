@@ -9,4 +9,5 @@ pub(crate) mod page;
 pub(crate) mod practice;
 pub(crate) mod rng;
 pub(crate) mod robot;
+pub(crate) mod solver;
 pub(crate) mod values;

@@ -19,10 +19,13 @@
 //! expression in it; `degenerate` lists the degenerate cases met, `unreachable` the reason when
 //! there is no solution.
 //!
-//! Code export (`code.rs`) writes the solver of the arm, `PREFIX_ik(T)`: every joint vector of a
-//! pose, by the same formulas (guide/code/01-code-export.md).
+//! Code export (`code.rs`, its steps in `code_arm.rs` and `code_wrist.rs`) writes the solver of
+//! the arm, `PREFIX_ik(T)`: every joint vector of a pose, by the same formulas
+//! (guide/code/01-code-export.md).
 
 pub(crate) mod code;
+mod code_arm;
+mod code_wrist;
 pub(crate) mod derive;
 pub(crate) mod input;
 pub(crate) mod page;
