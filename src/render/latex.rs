@@ -273,8 +273,19 @@ impl Writer<'_> {
                         .map(|l| {
                             // Each space a tie, between words escaped each alone (a space
                             // inside an escape's argument stays what it was).
-                            let words: Vec<String> = l.split(' ').map(tex::text_string).collect();
-                            words.join("~")
+                            // A dollar in math: the typewriter's text dollar is a bitmap font's.
+                            let words: Vec<String> = (l.split(' '))
+                                .map(|w| tex::text_string(w).replace("\\$", "$\\$$"))
+                                .collect();
+                            // A blank line holds a tie: `\\` may not end an empty line.
+                            // and a line after `\\` that opens with `[` would be its length.
+                            if l.is_empty() {
+                                "~".to_string()
+                            } else if l.starts_with('[') {
+                                format!("{{}}{}", words.join("~"))
+                            } else {
+                                words.join("~")
+                            }
                         })
                         .collect();
                     self.out.push_str(&format!(
@@ -591,6 +602,21 @@ mod tests {
         // A label's Unicode and specials as the prose's.
         assert!(tex.contains("{$\\theta_{1}$ \\& 50\\%}"), "{tex}");
         assert!(tex.contains("{\\small A figure}\n\\end{center}"), "{tex}");
+    }
+
+    #[test]
+    fn a_blank_line_of_a_code_block_is_a_line_of_its_own() {
+        // `\\` may not end an empty line in LaTeX ("There's no line here to end").
+        let tex = markdown(
+            "```toml\na = 1\n\n[b]\nc = \"$x$\"\n```\n",
+            Headings::Book,
+            &|_| None,
+        )
+        .unwrap();
+        assert!(tex.contains("a~=~1\\\\\n~\\\\\n{}[b]"), "{tex}");
+        assert!(!tex.contains("\n\\\\\n"), "{tex}");
+        // A dollar of a code block is set in math (the typewriter's is a bitmap font's).
+        assert!(tex.contains("c~=~\"$\\$$x$\\$$\""), "{tex}");
     }
 
     #[test]
