@@ -153,9 +153,6 @@ impl Syntax for CSyntax {
     fn define(&self, name: &str, value: &str) -> String {
         format!("const double {name} = {value};")
     }
-    fn assign(&self, name: &str, value: &str) -> String {
-        format!("{name} = {value};")
-    }
     fn declare(&self, names: &[String]) -> Vec<String> {
         vec![format!("double {};", names.join(", "))]
     }
@@ -164,15 +161,6 @@ impl Syntax for CSyntax {
     }
     fn open_if(&self, cond: &str) -> String {
         format!("if ({cond}) {{")
-    }
-    fn else_line(&self) -> String {
-        "} else {".into()
-    }
-    fn close(&self) -> Option<String> {
-        Some("}".into())
-    }
-    fn empty(&self) -> Option<String> {
-        None
     }
     fn roots(&self, r: &RootNames) -> (Vec<(usize, String)>, usize, usize) {
         let RootNames {

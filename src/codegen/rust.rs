@@ -137,9 +137,6 @@ impl Syntax for RustSyntax {
     fn define(&self, name: &str, value: &str) -> String {
         format!("let {name} = {value};")
     }
-    fn assign(&self, name: &str, value: &str) -> String {
-        format!("{name} = {value};")
-    }
     fn declare(&self, names: &[String]) -> Vec<String> {
         names.iter().map(|n| format!("let {n}: f64;")).collect()
     }
@@ -148,15 +145,6 @@ impl Syntax for RustSyntax {
     }
     fn open_if(&self, cond: &str) -> String {
         format!("if {cond} {{")
-    }
-    fn else_line(&self) -> String {
-        "} else {".into()
-    }
-    fn close(&self) -> Option<String> {
-        Some("}".into())
-    }
-    fn empty(&self) -> Option<String> {
-        None
     }
     fn roots(&self, r: &RootNames) -> (Vec<(usize, String)>, usize, usize) {
         let RootNames {

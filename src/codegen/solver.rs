@@ -15,19 +15,27 @@ pub(crate) trait Syntax {
     fn call(&self, f: &str, arg: &str) -> String;
     /// A new variable defined.
     fn define(&self, name: &str, value: &str) -> String;
-    /// A variable declared before, assigned.
-    fn assign(&self, name: &str, value: &str) -> String;
+    /// A variable declared before, assigned (`name = value;` in the brace languages).
+    fn assign(&self, name: &str, value: &str) -> String {
+        format!("{name} = {value};")
+    }
     /// Variables declared to be set in both arms of an `if` (none in Python).
     fn declare(&self, names: &[String]) -> Vec<String>;
     fn atan2(&self, y: &str, x: &str) -> String;
     /// The lines opening `if cond`; the body is indented one level.
     fn open_if(&self, cond: &str) -> String;
     /// The line between the arms, at the `if`'s indentation.
-    fn else_line(&self) -> String;
+    fn else_line(&self) -> String {
+        "} else {".into()
+    }
     /// The line closing a block, at its opener's indentation (none in Python).
-    fn close(&self) -> Option<String>;
-    /// An arm without statements (Python's `pass`).
-    fn empty(&self) -> Option<String>;
+    fn close(&self) -> Option<String> {
+        Some("}".into())
+    }
+    /// An arm without statements (Python's `pass`; nothing in the brace languages).
+    fn empty(&self) -> Option<String> {
+        None
+    }
     /// The roots of `disc`: lines with their indentation (relative, in levels) before the body,
     /// the body's level, and how many blocks to close after it (from the innermost).
     fn roots(&self, r: &RootNames) -> (Vec<(usize, String)>, usize, usize);

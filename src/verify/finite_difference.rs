@@ -4,14 +4,11 @@
 
 use crate::algebra::symbol::Symbol;
 use crate::kinematics::dh::{Chain, Ends};
-use crate::kinematics::dh_float::numeric_world;
 use crate::kinematics::jacobian::Jacobian;
+use crate::kinematics::velocity::numeric_jacobian;
 
 use super::report::{FD_TOLERANCE, VerifyError};
 use super::sample::{Sampler, lookup, sample_values};
-
-/// The step of the central differences.
-const FD_STEP: f64 = 1e-6;
 
 /// Checks the compacted Jacobian against central differences (step 10⁻⁶) of the independent
 /// nalgebra chain at `samples` seeded configurations, to [`FD_TOLERANCE`] relative to the
@@ -25,31 +22,14 @@ pub(crate) fn finite_differences(
 ) -> Result<f64, VerifyError> {
     let (symbols, angles) = super::forward::world_symbols(chain, ends);
     let mut rng = Sampler::new(0x6A61_636F_6269_616E);
+    let variables: Vec<Symbol> = j.axes.iter().map(|ax| ax.variable.clone()).collect();
     let mut worst: f64 = 0.0;
     for sample in 0..samples {
         let values = sample_values(&symbols, &angles, &mut rng);
         let value = lookup(&values);
-        for (c, ax) in j.axes.iter().enumerate() {
-            let moved = |h: f64| {
-                let shifted: Vec<(Symbol, f64)> = values
-                    .iter()
-                    .map(|(s, v)| (s.clone(), if s == &ax.variable { v + h } else { *v }))
-                    .collect();
-                numeric_world(chain, ends, &lookup(&shifted))
-            };
-            let (plus, minus) = (moved(FD_STEP), moved(-FD_STEP));
-            let d = (plus - minus) / (2.0 * FD_STEP);
-            let r = numeric_world(chain, ends, &value);
-            // ω× = Ṙ Rᵀ
-            let w = d.fixed_view::<3, 3>(0, 0) * r.fixed_view::<3, 3>(0, 0).transpose();
-            let fd = [
-                d[(0, 3)],
-                d[(1, 3)],
-                d[(2, 3)],
-                w[(2, 1)],
-                w[(0, 2)],
-                w[(1, 0)],
-            ];
+        let numeric = numeric_jacobian(chain, ends, &variables, &value);
+        for c in 0..variables.len() {
+            let fd: Vec<f64> = numeric.column(c).iter().copied().collect();
             let scale = 1.0f64.max(fd.iter().fold(0.0f64, |a, v| a.max(v.abs())));
             for (row, want) in fd.iter().enumerate() {
                 let got = j.compact.get(row, c).eval(&value);

@@ -51,13 +51,6 @@ fn sample(kind: InputKind, rng: &mut Random) -> f64 {
     }
 }
 
-fn seed(rel: &str) -> u64 {
-    // FNV-1a of the file name: each problem its own fixed seed.
-    rel.bytes().fold(0xCBF2_9CE4_8422_2325, |h, b| {
-        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01B3)
-    })
-}
-
 fn chain(p: &Problem) -> (&Chain, &Ends) {
     match p {
         Problem::DhForward(l) => (&l.problem.chain, &l.problem.ends),
@@ -91,7 +84,7 @@ fn case_of(f: &Path, rel: String, n: usize) -> Option<Case> {
     let signature = kinematex::codegen::signature(&p)?;
     let (chain, ends) = chain(&p);
     // The crate's one generator, seeded per problem.
-    let mut rng = Random::new(seed(&rel));
+    let mut rng = Random::new(crate::common::seed_of(&rel));
     let mut samples = Vec::new();
     let (mut want_t, mut want_j) = (Vec::new(), Vec::new());
     for _ in 0..n {
@@ -184,13 +177,6 @@ fn generate_all(cases: &[Case], lang: &str) -> Vec<Generated> {
         .collect()
 }
 
-fn f64_list(v: &[f64]) -> String {
-    v.iter()
-        .map(|x| format!("{x:?}"))
-        .collect::<Vec<_>>()
-        .join(", ")
-}
-
 /// Whether a tool runs (`tool --version`).
 fn available(tool: &str) -> bool {
     Command::new(tool)
@@ -243,16 +229,6 @@ fn compare(lang: &str, cases: &[Case], output: &str) -> f64 {
     worst
 }
 
-fn check(what: &str, out: std::process::Output) -> String {
-    assert!(
-        out.status.success(),
-        "{what} failed:\n{}\n{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).expect("UTF-8 output")
-}
-
 /// Compiles the C of each case (`k{k}.c`, included after the given standard headers) with a
 /// driver that prints every sample, with `cc` and the given flags, and runs it.
 fn run_c(cases: &[Case], generated: &[Generated], headers: &[&str], flags: &[&str]) -> String {
@@ -273,7 +249,7 @@ fn run_c(cases: &[Case], generated: &[Generated], headers: &[&str], flags: &[&st
         let qs: Vec<String> = c
             .samples
             .iter()
-            .map(|(q, _)| format!("{{{}}}", f64_list(q)))
+            .map(|(q, _)| format!("{{{}}}", crate::common::f64_list(q)))
             .collect();
         main.push_str("    {\n");
         let q_arg = if n > 0 {
@@ -289,7 +265,7 @@ fn run_c(cases: &[Case], generated: &[Generated], headers: &[&str], flags: &[&st
             let ps: Vec<String> = c
                 .samples
                 .iter()
-                .map(|(_, p)| format!("{{{}}}", f64_list(p)))
+                .map(|(_, p)| format!("{{{}}}", crate::common::f64_list(p)))
                 .collect();
             main.push_str(&format!(
                 "        static const double p[{samples}][{m}] = {{{}}};\n",
@@ -314,7 +290,7 @@ fn run_c(cases: &[Case], generated: &[Generated], headers: &[&str], flags: &[&st
     main.push_str("    return 0;\n}\n");
     std::fs::write(dir.path().join("main.c"), main).unwrap();
     let exe = dir.path().join("driver");
-    check(
+    crate::common::succeeded(
         &format!("cc {}", flags.join(" ")),
         Command::new("cc")
             .args(flags)
@@ -325,7 +301,7 @@ fn run_c(cases: &[Case], generated: &[Generated], headers: &[&str], flags: &[&st
             .output()
             .expect("cc runs"),
     );
-    check("the C driver", Command::new(&exe).output().expect("runs"))
+    crate::common::succeeded("the C driver", Command::new(&exe).output().expect("runs"))
 }
 
 /// The flags the bundled chains' C is compiled with.
@@ -346,7 +322,7 @@ fn run_rust(cases: &[Case], generated: &[Generated], edition: &str) -> String {
         let qs: Vec<String> = c
             .samples
             .iter()
-            .map(|(q, _)| format!("[{}]", f64_list(q)))
+            .map(|(q, _)| format!("[{}]", crate::common::f64_list(q)))
             .collect();
         main.push_str(&format!(
             "    let q: [[f64; {n}]; {samples}] = [{}];\n",
@@ -355,7 +331,7 @@ fn run_rust(cases: &[Case], generated: &[Generated], edition: &str) -> String {
         let ps: Vec<String> = c
             .samples
             .iter()
-            .map(|(_, p)| format!("[{}]", f64_list(p)))
+            .map(|(_, p)| format!("[{}]", crate::common::f64_list(p)))
             .collect();
         main.push_str(&format!(
             "    let p: [[f64; {m}]; {samples}] = [{}];\n",
@@ -376,7 +352,7 @@ fn run_rust(cases: &[Case], generated: &[Generated], edition: &str) -> String {
     let src = dir.path().join("main.rs");
     std::fs::write(&src, main).unwrap();
     let exe = dir.path().join("driver");
-    check(
+    crate::common::succeeded(
         &format!("rustc --edition {edition}"),
         Command::new("rustc")
             .args(["--edition", edition, "-D", "warnings", "-o"])
@@ -385,7 +361,7 @@ fn run_rust(cases: &[Case], generated: &[Generated], edition: &str) -> String {
             .output()
             .expect("rustc runs"),
     );
-    check(
+    crate::common::succeeded(
         "the Rust driver",
         Command::new(&exe).output().expect("runs"),
     )
@@ -408,12 +384,12 @@ fn run_python(py: &str, dir: &Path, cases: &[Case], generated: &[Generated]) -> 
         let qs: Vec<String> = c
             .samples
             .iter()
-            .map(|(q, _)| format!("[{}]", f64_list(q)))
+            .map(|(q, _)| format!("[{}]", crate::common::f64_list(q)))
             .collect();
         let ps: Vec<String> = c
             .samples
             .iter()
-            .map(|(_, p)| format!("[{}]", f64_list(p)))
+            .map(|(_, p)| format!("[{}]", crate::common::f64_list(p)))
             .collect();
         main.push_str(&format!(
             "qs = [{}]\nps = [{}]\nfor s in range({}):\n",
@@ -432,7 +408,7 @@ fn run_python(py: &str, dir: &Path, cases: &[Case], generated: &[Generated]) -> 
     }
     let src = dir.join("driver.py");
     std::fs::write(&src, main).unwrap();
-    let output = check(
+    let output = crate::common::succeeded(
         "the Python driver",
         Command::new(py)
             .arg(&src)
@@ -923,7 +899,10 @@ fn c_words() -> Vec<String> {
             if dm {
                 cmd.arg("-dM");
             }
-            let out = check("cc -E", cmd.arg("-E").arg(&src).output().expect("cc runs"));
+            let out = crate::common::succeeded(
+                "cc -E",
+                cmd.arg("-E").arg(&src).output().expect("cc runs"),
+            );
             for line in out.lines() {
                 if dm {
                     // #define NAME value, #define NAME(args) value

@@ -181,3 +181,30 @@ pub fn out_folder() -> (tempfile::TempDir, PathBuf) {
     let out = dir.path().join("out");
     (dir, out)
 }
+
+/// A fixed seed of a name (FNV-1a of its bytes): each case its own.
+pub fn seed_of(name: &str) -> u64 {
+    name.bytes().fold(0xCBF2_9CE4_8422_2325, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01B3)
+    })
+}
+
+/// Numbers as a source text's list, each exactly as Rust prints it (`0.1, -2.0`).
+pub fn f64_list(v: &[f64]) -> String {
+    v.iter()
+        .map(|x| format!("{x:?}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The standard output of a tool that had to succeed (a compiler, a driver); its output in
+/// the failure otherwise.
+pub fn succeeded(what: &str, out: Output) -> String {
+    assert!(
+        out.status.success(),
+        "{what} failed:\n{}\n{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).expect("UTF-8 output")
+}

@@ -21,7 +21,7 @@ use crate::ops::count_ops;
 /// The bundled dynamics files, and the fixtures of `tests/fixtures/dynamics` (a modified table
 /// whose standard form needs a base frame, signed and offset joint variables, a fixed link, a
 /// tensor with products of inertia): (path, text).
-fn dynamics_files() -> Vec<(String, String)> {
+pub(crate) fn dynamics_files() -> Vec<(String, String)> {
     let mut paths = toml_files(&root().join("problems"));
     paths.extend(toml_files(&root().join("tests/fixtures/dynamics")));
     let files: Vec<(String, String)> = paths

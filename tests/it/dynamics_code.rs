@@ -18,7 +18,7 @@ use kinematex::codegen::{InputKind, Signature};
 use kinematex::convert::convert;
 use kinematex::kinematics::dh::Convention;
 
-use crate::common::{python, require_or_skip, root, run, runs, toml_files};
+use crate::common::{python, require_or_skip, run, runs};
 
 const SAMPLES: usize = 100;
 const TOLERANCE: f64 = 1e-12;
@@ -52,29 +52,6 @@ struct Case {
     _dir: Option<tempfile::TempDir>,
 }
 
-fn seed(name: &str) -> u64 {
-    // FNV-1a of the name: each case its own fixed seed.
-    name.bytes().fold(0xCBF2_9CE4_8422_2325, |h, b| {
-        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01B3)
-    })
-}
-
-fn dynamics_files() -> Vec<(String, String)> {
-    let mut paths = toml_files(&root().join("problems"));
-    paths.extend(toml_files(&root().join("tests/fixtures/dynamics")));
-    let files: Vec<(String, String)> = paths
-        .into_iter()
-        .filter_map(|path| {
-            let text = std::fs::read_to_string(&path).unwrap();
-            let p = kinematex::parse(&path.display().to_string(), &text)
-                .unwrap_or_else(|d| panic!("{d}"));
-            matches!(p, Problem::Dynamics(_)).then(|| (path.display().to_string(), text))
-        })
-        .collect();
-    assert!(files.len() >= 7, "only {} dynamics files", files.len());
-    files
-}
-
 /// The case of a problem file: its signature, states drawn from the crate's generator (joint
 /// values, rates, accelerations and angles in [−π, π), every other constant in [0.5, 2)) and
 /// their references.
@@ -91,7 +68,7 @@ fn case(name: String, path: String, dir: Option<tempfile::TempDir>) -> Case {
     );
     let n = signature.joints.len();
     assert_eq!((signature.rates.len(), signature.accels.len()), (n, n));
-    let mut rng = Random::new(seed(&name));
+    let mut rng = Random::new(crate::common::seed_of(&name));
     let mut states = Vec::new();
     let mut want = Vec::new();
     use std::f64::consts::PI;
@@ -157,7 +134,7 @@ fn case(name: String, path: String, dir: Option<tempfile::TempDir>) -> Case {
 /// Every bundled dynamics problem in its own convention and converted to the other.
 fn cases() -> Vec<Case> {
     let mut out = Vec::new();
-    for (path, text) in dynamics_files() {
+    for (path, text) in crate::dynamics::dynamics_files() {
         let p = kinematex::parse(&path, &text).unwrap_or_else(|d| panic!("{d}"));
         let Problem::Dynamics(l) = &p else {
             unreachable!()
@@ -196,23 +173,6 @@ fn generate(cases: &[Case], lang: &str) -> Vec<String> {
             String::from_utf8(out.stdout).expect("UTF-8 code")
         })
         .collect()
-}
-
-fn list(v: &[f64]) -> String {
-    v.iter()
-        .map(|x| format!("{x:?}"))
-        .collect::<Vec<_>>()
-        .join(", ")
-}
-
-fn check(what: &str, out: std::process::Output) -> String {
-    assert!(
-        out.status.success(),
-        "{what} failed:\n{}\n{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).expect("UTF-8 output")
 }
 
 /// Compares the driver's lines `k tag s v…` against the references: C q̇ from the printed C
@@ -287,7 +247,7 @@ fn run_c(cases: &[Case], code: &[String]) -> String {
         main.push_str("    {\n");
         let table = |name: &str, width: usize, of: &dyn Fn(&State) -> &Vec<f64>| {
             let rows: Vec<String> = (c.states.iter())
-                .map(|s| format!("{{{}}}", list(of(s))))
+                .map(|s| format!("{{{}}}", crate::common::f64_list(of(s))))
                 .collect();
             format!(
                 "        static const double {name}[{SAMPLES}][{width}] = {{{}}};\n",
@@ -318,7 +278,7 @@ fn run_c(cases: &[Case], code: &[String]) -> String {
     main.push_str("    return 0;\n}\n");
     std::fs::write(dir.path().join("main.c"), main).unwrap();
     let exe = dir.path().join("driver");
-    check(
+    crate::common::succeeded(
         "cc",
         Command::new("cc")
             .args(["-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-o"])
@@ -328,7 +288,7 @@ fn run_c(cases: &[Case], code: &[String]) -> String {
             .output()
             .expect("cc runs"),
     );
-    check("the C driver", Command::new(&exe).output().expect("runs"))
+    crate::common::succeeded("the C driver", Command::new(&exe).output().expect("runs"))
 }
 
 fn run_rust(cases: &[Case], code: &[String]) -> String {
@@ -343,7 +303,7 @@ fn run_rust(cases: &[Case], code: &[String]) -> String {
         let m = c.signature.params.len() + c.signature.constants.len();
         let table = |name: &str, width: usize, of: &dyn Fn(&State) -> &Vec<f64>| {
             let rows: Vec<String> = (c.states.iter())
-                .map(|s| format!("[{}]", list(of(s))))
+                .map(|s| format!("[{}]", crate::common::f64_list(of(s))))
                 .collect();
             format!(
                 "    let {name}: [[f64; {width}]; {SAMPLES}] = [{}];\n",
@@ -377,7 +337,7 @@ fn run_rust(cases: &[Case], code: &[String]) -> String {
     let src = dir.path().join("main.rs");
     std::fs::write(&src, main).unwrap();
     let exe = dir.path().join("driver");
-    check(
+    crate::common::succeeded(
         "rustc",
         Command::new("rustc")
             .args(["--edition", "2021", "-D", "warnings", "-o"])
@@ -386,7 +346,7 @@ fn run_rust(cases: &[Case], code: &[String]) -> String {
             .output()
             .expect("rustc runs"),
     );
-    check(
+    crate::common::succeeded(
         "the Rust driver",
         Command::new(&exe).output().expect("runs"),
     )
@@ -404,7 +364,7 @@ fn run_python(py: &str, cases: &[Case], code: &[String]) -> String {
     for (k, c) in cases.iter().enumerate() {
         let table = |of: &dyn Fn(&State) -> &Vec<f64>| -> String {
             let rows: Vec<String> = (c.states.iter())
-                .map(|s| format!("[{}]", list(of(s))))
+                .map(|s| format!("[{}]", crate::common::f64_list(of(s))))
                 .collect();
             format!("[{}]", rows.join(", "))
         };
@@ -425,7 +385,7 @@ fn run_python(py: &str, cases: &[Case], code: &[String]) -> String {
     }
     let src = dir.path().join("driver.py");
     std::fs::write(&src, main).unwrap();
-    check(
+    crate::common::succeeded(
         "the Python driver",
         Command::new(py)
             .arg(&src)

@@ -375,23 +375,6 @@ fn rows(t: &Matrix4<f64>) -> Vec<Vec<f64>> {
         .collect()
 }
 
-fn list(v: &[f64]) -> String {
-    v.iter()
-        .map(|x| format!("{x:?}"))
-        .collect::<Vec<_>>()
-        .join(", ")
-}
-
-fn check(what: &str, out: std::process::Output) -> String {
-    assert!(
-        out.status.success(),
-        "{what} failed:\n{}\n{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).expect("UTF-8 output")
-}
-
 /// Reads a driver's lines `k s n COUNT` and `k s q v…`, and checks every pose of every case.
 fn compare(lang: &str, cases: &[Case], output: &str) {
     let mut counts: Vec<Vec<Option<usize>>> =
@@ -476,7 +459,7 @@ fn run_c(dir: &Path, cases: &[Case]) -> String {
         let ts: Vec<String> = c
             .poses
             .iter()
-            .map(|(_, _, t)| format!("{{{}}}", list(&rows(t).concat())))
+            .map(|(_, _, t)| format!("{{{}}}", crate::common::f64_list(&rows(t).concat())))
             .collect();
         main.push_str(&format!(
             "    {{\n        static const double T[{}][16] = {{{}}};\n        for (s = 0; s < {}; s++) {{\n            n = k{k}_ik(T[s], q);\n            printf(\"{k} %d n %d\\n\", s, n);\n            for (i = 0; i < n; i++) {{\n                printf(\"{k} %d q\", s);\n                for (j = 0; j < 6; j++) printf(\" %.17g\", q[i][j]);\n                printf(\"\\n\");\n            }}\n        }}\n    }}\n",
@@ -488,7 +471,7 @@ fn run_c(dir: &Path, cases: &[Case]) -> String {
     main.push_str("    return 0;\n}\n");
     std::fs::write(dir.join("main.c"), main).unwrap();
     let exe = dir.join("driver_c");
-    check(
+    crate::common::succeeded(
         "cc",
         Command::new("cc")
             .args([
@@ -506,7 +489,7 @@ fn run_c(dir: &Path, cases: &[Case]) -> String {
             .output()
             .expect("cc runs"),
     );
-    check("the C driver", Command::new(&exe).output().expect("runs"))
+    crate::common::succeeded("the C driver", Command::new(&exe).output().expect("runs"))
 }
 
 fn run_rust(dir: &Path, cases: &[Case]) -> String {
@@ -520,7 +503,10 @@ fn run_rust(dir: &Path, cases: &[Case]) -> String {
             .poses
             .iter()
             .map(|(_, _, t)| {
-                let r: Vec<String> = rows(t).iter().map(|r| format!("[{}]", list(r))).collect();
+                let r: Vec<String> = rows(t)
+                    .iter()
+                    .map(|r| format!("[{}]", crate::common::f64_list(r)))
+                    .collect();
                 format!("[{}]", r.join(", "))
             })
             .collect();
@@ -534,7 +520,7 @@ fn run_rust(dir: &Path, cases: &[Case]) -> String {
     let src = dir.join("main.rs");
     std::fs::write(&src, main).unwrap();
     let exe = dir.join("driver_rs");
-    check(
+    crate::common::succeeded(
         "rustc",
         Command::new("rustc")
             .args(["--edition", "2021", "-D", "warnings", "-o"])
@@ -543,7 +529,7 @@ fn run_rust(dir: &Path, cases: &[Case]) -> String {
             .output()
             .expect("rustc runs"),
     );
-    check(
+    crate::common::succeeded(
         "the Rust driver",
         Command::new(&exe).output().expect("runs"),
     )
@@ -561,7 +547,10 @@ fn run_python(py: &str, dir: &Path, cases: &[Case]) -> (String, bool) {
             .poses
             .iter()
             .map(|(_, _, t)| {
-                let r: Vec<String> = rows(t).iter().map(|r| format!("[{}]", list(r))).collect();
+                let r: Vec<String> = rows(t)
+                    .iter()
+                    .map(|r| format!("[{}]", crate::common::f64_list(r)))
+                    .collect();
                 format!("[{}]", r.join(", "))
             })
             .collect();
@@ -571,7 +560,7 @@ fn run_python(py: &str, dir: &Path, cases: &[Case]) -> (String, bool) {
         ));
     }
     std::fs::write(dir.join("main.py"), main).unwrap();
-    let out = check(
+    let out = crate::common::succeeded(
         "the Python driver",
         Command::new(py)
             .arg("main.py")
