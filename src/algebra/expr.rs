@@ -26,6 +26,35 @@ pub enum Expr {
 }
 
 impl Expr {
+    /// The expression with each symbol `s` of `by` replaced by `k·h` (inside angles too:
+    /// cos(θ2) becomes cos(2h)), the inverse of reading a half angle θ2/2 as h.
+    pub(crate) fn with_symbols_scaled(&self, by: &[(Symbol, i64, Symbol)]) -> Expr {
+        let angle = |f: &AngleForm| -> AngleForm {
+            let mut terms: Vec<(Symbol, i64)> = Vec::with_capacity(f.terms().len());
+            for (s, m) in f.terms() {
+                match by.iter().find(|(t, ..)| t == s) {
+                    Some((_, k, h)) => terms.push((h.clone(), m.saturating_mul(*k))),
+                    None => terms.push((s.clone(), *m)),
+                }
+            }
+            f.constant_part()
+                .add_scaled(&AngleForm::of_symbols(terms), 1)
+                .unwrap_or_else(|| f.clone())
+        };
+        match self {
+            Expr::Num(_) => self.clone(),
+            Expr::Param(s) => match by.iter().find(|(t, ..)| t == s) {
+                Some((_, k, h)) => Expr::Mul(vec![Expr::int(*k), Expr::Param(h.clone())]),
+                None => self.clone(),
+            },
+            Expr::Cos(f) => Expr::cos(&angle(f)),
+            Expr::Sin(f) => Expr::sin(&angle(f)),
+            Expr::Pow(b, n) => Expr::Pow(Box::new(b.with_symbols_scaled(by)), *n),
+            Expr::Mul(fs) => Expr::Mul(fs.iter().map(|f| f.with_symbols_scaled(by)).collect()),
+            Expr::Add(ts) => Expr::Add(ts.iter().map(|t| t.with_symbols_scaled(by)).collect()),
+        }
+    }
+
     pub(crate) fn int(n: i64) -> Expr {
         Expr::Num(Number::from_int(n))
     }

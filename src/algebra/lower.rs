@@ -594,6 +594,41 @@ fn lin(ast: &Ast, mode: Mode) -> Result<Lin, ExprError> {
     })
 }
 
+/// For each symbol whose coefficient inside some `sin` or `cos` of `ast` is not whole, the
+/// least common multiple of those coefficients' denominators (`cos(theta2/2)` gives
+/// `theta2`: 2): taking the symbol as that multiple of a new one makes every angle whole. An
+/// argument that is no angle is passed over (lowering refuses it where it stands).
+pub(crate) fn angle_denominators(ast: &Ast) -> BTreeMap<Symbol, u64> {
+    fn walk(ast: &Ast, out: &mut BTreeMap<Symbol, u64>) {
+        if let Node::Call(f, arg) = &ast.node
+            && matches!(f.as_str(), "sin" | "cos")
+            && let Ok(l) = lin(arg, Mode::Input)
+        {
+            for (s, c) in l.syms {
+                let Some(d) = c.denom().to_u64() else {
+                    continue;
+                };
+                if d > 1 {
+                    let e = out.entry(s).or_insert(1);
+                    *e = num_integer::Integer::lcm(e, &d);
+                }
+            }
+        }
+        match &ast.node {
+            Node::Neg(x) | Node::Call(_, x) => walk(x, out),
+            Node::Pow(x, y) => {
+                walk(x, out);
+                walk(y, out);
+            }
+            Node::Sum(v) | Node::Product(v) => v.iter().for_each(|(_, x)| walk(x, out)),
+            Node::Num(_) | Node::Angle(..) | Node::Pi | Node::Sym(_) => {}
+        }
+    }
+    let mut out = BTreeMap::new();
+    walk(ast, &mut out);
+    out
+}
+
 /// A sum where at most one side is a plain number, which must then be zero.
 fn mixed(
     x: Lin,
@@ -632,6 +667,26 @@ fn show_angle(q: &BigRational, u: Unit) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_denominators_of_half_angles() {
+        // (text, symbol, the multiple it is taken of)
+        let cases: &[(&str, &[(&str, u64)])] = &[
+            ("1 - 2*sin(theta2/2)^2", &[("theta2", 2)]),
+            (
+                "cos(theta1/2 + theta2/3)*sin(theta1/4)",
+                &[("theta1", 4), ("theta2", 3)],
+            ),
+            ("cos(theta1 + theta2)", &[]),
+            ("L1*cos(2*theta1)", &[]),
+            ("sin(0.5*q1)", &[("q1", 2)]),
+        ];
+        for (text, want) in cases {
+            let got = angle_denominators(&crate::algebra::parse::parse(text).unwrap());
+            let got: Vec<(&str, u64)> = got.iter().map(|(s, k)| (s.name(), *k)).collect();
+            assert_eq!(&got, want, "{text}");
+        }
+    }
 
     #[test]
     fn angles_lower_with_units() {

@@ -17,6 +17,7 @@ use num_rational::BigRational;
 
 use crate::algebra::lex::{self, LexError, Token};
 pub(crate) use crate::algebra::lex::{MAX_DIGITS, MAX_EXP10, Unit, read_back, reading_back};
+use crate::algebra::symbol::Symbol;
 
 /// The deepest nesting of parentheses, functions and operators accepted.
 pub(crate) const MAX_DEPTH: usize = 64;
@@ -88,6 +89,31 @@ impl Ast {
             Node::Sum(v) | Node::Product(v) => v.iter().for_each(|(_, x)| x.symbols(f)),
             Node::Num(_) | Node::Angle(..) | Node::Pi => {}
         }
+    }
+
+    /// The expression with each symbol of `by` written as its multiple of a new symbol
+    /// (`theta2` as `2*h`), so that its half angles (`theta2/2`) are whole multiples of `h`.
+    pub(crate) fn with_symbols_scaled(&self, by: &[(Symbol, i64, Symbol)]) -> Ast {
+        let mut out = self.clone();
+        out.scale_symbols(by);
+        out
+    }
+
+    fn scale_symbols(&mut self, by: &[(Symbol, i64, Symbol)]) {
+        if let Node::Sym(name) = &self.node {
+            if let Some((_, k, h)) = by.iter().find(|(s, ..)| s.name() == name) {
+                let at = |node| Ast {
+                    span: self.span.clone(),
+                    node,
+                };
+                self.node = Node::Product(vec![
+                    (false, at(Node::Num(BigRational::from_integer((*k).into())))),
+                    (false, at(Node::Sym(h.name().to_string()))),
+                ]);
+            }
+            return;
+        }
+        self.for_each_child_mut(|c| c.scale_symbols(by));
     }
 
     /// Calls `f` on each child of the node, in order (none for a leaf).

@@ -212,23 +212,35 @@ fn answer_tokens(src: &str) -> Result<Vec<(Token, Range<usize>)>, EvalError> {
 }
 
 /// Whether a text is a decimal answer: one number written with decimals, signed, in degrees
-/// or radians (`1.0573`, `-88.209deg`, `60.58°`) — a rounded value, judged within a
-/// tolerance. A formula is not one, whatever numbers it holds (`0.8*sin(theta2)`).
+/// or radians (`1.0573`, `-88.209deg`, `60.58°`) — a rounded value, judged by the places it
+/// gives. A formula is not one, whatever numbers it holds (`0.8*sin(theta2)`).
 pub(crate) fn is_decimal_answer(text: &str) -> bool {
+    decimal_places(text).is_some()
+}
+
+/// A decimal answer's places and whether it is in degrees (`-88.209deg`: 3, in degrees);
+/// `None` for anything that is not one decimal number.
+pub(crate) fn decimal_places(text: &str) -> Option<(u32, bool)> {
     let t = text.trim();
     let t = t.strip_prefix(['-', '+', '−']).unwrap_or(t).trim_start();
-    let t = ["deg", "°", "rad"]
+    let (t, degrees) = match ["deg", "°", "rad"]
         .iter()
-        .find_map(|u| t.strip_suffix(u))
-        .unwrap_or(t);
-    match t.split_once('.') {
-        Some((a, b)) => {
-            !b.is_empty()
-                && a.chars().all(|c| c.is_ascii_digit())
-                && b.chars().all(|c| c.is_ascii_digit())
-        }
-        None => false,
-    }
+        .find_map(|u| t.strip_suffix(u).map(|r| (r, *u)))
+    {
+        Some((r, u)) => (r.trim_end(), u != "rad"),
+        None => (t, false),
+    };
+    let (a, b) = t.split_once('.')?;
+    let digits = |s: &str| s.chars().all(|c| c.is_ascii_digit());
+    (!b.is_empty() && digits(a) && digits(b))
+        .then(|| (u32::try_from(b.len()).unwrap_or(u32::MAX), degrees))
+}
+
+/// How far a decimal with `places` places may be from the value it rounds: half a unit in its
+/// last place (0.866 for √3/2 = 0.8660…, not 0.867), with room for the rounding of floating
+/// point.
+pub(crate) fn places_tolerance(places: u32) -> f64 {
+    0.5 * 10f64.powi(-(places.min(300) as i32)) * (1.0 + 1e-9) + 1e-15
 }
 
 /// What a name stands for: a value, or unknown.
@@ -663,6 +675,33 @@ mod tests {
         assert!(angle("1.0573").cos_sin().is_none());
         for d in ["1.0573", "-88.209deg", "60.58°", " .5 ", "-0.25rad"] {
             assert!(is_decimal_answer(d), "{d}");
+        }
+        // (text, its places, in degrees)
+        let places: &[(&str, u32, bool)] = &[
+            ("0.866", 3, false),
+            ("-88.209deg", 3, true),
+            ("60.58°", 2, true),
+            ("1.5rad", 1, false),
+            ("4.2206", 4, false),
+            ("0.8660 deg", 4, true),
+        ];
+        for (text, n, deg) in places {
+            assert_eq!(decimal_places(text), Some((*n, *deg)), "{text}");
+        }
+        // Half a unit in the last place: √3/2 is 0.866 and 0.87 and 0.8660, not 0.867 or 0.8661.
+        let r3 = 3f64.sqrt() / 2.0;
+        for (text, right) in [
+            ("0.866", true),
+            ("0.87", true),
+            ("0.8660", true),
+            ("0.867", false),
+            ("0.8661", false),
+            ("0.9", true),
+            ("1.0", false),
+        ] {
+            let (n, _) = decimal_places(text).unwrap();
+            let v: f64 = text.parse().unwrap();
+            assert_eq!((v - r3).abs() <= places_tolerance(n), right, "{text}");
         }
         for f in [
             "acos(1/32)",

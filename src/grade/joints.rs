@@ -101,8 +101,8 @@ pub(super) fn grade_angles(
     }
     let facts = p.ik_facts();
     let joints = evaluate_joints(src, &joint_names, &texts, facts.as_ref())?;
-    // A rounded joint, and a joint whose formula uses one (θ1 through a rounded θ2), is judged
-    // within the decimal tolerance.
+    // A rounded joint, and a joint whose formula uses one (θ1 through a rounded θ2), is not
+    // proven.
     let n = joints.names.len();
     let mut rounded_set: Vec<bool> = (0..n)
         .map(|i| angles::is_decimal_answer(&joints.texts[i]))
@@ -117,8 +117,20 @@ pub(super) fn grade_angles(
         }
     }
     let rounded = |i: usize| rounded_set[i];
+    // A decimal joint is judged by the places it gives (in degrees where it is written in
+    // degrees); a formula through one within the decimal tolerance.
+    let places: Vec<Option<f64>> = (0..n)
+        .map(|i| {
+            angles::decimal_places(&joints.texts[i]).map(|(p, degrees)| {
+                let t = angles::places_tolerance(p);
+                if degrees { t.to_radians() } else { t }
+            })
+        })
+        .collect();
     let tol = |i: usize| {
-        if rounded(i) {
+        if let Some(t) = places[i] {
+            t
+        } else if rounded(i) {
             DECIMAL_TOLERANCE
         } else {
             NUMERIC_TOLERANCE
@@ -134,7 +146,9 @@ pub(super) fn grade_angles(
             .filter(|&i| {
                 let right = sol["joints"][&joints.names[i]].as_f64().unwrap_or(f64::NAN);
                 let got = float_of(&joints.values[i]);
-                let d = if joints.names[i].starts_with('d') {
+                let d = if places[i].is_some() && joints.names[i].starts_with('d') {
+                    (got - right).abs()
+                } else if joints.names[i].starts_with('d') {
                     (got - right).abs() / right.abs().max(1.0)
                 } else {
                     mistake::wrap(got - right).abs()
@@ -156,8 +170,14 @@ pub(super) fn grade_angles(
         let how = if exact {
             "proven exactly: forward kinematics of these angles reaches the target in exact arithmetic".to_string()
         } else if any_rounded {
+            let through = (0..n).any(|i| rounded(i) && places[i].is_none());
             format!(
-                "within {DECIMAL_TOLERANCE} of it (rounded values are accepted to three decimals, not proven)"
+                "each decimal the solution rounded to the places it gives{} (a rounded value is judged by its places, not proven)",
+                if through {
+                    format!(", a formula through one within {DECIMAL_TOLERANCE}")
+                } else {
+                    String::new()
+                }
             )
         } else {
             format!(

@@ -1,11 +1,12 @@
 //! Grading a matrix, vector or value answer: each entry proven equal to the result's exactly,
-//! or confirmed numerically, or within the decimal tolerance.
+//! or confirmed numerically, or as a decimal, the result rounded to the places it gives.
 
+use super::half::HalfAngles;
 use super::mistake::Mistake;
 use super::read::Valued;
 use super::result::{planar, read_printed, target_of};
 use super::verdict::Entry;
-use super::verdict::{DECIMAL_TOLERANCE, GradeError, Verdict};
+use super::verdict::{GradeError, Verdict};
 use super::{angles, mistake};
 use crate::kinds::Problem;
 use crate::verify::answer::{SAMPLES, numerically_equal};
@@ -27,9 +28,18 @@ pub(super) fn compare(text: &str, student: &Valued, right: &Valued) -> Match {
         return Match::Exact;
     }
     let (student, right) = (&student.value, &right.value);
-    if angles::is_decimal_answer(text) && right.symbols().is_empty() {
+    // A decimal is judged by the places it gives: right where it is the result rounded to
+    // them (an angle in degrees by its places in degrees).
+    if let Some((places, degrees)) = angles::decimal_places(text)
+        && right.symbols().is_empty()
+    {
         let (a, b) = (student.eval(&|_| 0.0), right.eval(&|_| 0.0));
-        if (a - b).abs() <= DECIMAL_TOLERANCE * b.abs().max(1.0) {
+        let unit = if degrees {
+            180.0 / std::f64::consts::PI
+        } else {
+            1.0
+        };
+        if ((a - b) * unit).abs() <= angles::places_tolerance(places) {
             return Match::Rounded;
         }
     }
@@ -42,6 +52,7 @@ pub(super) fn grade_matrix(
     key: &str,
     right: &[Vec<Valued>],
     student: &[(&Entry, Valued)],
+    half: &HalfAngles,
 ) -> Result<Verdict, GradeError> {
     let mut wrong = Vec::new();
     let mut rounded = false;
@@ -68,7 +79,7 @@ pub(super) fn grade_matrix(
     if wrong.is_empty() {
         let explanation = if rounded {
             format!(
-                "{what} agrees with the result: the exact entries proven equal, the decimal ones within {DECIMAL_TOLERANCE} (rounded values are accepted to three decimals, not proven)."
+                "{what} agrees with the result: the exact entries proven equal, each decimal one the result rounded to the places it gives (a rounded value is judged by its places, not proven)."
             )
         } else {
             format!(
@@ -96,11 +107,12 @@ pub(super) fn grade_matrix(
         }
         student.iter().all(|(e, s)| {
             read_printed(&t[e.at[0] - 1][e.at[1] - 1])
-                .is_some_and(|r| compare(&e.text, s, &Valued::new(r)) != Match::Differs)
+                .and_then(|r| Valued::for_answer(&r, half))
+                .is_some_and(|r| compare(&e.text, s, &r) != Match::Differs)
         })
     });
     let list: Vec<String> = wrong.iter().map(|[i, j]| format!("[{i}, {j}]")).collect();
-    let explanation = format!(
+    let mut explanation = format!(
         "{} of {what} differ{} from the result ([row, column] from 1): {}.",
         if wrong.len() == 1 {
             "one entry"
@@ -110,5 +122,22 @@ pub(super) fn grade_matrix(
         if wrong.len() == 1 { "s" } else { "" },
         list.join(", ")
     );
+    // A decimal that is near but not the result rounded to its places: the rounding said.
+    for (e, _) in student.iter().filter(|(e, _)| wrong.contains(&e.at)) {
+        let r = &right[e.at[0] - 1][e.at[1] - 1].value;
+        if let Some((places, _)) = angles::decimal_places(&e.text)
+            && r.symbols().is_empty()
+        {
+            let b = r.eval(&|_| 0.0);
+            explanation.push_str(&format!(
+                " [{}, {}]: {} is not the result rounded to the {places} place{} it gives ({b:.p$}).",
+                e.at[0],
+                e.at[1],
+                e.text.trim(),
+                if places == 1 { "" } else { "s" },
+                p = places.min(17) as usize
+            ));
+        }
+    }
     Ok(Verdict::wrong(wrong, mistake, explanation, None))
 }

@@ -22,6 +22,7 @@ use std::ops::Range;
 use std::path::Path;
 
 use crate::algebra::budget::{self, Budget};
+use crate::algebra::expr::Expr;
 use crate::kinds::Problem;
 use crate::problem::diag::{Diagnostic, Source};
 
@@ -31,6 +32,10 @@ use verdict::{ANSWER_KEYS, AnswerFile, Entry};
 pub use verdict::{DECIMAL_TOLERANCE, GradeError, Verdict};
 
 mod read;
+
+mod half;
+
+use half::HalfAngles;
 
 use read::{Names, Valued, read_entry};
 
@@ -222,11 +227,11 @@ pub fn grade(
     if shape != tshape && shape != (tshape.1, tshape.0) {
         return Err(wrong_shape(&src, whole, key, shape, tshape).into());
     }
-    let right: Vec<Vec<Valued>> = target
+    let plain: Vec<Vec<Expr>> = target
         .iter()
         .map(|r| {
             r.iter()
-                .map(|s| read_printed(s).map(Valued::new))
+                .map(|s| read_printed(s))
                 .collect::<Option<Vec<_>>>()
         })
         .collect::<Option<_>>()
@@ -236,12 +241,33 @@ pub fn grade(
                 "the problem's result cannot be read back to grade against",
             )
         })?;
-    let names = Names::new(results, right.iter().flatten().map(|r| &r.value));
+    let names = Names::new(results, plain.iter().flatten());
+    // Half angles in the answer: the symbols taken as multiples of new ones, in the answer
+    // and the result alike.
+    let half = HalfAngles::of(entries.iter().map(|e| e.text.as_str()));
+    let right: Vec<Vec<Valued>> = plain
+        .iter()
+        .map(|r| {
+            r.iter()
+                .map(|v| Valued::for_answer(v, &half))
+                .collect::<Option<Vec<_>>>()
+        })
+        .collect::<Option<_>>()
+        .ok_or_else(|| {
+            src.error(
+                whole.clone(),
+                "with its half angles the result is too large to compare exactly",
+            )
+            .field(key)
+            .hint(
+                "write the answer in whole angles (cos(theta2) rather than 1 - 2*sin(theta2/2)^2)",
+            )
+        })?;
     // The entries of one answer file share one budget: many entries, each within the limits
     // of one expression, are refused where the total runs out.
     let (student, _) = budget::with(Budget::new(budget::ANSWER_WORK), || {
         (entries.iter())
-            .map(|e| Ok((e, read_entry(&src, e, &names)?)))
+            .map(|e| Ok((e, read_entry(&src, e, &names, &half)?)))
             .collect::<Result<Vec<_>, Diagnostic>>()
     });
     let student = student?;
@@ -280,7 +306,7 @@ pub fn grade(
             branch: None,
         });
     }
-    grade_matrix(p, results, key, &right, &student)
+    grade_matrix(p, results, key, &right, &student, &half)
 }
 
 #[cfg(test)]

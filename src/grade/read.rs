@@ -1,6 +1,7 @@
 //! Reading an answer's entries: the names a problem allows, each entry's formula within its
 //! budget, and where in the file a word stands.
 
+use super::half::HalfAngles;
 use super::verdict::Entry;
 use crate::algebra::angle::AngleForm;
 use crate::algebra::expr::Expr;
@@ -110,15 +111,23 @@ pub(super) struct Valued {
 }
 
 impl Valued {
-    pub(super) fn new(value: Expr) -> Valued {
-        let exact = value.expand().ok();
-        Valued { value, exact }
+    /// A result's value read for an answer's half angles ([`HalfAngles::valued`]): `None`
+    /// where its expansion runs past the answer's budget.
+    pub(super) fn for_answer(value: &Expr, half: &HalfAngles) -> Option<Valued> {
+        half.valued(value)
+            .map(|(value, exact)| Valued { value, exact })
     }
 }
 
 /// Reads one entry of the answer: parsed, its names checked as written (before anything
-/// cancels), located on error, abbreviations expanded, and expanded to its canonical form.
-pub(super) fn read_entry(src: &Source, e: &Entry, names: &Names) -> Result<Valued, Diagnostic> {
+/// cancels), located on error, abbreviations expanded, its fractions of angles made whole
+/// ([`HalfAngles`]), and expanded to its canonical form.
+pub(super) fn read_entry(
+    src: &Source,
+    e: &Entry,
+    names: &Names,
+    half: &HalfAngles,
+) -> Result<Valued, Diagnostic> {
     let inner = inner_offset(src, e);
     let located = |x: ExprError| {
         let span = match inner {
@@ -170,8 +179,8 @@ pub(super) fn read_entry(src: &Source, e: &Entry, names: &Names) -> Result<Value
             }
         }
     }
-    let parsed = crate::algebra::lower::lower_value(&ast).map_err(located)?;
-    let value = substitute(&parsed, &meanings);
+    let parsed = crate::algebra::lower::lower_value(&half.ast(&ast)).map_err(located)?;
+    let value = half.expr(&substitute(&parsed, &meanings));
     match value.expand() {
         Ok(exact) => Ok(Valued {
             value,

@@ -10,8 +10,9 @@ use std::collections::BTreeMap;
 use std::ops::Range;
 use toml::Spanned;
 
-/// The tolerance for a rounded (decimal) answer: 0.001, relative for values above 1 (three
-/// decimal places; for an angle in radians about 0.06°).
+/// The tolerance of a joint's formula through a rounded joint (θ1 written through a decimal
+/// θ2): 0.001 rad, about 0.06°. A decimal itself is judged by the places it gives: the result
+/// rounded to them.
 pub const DECIMAL_TOLERANCE: f64 = 1e-3;
 
 /// Why an answer could not be graded: bad input (exit 2).
@@ -33,9 +34,9 @@ pub enum GradeError {
 /// The verdict on an answer.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Verdict {
-    /// Whether the answer is right (exactly, or as a decimal within the tolerance).
+    /// Whether the answer is right (exactly, or as a decimal rounded to the places it gives).
     pub correct: bool,
-    /// Proven exactly (false when accepted as a decimal within [`DECIMAL_TOLERANCE`], or only
+    /// Proven exactly (false when accepted as a decimal rounded to its places, or only
     /// numerically where the value has no exact form, or wrong).
     pub exact: bool,
     /// The entries that differ, [row, column] from 1 (a point's or a joint's: [i, 1]).

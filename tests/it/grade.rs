@@ -151,7 +151,7 @@ fn five_forms_of_the_scara_transform_are_right() {
 #[test]
 fn five_forms_of_a_2r_inverse_solution_are_right() {
     // Exact forms are proven exactly (forward kinematics reaches the target in exact
-    // arithmetic); decimals are accepted within 0.001 and are not called exact.
+    // arithmetic); decimals are judged by their places and are not called exact.
     let cases: &[(&str, &str, &str, bool)] = &[
         (
             "degrees, rounded",
@@ -194,10 +194,155 @@ fn five_forms_of_a_2r_inverse_solution_are_right() {
 
 #[test]
 fn a_rounded_value_beyond_the_tolerance_is_wrong() {
-    let (code, json, _) = grade_path(IK_2R, r#"angles = { theta1 = "1.06", theta2 = "-1.5395" }"#);
+    // θ1 = 1.05731…: 1.057 and 1.06 are it rounded to their places, 1.058 is not.
+    let (code, json, _) = grade_path(
+        IK_2R,
+        r#"angles = { theta1 = "1.058", theta2 = "-1.5395" }"#,
+    );
     assert_eq!(code, 1, "{json}");
     assert_eq!(json["wrong_entries"], serde_json::json!([[1, 1]]));
     assert_eq!(json["mistake"], Value::Null);
+    for theta1 in ["1.057", "1.06", "60.58deg"] {
+        let answer = format!(r#"angles = {{ theta1 = "{theta1}", theta2 = "-1.5395" }}"#);
+        right(theta1, &grade_path(IK_2R, &answer));
+    }
+    let (code, json, _) = grade_path(
+        IK_2R,
+        r#"angles = { theta1 = "60.59deg", theta2 = "-1.5395" }"#,
+    );
+    assert_eq!(code, 1, "{json}");
+}
+
+/// Forms in half angles are proven equal like any other (cos θ = 1 − 2 sin²(θ/2),
+/// sin θ = 2 sin(θ/2) cos(θ/2)), and a half-angle form that is not the result is wrong, with
+/// the named mistake where one explains it.
+#[test]
+fn half_angle_forms_are_proven_right() {
+    const PLANAR_2R: &str = "problems/dh/dh-planar-2r.toml";
+    let rows = |x: &str, y: &str, r11: &str, r21: &str| {
+        matrix(&[
+            [r11, "-sin(theta1 + theta2)", "0", x],
+            [r21, "cos(theta1 + theta2)", "0", y],
+            ["0", "0", "1", "0"],
+            ["0", "0", "0", "1"],
+        ])
+    };
+    let c12 = "cos(theta1 + theta2)";
+    let s12 = "sin(theta1 + theta2)";
+    // (label, answer, right)
+    let cases: Vec<(&str, String, bool)> = vec![
+        (
+            "cos as one minus twice the half sine squared",
+            rows(
+                "L1*(1 - 2*sin(theta1/2)^2) + L2*C12",
+                "L1*s1 + L2*S12",
+                c12,
+                s12,
+            ),
+            true,
+        ),
+        (
+            "sin as twice the half sine and cosine",
+            rows(
+                "L1*c1 + L2*C12",
+                "2*L1*sin(theta1/2)*cos(theta1/2) + L2*S12",
+                c12,
+                s12,
+            ),
+            true,
+        ),
+        (
+            "the sum's half angle",
+            rows(
+                "L1*c1 + L2*C12",
+                "L1*s1 + L2*S12",
+                "2*cos((theta1 + theta2)/2)^2 - 1",
+                s12,
+            ),
+            true,
+        ),
+        (
+            "the half cosine squared without the minus one",
+            rows("L1*2*cos(theta1/2)^2 + L2*C12", "L1*s1 + L2*S12", c12, s12),
+            false,
+        ),
+    ];
+    for (label, answer, ok) in &cases {
+        let r = grade_path(PLANAR_2R, answer);
+        if *ok {
+            right(label, &r);
+            assert_eq!(r.1["exact"], true, "{label}");
+        } else {
+            assert_eq!(r.0, 1, "{label}: {} {}", r.1, r.2);
+            assert_eq!(r.1["wrong_entries"], serde_json::json!([[1, 4]]), "{label}");
+        }
+    }
+    // The transposed matrix, written in half angles, is still the named mistake.
+    let transposed = matrix(&[
+        ["1 - 2*sin((theta1 + theta2)/2)^2", s12, "0", "0"],
+        ["-sin(theta1 + theta2)", c12, "0", "0"],
+        ["0", "0", "1", "0"],
+        ["L1*c1 + L2*C12", "L1*s1 + L2*S12", "0", "1"],
+    ]);
+    let (code, json, _) = grade_path(PLANAR_2R, &transposed);
+    assert_eq!(code, 1, "{json}");
+    assert_eq!(json["mistake"], "transposed", "{json}");
+    // An eighth of an angle is refused where it stands, located.
+    let (code, _, err) = grade_path(
+        PLANAR_2R,
+        &rows(
+            "L1*c1 + L2*C12",
+            "L1*s1 + L2*S12",
+            "cos(theta1/8 + theta2)",
+            s12,
+        ),
+    );
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("coefficient 1/8"), "{err}");
+}
+
+/// A decimal is judged by the places it gives: the result rounded to them is right (√3/2 is
+/// 0.866, 0.87, 0.8660), anything else wrong however near (0.867, 0.8661), and the verdict
+/// says what the rounded result is.
+#[test]
+fn a_decimal_is_judged_by_the_places_it_gives() {
+    const ROTATION: &str = "problems/rotations/02-pure-rotation.toml";
+    // (the entry given for √3/2 at [1, 1], right)
+    let cases: &[(&str, bool)] = &[
+        ("0.866", true),
+        ("0.87", true),
+        ("0.8660", true),
+        ("0.86603", true),
+        ("0.867", false),
+        ("0.8661", false),
+        ("0.8", false),
+    ];
+    for (entry, ok) in cases {
+        let answer = matrix(&[
+            [entry, "-0.5", "0", "0"],
+            ["0.5", "sqrt(3)/2", "0", "0"],
+            ["0", "0", "1", "0"],
+            ["0", "0", "0", "1"],
+        ]);
+        let r = grade_path(ROTATION, &answer);
+        if *ok {
+            right(entry, &r);
+            assert_eq!(r.1["exact"], false, "{entry}");
+        } else {
+            assert_eq!(r.0, 1, "{entry}: {}", r.1);
+            assert_eq!(r.1["wrong_entries"], serde_json::json!([[1, 1]]), "{entry}");
+            let places = entry.len() - 2;
+            let rounded = format!("{:.places$}", 3f64.sqrt() / 2.0);
+            let said = r.1["explanation"].as_str().unwrap_or_default();
+            assert!(
+                said.contains(&format!(
+                    "{entry} is not the result rounded to the {places} place"
+                )),
+                "{said}"
+            );
+            assert!(said.contains(&format!("({rounded})")), "{said}");
+        }
+    }
 }
 
 /// Each named mistake, made by hand in an answer, gets that diagnosis.
