@@ -193,6 +193,10 @@ impl Symbol {
     /// LaTeX: `theta1` → `\theta_{1}`, `L11` → `L_{11}`, `d3` → `d_{3}`, `xp` → `x_{p}`,
     /// `Lab` → `\mathit{Lab}`.
     pub(crate) fn latex(&self) -> String {
+        // The constant π (which the parser reads as the symbol `pi`).
+        if &*self.0.name == "pi" {
+            return "\\pi".into();
+        }
         let (stem, digits) = self.split();
         if let Some((accent, base)) = dotted(stem) {
             let tex = format!("\\{accent}{{{}}}", letter_latex(base));
@@ -397,6 +401,7 @@ mod tests {
             ("d3", "d_{3}", "3"),
             ("psi", "\\psi", "\\psi"),
             ("len", "\\mathit{len}", "\\mathit{len}"),
+            ("pi", "\\pi", "\\pi"),
             ("xp", "x_{p}", "x_{p}"),
             ("Sy", "S_{y}", "S_{y}"),
             ("dx", "d_{x}", "d_{x}"),

@@ -63,6 +63,8 @@ pub(super) fn grade_matrix(
         "point" => "the point",
         "torque" => "the torque vector",
         "gravity" => "the gravity vector",
+        "coefficients" => "the list of coefficients",
+        "position" => "q(t)",
         _ => "the matrix",
     };
     if wrong.is_empty() {

@@ -46,6 +46,8 @@ mod joints;
 
 use joints::grade_angles;
 
+mod series;
+
 /// Grades the answer file `answer` against the problem file `problem`.
 pub fn grade_files(problem: &Path, answer: &Path) -> Result<Verdict, GradeError> {
     let p = crate::kinds::load_file(problem)?;
@@ -87,6 +89,8 @@ pub fn grade(
         a.torque.as_ref().map(|m| ("torque", m.span())),
         a.gravity.as_ref().map(|m| ("gravity", m.span())),
         a.angles.as_ref().map(|m| ("angles", m.span())),
+        a.coefficients.as_ref().map(|m| ("coefficients", m.span())),
+        a.position.as_ref().map(|m| ("position", m.span())),
     ]
     .into_iter()
     .flatten()
@@ -95,7 +99,7 @@ pub fn grade(
     let wanted = if ik {
         "`angles = { theta1 = \"…\", … }`"
     } else {
-        "`matrix = [[…], …]` (or `value`, `point`, `inverse`, `torque`, `gravity` where the problem has one)"
+        "`matrix = [[…], …]` (or `value`, `point`, `inverse`, `torque`, `gravity`, `coefficients`, `position` where the problem has one)"
     };
     let Some((key, key_span)) = given.first().cloned() else {
         return Err(src
@@ -193,6 +197,8 @@ pub fn grade(
                 v.span(),
             )
         }
+        "coefficients" => series::coefficients(&src, a.coefficients.expect("given"))?,
+        "position" => series::position(a.position.expect("given")),
         _ => {
             let v = match key {
                 "torque" => a.torque,

@@ -57,6 +57,8 @@ pub(super) fn target_of(
         "value" => AnswerKey::Value,
         "torque" => AnswerKey::Torque,
         "gravity" => AnswerKey::Gravity,
+        "coefficients" => AnswerKey::Coefficients,
+        "position" => AnswerKey::Position,
         _ => AnswerKey::Point,
     };
     match p.grader() {

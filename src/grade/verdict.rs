@@ -129,8 +129,52 @@ pub(super) struct AnswerFile {
     pub(super) gravity: Option<Spanned<Vec<Spanned<String>>>>,
     pub(super) angles: Option<Spanned<BTreeMap<Spanned<String>, Spanned<String>>>>,
     pub(super) branch: Option<Spanned<String>>,
+    /// A trajectory's coefficients a0, a1, …: one list, or one list a segment.
+    pub(super) coefficients: Option<Spanned<Vec<Spanned<OneOrList>>>>,
+    /// A trajectory's q(t): one expression, or one a segment.
+    pub(super) position: Option<Spanned<OneOrList>>,
+}
+
+/// A string, or a list of strings.
+pub(super) enum OneOrList {
+    One(String),
+    List(Vec<Spanned<String>>),
+}
+
+impl<'de> Deserialize<'de> for OneOrList {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> serde::de::Visitor<'de> for V {
+            type Value = OneOrList;
+            fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str("a string or a list of strings")
+            }
+            fn visit_str<E: serde::de::Error>(self, s: &str) -> Result<OneOrList, E> {
+                Ok(OneOrList::One(s.to_string()))
+            }
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(
+                self,
+                mut seq: A,
+            ) -> Result<OneOrList, A::Error> {
+                let mut out = Vec::new();
+                while let Some(x) = seq.next_element::<Spanned<String>>()? {
+                    out.push(x);
+                }
+                Ok(OneOrList::List(out))
+            }
+        }
+        d.deserialize_any(V)
+    }
 }
 
 pub(super) const ANSWER_KEYS: &[&str] = &[
-    "matrix", "inverse", "value", "point", "torque", "gravity", "angles",
+    "matrix",
+    "inverse",
+    "value",
+    "point",
+    "torque",
+    "gravity",
+    "angles",
+    "coefficients",
+    "position",
 ];

@@ -202,6 +202,10 @@ pub(crate) enum AnswerKey {
     Torque,
     /// The gravity vector G of a dynamics problem.
     Gravity,
+    /// A trajectory's polynomial coefficients a0, a1, … (one row a segment).
+    Coefficients,
+    /// A trajectory's q(t), an expression in t (one a segment).
+    Position,
 }
 
 impl AnswerKey {
@@ -214,6 +218,8 @@ impl AnswerKey {
             AnswerKey::Point => "point",
             AnswerKey::Torque => "torque vector",
             AnswerKey::Gravity => "gravity vector",
+            AnswerKey::Coefficients => "polynomial coefficients",
+            AnswerKey::Position => "position q(t)",
         };
         format!("a {kind} problem has no {what} to grade")
     }

@@ -160,7 +160,7 @@ fn answer_form(shown: Shown, answer: &str, key: &Value) -> String {
         Shown::Matrix if !matches!(answer, "matrix" | "inverse") => {
             format!("{answer} = [{}]", list(entries(key)))
         }
-        Shown::Point => format!("point = [{}]", list(entries(key))),
+        Shown::Point => format!("{answer} = [{}]", list(entries(key))),
         Shown::Points => match key.as_array().map(Vec::as_slice) {
             Some([one]) => format!("point = [{}]", list(entries(one))),
             _ => format!(

@@ -356,6 +356,22 @@ fn each_named_mistake_is_diagnosed() {
             statics_with_moment,
             serde_json::json!([[1, 1], [2, 1]]),
         ),
+        (
+            // Craig's cubic 15 → 75 in 3 s run from 75 back to 15.
+            "boundary-conditions-swapped",
+            "coefficients = [\"75\", \"0\", \"-20\", \"40/9\"]".into(),
+            Some("problems/motion/01-cubic.toml"),
+            "",
+            serde_json::json!([[1, 1], [1, 3], [1, 4]]),
+        ),
+        (
+            // π/6 → π/2 in 2 s with v0 = π/18, the positions put in as 30 and 90.
+            "degrees-in-a-polynomial",
+            "coefficients = [\"30\", \"pi/18\", \"45 - pi/18\", \"pi/72 - 15\"]".into(),
+            None,
+            "title = \"t\"\nkind = \"trajectory\"\nprofile = \"cubic\"\nq0 = \"pi/6\"\nqf = \"pi/2\"\ntf = \"2\"\nv0 = \"pi/18\"\n",
+            serde_json::json!([[1, 1], [1, 3], [1, 4]]),
+        ),
     ];
     // A transposed answer of another shape (the 2×6 of a 6×2 Jacobian) is the mistake too, not
     // bad input; its wrong entries are those not the result's at their place.

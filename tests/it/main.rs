@@ -41,4 +41,5 @@ mod properties;
 mod robots;
 mod solve_out;
 mod tex_injection;
+mod trajectory_grade;
 mod words;

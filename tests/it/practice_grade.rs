@@ -1,6 +1,7 @@
 //! A practice question connects to `grade`: its page carries the problem file, the form of the
 //! answer file and the command line, and the answer key written into that form is graded right
-//! through the CLI (a choice's distractor, written the same way, is graded wrong).
+//! through the CLI (a choice's distractor, written the same way, is graded wrong, by the mistake
+//! that made it).
 
 use serde_json::Value;
 
@@ -146,8 +147,24 @@ fn every_topics_question_is_graded_right_by_its_key_through_the_cli() {
                     }
                     std::fs::write(dir.path().join("c.toml"), filled(form, &text))
                         .expect("written");
-                    let o = run(&["grade", &at("q1.toml"), &at("c.toml")]);
-                    assert_ne!(o.status.code(), Some(0), "{topic} seed {seed}: choice {i}");
+                    let o = run(&["grade", &at("q1.toml"), &at("c.toml"), "--format", "json"]);
+                    if o.status.code() == Some(2) && ch["mistake"] == "degrees-as-radians" {
+                        // Its value prints cos(60) where an answer writes cos(60rad): the
+                        // printed text is refused as an answer's, unitless.
+                        continue;
+                    }
+                    assert_eq!(o.status.code(), Some(1), "{topic} seed {seed}: choice {i}");
+                    // And named by the mistake that made it (a transposed matrix read into the
+                    // form of the right one's shape is not the transpose any more).
+                    if ch["mistake"] == "transposed" {
+                        continue;
+                    }
+                    let v: Value = serde_json::from_slice(&o.stdout).expect("a JSON verdict");
+                    assert_eq!(
+                        v["mistake"], ch["mistake"],
+                        "{topic} seed {seed}: choice {i}: {}",
+                        v["explanation"]
+                    );
                 }
             }
         }

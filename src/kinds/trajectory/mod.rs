@@ -20,8 +20,10 @@
 //! one a segment (a list) for via points and LSPB, with `segments` giving each one's times.
 
 pub(crate) mod derive;
+pub(crate) mod grade;
 pub(crate) mod input;
 pub(crate) mod page;
+pub(crate) mod practice;
 
 pub(crate) use input::*;
 
@@ -33,5 +35,5 @@ kind_in_folder! {
     "trajectory",
     result: derive::TrajectoryResult,
     present: without_header,
-    capabilities: Capabilities::NONE,
+    capabilities: Capabilities::NONE.graded().practised(),
 }
