@@ -103,8 +103,8 @@ pub(crate) fn statics_2r(r: &mut Rng) -> Draft {
     let statement = format!(
         "A planar 2R arm has $L_1 = {}$ m and $L_2 = {}$ m. At $\\theta_1 = {}$, $\\theta_2 = {}$ \
          its end pushes with the force $F = ({}, {})$ N in the plane and the moment $M_z = {}$ N·m \
-         about $z_0$. Find the joint torques $\\tau = J^T \\begin{{bmatrix}} F \\\\ M \\end{{bmatrix}}$ \
-         (N·m) that hold it.",
+         about $z_0$. Find the joint torques $\\tau = J^T w$ (N·m) that hold it, \
+         $w = (F, M)$ the wrench at the end.",
         tex(l1),
         tex(l2),
         deg_tex(t1),
