@@ -133,7 +133,7 @@ enum Command {
         /// A topic of the questions (repeat for several; each question takes the next in
         /// turn; default: every topic): matrix-product, transform-2d, frames-3d,
         /// rotation-sequence, forward-2r, forward-3r, ik-2r, scara-forward, dh-forward,
-        /// jacobian-2r, dynamics-2r.
+        /// jacobian-2r, dynamics-2r, ik-6r.
         #[arg(long = "topic", value_name = "T")]
         topics: Vec<String>,
         /// How many questions (1 to 10000).

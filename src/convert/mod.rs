@@ -86,7 +86,10 @@ pub fn convert(file: &str, text: &str, to: Convention) -> Result<Converted, Conv
                     "a file of a kind with a DH table: {}",
                     crate::kinds::converted_kinds().join(", ")
                 ))
-                .hint("only the [robot] table of dh-forward, jacobian and dynamics files has a convention")
+                .hint(format!(
+                    "only the [robot] table of {} files has a convention",
+                    crate::kinds::converted_kinds().join(", ")
+                ))
                 .into());
         }
     };
@@ -297,6 +300,25 @@ pub fn convert(file: &str, text: &str, to: Convention) -> Result<Converted, Conv
         &links,
         raw.gravity.as_ref().and_then(|g| g.vector.as_deref()),
     );
+    // The tables that do not depend on the convention (an ik-spatial file's target), as they
+    // are.
+    let mut out = out;
+    let keeps = problem.convert_keeps();
+    if !keeps.is_empty() {
+        let whole: toml::Table =
+            toml::from_str(text).map_err(|e| Diagnostic::file(file, e.to_string()))?;
+        let mut kept = toml::Table::new();
+        for k in keeps {
+            if let Some(v) = whole.get(*k) {
+                kept.insert((*k).to_string(), v.clone());
+            }
+        }
+        if !kept.is_empty() {
+            let t = toml::to_string(&kept).map_err(|e| Diagnostic::file(file, e.to_string()))?;
+            out.push('\n');
+            out.push_str(&t);
+        }
+    }
     // The proof: the converted file loads and gives the same end effector (and Jacobian).
     let back = crate::kinds::parse(&name, &out).map_err(|d| ConvertError::Disproved {
         file: file.to_string(),

@@ -8,7 +8,7 @@ use super::verdict::Entry;
 use super::verdict::{DECIMAL_TOLERANCE, GradeError, Verdict};
 use super::{angles, mistake};
 use crate::kinds::Problem;
-use crate::kinds::kind::IkFacts;
+use crate::kinds::kind::{GivenJoint, IkFacts};
 use crate::problem::diag::{Diagnostic, Source, nearest};
 use crate::verify::answer::NUMERIC_TOLERANCE;
 use serde_json::{Map, Value};
@@ -55,7 +55,7 @@ pub(super) fn grade_angles(
             .is_some_and(|j| j.values().any(Value::is_string))
     }) {
         return Err(src
-            .error(angles.span(), "the problem has infinitely many solutions (θ1 is arbitrary); grading it is not supported")
+            .error(angles.span(), "the problem has infinitely many solutions (a joint is arbitrary); grading it is not supported")
             .field("angles")
             .into());
     }
@@ -128,7 +128,12 @@ pub(super) fn grade_angles(
     // Exact forms are decided exactly: forward kinematics in exact arithmetic, where every
     // value has exact cosines and sines (a rounded value is only ever near).
     let proof = facts.as_ref().and_then(|f| proven(f, &joints));
-    let disproven = proof == Some(false) && !any_rounded;
+    // A kind that puts the values back through its forward kinematics (a six-joint arm):
+    // exactly where every value is exact, and always numerically.
+    let fk = p.joint_reach(&given(&joints));
+    let proof = proof.or(fk.and_then(|r| r.exact));
+    let far = fk.is_some_and(|r| r.error > NUMERIC_TOLERANCE);
+    let disproven = (proof == Some(false) || far) && !any_rounded;
     let differing = |sol: &Value| -> Vec<usize> {
         (0..joints.names.len())
             .filter(|&i| {
@@ -158,6 +163,10 @@ pub(super) fn grade_angles(
         } else if any_rounded {
             format!(
                 "within {DECIMAL_TOLERANCE} of it (rounded values are accepted to three decimals, not proven)"
+            )
+        } else if fk.is_some() {
+            format!(
+                "checked numerically: forward kinematics of these values reaches the target to {NUMERIC_TOLERANCE:e} (they have no exact form the engine holds)"
             )
         } else {
             format!(
@@ -189,8 +198,12 @@ pub(super) fn grade_angles(
         // Near the solution in floating point, but exactly not it.
         wrong = (1..=joints.names.len()).map(|i| [i, 1]).collect();
     }
+    let other_elbow = crate::kinds::common::mistakes::OTHER_ELBOW;
     let mistake = if matched.is_some() {
-        Some(crate::kinds::common::mistakes::OTHER_ELBOW)
+        // Another branch's values: the other elbow where the kind names that mistake.
+        p.grader()
+            .filter(|g| g.mistakes.contains(&other_elbow))
+            .map(|_| other_elbow)
     } else {
         Mistake::all().iter().copied().find(|&m| {
             m != crate::kinds::common::mistakes::OTHER_ELBOW
@@ -205,7 +218,7 @@ pub(super) fn grade_angles(
         .iter()
         .map(|[i, _]| format!("{} (joint {i})", joints.names[i - 1]))
         .collect();
-    let explanation = format!(
+    let mut explanation = format!(
         "{} differ{} from the {} solution.",
         names.join(", "),
         if names.len() == 1 { "s" } else { "" },
@@ -214,7 +227,29 @@ pub(super) fn grade_angles(
             .and_then(Value::as_str)
             .unwrap_or("nearest"),
     );
+    if let (Some(b), None) = (&matched, mistake) {
+        explanation.push_str(&format!(" They are the {b} solution."));
+    }
     Ok(Verdict::wrong(wrong, mistake, explanation, matched))
+}
+
+/// The joint values as a forward-kinematics check takes them, by name.
+fn given(j: &Joints) -> Vec<(String, GivenJoint)> {
+    (j.names.iter().zip(&j.values))
+        .map(|(n, v)| {
+            let g = match v {
+                Val::A(a) => GivenJoint::Angle {
+                    rad: a.float,
+                    cos_sin: a.cos_sin(),
+                },
+                Val::S(s) => GivenJoint::Length {
+                    value: s.float,
+                    exact: s.exact.clone(),
+                },
+            };
+            (n.clone(), g)
+        })
+        .collect()
 }
 
 pub(super) fn float_of(v: &Val) -> f64 {

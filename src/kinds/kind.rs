@@ -259,6 +259,36 @@ pub(crate) trait Graded: Kind {
     fn ik_facts(&self) -> Option<IkFacts> {
         None
     }
+    /// Whether an answer's joint values (by the results' joint names) put the problem's
+    /// chain at its target, by its forward kinematics; `None` where the kind has no such check
+    /// (the planar kinds check by [`Graded::ik_facts`]).
+    fn reach(&self, _joints: &[(String, GivenJoint)]) -> Option<Reach> {
+        None
+    }
+}
+
+/// A joint value of an answer, for a forward-kinematics check: an angle in radians with its
+/// exact cosine and sine where known, or a length with its exact value where known.
+#[derive(Clone, Debug)]
+pub(crate) enum GivenJoint {
+    Angle {
+        rad: f64,
+        cos_sin: Option<(Number, Number)>,
+    },
+    Length {
+        value: f64,
+        exact: Option<Number>,
+    },
+}
+
+/// What the forward kinematics of an answer's joint values says: whether they reach the
+/// target exactly (`None` where not every value and entry is exact), and how far the pose
+/// they give is from it in floating point (the largest entry's difference, relative to the
+/// arm's size).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Reach {
+    pub(crate) exact: Option<bool>,
+    pub(crate) error: f64,
 }
 
 /// How a topic's key value is written on a page.
@@ -390,6 +420,9 @@ pub(crate) enum Kept {
 
 /// Convention conversion.
 pub(crate) trait Converted: Kind {
+    /// The file's tables beside `[robot]` that a conversion writes back as they are (an
+    /// ik-spatial file's `[target]` and `[values]`): they do not depend on the convention.
+    const KEEPS: &'static [&'static str] = &[];
     fn dh_table(&self) -> DhTable<'_>;
     /// What else a converted problem must keep (its Jacobian, its torques).
     fn kept(&self) -> Result<Vec<Kept>, String> {
@@ -407,6 +440,7 @@ pub(crate) struct Grading<K> {
     pub(crate) mistaken_file: fn(&mut toml::Table, Mistake) -> Option<()>,
     pub(crate) tidy_mistaken: fn(&mut toml::Table),
     pub(crate) ik_facts: fn(&K) -> Option<IkFacts>,
+    pub(crate) reach: fn(&K, &[(String, GivenJoint)]) -> Option<Reach>,
 }
 
 /// The kind-independent part of a grading.
@@ -450,6 +484,7 @@ pub(crate) type SolverFn<K> = fn(&K) -> Result<crate::kinds::common::solver::Sol
 pub(crate) struct Converting<K> {
     pub(crate) table: for<'a> fn(&'a K) -> DhTable<'a>,
     pub(crate) kept: fn(&K) -> Result<Vec<Kept>, String>,
+    pub(crate) keeps: &'static [&'static str],
 }
 
 /// What a kind can do beyond being solved: [`Capabilities::NONE`], and a method a capability
@@ -484,6 +519,7 @@ impl<K: Kind> Capabilities<K> {
             mistaken_file: K::mistaken_file,
             tidy_mistaken: K::tidy_mistaken,
             ik_facts: K::ik_facts,
+            reach: K::reach,
         });
         self
     }
@@ -520,6 +556,7 @@ impl<K: Kind> Capabilities<K> {
         self.converted = Some(Converting {
             table: K::dh_table,
             kept: K::kept,
+            keeps: K::KEEPS,
         });
         self
     }

@@ -13,7 +13,9 @@ pub(crate) mod space;
 pub(crate) use kind::Kind;
 pub use kind::{Mistake, TopicDef};
 
-use kind::{DhTable, ExportFn, ExportTable, Grader, IkFacts, Kept, Motion, Results};
+use kind::{
+    DhTable, ExportFn, ExportTable, GivenJoint, Grader, IkFacts, Kept, Motion, Reach, Results,
+};
 
 use crate::problem::diag::{Diagnostic, Source};
 use crate::problem::header::{self, Header};
@@ -191,6 +193,14 @@ macro_rules! registry {
                 }
             }
 
+            /// What the forward kinematics of an answer's joint values says, where the kind
+            /// checks them so.
+            pub(crate) fn joint_reach(&self, joints: &[(String, GivenJoint)]) -> Option<Reach> {
+                match self {
+                    $(Problem::$kind(l) => (<$module::$kind as Kind>::capabilities().graded?.reach)(&l.problem, joints),)*
+                }
+            }
+
             /// What code is written from, for a kind that code export writes.
             pub(crate) fn export_table(&self) -> Option<ExportTable<'_>> {
                 match self {
@@ -245,6 +255,13 @@ macro_rules! registry {
             pub(crate) fn kept(&self) -> Option<Result<Vec<Kept>, String>> {
                 match self {
                     $(Problem::$kind(l) => <$module::$kind as Kind>::capabilities().converted.map(|c| (c.kept)(&l.problem)),)*
+                }
+            }
+
+            /// The file's tables beside `[robot]` a conversion writes back as they are.
+            pub(crate) fn convert_keeps(&self) -> &'static [&'static str] {
+                match self {
+                    $(Problem::$kind(_) => <$module::$kind as Kind>::capabilities().converted.map_or(&[], |c| c.keeps),)*
                 }
             }
 

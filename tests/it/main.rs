@@ -26,6 +26,7 @@ mod guide;
 mod ik;
 mod ik_codegen;
 mod ik_spatial;
+mod ik_spatial_convert;
 mod kind_names;
 mod latex_compiles;
 mod layers;

@@ -132,10 +132,11 @@ fn every_topics_question_is_graded_right_by_its_key_through_the_cli() {
                 String::from_utf8_lossy(&o.stdout),
                 String::from_utf8_lossy(&o.stderr)
             );
-            // Each distractor of a multiple-choice question, written the same way, is wrong.
+            // Each distractor of a multiple-choice question, written the same way, is wrong;
+            // joint values (a question of inverse kinematics) are named by their mistake.
             if let Some(choices) = q["choices"].as_array() {
                 for (i, ch) in choices.iter().enumerate() {
-                    if Some(i as u64) == q["correct"].as_u64() || form.starts_with("angles") {
+                    if Some(i as u64) == q["correct"].as_u64() {
                         continue;
                     }
                     let text = entries(form, &ch["value"]);
@@ -148,6 +149,16 @@ fn every_topics_question_is_graded_right_by_its_key_through_the_cli() {
                         .expect("written");
                     let o = run(&["grade", &at("q1.toml"), &at("c.toml")]);
                     assert_ne!(o.status.code(), Some(0), "{topic} seed {seed}: choice {i}");
+                    if form.starts_with("angles") {
+                        let args = ["grade", &at("q1.toml"), &at("c.toml"), "--format", "json"];
+                        let v: Value =
+                            serde_json::from_slice(&run(&args).stdout).expect("a verdict");
+                        assert_eq!(
+                            v["mistake"], ch["mistake"],
+                            "{topic} seed {seed}: choice {i}: {}",
+                            v["explanation"]
+                        );
+                    }
                 }
             }
         }

@@ -190,13 +190,18 @@ fn fifteens(rad: f64) -> Option<(Number, Number)> {
 
 /// Whether a solution reaches the pose exactly: every joint exact (or a multiple of 15°), the
 /// closed form ⁰T₆ at those values equal to the exact pose, entry by entry, and cos² + sin² = 1.
-fn proven_exactly(p: &IkSpatial, params: &Env, pose: &[[Val; 4]; 3], s: &Solution) -> bool {
+pub(crate) fn proven_exactly(
+    p: &IkSpatial,
+    params: &Env,
+    pose: &[[Val; 4]; 3],
+    joints: &[Joint],
+) -> bool {
     let arm = &p.arm;
     if pose.iter().flatten().any(|v| !v.is_exact()) {
         return false;
     }
     let mut env = params.clone();
-    for (q, j) in arm.joints.iter().zip(&s.joints) {
+    for (q, j) in arm.joints.iter().zip(joints) {
         match j {
             Joint::Angle { c, s, rad } => {
                 let (ce, se) = match (&c.exact, &s.exact) {
@@ -225,11 +230,19 @@ fn proven_exactly(p: &IkSpatial, params: &Env, pose: &[[Val; 4]; 3], s: &Solutio
     })
 }
 
-/// Derives, evaluates and checks an ik-spatial problem.
-pub(crate) fn derive(p: &IkSpatial) -> Result<Derivation<SpatialResult>, SolveError> {
-    let arm = &p.arm;
+/// The numbers a solution of the problem starts from: the symbols' values, the named numbers,
+/// the pose asked for in the world and the one the chain must reach (⁰T₆ = base⁻¹·T·tool⁻¹),
+/// and the arm's size (the scale of its tolerances).
+pub(crate) struct Setup {
+    pub(crate) env: Env,
+    pub(crate) named: Vec<(Symbol, Val)>,
+    pub(crate) world: [[Val; 4]; 3],
+    pub(crate) pose: [[Val; 4]; 3],
+    pub(crate) scale: f64,
+}
+
+pub(crate) fn setup(p: &IkSpatial) -> Setup {
     let (env, named) = params(p);
-    // The pose of the chain: ⁰T₆ = base⁻¹·T·tool⁻¹.
     let world4 = matrix_vals(p, &p.target.matrix());
     let mut t = world4.clone();
     if let Some(b) = &p.ends.base {
@@ -251,14 +264,39 @@ pub(crate) fn derive(p: &IkSpatial) -> Result<Derivation<SpatialResult>, SolveEr
         })
         .sum();
     let scale = (0..3).fold(size, |s, i| s.max(pose[i][3].float.abs())).max(1e-300);
-    let solved = solve(
-        arm,
+    Setup {
+        env,
+        named,
+        world,
+        pose,
+        scale,
+    }
+}
+
+/// Solves the arm at a pose of the chain (⁰T₆), every branch.
+pub(crate) fn solve_at(p: &IkSpatial, s: &Setup, pose: &[[Val; 4]; 3]) -> Solved {
+    solve(
+        &p.arm,
         &Pose {
-            t: &pose,
-            params: &env,
-            scale,
+            t: pose,
+            params: &s.env,
+            scale: s.scale,
         },
-    );
+    )
+}
+
+/// Derives, evaluates and checks an ik-spatial problem.
+pub(crate) fn derive(p: &IkSpatial) -> Result<Derivation<SpatialResult>, SolveError> {
+    let arm = &p.arm;
+    let set = setup(p);
+    let solved = solve_at(p, &set, &set.pose);
+    let Setup {
+        env,
+        named,
+        world,
+        pose,
+        ..
+    } = set;
 
     // The branch asked for.
     let matches = |s: &Solution| match &p.branch {
@@ -274,7 +312,7 @@ pub(crate) fn derive(p: &IkSpatial) -> Result<Derivation<SpatialResult>, SolveEr
     let exact: Vec<bool> = solved
         .solutions
         .iter()
-        .map(|s| proven_exactly(p, &env, &pose, s))
+        .map(|s| proven_exactly(p, &env, &pose, &s.joints))
         .collect();
 
     // Every solution (and a second member of each lined-up family) through nalgebra.
@@ -395,7 +433,7 @@ fn text(v: f64) -> String {
     if v == 0.0 { "0".into() } else { format!("{v}") }
 }
 
-fn solution_result(s: &Solution, exact: bool, names: &[String]) -> SolutionResult {
+pub(crate) fn solution_result(s: &Solution, exact: bool, names: &[String]) -> SolutionResult {
     let mut joints: Vec<(String, JointValue)> = names
         .iter()
         .zip(&s.joints)

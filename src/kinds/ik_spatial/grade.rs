@@ -1,0 +1,134 @@
+//! Grading an ik-spatial answer: the joint values (`angles`, an optional `branch`) put back
+//! through the forward kinematics of the arm, and the named mistakes of six-joint inverse
+//! kinematics (`mistakes.rs` makes them).
+
+use super::IkSpatial;
+use super::derive::{proven_exactly, setup};
+use crate::kinematics::dh_float::{numeric_frame, numeric_world};
+use crate::kinematics::ik_spatial::branches::JointValue as Joint;
+use crate::kinematics::ik_spatial::value::Val;
+use crate::kinds::common::mistakes as common;
+use crate::kinds::kind::Kind;
+use crate::kinds::kind::{AnswerKey, GivenJoint, Graded, Mistake, Reach, Results};
+
+/// The wrist centre taken along the wrong axis of the tool, or on the wrong side of it.
+pub(crate) const WRIST_CENTRE_OFFSET: Mistake = Mistake {
+    id: "wrist-centre-offset",
+    rank: 40,
+    on_answer: true,
+    explanation: "You placed the wrist centre with the tool's offset along the wrong axis or with the wrong sign: it is p − d6·z, back along the tool's approach axis z, not p − d6·x or p + d6·z.",
+};
+
+/// The wrist angles read off ³R₆ with the formulas of the other Euler set.
+pub(crate) const WRONG_EULER_SET: Mistake = Mistake {
+    id: "wrong-euler-set",
+    rank: 41,
+    on_answer: true,
+    explanation: "You read the wrist angles off ³R₆ with the formulas of another Euler set (ZYX for this arm's ZYZ wrist, or ZYZ for a ZYX one), so the last three joints are angles of the wrong set.",
+};
+
+/// Joint values each from a solution, but not all from the same one.
+pub(crate) const BRANCHES_MIXED: Mistake = Mistake {
+    id: "branches-mixed",
+    rank: 42,
+    on_answer: true,
+    explanation: "You mixed up the branches: each joint value belongs to one of the solutions, but not all to the same one, so together they do not reach the pose.",
+};
+
+/// The mistakes of an ik-spatial answer, in the order a diagnosis tries them (each explains
+/// only the answers an earlier one does not).
+pub(crate) const MISTAKES: &[Mistake] = &[
+    common::ATAN_QUADRANT,
+    WRIST_CENTRE_OFFSET,
+    WRONG_EULER_SET,
+    BRANCHES_MIXED,
+];
+
+impl Graded for IkSpatial {
+    const MISTAKES: &'static [Mistake] = MISTAKES;
+    const ANSWER_FIELDS: &'static [&'static str] = &["solutions"];
+    const ANGLES: bool = true;
+
+    fn target(r: &Results, key: AnswerKey) -> Result<Vec<Vec<String>>, String> {
+        common::generic_target(r, key, Self::NAME)
+    }
+
+    fn mistaken_results(&self, right: &Results, m: Mistake) -> Option<Results> {
+        super::mistakes::mistaken(self, right, m)
+    }
+
+    fn reach(&self, joints: &[(String, GivenJoint)]) -> Option<Reach> {
+        reach(self, joints)
+    }
+}
+
+/// The forward kinematics of an answer's joint values against the target: exactly where every
+/// value and the pose are exact (the closed form ⁰T₆ at the exact values), and in floating
+/// point (the world transform base·⁰T₆·tool against T, the position's difference relative to
+/// the arm's size).
+fn reach(p: &IkSpatial, given: &[(String, GivenJoint)]) -> Option<Reach> {
+    let set = setup(p);
+    let arm = &p.arm;
+    let mut joints = Vec::with_capacity(arm.joints.len());
+    let mut floats = Vec::with_capacity(arm.joints.len());
+    let mut all_exact = true;
+    for (k, q) in arm.joints.iter().enumerate() {
+        let (_, g) = given.iter().find(|(n, _)| n == q.name())?;
+        let (float, joint) = match (g, arm.prismatic[k]) {
+            (GivenJoint::Angle { rad, cos_sin }, false) => {
+                let (c, s) = match cos_sin {
+                    Some((c, s)) => (Val::exact(c.clone()), Val::exact(s.clone())),
+                    None => {
+                        all_exact = false;
+                        (Val::float(rad.cos()), Val::float(rad.sin()))
+                    }
+                };
+                (*rad, Joint::Angle { c, s, rad: *rad })
+            }
+            (GivenJoint::Length { value, exact }, true) => {
+                all_exact &= exact.is_some();
+                let v = match exact {
+                    Some(n) => Val::exact(n.clone()),
+                    None => Val::float(*value),
+                };
+                (*value, Joint::Length(v))
+            }
+            // A value of the other sort (a length for an angle): radians, or metres.
+            (GivenJoint::Angle { rad: x, .. }, true) | (GivenJoint::Length { value: x, .. }, false) => {
+                all_exact = false;
+                let v = if arm.prismatic[k] {
+                    Joint::Length(Val::float(*x))
+                } else {
+                    Joint::Angle {
+                        c: Val::float(x.cos()),
+                        s: Val::float(x.sin()),
+                        rad: *x,
+                    }
+                };
+                (*x, v)
+            }
+        };
+        floats.push(float);
+        joints.push(joint);
+    }
+    let pose_exact = set.pose.iter().flatten().all(Val::is_exact);
+    let exact = (all_exact && pose_exact).then(|| proven_exactly(p, &set.env, &set.pose, &joints));
+    let value = |s: &crate::algebra::symbol::Symbol| match arm.joints.iter().position(|v| v == s) {
+        Some(i) => floats[i],
+        None => p.values.float_of(s),
+    };
+    let got = numeric_world(&p.chain, &p.ends, &value);
+    let want = numeric_frame(&p.target, &|s| p.values.float_of(s));
+    let mut error: f64 = 0.0;
+    for i in 0..3 {
+        for j in 0..4 {
+            let d = (got[(i, j)] - want[(i, j)]).abs();
+            let d = if j == 3 { d / set.scale.max(1.0) } else { d };
+            error = if d.is_nan() { f64::INFINITY } else { error.max(d) };
+        }
+    }
+    Some(Reach { exact, error })
+}
+
+#[cfg(test)]
+mod tests;
