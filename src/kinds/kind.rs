@@ -440,8 +440,11 @@ pub(crate) struct Grading<K> {
     pub(crate) mistaken_file: fn(&mut toml::Table, Mistake) -> Option<()>,
     pub(crate) tidy_mistaken: fn(&mut toml::Table),
     pub(crate) ik_facts: fn(&K) -> Option<IkFacts>,
-    pub(crate) reach: fn(&K, &[(String, GivenJoint)]) -> Option<Reach>,
+    pub(crate) reach: ReachFn<K>,
 }
+
+/// How a kind checks an answer's joint values by its forward kinematics.
+pub(crate) type ReachFn<K> = fn(&K, &[(String, GivenJoint)]) -> Option<Reach>;
 
 /// The kind-independent part of a grading.
 #[derive(Clone, Copy)]

@@ -1,48 +1,16 @@
 //! Grading an ik-spatial answer: the joint values (`angles`, an optional `branch`) put back
 //! through the forward kinematics of the arm, and the named mistakes of six-joint inverse
-//! kinematics (`mistakes.rs` makes them).
+//! kinematics (`mistakes.rs` declares and makes them).
 
 use super::IkSpatial;
 use super::derive::{proven_exactly, setup};
+use super::mistakes::{self, MISTAKES};
 use crate::kinematics::dh_float::{numeric_frame, numeric_world};
 use crate::kinematics::ik_spatial::branches::JointValue as Joint;
 use crate::kinematics::ik_spatial::value::Val;
 use crate::kinds::common::mistakes as common;
 use crate::kinds::kind::Kind;
 use crate::kinds::kind::{AnswerKey, GivenJoint, Graded, Mistake, Reach, Results};
-
-/// The wrist centre taken along the wrong axis of the tool, or on the wrong side of it.
-pub(crate) const WRIST_CENTRE_OFFSET: Mistake = Mistake {
-    id: "wrist-centre-offset",
-    rank: 40,
-    on_answer: true,
-    explanation: "You placed the wrist centre with the tool's offset along the wrong axis or with the wrong sign: it is p − d6·z, back along the tool's approach axis z, not p − d6·x or p + d6·z.",
-};
-
-/// The wrist angles read off ³R₆ with the formulas of the other Euler set.
-pub(crate) const WRONG_EULER_SET: Mistake = Mistake {
-    id: "wrong-euler-set",
-    rank: 41,
-    on_answer: true,
-    explanation: "You read the wrist angles off ³R₆ with the formulas of another Euler set (ZYX for this arm's ZYZ wrist, or ZYZ for a ZYX one), so the last three joints are angles of the wrong set.",
-};
-
-/// Joint values each from a solution, but not all from the same one.
-pub(crate) const BRANCHES_MIXED: Mistake = Mistake {
-    id: "branches-mixed",
-    rank: 42,
-    on_answer: true,
-    explanation: "You mixed up the branches: each joint value belongs to one of the solutions, but not all to the same one, so together they do not reach the pose.",
-};
-
-/// The mistakes of an ik-spatial answer, in the order a diagnosis tries them (each explains
-/// only the answers an earlier one does not).
-pub(crate) const MISTAKES: &[Mistake] = &[
-    common::ATAN_QUADRANT,
-    WRIST_CENTRE_OFFSET,
-    WRONG_EULER_SET,
-    BRANCHES_MIXED,
-];
 
 impl Graded for IkSpatial {
     const MISTAKES: &'static [Mistake] = MISTAKES;
@@ -54,7 +22,7 @@ impl Graded for IkSpatial {
     }
 
     fn mistaken_results(&self, right: &Results, m: Mistake) -> Option<Results> {
-        super::mistakes::mistaken(self, right, m)
+        mistakes::mistaken(self, right, m)
     }
 
     fn reach(&self, joints: &[(String, GivenJoint)]) -> Option<Reach> {

@@ -23,7 +23,6 @@ use serde_json::{Map, Value};
 
 use super::IkSpatial;
 use super::derive::{SolutionResult, derive, setup, solve_at};
-use super::grade::{BRANCHES_MIXED, MISTAKES, WRIST_CENTRE_OFFSET, WRONG_EULER_SET};
 use crate::kinematics::dh_float::numeric_link;
 use crate::kinematics::ik_spatial::branches::Wrist;
 use crate::kinematics::ik_spatial::classify::WristPart;
@@ -32,6 +31,39 @@ use crate::kinds::common::mistakes::{ATAN_QUADRANT, wrap};
 use crate::kinds::ik_steps::JointValue;
 use crate::kinds::kind::{Mistake, Results};
 use crate::print::numbers::round12;
+
+/// The wrist centre taken along the wrong axis of the tool, or on the wrong side of it.
+pub(crate) const WRIST_CENTRE_OFFSET: Mistake = Mistake {
+    id: "wrist-centre-offset",
+    rank: 40,
+    on_answer: true,
+    explanation: "You placed the wrist centre with the tool's offset along the wrong axis or with the wrong sign: it is p − d6·z, back along the tool's approach axis z, not p − d6·x or p + d6·z.",
+};
+
+/// The wrist angles read off ³R₆ with the formulas of the other Euler set.
+pub(crate) const WRONG_EULER_SET: Mistake = Mistake {
+    id: "wrong-euler-set",
+    rank: 41,
+    on_answer: true,
+    explanation: "You read the wrist angles off ³R₆ with the formulas of another Euler set (ZYX for this arm's ZYZ wrist, or ZYZ for a ZYX one), so the last three joints are angles of the wrong set.",
+};
+
+/// Joint values each from a solution, but not all from the same one.
+pub(crate) const BRANCHES_MIXED: Mistake = Mistake {
+    id: "branches-mixed",
+    rank: 42,
+    on_answer: true,
+    explanation: "You mixed up the branches: each joint value belongs to one of the solutions, but not all to the same one, so together they do not reach the pose.",
+};
+
+/// The mistakes of an ik-spatial answer, in the order a diagnosis tries them (each explains
+/// only the answers an earlier one does not).
+pub(crate) const MISTAKES: &[Mistake] = &[
+    ATAN_QUADRANT,
+    WRIST_CENTRE_OFFSET,
+    WRONG_EULER_SET,
+    BRANCHES_MIXED,
+];
 
 /// Joint values closer than this are one value.
 const SAME: f64 = 1e-9;

@@ -1,3 +1,4 @@
+use super::super::mistakes::{BRANCHES_MIXED, WRIST_CENTRE_OFFSET, WRONG_EULER_SET};
 use super::*;
 use crate::grade::mistake::mistaken;
 use crate::grade::{GradeError, Verdict, grade};
