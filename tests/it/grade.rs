@@ -201,6 +201,60 @@ fn a_rounded_value_beyond_the_tolerance_is_wrong() {
 }
 
 /// Each named mistake, made by hand in an answer, gets that diagnosis.
+/// The ik-6r practice topic's arm of seed 1 (its statement left out).
+const IK_6R: &str = r#"title = "t"
+kind = "ik-spatial"
+
+[robot]
+convention = "standard"
+
+[[robot.links]]
+joint = "revolute"
+a = "0"
+alpha = "90deg"
+d = "0"
+theta = "theta1"
+
+[[robot.links]]
+joint = "revolute"
+a = "3"
+alpha = "0deg"
+d = "0.5"
+theta = "theta2"
+
+[[robot.links]]
+joint = "revolute"
+a = "0"
+alpha = "90deg"
+d = "0"
+theta = "theta3"
+
+[[robot.links]]
+joint = "revolute"
+a = "0"
+alpha = "-90deg"
+d = "2"
+theta = "theta4"
+
+[[robot.links]]
+joint = "revolute"
+a = "0"
+alpha = "90deg"
+d = "0"
+theta = "theta5"
+
+[[robot.links]]
+joint = "revolute"
+a = "0"
+alpha = "0deg"
+d = "1"
+theta = "theta6"
+
+[target]
+matrix = [["-3/8 - 3*sqrt(3)/16", "9/16 - sqrt(3)/8", "-5/8", "-17/8 + sqrt(3)"], ["3/8 - sqrt(3)/4", "-1/4 - 3*sqrt(3)/8", "-sqrt(3)/4", "-1/2 - sqrt(3)/4"], ["-1/16 - 3*sqrt(3)/8", "-3/8 + sqrt(3)/16", "3*sqrt(3)/8", "-1 + 15*sqrt(3)/8"]]
+branch = "shoulder-left/elbow-down/no-flip"
+"#;
+
 #[test]
 fn each_named_mistake_is_diagnosed() {
     const GATE_2016: &str = "problems/transform-2d/02-gate-2016-rotation-about-a-point.toml";
@@ -308,6 +362,31 @@ fn each_named_mistake_is_diagnosed() {
             None,
             left_ik,
             serde_json::json!([[1, 1]]),
+        ),
+        (
+            // A PUMA-like arm with a tool offset (the ik-6r topic's, seed 1): the wrist centre
+            // taken as p − d6·x, the arm solved for it.
+            "wrist-centre-offset",
+            "angles = { theta1 = \"1.338507280933rad\", theta2 = \"2.501044515407rad\", theta3 = \"-0.30739536814rad\", theta4 = \"-0.535389141661rad\", theta5 = \"1.651097881112rad\", theta6 = \"-0.934816496877rad\" }\nbranch = \"shoulder-left/elbow-down/no-flip\"\n".into(),
+            None,
+            IK_6R,
+            serde_json::json!([[1, 1], [2, 1], [3, 1], [4, 1], [5, 1], [6, 1]]),
+        ),
+        (
+            // ³R₆ read as roll, pitch and yaw where the wrist is ZYZ.
+            "wrong-euler-set",
+            "angles = { theta1 = \"0.86903750505rad\", theta2 = \"2.38279212814rad\", theta3 = \"-1.047197551197rad\", theta4 = \"-2.59018678294rad\", theta5 = \"0.321992347292rad\", theta6 = \"-2.719423050629rad\" }\nbranch = \"shoulder-left/elbow-down/no-flip\"\n".into(),
+            None,
+            IK_6R,
+            serde_json::json!([[4, 1], [5, 1], [6, 1]]),
+        ),
+        (
+            // The elbow-down arm with the wrist of the elbow-up solution, by hand.
+            "branches-mixed",
+            "angles = { theta1 = \"0.86903750505rad\", theta2 = \"2.38279212814rad\", theta3 = \"-1.047197551197rad\", theta4 = \"-2.931956141625rad\", theta5 = \"1.254497019928rad\", theta6 = \"2.543836280748rad\" }\nbranch = \"shoulder-left/elbow-down/no-flip\"\n".into(),
+            None,
+            IK_6R,
+            serde_json::json!([[4, 1], [5, 1], [6, 1]]),
         ),
         (
             // Craig's 2R arm with point masses, T without its ½: M doubled.
