@@ -133,10 +133,11 @@ fn every_topics_question_is_graded_right_by_its_key_through_the_cli() {
                 String::from_utf8_lossy(&o.stdout),
                 String::from_utf8_lossy(&o.stderr)
             );
-            // Each distractor of a multiple-choice question, written the same way, is wrong.
+            // Each distractor of a multiple-choice question, written the same way, is wrong;
+            // joint values (a question of inverse kinematics) are named by their mistake.
             if let Some(choices) = q["choices"].as_array() {
                 for (i, ch) in choices.iter().enumerate() {
-                    if Some(i as u64) == q["correct"].as_u64() || form.starts_with("angles") {
+                    if Some(i as u64) == q["correct"].as_u64() {
                         continue;
                     }
                     let text = entries(form, &ch["value"]);
