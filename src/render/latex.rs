@@ -6,15 +6,27 @@
 //! text escaped, math only through its allowlist of commands (what it refuses, it writes
 //! neutralised; the book's checks refuse the page first). A title is text.
 //!
-//! pdflatex reads UTF-8 but has no glyphs for most of the prose's notation, so the text is
-//! mapped (by [`super::tex::text`] and [`super::tex::math`]): prose notation such as ⁰T₄ or θ₁ is written as math
-//! (`${}^{0}T_{4}$`, `$\theta_{1}$`), symbols by a table of LaTeX commands (`−` is `$-$`, `★`
-//! is `$\star$`, `①` is `\circled{1}`), a run of Devanagari (the glossary's Hindi) is
-//! `\hindi{…}`, a macro of the preamble that prints a note instead (pdflatex has no Devanagari
-//! font; with XeLaTeX it can be redefined to print its argument), and any other character
-//! outside the table as `\uchar{XXXX}` (its code point, printed visibly). Figures are drawn
-//! from their SVG as pictures with their captions (see [`super::picture`]); a figure that cannot
-//! be drawn is an error naming its file and element.
+//! The engine: the book is printed with LuaLaTeX (HarfBuzz shapes the Hindi, in Lohit
+//! Devanagari; the text is Latin Modern). A page's own LaTeX (`--standalone`) has the same
+//! preamble and stays pdflatex-compatible: the preamble reads the engine (see [`preamble`]), so
+//! under pdflatex a Hindi run prints a note and everything else prints the same. The tests
+//! compile each page with pdflatex (fast) and the book with LuaLaTeX, where it must have no box
+//! more than 20 pt too wide, no character printed as its code point and its Hindi in Devanagari.
+//!
+//! The prose's notation is mapped (by [`super::tex::text`] and [`super::tex::math`]): ⁰T₄ or θ₁
+//! is written as math (`${}^{0}T_{4}$`, `$\theta_{1}$`), q̇ as `$\dot{q}$`, symbols by a table of
+//! LaTeX commands (`−` is `$-$`, `§` is `\S`, `①` is `\circled{1}`), a run of Devanagari is
+//! `\hindi{…}`, and any other character outside the table as `\uchar{XXXX}` (its code point,
+//! printed visibly). The prose's straight double quotes are the opening and closing ones.
+//!
+//! What does not fit the line is made to: a display formula is set as it is where it fits,
+//! else smaller, else a narrower form of it is set (a wide matrix by its columns, a long sum
+//! broken at its signs; `\kxwide`), else it is scaled to the line; a table is as wide as the line,
+//! its columns as wide as their cells ask, in the small type, a formula of a cell breaking at
+//! its commas and spaces; a code block's long line wraps under itself; a paragraph with a long
+//! formula or address is set ragged right. Figures are drawn from their SVG as pictures with
+//! their captions (see [`super::picture`]); a figure that cannot be drawn is an error naming
+//! its file and element.
 
 use askama::Template;
 use pulldown_cmark::{Alignment, Event, HeadingLevel, Options, Parser, Tag, TagEnd};
@@ -80,30 +92,74 @@ fn tidy(s: &str) -> String {
 }
 
 /// The packages and macros every fragment needs; `--standalone` and the book start with it.
+///
+/// The engine is read by the document itself (`\directlua` is LuaTeX's): under LuaLaTeX the
+/// text is Latin Modern (OpenType) and Devanagari is `Lohit Devanagari`, shaped by HarfBuzz
+/// (luaotfload's `mode=harf`); under pdflatex a Hindi run prints a note instead, and
+/// everything else prints the same (every other character the writer writes is a LaTeX
+/// command of the Type 1 fonts).
 pub fn preamble(class: &str, lang: Lang) -> String {
     let hindi = text(&Words::new(Msg::LatexHindi).say(lang));
     format!(
         "\\documentclass[11pt]{{{class}}}\n\
+         % LuaLaTeX sets the Hindi in Devanagari; pdflatex prints a note for it.\n\
+         \\ifdefined\\directlua\n\
+         % pdfTeX's literal (the figures' strokes) as LuaTeX's.\n\
+         \\protected\\def\\pdfliteral{{\\pdfextension literal}}\n\
+         % Devanagari in Lohit Devanagari, shaped by HarfBuzz; bold made heavier, no italic.\n\
+         \\DeclareFontFamily{{TU}}{{kxdeva}}{{}}\n\
+         \\DeclareFontShape{{TU}}{{kxdeva}}{{m}}{{n}}{{<-> s*[0.92] {DEVA}}}{{}}\n\
+         \\DeclareFontShape{{TU}}{{kxdeva}}{{bx}}{{n}}{{<-> s*[0.92] {DEVA};embolden=1.5}}{{}}\n\
+         \\DeclareFontShape{{TU}}{{kxdeva}}{{b}}{{n}}{{<-> ssub * kxdeva/bx/n}}{{}}\n\
+         \\DeclareFontShape{{TU}}{{kxdeva}}{{m}}{{it}}{{<-> ssub * kxdeva/m/n}}{{}}\n\
+         \\DeclareFontShape{{TU}}{{kxdeva}}{{m}}{{sl}}{{<-> ssub * kxdeva/m/n}}{{}}\n\
+         \\DeclareFontShape{{TU}}{{kxdeva}}{{bx}}{{it}}{{<-> ssub * kxdeva/bx/n}}{{}}\n\
+         \\DeclareFontShape{{TU}}{{kxdeva}}{{bx}}{{sl}}{{<-> ssub * kxdeva/bx/n}}{{}}\n\
+         \\DeclareRobustCommand{{\\hindi}}[1]{{{{\\fontfamily{{kxdeva}}\\selectfont #1}}}}\n\
+         \\else\n\
          \\usepackage[utf8]{{inputenc}}\n\
+         \\DeclareRobustCommand{{\\hindi}}[1]{{\\textit{{{hindi}}}}}\n\
+         \\fi\n\
          \\usepackage{{amsmath}}\n\
          \\usepackage{{amssymb}}\n\
          \\usepackage{{array}}\n\
          \\usepackage{{longtable}}\n\
+         \\usepackage{{graphicx}}\n\
          \\usepackage[margin=2cm]{{geometry}}\n\
          \\setlength{{\\parindent}}{{0pt}}\n\
          \\setlength{{\\parskip}}{{0.5em}}\n\
+         \\setlength{{\\emergencystretch}}{{2em}}\n\
          % The list bullet from the math fonts (the text one would be a bitmap font).\n\
          \\renewcommand{{\\labelitemi}}{{$\\bullet$}}\n\
-         % Devanagari (the glossary's Hindi) has no pdflatex font: a note is printed instead.\n\
-         \\providecommand{{\\hindi}}[1]{{\\textit{{{hindi}}}}}\n\
          % A digit in a circle (the notes' numbered steps), from Type 1 glyphs.\n\
          \\providecommand{{\\circled}}[1]{{\\mbox{{\\ooalign{{$\\bigcirc$\\cr\\hidewidth\\footnotesize#1\\hidewidth\\cr}}}}}}\n\
-         % A character pdflatex cannot typeset, by its code point.\n\
+         % A character the fonts have no glyph for, by its code point.\n\
          \\providecommand{{\\uchar}}[1]{{\\textsf{{[U+#1]}}}}\n\
+         % A code block: a paragraph a line, a long line wrapped under itself, indented.\n\
+         \\newenvironment{{kxcode}}{{\\par\\smallskip\\ttfamily\\raggedright\\setlength{{\\parskip}}{{0pt}}\\everypar{{\\hangindent=2em\\hangafter=1\\relax}}}}{{\\par\\smallskip}}\n\
+         % Display math: as it is where it fits the line, else the largest of the smaller sizes\n\
+         % that fits, else scaled to the line from the smallest.\n\
+         \\newsavebox{{\\kxbox}}\n\
+         % A formula of a table's cell: scaled to the column if it is wider.\n\
+         \\newcommand{{\\kxfit}}[1]{{\\sbox{{\\kxbox}}{{#1}}\\ifdim\\wd\\kxbox>\\linewidth\\resizebox{{\\linewidth}}{{!}}{{\\usebox{{\\kxbox}}}}\\else\\usebox{{\\kxbox}}\\fi}}\n\
+         \\newcommand{{\\kxfits}}[2]{{\\sbox{{\\kxbox}}{{#1$\\displaystyle #2$}}\\ifdim\\wd\\kxbox>\\linewidth\\relax}}\n\
+         \\newcommand{{\\kxdisplay}}[1]{{%\n\
+         \\kxfits{{}}{{#1}}\\else\\[#1\\]\\expandafter\\kxskip\\fi\n\
+         \\kxfits{{\\small}}{{#1}}\\else\\[\\usebox{{\\kxbox}}\\]\\expandafter\\kxskip\\fi\n\
+         \\kxfits{{\\footnotesize}}{{#1}}\\else\\[\\usebox{{\\kxbox}}\\]\\expandafter\\kxskip\\fi\n\
+         \\kxfits{{\\scriptsize}}{{#1}}\\else\\[\\usebox{{\\kxbox}}\\]\\expandafter\\kxskip\\fi\n\
+         \\[\\resizebox{{\\linewidth}}{{!}}{{\\usebox{{\\kxbox}}}}\\]\\kxend}}\n\
+         \\def\\kxskip#1\\kxend{{}}\\let\\kxend\\relax\n\
+         % A long display and a narrower form of it: the narrower where the long one would not\n\
+         % fit the line in the footnote size.\n\
+         \\newcommand{{\\kxwide}}[2]{{\\kxfits{{\\footnotesize}}{{#1}}#2\\else\\kxdisplay{{#1}}\\fi}}\n\
          {}",
         super::picture::preamble()
     )
 }
+
+/// The Devanagari font (luaotfload's file lookup and features), for [`preamble`].
+const DEVA: &str = "file:Lohit-Devanagari.ttf:mode=harf;script=deva;language=hin";
 
 /// A whole document around a fragment or a page: `\documentclass{article}` … `\end{document}`.
 pub fn standalone(body: &str, lang: Lang) -> String {
@@ -216,6 +272,7 @@ pub(crate) fn markdown(md: &str, headings: Headings, figures: &Figures) -> Resul
         code: None,
         figures,
         error: None,
+        paragraph: None,
     };
     for event in Parser::new_ext(md, opts) {
         w.event(event);
@@ -227,7 +284,9 @@ pub(crate) fn markdown(md: &str, headings: Headings, figures: &Figures) -> Resul
 }
 
 struct Table {
-    columns: usize,
+    align: Vec<Alignment>,
+    /// The rows read, each with whether it is the head.
+    rows: Vec<(Vec<String>, bool)>,
     row: Vec<String>,
     cell: String,
     head: bool,
@@ -247,9 +306,23 @@ struct Writer<'f> {
     figures: &'f Figures<'f>,
     /// The first image that could not be drawn.
     error: Option<String>,
+    /// The paragraph of the page being read: where it starts in `out`, and whether it holds
+    /// what a justified line cannot break well (a long formula, a long word such as an
+    /// address), so that it is set ragged right.
+    paragraph: Option<(usize, bool)>,
 }
 
 impl Writer<'_> {
+    /// The paragraph being read is set ragged right (outside tables and captions).
+    fn ragged(&mut self) {
+        if self.table.is_none()
+            && self.image.is_none()
+            && let Some((_, ragged)) = &mut self.paragraph
+        {
+            *ragged = true;
+        }
+    }
+
     /// Where inline text goes: the table cell, the figure's alt text, or the page.
     fn sink(&mut self) -> &mut String {
         if let Some((_, alt)) = &mut self.image {
@@ -271,26 +344,26 @@ impl Writer<'_> {
                         .trim_end()
                         .lines()
                         .map(|l| {
-                            // Each space a tie, between words escaped each alone (a space
-                            // inside an escape's argument stays what it was).
+                            // Leading spaces (the indentation) are ties; a space after a word
+                            // is one a long line may break at. Words are escaped each alone
+                            // (a space inside an escape's argument stays what it was).
                             // A dollar in math: the typewriter's text dollar is a bitmap font's.
-                            let words: Vec<String> = (l.split(' '))
+                            let body = l.trim_start_matches(' ');
+                            let indent = "~".repeat(l.len() - body.len());
+                            let words: Vec<String> = (body.split(' '))
                                 .map(|w| tex::text_string(w).replace("\\$", "$\\$$"))
                                 .collect();
-                            // A blank line holds a tie: `\\` may not end an empty line.
-                            // and a line after `\\` that opens with `[` would be its length.
+                            // A blank line holds a tie (an empty paragraph would vanish).
                             if l.is_empty() {
                                 "~".to_string()
-                            } else if l.starts_with('[') {
-                                format!("{{}}{}", words.join("~"))
                             } else {
-                                words.join("~")
+                                format!("{indent}{}", words.join("\\ "))
                             }
                         })
                         .collect();
                     self.out.push_str(&format!(
-                        "\n\n\\begin{{flushleft}}\\ttfamily\n{}\n\\end{{flushleft}}\n\n",
-                        lines.join("\\\\\n")
+                        "\n\n\\begin{{kxcode}}\n{}\\par\n\\end{{kxcode}}\n\n",
+                        lines.join("\\par\n")
                     ));
                 }
                 _ => {}
@@ -302,18 +375,53 @@ impl Writer<'_> {
             Event::End(tag) => self.end(tag),
             Event::Text(t) => {
                 let mut s = String::new();
-                tex::text(&mut s, &t);
-                self.sink().push_str(&s);
+                let before = self.sink().chars().next_back();
+                if t.split_whitespace().any(|w| w.chars().count() > LONG_WORD) {
+                    self.ragged();
+                }
+                tex::text(&mut s, &curly_quotes(&t, before));
+                self.sink().push_str(&break_after_slashes(&s));
             }
             Event::Code(c) => {
+                if c.split_whitespace().any(|w| w.chars().count() > LONG_WORD) {
+                    self.ragged();
+                }
                 let mut s = String::new();
                 tex::text(&mut s, &c);
-                let s = format!("\\texttt{{{s}}}");
+                let s = format!("\\texttt{{{}}}", break_after_slashes(&s));
                 self.sink().push_str(&s);
             }
-            Event::InlineMath(m) => tex::push_math(self.sink(), &tex::math_string(&m)),
+            Event::InlineMath(m) => {
+                if self.image.is_some() || (self.table.is_none() && line_len(&m) <= LONG_INLINE) {
+                    tex::push_math(self.sink(), &tex::math_string(&m));
+                } else {
+                    // In a table's narrow column, or long in a line of prose, a formula may
+                    // break where it has a space or a comma at its top level: each piece its
+                    // own formula. In a table a row vector transposed is set as the column
+                    // it is, and a matrix too wide for the column is scaled to it.
+                    let table = self.table.is_some();
+                    let m = if table {
+                        column_vector(&m)
+                    } else {
+                        m.to_string()
+                    };
+                    let pieces: Vec<String> = breakable_pieces(&m)
+                        .iter()
+                        .map(|p| {
+                            let mut s = String::new();
+                            tex::push_math(&mut s, &tex::math_string(p));
+                            if table && p.contains("\\begin") {
+                                s = format!("\\kxfit{{{s}}}");
+                            }
+                            s
+                        })
+                        .collect();
+                    self.sink().push_str(&pieces.join(" "));
+                    self.ragged();
+                }
+            }
             Event::DisplayMath(m) => {
-                let s = format!("\n\\[\n{}\n\\]\n", tex::math_string(m.trim()));
+                let s = format!("\n{}\n", display(&tex::math_string(m.trim())));
                 self.sink().push_str(&s);
             }
             Event::SoftBreak => self.sink().push('\n'),
@@ -326,7 +434,12 @@ impl Writer<'_> {
 
     fn start(&mut self, tag: Tag<'_>) {
         match tag {
-            Tag::Paragraph => self.sink().push_str("\n\n"),
+            Tag::Paragraph => {
+                self.sink().push_str("\n\n");
+                if self.table.is_none() && self.image.is_none() {
+                    self.paragraph = Some((self.out.len(), false));
+                }
+            }
             Tag::Heading { .. } => self.out.push_str("\n\n"),
             Tag::BlockQuote(_) => self.out.push_str("\n\n\\begin{quote}\n"),
             Tag::CodeBlock(_) => self.code = Some(String::new()),
@@ -341,23 +454,9 @@ impl Writer<'_> {
             }
             Tag::Item => self.out.push_str("\n\\item "),
             Tag::Table(align) => {
-                let columns = align.len();
-                let width = format!("{:.3}", 0.92 / columns.max(1) as f64);
-                let spec: String = align
-                    .iter()
-                    .map(|a| {
-                        let ragged = match a {
-                            Alignment::Right => "\\raggedleft",
-                            Alignment::Center => "\\centering",
-                            _ => "\\raggedright",
-                        };
-                        format!(">{{{ragged}\\arraybackslash}}p{{{width}\\linewidth}}")
-                    })
-                    .collect();
-                self.out
-                    .push_str(&format!("\n\n\\begin{{longtable}}{{{spec}}}\n"));
                 self.table = Some(Table {
-                    columns,
+                    align,
+                    rows: Vec::new(),
                     row: Vec::new(),
                     cell: String::new(),
                     head: false,
@@ -378,7 +477,15 @@ impl Writer<'_> {
 
     fn end(&mut self, tag: TagEnd) {
         match tag {
-            TagEnd::Paragraph => self.sink().push_str("\n\n"),
+            TagEnd::Paragraph => {
+                if let Some((start, true)) = self.paragraph.take()
+                    && start <= self.out.len()
+                {
+                    self.out.insert_str(start, "\\begingroup\\raggedright\n");
+                    self.out.push_str("\\par\\endgroup");
+                }
+                self.sink().push_str("\n\n");
+            }
             TagEnd::Heading(level) => {
                 // The heading's text is what was written since the heading began.
                 let start = self.out.rfind("\n\n").map_or(0, |i| i + 2);
@@ -413,21 +520,15 @@ impl Writer<'_> {
             TagEnd::TableHead | TagEnd::TableRow => {
                 if let Some(t) = &mut self.table {
                     let mut row = std::mem::take(&mut t.row);
-                    row.resize(t.columns, String::new());
-                    let line = format!("{} \\\\\n", row.join(" & "));
+                    row.resize(t.align.len(), String::new());
                     let head = std::mem::replace(&mut t.head, false);
-                    let line = if head {
-                        // The head is repeated on each page the table runs over.
-                        format!("{line}\\hline\n\\endhead\n")
-                    } else {
-                        line
-                    };
-                    self.out.push_str(&line);
+                    t.rows.push((row, head));
                 }
             }
             TagEnd::Table => {
-                self.table = None;
-                self.out.push_str("\\end{longtable}\n\n");
+                if let Some(t) = self.table.take() {
+                    self.out.push_str(&table(&t.align, &t.rows));
+                }
             }
             TagEnd::Emphasis | TagEnd::Strong | TagEnd::Strikethrough => self.sink().push('}'),
             TagEnd::Image => {
@@ -450,6 +551,491 @@ impl Writer<'_> {
             _ => {}
         }
     }
+}
+
+/// Text (LaTeX) that a line may break in after each slash (a path, an address).
+fn break_after_slashes(s: &str) -> String {
+    s.replace('/', "/\\allowbreak{}")
+}
+
+/// The prose's straight double quotes as the opening and closing ones: opening at the start
+/// or after a space or an opening bracket or dash (`before` is the character written before
+/// the text), else closing. Code keeps its straight quotes.
+fn curly_quotes(s: &str, before: Option<char>) -> String {
+    let mut out = String::with_capacity(s.len());
+    let mut prev = before;
+    for c in s.chars() {
+        if c == '"' {
+            let opening =
+                prev.is_none_or(|p| p.is_whitespace() || "([{\u{2014}\u{2013}/".contains(p));
+            out.push(if opening { '\u{201C}' } else { '\u{201D}' });
+        } else {
+            out.push(c);
+        }
+        prev = Some(c);
+    }
+    out
+}
+
+/// Display math (written by the escaping writer) in the preamble's `\kxdisplay`: set as it is
+/// where it fits the line, else smaller (see [`preamble`]). Where the formula has a narrower
+/// form (see [`narrower`]), both are written, in `\kxwide`: the narrower is set where the
+/// formula would not fit the line in the footnote size.
+pub(crate) fn display(math: &str) -> String {
+    match narrower(math) {
+        Some(alt) => format!("\\kxwide{{\n{math}\n}}{{\n{alt}\n}}"),
+        None => format!("\\kxdisplay{{\n{math}\n}}"),
+    }
+}
+
+/// The length of a display line (in characters printed, see [`line_len`]) that a long
+/// formula is broken into.
+const DISPLAY_CHARS: usize = 70;
+
+/// A narrower form of a long display formula, as LaTeX for `\kxwide`'s second argument:
+/// a matrix `X = \begin{bmatrix}…\end{bmatrix}` of several columns as its columns, each a
+/// display; the rows of `aligned`, and a chain `a = b = c`, broken (a long left side on a line
+/// of its own, a long sum after its `=` at its top-level signs, a line of about
+/// [`DISPLAY_CHARS`] each). None where the formula is short or has no such form. Every piece
+/// is cut at the formula's top level, so it stays what the escaping writer wrote.
+fn narrower(math: &str) -> Option<String> {
+    let m = math.trim();
+    if line_len(m) <= DISPLAY_CHARS {
+        return None;
+    }
+    if let Some(columns) = matrix_columns(m) {
+        return Some(columns);
+    }
+    let (rows, was_aligned) = match m
+        .strip_prefix("\\begin{aligned}")
+        .and_then(|r| r.strip_suffix("\\end{aligned}"))
+    {
+        Some(inner) if top_level(inner, &["\\end{aligned}"]).len() == 1 => {
+            (top_level(inner, &["\\\\"]), true)
+        }
+        _ => (vec![(String::new(), m.to_string())], false),
+    };
+    let mut lines: Vec<String> = Vec::new();
+    for (_, row) in rows {
+        let row = row.trim();
+        let (left, right) = if was_aligned {
+            match top_level(row, &["&"]).as_slice() {
+                [(_, l), (_, r)] => (l.trim().to_string(), r.trim().to_string()),
+                _ => return None,
+            }
+        } else {
+            // A chain: the first side, then each `= …`.
+            let sides = top_level(row, &["="]);
+            if sides.len() < 2 {
+                return None;
+            }
+            let left = sides[0].1.trim().to_string();
+            let right: Vec<String> = (sides[1..].iter())
+                .map(|(_, r)| format!("= {}", r.trim()))
+                .collect();
+            (left, right.join(" \\\\ &"))
+        };
+        if line_len(row) <= DISPLAY_CHARS {
+            lines.push(format!("{left} &{right}"));
+            continue;
+        }
+        // A long left side on a line of its own; then each `= …` of the right side, a long
+        // one broken at its top-level signs.
+        let mut first = if line_len(&left) > DISPLAY_CHARS / 3 {
+            fill(&mut lines, &mut String::new(), &pieces(&left));
+            String::new()
+        } else {
+            format!("{left} ")
+        };
+        for part in right.split(" \\\\ &") {
+            fill(&mut lines, &mut first, &pieces(part));
+        }
+    }
+    let alt = format!(
+        "\\begin{{aligned}}\n{}\n\\end{{aligned}}",
+        lines.join(" \\\\\n")
+    );
+    // Only what the allowlist takes as it is (the writer wrote every piece so).
+    tex::check_math(&alt).ok()?;
+    Some(format!("\\kxdisplay{{\n{alt}\n}}"))
+}
+
+/// Lines of about [`DISPLAY_CHARS`] filled with pieces, each line after an `&` (the first
+/// after `first`, the left side, if any), a line after the first indented by a `\quad`.
+fn fill(lines: &mut Vec<String>, first: &mut String, pieces: &[String]) {
+    let mut line = String::new();
+    for piece in pieces {
+        if !line.is_empty() && line_len(&line) + line_len(piece) > DISPLAY_CHARS {
+            lines.push(format!("{}&{line}", std::mem::take(first)));
+            line = format!("\\quad {}", piece.trim_start());
+        } else {
+            line.push_str(piece);
+        }
+    }
+    lines.push(format!("{}&{line}", std::mem::take(first)));
+}
+
+/// A side of a formula as the pieces a line may end after: its terms (cut before a top-level
+/// `+` or `-`) and factors (after a `\,`), and a term too long for a line that ends in a
+/// `\left(`…`\right)` cut inside its parentheses too (then plain ones, which may span lines).
+fn pieces(side: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    for (sign, term) in top_level(side, &[" + ", " - ", "\\,"]) {
+        let piece = format!("{sign}{}", term.trim_end());
+        match (line_len(&piece) > DISPLAY_CHARS).then(|| inside_parentheses(&piece)) {
+            Some(Some(inner)) => out.extend(inner),
+            _ => out.push(piece),
+        }
+    }
+    out
+}
+
+/// `a \left( b + c \right)` (the parentheses at the top level, closing at the end) as the
+/// pieces `a (b`, ` + c)`; None for any other term.
+fn inside_parentheses(term: &str) -> Option<Vec<String>> {
+    let parts = top_level(term, &["\\left("]);
+    let [(_, prefix), (_, rest)] = parts.as_slice() else {
+        return None;
+    };
+    let inner = rest.strip_suffix("\\right)")?;
+    // The parenthesis closed at the end is the one opened: nothing between at the top level.
+    if !balanced(inner) {
+        return None;
+    }
+    let mut inner = pieces(inner);
+    let first = inner.first_mut()?;
+    *first = format!("{prefix}({first}");
+    inner.last_mut()?.push(')');
+    Some(inner)
+}
+
+/// Whether braces, `\left`…`\right` and environments pair in a formula, never closing more
+/// than it opened.
+fn balanced(m: &str) -> bool {
+    let mut depth = 0i32;
+    let b = m.as_bytes();
+    let mut i = 0;
+    while i < b.len() {
+        match b[i] {
+            b'\\' => {
+                let end = (i + 1..b.len())
+                    .find(|&k| !b[k].is_ascii_alphabetic())
+                    .unwrap_or(b.len());
+                match &m[i + 1..end] {
+                    "left" | "begin" => depth += 1,
+                    "right" | "end" => depth -= 1,
+                    _ => {}
+                }
+                i = if end == i + 1 {
+                    (i + 2).min(b.len())
+                } else {
+                    end
+                };
+            }
+            c => {
+                match c {
+                    b'{' => depth += 1,
+                    b'}' => depth -= 1,
+                    _ => {}
+                }
+                i += 1;
+            }
+        }
+        if depth < 0 {
+            return false;
+        }
+    }
+    depth == 0
+}
+
+/// A matrix `X = \begin{bmatrix}…\end{bmatrix}` (the formula ends with it, and it is at the
+/// top level) of two columns or more, as its columns, each a display `\text{column }j\text{ of
+/// }X = …`.
+fn matrix_columns(m: &str) -> Option<String> {
+    let sides = top_level(m, &[" = "]);
+    let [(_, lhs), (_, rhs)] = sides.as_slice() else {
+        return None;
+    };
+    let inner = rhs
+        .trim()
+        .strip_prefix("\\begin{bmatrix}")?
+        .strip_suffix("\\end{bmatrix}")?;
+    if top_level(inner, &["\\end{bmatrix}"]).len() != 1 {
+        return None;
+    }
+    let rows: Vec<Vec<String>> = (top_level(inner, &["\\\\"]).into_iter())
+        .map(|(_, r)| {
+            (top_level(&r, &["&"]).into_iter())
+                .map(|(_, c)| c.trim().to_string())
+                .collect()
+        })
+        .collect();
+    let n = rows.first()?.len();
+    if n < 2 || rows.iter().any(|r| r.len() != n) {
+        return None;
+    }
+    let lhs = lhs.trim();
+    let mut out = Vec::new();
+    for j in 0..n {
+        let column: Vec<&str> = rows.iter().map(|r| r[j].as_str()).collect();
+        let math = format!(
+            "\\text{{column {} of }}{lhs} = \\begin{{bmatrix}}\n{}\n\\end{{bmatrix}}",
+            j + 1,
+            column.join(" \\\\\n")
+        );
+        tex::check_math(&math).ok()?;
+        out.push(format!("\\kxdisplay{{\n{math}\n}}"));
+    }
+    Some(out.join("\n"))
+}
+
+/// A formula cut at its top level (outside braces, `\left`…`\right` and environments) at
+/// each of `seps`: the pieces, each with the separator before it (none before the first).
+fn top_level(m: &str, seps: &[&str]) -> Vec<(String, String)> {
+    let b = m.as_bytes();
+    let mut depth = 0i32;
+    let mut out = Vec::new();
+    let mut sep = String::new();
+    let mut start = 0;
+    let mut i = 0;
+    while i < b.len() {
+        if depth == 0
+            && m.is_char_boundary(i)
+            && let Some(s) = seps.iter().find(|s| m[i..].starts_with(**s))
+        {
+            out.push((std::mem::take(&mut sep), m[start..i].to_string()));
+            sep = (*s).to_string();
+            i += s.len();
+            start = i;
+            continue;
+        }
+        match b[i] {
+            b'\\' => {
+                let end = (i + 1..b.len())
+                    .find(|&k| !b[k].is_ascii_alphabetic())
+                    .unwrap_or(b.len());
+                match &m[i + 1..end] {
+                    "left" | "begin" => depth += 1,
+                    "right" | "end" => depth -= 1,
+                    _ => {}
+                }
+                i = if end == i + 1 {
+                    (i + 2).min(b.len())
+                } else {
+                    end
+                };
+                continue;
+            }
+            b'{' => depth += 1,
+            b'}' => depth -= 1,
+            _ => {}
+        }
+        i += 1;
+    }
+    out.push((sep, m[start..].to_string()));
+    out
+}
+
+/// A formula cut where it may break in a table's cell: after a comma or at a spacing command
+/// (`\enspace`, `\quad`, `\qquad`) at its top level (outside braces, `\left`…`\right` and
+/// environments), the pieces trimmed. Each piece is balanced, so each is written by the
+/// escaping writer alone as the whole would be.
+fn breakable_pieces(m: &str) -> Vec<String> {
+    let mut pieces = Vec::new();
+    let mut depth = 0i32;
+    let mut start = 0;
+    let b = m.as_bytes();
+    let mut i = 0;
+    while i < b.len() {
+        match b[i] {
+            b'\\' => {
+                let name_end = (i + 1..b.len())
+                    .find(|&k| !b[k].is_ascii_alphabetic())
+                    .unwrap_or(b.len());
+                let name = &m[i + 1..name_end];
+                match name {
+                    "left" | "begin" => depth += 1,
+                    "right" | "end" => depth -= 1,
+                    "enspace" | "quad" | "qquad" if depth == 0 => {
+                        pieces.push(m[start..i].trim().to_string());
+                        start = name_end;
+                    }
+                    _ => {}
+                }
+                // A control symbol (`\{`, `\,`) is two bytes.
+                i = if name.is_empty() {
+                    (i + 2).min(b.len())
+                } else {
+                    name_end
+                };
+                continue;
+            }
+            b'{' => depth += 1,
+            b'}' => depth -= 1,
+            b',' if depth == 0 => {
+                pieces.push(m[start..=i].trim().to_string());
+                start = i + 1;
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+    pieces.push(m[start..].trim().to_string());
+    pieces.retain(|p| !p.is_empty());
+    // Unbalanced (a brace or group left open), or a piece the allowlist refuses alone (a `^`
+    // before the cut): the formula whole, as it is.
+    if depth != 0 || pieces.iter().any(|p| tex::check_math(p).is_err()) {
+        return vec![m.to_string()];
+    }
+    pieces
+}
+
+/// A row vector transposed, `\begin{bmatrix} a & b \end{bmatrix}^{T}`, as the column vector
+/// it is (narrow enough for a table's column); any other formula as it is.
+fn column_vector(m: &str) -> String {
+    let t = m.trim();
+    let inner = t.strip_prefix("\\begin{bmatrix}").and_then(|r| {
+        (r.strip_suffix("\\end{bmatrix}^{T}")).or_else(|| r.strip_suffix("\\end{bmatrix}^T"))
+    });
+    match inner {
+        Some(inner) if !inner.contains("\\begin") && !inner.contains("\\\\") => {
+            let entries: Vec<&str> = inner.split('&').map(str::trim).collect();
+            format!(
+                "\\begin{{bmatrix}} {} \\end{{bmatrix}}",
+                entries.join(" \\\\ ")
+            )
+        }
+        _ => m.to_string(),
+    }
+}
+
+/// A Markdown table as a `longtable` in the small type, as wide as the line: each column as
+/// wide as its longest cell asks (by its length in characters), a short column no wider than
+/// it needs, the head repeated on every page the table runs over.
+fn table(align: &[Alignment], rows: &[(Vec<String>, bool)]) -> String {
+    let n = align.len().max(1);
+    let want: Vec<f64> = (0..n)
+        .map(|c| {
+            (rows.iter())
+                .map(|(r, _)| r.get(c).map_or(0, |cell| visible_len(cell)))
+                .max()
+                .unwrap_or(0)
+                .max(3) as f64
+        })
+        .collect();
+    let share = column_shares(&want);
+    let spec: String = (align.iter().zip(&share))
+        .map(|(a, f)| {
+            let ragged = match a {
+                Alignment::Right => "\\raggedleft",
+                Alignment::Center => "\\centering",
+                _ => "\\raggedright",
+            };
+            format!(
+                ">{{{ragged}\\arraybackslash}}p{{\\dimexpr {f:.3}\\linewidth-2\\tabcolsep\\relax}}"
+            )
+        })
+        .collect();
+    let mut out = format!("\n\n{{\\small\n\\begin{{longtable}}{{@{{}}{spec}@{{}}}}\n");
+    for (row, head) in rows {
+        out.push_str(&format!("{} \\\\\n", row.join(" & ")));
+        if *head {
+            // The head is repeated on each page the table runs over.
+            out.push_str("\\hline\n\\endhead\n");
+        }
+    }
+    out.push_str("\\end{longtable}\n}\n\n");
+    out
+}
+
+/// The share of the line each column gets (adding up to 1, but for the rounding), from the
+/// characters each asks: where all fit in a line of [`LINE_CHARS`] each gets what it asks and
+/// the rest is shared out alike; else a column that asks less than an equal share of what is
+/// left gets what it asks, and the others share the rest by what they ask.
+fn column_shares(want: &[f64]) -> Vec<f64> {
+    let total: f64 = want.iter().sum();
+    if total <= LINE_CHARS {
+        let spare = (LINE_CHARS - total) / want.len() as f64;
+        return want.iter().map(|w| (w + spare) / LINE_CHARS).collect();
+    }
+    let mut narrow = vec![false; want.len()];
+    loop {
+        let left: f64 = (want.iter().zip(&narrow))
+            .filter(|(_, n)| **n)
+            .map(|(w, _)| *w)
+            .sum();
+        let wide = narrow.iter().filter(|n| !**n).count();
+        let fair = (LINE_CHARS - left) / wide.max(1) as f64;
+        let mut changed = false;
+        for (w, n) in want.iter().zip(narrow.iter_mut()) {
+            if !*n && *w <= fair {
+                *n = true;
+                changed = true;
+            }
+        }
+        if !changed || wide == 0 {
+            let wide_total: f64 = (want.iter().zip(&narrow))
+                .filter(|(_, n)| !**n)
+                .map(|(w, _)| *w)
+                .sum();
+            let room = LINE_CHARS - left;
+            return (want.iter().zip(&narrow))
+                .map(|(w, n)| {
+                    if *n {
+                        w / LINE_CHARS
+                    } else {
+                        w / wide_total * room / LINE_CHARS
+                    }
+                })
+                .collect();
+        }
+    }
+}
+
+/// A formula of prose longer than this (in characters printed) may break at its commas.
+const LONG_INLINE: usize = 40;
+
+/// A word of prose longer than this (an address, a path) is hard to break: its paragraph is
+/// set ragged right.
+const LONG_WORD: usize = 24;
+
+/// About how many characters of a table's small type a line holds.
+const LINE_CHARS: f64 = 95.0;
+
+/// About how many characters wide a cell of LaTeX prints: its widest line (a matrix's rows
+/// are lines), a command one character (its name is not printed), and braces, `$`, `^`, `_`,
+/// `\left` and `\right` none.
+fn visible_len(cell: &str) -> usize {
+    (cell.split("\\\\").map(line_len)).max().unwrap_or(0)
+}
+
+fn line_len(cell: &str) -> usize {
+    let b = cell.as_bytes();
+    let mut n = 0;
+    let mut i = 0;
+    while i < b.len() {
+        match b[i] {
+            b'\\' => {
+                let end = (i + 1..b.len())
+                    .find(|&k| !b[k].is_ascii_alphabetic())
+                    .unwrap_or(b.len());
+                let name = &cell[i + 1..end];
+                if !matches!(
+                    name,
+                    "left" | "right" | "mathrm" | "text" | "textbf" | "emph"
+                ) {
+                    n += 1;
+                }
+                i = end.max(i + 2);
+                continue;
+            }
+            b'{' | b'}' | b'$' | b'^' | b'_' => {}
+            c if c >= 0x80 && c < 0xC0 => {}
+            _ => n += 1,
+        }
+        i += 1;
+    }
+    n
 }
 
 /// No heading command: the heading is left out.
@@ -493,7 +1079,8 @@ pub(crate) fn text(s: &str) -> String {
         }
         // Plain text up to the next `$` or `*`.
         let end = rest.find(['$', '*']).unwrap_or(rest.len());
-        tex::text(&mut out, &rest[..end]);
+        let plain = curly_quotes(&rest[..end], out.chars().next_back());
+        tex::text(&mut out, &plain);
         rest = &rest[end..];
     }
     for open in [bold, emph] {
@@ -518,16 +1105,10 @@ fn cell(c: &Cell, lang: Lang) -> String {
 pub(crate) fn block(b: &Block, lang: Lang) -> Result<String, String> {
     Ok(match b {
         Block::Text(w) => text(&w.say(lang)),
-        Block::Math(m) => format!(
-            "\\[\n{}\n\\]",
-            tex::math_string(&super::markdown::one_row_a_line(m))
-        ),
+        Block::Math(m) => display(&tex::math_string(&super::markdown::one_row_a_line(m))),
         Block::MathWords { tex, words } => {
             let tex = crate::solution::math_words(tex, words, lang);
-            format!(
-                "\\[\n{}\n\\]",
-                tex::math_string(&super::markdown::one_row_a_line(&tex))
-            )
+            display(&tex::math_string(&super::markdown::one_row_a_line(&tex)))
         }
         Block::Table { head, rows } => {
             let mut out = format!("\\begin{{longtable}}{{{}}}\n", "l".repeat(head.len()));
@@ -586,7 +1167,7 @@ mod tests {
             "{tex}"
         );
         assert!(
-            tex.contains("\\[\nA = \\begin{bmatrix}\n1 & 2\n\\end{bmatrix}\n\\]"),
+            tex.contains("\\kxdisplay{\nA = \\begin{bmatrix}\n1 & 2\n\\end{bmatrix}\n}"),
             "{tex}"
         );
         assert!(
@@ -594,7 +1175,7 @@ mod tests {
             "{tex}"
         );
         assert!(
-            tex.contains("a & b \\\\\n\\hline\n\\endhead\n$1$ & x \\\\\n"),
+            tex.contains("a & b \\\\\n\\hline\n\\endhead\n$1$ & x \\\\\n\\end{longtable}"),
             "{tex}"
         );
         assert!(tex.contains("\\begin{picture}(10,10)"), "{tex}");
@@ -613,10 +1194,38 @@ mod tests {
             &|_| None,
         )
         .unwrap();
-        assert!(tex.contains("a~=~1\\\\\n~\\\\\n{}[b]"), "{tex}");
-        assert!(!tex.contains("\n\\\\\n"), "{tex}");
+        // A line a paragraph (a long one wraps, indented), a space between words one a line
+        // may break at.
+        assert!(tex.contains("a\\ =\\ 1\\par\n~\\par\n[b]\\par"), "{tex}");
         // A dollar of a code block is set in math (the typewriter's is a bitmap font's).
-        assert!(tex.contains("c~=~\"$\\$$x$\\$$\""), "{tex}");
+        assert!(tex.contains("c\\ =\\ \"$\\$$x$\\$$\""), "{tex}");
+    }
+
+    #[test]
+    fn a_wide_matrix_has_its_columns_and_a_long_sum_its_lines() {
+        let wide = format!(
+            "{{}}^{{0}}T_{{1}} = \\begin{{bmatrix}} {} \\end{{bmatrix}}",
+            ["c_{1} + s_{1} + c_{2} + s_{2} + c_{3} + s_{3} + c_{4}"; 3].join(" & ")
+        );
+        let d = display(&wide);
+        assert!(d.starts_with("\\kxwide{"), "{d}");
+        assert!(
+            d.contains("\\kxdisplay{\n\\text{column 3 of }{}^{0}T_{1} = \\begin{bmatrix}"),
+            "{d}"
+        );
+        let sum = (1..=30).map(|i| format!("a_{{{i}}}")).collect::<Vec<_>>().join(" + ");
+        let d = display(&format!("x = {sum}"));
+        assert!(d.contains("\\begin{aligned}\nx &= a_{1}"), "{d}");
+        assert!(d.contains("\\\\\n&\\quad + a_{"), "{d}");
+        // A short formula is set as it is.
+        assert_eq!(display("x = 1"), "\\kxdisplay{\nx = 1\n}");
+        // In a table a row vector transposed is the column it is.
+        assert_eq!(
+            column_vector("\\begin{bmatrix} a & b \\end{bmatrix}^{T}"),
+            "\\begin{bmatrix} a \\\\ b \\end{bmatrix}"
+        );
+        assert_eq!(breakable_pieces("a, b\\enspace (c)"), ["a,", "b", "(c)"]);
+        assert_eq!(curly_quotes("say \"so\"", None), "say \u{201C}so\u{201D}");
     }
 
     #[test]

@@ -72,6 +72,7 @@ pub fn picture(svg: &str, caption: &str) -> Result<String, FigureError> {
         ops: String::new(),
         labels: String::new(),
         label,
+        captioned: !caption.is_empty(),
     };
     let style = inherit(root, &Style::default())?;
     for child in root.children().filter(|c| c.is_element()) {
@@ -99,6 +100,11 @@ pub fn picture(svg: &str, caption: &str) -> Result<String, FigureError> {
     }
     tex.push_str("\\end{center}");
     Ok(tex)
+}
+
+/// Whether an element has a class.
+fn has_class(node: roxmltree::Node, class: &str) -> bool {
+    (node.attribute("class")).is_some_and(|c| c.split_ascii_whitespace().any(|w| w == class))
 }
 
 /// A colour: red, green, blue in 0..1.
@@ -244,6 +250,7 @@ fn element(node: roxmltree::Node, parent: &Style, out: &mut Out) -> Result<(), F
                 ops: String::new(),
                 labels: String::new(),
                 label: out.label,
+                captioned: out.captioned,
             };
             let closed = shape(node, &s, &mut body)?;
             let fill = s.class_fill.is_some() || s.fill.unwrap_or(true);
@@ -252,6 +259,8 @@ fn element(node: roxmltree::Node, parent: &Style, out: &mut Out) -> Result<(), F
             paint(out, &s, &body.ops, fill);
             Ok(())
         }
+        // The caption says the stand-in values too: printed once, under the picture.
+        "text" if out.captioned && has_class(node, "stand-in") => Ok(()),
         "text" => text(node, &s, out),
         other => Err(err(
             node,

@@ -71,6 +71,11 @@ pub const OPTIONAL_TOOLS: &[OptionalTool] = &[
         "apt-get install --no-install-recommends texlive-latex-base",
     ),
     (
+        "LuaLaTeX",
+        || crate::latex_compiles::lualatex().is_some(),
+        "apt-get install --no-install-recommends texlive-luatex fonts-lohit-deva",
+    ),
+    (
         "pdftotext",
         || runs("pdftotext", &["-v"]),
         "apt-get install poppler-utils",

@@ -1,8 +1,11 @@
 //! LaTeX that compiles: every bundled page's `solve --format latex --standalone` (problems and
-//! lessons) and the whole book, `book/latex/book.tex`, go through pdflatex in a temporary folder.
+//! lessons) and the whole book, `book/latex/book.tex`, go through pdflatex in a temporary folder;
+//! and the book through LuaLaTeX, the engine it is printed with, as a PDF worth printing: no
+//! line more than 20 pt too wide, no character printed as its code point or left out, the Hindi
+//! in Devanagari.
 //!
-//! Without pdflatex the test says so and is skipped; with the environment variable `CI` set,
-//! a missing pdflatex fails it (CI installs a TeX distribution: see `.ci/run`).
+//! Without pdflatex (LuaLaTeX) the test says so and is skipped; with the environment variable
+//! `CI` set, a missing engine fails it (CI installs them: see `.ci/run`).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -16,6 +19,23 @@ pub(crate) fn pdflatex() -> Option<PathBuf> {
     std::env::split_paths(&path)
         .map(|d| d.join("pdflatex"))
         .find(|p| p.is_file())
+}
+
+/// LuaLaTeX with the Devanagari font the book is printed with, if installed.
+pub(crate) fn lualatex() -> Option<PathBuf> {
+    let path = std::env::var_os("PATH")?;
+    let exe = std::env::split_paths(&path)
+        .map(|d| d.join("lualatex"))
+        .find(|p| p.is_file())?;
+    let font = Command::new("fc-list")
+        .arg("Lohit Devanagari")
+        .output()
+        .is_ok_and(|o| !o.stdout.is_empty());
+    let luaotfload = Command::new("kpsewhich")
+        .arg("luaotfload.sty")
+        .output()
+        .is_ok_and(|o| o.status.success());
+    (font && luaotfload).then_some(exe)
 }
 
 /// Compiles `name.tex` in `dir` once; the first error of the log on failure.
@@ -142,6 +162,71 @@ fn every_page_and_the_book_compile_with_pdflatex() {
         !log.contains("There were undefined references") && !log.contains("Rerun to get"),
         "the book's cross-references did not settle"
     );
+}
+
+/// The lines of a log more than 20 pt too wide: how wide, and where.
+fn overfull(log: &str) -> Vec<(f64, String)> {
+    (log.lines())
+        .filter_map(|l| {
+            let rest = l.strip_prefix("Overfull \\hbox (")?;
+            let (pt, place) = rest.split_once("pt too wide)")?;
+            Some((pt.parse::<f64>().ok()?, place.trim().to_string()))
+        })
+        .filter(|(pt, _)| *pt > 20.0)
+        .collect()
+}
+
+/// The book as LuaLaTeX prints it: it compiles (twice, for its contents), no box is more than
+/// 20 pt too wide, no character is missing from the fonts or printed as its code point
+/// (`[U+…]`), no Hindi as the note pdflatex prints, and the notes' Devanagari is in the PDF's
+/// text as the book writes it.
+#[test]
+fn the_book_prints_with_lualatex() {
+    let Some(exe) = lualatex() else {
+        require_or_skip("LuaLaTeX", "book/latex/book.tex was not printed");
+        return;
+    };
+    let tmp = tempfile::tempdir().unwrap();
+    let book = std::fs::read_to_string(root().join("book/latex/book.tex")).expect("the book");
+    std::fs::write(tmp.path().join("book.tex"), &book).unwrap();
+    for pass in 1..=2 {
+        if let Err(e) = compile(&exe, tmp.path(), "book") {
+            panic!("LuaLaTeX failed on book/latex/book.tex, pass {pass}: {e}");
+        }
+    }
+    let log = std::fs::read_to_string(tmp.path().join("book.log")).unwrap();
+    let wide = overfull(&log);
+    assert!(
+        wide.is_empty(),
+        "{} boxes more than 20 pt too wide, the widest {:?}",
+        wide.len(),
+        wide.iter().max_by(|a, b| a.0.total_cmp(&b.0))
+    );
+    let missing: Vec<&str> = log
+        .lines()
+        .filter(|l| l.starts_with("Missing character"))
+        .collect();
+    assert!(missing.is_empty(), "{}", missing.join("\n"));
+    let pdf = tmp.path().join("book.pdf");
+    let o = Command::new("pdftotext")
+        .arg(&pdf)
+        .arg("-")
+        .output()
+        .expect("pdftotext runs (CI installs poppler-utils)");
+    assert!(o.status.success());
+    let text = String::from_utf8_lossy(&o.stdout);
+    for shown in ["[U+", "[Hindi]"] {
+        let at = text.find(shown).map(|i| &text[i.saturating_sub(80)..(i + 40).min(text.len())]);
+        assert!(at.is_none(), "the PDF prints {shown}: {at:?}");
+    }
+    // Every run of Devanagari the book writes (`\hindi{…}`), each word in the PDF's text.
+    let runs: Vec<&str> = (book.split("\\hindi{").skip(1))
+        .filter_map(|r| r.split_once('}').map(|(run, _)| run))
+        .collect();
+    assert!(runs.len() > 20, "only {} Hindi runs in the book", runs.len());
+    let words: std::collections::BTreeSet<&str> = runs.iter().flat_map(|r| r.split(' ')).collect();
+    let absent: Vec<&&str> = words.iter().filter(|w| !text.contains(**w)).collect();
+    assert!(absent.is_empty(), "Devanagari not in the PDF's text: {absent:?}");
 }
 
 #[test]

@@ -103,6 +103,9 @@ pub(super) struct Out<'t> {
     pub(super) min_y: f64,
     pub(super) ops: String,
     pub(super) labels: String,
+    /// A caption is set under the picture: the note of stand-in values (a `<text>` of class
+    /// `stand-in`), which the caption says too, is left out of the picture.
+    pub(super) captioned: bool,
 }
 
 impl Out<'_> {

@@ -14,7 +14,7 @@ use std::fmt::Write;
 use crate::render::svg::style::open;
 use crate::render::svg::text::escape;
 use crate::solution::figure::{JointShape, Label, P3, Scene, SpaceFigure};
-use crate::solution::words::Lang;
+use crate::solution::words::{Lang, Msg};
 
 mod geometry;
 
@@ -699,11 +699,18 @@ pub(crate) fn space_svg(f: &SpaceFigure, lang: Lang) -> String {
     let chars = ((width - left - 16.0) / (NOTE * 0.55)).max(30.0) as usize;
     let mut y = bottom + 4.0;
     for note in &f.notes {
+        // The note of stand-in values is marked: the print leaves it out of a figure whose
+        // caption (the alt text) says the values too.
+        let class = if note.msg == Msg::SpaceStandIn {
+            "kx-ink stand-in"
+        } else {
+            "kx-ink"
+        };
         for line in wrap(&note.say(lang), chars) {
             y += NOTE * 1.45;
             let _ = writeln!(
                 body,
-                "<text class=\"kx-ink\" x=\"{}\" y=\"{}\" font-size=\"{}\">{}</text>",
+                "<text class=\"{class}\" x=\"{}\" y=\"{}\" font-size=\"{}\">{}</text>",
                 n(left + 8.0),
                 n(y),
                 NOTE,

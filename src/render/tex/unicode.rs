@@ -42,6 +42,19 @@ pub(super) fn subscript(c: char) -> Option<char> {
         'ⱼ' => 'j',
         'ₖ' => 'k',
         'ₙ' => 'n',
+        'ₐ' => 'a',
+        'ₑ' => 'e',
+        'ₒ' => 'o',
+        'ₓ' => 'x',
+        'ₕ' => 'h',
+        'ₗ' => 'l',
+        'ₘ' => 'm',
+        'ₚ' => 'p',
+        'ₛ' => 's',
+        'ₜ' => 't',
+        'ᵣ' => 'r',
+        'ᵤ' => 'u',
+        'ᵥ' => 'v',
         _ => return None,
     })
 }
@@ -117,6 +130,12 @@ pub(super) fn math_symbol(c: char) -> Option<&'static str> {
         '✓' | '✔' => "\\checkmark",
         '′' => "'",
         '″' => "''",
+        '‴' => "'''",
+        '⊗' => "\\otimes",
+        '⊙' => "\\odot",
+        '⊕' => "\\oplus",
+        '§' => "\\S",
+        '¶' => "\\P",
         '°' => "^{\\circ}",
         '∠' => "\\angle",
         '≡' => "\\equiv",
@@ -132,6 +151,20 @@ pub(super) fn text_passthrough(c: char) -> bool {
     // Latin-1 letters (OT1 composes their accents), but the eth and thorn it has no glyph for.
     let latin = matches!(c, 'À'..='ÿ') && !matches!(c, '×' | '÷' | 'Ð' | 'Þ' | 'ð' | 'þ');
     latin || matches!(c, '–' | '—' | '‘' | '’' | '“' | '”')
+}
+
+/// A combining accent over the letter before it, as the math accent it stands for (`q̇` is
+/// `\dot{q}`).
+pub(super) fn accent(c: char) -> Option<&'static str> {
+    Some(match c {
+        '\u{0307}' => "\\dot",
+        '\u{0308}' => "\\ddot",
+        '\u{0302}' => "\\hat",
+        '\u{0303}' => "\\tilde",
+        '\u{0304}' => "\\bar",
+        '\u{20D7}' => "\\vec",
+        _ => return None,
+    })
 }
 
 pub(super) fn is_devanagari(c: char) -> bool {
@@ -152,20 +185,25 @@ pub(super) fn notation(chars: &[char], i: usize) -> Option<(usize, String)> {
     let greek_base = base.and_then(greek);
     let letter = base.is_some_and(|b| b.is_ascii_alphabetic()) || greek_base.is_some();
     let after = |k: usize| {
-        chars
-            .get(k)
-            .is_some_and(|&c| subscript(c).is_some() || superscript(c).is_some() || c == '′')
+        chars.get(k).is_some_and(|&c| {
+            subscript(c).is_some() || superscript(c).is_some() || c == '′' || accent(c).is_some()
+        })
     };
-    // A Latin letter is notation only with an index or a mark; a Greek letter always is.
+    // A Latin letter is notation only with an index, a mark or an accent; a Greek letter
+    // always is.
     if letter && (greek_base.is_some() || after(j + 1) || !pre.is_empty()) {
-        match greek_base {
-            Some(g) => {
-                tex.push_str(g);
-                tex.push(' ');
-            }
-            None => tex.push(chars[j]),
-        }
+        let mut letter = match greek_base {
+            Some(g) => g.to_string(),
+            None => chars[j].to_string(),
+        };
         j += 1;
+        // Combining accents over it, innermost first (`q̈` is `\ddot{q}`).
+        while let Some(a) = chars.get(j).and_then(|&c| accent(c)) {
+            letter = format!("{a}{{{letter}}}");
+            j += 1;
+        }
+        tex.push_str(&letter);
+        tex.push(' ');
     } else if pre.is_empty() {
         return None;
     }
