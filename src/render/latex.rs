@@ -613,6 +613,8 @@ fn narrower(math: &str) -> Option<String> {
         Some(inner) if top_level(inner, &["\\end{aligned}"]).len() == 1 => {
             (top_level(inner, &["\\\\"]), true)
         }
+        // A list of formulas (`a = b, \qquad c = d`) is no chain.
+        _ if top_level(m, &["\\qquad", ", "]).len() > 1 => return None,
         _ => (vec![(String::new(), m.to_string())], false),
     };
     let mut lines: Vec<String> = Vec::new();
