@@ -1215,7 +1215,10 @@ mod tests {
             d.contains("\\kxdisplay{\n\\text{column 3 of }{}^{0}T_{1} = \\begin{bmatrix}"),
             "{d}"
         );
-        let sum = (1..=30).map(|i| format!("a_{{{i}}}")).collect::<Vec<_>>().join(" + ");
+        let sum = (1..=30)
+            .map(|i| format!("a_{{{i}}}"))
+            .collect::<Vec<_>>()
+            .join(" + ");
         let d = display(&format!("x = {sum}"));
         assert!(d.contains("\\begin{aligned}\nx &= a_{1}"), "{d}");
         assert!(d.contains("\\\\\n&\\quad + a_{"), "{d}");

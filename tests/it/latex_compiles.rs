@@ -216,17 +216,26 @@ fn the_book_prints_with_lualatex() {
     assert!(o.status.success());
     let text = String::from_utf8_lossy(&o.stdout);
     for shown in ["[U+", "[Hindi]"] {
-        let at = text.find(shown).map(|i| &text[i.saturating_sub(80)..(i + 40).min(text.len())]);
+        let at = text
+            .find(shown)
+            .map(|i| &text[i.saturating_sub(80)..(i + 40).min(text.len())]);
         assert!(at.is_none(), "the PDF prints {shown}: {at:?}");
     }
     // Every run of Devanagari the book writes (`\hindi{…}`), each word in the PDF's text.
     let runs: Vec<&str> = (book.split("\\hindi{").skip(1))
         .filter_map(|r| r.split_once('}').map(|(run, _)| run))
         .collect();
-    assert!(runs.len() > 20, "only {} Hindi runs in the book", runs.len());
+    assert!(
+        runs.len() > 20,
+        "only {} Hindi runs in the book",
+        runs.len()
+    );
     let words: std::collections::BTreeSet<&str> = runs.iter().flat_map(|r| r.split(' ')).collect();
     let absent: Vec<&&str> = words.iter().filter(|w| !text.contains(**w)).collect();
-    assert!(absent.is_empty(), "Devanagari not in the PDF's text: {absent:?}");
+    assert!(
+        absent.is_empty(),
+        "Devanagari not in the PDF's text: {absent:?}"
+    );
 }
 
 #[test]
