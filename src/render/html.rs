@@ -35,7 +35,7 @@ pub(crate) fn markdown_to_html(md: &str) -> Result<String, MathError> {
     let events = Parser::new_ext(md, options)
         .map(convert_event)
         .collect::<Result<Vec<_>, _>>()?;
-    let events = scroll_boxes(keep_punctuation(prose_notation(events)?));
+    let events = scroll_boxes(hindi_spans(keep_punctuation(prose_notation(events)?)));
     let mut out = String::with_capacity(md.len() * 4);
     html::push_html(&mut out, events.into_iter());
     Ok(out)
@@ -101,10 +101,21 @@ fn scroll_boxes(events: Vec<Event<'_>>) -> Vec<Event<'_>> {
                 }
             }
             Event::Start(Tag::Table(_)) => {
+                let mut table = vec![e];
+                for e in it.by_ref() {
+                    let end = matches!(e, Event::End(TagEnd::Table));
+                    table.push(e);
+                    if end {
+                        break;
+                    }
+                }
+                let (stack, table) = stacked(table);
+                let class = if stack { " stack" } else { "" };
                 out.push(Event::InlineHtml(CowStr::from(format!(
-                    "<div class=\"table {SCROLL_CLASS}\">"
+                    "<div class=\"table {SCROLL_CLASS}{class}\">"
                 ))));
-                out.push(e);
+                out.extend(table);
+                out.push(Event::InlineHtml(CowStr::from("</div>\n")));
             }
             Event::Start(Tag::CodeBlock(_)) => {
                 out.push(Event::InlineHtml(CowStr::from(format!(
@@ -112,11 +123,156 @@ fn scroll_boxes(events: Vec<Event<'_>>) -> Vec<Event<'_>> {
                 ))));
                 out.push(e);
             }
-            Event::End(TagEnd::Table | TagEnd::CodeBlock) => {
+            Event::End(TagEnd::CodeBlock) => {
                 out.push(e);
                 out.push(Event::InlineHtml(CowStr::from("</div>\n")));
             }
             e => out.push(e),
+        }
+    }
+    out
+}
+
+/// A table is stacked on a phone when it has at least this many columns …
+const STACK_COLUMNS: usize = 3;
+/// … and the widest text of each column, plus [`CELL_PADDING`] a column, adds up to more
+/// characters than this. Measured on the book at 390 px: every table under it is narrower
+/// than 300 px, where the column is 349 px; the tables over it are wider, or nearly.
+const STACK_WIDTH: usize = 32;
+/// A cell's padding and borders, in characters.
+const CELL_PADDING: usize = 3;
+
+/// Whether a table is stacked on narrow screens (each row a card, each cell under its column's
+/// header), and the table's events with the labels that stacking shows: a stacked table's
+/// body cells start with their header's contents (`<span class="cell-label">`, shown only on
+/// a narrow screen) and hold their own in `<span class="cell-value">`. `table`: the events
+/// from the table's start to its end.
+fn stacked(table: Vec<Event<'_>>) -> (bool, Vec<Event<'_>>) {
+    // The HTML of every cell's contents, by row (the head first).
+    let mut rows: Vec<Vec<String>> = Vec::new();
+    let mut cell: Option<Vec<Event<'_>>> = None;
+    for e in &table {
+        match e {
+            Event::Start(Tag::TableHead | Tag::TableRow) => rows.push(Vec::new()),
+            Event::Start(Tag::TableCell) => cell = Some(Vec::new()),
+            Event::End(TagEnd::TableCell) => {
+                let mut html_out = String::new();
+                html::push_html(&mut html_out, cell.take().unwrap_or_default().into_iter());
+                if let Some(row) = rows.last_mut() {
+                    row.push(html_out);
+                }
+            }
+            e => {
+                if let Some(c) = cell.as_mut() {
+                    c.push(e.clone());
+                }
+            }
+        }
+    }
+    let columns = rows.iter().map(Vec::len).max().unwrap_or(0);
+    let width: usize = (0..columns)
+        .map(|k| {
+            let widest = rows
+                .iter()
+                .filter_map(|r| r.get(k))
+                .map(|c| visible_length(c))
+                .max()
+                .unwrap_or(0);
+            widest + CELL_PADDING
+        })
+        .sum();
+    if columns < STACK_COLUMNS || width <= STACK_WIDTH {
+        return (false, table);
+    }
+    let head = rows.first().cloned().unwrap_or_default();
+    let mut out = Vec::with_capacity(table.len() + 4 * rows.len() * columns);
+    let (mut in_head, mut k) = (false, 0);
+    for e in table {
+        match &e {
+            Event::Start(Tag::TableHead) => in_head = true,
+            Event::End(TagEnd::TableHead) => in_head = false,
+            Event::Start(Tag::TableRow) => k = 0,
+            Event::Start(Tag::TableCell) if !in_head => {
+                let label = head.get(k).map_or("", String::as_str);
+                k += 1;
+                out.push(e);
+                out.push(Event::InlineHtml(CowStr::from(format!(
+                    "<span class=\"cell-label\">{label}</span><span class=\"cell-value\">"
+                ))));
+                continue;
+            }
+            Event::End(TagEnd::TableCell) if !in_head => {
+                out.push(Event::InlineHtml(CowStr::from("</span>")));
+            }
+            _ => {}
+        }
+        out.push(e);
+    }
+    (true, out)
+}
+
+/// A character of Devanagari (its block, Devanagari Extended, the Vedic Extensions): the
+/// site's Devanagari font covers these (`unicode-range` of its `@font-face`).
+pub(crate) fn is_devanagari(c: char) -> bool {
+    matches!(c, '\u{0900}'..='\u{097F}' | '\u{A8E0}'..='\u{A8FF}' | '\u{1CD0}'..='\u{1CFF}')
+}
+
+/// Runs of Devanagari in the text (words, and the spaces and joiners between them) marked as
+/// Hindi, `<span lang="hi">`: the language for the reader's tools (speech, hyphenation), the
+/// stylesheet's Devanagari font by `:lang(hi)`. Image descriptions and code are left as
+/// written.
+fn hindi_spans(events: Vec<Event<'_>>) -> Vec<Event<'_>> {
+    let mut out = Vec::with_capacity(events.len());
+    let (mut in_image, mut in_code) = (0usize, false);
+    for e in events {
+        match &e {
+            Event::Start(Tag::Image { .. }) => in_image += 1,
+            Event::End(TagEnd::Image) => in_image -= 1,
+            Event::Start(Tag::CodeBlock(_)) => in_code = true,
+            Event::End(TagEnd::CodeBlock) => in_code = false,
+            _ => {}
+        }
+        let text = match &e {
+            Event::Text(t) if in_image == 0 && !in_code && t.chars().any(is_devanagari) => t,
+            _ => {
+                out.push(e);
+                continue;
+            }
+        };
+        let chars: Vec<(usize, char)> = text.char_indices().collect();
+        let (mut i, mut plain_from) = (0, 0);
+        while i < chars.len() {
+            if !is_devanagari(chars[i].1) {
+                i += 1;
+                continue;
+            }
+            // The run goes on over spaces and joiners that a Devanagari letter follows.
+            let mut j = i + 1;
+            let mut last = i;
+            while j < chars.len() {
+                let c = chars[j].1;
+                if is_devanagari(c) {
+                    last = j;
+                } else if !matches!(c, ' ' | '\u{200C}' | '\u{200D}') {
+                    break;
+                }
+                j += 1;
+            }
+            let (from, to) = (chars[i].0, chars[last].0 + chars[last].1.len_utf8());
+            if from > plain_from {
+                out.push(Event::Text(CowStr::from(
+                    text[plain_from..from].to_string(),
+                )));
+            }
+            out.push(Event::InlineHtml(CowStr::from(format!(
+                "<span lang=\"hi\">{}</span>",
+                escape_text(&text[from..to])
+            ))));
+            plain_from = to;
+            i = last + 1;
+        }
+        if plain_from < text.len() {
+            out.push(Event::Text(CowStr::from(text[plain_from..].to_string())));
         }
     }
     out
@@ -310,7 +466,18 @@ fn convert_event(event: Event<'_>) -> Result<Event<'_>, MathError> {
             }
         }
         Event::DisplayMath(latex) => {
-            let mathml = latex_to_mathml(&latex, true)?;
+            let pieces = side_by_side(&latex);
+            let mathml = if pieces.len() > 1 {
+                // Formulas side by side wrap onto the next line where the column is too
+                // narrow for them, rather than one scrolling the other out of sight.
+                let row = pieces
+                    .iter()
+                    .map(|p| latex_to_mathml(p, true))
+                    .collect::<Result<String, _>>()?;
+                format!("<span class=\"math-row\">{row}</span>")
+            } else {
+                latex_to_mathml(&latex, true)?
+            };
             Event::InlineHtml(CowStr::from(format!(
                 "<span class=\"{DISPLAY_CLASS}\">{mathml}</span>"
             )))
@@ -331,6 +498,47 @@ fn convert_event(event: Event<'_>) -> Result<Event<'_>, MathError> {
         }
         other => other,
     })
+}
+
+/// The formulas of a display set side by side with `\quad` or `\qquad` at its top level (not
+/// inside braces, an environment or a `\left…\right` pair), each with the punctuation before
+/// its gap: `R_x = …, \quad R_y = …` is `R_x = …,` and `R_y = …`. One piece when there is no
+/// such gap.
+fn side_by_side(latex: &str) -> Vec<&str> {
+    let bytes = latex.as_bytes();
+    let (mut depth, mut pieces, mut from, mut i) = (0i32, Vec::new(), 0, 0);
+    while i < bytes.len() {
+        match bytes[i] {
+            b'{' => depth += 1,
+            b'}' => depth -= 1,
+            b'\\' => {
+                let name_len = latex[i + 1..]
+                    .find(|c: char| !c.is_ascii_alphabetic())
+                    .unwrap_or(latex.len() - i - 1);
+                let name = &latex[i + 1..i + 1 + name_len];
+                match name {
+                    // `\{`, `\\` …: a one-character command.
+                    "" => i += 1,
+                    "begin" | "left" => depth += 1,
+                    "end" | "right" => depth -= 1,
+                    "quad" | "qquad" if depth == 0 => {
+                        pieces.push(latex[from..i].trim());
+                        from = i + 1 + name_len;
+                    }
+                    _ => {}
+                }
+                i += name_len;
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+    pieces.push(latex[from..].trim());
+    pieces.retain(|p| !p.is_empty());
+    if pieces.len() < 2 || depth != 0 {
+        return vec![latex];
+    }
+    pieces
 }
 
 /// The first `$` that pulldown-cmark did not read as the start or end of a formula (an
@@ -682,6 +890,98 @@ mod tests {
             html.starts_with("<p>See\n<span class=\"math-display scroll\"><math"),
             "{html}"
         );
+    }
+
+    #[test]
+    fn wide_tables_are_stacked_with_their_labels_and_narrow_ones_are_not() {
+        // (Markdown, stacked)
+        let cases: &[(&str, bool)] = &[
+            (
+                "| a | b |\n|---|---|\n| a long cell of text, longer than a phone's line | 2 |\n",
+                false,
+            ),
+            ("| i | a | d |\n|---|---|---|\n| 1 | 0 | 0 |\n", false),
+            (
+                "| Robot | Joints | Source |\n|---|---|---|\n| SCARA | 4: RRPR | Spong, ch. 3 |\n",
+                true,
+            ),
+        ];
+        for &(md, stack) in cases {
+            let html = markdown_to_html(md).unwrap();
+            let class = if stack {
+                "table scroll stack"
+            } else {
+                "table scroll"
+            };
+            assert!(
+                html.starts_with(&format!("<div class=\"{class}\"><table>")),
+                "{html}"
+            );
+            assert_eq!(html.contains("cell-label"), stack, "{html}");
+        }
+        let html = markdown_to_html(
+            "| Joint | $z$ | Source |\n|---|---|---|\n| 1 | $[0, 0, 1]^T$ | the course notes |\n",
+        )
+        .unwrap();
+        assert!(
+            html.contains("<td><span class=\"cell-label\">Joint</span><span class=\"cell-value\">1</span></td>"),
+            "{html}"
+        );
+        // A header of math is the label as math.
+        assert!(
+            html.contains("<td><span class=\"cell-label\"><math display=\"inline\"><mi>z</mi></math></span><span class=\"cell-value\"><math"),
+            "{html}"
+        );
+        assert_eq!(html.matches("<th>").count(), 3, "{html}");
+    }
+
+    #[test]
+    fn devanagari_is_marked_as_hindi_outside_images_and_code() {
+        let html = markdown_to_html(
+            "> \"बीच में घूमने से sin का sign change होगा\" — the sine\n\n![पहले](x.svg)\n\n```\nपहले\n```\n",
+        )
+        .unwrap();
+        assert!(
+            html.contains("\"<span lang=\"hi\">बीच में घूमने से</span> sin <span lang=\"hi\">का</span> sign change <span lang=\"hi\">होगा</span>\" — the sine"),
+            "{html}"
+        );
+        assert!(html.contains("alt=\"पहले\""), "{html}");
+        assert!(html.contains("<code>पहले\n</code>"), "{html}");
+        assert_eq!(html.matches("lang=\"hi\"").count(), 3, "{html}");
+    }
+
+    #[test]
+    fn formulas_side_by_side_are_typeset_apart() {
+        // (LaTeX, its pieces)
+        let cases: &[(&str, &[&str])] = &[
+            (
+                "R_x = \\begin{bmatrix} a \\quad b \\end{bmatrix}, \\quad R_y = y",
+                &[
+                    "R_x = \\begin{bmatrix} a \\quad b \\end{bmatrix},",
+                    "R_y = y",
+                ],
+            ),
+            (
+                "A c_1 = C, \\qquad A = 1, \\quad B = 2",
+                &["A c_1 = C,", "A = 1,", "B = 2"],
+            ),
+            (
+                "\\left( a \\quad b \\right) = \\text{x \\quad y}",
+                &["\\left( a \\quad b \\right) = \\text{x \\quad y}"],
+            ),
+            ("\\{ a \\quad b", &["\\{ a", "b"]),
+            ("x \\quadrant", &["x \\quadrant"]),
+            ("\\quad x", &["\\quad x"]),
+        ];
+        for &(latex, pieces) in cases {
+            assert_eq!(side_by_side(latex), pieces, "{latex}");
+        }
+        let html = markdown_to_html("$$\nR_x = 1, \\quad R_y = 2\n$$\n").unwrap();
+        assert!(
+            html.starts_with("<div class=\"math-display scroll\"><span class=\"math-row\"><math display=\"block\">"),
+            "{html}"
+        );
+        assert_eq!(html.matches("<math").count(), 2, "{html}");
     }
 
     #[test]

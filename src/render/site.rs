@@ -1,10 +1,24 @@
 //! The HTML site: each Markdown page of the book through pulldown-cmark and MathML into the
 //! layout (askama), with the sidebar, previous/next, figures inlined as SVG and the stylesheet
-//! and math font bundled, so that the site makes no request outside its folder.
+//! and fonts bundled, so that the site makes no request outside its folder.
+//!
+//! On a phone (390 px wide, a 349 px column):
+//! - **Figures** are shown at their own size, or scaled down only as far as their smallest label
+//!   stays at [`MIN_LABEL_PX`]; a figure wider than the column at that scale scrolls sideways in
+//!   its own box, with the shadow cue of every wide box (`.scroll`). We chose this over a phone
+//!   layout of each figure (a second drawing of every figure to keep true) and over a link to
+//!   the figure alone (a student would leave the page to read it): the page shows the figure
+//!   whole, every label readable, and a swipe shows the rest.
+//! - **Tables** of three columns or more whose texts would not fit the column are stacked
+//!   (`.stack`, see `render::html`): each row a card, each cell beside its column's header.
+//! - **Formulas side by side** (`R_x = …, \quad R_y = …`) are typeset apart and wrap.
+//! - **Devanagari** (the Hindi of the notes, marked `lang="hi"`) is set in the bundled subset of
+//!   Lohit Devanagari (OFL), which holds the characters the book uses with the font's shaping
+//!   tables; `assets/fonts/subset-devanagari.py` makes it from the committed book.
 
 use askama::Template;
 
-use crate::render::html::{MathError, leaving_attribute, markdown_to_html};
+use crate::render::html::{MathError, SCROLL_CLASS, leaving_attribute, markdown_to_html};
 use crate::render::svg;
 use crate::render::templates::Templates;
 use crate::solution::{Block, Lang, Msg, Solution, Words};
@@ -12,7 +26,7 @@ use crate::solution::{Block, Lang, Msg, Solution, Words};
 /// The largest page (Markdown or HTML) a book or `solve` writes, in bytes.
 pub const MAX_PAGE_BYTES: usize = 8 << 20;
 
-/// The files shipped with every site besides the stylesheet: the math font and the licenses.
+/// The files shipped with every site besides the stylesheet: the fonts and the licenses.
 pub(crate) const ASSETS: &[(&str, &[u8])] = &[
     (
         "fonts/latinmodern-math.otf",
@@ -21,6 +35,14 @@ pub(crate) const ASSETS: &[(&str, &[u8])] = &[
     (
         "fonts/LICENSE-latinmodern-math.txt",
         include_bytes!("../../assets/fonts/LICENSE-latinmodern-math.txt"),
+    ),
+    (
+        "fonts/devanagari-subset.ttf",
+        include_bytes!("../../assets/fonts/devanagari-subset.ttf"),
+    ),
+    (
+        "fonts/LICENSE-devanagari.txt",
+        include_bytes!("../../assets/fonts/LICENSE-devanagari.txt"),
     ),
     (
         "LICENSE-pulldown-latex-css.txt",
@@ -344,8 +366,11 @@ fn inline_figures(html: &str, figures: &[(String, String)]) -> String {
         match found {
             Some((svg, alt, left)) => {
                 out.push_str(&rest[..at]);
+                let floor = figure_floor(svg)
+                    .map(|px| format!(" style=\"--figure-min: {px}px\""))
+                    .unwrap_or_default();
                 out.push_str(&format!(
-                    "<span class=\"figure\" role=\"img\" aria-label=\"{alt}\">{}</span>",
+                    "<span class=\"figure {SCROLL_CLASS}\" role=\"img\" aria-label=\"{alt}\"{floor}>{}</span>",
                     svg_element(svg)
                 ));
                 rest = &tail[tail.len() - left..];
@@ -358,6 +383,39 @@ fn inline_figures(html: &str, figures: &[(String, String)]) -> String {
     }
     out.push_str(rest);
     out
+}
+
+/// The smallest size, in CSS pixels, a figure's label is shown at: a figure is never scaled
+/// down further (it scrolls in its box instead).
+pub const MIN_LABEL_PX: f64 = 11.0;
+
+/// The narrowest a figure may be shown, in whole pixels: its width scaled so that its smallest
+/// `font-size` (the figures' least, [`svg::MIN_FONT`], if it names none) is [`MIN_LABEL_PX`].
+/// `None` when the root has no width in pixels.
+fn figure_floor(svg: &str) -> Option<u64> {
+    let element = svg_element(svg);
+    let root = &element[..element.find('>')?];
+    let width: f64 = attribute(root, "width")?
+        .trim_end_matches("px")
+        .parse()
+        .ok()?;
+    let smallest = element
+        .match_indices(" font-size=\"")
+        .filter_map(|(i, m)| {
+            let v = &element[i + m.len()..];
+            v[..v.find('"')?].trim_end_matches("px").parse::<f64>().ok()
+        })
+        .filter(|&v| v > 0.0)
+        .fold(svg::MIN_FONT, f64::min);
+    let floor = (width * MIN_LABEL_PX / smallest).ceil();
+    (floor.is_finite() && floor > 0.0 && floor < 1e6).then_some(floor as u64)
+}
+
+/// The value of `name="…"` in a tag's text.
+fn attribute<'a>(tag: &'a str, name: &str) -> Option<&'a str> {
+    let pat = format!(" {name}=\"");
+    let v = &tag[tag.find(&pat)? + pat.len()..];
+    Some(&v[..v.find('"')?])
 }
 
 /// The `<svg>` element of an SVG document, without an XML declaration or doctype.
@@ -522,7 +580,44 @@ mod tests {
         let out = inline_figures(html, &[("frames".into(), svg.into())]);
         assert_eq!(
             out,
-            "<p><span class=\"figure\" role=\"img\" aria-label=\"The frames\"><svg xmlns=\"http://www.w3.org/2000/svg\"><circle r=\"1\"/></svg></span></p>"
+            "<p><span class=\"figure scroll\" role=\"img\" aria-label=\"The frames\"><svg xmlns=\"http://www.w3.org/2000/svg\"><circle r=\"1\"/></svg></span></p>"
+        );
+    }
+
+    #[test]
+    fn a_figure_shrinks_only_as_far_as_its_smallest_label_stays_readable() {
+        // (the SVG, the narrowest it may be shown)
+        let cases: &[(&str, Option<u64>)] = &[
+            // 12 px labels, the figures' least: 11/12 of the width.
+            (
+                "<svg width=\"480.00\" height=\"9\"><text font-size=\"13\">a</text><tspan font-size=\"12.00\">1</tspan></svg>",
+                Some(440),
+            ),
+            (
+                "<?xml version=\"1.0\"?>\n<svg width=\"900px\" font-size=\"15\"><text>a</text></svg>",
+                Some(825),
+            ),
+            // A lesson's drawing of 8 px labels is shown larger than its own size.
+            (
+                "<svg width=\"400\"><text font-size=\"8\">a</text></svg>",
+                Some(550),
+            ),
+            ("<svg viewBox=\"0 0 4 4\"><text>a</text></svg>", None),
+            ("<svg width=\"50%\"><text>a</text></svg>", None),
+        ];
+        for &(svg, floor) in cases {
+            assert_eq!(figure_floor(svg), floor, "{svg}");
+        }
+        let svg = "<svg width=\"480\"><text font-size=\"12\">a</text></svg>";
+        let out = inline_figures(
+            "<img src=\"f.svg\" alt=\"F\" />",
+            &[("f".into(), svg.into())],
+        );
+        assert_eq!(
+            out,
+            format!(
+                "<span class=\"figure scroll\" role=\"img\" aria-label=\"F\" style=\"--figure-min: 440px\">{svg}</span>"
+            )
         );
     }
 
@@ -535,7 +630,7 @@ mod tests {
         let html = "<img src=\"b.svg\" alt=\"1\" /><img src=\"c.svg\" alt=\"2\" />\
                     <img src=\"a.svg\" alt=\"3\" /><img src=\"a.svg\" alt=\"4\"><img src=\"b.svg\" alt=\"5\" />";
         let span = |alt: &str, svg: &str| {
-            format!("<span class=\"figure\" role=\"img\" aria-label=\"{alt}\">{svg}</span>")
+            format!("<span class=\"figure scroll\" role=\"img\" aria-label=\"{alt}\">{svg}</span>")
         };
         assert_eq!(
             inline_figures(html, &figures),

@@ -218,7 +218,7 @@ fn every_page_of_the_3d_kinds_has_a_figure_in_the_built_book() {
         let html = String::from_utf8(book.files[&format!("html/{stem}.html")].clone()).unwrap();
         let body = svg.trim_end();
         assert!(
-            html.contains("<span class=\"figure\" role=\"img\" aria-label=\"")
+            html.contains("<span class=\"figure scroll\" role=\"img\" aria-label=\"")
                 && html.contains(body),
             "{rel}: the figure is not inlined in its HTML page"
         );

@@ -117,7 +117,7 @@ fn a_true_lesson_builds_and_its_page_shows_the_result() {
     assert!(svg.ends_with(body), "{svg}");
     let html = std::fs::read_to_string(out.join("html/rotations/00-adding-angles.html")).unwrap();
     assert!(
-        html.contains("<span class=\"figure\" role=\"img\" aria-label=\"two turns about z\"><svg"),
+        html.contains("<span class=\"figure scroll\" role=\"img\" aria-label=\"two turns about z\" style=\"--figure-min: "),
         "{html}"
     );
     assert!(html.contains("01-principal-rotations.html"), "{html}");

@@ -1,7 +1,9 @@
 //! Headless Chromium opens the built site: it saves screenshots (for a human to look at), and a
 //! probe script injected into a copy of a page measures the layout, which the test checks:
 //! matrices laid out as tables between stretched brackets, the math font and the stylesheet
-//! loaded, the sidebar beside the text, previous/next present, and no console messages.
+//! loaded, the sidebar beside the text, previous/next present, and no console messages. On a
+//! phone (390 px) every figure's label is 11 px or more, every table cell is in view, formulas
+//! side by side wrap, and the Hindi is set in the shipped Devanagari font.
 //!
 //! Without Chromium the test says so and is skipped; with the environment variable `CI` set,
 //! a missing Chromium fails it (`.ci/run` installs Debian's `chromium`).
@@ -89,6 +91,9 @@ const PROBE: &str = r#"<script nonce="kx-probe">
 /// The start of the Content-Security-Policy every page carries.
 pub(super) const CSP_META: &str = "<meta http-equiv=\"Content-Security-Policy\" content=\"";
 
+/// The smallest a figure's label may be shown on a phone, in CSS pixels.
+const MIN_LABEL_PX: f64 = 11.0;
+
 /// The widths the layout is checked at: a phone, a laptop, a wide desktop screen.
 const WIDTHS: [u32; 3] = [390, 1280, 1920];
 
@@ -100,8 +105,8 @@ const LAYOUT_HARNESS: &str = r##"<!DOCTYPE html>
 <html><head><meta charset="utf-8"><title>layout</title></head><body style="margin:0">
 <script>
 (async () => {
-  const pages = PAGES, widths = WIDTHS;
-  const out = { errors: [], measured: 0, scrolling: [] };
+  const pages = PAGES, widths = WIDTHS, MIN_LABEL = MIN_LABEL_PX;
+  const out = { errors: [], measured: 0, scrolling: [], labels: 0, smallestLabel: Infinity, cells: 0, stacked: 0, sideBySide: 0, hindi: 0 };
   const fail = (m) => out.errors.push(m);
   const describe = (el) => `<${el.localName}${el.id ? "#" + el.id : ""}${el.className && typeof el.className === "string" ? "." + el.className.trim().split(/\s+/).join(".") : ""}>`;
   for (const w of widths) for (const page of pages) {
@@ -154,6 +159,39 @@ const LAYOUT_HARNESS: &str = r##"<!DOCTYPE html>
         if (t.top > 300 || n.top < t.bottom) fail(`${at}: the title (at ${t.top}px) does not come first (the contents at ${n.top}px)`);
         const to = doc.querySelector(".topbar a[href='#contents']");
         if (!to || to.getBoundingClientRect().height === 0 || nav.id !== "contents") fail(`${at}: no visible link to the contents`);
+        // Every label of every figure is readable: its font size times the figure's scale.
+        for (const t of main.querySelectorAll("svg text, svg tspan")) {
+          if (!t.textContent.trim()) continue;
+          const m = t.getScreenCTM();
+          const px = parseFloat(win.getComputedStyle(t).fontSize) * (m ? Math.hypot(m.a, m.b) : 1);
+          out.labels += 1;
+          if (px < out.smallestLabel) out.smallestLabel = px;
+          if (px < MIN_LABEL - 0.01) fail(`${at}: a figure's label "${t.textContent.slice(0, 20)}" is ${px.toFixed(1)}px`);
+        }
+        // Every cell of every table is in view (a wide table's rows are stacked as cards).
+        for (const c of main.querySelectorAll("td, th")) {
+          const r = c.getBoundingClientRect();
+          if (r.width === 0) continue;
+          out.cells += 1;
+          if (r.right > root.clientWidth + 0.5) fail(`${at}: a table cell ends at ${r.right.toFixed(0)}px: "${c.textContent.slice(0, 40)}"`);
+        }
+        out.stacked += main.querySelectorAll(".stack").length;
+        // Formulas side by side wrap: each that fits the column is in view without scrolling.
+        for (const f of main.querySelectorAll(".math-row > math")) {
+          const r = f.getBoundingClientRect(), box = f.closest(".scroll").getBoundingClientRect();
+          out.sideBySide += 1;
+          if (r.width <= box.width && r.right > box.right + 0.5) fail(`${at}: a formula beside another is out of view (${r.left.toFixed(0)}–${r.right.toFixed(0)}px, its box to ${box.right.toFixed(0)}px)`);
+        }
+        // The Hindi is set in the shipped Devanagari font.
+        const hindi = [...doc.querySelectorAll("[lang=hi]")];
+        if (hindi.length) {
+          const faces = [...doc.fonts].filter((f) => f.family.replace(/"/g, "") === "Kinematex Devanagari");
+          const text = hindi.map((h) => h.textContent).join("");
+          if (!faces.some((f) => f.status === "loaded")) fail(`${at}: the Devanagari font is not loaded: ${faces.map((f) => f.status)}`);
+          else if (!doc.fonts.check('16px "Kinematex Devanagari"', text)) fail(`${at}: the Devanagari font does not cover "${text}"`);
+          else if (!win.getComputedStyle(hindi[0]).fontFamily.startsWith('"Kinematex Devanagari"')) fail(`${at}: the Hindi is not set in the Devanagari font`);
+          else out.hindi += 1;
+        }
       } else {
         const s = nav.getBoundingClientRect(), m = main.getBoundingClientRect();
         if (s.left !== 0 || s.width < 150 || m.left < s.right - 1) fail(`${at}: the sidebar is not beside the text`);
@@ -331,7 +369,8 @@ fn layout_report(exe: &Path, site: &Path) -> (usize, serde_json::Value) {
         &harness,
         LAYOUT_HARNESS
             .replacen("PAGES", &serde_json::to_string(&pages).unwrap(), 1)
-            .replacen("WIDTHS", &serde_json::to_string(&WIDTHS).unwrap(), 1),
+            .replacen("WIDTHS", &serde_json::to_string(&WIDTHS).unwrap(), 1)
+            .replacen("MIN_LABEL_PX", &MIN_LABEL_PX.to_string(), 1),
     )
     .expect("written");
     let out = chromium_run(
@@ -351,6 +390,11 @@ fn layout_report(exe: &Path, site: &Path) -> (usize, serde_json::Value) {
 /// and dark, on a phone and a laptop (the window's height is the picture's).
 const SHOTS: &[(&str, &str)] = &[
     ("dh/scara.html", "scara"),
+    ("robots/00-the-robot-library.html", "robot-library"),
+    (
+        "rotations/00-the-principal-rotations.html",
+        "principal-rotations",
+    ),
     ("robots/41-puma560-modified.html", "41-puma560-modified"),
     ("kinematics/02-ik-2r-notes.html", "ik-2r"),
 ];
@@ -389,6 +433,22 @@ fn chromium_lays_out_every_page_at_every_width() {
     eprintln!(
         "{pages} pages at {WIDTHS:?} px: {} boxes scroll sideways, each with its cue",
         scrolling.len()
+    );
+    // On a phone the checks saw what they check: figures' labels, table cells (stacked
+    // tables among them), formulas side by side, and the Hindi pages.
+    let count = |k: &str| report[k].as_u64().unwrap_or(0);
+    assert!(count("labels") > 1000, "{report}");
+    assert!(count("cells") > 1000 && count("stacked") > 100, "{report}");
+    assert!(count("sideBySide") > 20, "{report}");
+    assert!(count("hindi") >= 8, "{report}");
+    eprintln!(
+        "at 390 px: {} figure labels, the smallest {:.2} px; {} table cells in view, {} tables stacked; {} formulas side by side; {} pages of Hindi in the shipped font",
+        count("labels"),
+        report["smallestLabel"].as_f64().unwrap_or(0.0),
+        count("cells"),
+        count("stacked"),
+        count("sideBySide"),
+        count("hindi")
     );
 
     let shots = Path::new(env!("CARGO_TARGET_TMPDIR")).join("book-screenshots");

@@ -126,12 +126,29 @@ fn every_formula_became_mathml() {
         let main = &html[html.find("<main").expect("main")..html.find("</main>").expect("/main")];
         let (spans, matrices) = math_in_markdown(&md);
         assert!(spans > 0, "{md_path}: no math at all?");
+        // The math of a stacked table's labels (copies of its header) and the second and later
+        // formulas of a display set side by side (typeset apart) are not formulas of their own.
+        let between = |open: &str, close: &str| -> usize {
+            main.split(open)
+                .skip(1)
+                .map(|rest| {
+                    rest[..rest.find(close).expect("closed")]
+                        .matches("<math")
+                        .count()
+                })
+                .sum()
+        };
+        let labels = between("<span class=\"cell-label\">", "<span class=\"cell-value\">");
+        let rows = main.matches("<span class=\"math-row\">").count();
+        let apart = between("<span class=\"math-row\">", "</span>") - rows;
         // Besides the formulas, prose notation (⁰T₄) is typeset as math, marked as such.
         assert_eq!(
             main.matches("<math").count()
                 - main
                     .matches("<math display=\"inline\" class=\"notation\">")
-                    .count(),
+                    .count()
+                - labels
+                - apart,
             spans,
             "{md_path}: a formula was not typeset"
         );
@@ -388,5 +405,63 @@ fn bad_templates_are_located_errors() {
             }
         }
         assert!(!Path::new(&out).exists());
+    }
+}
+
+/// Whether the site's Devanagari font is the one for `c`: the `unicode-range` of its
+/// `@font-face` in the stylesheet, less the shaping helpers (joiners, dotted circle).
+fn is_devanagari(c: char) -> bool {
+    matches!(c, '\u{0900}'..='\u{097F}' | '\u{1CD0}'..='\u{1CFF}' | '\u{A8E0}'..='\u{A8FF}')
+}
+
+#[test]
+fn the_devanagari_font_covers_every_character_of_the_site_and_keeps_its_shaping() {
+    let committed = std::fs::read(root().join("assets/fonts/devanagari-subset.ttf")).unwrap();
+    let all = site();
+    assert_eq!(
+        all.get("fonts/devanagari-subset.ttf"),
+        Some(&committed),
+        "the site ships the committed font"
+    );
+    let licence = String::from_utf8(all["fonts/LICENSE-devanagari.txt"].clone()).unwrap();
+    assert!(
+        licence.contains("SIL OPEN FONT LICENSE Version 1.1"),
+        "{licence}"
+    );
+    let css = String::from_utf8(all["book.css"].clone()).unwrap();
+    assert!(
+        css.contains("url(\"fonts/devanagari-subset.ttf\")")
+            && css.contains(
+                "unicode-range: U+0900-097F, U+1CD0-1CFF, U+200C-200D, U+25CC, U+A8E0-A8FF;"
+            ),
+        "the stylesheet's @font-face"
+    );
+
+    let face = ttf_parser::Face::parse(&committed, 0).expect("a font");
+    // Devanagari does not shape without its layout tables (conjuncts, matras, reph).
+    let tables = face.tables();
+    assert!(
+        tables.gsub.is_some() && tables.gpos.is_some() && tables.gdef.is_some(),
+        "the subset lost GSUB, GPOS or GDEF"
+    );
+    let mut used = std::collections::BTreeSet::new();
+    let mut hindi = 0;
+    for (path, bytes) in all.iter().filter(|(p, _)| p.ends_with(".html")) {
+        let text = String::from_utf8_lossy(bytes);
+        hindi += text.matches("<span lang=\"hi\">").count();
+        for c in text.chars().filter(|&c| is_devanagari(c)) {
+            if used.insert(c) {
+                assert!(
+                    face.glyph_index(c).is_some(),
+                    "{path}: U+{:04X} {c} is not in assets/fonts/devanagari-subset.ttf; \
+                     run assets/fonts/subset-devanagari.py",
+                    c as u32
+                );
+            }
+        }
+    }
+    assert!(used.len() >= 30 && hindi >= 10, "{used:?}, {hindi} spans");
+    for c in ['\u{200C}', '\u{200D}', '\u{25CC}'] {
+        assert!(face.glyph_index(c).is_some(), "U+{:04X}", c as u32);
     }
 }
