@@ -5,6 +5,9 @@ use pulldown_cmark::{CowStr, Event, Options, Parser, Tag, TagEnd, html};
 use pulldown_latex::config::{DisplayMode, RenderConfig};
 use pulldown_latex::{Storage, push_mathml};
 
+mod phone;
+use phone::{escape_text, hindi_spans, stacked, visible_length};
+
 /// A formula that pulldown-latex could not typeset. We fail the build instead of shipping
 /// raw LaTeX or a red `<merror>` box that nobody would notice.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -35,7 +38,7 @@ pub(crate) fn markdown_to_html(md: &str) -> Result<String, MathError> {
     let events = Parser::new_ext(md, options)
         .map(convert_event)
         .collect::<Result<Vec<_>, _>>()?;
-    let events = scroll_boxes(keep_punctuation(prose_notation(events)?));
+    let events = scroll_boxes(hindi_spans(keep_punctuation(prose_notation(events)?)));
     let mut out = String::with_capacity(md.len() * 4);
     html::push_html(&mut out, events.into_iter());
     Ok(out)
@@ -47,25 +50,6 @@ pub(crate) const SCROLL_CLASS: &str = "scroll";
 
 /// An inline formula of more characters than this may be wider than a phone's line.
 const LONG_INLINE: usize = 24;
-
-/// The characters of `MathML` that are shown (its text, without the markup).
-fn visible_length(mathml: &str) -> usize {
-    let mut in_tag = false;
-    mathml
-        .chars()
-        .filter(|&c| {
-            match c {
-                '<' => in_tag = true,
-                '>' => {
-                    in_tag = false;
-                    return false;
-                }
-                _ => {}
-            }
-            !in_tag
-        })
-        .count()
-}
 
 /// The classes of display math.
 const DISPLAY_CLASS: &str = "math-display scroll";
@@ -101,10 +85,21 @@ fn scroll_boxes(events: Vec<Event<'_>>) -> Vec<Event<'_>> {
                 }
             }
             Event::Start(Tag::Table(_)) => {
+                let mut table = vec![e];
+                for e in it.by_ref() {
+                    let end = matches!(e, Event::End(TagEnd::Table));
+                    table.push(e);
+                    if end {
+                        break;
+                    }
+                }
+                let (stack, table) = stacked(table);
+                let class = if stack { " stack" } else { "" };
                 out.push(Event::InlineHtml(CowStr::from(format!(
-                    "<div class=\"table {SCROLL_CLASS}\">"
+                    "<div class=\"table {SCROLL_CLASS}{class}\">"
                 ))));
-                out.push(e);
+                out.extend(table);
+                out.push(Event::InlineHtml(CowStr::from("</div>\n")));
             }
             Event::Start(Tag::CodeBlock(_)) => {
                 out.push(Event::InlineHtml(CowStr::from(format!(
@@ -112,7 +107,7 @@ fn scroll_boxes(events: Vec<Event<'_>>) -> Vec<Event<'_>> {
                 ))));
                 out.push(e);
             }
-            Event::End(TagEnd::Table | TagEnd::CodeBlock) => {
+            Event::End(TagEnd::CodeBlock) => {
                 out.push(e);
                 out.push(Event::InlineHtml(CowStr::from("</div>\n")));
             }
@@ -160,21 +155,6 @@ fn keep_punctuation(events: Vec<Event<'_>>) -> Vec<Event<'_>> {
         )));
         if punct < text.len() {
             out.push(Event::Text(CowStr::from(text[punct..].to_string())));
-        }
-    }
-    out
-}
-
-/// Text for HTML: `&`, `<`, `>` and `"` escaped.
-fn escape_text(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            c => out.push(c),
         }
     }
     out
@@ -310,7 +290,18 @@ fn convert_event(event: Event<'_>) -> Result<Event<'_>, MathError> {
             }
         }
         Event::DisplayMath(latex) => {
-            let mathml = latex_to_mathml(&latex, true)?;
+            let pieces = side_by_side(&latex);
+            let mathml = if pieces.len() > 1 {
+                // Formulas side by side wrap onto the next line where the column is too
+                // narrow for them, rather than one scrolling the other out of sight.
+                let row = pieces
+                    .iter()
+                    .map(|p| latex_to_mathml(p, true))
+                    .collect::<Result<String, _>>()?;
+                format!("<span class=\"math-row\">{row}</span>")
+            } else {
+                latex_to_mathml(&latex, true)?
+            };
             Event::InlineHtml(CowStr::from(format!(
                 "<span class=\"{DISPLAY_CLASS}\">{mathml}</span>"
             )))
@@ -331,6 +322,47 @@ fn convert_event(event: Event<'_>) -> Result<Event<'_>, MathError> {
         }
         other => other,
     })
+}
+
+/// The formulas of a display set side by side with `\quad` or `\qquad` at its top level (not
+/// inside braces, an environment or a `\left…\right` pair), each with the punctuation before
+/// its gap: `R_x = …, \quad R_y = …` is `R_x = …,` and `R_y = …`. One piece when there is no
+/// such gap.
+fn side_by_side(latex: &str) -> Vec<&str> {
+    let bytes = latex.as_bytes();
+    let (mut depth, mut pieces, mut from, mut i) = (0i32, Vec::new(), 0, 0);
+    while i < bytes.len() {
+        match bytes[i] {
+            b'{' => depth += 1,
+            b'}' => depth -= 1,
+            b'\\' => {
+                let name_len = latex[i + 1..]
+                    .find(|c: char| !c.is_ascii_alphabetic())
+                    .unwrap_or(latex.len() - i - 1);
+                let name = &latex[i + 1..i + 1 + name_len];
+                match name {
+                    // `\{`, `\\` …: a one-character command.
+                    "" => i += 1,
+                    "begin" | "left" => depth += 1,
+                    "end" | "right" => depth -= 1,
+                    "quad" | "qquad" if depth == 0 => {
+                        pieces.push(latex[from..i].trim());
+                        from = i + 1 + name_len;
+                    }
+                    _ => {}
+                }
+                i += name_len;
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+    pieces.push(latex[from..].trim());
+    pieces.retain(|p| !p.is_empty());
+    if pieces.len() < 2 || depth != 0 {
+        return vec![latex];
+    }
+    pieces
 }
 
 /// The first `$` that pulldown-cmark did not read as the start or end of a formula (an
@@ -682,6 +714,98 @@ mod tests {
             html.starts_with("<p>See\n<span class=\"math-display scroll\"><math"),
             "{html}"
         );
+    }
+
+    #[test]
+    fn wide_tables_are_stacked_with_their_labels_and_narrow_ones_are_not() {
+        // (Markdown, stacked)
+        let cases: &[(&str, bool)] = &[
+            (
+                "| a | b |\n|---|---|\n| a long cell of text, longer than a phone's line | 2 |\n",
+                false,
+            ),
+            ("| i | a | d |\n|---|---|---|\n| 1 | 0 | 0 |\n", false),
+            (
+                "| Robot | Joints | Source |\n|---|---|---|\n| SCARA | 4: RRPR | Spong, ch. 3 |\n",
+                true,
+            ),
+        ];
+        for &(md, stack) in cases {
+            let html = markdown_to_html(md).unwrap();
+            let class = if stack {
+                "table scroll stack"
+            } else {
+                "table scroll"
+            };
+            assert!(
+                html.starts_with(&format!("<div class=\"{class}\"><table>")),
+                "{html}"
+            );
+            assert_eq!(html.contains("cell-label"), stack, "{html}");
+        }
+        let html = markdown_to_html(
+            "| Joint | $z$ | Source |\n|---|---|---|\n| 1 | $[0, 0, 1]^T$ | the course notes |\n",
+        )
+        .unwrap();
+        assert!(
+            html.contains("<td><span class=\"cell-label\">Joint</span><span class=\"cell-value\">1</span></td>"),
+            "{html}"
+        );
+        // A header of math is the label as math.
+        assert!(
+            html.contains("<td><span class=\"cell-label\"><math display=\"inline\"><mi>z</mi></math></span><span class=\"cell-value\"><math"),
+            "{html}"
+        );
+        assert_eq!(html.matches("<th>").count(), 3, "{html}");
+    }
+
+    #[test]
+    fn devanagari_is_marked_as_hindi_outside_images_and_code() {
+        let html = markdown_to_html(
+            "> \"बीच में घूमने से sin का sign change होगा\" — the sine\n\n![पहले](x.svg)\n\n```\nपहले\n```\n",
+        )
+        .unwrap();
+        assert!(
+            html.contains("\"<span lang=\"hi\">बीच में घूमने से</span> sin <span lang=\"hi\">का</span> sign change <span lang=\"hi\">होगा</span>\" — the sine"),
+            "{html}"
+        );
+        assert!(html.contains("alt=\"पहले\""), "{html}");
+        assert!(html.contains("<code>पहले\n</code>"), "{html}");
+        assert_eq!(html.matches("lang=\"hi\"").count(), 3, "{html}");
+    }
+
+    #[test]
+    fn formulas_side_by_side_are_typeset_apart() {
+        // (LaTeX, its pieces)
+        let cases: &[(&str, &[&str])] = &[
+            (
+                "R_x = \\begin{bmatrix} a \\quad b \\end{bmatrix}, \\quad R_y = y",
+                &[
+                    "R_x = \\begin{bmatrix} a \\quad b \\end{bmatrix},",
+                    "R_y = y",
+                ],
+            ),
+            (
+                "A c_1 = C, \\qquad A = 1, \\quad B = 2",
+                &["A c_1 = C,", "A = 1,", "B = 2"],
+            ),
+            (
+                "\\left( a \\quad b \\right) = \\text{x \\quad y}",
+                &["\\left( a \\quad b \\right) = \\text{x \\quad y}"],
+            ),
+            ("\\{ a \\quad b", &["\\{ a", "b"]),
+            ("x \\quadrant", &["x \\quadrant"]),
+            ("\\quad x", &["\\quad x"]),
+        ];
+        for &(latex, pieces) in cases {
+            assert_eq!(side_by_side(latex), pieces, "{latex}");
+        }
+        let html = markdown_to_html("$$\nR_x = 1, \\quad R_y = 2\n$$\n").unwrap();
+        assert!(
+            html.starts_with("<div class=\"math-display scroll\"><span class=\"math-row\"><math display=\"block\">"),
+            "{html}"
+        );
+        assert_eq!(html.matches("<math").count(), 2, "{html}");
     }
 
     #[test]
