@@ -1032,7 +1032,7 @@ fn line_len(cell: &str) -> usize {
                 continue;
             }
             b'{' | b'}' | b'$' | b'^' | b'_' => {}
-            c if c >= 0x80 && c < 0xC0 => {}
+            c if (0x80..0xC0).contains(&c) => {}
             _ => n += 1,
         }
         i += 1;
