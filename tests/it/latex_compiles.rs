@@ -231,7 +231,20 @@ fn the_book_prints_with_lualatex() {
         runs.len()
     );
     let words: std::collections::BTreeSet<&str> = runs.iter().flat_map(|r| r.split(' ')).collect();
-    let absent: Vec<&&str> = words.iter().filter(|w| !text.contains(**w)).collect();
+    // pdftotext puts a space inside a word after some shaped clusters (`फ्रे म` for फ्रेम): a
+    // space between two Devanagari letters is no word break there.
+    let deva = |c: char| ('\u{900}'..='\u{97f}').contains(&c);
+    let chars: Vec<char> = text.chars().collect();
+    let squeezed: String = (0..chars.len())
+        .filter(|&i| {
+            !(chars[i] == ' '
+                && i > 0
+                && deva(chars[i - 1])
+                && chars.get(i + 1).is_some_and(|&c| deva(c)))
+        })
+        .map(|i| chars[i])
+        .collect();
+    let absent: Vec<&&str> = words.iter().filter(|w| !squeezed.contains(**w)).collect();
     assert!(
         absent.is_empty(),
         "Devanagari not in the PDF's text: {absent:?}"
