@@ -349,8 +349,8 @@ pub fn markdown(set: &PracticeSet, lang: Lang) -> Result<String, PracticeError> 
 }
 
 /// The most bytes the HTML page of a set takes without its questions (the layout, the
-/// stylesheet, the headings): about 9,000, measured.
-pub const HTML_PAGE_BYTES: usize = 10_000;
+/// stylesheet with its phone layout, the headings): about 11,200, measured.
+pub const HTML_PAGE_BYTES: usize = 13_000;
 
 /// The most bytes one question of a topic adds to the HTML page of a set (its statement,
 /// choices, answer and worked solution as MathML, its figures inline): the largest of 1,200

@@ -636,7 +636,7 @@ fn check_finds_lessons_and_solve_prints_one() {
     assert!(text(&o.stdout).contains("&= R_z(a + b)"));
     let o = run(&["solve", page.to_str().unwrap(), "--format", "html"]);
     assert!(o.status.success(), "{}", text(&o.stderr));
-    assert!(text(&o.stdout).contains("<span class=\"figure\""));
+    assert!(text(&o.stdout).contains("<span class=\"figure scroll\""));
 }
 
 #[test]

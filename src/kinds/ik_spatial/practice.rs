@@ -32,7 +32,7 @@ impl Practised for IkSpatial {
         shown: Shown::Joints,
         answer: "angles",
         multiple_choice: true,
-        html_bytes: 95_000,
+        html_bytes: 116_000,
     }];
 }
 
