@@ -1015,6 +1015,10 @@ mod tests {
             ("\\section{x} \\input{y}", Context::Page),
             ("\\begin{filecontents}", Context::Page),
             ("a\rb", Context::Page),
+            ("\\kxdisplay{\\input{y}}", Context::Page),
+            ("\\kxdisplay x", Context::Page),
+            ("\\kxwide{x}{\\kxdisplay{\\openout}}", Context::Page),
+            ("\\kxdisplay{x}", Context::Text),
         ];
         for (latex, context) in cases {
             assert!(audit(latex, context).is_err(), "{latex} ({context:?})");
@@ -1027,6 +1031,10 @@ mod tests {
             ),
             (
                 "\\section{x}\n\\[\n\\begin{bmatrix} a & b \\end{bmatrix}\n\\]\na & b \\\\",
+                Context::Page,
+            ),
+            (
+                "\\kxwide{\nx = a + b\n}{\n\\kxdisplay{\nx = a\n}\n} \\kxfit{$x$}",
                 Context::Page,
             ),
         ] {

@@ -45,7 +45,19 @@ pub(super) const PAGE_COMMANDS: &[&str] = &[
     "medskip",
     "hrule",
     "small",
+    "par",
+    "allowbreak",
+    "begingroup",
+    "endgroup",
+    "dimexpr",
+    "tabcolsep",
+    "relax",
+    "kxfit",
 ];
+
+/// The page's display-math commands (the preamble's `\kxdisplay{…}` and `\kxwide{…}{…}`),
+/// whose first argument is math, read as math.
+pub(super) const PAGE_DISPLAY_COMMANDS: &[&str] = &["kxdisplay", "kxwide"];
 
 /// The environments of the page structure.
 pub(super) const PAGE_ENVIRONMENTS: &[&str] = &[
@@ -55,6 +67,7 @@ pub(super) const PAGE_ENVIRONMENTS: &[&str] = &[
     "longtable",
     "flushleft",
     "center",
+    "kxcode",
 ];
 
 #[derive(Clone, Copy, PartialEq, Eq)]
@@ -102,7 +115,7 @@ pub fn audit(latex: &str, context: Context) -> Result<(), String> {
                         CONTROL_SYMBOLS.contains(&s)
                             || (s == ']' && frames.last() == Some(&Frame::Display))
                     } else {
-                        "&%#_{}$".contains(s) || (page && (s == '\\' || s == '['))
+                        "&%#_{}$".contains(s) || (page && (s == '\\' || s == '[' || s == ' '))
                     };
                     if !ok {
                         return bad(i, &format!("the control symbol `\\{s}`"));
@@ -138,6 +151,14 @@ pub fn audit(latex: &str, context: Context) -> Result<(), String> {
                         return bad(i, &format!("`\\{name}{{{arg}}}`"));
                     }
                     i = end + 1 + close + 1;
+                    continue;
+                }
+                if !math && page && PAGE_DISPLAY_COMMANDS.contains(&name) {
+                    if !latex[end..].starts_with('{') {
+                        return bad(i, &format!("`\\{name}` without its argument"));
+                    }
+                    frames.push(Frame::Brace(true));
+                    i = end + 1;
                     continue;
                 }
                 if !math {
