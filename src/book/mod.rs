@@ -84,6 +84,10 @@ pub(crate) fn assemble(
     let mut chapters = Vec::new();
     let mut verified = Vec::new();
     let mut lessons = 0;
+    // The answer pages of every practice chapter, a chapter of their own after the last one:
+    // a question set's "next" page is the next set (or the next chapter), and an answer is one
+    // deliberate click away, by the link under its question.
+    let mut answer_pages = Vec::new();
     for (i, ch) in config.chapters.iter().enumerate() {
         let field = format!("chapter[{}].folder", i + 1);
         let dir = problems.join(&ch.folder);
@@ -101,13 +105,14 @@ pub(crate) fn assemble(
                     .hint("name another folder for the practice chapter, or remove `practice`")
                     .into());
             }
-            let (pages, details) =
+            let (pages, answers, details) =
                 practice_pages(pc, &dir, &ch.folder, templates, lang, solve, &mut files)?;
             verified.extend(details);
             chapters.push(Chapter {
                 title: ch.title.clone(),
                 pages,
             });
+            answer_pages.extend(answers);
             continue;
         }
         if !dir.is_dir() {
@@ -157,6 +162,12 @@ pub(crate) fn assemble(
         chapters.push(Chapter {
             title: ch.title.clone(),
             pages,
+        });
+    }
+    if !answer_pages.is_empty() {
+        chapters.push(Chapter {
+            title: Words::new(Msg::PracticeAnswersChapter).say(lang),
+            pages: answer_pages,
         });
     }
 
@@ -267,8 +278,8 @@ pub(crate) fn assemble(
 /// the answer (the right choice and the mistake behind each wrong one) after the statement and
 /// a link back to the set. Every question of a set links to its answer page.
 ///
-/// The pages of a practice chapter, in reading order (each set, then its answers), with the
-/// verification details of the answer pages.
+/// The question-set pages of a practice chapter (a set a topic), its answer pages (in the
+/// sets' order), and the verification details of the answer pages.
 fn practice_pages(
     pc: &config::PracticeConfig,
     dir: &Path,
@@ -277,8 +288,9 @@ fn practice_pages(
     lang: Lang,
     solve: &dyn Fn(&Problem) -> Result<Solution, SolveError>,
     files: &mut BTreeMap<String, Vec<u8>>,
-) -> Result<(Vec<SitePage>, Vec<verification::Details>), BuildError> {
+) -> Result<(Vec<SitePage>, Vec<SitePage>, Vec<verification::Details>), BuildError> {
     let mut pages = Vec::new();
+    let mut all_answers = Vec::new();
     let mut details = Vec::new();
     for &topic in &pc.topics {
         let name = topic.name();
@@ -379,9 +391,9 @@ fn practice_pages(
             figures: Vec::new(),
             typeset: Some(typeset),
         });
-        pages.extend(answers);
+        all_answers.extend(answers);
     }
-    Ok((pages, details))
+    Ok((pages, all_answers, details))
 }
 
 pub use site::MAX_PAGE_BYTES;
