@@ -24,8 +24,9 @@
 //! joint angles ([`end_effector`]) where the bases differ.
 //!
 //! A conversion is refused, with a located error (exit 2), for a file of a kind without a DH
-//! table (only dh-forward and jacobian files have one), and for a file already in the target
-//! convention (nothing to convert).
+//! table (only dh-forward and jacobian files have one), for a file already in the target
+//! convention (nothing to convert), and for a file whose kind refuses the converted table
+//! (the table alone, as a dh-forward file, proven to give the same end effector first).
 
 mod ends;
 mod error;
@@ -320,11 +321,58 @@ pub fn convert(file: &str, text: &str, to: Convention) -> Result<Converted, Conv
         }
     }
     // The proof: the converted file loads and gives the same end effector (and Jacobian).
-    let back = crate::kinds::parse(&name, &out).map_err(|d| ConvertError::Disproved {
-        file: file.to_string(),
-        what: "problem: it does not load",
-        detail: d.to_string(),
-    })?;
+    let back = match crate::kinds::parse(&name, &out) {
+        Ok(back) => back,
+        Err(d) => {
+            // The converted table alone (a dh-forward file): when it loads and gives the same
+            // end effector, the conversion is right and the file's kind refuses the converted
+            // table (an ik-spatial arm outside the methods in that convention): bad input.
+            let alone = write_toml(
+                &title,
+                "dh-forward",
+                &statement,
+                r.name.as_deref(),
+                to,
+                base.as_ref(),
+                tool.as_ref(),
+                &links,
+                None,
+            );
+            let proven = crate::kinds::parse(&name, &alone)
+                .ok()
+                .is_some_and(|t| same(file, &problem, &t).is_ok());
+            if !proven {
+                return Err(ConvertError::Disproved {
+                    file: file.to_string(),
+                    what: "problem: it does not load",
+                    detail: d.to_string(),
+                });
+            }
+            let kind = raw.kind.get_ref();
+            let mut e = src
+                .error(
+                    robot.span(),
+                    format!(
+                        "the table converts to the {} convention (its end effector proven the same), but a file of kind `{kind}` with that table is refused",
+                        word(to)
+                    ),
+                )
+                .note("refused", d.message.clone())
+                .field("robot")
+                .expected(format!(
+                    "a table that `{kind}` also takes in the {} convention",
+                    word(to)
+                ))
+                .hint(format!(
+                    "keep the {} table, or convert the [robot] table alone in a dh-forward file",
+                    word(chain.convention)
+                ));
+            if let Some(f) = d.field.as_ref().filter(|f| f.as_str() != "robot") {
+                e = e.note("converted", format!("{f} of the converted table"));
+            }
+            return Err(e.into());
+        }
+    };
     same(file, &problem, &back)?;
     Ok(Converted {
         text: out,

@@ -2,11 +2,11 @@
 //! to the other DH convention keeps its target and values, and the two files, solved through the
 //! CLI, give the same solution sets: the same count, and each joint vector of one matched by
 //! one of the other, revolute joints mod 2π, to 10⁻⁹.
-//!
-//! Two arms are refused: the KUKA KR5 and the ABB IRB 140 have a shoulder offset a1, which the
-//! modified table puts after frame 1, and the method measures the wrist centre's distance from
-//! frame 1's origin, which then depends on θ2 (the converted file is refused with the method's
-//! reason; the conversion itself is proven, only its solution is not derived).
+//! The KUKA KR5 and the ABB IRB 140 have a shoulder offset a1, which the modified table puts in
+//! the row of joint 2, off frame 1's origin: their reach is measured from the origin of frame 2
+//! there. A table whose converted form the method does not cover (axes 1 and 2 at 60°, in the
+//! modified convention along no axis of frame 1) is refused, exit 2, located at `[robot]`, and
+//! nothing is written.
 
 use serde_json::Value;
 
@@ -50,7 +50,6 @@ fn every_bundled_arm_converted_has_the_same_solutions() {
     let dir = tempfile::tempdir().expect("a temporary folder");
     let files = toml_files(&root().join("problems/ik-spatial"));
     let mut standard = 0;
-    let refused = ["30-kuka-kr5.toml", "31-abb-irb140.toml"];
     for path in &files {
         let text = std::fs::read_to_string(path).expect("read");
         let modified = text.contains("convention = \"modified\"");
@@ -59,12 +58,6 @@ fn every_bundled_arm_converted_has_the_same_solutions() {
         let out = dir.path().join(path.file_name().expect("a name"));
         let (p, o) = (path.to_str().expect("UTF-8"), out.to_str().expect("UTF-8"));
         let c = run(&["convert", p, "--to", to, "-o", o]);
-        if refused.iter().any(|r| p.ends_with(r)) {
-            let err = String::from_utf8_lossy(&c.stderr);
-            assert_ne!(c.status.code(), Some(0), "{p}");
-            assert!(err.contains("has no closed form here"), "{p}: {err}");
-            continue;
-        }
         assert_eq!(
             c.status.code(),
             Some(0),
@@ -92,4 +85,50 @@ fn every_bundled_arm_converted_has_the_same_solutions() {
         }
     }
     assert!(standard >= 5, "{standard} standard files");
+}
+
+#[test]
+fn a_table_the_method_does_not_cover_after_converting_is_refused_and_located() {
+    // The KR5 with axes 1 and 2 at 60°: its standard table is solved (the component of the
+    // wrist centre along axis 2 is frame 1's z), its modified one is not.
+    let text =
+        std::fs::read_to_string(root().join("problems/ik-spatial/30-kuka-kr5.toml")).expect("read");
+    let skew = text.replacen(
+        "alpha = \"-pi/2\"\nd = \"0.4\"",
+        "alpha = \"-60deg\"\nd = \"0.4\"",
+        1,
+    );
+    assert_ne!(skew, text);
+    let dir = tempfile::tempdir().expect("a temporary folder");
+    let path = dir.path().join("skew.toml");
+    std::fs::write(&path, &skew).expect("written");
+    let p = path.to_str().expect("UTF-8");
+    let c = run(&["check", p]);
+    assert_eq!(
+        c.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&c.stderr)
+    );
+    let out = dir.path().join("out.toml");
+    let c = run(&[
+        "convert",
+        p,
+        "--to",
+        "modified",
+        "-o",
+        out.to_str().expect("UTF-8"),
+    ]);
+    let err = String::from_utf8_lossy(&c.stderr);
+    assert_eq!(c.status.code(), Some(2), "{err}");
+    for says in [
+        "skew.toml:9:1",
+        "= field: robot\n",
+        "a file of kind `ik-spatial` with that table is refused",
+        "no component of the wrist centre in frame 1 is free of theta2 and theta3",
+        "a multiple of 90°",
+    ] {
+        assert!(err.contains(says), "{says}: {err}");
+    }
+    assert!(!out.exists(), "a refused conversion writes nothing");
 }

@@ -240,7 +240,12 @@ pub(super) fn arm_joints(cx: &mut Ctx, u: &[Var], joints: &mut Vec<Var>, rest: &
     };
     let kv = cx.ks.clone();
     let mut out = Vec::new();
-    let n = Expr::add(u.iter().map(|x| square(v(*x))).collect());
+    // |u − centre|², the centre on axis 2 (frame 1's origin, or a modified table's shoulder).
+    let mut from = Vec::with_capacity(3);
+    for (x, c) in u.iter().zip(&two.centre) {
+        from.push(if c.is_zero() { v(*x) } else { sub(v(*x), cx.poly(c)?) });
+    }
+    let n = Expr::add(from.into_iter().map(square).collect());
     let third = arm.joints[2].clone();
     let (roots_body, disc, tol, root): (Vec<Stmt>, Var, f64, Var);
     let mut at3 = Vec::new();

@@ -261,7 +261,11 @@ fn refusal(src: &Source, robot: &Robot, span: Range<usize>, r: Refusal) -> Diagn
                 .hint("a fixed mounting or flange is [robot.base] or [robot.tool], not a row of the table")
         }
         Refusal::Methods(fs) => {
-            let first = fs.iter().find(|f| f.at.is_some()).unwrap_or(&fs[0]);
+            // A spherical wrist whose arm fails names that; else the first condition a field of
+            // the table breaks.
+            let first = (fs.iter().find(|f| f.wrist_met))
+                .or_else(|| fs.iter().find(|f| f.at.is_some()))
+                .unwrap_or(&fs[0]);
             let (place, field) = at(first);
             let says: Vec<String> = fs.iter().map(|f| f.message.clone()).collect();
             src.error(

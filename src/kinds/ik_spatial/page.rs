@@ -357,8 +357,11 @@ fn reach_step(
     let arm = &p.arm;
     let prismatic = matches!(arm.two.reading, Norm::Prismatic { .. });
     let point = if planar { "\\mathbf{u}" } else { "{}^{1}\\mathbf{p}_c" };
+    let centred = !s.centre.is_empty();
     let mut blocks = vec![Block::Text(
-        Words::new(if planar {
+        Words::new(if centred {
+            Msg::IksReachIntroCentre
+        } else if planar {
             Msg::IksReachIntroPlanar
         } else {
             Msg::IksReachIntro
@@ -366,6 +369,12 @@ fn reach_step(
         .with("q2", q[1].clone())
         .with("q3", q[2].clone()),
     )];
+    if centred {
+        let col = column(&s.centre.iter().map(tex).collect::<Vec<_>>());
+        blocks.push(Block::Math(format!(
+            "\\mathbf{{s}} = {{}}^{{1}}\\mathbf{{p}}_{{2}} = {col}"
+        )));
+    }
     let (form, formula) = if prismatic {
         (
             format!("K_0 + K_1 {q3} + K_2 {q3}^2", q3 = q[2]),
@@ -383,10 +392,11 @@ fn reach_step(
             ),
         )
     };
+    let from = if centred { " - \\mathbf{s}" } else { "" };
     let lhs = if planar {
-        "N = |\\mathbf{u}|^2".to_string()
+        format!("N = |\\mathbf{{u}}{from}|^2")
     } else {
-        format!("N = |{point}|^2 = {}", tex(&s.lhs_norm))
+        format!("N = |{point}{from}|^2 = {}", tex(&s.lhs_norm))
     };
     blocks.push(Block::Math(format!(
         "{lhs} = {form}, \\qquad K_0 = {}, \\quad K_1 = {}, \\quad K_2 = {}",

@@ -194,10 +194,11 @@ fn point_vec(p: &[Val; 3]) -> Vector3<f64> {
     float3(p)
 }
 
-/// The reach problem of the two arm joints at the point `u` (in frame 1).
+/// The reach problem of the two arm joints at the point `u` (in frame 1): N, its squared
+/// distance from the centre on axis 2.
 fn reach_step(arm: &Arm, env: &Env, u: [Val; 3], scale: f64) -> ReachStep {
     let two = &arm.two;
-    let n = u[0].square().add(&u[1].square()).add(&u[2].square());
+    let n = two.distance_squared(&u, env);
     let k = two.norm_coefficients(env);
     let roots = match &two.reading {
         Norm::Revolute { .. } => {

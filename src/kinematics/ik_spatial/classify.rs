@@ -92,6 +92,10 @@ pub(crate) struct Failed {
     pub(crate) method: Option<Method>,
     pub(crate) message: String,
     pub(crate) at: Option<(usize, &'static str)>,
+    /// The spherical wrist's conditions hold and the arm's position problem fails: the
+    /// condition a refusal names first (located at `[robot]` when no field is to blame), the
+    /// other method's being beside the point.
+    pub(crate) wrist_met: bool,
 }
 
 /// Why a table has no closed form here: the first condition each method fails.
@@ -169,6 +173,7 @@ pub(crate) fn classify(chain: &Chain) -> Result<Arm, Refusal> {
                 k + 1
             ),
             at: Some((k, "joint")),
+            wrist_met: false,
         }));
     }
     if n != 6 {
@@ -178,6 +183,7 @@ pub(crate) fn classify(chain: &Chain) -> Result<Arm, Refusal> {
                 "the arm has {n} joints; ik-spatial solves arms of six (three for the position, three for the orientation)"
             ),
             at: None,
+            wrist_met: false,
         }));
     }
     let prismatic: Vec<bool> = chain
@@ -274,6 +280,17 @@ fn fail(method: Method, message: String, at: Option<(usize, &'static str)>) -> A
         method: Some(method),
         message,
         at,
+        wrist_met: false,
+    })
+}
+
+/// A condition of the spherical wrist's position problem that fails, its wrist being one.
+fn fail_arm(message: String) -> Attempt {
+    Attempt::Failed(Failed {
+        method: Some(Method::SphericalWrist),
+        message,
+        at: None,
+        wrist_met: true,
     })
 }
 
@@ -297,7 +314,7 @@ fn name(q: &Symbol) -> String {
 fn two_joint_message(e: &TwoJointError, q2: &Symbol, q3: &Symbol) -> String {
     match e {
         TwoJointError::NormDepends => format!(
-            "the squared distance of the point from frame 1 still depends on {}, so {} cannot be found from it",
+            "the squared distance of the point from frame 1's origin (and from any frame origin on axis 2) still depends on {}, so {} cannot be found from it",
             name(q2),
             name(q3)
         ),
@@ -311,6 +328,20 @@ fn two_joint_message(e: &TwoJointError, q2: &Symbol, q3: &Symbol) -> String {
         ),
         TwoJointError::TooLarge(t) => t.to_string(),
     }
+}
+
+/// The points fixed in frame 1 that the arm's reach may be measured from: frame 1's origin
+/// (on axis 2 in a standard table), then the origin of frame 2 where joint 2 does not move it
+/// (¹p₂ free of q2: a point of axis 2; in a modified table, the shoulder offset a₁ along x₁
+/// and d₂ along axis 2). A point the second joint turns about keeps its distance from every
+/// point of that joint's axis; [`TwoJoint::find`] proves it for the centre it takes.
+fn centres(links: &[Matrix<Poly>], q2: &Symbol) -> Vec<[Poly; 3]> {
+    let mut out = vec![origin()];
+    let p2 = position(&links[1]);
+    if p2.iter().all(|p| !mentions(p, q2)) && p2.iter().any(|p| !p.is_zero()) {
+        out.push(p2);
+    }
+    out
 }
 
 /// The spherical wrist, or the first condition that does not hold.
@@ -408,20 +439,34 @@ fn spherical(
     let lhs = apply(&inverse(&links[0])?, &wrist_symbols())?;
     let rhs = apply(&product(&[&links[1], &links[2]])?, &local)?;
     let Some(shoulder) = Shoulder::find(&q[0], lhs, rhs, &q[1..3]) else {
-        return Err(fail(
-            m,
-            format!(
-                "no component of the wrist centre in frame 1 is free of {} and {}: {} cannot be found first",
-                name(&q[1]),
-                name(&q[2]),
-                name(&q[0])
-            ),
-            None,
-        ));
+        // A modified table's axis 2 is the z axis of frame 2: along no axis of frame 1 unless
+        // the twist α₁ in joint 2's row is a multiple of 90°.
+        let r12 = rotation(&links[1]);
+        let skew = conv == Convention::Modified
+            && (0..3).filter(|&i| !r12.get(i, 2).is_zero()).count() > 1;
+        let why = if skew {
+            " (a modified table's axis 2 is along an axis of frame 1 only when the twist in joint 2's row is a multiple of 90°; the standard table has it)"
+        } else {
+            ""
+        };
+        return Err(fail_arm(format!(
+            "no component of the wrist centre in frame 1 is free of {} and {}: {} cannot be found first{why}",
+            name(&q[1]),
+            name(&q[2]),
+            name(&q[0])
+        )));
     };
     tally.add(&[&shoulder.lhs[shoulder.k], &shoulder.rhs[shoulder.k]]);
-    let two = TwoJoint::find(&q[1], &q[2], prismatic[2], shoulder.rhs.clone(), shoulder.k)
-        .map_err(|e| fail(m, two_joint_message(&e, &q[1], &q[2]), None))?;
+    let centres = centres(links, &q[1]);
+    let two = TwoJoint::find(
+        &q[1],
+        &q[2],
+        prismatic[2],
+        shoulder.rhs.clone(),
+        shoulder.k,
+        &centres,
+    )
+    .map_err(|e| fail_arm(two_joint_message(&e, &q[1], &q[2])))?;
     tally.add(&[&two.norm, &two.rhs[two.rows[0]], &two.rhs[two.rows[1]]]);
     let point = FixedPoint { in_last, local };
     let wrist = WristPart::Spherical { r36, euler, lined };
@@ -582,7 +627,7 @@ fn parallel(
             None,
         ));
     };
-    let two = TwoJoint::find(&q[1], &q[2], false, in1, k)
+    let two = TwoJoint::find(&q[1], &q[2], false, in1, k, &centres(links, &q[1]))
         .map_err(|e| fail(m, two_joint_message(&e, &q[1], &q[2]), None))?;
     tally.add(&point.iter().collect::<Vec<_>>());
     tally.add(&[&two.norm, &two.rhs[two.rows[0]], &two.rhs[two.rows[1]]]);

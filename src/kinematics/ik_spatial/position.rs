@@ -210,14 +210,18 @@ pub(crate) enum Norm {
     Prismatic { k: [Poly; 3] },
 }
 
-/// Two joints (the 2nd and 3rd) that move a point in frame 1: its squared norm depends on the
-/// 3rd joint only, and two of its components are linear in the cosine and sine of the 2nd.
+/// Two joints (the 2nd and 3rd) that move a point in frame 1: its squared distance from a
+/// point of axis 2 fixed in frame 1 (the centre) depends on the 3rd joint only, and two of its
+/// components are linear in the cosine and sine of the 2nd.
 #[derive(Clone, Debug)]
 pub(crate) struct TwoJoint {
     /// The point in frame 1 in the two joints, and the component they cannot change.
     pub(crate) rhs: [Poly; 3],
     pub(crate) k: usize,
-    /// Σ rhs_i², canonical, and its reading.
+    /// The centre in frame 1: frame 1's origin (zero), or the origin of frame 2 where frame 1's
+    /// is off axis 2 (a modified table's shoulder offset a₁ along x₁).
+    pub(crate) centre: [Poly; 3],
+    /// Σ (rhs_i − centre_i)², canonical, and its reading.
     pub(crate) norm: Poly,
     pub(crate) reading: Norm,
     /// The two other components: rhs_i = P·cos q + Q·sin q + R in the first joint.
@@ -226,18 +230,29 @@ pub(crate) struct TwoJoint {
 }
 
 impl TwoJoint {
-    /// Reads the shape, checked exactly; `Err` says what does not hold.
+    /// Reads the shape, checked exactly, with the first of the `centres` (points fixed in
+    /// frame 1) from which the squared distance is free of the first joint; `Err` says what
+    /// does not hold (for the first centre where none is).
     pub(crate) fn find(
         first: &Symbol,
         second: &Symbol,
         second_prismatic: bool,
         rhs: [Poly; 3],
         k: usize,
+        centres: &[[Poly; 3]],
     ) -> Result<TwoJoint, TwoJointError> {
-        let norm = norm_squared(&rhs).map_err(TwoJointError::TooLarge)?;
-        if mentions(&norm, first) {
-            return Err(TwoJointError::NormDepends);
+        let mut chosen = None;
+        for c in centres {
+            let from: [Poly; 3] = std::array::from_fn(|i| rhs[i].sub(&c[i]));
+            let norm = norm_squared(&from).map_err(TwoJointError::TooLarge)?;
+            if !mentions(&norm, first) {
+                chosen = Some((c.clone(), norm));
+                break;
+            }
         }
+        let Some((centre, norm)) = chosen else {
+            return Err(TwoJointError::NormDepends);
+        };
         let reading = if second_prismatic {
             Norm::Prismatic {
                 k: split_quadratic(&norm, second).ok_or(TwoJointError::NormShape)?,
@@ -259,11 +274,33 @@ impl TwoJoint {
         Ok(TwoJoint {
             rhs,
             k,
+            centre,
             norm,
             reading,
             rows,
             linear,
         })
+    }
+
+    /// Whether the centre is frame 1's origin.
+    pub(crate) fn from_origin(&self) -> bool {
+        self.centre.iter().all(Poly::is_zero)
+    }
+
+    /// The squared distance of the point `u` (in frame 1, at numbers) from the centre.
+    pub(crate) fn distance_squared(&self, u: &[Val; 3], env: &Env) -> Val {
+        let d: Vec<Val> = u
+            .iter()
+            .zip(&self.centre)
+            .map(|(x, c)| {
+                if c.is_zero() {
+                    x.clone()
+                } else {
+                    x.sub(&env.eval(c))
+                }
+            })
+            .collect();
+        d[0].square().add(&d[1].square()).add(&d[2].square())
     }
 
     /// The coefficients of the norm's reading at numbers.

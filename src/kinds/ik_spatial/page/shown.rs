@@ -94,7 +94,9 @@ pub(super) struct Shown {
     pub(super) a: Expr,
     pub(super) b: Expr,
     pub(super) c: Expr,
+    /// |lhs − centre|², and the centre (empty when it is frame 1's origin).
     pub(super) lhs_norm: Expr,
+    pub(super) centre: Vec<Expr>,
     pub(super) k: [Expr; 3],
     pub(super) linear: Vec<[Expr; 3]>,
     /// Each linear row as P·c2 + Q·s2 + R, the zero parts left out.
@@ -151,6 +153,7 @@ pub(super) fn shown(p: &IkSpatial) -> Shown {
             )
         }
     };
+    let from_centre: [Poly; 3] = std::array::from_fn(|i| sh.lhs[i].sub(&arm.two.centre[i]));
     let q2 = crate::algebra::angle::AngleForm::symbol(arm.joints[1].clone());
     let linear: Vec<[Expr; 3]> = arm
         .two
@@ -177,7 +180,12 @@ pub(super) fn shown(p: &IkSpatial) -> Shown {
         a: c(&sh.a),
         b: c(&sh.b),
         c: c(&sh.c),
-        lhs_norm: c(&norm_squared(&sh.lhs).expect("small")),
+        lhs_norm: c(&norm_squared(&from_centre).expect("small")),
+        centre: if arm.two.from_origin() {
+            Vec::new()
+        } else {
+            cs(&arm.two.centre)
+        },
         k: [c(&k[0]), c(&k[1]), c(&k[2])],
         linear,
         linear_rhs,
@@ -201,6 +209,7 @@ impl Shown {
             &self.row14,
             &self.target_row,
             &self.v4,
+            &self.centre,
         ] {
             v.extend(x.iter());
         }

@@ -163,7 +163,8 @@ pub(crate) struct Solution {
 /// The arm's reach problem at one root of joint 1: |point|² = N against the norm's reading.
 #[derive(Clone, Debug)]
 pub(crate) struct ReachStep {
-    /// The point in frame 1 at these numbers, and N = its squared norm.
+    /// The point in frame 1 at these numbers, and N = its squared distance from the centre
+    /// (frame 1's origin, or a point of axis 2).
     pub(crate) point: [Val; 3],
     pub(crate) n: Val,
     /// K0, K1, K2 at the numbers.
