@@ -1,7 +1,7 @@
 //! Code export of six-joint inverse kinematics (`kinematex codegen` on an ik-spatial file): for
 //! every bundled six-joint arm the methods cover (the robot library's PUMA 560 in both
-//! conventions, Stanford arm, KUKA KR5, ABB IRB 140, UR3, UR5, UR10, the PUMA with a base and a
-//! tool frame, and the PUMA with its lengths named `lambda`, `double` and `fn`), the solver is generated once per language and run once on 200 poses made
+//! conventions, Stanford arm, KUKA KR5 and ABB IRB 140 (each also converted to the modified
+//! convention), UR3, UR5, UR10, the PUMA with a base and a tool frame, and the PUMA with its lengths named `lambda`, `double` and `fn`), the solver is generated once per language and run once on 200 poses made
 //! by the forward kinematics of random joint vectors, computed here by the crate's nalgebra chain
 //! of the table (not by the code under test). In Python, C and Rust: every solution reproduces
 //! the pose to 1e-9, the joint vector the pose was made from is among them (mod 2π for revolute
@@ -40,6 +40,9 @@ struct Arm {
     /// Positions out of reach (the tool frame unturned): beyond the arm, or nearer to axis 1
     /// than the shoulder's offset (the Stanford arm's boom reaches any distance).
     far: &'static [[f64; 3]],
+    /// The table converted to the modified convention (`kinematex convert`, the tool frame
+    /// absorbing the leftover).
+    modified: bool,
 }
 
 const BEYOND: [f64; 3] = [10.0, 0.0, 3.0];
@@ -62,6 +65,7 @@ const ARMS: &[Arm] = &[
         counts: &[8],
         rename: &[],
         far: &[BEYOND, NEAR_AXIS_1],
+        modified: false,
     },
     Arm {
         file: "41-puma560-modified.toml",
@@ -70,6 +74,7 @@ const ARMS: &[Arm] = &[
         counts: &[8],
         rename: &[],
         far: &[BEYOND, NEAR_AXIS_1],
+        modified: false,
     },
     Arm {
         file: "30-stanford-arm.toml",
@@ -78,6 +83,7 @@ const ARMS: &[Arm] = &[
         counts: &[8],
         rename: &[],
         far: &[NEAR_AXIS_1],
+        modified: false,
     },
     Arm {
         file: "60-kuka-kr5.toml",
@@ -86,6 +92,7 @@ const ARMS: &[Arm] = &[
         counts: &[8, 4],
         rename: &[],
         far: &[BEYOND],
+        modified: false,
     },
     Arm {
         file: "61-abb-irb140.toml",
@@ -94,6 +101,7 @@ const ARMS: &[Arm] = &[
         counts: &[8, 4],
         rename: &[],
         far: &[BEYOND],
+        modified: false,
     },
     Arm {
         file: "50-ur3.toml",
@@ -102,6 +110,7 @@ const ARMS: &[Arm] = &[
         counts: &[8, 6, 4, 2],
         rename: &[],
         far: &[BEYOND, NEAR_AXIS_1],
+        modified: false,
     },
     Arm {
         file: "51-ur5.toml",
@@ -110,6 +119,7 @@ const ARMS: &[Arm] = &[
         counts: &[8, 6, 4, 2],
         rename: &[],
         far: &[BEYOND, NEAR_AXIS_1],
+        modified: false,
     },
     Arm {
         file: "52-ur10.toml",
@@ -118,6 +128,7 @@ const ARMS: &[Arm] = &[
         counts: &[8, 6, 4, 2],
         rename: &[],
         far: &[BEYOND, NEAR_AXIS_1],
+        modified: false,
     },
     Arm {
         file: "40-puma560-standard.toml",
@@ -126,6 +137,7 @@ const ARMS: &[Arm] = &[
         counts: &[8],
         rename: &[],
         far: &[BEYOND],
+        modified: false,
     },
     // The PUMA with its lengths named like keywords and builtins of the three languages.
     Arm {
@@ -144,6 +156,26 @@ const ARMS: &[Arm] = &[
             ("a = \"0.0203\"", "a = \"fn\""),
         ],
         far: &[BEYOND],
+        modified: false,
+    },
+    // The shoulder offset a1 in the row of joint 2 of the modified table.
+    Arm {
+        file: "60-kuka-kr5.toml",
+        values: &[],
+        frames: "",
+        counts: &[8, 4],
+        rename: &[],
+        far: &[BEYOND],
+        modified: true,
+    },
+    Arm {
+        file: "61-abb-irb140.toml",
+        values: &[],
+        frames: "",
+        counts: &[8, 4],
+        rename: &[],
+        far: &[BEYOND],
+        modified: true,
     },
 ];
 
@@ -191,6 +223,16 @@ fn target_text(t: &Matrix4<f64>) -> String {
 fn robot_text(file: &str) -> String {
     let text = std::fs::read_to_string(root().join("problems/robots").join(file)).unwrap();
     text[text.find("[robot]").expect("a [robot] table")..].to_string()
+}
+
+/// The `[robot]` table (with the tool frame that absorbs the leftover) of a robot file
+/// converted to the modified convention.
+fn modified_robot_text(file: &str) -> String {
+    let path = root().join("problems/robots").join(file);
+    let c =
+        kinematex::convert::convert_file(&path, kinematex::kinematics::dh::Convention::Modified)
+            .unwrap_or_else(|e| panic!("{file}: {e}"));
+    c.text[c.text.find("[robot]").expect("a [robot] table")..].to_string()
 }
 
 fn value_of(values: &[(&str, &str)], s: &Symbol) -> f64 {
@@ -267,7 +309,12 @@ fn cases() -> Vec<Case> {
     ARMS.iter()
         .enumerate()
         .map(|(k, arm)| {
-            let mut robot = format!("{}{}", robot_text(arm.file), arm.frames);
+            let table = if arm.modified {
+                modified_robot_text(arm.file)
+            } else {
+                robot_text(arm.file)
+            };
+            let mut robot = format!("{table}{}", arm.frames);
             for (from, to) in arm.rename {
                 assert!(robot.contains(from), "{}: no {from}", arm.file);
                 robot = robot.replace(from, to);
@@ -294,7 +341,7 @@ fn cases() -> Vec<Case> {
                 .collect();
             let mut case = Case {
                 label: format!(
-                    "{}{}{}",
+                    "{}{}{}{}",
                     arm.file,
                     if arm.frames.is_empty() {
                         ""
@@ -305,7 +352,8 @@ fn cases() -> Vec<Case> {
                         ""
                     } else {
                         " with keyword names"
-                    }
+                    },
+                    if arm.modified { " (modified)" } else { "" }
                 ),
                 path,
                 _dir: dir,

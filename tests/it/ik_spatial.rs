@@ -8,7 +8,7 @@
 //! poses (the wrist lined up, the wrist centre on axis 1, the stretched elbow) are solved.
 
 use kinematex::algebra::symbol::Symbol;
-use kinematex::kinematics::dh::Chain;
+use kinematex::kinematics::dh::{Chain, Convention};
 use kinematex::kinematics::dh_float::numeric_chain;
 use kinematex::kinematics::numeric_ik::{self, Options};
 use kinematex::verify::Sampler;
@@ -24,6 +24,9 @@ struct Arm {
     file: &'static str,
     values: &'static [(&'static str, &'static str)],
     counts: &'static [usize],
+    /// Solved in its table converted to the modified convention (`kinematex convert`); the
+    /// poses are made, and the solutions checked, by the file's own (standard) chain.
+    modified: bool,
 }
 
 const PUMA_CRAIG: &[(&str, &str)] = &[
@@ -42,47 +45,78 @@ const ARMS: &[Arm] = &[
         file: "40-puma560-standard.toml",
         values: &[],
         counts: &[8],
+        modified: false,
     },
     Arm {
         file: "41-puma560-modified.toml",
         values: PUMA_CRAIG,
         counts: &[8],
+        modified: false,
     },
     Arm {
         file: "30-stanford-arm.toml",
         values: &[("d2", "0.154"), ("d6", "0.263")],
         counts: &[8],
+        modified: false,
     },
     Arm {
         file: "60-kuka-kr5.toml",
         values: &[],
         counts: &[8, 4],
+        modified: false,
     },
     Arm {
         file: "61-abb-irb140.toml",
         values: &[],
         counts: &[8, 4],
+        modified: false,
     },
     Arm {
         file: "50-ur3.toml",
         values: &[],
         counts: &[8, 6, 4, 2],
+        modified: false,
     },
     Arm {
         file: "51-ur5.toml",
         values: &[],
         counts: &[8, 6, 4, 2],
+        modified: false,
     },
     Arm {
         file: "52-ur10.toml",
         values: &[],
         counts: &[8, 6, 4, 2],
+        modified: false,
+    },
+    // The shoulder offset a1 in the row of joint 2.
+    Arm {
+        file: "60-kuka-kr5.toml",
+        values: &[],
+        counts: &[8, 4],
+        modified: true,
+    },
+    Arm {
+        file: "61-abb-irb140.toml",
+        values: &[],
+        counts: &[8, 4],
+        modified: true,
     },
 ];
 
 fn robot_text(file: &str) -> String {
     let text = std::fs::read_to_string(root().join("problems/robots").join(file)).unwrap();
     text[text.find("[robot]").expect("a [robot] table")..].to_string()
+}
+
+/// The `[robot]` table (with the tool frame that absorbs the leftover) of a robot file
+/// converted to the modified convention.
+fn modified_robot_text(file: &str) -> String {
+    let path = root().join("problems/robots").join(file);
+    let c = kinematex::convert::convert_file(&path, Convention::Modified)
+        .unwrap_or_else(|e| panic!("{file}: {e}"));
+    assert!(c.text.contains("convention = \"modified\""), "{}", c.text);
+    c.text[c.text.find("[robot]").expect("a [robot] table")..].to_string()
 }
 
 fn chain_of(file: &str) -> Chain {
@@ -257,7 +291,16 @@ fn every_covered_arm_solves_200_random_poses_completely() {
 /// 200 random poses of one arm, solved completely (see the test above).
 fn every_pose_of(arm: &Arm) {
     let chain = chain_of(arm.file);
-    let robot = robot_text(arm.file);
+    let robot = if arm.modified {
+        modified_robot_text(arm.file)
+    } else {
+        robot_text(arm.file)
+    };
+    let label = format!(
+        "{}{}",
+        arm.file,
+        if arm.modified { " (modified)" } else { "" }
+    );
     let names: Vec<String> = chain
         .variables()
         .iter()
@@ -272,26 +315,26 @@ fn every_pose_of(arm: &Arm) {
         let text = problem_text(&robot, &t, arm.values, "");
         let p = parse("pose.toml", &text).unwrap_or_else(|d| panic!("{d}"));
         let r = kinematex::grade::mistake::results(&p)
-            .unwrap_or_else(|| panic!("{}: pose {pose} does not derive", arm.file));
+            .unwrap_or_else(|| panic!("{}: pose {pose} does not derive", label));
         let sols = solutions(&r, &names);
         for s in &sols {
             let err = (fk(&chain, arm.values, s) - t).abs().max();
             assert!(
                 err < 1e-9,
                 "{}: pose {pose}: a solution misses by {err:e}",
-                arm.file
+                label
             );
         }
         assert!(
             sols.iter().any(|s| same(s, &q, &names, 1e-9)),
             "{}: pose {pose}: {q:?} is not among {sols:?}",
-            arm.file
+            label
         );
         assert_eq!(r["count"].as_u64(), Some(sols.len() as u64));
         assert!(
             arm.counts.contains(&sols.len()),
             "{}: pose {pose} has {} solutions",
-            arm.file,
+            label,
             sols.len()
         );
         *tally.entry(sols.len()).or_insert(0) += 1;
@@ -304,13 +347,13 @@ fn every_pose_of(arm: &Arm) {
                 found.len(),
                 sols.len(),
                 "{}: pose {pose}: the search finds {found:?}, the closed form {sols:?}",
-                arm.file
+                label
             );
             for f in &found {
                 assert!(
                     sols.iter().any(|s| same(s, f, &names, 1e-6)),
                     "{}: {f:?} missed",
-                    arm.file
+                    label
                 );
             }
         }
@@ -319,11 +362,11 @@ fn every_pose_of(arm: &Arm) {
     assert!(
         tally.get(&8).copied().unwrap_or(0) > 100,
         "{}: {tally:?}",
-        arm.file
+        label
     );
     eprintln!(
         "{}: solutions per pose {tally:?}, {searched_poses} searched",
-        arm.file
+        label
     );
 }
 

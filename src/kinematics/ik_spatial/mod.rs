@@ -117,10 +117,16 @@ mod tests {
     use crate::kinematics::dh_float::numeric_chain;
     use crate::verify::Sampler;
 
-    /// A bundled robot's chain, its numbers named, and the values of every symbol.
-    fn robot(file: &str, values: &[(&str, f64)]) -> (Chain, Env) {
+    /// A bundled robot's chain (as it is, or converted to the modified convention), its
+    /// numbers named, and the values of every symbol.
+    fn robot_in(file: &str, values: &[(&str, f64)], modified: bool) -> (Chain, Env) {
         let path = format!("{}/problems/robots/{file}", env!("CARGO_MANIFEST_DIR"));
-        let text = std::fs::read_to_string(&path).unwrap();
+        let mut text = std::fs::read_to_string(&path).unwrap();
+        if modified {
+            text = crate::convert::convert(&path, &text, Convention::Modified)
+                .unwrap()
+                .text;
+        }
         let p = crate::kinds::parse(&path, &text).unwrap();
         let crate::kinds::Problem::DhForward(l) = p else {
             panic!("{file} is not dh-forward")
@@ -134,6 +140,10 @@ mod tests {
             env.set(&Symbol::new(s), Val::float(*v));
         }
         (chain, env)
+    }
+
+    fn robot(file: &str, values: &[(&str, f64)]) -> (Chain, Env) {
+        robot_in(file, values, false)
     }
 
     fn wrap(a: f64) -> f64 {
@@ -167,12 +177,26 @@ mod tests {
         ("52-ur10.toml", &[], Method::ParallelAxes, 8),
     ];
 
+    /// The arms with a shoulder offset a1, which their modified tables put in joint 2's row.
+    const OFFSET: &[&str] = &["60-kuka-kr5.toml", "61-abb-irb140.toml"];
+
     #[test]
     fn the_bundled_arms_get_their_method_and_every_solution() {
-        for (file, values, method, count) in ARMS {
-            let (chain, env) = robot(file, values);
+        let cases = (ARMS.iter().map(|c| (c, false))).chain(
+            ARMS.iter()
+                .filter(|c| OFFSET.contains(&c.0))
+                .map(|c| (c, true)),
+        );
+        for ((file, values, method, count), modified) in cases {
+            let (chain, env) = robot_in(file, values, modified);
+            assert_eq!(
+                chain.convention == Convention::Modified,
+                modified || file.contains("modified")
+            );
             let arm = classify(&chain).unwrap_or_else(|r| panic!("{file}: {r:?}"));
             assert_eq!(arm.method, *method, "{file}");
+            // The reach from frame 1's origin, or from frame 2's where the offset a1 is off it.
+            assert_eq!(arm.two.from_origin(), !modified, "{file}");
             let vars = chain.variables();
             let mut rng = Sampler::new(22);
             for _ in 0..5 {
