@@ -196,7 +196,7 @@ mod tests {
             let arm = classify(&chain).unwrap_or_else(|r| panic!("{file}: {r:?}"));
             assert_eq!(arm.method, *method, "{file}");
             // The reach from frame 1's origin, or from frame 2's where the offset a1 is off it.
-            assert_eq!(arm.two.from_origin(), !modified, "{file}");
+            assert_eq!(arm.two.centred_at_origin(), !modified, "{file}");
             let vars = chain.variables();
             let mut rng = Sampler::new(22);
             for _ in 0..5 {

@@ -283,7 +283,7 @@ impl TwoJoint {
     }
 
     /// Whether the centre is frame 1's origin.
-    pub(crate) fn from_origin(&self) -> bool {
+    pub(crate) fn centred_at_origin(&self) -> bool {
         self.centre.iter().all(Poly::is_zero)
     }
 

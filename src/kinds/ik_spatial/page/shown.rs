@@ -181,7 +181,7 @@ pub(super) fn shown(p: &IkSpatial) -> Shown {
         b: c(&sh.b),
         c: c(&sh.c),
         lhs_norm: c(&norm_squared(&from_centre).expect("small")),
-        centre: if arm.two.from_origin() {
+        centre: if arm.two.centred_at_origin() {
             Vec::new()
         } else {
             cs(&arm.two.centre)
