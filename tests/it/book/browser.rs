@@ -555,3 +555,58 @@ fn chromium_typesets_the_book() {
     assert_eq!(index["active"], "index.html", "{index}");
     assert_eq!(index["prevnext"], serde_json::json!(["next"]), "{index}");
 }
+
+/// The number of pages of a PDF Chromium printed: the `/Count` of its page tree's root (the
+/// largest, as a tree's inner nodes count only their own pages).
+fn pdf_pages(pdf: &[u8]) -> usize {
+    let text = String::from_utf8_lossy(pdf);
+    (text.match_indices("/Count ").filter_map(|(at, m)| {
+        let digits: String = text[at + m.len()..]
+            .chars()
+            .take_while(char::is_ascii_digit)
+            .collect();
+        digits.parse().ok()
+    }))
+    .max()
+    .unwrap_or(0)
+}
+
+#[test]
+fn the_formula_sheet_prints_on_at_most_six_a4_pages() {
+    let Some(exe) = chromium() else {
+        require_or_skip(
+            "Chromium",
+            "the_formula_sheet_prints_on_at_most_six_a4_pages: no Chromium at /usr/bin/chromium \
+             or on PATH",
+        );
+        return;
+    };
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("book");
+    bundled().write_to(&out);
+    let pdf = tmp.path().join("sheet.pdf");
+    chromium_run(
+        &exe,
+        &out.join("html/reference/01-formula-sheet.html"),
+        &[
+            "--no-pdf-header-footer".to_string(),
+            format!("--print-to-pdf={}", pdf.display()),
+        ],
+    );
+    let bytes = std::fs::read(&pdf).expect("Chromium printed the page");
+    // A4 in points, as the print stylesheet asks (210 × 297 mm: 595.3 × 841.9).
+    let text = String::from_utf8_lossy(&bytes);
+    let a4 = text.match_indices("/MediaBox [0 0 ").all(|(at, m)| {
+        let size: Vec<f64> = (text[at + m.len()..].split(']').next().unwrap_or(""))
+            .split_whitespace()
+            .filter_map(|n| n.parse().ok())
+            .collect();
+        size.len() == 2 && (size[0] - 595.0).abs() < 1.0 && (size[1] - 842.0).abs() < 1.0
+    });
+    assert!(a4, "the sheet is not printed on A4");
+    let pages = pdf_pages(&bytes);
+    assert!(
+        (1..=6).contains(&pages),
+        "the formula sheet prints on {pages} A4 pages (at most 6)"
+    );
+}
