@@ -306,6 +306,27 @@ impl AngleForm {
         join_signed(parts, "0")
     }
 
+    /// The problem files' syntax: as [`AngleForm::sympy`], but each constant in radians with
+    /// its unit (`theta1 + 90rad`, `2*(1.5rad)`); `None` where one has no short decimal.
+    pub(crate) fn input(&self) -> Option<String> {
+        let mut parts: Vec<(bool, String)> = Vec::new();
+        for (s, n) in &self.terms {
+            parts.push((*n < 0, times(*n, s.name(), false)));
+        }
+        if !self.deg.is_zero() {
+            parts.push((self.deg.is_negative(), pi_multiple(&self.deg.abs())));
+        }
+        for (c, n) in &self.consts {
+            let body = match c {
+                Constant::Deg(d) => pi_multiple(d),
+                Constant::Rad(r) if r.is_integer() => format!("{r}rad"),
+                Constant::Rad(r) => format!("{}rad", short_decimal(r)?),
+            };
+            parts.push((*n < 0, times(*n, &body, true)));
+        }
+        Some(join_signed(parts, "0"))
+    }
+
     /// LaTeX in full: `\theta_{1}+\theta_{2}-\theta_{4}`, constants in degrees (`-90^{\circ}`),
     /// each constant atom on its own (`\theta_{1}+0.1\,\mathrm{rad}+0.2\,\mathrm{rad}`).
     pub(crate) fn latex(&self) -> String {

@@ -97,7 +97,20 @@ pub(super) fn grade_matrix(
             branch: None,
         });
     }
+    let square = right.iter().all(|r| r.len() == right.len());
+    let mistakes = p.grader().map_or(&[][..], |g| g.mistakes);
     let mistake = Mistake::all().iter().copied().find(|&m| {
+        // A homogeneous transform's mistaken form keeps its last row (Rᵀ with p); the whole
+        // matrix transposed is the same slip.
+        if m == crate::kinds::common::mistakes::TRANSPOSED
+            && square
+            && mistakes.contains(&m)
+            && student.iter().all(|(e, s)| {
+                compare(&e.text, s, &right[e.at[1] - 1][e.at[0] - 1]) != Match::Differs
+            })
+        {
+            return true;
+        }
         let Some(Value::Object(v)) = mistake::mistaken_from(p, results, m) else {
             return false;
         };

@@ -6,7 +6,8 @@
 //! [`mistaken`] gives the result of problem `p` with the mistake made, in the kind's JSON
 //! results form; [`mistaken_problem`] gives, where the mistake is one of the input (the order,
 //! the sense of the angles, their unit, the convention), the problem file that `kinematex
-//! solve` solves to that value. A mistake that does not apply to a problem, or that gives the
+//! solve` solves to that value (in the file's order of the joints: [`in_student_order`] puts a
+//! reversed chain's back). A mistake that does not apply to a problem, or that gives the
 //! right answer on it, is `None`.
 
 use serde_json::{Map, Value};
@@ -59,13 +60,27 @@ pub fn mistaken_from(p: &Problem, right: &Map<String, Value>, m: Mistake) -> Opt
     } else {
         let text = mistaken_problem(&p.header().source, p, m)?;
         let q = crate::kinds::parse("mistaken.toml", &text).ok()?;
-        results(&q)?
+        in_student_order(p, m, results(&q)?)
     };
     let changed = g
         .answer_fields
         .iter()
         .any(|f| right.get(*f) != wrong.get(*f));
     changed.then_some(Value::Object(wrong))
+}
+
+/// The results of a mistaken problem file ([`mistaken_problem`]) as the student who makes the
+/// mistake writes them: in the joints' order of the problem where the file numbers them
+/// otherwise (a reversed chain's Jacobian keeps θ1's column first).
+pub fn in_student_order(
+    p: &Problem,
+    m: Mistake,
+    mut file_results: Map<String, Value>,
+) -> Map<String, Value> {
+    if let Some(g) = p.grader() {
+        (g.student_order)(&mut file_results, m);
+    }
+    file_results
 }
 
 /// The mistaken problem file itself, where the mistake is one of the input (reversed order,
@@ -208,11 +223,16 @@ y = "0.5"
         assert_eq!(matrix(&w["product"]), [["2", "4"], ["1", "3"]]);
         let text = mistaken_problem(PRODUCT, &p, TRANSPOSED).unwrap();
         // A 2D image mapped by the transposed matrix: Rot(90°) about (1, 3) is
-        // [[0, −1, 4], [1, 0, 2], [0, 0, 1]]; its transpose maps (4, 5) to (5, −4) and drops the
-        // translation into the last row.
+        // [[0, −1, 4], [1, 0, 2], [0, 0, 1]]; a homogeneous matrix is transposed in its
+        // rotation part, [[0, 1, 4], [−1, 0, 2], [0, 0, 1]] (the last row kept), which maps
+        // (4, 5) to (9, −2).
         let r = load(ROT2D);
         let image = mistaken(&r, TRANSPOSED).unwrap();
-        assert_eq!(image["images"][0]["coords"], serde_json::json!(["5", "-4"]));
+        assert_eq!(
+            matrix(&image["composite"]),
+            [["0", "1", "4"], ["-1", "0", "2"], ["0", "0", "1"]]
+        );
+        assert_eq!(image["images"][0]["coords"], serde_json::json!(["9", "-2"]));
         let q = results_of(&text);
         assert_eq!(q["product"], w["product"]);
     }
@@ -388,8 +408,9 @@ y = "0.5"
                 let q = crate::kinds::parse("m.toml", &t)
                     .unwrap_or_else(|e| panic!("{f:?} {m:?}: {e:?}"));
                 let s = crate::kinds::solve(&q).unwrap_or_else(|e| panic!("{f:?} {m:?}: {e}"));
+                let solved = in_student_order(&p, m, s.results.clone());
                 for field in answer_fields(&p) {
-                    assert_eq!(s.results.get(*field), v.get(*field), "{f:?} {m:?} {field}");
+                    assert_eq!(solved.get(*field), v.get(*field), "{f:?} {m:?} {field}");
                 }
                 checked += 1;
             }

@@ -11,6 +11,10 @@
 //! # branch = "elbow-up"                                    # optional, with angles
 //! ```
 //!
+//! A multiple-choice question is answered by its letter, `choice = "b"`, beside the question's
+//! `choices` (each choice's answer table, in letter order) as practice writes them; the choice
+//! is graded as its table written out ([`choice`]).
+//!
 //! Each entry is proven equal to the problem's result exactly (canonical forms), and checked
 //! again numerically; the abbreviations of the page (`c1`, `s1`, `C12`, `S124`) stand for
 //! what its legend says. A wrong answer is compared with every [`mistake::mistaken`] result.
@@ -27,6 +31,8 @@ use crate::kinds::Problem;
 use crate::problem::diag::{Diagnostic, Source};
 
 mod verdict;
+
+mod choice;
 
 use verdict::{ANSWER_KEYS, AnswerFile, Entry};
 pub use verdict::{DECIMAL_TOLERANCE, GradeError, Verdict};
@@ -80,6 +86,7 @@ pub fn grade(
         toml::Deserializer::parse(answer_text).map_err(|e| crate::problem::toml_error(&src, &e))?;
     let a: AnswerFile = serde_path_to_error::deserialize(de)
         .map_err(|e| crate::problem::diag::schema::schema_from_path(&src, &e))?;
+    let a = choice::chosen(&src, a)?;
     let solution = crate::kinds::solve(p).map_err(|error| GradeError::Problem {
         file: problem_file.to_string(),
         error,

@@ -134,6 +134,11 @@ pub(super) struct AnswerFile {
     pub(super) coefficients: Option<Spanned<Vec<Spanned<OneOrList>>>>,
     /// A trajectory's q(t): one expression, or one a segment.
     pub(super) position: Option<Spanned<OneOrList>>,
+    /// The choices of a multiple-choice question, in letter order (a, b, c, …), each an
+    /// answer table as this file's (`{ point = ["…", "…"] }`), as practice writes them.
+    pub(super) choices: Option<Spanned<Vec<Spanned<AnswerFile>>>>,
+    /// The letter of the choice answered (`"b"`): graded as its answer table written out.
+    pub(super) choice: Option<Spanned<String>>,
 }
 
 /// A string, or a list of strings.

@@ -261,6 +261,10 @@ pub(crate) trait Graded: Kind {
     }
     /// What a mistaken file drops (the notes' answers, which are the right ones).
     fn tidy_mistaken(_t: &mut toml::Table) {}
+    /// The results of a mistaken file as the student who makes the mistake writes them, where
+    /// the file's own order differs from the student's (a chain reversed in the file numbers
+    /// its joints the other way round; the student keeps θ1's column first).
+    fn student_order(_wrong: &mut Results, _m: Mistake) {}
     /// The facts the angles of an answer are checked by (kinds answered with `angles`).
     fn ik_facts(&self) -> Option<IkFacts> {
         None
@@ -445,6 +449,7 @@ pub(crate) struct Grading<K> {
     pub(crate) mistaken_results: fn(&K, &Results, Mistake) -> Option<Results>,
     pub(crate) mistaken_file: fn(&mut toml::Table, Mistake) -> Option<()>,
     pub(crate) tidy_mistaken: fn(&mut toml::Table),
+    pub(crate) student_order: fn(&mut Results, Mistake),
     pub(crate) ik_facts: fn(&K) -> Option<IkFacts>,
     pub(crate) reach: ReachFn<K>,
 }
@@ -461,6 +466,7 @@ pub(crate) struct Grader {
     pub(crate) target: fn(&Results, AnswerKey) -> Result<Rows, String>,
     pub(crate) mistaken_file: fn(&mut toml::Table, Mistake) -> Option<()>,
     pub(crate) tidy_mistaken: fn(&mut toml::Table),
+    pub(crate) student_order: fn(&mut Results, Mistake),
 }
 
 impl<K> Grading<K> {
@@ -472,6 +478,7 @@ impl<K> Grading<K> {
             target: self.target,
             mistaken_file: self.mistaken_file,
             tidy_mistaken: self.tidy_mistaken,
+            student_order: self.student_order,
         }
     }
 }
@@ -527,6 +534,7 @@ impl<K: Kind> Capabilities<K> {
             mistaken_results: K::mistaken_results,
             mistaken_file: K::mistaken_file,
             tidy_mistaken: K::tidy_mistaken,
+            student_order: K::student_order,
             ik_facts: K::ik_facts,
             reach: K::reach,
         });

@@ -3,9 +3,11 @@
 //! problem. Where the mistake is one of the input (the order, the sense of the angles, their
 //! unit, the convention), the distractor is the result of the mistaken problem file, derived
 //! and verified by the engine like any problem; otherwise (an answer transposed where no
-//! input does that) it is the mistake's result form. A mistake that gives the right value, or
-//! the value of a choice already taken, is dropped; values are compared exactly
-//! ([`super::same_value`]).
+//! input does that) it is the mistake's result form. A distractor is as plausible as the
+//! answer: of the answer's shape, its angles written as an answer writes them
+//! ([`super::value::as_written`]). A mistake that gives the right value, or the value of a
+//! mistake before it in [`Mistake::all`]'s order (the one `grade` names for that value), is
+//! dropped; values are compared exactly ([`super::same_value`]).
 
 use std::collections::HashMap;
 
@@ -14,8 +16,10 @@ use serde_json::{Map, Value};
 use crate::grade::mistake::{self, Mistake};
 use crate::kinds::Problem;
 
+use super::answer::table;
 use super::topic::Topic;
-use super::value::{same_value, value_text};
+use super::value::{as_written, reads_as, same_shape, same_value, value_text};
+use crate::kinds::common::mistakes::DEGREES_AS_RADIANS;
 use crate::kinds::common::rng::Rng;
 
 /// One choice of a multiple-choice question.
@@ -27,6 +31,9 @@ pub struct Choice {
     pub value: Value,
     /// The named mistake that gives this value; `None` for the right answer.
     pub mistake: Option<&'static str>,
+    /// What a student who takes this choice writes in the answer file, as a table
+    /// (`{"point": ["1", "2"]}`): `grade` reads it from the form's `choices`.
+    pub answer: Value,
 }
 
 /// The derived results of problem files already seen in a set, by their text: a problem file
@@ -54,7 +61,9 @@ impl Memo {
 pub(crate) const MAX_CHOICES: usize = 4;
 
 /// The choices and the index of the right one, or `None` when fewer than one distractor
-/// differs from the answer (the question is then numerical-answer).
+/// differs from the answer (the question is then numerical-answer). Each mistake's value is
+/// tried in [`Mistake::all`]'s order, so that of two mistakes with one value the one `grade`
+/// names keeps it; then the distractors are drawn from them.
 pub(crate) fn choices(
     topic: Topic,
     text: &str,
@@ -66,27 +75,51 @@ pub(crate) fn choices(
     let right = topic.key(answer);
     let mut cs = vec![Choice {
         text: value_text(&right),
-        value: right,
+        answer: table(topic, &right, answer)?,
+        value: right.clone(),
         mistake: None,
     }];
-    let mut order: Vec<Mistake> = Mistake::all().to_vec();
-    r.shuffle(&mut order);
-    for m in order {
-        if cs.len() == MAX_CHOICES {
-            break;
-        }
-        let Some(wrong) = distractor(topic, text, problem, answer, m, memo) else {
+    let mut found: Vec<Choice> = Vec::new();
+    for &m in Mistake::all() {
+        let Some((wrong, results)) = distractor(topic, text, problem, answer, m, memo) else {
             continue;
         };
-        if wrong.is_null() || cs.iter().any(|c| same_value(&c.value, &wrong)) {
+        let (value, table) = if m == DEGREES_AS_RADIANS {
+            let Some(t) = table(topic, &wrong, &results).as_ref().and_then(as_written) else {
+                continue;
+            };
+            let Some(v) = as_written(&wrong) else {
+                continue;
+            };
+            (v, t)
+        } else {
+            let Some(t) = table(topic, &wrong, &results) else {
+                continue;
+            };
+            (wrong.clone(), t)
+        };
+        let taken = |c: &Choice| {
+            same_value(&c.value, &value)
+                || same_value(&c.value, &wrong)
+                || reads_as(&value, &c.value)
+                || reads_as(&c.value, &value)
+        };
+        if wrong.is_null()
+            || !same_shape(&wrong, &right)
+            || taken(&cs[0])
+            || found.iter().any(taken)
+        {
             continue;
         }
-        cs.push(Choice {
-            text: value_text(&wrong),
-            value: wrong,
+        found.push(Choice {
+            text: value_text(&value),
+            value,
             mistake: Some(m.name()),
+            answer: table,
         });
     }
+    r.shuffle(&mut found);
+    cs.extend(found.into_iter().take(MAX_CHOICES - 1));
     if cs.len() < 2 {
         return None;
     }
@@ -98,8 +131,9 @@ pub(crate) fn choices(
     Some((cs, correct))
 }
 
-/// The value a student who makes mistake `m` gives: from the mistaken problem file where
-/// there is one (derived and verified), else from the mistake's result form.
+/// The value a student who makes mistake `m` gives (the topic's key) and the results it is
+/// from: from the mistaken problem file where there is one (derived and verified, in the
+/// problem's order of the joints), else from the mistake's result form.
 fn distractor(
     topic: Topic,
     text: &str,
@@ -107,9 +141,10 @@ fn distractor(
     answer: &Map<String, Value>,
     m: Mistake,
     memo: &mut Memo,
-) -> Option<Value> {
+) -> Option<(Value, Map<String, Value>)> {
     if let Some(wrong) = mistake::mistaken_problem(text, problem, m) {
-        return Some(topic.key(&memo.results(&wrong)?));
+        let results = mistake::in_student_order(problem, m, memo.results(&wrong)?);
+        return Some((topic.key(&results), results));
     }
     // The mistakes made on the answer (the answer transposed, the inverse without Rᵀ, the
     // other elbow, atan for atan2) have a result form; for the others, no mistaken problem file
@@ -118,6 +153,8 @@ fn distractor(
         return None;
     }
     // From the answer already derived: the problem is not derived again.
-    let v = mistake::mistaken_from(problem, answer, m)?;
-    Some(topic.key(v.as_object()?))
+    let Value::Object(v) = mistake::mistaken_from(problem, answer, m)? else {
+        return None;
+    };
+    Some((topic.key(&v), v))
 }

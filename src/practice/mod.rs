@@ -9,6 +9,7 @@
 //!
 //! The set is deterministic: the same topics, count and seed give byte-identical output.
 
+pub(crate) mod answer;
 pub(crate) mod choices;
 pub(crate) mod derive;
 pub(crate) mod render;

@@ -130,19 +130,43 @@ pub(crate) fn question_markdown(
 /// as `file`), the form of the answer file, and the command line.
 pub(crate) fn grade_markdown(q: &Question, file: &str, lang: Lang) -> String {
     let answer = format!("{}-answer.toml", file.strip_suffix(".toml").unwrap_or(file));
+    let (msg, form) = match &q.choices {
+        Some((cs, _)) => (Msg::PracticeCheckItChoice, choice_form(cs)),
+        None => (
+            Msg::PracticeCheckIt,
+            answer_form(
+                q.topic.shown(),
+                q.topic.answer_key(),
+                &q.topic.key(&q.answer),
+            ),
+        ),
+    };
     format!(
         "\n{}\n\n```toml\n{}\n```\n\n```toml\n{}\n```\n\n```console\n$ kinematex grade {file} {answer}\n```\n",
-        Words::new(Msg::PracticeCheckIt)
+        Words::new(msg)
             .with("file", file)
             .with("answer", answer.as_str())
             .say(lang),
         q.problem.trim_end(),
-        answer_form(
-            q.topic.shown(),
-            q.topic.answer_key(),
-            &q.topic.key(&q.answer)
-        ),
+        form,
     )
+}
+
+/// The answer file of a multiple-choice question: the choices' answer tables in letter order
+/// (`choices`, each line marked with its letter), then the letter to fill in.
+fn choice_form(cs: &[super::Choice]) -> String {
+    let lines: Vec<String> = cs
+        .iter()
+        .enumerate()
+        .map(|(i, c)| {
+            format!(
+                "  {},  # ({})",
+                super::answer::inline_toml(&c.answer),
+                letter(i)
+            )
+        })
+        .collect();
+    format!("choices = [\n{}\n]\nchoice = \"…\"", lines.join("\n"))
 }
 
 /// The answer file a student fills in for a key value of the given form: each entry `…`.

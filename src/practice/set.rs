@@ -221,6 +221,7 @@ pub(crate) fn set_json(set: &PracticeSet) -> Value {
                                     "text": c.text,
                                     "value": c.value,
                                     "mistake": c.mistake,
+                                    "answer": c.answer,
                                 })
                             })
                             .collect(),

@@ -35,6 +35,118 @@ fn same_expr(a: &str, b: &str) -> Option<bool> {
     Some(pa == pb)
 }
 
+/// The places a value evaluated to a decimal is shown at (the answers a choice is compared
+/// with are exact; a decimal is judged by its places when graded).
+pub(crate) const PLACES: usize = 3;
+
+/// A value with each angle in radians written as an answer is written, so that a choice cannot
+/// be told by its form: an entry whose cosines or sines have a constant in radians (the value
+/// of degrees read as radians, `cos(90)`) is its decimal to [`PLACES`] places where it has no
+/// symbols, else the expression with each such constant's unit (`cos(theta1 + 90rad)`, read
+/// back and proven the same); the other entries as they are. `None` where an entry cannot be so
+/// written.
+pub(crate) fn as_written(v: &Value) -> Option<Value> {
+    Some(match v {
+        Value::String(s) => {
+            let e = crate::algebra::lower::printed_value(s).ok()?;
+            if !has_radians(&e) {
+                return Some(v.clone());
+            }
+            if e.symbols().is_empty() {
+                let x = e.eval(&|_| 0.0);
+                if !x.is_finite() {
+                    return None;
+                }
+                let t = format!("{x:.p$}", p = PLACES);
+                // −0.000 is 0.000.
+                let zero = t
+                    .trim_start_matches('-')
+                    .chars()
+                    .all(|c| c == '0' || c == '.');
+                Value::String(if zero {
+                    t.trim_start_matches('-').to_string()
+                } else {
+                    t
+                })
+            } else {
+                let t = crate::print::sympy::input_syntax(&e)?;
+                let back = crate::algebra::lower::value(&t).ok()?;
+                if back.expand().ok()? != e.expand().ok()? {
+                    return None;
+                }
+                Value::String(t)
+            }
+        }
+        Value::Array(xs) => Value::Array(xs.iter().map(as_written).collect::<Option<_>>()?),
+        Value::Object(m) => Value::Object(
+            m.iter()
+                .map(|(k, x)| Some((k.clone(), as_written(x)?)))
+                .collect::<Option<_>>()?,
+        ),
+        other => other.clone(),
+    })
+}
+
+/// Whether an expression has a cosine or sine of a constant in radians.
+fn has_radians(e: &crate::algebra::expr::Expr) -> bool {
+    use crate::algebra::angle::Constant;
+    use crate::algebra::expr::Expr;
+    match e {
+        Expr::Cos(f) | Expr::Sin(f) => f
+            .consts()
+            .iter()
+            .any(|(c, _)| matches!(c, Constant::Rad(_))),
+        Expr::Pow(b, _) => has_radians(b),
+        Expr::Mul(xs) | Expr::Add(xs) => xs.iter().any(has_radians),
+        Expr::Num(_) | Expr::Param(_) => false,
+    }
+}
+
+/// Whether a value written by [`as_written`] reads as `right` all the same: each entry the same
+/// text, or a decimal within the rounding of its places of right's value.
+pub(crate) fn reads_as(written: &Value, right: &Value) -> bool {
+    match (written, right) {
+        (Value::String(w), Value::String(r)) => {
+            w == r
+                || same_value(written, right)
+                || (w.parse::<f64>().is_ok()
+                    && crate::algebra::lower::printed_value(r).is_ok_and(|e| {
+                        e.symbols().is_empty()
+                            && (e.eval(&|_| 0.0) - w.parse::<f64>().unwrap_or(f64::NAN)).abs()
+                                <= 0.5 * 10f64.powi(-(PLACES as i32))
+                    }))
+        }
+        (Value::Array(xs), Value::Array(ys)) => {
+            xs.len() == ys.len() && xs.iter().zip(ys).all(|(x, y)| reads_as(x, y))
+        }
+        (Value::Object(xs), Value::Object(ys)) => {
+            xs.len() == ys.len()
+                && xs
+                    .iter()
+                    .all(|(k, x)| ys.get(k).is_some_and(|y| reads_as(x, y)))
+        }
+        _ => written == right,
+    }
+}
+
+/// Whether two values have one shape: arrays of the same lengths all the way down, objects of
+/// the same keys (a choice of another shape than the answer's gives itself away).
+pub(crate) fn same_shape(a: &Value, b: &Value) -> bool {
+    match (a, b) {
+        (Value::Array(xs), Value::Array(ys)) => {
+            xs.len() == ys.len() && xs.iter().zip(ys).all(|(x, y)| same_shape(x, y))
+        }
+        (Value::Object(xs), Value::Object(ys)) => {
+            xs.len() == ys.len()
+                && xs
+                    .iter()
+                    .all(|(k, x)| ys.get(k).is_some_and(|y| same_shape(x, y)))
+        }
+        (Value::Array(_) | Value::Object(_), _) | (_, Value::Array(_) | Value::Object(_)) => false,
+        _ => true,
+    }
+}
+
 /// A value as a person writes it: a matrix `[[a, b], [c, d]]`, a point `(x, y)`, a list of
 /// points `(x1, y1), (x2, y2)`.
 pub(crate) fn value_text(v: &Value) -> String {
@@ -82,6 +194,42 @@ mod tests {
         assert!(!same_value(&json!("sqrt(3)/2"), &json!("0.866025403784")));
         assert!(same_value(&json!([["1/2", "0"]]), &json!([["0.5", "0"]])));
         assert!(!same_value(&json!([["1", "0"]]), &json!([["0", "1"]])));
+    }
+
+    #[test]
+    fn radians_are_written_as_an_answer_is() {
+        // Degrees read as radians: a number to three places, or the unit kept.
+        let v = json!([
+            "1 + 2*cos(90)",
+            "2*sin(90)",
+            "sqrt(3)/2",
+            "cos(theta1 + 90)",
+            "cos(180)"
+        ]);
+        let w = as_written(&v).unwrap();
+        assert_eq!(
+            w,
+            json!([
+                "0.104",
+                "1.788",
+                "sqrt(3)/2",
+                "cos(theta1 + 90rad)",
+                "-0.598"
+            ])
+        );
+        assert!(!reads_as(
+            &w,
+            &json!(["1", "2", "sqrt(3)/2", "cos(theta1)", "-1"])
+        ));
+        // A decimal within its rounding of the right value reads as it.
+        assert!(reads_as(&json!(["0.866"]), &json!(["sqrt(3)/2"])));
+        assert!(!reads_as(&json!(["0.867"]), &json!(["sqrt(3)/2"])));
+    }
+
+    #[test]
+    fn shapes() {
+        assert!(same_shape(&json!([["1", "2"]]), &json!([["a", "b"]])));
+        assert!(!same_shape(&json!([["1", "2"]]), &json!([["1"], ["2"]])));
     }
 
     #[test]

@@ -11,16 +11,37 @@ pub fn sympy(e: &Expr) -> String {
     text
 }
 
+/// An expression in the problem files' syntax: as [`sympy`] writes it, but a constant angle in
+/// radians carries its unit (`cos(theta1 + 90rad)`, where SymPy reads `cos(theta1 + 90)`), as
+/// an answer file is written. `None` where a constant has no short form with a unit; the
+/// caller reads the text back to prove it.
+pub(crate) fn input_syntax(e: &Expr) -> Option<String> {
+    let mut ok = true;
+    let text = write_with(e, &mut |f| {
+        let t = f.input();
+        ok &= t.is_some();
+        t.unwrap_or_default()
+    });
+    ok.then_some(text)
+}
+
 fn write(e: &Expr) -> String {
+    write_with(e, &mut |f| f.sympy())
+}
+
+fn write_with(
+    e: &Expr,
+    angle: &mut dyn FnMut(&crate::algebra::angle::AngleForm) -> String,
+) -> String {
     match e {
         Expr::Num(n) => n.to_string(),
         Expr::Param(s) => s.name().to_string(),
-        Expr::Cos(f) => format!("cos({})", f.sympy()),
-        Expr::Sin(f) => format!("sin({})", f.sympy()),
+        Expr::Cos(f) => format!("cos({})", angle(f)),
+        Expr::Sin(f) => format!("sin({})", angle(f)),
         Expr::Pow(b, k) => {
             let base = match b.as_ref() {
-                Expr::Param(_) | Expr::Cos(_) | Expr::Sin(_) => write(b),
-                other => format!("({})", write(other)),
+                Expr::Param(_) | Expr::Cos(_) | Expr::Sin(_) => write_with(b, angle),
+                other => format!("({})", write_with(other, angle)),
             };
             if *k < 0 {
                 format!("{base}**({k})")
@@ -28,8 +49,8 @@ fn write(e: &Expr) -> String {
                 format!("{base}**{k}")
             }
         }
-        Expr::Mul(_) => product(e),
-        Expr::Add(ts) => signed_sum(ts, write),
+        Expr::Mul(_) => product(e, angle),
+        Expr::Add(ts) => signed_sum(ts, |t| write_with(t, angle)),
     }
 }
 
@@ -72,14 +93,14 @@ pub(crate) fn reads_negative(t: &Expr) -> bool {
     }
 }
 
-fn product(e: &Expr) -> String {
+fn product(e: &Expr, angle: &mut dyn FnMut(&crate::algebra::angle::AngleForm) -> String) -> String {
     let (coef, rest) = e.split_coefficient();
     let factors: Vec<String> = rest
         .iter()
         .map(|f| match f {
-            Expr::Add(_) => format!("({})", write(f)),
-            Expr::Num(n) if n.terms().len() > 1 => format!("({})", write(f)),
-            f => write(f),
+            Expr::Add(_) => format!("({})", write_with(f, angle)),
+            Expr::Num(n) if n.terms().len() > 1 => format!("({})", write_with(f, angle)),
+            f => write_with(f, angle),
         })
         .collect();
     let body = factors.join("*");
@@ -139,6 +160,22 @@ mod tests {
         ];
         for (src, want) in cases {
             assert_eq!(sympy(&value(src).unwrap()), want, "{src}");
+        }
+    }
+
+    #[test]
+    fn input_syntax_gives_radians_their_unit() {
+        let cases = [
+            ("cos(theta1 + 90rad)", "cos(theta1 + 90rad)"),
+            ("2*sin(30rad + 45rad)", "2*sin(30rad + 45rad)"),
+            ("cos(q2 - 90deg + 1.2rad)", "cos(q2 - pi/2 + 1.2rad)"),
+            ("L1*cos(theta1)", "L1*cos(theta1)"),
+        ];
+        for (src, want) in cases {
+            let e = value(src).unwrap();
+            let text = input_syntax(&e).unwrap();
+            assert_eq!(text, want, "{src}");
+            assert_eq!(value(&text).unwrap().expand(), e.expand(), "{src}");
         }
     }
 }

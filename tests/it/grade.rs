@@ -400,6 +400,36 @@ matrix = [["-3/8 - 3*sqrt(3)/16", "9/16 - sqrt(3)/8", "-5/8", "-17/8 + sqrt(3)"]
 branch = "shoulder-left/elbow-down/no-flip"
 "#;
 
+/// A choice answered by its letter is graded as its answer table written out: the same
+/// verdict, the same named mistake.
+#[test]
+fn a_choice_is_graded_by_its_letter_as_written_out() {
+    const GATE_2016: &str = "problems/transform-2d/02-gate-2016-rotation-about-a-point.toml";
+    let right = r#"{ matrix = [["4/5", "3/5", "-8/5"], ["-3/5", "4/5", "6/5"], ["0", "0", "1"]] }"#;
+    // The homogeneous matrix transposed as a student does: Rᵀ, the translation kept.
+    let transposed =
+        r#"{ matrix = [["4/5", "-3/5", "-8/5"], ["3/5", "4/5", "6/5"], ["0", "0", "1"]] }"#;
+    // The whole matrix transposed is the same slip.
+    let whole = r#"{ matrix = [["4/5", "-3/5", "0"], ["3/5", "4/5", "0"], ["-8/5", "6/5", "1"]] }"#;
+    let choices = format!("choices = [\n  {transposed},\n  {right},\n  {whole},\n]\n");
+    for (letter, table, mistake) in [
+        ("a", transposed, Value::from("transposed")),
+        ("b", right, Value::Null),
+        ("c", whole, Value::from("transposed")),
+    ] {
+        let by_letter = grade_path(GATE_2016, &format!("{choices}choice = \"{letter}\"\n"));
+        let written = table
+            .trim_start_matches("{ ")
+            .trim_end_matches(" }")
+            .to_string();
+        let out = grade_path(GATE_2016, &written);
+        assert_eq!(by_letter.1, out.1, "({letter}): {}", by_letter.2);
+        assert_eq!(by_letter.0, out.0, "({letter})");
+        assert_eq!(out.1["mistake"], mistake, "({letter}): {}", out.1);
+        assert_eq!(out.0, if mistake.is_null() { 0 } else { 1 }, "({letter})");
+    }
+}
+
 #[test]
 fn each_named_mistake_is_diagnosed() {
     const GATE_2016: &str = "problems/transform-2d/02-gate-2016-rotation-about-a-point.toml";
@@ -767,10 +797,54 @@ fn bad_input_is_located_and_exits_2() {
             ],
         ),
     ];
-    for (problem, answer, wants) in cases {
+    // A multiple-choice answer by its letter: the letter without the question's `choices`, a
+    // letter that is no choice, a letter beside a value written out.
+    let choices = "choices = [\n  { value = \"1\" },\n  { value = \"2\" },\n]\n";
+    let by_letter = [
+        (
+            "choice = \"a\"".to_string(),
+            vec![
+                "answer.toml:1:10",
+                "field: choice",
+                "the file lists no `choices`",
+            ],
+        ),
+        (
+            format!("{choices}choice = \"c\""),
+            vec![
+                "answer.toml:5:10",
+                "field: choice",
+                "there is no choice `c`",
+                "expected: one of `a`, `b` (the file lists 2 choices)",
+                "hint:",
+            ],
+        ),
+        (
+            format!("{choices}choice = \"B\""),
+            vec!["answer.toml:5:10", "letters are written in lower case: `b`"],
+        ),
+        (
+            format!("{choices}choice = \"a\"\nvalue = \"1\""),
+            vec![
+                "answer.toml:6:9",
+                "field: value",
+                "both `choice` and `value`",
+            ],
+        ),
+    ];
+    let cases: Vec<(&str, &str, Vec<&str>)> = cases
+        .iter()
+        .map(|(p, a, w)| (*p, *a, w.to_vec()))
+        .chain(
+            by_letter
+                .iter()
+                .map(|(a, w)| (SCARA, a.as_str(), w.clone())),
+        )
+        .collect();
+    for (problem, answer, wants) in &cases {
         let (code, json, err) = grade_path(problem, answer);
         assert_eq!(code, 2, "{answer}: {json} {err}");
-        for w in *wants {
+        for w in wants {
             assert!(err.contains(w), "{answer}: wants {w:?} in\n{err}");
         }
     }

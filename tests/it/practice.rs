@@ -4,7 +4,7 @@
 
 use std::collections::BTreeMap;
 
-use kinematex::grade::mistake::{Mistake, mistaken, mistaken_problem};
+use kinematex::grade::mistake::{Mistake, in_student_order, mistaken, mistaken_problem};
 use kinematex::practice::{self, Options, PracticeSet, Question, Topic, same_value};
 use serde_json::Value;
 
@@ -122,6 +122,29 @@ fn every_question_of_three_seeds_solves_to_its_answer_and_is_verified() {
     assert!(mc > 1000, "{mc} multiple-choice questions");
 }
 
+/// Whether a choice shows a value: the same exactly, or each entry that differs a decimal that
+/// is the value rounded to its places.
+fn shows(value: &Value, shown: &Value) -> bool {
+    match (value, shown) {
+        (Value::String(v), Value::String(s)) => {
+            same_value(value, shown)
+                || s.parse::<f64>().is_ok_and(|x| {
+                    let places = s.split('.').nth(1).map_or(0, str::len) as i32;
+                    kinematex::algebra::lower::printed_value(v).is_ok_and(|e| {
+                        (e.eval(&|_| 0.0) - x).abs() <= 0.5 * 10f64.powi(-places) + 1e-12
+                    })
+                })
+        }
+        (Value::Array(a), Value::Array(b)) => {
+            a.len() == b.len() && a.iter().zip(b).all(|(x, y)| shows(x, y))
+        }
+        (Value::Object(a), Value::Object(b)) => {
+            a.len() == b.len() && a.iter().all(|(k, x)| b.get(k).is_some_and(|y| shows(x, y)))
+        }
+        _ => value == shown,
+    }
+}
+
 #[test]
 fn choices_are_distinct_one_is_right_and_each_mistake_gives_its_value() {
     let tally = each_question(|_, q| {
@@ -162,15 +185,16 @@ fn choices_are_distinct_one_is_right_and_each_mistake_gives_its_value() {
                     let wrong = kinematex::parse("mistaken.toml", &text)
                         .unwrap_or_else(|d| panic!("{d}\n{text}"));
                     let s = kinematex::solve(&wrong).unwrap_or_else(|e| panic!("{e}\n{text}"));
-                    q.topic.key(&s.results)
+                    q.topic.key(&in_student_order(&p, m, s.results))
                 }
                 None => {
                     let v = mistaken(&p, m).unwrap_or_else(|| panic!("{name} applies"));
                     q.topic.key(v.as_object().expect("results"))
                 }
             };
+            // Of the answer's shape, and its value (a decimal to its places).
             assert!(
-                same_value(&got, &c.value),
+                shows(&got, &c.value),
                 "{}: the mistake {name} gives {got}, the choice says {}",
                 q.problem,
                 c.value
@@ -270,7 +294,8 @@ fn the_json_has_the_documented_schema() {
             Some((cs, i)) => {
                 assert_eq!(v["correct"], *i);
                 for (c, want) in v["choices"].as_array().unwrap().iter().zip(cs) {
-                    assert_eq!(keys(c), ["text", "value", "mistake"]);
+                    assert_eq!(keys(c), ["text", "value", "mistake", "answer"]);
+                    assert_eq!(c["answer"], want.answer);
                     assert_eq!(c["text"], want.text.as_str());
                     assert_eq!(c["mistake"], serde_json::json!(want.mistake));
                 }
@@ -485,6 +510,121 @@ fn the_committed_book_has_a_set_a_topic_and_every_question_links_to_its_answer()
                 "{}-{n} states the answer",
                 t.name()
             );
+        }
+    }
+}
+
+/// The choices of each question of the committed book's practice sets, as the set page shows
+/// them (Markdown with math), with the `choices` lines of its answer form (TOML).
+fn book_choices() -> Vec<(String, Vec<String>, Vec<String>)> {
+    let dir = root().join("book/practice");
+    let mut out = Vec::new();
+    for t in Topic::all() {
+        let set = std::fs::read_to_string(dir.join(format!("{}.md", t.name()))).unwrap();
+        for (n, q) in set.split("\n## Question ").skip(1).enumerate() {
+            let Some(from) = q.find("\n**(a)**") else {
+                continue;
+            };
+            let end = q.find("\n**Check your answer").expect("the grade block");
+            let shown: Vec<String> = q[from..end]
+                .split("\n**(")
+                .skip(1)
+                .map(|c| c.split_once(")**").expect("a letter").1.trim().to_string())
+                .collect();
+            let form = q[end..].split("```toml\n").nth(2).expect("the answer form");
+            let lines: Vec<String> = form
+                .lines()
+                .take_while(|l| *l != "]")
+                .filter(|l| l.starts_with("  {"))
+                .map(str::to_string)
+                .collect();
+            assert_eq!(lines.len(), shown.len(), "{} question {}", t.name(), n + 1);
+            out.push((format!("{} question {}", t.name(), n + 1), shown, lines));
+        }
+    }
+    assert!(out.len() > 10, "{} multiple-choice questions", out.len());
+    out
+}
+
+/// No choice of the committed book gives itself away: every angle has a unit and a cosine of
+/// a number is evaluated as the answer's are, every homogeneous 4×4 ends with 0 0 0 1, no two
+/// choices of a question read the same.
+#[test]
+fn the_committed_books_choices_give_nothing_away() {
+    for (at, shown, lines) in book_choices() {
+        for (i, c) in shown.iter().enumerate() {
+            for f in ["\\cos\\left(", "\\sin\\left("] {
+                for arg in c.split(f).skip(1) {
+                    let arg = &arg[..arg.find("\\right)").unwrap_or(arg.len())];
+                    let bare = arg
+                        .trim_start_matches('-')
+                        .chars()
+                        .all(|ch| ch.is_ascii_digit() || ch == '.' || ch == ' ')
+                        || arg
+                            .replace("\\thinspace \\mathrm{rad}", "")
+                            .trim()
+                            .parse::<f64>()
+                            .is_ok();
+                    assert!(
+                        !bare,
+                        "{at}: choice {i} shows a trigonometric value of a number, {arg}: {c}"
+                    );
+                }
+            }
+            // The answer form's line of this choice: each angle in a cosine or sine has a unit.
+            let line = &lines[i];
+            for f in ["cos(", "sin("] {
+                for arg in line.split(f).skip(1) {
+                    let arg = &arg[..arg.find(')').unwrap_or(arg.len())];
+                    for term in arg
+                        .split([' ', '+', '-', '*', '('])
+                        .filter(|w| !w.is_empty())
+                    {
+                        let number = term.chars().next().is_some_and(|ch| ch.is_ascii_digit());
+                        assert!(
+                            !number
+                                || term.ends_with("rad")
+                                || term.ends_with("deg")
+                                || term.contains("pi"),
+                            "{at}: choice {i}'s answer has an angle without a unit: {line}"
+                        );
+                    }
+                }
+            }
+            // A 4×4 (a homogeneous transform) ends with the row 0 0 0 1.
+            if let Some(m) = c.split("\\begin{bmatrix}\n").nth(1) {
+                let rows: Vec<&str> = m
+                    .split("\n\\end{bmatrix}")
+                    .next()
+                    .unwrap()
+                    .split(" \\\\\n")
+                    .collect();
+                if rows.len() == 4 && rows.iter().all(|r| r.split(" & ").count() == 4) {
+                    assert_eq!(rows[3].trim(), "0 & 0 & 0 & 1", "{at}: choice {i}: {c}");
+                }
+            }
+            if line.starts_with("  { matrix = [[") {
+                let table: toml::Table = toml::from_str(
+                    line.trim()
+                        .trim_end_matches(|ch| ch != '}')
+                        .trim_start_matches("{ ")
+                        .trim_end_matches('}'),
+                )
+                .expect("TOML");
+                let rows = table["matrix"].as_array().unwrap();
+                if rows.len() == 4 && rows.iter().all(|r| r.as_array().unwrap().len() == 4) {
+                    let last: Vec<&str> = rows[3]
+                        .as_array()
+                        .unwrap()
+                        .iter()
+                        .map(|e| e.as_str().unwrap())
+                        .collect();
+                    assert_eq!(last, ["0", "0", "0", "1"], "{at}: choice {i}: {line}");
+                }
+            }
+            for (j, d) in shown.iter().enumerate().skip(i + 1) {
+                assert_ne!(c, d, "{at}: choices {i} and {j} read the same");
+            }
         }
     }
 }

@@ -1,7 +1,8 @@
 //! A practice question connects to `grade`: its page carries the problem file, the form of the
 //! answer file and the command line, and the answer key written into that form is graded right
-//! through the CLI (a choice's distractor, written the same way, is graded wrong, by the mistake
-//! that made it).
+//! through the CLI. Each choice of a multiple-choice question, its answer table written out
+//! and by its letter in the form, is graded right (the answer) or wrong by the mistake that
+//! made it (a distractor), over every topic.
 
 use serde_json::Value;
 
@@ -79,8 +80,9 @@ fn every_topics_question_is_graded_right_by_its_key_through_the_cli() {
         .collect();
     assert!(topics.len() >= 10, "{topics:?}");
     let dir = tempfile::tempdir().expect("a temporary folder");
+    let mut named = std::collections::BTreeSet::new();
     for topic in topics {
-        for seed in ["1", "2"] {
+        for seed in ["1", "2", "3"] {
             let args = ["practice", "--topic", topic, "--count", "1", "--seed", seed];
             let md = String::from_utf8(run(&args).stdout).expect("UTF-8");
             let json: Value =
@@ -107,67 +109,87 @@ fn every_topics_question_is_graded_right_by_its_key_through_the_cli() {
             );
             std::fs::write(dir.path().join("q1.toml"), problem).expect("written");
             let at = |n: &str| dir.path().join(n).to_str().expect("UTF-8").to_string();
-            // The key written into the form is right.
-            let lib = kinematex::practice::generate(&kinematex::practice::Options {
-                topics: vec![kinematex::practice::Topic::parse(topic).expect("a topic")],
-                count: 1,
-                seed: seed.parse().expect("a number"),
-            })
-            .expect("a set");
-            let lq = &lib.questions[0];
-            assert_eq!(lq.problem, q["problem"].as_str().expect("text"), "{topic}");
-            let mut key = lq.topic.key(&lq.answer);
-            // Several images: the form asks for the composite matrix, which the page shows.
-            let points = topic == "transform-2d" && key.as_array().is_some_and(|k| k.len() > 1);
-            if form.starts_with("matrix") && points {
-                key = lq.answer["composite"].clone();
-            }
-            let key = &key;
-            let answer = filled(form, &entries(form, key));
-            std::fs::write(dir.path().join("q1-answer.toml"), &answer).expect("written");
-            let o = run(&["grade", &at("q1.toml"), &at("q1-answer.toml")]);
-            assert_eq!(
-                o.status.code(),
-                Some(0),
-                "{topic} seed {seed}: {answer}\n{}{}",
-                String::from_utf8_lossy(&o.stdout),
-                String::from_utf8_lossy(&o.stderr)
-            );
-            // Each distractor of a multiple-choice question, written the same way, is wrong;
-            // joint values (a question of inverse kinematics) are named by their mistake.
-            if let Some(choices) = q["choices"].as_array() {
-                for (i, ch) in choices.iter().enumerate() {
-                    if Some(i as u64) == q["correct"].as_u64() {
-                        continue;
-                    }
-                    let text = entries(form, &ch["value"]);
-                    if text.len() != form.matches('…').count() {
-                        // Several images, where the form asks for the composite: a choice
-                        // shows the images only.
-                        continue;
-                    }
-                    std::fs::write(dir.path().join("c.toml"), filled(form, &text))
-                        .expect("written");
-                    let o = run(&["grade", &at("q1.toml"), &at("c.toml"), "--format", "json"]);
-                    if o.status.code() == Some(2) && ch["mistake"] == "degrees-as-radians" {
-                        // Its value prints cos(60) where an answer writes cos(60rad): the
-                        // printed text is refused as an answer's, unitless.
-                        continue;
-                    }
-                    assert_eq!(o.status.code(), Some(1), "{topic} seed {seed}: choice {i}");
-                    // And named by the mistake that made it (a transposed matrix read into the
-                    // form of the right one's shape is not the transpose any more).
-                    if ch["mistake"] == "transposed" {
-                        continue;
-                    }
-                    let v: Value = serde_json::from_slice(&o.stdout).expect("a JSON verdict");
-                    assert_eq!(
-                        v["mistake"], ch["mistake"],
-                        "{topic} seed {seed}: choice {i}: {}",
-                        v["explanation"]
-                    );
+            let grade = |name: &str, answer: &str| {
+                std::fs::write(dir.path().join(name), answer).expect("written");
+                let o = run(&["grade", &at("q1.toml"), &at(name), "--format", "json"]);
+                let v: Value = serde_json::from_slice(&o.stdout).unwrap_or(Value::Null);
+                (
+                    o.status.code(),
+                    v,
+                    String::from_utf8_lossy(&o.stderr).into_owned(),
+                )
+            };
+            let Some(choices) = q["choices"].as_array() else {
+                // A numerical-answer question: the key written into the form is right.
+                let lib = kinematex::practice::generate(&kinematex::practice::Options {
+                    topics: vec![kinematex::practice::Topic::parse(topic).expect("a topic")],
+                    count: 1,
+                    seed: seed.parse().expect("a number"),
+                })
+                .expect("a set");
+                let lq = &lib.questions[0];
+                assert_eq!(lq.problem, q["problem"].as_str().expect("text"), "{topic}");
+                let mut key = lq.topic.key(&lq.answer);
+                // Several images: the form asks for the composite matrix, which the page shows.
+                let points = topic == "transform-2d" && key.as_array().is_some_and(|k| k.len() > 1);
+                if form.starts_with("matrix") && points {
+                    key = lq.answer["composite"].clone();
                 }
+                let answer = filled(form, &entries(form, &key));
+                let (code, v, err) = grade("q1-answer.toml", &answer);
+                assert_eq!(code, Some(0), "{topic} seed {seed}: {answer}\n{v}{err}");
+                continue;
+            };
+            // A multiple-choice question: its form lists each choice's answer table, in letter
+            // order, and asks for the letter.
+            assert!(form.starts_with("choices = [\n"), "{topic}: {form}");
+            assert!(form.ends_with("\nchoice = \"…\"\n"), "{topic}: {form}");
+            assert_eq!(form.matches('…').count(), 1, "{topic}: {form}");
+            for (i, ch) in choices.iter().enumerate() {
+                let letter = (b'a' + i as u8) as char;
+                let right = Some(i as u64) == q["correct"].as_u64();
+                // Its answer table, written out as the student would.
+                let table: toml::Table =
+                    toml::from_str(&format!("x = {}", toml_of(&ch["answer"]))).expect("TOML");
+                let written = toml::to_string(&table["x"]).expect("TOML");
+                let (code, v, err) = grade("c.toml", &written);
+                let (lcode, lv, lerr) = grade("l.toml", &form.replace('…', &letter.to_string()));
+                let label = format!("{topic} seed {seed}: choice ({letter}) {}", ch["text"]);
+                assert_eq!(
+                    code,
+                    Some(if right { 0 } else { 1 }),
+                    "{label}\n{written}{v}{err}"
+                );
+                // Every wrong choice is named by the mistake that made it.
+                assert_eq!(v["mistake"], ch["mistake"], "{label}: {}", v["explanation"]);
+                // By its letter, the same verdict.
+                assert_eq!((lcode, &lv), (code, &v), "{label}: {lerr}");
+                named.insert(v["mistake"].as_str().unwrap_or("").to_string());
             }
         }
+    }
+    // Among them the distractors that once gave themselves away: a transposed matrix, degrees
+    // read as radians.
+    for m in ["transposed", "degrees-as-radians", "reversed-order"] {
+        assert!(named.contains(m), "{m}: {named:?}");
+    }
+}
+
+/// A JSON answer table as TOML (strings, arrays and tables).
+fn toml_of(v: &Value) -> String {
+    match v {
+        Value::String(s) => toml::Value::String(s.clone()).to_string(),
+        Value::Array(xs) => {
+            let items: Vec<String> = xs.iter().map(toml_of).collect();
+            format!("[{}]", items.join(", "))
+        }
+        Value::Object(m) => {
+            let items: Vec<String> = m
+                .iter()
+                .map(|(k, x)| format!("{k} = {}", toml_of(x)))
+                .collect();
+            format!("{{ {} }}", items.join(", "))
+        }
+        other => panic!("an answer table holds {other}"),
     }
 }

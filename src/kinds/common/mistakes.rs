@@ -14,7 +14,7 @@ pub(crate) const TRANSPOSED: Mistake = Mistake {
     id: "transposed",
     rank: 0,
     on_answer: true,
-    explanation: "Your matrix is the transpose of the right one: rows and columns are swapped.",
+    explanation: "Your matrix is the transpose of the right one: rows and columns are swapped (of a homogeneous transform, the rotation part Rᵀ where R is, the translation and the last row as they are, or the whole matrix).",
 };
 
 /// Every rotation angle taken clockwise (negated).
@@ -165,6 +165,66 @@ pub(crate) fn transposed(right: &Results, fields: &[&str]) -> Option<Results> {
         wrong.insert("shared".into(), Value::Object(s));
     }
     Some(wrong)
+}
+
+/// The results with the homogeneous matrix `fields` (a rotation R, a translation p, the last
+/// row 0 … 0 1) transposed as a student transposes one: Rᵀ in R's place, p and the last row
+/// kept, so that the matrix is still homogeneous (its numeric twins likewise). A matrix that
+/// is not homogeneous is transposed whole.
+pub(crate) fn transposed_homogeneous(right: &Results, fields: &[&str]) -> Option<Results> {
+    let mut wrong = right.clone();
+    for f in fields {
+        if let Some(v) = right.get(*f) {
+            wrong.insert((*f).into(), rotation_transposed(v)?);
+        }
+    }
+    // The shared form of a dh-forward result (named subexpressions) transposes with it.
+    if let Some(Value::Object(shared)) = right.get("shared")
+        && let Some(tr) = shared.get("transform")
+    {
+        let mut s = shared.clone();
+        s.insert("transform".into(), rotation_transposed(tr)?);
+        wrong.insert("shared".into(), Value::Object(s));
+    }
+    Some(wrong)
+}
+
+/// Whether a JSON matrix is homogeneous: square, its last row 0 … 0 1 (as text or number).
+pub(crate) fn is_homogeneous(v: &Value) -> bool {
+    let Some(rows) = v.as_array() else {
+        return false;
+    };
+    let n = rows.len();
+    let is = |e: &Value, want: i64| match e {
+        Value::String(s) => s.trim() == want.to_string(),
+        Value::Number(x) => x.as_f64() == Some(want as f64),
+        _ => false,
+    };
+    n >= 2
+        && rows
+            .iter()
+            .all(|r| r.as_array().is_some_and(|r| r.len() == n))
+        && rows[n - 1]
+            .as_array()
+            .is_some_and(|last| (0..n).all(|j| is(&last[j], i64::from(j == n - 1))))
+}
+
+/// A homogeneous JSON matrix with its rotation block transposed; any other matrix transposed
+/// whole; `null` stays.
+fn rotation_transposed(v: &Value) -> Option<Value> {
+    if !is_homogeneous(v) {
+        return transpose_json(v);
+    }
+    let rows = v.as_array()?;
+    let k = rows.len() - 1;
+    let mut out = rows.clone();
+    for (i, row) in out.iter_mut().enumerate().take(k) {
+        let cells = row.as_array_mut()?;
+        for (j, cell) in cells.iter_mut().enumerate().take(k) {
+            *cell = rows[j].as_array()?[i].clone();
+        }
+    }
+    Some(Value::Array(out))
 }
 
 /// A results field as rows of strings.

@@ -23,7 +23,7 @@ impl Graded for DhForward {
     }
 
     fn mistaken_results(&self, right: &Results, mistake: Mistake) -> Option<Results> {
-        (mistake == m::TRANSPOSED).then(|| m::transposed(right, &["transform"]))?
+        (mistake == m::TRANSPOSED).then(|| m::transposed_homogeneous(right, &["transform"]))?
     }
 
     fn mistaken_file(t: &mut toml::Table, mistake: Mistake) -> Option<()> {

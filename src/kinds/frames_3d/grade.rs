@@ -56,7 +56,7 @@ impl Graded for Frames3d {
 
     fn mistaken_results(&self, right: &Results, mistake: Mistake) -> Option<Results> {
         if mistake == m::TRANSPOSED {
-            m::transposed(right, &["transform", "transform_value"])
+            m::transposed_homogeneous(right, &["transform", "transform_value"])
         } else if mistake == INVERSE_WITHOUT_TRANSPOSE {
             inverse_without_transpose(right)
         } else {

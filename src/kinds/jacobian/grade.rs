@@ -165,7 +165,50 @@ impl Graded for Jacobian {
     }
 
     fn mistaken_file(t: &mut toml::Table, mistake: Mistake) -> Option<()> {
-        m::dh_file(t, mistake)
+        m::dh_file(t, mistake)?;
+        // The links reversed number the joints the other way round: the joint rates, one a
+        // joint, follow them, so that each still drives its own joint.
+        if mistake == m::REVERSED_ORDER
+            && let Some(rates) = t
+                .get_mut("joint_rates")
+                .and_then(|j| j.get_mut("rates"))
+                .and_then(toml::Value::as_array_mut)
+        {
+            rates.reverse();
+        }
+        Some(())
+    }
+
+    /// The links reversed: the file's joint k is the problem's joint n − k + 1, so its
+    /// Jacobian's columns, torques and joint rates are put back in the problem's order (a
+    /// student who multiplies in the reverse order still writes θ1's column first). Reversing
+    /// n columns changes a square block's determinant by the sign of that permutation.
+    fn student_order(wrong: &mut Results, mistake: Mistake) {
+        if mistake != m::REVERSED_ORDER {
+            return;
+        }
+        let mut n = 0;
+        if let Some(serde_json::Value::Array(rows)) = wrong.get_mut("jacobian") {
+            for r in rows.iter_mut() {
+                if let serde_json::Value::Array(cells) = r {
+                    n = cells.len();
+                    cells.reverse();
+                }
+            }
+        }
+        for key in ["torques", "joint_rates"] {
+            if let Some(serde_json::Value::Array(v)) = wrong.get_mut(key) {
+                v.reverse();
+            }
+        }
+        if (n * n.saturating_sub(1) / 2) % 2 == 1
+            && let Some(serde_json::Value::String(d)) = wrong.get_mut("determinant")
+            && let Some(p) = crate::algebra::lower::printed_value(d)
+                .ok()
+                .and_then(|e| e.expand().ok())
+        {
+            *d = sympy(&compact(&p.neg()));
+        }
     }
 }
 

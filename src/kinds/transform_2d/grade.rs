@@ -37,7 +37,7 @@ impl Graded for Transform2d {
         if mistake != m::TRANSPOSED {
             return None;
         }
-        let mut wrong = m::transposed(right, &["composite", "composite_value"])?;
+        let mut wrong = m::transposed_homogeneous(right, &["composite", "composite_value"])?;
         // The images of the shape, mapped by the transposed matrix, as the student maps them.
         if let Some(images) = m::mapped_by(
             &m::read_matrix(wrong.get("composite")?)?,
