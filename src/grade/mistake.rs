@@ -17,7 +17,11 @@ pub(crate) use crate::kinds::common::mistakes::wrap;
 pub use crate::kinds::kind::Mistake;
 
 impl Mistake {
-    /// Every named mistake of every kind, in the order a diagnosis tries them.
+    /// Every named mistake of every kind, in the order a diagnosis tries them (by
+    /// [`Mistake::rank`]). This order is the one precedence of the names: where two mistakes
+    /// give one value, the first of them names it, both in `grade` (the first that explains an
+    /// answer) and in practice (a distractor keeps the name of the first mistake that gives its
+    /// value; a later one with that value is not offered).
     pub fn all() -> &'static [Mistake] {
         crate::kinds::all_mistakes()
     }

@@ -154,7 +154,7 @@ pub(crate) fn grade_markdown(q: &Question, file: &str, lang: Lang) -> String {
 
 /// The answer file of a multiple-choice question: the choices' answer tables in letter order
 /// (`choices`, each line marked with its letter), then the letter to fill in.
-fn choice_form(cs: &[super::Choice]) -> String {
+fn choice_form(cs: &[super::choices::Choice]) -> String {
     let lines: Vec<String> = cs
         .iter()
         .enumerate()
