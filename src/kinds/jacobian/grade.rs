@@ -251,6 +251,22 @@ theta2 = "60deg"
     }
 
     #[test]
+    fn a_reversed_chain_keeps_theta1s_column_first() {
+        // The links multiplied in the reverse order: x = L2 cos θ2 + L1 cos(θ1 + θ2), whose
+        // ∂/∂θ1 is −L1 sin(θ1 + θ2); the file numbers θ2 first, the student does not.
+        let arm = &ARM[..ARM.find("[values]").unwrap()];
+        let p = crate::kinds::parse("t.toml", arm).unwrap();
+        let v = mistaken(&p, m::REVERSED_ORDER).unwrap();
+        let j = m::strings(&v["jacobian"]).unwrap();
+        let same = |a: &str, b: &str| {
+            let e = |s: &str| crate::algebra::lower::printed_value(s).unwrap().expand().unwrap();
+            e(a) == e(b)
+        };
+        assert!(same(&j[0][0], "-L1*sin(theta1 + theta2)"), "{j:?}");
+        assert!(same(&j[0][1], "-L2*sin(theta2) - L1*sin(theta1 + theta2)"), "{j:?}");
+    }
+
+    #[test]
     fn velocity_and_statics_mistakes_are_computed() {
         // (the tables added, the mistake, the field it changes, its wrong value)
         let cases: &[(&str, Mistake, &str, &[&str])] = &[
