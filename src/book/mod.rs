@@ -276,10 +276,11 @@ pub(crate) fn assemble(
 /// (`<folder>/<topic>.md`) and each question an answer page of its own
 /// (`<folder>/<topic>-<n>.md`): the question's problem written up as `solve` writes it, with
 /// the answer (the right choice and the mistake behind each wrong one) after the statement and
-/// a link back to the set. Every question of a set links to its answer page.
+/// a link back to the set. Every question of a set links to its answer page; the answer pages
+/// make a chapter of their own, after the book's last.
 ///
-/// The question-set pages of a practice chapter (a set a topic), its answer pages (in the
-/// sets' order), and the verification details of the answer pages.
+/// Returns the question-set pages (a set a topic), the answer pages (in the sets' order), and
+/// the verification details of the answer pages.
 fn practice_pages(
     pc: &config::PracticeConfig,
     dir: &Path,
@@ -288,7 +289,7 @@ fn practice_pages(
     lang: Lang,
     solve: &dyn Fn(&Problem) -> Result<Solution, SolveError>,
     files: &mut BTreeMap<String, Vec<u8>>,
-) -> Result<(Vec<SitePage>, Vec<SitePage>, Vec<verification::Details>), BuildError> {
+) -> Result<PracticePages, BuildError> {
     let mut pages = Vec::new();
     let mut all_answers = Vec::new();
     let mut details = Vec::new();
@@ -397,6 +398,9 @@ fn practice_pages(
 }
 
 pub use site::MAX_PAGE_BYTES;
+
+/// What [`practice_pages`] writes: the question sets, the answers, their verification details.
+type PracticePages = (Vec<SitePage>, Vec<SitePage>, Vec<verification::Details>);
 
 /// Reads and writes one lesson; its images go into `files` beside the page.
 fn lesson_page(
