@@ -213,3 +213,24 @@ pub fn succeeded(what: &str, out: Output) -> String {
     );
     String::from_utf8(out.stdout).expect("UTF-8 output")
 }
+
+/// `kinematex grade PROBLEM ANSWER --format json`, with `answer` the text of the answer file
+/// (written to a temporary file): the exit code, the JSON verdict (`Null` when there is none)
+/// and standard error.
+pub fn grade_path(problem: &str, answer: &str) -> (i32, serde_json::Value, String) {
+    let (_dir, path) = temp_problem("answer.toml", answer.as_bytes());
+    let out = run(&[
+        "grade",
+        problem,
+        path.to_str().expect("a UTF-8 path"),
+        "--format",
+        "json",
+    ]);
+    let code = out.status.code().expect("an exit code");
+    let json = serde_json::from_slice(&out.stdout).unwrap_or(serde_json::Value::Null);
+    (
+        code,
+        json,
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}

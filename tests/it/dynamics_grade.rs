@@ -7,7 +7,7 @@
 
 use serde_json::Value;
 
-use crate::common::{run, temp_problem};
+use crate::common::temp_problem;
 
 const POINT_MASSES: &str = "problems/dynamics/02-planar-2r-point-masses.toml";
 
@@ -32,23 +32,10 @@ inertia = ["0", "m*l^2/12", "m*l^2/12"]
 vector = ["g", "0", "0"]
 "#;
 
-/// Grades an answer against a problem file: exit code, JSON verdict.
+/// Grades an answer against a problem file: exit code, JSON verdict (a verdict there must be).
 fn grade(problem: &str, answer: &str) -> (i32, Value) {
-    let (_dir, path) = temp_problem("answer.toml", answer.as_bytes());
-    let out = run(&[
-        "grade",
-        problem,
-        path.to_str().expect("a UTF-8 path"),
-        "--format",
-        "json",
-    ]);
-    let code = out.status.code().expect("an exit code");
-    let json = serde_json::from_slice(&out.stdout).unwrap_or_else(|_| {
-        panic!(
-            "{problem}: {answer}: {}",
-            String::from_utf8_lossy(&out.stderr)
-        )
-    });
+    let (code, json, err) = crate::common::grade_path(problem, answer);
+    assert!(!json.is_null(), "{problem}: {answer}: {err}");
     (code, json)
 }
 

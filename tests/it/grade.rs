@@ -3,30 +3,10 @@
 
 use serde_json::Value;
 
-use crate::common::{run, temp_problem};
+use crate::common::{grade_path, run, temp_problem};
 
 const SCARA: &str = "problems/dh/scara.toml";
 const IK_2R: &str = "problems/kinematics/02-ik-2r-notes.toml";
-
-/// Grades `answer` (the text of an ANSWER file) against a problem file: the exit code, the
-/// JSON verdict (Null when there is none) and standard error.
-fn grade_path(problem: &str, answer: &str) -> (i32, Value, String) {
-    let (_dir, path) = temp_problem("answer.toml", answer.as_bytes());
-    let out = run(&[
-        "grade",
-        problem,
-        path.to_str().expect("a UTF-8 path"),
-        "--format",
-        "json",
-    ]);
-    let code = out.status.code().expect("an exit code");
-    let json = serde_json::from_slice(&out.stdout).unwrap_or(Value::Null);
-    (
-        code,
-        json,
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
 
 /// Grades against a problem given as text.
 fn grade_text(problem: &str, answer: &str) -> (i32, Value, String) {

@@ -667,16 +667,14 @@ fn a_torque_answer_with_j_for_jt_is_diagnosed() {
     for (torques, mistake) in cases {
         let list: Vec<String> = torques.iter().map(|t| format!("\"{t}\"")).collect();
         let answer = format!("point = [{}]\n", list.join(", "));
-        let (_dir, path) = crate::common::temp_problem("answer.toml", answer.as_bytes());
-        let out = run(&["grade", STATICS, path.to_str().unwrap(), "--format", "json"]);
-        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap_or_default();
+        let (code, v, _) = crate::common::grade_path(STATICS, &answer);
         match mistake {
             None => {
-                assert_eq!(out.status.code(), Some(0), "{torques:?}: {v}");
+                assert_eq!(code, 0, "{torques:?}: {v}");
                 assert_eq!(v["correct"], true, "{v}");
             }
             Some(m) => {
-                assert_eq!(out.status.code(), Some(1), "{torques:?}: {v}");
+                assert_eq!(code, 1, "{torques:?}: {v}");
                 assert_eq!(v["correct"], false, "{v}");
                 if m.is_empty() {
                     assert_eq!(v["mistake"], serde_json::Value::Null, "{v}");

@@ -7,7 +7,7 @@
 
 use serde_json::Value;
 
-use crate::common::{run, temp_problem};
+use crate::common::{grade_path, temp_problem};
 
 const CUBIC: &str = "problems/motion/01-cubic.toml";
 const SYMBOLIC: &str = "problems/motion/02-cubic-symbolic.toml";
@@ -42,26 +42,6 @@ fn problem(text_or_path: &str) -> (Option<tempfile::TempDir>, String) {
     }
     let (dir, path) = temp_problem("problem.toml", text_or_path.as_bytes());
     (Some(dir), path.to_str().expect("UTF-8").to_string())
-}
-
-/// Grades an answer against a problem file: exit code, JSON verdict (null when refused), and
-/// the error output.
-fn grade(problem_file: &str, answer: &str) -> (i32, Value, String) {
-    let (_dir, path) = temp_problem("answer.toml", answer.as_bytes());
-    let out = run(&[
-        "grade",
-        problem_file,
-        path.to_str().expect("a UTF-8 path"),
-        "--format",
-        "json",
-    ]);
-    let code = out.status.code().expect("an exit code");
-    let json = serde_json::from_slice(&out.stdout).unwrap_or(Value::Null);
-    (
-        code,
-        json,
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
 }
 
 #[test]
@@ -170,7 +150,7 @@ fn answers_are_graded_and_mistakes_named() {
     ];
     for (file, answer, mistake) in cases {
         let (_dir, path) = problem(file);
-        let (code, v, err) = grade(&path, answer);
+        let (code, v, err) = grade_path(&path, answer);
         let want_code = if mistake.is_none() { 0 } else { 1 };
         assert_eq!(code, want_code, "{file}: {answer}: {v} {err}");
         let named = v["mistake"].as_str().unwrap_or("");
@@ -216,7 +196,7 @@ fn every_mistaken_result_the_crate_derives_is_named_by_its_mistake() {
                 continue;
             };
             let answer = coefficients_answer(&wrong);
-            let (code, v, err) = grade(&path, &answer);
+            let (code, v, err) = grade_path(&path, &answer);
             assert_eq!(
                 (code, v["mistake"].as_str()),
                 (1, Some(name)),
@@ -262,7 +242,7 @@ fn answers_of_the_wrong_form_are_refused() {
         ),
     ];
     for (file, answer, says) in cases {
-        let (code, _, err) = grade(file, answer);
+        let (code, _, err) = grade_path(file, answer);
         assert_eq!(code, 2, "{file}: {answer}: {err}");
         assert!(err.contains(says), "{file}: {answer}: {err}");
     }
