@@ -102,8 +102,9 @@ pub(crate) fn compact_mapped(p: &Poly, map: &dyn Fn(&AngleForm) -> AngleForm) ->
             Term { coef, factors: fs }
         })
         .collect();
+    let mut pairings = Vec::new();
     loop {
-        let (next, merged) = pair_pass(terms, &mut table);
+        let (next, merged) = pair_pass(terms, &mut table, &mut pairings);
         terms = next;
         if !merged {
             break;
@@ -120,8 +121,13 @@ fn term_hash(t: &Term, table: &Table) -> u64 {
     })
 }
 
-/// One pass of pairing: every term is merged at most once. Returns whether anything merged.
-fn pair_pass(terms: Vec<Term>, table: &mut Table) -> (Vec<Term>, bool) {
+/// One pass of pairing: every term is merged at most once. Returns whether anything merged;
+/// each merge is recorded in `pairings`.
+fn pair_pass(
+    terms: Vec<Term>,
+    table: &mut Table,
+    pairings: &mut Vec<Pairing>,
+) -> (Vec<Term>, bool) {
     let hashes: Vec<u64> = terms.iter().map(|t| term_hash(t, table)).collect();
     let mut by_hash: FxHashMap<u64, Vec<usize>> = FxHashMap::default();
     for (i, h) in hashes.iter().enumerate() {
@@ -169,6 +175,7 @@ fn pair_pass(terms: Vec<Term>, table: &mut Table) -> (Vec<Term>, bool) {
                     else {
                         continue;
                     };
+                    pairings.push(Pairing::of(&t.coef, &terms[j].coef, &x, sa, &y, sb));
                     done = Some((j, a, b, coef, f, is_sin));
                     break 'pairs;
                 }
@@ -206,6 +213,173 @@ fn replace_two(fs: &[(u32, i32)], a: usize, b: usize, pa: u32, pb: u32) -> Vec<(
     }
     v.sort_unstable();
     v
+}
+
+/// A sum-of-angles identity compaction used: two products of a sine or cosine of `u` and of
+/// `v` paired into the cosine (`sin` false) or sine of u + v (`plus`) or u − v:
+/// cos u cos v ∓ sin u sin v = cos(u ± v), sin u cos v ± cos u sin v = sin(u ± v).
+#[derive(Clone, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub(crate) struct Pairing {
+    pub(crate) u: AngleForm,
+    pub(crate) v: AngleForm,
+    pub(crate) sin: bool,
+    pub(crate) plus: bool,
+}
+
+impl Pairing {
+    /// The identity of the merge of k·f(x)g(y) with its partner p·f'(x)g'(y) (as [`combine`]
+    /// makes it).
+    fn of(k: &Number, p: &Number, x: &AngleForm, sx: bool, y: &AngleForm, sy: bool) -> Pairing {
+        let (same, opposite) = (p == k, *p == -k);
+        let (u, v, sin, plus) = match (sx, sy) {
+            (false, false) | (true, true) => (x, y, false, opposite),
+            (true, false) => (x, y, true, same),
+            (false, true) => (y, x, true, same),
+        };
+        // One identity whichever angle comes first: cos(u ± v) = cos(v ± u) (cos is even),
+        // sin(u + v) = sin(v + u), and sin(u − v) = −sin(v − u) is the same identity negated;
+        // written with the angles in joint order.
+        let (u, v) = if v < u { (v, u) } else { (u, v) };
+        Pairing {
+            u: u.clone(),
+            v: v.clone(),
+            sin,
+            plus,
+        }
+    }
+
+    /// The angle of the sum, u ± v.
+    pub(crate) fn sum(&self) -> Option<AngleForm> {
+        self.u.add_scaled(&self.v, if self.plus { 1 } else { -1 })
+    }
+
+    /// The identity as two expressions, `left = right`: the products, then the sine or cosine
+    /// of the sum. `None` if the sum's coefficients pass the angle forms' limits.
+    pub(crate) fn sides(&self) -> Option<(Expr, Expr)> {
+        let (u, v) = (&self.u, &self.v);
+        let f = self.sum()?;
+        let sign = if self.sin == self.plus { 1 } else { -1 };
+        let two = |a: Expr, b: Expr| Expr::mul(vec![a, b]);
+        let (first, second, right) = if self.sin {
+            (
+                two(Expr::sin(u), Expr::cos(v)),
+                two(Expr::cos(u), Expr::sin(v)),
+                Expr::sin(&f),
+            )
+        } else {
+            (
+                two(Expr::cos(u), Expr::cos(v)),
+                two(Expr::sin(u), Expr::sin(v)),
+                Expr::cos(&f),
+            )
+        };
+        let second = if sign < 0 { second.negate() } else { second };
+        Some((Expr::add(vec![first, second]), right))
+    }
+}
+
+/// The pairings compaction makes in a sum of products whose sines and cosines are kept whole
+/// (a row of a matrix in textbook form times a column of another, as a student multiplies
+/// them): each merge of two terms into the sine or cosine of a sum, in the order made, each
+/// once. Nothing when the expression is not a polynomial in numbers, symbols, sines and
+/// cosines, or its distribution passes `MAX_DISTRIBUTED` terms.
+pub(crate) fn pairings(e: &Expr) -> Vec<Pairing> {
+    let mut table = Table {
+        factors: Vec::new(),
+        ids: FxHashMap::default(),
+        hashes: Vec::new(),
+    };
+    let Some(mut terms) = distribute(e, &mut table) else {
+        return Vec::new();
+    };
+    terms = collect_like(terms);
+    let mut out = Vec::new();
+    loop {
+        let (next, merged) = pair_pass(terms, &mut table, &mut out);
+        terms = next;
+        if !merged {
+            break;
+        }
+    }
+    let mut seen = std::collections::BTreeSet::new();
+    out.retain(|p| seen.insert(p.clone()));
+    out
+}
+
+/// The most terms [`pairings`] distributes an expression into.
+const MAX_DISTRIBUTED: usize = 4_096;
+
+/// An expression multiplied out over its sums, sines and cosines kept whole.
+fn distribute(e: &Expr, table: &mut Table) -> Option<Vec<Term>> {
+    let one = |coef: Number, factors: Vec<(u32, i32)>| vec![Term { coef, factors }];
+    let out = match e {
+        Expr::Num(n) => one(n.clone(), Vec::new()),
+        Expr::Param(s) => one(
+            Number::from_int(1),
+            vec![(table.id(Factor::Param(s.clone())), 1)],
+        ),
+        Expr::Cos(f) => one(
+            Number::from_int(1),
+            vec![(table.id(Factor::Trig(f.normalised().0, false)), 1)],
+        ),
+        Expr::Sin(f) => {
+            let (g, flipped) = f.normalised();
+            let coef = Number::from_int(if flipped { -1 } else { 1 });
+            one(coef, vec![(table.id(Factor::Trig(g, true)), 1)])
+        }
+        Expr::Pow(b, k) if *k > 0 => {
+            let b = distribute(b, table)?;
+            let mut acc = one(Number::from_int(1), Vec::new());
+            for _ in 0..*k {
+                acc = times(&acc, &b)?;
+            }
+            acc
+        }
+        Expr::Pow(..) => return None,
+        Expr::Mul(fs) => {
+            let mut acc = one(Number::from_int(1), Vec::new());
+            for f in fs {
+                acc = times(&acc, &distribute(f, table)?)?;
+            }
+            acc
+        }
+        Expr::Add(ts) => {
+            let mut acc = Vec::new();
+            for t in ts {
+                acc.extend(distribute(t, table)?);
+                if acc.len() > MAX_DISTRIBUTED {
+                    return None;
+                }
+            }
+            acc
+        }
+    };
+    Some(out)
+}
+
+/// The product of two distributed sums, like terms not yet collected.
+fn times(a: &[Term], b: &[Term]) -> Option<Vec<Term>> {
+    if a.len() * b.len() > MAX_DISTRIBUTED {
+        return None;
+    }
+    let mut out = Vec::with_capacity(a.len() * b.len());
+    for x in a {
+        for y in b {
+            let mut fs = x.factors.clone();
+            for (id, e) in &y.factors {
+                match fs.iter_mut().find(|(f, _)| f == id) {
+                    Some(f) => f.1 += e,
+                    None => fs.push((*id, *e)),
+                }
+            }
+            fs.sort_unstable();
+            out.push(Term {
+                coef: &x.coef * &y.coef,
+                factors: fs,
+            });
+        }
+    }
+    Some(out)
 }
 
 /// Given k·f(x)g(y) and the partner p·f'(x)g'(y), the single term they make, if any:

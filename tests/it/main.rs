@@ -41,6 +41,7 @@ mod printed;
 mod properties;
 mod robots;
 mod solve_out;
+mod steps;
 mod tex_injection;
 mod trajectory_grade;
 mod words;

@@ -50,6 +50,11 @@ pub(crate) struct ForwardResult {
     /// The shared form itself (its entries proven equal to ⁰T_n's with the names substituted).
     #[serde(skip)]
     pub(crate) shared_form: Shared,
+    /// The sum-of-angles identities each product ⁰T_k = ⁰T_{k−1}·A_k pairs its products by
+    /// (k from 2; each identity at the first product that uses it), each proven; empty where
+    /// the partial products are not shown.
+    #[serde(skip)]
+    pub(crate) pairings: Vec<Vec<(Expr, Expr)>>,
 }
 
 /// The JSON of the shared form: `{"definitions": [{"name", "value"}], "transform": [[…]]}`.
@@ -149,6 +154,52 @@ impl ForwardResult {
     }
 }
 
+/// The sum-of-angles identities of each product ⁰T_k = ⁰T_{k−1}·A_k as a student multiplies
+/// the textbook forms shown (k from 2 to n): the pairings compaction makes in each entry's row
+/// by column, each identity once (at the first product that uses it), each proven exactly and
+/// numerically. An identity whose sum the product does not keep (the textbook form grouped
+/// its terms otherwise) is not one it used, and is left out.
+fn product_pairings(
+    links: &[Matrix<Expr>],
+    shown: &[Matrix<Expr>],
+    transform: &Matrix<Expr>,
+) -> Result<Vec<Vec<(Expr, Expr)>>, SolveError> {
+    let mut seen = std::collections::BTreeSet::new();
+    let mut out = Vec::new();
+    for k in 1..links.len() {
+        let (left, right) = (if k == 1 { &links[0] } else { &shown[k - 2] }, &links[k]);
+        let product = if k + 1 == links.len() { transform } else { &shown[k - 1] };
+        let mut kept = Vec::new();
+        for e in product.entries() {
+            e.angle_forms(&mut kept);
+        }
+        let kept: std::collections::BTreeSet<_> =
+            kept.into_iter().map(|f| f.normalised().0).collect();
+        let mut step = Vec::new();
+        for i in 0..3 {
+            for j in 0..4 {
+                let sum = Expr::add(
+                    (0..4)
+                        .map(|m| Expr::mul(vec![left.get(i, m).clone(), right.get(m, j).clone()]))
+                        .collect(),
+                );
+                for p in crate::algebra::compact::pairings(&sum) {
+                    let used = p.sum().is_some_and(|f| kept.contains(&f.normalised().0));
+                    if used
+                        && seen.insert(p.clone())
+                        && let Some(sides) = p.sides()
+                    {
+                        step.push(sides);
+                    }
+                }
+            }
+        }
+        crate::verify::identities(&step).map_err(SolveError::Verify)?;
+        out.push(step);
+    }
+    Ok(out)
+}
+
 /// Derives and verifies a dh-forward problem.
 pub(crate) fn derive(p: &DhForward) -> Result<Derivation<ForwardResult>, SolveError> {
     let chain = &p.chain;
@@ -185,6 +236,11 @@ pub(crate) fn derive(p: &DhForward) -> Result<Derivation<ForwardResult>, SolveEr
     let mut taken: Vec<crate::algebra::symbol::Symbol> =
         all.iter().flat_map(|e| e.symbols()).collect();
     taken.extend(chain.variables());
+    let pairings = if n <= SHOW_PARTIALS {
+        product_pairings(&fwd.links, &shown, t)?
+    } else {
+        Vec::new()
+    };
     let legend = Legend::for_exprs(all);
     let shared = shared_form(&fwd, &world, &taken, &mut verification)?;
 
@@ -210,6 +266,7 @@ pub(crate) fn derive(p: &DhForward) -> Result<Derivation<ForwardResult>, SolveEr
         shown,
         legend,
         shared_form: shared,
+        pairings,
     };
     Ok(Derivation::verified(result, verification))
 }

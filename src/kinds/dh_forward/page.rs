@@ -98,6 +98,7 @@ pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Presented
             blocks.push(Block::Text(
                 Words::new(Msg::PartialProduct).with("i", i.to_string()),
             ));
+            blocks.extend(pairing_blocks(&r.pairings, i, &tex, &r.abbreviations, &mut defined));
             let tex = mat(m);
             let sums = sums_where(&tex, &r.abbreviations, &mut defined);
             blocks.push(Block::Math(format!("{{}}^{{0}}T_{{{i}}} = {tex}")));
@@ -146,11 +147,12 @@ pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Presented
             .collect();
         format!("\\begin{{aligned}} {} \\end{{aligned}}", lines.join(" \\\\ "))
     };
-    let mut blocks = vec![Block::Text(Words::new(if n > 1 {
+    let mut blocks = pairing_blocks(&r.pairings, n, &tex, &r.abbreviations, &mut defined);
+    blocks.push(Block::Text(Words::new(if n > 1 {
         Msg::ClosedFormIntro
     } else {
         Msg::ClosedFormOneLink
-    }))];
+    })));
     // The left side of the shared form's equation.
     let lhs = if p.ends.is_empty() {
         format!("{{}}^{{0}}T_{{{n}}}")
@@ -262,6 +264,37 @@ pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Presented
     .chain(names_checked)
     .collect(),
     }
+}
+
+/// The sum-of-angles identities the product ⁰T_i = ⁰T_{i−1}·A_i pairs its products by, one a
+/// line, each sum defined where first used; nothing when it pairs none (or i < 2).
+fn pairing_blocks(
+    pairings: &[Vec<(Expr, Expr)>],
+    i: usize,
+    tex: &dyn Fn(&Expr) -> String,
+    abbreviations: &[crate::print::latex::LegendEntry],
+    defined: &mut std::collections::BTreeSet<String>,
+) -> Vec<Block> {
+    let Some(step) = i.checked_sub(2).and_then(|k| pairings.get(k)).filter(|s| !s.is_empty())
+    else {
+        return Vec::new();
+    };
+    let lines: Vec<String> = step
+        .iter()
+        .map(|(left, right)| format!("{} &= {}", tex(left), tex(right)))
+        .collect();
+    let body = format!("\\begin{{aligned}} {} \\end{{aligned}}", lines.join(" \\\\ "));
+    let mut out = vec![
+        Block::Text(
+            Words::new(Msg::PairingIdentities)
+                .with("j", (i - 1).to_string())
+                .with("i", i.to_string()),
+        ),
+    ];
+    let sums = sums_where(&body, abbreviations, defined);
+    out.push(Block::Math(body));
+    out.extend(sums);
+    out
 }
 
 /// The sentence and the matrix A_i of a convention's link transform.
