@@ -9,7 +9,7 @@ use kinematex::render::markdown::markdown;
 use kinematex::algebra::lower::value;
 
 use crate::chapters::has;
-use crate::common::solve_bundled;
+use crate::common::{root, run, solve_bundled};
 
 /// The Markdown page of a bundled problem.
 fn page(rel: &str) -> String {
@@ -102,7 +102,25 @@ fn plain(tex: &str) -> String {
         let k = s[i + "\\theta_{".len()..end].to_string();
         s.replace_range(i..=end, &format!("theta{k}"));
     }
+    // A symbol's subscript: L_{11} is L11.
+    while let Some(i) = s.find("_{") {
+        let end = i + s[i..].find('}').expect("a closing brace");
+        let k = s[i + 2..end].to_string();
+        s.replace_range(i..=end, &k);
+    }
     s
+}
+
+/// Two printed formulas of a page are equal exactly (read with the page's abbreviations).
+fn same(left: &str, right: &str, md: &str) -> bool {
+    let read = |t: &str| {
+        let text = input(t, md);
+        value(&text)
+            .unwrap_or_else(|e| panic!("{t} ({text}): {e:?}"))
+            .expand()
+            .unwrap()
+    };
+    read(left) == read(right)
 }
 
 /// A printed formula in the input syntax: each abbreviation by its definition, products by `*`.
@@ -127,5 +145,113 @@ fn input(tex: &str, md: &str) -> String {
             out.push('*');
         }
     }
-    out
+    // (a)(b), 2(a): products written side by side.
+    let mut s = out.replace(")(", ")*(");
+    for d in '0'..='9' {
+        s = s.replace(&format!("{d}("), &format!("{d}*("));
+    }
+    s
+}
+
+#[test]
+fn a_numeric_dh_product_is_worked_row_by_column() {
+    let path = root().join("tests/fixtures/steps/numeric-2r.toml");
+    let out = run(&["solve", path.to_str().unwrap()]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let md = String::from_utf8(out.stdout).unwrap();
+    // Every entry of the upper rows, the translation's x entry with its products in:
+    // (1/2)(0.4) + (√3/2)(0.4√3) + 0(0) + (1/2)(1) = 0.2 + 0.6 + 0.5 = 1.3 (cos 30° · 0.8 cos 60°…).
+    has(
+        &md,
+        &[
+            "By hand, each entry $t_{rc}$ of ${}^{0}T_{2} = {}^{0}T_{1}\\,{}^{1}T_{2}$",
+            "t_{24} &= \\left(\\frac{1}{2}\\right)(0.4) + \\left(\\frac{\\sqrt{3}}{2}\\right)\\left(0.4\\sqrt{3}\\right) + 0(0) + \\left(\\frac{1}{2}\\right)(1) = 0.2 + 0.6 + \\frac{1}{2} = 1.3",
+            "t_{12} &= \\left(\\frac{\\sqrt{3}}{2}\\right)\\left(-\\frac{\\sqrt{3}}{2}\\right) + \\left(-\\frac{1}{2}\\right)\\left(\\frac{1}{2}\\right) + 0(0) + \\left(\\frac{\\sqrt{3}}{2}\\right)(0) = -\\frac{3}{4} - \\frac{1}{4} = -1",
+        ],
+        "numeric 2R",
+    );
+    assert_eq!(
+        (1..=3)
+            .flat_map(|r| (1..=4).map(move |c| format!("t_{{{r}{c}}} &= ")))
+            .filter(|t| md.contains(t.as_str()))
+            .count(),
+        12
+    );
+    // 0.8·cos 90° + cos 30° and 0.8·sin 90° + sin 30°: the position the arithmetic reaches.
+    assert!(
+        md.contains("= \\frac{\\sqrt{3}}{2} \\\\") && md.contains("= 1.3 \\\\"),
+        "{md}"
+    );
+    // A symbolic table is not worked by hand.
+    assert!(!page("problems/dh/scara.toml").contains("By hand"));
+}
+
+#[test]
+fn every_revolute_jacobian_column_works_its_cross_product() {
+    let md = page("problems/beyond/02-jacobian-planar-2r.toml");
+    has(
+        &md,
+        &[
+            "d = p_n - o_{1} = \\begin{bmatrix}\nL_{2} C_{12} \\\\\nL_{2} S_{12} \\\\\n0\n\\end{bmatrix}",
+            "(z_{1} \\times d)_x &= (0)(0) - (1)\\left(L_{2} S_{12}\\right) = -L_{2} S_{12}",
+        ],
+        "2R",
+    );
+    // Each component's expansion equals its value, and the value is the Jacobian's entry
+    // (the column's rate is 1 on these tables): every revolute column is worked.
+    for (rel, revolute) in [
+        ("problems/beyond/02-jacobian-planar-2r.toml", 2),
+        ("problems/beyond/03-jacobian-planar-3r.toml", 3),
+        ("problems/beyond/04-jacobian-scara.toml", 3),
+        ("problems/beyond/05-jacobian-puma560-craig.toml", 6),
+        ("problems/beyond/06-jacobian-stanford.toml", 5),
+    ] {
+        let md = page(rel);
+        let lines: Vec<&str> = md.lines().filter(|l| l.contains(" \\times d)_")).collect();
+        assert_eq!(lines.len(), 3 * revolute, "{rel}");
+        for l in lines {
+            let l = l.trim_end_matches(" \\\\");
+            let (_, rest) = l.split_once("&= ").unwrap();
+            let (written, value) = rest.rsplit_once(" = ").unwrap();
+            assert!(same(written, value, &md), "{rel}: {l}");
+        }
+    }
+}
+
+#[test]
+fn the_shared_closed_form_is_written_out_for_comparison() {
+    let md = page("problems/robots/41-puma560-modified.toml");
+    let at = md
+        .find("**Written out (for comparison with textbooks).**")
+        .expect("the written-out block");
+    let block = &md[at..md[at..].find("\\end{aligned}").map_or(md.len(), |e| at + e)];
+    // No shared name in it, every entry in it, after the shared form.
+    assert!(!block.contains("u_{"), "{block}");
+    assert!(md.find("u_{1} &=").is_some_and(|u| u < at));
+    let entry = |name: &str| {
+        let l = block
+            .lines()
+            .find(|l| l.starts_with(&format!("{name} &= ")))
+            .unwrap_or_else(|| panic!("{name}"));
+        l[name.len() + 4..].trim_end_matches(" \\\\").to_string()
+    };
+    // Craig's eq. 3.14, entry by entry (three of them).
+    let craig = [
+        (
+            "r_{11}",
+            "c_{1} (C_{23} (c_{4} c_{5} c_{6} - s_{4} s_{6}) - S_{23} s_{5} c_{6}) + s_{1} (s_{4} c_{5} c_{6} + c_{4} s_{6})",
+        ),
+        (
+            "r_{23}",
+            "-s_{1} (C_{23} c_{4} s_{5} + S_{23} c_{5}) + c_{1} s_{4} s_{5}",
+        ),
+        ("p_z", "-a_{3} S_{23} - a_{2} s_{2} - d_{4} C_{23}"),
+    ];
+    for (name, theirs) in craig {
+        assert!(same(&entry(name), theirs, &md), "{name}: {}", entry(name));
+    }
 }

@@ -99,6 +99,7 @@ pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Presented
                 Words::new(Msg::PartialProduct).with("i", i.to_string()),
             ));
             blocks.extend(pairing_blocks(&r.pairings, i, &tex, &r.abbreviations, &mut defined));
+            blocks.extend(by_hand(&fwd.links, shown, i, m, legend));
             let tex = mat(m);
             let sums = sums_where(&tex, &r.abbreviations, &mut defined);
             blocks.push(Block::Math(format!("{{}}^{{0}}T_{{{i}}} = {tex}")));
@@ -148,6 +149,9 @@ pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Presented
         format!("\\begin{{aligned}} {} \\end{{aligned}}", lines.join(" \\\\ "))
     };
     let mut blocks = pairing_blocks(&r.pairings, n, &tex, &r.abbreviations, &mut defined);
+    if n > 1 && n <= crate::kinds::dh_forward::derive::SHOW_PARTIALS {
+        blocks.extend(by_hand(&fwd.links, shown, n, t, legend));
+    }
     blocks.push(Block::Text(Words::new(if n > 1 {
         Msg::ClosedFormIntro
     } else {
@@ -208,6 +212,15 @@ pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Presented
             blocks.push(Block::Math(defs));
             blocks.extend(sums);
         }
+    }
+    // The shared form written out, entry by entry, to hold against a textbook's: each entry is
+    // the plain form whose equality with the shared entry the read-back above proved.
+    if !full.is_empty() {
+        blocks.push(Block::Text(Words::new(Msg::ClosedFormWrittenOut)));
+        let body = entry_lines(&names, |i, j| tex(target.get(i, j)));
+        let sums = sums_where(&body, &r.abbreviations, &mut defined);
+        blocks.push(Block::Math(body));
+        blocks.extend(sums);
     }
     steps.push(Step {
         heading: Words::new(Msg::ClosedForm),
@@ -295,6 +308,45 @@ fn pairing_blocks(
     out.push(Block::Math(body));
     out.extend(sums);
     out
+}
+
+/// The product ⁰T_i = ⁰T_{i−1}·A_i by hand where every link matrix is numbers: each entry of
+/// the upper three rows a row times a column, every side read back and proven equal to the
+/// entry of `want`, the verified ⁰T_i. Nothing for a table with symbols (or a product whose
+/// expansion passes the budgets).
+fn by_hand(
+    links: &[Matrix<Expr>],
+    shown: &[Matrix<Expr>],
+    i: usize,
+    want: &Matrix<Expr>,
+    lg: &crate::print::latex::Legend,
+) -> Vec<Block> {
+    if !links.iter().all(|m| crate::kinds::hand::numeric(m.entries())) {
+        return Vec::new();
+    }
+    let (left, right) = (if i == 2 { &links[0] } else { &shown[i - 3] }, &links[i - 1]);
+    let print = |e: &Expr| latex(e, Notation::Compact, lg);
+    let mut lines = Vec::new();
+    for r in 0..3 {
+        for c in 0..4 {
+            let row: Vec<Expr> = (0..4).map(|k| left.get(r, k).clone()).collect();
+            let col: Vec<Expr> = (0..4).map(|k| right.get(k, c).clone()).collect();
+            // Written a_ik(b_kj): the column's entries are the bracketed ones.
+            let Some(rc) = crate::kinds::hand::row_by_column_in(&col, &row, want.get(r, c), lg, &print)
+            else {
+                return Vec::new();
+            };
+            lines.push(format!("t_{{{}{}}} &= {}", r + 1, c + 1, rc.line()));
+        }
+    }
+    vec![
+        Block::Text(
+            Words::new(Msg::DhHandProduct)
+                .with("j", (i - 1).to_string())
+                .with("i", i.to_string()),
+        ),
+        Block::Math(format!("\\begin{{aligned}} {} \\end{{aligned}}", lines.join(" \\\\ "))),
+    ]
 }
 
 /// The sentence and the matrix A_i of a convention's link transform.

@@ -45,6 +45,9 @@ pub(crate) struct JacobianResult {
     /// frame (p_n without base and tool frames).
     #[serde(skip)]
     pub(crate) position: [Expr; 3],
+    /// Each revolute column's cross product z × (p − o), worked and proven.
+    #[serde(skip)]
+    pub(crate) crosses: Vec<super::cross::Cross>,
     /// The base and tool matrices, shown when given.
     #[serde(skip)]
     pub(crate) world: crate::kinematics::dh::World,
@@ -188,7 +191,10 @@ pub(crate) fn derive(p: &Jacobian) -> Result<Derivation<JacobianResult>, SolveEr
         })
         .collect();
     let position = [t.get(0, 3).clone(), t.get(1, 3).clone(), t.get(2, 3).clone()];
+    let crosses = super::cross::derive(&j, &world)?;
+    let cross_shown = super::cross::shown(&crosses);
     let mut all: Vec<&Expr> = j.compact.entries().collect();
+    all.extend(&cross_shown);
     all.extend(&zs);
     all.extend(&position);
     for m in world.base.iter().chain(&world.tool) {
@@ -239,6 +245,7 @@ pub(crate) fn derive(p: &Jacobian) -> Result<Derivation<JacobianResult>, SolveEr
         abbreviations: legend.entries(),
         jacobian_matrix: j,
         axes: zs,
+        crosses,
         position,
         world: world.clone(),
         block,

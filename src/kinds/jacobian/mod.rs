@@ -15,6 +15,7 @@
 
 pub(crate) mod code;
 pub(crate) mod convert;
+pub(crate) mod cross;
 pub(crate) mod derive;
 pub(crate) mod grade;
 pub(crate) mod input;

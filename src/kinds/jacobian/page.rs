@@ -121,6 +121,15 @@ pub(crate) fn present(p: &Jacobian, d: &Derivation<JacobianResult>) -> Presented
         )),
     ];
     blocks.extend(sums_where(&position, &r.abbreviations, &mut defined));
+    let point = if p.ends.tool.is_some() { "p_t" } else { "p_n" };
+    for b in super::cross::blocks(&r.crosses, point, legend, &tex) {
+        let sums = match &b {
+            Block::Math(m) => sums_where(m, &r.abbreviations, &mut defined),
+            _ => None,
+        };
+        blocks.push(b);
+        blocks.extend(sums);
+    }
     let wide = j.compact.entries().any(|e| tex(e).len() > WIDE_ENTRY);
     if wide {
         blocks.push(Block::Text(Words::new(Msg::JacEntries)));

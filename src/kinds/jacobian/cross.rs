@@ -1,0 +1,135 @@
+//! Each revolute column's cross product worked as a student works it: the axis z_{i−1}, the
+//! offset p_n − o_{i−1} of the end from the axis, and z × (p_n − o) component by component
+//! (the determinant's expansion, z_y d_z − z_z d_y, …), each vector proven: the offset and the
+//! product expand back to the canonical forms computed here, and the product times the joint's
+//! rate is exactly the verified column (which central differences confirm numerically).
+
+use crate::algebra::compact::compact_mapped;
+use crate::algebra::expr::Expr;
+use crate::algebra::poly::Poly;
+use crate::kinematics::dh::{Joint, World};
+use crate::kinematics::jacobian::Jacobian;
+use crate::print::latex::Legend;
+use crate::solution::words::{Msg, Words};
+use crate::solution::{Block, SolveError, bmatrix};
+use crate::verify::VerifyError;
+
+/// One revolute column's cross product, in textbook form.
+#[derive(Clone, Debug)]
+pub(crate) struct Cross {
+    /// The joint's column (from 0) and the frame its axis is of.
+    pub(crate) column: usize,
+    pub(crate) frame: usize,
+    /// z, p − o and z × (p − o).
+    pub(crate) z: [Expr; 3],
+    pub(crate) offset: [Expr; 3],
+    pub(crate) product: [Expr; 3],
+}
+
+/// The cross products of the revolute columns of `j`, for the point of `world`, proven.
+pub(crate) fn derive(j: &Jacobian, world: &World) -> Result<Vec<Cross>, SolveError> {
+    let basis = &j.basis;
+    let compact = |p: &Poly| compact_mapped(p, &|f| basis.joint_form_of(f));
+    let back = |e: &Expr, p: &Poly, col: usize| -> Result<(), SolveError> {
+        let e = basis.to_basis(e).expand().map_err(|e| SolveError::Verify(VerifyError::TooLarge(e)))?;
+        if &e != p {
+            return Err(SolveError::Verify(VerifyError::Exact { row: 1, col }));
+        }
+        Ok(())
+    };
+    let mut out = Vec::new();
+    for (c, a) in j.axes.iter().enumerate() {
+        if a.joint == Joint::Prismatic {
+            continue;
+        }
+        let d: [Poly; 3] = [0, 1, 2].map(|k| world.canonical_basis.get(k, 3).sub(&a.origin[k]));
+        let z = &a.z;
+        let times = |x: &Poly, y: &Poly| x.mul(y).map_err(|e| SolveError::Verify(VerifyError::TooLarge(e)));
+        let v = [
+            times(&z[1], &d[2])?.sub(&times(&z[2], &d[1])?),
+            times(&z[2], &d[0])?.sub(&times(&z[0], &d[2])?),
+            times(&z[0], &d[1])?.sub(&times(&z[1], &d[0])?),
+        ];
+        // The column is the rate times the cross product, exactly.
+        for (k, vk) in v.iter().enumerate() {
+            if &times(vk, &a.rate)? != j.canonical.get(k, c) {
+                return Err(SolveError::Verify(VerifyError::Exact { row: k + 1, col: c + 1 }));
+            }
+        }
+        let cross = Cross {
+            column: c,
+            frame: a.frame,
+            z: [0, 1, 2].map(|k| compact(&z[k])),
+            offset: [0, 1, 2].map(|k| compact(&d[k])),
+            product: [0, 1, 2].map(|k| compact(&v[k])),
+        };
+        for k in 0..3 {
+            back(&cross.offset[k], &d[k], c + 1)?;
+            back(&cross.product[k], &v[k], c + 1)?;
+        }
+        out.push(cross);
+    }
+    Ok(out)
+}
+
+/// The expressions the cross products print (for the page's legend).
+pub(crate) fn shown(crosses: &[Cross]) -> Vec<Expr> {
+    crosses
+        .iter()
+        .flat_map(|c| c.offset.iter().chain(&c.product).cloned())
+        .collect()
+}
+
+/// A factor in parentheses, as a student writes a product of two entries.
+fn bracketed(t: &str) -> String {
+    if t.contains(' ') || t.contains("\\frac") || t.contains("\\sqrt") {
+        format!("\\left({t}\\right)")
+    } else {
+        format!("({t})")
+    }
+}
+
+/// The page's blocks: the component rule once, then for each revolute joint the offset and
+/// the cross product, each component written out as the expansion and then its value (every
+/// side read back and proven equal to the component).
+pub(crate) fn blocks(crosses: &[Cross], point: &str, legend: &Legend, tex: &dyn Fn(&Expr) -> String) -> Vec<Block> {
+    if crosses.is_empty() {
+        return Vec::new();
+    }
+    let mut out = vec![
+        Block::Text(Words::new(Msg::JacCrossIntro).with("point", point.to_string())),
+        Block::Math(
+            "z \\times d = \\begin{bmatrix}\nz_y d_z - z_z d_y \\\\\nz_z d_x - z_x d_z \\\\\nz_x d_y - z_y d_x\n\\end{bmatrix}"
+                .into(),
+        ),
+    ];
+    for c in crosses {
+        let f = c.frame;
+        out.push(Block::Text(
+            Words::new(Msg::JacCrossJoint)
+                .with("i", (c.column + 1).to_string())
+                .with("f", f.to_string()),
+        ));
+        let d = bmatrix(&c.offset.iter().map(|e| vec![tex(e)]).collect::<Vec<_>>());
+        out.push(Block::Math(format!("d = {point} - o_{{{f}}} = {d}")));
+        let (z, dt): (Vec<String>, Vec<String>) =
+            (c.z.iter().map(|e| bracketed(&tex(e))).collect(), c.offset.iter().map(|e| bracketed(&tex(e))).collect());
+        let names = ["x", "y", "z"];
+        let mut lines = Vec::new();
+        for k in 0..3 {
+            let (a, b) = ((k + 1) % 3, (k + 2) % 3);
+            let written = format!("{}{} - {}{}", z[a], dt[b], z[b], dt[a]);
+            let value = tex(&c.product[k]);
+            crate::print::audit::latex_printed(&c.product[k], &written, legend);
+            lines.push(format!(
+                "(z_{{{f}}} \\times d)_{} &= {written} = {value}",
+                names[k]
+            ));
+        }
+        out.push(Block::Math(format!(
+            "\\begin{{aligned}} {} \\end{{aligned}}",
+            lines.join(" \\\\ ")
+        )));
+    }
+    out
+}
