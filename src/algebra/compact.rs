@@ -756,6 +756,41 @@ mod tests {
     use super::*;
     use crate::algebra::lower::value;
 
+    #[test]
+    fn pairings_name_the_identities_a_product_uses() {
+        let sides = |src: &str| -> Vec<(Expr, Expr)> {
+            pairings(&value(src).unwrap())
+                .iter()
+                .map(|p| p.sides().unwrap())
+                .collect()
+        };
+        let e = |s: &str| value(s).unwrap();
+        let cases: &[(&str, &[(&str, &str)])] = &[
+            // A row of ⁰T₃ of the SCARA times a column of ³T₄.
+            (
+                "cos(t1 + t2)*cos(t4) + sin(t1 + t2)*sin(t4)",
+                &[(
+                    "cos(t1 + t2)*cos(t4) + sin(t1 + t2)*sin(t4)",
+                    "cos(t1 + t2 - t4)",
+                )],
+            ),
+            // −S: the same identity as S, with the angles in joint order.
+            (
+                "cos(t1)*(-sin(t2)) - sin(t1)*cos(t2) + 3",
+                &[("sin(t1)*cos(t2) + cos(t1)*sin(t2)", "sin(t1 + t2)")],
+            ),
+            ("L1*cos(t1) + L2*sin(t2)", &[]),
+        ];
+        for (src, want) in cases {
+            let got = sides(src);
+            assert_eq!(got.len(), want.len(), "{src}: {got:?}");
+            for ((l, r), (wl, wr)) in got.iter().zip(want.iter()) {
+                assert_eq!(l.expand().unwrap(), e(wl).expand().unwrap(), "{src}");
+                assert_eq!(r, &e(wr), "{src}");
+            }
+        }
+    }
+
     fn compacted(src: &str) -> Expr {
         let p = value(src).unwrap().expand().unwrap();
         let c = compact(&p);

@@ -16,6 +16,9 @@ use crate::solution::{Block, Step, bmatrix, legend_step, sums_where};
 /// Entries longer than this (in LaTeX) are listed one by one under the matrix.
 const WIDE_ENTRY: usize = 48;
 
+/// The shared form is also written out without names where no entry is longer than this (LaTeX).
+const WRITTEN_OUT: usize = 240;
+
 /// The steps of a derived dh-forward problem.
 pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Presented {
     let chain = &p.chain;
@@ -215,7 +218,9 @@ pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Presented
     }
     // The shared form written out, entry by entry, to hold against a textbook's: each entry is
     // the plain form whose equality with the shared entry the read-back above proved.
-    if !full.is_empty() {
+    // Only where each entry is a line a reader can hold against a book's (the six-joint arms);
+    // the seven-joint arms' entries run to a page each, and their shared form is the readable one.
+    if !full.is_empty() && target.entries().all(|e| tex(e).len() <= WRITTEN_OUT) {
         blocks.push(Block::Text(Words::new(Msg::ClosedFormWrittenOut)));
         let body = entry_lines(&names, |i, j| tex(target.get(i, j)));
         let sums = sums_where(&body, &r.abbreviations, &mut defined);
