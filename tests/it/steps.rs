@@ -168,7 +168,7 @@ fn a_numeric_dh_product_is_worked_row_by_column() {
     has(
         &md,
         &[
-            "By hand, each entry $t_{rc}$ of ${}^{0}T_{2} = {}^{0}T_{1}\\,{}^{1}T_{2}$",
+            "By hand, each entry $t_{rc}$ of ${}^{0}T_{2} = {}^{0}T_{1}\\thinspace {}^{1}T_{2}$",
             "t_{24} &= \\left(\\frac{1}{2}\\right)(0.4) + \\left(\\frac{\\sqrt{3}}{2}\\right)\\left(0.4\\sqrt{3}\\right) + 0(0) + \\left(\\frac{1}{2}\\right)(1) = 0.2 + 0.6 + \\frac{1}{2} = 1.3",
             "t_{12} &= \\left(\\frac{\\sqrt{3}}{2}\\right)\\left(-\\frac{\\sqrt{3}}{2}\\right) + \\left(-\\frac{1}{2}\\right)\\left(\\frac{1}{2}\\right) + 0(0) + \\left(\\frac{\\sqrt{3}}{2}\\right)(0) = -\\frac{3}{4} - \\frac{1}{4} = -1",
         ],

@@ -116,14 +116,13 @@ pub(crate) fn blocks(crosses: &[Cross], point: &str, legend: &Legend, tex: &dyn 
             (c.z.iter().map(|e| bracketed(&tex(e))).collect(), c.offset.iter().map(|e| bracketed(&tex(e))).collect());
         let names = ["x", "y", "z"];
         let mut lines = Vec::new();
-        for k in 0..3 {
+        for (k, name) in names.iter().enumerate() {
             let (a, b) = ((k + 1) % 3, (k + 2) % 3);
             let written = format!("{}{} - {}{}", z[a], dt[b], z[b], dt[a]);
             let value = tex(&c.product[k]);
             crate::print::audit::latex_printed(&c.product[k], &written, legend);
             lines.push(format!(
-                "(z_{{{f}}} \\times d)_{} &= {written} = {value}",
-                names[k]
+                "(z_{{{f}}} \\times d)_{name} &= {written} = {value}"
             ));
         }
         out.push(Block::Math(format!(
