@@ -16,6 +16,9 @@ use crate::solution::{Block, Step, bmatrix, legend_step, sums_where};
 /// Entries longer than this (in LaTeX) are listed one by one under the matrix.
 const WIDE_ENTRY: usize = 48;
 
+/// The shared form is also written out without names where no entry is longer than this (LaTeX).
+const WRITTEN_OUT: usize = 240;
+
 /// The steps of a derived dh-forward problem.
 pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Presented {
     let chain = &p.chain;
@@ -98,6 +101,8 @@ pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Presented
             blocks.push(Block::Text(
                 Words::new(Msg::PartialProduct).with("i", i.to_string()),
             ));
+            blocks.extend(pairing_blocks(&r.pairings, i, &tex, &r.abbreviations, &mut defined));
+            blocks.extend(by_hand(&fwd.links, shown, i, m, legend));
             let tex = mat(m);
             let sums = sums_where(&tex, &r.abbreviations, &mut defined);
             blocks.push(Block::Math(format!("{{}}^{{0}}T_{{{i}}} = {tex}")));
@@ -146,11 +151,15 @@ pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Presented
             .collect();
         format!("\\begin{{aligned}} {} \\end{{aligned}}", lines.join(" \\\\ "))
     };
-    let mut blocks = vec![Block::Text(Words::new(if n > 1 {
+    let mut blocks = pairing_blocks(&r.pairings, n, &tex, &r.abbreviations, &mut defined);
+    if n > 1 && n <= crate::kinds::dh_forward::derive::SHOW_PARTIALS {
+        blocks.extend(by_hand(&fwd.links, shown, n, t, legend));
+    }
+    blocks.push(Block::Text(Words::new(if n > 1 {
         Msg::ClosedFormIntro
     } else {
         Msg::ClosedFormOneLink
-    }))];
+    })));
     // The left side of the shared form's equation.
     let lhs = if p.ends.is_empty() {
         format!("{{}}^{{0}}T_{{{n}}}")
@@ -207,6 +216,17 @@ pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Presented
             blocks.extend(sums);
         }
     }
+    // The shared form written out, entry by entry, to hold against a textbook's: each entry is
+    // the plain form whose equality with the shared entry the read-back above proved.
+    // Only where each entry is a line a reader can hold against a book's (the six-joint arms);
+    // the seven-joint arms' entries run to a page each, and their shared form is the readable one.
+    if !full.is_empty() && target.entries().all(|e| tex(e).len() <= WRITTEN_OUT) {
+        blocks.push(Block::Text(Words::new(Msg::ClosedFormWrittenOut)));
+        let body = entry_lines(&names, |i, j| tex(target.get(i, j)));
+        let sums = sums_where(&body, &r.abbreviations, &mut defined);
+        blocks.push(Block::Math(body));
+        blocks.extend(sums);
+    }
     steps.push(Step {
         heading: Words::new(Msg::ClosedForm),
         blocks,
@@ -262,6 +282,76 @@ pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Presented
     .chain(names_checked)
     .collect(),
     }
+}
+
+/// The sum-of-angles identities the product ⁰T_i = ⁰T_{i−1}·A_i pairs its products by, one a
+/// line, each sum defined where first used; nothing when it pairs none (or i < 2).
+fn pairing_blocks(
+    pairings: &[Vec<(Expr, Expr)>],
+    i: usize,
+    tex: &dyn Fn(&Expr) -> String,
+    abbreviations: &[crate::print::latex::LegendEntry],
+    defined: &mut std::collections::BTreeSet<String>,
+) -> Vec<Block> {
+    let Some(step) = i.checked_sub(2).and_then(|k| pairings.get(k)).filter(|s| !s.is_empty())
+    else {
+        return Vec::new();
+    };
+    let lines: Vec<String> = step
+        .iter()
+        .map(|(left, right)| format!("{} &= {}", tex(left), tex(right)))
+        .collect();
+    let body = format!("\\begin{{aligned}} {} \\end{{aligned}}", lines.join(" \\\\ "));
+    let mut out = vec![
+        Block::Text(
+            Words::new(Msg::PairingIdentities)
+                .with("j", (i - 1).to_string())
+                .with("i", i.to_string()),
+        ),
+    ];
+    let sums = sums_where(&body, abbreviations, defined);
+    out.push(Block::Math(body));
+    out.extend(sums);
+    out
+}
+
+/// The product ⁰T_i = ⁰T_{i−1}·A_i by hand where every link matrix is numbers: each entry of
+/// the upper three rows a row times a column, every side read back and proven equal to the
+/// entry of `want`, the verified ⁰T_i. Nothing for a table with symbols (or a product whose
+/// expansion passes the budgets).
+fn by_hand(
+    links: &[Matrix<Expr>],
+    shown: &[Matrix<Expr>],
+    i: usize,
+    want: &Matrix<Expr>,
+    lg: &crate::print::latex::Legend,
+) -> Vec<Block> {
+    if !links.iter().all(|m| crate::kinds::hand::numeric(m.entries())) {
+        return Vec::new();
+    }
+    let (left, right) = (if i == 2 { &links[0] } else { &shown[i - 3] }, &links[i - 1]);
+    let print = |e: &Expr| latex(e, Notation::Compact, lg);
+    let mut lines = Vec::new();
+    for r in 0..3 {
+        for c in 0..4 {
+            let row: Vec<Expr> = (0..4).map(|k| left.get(r, k).clone()).collect();
+            let col: Vec<Expr> = (0..4).map(|k| right.get(k, c).clone()).collect();
+            // Written a_ik(b_kj): the column's entries are the bracketed ones.
+            let Some(rc) = crate::kinds::hand::row_by_column_in(&col, &row, want.get(r, c), lg, &print)
+            else {
+                return Vec::new();
+            };
+            lines.push(format!("t_{{{}{}}} &= {}", r + 1, c + 1, rc.line()));
+        }
+    }
+    vec![
+        Block::Text(
+            Words::new(Msg::DhHandProduct)
+                .with("j", (i - 1).to_string())
+                .with("i", i.to_string()),
+        ),
+        Block::Math(format!("\\begin{{aligned}} {} \\end{{aligned}}", lines.join(" \\\\ "))),
+    ]
 }
 
 /// The sentence and the matrix A_i of a convention's link transform.
