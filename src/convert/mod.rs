@@ -329,7 +329,7 @@ pub fn convert(file: &str, text: &str, to: Convention) -> Result<Converted, Conv
             // table (an ik-spatial arm outside the methods in that convention): bad input.
             let alone = write_toml(
                 &title,
-                "dh-forward",
+                crate::kinds::TABLE_ALONE,
                 &statement,
                 r.name.as_deref(),
                 to,

@@ -315,6 +315,11 @@ registry! {
     trajectory::Trajectory,
 }
 
+/// The kind of a DH table alone (the chain, its base and tool frames, nothing asked of it):
+/// what `convert` loads a converted table as, to prove it gives the same end effector where
+/// the file's own kind refuses the table in the other convention.
+pub(crate) const TABLE_ALONE: &str = <dh_forward::DhForward as Kind>::NAME;
+
 /// The names of the registered kinds (their `kind` key), in the registry's order.
 pub fn names() -> &'static [&'static str] {
     KINDS

@@ -103,11 +103,11 @@ mod tests {
 
     #[test]
     fn a_point_topic_answers_with_its_key() {
-        let t = Topic::parse("frames-3d").unwrap();
-        let key = json!(["1", "2", "3"]);
+        let t = Topic::parse("forward-2r").unwrap();
+        let key = json!(["1", "2"]);
         assert_eq!(
             table(t, &key, &Map::new()),
-            Some(json!({ "point": ["1", "2", "3"] }))
+            Some(json!({ "point": ["1", "2"] }))
         );
     }
 }
