@@ -57,17 +57,7 @@ pub(crate) fn as_written(v: &Value) -> Option<Value> {
                 if !x.is_finite() {
                     return None;
                 }
-                let t = format!("{x:.p$}", p = PLACES);
-                // −0.000 is 0.000.
-                let zero = t
-                    .trim_start_matches('-')
-                    .chars()
-                    .all(|c| c == '0' || c == '.');
-                Value::String(if zero {
-                    t.trim_start_matches('-').to_string()
-                } else {
-                    t
-                })
+                Value::String(decimal(x))
             } else {
                 let t = crate::print::sympy::input_syntax(&e)?;
                 let back = crate::algebra::lower::value(&t).ok()?;
@@ -87,6 +77,22 @@ pub(crate) fn as_written(v: &Value) -> Option<Value> {
     })
 }
 
+/// A number rounded to [`PLACES`] places as a person writes it: no padded zeros (0.1, not
+/// 0.100; 2, not 2.000) and no sign on zero.
+fn decimal(x: f64) -> String {
+    let t = format!("{x:.p$}", p = PLACES);
+    let t = t.trim_end_matches('0').trim_end_matches('.');
+    match t.trim_start_matches('-') {
+        "0" | "" => "0".to_string(),
+        _ => t.to_string(),
+    }
+}
+
+/// The places a decimal is written with (`0.25`: 2; `3`: 0).
+fn places(w: &str) -> i32 {
+    w.split_once('.').map_or(0, |(_, f)| f.len() as i32)
+}
+
 /// Whether an expression has a cosine or sine of a constant in radians.
 fn has_radians(e: &crate::algebra::expr::Expr) -> bool {
     use crate::algebra::angle::Constant;
@@ -103,7 +109,8 @@ fn has_radians(e: &crate::algebra::expr::Expr) -> bool {
 }
 
 /// Whether a value written by [`as_written`] reads as `right` all the same: each entry the same
-/// text, or a decimal within the rounding of its places of right's value.
+/// text, or a decimal within the rounding of its places of right's value (half a unit in its
+/// last place, as `grade` judges a decimal: 0.1 reads as 0.12).
 pub(crate) fn reads_as(written: &Value, right: &Value) -> bool {
     match (written, right) {
         (Value::String(w), Value::String(r)) => {
@@ -113,7 +120,7 @@ pub(crate) fn reads_as(written: &Value, right: &Value) -> bool {
                     && crate::algebra::lower::printed_value(r).is_ok_and(|e| {
                         e.symbols().is_empty()
                             && (e.eval(&|_| 0.0) - w.parse::<f64>().unwrap_or(f64::NAN)).abs()
-                                <= 0.5 * 10f64.powi(-(PLACES as i32))
+                                <= 0.5 * 10f64.powi(-places(w))
                     }))
         }
         (Value::Array(xs), Value::Array(ys)) => {
@@ -224,6 +231,26 @@ mod tests {
         // A decimal within its rounding of the right value reads as it.
         assert!(reads_as(&json!(["0.866"]), &json!(["sqrt(3)/2"])));
         assert!(!reads_as(&json!(["0.867"]), &json!(["sqrt(3)/2"])));
+        // Judged by its own places: 0.9 reads as √3/2, 0.8 does not.
+        assert!(reads_as(&json!(["0.9"]), &json!(["sqrt(3)/2"])));
+        assert!(!reads_as(&json!(["0.8"]), &json!(["sqrt(3)/2"])));
+    }
+
+    #[test]
+    fn decimals_are_written_without_padded_zeros() {
+        let cases = [
+            (0.1, "0.1"),
+            (0.0996, "0.1"),
+            (-0.02, "-0.02"),
+            (2.0, "2"),
+            (-0.0001, "0"),
+            (0.0, "0"),
+            (-1.6374, "-1.637"),
+            (10.0, "10"),
+        ];
+        for (x, t) in cases {
+            assert_eq!(decimal(x), t, "{x}");
+        }
     }
 
     #[test]
