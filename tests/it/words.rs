@@ -269,3 +269,41 @@ fn lessons_past_the_notes_say_so() {
         wrong.join("\n")
     );
 }
+
+#[test]
+fn the_first_page_starts_a_student_off_and_its_links_lead_to_pages() {
+    // The book's first page opens with the way through it for a student: where to start, the
+    // practice with its grading, the traps, the formula sheet, the glossary; each link a page
+    // of the book.
+    let book = root().join("book");
+    let first = std::fs::read_to_string(book.join("README.md")).expect("the first page");
+    let start = first
+        .split("\n## ")
+        .find(|s| s.starts_with("Start here"))
+        .expect("a 'Start here' section on the first page");
+    assert!(
+        first.find("## Start here") < first.find("## How the book is made"),
+        "'Start here' comes first"
+    );
+    let links: Vec<&str> = start
+        .split("](")
+        .skip(1)
+        .filter_map(|s| s.split(')').next())
+        .collect();
+    for wanted in [
+        "matrices/",
+        "practice/",
+        "reference/00-exam-traps.md",
+        "reference/01-formula-sheet.md",
+        "reference/02-glossary.md",
+    ] {
+        assert!(
+            links.iter().any(|l| l.starts_with(wanted)),
+            "no link to {wanted} in: {links:?}"
+        );
+    }
+    for l in &links {
+        assert!(book.join(l).is_file(), "{l} is no page of the book");
+    }
+    assert!(start.contains("kinematex grade"), "{start}");
+}
