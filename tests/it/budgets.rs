@@ -380,11 +380,11 @@ fn a_practice_page_too_large_is_refused_before_a_question_is_made() {
     assert_eq!(code, Some(2), "{out}");
     assert!(out.contains("--count 2000"), "{out}");
     assert!(
-        out.contains("at most 141 questions with --format html"),
+        out.contains("at most 122 questions with --format html"),
         "{out}"
     );
     assert!(out.contains("--format markdown"), "{out}");
     // The stated count is the largest that fits.
-    assert!(kinematex::practice::html_fits(&[], 141).is_ok());
-    assert!(kinematex::practice::html_fits(&[], 142).is_err());
+    assert!(kinematex::practice::html_fits(&[], 122).is_ok());
+    assert!(kinematex::practice::html_fits(&[], 123).is_err());
 }

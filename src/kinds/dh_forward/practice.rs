@@ -21,7 +21,7 @@ impl Practised for DhForward {
             shown: Shown::Point,
             answer: "point",
             multiple_choice: true,
-            html_bytes: 29_000,
+            html_bytes: 47_000,
         },
         TopicDef {
             name: "forward-3r",
@@ -33,7 +33,7 @@ impl Practised for DhForward {
             shown: Shown::Point,
             answer: "point",
             multiple_choice: true,
-            html_bytes: 37_000,
+            html_bytes: 79_000,
         },
         TopicDef {
             name: "scara-forward",
@@ -45,7 +45,7 @@ impl Practised for DhForward {
             shown: Shown::Matrix,
             answer: "matrix",
             multiple_choice: true,
-            html_bytes: 61_000,
+            html_bytes: 105_000,
         },
         TopicDef {
             name: "dh-forward",

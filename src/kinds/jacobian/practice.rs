@@ -26,7 +26,7 @@ impl Practised for Jacobian {
             },
             answer: "matrix",
             multiple_choice: true,
-            html_bytes: 45_000,
+            html_bytes: 60_000,
         },
         TopicDef {
             name: "statics-2r",
@@ -38,7 +38,7 @@ impl Practised for Jacobian {
             shown: Shown::Point,
             answer: "point",
             multiple_choice: true,
-            html_bytes: 52_000,
+            html_bytes: 66_000,
         },
     ];
 }
