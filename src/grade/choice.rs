@@ -3,7 +3,7 @@
 //! table is graded as if the student had written it out: the same verdict, the same named
 //! mistake. Its entries keep their places in the file, so an error in one is located there.
 
-use super::verdict::AnswerFile;
+use super::verdict::{AnswerFile, given_keys};
 use crate::problem::diag::{Diagnostic, Source};
 
 /// The answer to grade: the chosen table where the file answers by letter, else the file.
@@ -82,25 +82,6 @@ pub(super) fn chosen(src: &Source, a: AnswerFile) -> Result<AnswerFile, Diagnost
             .hint("copy the question's answer form whole"));
     }
     Ok(table)
-}
-
-/// The answer keys (and `branch`) a file gives, with their places.
-fn given_keys(a: &AnswerFile) -> Vec<(&'static str, std::ops::Range<usize>)> {
-    [
-        a.matrix.as_ref().map(|m| ("matrix", m.span())),
-        a.inverse.as_ref().map(|m| ("inverse", m.span())),
-        a.value.as_ref().map(|m| ("value", m.span())),
-        a.point.as_ref().map(|m| ("point", m.span())),
-        a.torque.as_ref().map(|m| ("torque", m.span())),
-        a.gravity.as_ref().map(|m| ("gravity", m.span())),
-        a.angles.as_ref().map(|m| ("angles", m.span())),
-        a.branch.as_ref().map(|m| ("branch", m.span())),
-        a.coefficients.as_ref().map(|m| ("coefficients", m.span())),
-        a.position.as_ref().map(|m| ("position", m.span())),
-    ]
-    .into_iter()
-    .flatten()
-    .collect()
 }
 
 /// A letter as a message shows it: control characters escaped, at most 20 characters.

@@ -93,20 +93,10 @@ pub fn grade(
     })?;
     let results = &solution.results;
     let kind = p.kind();
-    let given: Vec<(&str, Range<usize>)> = [
-        a.matrix.as_ref().map(|m| ("matrix", m.span())),
-        a.inverse.as_ref().map(|m| ("inverse", m.span())),
-        a.value.as_ref().map(|m| ("value", m.span())),
-        a.point.as_ref().map(|m| ("point", m.span())),
-        a.torque.as_ref().map(|m| ("torque", m.span())),
-        a.gravity.as_ref().map(|m| ("gravity", m.span())),
-        a.angles.as_ref().map(|m| ("angles", m.span())),
-        a.coefficients.as_ref().map(|m| ("coefficients", m.span())),
-        a.position.as_ref().map(|m| ("position", m.span())),
-    ]
-    .into_iter()
-    .flatten()
-    .collect();
+    let given: Vec<(&str, Range<usize>)> = verdict::given_keys(&a)
+        .into_iter()
+        .filter(|(k, _)| *k != "branch")
+        .collect();
     let ik = p.grader().is_some_and(|g| g.angles);
     let wanted = if ik {
         "`angles = { theta1 = \"…\", … }`"

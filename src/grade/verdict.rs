@@ -141,6 +141,25 @@ pub(super) struct AnswerFile {
     pub(super) choice: Option<Spanned<String>>,
 }
 
+/// The answer keys (and `branch`) a file gives, with their places.
+pub(super) fn given_keys(a: &AnswerFile) -> Vec<(&'static str, std::ops::Range<usize>)> {
+    [
+        a.matrix.as_ref().map(|m| ("matrix", m.span())),
+        a.inverse.as_ref().map(|m| ("inverse", m.span())),
+        a.value.as_ref().map(|m| ("value", m.span())),
+        a.point.as_ref().map(|m| ("point", m.span())),
+        a.torque.as_ref().map(|m| ("torque", m.span())),
+        a.gravity.as_ref().map(|m| ("gravity", m.span())),
+        a.angles.as_ref().map(|m| ("angles", m.span())),
+        a.branch.as_ref().map(|m| ("branch", m.span())),
+        a.coefficients.as_ref().map(|m| ("coefficients", m.span())),
+        a.position.as_ref().map(|m| ("position", m.span())),
+    ]
+    .into_iter()
+    .flatten()
+    .collect()
+}
+
 /// A string, or a list of strings.
 pub(super) enum OneOrList {
     One(String),

@@ -140,6 +140,27 @@ pub(super) fn inside_parentheses(term: &str) -> Option<Vec<String>> {
     Some(inner)
 }
 
+/// The command at byte `i` of `m` (a `\`): the byte after it (a control word's letters, or
+/// one character after the backslash), and how it changes the nesting of `\left`…`\right`
+/// and `\begin`…`\end` (+1, −1 or 0).
+fn command_at(m: &str, i: usize) -> (usize, i32) {
+    let b = m.as_bytes();
+    let end = (i + 1..b.len())
+        .find(|&k| !b[k].is_ascii_alphabetic())
+        .unwrap_or(b.len());
+    let opens = match &m[i + 1..end] {
+        "left" | "begin" => 1,
+        "right" | "end" => -1,
+        _ => 0,
+    };
+    let next = if end == i + 1 {
+        (i + 2).min(b.len())
+    } else {
+        end
+    };
+    (next, opens)
+}
+
 /// Whether braces, `\left`…`\right` and environments pair in a formula, never closing more
 /// than it opened.
 pub(super) fn balanced(m: &str) -> bool {
@@ -149,19 +170,9 @@ pub(super) fn balanced(m: &str) -> bool {
     while i < b.len() {
         match b[i] {
             b'\\' => {
-                let end = (i + 1..b.len())
-                    .find(|&k| !b[k].is_ascii_alphabetic())
-                    .unwrap_or(b.len());
-                match &m[i + 1..end] {
-                    "left" | "begin" => depth += 1,
-                    "right" | "end" => depth -= 1,
-                    _ => {}
-                }
-                i = if end == i + 1 {
-                    (i + 2).min(b.len())
-                } else {
-                    end
-                };
+                let (next, opens) = command_at(m, i);
+                depth += opens;
+                i = next;
             }
             c => {
                 match c {
@@ -242,19 +253,9 @@ pub(super) fn top_level(m: &str, seps: &[&str]) -> Vec<(String, String)> {
         }
         match b[i] {
             b'\\' => {
-                let end = (i + 1..b.len())
-                    .find(|&k| !b[k].is_ascii_alphabetic())
-                    .unwrap_or(b.len());
-                match &m[i + 1..end] {
-                    "left" | "begin" => depth += 1,
-                    "right" | "end" => depth -= 1,
-                    _ => {}
-                }
-                i = if end == i + 1 {
-                    (i + 2).min(b.len())
-                } else {
-                    end
-                };
+                let (next, opens) = command_at(m, i);
+                depth += opens;
+                i = next;
                 continue;
             }
             b'{' => depth += 1,
