@@ -289,26 +289,26 @@ impl AngleForm {
     /// constant atom is printed on its own, a multiple as `k*(atom)`, so that the text reads
     /// back ([`crate::algebra::lower::printed_value`]) into the identical form.
     pub fn sympy(&self) -> String {
-        let mut parts: Vec<(bool, String)> = Vec::new();
-        for (s, n) in &self.terms {
-            parts.push((*n < 0, times(*n, s.name(), false)));
-        }
-        if !self.deg.is_zero() {
-            parts.push((self.deg.is_negative(), pi_multiple(&self.deg.abs())));
-        }
-        for (c, n) in &self.consts {
-            let body = match c {
-                Constant::Deg(d) => pi_multiple(d),
-                Constant::Rad(r) => r.to_string(),
-            };
-            parts.push((*n < 0, times(*n, &body, true)));
-        }
-        join_signed(parts, "0")
+        let Ok(s) = self.written(|r| Ok::<_, std::convert::Infallible>(r.to_string()));
+        s
     }
 
     /// The problem files' syntax: as [`AngleForm::sympy`], but each constant in radians with
     /// its unit (`theta1 + 90rad`, `2*(1.5rad)`); `None` where one has no short decimal.
     pub(crate) fn input(&self) -> Option<String> {
+        self.written(|r| {
+            if r.is_integer() {
+                Ok(format!("{r}rad"))
+            } else {
+                short_decimal(r).map(|d| format!("{d}rad")).ok_or(())
+            }
+        })
+        .ok()
+    }
+
+    /// The plain-text form, each constant in radians written by `rad` (its error where one has
+    /// no such form): the joint terms, the degrees as a multiple of `pi`, the constants.
+    fn written<E>(&self, rad: impl Fn(&BigRational) -> Result<String, E>) -> Result<String, E> {
         let mut parts: Vec<(bool, String)> = Vec::new();
         for (s, n) in &self.terms {
             parts.push((*n < 0, times(*n, s.name(), false)));
@@ -319,12 +319,11 @@ impl AngleForm {
         for (c, n) in &self.consts {
             let body = match c {
                 Constant::Deg(d) => pi_multiple(d),
-                Constant::Rad(r) if r.is_integer() => format!("{r}rad"),
-                Constant::Rad(r) => format!("{}rad", short_decimal(r)?),
+                Constant::Rad(r) => rad(r)?,
             };
             parts.push((*n < 0, times(*n, &body, true)));
         }
-        Some(join_signed(parts, "0"))
+        Ok(join_signed(parts, "0"))
     }
 
     /// LaTeX in full: `\theta_{1}+\theta_{2}-\theta_{4}`, constants in degrees (`-90^{\circ}`),
