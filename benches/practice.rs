@@ -1,7 +1,7 @@
 //! Benchmarks of `kinematex practice`: generating 1,000 questions of every topic in turn (each
 //! problem written, derived and verified exactly and numerically, its answer taken from the
 //! results, the distractors of the multiple-choice ones derived from their mistaken problems),
-//! and writing sets of 40, 80 and 160 questions as one HTML page (`--format html`: the worked
+//! and writing sets of 30, 60 and 120 questions as one HTML page (120: near the most a page holds) (`--format html`: the worked
 //! solutions as MathML, the figures inline), whose time grows with the count, not its square.
 
 use std::hint::black_box;
@@ -31,13 +31,13 @@ fn practice(c: &mut Criterion) {
 fn practice_html(c: &mut Criterion) {
     let all = generate(&Options {
         topics: Vec::new(),
-        count: 160,
+        count: 120,
         seed: 1,
     })
     .expect("generates");
     let mut g = c.benchmark_group("practice html");
     g.sample_size(10);
-    for n in [40, 80, 160] {
+    for n in [30, 60, 120] {
         let set = PracticeSet {
             questions: all.questions[..n].to_vec(),
             ..all.clone()
