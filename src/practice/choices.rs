@@ -18,7 +18,10 @@ use crate::kinds::Problem;
 
 use super::answer::table;
 use super::topic::Topic;
-use super::value::{as_written, reads_as, same_shape, same_value, value_text};
+use super::value::{
+    as_decimals, as_written, has_decimal, has_exact_form, reads_as, same_shape, same_value,
+    value_text,
+};
 use crate::kinds::common::mistakes::DEGREES_AS_RADIANS;
 use crate::kinds::common::rng::Rng;
 
@@ -34,6 +37,9 @@ pub struct Choice {
     /// What a student who takes this choice writes in the answer file, as a table
     /// (`{"point": ["1", "2"]}`): `grade` reads it from the form's `choices`.
     pub answer: Value,
+    /// The exact value, where the choices are written as decimals ([`one_form`]) and this
+    /// one's decimal is not it: the answer page gives both.
+    pub exact: Option<Value>,
 }
 
 /// The derived results of problem files already seen in a set, by their text: a problem file
@@ -78,6 +84,7 @@ pub(crate) fn choices(
         answer: table(topic, &right, answer)?,
         value: right.clone(),
         mistake: None,
+        exact: None,
     }];
     let mut found: Vec<Choice> = Vec::new();
     for &m in Mistake::all() {
@@ -116,10 +123,12 @@ pub(crate) fn choices(
             value,
             mistake: Some(m.name()),
             answer: table,
+            exact: None,
         });
     }
     r.shuffle(&mut found);
     cs.extend(found.into_iter().take(MAX_CHOICES - 1));
+    one_form(&mut cs);
     if cs.len() < 2 {
         return None;
     }
@@ -129,6 +138,52 @@ pub(crate) fn choices(
         .position(|c| c.mistake.is_none())
         .expect("the right answer is one of the choices");
     Some((cs, correct))
+}
+
+/// The choices in one form. Where one has a decimal (degrees read as radians leave no exact
+/// form: `cos(15 rad)`) and another an exact form a decimal does not write (`sqrt(3)/2`), the
+/// form alone would tell the choices apart: every choice is then written in decimals to
+/// [`super::value::PLACES`] places, its answer table too (`grade` judges a decimal by its
+/// places), and the right answer's page gives its exact value beside. A distractor that then
+/// reads as a choice before it is dropped; where the right answer has no decimal form, the
+/// decimal distractors are dropped instead. The right answer comes first.
+fn one_form(cs: &mut Vec<Choice>) {
+    if !(cs.iter().any(|c| has_decimal(&c.value)) && cs.iter().any(|c| has_exact_form(&c.value))) {
+        return;
+    }
+    let converted: Vec<Option<(Value, Value)>> = cs
+        .iter()
+        .map(|c| Some((as_decimals(&c.value)?, as_decimals(&c.answer)?)))
+        .collect();
+    if converted[0].is_none() {
+        let mut i = 0;
+        cs.retain(|c| {
+            i += 1;
+            i == 1 || !has_decimal(&c.value)
+        });
+        return;
+    }
+    let mut kept: Vec<Choice> = Vec::new();
+    for (c, conv) in cs.drain(..).zip(converted) {
+        let Some((value, answer)) = conv else {
+            continue;
+        };
+        let collides = |k: &Choice| {
+            same_value(&k.value, &value) || reads_as(&value, &k.value) || reads_as(&k.value, &value)
+        };
+        if kept.iter().any(collides) {
+            continue;
+        }
+        let exact = (!same_value(&value, &c.value)).then(|| c.value.clone());
+        kept.push(Choice {
+            text: value_text(&value),
+            value,
+            answer,
+            exact,
+            ..c
+        });
+    }
+    *cs = kept;
 }
 
 /// The value a student who makes mistake `m` gives (the topic's key) and the results it is

@@ -10,7 +10,7 @@ use crate::solution::{Block, Lang, Msg, Words};
 
 use super::set::{PracticeError, PracticeSet, Question};
 use super::topic::Topic;
-use crate::kinds::common::practice::{matrix_tex, tex};
+use crate::kinds::common::practice::{matrix_tex_by, tex};
 use crate::kinds::kind::Shown;
 
 /// The letter of choice `i`: a, b, c, …
@@ -50,24 +50,40 @@ fn inline_safe(tex: &str) -> String {
 }
 
 /// A point `(x, y)` in inline math.
-fn point_tex(v: &Value) -> String {
+fn point_tex(v: &Value, entry: fn(&str) -> String) -> String {
     let parts: Vec<String> = v
         .as_array()
         .into_iter()
         .flatten()
-        .map(|e| inline_safe(&tex(e.as_str().unwrap_or(""))))
+        .map(|e| inline_safe(&entry(e.as_str().unwrap_or(""))))
         .collect();
     format!("$({})$", parts.join(", "))
 }
 
-/// A key value of a topic as Markdown: points inline, matrices as display math.
-pub(crate) fn value_markdown(t: Topic, v: &Value) -> String {
+/// An entry of a choice in LaTeX: a decimal as it is written (`0.5`, `-1.637`: the choices of a
+/// question in decimals keep one form), any other value as the pages print it.
+fn choice_tex(value: &str) -> String {
+    if value.contains('.') && value.parse::<f64>().is_ok() {
+        value.to_string()
+    } else {
+        tex(value)
+    }
+}
+
+/// A key value of a topic as Markdown: points inline, matrices as display math, each entry
+/// written by `entry` ([`tex`], or [`choice_tex`] for a choice).
+pub(crate) fn value_markdown(t: Topic, v: &Value, entry: fn(&str) -> String) -> String {
     match t.shown() {
         Shown::Points => {
-            let pts: Vec<String> = v.as_array().into_iter().flatten().map(point_tex).collect();
+            let pts: Vec<String> = v
+                .as_array()
+                .into_iter()
+                .flatten()
+                .map(|p| point_tex(p, entry))
+                .collect();
             pts.join(", ")
         }
-        Shown::Point => point_tex(v),
+        Shown::Point => point_tex(v, entry),
         Shown::Joints => {
             let mut out = Vec::new();
             for s in v.as_array().into_iter().flatten() {
@@ -93,15 +109,15 @@ pub(crate) fn value_markdown(t: Topic, v: &Value) -> String {
             out.join("; ")
         }
         Shown::WithDeterminant { matrix, symbol } => {
-            let j = rows(&v[matrix]).map(|r| matrix_tex(Some(symbol), &r));
+            let j = rows(&v[matrix]).map(|r| matrix_tex_by(Some(symbol), &r, entry));
             let det = v["determinant"]
                 .as_str()
-                .map(|d| inline_safe(&tex(d)))
+                .map(|d| inline_safe(&entry(d)))
                 .unwrap_or_default();
             format!("{}\n\n$\\det {symbol} = {det}$", j.unwrap_or_default())
         }
         Shown::Matrix => rows(v)
-            .map(|r| matrix_tex(None, &r))
+            .map(|r| matrix_tex_by(None, &r, entry))
             .unwrap_or_else(|| super::value::value_text(v)),
     }
 }
@@ -221,7 +237,7 @@ pub(crate) fn choices_markdown(q: &Question, lang: Lang) -> String {
             out.push_str(&format!(
                 "\n**({})**{}\n",
                 letter(i),
-                after_label(&value_markdown(q.topic, &c.value))
+                after_label(&value_markdown(q.topic, &c.value, choice_tex))
             ));
         }
     }
@@ -239,8 +255,15 @@ pub(crate) fn answer_markdown(q: &Question, lang: Lang) -> String {
                 Words::new(Msg::PracticeRightChoice)
                     .with("letter", letter(*right).to_string())
                     .say(lang),
-                after_label(&value_markdown(q.topic, &cs[*right].value))
+                after_label(&value_markdown(q.topic, &cs[*right].value, choice_tex))
             ));
+            if let Some(exact) = &cs[*right].exact {
+                out.push_str(&format!(
+                    "\n{}{}\n",
+                    Words::new(Msg::PracticeExactly).say(lang),
+                    after_label(&value_markdown(q.topic, exact, tex))
+                ));
+            }
             for (i, c) in cs.iter().enumerate() {
                 if let Some(name) = c.mistake {
                     let explanation = crate::grade::mistake::Mistake::from_name(name)
@@ -260,7 +283,7 @@ pub(crate) fn answer_markdown(q: &Question, lang: Lang) -> String {
             out.push_str(&format!(
                 "{}{}\n",
                 Words::new(Msg::PracticeRightValue).say(lang),
-                after_label(&value_markdown(q.topic, &q.topic.key(&q.answer)))
+                after_label(&value_markdown(q.topic, &q.topic.key(&q.answer), tex))
             ));
         }
     }

@@ -77,6 +77,59 @@ pub(crate) fn as_written(v: &Value) -> Option<Value> {
     })
 }
 
+/// Whether a value has an entry written as a decimal with places (`-9.208`).
+pub(crate) fn has_decimal(v: &Value) -> bool {
+    any_entry(v, &|s| s.contains('.') && s.parse::<f64>().is_ok())
+}
+
+/// Whether a value has an entry without symbols that its decimal does not write as it is
+/// (`sqrt(3)/2`, `1/2`; not `-4` or `0.5`): beside a decimal, that form tells a choice apart.
+pub(crate) fn has_exact_form(v: &Value) -> bool {
+    any_entry(v, &|s| number(s).is_some_and(|x| decimal(x) != s))
+}
+
+/// A value with each entry that has no symbols written as its decimal to [`PLACES`] places
+/// (`sqrt(3)/2` as `0.866`), the entries with symbols as they are; `None` where one does not
+/// evaluate to a finite number.
+pub(crate) fn as_decimals(v: &Value) -> Option<Value> {
+    Some(match v {
+        Value::String(s) => match crate::algebra::lower::printed_value(s) {
+            Ok(e) if e.symbols().is_empty() => {
+                let x = e.eval(&|_| 0.0);
+                if !x.is_finite() {
+                    return None;
+                }
+                Value::String(decimal(x))
+            }
+            Ok(_) => v.clone(),
+            Err(_) => return None,
+        },
+        Value::Array(xs) => Value::Array(xs.iter().map(as_decimals).collect::<Option<_>>()?),
+        Value::Object(m) => Value::Object(
+            m.iter()
+                .map(|(k, x)| Some((k.clone(), as_decimals(x)?)))
+                .collect::<Option<_>>()?,
+        ),
+        other => other.clone(),
+    })
+}
+
+/// The value of an entry without symbols, or `None`.
+fn number(s: &str) -> Option<f64> {
+    let e = crate::algebra::lower::printed_value(s).ok()?;
+    e.symbols().is_empty().then(|| e.eval(&|_| 0.0))
+}
+
+/// Whether some string entry of a value (at any depth) satisfies `f`.
+fn any_entry(v: &Value, f: &dyn Fn(&str) -> bool) -> bool {
+    match v {
+        Value::String(s) => f(s),
+        Value::Array(xs) => xs.iter().any(|x| any_entry(x, f)),
+        Value::Object(m) => m.values().any(|x| any_entry(x, f)),
+        _ => false,
+    }
+}
+
 /// A number rounded to [`PLACES`] places as a person writes it: no padded zeros (0.1, not
 /// 0.100; 2, not 2.000) and no sign on zero.
 fn decimal(x: f64) -> String {

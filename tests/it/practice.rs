@@ -158,10 +158,21 @@ fn choices_are_distinct_one_is_right_and_each_mistake_gives_its_value() {
             .filter(|i| choices[*i].mistake.is_none())
             .collect();
         assert_eq!(right, vec![*correct], "{}", q.problem);
-        assert!(same_value(
-            &choices[*correct].value,
-            &q.topic.key(&q.answer)
-        ));
+        // The right answer, exactly or (where the choices are written in decimals) rounded to
+        // its places, its exact value kept for the answer page.
+        let key = q.topic.key(&q.answer);
+        let c = &choices[*correct];
+        assert!(
+            shows(&key, &c.value),
+            "{}: {} is not {key}",
+            q.problem,
+            c.value
+        );
+        assert!(
+            same_value(c.exact.as_ref().unwrap_or(&c.value), &key),
+            "{}: the exact answer kept is not {key}",
+            q.problem
+        );
         for (i, a) in choices.iter().enumerate() {
             for b in &choices[i + 1..] {
                 assert!(
@@ -626,5 +637,17 @@ fn the_committed_books_choices_give_nothing_away() {
                 assert_ne!(c, d, "{at}: choices {i} and {j} read the same");
             }
         }
+        // One form for all: a decimal choice (degrees read as radians) beside an exact one
+        // (a root, a fraction) would be told apart by its form alone.
+        let decimal = |c: &str| {
+            c.as_bytes()
+                .windows(3)
+                .any(|w| w[0].is_ascii_digit() && w[1] == b'.' && w[2].is_ascii_digit())
+        };
+        let exact = |c: &str| c.contains("\\sqrt") || c.contains("\\frac") || c.contains("\\pi");
+        assert!(
+            !(shown.iter().any(|c| decimal(c)) && shown.iter().any(|c| exact(c))),
+            "{at}: decimal choices beside exact ones: {shown:?}"
+        );
     }
 }

@@ -91,6 +91,15 @@ pub(crate) fn column_tex<S: AsRef<str>>(xs: &[S]) -> String {
 
 /// A matrix as display math, one row a line.
 pub(crate) fn matrix_tex<S: AsRef<str>>(name: Option<&str>, rows: &[Vec<S>]) -> String {
+    matrix_tex_by(name, rows, tex)
+}
+
+/// A matrix as display math, one row a line, each entry written by `entry`.
+pub(crate) fn matrix_tex_by<S: AsRef<str>>(
+    name: Option<&str>,
+    rows: &[Vec<S>],
+    entry: fn(&str) -> String,
+) -> String {
     let mut out = String::from("$$\n");
     if let Some(n) = name {
         out.push_str(n);
@@ -98,7 +107,7 @@ pub(crate) fn matrix_tex<S: AsRef<str>>(name: Option<&str>, rows: &[Vec<S>]) -> 
     }
     out.push_str("\\begin{bmatrix}\n");
     for (i, r) in rows.iter().enumerate() {
-        let cells: Vec<String> = r.iter().map(|c| tex(c.as_ref())).collect();
+        let cells: Vec<String> = r.iter().map(|c| entry(c.as_ref())).collect();
         out.push_str(&cells.join(" & "));
         if i + 1 < rows.len() {
             out.push_str(" \\\\");

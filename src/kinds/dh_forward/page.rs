@@ -152,14 +152,23 @@ pub(crate) fn present(p: &DhForward, d: &Derivation<ForwardResult>) -> Presented
         format!("\\begin{{aligned}} {} \\end{{aligned}}", lines.join(" \\\\ "))
     };
     let mut blocks = pairing_blocks(&r.pairings, n, &tex, &r.abbreviations, &mut defined);
+    let paired = !blocks.is_empty();
+    let mut hand = Vec::new();
     if n > 1 && n <= crate::kinds::dh_forward::derive::SHOW_PARTIALS {
-        blocks.extend(by_hand(&fwd.links, shown, n, t, legend));
+        hand = by_hand(&fwd.links, shown, n, t, legend);
     }
-    blocks.push(Block::Text(Words::new(if n > 1 {
-        Msg::ClosedFormIntro
-    } else {
-        Msg::ClosedFormOneLink
-    })));
+    // The sentence before the product says what the page has just shown: the entries worked by
+    // hand (a numeric table), the identities the products pair by, or neither (and whether any
+    // product pairs at all: a Cartesian arm's never do).
+    let intro = match (n > 1, hand.is_empty(), paired) {
+        (false, _, _) => Msg::ClosedFormOneLink,
+        (true, false, _) => Msg::ClosedFormByHand,
+        (true, true, true) => Msg::ClosedFormWithPairings,
+        (true, true, false) if r.pairings.iter().all(Vec::is_empty) => Msg::ClosedFormPlain,
+        (true, true, false) => Msg::ClosedFormIntro,
+    };
+    blocks.extend(hand);
+    blocks.push(Block::Text(Words::new(intro)));
     // The left side of the shared form's equation.
     let lhs = if p.ends.is_empty() {
         format!("{{}}^{{0}}T_{{{n}}}")
