@@ -8,7 +8,9 @@ use super::verdict::Entry;
 use super::verdict::{DECIMAL_TOLERANCE, GradeError, Verdict};
 use super::{angles, mistake};
 use crate::kinds::Problem;
-use crate::kinds::kind::{GivenJoint, IkFacts};
+use crate::kinds::Solved;
+use crate::kinds::ik_steps::JointValue;
+use crate::kinds::kind::{GivenJoint, IkBranch, IkFacts};
 use crate::problem::diag::{Diagnostic, Source, nearest};
 use crate::verify::answer::NUMERIC_TOLERANCE;
 use serde_json::{Map, Value};
@@ -24,23 +26,19 @@ pub(super) struct Joints {
 
 pub(super) fn grade_angles(
     p: &Problem,
+    solved: &Solved,
     results: &Map<String, Value>,
     src: &Source,
     angles: Spanned<BTreeMap<Spanned<String>, Spanned<String>>>,
     branch: Option<Spanned<String>>,
 ) -> Result<Verdict, GradeError> {
-    let sols = results
-        .get("solutions")
-        .and_then(Value::as_array)
-        .cloned()
-        .unwrap_or_default();
+    let ik = solved.ik_solutions();
+    let sols: Vec<IkBranch> = ik.as_ref().map_or_else(Vec::new, |s| s.branches.clone());
     let joint_names: Vec<String> = sols
         .first()
-        .and_then(|s| s.get("joints"))
-        .and_then(Value::as_object)
-        .map(|m| m.keys().cloned().collect())
+        .map(|s| s.joints.iter().map(|(n, _)| n.clone()).collect())
         .unwrap_or_default();
-    if sols.is_empty() || results.get("reachable") == Some(&Value::Bool(false)) {
+    if sols.is_empty() || ik.as_ref().is_some_and(|s| !s.reachable) {
         return Err(src
             .error(
                 angles.span(),
@@ -49,20 +47,16 @@ pub(super) fn grade_angles(
             .field("angles")
             .into());
     }
-    if sols.iter().any(|s| {
-        s.get("joints")
-            .and_then(|j| j.as_object())
-            .is_some_and(|j| j.values().any(Value::is_string))
-    }) {
+    if sols
+        .iter()
+        .any(|s| (s.joints.iter()).any(|(_, v)| !matches!(v, JointValue::Value(_))))
+    {
         return Err(src
             .error(angles.span(), "the problem has infinitely many solutions (a joint is arbitrary); grading it is not supported")
             .field("angles")
             .into());
     }
-    let branches: Vec<&str> = sols
-        .iter()
-        .filter_map(|s| s.get("branch").and_then(Value::as_str))
-        .collect();
+    let branches: Vec<&str> = sols.iter().map(|s| s.name.as_str()).collect();
     if let Some(b) = &branch
         && !branches.contains(&b.get_ref().as_str())
     {
@@ -146,10 +140,10 @@ pub(super) fn grade_angles(
     let proof = proof.or(fk.and_then(|r| r.exact));
     let far = fk.is_some_and(|r| r.error > NUMERIC_TOLERANCE);
     let disproven = (proof == Some(false) || far) && !any_rounded;
-    let differing = |sol: &Value| -> Vec<usize> {
+    let differing_by = |value: &dyn Fn(&str) -> Option<f64>| -> Vec<usize> {
         (0..joints.names.len())
             .filter(|&i| {
-                let right = sol["joints"][&joints.names[i]].as_f64().unwrap_or(f64::NAN);
+                let right = value(&joints.names[i]).unwrap_or(f64::NAN);
                 let got = float_of(&joints.values[i]);
                 let d = if places[i].is_some() && joints.names[i].starts_with('d') {
                     (got - right).abs()
@@ -162,10 +156,11 @@ pub(super) fn grade_angles(
             })
             .collect()
     };
+    let differing = |sol: &IkBranch| differing_by(&|n| sol.value(n));
     let matched = sols
         .iter()
         .find(|s| !disproven && differing(s).is_empty())
-        .and_then(|s| s.get("branch").and_then(Value::as_str).map(str::to_string));
+        .map(|s| s.name.clone());
     let declared = branch.as_ref().map(|b| b.get_ref().clone());
     let to_entries = |d: Vec<usize>| d.into_iter().map(|i| [i + 1, 1]).collect::<Vec<_>>();
     if let Some(b) = &matched
@@ -204,10 +199,7 @@ pub(super) fn grade_angles(
     }
     // Wrong: the declared branch, or the nearest one.
     let reference = match &declared {
-        Some(d) => sols
-            .iter()
-            .find(|s| s.get("branch").and_then(Value::as_str) == Some(d.as_str()))
-            .expect("a known branch"),
+        Some(d) => sols.iter().find(|s| s.name == *d).expect("a known branch"),
         None => sols
             .iter()
             .min_by_key(|s| differing(s).len())
@@ -228,9 +220,10 @@ pub(super) fn grade_angles(
         Mistake::all().iter().copied().find(|&m| {
             m != crate::kinds::common::mistakes::OTHER_ELBOW
                 && mistake::mistaken_from(p, results, m).is_some_and(|v| {
-                    v["solutions"]
-                        .as_array()
-                        .is_some_and(|ss| ss.iter().any(|s| differing(s).is_empty()))
+                    v["solutions"].as_array().is_some_and(|ss| {
+                        ss.iter()
+                            .any(|s| differing_by(&|n| s["joints"][n].as_f64()).is_empty())
+                    })
                 })
         })
     };
@@ -242,10 +235,7 @@ pub(super) fn grade_angles(
         "{} differ{} from the {} solution.",
         names.join(", "),
         if names.len() == 1 { "s" } else { "" },
-        reference
-            .get("branch")
-            .and_then(Value::as_str)
-            .unwrap_or("nearest"),
+        reference.name,
     );
     if let (Some(b), None) = (&matched, mistake) {
         explanation.push_str(&format!(" They are the {b} solution."));

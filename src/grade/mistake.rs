@@ -35,7 +35,7 @@ impl Mistake {
 /// The derived results of a problem, in the kind's JSON results form (without the page, the
 /// audit or the verification record); `None` when it does not derive.
 pub fn results(p: &Problem) -> Option<Map<String, Value>> {
-    p.derive_results().ok().map(|(m, _)| m)
+    p.derive_solved().ok()?.0.json().ok()
 }
 
 /// The fields of a problem's results that hold its answer (what a mistake changes, what a

@@ -87,7 +87,7 @@ pub fn grade(
     let a: AnswerFile = serde_path_to_error::deserialize(de)
         .map_err(|e| crate::problem::diag::schema::schema_from_path(&src, &e))?;
     let a = choice::chosen(&src, a)?;
-    let solution = crate::kinds::solve(p).map_err(|error| GradeError::Problem {
+    let (solution, solved) = crate::kinds::solve_typed(p).map_err(|error| GradeError::Problem {
         file: problem_file.to_string(),
         error,
     })?;
@@ -145,7 +145,7 @@ pub fn grade(
     }
     if ik {
         let angles = a.angles.expect("the key is angles");
-        return grade_angles(p, results, &src, angles, a.branch);
+        return grade_angles(p, &solved, results, &src, angles, a.branch);
     }
     let entries = match key {
         "matrix" | "inverse" => {
@@ -244,7 +244,7 @@ pub fn grade(
                 "the problem's result cannot be read back to grade against",
             )
         })?;
-    let names = Names::new(results, plain.iter().flatten());
+    let names = Names::new(&solved.page_names(), plain.iter().flatten());
     // Half angles in the answer: the symbols taken as multiples of new ones, in the answer
     // and the result alike.
     let half = HalfAngles::of(entries.iter().map(|e| e.text.as_str()));

@@ -8,8 +8,8 @@ use crate::algebra::expr::Expr;
 use crate::algebra::parse::ExprError;
 use crate::algebra::poly::{Limit, Poly};
 use crate::algebra::symbol::Symbol;
+use crate::kinds::kind::PageNames;
 use crate::problem::diag::{Diagnostic, Source, nearest};
-use serde_json::{Map, Value};
 use std::collections::BTreeMap;
 use std::ops::Range;
 
@@ -26,24 +26,17 @@ pub(super) struct Names {
 
 impl Names {
     pub(super) fn new<'a>(
-        results: &Map<String, Value>,
+        page: &PageNames,
         right: impl Iterator<Item = &'a Expr> + Clone,
     ) -> Names {
         let mut symbols: Vec<Symbol> = right.clone().flat_map(Expr::symbols).collect();
-        if let Some(vs) = results.get("variables").and_then(Value::as_array) {
-            symbols.extend(vs.iter().filter_map(Value::as_str).map(Symbol::new));
-        }
+        symbols.extend(page.variables.iter().map(|v| Symbol::new(v)));
         symbols.sort();
         symbols.dedup();
         let mut legend = BTreeMap::new();
-        if let Some(Value::Object(ab)) = results.get("abbreviations") {
-            for (k, v) in ab {
-                if let Some(e) = v
-                    .as_str()
-                    .and_then(|s| crate::algebra::lower::printed_value(s).ok())
-                {
-                    legend.insert(k.clone(), e);
-                }
+        for (k, v) in &page.abbreviations {
+            if let Ok(e) = crate::algebra::lower::printed_value(v) {
+                legend.insert(k.clone(), e);
             }
         }
         let exprs: Vec<Expr> = right.clone().cloned().collect();

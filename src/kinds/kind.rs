@@ -42,8 +42,9 @@ pub(crate) trait Kind: Clone + std::fmt::Debug + Sized + 'static {
     /// The kind's own keys of a file, strict (unknown keys refused); the header's keys are
     /// not seen here.
     type Input: DeserializeOwned;
-    /// The derived and verified result; its serialization is the `results` of the JSON.
-    type Result: Serialize;
+    /// The derived and verified result: what grading and practice read (typed), and whose
+    /// serialization is the `results` of the JSON (what is printed, nothing reads it back).
+    type Result: Serialize + Clone;
     /// Checks the input and builds the problem; errors are located in `src`.
     fn load(input: Self::Input, src: &Source) -> Result<Self, Diagnostic>;
     /// Derives the result and verifies it, exactly and numerically.
@@ -238,6 +239,44 @@ pub(crate) struct IkFacts {
     pub(crate) d3: Option<Option<Number>>,
 }
 
+/// The names of a result's page that an answer may use beside the symbols of the result: the
+/// joint variables, and each abbreviation of the legend with its meaning (SymPy text).
+#[derive(Clone, Debug, Default)]
+pub(crate) struct PageNames {
+    pub(crate) variables: Vec<String>,
+    pub(crate) abbreviations: Vec<(String, String)>,
+}
+
+/// The solutions of an inverse-kinematics result, as an answer's angles are matched to them.
+#[derive(Clone, Debug)]
+pub(crate) struct IkSolutions {
+    /// Whether the target is in reach.
+    pub(crate) reachable: bool,
+    /// Each solution: its branch and each joint's value by name, in the joints' order.
+    pub(crate) branches: Vec<IkBranch>,
+}
+
+/// One solution of an inverse-kinematics result.
+#[derive(Clone, Debug)]
+pub(crate) struct IkBranch {
+    /// The branch's name (`elbow-up`).
+    pub(crate) name: String,
+    pub(crate) joints: Vec<(String, crate::kinds::ik_steps::JointValue)>,
+}
+
+impl IkBranch {
+    /// The value of joint `name` in radians (or a length), where it is a number.
+    pub(crate) fn value(&self, name: &str) -> Option<f64> {
+        self.joints
+            .iter()
+            .find(|(n, _)| n == name)
+            .and_then(|(_, v)| match v {
+                crate::kinds::ik_steps::JointValue::Value(x) => Some(*x),
+                _ => None,
+            })
+    }
+}
+
 /// Grading: what a student answers and the mistakes that explain a wrong answer.
 pub(crate) trait Graded: Kind {
     /// The kind's named mistakes.
@@ -265,6 +304,15 @@ pub(crate) trait Graded: Kind {
     /// the file's own order differs from the student's (a chain reversed in the file numbers
     /// its joints the other way round; the student keeps θ1's column first).
     fn student_order(_wrong: &mut Results, _m: Mistake) {}
+    /// The names of the result's page an answer may use (its joint variables and the
+    /// abbreviations of its legend); none by default.
+    fn page_names(_r: &Self::Result) -> PageNames {
+        PageNames::default()
+    }
+    /// The solutions an answer's angles are matched to (kinds answered with `angles`).
+    fn ik_solutions(_r: &Self::Result) -> Option<IkSolutions> {
+        None
+    }
     /// The facts the angles of an answer are checked by (kinds answered with `angles`).
     fn ik_facts(&self) -> Option<IkFacts> {
         None
@@ -441,7 +489,7 @@ pub(crate) trait Converted: Kind {
 }
 
 /// The grading of a kind, its types erased.
-pub(crate) struct Grading<K> {
+pub(crate) struct Grading<K: Kind> {
     pub(crate) mistakes: &'static [Mistake],
     pub(crate) answer_fields: &'static [&'static str],
     pub(crate) angles: bool,
@@ -452,6 +500,8 @@ pub(crate) struct Grading<K> {
     pub(crate) student_order: fn(&mut Results, Mistake),
     pub(crate) ik_facts: fn(&K) -> Option<IkFacts>,
     pub(crate) reach: ReachFn<K>,
+    pub(crate) page_names: fn(&K::Result) -> PageNames,
+    pub(crate) ik_solutions: fn(&K::Result) -> Option<IkSolutions>,
 }
 
 /// How a kind checks an answer's joint values by its forward kinematics.
@@ -469,7 +519,7 @@ pub(crate) struct Grader {
     pub(crate) student_order: fn(&mut Results, Mistake),
 }
 
-impl<K> Grading<K> {
+impl<K: Kind> Grading<K> {
     pub(crate) fn grader(&self) -> Grader {
         Grader {
             mistakes: self.mistakes,
@@ -505,7 +555,7 @@ pub(crate) struct Converting<K> {
 
 /// What a kind can do beyond being solved: [`Capabilities::NONE`], and a method a capability
 /// that exists only where the kind implements its trait.
-pub(crate) struct Capabilities<K> {
+pub(crate) struct Capabilities<K: Kind> {
     pub(crate) graded: Option<Grading<K>>,
     pub(crate) topics: &'static [TopicDef],
     pub(crate) exported: Option<Exporting<K>>,
@@ -537,6 +587,8 @@ impl<K: Kind> Capabilities<K> {
             student_order: K::student_order,
             ik_facts: K::ik_facts,
             reach: K::reach,
+            page_names: K::page_names,
+            ik_solutions: K::ik_solutions,
         });
         self
     }

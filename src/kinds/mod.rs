@@ -14,7 +14,8 @@ pub(crate) use kind::Kind;
 pub use kind::{Mistake, TopicDef};
 
 use kind::{
-    DhTable, ExportFn, ExportTable, GivenJoint, Grader, IkFacts, Kept, Motion, Reach, Results,
+    DhTable, ExportFn, ExportTable, GivenJoint, Grader, IkFacts, IkSolutions, Kept, Motion,
+    PageNames, Reach, Results,
 };
 
 use crate::problem::diag::{Diagnostic, Source};
@@ -54,17 +55,9 @@ fn results_json<R: serde::Serialize>(
     }
 }
 
-/// Derives and verifies a problem of kind `K` without writing its page: its results and how
-/// it ended.
-fn derive_kind<K: Kind>(
-    k: &K,
-) -> Result<(serde_json::Map<String, serde_json::Value>, Outcome), SolveError> {
-    let d = k.derive()?;
-    Ok((results_json(&d.result)?, d.outcome))
-}
-
-/// Derives, verifies and presents a problem of kind `K`.
-fn solve_kind<K: Kind>(l: &Loaded<K>) -> Result<Solution, SolveError> {
+/// Derives, verifies and presents a problem of kind `K`: its solution, and the typed result
+/// the solution's JSON `results` print.
+fn solve_kind<K: Kind>(l: &Loaded<K>) -> Result<(Solution, K::Result), SolveError> {
     let d = l.problem.derive()?;
     let presented = l.problem.present(&l.header, &d);
     let mut steps = presented.steps;
@@ -73,7 +66,7 @@ fn solve_kind<K: Kind>(l: &Loaded<K>) -> Result<Solution, SolveError> {
         blocks: presented.verification,
     });
     let results = results_json(&d.result)?;
-    Ok(Solution {
+    let solution = Solution {
         title: l.header.title.clone(),
         kind: K::NAME,
         statement: l.header.statement.clone(),
@@ -81,7 +74,8 @@ fn solve_kind<K: Kind>(l: &Loaded<K>) -> Result<Solution, SolveError> {
         results,
         verification: d.verification,
         outcome: d.outcome,
-    })
+    };
+    Ok((solution, d.result))
 }
 
 /// The registry: `module::Type` of every kind, in the order of the `kind` key's choices.
@@ -96,6 +90,40 @@ macro_rules! registry {
                 #[doc = concat!("A problem of the kind `", stringify!($module), "::", stringify!($kind), "`.")]
                 $kind(Box<Loaded<$module::$kind>>),
             )*
+        }
+
+        /// A derived and verified result, of one of the registered kinds: what grading and
+        /// practice read, typed (its JSON, [`Solved::json`], is only what is printed).
+        #[derive(Clone, Debug)]
+        pub(crate) enum Solved {
+            $(
+                #[doc = concat!("A result of the kind `", stringify!($module), "::", stringify!($kind), "`.")]
+                $kind(Box<<$module::$kind as Kind>::Result>),
+            )*
+        }
+
+        impl Solved {
+            /// The `results` object that `solve --format json` prints.
+            pub(crate) fn json(&self) -> Result<serde_json::Map<String, serde_json::Value>, SolveError> {
+                match self {
+                    $(Solved::$kind(r) => results_json(&**r),)*
+                }
+            }
+
+            /// The names of the result's page an answer may use (joint variables,
+            /// abbreviations).
+            pub(crate) fn page_names(&self) -> PageNames {
+                match self {
+                    $(Solved::$kind(r) => <$module::$kind as Kind>::capabilities().graded.map_or_else(PageNames::default, |g| (g.page_names)(r)),)*
+                }
+            }
+
+            /// The solutions an answer's angles are matched to, of an inverse-kinematics kind.
+            pub(crate) fn ik_solutions(&self) -> Option<IkSolutions> {
+                match self {
+                    $(Solved::$kind(r) => (<$module::$kind as Kind>::capabilities().graded?.ik_solutions)(r),)*
+                }
+            }
         }
 
         /// The kinds, by their `kind` key.
@@ -279,22 +307,22 @@ macro_rules! registry {
                 }
             }
 
-            /// Derives and verifies the problem without writing its page (so without the
-            /// audit of printed texts): the `results` that `solve --format json` prints, and
-            /// how it ended.
-            pub(crate) fn derive_results(
-                &self,
-            ) -> Result<(serde_json::Map<String, serde_json::Value>, Outcome), SolveError> {
+            /// Derives and verifies the problem without writing its page: its typed result,
+            /// and how it ended.
+            pub(crate) fn derive_solved(&self) -> Result<(Solved, Outcome), SolveError> {
                 match self {
-                    $(Problem::$kind(l) => derive_kind(&l.problem),)*
+                    $(Problem::$kind(l) => {
+                        let d = l.problem.derive()?;
+                        Ok((Solved::$kind(Box::new(d.result)), d.outcome))
+                    })*
                 }
             }
 
             /// Derives, verifies and presents the problem (without the audit of what is
-            /// printed; [`solve`] adds it).
-            pub(crate) fn solve_unaudited(&self) -> Result<Solution, SolveError> {
+            /// printed; [`solve`] adds it): its solution and its typed result.
+            pub(crate) fn solve_unaudited(&self) -> Result<(Solution, Solved), SolveError> {
                 match self {
-                    $(Problem::$kind(l) => solve_kind(l),)*
+                    $(Problem::$kind(l) => solve_kind(l).map(|(s, r)| (s, Solved::$kind(Box::new(r)))),)*
                 }
             }
         }
@@ -337,8 +365,13 @@ impl Problem {
 /// shows (`crate::print::audit`); a printed text that is not its result fails the
 /// verification.
 pub fn solve(p: &Problem) -> Result<Solution, SolveError> {
+    solve_typed(p).map(|(s, _)| s)
+}
+
+/// As [`solve`], with the typed result the solution's `results` print (what grading reads).
+pub(crate) fn solve_typed(p: &Problem) -> Result<(Solution, Solved), SolveError> {
     let (solved, audit) = crate::print::audit::scope(|| p.solve_unaudited());
-    let mut solution = solved?;
+    let (mut solution, typed) = solved?;
     if let Some(m) = audit.mismatches.into_iter().next() {
         return Err(SolveError::Verify(crate::verify::VerifyError::Printed {
             printer: m.printer,
@@ -347,7 +380,7 @@ pub fn solve(p: &Problem) -> Result<Solution, SolveError> {
         }));
     }
     solution.verification.printed = audit.proven;
-    Ok(solution)
+    Ok((solution, typed))
 }
 
 /// Reads and loads a problem file.

@@ -24,12 +24,13 @@ pub fn solve_text(file: &str, text: &str) -> Result<(Problem, Solution), (String
 /// derives them, without writing the page): the `results` that `solve --format json`
 /// prints.
 pub(crate) fn derived(p: &Problem) -> Result<Map<String, Value>, (String, u8)> {
-    let (m, outcome) = p.derive_results().map_err(|e| {
+    let failed = |e: SolveError| {
         let code = if e.is_failed_check() { 1 } else { 2 };
         (e.to_string(), code)
-    })?;
+    };
+    let (solved, outcome) = p.derive_solved().map_err(failed)?;
     if let crate::solution::Outcome::Unreachable(u) = &outcome {
         return Err((u.explain(crate::solution::Lang::En), 2));
     }
-    Ok(m)
+    solved.json().map_err(failed)
 }

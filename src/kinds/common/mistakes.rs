@@ -7,7 +7,9 @@ use serde_json::Value;
 
 use crate::algebra::compact::compact;
 use crate::algebra::poly::Poly;
-use crate::kinds::kind::{Mistake, Results};
+use crate::kinds::ik_steps::ReachResult;
+use crate::kinds::kind::{IkBranch, IkSolutions, Mistake, PageNames, Results};
+use crate::print::latex::LegendEntry;
 
 /// The answer matrix transposed.
 pub(crate) const TRANSPOSED: Mistake = Mistake {
@@ -310,6 +312,29 @@ fn atan_quadrant(g: &IkGeometry, right: &Results) -> Option<Results> {
     let mut wrong = right.clone();
     wrong.insert("solutions".into(), Value::Array(out));
     Some(wrong)
+}
+
+/// The names of a page an answer may use: its joint variables and its legend's abbreviations.
+pub(crate) fn page_names(variables: &[String], legend: &[LegendEntry]) -> PageNames {
+    PageNames {
+        variables: variables.to_vec(),
+        abbreviations: (legend.iter())
+            .map(|e| (e.name.clone(), e.sympy.clone()))
+            .collect(),
+    }
+}
+
+/// The solutions of a planar arm's (or a SCARA's) inverse kinematics.
+pub(crate) fn reach_solutions(r: &ReachResult) -> IkSolutions {
+    IkSolutions {
+        reachable: r.reachable,
+        branches: (r.solutions.iter())
+            .map(|s| IkBranch {
+                name: s.branch.to_string(),
+                joints: s.joints.clone(),
+            })
+            .collect(),
+    }
 }
 
 pub(crate) fn array<'a>(t: &'a mut toml::Table, key: &str) -> Option<&'a mut Vec<toml::Value>> {

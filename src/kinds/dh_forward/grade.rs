@@ -3,7 +3,7 @@
 
 use super::DhForward;
 use crate::kinds::kind::Kind;
-use crate::kinds::kind::{AnswerKey, Graded, Mistake, Results};
+use crate::kinds::kind::{AnswerKey, Graded, Mistake, PageNames, Results};
 use crate::kinds::common::mistakes::{self as m, matrix_at};
 
 impl Graded for DhForward {
@@ -24,6 +24,10 @@ impl Graded for DhForward {
 
     fn mistaken_results(&self, right: &Results, mistake: Mistake) -> Option<Results> {
         (mistake == m::TRANSPOSED).then(|| m::transposed_homogeneous(right, &["transform"]))?
+    }
+
+    fn page_names(r: &super::derive::ForwardResult) -> PageNames {
+        m::page_names(&r.variables, &r.abbreviations)
     }
 
     fn mistaken_file(t: &mut toml::Table, mistake: Mistake) -> Option<()> {

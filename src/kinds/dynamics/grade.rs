@@ -18,7 +18,7 @@ use crate::algebra::number::Number;
 use crate::algebra::poly::{Atom, Poly};
 use crate::algebra::symbol::Symbol;
 use crate::kinds::common::mistakes::{self as m, matrix_at};
-use crate::kinds::kind::{AnswerKey, Graded, Kind, Mistake, Results};
+use crate::kinds::kind::{AnswerKey, Graded, Kind, Mistake, PageNames, Results};
 use crate::print::sympy::sympy;
 
 /// ½ dropped from the kinetic energy: T = Σ (m v_c² + ωᵀ I ω), so M and C doubled, G right.
@@ -67,6 +67,11 @@ impl Graded for Dynamics {
                 .ok_or_else(|| key.missing(Self::NAME)),
             _ => m::generic_target(r, key, Self::NAME),
         }
+    }
+
+    fn page_names(r: &super::derive::DynamicsResult) -> PageNames {
+        // The joint variables q, q̇, q̈ are the result's symbols already.
+        m::page_names(&[], &r.abbreviations)
     }
 
     fn mistaken_results(&self, right: &Results, mistake: Mistake) -> Option<Results> {

@@ -7,7 +7,7 @@ use crate::algebra::expr::Expr;
 use crate::algebra::number::Number;
 use crate::algebra::symbol::Symbol;
 use crate::kinds::kind::Kind;
-use crate::kinds::kind::{AnswerKey, Graded, IkFacts, Mistake, Results};
+use crate::kinds::kind::{AnswerKey, Graded, IkFacts, Mistake, IkSolutions, Results};
 use crate::kinds::common::mistakes::{self as m, IkGeometry};
 
 impl Graded for IkPlanar {
@@ -21,6 +21,10 @@ impl Graded for IkPlanar {
 
     fn mistaken_results(&self, right: &Results, mistake: Mistake) -> Option<Results> {
         m::ik_results(right, mistake, geometry(self))
+    }
+
+    fn ik_solutions(r: &super::derive::PlanarResult) -> Option<IkSolutions> {
+        Some(m::reach_solutions(&r.reach))
     }
 
     fn mistaken_file(t: &mut toml::Table, mistake: Mistake) -> Option<()> {

@@ -10,7 +10,9 @@ use crate::kinematics::ik_spatial::branches::JointValue as Joint;
 use crate::kinematics::ik_spatial::value::Val;
 use crate::kinds::common::mistakes as common;
 use crate::kinds::kind::Kind;
-use crate::kinds::kind::{AnswerKey, GivenJoint, Graded, Mistake, Reach, Results};
+use crate::kinds::kind::{
+    AnswerKey, GivenJoint, Graded, IkBranch, IkSolutions, Mistake, Reach, Results,
+};
 
 impl Graded for IkSpatial {
     const MISTAKES: &'static [Mistake] = MISTAKES;
@@ -23,6 +25,18 @@ impl Graded for IkSpatial {
 
     fn mistaken_results(&self, right: &Results, m: Mistake) -> Option<Results> {
         mistakes::mistaken(self, right, m)
+    }
+
+    fn ik_solutions(r: &super::derive::SpatialResult) -> Option<IkSolutions> {
+        Some(IkSolutions {
+            reachable: r.reachable,
+            branches: (r.solutions.iter())
+                .map(|s| IkBranch {
+                    name: s.branch.clone(),
+                    joints: s.joints.clone(),
+                })
+                .collect(),
+        })
     }
 
     fn reach(&self, joints: &[(String, GivenJoint)]) -> Option<Reach> {

@@ -11,7 +11,7 @@ use crate::algebra::expr::Expr;
 use crate::algebra::poly::Poly;
 use crate::kinds::common::mistakes::{self as m, matrix_at};
 use crate::kinds::kind::Kind;
-use crate::kinds::kind::{AnswerKey, Graded, Mistake, Results};
+use crate::kinds::kind::{AnswerKey, Graded, Mistake, PageNames, Results};
 use crate::print::sympy::sympy;
 
 /// The torques taken as J F instead of Jᵀ F (a square block's rows times the wrench's).
@@ -162,6 +162,10 @@ impl Graded for Jacobian {
             return any.then_some(wrong);
         }
         None
+    }
+
+    fn page_names(r: &super::derive::JacobianResult) -> PageNames {
+        m::page_names(&r.variables, &r.abbreviations)
     }
 
     fn mistaken_file(t: &mut toml::Table, mistake: Mistake) -> Option<()> {

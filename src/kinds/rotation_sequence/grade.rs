@@ -4,7 +4,7 @@
 
 use super::RotationSequence;
 use crate::kinds::kind::Kind;
-use crate::kinds::kind::{AnswerKey, Graded, Mistake, Results};
+use crate::kinds::kind::{AnswerKey, Graded, Mistake, PageNames, Results};
 use crate::kinds::common::mistakes::{self as m, matrix_at};
 
 impl Graded for RotationSequence {
@@ -25,6 +25,10 @@ impl Graded for RotationSequence {
 
     fn mistaken_results(&self, right: &Results, mistake: Mistake) -> Option<Results> {
         (mistake == m::TRANSPOSED).then(|| m::transposed(right, &["rotation", "rotation_value"]))?
+    }
+
+    fn page_names(r: &super::derive::RotationResult) -> PageNames {
+        m::page_names(&[], &r.abbreviations)
     }
 
     fn mistaken_file(t: &mut toml::Table, mistake: Mistake) -> Option<()> {
