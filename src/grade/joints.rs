@@ -13,7 +13,6 @@ use crate::kinds::ik_steps::JointValue;
 use crate::kinds::kind::{GivenJoint, IkBranch, IkFacts};
 use crate::problem::diag::{Diagnostic, Source, nearest};
 use crate::verify::answer::NUMERIC_TOLERANCE;
-use serde_json::{Map, Value};
 use std::collections::BTreeMap;
 use toml::Spanned;
 
@@ -27,7 +26,6 @@ pub(super) struct Joints {
 pub(super) fn grade_angles(
     p: &Problem,
     solved: &Solved,
-    results: &Map<String, Value>,
     src: &Source,
     angles: Spanned<BTreeMap<Spanned<String>, Spanned<String>>>,
     branch: Option<Spanned<String>>,
@@ -140,10 +138,10 @@ pub(super) fn grade_angles(
     let proof = proof.or(fk.and_then(|r| r.exact));
     let far = fk.is_some_and(|r| r.error > NUMERIC_TOLERANCE);
     let disproven = (proof == Some(false) || far) && !any_rounded;
-    let differing_by = |value: &dyn Fn(&str) -> Option<f64>| -> Vec<usize> {
+    let differing = |sol: &IkBranch| -> Vec<usize> {
         (0..joints.names.len())
             .filter(|&i| {
-                let right = value(&joints.names[i]).unwrap_or(f64::NAN);
+                let right = sol.value(&joints.names[i]).unwrap_or(f64::NAN);
                 let got = float_of(&joints.values[i]);
                 let d = if places[i].is_some() && joints.names[i].starts_with('d') {
                     (got - right).abs()
@@ -156,7 +154,6 @@ pub(super) fn grade_angles(
             })
             .collect()
     };
-    let differing = |sol: &IkBranch| differing_by(&|n| sol.value(n));
     let matched = sols
         .iter()
         .find(|s| !disproven && differing(s).is_empty())
@@ -219,12 +216,8 @@ pub(super) fn grade_angles(
     } else {
         Mistake::all().iter().copied().find(|&m| {
             m != crate::kinds::common::mistakes::OTHER_ELBOW
-                && mistake::mistaken_from(p, results, m).is_some_and(|v| {
-                    v["solutions"].as_array().is_some_and(|ss| {
-                        ss.iter()
-                            .any(|s| differing_by(&|n| s["joints"][n].as_f64()).is_empty())
-                    })
-                })
+                && (mistake::mistaken_from(p, solved, m).and_then(|v| v.ik_solutions()))
+                    .is_some_and(|v| v.branches.iter().any(|s| differing(s).is_empty()))
         })
     };
     let names: Vec<String> = wrong

@@ -8,9 +8,8 @@ use super::result::{planar, read_printed, target_of};
 use super::verdict::Entry;
 use super::verdict::{GradeError, Verdict};
 use super::{angles, mistake};
-use crate::kinds::Problem;
+use crate::kinds::{Problem, Solved};
 use crate::verify::answer::{SAMPLES, numerically_equal};
-use serde_json::{Map, Value};
 
 /// How an entry compares with the result.
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
@@ -48,7 +47,7 @@ pub(super) fn compare(text: &str, student: &Valued, right: &Valued) -> Match {
 
 pub(super) fn grade_matrix(
     p: &Problem,
-    results: &Map<String, Value>,
+    solved: &Solved,
     key: &str,
     right: &[Vec<Valued>],
     student: &[(&Entry, Valued)],
@@ -111,10 +110,10 @@ pub(super) fn grade_matrix(
         {
             return true;
         }
-        let Some(Value::Object(v)) = mistake::mistaken_from(p, results, m) else {
+        let Some(v) = mistake::mistaken_from(p, solved, m) else {
             return false;
         };
-        let Ok(t) = target_of(p, key, &v).map(|t| planar(t, key, right.len())) else {
+        let Ok(t) = target_of(key, &v).map(|t| planar(t, key, right.len())) else {
             return false;
         };
         if t.len() != right.len() || t.first().map(Vec::len) != right.first().map(Vec::len) {

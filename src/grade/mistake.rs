@@ -12,9 +12,9 @@
 
 use serde_json::{Map, Value};
 
-use crate::kinds::Problem;
 pub(crate) use crate::kinds::common::mistakes::wrap;
 pub use crate::kinds::kind::Mistake;
+use crate::kinds::{Problem, Solved};
 
 impl Mistake {
     /// Every named mistake of every kind, in the order a diagnosis tries them (by
@@ -35,56 +35,53 @@ impl Mistake {
 /// The derived results of a problem, in the kind's JSON results form (without the page, the
 /// audit or the verification record); `None` when it does not derive.
 pub fn results(p: &Problem) -> Option<Map<String, Value>> {
-    p.derive_solved().ok()?.0.json().ok()
+    solved(p)?.json().ok()
 }
 
-/// The fields of a problem's results that hold its answer (what a mistake changes, what a
-/// student is graded on).
-#[cfg(test)]
-pub(crate) fn answer_fields(p: &Problem) -> &'static [&'static str] {
-    p.grader().map_or(&[], |g| g.answer_fields)
+/// The derived result of a problem, typed (without the page, the audit or the verification
+/// record); `None` when it does not derive.
+pub(crate) fn solved(p: &Problem) -> Option<Solved> {
+    p.derive_solved().ok().map(|(s, _)| s)
 }
 
 /// The result a student gets who makes mistake `m` on problem `p`, in the kind's JSON results
 /// form (the `results` object that `solve --format json` prints for that kind), or None when
 /// the mistake does not apply to this problem or gives the right answer.
 pub fn mistaken(p: &Problem, m: Mistake) -> Option<Value> {
-    mistaken_from(p, &results(p)?, m)
+    let wrong = mistaken_from(p, &solved(p)?, m)?;
+    wrong.json().ok().map(Value::Object)
 }
 
-/// As [`mistaken`], given the problem's right results (the JSON `results` of its solution), so
-/// that trying every mistake derives the problem once.
-pub fn mistaken_from(p: &Problem, right: &Map<String, Value>, m: Mistake) -> Option<Value> {
+/// As [`mistaken`], typed, given the problem's right result, so that trying every mistake
+/// derives the problem once.
+pub(crate) fn mistaken_from(p: &Problem, right: &Solved, m: Mistake) -> Option<Solved> {
     let g = p.grader()?;
     if !g.mistakes.contains(&m) {
         return None;
     }
     let wrong = if m.on_answer {
-        p.mistaken_results(right, m)?
+        p.mistaken(right, m)?
     } else {
         let text = mistaken_problem(&p.header().source, p, m)?;
         let q = crate::kinds::parse("mistaken.toml", &text).ok()?;
-        in_student_order(p, m, results(&q)?)
+        in_student_order_typed(m, solved(&q)?)
     };
-    let changed = g
-        .answer_fields
-        .iter()
-        .any(|f| right.get(*f) != wrong.get(*f));
-    changed.then_some(Value::Object(wrong))
+    right.answer_changed(&wrong).then_some(wrong)
 }
 
-/// The results of a mistaken problem file ([`mistaken_problem`]) as the student who makes the
-/// mistake writes them: in the joints' order of the problem where the file numbers them
+/// The result of a mistaken problem file ([`mistaken_problem`]) as the student who makes the
+/// mistake writes it: in the joints' order of the problem where the file numbers them
 /// otherwise (a reversed chain's Jacobian keeps θ1's column first).
-pub fn in_student_order(
-    p: &Problem,
-    m: Mistake,
-    mut file_results: Map<String, Value>,
-) -> Map<String, Value> {
-    if let Some(g) = p.grader() {
-        (g.student_order)(&mut file_results, m);
-    }
-    file_results
+pub(crate) fn in_student_order_typed(m: Mistake, mut file_result: Solved) -> Solved {
+    file_result.student_order(m);
+    file_result
+}
+
+/// The results of the mistaken problem `file` (made by mistake `m`, [`mistaken_problem`]),
+/// derived and put in the student's order ([`in_student_order_typed`]), in the kind's JSON
+/// results form; `None` when it does not derive.
+pub fn in_student_order(m: Mistake, file: &Problem) -> Option<Map<String, Value>> {
+    in_student_order_typed(m, solved(file)?).json().ok()
 }
 
 /// The mistaken problem file itself, where the mistake is one of the input (reversed order,
@@ -404,18 +401,20 @@ y = "0.5"
             let Ok(p) = crate::kinds::parse("t.toml", &text) else {
                 continue;
             };
+            let Some(right) = solved(&p) else { continue };
             for &m in Mistake::all() {
                 let Some(t) = mistaken_problem(&text, &p, m) else {
                     continue;
                 };
-                let Some(v) = mistaken(&p, m) else { continue };
+                let Some(v) = mistaken_from(&p, &right, m) else {
+                    continue;
+                };
                 let q = crate::kinds::parse("m.toml", &t)
                     .unwrap_or_else(|e| panic!("{f:?} {m:?}: {e:?}"));
-                let s = crate::kinds::solve(&q).unwrap_or_else(|e| panic!("{f:?} {m:?}: {e}"));
-                let solved = in_student_order(&p, m, s.results.clone());
-                for field in answer_fields(&p) {
-                    assert_eq!(solved.get(*field), v.get(*field), "{f:?} {m:?} {field}");
-                }
+                let (_, s) =
+                    crate::kinds::solve_typed(&q).unwrap_or_else(|e| panic!("{f:?} {m:?}: {e}"));
+                let s = in_student_order_typed(m, s);
+                assert!(!v.answer_changed(&s), "{f:?} {m:?}");
                 checked += 1;
             }
         }
@@ -426,9 +425,10 @@ y = "0.5"
     fn from_the_results_is_the_same() {
         for text in [PRODUCT, ROT2D, FRAMES, SEQ, DH, IK] {
             let p = load(text);
-            let right = results(&p).unwrap();
+            let right = solved(&p).unwrap();
             for &m in Mistake::all() {
-                assert_eq!(mistaken_from(&p, &right, m), mistaken(&p, m), "{m:?}");
+                let typed = mistaken_from(&p, &right, m).map(|s| Value::Object(s.json().unwrap()));
+                assert_eq!(typed, mistaken(&p, m), "{m:?}");
             }
         }
     }

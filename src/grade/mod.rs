@@ -87,11 +87,10 @@ pub fn grade(
     let a: AnswerFile = serde_path_to_error::deserialize(de)
         .map_err(|e| crate::problem::diag::schema::schema_from_path(&src, &e))?;
     let a = choice::chosen(&src, a)?;
-    let (solution, solved) = crate::kinds::solve_typed(p).map_err(|error| GradeError::Problem {
+    let (_, solved) = crate::kinds::solve_typed(p).map_err(|error| GradeError::Problem {
         file: problem_file.to_string(),
         error,
     })?;
-    let results = &solution.results;
     let kind = p.kind();
     let given: Vec<(&str, Range<usize>)> = verdict::given_keys(&a)
         .into_iter()
@@ -145,7 +144,7 @@ pub fn grade(
     }
     if ik {
         let angles = a.angles.expect("the key is angles");
-        return grade_angles(p, &solved, results, &src, angles, a.branch);
+        return grade_angles(p, &solved, &src, angles, a.branch);
     }
     let entries = match key {
         "matrix" | "inverse" => {
@@ -221,7 +220,7 @@ pub fn grade(
         }
     };
     let ((entries, shape), whole) = entries;
-    let target = target_of(p, key, results)
+    let target = target_of(key, &solved)
         .map(|t| planar(t, key, shape.0))
         .map_err(|why| src.error(key_span.clone(), why).field(key).expected(wanted))?;
     let tshape = (target.len(), target.first().map_or(0, Vec::len));
@@ -309,7 +308,7 @@ pub fn grade(
             branch: None,
         });
     }
-    grade_matrix(p, results, key, &right, &student, &half)
+    grade_matrix(p, &solved, key, &right, &student, &half)
 }
 
 #[cfg(test)]

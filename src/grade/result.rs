@@ -2,10 +2,9 @@
 //! back, the target of an answer key, and a shape that does not fit.
 
 use crate::algebra::expr::Expr;
-use crate::kinds::Problem;
+use crate::kinds::Solved;
 use crate::kinds::kind::AnswerKey;
 use crate::problem::diag::{Diagnostic, Source};
-use serde_json::{Map, Value};
 use std::ops::Range;
 
 /// An answer whose shape is not the result's.
@@ -46,11 +45,7 @@ pub(super) fn planar(mut target: Vec<Vec<String>>, key: &str, rows: usize) -> Ve
 
 /// The result an answer key is graded against, as rows of SymPy strings: as the problem's
 /// kind declares it, or none of a kind that is not graded.
-pub(super) fn target_of(
-    p: &Problem,
-    key: &str,
-    r: &Map<String, Value>,
-) -> Result<Vec<Vec<String>>, String> {
+pub(super) fn target_of(key: &str, r: &Solved) -> Result<Vec<Vec<String>>, String> {
     let k = match key {
         "matrix" => AnswerKey::Matrix,
         "inverse" => AnswerKey::Inverse,
@@ -61,8 +56,5 @@ pub(super) fn target_of(
         "position" => AnswerKey::Position,
         _ => AnswerKey::Point,
     };
-    match p.grader() {
-        Some(g) => (g.target)(r, k),
-        None => crate::kinds::common::mistakes::generic_target(r, k, p.kind()),
-    }
+    r.target(k)
 }

@@ -281,16 +281,17 @@ impl IkBranch {
 pub(crate) trait Graded: Kind {
     /// The kind's named mistakes.
     const MISTAKES: &'static [Mistake];
-    /// The fields of the results that hold the answer (what a mistake changes).
-    const ANSWER_FIELDS: &'static [&'static str];
     /// Answered with joint `angles` (inverse kinematics), not a matrix, value or point.
     const ANGLES: bool = false;
     /// The result an answer of form `key` is graded against, as rows of SymPy texts, or why
     /// the kind has none.
-    fn target(results: &Results, key: AnswerKey) -> Result<Rows, String>;
-    /// The results with a mistake made on the answer ([`Mistake::on_answer`]), from the right
-    /// ones; `None` where it does not apply.
-    fn mistaken_results(&self, _right: &Results, _m: Mistake) -> Option<Results> {
+    fn target(r: &Self::Result, key: AnswerKey) -> Result<Rows, String>;
+    /// Whether a mistaken result's answer (what a student is graded on: the parts of the
+    /// result a mistake changes) differs from the right one's, as they are printed.
+    fn answer_changed(right: &Self::Result, wrong: &Self::Result) -> bool;
+    /// The result with a mistake made on the answer ([`Mistake::on_answer`]), from the right
+    /// one; `None` where it does not apply.
+    fn mistaken_results(&self, _right: &Self::Result, _m: Mistake) -> Option<Self::Result> {
         None
     }
     /// The problem file (its TOML table) changed by a mistake made on the input; `None` where
@@ -303,7 +304,7 @@ pub(crate) trait Graded: Kind {
     /// The results of a mistaken file as the student who makes the mistake writes them, where
     /// the file's own order differs from the student's (a chain reversed in the file numbers
     /// its joints the other way round; the student keeps θ1's column first).
-    fn student_order(_wrong: &mut Results, _m: Mistake) {}
+    fn student_order(_wrong: &mut Self::Result, _m: Mistake) {}
     /// The names of the result's page an answer may use (its joint variables and the
     /// abbreviations of its legend); none by default.
     fn page_names(_r: &Self::Result) -> PageNames {
@@ -491,18 +492,25 @@ pub(crate) trait Converted: Kind {
 /// The grading of a kind, its types erased.
 pub(crate) struct Grading<K: Kind> {
     pub(crate) mistakes: &'static [Mistake],
-    pub(crate) answer_fields: &'static [&'static str],
     pub(crate) angles: bool,
-    pub(crate) target: fn(&Results, AnswerKey) -> Result<Rows, String>,
-    pub(crate) mistaken_results: fn(&K, &Results, Mistake) -> Option<Results>,
+    pub(crate) target: TargetFn<K>,
+    pub(crate) answer_changed: fn(&K::Result, &K::Result) -> bool,
+    pub(crate) mistaken_results: MistakenFn<K>,
     pub(crate) mistaken_file: fn(&mut toml::Table, Mistake) -> Option<()>,
     pub(crate) tidy_mistaken: fn(&mut toml::Table),
-    pub(crate) student_order: fn(&mut Results, Mistake),
+    pub(crate) student_order: fn(&mut K::Result, Mistake),
     pub(crate) ik_facts: fn(&K) -> Option<IkFacts>,
     pub(crate) reach: ReachFn<K>,
     pub(crate) page_names: fn(&K::Result) -> PageNames,
     pub(crate) ik_solutions: fn(&K::Result) -> Option<IkSolutions>,
 }
+
+/// The result a kind's answer of a form is graded against.
+pub(crate) type TargetFn<K> = fn(&<K as Kind>::Result, AnswerKey) -> Result<Rows, String>;
+
+/// How a kind makes a mistake on a right result.
+pub(crate) type MistakenFn<K> =
+    fn(&K, &<K as Kind>::Result, Mistake) -> Option<<K as Kind>::Result>;
 
 /// How a kind checks an answer's joint values by its forward kinematics.
 pub(crate) type ReachFn<K> = fn(&K, &[(String, GivenJoint)]) -> Option<Reach>;
@@ -511,24 +519,18 @@ pub(crate) type ReachFn<K> = fn(&K, &[(String, GivenJoint)]) -> Option<Reach>;
 #[derive(Clone, Copy)]
 pub(crate) struct Grader {
     pub(crate) mistakes: &'static [Mistake],
-    pub(crate) answer_fields: &'static [&'static str],
     pub(crate) angles: bool,
-    pub(crate) target: fn(&Results, AnswerKey) -> Result<Rows, String>,
     pub(crate) mistaken_file: fn(&mut toml::Table, Mistake) -> Option<()>,
     pub(crate) tidy_mistaken: fn(&mut toml::Table),
-    pub(crate) student_order: fn(&mut Results, Mistake),
 }
 
 impl<K: Kind> Grading<K> {
     pub(crate) fn grader(&self) -> Grader {
         Grader {
             mistakes: self.mistakes,
-            answer_fields: self.answer_fields,
             angles: self.angles,
-            target: self.target,
             mistaken_file: self.mistaken_file,
             tidy_mistaken: self.tidy_mistaken,
-            student_order: self.student_order,
         }
     }
 }
@@ -578,9 +580,9 @@ impl<K: Kind> Capabilities<K> {
     {
         self.graded = Some(Grading {
             mistakes: K::MISTAKES,
-            answer_fields: K::ANSWER_FIELDS,
             angles: K::ANGLES,
             target: K::target,
+            answer_changed: K::answer_changed,
             mistaken_results: K::mistaken_results,
             mistaken_file: K::mistaken_file,
             tidy_mistaken: K::tidy_mistaken,

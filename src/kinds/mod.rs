@@ -14,8 +14,8 @@ pub(crate) use kind::Kind;
 pub use kind::{Mistake, TopicDef};
 
 use kind::{
-    DhTable, ExportFn, ExportTable, GivenJoint, Grader, IkFacts, IkSolutions, Kept, Motion,
-    PageNames, Reach, Results,
+    AnswerKey, DhTable, ExportFn, ExportTable, GivenJoint, Grader, IkFacts, IkSolutions, Kept,
+    Motion, PageNames, Reach, Rows,
 };
 
 use crate::problem::diag::{Diagnostic, Source};
@@ -124,6 +124,40 @@ macro_rules! registry {
                     $(Solved::$kind(r) => (<$module::$kind as Kind>::capabilities().graded?.ik_solutions)(r),)*
                 }
             }
+
+            /// The result an answer of form `key` is graded against, as rows of SymPy texts,
+            /// or why the kind has none.
+            pub(crate) fn target(&self, key: AnswerKey) -> Result<Rows, String> {
+                match self {
+                    $(Solved::$kind(r) => match <$module::$kind as Kind>::capabilities().graded {
+                        Some(g) => (g.target)(r, key),
+                        None => Err(key.missing(<$module::$kind as Kind>::NAME)),
+                    },)*
+                }
+            }
+
+            /// Whether `wrong`'s answer differs from this result's (a result of another kind
+            /// differs).
+            pub(crate) fn answer_changed(&self, wrong: &Solved) -> bool {
+                match (self, wrong) {
+                    $((Solved::$kind(a), Solved::$kind(b)) => <$module::$kind as Kind>::capabilities()
+                        .graded
+                        .is_none_or(|g| (g.answer_changed)(a, b)),)*
+                    _ => true,
+                }
+            }
+
+            /// A mistaken file's result put in the order of the joints the student writes
+            /// (mistake `m` numbers them otherwise in the file).
+            pub(crate) fn student_order(&mut self, m: Mistake) {
+                match self {
+                    $(Solved::$kind(r) => {
+                        if let Some(g) = <$module::$kind as Kind>::capabilities().graded {
+                            (g.student_order)(r, m);
+                        }
+                    })*
+                }
+            }
         }
 
         /// The kinds, by their `kind` key.
@@ -207,10 +241,15 @@ macro_rules! registry {
                 }
             }
 
-            /// The results with mistake `m` made on the answer, from the right ones.
-            pub(crate) fn mistaken_results(&self, right: &Results, m: Mistake) -> Option<Results> {
-                match self {
-                    $(Problem::$kind(l) => (<$module::$kind as Kind>::capabilities().graded?.mistaken_results)(&l.problem, right, m),)*
+            /// The result with mistake `m` made on the answer, from the right one (`None`
+            /// where it does not apply, or `right` is of another kind).
+            pub(crate) fn mistaken(&self, right: &Solved, m: Mistake) -> Option<Solved> {
+                match (self, right) {
+                    $((Problem::$kind(l), Solved::$kind(r)) => {
+                        let g = <$module::$kind as Kind>::capabilities().graded?;
+                        (g.mistaken_results)(&l.problem, r, m).map(|w| Solved::$kind(Box::new(w)))
+                    })*
+                    _ => None,
                 }
             }
 

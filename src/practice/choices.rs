@@ -14,7 +14,7 @@ use std::collections::HashMap;
 use serde_json::{Map, Value};
 
 use crate::grade::mistake::{self, Mistake};
-use crate::kinds::Problem;
+use crate::kinds::{Problem, Solved};
 
 use super::answer::table;
 use super::topic::Topic;
@@ -40,18 +40,19 @@ pub struct Choice {
 /// derives to the same results every time, and small parameter ranges repeat problems.
 #[derive(Default)]
 pub(crate) struct Memo {
-    results: HashMap<String, Option<Map<String, Value>>>,
+    results: HashMap<String, Option<Solved>>,
 }
 
 impl Memo {
-    /// The derived results of a problem file, or `None` if it does not load or derive.
-    pub(crate) fn results(&mut self, text: &str) -> Option<Map<String, Value>> {
+    /// The derived result of a problem file, or `None` if it does not load or derive.
+    pub(crate) fn results(&mut self, text: &str) -> Option<Solved> {
         if let Some(r) = self.results.get(text) {
             return r.clone();
         }
         let r = crate::kinds::parse("mistaken.toml", text)
             .ok()
-            .and_then(|q| super::derive::derived(&q).ok());
+            .and_then(|q| super::derive::derived(&q).ok())
+            .map(|(s, _)| s);
         self.results.insert(text.to_string(), r.clone());
         r
     }
@@ -63,12 +64,13 @@ pub(crate) const MAX_CHOICES: usize = 4;
 /// The choices and the index of the right one, or `None` when fewer than one distractor
 /// differs from the answer (the question is then numerical-answer). Each mistake's value is
 /// tried in [`Mistake::all`]'s order, so that of two mistakes with one value the one `grade`
-/// names keeps it; then the distractors are drawn from them.
+/// names keeps it; then the distractors are drawn from them. The answer is the right result,
+/// typed and as its JSON `results`.
 pub(crate) fn choices(
     topic: Topic,
     text: &str,
     problem: &Problem,
-    answer: &Map<String, Value>,
+    (solved, answer): (&Solved, &Map<String, Value>),
     r: &mut Rng,
     memo: &mut Memo,
 ) -> Option<(Vec<Choice>, usize)> {
@@ -81,7 +83,7 @@ pub(crate) fn choices(
     }];
     let mut found: Vec<Choice> = Vec::new();
     for &m in Mistake::all() {
-        let Some((wrong, results)) = distractor(topic, text, problem, answer, m, memo) else {
+        let Some((wrong, results)) = distractor(topic, text, problem, solved, m, memo) else {
             continue;
         };
         let (value, table) = if m == DEGREES_AS_RADIANS {
@@ -138,12 +140,13 @@ fn distractor(
     topic: Topic,
     text: &str,
     problem: &Problem,
-    answer: &Map<String, Value>,
+    right: &Solved,
     m: Mistake,
     memo: &mut Memo,
 ) -> Option<(Value, Map<String, Value>)> {
     if let Some(wrong) = mistake::mistaken_problem(text, problem, m) {
-        let results = mistake::in_student_order(problem, m, memo.results(&wrong)?);
+        let solved = mistake::in_student_order_typed(m, memo.results(&wrong)?);
+        let results = solved.json().ok()?;
         return Some((topic.key(&results), results));
     }
     // The mistakes made on the answer (the answer transposed, the inverse without Rᵀ, the
@@ -153,8 +156,6 @@ fn distractor(
         return None;
     }
     // From the answer already derived: the problem is not derived again.
-    let Value::Object(v) = mistake::mistaken_from(problem, answer, m)? else {
-        return None;
-    };
+    let v = mistake::mistaken_from(problem, right, m)?.json().ok()?;
     Some((topic.key(&v), v))
 }

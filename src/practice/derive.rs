@@ -3,7 +3,7 @@
 
 use serde_json::{Map, Value};
 
-use crate::kinds::Problem;
+use crate::kinds::{Problem, Solved};
 use crate::solution::{Solution, SolveError};
 
 /// Loads and solves a problem file's text as `kinematex solve` does (derived, verified,
@@ -20,10 +20,9 @@ pub fn solve_text(file: &str, text: &str) -> Result<(Problem, Solution), (String
     Ok((p, s))
 }
 
-/// The derived and verified results of a problem (exactly and numerically, as `solve`
-/// derives them, without writing the page): the `results` that `solve --format json`
-/// prints.
-pub(crate) fn derived(p: &Problem) -> Result<Map<String, Value>, (String, u8)> {
+/// The derived and verified result of a problem (exactly and numerically, as `solve` derives
+/// it, without writing the page), typed, and the `results` that `solve --format json` prints.
+pub(crate) fn derived(p: &Problem) -> Result<(Solved, Map<String, Value>), (String, u8)> {
     let failed = |e: SolveError| {
         let code = if e.is_failed_check() { 1 } else { 2 };
         (e.to_string(), code)
@@ -32,5 +31,6 @@ pub(crate) fn derived(p: &Problem) -> Result<Map<String, Value>, (String, u8)> {
     if let crate::solution::Outcome::Unreachable(u) = &outcome {
         return Err((u.explain(crate::solution::Lang::En), 2));
     }
-    solved.json().map_err(failed)
+    let json = solved.json().map_err(failed)?;
+    Ok((solved, json))
 }

@@ -174,9 +174,9 @@ fn question_with(
     let file = format!("{id}.toml");
     let fail = |(e, code): (String, u8)| PracticeError::new(&id, &text, e, code);
     let problem = crate::kinds::parse(&file, &text).map_err(|d| fail((d.to_string(), 2)))?;
-    let answer = derived(&problem).map_err(fail)?;
+    let (solved, answer) = derived(&problem).map_err(fail)?;
     let choices = if topic.multiple_choice() && r.chance(1, 2) {
-        choices::choices(topic, &text, &problem, &answer, &mut r, memo)
+        choices::choices(topic, &text, &problem, (&solved, &answer), &mut r, memo)
     } else {
         None
     };

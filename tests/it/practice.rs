@@ -184,8 +184,8 @@ fn choices_are_distinct_one_is_right_and_each_mistake_gives_its_value() {
                     *t.entry("from a file".to_string()).or_default() += 1;
                     let wrong = kinematex::parse("mistaken.toml", &text)
                         .unwrap_or_else(|d| panic!("{d}\n{text}"));
-                    let s = kinematex::solve(&wrong).unwrap_or_else(|e| panic!("{e}\n{text}"));
-                    q.topic.key(&in_student_order(&p, m, s.results))
+                    kinematex::solve(&wrong).unwrap_or_else(|e| panic!("{e}\n{text}"));
+                    q.topic.key(&in_student_order(m, &wrong).expect("derives"))
                 }
                 None => {
                     let v = mistaken(&p, m).unwrap_or_else(|| panic!("{name} applies"));

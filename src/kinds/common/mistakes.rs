@@ -6,10 +6,14 @@
 use serde_json::Value;
 
 use crate::algebra::compact::compact;
+use crate::algebra::expr::Expr;
+use crate::algebra::matrix::Matrix;
 use crate::algebra::poly::Poly;
-use crate::kinds::ik_steps::ReachResult;
-use crate::kinds::kind::{IkBranch, IkSolutions, Mistake, PageNames, Results};
+use crate::kinds::ik_steps::{JointValue, ReachResult};
+use crate::kinds::kind::{IkBranch, IkSolutions, Mistake, PageNames, Rows};
 use crate::print::latex::LegendEntry;
+use crate::print::sympy::sympy;
+use crate::solution::present::LabelledPoint;
 
 /// The answer matrix transposed.
 pub(crate) const TRANSPOSED: Mistake = Mistake {
@@ -130,7 +134,11 @@ pub(crate) fn ik_file(t: &mut toml::Table, m: Mistake) -> Option<()> {
 }
 
 /// The mistakes of inverse kinematics made on the answer: the other elbow, atan for atan2.
-pub(crate) fn ik_results(right: &Results, m: Mistake, g: Option<IkGeometry>) -> Option<Results> {
+pub(crate) fn ik_results(
+    right: &ReachResult,
+    m: Mistake,
+    g: Option<IkGeometry>,
+) -> Option<ReachResult> {
     if m == OTHER_ELBOW {
         other_elbow(right)
     } else if m == ATAN_QUADRANT {
@@ -149,84 +157,74 @@ pub(crate) fn degrees_in_body(t: &mut toml::Table) {
     }
 }
 
-/// The results with the matrix `fields` transposed (with their numeric twins), and the shared
-/// form of a transform (named subexpressions) with them.
-pub(crate) fn transposed(right: &Results, fields: &[&str]) -> Option<Results> {
-    let mut wrong = right.clone();
-    for f in fields {
-        if let Some(v) = right.get(*f) {
-            wrong.insert((*f).into(), transpose_json(v)?);
-        }
-    }
-    // The shared form of a dh-forward result (named subexpressions) transposes with it.
-    if let Some(Value::Object(shared)) = right.get("shared")
-        && let Some(tr) = shared.get("transform")
-    {
-        let mut s = shared.clone();
-        s.insert("transform".into(), transpose_json(tr)?);
-        wrong.insert("shared".into(), Value::Object(s));
-    }
-    Some(wrong)
+/// Rows transposed; `None` when they are not all of one length, or there are none.
+pub(crate) fn transposed<T: Clone>(rows: &[Vec<T>]) -> Option<Vec<Vec<T>>> {
+    transpose_rows(rows.iter().map(Some))
 }
 
-/// The results with the homogeneous matrix `fields` (a rotation R, a translation p, the last
-/// row 0 … 0 1) transposed as a student transposes one: Rᵀ in R's place, p and the last row
-/// kept, so that the matrix is still homogeneous (its numeric twins likewise). A matrix that
-/// is not homogeneous is transposed whole.
-pub(crate) fn transposed_homogeneous(right: &Results, fields: &[&str]) -> Option<Results> {
-    let mut wrong = right.clone();
-    for f in fields {
-        if let Some(v) = right.get(*f) {
-            wrong.insert((*f).into(), rotation_transposed(v)?);
-        }
-    }
-    // The shared form of a dh-forward result (named subexpressions) transposes with it.
-    if let Some(Value::Object(shared)) = right.get("shared")
-        && let Some(tr) = shared.get("transform")
-    {
-        let mut s = shared.clone();
-        s.insert("transform".into(), rotation_transposed(tr)?);
-        wrong.insert("shared".into(), Value::Object(s));
-    }
-    Some(wrong)
-}
-
-/// Whether a JSON matrix is homogeneous: square, its last row 0 … 0 1 (as text or number).
-pub(crate) fn is_homogeneous(v: &Value) -> bool {
-    let Some(rows) = v.as_array() else {
-        return false;
-    };
+/// Whether rows are a homogeneous matrix: square, the last row 0 … 0 1 (`is(entry, k)`: the
+/// entry is the integer k).
+fn is_homogeneous<T>(rows: &[Vec<T>], is: impl Fn(&T, i64) -> bool) -> bool {
     let n = rows.len();
-    let is = |e: &Value, want: i64| match e {
-        Value::String(s) => s.trim() == want.to_string(),
-        Value::Number(x) => x.as_f64() == Some(want as f64),
-        _ => false,
-    };
     n >= 2
-        && rows
-            .iter()
-            .all(|r| r.as_array().is_some_and(|r| r.len() == n))
-        && rows[n - 1]
-            .as_array()
-            .is_some_and(|last| (0..n).all(|j| is(&last[j], i64::from(j == n - 1))))
+        && rows.iter().all(|r| r.len() == n)
+        && (0..n).all(|j| is(&rows[n - 1][j], i64::from(j == n - 1)))
 }
 
-/// A homogeneous JSON matrix with its rotation block transposed; any other matrix transposed
-/// whole; `null` stays.
-fn rotation_transposed(v: &Value) -> Option<Value> {
-    if !is_homogeneous(v) {
-        return transpose_json(v);
+/// A homogeneous matrix (a rotation R, a translation p, the last row 0 … 0 1) transposed as a
+/// student transposes one: Rᵀ in R's place, p and the last row kept, so that the matrix is
+/// still homogeneous. A matrix that is not homogeneous is transposed whole.
+fn rotation_transposed<T: Clone>(
+    rows: &[Vec<T>],
+    is: impl Fn(&T, i64) -> bool,
+) -> Option<Vec<Vec<T>>> {
+    if !is_homogeneous(rows, is) {
+        return transposed(rows);
     }
-    let rows = v.as_array()?;
     let k = rows.len() - 1;
-    let mut out = rows.clone();
+    let mut out = rows.to_vec();
     for (i, row) in out.iter_mut().enumerate().take(k) {
-        let cells = row.as_array_mut()?;
-        for (j, cell) in cells.iter_mut().enumerate().take(k) {
-            *cell = rows[j].as_array()?[i].clone();
+        for (j, cell) in row.iter_mut().enumerate().take(k) {
+            *cell = rows[j][i].clone();
         }
     }
-    Some(Value::Array(out))
+    Some(out)
+}
+
+/// Rows of SymPy texts transposed as [`rotation_transposed`] transposes a homogeneous matrix.
+pub(crate) fn transposed_homogeneous(rows: &[Vec<String>]) -> Option<Rows> {
+    rotation_transposed(rows, |e, k| e.trim() == k.to_string())
+}
+
+/// A matrix transposed as [`rotation_transposed`] transposes a homogeneous matrix, its
+/// entries judged as they are printed.
+pub(crate) fn transposed_homogeneous_matrix(m: &Matrix<Expr>) -> Option<Matrix<Expr>> {
+    let t = rotation_transposed(&m.to_rows(), |e, k| sympy(e).trim() == k.to_string())?;
+    Some(Matrix::from_rows(t))
+}
+
+/// A matrix as it is printed: rows of SymPy texts.
+pub(crate) fn printed(m: &Matrix<Expr>) -> Rows {
+    (m.to_rows().iter())
+        .map(|r| r.iter().map(sympy).collect())
+        .collect()
+}
+
+/// Points as they are printed: each label with its coordinates' SymPy texts.
+pub(crate) fn printed_points(ps: &[LabelledPoint]) -> Vec<(String, Vec<String>)> {
+    ps.iter()
+        .map(|p| (p.label.clone(), p.coords.iter().map(sympy).collect()))
+        .collect()
+}
+
+/// A point's coordinates as a column of SymPy texts.
+pub(crate) fn point_column(p: &LabelledPoint) -> Rows {
+    p.coords.iter().map(|e| vec![sympy(e)]).collect()
+}
+
+/// Texts as a column.
+pub(crate) fn column_of(v: &[String]) -> Rows {
+    v.iter().map(|e| vec![e.clone()]).collect()
 }
 
 /// A results field as rows of strings.
@@ -242,75 +240,62 @@ pub(crate) fn strings(v: &Value) -> Option<Vec<Vec<String>>> {
         .collect()
 }
 
-/// A results field (an array of strings) as a column.
-pub(crate) fn column(v: &Value) -> Option<Vec<Vec<String>>> {
-    v.as_array()?
-        .iter()
-        .map(|e| Some(vec![e.as_str()?.to_string()]))
-        .collect()
-}
-
-/// The matrix under `field` of the results, or why the kind has none.
-pub(crate) fn matrix_at(
-    r: &Results,
-    field: &str,
-    none: String,
-) -> Result<Vec<Vec<String>>, String> {
-    r.get(field).and_then(strings).ok_or(none)
-}
-
-fn other_elbow(right: &Results) -> Option<Results> {
-    let sols = right.get("solutions")?.as_array()?;
-    if sols.len() != 2 {
+fn other_elbow(right: &ReachResult) -> Option<ReachResult> {
+    if right.solutions.len() != 2 {
         return None;
     }
-    let mut swapped = sols.clone();
-    let (j0, j1) = (
-        sols[0].get("joints")?.clone(),
-        sols[1].get("joints")?.clone(),
-    );
-    swapped[0].as_object_mut()?.insert("joints".into(), j1);
-    swapped[1].as_object_mut()?.insert("joints".into(), j0);
     let mut wrong = right.clone();
-    wrong.insert("solutions".into(), Value::Array(swapped));
+    let (a, b) = wrong.solutions.split_at_mut(1);
+    std::mem::swap(&mut a[0].joints, &mut b[0].joints);
     Some(wrong)
 }
 
-fn atan_quadrant(g: &IkGeometry, right: &Results) -> Option<Results> {
+/// A joint's value by name, where it is a number.
+fn joint(joints: &[(String, JointValue)], name: &str) -> Option<f64> {
+    joints
+        .iter()
+        .find(|(n, _)| n == name)
+        .and_then(|(_, v)| match v {
+            JointValue::Value(x) => Some(*x),
+            _ => None,
+        })
+}
+
+/// Sets a joint's value by name, where the joint is there.
+fn set_joint(joints: &mut [(String, JointValue)], name: &str, x: f64) {
+    if let Some((_, v)) = joints.iter_mut().find(|(n, _)| n == name) {
+        *v = JointValue::Value(x);
+    }
+}
+
+fn atan_quadrant(g: &IkGeometry, right: &ReachResult) -> Option<ReachResult> {
     let (x, y) = g.wrist;
     let (l1, l2) = g.arm;
     if x == 0.0 {
         return None;
     }
-    let sols = right.get("solutions")?.as_array()?;
-    let mut out = Vec::new();
-    for s in sols {
-        let joints = s.get("joints")?.as_object()?;
-        let t2 = joints.get("theta2")?.as_f64()?;
-        let t1 = joints.get("theta1")?.as_f64()?;
+    let mut wrong = right.clone();
+    for s in &mut wrong.solutions {
+        let t2 = joint(&s.joints, "theta2")?;
+        let t1 = joint(&s.joints, "theta1")?;
         let (k1, k2) = (l1 + l2 * t2.cos(), l2 * t2.sin());
         if k1 == 0.0 {
             return None;
         }
         // atan(y/x) − atan(k2/k1) in place of atan2(y, x) − atan2(k2, k1).
         let shift = ((y / x).atan() - y.atan2(x)) - ((k2 / k1).atan() - k2.atan2(k1));
-        let mut j = joints.clone();
         let t1w = round12(wrap(t1 + shift));
-        j.insert("theta1".into(), t1w.into());
         // The joints that follow θ1 carry the slip: θ3 = φ − θ1 − θ2, θ4 = θ1 + θ2 − φ.
         let d1 = t1w - t1;
-        if let Some(t3) = joints.get("theta3").and_then(Value::as_f64) {
-            j.insert("theta3".into(), round12(wrap(t3 - d1)).into());
+        let (t3, t4) = (joint(&s.joints, "theta3"), joint(&s.joints, "theta4"));
+        set_joint(&mut s.joints, "theta1", t1w);
+        if let Some(t3) = t3 {
+            set_joint(&mut s.joints, "theta3", round12(wrap(t3 - d1)));
         }
-        if let Some(t4) = joints.get("theta4").and_then(Value::as_f64) {
-            j.insert("theta4".into(), round12(wrap(t4 + d1)).into());
+        if let Some(t4) = t4 {
+            set_joint(&mut s.joints, "theta4", round12(wrap(t4 + d1)));
         }
-        let mut s2 = s.as_object()?.clone();
-        s2.insert("joints".into(), Value::Object(j));
-        out.push(Value::Object(s2));
     }
-    let mut wrong = right.clone();
-    wrong.insert("solutions".into(), Value::Array(out));
     Some(wrong)
 }
 
@@ -490,46 +475,24 @@ pub(crate) fn transpose_json(v: &Value) -> Option<Value> {
     Some(Value::Array(t.into_iter().map(Value::Array).collect()))
 }
 
-/// Reads a results matrix (SymPy strings) into canonical forms.
-pub(crate) fn read_matrix(v: &Value) -> Option<Vec<Vec<Poly>>> {
-    v.as_array()?
-        .iter()
-        .map(|r| {
-            r.as_array()?
-                .iter()
-                .map(|e| {
-                    crate::algebra::lower::printed_value(e.as_str()?)
-                        .ok()?
-                        .expand()
-                        .ok()
-                })
-                .collect()
-        })
-        .collect()
+/// A matrix's canonical forms.
+pub(crate) fn expanded(m: &Matrix<Expr>) -> Option<Vec<Vec<Poly>>> {
+    Some(m.expand().ok()?.to_rows())
 }
 
-/// Each point (its coordinates at `coords`) mapped by the homogeneous matrix `m`, labelled as
-/// the corresponding `labels` item, in the results' point form; `w`: points (1) or vectors (0).
+/// Each point mapped by the homogeneous matrix `m`, labelled as the corresponding `labels`
+/// item; `w`: points (1) or vectors (0).
 pub(crate) fn mapped_by(
     m: &[Vec<Poly>],
-    points: &[Value],
-    labels: &[Value],
-    coords: impl Fn(&Value) -> Option<&Value>,
-    label: impl Fn(&Value) -> Option<&Value>,
+    points: &[LabelledPoint],
+    labels: &[LabelledPoint],
     w: bool,
-) -> Option<Vec<Value>> {
+) -> Option<Vec<LabelledPoint>> {
     let n = m.len().checked_sub(1)?;
     let mut out = Vec::new();
     for (p, l) in points.iter().zip(labels) {
-        let mut v: Vec<Poly> = coords(p)?
-            .as_array()?
-            .iter()
-            .map(|e| {
-                crate::algebra::lower::printed_value(e.as_str()?)
-                    .ok()?
-                    .expand()
-                    .ok()
-            })
+        let mut v: Vec<Poly> = (p.coords.iter())
+            .map(|e| e.expand().ok())
             .collect::<Option<_>>()?;
         if v.len() != n {
             return None;
@@ -543,9 +506,7 @@ pub(crate) fn mapped_by(
             }
             image.push(compact(&sum));
         }
-        let label = label(l)?.as_str()?.to_string();
-        let point = crate::solution::present::LabelledPoint::new(label, &image);
-        out.push(serde_json::to_value(point).ok()?);
+        out.push(LabelledPoint::new(l.label.clone(), &image));
     }
     Some(out)
 }
@@ -570,20 +531,4 @@ pub(crate) fn wrap(a: f64) -> f64 {
         r -= t;
     }
     r
-}
-
-/// The result of an answer form that the kind does not declare: the inverse where the results
-/// have one, else why there is none.
-pub(crate) fn generic_target(
-    r: &Results,
-    key: crate::kinds::kind::AnswerKey,
-    kind: &str,
-) -> Result<Vec<Vec<String>>, String> {
-    match key {
-        crate::kinds::kind::AnswerKey::Inverse => r
-            .get("inverse")
-            .and_then(strings)
-            .ok_or_else(|| key.missing(kind)),
-        _ => Err(key.missing(kind)),
-    }
 }

@@ -2,31 +2,40 @@
 //! mistakes of a DH table.
 
 use super::DhForward;
+use super::derive::ForwardResult;
+use crate::kinds::common::mistakes as m;
 use crate::kinds::kind::Kind;
-use crate::kinds::kind::{AnswerKey, Graded, Mistake, PageNames, Results};
-use crate::kinds::common::mistakes::{self as m, matrix_at};
+use crate::kinds::kind::{AnswerKey, Graded, Mistake, PageNames, Rows};
 
 impl Graded for DhForward {
     const MISTAKES: &'static [Mistake] = m::DH_TABLE;
-    const ANSWER_FIELDS: &'static [&'static str] = &["transform"];
 
-    fn target(r: &Results, key: AnswerKey) -> Result<Vec<Vec<String>>, String> {
+    fn target(r: &ForwardResult, key: AnswerKey) -> Result<Rows, String> {
         match key {
-            AnswerKey::Matrix => matrix_at(r, "transform", key.missing(Self::NAME)),
-            AnswerKey::Point => r
-                .get("transform")
-                .and_then(m::strings)
-                .map(|t| t.iter().take(3).map(|row| vec![row[3].clone()]).collect())
-                .ok_or_else(|| key.missing(Self::NAME)),
-            _ => m::generic_target(r, key, Self::NAME),
+            AnswerKey::Matrix => Ok(r.transform.clone()),
+            AnswerKey::Point => Ok((r.transform.iter().take(3))
+                .map(|row| vec![row[3].clone()])
+                .collect()),
+            _ => Err(key.missing(Self::NAME)),
         }
     }
 
-    fn mistaken_results(&self, right: &Results, mistake: Mistake) -> Option<Results> {
-        (mistake == m::TRANSPOSED).then(|| m::transposed_homogeneous(right, &["transform"]))?
+    fn answer_changed(right: &ForwardResult, wrong: &ForwardResult) -> bool {
+        right.transform != wrong.transform
     }
 
-    fn page_names(r: &super::derive::ForwardResult) -> PageNames {
+    fn mistaken_results(&self, right: &ForwardResult, mistake: Mistake) -> Option<ForwardResult> {
+        if mistake != m::TRANSPOSED {
+            return None;
+        }
+        // The shared form (named subexpressions) transposes with the transform.
+        let mut wrong = right.clone();
+        wrong.transform = m::transposed_homogeneous(&right.transform)?;
+        wrong.shared.transform = m::transposed_homogeneous(&right.shared.transform)?;
+        Some(wrong)
+    }
+
+    fn page_names(r: &ForwardResult) -> PageNames {
         m::page_names(&r.variables, &r.abbreviations)
     }
 

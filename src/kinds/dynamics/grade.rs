@@ -9,16 +9,15 @@
 //! different joint rates (q̇ᵢq̇ⱼ, i ≠ j) halved, as a student gets who sums cᵢⱼₖ q̇ᵢ q̇ⱼ over
 //! i ≤ j only, where the sum over every i, j counts each such product twice.
 
-use serde_json::Value;
-
 use super::Dynamics;
+use super::derive::DynamicsResult;
 use crate::algebra::compact::compact;
 use crate::algebra::expr::Expr;
 use crate::algebra::number::Number;
 use crate::algebra::poly::{Atom, Poly};
 use crate::algebra::symbol::Symbol;
-use crate::kinds::common::mistakes::{self as m, matrix_at};
-use crate::kinds::kind::{AnswerKey, Graded, Kind, Mistake, PageNames, Results};
+use crate::kinds::common::mistakes as m;
+use crate::kinds::kind::{AnswerKey, Graded, Kind, Mistake, PageNames, Rows};
 use crate::print::sympy::sympy;
 
 /// ½ dropped from the kinetic energy: T = Σ (m v_c² + ωᵀ I ω), so M and C doubled, G right.
@@ -56,34 +55,33 @@ pub(crate) const CORIOLIS_ONCE: Mistake = Mistake {
 
 impl Graded for Dynamics {
     const MISTAKES: &'static [Mistake] = &[KINETIC_HALF, PARALLEL_AXIS, GRAVITY_SIGN, CORIOLIS_ONCE];
-    const ANSWER_FIELDS: &'static [&'static str] = &["torque", "mass_matrix", "gravity"];
 
-    fn target(r: &Results, key: AnswerKey) -> Result<Vec<Vec<String>>, String> {
+    fn target(r: &DynamicsResult, key: AnswerKey) -> Result<Rows, String> {
         match key {
-            AnswerKey::Matrix => matrix_at(r, "mass_matrix", key.missing(Self::NAME)),
-            AnswerKey::Torque => (r.get("torque").and_then(m::column))
-                .ok_or_else(|| key.missing(Self::NAME)),
-            AnswerKey::Gravity => (r.get("gravity").and_then(m::column))
-                .ok_or_else(|| key.missing(Self::NAME)),
-            _ => m::generic_target(r, key, Self::NAME),
+            AnswerKey::Matrix => Ok(r.mass_matrix.clone()),
+            AnswerKey::Torque => Ok(m::column_of(&r.torque)),
+            AnswerKey::Gravity => Ok(m::column_of(&r.gravity)),
+            _ => Err(key.missing(Self::NAME)),
         }
     }
 
+    fn answer_changed(right: &DynamicsResult, wrong: &DynamicsResult) -> bool {
+        right.torque != wrong.torque
+            || right.mass_matrix != wrong.mass_matrix
+            || right.gravity != wrong.gravity
+    }
+
     fn page_names(r: &super::derive::DynamicsResult) -> PageNames {
-        // The joint variables q, q̇, q̈ are the result's symbols already.
+        // The legend only: an answer's joint variables are those of the result's expressions.
         m::page_names(&[], &r.abbreviations)
     }
 
-    fn mistaken_results(&self, right: &Results, mistake: Mistake) -> Option<Results> {
+    fn mistaken_results(&self, right: &DynamicsResult, mistake: Mistake) -> Option<DynamicsResult> {
         if mistake == CORIOLIS_ONCE {
             return coriolis_once(right);
         }
         let wrong = mistaken_problem(self, mistake)?;
-        let d = super::derive::derive(&wrong).ok()?;
-        match serde_json::to_value(&d.result).ok()? {
-            Value::Object(r) => Some(r),
-            _ => None,
-        }
+        Some(super::derive::derive(&wrong).ok()?.result)
     }
 }
 
@@ -151,15 +149,13 @@ pub(crate) fn mistaken_problem(p: &Dynamics, mistake: Mistake) -> Option<Dynamic
 
 /// The right results with the Coriolis terms of the torques counted once: each term with two
 /// different joint rates halved (`None` where the torques have none).
-fn coriolis_once(right: &Results) -> Option<Results> {
-    let rates: Vec<Symbol> = (right.get("variables")?.get("qd")?.as_array()?.iter())
-        .map(|v| v.as_str().map(Symbol::new))
-        .collect::<Option<_>>()?;
-    let torque = right.get("torque")?.as_array()?;
+fn coriolis_once(right: &DynamicsResult) -> Option<DynamicsResult> {
+    let rates: Vec<Symbol> = right.variables.qd.iter().map(|v| Symbol::new(v)).collect();
+    let torque = &right.torque;
     let mut changed = false;
     let mut wrong = Vec::with_capacity(torque.len());
     for t in torque {
-        let e = crate::algebra::lower::printed_value(t.as_str()?).ok()?;
+        let e = crate::algebra::lower::printed_value(t).ok()?;
         let p = e.expand().ok()?;
         let terms = p.terms().map(|(mono, c)| {
             let distinct = (mono.0.iter())
@@ -173,12 +169,12 @@ fn coriolis_once(right: &Results) -> Option<Results> {
             }
         });
         let halved = Poly::from_terms(terms.collect::<Vec<_>>());
-        wrong.push(Value::String(sympy(&compact(&halved))));
+        wrong.push(sympy(&compact(&halved)));
     }
     if !changed {
         return None;
     }
     let mut out = right.clone();
-    out.insert("torque".into(), Value::Array(wrong));
+    out.torque = wrong;
     Some(out)
 }

@@ -2,15 +2,14 @@
 //! point mapped (`point`), and the mistakes of frame motions, with the kind's own: the inverse
 //! with R where it needs Rᵀ.
 
-use serde_json::Value;
-
 use super::Frames3d;
+use super::derive::Framed;
 use crate::algebra::compact::compact;
+use crate::algebra::matrix::Matrix;
 use crate::algebra::poly::Poly;
+use crate::kinds::common::mistakes as m;
 use crate::kinds::kind::Kind;
-use crate::kinds::kind::{AnswerKey, Graded, Mistake, Results};
-use crate::kinds::common::mistakes::{self as m, matrix_at};
-use crate::print::sympy::sympy;
+use crate::kinds::kind::{AnswerKey, Graded, Mistake, Rows};
 
 /// The inverse of a transform with R in place of Rᵀ in its translation: −R·d for −Rᵀ·d.
 pub(crate) const INVERSE_WITHOUT_TRANSPOSE: Mistake = Mistake {
@@ -29,34 +28,31 @@ impl Graded for Frames3d {
         m::ROTATE_THEN_TRANSLATE,
         INVERSE_WITHOUT_TRANSPOSE,
     ];
-    const ANSWER_FIELDS: &'static [&'static str] = &["transform", "inverse"];
 
-    fn target(r: &Results, key: AnswerKey) -> Result<Vec<Vec<String>>, String> {
+    fn target(r: &Framed, key: AnswerKey) -> Result<Rows, String> {
         match key {
-            AnswerKey::Matrix => matrix_at(r, "transform", key.missing(Self::NAME)),
-            AnswerKey::Point => {
-                let mut all = Vec::new();
-                for k in ["points", "vectors"] {
-                    if let Some(a) = r.get(k).and_then(Value::as_array) {
-                        all.extend(a.iter());
-                    }
-                }
-                match all.as_slice() {
-                    [one] => one
-                        .get("mapped")
-                        .and_then(|m| m.get("coords"))
-                        .and_then(m::column),
-                    _ => None,
-                }
-                .ok_or_else(|| "the problem does not map exactly one point".into())
-            }
-            _ => m::generic_target(r, key, Self::NAME),
+            AnswerKey::Matrix => Ok(m::printed(&r.transform)),
+            AnswerKey::Inverse => Ok(m::printed(&r.inverse)),
+            // One point mapped (a vector is no point to answer).
+            AnswerKey::Point => match (r.points.as_slice(), r.vectors.len()) {
+                ([one], 0) => Ok(m::point_column(&one.mapped)),
+                _ => Err("the problem does not map exactly one point".into()),
+            },
+            _ => Err(key.missing(Self::NAME)),
         }
     }
 
-    fn mistaken_results(&self, right: &Results, mistake: Mistake) -> Option<Results> {
+    fn answer_changed(right: &Framed, wrong: &Framed) -> bool {
+        m::printed(&right.transform) != m::printed(&wrong.transform)
+            || m::printed(&right.inverse) != m::printed(&wrong.inverse)
+    }
+
+    fn mistaken_results(&self, right: &Framed, mistake: Mistake) -> Option<Framed> {
         if mistake == m::TRANSPOSED {
-            m::transposed_homogeneous(right, &["transform", "transform_value"])
+            let mut wrong = right.clone();
+            wrong.transform = m::transposed_homogeneous_matrix(&right.transform)?;
+            wrong.transform_value = m::transposed_homogeneous_matrix(&right.transform_value)?;
+            Some(wrong)
         } else if mistake == INVERSE_WITHOUT_TRANSPOSE {
             inverse_without_transpose(right)
         } else {
@@ -106,50 +102,36 @@ impl Graded for Frames3d {
     }
 }
 
-fn inverse_without_transpose(right: &Results) -> Option<Results> {
-    let t = m::read_matrix(right.get("transform")?)?;
-    let inv = right.get("inverse")?.as_array()?;
-    if t.len() != 4 || inv.len() != 4 {
+fn inverse_without_transpose(right: &Framed) -> Option<Framed> {
+    let t = m::expanded(&right.transform)?;
+    let mut rows = right.inverse.to_rows();
+    if t.len() != 4 || rows.len() != 4 {
         return None;
     }
-    let mut rows: Vec<Value> = inv.to_vec();
     for (i, row) in rows.iter_mut().enumerate().take(3) {
         // −(R·d)_i instead of −(Rᵀ·d)_i.
         let mut sum = Poly::zero();
         for (k, tk) in t.iter().enumerate().take(3) {
             sum = sum.add(&t[i][k].mul(&tk[3]).ok()?);
         }
-        let entry = sympy(&compact(&sum.neg()));
-        row.as_array_mut()?[3] = Value::String(entry);
+        *row.get_mut(3)? = compact(&sum.neg());
     }
     let mut wrong = right.clone();
-    let inverse = m::read_matrix(&Value::Array(rows.clone()))?;
-    wrong.insert("inverse".into(), Value::Array(rows));
-    // The points and vectors given in {1}, mapped into {2} by that inverse.
-    for (key, w) in [("points", true), ("vectors", false)] {
-        let Some(items) = right.get(key).and_then(Value::as_array) else {
-            continue;
-        };
-        let mut out = items.clone();
-        for item in out.iter_mut() {
-            if item.get("given_in").and_then(Value::as_u64) != Some(1) {
-                continue;
-            }
-            let given = [item.get("given")?.clone()];
-            let mapped = [item.get("mapped")?.clone()];
-            let m = m::mapped_by(
-                &inverse,
-                &given,
-                &mapped,
-                |p| p.get("coords"),
-                |p| p.get("label"),
-                w,
-            )?;
-            item.as_object_mut()?
-                .insert("mapped".into(), m.into_iter().next()?);
-        }
-        wrong.insert(key.into(), Value::Array(out));
+    wrong.inverse = Matrix::from_rows(rows);
+    let inverse = m::expanded(&wrong.inverse)?;
+    // The points given in {1}, mapped into {2} by that inverse (a vector given in {1} has no
+    // mapped point to put the slip in: the mistake does not apply).
+    if right.vectors.iter().any(|v| v.given_in == 1) {
+        return None;
+    }
+    for item in wrong.points.iter_mut().filter(|p| p.given_in == 1) {
+        let mapped = m::mapped_by(
+            &inverse,
+            std::slice::from_ref(&item.given),
+            std::slice::from_ref(&item.mapped),
+            true,
+        )?;
+        item.mapped = mapped.into_iter().next()?;
     }
     Some(wrong)
 }
-

@@ -7,23 +7,29 @@ use crate::algebra::expr::Expr;
 use crate::algebra::number::Number;
 use crate::algebra::symbol::Symbol;
 use crate::kinds::kind::Kind;
-use crate::kinds::kind::{AnswerKey, Graded, IkFacts, Mistake, IkSolutions, Results};
+use super::derive::PlanarResult;
+use crate::kinds::kind::{AnswerKey, Graded, IkFacts, IkSolutions, Mistake, Rows};
 use crate::kinds::common::mistakes::{self as m, IkGeometry};
 
 impl Graded for IkPlanar {
     const MISTAKES: &'static [Mistake] = m::INVERSE_KINEMATICS;
-    const ANSWER_FIELDS: &'static [&'static str] = &["solutions"];
     const ANGLES: bool = true;
 
-    fn target(r: &Results, key: AnswerKey) -> Result<Vec<Vec<String>>, String> {
-        m::generic_target(r, key, Self::NAME)
+    fn target(_r: &PlanarResult, key: AnswerKey) -> Result<Rows, String> {
+        Err(key.missing(Self::NAME))
     }
 
-    fn mistaken_results(&self, right: &Results, mistake: Mistake) -> Option<Results> {
-        m::ik_results(right, mistake, geometry(self))
+    fn answer_changed(right: &PlanarResult, wrong: &PlanarResult) -> bool {
+        right.reach.solutions != wrong.reach.solutions
     }
 
-    fn ik_solutions(r: &super::derive::PlanarResult) -> Option<IkSolutions> {
+    fn mistaken_results(&self, right: &PlanarResult, mistake: Mistake) -> Option<PlanarResult> {
+        let mut wrong = right.clone();
+        wrong.reach = m::ik_results(&right.reach, mistake, geometry(self))?;
+        Some(wrong)
+    }
+
+    fn ik_solutions(r: &PlanarResult) -> Option<IkSolutions> {
         Some(m::reach_solutions(&r.reach))
     }
 

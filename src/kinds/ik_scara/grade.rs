@@ -7,19 +7,23 @@ use crate::algebra::expr::Expr;
 use crate::algebra::number::Number;
 use crate::algebra::symbol::Symbol;
 use crate::kinds::kind::Kind;
-use crate::kinds::kind::{AnswerKey, Graded, IkFacts, Mistake, IkSolutions, Results};
+use super::derive::ScaraResult;
+use crate::kinds::kind::{AnswerKey, Graded, IkFacts, IkSolutions, Mistake, Rows};
 use crate::kinds::common::mistakes::{self as m, IkGeometry};
 
 impl Graded for IkScara {
     const MISTAKES: &'static [Mistake] = m::INVERSE_KINEMATICS;
-    const ANSWER_FIELDS: &'static [&'static str] = &["solutions"];
     const ANGLES: bool = true;
 
-    fn target(r: &Results, key: AnswerKey) -> Result<Vec<Vec<String>>, String> {
-        m::generic_target(r, key, Self::NAME)
+    fn target(_r: &ScaraResult, key: AnswerKey) -> Result<Rows, String> {
+        Err(key.missing(Self::NAME))
     }
 
-    fn mistaken_results(&self, right: &Results, mistake: Mistake) -> Option<Results> {
+    fn answer_changed(right: &ScaraResult, wrong: &ScaraResult) -> bool {
+        right.reach.solutions != wrong.reach.solutions
+    }
+
+    fn mistaken_results(&self, right: &ScaraResult, mistake: Mistake) -> Option<ScaraResult> {
         let g = (|| {
             let d = self.derive().ok()?;
             let w = &d.result.work;
@@ -28,10 +32,12 @@ impl Graded for IkScara {
                 arm: (w.arm[0], w.arm[1]),
             })
         })();
-        m::ik_results(right, mistake, g)
+        let mut wrong = right.clone();
+        wrong.reach = m::ik_results(&right.reach, mistake, g)?;
+        Some(wrong)
     }
 
-    fn ik_solutions(r: &super::derive::ScaraResult) -> Option<IkSolutions> {
+    fn ik_solutions(r: &ScaraResult) -> Option<IkSolutions> {
         Some(m::reach_solutions(&r.reach))
     }
 

@@ -54,7 +54,7 @@ pub(crate) struct SpatialResult {
 /// One solution: its branch, whether it was proven exactly, each joint by name (radians for a
 /// revolute joint, a length for a prismatic one; a free joint `"arbitrary"`, a joint that follows
 /// it an expression in it).
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub(crate) struct SolutionResult {
     pub(crate) branch: String,
     pub(crate) shoulder: Shoulder,

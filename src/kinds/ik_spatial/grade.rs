@@ -3,31 +3,33 @@
 //! kinematics (`mistakes.rs` declares and makes them).
 
 use super::IkSpatial;
-use super::derive::{proven_exactly, setup};
+use super::derive::{SpatialResult, proven_exactly, setup};
 use super::mistakes::{self, MISTAKES};
 use crate::kinematics::dh_float::{numeric_frame, numeric_world};
 use crate::kinematics::ik_spatial::branches::JointValue as Joint;
 use crate::kinematics::ik_spatial::value::Val;
-use crate::kinds::common::mistakes as common;
 use crate::kinds::kind::Kind;
 use crate::kinds::kind::{
-    AnswerKey, GivenJoint, Graded, IkBranch, IkSolutions, Mistake, Reach, Results,
+    AnswerKey, GivenJoint, Graded, IkBranch, IkSolutions, Mistake, Reach, Rows,
 };
 
 impl Graded for IkSpatial {
     const MISTAKES: &'static [Mistake] = MISTAKES;
-    const ANSWER_FIELDS: &'static [&'static str] = &["solutions"];
     const ANGLES: bool = true;
 
-    fn target(r: &Results, key: AnswerKey) -> Result<Vec<Vec<String>>, String> {
-        common::generic_target(r, key, Self::NAME)
+    fn target(_r: &SpatialResult, key: AnswerKey) -> Result<Rows, String> {
+        Err(key.missing(Self::NAME))
     }
 
-    fn mistaken_results(&self, right: &Results, m: Mistake) -> Option<Results> {
+    fn answer_changed(right: &SpatialResult, wrong: &SpatialResult) -> bool {
+        right.solutions != wrong.solutions
+    }
+
+    fn mistaken_results(&self, right: &SpatialResult, m: Mistake) -> Option<SpatialResult> {
         mistakes::mistaken(self, right, m)
     }
 
-    fn ik_solutions(r: &super::derive::SpatialResult) -> Option<IkSolutions> {
+    fn ik_solutions(r: &SpatialResult) -> Option<IkSolutions> {
         Some(IkSolutions {
             reachable: r.reachable,
             branches: (r.solutions.iter())

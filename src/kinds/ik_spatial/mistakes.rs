@@ -19,17 +19,15 @@
 use std::f64::consts::PI;
 
 use nalgebra::Matrix3;
-use serde_json::{Map, Value};
-
 use super::IkSpatial;
-use super::derive::{SolutionResult, derive, setup, solve_at};
+use super::derive::{SolutionResult, SpatialResult, derive, setup, solve_at};
 use crate::kinematics::dh_float::numeric_link;
 use crate::kinematics::ik_spatial::branches::Wrist;
 use crate::kinematics::ik_spatial::classify::WristPart;
 use crate::kinematics::ik_spatial::value::Val;
 use crate::kinds::common::mistakes::{ATAN_QUADRANT, wrap};
 use crate::kinds::ik_steps::JointValue;
-use crate::kinds::kind::{Mistake, Results};
+use crate::kinds::kind::Mistake;
 use crate::print::numbers::round12;
 
 /// The wrist centre taken along the wrong axis of the tool, or on the wrong side of it.
@@ -82,7 +80,7 @@ struct Every {
     order: Vec<usize>,
 }
 
-fn every(p: &IkSpatial, right: &Results) -> Option<Every> {
+fn every(p: &IkSpatial, right: &SpatialResult) -> Option<Every> {
     let mut q = p.clone();
     q.branch = None;
     let d = derive(&q).ok()?;
@@ -102,12 +100,7 @@ fn every(p: &IkSpatial, right: &Results) -> Option<Every> {
                 .collect::<Option<Vec<f64>>>()
         })
         .collect::<Option<Vec<_>>>()?;
-    let asked: Vec<&str> = right
-        .get("solutions")?
-        .as_array()?
-        .iter()
-        .filter_map(|s| s.get("branch")?.as_str())
-        .collect();
+    let asked: Vec<&str> = right.solutions.iter().map(|s| s.branch.as_str()).collect();
     let mut order: Vec<usize> = (0..sols.len())
         .filter(|i| asked.contains(&sols[*i].branch.as_str()))
         .collect();
@@ -132,7 +125,7 @@ fn near(prismatic: &[bool], a: &[f64], b: &[f64], tol: f64) -> bool {
 }
 
 /// The results with mistake `m` made: its joint vectors as the `solutions`.
-pub(crate) fn mistaken(p: &IkSpatial, right: &Results, m: Mistake) -> Option<Results> {
+pub(crate) fn mistaken(p: &IkSpatial, right: &SpatialResult, m: Mistake) -> Option<SpatialResult> {
     let k = MISTAKES.iter().position(|x| *x == m)?;
     let e = every(p, right)?;
     let mut earlier: Vec<Vec<f64>> = e.floats.clone();
@@ -151,27 +144,26 @@ pub(crate) fn mistaken(p: &IkSpatial, right: &Results, m: Mistake) -> Option<Res
     if mine.is_empty() {
         return None;
     }
-    let template = serde_json::to_value(&e.sols[e.order[0]]).ok()?;
+    let template = &e.sols[e.order[0]];
     let names: Vec<String> = e.sols[0].joints.iter().map(|(n, _)| n.clone()).collect();
     let solutions = mine
         .iter()
         .map(|v| {
             let mut s = template.clone();
-            let joints: Map<String, Value> = names
+            s.joints = names
                 .iter()
                 .zip(v)
                 .map(|(n, x)| {
                     let x = round12(*x);
-                    (n.clone(), Value::from(if x == 0.0 { 0.0 } else { x }))
+                    (n.clone(), JointValue::Value(if x == 0.0 { 0.0 } else { x }))
                 })
                 .collect();
-            s["joints"] = Value::Object(joints);
-            s["exact"] = Value::Bool(false);
+            s.exact = false;
             s
         })
         .collect();
     let mut out = right.clone();
-    out.insert("solutions".into(), Value::Array(solutions));
+    out.solutions = solutions;
     Some(out)
 }
 

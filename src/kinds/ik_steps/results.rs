@@ -32,7 +32,7 @@ pub(crate) struct ReachResult {
 }
 
 /// One solution: its branch, VAL's name for it, and each joint's value by name.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub(crate) struct SolutionResult {
     pub(crate) branch: &'static str,
     pub(crate) val: Option<&'static str>,

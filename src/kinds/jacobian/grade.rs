@@ -6,12 +6,13 @@
 //! problem's own values, never written down.
 
 use super::Jacobian;
+use super::derive::JacobianResult;
 use crate::algebra::compact::compact;
 use crate::algebra::expr::Expr;
 use crate::algebra::poly::Poly;
-use crate::kinds::common::mistakes::{self as m, matrix_at};
+use crate::kinds::common::mistakes as m;
 use crate::kinds::kind::Kind;
-use crate::kinds::kind::{AnswerKey, Graded, Mistake, PageNames, Results};
+use crate::kinds::kind::{AnswerKey, Graded, Mistake, PageNames, Rows};
 use crate::print::sympy::sympy;
 
 /// The torques taken as J F instead of Jᵀ F (a square block's rows times the wrench's).
@@ -42,9 +43,8 @@ const MISTAKES: &[Mistake] = &[
 
 impl Jacobian {
     /// The right Jacobian of the results with the problem's values put in, exactly.
-    fn jacobian_at(&self, r: &Results) -> Option<Vec<Vec<Poly>>> {
-        m::strings(r.get("jacobian")?)?
-            .iter()
+    fn jacobian_at(&self, r: &JacobianResult) -> Option<Vec<Vec<Poly>>> {
+        (r.jacobian.iter())
             .map(|row| {
                 row.iter()
                     .map(|s| {
@@ -61,12 +61,8 @@ impl Jacobian {
     }
 }
 
-fn texts(v: &[Poly]) -> serde_json::Value {
-    serde_json::Value::Array(
-        v.iter()
-            .map(|p| serde_json::Value::String(sympy(&compact(p))))
-            .collect(),
-    )
+fn texts(v: &[Poly]) -> Vec<String> {
+    v.iter().map(|p| sympy(&compact(p))).collect()
 }
 
 /// Σ_k a(k) b(k), exactly.
@@ -80,24 +76,19 @@ fn dot(terms: impl Iterator<Item = (Poly, Poly)>) -> Option<Poly> {
 
 impl Graded for Jacobian {
     const MISTAKES: &'static [Mistake] = MISTAKES;
-    const ANSWER_FIELDS: &'static [&'static str] = &["jacobian", "torques", "twist"];
 
-    fn target(r: &Results, key: AnswerKey) -> Result<Vec<Vec<String>>, String> {
+    fn target(r: &JacobianResult, key: AnswerKey) -> Result<Rows, String> {
         match key {
-            AnswerKey::Matrix => matrix_at(r, "jacobian", key.missing(Self::NAME)),
-            AnswerKey::Value => r
-                .get("determinant")
-                .and_then(serde_json::Value::as_str)
-                .map(|s| vec![vec![s.to_string()]])
+            AnswerKey::Matrix => Ok(r.jacobian.clone()),
+            AnswerKey::Value => (r.determinant.as_ref())
+                .map(|s| vec![vec![s.clone()]])
                 .ok_or_else(|| format!("a {} problem has no determinant to grade", Self::NAME)),
             AnswerKey::Point => {
-                let rates = r
-                    .get("joint_rates")
-                    .filter(|_| r.get("joint_rates_denominator").is_none());
-                r.get("torques")
+                let rates = (r.joint_rates.as_ref()).filter(|_| r.joint_rates_denominator.is_none());
+                (r.torques.as_ref())
                     .or(rates)
-                    .or_else(|| r.get("twist"))
-                    .and_then(m::column)
+                    .or(r.twist.as_ref())
+                    .map(|v| m::column_of(v))
                     .ok_or_else(|| {
                         format!(
                             "a {} problem answers a `point` only with [wrench], [twist] or [joint_rates] (the torques, the joint rates, the twist)",
@@ -105,13 +96,19 @@ impl Graded for Jacobian {
                         )
                     })
             }
-            _ => m::generic_target(r, key, Self::NAME),
+            _ => Err(key.missing(Self::NAME)),
         }
     }
 
-    fn mistaken_results(&self, right: &Results, mistake: Mistake) -> Option<Results> {
+    fn answer_changed(right: &JacobianResult, wrong: &JacobianResult) -> bool {
+        right.jacobian != wrong.jacobian || right.torques != wrong.torques || right.twist != wrong.twist
+    }
+
+    fn mistaken_results(&self, right: &JacobianResult, mistake: Mistake) -> Option<JacobianResult> {
         if mistake == m::TRANSPOSED {
-            return m::transposed(right, &["jacobian"]);
+            let mut wrong = right.clone();
+            wrong.jacobian = m::transposed(&right.jacobian)?;
+            return Some(wrong);
         }
         let j = self.jacobian_at(right)?;
         let n = j.first()?.len();
@@ -119,12 +116,7 @@ impl Graded for Jacobian {
         if mistake == J_FOR_JT {
             // The rows of the square block times the wrench in those rows.
             let f = self.put_all(self.motion.wrench.as_ref()?)?;
-            let rows: Vec<usize> = right
-                .get("determinant_rows")?
-                .as_array()?
-                .iter()
-                .map(|v| v.as_u64().map(|k| k as usize))
-                .collect::<Option<_>>()?;
+            let rows: Vec<usize> = right.determinant_rows.clone()?;
             if rows.len() != n {
                 return None;
             }
@@ -132,7 +124,7 @@ impl Graded for Jacobian {
                 .iter()
                 .map(|&i| dot((0..n).map(|k| (j[i][k].clone(), f[rows[k]].clone()))))
                 .collect::<Option<_>>()?;
-            wrong.insert("torques".into(), texts(&tau));
+            wrong.torques = Some(texts(&tau));
             return Some(wrong);
         }
         if mistake == ANGULAR_ROWS_LEFT_OUT {
@@ -142,7 +134,7 @@ impl Graded for Jacobian {
                 let tau: Vec<Poly> = (0..n)
                     .map(|c| dot((0..3).map(|r| (j[r][c].clone(), f[r].clone()))))
                     .collect::<Option<_>>()?;
-                wrong.insert("torques".into(), texts(&tau));
+                wrong.torques = Some(texts(&tau));
                 any = true;
             }
             if let Some(q) = &self.motion.rates {
@@ -156,7 +148,7 @@ impl Graded for Jacobian {
                         }
                     })
                     .collect::<Option<_>>()?;
-                wrong.insert("twist".into(), texts(&v));
+                wrong.twist = Some(texts(&v));
                 any = true;
             }
             return any.then_some(wrong);
@@ -187,26 +179,20 @@ impl Graded for Jacobian {
     /// Jacobian's columns, torques and joint rates are put back in the problem's order (a
     /// student who multiplies in the reverse order still writes θ1's column first). Reversing
     /// n columns changes a square block's determinant by the sign of that permutation.
-    fn student_order(wrong: &mut Results, mistake: Mistake) {
+    fn student_order(wrong: &mut JacobianResult, mistake: Mistake) {
         if mistake != m::REVERSED_ORDER {
             return;
         }
         let mut n = 0;
-        if let Some(serde_json::Value::Array(rows)) = wrong.get_mut("jacobian") {
-            for r in rows.iter_mut() {
-                if let serde_json::Value::Array(cells) = r {
-                    n = cells.len();
-                    cells.reverse();
-                }
-            }
+        for r in wrong.jacobian.iter_mut() {
+            n = r.len();
+            r.reverse();
         }
-        for key in ["torques", "joint_rates"] {
-            if let Some(serde_json::Value::Array(v)) = wrong.get_mut(key) {
-                v.reverse();
-            }
+        for v in [&mut wrong.torques, &mut wrong.joint_rates].into_iter().flatten() {
+            v.reverse();
         }
         if (n * n.saturating_sub(1) / 2) % 2 == 1
-            && let Some(serde_json::Value::String(d)) = wrong.get_mut("determinant")
+            && let Some(d) = wrong.determinant.as_mut()
             && let Some(p) = crate::algebra::lower::printed_value(d)
                 .ok()
                 .and_then(|e| e.expand().ok())

@@ -3,28 +3,36 @@
 //! reverse order.
 
 use super::MatrixProduct;
+use super::derive::ProductResult;
+use crate::kinds::common::mistakes as m;
 use crate::kinds::kind::Kind;
-use crate::kinds::kind::{AnswerKey, Graded, Mistake, Results};
-use crate::kinds::common::mistakes::{self as m, matrix_at};
+use crate::kinds::kind::{AnswerKey, Graded, Mistake, Rows};
 
 impl Graded for MatrixProduct {
     const MISTAKES: &'static [Mistake] = &[m::TRANSPOSED, m::REVERSED_ORDER];
-    const ANSWER_FIELDS: &'static [&'static str] = &["product"];
 
-    fn target(r: &Results, key: AnswerKey) -> Result<Vec<Vec<String>>, String> {
+    fn target(r: &ProductResult, key: AnswerKey) -> Result<Rows, String> {
         match key {
-            AnswerKey::Matrix => matrix_at(r, "product", key.missing(Self::NAME)),
-            AnswerKey::Value => r
-                .get("product")
-                .and_then(m::strings)
+            AnswerKey::Matrix => m::strings(&r.product).ok_or_else(|| key.missing(Self::NAME)),
+            AnswerKey::Value => m::strings(&r.product)
                 .filter(|p| p.len() == 1 && p[0].len() == 1)
                 .ok_or_else(|| "the product is a matrix: answer with `matrix`".to_string()),
-            _ => m::generic_target(r, key, Self::NAME),
+            _ => Err(key.missing(Self::NAME)),
         }
     }
 
-    fn mistaken_results(&self, right: &Results, mistake: Mistake) -> Option<Results> {
-        (mistake == m::TRANSPOSED).then(|| m::transposed(right, &["product", "product_value"]))?
+    fn answer_changed(right: &ProductResult, wrong: &ProductResult) -> bool {
+        right.product != wrong.product
+    }
+
+    fn mistaken_results(&self, right: &ProductResult, mistake: Mistake) -> Option<ProductResult> {
+        if mistake != m::TRANSPOSED {
+            return None;
+        }
+        let mut wrong = right.clone();
+        wrong.product = m::transpose_json(&right.product)?;
+        wrong.product_value = m::transpose_json(&right.product_value)?;
+        Some(wrong)
     }
 
     fn mistaken_file(t: &mut toml::Table, mistake: Mistake) -> Option<()> {

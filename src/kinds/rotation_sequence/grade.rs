@@ -3,9 +3,10 @@
 //! too.
 
 use super::RotationSequence;
+use super::derive::RotationResult;
+use crate::kinds::common::mistakes as m;
 use crate::kinds::kind::Kind;
-use crate::kinds::kind::{AnswerKey, Graded, Mistake, PageNames, Results};
-use crate::kinds::common::mistakes::{self as m, matrix_at};
+use crate::kinds::kind::{AnswerKey, Graded, Mistake, PageNames, Rows};
 
 impl Graded for RotationSequence {
     const MISTAKES: &'static [Mistake] = &[
@@ -14,20 +15,29 @@ impl Graded for RotationSequence {
         m::REVERSED_ORDER,
         m::DEGREES_AS_RADIANS,
     ];
-    const ANSWER_FIELDS: &'static [&'static str] = &["rotation"];
 
-    fn target(r: &Results, key: AnswerKey) -> Result<Vec<Vec<String>>, String> {
+    fn target(r: &RotationResult, key: AnswerKey) -> Result<Rows, String> {
         match key {
-            AnswerKey::Matrix => matrix_at(r, "rotation", key.missing(Self::NAME)),
-            _ => m::generic_target(r, key, Self::NAME),
+            AnswerKey::Matrix => m::strings(&r.rotation).ok_or_else(|| key.missing(Self::NAME)),
+            _ => Err(key.missing(Self::NAME)),
         }
     }
 
-    fn mistaken_results(&self, right: &Results, mistake: Mistake) -> Option<Results> {
-        (mistake == m::TRANSPOSED).then(|| m::transposed(right, &["rotation", "rotation_value"]))?
+    fn answer_changed(right: &RotationResult, wrong: &RotationResult) -> bool {
+        right.rotation != wrong.rotation
     }
 
-    fn page_names(r: &super::derive::RotationResult) -> PageNames {
+    fn mistaken_results(&self, right: &RotationResult, mistake: Mistake) -> Option<RotationResult> {
+        if mistake != m::TRANSPOSED {
+            return None;
+        }
+        let mut wrong = right.clone();
+        wrong.rotation = m::transpose_json(&right.rotation)?;
+        wrong.rotation_value = m::transpose_json(&right.rotation_value)?;
+        Some(wrong)
+    }
+
+    fn page_names(r: &RotationResult) -> PageNames {
         m::page_names(&[], &r.abbreviations)
     }
 

@@ -31,7 +31,7 @@ pub(crate) struct SegmentJson {
 }
 
 /// A string for one segment, a list for several.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 #[serde(untagged)]
 pub(crate) enum OneOrMany<T> {
     One(T),

@@ -10,9 +10,9 @@ use crate::algebra::number::Number;
 use crate::algebra::poly::{Atom, Poly};
 use crate::kinds::common::mistakes as m;
 use crate::kinds::kind::Kind;
-use crate::kinds::kind::{AnswerKey, Graded, Mistake, Results, Rows};
+use super::derive::{OneOrMany, TrajectoryResult};
+use crate::kinds::kind::{AnswerKey, Graded, Mistake, Rows};
 use crate::print::sympy::sympy;
-use serde_json::Value;
 
 /// The start and end conditions exchanged: q0 ↔ qf, v0 ↔ vf, a0 ↔ af.
 pub(crate) const BOUNDARY_CONDITIONS_SWAPPED: Mistake = Mistake {
@@ -89,29 +89,41 @@ fn degrees(t: &mut toml::Table) -> Option<()> {
     Some(())
 }
 
+/// The coefficients (one row a segment) or q(t) (one row a segment) an answer of form `key` is
+/// graded against.
+fn target_of(
+    coefficients: &OneOrMany<Vec<String>>,
+    position: &OneOrMany<String>,
+    key: AnswerKey,
+) -> Result<Rows, String> {
+    let got = match (key, coefficients, position) {
+        (AnswerKey::Coefficients, OneOrMany::One(cs), _) => Some(vec![cs.clone()]),
+        // No segment (an empty list, as one polynomial's would be): one empty row.
+        (AnswerKey::Coefficients, OneOrMany::Many(rows), _) if rows.is_empty() => {
+            Some(vec![Vec::new()])
+        }
+        (AnswerKey::Coefficients, OneOrMany::Many(rows), _) => Some(rows.clone()),
+        (AnswerKey::Position, _, OneOrMany::One(s)) => Some(vec![vec![s.clone()]]),
+        (AnswerKey::Position, _, OneOrMany::Many(v)) => Some(m::column_of(v)),
+        _ => None,
+    };
+    got.ok_or_else(|| {
+        format!(
+            "{}; it answers `coefficients = [\"a0\", \"a1\", …]` or `position = \"…\"` (q(t) in t)",
+            key.missing(Trajectory::NAME)
+        )
+    })
+}
+
 impl Graded for Trajectory {
     const MISTAKES: &'static [Mistake] = MISTAKES;
-    const ANSWER_FIELDS: &'static [&'static str] = &["coefficients", "position"];
 
-    fn target(r: &Results, key: AnswerKey) -> Result<Rows, String> {
-        let got = match (key, r.get("coefficients"), r.get("position")) {
-            (AnswerKey::Coefficients, Some(Value::Array(cs)), _) => {
-                if cs.iter().all(Value::is_string) {
-                    m::column(&Value::Array(cs.clone())).map(|c| vec![c.concat()])
-                } else {
-                    m::strings(&Value::Array(cs.clone()))
-                }
-            }
-            (AnswerKey::Position, _, Some(Value::String(s))) => Some(vec![vec![s.clone()]]),
-            (AnswerKey::Position, _, Some(v)) => m::column(v),
-            _ => None,
-        };
-        got.ok_or_else(|| {
-            format!(
-                "{}; it answers `coefficients = [\"a0\", \"a1\", …]` or `position = \"…\"` (q(t) in t)",
-                key.missing(Self::NAME)
-            )
-        })
+    fn target(r: &TrajectoryResult, key: AnswerKey) -> Result<Rows, String> {
+        target_of(&r.coefficients, &r.position, key)
+    }
+
+    fn answer_changed(right: &TrajectoryResult, wrong: &TrajectoryResult) -> bool {
+        right.coefficients != wrong.coefficients || right.position != wrong.position
     }
 
     fn mistaken_file(t: &mut toml::Table, mistake: Mistake) -> Option<()> {
@@ -134,7 +146,7 @@ mod tests {
         format!("title = \"t\"\nkind = \"trajectory\"\njoint = \"theta1\"\n{body}")
     }
 
-    fn coefficients(v: &Value) -> Vec<String> {
+    fn coefficients(v: &serde_json::Value) -> Vec<String> {
         let cs = v["coefficients"].as_array().unwrap();
         cs.iter().map(|c| c.as_str().unwrap().to_string()).collect()
     }
@@ -220,16 +232,16 @@ mod tests {
 
     #[test]
     fn the_targets_of_each_form() {
-        let one = serde_json::json!({"coefficients": ["1", "2"], "position": "1 + 2*t"});
-        let one = one.as_object().unwrap();
-        let c = Trajectory::target(one, AnswerKey::Coefficients).unwrap();
-        assert_eq!(c, vec![vec!["1".to_string(), "2".to_string()]]);
-        let q = Trajectory::target(one, AnswerKey::Position).unwrap();
-        assert_eq!(q, vec![vec!["1 + 2*t".to_string()]]);
-        let many = serde_json::json!({"coefficients": [["1"], ["2"]], "position": ["1", "2"]});
-        let many = many.as_object().unwrap();
-        assert_eq!(Trajectory::target(many, AnswerKey::Coefficients).unwrap().len(), 2);
-        assert_eq!(Trajectory::target(many, AnswerKey::Position).unwrap().len(), 2);
-        assert!(Trajectory::target(one, AnswerKey::Matrix).is_err());
+        let s = |x: &str| x.to_string();
+        let (cs, q) = (OneOrMany::One(vec![s("1"), s("2")]), OneOrMany::One(s("1 + 2*t")));
+        let c = target_of(&cs, &q, AnswerKey::Coefficients).unwrap();
+        assert_eq!(c, vec![vec![s("1"), s("2")]]);
+        let t = target_of(&cs, &q, AnswerKey::Position).unwrap();
+        assert_eq!(t, vec![vec![s("1 + 2*t")]]);
+        let many_cs = OneOrMany::Many(vec![vec![s("1")], vec![s("2")]]);
+        let many_q = OneOrMany::Many(vec![s("1"), s("2")]);
+        assert_eq!(target_of(&many_cs, &many_q, AnswerKey::Coefficients).unwrap().len(), 2);
+        assert_eq!(target_of(&many_cs, &many_q, AnswerKey::Position).unwrap().len(), 2);
+        assert!(target_of(&cs, &q, AnswerKey::Matrix).is_err());
     }
 }

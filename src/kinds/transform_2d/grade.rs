@@ -1,12 +1,11 @@
 //! Grading a transform-2d answer: the composite (`matrix`) or the image of the one point
 //! (`point`), and the mistakes of a sequence of 2D operations.
 
-use serde_json::Value;
-
 use super::Transform2d;
+use super::derive::Transformed;
+use crate::kinds::common::mistakes as m;
 use crate::kinds::kind::Kind;
-use crate::kinds::kind::{AnswerKey, Graded, Mistake, Results};
-use crate::kinds::common::mistakes::{self as m, matrix_at};
+use crate::kinds::kind::{AnswerKey, Graded, Mistake, Rows};
 
 impl Graded for Transform2d {
     const MISTAKES: &'static [Mistake] = &[
@@ -16,38 +15,41 @@ impl Graded for Transform2d {
         m::DEGREES_AS_RADIANS,
         m::ROTATE_THEN_TRANSLATE,
     ];
-    const ANSWER_FIELDS: &'static [&'static str] = &["composite", "images"];
 
-    fn target(r: &Results, key: AnswerKey) -> Result<Vec<Vec<String>>, String> {
+    fn target(r: &Transformed, key: AnswerKey) -> Result<Rows, String> {
         match key {
-            AnswerKey::Matrix => matrix_at(r, "composite", key.missing(Self::NAME)),
-            AnswerKey::Point => {
-                let images = r.get("images").and_then(Value::as_array);
-                match images.map(Vec::as_slice) {
-                    Some([one]) => one.get("coords").and_then(m::column),
-                    _ => None,
-                }
-                .ok_or_else(|| "the problem maps more than one point: answer with `matrix`".into())
-            }
-            _ => m::generic_target(r, key, Self::NAME),
+            AnswerKey::Matrix => Ok(m::printed(&r.composite)),
+            AnswerKey::Point => match r.images.as_slice() {
+                [one] => Ok(m::point_column(one)),
+                _ => Err("the problem maps more than one point: answer with `matrix`".into()),
+            },
+            AnswerKey::Inverse => (r.inverse.as_ref())
+                .map(m::printed)
+                .ok_or_else(|| key.missing(Self::NAME)),
+            _ => Err(key.missing(Self::NAME)),
         }
     }
 
-    fn mistaken_results(&self, right: &Results, mistake: Mistake) -> Option<Results> {
+    fn answer_changed(right: &Transformed, wrong: &Transformed) -> bool {
+        m::printed(&right.composite) != m::printed(&wrong.composite)
+            || m::printed_points(&right.images) != m::printed_points(&wrong.images)
+    }
+
+    fn mistaken_results(&self, right: &Transformed, mistake: Mistake) -> Option<Transformed> {
         if mistake != m::TRANSPOSED {
             return None;
         }
-        let mut wrong = m::transposed_homogeneous(right, &["composite", "composite_value"])?;
+        let mut wrong = right.clone();
+        wrong.composite = m::transposed_homogeneous_matrix(&right.composite)?;
+        wrong.composite_value = m::transposed_homogeneous_matrix(&right.composite_value)?;
         // The images of the shape, mapped by the transposed matrix, as the student maps them.
         if let Some(images) = m::mapped_by(
-            &m::read_matrix(wrong.get("composite")?)?,
-            right.get("shape")?.get("points")?.as_array()?,
-            right.get("images")?.as_array()?,
-            |p| p.get("coords"),
-            |i| i.get("label"),
+            &m::expanded(&wrong.composite)?,
+            &right.shape.points,
+            &right.images,
             true,
         ) {
-            wrong.insert("images".into(), Value::Array(images));
+            wrong.images = images;
         }
         Some(wrong)
     }

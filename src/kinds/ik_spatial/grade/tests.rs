@@ -3,6 +3,7 @@ use super::*;
 use crate::grade::mistake::mistaken;
 use crate::grade::{GradeError, Verdict, grade};
 use crate::kinds::Problem;
+use crate::kinds::common::mistakes as common;
 use crate::kinds::common::rng::Rng;
 use crate::kinematics::dh_float::numeric_link;
 use nalgebra::{Matrix3, Matrix4, Rotation3, Vector3};
