@@ -64,7 +64,7 @@ pub(crate) fn mistaken_from(p: &Problem, right: &Solved, m: Mistake) -> Option<S
     } else {
         let text = mistaken_problem(&p.header().source, p, m)?;
         let q = crate::kinds::parse("mistaken.toml", &text).ok()?;
-        in_student_order_typed(m, solved(&q)?)
+        in_student_order(m, solved(&q)?)
     };
     right.answer_changed(&wrong).then_some(wrong)
 }
@@ -72,16 +72,9 @@ pub(crate) fn mistaken_from(p: &Problem, right: &Solved, m: Mistake) -> Option<S
 /// The result of a mistaken problem file ([`mistaken_problem`]) as the student who makes the
 /// mistake writes it: in the joints' order of the problem where the file numbers them
 /// otherwise (a reversed chain's Jacobian keeps θ1's column first).
-pub(crate) fn in_student_order_typed(m: Mistake, mut file_result: Solved) -> Solved {
+pub(crate) fn in_student_order(m: Mistake, mut file_result: Solved) -> Solved {
     file_result.student_order(m);
     file_result
-}
-
-/// The results of the mistaken problem `file` (made by mistake `m`, [`mistaken_problem`]),
-/// derived and put in the student's order ([`in_student_order_typed`]), in the kind's JSON
-/// results form; `None` when it does not derive.
-pub fn in_student_order(m: Mistake, file: &Problem) -> Option<Map<String, Value>> {
-    in_student_order_typed(m, solved(file)?).json().ok()
 }
 
 /// The mistaken problem file itself, where the mistake is one of the input (reversed order,
@@ -413,7 +406,7 @@ y = "0.5"
                     .unwrap_or_else(|e| panic!("{f:?} {m:?}: {e:?}"));
                 let (_, s) =
                     crate::kinds::solve_typed(&q).unwrap_or_else(|e| panic!("{f:?} {m:?}: {e}"));
-                let s = in_student_order_typed(m, s);
+                let s = in_student_order(m, s);
                 assert!(!v.answer_changed(&s), "{f:?} {m:?}");
                 checked += 1;
             }

@@ -10,8 +10,8 @@
 //!
 //! - [`Graded`]: what a student answers (the result each answer form is graded against) and the
 //!   kind's named [`Mistake`]s.
-//! - [`Practised`]: the kind's practice topics ([`TopicDef`]: a parameter draw that writes a
-//!   problem file, and the part of its results a student writes down).
+//! - [`Practised`]: the kind's practice topics ([`KindTopic`]: a [`TopicDef`], whose parameter
+//!   draw writes a problem file, and the part of the kind's result a student writes down).
 //! - [`Exported`]: the functions code export writes for a problem.
 //! - [`Converted`]: the DH table a convention conversion rewrites, and what else it must keep.
 
@@ -30,7 +30,7 @@ use crate::solution::{Block, Msg, Outcome, SolveError, Step};
 use crate::verify::Verification;
 use serde::Serialize;
 use serde::de::DeserializeOwned;
-use serde_json::{Map, Value};
+use serde_json::Value;
 
 /// A problem kind. The type is the loaded problem; the header (`title`, `statement`) is read
 /// once for every kind and handed to [`Kind::present`].
@@ -148,9 +148,6 @@ macro_rules! kind_in_folder {
     }};
 }
 pub(crate) use kind_in_folder;
-
-/// A derived result in the kind's JSON form (the `results` object of `solve --format json`).
-pub(crate) type Results = Map<String, Value>;
 
 /// A named mistake: the wrong answer a student gets by a known slip. Shared mistakes are
 /// declared in `crate::kinds::common::mistakes`, a kind's own in its `grade.rs`; grading and
@@ -380,8 +377,6 @@ pub struct TopicDef {
     pub(crate) subject: Msg,
     /// Draws the parameters and writes the problem file.
     pub(crate) draw: fn(&mut Rng) -> Draft,
-    /// What a student writes down, taken from a solution's `results`.
-    pub(crate) key: fn(&Results) -> Value,
     pub(crate) shown: Shown,
     /// The key of the answer file `grade` takes for it (`point`, `matrix`, `angles`, `torque`).
     pub(crate) answer: &'static str,
@@ -391,9 +386,16 @@ pub struct TopicDef {
     pub(crate) html_bytes: usize,
 }
 
+/// A practice topic of a kind, with what a student writes down, taken from the kind's
+/// result (its key value, as a choice shows it and the choices are compared).
+pub(crate) struct KindTopic<K: Kind> {
+    pub(crate) topic: TopicDef,
+    pub(crate) key: fn(&K::Result) -> Value,
+}
+
 /// Practice: the kind's topics.
 pub(crate) trait Practised: Kind {
-    const TOPICS: &'static [TopicDef];
+    const TOPICS: &'static [KindTopic<Self>];
 }
 
 /// One function code export writes: its name's suffix, the matrix symbol of its
@@ -559,7 +561,7 @@ pub(crate) struct Converting<K> {
 /// that exists only where the kind implements its trait.
 pub(crate) struct Capabilities<K: Kind> {
     pub(crate) graded: Option<Grading<K>>,
-    pub(crate) topics: &'static [TopicDef],
+    pub(crate) topics: &'static [KindTopic<K>],
     pub(crate) exported: Option<Exporting<K>>,
     pub(crate) converted: Option<Converting<K>>,
 }

@@ -125,6 +125,16 @@ macro_rules! registry {
                 }
             }
 
+            /// What a student writes down for the practice topic named `topic`, from this
+            /// result (`None` where the result's kind has no such topic).
+            pub(crate) fn topic_key(&self, topic: &str) -> Option<serde_json::Value> {
+                match self {
+                    $(Solved::$kind(r) => (<$module::$kind as Kind>::capabilities().topics.iter())
+                        .find(|t| t.topic.name == topic)
+                        .map(|t| (t.key)(r)),)*
+                }
+            }
+
             /// The result an answer of form `key` is graded against, as rows of SymPy texts,
             /// or why the kind has none.
             pub(crate) fn target(&self, key: AnswerKey) -> Result<Rows, String> {
@@ -204,7 +214,7 @@ macro_rules! registry {
         pub(crate) fn all_topics() -> &'static [&'static TopicDef] {
             static ALL: std::sync::LazyLock<Vec<&'static TopicDef>> = std::sync::LazyLock::new(|| {
                 let mut all: Vec<&'static TopicDef> = Vec::new();
-                $(all.extend(<$module::$kind as Kind>::capabilities().topics.iter());)*
+                $(all.extend(<$module::$kind as Kind>::capabilities().topics.iter().map(|t| &t.topic));)*
                 all.sort_by_key(|t| t.rank);
                 all
             });

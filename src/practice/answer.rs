@@ -6,13 +6,14 @@
 use serde_json::{Map, Value, json};
 
 use super::topic::Topic;
-use crate::kinds::kind::Shown;
+use crate::kinds::Solved;
+use crate::kinds::kind::{AnswerKey, Shown};
 
 /// The answer table of a choice: its key value (`key`, as the choice shows it) in the form of
-/// the topic's answer file, from the results that give it (`results`: the composite of a 2D
-/// shape's images, which the form asks for where there are several). `None` where the value
-/// has no such form.
-pub(crate) fn table(t: Topic, key: &Value, results: &Map<String, Value>) -> Option<Value> {
+/// the topic's answer file, from the result that gives it (`solved`: where a 2D shape's images
+/// are several, the form asks for the matrix that maps them, the result's `matrix` target).
+/// `None` where the value has no such form.
+pub(crate) fn table(t: Topic, key: &Value, solved: Option<&Solved>) -> Option<Value> {
     let answer = t.answer_key();
     let flat = |v: &Value| -> Option<Value> {
         let mut out = Vec::new();
@@ -25,7 +26,7 @@ pub(crate) fn table(t: Topic, key: &Value, results: &Map<String, Value>) -> Opti
         Shown::Point => json!({ answer: key }),
         Shown::Points => match key.as_array().map(Vec::as_slice) {
             Some([one]) => json!({ "point": one }),
-            _ => json!({ "matrix": results.get("composite")? }),
+            _ => json!({ "matrix": solved?.target(AnswerKey::Matrix).ok()? }),
         },
         Shown::WithDeterminant { matrix, .. } => json!({ "matrix": key.get(matrix)? }),
         Shown::Joints => {
@@ -105,9 +106,6 @@ mod tests {
     fn a_point_topic_answers_with_its_key() {
         let t = Topic::parse("forward-2r").unwrap();
         let key = json!(["1", "2"]);
-        assert_eq!(
-            table(t, &key, &Map::new()),
-            Some(json!({ "point": ["1", "2"] }))
-        );
+        assert_eq!(table(t, &key, None), Some(json!({ "point": ["1", "2"] })));
     }
 }

@@ -11,7 +11,7 @@
 
 use std::collections::HashMap;
 
-use serde_json::{Map, Value};
+use serde_json::Value;
 
 use crate::grade::mistake::{self, Mistake};
 use crate::kinds::{Problem, Solved};
@@ -64,20 +64,19 @@ pub(crate) const MAX_CHOICES: usize = 4;
 /// The choices and the index of the right one, or `None` when fewer than one distractor
 /// differs from the answer (the question is then numerical-answer). Each mistake's value is
 /// tried in [`Mistake::all`]'s order, so that of two mistakes with one value the one `grade`
-/// names keeps it; then the distractors are drawn from them. The answer is the right result,
-/// typed and as its JSON `results`.
+/// names keeps it; then the distractors are drawn from them. The answer is the right result.
 pub(crate) fn choices(
     topic: Topic,
     text: &str,
     problem: &Problem,
-    (solved, answer): (&Solved, &Map<String, Value>),
+    solved: &Solved,
     r: &mut Rng,
     memo: &mut Memo,
 ) -> Option<(Vec<Choice>, usize)> {
-    let right = topic.key(answer);
+    let right = topic.key(solved);
     let mut cs = vec![Choice {
         text: value_text(&right),
-        answer: table(topic, &right, answer)?,
+        answer: table(topic, &right, Some(solved))?,
         value: right.clone(),
         mistake: None,
     }];
@@ -87,7 +86,10 @@ pub(crate) fn choices(
             continue;
         };
         let (value, table) = if m == DEGREES_AS_RADIANS {
-            let Some(t) = table(topic, &wrong, &results).as_ref().and_then(as_written) else {
+            let Some(t) = table(topic, &wrong, Some(&results))
+                .as_ref()
+                .and_then(as_written)
+            else {
                 continue;
             };
             let Some(v) = as_written(&wrong) else {
@@ -95,7 +97,7 @@ pub(crate) fn choices(
             };
             (v, t)
         } else {
-            let Some(t) = table(topic, &wrong, &results) else {
+            let Some(t) = table(topic, &wrong, Some(&results)) else {
                 continue;
             };
             (wrong.clone(), t)
@@ -133,7 +135,7 @@ pub(crate) fn choices(
     Some((cs, correct))
 }
 
-/// The value a student who makes mistake `m` gives (the topic's key) and the results it is
+/// The value a student who makes mistake `m` gives (the topic's key) and the result it is
 /// from: from the mistaken problem file where there is one (derived and verified, in the
 /// problem's order of the joints), else from the mistake's result form.
 fn distractor(
@@ -143,11 +145,10 @@ fn distractor(
     right: &Solved,
     m: Mistake,
     memo: &mut Memo,
-) -> Option<(Value, Map<String, Value>)> {
+) -> Option<(Value, Solved)> {
     if let Some(wrong) = mistake::mistaken_problem(text, problem, m) {
-        let solved = mistake::in_student_order_typed(m, memo.results(&wrong)?);
-        let results = solved.json().ok()?;
-        return Some((topic.key(&results), results));
+        let solved = mistake::in_student_order(m, memo.results(&wrong)?);
+        return Some((topic.key(&solved), solved));
     }
     // The mistakes made on the answer (the answer transposed, the inverse without Rᵀ, the
     // other elbow, atan for atan2) have a result form; for the others, no mistaken problem file
@@ -156,6 +157,6 @@ fn distractor(
         return None;
     }
     // From the answer already derived: the problem is not derived again.
-    let v = mistake::mistaken_from(problem, right, m)?.json().ok()?;
+    let v = mistake::mistaken_from(problem, right, m)?;
     Some((topic.key(&v), v))
 }

@@ -134,11 +134,7 @@ pub(crate) fn grade_markdown(q: &Question, file: &str, lang: Lang) -> String {
         Some((cs, _)) => (Msg::PracticeCheckItChoice, choice_form(cs)),
         None => (
             Msg::PracticeCheckIt,
-            answer_form(
-                q.topic.shown(),
-                q.topic.answer_key(),
-                &q.topic.key(&q.answer),
-            ),
+            answer_form(q.topic.shown(), q.topic.answer_key(), &q.key),
         ),
     };
     format!(
@@ -260,7 +256,7 @@ pub(crate) fn answer_markdown(q: &Question, lang: Lang) -> String {
             out.push_str(&format!(
                 "{}{}\n",
                 Words::new(Msg::PracticeRightValue).say(lang),
-                after_label(&value_markdown(q.topic, &q.topic.key(&q.answer)))
+                after_label(&value_markdown(q.topic, &q.key))
             ));
         }
     }

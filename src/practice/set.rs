@@ -24,6 +24,8 @@ pub struct Question {
     pub problem: String,
     /// The solution's `results`.
     pub answer: Map<String, Value>,
+    /// What a student writes down: the topic's key value of the answer.
+    pub key: Value,
     /// The choices, with the index of the right one, if the question is multiple-choice.
     pub choices: Option<(Vec<Choice>, usize)>,
 }
@@ -175,8 +177,9 @@ fn question_with(
     let fail = |(e, code): (String, u8)| PracticeError::new(&id, &text, e, code);
     let problem = crate::kinds::parse(&file, &text).map_err(|d| fail((d.to_string(), 2)))?;
     let (solved, answer) = derived(&problem).map_err(fail)?;
+    let key = topic.key(&solved);
     let choices = if topic.multiple_choice() && r.chance(1, 2) {
-        choices::choices(topic, &text, &problem, (&solved, &answer), &mut r, memo)
+        choices::choices(topic, &text, &problem, &solved, &mut r, memo)
     } else {
         None
     };
@@ -186,6 +189,7 @@ fn question_with(
         statement: draft.statement,
         problem: text,
         answer,
+        key,
         choices,
     })
 }

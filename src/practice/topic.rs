@@ -3,10 +3,12 @@
 
 use serde_json::Value;
 
+use crate::grade::mistake::{self, Mistake};
 use crate::kinds::TopicDef;
 use crate::kinds::common::practice::Draft;
 use crate::kinds::common::rng::Rng;
-use crate::kinds::kind::{Results, Shown};
+use crate::kinds::kind::Shown;
+use crate::kinds::{Problem, Solved};
 use crate::problem::diag::Diagnostic;
 use crate::solution::Msg;
 
@@ -90,10 +92,26 @@ impl Topic {
         self.0.multiple_choice
     }
 
-    /// What a student writes down for this topic, taken from a solution's `results`: the
-    /// value a choice shows and the choices are compared by.
-    pub fn key(self, results: &Results) -> Value {
-        (self.0.key)(results)
+    /// What a student writes down for this topic, taken from a derived result: the value a
+    /// choice shows and the choices are compared by (`null` for a result of another kind).
+    pub(crate) fn key(self, s: &Solved) -> Value {
+        s.topic_key(self.0.name).unwrap_or(Value::Null)
+    }
+
+    /// What a student who makes mistake `m` on problem `p` writes down for this topic, from
+    /// the mistake's result form or its mistaken file ([`mistake::mistaken`]); `None` where the
+    /// mistake does not apply or gives the right answer.
+    pub fn mistaken_key(self, p: &Problem, m: Mistake) -> Option<Value> {
+        let right = mistake::solved(p)?;
+        Some(self.key(&mistake::mistaken_from(p, &right, m)?))
+    }
+
+    /// What a student who makes mistake `m` writes down for this topic, from the mistaken
+    /// problem `file` ([`mistake::mistaken_problem`]) derived, in the student's order of the
+    /// joints; `None` where it does not derive.
+    pub fn file_key(self, m: Mistake, file: &Problem) -> Option<Value> {
+        let s = mistake::in_student_order(m, mistake::solved(file)?);
+        Some(self.key(&s))
     }
 }
 

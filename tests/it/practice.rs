@@ -4,7 +4,7 @@
 
 use std::collections::BTreeMap;
 
-use kinematex::grade::mistake::{Mistake, in_student_order, mistaken, mistaken_problem};
+use kinematex::grade::mistake::{Mistake, mistaken_problem};
 use kinematex::practice::{self, Options, PracticeSet, Question, Topic, same_value};
 use serde_json::Value;
 
@@ -158,10 +158,7 @@ fn choices_are_distinct_one_is_right_and_each_mistake_gives_its_value() {
             .filter(|i| choices[*i].mistake.is_none())
             .collect();
         assert_eq!(right, vec![*correct], "{}", q.problem);
-        assert!(same_value(
-            &choices[*correct].value,
-            &q.topic.key(&q.answer)
-        ));
+        assert!(same_value(&choices[*correct].value, &q.key));
         for (i, a) in choices.iter().enumerate() {
             for b in &choices[i + 1..] {
                 assert!(
@@ -185,12 +182,9 @@ fn choices_are_distinct_one_is_right_and_each_mistake_gives_its_value() {
                     let wrong = kinematex::parse("mistaken.toml", &text)
                         .unwrap_or_else(|d| panic!("{d}\n{text}"));
                     kinematex::solve(&wrong).unwrap_or_else(|e| panic!("{e}\n{text}"));
-                    q.topic.key(&in_student_order(m, &wrong).expect("derives"))
+                    q.topic.file_key(m, &wrong).expect("derives")
                 }
-                None => {
-                    let v = mistaken(&p, m).unwrap_or_else(|| panic!("{name} applies"));
-                    q.topic.key(v.as_object().expect("results"))
-                }
+                None => (q.topic.mistaken_key(&p, m)).unwrap_or_else(|| panic!("{name} applies")),
             };
             // Of the answer's shape, and its value (a decimal to its places).
             assert!(

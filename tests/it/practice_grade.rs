@@ -129,7 +129,7 @@ fn every_topics_question_is_graded_right_by_its_key_through_the_cli() {
                 .expect("a set");
                 let lq = &lib.questions[0];
                 assert_eq!(lq.problem, q["problem"].as_str().expect("text"), "{topic}");
-                let mut key = lq.topic.key(&lq.answer);
+                let mut key = lq.key.clone();
                 // Several images: the form asks for the composite matrix, which the page shows.
                 let points = topic == "transform-2d" && key.as_array().is_some_and(|k| k.len() > 1);
                 if form.starts_with("matrix") && points {

@@ -7,7 +7,7 @@
 //! A template only writes the problem; the engine solves and verifies it, and its `results`
 //! are the answer. Nothing here computes an answer.
 
-use serde_json::{Map, Value};
+use serde_json::Value;
 
 use crate::algebra::lower;
 use crate::print::latex::{Notation, latex};
@@ -116,9 +116,14 @@ pub(crate) fn exact(src: &str) -> String {
     sympy(&crate::algebra::expr::Expr::from_poly(&p))
 }
 
-/// A field of a solution's results (`null` where it has none).
-pub(crate) fn at(results: &Map<String, Value>, key: &str) -> Value {
-    results.get(key).cloned().unwrap_or(Value::Null)
+/// A part of a result as the JSON `results` print it (`null` where it does not print).
+pub(crate) fn printed<T: serde::Serialize>(v: &T) -> Value {
+    serde_json::to_value(v).unwrap_or(Value::Null)
+}
+
+/// A point's coordinates as the JSON `results` print them (SymPy texts).
+pub(crate) fn coords(p: &crate::solution::present::LabelledPoint) -> Value {
+    Value::Array(p.coords.iter().map(|e| Value::String(sympy(e))).collect())
 }
 
 /// The link lengths of the arms' questions.

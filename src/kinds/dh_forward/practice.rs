@@ -4,77 +4,83 @@ use serde_json::{Value, json};
 
 use super::DhForward;
 use crate::kinds::kind::Kind;
-use crate::kinds::kind::{Practised, Results, Shown, TopicDef};
+use super::derive::ForwardResult;
+use crate::kinds::kind::{KindTopic, Practised, Shown, TopicDef};
 use crate::kinds::common::practice::*;
 use crate::kinds::common::rng::Rng;
 use crate::solution::Msg;
 
 impl Practised for DhForward {
-    const TOPICS: &'static [TopicDef] = &[
-        TopicDef {
-            name: "forward-2r",
-            rank: 4,
-            title: Msg::PracticeTopicForward2r,
-            subject: Msg::PracticeSubjectForwardPlanar,
-            draw: forward_2r,
+    const TOPICS: &'static [KindTopic<Self>] = &[
+        KindTopic {
             key: forward_2r_key,
-            shown: Shown::Point,
-            answer: "point",
-            multiple_choice: true,
-            html_bytes: 47_000,
+            topic: TopicDef {
+                name: "forward-2r",
+                rank: 4,
+                title: Msg::PracticeTopicForward2r,
+                subject: Msg::PracticeSubjectForwardPlanar,
+                draw: forward_2r,
+                shown: Shown::Point,
+                answer: "point",
+                multiple_choice: true,
+                html_bytes: 47_000,
+            },
         },
-        TopicDef {
-            name: "forward-3r",
-            rank: 5,
-            title: Msg::PracticeTopicForward3r,
-            subject: Msg::PracticeSubjectForwardPlanar,
-            draw: forward_3r,
+        KindTopic {
             key: forward_2r_key,
-            shown: Shown::Point,
-            answer: "point",
-            multiple_choice: true,
-            html_bytes: 79_000,
+            topic: TopicDef {
+                name: "forward-3r",
+                rank: 5,
+                title: Msg::PracticeTopicForward3r,
+                subject: Msg::PracticeSubjectForwardPlanar,
+                draw: forward_3r,
+                shown: Shown::Point,
+                answer: "point",
+                multiple_choice: true,
+                html_bytes: 79_000,
+            },
         },
-        TopicDef {
-            name: "scara-forward",
-            rank: 7,
-            title: Msg::PracticeTopicScaraForward,
-            subject: Msg::PracticeSubjectTransform,
-            draw: scara_forward,
+        KindTopic {
             key: scara_forward_key,
-            shown: Shown::Matrix,
-            answer: "matrix",
-            multiple_choice: true,
-            html_bytes: 105_000,
+            topic: TopicDef {
+                name: "scara-forward",
+                rank: 7,
+                title: Msg::PracticeTopicScaraForward,
+                subject: Msg::PracticeSubjectTransform,
+                draw: scara_forward,
+                shown: Shown::Matrix,
+                answer: "matrix",
+                multiple_choice: true,
+                html_bytes: 105_000,
+            },
         },
-        TopicDef {
-            name: "dh-forward",
-            rank: 8,
-            title: Msg::PracticeTopicDhForward,
-            subject: Msg::PracticeSubjectTransform,
-            draw: dh_forward,
+        KindTopic {
             key: scara_forward_key,
-            shown: Shown::Matrix,
-            answer: "matrix",
-            multiple_choice: true,
-            html_bytes: 102_000,
+            topic: TopicDef {
+                name: "dh-forward",
+                rank: 8,
+                title: Msg::PracticeTopicDhForward,
+                subject: Msg::PracticeSubjectTransform,
+                draw: dh_forward,
+                shown: Shown::Matrix,
+                answer: "matrix",
+                multiple_choice: true,
+                html_bytes: 102_000,
+            },
         },
     ];
 }
 
 /// What a student writes down for `forward-2r` and `forward-3r`: the end point.
-fn forward_2r_key(results: &Results) -> Value {
-    {
-        let t = &results["transform"];
-        json!([t[0][3], t[1][3]])
-    }
+fn forward_2r_key(r: &ForwardResult) -> Value {
+    let t = &r.transform;
+    json!([t[0][3], t[1][3]])
 }
 
 /// What a student writes down for `scara-forward` and `dh-forward`: the transform.
-fn scara_forward_key(results: &Results) -> Value {
-    at(results, "transform")
+fn scara_forward_key(r: &ForwardResult) -> Value {
+    printed(&r.transform)
 }
-
 
 /// One row of a DH table: a, alpha (degrees), d, theta (degrees); every joint is held, so the
 /// rows are fixed and the transform is a matrix of numbers.

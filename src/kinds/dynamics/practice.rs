@@ -7,21 +7,24 @@ use super::Dynamics;
 use crate::kinds::common::practice::*;
 use crate::kinds::common::rng::Rng;
 use crate::kinds::kind::Kind;
-use crate::kinds::kind::{Practised, Results, Shown, TopicDef};
+use super::derive::DynamicsResult;
+use crate::kinds::kind::{KindTopic, Practised, Shown, TopicDef};
 use crate::solution::Msg;
 
 impl Practised for Dynamics {
-    const TOPICS: &'static [TopicDef] = &[TopicDef {
-        name: "dynamics-2r",
-        rank: 10,
-        title: Msg::PracticeTopicDynamics2r,
-        subject: Msg::PracticeSubjectDynamics2r,
-        draw: dynamics_2r,
+    const TOPICS: &'static [KindTopic<Self>] = &[KindTopic {
         key: torque_key,
-        shown: Shown::Matrix,
-        answer: "torque",
-        multiple_choice: true,
-        html_bytes: 110_000,
+        topic: TopicDef {
+            name: "dynamics-2r",
+            rank: 10,
+            title: Msg::PracticeTopicDynamics2r,
+            subject: Msg::PracticeSubjectDynamics2r,
+            draw: dynamics_2r,
+            shown: Shown::Matrix,
+            answer: "torque",
+            multiple_choice: true,
+            html_bytes: 110_000,
+        },
     }];
 }
 
@@ -29,11 +32,8 @@ impl Practised for Dynamics {
 const MASSES: &[&str] = &["1", "2", "3", "0.5"];
 
 /// What a student writes down for `dynamics-2r`: the joint torques, as a column.
-fn torque_key(results: &Results) -> Value {
-    match at(results, "torque") {
-        Value::Array(ts) => Value::Array(ts.into_iter().map(|t| json!([t])).collect()),
-        other => other,
-    }
+fn torque_key(r: &DynamicsResult) -> Value {
+    Value::Array(r.torque.iter().map(|t| json!([t])).collect())
 }
 
 pub(crate) fn dynamics_2r(r: &mut Rng) -> Draft {

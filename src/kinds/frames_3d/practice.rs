@@ -4,31 +4,32 @@ use serde_json::Value;
 
 use super::Frames3d;
 use crate::kinds::kind::Kind;
-use crate::kinds::kind::{Practised, Results, Shown, TopicDef};
+use super::derive::Framed;
+use crate::kinds::kind::{KindTopic, Practised, Shown, TopicDef};
 use crate::kinds::common::practice::*;
 use crate::kinds::common::rng::Rng;
 use crate::solution::Msg;
 
 impl Practised for Frames3d {
-    const TOPICS: &'static [TopicDef] = &[
-        TopicDef {
+    const TOPICS: &'static [KindTopic<Self>] = &[KindTopic {
+        key: frames_3d_key,
+        topic: TopicDef {
             name: "frames-3d",
             rank: 2,
             title: Msg::PracticeTopicFrames3d,
             subject: Msg::PracticeSubjectFrames3d,
             draw: frames_3d,
-            key: frames_3d_key,
             shown: Shown::Point,
             answer: "point",
             multiple_choice: true,
             html_bytes: 45_000,
         },
-    ];
+    }];
 }
 
 /// What a student writes down for `frames-3d`.
-fn frames_3d_key(results: &Results) -> Value {
-    results["points"][0]["mapped"]["coords"].clone()
+fn frames_3d_key(r: &Framed) -> Value {
+    r.points.first().map_or(Value::Null, |p| coords(&p.mapped))
 }
 
 pub(crate) fn frames_3d(r: &mut Rng) -> Draft {

@@ -4,31 +4,32 @@ use serde_json::Value;
 
 use super::IkPlanar;
 use crate::kinds::kind::Kind;
-use crate::kinds::kind::{Practised, Results, Shown, TopicDef};
+use super::derive::PlanarResult;
+use crate::kinds::kind::{KindTopic, Practised, Shown, TopicDef};
 use crate::kinds::common::practice::*;
 use crate::kinds::common::rng::Rng;
 use crate::solution::Msg;
 
 impl Practised for IkPlanar {
-    const TOPICS: &'static [TopicDef] = &[
-        TopicDef {
+    const TOPICS: &'static [KindTopic<Self>] = &[KindTopic {
+        key: ik_2r_key,
+        topic: TopicDef {
             name: "ik-2r",
             rank: 6,
             title: Msg::PracticeTopicIk2r,
             subject: Msg::PracticeSubjectIk2r,
             draw: ik_2r,
-            key: ik_2r_key,
             shown: Shown::Joints,
             answer: "angles",
             multiple_choice: false,
             html_bytes: 47_000,
         },
-    ];
+    }];
 }
 
 /// What a student writes down for `ik-2r`.
-fn ik_2r_key(results: &Results) -> Value {
-    at(results, "solutions")
+fn ik_2r_key(r: &PlanarResult) -> Value {
+    printed(&r.reach.solutions)
 }
 
 pub(crate) fn ik_2r(r: &mut Rng) -> Draft {

@@ -17,30 +17,33 @@ use crate::algebra::poly::exact_fifteens;
 use crate::kinds::common::practice::*;
 use crate::kinds::common::rng::Rng;
 use crate::kinds::kind::Kind;
-use crate::kinds::kind::{Practised, Results, Shown, TopicDef};
+use super::derive::SpatialResult;
+use crate::kinds::kind::{KindTopic, Practised, Shown, TopicDef};
 use crate::print::sympy::sympy;
 use crate::solution::Msg;
 
 impl Practised for IkSpatial {
-    const TOPICS: &'static [TopicDef] = &[TopicDef {
-        name: "ik-6r",
-        rank: 11,
-        title: Msg::PracticeTopicIk6r,
-        subject: Msg::PracticeSubjectIk6r,
-        draw: ik_6r,
+    const TOPICS: &'static [KindTopic<Self>] = &[KindTopic {
         key: ik_6r_key,
-        shown: Shown::Joints,
-        answer: "angles",
-        multiple_choice: true,
-        html_bytes: 116_000,
+        topic: TopicDef {
+            name: "ik-6r",
+            rank: 11,
+            title: Msg::PracticeTopicIk6r,
+            subject: Msg::PracticeSubjectIk6r,
+            draw: ik_6r,
+            shown: Shown::Joints,
+            answer: "angles",
+            multiple_choice: true,
+            html_bytes: 116_000,
+        },
     }];
 }
 
 /// What a student writes down for `ik-6r`: the joints of the branch asked for (its first
 /// solution).
-fn ik_6r_key(results: &Results) -> Value {
-    match at(results, "solutions").as_array().and_then(|s| s.first()) {
-        Some(first) => Value::Array(vec![first.clone()]),
+fn ik_6r_key(r: &SpatialResult) -> Value {
+    match r.solutions.first() {
+        Some(first) => Value::Array(vec![printed(first)]),
         None => Value::Null,
     }
 }

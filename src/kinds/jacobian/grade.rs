@@ -84,7 +84,8 @@ impl Graded for Jacobian {
                 .map(|s| vec![vec![s.clone()]])
                 .ok_or_else(|| format!("a {} problem has no determinant to grade", Self::NAME)),
             AnswerKey::Point => {
-                let rates = (r.joint_rates.as_ref()).filter(|_| r.joint_rates_denominator.is_none());
+                let rates = (r.joint_rates.as_ref())
+                    .filter(|_| r.joint_rates_denominator.is_none());
                 (r.torques.as_ref())
                     .or(rates)
                     .or(r.twist.as_ref())
@@ -101,7 +102,9 @@ impl Graded for Jacobian {
     }
 
     fn answer_changed(right: &JacobianResult, wrong: &JacobianResult) -> bool {
-        right.jacobian != wrong.jacobian || right.torques != wrong.torques || right.twist != wrong.twist
+        right.jacobian != wrong.jacobian
+            || right.torques != wrong.torques
+            || right.twist != wrong.twist
     }
 
     fn mistaken_results(&self, right: &JacobianResult, mistake: Mistake) -> Option<JacobianResult> {

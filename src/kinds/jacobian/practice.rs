@@ -6,48 +6,53 @@ use serde_json::{Value, json};
 
 use super::Jacobian;
 use crate::kinds::kind::Kind;
-use crate::kinds::kind::{Practised, Results, Shown, TopicDef};
+use super::derive::JacobianResult;
+use crate::kinds::kind::{KindTopic, Practised, Shown, TopicDef};
 use crate::kinds::common::practice::*;
 use crate::kinds::common::rng::Rng;
 use crate::solution::Msg;
 
 impl Practised for Jacobian {
-    const TOPICS: &'static [TopicDef] = &[
-        TopicDef {
-            name: "jacobian-2r",
-            rank: 9,
-            title: Msg::PracticeTopicJacobian2r,
-            subject: Msg::PracticeSubjectJacobian2r,
-            draw: jacobian_2r,
+    const TOPICS: &'static [KindTopic<Self>] = &[
+        KindTopic {
             key: jacobian_2r_key,
-            shown: Shown::WithDeterminant {
-                matrix: "jacobian",
-                symbol: "J",
+            topic: TopicDef {
+                name: "jacobian-2r",
+                rank: 9,
+                title: Msg::PracticeTopicJacobian2r,
+                subject: Msg::PracticeSubjectJacobian2r,
+                draw: jacobian_2r,
+                shown: Shown::WithDeterminant {
+                    matrix: "jacobian",
+                    symbol: "J",
+                },
+                answer: "matrix",
+                multiple_choice: true,
+                html_bytes: 60_000,
             },
-            answer: "matrix",
-            multiple_choice: true,
-            html_bytes: 60_000,
         },
-        TopicDef {
-            name: "statics-2r",
-            rank: 12,
-            title: Msg::PracticeTopicStatics2r,
-            subject: Msg::PracticeSubjectStatics2r,
-            draw: statics_2r,
+        KindTopic {
             key: torques_key,
-            shown: Shown::Point,
-            answer: "point",
-            multiple_choice: true,
-            html_bytes: 66_000,
+            topic: TopicDef {
+                name: "statics-2r",
+                rank: 12,
+                title: Msg::PracticeTopicStatics2r,
+                subject: Msg::PracticeSubjectStatics2r,
+                draw: statics_2r,
+                shown: Shown::Point,
+                answer: "point",
+                multiple_choice: true,
+                html_bytes: 66_000,
+            },
         },
     ];
 }
 
 /// What a student writes down for `jacobian-2r`.
-fn jacobian_2r_key(results: &Results) -> Value {
+fn jacobian_2r_key(r: &JacobianResult) -> Value {
     json!({
-        "jacobian": at(results, "jacobian"),
-        "determinant": at(results, "determinant"),
+        "jacobian": printed(&r.jacobian),
+        "determinant": printed(&r.determinant),
     })
 }
 
@@ -81,8 +86,8 @@ pub(crate) fn jacobian_2r(r: &mut Rng) -> Draft {
 }
 
 /// What a student writes down for `statics-2r`: the joint torques.
-fn torques_key(results: &Results) -> Value {
-    at(results, "torques")
+fn torques_key(r: &JacobianResult) -> Value {
+    printed(&r.torques)
 }
 
 /// The joint angles of `statics-2r`, in degrees (θ2 never 0, where the arm is stretched out).

@@ -4,31 +4,32 @@ use serde_json::Value;
 
 use super::MatrixProduct;
 use crate::kinds::kind::Kind;
-use crate::kinds::kind::{Practised, Results, Shown, TopicDef};
+use super::derive::ProductResult;
+use crate::kinds::kind::{KindTopic, Practised, Shown, TopicDef};
 use crate::kinds::common::practice::*;
 use crate::kinds::common::rng::Rng;
 use crate::solution::Msg;
 
 impl Practised for MatrixProduct {
-    const TOPICS: &'static [TopicDef] = &[
-        TopicDef {
+    const TOPICS: &'static [KindTopic<Self>] = &[KindTopic {
+        key: matrix_product_key,
+        topic: TopicDef {
             name: "matrix-product",
             rank: 0,
             title: Msg::PracticeTopicMatrixProduct,
             subject: Msg::PracticeSubjectMatrixProduct,
             draw: matrix_product,
-            key: matrix_product_key,
             shown: Shown::Matrix,
             answer: "matrix",
             multiple_choice: true,
             html_bytes: 13_000,
         },
-    ];
+    }];
 }
 
 /// What a student writes down for `matrix-product`.
-fn matrix_product_key(results: &Results) -> Value {
-    at(results, "product")
+fn matrix_product_key(r: &ProductResult) -> Value {
+    r.product.clone()
 }
 
 pub(crate) fn matrix_product(r: &mut Rng) -> Draft {

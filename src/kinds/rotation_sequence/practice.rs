@@ -4,31 +4,32 @@ use serde_json::Value;
 
 use super::RotationSequence;
 use crate::kinds::kind::Kind;
-use crate::kinds::kind::{Practised, Results, Shown, TopicDef};
+use super::derive::RotationResult;
+use crate::kinds::kind::{KindTopic, Practised, Shown, TopicDef};
 use crate::kinds::common::practice::*;
 use crate::kinds::common::rng::Rng;
 use crate::solution::Msg;
 
 impl Practised for RotationSequence {
-    const TOPICS: &'static [TopicDef] = &[
-        TopicDef {
+    const TOPICS: &'static [KindTopic<Self>] = &[KindTopic {
+        key: rotation_sequence_key,
+        topic: TopicDef {
             name: "rotation-sequence",
             rank: 3,
             title: Msg::PracticeTopicRotationSequence,
             subject: Msg::PracticeSubjectRotationSequence,
             draw: rotation_sequence,
-            key: rotation_sequence_key,
             shown: Shown::Matrix,
             answer: "matrix",
             multiple_choice: true,
             html_bytes: 66_000,
         },
-    ];
+    }];
 }
 
 /// What a student writes down for `rotation-sequence`.
-fn rotation_sequence_key(results: &Results) -> Value {
-    at(results, "rotation")
+fn rotation_sequence_key(r: &RotationResult) -> Value {
+    r.rotation.clone()
 }
 
 pub(crate) fn rotation_sequence(r: &mut Rng) -> Draft {

@@ -7,21 +7,24 @@ use super::Trajectory;
 use crate::kinds::common::practice::*;
 use crate::kinds::common::rng::Rng;
 use crate::kinds::kind::Kind;
-use crate::kinds::kind::{Practised, Results, Shown, TopicDef};
+use super::derive::TrajectoryResult;
+use crate::kinds::kind::{KindTopic, Practised, Shown, TopicDef};
 use crate::solution::Msg;
 
 impl Practised for Trajectory {
-    const TOPICS: &'static [TopicDef] = &[TopicDef {
-        name: "trajectory-cubic",
-        rank: 13,
-        title: Msg::PracticeTopicTrajectoryCubic,
-        subject: Msg::PracticeSubjectTrajectoryCubic,
-        draw: trajectory_cubic,
+    const TOPICS: &'static [KindTopic<Self>] = &[KindTopic {
         key: coefficients_key,
-        shown: Shown::Point,
-        answer: "coefficients",
-        multiple_choice: true,
-        html_bytes: 30_000,
+        topic: TopicDef {
+            name: "trajectory-cubic",
+            rank: 13,
+            title: Msg::PracticeTopicTrajectoryCubic,
+            subject: Msg::PracticeSubjectTrajectoryCubic,
+            draw: trajectory_cubic,
+            shown: Shown::Point,
+            answer: "coefficients",
+            multiple_choice: true,
+            html_bytes: 30_000,
+        },
     }];
 }
 
@@ -33,8 +36,8 @@ const ENDS: &[i32] = &[60, 75, 90, 120, 135];
 const DURATIONS: &[&str] = &["1", "2", "3", "4"];
 
 /// What a student writes down for `trajectory-cubic`: a0, a1, a2, a3.
-fn coefficients_key(results: &Results) -> Value {
-    at(results, "coefficients")
+fn coefficients_key(r: &TrajectoryResult) -> Value {
+    printed(&r.coefficients)
 }
 
 pub(crate) fn trajectory_cubic(r: &mut Rng) -> Draft {

@@ -4,37 +4,32 @@ use serde_json::Value;
 
 use super::Transform2d;
 use crate::kinds::kind::Kind;
-use crate::kinds::kind::{Practised, Results, Shown, TopicDef};
+use super::derive::Transformed;
+use crate::kinds::kind::{KindTopic, Practised, Shown, TopicDef};
 use crate::kinds::common::practice::*;
 use crate::kinds::common::rng::Rng;
 use crate::solution::Msg;
 
 impl Practised for Transform2d {
-    const TOPICS: &'static [TopicDef] = &[
-        TopicDef {
+    const TOPICS: &'static [KindTopic<Self>] = &[KindTopic {
+        key: transform_2d_key,
+        topic: TopicDef {
             name: "transform-2d",
             rank: 1,
             title: Msg::PracticeTopicTransform2d,
             subject: Msg::PracticeSubjectTransform2d,
             draw: transform_2d,
-            key: transform_2d_key,
             shown: Shown::Points,
             answer: "point",
             multiple_choice: true,
             html_bytes: 79_000,
         },
-    ];
+    }];
 }
 
 /// What a student writes down for `transform-2d`.
-fn transform_2d_key(results: &Results) -> Value {
-    Value::Array(
-        results
-            .get("images")
-            .and_then(Value::as_array)
-            .map(|ps| ps.iter().map(|p| p["coords"].clone()).collect())
-            .unwrap_or_default(),
-    )
+fn transform_2d_key(r: &Transformed) -> Value {
+    Value::Array(r.images.iter().map(coords).collect())
 }
 
 /// One 2D operation of a question.
