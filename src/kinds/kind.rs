@@ -10,8 +10,8 @@
 //!
 //! - [`Graded`]: what a student answers (the result each answer form is graded against) and the
 //!   kind's named [`Mistake`]s.
-//! - [`Practised`]: the kind's practice topics ([`TopicDef`]: a parameter draw that writes a
-//!   problem file, and the part of its results a student writes down).
+//! - [`Practised`]: the kind's practice topics ([`KindTopic`]: a [`TopicDef`], whose parameter
+//!   draw writes a problem file, and the part of the kind's result a student writes down).
 //! - [`Exported`]: the functions code export writes for a problem.
 //! - [`Converted`]: the DH table a convention conversion rewrites, and what else it must keep.
 
@@ -30,7 +30,7 @@ use crate::solution::{Block, Msg, Outcome, SolveError, Step};
 use crate::verify::Verification;
 use serde::Serialize;
 use serde::de::DeserializeOwned;
-use serde_json::{Map, Value};
+use serde_json::Value;
 
 /// A problem kind. The type is the loaded problem; the header (`title`, `statement`) is read
 /// once for every kind and handed to [`Kind::present`].
@@ -42,8 +42,9 @@ pub(crate) trait Kind: Clone + std::fmt::Debug + Sized + 'static {
     /// The kind's own keys of a file, strict (unknown keys refused); the header's keys are
     /// not seen here.
     type Input: DeserializeOwned;
-    /// The derived and verified result; its serialization is the `results` of the JSON.
-    type Result: Serialize;
+    /// The derived and verified result: what grading and practice read (typed), and whose
+    /// serialization is the `results` of the JSON (what is printed, nothing reads it back).
+    type Result: Serialize + Clone;
     /// Checks the input and builds the problem; errors are located in `src`.
     fn load(input: Self::Input, src: &Source) -> Result<Self, Diagnostic>;
     /// Derives the result and verifies it, exactly and numerically.
@@ -148,9 +149,6 @@ macro_rules! kind_in_folder {
 }
 pub(crate) use kind_in_folder;
 
-/// A derived result in the kind's JSON form (the `results` object of `solve --format json`).
-pub(crate) type Results = Map<String, Value>;
-
 /// A named mistake: the wrong answer a student gets by a known slip. Shared mistakes are
 /// declared in `crate::kinds::common::mistakes`, a kind's own in its `grade.rs`; grading and
 /// practice name them alike.
@@ -238,20 +236,59 @@ pub(crate) struct IkFacts {
     pub(crate) d3: Option<Option<Number>>,
 }
 
+/// The names of a result's page that an answer may use beside the symbols of the result: the
+/// joint variables, and each abbreviation of the legend with its meaning (SymPy text).
+#[derive(Clone, Debug, Default)]
+pub(crate) struct PageNames {
+    pub(crate) variables: Vec<String>,
+    pub(crate) abbreviations: Vec<(String, String)>,
+}
+
+/// The solutions of an inverse-kinematics result, as an answer's angles are matched to them.
+#[derive(Clone, Debug)]
+pub(crate) struct IkSolutions {
+    /// Whether the target is in reach.
+    pub(crate) reachable: bool,
+    /// Each solution: its branch and each joint's value by name, in the joints' order.
+    pub(crate) branches: Vec<IkBranch>,
+}
+
+/// One solution of an inverse-kinematics result.
+#[derive(Clone, Debug)]
+pub(crate) struct IkBranch {
+    /// The branch's name (`elbow-up`).
+    pub(crate) name: String,
+    pub(crate) joints: Vec<(String, crate::kinds::ik_steps::JointValue)>,
+}
+
+impl IkBranch {
+    /// The value of joint `name` in radians (or a length), where it is a number.
+    pub(crate) fn value(&self, name: &str) -> Option<f64> {
+        self.joints
+            .iter()
+            .find(|(n, _)| n == name)
+            .and_then(|(_, v)| match v {
+                crate::kinds::ik_steps::JointValue::Value(x) => Some(*x),
+                _ => None,
+            })
+    }
+}
+
 /// Grading: what a student answers and the mistakes that explain a wrong answer.
 pub(crate) trait Graded: Kind {
     /// The kind's named mistakes.
     const MISTAKES: &'static [Mistake];
-    /// The fields of the results that hold the answer (what a mistake changes).
-    const ANSWER_FIELDS: &'static [&'static str];
     /// Answered with joint `angles` (inverse kinematics), not a matrix, value or point.
     const ANGLES: bool = false;
     /// The result an answer of form `key` is graded against, as rows of SymPy texts, or why
     /// the kind has none.
-    fn target(results: &Results, key: AnswerKey) -> Result<Rows, String>;
-    /// The results with a mistake made on the answer ([`Mistake::on_answer`]), from the right
-    /// ones; `None` where it does not apply.
-    fn mistaken_results(&self, _right: &Results, _m: Mistake) -> Option<Results> {
+    fn target(r: &Self::Result, key: AnswerKey) -> Result<Rows, String>;
+    /// Whether a mistaken result's answer (what a student is graded on: the parts of the
+    /// result a mistake changes) differs from the right one's, as they are printed.
+    fn answer_changed(right: &Self::Result, wrong: &Self::Result) -> bool;
+    /// The result with a mistake made on the answer ([`Mistake::on_answer`]), from the right
+    /// one; `None` where it does not apply.
+    fn mistaken_results(&self, _right: &Self::Result, _m: Mistake) -> Option<Self::Result> {
         None
     }
     /// The problem file (its TOML table) changed by a mistake made on the input; `None` where
@@ -264,7 +301,16 @@ pub(crate) trait Graded: Kind {
     /// The results of a mistaken file as the student who makes the mistake writes them, where
     /// the file's own order differs from the student's (a chain reversed in the file numbers
     /// its joints the other way round; the student keeps θ1's column first).
-    fn student_order(_wrong: &mut Results, _m: Mistake) {}
+    fn student_order(_wrong: &mut Self::Result, _m: Mistake) {}
+    /// The names of the result's page an answer may use (its joint variables and the
+    /// abbreviations of its legend); none by default.
+    fn page_names(_r: &Self::Result) -> PageNames {
+        PageNames::default()
+    }
+    /// The solutions an answer's angles are matched to (kinds answered with `angles`).
+    fn ik_solutions(_r: &Self::Result) -> Option<IkSolutions> {
+        None
+    }
     /// The facts the angles of an answer are checked by (kinds answered with `angles`).
     fn ik_facts(&self) -> Option<IkFacts> {
         None
@@ -331,8 +377,6 @@ pub struct TopicDef {
     pub(crate) subject: Msg,
     /// Draws the parameters and writes the problem file.
     pub(crate) draw: fn(&mut Rng) -> Draft,
-    /// What a student writes down, taken from a solution's `results`.
-    pub(crate) key: fn(&Results) -> Value,
     pub(crate) shown: Shown,
     /// The key of the answer file `grade` takes for it (`point`, `matrix`, `angles`, `torque`).
     pub(crate) answer: &'static str,
@@ -342,9 +386,16 @@ pub struct TopicDef {
     pub(crate) html_bytes: usize,
 }
 
+/// A practice topic of a kind, with what a student writes down, taken from the kind's
+/// result (its key value, as a choice shows it and the choices are compared).
+pub(crate) struct KindTopic<K: Kind> {
+    pub(crate) topic: TopicDef,
+    pub(crate) key: fn(&K::Result) -> Value,
+}
+
 /// Practice: the kind's topics.
 pub(crate) trait Practised: Kind {
-    const TOPICS: &'static [TopicDef];
+    const TOPICS: &'static [KindTopic<Self>];
 }
 
 /// One function code export writes: its name's suffix, the matrix symbol of its
@@ -441,18 +492,27 @@ pub(crate) trait Converted: Kind {
 }
 
 /// The grading of a kind, its types erased.
-pub(crate) struct Grading<K> {
+pub(crate) struct Grading<K: Kind> {
     pub(crate) mistakes: &'static [Mistake],
-    pub(crate) answer_fields: &'static [&'static str],
     pub(crate) angles: bool,
-    pub(crate) target: fn(&Results, AnswerKey) -> Result<Rows, String>,
-    pub(crate) mistaken_results: fn(&K, &Results, Mistake) -> Option<Results>,
+    pub(crate) target: TargetFn<K>,
+    pub(crate) answer_changed: fn(&K::Result, &K::Result) -> bool,
+    pub(crate) mistaken_results: MistakenFn<K>,
     pub(crate) mistaken_file: fn(&mut toml::Table, Mistake) -> Option<()>,
     pub(crate) tidy_mistaken: fn(&mut toml::Table),
-    pub(crate) student_order: fn(&mut Results, Mistake),
+    pub(crate) student_order: fn(&mut K::Result, Mistake),
     pub(crate) ik_facts: fn(&K) -> Option<IkFacts>,
     pub(crate) reach: ReachFn<K>,
+    pub(crate) page_names: fn(&K::Result) -> PageNames,
+    pub(crate) ik_solutions: fn(&K::Result) -> Option<IkSolutions>,
 }
+
+/// The result a kind's answer of a form is graded against.
+pub(crate) type TargetFn<K> = fn(&<K as Kind>::Result, AnswerKey) -> Result<Rows, String>;
+
+/// How a kind makes a mistake on a right result.
+pub(crate) type MistakenFn<K> =
+    fn(&K, &<K as Kind>::Result, Mistake) -> Option<<K as Kind>::Result>;
 
 /// How a kind checks an answer's joint values by its forward kinematics.
 pub(crate) type ReachFn<K> = fn(&K, &[(String, GivenJoint)]) -> Option<Reach>;
@@ -461,24 +521,18 @@ pub(crate) type ReachFn<K> = fn(&K, &[(String, GivenJoint)]) -> Option<Reach>;
 #[derive(Clone, Copy)]
 pub(crate) struct Grader {
     pub(crate) mistakes: &'static [Mistake],
-    pub(crate) answer_fields: &'static [&'static str],
     pub(crate) angles: bool,
-    pub(crate) target: fn(&Results, AnswerKey) -> Result<Rows, String>,
     pub(crate) mistaken_file: fn(&mut toml::Table, Mistake) -> Option<()>,
     pub(crate) tidy_mistaken: fn(&mut toml::Table),
-    pub(crate) student_order: fn(&mut Results, Mistake),
 }
 
-impl<K> Grading<K> {
+impl<K: Kind> Grading<K> {
     pub(crate) fn grader(&self) -> Grader {
         Grader {
             mistakes: self.mistakes,
-            answer_fields: self.answer_fields,
             angles: self.angles,
-            target: self.target,
             mistaken_file: self.mistaken_file,
             tidy_mistaken: self.tidy_mistaken,
-            student_order: self.student_order,
         }
     }
 }
@@ -505,9 +559,9 @@ pub(crate) struct Converting<K> {
 
 /// What a kind can do beyond being solved: [`Capabilities::NONE`], and a method a capability
 /// that exists only where the kind implements its trait.
-pub(crate) struct Capabilities<K> {
+pub(crate) struct Capabilities<K: Kind> {
     pub(crate) graded: Option<Grading<K>>,
-    pub(crate) topics: &'static [TopicDef],
+    pub(crate) topics: &'static [KindTopic<K>],
     pub(crate) exported: Option<Exporting<K>>,
     pub(crate) converted: Option<Converting<K>>,
 }
@@ -528,15 +582,17 @@ impl<K: Kind> Capabilities<K> {
     {
         self.graded = Some(Grading {
             mistakes: K::MISTAKES,
-            answer_fields: K::ANSWER_FIELDS,
             angles: K::ANGLES,
             target: K::target,
+            answer_changed: K::answer_changed,
             mistaken_results: K::mistaken_results,
             mistaken_file: K::mistaken_file,
             tidy_mistaken: K::tidy_mistaken,
             student_order: K::student_order,
             ik_facts: K::ik_facts,
             reach: K::reach,
+            page_names: K::page_names,
+            ik_solutions: K::ik_solutions,
         });
         self
     }

@@ -14,7 +14,8 @@ pub(crate) use kind::Kind;
 pub use kind::{Mistake, TopicDef};
 
 use kind::{
-    DhTable, ExportFn, ExportTable, GivenJoint, Grader, IkFacts, Kept, Motion, Reach, Results,
+    AnswerKey, DhTable, ExportFn, ExportTable, GivenJoint, Grader, IkFacts, IkSolutions, Kept,
+    Motion, PageNames, Reach, Rows,
 };
 
 use crate::problem::diag::{Diagnostic, Source};
@@ -54,17 +55,9 @@ fn results_json<R: serde::Serialize>(
     }
 }
 
-/// Derives and verifies a problem of kind `K` without writing its page: its results and how
-/// it ended.
-fn derive_kind<K: Kind>(
-    k: &K,
-) -> Result<(serde_json::Map<String, serde_json::Value>, Outcome), SolveError> {
-    let d = k.derive()?;
-    Ok((results_json(&d.result)?, d.outcome))
-}
-
-/// Derives, verifies and presents a problem of kind `K`.
-fn solve_kind<K: Kind>(l: &Loaded<K>) -> Result<Solution, SolveError> {
+/// Derives, verifies and presents a problem of kind `K`: its solution, and the typed result
+/// the solution's JSON `results` print.
+fn solve_kind<K: Kind>(l: &Loaded<K>) -> Result<(Solution, K::Result), SolveError> {
     let d = l.problem.derive()?;
     let presented = l.problem.present(&l.header, &d);
     let mut steps = presented.steps;
@@ -73,7 +66,7 @@ fn solve_kind<K: Kind>(l: &Loaded<K>) -> Result<Solution, SolveError> {
         blocks: presented.verification,
     });
     let results = results_json(&d.result)?;
-    Ok(Solution {
+    let solution = Solution {
         title: l.header.title.clone(),
         kind: K::NAME,
         statement: l.header.statement.clone(),
@@ -81,7 +74,8 @@ fn solve_kind<K: Kind>(l: &Loaded<K>) -> Result<Solution, SolveError> {
         results,
         verification: d.verification,
         outcome: d.outcome,
-    })
+    };
+    Ok((solution, d.result))
 }
 
 /// The registry: `module::Type` of every kind, in the order of the `kind` key's choices.
@@ -96,6 +90,84 @@ macro_rules! registry {
                 #[doc = concat!("A problem of the kind `", stringify!($module), "::", stringify!($kind), "`.")]
                 $kind(Box<Loaded<$module::$kind>>),
             )*
+        }
+
+        /// A derived and verified result, of one of the registered kinds: what grading and
+        /// practice read, typed (its JSON, [`Solved::json`], is only what is printed).
+        #[derive(Clone, Debug)]
+        pub(crate) enum Solved {
+            $(
+                #[doc = concat!("A result of the kind `", stringify!($module), "::", stringify!($kind), "`.")]
+                $kind(Box<<$module::$kind as Kind>::Result>),
+            )*
+        }
+
+        impl Solved {
+            /// The `results` object that `solve --format json` prints.
+            pub(crate) fn json(&self) -> Result<serde_json::Map<String, serde_json::Value>, SolveError> {
+                match self {
+                    $(Solved::$kind(r) => results_json(&**r),)*
+                }
+            }
+
+            /// The names of the result's page an answer may use (joint variables,
+            /// abbreviations).
+            pub(crate) fn page_names(&self) -> PageNames {
+                match self {
+                    $(Solved::$kind(r) => <$module::$kind as Kind>::capabilities().graded.map_or_else(PageNames::default, |g| (g.page_names)(r)),)*
+                }
+            }
+
+            /// The solutions an answer's angles are matched to, of an inverse-kinematics kind.
+            pub(crate) fn ik_solutions(&self) -> Option<IkSolutions> {
+                match self {
+                    $(Solved::$kind(r) => (<$module::$kind as Kind>::capabilities().graded?.ik_solutions)(r),)*
+                }
+            }
+
+            /// What a student writes down for the practice topic named `topic`, from this
+            /// result (`None` where the result's kind has no such topic).
+            pub(crate) fn topic_key(&self, topic: &str) -> Option<serde_json::Value> {
+                match self {
+                    $(Solved::$kind(r) => (<$module::$kind as Kind>::capabilities().topics.iter())
+                        .find(|t| t.topic.name == topic)
+                        .map(|t| (t.key)(r)),)*
+                }
+            }
+
+            /// The result an answer of form `key` is graded against, as rows of SymPy texts,
+            /// or why the kind has none.
+            pub(crate) fn target(&self, key: AnswerKey) -> Result<Rows, String> {
+                match self {
+                    $(Solved::$kind(r) => match <$module::$kind as Kind>::capabilities().graded {
+                        Some(g) => (g.target)(r, key),
+                        None => Err(key.missing(<$module::$kind as Kind>::NAME)),
+                    },)*
+                }
+            }
+
+            /// Whether `wrong`'s answer differs from this result's (a result of another kind
+            /// differs).
+            pub(crate) fn answer_changed(&self, wrong: &Solved) -> bool {
+                match (self, wrong) {
+                    $((Solved::$kind(a), Solved::$kind(b)) => <$module::$kind as Kind>::capabilities()
+                        .graded
+                        .is_none_or(|g| (g.answer_changed)(a, b)),)*
+                    _ => true,
+                }
+            }
+
+            /// A mistaken file's result put in the order of the joints the student writes
+            /// (mistake `m` numbers them otherwise in the file).
+            pub(crate) fn student_order(&mut self, m: Mistake) {
+                match self {
+                    $(Solved::$kind(r) => {
+                        if let Some(g) = <$module::$kind as Kind>::capabilities().graded {
+                            (g.student_order)(r, m);
+                        }
+                    })*
+                }
+            }
         }
 
         /// The kinds, by their `kind` key.
@@ -142,7 +214,7 @@ macro_rules! registry {
         pub(crate) fn all_topics() -> &'static [&'static TopicDef] {
             static ALL: std::sync::LazyLock<Vec<&'static TopicDef>> = std::sync::LazyLock::new(|| {
                 let mut all: Vec<&'static TopicDef> = Vec::new();
-                $(all.extend(<$module::$kind as Kind>::capabilities().topics.iter());)*
+                $(all.extend(<$module::$kind as Kind>::capabilities().topics.iter().map(|t| &t.topic));)*
                 all.sort_by_key(|t| t.rank);
                 all
             });
@@ -179,10 +251,15 @@ macro_rules! registry {
                 }
             }
 
-            /// The results with mistake `m` made on the answer, from the right ones.
-            pub(crate) fn mistaken_results(&self, right: &Results, m: Mistake) -> Option<Results> {
-                match self {
-                    $(Problem::$kind(l) => (<$module::$kind as Kind>::capabilities().graded?.mistaken_results)(&l.problem, right, m),)*
+            /// The result with mistake `m` made on the answer, from the right one (`None`
+            /// where it does not apply, or `right` is of another kind).
+            pub(crate) fn mistaken(&self, right: &Solved, m: Mistake) -> Option<Solved> {
+                match (self, right) {
+                    $((Problem::$kind(l), Solved::$kind(r)) => {
+                        let g = <$module::$kind as Kind>::capabilities().graded?;
+                        (g.mistaken_results)(&l.problem, r, m).map(|w| Solved::$kind(Box::new(w)))
+                    })*
+                    _ => None,
                 }
             }
 
@@ -279,22 +356,22 @@ macro_rules! registry {
                 }
             }
 
-            /// Derives and verifies the problem without writing its page (so without the
-            /// audit of printed texts): the `results` that `solve --format json` prints, and
-            /// how it ended.
-            pub(crate) fn derive_results(
-                &self,
-            ) -> Result<(serde_json::Map<String, serde_json::Value>, Outcome), SolveError> {
+            /// Derives and verifies the problem without writing its page: its typed result,
+            /// and how it ended.
+            pub(crate) fn derive_solved(&self) -> Result<(Solved, Outcome), SolveError> {
                 match self {
-                    $(Problem::$kind(l) => derive_kind(&l.problem),)*
+                    $(Problem::$kind(l) => {
+                        let d = l.problem.derive()?;
+                        Ok((Solved::$kind(Box::new(d.result)), d.outcome))
+                    })*
                 }
             }
 
             /// Derives, verifies and presents the problem (without the audit of what is
-            /// printed; [`solve`] adds it).
-            pub(crate) fn solve_unaudited(&self) -> Result<Solution, SolveError> {
+            /// printed; [`solve`] adds it): its solution and its typed result.
+            pub(crate) fn solve_unaudited(&self) -> Result<(Solution, Solved), SolveError> {
                 match self {
-                    $(Problem::$kind(l) => solve_kind(l),)*
+                    $(Problem::$kind(l) => solve_kind(l).map(|(s, r)| (s, Solved::$kind(Box::new(r)))),)*
                 }
             }
         }
@@ -337,8 +414,13 @@ impl Problem {
 /// shows (`crate::print::audit`); a printed text that is not its result fails the
 /// verification.
 pub fn solve(p: &Problem) -> Result<Solution, SolveError> {
+    solve_typed(p).map(|(s, _)| s)
+}
+
+/// As [`solve`], with the typed result the solution's `results` print (what grading reads).
+pub(crate) fn solve_typed(p: &Problem) -> Result<(Solution, Solved), SolveError> {
     let (solved, audit) = crate::print::audit::scope(|| p.solve_unaudited());
-    let mut solution = solved?;
+    let (mut solution, typed) = solved?;
     if let Some(m) = audit.mismatches.into_iter().next() {
         return Err(SolveError::Verify(crate::verify::VerifyError::Printed {
             printer: m.printer,
@@ -347,7 +429,7 @@ pub fn solve(p: &Problem) -> Result<Solution, SolveError> {
         }));
     }
     solution.verification.printed = audit.proven;
-    Ok(solution)
+    Ok((solution, typed))
 }
 
 /// Reads and loads a problem file.

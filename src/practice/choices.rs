@@ -11,10 +11,10 @@
 
 use std::collections::HashMap;
 
-use serde_json::{Map, Value};
+use serde_json::Value;
 
 use crate::grade::mistake::{self, Mistake};
-use crate::kinds::Problem;
+use crate::kinds::{Problem, Solved};
 
 use super::answer::table;
 use super::topic::Topic;
@@ -46,18 +46,19 @@ pub struct Choice {
 /// derives to the same results every time, and small parameter ranges repeat problems.
 #[derive(Default)]
 pub(crate) struct Memo {
-    results: HashMap<String, Option<Map<String, Value>>>,
+    results: HashMap<String, Option<Solved>>,
 }
 
 impl Memo {
-    /// The derived results of a problem file, or `None` if it does not load or derive.
-    pub(crate) fn results(&mut self, text: &str) -> Option<Map<String, Value>> {
+    /// The derived result of a problem file, or `None` if it does not load or derive.
+    pub(crate) fn results(&mut self, text: &str) -> Option<Solved> {
         if let Some(r) = self.results.get(text) {
             return r.clone();
         }
         let r = crate::kinds::parse("mistaken.toml", text)
             .ok()
-            .and_then(|q| super::derive::derived(&q).ok());
+            .and_then(|q| super::derive::derived(&q).ok())
+            .map(|(s, _)| s);
         self.results.insert(text.to_string(), r.clone());
         r
     }
@@ -69,30 +70,33 @@ pub(crate) const MAX_CHOICES: usize = 4;
 /// The choices and the index of the right one, or `None` when fewer than one distractor
 /// differs from the answer (the question is then numerical-answer). Each mistake's value is
 /// tried in [`Mistake::all`]'s order, so that of two mistakes with one value the one `grade`
-/// names keeps it; then the distractors are drawn from them.
+/// names keeps it; then the distractors are drawn from them. The answer is the right result.
 pub(crate) fn choices(
     topic: Topic,
     text: &str,
     problem: &Problem,
-    answer: &Map<String, Value>,
+    solved: &Solved,
     r: &mut Rng,
     memo: &mut Memo,
 ) -> Option<(Vec<Choice>, usize)> {
-    let right = topic.key(answer);
+    let right = topic.key(solved);
     let mut cs = vec![Choice {
         text: value_text(&right),
-        answer: table(topic, &right, answer)?,
+        answer: table(topic, &right, Some(solved))?,
         value: right.clone(),
         mistake: None,
         exact: None,
     }];
     let mut found: Vec<Choice> = Vec::new();
     for &m in Mistake::all() {
-        let Some((wrong, results)) = distractor(topic, text, problem, answer, m, memo) else {
+        let Some((wrong, results)) = distractor(topic, text, problem, solved, m, memo) else {
             continue;
         };
         let (value, table) = if m == DEGREES_AS_RADIANS {
-            let Some(t) = table(topic, &wrong, &results).as_ref().and_then(as_written) else {
+            let Some(t) = table(topic, &wrong, Some(&results))
+                .as_ref()
+                .and_then(as_written)
+            else {
                 continue;
             };
             let Some(v) = as_written(&wrong) else {
@@ -100,7 +104,7 @@ pub(crate) fn choices(
             };
             (v, t)
         } else {
-            let Some(t) = table(topic, &wrong, &results) else {
+            let Some(t) = table(topic, &wrong, Some(&results)) else {
                 continue;
             };
             (wrong.clone(), t)
@@ -186,20 +190,20 @@ fn one_form(cs: &mut Vec<Choice>) {
     *cs = kept;
 }
 
-/// The value a student who makes mistake `m` gives (the topic's key) and the results it is
+/// The value a student who makes mistake `m` gives (the topic's key) and the result it is
 /// from: from the mistaken problem file where there is one (derived and verified, in the
 /// problem's order of the joints), else from the mistake's result form.
 fn distractor(
     topic: Topic,
     text: &str,
     problem: &Problem,
-    answer: &Map<String, Value>,
+    right: &Solved,
     m: Mistake,
     memo: &mut Memo,
-) -> Option<(Value, Map<String, Value>)> {
+) -> Option<(Value, Solved)> {
     if let Some(wrong) = mistake::mistaken_problem(text, problem, m) {
-        let results = mistake::in_student_order(problem, m, memo.results(&wrong)?);
-        return Some((topic.key(&results), results));
+        let solved = mistake::in_student_order(m, memo.results(&wrong)?);
+        return Some((topic.key(&solved), solved));
     }
     // The mistakes made on the answer (the answer transposed, the inverse without Rᵀ, the
     // other elbow, atan for atan2) have a result form; for the others, no mistaken problem file
@@ -208,8 +212,6 @@ fn distractor(
         return None;
     }
     // From the answer already derived: the problem is not derived again.
-    let Value::Object(v) = mistake::mistaken_from(problem, answer, m)? else {
-        return None;
-    };
+    let v = mistake::mistaken_from(problem, right, m)?;
     Some((topic.key(&v), v))
 }

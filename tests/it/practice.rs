@@ -4,7 +4,7 @@
 
 use std::collections::BTreeMap;
 
-use kinematex::grade::mistake::{Mistake, in_student_order, mistaken, mistaken_problem};
+use kinematex::grade::mistake::{Mistake, mistaken_problem};
 use kinematex::practice::{self, Options, PracticeSet, Question, Topic, same_value};
 use serde_json::Value;
 
@@ -160,7 +160,7 @@ fn choices_are_distinct_one_is_right_and_each_mistake_gives_its_value() {
         assert_eq!(right, vec![*correct], "{}", q.problem);
         // The right answer, exactly or (where the choices are written in decimals) rounded to
         // its places, its exact value kept for the answer page.
-        let key = q.topic.key(&q.answer);
+        let key = q.key.clone();
         let c = &choices[*correct];
         assert!(
             shows(&key, &c.value),
@@ -195,13 +195,10 @@ fn choices_are_distinct_one_is_right_and_each_mistake_gives_its_value() {
                     *t.entry("from a file".to_string()).or_default() += 1;
                     let wrong = kinematex::parse("mistaken.toml", &text)
                         .unwrap_or_else(|d| panic!("{d}\n{text}"));
-                    let s = kinematex::solve(&wrong).unwrap_or_else(|e| panic!("{e}\n{text}"));
-                    q.topic.key(&in_student_order(&p, m, s.results))
+                    kinematex::solve(&wrong).unwrap_or_else(|e| panic!("{e}\n{text}"));
+                    q.topic.file_key(m, &wrong).expect("derives")
                 }
-                None => {
-                    let v = mistaken(&p, m).unwrap_or_else(|| panic!("{name} applies"));
-                    q.topic.key(v.as_object().expect("results"))
-                }
+                None => (q.topic.mistaken_key(&p, m)).unwrap_or_else(|| panic!("{name} applies")),
             };
             // Of the answer's shape, and its value (a decimal to its places).
             assert!(
