@@ -363,6 +363,13 @@ pub(crate) enum Shown {
         matrix: &'static str,
         symbol: &'static str,
     },
+    /// One value inline (a scalar, answered as `value = "…"`).
+    #[allow(
+        dead_code,
+        reason = "for a kind whose topic asks for one scalar; no bundled topic does yet, and the \
+                  dry run of a new kind (ARCHITECTURE.md) is what showed it was missing"
+    )]
+    Value,
 }
 
 /// A practice topic: one template of problem files and what a student writes down.

@@ -23,7 +23,7 @@ pub(crate) fn table(t: Topic, key: &Value, solved: Option<&Solved>) -> Option<Va
     Some(match t.shown() {
         Shown::Matrix if !matches!(answer, "matrix" | "inverse") => json!({ answer: flat(key)? }),
         Shown::Matrix => json!({ answer: key }),
-        Shown::Point => json!({ answer: key }),
+        Shown::Point | Shown::Value => json!({ answer: key }),
         Shown::Points => match key.as_array().map(Vec::as_slice) {
             Some([one]) => json!({ "point": one }),
             _ => json!({ "matrix": solved?.target(AnswerKey::Matrix).ok()? }),

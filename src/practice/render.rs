@@ -84,6 +84,7 @@ pub(crate) fn value_markdown(t: Topic, v: &Value, entry: fn(&str) -> String) -> 
             pts.join(", ")
         }
         Shown::Point => point_tex(v, entry),
+        Shown::Value => format!("${}$", inline_safe(&entry(v.as_str().unwrap_or("")))),
         Shown::Joints => {
             let mut out = Vec::new();
             for s in v.as_array().into_iter().flatten() {
@@ -197,6 +198,7 @@ fn answer_form(shown: Shown, answer: &str, key: &Value) -> String {
             format!("{answer} = [{}]", list(entries(key)))
         }
         Shown::Point => format!("{answer} = [{}]", list(entries(key))),
+        Shown::Value => format!("{answer} = \"…\""),
         Shown::Points => match key.as_array().map(Vec::as_slice) {
             Some([one]) => format!("point = [{}]", list(entries(one))),
             _ => format!(
