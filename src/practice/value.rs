@@ -46,35 +46,44 @@ pub(crate) const PLACES: usize = 3;
 /// back and proven the same); the other entries as they are. `None` where an entry cannot be so
 /// written.
 pub(crate) fn as_written(v: &Value) -> Option<Value> {
-    Some(match v {
-        Value::String(s) => {
-            let e = crate::algebra::lower::printed_value(s).ok()?;
-            if !has_radians(&e) {
-                return Some(v.clone());
-            }
-            if e.symbols().is_empty() {
-                let x = e.eval(&|_| 0.0);
-                if !x.is_finite() {
-                    return None;
-                }
-                Value::String(decimal(x))
-            } else {
-                let t = crate::print::sympy::input_syntax(&e)?;
-                let back = crate::algebra::lower::value(&t).ok()?;
-                if back.expand().ok()? != e.expand().ok()? {
-                    return None;
-                }
-                Value::String(t)
-            }
+    map_entries(v, &|s| {
+        let e = crate::algebra::lower::printed_value(s).ok()?;
+        if !has_radians(&e) {
+            return Some(s.to_string());
         }
-        Value::Array(xs) => Value::Array(xs.iter().map(as_written).collect::<Option<_>>()?),
+        if e.symbols().is_empty() {
+            return decimal_of(&e);
+        }
+        let t = crate::print::sympy::input_syntax(&e)?;
+        let back = crate::algebra::lower::value(&t).ok()?;
+        (back.expand().ok()? == e.expand().ok()?).then_some(t)
+    })
+}
+
+/// A value with each string entry (at any depth) written by `f`; `None` where `f` has no form
+/// for one.
+fn map_entries(v: &Value, f: &dyn Fn(&str) -> Option<String>) -> Option<Value> {
+    Some(match v {
+        Value::String(s) => Value::String(f(s)?),
+        Value::Array(xs) => Value::Array(
+            xs.iter()
+                .map(|x| map_entries(x, f))
+                .collect::<Option<_>>()?,
+        ),
         Value::Object(m) => Value::Object(
             m.iter()
-                .map(|(k, x)| Some((k.clone(), as_written(x)?)))
+                .map(|(k, x)| Some((k.clone(), map_entries(x, f)?)))
                 .collect::<Option<_>>()?,
         ),
         other => other.clone(),
     })
+}
+
+/// The decimal of an expression without symbols, to [`PLACES`] places; `None` where it is not
+/// finite.
+fn decimal_of(e: &crate::algebra::expr::Expr) -> Option<String> {
+    let x = e.eval(&|_| 0.0);
+    x.is_finite().then(|| decimal(x))
 }
 
 /// Whether a value has an entry written as a decimal with places (`-9.208`).
@@ -92,25 +101,13 @@ pub(crate) fn has_exact_form(v: &Value) -> bool {
 /// (`sqrt(3)/2` as `0.866`), the entries with symbols as they are; `None` where one does not
 /// evaluate to a finite number.
 pub(crate) fn as_decimals(v: &Value) -> Option<Value> {
-    Some(match v {
-        Value::String(s) => match crate::algebra::lower::printed_value(s) {
-            Ok(e) if e.symbols().is_empty() => {
-                let x = e.eval(&|_| 0.0);
-                if !x.is_finite() {
-                    return None;
-                }
-                Value::String(decimal(x))
-            }
-            Ok(_) => v.clone(),
-            Err(_) => return None,
-        },
-        Value::Array(xs) => Value::Array(xs.iter().map(as_decimals).collect::<Option<_>>()?),
-        Value::Object(m) => Value::Object(
-            m.iter()
-                .map(|(k, x)| Some((k.clone(), as_decimals(x)?)))
-                .collect::<Option<_>>()?,
-        ),
-        other => other.clone(),
+    map_entries(v, &|s| {
+        let e = crate::algebra::lower::printed_value(s).ok()?;
+        if e.symbols().is_empty() {
+            decimal_of(&e)
+        } else {
+            Some(s.to_string())
+        }
     })
 }
 
