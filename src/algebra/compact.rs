@@ -31,6 +31,14 @@ struct Table {
 }
 
 impl Table {
+    fn new() -> Table {
+        Table {
+            factors: Vec::new(),
+            ids: FxHashMap::default(),
+            hashes: Vec::new(),
+        }
+    }
+
     fn id(&mut self, f: Factor) -> u32 {
         if let Some(&i) = self.ids.get(&f) {
             return i;
@@ -58,11 +66,7 @@ pub fn compact(p: &Poly) -> Expr {
 /// The textbook form of a polynomial that is canonical in other angle variables (a chain's
 /// basis): each trig atom's argument is first mapped back by `map`.
 pub(crate) fn compact_mapped(p: &Poly, map: &dyn Fn(&AngleForm) -> AngleForm) -> Expr {
-    let mut table = Table {
-        factors: Vec::new(),
-        ids: FxHashMap::default(),
-        hashes: Vec::new(),
-    };
+    let mut table = Table::new();
     let mut terms: Vec<Term> = p
         .terms()
         .map(|(m, c)| {
@@ -103,13 +107,7 @@ pub(crate) fn compact_mapped(p: &Poly, map: &dyn Fn(&AngleForm) -> AngleForm) ->
         })
         .collect();
     let mut pairings = Vec::new();
-    loop {
-        let (next, merged) = pair_pass(terms, &mut table, &mut pairings);
-        terms = next;
-        if !merged {
-            break;
-        }
-    }
+    terms = pair_all(terms, &mut table, &mut pairings);
     let order = factor_order(&table);
     let mut budget = 4_000usize;
     horner(&terms, &table, &order, &mut budget)
@@ -119,6 +117,17 @@ fn term_hash(t: &Term, table: &Table) -> u64 {
     t.factors.iter().fold(0u64, |h, (id, e)| {
         h.wrapping_add(table.hashes[*id as usize].wrapping_mul(*e as u64))
     })
+}
+
+/// Pairing passes until one merges nothing; each merge is recorded in `pairings`.
+fn pair_all(mut terms: Vec<Term>, table: &mut Table, pairings: &mut Vec<Pairing>) -> Vec<Term> {
+    loop {
+        let (next, merged) = pair_pass(terms, table, pairings);
+        terms = next;
+        if !merged {
+            return terms;
+        }
+    }
 }
 
 /// One pass of pairing: every term is merged at most once. Returns whether anything merged;
@@ -284,23 +293,12 @@ impl Pairing {
 /// once. Nothing when the expression is not a polynomial in numbers, symbols, sines and
 /// cosines, or its distribution passes `MAX_DISTRIBUTED` terms.
 pub(crate) fn pairings(e: &Expr) -> Vec<Pairing> {
-    let mut table = Table {
-        factors: Vec::new(),
-        ids: FxHashMap::default(),
-        hashes: Vec::new(),
-    };
-    let Some(mut terms) = distribute(e, &mut table) else {
+    let mut table = Table::new();
+    let Some(terms) = distribute(e, &mut table) else {
         return Vec::new();
     };
-    terms = collect_like(terms);
     let mut out = Vec::new();
-    loop {
-        let (next, merged) = pair_pass(terms, &mut table, &mut out);
-        terms = next;
-        if !merged {
-            break;
-        }
-    }
+    pair_all(collect_like(terms), &mut table, &mut out);
     let mut seen = std::collections::BTreeSet::new();
     out.retain(|p| seen.insert(p.clone()));
     out
