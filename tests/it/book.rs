@@ -4,6 +4,7 @@
 
 pub(crate) mod browser;
 mod config;
+mod devtools;
 mod hostile;
 mod site;
 

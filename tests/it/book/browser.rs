@@ -5,23 +5,18 @@
 //! phone (390 px) every figure's label is 11 px or more, every table cell is in view, formulas
 //! side by side wrap, and the Hindi is set in the shipped Devanagari font.
 //!
+//! Each test starts one Chromium and drives it over the DevTools protocol ([`super::devtools`]):
+//! the pages, the screenshots (light and dark, as `prefers-color-scheme`) and the print are
+//! taken in that one browser, which starts once instead of once a picture.
+//!
 //! Without Chromium the test says so and is skipped; with the environment variable `CI` set,
 //! a missing Chromium fails it (`.ci/run` installs Debian's `chromium`).
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
-use std::time::{Duration, Instant};
 
 use super::bundled;
+use super::devtools::Browser;
 use crate::common::require_or_skip;
-
-/// How long one Chromium run may take before the test gives up.
-/// A guard against a hung browser, not a speed limit (the whole book at every width takes
-/// about 25 s on an idle 2-core machine).
-const TIMEOUT: Duration = Duration::from_secs(300);
-
-/// One Chromium at a time: two at once on a 2-core machine starve each other's timers.
-static ONE_BROWSER: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
 /// Measures the page after the fonts are in, and appends the verdict as JSON in a `<pre>`.
 const PROBE: &str = r#"<script nonce="kx-probe">
@@ -109,23 +104,35 @@ const LAYOUT_HARNESS: &str = r##"<!DOCTYPE html>
   const out = { errors: [], measured: 0, scrolling: [], labels: 0, smallestLabel: Infinity, cells: 0, stacked: 0, sideBySide: 0, hindi: 0 };
   const fail = (m) => out.errors.push(m);
   const describe = (el) => `<${el.localName}${el.id ? "#" + el.id : ""}${el.className && typeof el.className === "string" ? "." + el.className.trim().split(/\s+/).join(".") : ""}>`;
-  for (const w of widths) for (const page of pages) {
-    const at = `${page} at ${w}px`;
+  // Each page is loaded once and measured at every width in turn: the frame's width is its
+  // viewport's, and the page is laid out again for each, its media queries with it.
+  for (const page of pages) {
+    const frame = document.createElement("iframe");
     try {
-      const frame = document.createElement("iframe");
-      frame.style.cssText = `width:${w}px;height:900px;border:0;display:block`;
+      frame.style.cssText = `width:${widths[0]}px;height:900px;border:0;display:block`;
       const loaded = new Promise((r) => (frame.onload = r));
       frame.src = page;
       document.body.appendChild(frame);
       await loaded;
+    } catch (e) {
+      fail(`${page}: probe: ${e}`);
+      frame.remove();
+      continue;
+    }
+    for (const w of widths) {
+    const at = `${page} at ${w}px`;
+    try {
+      frame.style.width = `${w}px`;
       const doc = frame.contentDocument, win = frame.contentWindow;
-      await doc.fonts.ready;
+      // Laid out at the width: a font the layout needs now (and did not before) starts loading.
+      void doc.documentElement.offsetWidth;
+      if (w === widths[0] || doc.fonts.status !== "loaded") await doc.fonts.ready;
       const root = doc.documentElement;
       // The page itself never scrolls sideways.
       if (root.clientWidth !== w) fail(`${at}: the viewport is ${root.clientWidth}px wide`);
       if (root.scrollWidth > root.clientWidth) fail(`${at}: the page scrolls sideways (${root.scrollWidth}px for ${root.clientWidth}px)`);
       const main = doc.querySelector("main");
-      if (!main) { fail(`${at}: no <main>`); frame.remove(); continue; }
+      if (!main) { fail(`${at}: no <main>`); continue; }
       // Nothing is wider than its box unless the box scrolls and shows it (the cue), or the
       // element sits inside such a box.
       for (const el of [main, ...main.querySelectorAll("*")]) {
@@ -203,10 +210,11 @@ const LAYOUT_HARNESS: &str = r##"<!DOCTYPE html>
         if (p && p.clientWidth > 900) fail(`${at}: prose lines are ${p.clientWidth}px long`);
       }
       out.measured += 1;
-      frame.remove();
     } catch (e) {
       fail(`${at}: probe: ${e}`);
     }
+    }
+    frame.remove();
   }
   const pre = document.createElement("pre");
   pre.id = "kx-probe";
@@ -229,83 +237,8 @@ pub(crate) fn chromium() -> Option<PathBuf> {
         .find(|p| p.is_file())
 }
 
-/// Runs Chromium headless on a page with a fresh profile; fails the test on a timeout.
-pub(super) fn chromium_run(exe: &Path, page: &Path, extra: &[String]) -> Output {
-    let _one = ONE_BROWSER.lock().unwrap_or_else(|e| e.into_inner());
-    let profile = tempfile::tempdir().expect("a profile folder");
-    let mut child = Command::new(exe)
-        .args([
-            "--headless",
-            "--no-sandbox",
-            "--disable-gpu",
-            "--disable-quic",
-            "--no-first-run",
-            "--disable-background-networking",
-            "--disable-component-update",
-            "--disable-sync",
-            "--hide-scrollbars",
-            "--enable-logging=stderr",
-            "--v=0",
-        ])
-        .arg(format!("--user-data-dir={}", profile.path().display()))
-        .args(extra)
-        .arg(format!("file://{}", page.display()))
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("Chromium starts");
-    // Both pipes are drained while Chromium runs: a dumped DOM or a log beyond the pipe's
-    // buffer (64 KiB) would otherwise block it for ever.
-    let drain = |pipe: Option<Box<dyn std::io::Read + Send>>| {
-        std::thread::spawn(move || {
-            use std::io::Read;
-            let mut bytes = Vec::new();
-            if let Some(mut p) = pipe {
-                let _ = p.read_to_end(&mut bytes);
-            }
-            bytes
-        })
-    };
-    let stdout = drain(child.stdout.take().map(|p| Box::new(p) as _));
-    let stderr = drain(child.stderr.take().map(|p| Box::new(p) as _));
-    let start = Instant::now();
-    let status = loop {
-        if let Some(status) = child.try_wait().expect("waitable") {
-            break status;
-        }
-        if start.elapsed() > TIMEOUT {
-            let _ = child.kill();
-            panic!(
-                "Chromium did not finish within {TIMEOUT:?} on {}",
-                page.display()
-            );
-        }
-        std::thread::sleep(Duration::from_millis(50));
-    };
-    let out = Output {
-        status,
-        stdout: stdout.join().expect("stdout read"),
-        stderr: stderr.join().expect("stderr read"),
-    };
-    assert!(
-        out.status.success(),
-        "Chromium failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    out
-}
-
-/// Console messages in Chromium's log: the site runs no script, so any is a problem.
-fn console_messages(stderr: &[u8]) -> Vec<String> {
-    String::from_utf8_lossy(stderr)
-        .lines()
-        .filter(|l| l.contains(":CONSOLE"))
-        .map(str::to_string)
-        .collect()
-}
-
-/// The probe's verdict on a page of the site.
-fn probe(exe: &Path, site: &Path, page: &str) -> serde_json::Value {
+/// The probe's verdict on a page of the site, opened in `browser` on a laptop's screen.
+fn probe(browser: &mut Browser, site: &Path, page: &str) -> serde_json::Value {
     let html = std::fs::read_to_string(site.join(page)).expect("the page");
     let copy = site.join(page.replace(".html", ".probe.html"));
     // The page runs no script (its Content-Security-Policy says so): the probe's copy lets
@@ -325,40 +258,26 @@ fn probe(exe: &Path, site: &Path, page: &str) -> serde_json::Value {
         html.replacen("</body>", &format!("{PROBE}</body>"), 1),
     )
     .expect("written");
-    let out = chromium_run(
-        exe,
-        &copy,
-        &[
-            "--window-size=1280,1600".into(),
-            "--virtual-time-budget=15000".into(),
-            "--dump-dom".into(),
-        ],
-    );
-    verdict(page, &out)
+    browser.open(&copy, 1280, 1600, false);
+    verdict(page, &browser.wait_for_text("kx-probe"))
 }
 
-/// The JSON a probe or the harness appended to the page, after checking the console is quiet.
-fn verdict(page: &str, out: &Output) -> serde_json::Value {
-    let console = console_messages(&out.stderr);
+/// The JSON a probe or the harness wrote into the page.
+fn verdict(page: &str, json: &str) -> serde_json::Value {
+    serde_json::from_str(json).unwrap_or_else(|e| panic!("{page}: {e}: {json}"))
+}
+
+/// Fails the test on console messages, which Chromium logged for any page it opened.
+fn assert_quiet(console: &[String]) {
     assert!(
         console.is_empty(),
-        "{page}: console messages:\n{}",
+        "console messages:\n{}",
         console.join("\n")
     );
-    let dom = String::from_utf8_lossy(&out.stdout);
-    let start = dom
-        .find("<pre id=\"kx-probe\">")
-        .unwrap_or_else(|| panic!("{page}: the probe did not run:\n{dom}"));
-    let json = &dom[start + 19..];
-    let json = json[..json.find("</pre>").expect("closed")]
-        .replace("&lt;", "<")
-        .replace("&gt;", ">")
-        .replace("&amp;", "&");
-    serde_json::from_str(&json).unwrap_or_else(|e| panic!("{page}: {e}: {json}"))
 }
 
 /// The layout of every page of the site at every width in [`WIDTHS`], measured by the harness.
-fn layout_report(exe: &Path, site: &Path) -> (usize, serde_json::Value) {
+fn layout_report(browser: &mut Browser, site: &Path) -> (usize, serde_json::Value) {
     let mut pages: Vec<String> = super::read_tree(site)
         .into_keys()
         .filter(|p| p.ends_with(".html") && !p.contains(".probe."))
@@ -373,17 +292,9 @@ fn layout_report(exe: &Path, site: &Path) -> (usize, serde_json::Value) {
             .replacen("MIN_LABEL_PX", &MIN_LABEL_PX.to_string(), 1),
     )
     .expect("written");
-    let out = chromium_run(
-        exe,
-        &harness,
-        &[
-            "--window-size=2000,1000".into(),
-            "--allow-file-access-from-files".into(),
-            "--virtual-time-budget=600000".into(),
-            "--dump-dom".into(),
-        ],
-    );
-    (pages.len(), verdict("the layout harness", &out))
+    browser.open(&harness, 2000, 1000, false);
+    let report = browser.wait_for_text("kx-probe");
+    (pages.len(), verdict("the layout harness", &report))
 }
 
 /// Screenshots a student would look at: the SCARA, PUMA and 2R inverse kinematics pages, light
@@ -414,7 +325,8 @@ fn chromium_lays_out_every_page_at_every_width() {
     bundled().write_to(&out);
     let site = out.join("html");
 
-    let (pages, report) = layout_report(&exe, &site);
+    let mut browser = Browser::launch(&exe, &["--allow-file-access-from-files"]);
+    let (pages, report) = layout_report(&mut browser, &site);
     assert_eq!(report["errors"], serde_json::json!([]), "{report:#}");
     assert_eq!(
         report["measured"].as_u64(),
@@ -458,21 +370,8 @@ fn chromium_lays_out_every_page_at_every_width() {
             for dark in [false, true] {
                 let scheme = if dark { "dark" } else { "light" };
                 let png = shots.join(format!("{name}-{width}-{scheme}.png"));
-                let _ = std::fs::remove_file(&png);
-                let mut args = vec![
-                    format!("--window-size={width},{height}"),
-                    format!("--screenshot={}", png.display()),
-                ];
-                if dark {
-                    args.push("--force-dark-mode".into());
-                }
-                let o = chromium_run(&exe, &site.join(page), &args);
-                let console = console_messages(&o.stderr);
-                assert!(
-                    console.is_empty(),
-                    "{page}: console messages:\n{}",
-                    console.join("\n")
-                );
+                browser.open(&site.join(page), width, height, dark);
+                browser.screenshot(&png);
                 let size = std::fs::metadata(&png).map(|m| m.len()).unwrap_or(0);
                 assert!(
                     size > 10_000,
@@ -482,6 +381,7 @@ fn chromium_lays_out_every_page_at_every_width() {
             }
         }
     }
+    assert_quiet(&browser.close());
     eprintln!("screenshots in {}", shots.display());
 }
 
@@ -501,27 +401,15 @@ fn chromium_typesets_the_book() {
 
     let shots = Path::new(env!("CARGO_TARGET_TMPDIR")).join("book-screenshots");
     std::fs::create_dir_all(&shots).unwrap();
+    let mut browser = Browser::launch(&exe, &[]);
     for (page, name, dark) in [
         ("index.html", "index", false),
         ("dh/scara.html", "scara", false),
         ("dh/scara.html", "scara-dark", true),
     ] {
         let png = shots.join(format!("{name}.png"));
-        let _ = std::fs::remove_file(&png);
-        let mut args = vec![
-            "--window-size=1280,1600".to_string(),
-            format!("--screenshot={}", png.display()),
-        ];
-        if dark {
-            args.push("--force-dark-mode".into());
-        }
-        let o = chromium_run(&exe, &site.join(page), &args);
-        let console = console_messages(&o.stderr);
-        assert!(
-            console.is_empty(),
-            "{page}: console messages:\n{}",
-            console.join("\n")
-        );
+        browser.open(&site.join(page), 1280, 1600, dark);
+        browser.screenshot(&png);
         let size = std::fs::metadata(&png).map(|m| m.len()).unwrap_or(0);
         assert!(
             size > 10_000,
@@ -531,7 +419,7 @@ fn chromium_typesets_the_book() {
     }
     eprintln!("screenshots in {}", shots.display());
 
-    let scara = probe(&exe, &site, "dh/scara.html");
+    let scara = probe(&mut browser, &site, "dh/scara.html");
     assert_eq!(
         scara["errors"],
         serde_json::json!([]),
@@ -545,7 +433,8 @@ fn chromium_typesets_the_book() {
         "{scara}"
     );
 
-    let index = probe(&exe, &site, "index.html");
+    let index = probe(&mut browser, &site, "index.html");
+    assert_quiet(&browser.close());
     assert_eq!(
         index["errors"],
         serde_json::json!([]),
@@ -584,16 +473,15 @@ fn the_formula_sheet_prints_on_at_most_six_a4_pages() {
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("book");
     bundled().write_to(&out);
-    let pdf = tmp.path().join("sheet.pdf");
-    chromium_run(
-        &exe,
+    let mut browser = Browser::launch(&exe, &[]);
+    browser.open(
         &out.join("html/reference/01-formula-sheet.html"),
-        &[
-            "--no-pdf-header-footer".to_string(),
-            format!("--print-to-pdf={}", pdf.display()),
-        ],
+        1280,
+        1600,
+        false,
     );
-    let bytes = std::fs::read(&pdf).expect("Chromium printed the page");
+    let bytes = browser.print_to_pdf();
+    assert_quiet(&browser.close());
     // A4 in points, as the print stylesheet asks (210 × 297 mm: 595.3 × 841.9).
     let text = String::from_utf8_lossy(&bytes);
     let a4 = text.match_indices("/MediaBox [0 0 ").all(|(at, m)| {

@@ -24,8 +24,9 @@ use std::time::Duration;
 
 use kinematex::render::svg::sanitise::sanitise;
 
-use super::browser::{CSP_META, chromium, chromium_run};
+use super::browser::{CSP_META, chromium};
 use super::build_into;
+use super::devtools::run_once;
 use crate::common::{require_or_skip, root};
 
 /// A loopback HTTP listener that notes the first line of every request and answers 404.
@@ -240,7 +241,7 @@ fn no_drawing_runs_a_script_or_loads_anything() {
         HARNESS.replacen("FRAMES", &serde_json::to_string(&frames).unwrap(), 1),
     )
     .unwrap();
-    let o = chromium_run(
+    let o = run_once(
         &exe,
         &harness,
         &[
