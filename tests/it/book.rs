@@ -83,15 +83,51 @@ impl Bundled {
     }
 }
 
-/// A copy of the bundled problems in a temporary folder, to break in a test.
+/// A small book of the bundled problems in a temporary folder, to break in a test of how a book
+/// is built: the bundled book's title, a short introduction, its chapters `matrices` and `dh`
+/// (their problems, lessons and drawings) and a practice chapter of one question, in their
+/// places in `book.toml`. It builds in a few hundredths of a second where the whole book takes
+/// more than a second, and a test that builds several times builds this.
 pub fn copy_problems() -> tempfile::TempDir {
     let dir = tempfile::tempdir().expect("a temporary folder");
     let src = root().join("problems");
     for (rel, bytes) in read_tree(&src) {
+        if !(rel.starts_with("matrices/") || rel.starts_with("dh/")) {
+            continue;
+        }
         let path = dir.path().join(&rel);
         std::fs::create_dir_all(path.parent().expect("a parent")).expect("created");
         std::fs::write(path, bytes).expect("written");
     }
+    let book = std::fs::read_to_string(src.join("book.toml")).expect("book.toml");
+    // The book's title and introduction, then the chapters kept.
+    let mut parts = book.split("\n[[chapter]]\n");
+    let mut small = parts.next().expect("the book's head").to_string();
+    for chapter in parts {
+        let kept = [
+            "folder = \"matrices\"",
+            "folder = \"dh\"",
+            "folder = \"practice\"",
+        ];
+        if kept.iter().any(|k| chapter.starts_with(k)) {
+            let chapter = match chapter.find("practice = {") {
+                Some(at) => format!(
+                    "{}practice = {{ seed = 1, questions = 1, topics = [\"matrix-product\"] }}\n",
+                    &chapter[..at]
+                ),
+                None => chapter.to_string(),
+            };
+            small.push_str("\n[[chapter]]\n");
+            small.push_str(&chapter);
+        }
+    }
+    assert_eq!(small.matches("[[chapter]]").count(), 3, "{small}");
+    std::fs::write(dir.path().join("book.toml"), small).expect("written");
+    std::fs::write(
+        dir.path().join("introduction.md"),
+        "# Introduction\n\nSome of the bundled problems.\n",
+    )
+    .expect("written");
     dir
 }
 

@@ -291,7 +291,8 @@ fn a_closed_pipe_ends_quietly_and_a_full_disk_is_an_error() {
 fn parallel_builds_into_one_folder_all_succeed() {
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("book");
-    let problems = root().join("problems");
+    let small = copy_problems();
+    let problems = small.path().to_path_buf();
     let children: Vec<_> = (0..3)
         .map(|_| {
             Command::new(env!("CARGO_BIN_EXE_kinematex"))
@@ -324,7 +325,8 @@ fn only_a_marked_book_is_replaced() {
     std::fs::create_dir(&out).unwrap();
     // A folder that merely looks like a book is not one kinematex wrote.
     std::fs::write(out.join("SUMMARY.md"), "# Mine\n").unwrap();
-    let o = build(&root().join("problems"), &out, &[]);
+    let problems = copy_problems();
+    let o = build(problems.path(), &out, &[]);
     assert_eq!(o.status.code(), Some(2));
     assert!(
         stderr(&o).contains("no .kinematex-book file"),
@@ -333,10 +335,10 @@ fn only_a_marked_book_is_replaced() {
     );
     assert_eq!(read_tree(&out).len(), 1);
     std::fs::remove_file(out.join("SUMMARY.md")).unwrap();
-    assert!(build(&root().join("problems"), &out, &[]).status.success());
+    assert!(build(problems.path(), &out, &[]).status.success());
     assert!(out.join(".kinematex-book").is_file());
     // Now marked: replaced by the next build.
-    assert!(build(&root().join("problems"), &out, &[]).status.success());
+    assert!(build(problems.path(), &out, &[]).status.success());
 }
 
 /// A copy of the SCARA with this statement (a TOML literal string).
