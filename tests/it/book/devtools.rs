@@ -4,6 +4,12 @@
 //! that. The protocol's messages are JSON, each ended by a NUL byte, read by Chromium from its
 //! file descriptor 3 and written to its 4 (`--remote-debugging-pipe`); a shell started with
 //! `3<&0 4>&1` gives it this process's pipes there.
+//!
+//! Browsers of different tests run side by side: what a test measures waits for what it
+//! depends on (a page's load event, its fonts, its own script), never for a length of time,
+//! so a busy machine makes it slower, not wrong. (The one run with a virtual time budget,
+//! the hostile drawings' harness, waits on virtual time, which a busy machine does not
+//! shorten.)
 
 use std::io::{BufRead, BufReader, Write};
 use std::path::Path;
@@ -18,9 +24,6 @@ use serde_json::{Value, json};
 /// How long one step (a page to load, a script to answer, a picture to be taken) may take
 /// before the test gives up: a guard against a hung browser, not a speed limit.
 const TIMEOUT: Duration = Duration::from_secs(300);
-
-/// One Chromium at a time: two at once on a 2-core machine starve each other's timers.
-static ONE_BROWSER: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
 /// The flags every run has: headless, no sandbox (CI runs as root), nothing fetched from the
 /// network, no first-run pages, and the log (console messages among it) on standard error.
@@ -49,13 +52,11 @@ pub(crate) struct Browser {
     session: String,
     next: u64,
     _profile: tempfile::TempDir,
-    _one: std::sync::MutexGuard<'static, ()>,
 }
 
 impl Browser {
     /// Starts Chromium with a fresh profile and `extra` flags, and opens a blank page.
     pub(crate) fn launch(exe: &Path, extra: &[&str]) -> Browser {
-        let one = ONE_BROWSER.lock().unwrap_or_else(|e| e.into_inner());
         let profile = tempfile::tempdir().expect("a profile folder");
         let mut child = Command::new("sh")
             .arg("-c")
@@ -104,7 +105,6 @@ impl Browser {
             session: String::new(),
             next: 0,
             _profile: profile,
-            _one: one,
         };
         let target = browser.call_browser("Target.createTarget", json!({"url": "about:blank"}));
         let target = target["targetId"].clone();
@@ -303,7 +303,6 @@ impl Browser {
 /// Runs Chromium once on a page with a fresh profile, `extra` flags saying what to do with it
 /// (as `--dump-dom`); fails the test on a timeout.
 pub(crate) fn run_once(exe: &Path, page: &Path, extra: &[String]) -> Output {
-    let _one = ONE_BROWSER.lock().unwrap_or_else(|e| e.into_inner());
     let profile = tempfile::tempdir().expect("a profile folder");
     let mut child = Command::new(exe)
         .args(FLAGS)
