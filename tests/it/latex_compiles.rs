@@ -176,7 +176,8 @@ fn overfull(log: &str) -> Vec<(f64, String)> {
         .collect()
 }
 
-/// The book as LuaLaTeX prints it: it compiles (twice, for its contents), no box is more than
+/// The book as LuaLaTeX prints it: it compiles (once, with the contents a first pass
+/// collected), no box is more than
 /// 20 pt too wide, no character is missing from the fonts or printed as its code point
 /// (`[U+…]`), no Hindi as the note pdflatex prints, and the notes' Devanagari is in the PDF's
 /// text as the book writes it.
@@ -189,10 +190,20 @@ fn the_book_prints_with_lualatex() {
     let tmp = tempfile::tempdir().unwrap();
     let book = std::fs::read_to_string(root().join("book/latex/book.tex")).expect("the book");
     std::fs::write(tmp.path().join("book.tex"), &book).unwrap();
-    for pass in 1..=2 {
-        if let Err(e) = compile(&exe, tmp.path(), "book") {
-            panic!("LuaLaTeX failed on book/latex/book.tex, pass {pass}: {e}");
-        }
+    // The table of contents a first pass collects, from pdflatex (a quarter of LuaLaTeX's
+    // time), so that one pass of LuaLaTeX prints the whole book, its contents too; without
+    // pdflatex, LuaLaTeX runs twice.
+    let first = match pdflatex() {
+        Some(pdf) => compile(&pdf, tmp.path(), "book").map(|()| "pdflatex"),
+        None => compile(&exe, tmp.path(), "book").map(|()| "LuaLaTeX"),
+    };
+    if let Err(e) = first {
+        panic!("the first pass failed on book/latex/book.tex: {e}");
+    }
+    let toc = std::fs::read_to_string(tmp.path().join("book.toc")).expect("the contents");
+    assert!(toc.contains("\\contentsline"), "no contents collected");
+    if let Err(e) = compile(&exe, tmp.path(), "book") {
+        panic!("LuaLaTeX failed on book/latex/book.tex: {e}");
     }
     let log = std::fs::read_to_string(tmp.path().join("book.log")).unwrap();
     let wide = overfull(&log);
