@@ -1,5 +1,9 @@
 //! The integration tests, one binary: each module is one feature. See tests/README.md.
 
+/// A faster allocator for the algebra the tests run in this process (see Cargo.toml).
+#[global_allocator]
+static ALLOC: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
 mod angles;
 mod arithmetic;
 mod base_tool;
