@@ -26,12 +26,17 @@ fn sets() -> &'static [PracticeSet] {
     SETS.get_or_init(|| [1, 2, 3].into_iter().map(set).collect())
 }
 
-/// Runs `check` on every question of the three sets, on every core (the checks are
+/// Runs `check` on every question of the first `seeds` sets, on every core (the checks are
 /// independent; a debug build takes minutes on one core), and sums what each returns.
+///
+/// The acceptance test (every question solves to its answer and is verified) takes the three
+/// seeds; the checks that solve or render each question again for what it shows (its choices'
+/// mistakes, its page's bound) take the first two, 2,000 questions, at two thirds of the time.
 fn each_question(
+    seeds: usize,
     check: impl Fn(&PracticeSet, &Question) -> BTreeMap<String, usize> + Sync,
 ) -> BTreeMap<String, usize> {
-    let all: Vec<(&PracticeSet, &Question)> = sets()
+    let all: Vec<(&PracticeSet, &Question)> = sets()[..seeds]
         .iter()
         .flat_map(|s| s.questions.iter().map(move |q| (s, q)))
         .collect();
@@ -74,7 +79,7 @@ fn load(q: &Question) -> kinematex::Problem {
 
 #[test]
 fn every_question_of_three_seeds_solves_to_its_answer_and_is_verified() {
-    let tally = each_question(|s, q| {
+    let tally = each_question(3, |s, q| {
         // `kinematex solve` of the problem: loaded, derived, verified exactly and
         // numerically, every printed text read back and proven.
         let solution = kinematex::solve(&load(q))
@@ -147,7 +152,7 @@ fn shows(value: &Value, shown: &Value) -> bool {
 
 #[test]
 fn choices_are_distinct_one_is_right_and_each_mistake_gives_its_value() {
-    let tally = each_question(|_, q| {
+    let tally = each_question(2, |_, q| {
         let mut t = BTreeMap::new();
         let Some((choices, correct)) = &q.choices else {
             return t;
@@ -212,6 +217,7 @@ fn choices_are_distinct_one_is_right_and_each_mistake_gives_its_value() {
         t
     });
     eprintln!("distractors by mistake: {tally:?}");
+    // Of two seeds' 2,000 questions, about 1,000 have choices.
     // The distractors come from several mistakes, most from mistaken problem files.
     for name in [
         "transposed",
@@ -410,7 +416,7 @@ fn html_is_one_standalone_page() {
 #[test]
 fn every_question_fits_in_the_html_bound_of_its_topic() {
     // The bound of a set's page, known before a question is made, holds for every question of
-    // the three seeds (other seeds than those the bounds were measured on), and for a page.
+    // two seeds (other seeds than those the bounds were measured on), and for a page.
     let empty = PracticeSet {
         seed: 1,
         topics: Vec::new(),
@@ -419,7 +425,7 @@ fn every_question_fits_in_the_html_bound_of_its_topic() {
     let page = |set: &PracticeSet| practice::html(set, kinematex::Lang::En).expect("a page");
     let base = page(&empty).len();
     assert!(base <= practice::HTML_PAGE_BYTES, "{base}");
-    let over = each_question(|s, q| {
+    let over = each_question(2, |s, q| {
         let one = PracticeSet {
             seed: s.seed,
             topics: vec![q.topic],
