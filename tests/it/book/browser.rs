@@ -109,7 +109,8 @@ const LAYOUT_HARNESS: &str = r##"<!DOCTYPE html>
   for (const page of pages) {
     const frame = document.createElement("iframe");
     try {
-      frame.style.cssText = `width:${widths[0]}px;height:900px;border:0;display:block`;
+      // Out of the harness's view: laid out and measured, never painted.
+      frame.style.cssText = `width:${widths[0]}px;height:900px;border:0;display:block;position:absolute;left:-30000px;top:0`;
       const loaded = new Promise((r) => (frame.onload = r));
       frame.src = page;
       document.body.appendChild(frame);
@@ -134,8 +135,10 @@ const LAYOUT_HARNESS: &str = r##"<!DOCTYPE html>
       const main = doc.querySelector("main");
       if (!main) { fail(`${at}: no <main>`); continue; }
       // Nothing is wider than its box unless the box scrolls and shows it (the cue), or the
-      // element sits inside such a box.
-      for (const el of [main, ...main.querySelectorAll("*")]) {
+      // element sits inside such a box. What sits inside a box is fine whatever its width, so
+      // only the rest is measured: the elements outside every box, and the boxes themselves.
+      const measured = [main, ...main.querySelectorAll(":not(.scroll *), .scroll .scroll")];
+      for (const el of measured) {
         if (el.clientWidth === 0 || el.scrollWidth <= el.clientWidth + 1) continue;
         const box = el.closest(".scroll");
         if (box === el) {
