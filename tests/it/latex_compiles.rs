@@ -4,6 +4,12 @@
 //! line more than 20 pt too wide, no character printed as its code point or left out, the Hindi
 //! in Devanagari.
 //!
+//! The pages that share a preamble (all the bundled ones) are compiled as one document a core,
+//! each body in a group of its own from a new page, so that pdflatex loads its format twice
+//! rather than a hundred times; a page whose body defines anything is compiled alone, and a
+//! document that fails is compiled again page by page, each as its own file, to name the page.
+//! The book's first pdflatex pass is run once, for both tests.
+//!
 //! Without pdflatex (LuaLaTeX) the test says so and is skipped; with the environment variable
 //! `CI` set, a missing engine fails it (CI installs them: see `.ci/run`).
 
@@ -80,6 +86,124 @@ fn bundled_pages() -> Vec<String> {
     pages
 }
 
+/// A page's `solve --format latex --standalone`: its preamble (to `\begin{document}`) and its
+/// body (to `\end{document}`).
+struct Standalone {
+    page: String,
+    tex: String,
+    body_at: usize,
+    body_end: usize,
+}
+
+impl Standalone {
+    fn of(page: &str) -> Standalone {
+        let o = run(&["solve", "--format", "latex", "--standalone", page]);
+        let tex = String::from_utf8(o.stdout).expect("UTF-8");
+        let begin = "\\begin{document}";
+        let (at, end) = (tex.find(begin), tex.rfind("\\end{document}"));
+        assert!(
+            tex.starts_with("\\documentclass")
+                && at.is_some()
+                && end.is_some_and(|e| tex[e..].trim_end() == "\\end{document}"),
+            "{page}: not a whole document (status {:?}): {}",
+            o.status.code(),
+            String::from_utf8_lossy(&o.stderr)
+        );
+        Standalone {
+            page: page.to_string(),
+            body_at: at.unwrap() + begin.len(),
+            body_end: end.unwrap(),
+            tex,
+        }
+    }
+
+    fn preamble(&self) -> &str {
+        &self.tex[..self.body_at]
+    }
+
+    fn body(&self) -> &str {
+        &self.tex[self.body_at..self.body_end]
+    }
+
+    /// Whether the body defines or sets anything a group would not keep to itself (or that
+    /// another page could use): such a page is compiled alone.
+    fn defines(&self) -> bool {
+        let body = self.body();
+        [
+            "\\def",
+            "\\gdef",
+            "\\edef",
+            "\\xdef",
+            "\\let",
+            "\\global",
+            "\\new",
+            "\\renew",
+            "\\provide",
+            "\\DeclareRobustCommand",
+            "\\setcounter",
+            "\\addtocounter",
+            "\\stepcounter",
+            "\\catcode",
+            "\\makeat",
+            "\\usepackage",
+            "\\begin{document}",
+        ]
+        .iter()
+        .any(|d| body.contains(d))
+    }
+}
+
+/// Compiles the pages, which share one preamble, in `dir` as one document named `name`: each
+/// body in a group of its own, from a new page. Where that fails, each page is compiled alone,
+/// as its file is, to name the pages that fail. What pdflatex said of each failing page.
+fn compile_together(exe: &Path, dir: &Path, name: &str, pages: &[&Standalone]) -> Vec<String> {
+    let mut tex = pages[0].preamble().to_string();
+    for p in pages {
+        assert_eq!(p.preamble(), pages[0].preamble(), "{}", p.page);
+        tex.push_str(&format!(
+            "\n% {}\n\\begingroup{}\\endgroup\n\\clearpage\n",
+            p.page,
+            p.body()
+        ));
+    }
+    tex.push_str("\\end{document}\n");
+    std::fs::write(dir.join(format!("{name}.tex")), tex).unwrap();
+    if compile(exe, dir, name).is_ok() {
+        return Vec::new();
+    }
+    (pages.iter().enumerate())
+        .filter_map(|(k, p)| {
+            let alone = format!("{name}-{k:02}");
+            std::fs::write(dir.join(format!("{alone}.tex")), &p.tex).unwrap();
+            let failed = compile(exe, dir, &alone).err();
+            failed.map(|e| format!("{} ({e})", p.page))
+        })
+        .collect()
+}
+
+/// The first pdflatex pass on `book/latex/book.tex`, run once for the tests that need it, in a
+/// folder of its own: the book, its `.aux` and its `.toc` (the contents the next pass prints),
+/// or what pdflatex said.
+fn first_book_pass(exe: &Path) -> Result<&'static Path, String> {
+    static PASS: std::sync::OnceLock<(tempfile::TempDir, Result<(), String>)> =
+        std::sync::OnceLock::new();
+    let (dir, done) = PASS.get_or_init(|| {
+        let dir = tempfile::tempdir().unwrap();
+        let book = std::fs::read(root().join("book/latex/book.tex")).expect("book/latex/book.tex");
+        std::fs::write(dir.path().join("book.tex"), book).unwrap();
+        let done = compile(exe, dir.path(), "book");
+        (dir, done)
+    });
+    done.clone().map(|()| dir.path())
+}
+
+/// A copy of the first pass's book, `.aux` and `.toc` in `to`, for the next pass there.
+fn after_first_pass(first: &Path, to: &Path) {
+    for file in ["book.tex", "book.aux", "book.toc"] {
+        std::fs::copy(first.join(file), to.join(file)).unwrap_or_else(|e| panic!("{file}: {e}"));
+    }
+}
+
 #[test]
 fn every_page_and_the_book_compile_with_pdflatex() {
     let Some(exe) = pdflatex() else {
@@ -92,10 +216,10 @@ fn every_page_and_the_book_compile_with_pdflatex() {
     let tmp = tempfile::tempdir().unwrap();
     let pages = bundled_pages();
     assert!(pages.len() > 50, "only {} bundled pages", pages.len());
-    // Each page alone, on every core: (page, its index, what pdflatex said if it failed).
+    // Each page's standalone LaTeX, on every core.
     let next = std::sync::atomic::AtomicUsize::new(0);
     let workers = std::thread::available_parallelism().map_or(2, |n| n.get());
-    let mut compiled: Vec<(usize, Option<String>)> = std::thread::scope(|scope| {
+    let mut made: Vec<(usize, Standalone)> = std::thread::scope(|scope| {
         let handles: Vec<_> = (0..workers)
             .map(|_| {
                 scope.spawn(|| {
@@ -105,19 +229,7 @@ fn every_page_and_the_book_compile_with_pdflatex() {
                         let Some(page) = pages.get(i) else {
                             return done;
                         };
-                        let o = run(&["solve", "--format", "latex", "--standalone", page]);
-                        let tex = String::from_utf8(o.stdout).expect("UTF-8");
-                        assert!(
-                            tex.starts_with("\\documentclass")
-                                && tex.trim_end().ends_with("\\end{document}"),
-                            "{page}: not a whole document (status {:?}): {}",
-                            o.status.code(),
-                            String::from_utf8_lossy(&o.stderr)
-                        );
-                        let name = format!("page-{i:02}");
-                        std::fs::write(tmp.path().join(format!("{name}.tex")), tex).unwrap();
-                        let failed = compile(&exe, tmp.path(), &name).err();
-                        done.push((i, failed.map(|e| format!("{page} ({e})"))));
+                        done.push((i, Standalone::of(page)));
                     }
                 })
             })
@@ -126,9 +238,44 @@ fn every_page_and_the_book_compile_with_pdflatex() {
             .flat_map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
             .collect()
     });
-    compiled.sort();
-    assert_eq!(compiled.len(), pages.len());
-    let mut failed: Vec<String> = compiled.into_iter().filter_map(|(_, f)| f).collect();
+    made.sort_by_key(|(i, _)| *i);
+    assert_eq!(made.len(), pages.len());
+    // The pages of one preamble (the bundled pages have one) compile as one document a core:
+    // pdflatex loads its format once a document, a good half of its time on a page, where
+    // each page alone would load it a hundred times. A body that compiles among the others,
+    // in a group of its own, compiles alone, after the same preamble.
+    // A page whose body defines anything is compiled alone.
+    let mut by_preamble: std::collections::BTreeMap<&str, Vec<&Standalone>> = Default::default();
+    let mut batches: Vec<Vec<&Standalone>> = Vec::new();
+    for (_, s) in &made {
+        if s.defines() {
+            batches.push(vec![s]);
+        } else {
+            by_preamble.entry(s.preamble()).or_default().push(s);
+        }
+    }
+    let alone = batches.len();
+    for same in by_preamble.values() {
+        let size = same.len().div_ceil(workers);
+        batches.extend(same.chunks(size).map(<[&Standalone]>::to_vec));
+    }
+    eprintln!(
+        "{} pages: {} alone, the rest in {} documents",
+        pages.len(),
+        alone,
+        batches.len() - alone
+    );
+    let mut failed: Vec<String> = std::thread::scope(|scope| {
+        let handles: Vec<_> = (batches.iter().enumerate())
+            .map(|(b, batch)| {
+                let (exe, dir) = (&exe, tmp.path());
+                scope.spawn(move || compile_together(exe, dir, &format!("pages-{b}"), batch))
+            })
+            .collect();
+        (handles.into_iter())
+            .flat_map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
+            .collect()
+    });
     let lessons = pages.iter().filter(|p| p.ends_with(".md")).count();
     let problems = pages.len() - lessons;
     assert!(
@@ -137,12 +284,13 @@ fn every_page_and_the_book_compile_with_pdflatex() {
     );
 
     // The whole book, twice: the second run writes the table of contents the first collected.
-    let book = std::fs::read(root().join("book/latex/book.tex")).expect("book/latex/book.tex");
-    std::fs::write(tmp.path().join("book.tex"), book).unwrap();
-    for pass in 1..=2 {
-        if let Err(e) = compile(&exe, tmp.path(), "book") {
-            failed.push(format!("book/latex/book.tex, pass {pass} ({e})"));
-            break;
+    match first_book_pass(&exe) {
+        Err(e) => failed.push(format!("book/latex/book.tex, pass 1 ({e})")),
+        Ok(first) => {
+            after_first_pass(first, tmp.path());
+            if let Err(e) = compile(&exe, tmp.path(), "book") {
+                failed.push(format!("book/latex/book.tex, pass 2 ({e})"));
+            }
         }
     }
     assert!(
@@ -189,13 +337,15 @@ fn the_book_prints_with_lualatex() {
     };
     let tmp = tempfile::tempdir().unwrap();
     let book = std::fs::read_to_string(root().join("book/latex/book.tex")).expect("the book");
-    std::fs::write(tmp.path().join("book.tex"), &book).unwrap();
     // The table of contents a first pass collects, from pdflatex (a quarter of LuaLaTeX's
-    // time), so that one pass of LuaLaTeX prints the whole book, its contents too; without
-    // pdflatex, LuaLaTeX runs twice.
+    // time, and the pdflatex test's first pass too), so that one pass of LuaLaTeX prints the
+    // whole book, its contents too; without pdflatex, LuaLaTeX runs twice.
     let first = match pdflatex() {
-        Some(pdf) => compile(&pdf, tmp.path(), "book").map(|()| "pdflatex"),
-        None => compile(&exe, tmp.path(), "book").map(|()| "LuaLaTeX"),
+        Some(pdf) => first_book_pass(&pdf).map(|first| after_first_pass(first, tmp.path())),
+        None => {
+            std::fs::write(tmp.path().join("book.tex"), &book).unwrap();
+            compile(&exe, tmp.path(), "book")
+        }
     };
     if let Err(e) = first {
         panic!("the first pass failed on book/latex/book.tex: {e}");
