@@ -194,15 +194,7 @@ impl Browser {
     /// Opens `page` in a viewport `width` × `height` CSS pixels wide, light or dark, and waits
     /// until it and its fonts are loaded.
     pub(crate) fn open(&mut self, page: &Path, width: u32, height: u32, dark: bool) {
-        self.call(
-            "Emulation.setDeviceMetricsOverride",
-            json!({"width": width, "height": height, "deviceScaleFactor": 1, "mobile": false}),
-        );
-        let scheme = if dark { "dark" } else { "light" };
-        self.call(
-            "Emulation.setEmulatedMedia",
-            json!({"features": [{"name": "prefers-color-scheme", "value": scheme}]}),
-        );
+        self.emulate(width, height, dark);
         self.events.clear();
         let url = format!("file://{}", page.display());
         let nav = self.call("Page.navigate", json!({"url": url}));
@@ -213,6 +205,26 @@ impl Browser {
         );
         self.wait_event("Page.loadEventFired");
         self.eval("document.fonts.ready.then(() => true)");
+    }
+
+    /// Shows the open page in a viewport `width` × `height` CSS pixels wide, light or dark,
+    /// as a page opened so would be shown: laid out again, its media queries and fonts with it.
+    pub(crate) fn show_as(&mut self, width: u32, height: u32, dark: bool) {
+        self.emulate(width, height, dark);
+        self.eval("document.fonts.ready.then(() => true)");
+    }
+
+    /// The viewport's size and colour scheme, for the open page and the next.
+    fn emulate(&mut self, width: u32, height: u32, dark: bool) {
+        self.call(
+            "Emulation.setDeviceMetricsOverride",
+            json!({"width": width, "height": height, "deviceScaleFactor": 1, "mobile": false}),
+        );
+        let scheme = if dark { "dark" } else { "light" };
+        self.call(
+            "Emulation.setEmulatedMedia",
+            json!({"features": [{"name": "prefers-color-scheme", "value": scheme}]}),
+        );
     }
 
     /// The value of a script run in the page (a promise is awaited); fails the test if it
@@ -242,12 +254,22 @@ impl Browser {
             .to_string()
     }
 
-    /// A picture of the viewport, as PNG, written to `png`.
+    /// A picture of the viewport, as PNG (encoded for speed rather than size), written to
+    /// `png`; fails the test on a picture too small to show a page.
     pub(crate) fn screenshot(&mut self, png: &Path) {
-        let r = self.call("Page.captureScreenshot", json!({"format": "png"}));
+        let r = self.call(
+            "Page.captureScreenshot",
+            json!({"format": "png", "optimizeForSpeed": true}),
+        );
         let bytes = base64::engine::general_purpose::STANDARD
             .decode(r["data"].as_str().expect("the picture"))
             .expect("base64");
+        assert!(
+            bytes.len() > 10_000,
+            "{}: no screenshot ({} bytes)",
+            png.display(),
+            bytes.len()
+        );
         std::fs::write(png, bytes).expect("the picture written");
     }
 
