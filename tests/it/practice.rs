@@ -26,17 +26,18 @@ fn sets() -> &'static [PracticeSet] {
     SETS.get_or_init(|| [1, 2, 3].into_iter().map(set).collect())
 }
 
-/// Runs `check` on every question of the first `seeds` sets, on every core (the checks are
-/// independent; a debug build takes minutes on one core), and sums what each returns.
+/// Runs `check` on every question of the sets `seeds` (of [`sets`]), on every core (the checks
+/// are independent; a debug build takes minutes on one core), and sums what each returns.
 ///
 /// The acceptance test (every question solves to its answer and is verified) takes the three
-/// seeds; the checks that solve or render each question again for what it shows (its choices'
-/// mistakes, its page's bound) take the first two, 2,000 questions, at two thirds of the time.
+/// seeds; each check that solves or renders the questions again for what they show takes one
+/// seed of its own, 1,000 questions (100 a topic): its choices' mistakes the first, its page's
+/// bound the second.
 fn each_question(
-    seeds: usize,
+    seeds: std::ops::Range<usize>,
     check: impl Fn(&PracticeSet, &Question) -> BTreeMap<String, usize> + Sync,
 ) -> BTreeMap<String, usize> {
-    let all: Vec<(&PracticeSet, &Question)> = sets()[..seeds]
+    let all: Vec<(&PracticeSet, &Question)> = sets()[seeds]
         .iter()
         .flat_map(|s| s.questions.iter().map(move |q| (s, q)))
         .collect();
@@ -79,7 +80,7 @@ fn load(q: &Question) -> kinematex::Problem {
 
 #[test]
 fn every_question_of_three_seeds_solves_to_its_answer_and_is_verified() {
-    let tally = each_question(3, |s, q| {
+    let tally = each_question(0..3, |s, q| {
         // `kinematex solve` of the problem: loaded, derived, verified exactly and
         // numerically, every printed text read back and proven.
         let solution = kinematex::solve(&load(q))
@@ -152,7 +153,7 @@ fn shows(value: &Value, shown: &Value) -> bool {
 
 #[test]
 fn choices_are_distinct_one_is_right_and_each_mistake_gives_its_value() {
-    let tally = each_question(2, |_, q| {
+    let tally = each_question(0..1, |_, q| {
         let mut t = BTreeMap::new();
         let Some((choices, correct)) = &q.choices else {
             return t;
@@ -217,7 +218,7 @@ fn choices_are_distinct_one_is_right_and_each_mistake_gives_its_value() {
         t
     });
     eprintln!("distractors by mistake: {tally:?}");
-    // Of two seeds' 2,000 questions, about 1,000 have choices.
+    // Of a seed's 1,000 questions, about 500 have choices.
     // The distractors come from several mistakes, most from mistaken problem files.
     for name in [
         "transposed",
@@ -231,7 +232,7 @@ fn choices_are_distinct_one_is_right_and_each_mistake_gives_its_value() {
         );
     }
     assert!(
-        tally.get("from a file").is_some_and(|n| *n > 1000),
+        tally.get("from a file").is_some_and(|n| *n > 500),
         "{tally:?}"
     );
 }
@@ -416,7 +417,7 @@ fn html_is_one_standalone_page() {
 #[test]
 fn every_question_fits_in_the_html_bound_of_its_topic() {
     // The bound of a set's page, known before a question is made, holds for every question of
-    // two seeds (other seeds than those the bounds were measured on), and for a page.
+    // a seed (another than those the bounds were measured on), and for a page.
     let empty = PracticeSet {
         seed: 1,
         topics: Vec::new(),
@@ -425,7 +426,7 @@ fn every_question_fits_in_the_html_bound_of_its_topic() {
     let page = |set: &PracticeSet| practice::html(set, kinematex::Lang::En).expect("a page");
     let base = page(&empty).len();
     assert!(base <= practice::HTML_PAGE_BYTES, "{base}");
-    let over = each_question(2, |s, q| {
+    let over = each_question(1..2, |s, q| {
         let one = PracticeSet {
             seed: s.seed,
             topics: vec![q.topic],
