@@ -181,27 +181,38 @@ fn compile_together(exe: &Path, dir: &Path, name: &str, pages: &[&Standalone]) -
         .collect()
 }
 
-/// The first pdflatex pass on `book/latex/book.tex`, run once for the tests that need it, in a
-/// folder of its own: the book, its `.aux` and its `.toc` (the contents the next pass prints),
-/// or what pdflatex said.
-fn first_book_pass(exe: &Path) -> Result<&'static Path, String> {
-    static PASS: std::sync::OnceLock<(tempfile::TempDir, Result<(), String>)> =
-        std::sync::OnceLock::new();
-    let (dir, done) = PASS.get_or_init(|| {
+/// What the first pdflatex pass on `book/latex/book.tex` wrote for the next: its `.aux` and its
+/// `.toc` (the contents the next pass prints).
+struct FirstPass {
+    aux: Vec<u8>,
+    toc: Vec<u8>,
+}
+
+/// The first pdflatex pass on the book, run once for the tests that need it (in a folder of its
+/// own, removed after), or what pdflatex said.
+fn first_book_pass(exe: &Path) -> Result<&'static FirstPass, String> {
+    static PASS: std::sync::OnceLock<Result<FirstPass, String>> = std::sync::OnceLock::new();
+    let pass = PASS.get_or_init(|| {
         let dir = tempfile::tempdir().unwrap();
         let book = std::fs::read(root().join("book/latex/book.tex")).expect("book/latex/book.tex");
         std::fs::write(dir.path().join("book.tex"), book).unwrap();
-        let done = compile(exe, dir.path(), "book");
-        (dir, done)
+        compile(exe, dir.path(), "book")?;
+        let read =
+            |f: &str| std::fs::read(dir.path().join(f)).unwrap_or_else(|e| panic!("{f}: {e}"));
+        Ok(FirstPass {
+            aux: read("book.aux"),
+            toc: read("book.toc"),
+        })
     });
-    done.clone().map(|()| dir.path())
+    pass.as_ref().map_err(String::clone)
 }
 
-/// A copy of the first pass's book, `.aux` and `.toc` in `to`, for the next pass there.
-fn after_first_pass(first: &Path, to: &Path) {
-    for file in ["book.tex", "book.aux", "book.toc"] {
-        std::fs::copy(first.join(file), to.join(file)).unwrap_or_else(|e| panic!("{file}: {e}"));
-    }
+/// The book in `to`, with what its first pass wrote, for the next pass there.
+fn after_first_pass(first: &FirstPass, to: &Path) {
+    let book = std::fs::read(root().join("book/latex/book.tex")).expect("book/latex/book.tex");
+    std::fs::write(to.join("book.tex"), book).unwrap();
+    std::fs::write(to.join("book.aux"), &first.aux).unwrap();
+    std::fs::write(to.join("book.toc"), &first.toc).unwrap();
 }
 
 #[test]
