@@ -273,19 +273,7 @@ fn joint_vector(rng: &mut Sampler, names: &[String]) -> Vec<f64> {
 fn every_covered_arm_solves_200_random_poses_completely() {
     // The arms are independent: each core takes the next arm (the test is the longest of the
     // suite, and alone on one core it would be the last to finish).
-    let next = std::sync::atomic::AtomicUsize::new(0);
-    let workers = std::thread::available_parallelism().map_or(2, |n| n.get());
-    std::thread::scope(|scope| {
-        for _ in 0..workers.min(ARMS.len()) {
-            scope.spawn(|| {
-                while let Some(arm) =
-                    ARMS.get(next.fetch_add(1, std::sync::atomic::Ordering::Relaxed))
-                {
-                    every_pose_of(arm);
-                }
-            });
-        }
-    });
+    crate::common::on_every_core(ARMS, every_pose_of);
 }
 
 /// 200 random poses of one arm, solved completely (see the test above).

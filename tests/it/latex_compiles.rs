@@ -17,7 +17,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use crate::book::read_tree;
-use crate::common::{require_or_skip, root, run};
+use crate::common::{on_every_core, require_or_skip, root, run};
 
 /// pdflatex, if installed.
 pub(crate) fn pdflatex() -> Option<PathBuf> {
@@ -228,37 +228,15 @@ fn every_page_and_the_book_compile_with_pdflatex() {
     let pages = bundled_pages();
     assert!(pages.len() > 50, "only {} bundled pages", pages.len());
     // Each page's standalone LaTeX, on every core.
-    let next = std::sync::atomic::AtomicUsize::new(0);
-    let workers = std::thread::available_parallelism().map_or(2, |n| n.get());
-    let mut made: Vec<(usize, Standalone)> = std::thread::scope(|scope| {
-        let handles: Vec<_> = (0..workers)
-            .map(|_| {
-                scope.spawn(|| {
-                    let mut done = Vec::new();
-                    loop {
-                        let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                        let Some(page) = pages.get(i) else {
-                            return done;
-                        };
-                        done.push((i, Standalone::of(page)));
-                    }
-                })
-            })
-            .collect();
-        (handles.into_iter())
-            .flat_map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
-            .collect()
-    });
-    made.sort_by_key(|(i, _)| *i);
-    assert_eq!(made.len(), pages.len());
+    let made = on_every_core(&pages, |page| Standalone::of(page));
     // The pages of one preamble (the bundled pages have one) compile as one document a core:
     // pdflatex loads its format once a document, a good half of its time on a page, where
-    // each page alone would load it a hundred times. A body that compiles among the others,
-    // in a group of its own, compiles alone, after the same preamble.
-    // A page whose body defines anything is compiled alone.
+    // each page alone would load it a hundred times. A body that defines nothing and compiles
+    // among the others, in a group of its own, compiles alone after the same preamble; a page
+    // whose body defines anything is compiled alone.
     let mut by_preamble: std::collections::BTreeMap<&str, Vec<&Standalone>> = Default::default();
     let mut batches: Vec<Vec<&Standalone>> = Vec::new();
-    for (_, s) in &made {
+    for s in &made {
         if s.defines() {
             batches.push(vec![s]);
         } else {
@@ -266,6 +244,7 @@ fn every_page_and_the_book_compile_with_pdflatex() {
         }
     }
     let alone = batches.len();
+    let workers = std::thread::available_parallelism().map_or(2, |n| n.get());
     for same in by_preamble.values() {
         let size = same.len().div_ceil(workers);
         batches.extend(same.chunks(size).map(<[&Standalone]>::to_vec));
@@ -276,17 +255,11 @@ fn every_page_and_the_book_compile_with_pdflatex() {
         alone,
         batches.len() - alone
     );
-    let mut failed: Vec<String> = std::thread::scope(|scope| {
-        let handles: Vec<_> = (batches.iter().enumerate())
-            .map(|(b, batch)| {
-                let (exe, dir) = (&exe, tmp.path());
-                scope.spawn(move || compile_together(exe, dir, &format!("pages-{b}"), batch))
-            })
-            .collect();
-        (handles.into_iter())
-            .flat_map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
-            .collect()
-    });
+    let numbered: Vec<(usize, &Vec<&Standalone>)> = batches.iter().enumerate().collect();
+    let mut failed: Vec<String> = on_every_core(&numbered, |(b, batch)| {
+        compile_together(&exe, tmp.path(), &format!("pages-{b}"), batch)
+    })
+    .concat();
     let lessons = pages.iter().filter(|p| p.ends_with(".md")).count();
     let problems = pages.len() - lessons;
     assert!(

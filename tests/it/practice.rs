@@ -41,29 +41,7 @@ fn each_question(
         .iter()
         .flat_map(|s| s.questions.iter().map(move |q| (s, q)))
         .collect();
-    let workers = std::thread::available_parallelism()
-        .map_or(1, |n| n.get())
-        .clamp(1, 8);
-    let parts: Vec<BTreeMap<String, usize>> = std::thread::scope(|scope| {
-        let handles: Vec<_> = (0..workers)
-            .map(|w| {
-                let (all, check) = (&all, &check);
-                scope.spawn(move || {
-                    let mut tally = BTreeMap::new();
-                    for (s, q) in all.iter().skip(w).step_by(workers) {
-                        for (k, n) in check(s, q) {
-                            *tally.entry(k).or_default() += n;
-                        }
-                    }
-                    tally
-                })
-            })
-            .collect();
-        handles
-            .into_iter()
-            .map(|h| h.join().expect("no check panics"))
-            .collect()
-    });
+    let parts = crate::common::on_every_core(&all, |(s, q)| check(s, q));
     let mut total = BTreeMap::new();
     for part in parts {
         for (k, n) in part {

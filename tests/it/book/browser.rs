@@ -369,16 +369,13 @@ fn chromium_lays_out_every_page_at_every_width() {
     let shots = Path::new(env!("CARGO_TARGET_TMPDIR")).join("book-screenshots");
     std::fs::create_dir_all(&shots).unwrap();
     for &(page, name) in SHOTS {
+        // The page is loaded once, then shown at each size and scheme.
+        browser.open(&site.join(page), 390, 2400, false);
         for (width, height) in [(390, 2400), (1280, 1600)] {
             for dark in [false, true] {
                 let scheme = if dark { "dark" } else { "light" };
                 let png = shots.join(format!("{name}-{width}-{scheme}.png"));
-                // The page is loaded once, then shown at the other sizes and schemes.
-                if (width, dark) == (390, false) {
-                    browser.open(&site.join(page), width, height, dark);
-                } else {
-                    browser.show_as(width, height, dark);
-                }
+                browser.show_as(width, height, dark);
                 browser.screenshot(&png);
             }
         }
