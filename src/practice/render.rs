@@ -399,8 +399,8 @@ pub const HTML_PAGE_BYTES: usize = 13_000;
 
 /// The most bytes one question of a topic adds to the HTML page of a set (its statement,
 /// choices, answer and worked solution as MathML, its figures inline): the largest of 1,200
-/// questions of six seeds, measured, and some 15% more (a test holds every question of two
-/// other seeds to it). A page of a set is bounded by these before anything is made.
+/// questions of six seeds, measured, and some 15% more (a test holds every question of another
+/// seed to it). A page of a set is bounded by these before anything is made.
 pub fn html_question_bytes(t: Topic) -> usize {
     t.html_bytes()
 }
