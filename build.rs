@@ -13,7 +13,7 @@ const FORMS: &[&str] = &["zero", "one", "two", "few", "many", "other"];
 fn main() {
     println!("cargo::rerun-if-changed={WORDS}");
     let en_entries = keys_of("en");
-    let en: Vec<String> = en_entries.iter().map(|(k, _)| k.clone()).collect();
+    let en: Vec<String> = en_entries.iter().map(|(k, _, _)| k.clone()).collect();
     let mut langs: Vec<String> = std::fs::read_dir(WORDS)
         .expect("templates/words is there")
         .flatten()
@@ -23,9 +23,12 @@ fn main() {
         })
         .collect();
     langs.sort();
+    // Each language's entries in the order of `Msg::ALL` (the English keys).
+    let mut tables = Vec::new();
     for lang in &langs {
         println!("cargo::rerun-if-changed={WORDS}/{lang}.toml");
-        let keys: Vec<String> = keys_of(lang).into_iter().map(|(k, _)| k).collect();
+        let entries = keys_of(lang);
+        let keys: Vec<String> = entries.iter().map(|(k, _, _)| k.clone()).collect();
         let names = |k: &[String]| k.iter().cloned().collect::<BTreeSet<_>>();
         let (a, b) = (names(&en), names(&keys));
         let missing: Vec<_> = a.difference(&b).collect();
@@ -35,13 +38,19 @@ fn main() {
                 "the catalog {lang}.toml lacks {missing:?} and has keys not in en.toml: {extra:?}"
             );
         }
+        let by_key: std::collections::BTreeMap<&str, &str> = entries
+            .iter()
+            .map(|(k, _, e)| (k.as_str(), e.as_str()))
+            .collect();
+        let ordered: Vec<String> = en.iter().map(|k| by_key[k.as_str()].to_string()).collect();
+        tables.push((lang.clone(), ordered));
     }
     let mut out = String::new();
     out.push_str("/// A message key: one entry of the catalog (`templates/words/<lang>.toml`), generated\n/// from the English catalog at build time.\n");
     out.push_str(
         "#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]\npub enum Msg {\n",
     );
-    for (k, text) in &en_entries {
+    for (k, text, _) in &en_entries {
         writeln!(out, "    /// `{k}`: {}", doc_text(text)).unwrap();
         writeln!(out, "    {},", camel(k)).unwrap();
     }
@@ -58,23 +67,38 @@ fn main() {
         write!(out, "{l:?}, ").unwrap();
     }
     out.push_str("];\n");
+    // The catalogs themselves, parsed here once instead of at every start of the program.
+    for (lang, entries) in &tables {
+        writeln!(
+            out,
+            "\n/// The catalog `{lang}.toml`, an entry for each key in the order of `Msg::ALL`.\nstatic CATALOG_{}: [Entry; {}] = [",
+            lang.to_uppercase(),
+            entries.len()
+        )
+        .unwrap();
+        for e in entries {
+            writeln!(out, "    {e},").unwrap();
+        }
+        out.push_str("];\n");
+    }
     let dest = Path::new(&std::env::var("OUT_DIR").expect("cargo sets OUT_DIR")).join("msg.rs");
     std::fs::write(dest, out).expect("OUT_DIR is writable");
 }
 
 /// The keys of a catalog, in order, after checking each entry, each with its text (the
-/// `other` form of a plural table).
-fn keys_of(lang: &str) -> Vec<(String, String)> {
+/// `other` form of a plural table) and the entry as a Rust expression of `words::Entry`.
+fn keys_of(lang: &str) -> Vec<(String, String, String)> {
     let path = format!("{WORDS}/{lang}.toml");
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
     let table: toml::Table = toml::from_str(&text).unwrap_or_else(|e| panic!("{path}: {e}"));
     let mut keys = Vec::new();
     for (key, value) in &table {
         let at = format!("{path}: `{key}`");
-        let text = match value {
+        let (text, entry) = match value {
             toml::Value::String(s) => {
                 placeholders(s, &at);
-                s.clone()
+                // A sentence keeps no trailing white space (a multi-line string's last newline).
+                (s.clone(), format!("Entry::Plain({:?})", s.trim_end()))
             }
             toml::Value::Table(t) => {
                 if t.get("by").and_then(toml::Value::as_str).is_none() {
@@ -95,11 +119,25 @@ fn keys_of(lang: &str) -> Vec<(String, String)> {
                         .unwrap_or_else(|| panic!("{at}.{form}: a string"));
                     placeholders(s, &at);
                 }
-                t["other"].as_str().unwrap_or_default().to_string()
+                let form = |f: &str| match t.get(f).and_then(toml::Value::as_str) {
+                    Some(s) => format!("Some({s:?})"),
+                    None => "None".to_string(),
+                };
+                let entry = format!(
+                    "Entry::Plural {{ by: {:?}, zero: {}, one: {}, two: {}, few: {}, many: {}, other: {:?} }}",
+                    t["by"].as_str().unwrap_or_default(),
+                    form("zero"),
+                    form("one"),
+                    form("two"),
+                    form("few"),
+                    form("many"),
+                    t["other"].as_str().unwrap_or_default(),
+                );
+                (t["other"].as_str().unwrap_or_default().to_string(), entry)
             }
             _ => panic!("{at}: a string or a plural table"),
         };
-        keys.push((key.clone(), text));
+        keys.push((key.clone(), text, entry));
     }
     keys
 }

@@ -10,11 +10,9 @@
 //! one by one, and Fluent wraps values in Unicode isolation marks that do not belong in
 //! LaTeX. The plural categories come from the CLDR rules of `intl_pluralrules`.
 
-use std::collections::BTreeMap;
 use std::sync::OnceLock;
 
 use intl_pluralrules::{PluralCategory, PluralRuleType, PluralRules};
-use serde::Deserialize;
 use unic_langid::LanguageIdentifier;
 
 include!(concat!(env!("OUT_DIR"), "/msg.rs"));
@@ -47,24 +45,24 @@ impl Lang {
 // Every catalog file has its language, and every language its file.
 const _: () = assert!(Lang::ALL.len() == LANGS.len());
 
-/// One entry of a catalog: a sentence, or sentences by the plural category of a count.
-#[derive(Debug, Deserialize)]
-#[serde(untagged)]
+/// One entry of a catalog: a sentence, or sentences by the plural category of a count. The
+/// build script writes every catalog as a table of these (checked, in `Msg::ALL`'s order).
+#[derive(Debug)]
 enum Entry {
-    Plain(String),
+    Plain(&'static str),
     Plural {
-        by: String,
-        zero: Option<String>,
-        one: Option<String>,
-        two: Option<String>,
-        few: Option<String>,
-        many: Option<String>,
-        other: String,
+        by: &'static str,
+        zero: Option<&'static str>,
+        one: Option<&'static str>,
+        two: Option<&'static str>,
+        few: Option<&'static str>,
+        many: Option<&'static str>,
+        other: &'static str,
     },
 }
 
 impl Entry {
-    fn form(&self, lang: Lang, count: impl Fn(&str) -> Option<u64>) -> &str {
+    fn form(&self, lang: Lang, count: impl Fn(&str) -> Option<u64>) -> &'static str {
         match self {
             Entry::Plain(s) => s,
             Entry::Plural {
@@ -84,7 +82,7 @@ impl Entry {
                     Some(PluralCategory::MANY) => many,
                     _ => &None,
                 };
-                form.as_deref().unwrap_or(other)
+                form.unwrap_or(other)
             }
         }
     }
@@ -155,9 +153,7 @@ impl Words {
                 .find(|(k, _)| *k == name)
                 .and_then(|(_, v)| v.parse::<u64>().ok())
         };
-        let template = catalog(lang)
-            .get(&self.msg)
-            .map_or("", |e| e.form(lang, count));
+        let template = catalog(lang)[self.msg as usize].form(lang, count);
         let mut out = String::with_capacity(template.len());
         let mut rest = template;
         while let Some(i) = rest.find("{$") {
@@ -199,25 +195,10 @@ impl Words {
     }
 }
 
-fn parse_catalog(text: &str) -> BTreeMap<Msg, Entry> {
-    let raw: BTreeMap<String, Entry> =
-        toml::from_str(text).expect("the built-in catalog parses (the build script checked it)");
-    let keys: BTreeMap<&str, Msg> = Msg::ALL.iter().map(|m| (m.key(), *m)).collect();
-    raw.into_iter()
-        .filter_map(|(k, v)| {
-            let v = match v {
-                Entry::Plain(s) => Entry::Plain(s.trim_end().to_string()),
-                p => p,
-            };
-            keys.get(k.as_str()).map(|m| (*m, v))
-        })
-        .collect()
-}
-
-fn catalog(lang: Lang) -> &'static BTreeMap<Msg, Entry> {
-    static EN: OnceLock<BTreeMap<Msg, Entry>> = OnceLock::new();
+/// A language's catalog, an entry for each key at the key's place in `Msg::ALL`.
+fn catalog(lang: Lang) -> &'static [Entry; Msg::ALL.len()] {
     match lang {
-        Lang::En => EN.get_or_init(|| parse_catalog(include_str!("../../templates/words/en.toml"))),
+        Lang::En => &CATALOG_EN,
     }
 }
 
@@ -227,12 +208,21 @@ mod tests {
 
     #[test]
     fn every_key_is_in_every_catalog() {
-        for lang in [Lang::En] {
-            let c = catalog(lang);
-            for m in Msg::ALL {
-                assert!(c.contains_key(m), "{m:?} missing in {lang:?}");
-            }
-            assert_eq!(c.len(), Msg::ALL.len(), "a catalog key is not in Msg::ALL");
+        // The build script writes each catalog in the keys' order: an entry is where its
+        // key is, and says that key's sentence (the English catalog, read here as a file).
+        let en: toml::Table =
+            toml::from_str(include_str!("../../templates/words/en.toml")).unwrap();
+        assert_eq!(en.len(), Msg::ALL.len());
+        for (i, m) in Msg::ALL.iter().enumerate() {
+            assert_eq!(*m as usize, i, "{m:?}");
+            let said = match (&en[m.key()], &catalog(Lang::En)[i]) {
+                (toml::Value::String(s), Entry::Plain(e)) => s.trim_end() == *e,
+                (toml::Value::Table(t), Entry::Plural { by, other, .. }) => {
+                    t["by"].as_str() == Some(*by) && t["other"].as_str() == Some(*other)
+                }
+                _ => false,
+            };
+            assert!(said, "{m:?} is not the catalog's `{}`", m.key());
         }
     }
 
