@@ -51,7 +51,11 @@ impl fmt::Display for OutOfRange {
 }
 
 /// An exact number `Σ q_k √k`, or a number out of range (see the module doc).
-#[derive(Clone, PartialEq, Eq, Hash, Debug, PartialOrd, Ord)]
+///
+/// Equality is the derived one; the order and the hash are written out (below) to be quick on
+/// small coefficients, and are the derived ones' in effect: the order is the same, and equal
+/// numbers hash equally.
+#[derive(Clone, PartialEq, Eq, Debug)]
 pub struct Number {
     /// (square-free radicand, non-zero rational coefficient), sorted by radicand.
     terms: Vec<(u64, BigRational)>,
@@ -305,7 +309,7 @@ impl Number {
             return self.clone();
         }
         Number {
-            terms: self.terms.iter().map(|(k, c)| (*k, c * q)).collect(),
+            terms: self.terms.iter().map(|(k, c)| (*k, q_mul(c, q))).collect(),
             over: None,
         }
         .bounded()
@@ -332,7 +336,7 @@ impl Number {
         let mut out: Vec<(u64, BigRational)> = Vec::with_capacity(terms.len());
         for (k, q) in terms {
             match out.last_mut() {
-                Some((lk, lq)) if *lk == k => *lq += q,
+                Some((lk, lq)) if *lk == k => *lq = q_add(lq, &q),
                 _ => out.push((k, q)),
             }
         }
@@ -347,6 +351,90 @@ impl Number {
             over: None,
         }
         .bounded()
+    }
+}
+
+/// A rational's numerator and denominator as machine integers, when both fit in 62 bits (so
+/// that sums and products of two of them fit in an `i128`).
+fn small(q: &BigRational) -> Option<(i64, i64)> {
+    const LIMIT: u64 = 62;
+    if q.numer().bits() > LIMIT || q.denom().bits() > LIMIT {
+        return None;
+    }
+    Some((q.numer().to_i64()?, q.denom().to_i64()?))
+}
+
+/// n/d in lowest terms (d > 0), as `BigRational::new` would give it, from machine integers.
+fn reduced(n: i128, d: i128) -> BigRational {
+    let g = n.gcd(&d);
+    BigRational::new_raw(BigInt::from(n / g), BigInt::from(d / g))
+}
+
+/// a·b: in machine integers when both are small (most coefficients are), else as BigRational
+/// multiplies; the same value in the same lowest terms either way.
+fn q_mul(a: &BigRational, b: &BigRational) -> BigRational {
+    match (small(a), small(b)) {
+        (Some((an, ad)), Some((bn, bd))) => reduced(
+            i128::from(an) * i128::from(bn),
+            i128::from(ad) * i128::from(bd),
+        ),
+        _ => a * b,
+    }
+}
+
+/// a + b, as [`q_mul`].
+fn q_add(a: &BigRational, b: &BigRational) -> BigRational {
+    match (small(a), small(b)) {
+        (Some((an, ad)), Some((bn, bd))) => reduced(
+            i128::from(an) * i128::from(bd) + i128::from(bn) * i128::from(ad),
+            i128::from(ad) * i128::from(bd),
+        ),
+        _ => a + b,
+    }
+}
+
+impl Ord for Number {
+    /// The derived order: the terms compared in turn, radicand then coefficient (by value),
+    /// a prefix first; then the limit passed.
+    fn cmp(&self, o: &Self) -> Ordering {
+        for ((ka, qa), (kb, qb)) in self.terms.iter().zip(&o.terms) {
+            let by = ka.cmp(kb).then_with(|| q_cmp(qa, qb));
+            if by != Ordering::Equal {
+                return by;
+            }
+        }
+        (self.terms.len().cmp(&o.terms.len())).then_with(|| self.over.cmp(&o.over))
+    }
+}
+
+impl PartialOrd for Number {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+
+impl std::hash::Hash for Number {
+    /// Each coefficient by its numerator and denominator: they are in lowest terms with a
+    /// positive denominator, so equal numbers have equal parts (`BigRational`'s own hash
+    /// expands the fraction, to hash equal values that are not reduced alike).
+    fn hash<H: std::hash::Hasher>(&self, h: &mut H) {
+        self.terms.len().hash(h);
+        for (k, q) in &self.terms {
+            k.hash(h);
+            q.numer().hash(h);
+            q.denom().hash(h);
+        }
+        self.over.hash(h);
+    }
+}
+
+/// a against b by value, in machine integers when both are small.
+fn q_cmp(a: &BigRational, b: &BigRational) -> Ordering {
+    match (small(a), small(b)) {
+        (Some((an, ad)), Some((bn, bd))) => {
+            (i128::from(an) * i128::from(bd)).cmp(&(i128::from(bn) * i128::from(ad)))
+        }
+        _ => a.cmp(b),
     }
 }
 
@@ -507,7 +595,7 @@ impl std::ops::Mul for &Number {
                 // refuses what stays above the limit.
                 let g = a.gcd(b);
                 let k = (a / g) * (b / g);
-                let c = p * q * BigRational::from_integer(BigInt::from(g));
+                let c = q_mul(&q_mul(p, q), &BigRational::from_integer(BigInt::from(g)));
                 t.push((k, c));
             }
         }
@@ -709,6 +797,83 @@ mod tests {
         ];
         for (n, want) in cases {
             assert_eq!(n.signum(), want, "{n}");
+        }
+    }
+
+    #[test]
+    fn machine_integer_paths_agree_with_bigrational() {
+        // Values about the 62-bit limit of `small`, of both signs, and zero: each pair's
+        // product, sum and order as BigRational gives them, in the same lowest terms.
+        let near = |e: u32, d: i64| BigInt::from(2).pow(e) + BigInt::from(d);
+        let mut values = vec![BigRational::zero(), BigRational::one()];
+        for (n, d) in [
+            (near(62, -1), BigInt::from(3)),
+            (near(62, 0), BigInt::from(1)),
+            (near(61, 7), near(62, -1)),
+            (BigInt::from(6), BigInt::from(4)),
+            (BigInt::from(-15), BigInt::from(2)),
+            (near(63, -1), BigInt::from(5)),
+            (near(100, 3), near(62, -3)),
+        ] {
+            values.push(BigRational::new(n.clone(), d.clone()));
+            values.push(-BigRational::new(n, d));
+        }
+        for a in &values {
+            for b in &values {
+                let (p, s) = (q_mul(a, b), q_add(a, b));
+                assert_eq!(p, a * b, "{a} * {b}");
+                assert_eq!(s, a + b, "{a} + {b}");
+                for q in [&p, &s] {
+                    let want = BigRational::new(q.numer().clone(), q.denom().clone());
+                    assert_eq!((q.numer(), q.denom()), (want.numer(), want.denom()));
+                }
+                assert_eq!(q_cmp(a, b), a.cmp(b), "{a} against {b}");
+            }
+        }
+    }
+
+    #[test]
+    fn order_and_hash_are_the_derived_ones_in_effect() {
+        use std::hash::{BuildHasher, BuildHasherDefault};
+        let hash = |n: &Number| BuildHasherDefault::<rustc_hash::FxHasher>::default().hash_one(n);
+        // Equal numbers made in different ways hash equally.
+        let equal = [
+            (Number::ratio(2, 4), Number::ratio(1, 2)),
+            (&sqrt(2) * &sqrt(2), Number::from_int(2)),
+            (
+                &sqrt(6) * &Number::ratio(3, 9),
+                &(&sqrt(2) * &sqrt(3)) * &Number::ratio(1, 3),
+            ),
+        ];
+        for (a, b) in &equal {
+            assert_eq!(a, b);
+            assert_eq!(hash(a), hash(b), "{a}");
+        }
+        // The order: terms in turn (radicand, then coefficient by value), a prefix first,
+        // then the limit passed, as the derived order compared them.
+        let reference = |a: &Number, b: &Number| {
+            let key = |n: &Number| (n.terms.clone(), n.over);
+            key(a).cmp(&key(b))
+        };
+        let numbers = [
+            Number::zero(),
+            Number::one(),
+            Number::ratio(-1, 2),
+            Number::ratio(1, 3),
+            sqrt(2),
+            -&sqrt(2),
+            &sqrt(2) + &Number::one(),
+            &sqrt(3) + &Number::ratio(-7, 5),
+            &sqrt(2) + &sqrt(3),
+            big("123456789012345678901234567890"),
+            Number::out_of_range(OutOfRange::Bits),
+            Number::out_of_range(OutOfRange::Radicand),
+        ];
+        for a in &numbers {
+            for b in &numbers {
+                assert_eq!(a.cmp(b), reference(a, b), "{a} against {b}");
+                assert_eq!(a.partial_cmp(b), Some(reference(a, b)));
+            }
         }
     }
 
