@@ -57,7 +57,10 @@
 //! // A unit-less angle is refused, with the place and a hint.
 //! let bad = file.replacen(r#"alpha = "0""#, r#"alpha = "90""#, 1);
 //! let err = kinematex::parse("arm.toml", &bad).unwrap_err();
-//! assert_eq!(err.hint.as_deref(), Some("write `90deg` for degrees or `90rad` for radians"));
+//! assert_eq!(
+//!     err.hint.as_deref(),
+//!     Some("write `90deg` for degrees or `90rad` for radians")
+//! );
 //! ```
 
 // Diagnostics are large but rare; boxing them would only add noise at every `?`.

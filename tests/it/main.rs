@@ -24,6 +24,7 @@ mod dynamics_grade;
 mod figures2d;
 mod figures3d;
 mod files;
+mod front_page;
 mod fuzz_regressions;
 mod grade;
 mod guide;
