@@ -19,14 +19,15 @@
 //! Jacobian of the last DH frame's origin would be that of another point).
 //!
 //! [`convert`] proves every conversion before it returns it: the converted text is loaded again
-//! and its end-effector transform (and, for a jacobian file, its Jacobian) is proven identical
-//! to the original's, exactly, as canonical forms in the chains' shared angle basis, or in the
-//! joint angles ([`end_effector`]) where the bases differ.
+//! and its end-effector transform, with what its kind declares it keeps (a Jacobian, the joint
+//! torques), is proven identical to the original's, exactly, as canonical forms in the chains'
+//! shared angle basis, or in the joint angles ([`end_effector`]) where the bases differ.
 //!
-//! A conversion is refused, with a located error (exit 2), for a file of a kind without a DH
-//! table (only dh-forward and jacobian files have one), for a file already in the target
+//! A conversion is refused, with a located error (exit 2), for a file of a kind that declares
+//! no conversion (the kinds with a DH table declare one), for a file already in the target
 //! convention (nothing to convert), and for a file whose kind refuses the converted table
-//! (the table alone, as a dh-forward file, proven to give the same end effector first).
+//! (the table alone, as a file of the table-only kind, proven to give the same end effector
+//! first).
 
 mod ends;
 mod error;
@@ -320,11 +321,12 @@ pub fn convert(file: &str, text: &str, to: Convention) -> Result<Converted, Conv
             out.push_str(&t);
         }
     }
-    // The proof: the converted file loads and gives the same end effector (and Jacobian).
+    // The proof: the converted file loads and gives the same end effector (and what its kind
+    // keeps).
     let back = match crate::kinds::parse(&name, &out) {
         Ok(back) => back,
         Err(d) => {
-            // The converted table alone (a dh-forward file): when it loads and gives the same
+            // The converted table alone (a file of the table-only kind): when it loads and gives the same
             // end effector, the conversion is right and the file's kind refuses the converted
             // table (an ik-spatial arm outside the methods in that convention): bad input.
             let alone = write_toml(
@@ -364,8 +366,9 @@ pub fn convert(file: &str, text: &str, to: Convention) -> Result<Converted, Conv
                     word(to)
                 ))
                 .hint(format!(
-                    "keep the {} table, or convert the [robot] table alone in a dh-forward file",
-                    word(chain.convention)
+                    "keep the {} table, or convert the [robot] table alone in a {} file",
+                    word(chain.convention),
+                    crate::kinds::TABLE_ALONE
                 ));
             if let Some(f) = d.field.as_ref().filter(|f| f.as_str() != "robot") {
                 e = e.note("converted", format!("{f} of the converted table"));

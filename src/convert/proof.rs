@@ -8,8 +8,8 @@ use crate::kinds::Problem;
 use crate::kinds::kind::{DhTable, Kept};
 use crate::kinematics::dh::{Chain, Ends};
 
-/// Proves two DH problems give the same end-effector transform (and, for jacobian files, the
-/// same Jacobian), exactly: in the chains' angle basis when both chains have the same one (a
+/// Proves two DH problems give the same end-effector transform (and the same of what their
+/// kind keeps: a Jacobian, the joint torques), exactly: in the chains' angle basis when both chains have the same one (a
 /// conversion keeps the twists between the joints, so it usually does; there a long planar
 /// chain stays small), else in the joint angles themselves.
 pub(super) fn same(file: &str, a: &Problem, b: &Problem) -> Result<(), ConvertError> {
@@ -98,9 +98,9 @@ pub(super) fn first_difference(a: &Matrix<Poly>, b: &Matrix<Poly>) -> Option<(us
         .find(|&(i, j)| a.get(i, j) != b.get(i, j))
 }
 
-/// The end-effector transform T = base·⁰T_n·tool of a dh-forward or jacobian problem, in
+/// The end-effector transform T = base·⁰T_n·tool of a problem whose kind has a DH table, in
 /// canonical form in the joint angles (so that two conventions, whose angle bases differ,
-/// compare entry by entry); `None` for a problem of another kind.
+/// compare entry by entry); `None` for a problem of a kind without one.
 pub fn end_effector(p: &Problem) -> Option<Result<Matrix<Poly>, ProductError>> {
     let DhTable { chain, ends, .. } = p.dh_table()?;
     Some(whole(chain, ends))

@@ -127,6 +127,7 @@ fn a_table_the_method_does_not_cover_after_converting_is_refused_and_located() {
         "a file of kind `ik-spatial` with that table is refused",
         "no component of the wrist centre in frame 1 is free of theta2 and theta3",
         "a multiple of 90°",
+        "keep the standard table, or convert the [robot] table alone in a dh-forward file",
     ] {
         assert!(err.contains(says), "{says}: {err}");
     }
