@@ -10,7 +10,7 @@ use crate::kinds::common::rng::Rng;
 use crate::kinds::kind::Shown;
 use crate::kinds::{Problem, Solved};
 use crate::problem::diag::Diagnostic;
-use crate::solution::Msg;
+use crate::solution::{Msg, SolveError};
 
 /// A topic of questions: one template, declared by its kind ([`TopicDef`]).
 #[derive(Clone, Copy, Debug)]
@@ -107,11 +107,12 @@ impl Topic {
     }
 
     /// What a student who makes mistake `m` writes down for this topic, from the mistaken
-    /// problem `file` ([`mistake::mistaken_problem`]) derived, in the student's order of the
-    /// joints; `None` where it does not derive.
-    pub fn file_key(self, m: Mistake, file: &Problem) -> Option<Value> {
-        let s = mistake::in_student_order(m, mistake::solved(file)?);
-        Some(self.key(&s))
+    /// problem `file` ([`mistake::mistaken_problem`]) solved as `kinematex solve` solves it
+    /// (derived, verified, written up, its printed text proven), in the student's order of
+    /// the joints; the error where it does not solve.
+    pub fn file_key(self, m: Mistake, file: &Problem) -> Result<Value, SolveError> {
+        let (_, s) = crate::kinds::solve_typed(file)?;
+        Ok(self.key(&mistake::in_student_order(m, s)))
     }
 }
 

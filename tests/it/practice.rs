@@ -179,8 +179,7 @@ fn choices_are_distinct_one_is_right_and_each_mistake_gives_its_value() {
                     *t.entry("from a file".to_string()).or_default() += 1;
                     let wrong = kinematex::parse("mistaken.toml", &text)
                         .unwrap_or_else(|d| panic!("{d}\n{text}"));
-                    kinematex::solve(&wrong).unwrap_or_else(|e| panic!("{e}\n{text}"));
-                    q.topic.file_key(m, &wrong).expect("derives")
+                    (q.topic.file_key(m, &wrong)).unwrap_or_else(|e| panic!("{e}\n{text}"))
                 }
                 None => (q.topic.mistaken_key(&p, m)).unwrap_or_else(|| panic!("{name} applies")),
             };
