@@ -105,13 +105,21 @@ fn jacobians_of_chains_with_radian_constants() {
     // Five links with every twist and offset in radians (minutes before: the cross products
     // were taken in the joint angles, thousands of terms that cancelled), and six links with
     // mixed twists, whose 6×6 determinant is taken in the chain's middle frame.
+    // The whole page of each: the six-link chains' cross products are worked (some 14,000 pairs
+    // of terms), the five-link chain's are not (over 800,000 pairs, which took most of a minute
+    // in a release build) and the page says so.
     for (seed, n, twisted) in [(1, 5, true), (3, 6, false), (4, 6, false)] {
         let p = problem("jacobian", &random_table(seed, n, twisted));
         assert_linear_rows_match_differences(&p, 3);
+        let s = solve(&p).unwrap_or_else(|e| panic!("seed {seed}: {e}"));
         if n == 6 {
-            let s = solve(&p).unwrap_or_else(|e| panic!("seed {seed}: {e}"));
             assert!(s.results["determinant"].is_string(), "seed {seed}");
         }
+        let page = kinematex::render::markdown::markdown(&s, kinematex::Lang::En);
+        let worked = page.contains("Each revolute column's cross product, worked");
+        let not_worked =
+            page.contains("The cross products $z \\times d$ of this chain are not worked out here");
+        assert_eq!((worked, not_worked), (n == 6, n == 5), "seed {seed}");
     }
 }
 

@@ -26,8 +26,53 @@ pub(crate) struct Cross {
     pub(crate) product: [Expr; 3],
 }
 
+/// The most pairs of terms one component of a cross product may multiply out for the cross
+/// products to be worked on the page. A worked product is a student's step: the bundled arms
+/// need at most a few hundred pairs and the benchmark's six-link chains with radian offsets
+/// about 14,000 (a few hundredths of a second), while a five-link chain with every twist and
+/// offset in radians needs over a million (z and d of hundreds and thousands of terms that
+/// cancel: most of a minute, for components no one works by hand). Beyond the bound the page
+/// says so, and the columns stand as derived and verified.
+pub(crate) const WORKED_PAIRS: usize = 20_000;
+
+/// The revolute columns' cross products: worked, or not worked because one component would
+/// multiply out more than [`WORKED_PAIRS`] pairs of terms (the most it would).
+#[derive(Clone, Debug)]
+pub(crate) enum Crosses {
+    Worked(Vec<Cross>),
+    TooLong { pairs: usize },
+}
+
+/// The pairs of terms the components of z × d multiply out, the largest of the three.
+fn pairs(z: &[Poly; 3], d: &[Poly; 3]) -> usize {
+    (0..3)
+        .map(|k| {
+            let (a, b) = ((k + 1) % 3, (k + 2) % 3);
+            z[a].len() * d[b].len() + z[b].len() * d[a].len()
+        })
+        .max()
+        .unwrap_or(0)
+}
+
+/// The cross products of the revolute columns of `j`, for the point of `world`, proven; not
+/// worked where one would pass [`WORKED_PAIRS`].
+pub(crate) fn derive(j: &Jacobian, world: &World) -> Result<Crosses, SolveError> {
+    let offsets = |a: &crate::kinematics::jacobian::Axis| -> [Poly; 3] {
+        [0, 1, 2].map(|k| world.canonical_basis.get(k, 3).sub(&a.origin[k]))
+    };
+    let most = (j.axes.iter())
+        .filter(|a| a.joint != Joint::Prismatic)
+        .map(|a| pairs(&a.z, &offsets(a)))
+        .max()
+        .unwrap_or(0);
+    if most > WORKED_PAIRS {
+        return Ok(Crosses::TooLong { pairs: most });
+    }
+    worked(j, world).map(Crosses::Worked)
+}
+
 /// The cross products of the revolute columns of `j`, for the point of `world`, proven.
-pub(crate) fn derive(j: &Jacobian, world: &World) -> Result<Vec<Cross>, SolveError> {
+fn worked(j: &Jacobian, world: &World) -> Result<Vec<Cross>, SolveError> {
     let basis = &j.basis;
     let compact = |p: &Poly| compact_mapped(p, &|f| basis.joint_form_of(f));
     let back = |e: &Expr, p: &Poly, col: usize| -> Result<(), SolveError> {
@@ -73,7 +118,10 @@ pub(crate) fn derive(j: &Jacobian, world: &World) -> Result<Vec<Cross>, SolveErr
 }
 
 /// The expressions the cross products print (for the page's legend).
-pub(crate) fn shown(crosses: &[Cross]) -> Vec<Expr> {
+pub(crate) fn shown(crosses: &Crosses) -> Vec<Expr> {
+    let Crosses::Worked(crosses) = crosses else {
+        return Vec::new();
+    };
     crosses
         .iter()
         .flat_map(|c| c.offset.iter().chain(&c.product).cloned())
@@ -92,7 +140,17 @@ fn bracketed(t: &str) -> String {
 /// The page's blocks: the component rule once, then for each revolute joint the offset and
 /// the cross product, each component written out as the expansion and then its value (every
 /// side read back and proven equal to the component).
-pub(crate) fn blocks(crosses: &[Cross], point: &str, legend: &Legend, tex: &dyn Fn(&Expr) -> String) -> Vec<Block> {
+pub(crate) fn blocks(crosses: &Crosses, point: &str, legend: &Legend, tex: &dyn Fn(&Expr) -> String) -> Vec<Block> {
+    let crosses = match crosses {
+        Crosses::Worked(c) => c,
+        Crosses::TooLong { pairs } => {
+            return vec![Block::Text(
+                Words::new(Msg::JacCrossTooLong)
+                    .with("pairs", pairs.to_string())
+                    .with("limit", WORKED_PAIRS.to_string()),
+            )];
+        }
+    };
     if crosses.is_empty() {
         return Vec::new();
     }

@@ -45,9 +45,9 @@ pub(crate) struct JacobianResult {
     /// frame (p_n without base and tool frames).
     #[serde(skip)]
     pub(crate) position: [Expr; 3],
-    /// Each revolute column's cross product z × (p − o), worked and proven.
+    /// Each revolute column's cross product z × (p − o), worked and proven, or why not.
     #[serde(skip)]
-    pub(crate) crosses: Vec<super::cross::Cross>,
+    pub(crate) crosses: super::cross::Crosses,
     /// The base and tool matrices, shown when given.
     #[serde(skip)]
     pub(crate) world: crate::kinematics::dh::World,
