@@ -20,7 +20,7 @@ use crate::algebra::symbol::Symbol;
 
 /// A constant angle kept as an atom: r degrees with 0 < r ≤ 180 that is not a multiple of
 /// 7.5°, or r radians with r > 0.
-#[derive(Clone, PartialEq, Eq, Hash, Debug, PartialOrd, Ord)]
+#[derive(Clone, PartialEq, Eq, Debug, PartialOrd, Ord)]
 pub(crate) enum Constant {
     Deg(BigRational),
     Rad(BigRational),
@@ -28,21 +28,59 @@ pub(crate) enum Constant {
 
 /// Σ n_i·x_i + Σ m_j·c_j + deg°, with integer n_i, m_j ≠ 0 sorted by symbol and constant, and
 /// `deg` a multiple of 7.5°.
-#[derive(Clone, PartialEq, Eq, Hash, Debug, PartialOrd, Ord)]
+#[derive(Clone, PartialEq, Eq, Debug, PartialOrd, Ord)]
 pub struct AngleForm {
     terms: Vec<(Symbol, i64)>,
     consts: Vec<(Constant, i64)>,
     deg: BigRational,
 }
 
+/// A rational hashed by its numerator and denominator. A `BigRational` is kept in lowest
+/// terms with a positive denominator, so equal values have equal parts; its own hash expands
+/// the fraction by repeated division (to hash unreduced values alike), and every monomial
+/// with a constant angle is hashed, so that division was much of a product's time.
+fn hash_rational<H: std::hash::Hasher>(q: &BigRational, h: &mut H) {
+    use std::hash::Hash;
+    q.numer().hash(h);
+    q.denom().hash(h);
+}
+
+impl std::hash::Hash for Constant {
+    fn hash<H: std::hash::Hasher>(&self, h: &mut H) {
+        std::mem::discriminant(self).hash(h);
+        match self {
+            Constant::Deg(q) | Constant::Rad(q) => hash_rational(q, h),
+        }
+    }
+}
+
+impl std::hash::Hash for AngleForm {
+    fn hash<H: std::hash::Hasher>(&self, h: &mut H) {
+        self.terms.hash(h);
+        self.consts.hash(h);
+        hash_rational(&self.deg, h);
+    }
+}
+
 /// The variable of a trigonometric atom in the canonical form: a symbol, a constant angle
 /// ([`Constant`]), or 7.5° (only its cosine is an atom: sin 7.5° = tan 7.5°·cos 7.5°).
-#[derive(Clone, PartialEq, Eq, Hash, Debug, PartialOrd, Ord)]
+#[derive(Clone, PartialEq, Eq, Debug, PartialOrd, Ord)]
 pub(crate) enum AngleVar {
     Sym(Symbol),
     Deg(BigRational),
     Rad(BigRational),
     Half,
+}
+
+impl std::hash::Hash for AngleVar {
+    fn hash<H: std::hash::Hasher>(&self, h: &mut H) {
+        std::mem::discriminant(self).hash(h);
+        match self {
+            AngleVar::Sym(s) => s.hash(h),
+            AngleVar::Deg(q) | AngleVar::Rad(q) => hash_rational(q, h),
+            AngleVar::Half => {}
+        }
+    }
 }
 
 impl AngleVar {
@@ -496,6 +534,46 @@ mod tests {
         AngleForm::symbol(Symbol::new(s))
     }
 
+    #[test]
+    fn equal_constants_hash_alike_however_they_were_made() {
+        use std::hash::{Hash, Hasher};
+        let hash = |v: &dyn Fn(&mut rustc_hash::FxHasher)| {
+            let mut h = rustc_hash::FxHasher::default();
+            v(&mut h);
+            h.finish()
+        };
+        let q = |n: i64, d: i64| BigRational::new(BigInt::from(n), BigInt::from(d));
+        // (made one way, made another way): equal values, equal hashes.
+        let same = [
+            (q(2, 4), q(1, 2)),
+            (q(-3, 6), q(1, -2)),
+            (q(3, 2) + q(1, 2), q(2, 1)),
+            (q(7, 10) * q(10, 7), q(1, 1)),
+            (q(0, 5), q(0, 1)),
+        ];
+        for (a, b) in &same {
+            assert_eq!(a, b);
+            for (x, y) in [
+                (AngleVar::Rad(a.clone()), AngleVar::Rad(b.clone())),
+                (AngleVar::Deg(a.clone()), AngleVar::Deg(b.clone())),
+            ] {
+                assert_eq!(x, y);
+                assert_eq!(hash(&|h| x.hash(h)), hash(&|h| y.hash(h)), "{x:?}");
+            }
+            let (x, y) = (Constant::Rad(a.clone()), Constant::Rad(b.clone()));
+            assert_eq!(hash(&|h| x.hash(h)), hash(&|h| y.hash(h)), "{x:?}");
+        }
+        // Different values, and the same value in degrees and in radians, hash apart here.
+        let r = AngleVar::Rad(q(1, 2));
+        for other in [
+            AngleVar::Deg(q(1, 2)),
+            AngleVar::Rad(q(2, 1)),
+            AngleVar::Rad(q(-1, 2)),
+            AngleVar::Half,
+        ] {
+            assert_ne!(hash(&|h| r.hash(h)), hash(&|h| other.hash(h)), "{other:?}");
+        }
+    }
     #[test]
     fn forms_add_and_print() {
         let f = sym("theta1")
