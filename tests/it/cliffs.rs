@@ -105,9 +105,9 @@ fn jacobians_of_chains_with_radian_constants() {
     // Five links with every twist and offset in radians (minutes before: the cross products
     // were taken in the joint angles, thousands of terms that cancelled), and six links with
     // mixed twists, whose 6×6 determinant is taken in the chain's middle frame.
-    // The whole page of each: the six-link chains' cross products are worked (some 14,000 pairs
-    // of terms), the five-link chain's are not (over 800,000 pairs, which took most of a minute
-    // in a release build) and the page says so.
+    // The whole page of each: the cross products are not worked (the five-link chain's multiply
+    // out over 800,000 pairs of terms, which took most of a minute in a release build; the
+    // six-link chains' thousands) and the page says so.
     for (seed, n, twisted) in [(1, 5, true), (3, 6, false), (4, 6, false)] {
         let p = problem("jacobian", &random_table(seed, n, twisted));
         assert_linear_rows_match_differences(&p, 3);
@@ -119,7 +119,7 @@ fn jacobians_of_chains_with_radian_constants() {
         let worked = page.contains("Each revolute column's cross product, worked");
         let not_worked =
             page.contains("The cross products $z \\times d$ of this chain are not worked out here");
-        assert_eq!((worked, not_worked), (n == 6, n == 5), "seed {seed}");
+        assert_eq!((worked, not_worked), (false, true), "seed {seed}");
     }
 }
 

@@ -28,12 +28,12 @@ pub(crate) struct Cross {
 
 /// The most pairs of terms one component of a cross product may multiply out for the cross
 /// products to be worked on the page. A worked product is a student's step: the bundled arms
-/// need at most a few hundred pairs and the benchmark's six-link chains with radian offsets
-/// about 14,000 (a few hundredths of a second), while a five-link chain with every twist and
-/// offset in radians needs over a million (z and d of hundreds and thousands of terms that
-/// cancel: most of a minute, for components no one works by hand). Beyond the bound the page
-/// says so, and the columns stand as derived and verified.
-pub(crate) const WORKED_PAIRS: usize = 20_000;
+/// and fixtures need at most 208 pairs, while random six-link chains with radian offsets need
+/// thousands (their steps cost over ten times the chain's forward kinematics, for components
+/// a page long) and a five-link chain with every twist and offset in radians over 800,000
+/// (most of a minute). Beyond the bound the page says so, and the columns stand as derived
+/// and verified.
+pub(crate) const WORKED_PAIRS: usize = 2_000;
 
 /// The revolute columns' cross products: worked, or not worked because one component would
 /// multiply out more than [`WORKED_PAIRS`] pairs of terms (the most it would).
