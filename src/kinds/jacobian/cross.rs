@@ -8,7 +8,7 @@ use crate::algebra::compact::compact_mapped;
 use crate::algebra::expr::Expr;
 use crate::algebra::poly::Poly;
 use crate::kinematics::dh::{Joint, World};
-use crate::kinematics::jacobian::Jacobian;
+use crate::kinematics::jacobian::{Axis, Jacobian};
 use crate::print::latex::Legend;
 use crate::solution::words::{Msg, Words};
 use crate::solution::{Block, SolveError, bmatrix};
@@ -57,22 +57,20 @@ fn pairs(z: &[Poly; 3], d: &[Poly; 3]) -> usize {
 /// The cross products of the revolute columns of `j`, for the point of `world`, proven; not
 /// worked where one would pass [`WORKED_PAIRS`].
 pub(crate) fn derive(j: &Jacobian, world: &World) -> Result<Crosses, SolveError> {
-    let offsets = |a: &crate::kinematics::jacobian::Axis| -> [Poly; 3] {
-        [0, 1, 2].map(|k| world.canonical_basis.get(k, 3).sub(&a.origin[k]))
-    };
-    let most = (j.axes.iter())
-        .filter(|a| a.joint != Joint::Prismatic)
-        .map(|a| pairs(&a.z, &offsets(a)))
-        .max()
-        .unwrap_or(0);
+    // Each revolute column (its index and axis) with the offset d = p − o of the point.
+    let columns: Vec<(usize, &Axis, [Poly; 3])> = (j.axes.iter().enumerate())
+        .filter(|(_, a)| a.joint != Joint::Prismatic)
+        .map(|(c, a)| (c, a, [0, 1, 2].map(|k| world.canonical_basis.get(k, 3).sub(&a.origin[k]))))
+        .collect();
+    let most = columns.iter().map(|(_, a, d)| pairs(&a.z, d)).max().unwrap_or(0);
     if most > WORKED_PAIRS {
         return Ok(Crosses::TooLong { pairs: most });
     }
-    worked(j, world).map(Crosses::Worked)
+    worked(j, &columns).map(Crosses::Worked)
 }
 
-/// The cross products of the revolute columns of `j`, for the point of `world`, proven.
-fn worked(j: &Jacobian, world: &World) -> Result<Vec<Cross>, SolveError> {
+/// The cross products of the revolute `columns` of `j` (each with its offset), proven.
+fn worked(j: &Jacobian, columns: &[(usize, &Axis, [Poly; 3])]) -> Result<Vec<Cross>, SolveError> {
     let basis = &j.basis;
     let compact = |p: &Poly| compact_mapped(p, &|f| basis.joint_form_of(f));
     let back = |e: &Expr, p: &Poly, col: usize| -> Result<(), SolveError> {
@@ -83,11 +81,7 @@ fn worked(j: &Jacobian, world: &World) -> Result<Vec<Cross>, SolveError> {
         Ok(())
     };
     let mut out = Vec::new();
-    for (c, a) in j.axes.iter().enumerate() {
-        if a.joint == Joint::Prismatic {
-            continue;
-        }
-        let d: [Poly; 3] = [0, 1, 2].map(|k| world.canonical_basis.get(k, 3).sub(&a.origin[k]));
+    for &(c, a, ref d) in columns {
         let z = &a.z;
         let times = |x: &Poly, y: &Poly| x.mul(y).map_err(|e| SolveError::Verify(VerifyError::TooLarge(e)));
         let v = [
