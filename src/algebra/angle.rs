@@ -16,6 +16,7 @@ use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Signed, ToPrimitive, Zero};
 
+use crate::algebra::number::hash_rational;
 use crate::algebra::symbol::Symbol;
 
 /// A constant angle kept as an atom: r degrees with 0 < r ≤ 180 that is not a multiple of
@@ -33,16 +34,6 @@ pub struct AngleForm {
     terms: Vec<(Symbol, i64)>,
     consts: Vec<(Constant, i64)>,
     deg: BigRational,
-}
-
-/// A rational hashed by its numerator and denominator. A `BigRational` is kept in lowest
-/// terms with a positive denominator, so equal values have equal parts; its own hash expands
-/// the fraction by repeated division (to hash unreduced values alike), and every monomial
-/// with a constant angle is hashed, so that division was much of a product's time.
-fn hash_rational<H: std::hash::Hasher>(q: &BigRational, h: &mut H) {
-    use std::hash::Hash;
-    q.numer().hash(h);
-    q.denom().hash(h);
 }
 
 impl std::hash::Hash for Constant {

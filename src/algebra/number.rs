@@ -414,18 +414,26 @@ impl PartialOrd for Number {
 }
 
 impl std::hash::Hash for Number {
-    /// Each coefficient by its numerator and denominator: they are in lowest terms with a
-    /// positive denominator, so equal numbers have equal parts (`BigRational`'s own hash
-    /// expands the fraction, to hash equal values that are not reduced alike).
+    /// Each coefficient by [`hash_rational`].
     fn hash<H: std::hash::Hasher>(&self, h: &mut H) {
         self.terms.len().hash(h);
         for (k, q) in &self.terms {
             k.hash(h);
-            q.numer().hash(h);
-            q.denom().hash(h);
+            hash_rational(q, h);
         }
         self.over.hash(h);
     }
+}
+
+/// A rational hashed by its numerator and denominator. A `BigRational` is kept in lowest
+/// terms with a positive denominator, so equal values have equal parts; its own hash expands
+/// the fraction by repeated division (to hash unreduced values alike), and every monomial is
+/// hashed, its coefficient and its constant angles, so that division was much of a product's
+/// time.
+pub(crate) fn hash_rational<H: std::hash::Hasher>(q: &BigRational, h: &mut H) {
+    use std::hash::Hash;
+    q.numer().hash(h);
+    q.denom().hash(h);
 }
 
 /// a against b by value, in machine integers when both are small.
