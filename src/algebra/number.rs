@@ -321,11 +321,25 @@ impl Number {
         if n >= 2 && self.bits().saturating_sub(2).saturating_mul(u64::from(n)) > MAX_BITS {
             return Number::out_of_range(OutOfRange::Bits);
         }
+        // By squaring: about 2·log₂ n products instead of n. Each factor formed is a power
+        // self^k with k ≤ n, which the repeated products formed too: as with them, the result
+        // is out of range when a power formed on the way is.
         let mut out = Number::one();
-        for _ in 0..n {
-            out = &out * self;
-            if out.over.is_some() {
-                break;
+        let mut base = self.clone();
+        let mut e = n;
+        while e > 0 {
+            if e & 1 == 1 {
+                out = &out * &base;
+                if out.over.is_some() {
+                    break;
+                }
+            }
+            e >>= 1;
+            if e > 0 {
+                base = &base * &base;
+                if base.over.is_some() {
+                    return base;
+                }
             }
         }
         out
@@ -742,6 +756,31 @@ mod tests {
             }
         }
         assert!(!four.is_zero() && four.as_rational().is_none() && four.to_f64().is_nan());
+    }
+
+    /// Powers by squaring are the repeated products, and out of range exactly when one of the
+    /// powers on the way is.
+    #[test]
+    fn powers_are_the_repeated_products() {
+        let bases = [
+            Number::ratio(-3, 7),
+            &Number::ratio(1, 2) + &sqrt(3),
+            &(&sqrt(2) - &sqrt(6)) + &Number::ratio(5, 4),
+            // (√p + √q)² holds √(pq), beyond the radicand limit; its odd powers do not.
+            &sqrt(999_983) + &sqrt(999_979),
+        ];
+        for (i, x) in bases.iter().enumerate() {
+            let mut product = Number::one();
+            for n in 0..=13u32 {
+                let by_squares = x.pow(n);
+                if i == 3 && n >= 2 {
+                    assert_eq!(by_squares.check(), Err(OutOfRange::Radicand), "{i}^{n}");
+                } else {
+                    assert_eq!(by_squares, product, "base {i} to the {n}");
+                }
+                product = &product * x;
+            }
+        }
     }
 
     #[test]
