@@ -20,7 +20,9 @@ use std::f64::consts::PI;
 
 use nalgebra::Matrix3;
 use super::IkSpatial;
-use super::derive::{SolutionResult, SpatialResult, derive, setup, solve_at};
+#[cfg(test)]
+use super::derive::derive;
+use super::derive::{SolutionResult, SpatialResult, setup, solution_result, solve_at};
 use crate::kinematics::dh_float::numeric_link;
 use crate::kinematics::ik_spatial::branches::Wrist;
 use crate::kinematics::ik_spatial::classify::WristPart;
@@ -80,14 +82,36 @@ struct Every {
     order: Vec<usize>,
 }
 
+/// Every solution of `right`'s problem `p`, from the work its derivation kept: `right` was derived
+/// for every branch (the branch asked for only chooses among them), so no second derivation is
+/// needed. [`every_derived`] is the same by a second derivation without the branch, for the
+/// tests.
 fn every(p: &IkSpatial, right: &SpatialResult) -> Option<Every> {
+    let w = &right.work;
+    let names: Vec<String> = p.arm.joints.iter().map(|q| q.name().to_string()).collect();
+    let sols: Vec<SolutionResult> = (w.solved.solutions.iter().zip(&w.exact))
+        .map(|(s, e)| solution_result(s, *e, &names))
+        .collect();
+    if sols.is_empty() || right.infinitely_many {
+        return None;
+    }
+    every_of(p, right, sols)
+}
+
+/// [`every`] by deriving the problem again for every branch.
+#[cfg(test)]
+fn every_derived(p: &IkSpatial, right: &SpatialResult) -> Option<Every> {
     let mut q = p.clone();
     q.branch = None;
     let d = derive(&q).ok()?;
-    let sols = d.result.solutions;
-    if sols.is_empty() || d.result.infinitely_many {
+    if d.result.solutions.is_empty() || d.result.infinitely_many {
         return None;
     }
+    every_of(p, right, d.result.solutions)
+}
+
+/// The solutions `sols` in floating point, the branch `right` asked for first.
+fn every_of(p: &IkSpatial, right: &SpatialResult, sols: Vec<SolutionResult>) -> Option<Every> {
     let floats = sols
         .iter()
         .map(|s| {
@@ -340,4 +364,62 @@ fn mixed(e: &Every) -> Vec<Vec<f64>> {
         break;
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kinds::Problem;
+    use crate::kinds::common::rng::Rng;
+
+    fn spatial(path: &str, text: &str) -> IkSpatial {
+        match crate::kinds::parse(path, text).unwrap() {
+            Problem::IkSpatial(l) => l.problem,
+            _ => panic!("{path}: an ik-spatial problem"),
+        }
+    }
+
+    /// The solutions taken from the answer's own derivation are those a second derivation
+    /// without the branch gives, in the same order, for every bundled arm and practice draws,
+    /// each with no branch and with the branch of each of its solutions asked for.
+    #[test]
+    fn every_solution_from_the_work_is_the_one_derived_again() {
+        let dir = format!("{}/problems/ik-spatial", env!("CARGO_MANIFEST_DIR"));
+        let mut problems: Vec<IkSpatial> = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|f| f.unwrap().path())
+            .filter(|f| f.extension().is_some_and(|e| e == "toml"))
+            .map(|f| spatial(f.to_str().unwrap(), &std::fs::read_to_string(&f).unwrap()))
+            .collect();
+        for seed in 0..4 {
+            let text = super::super::practice::ik_6r(&mut Rng::for_question(seed, 0)).toml();
+            problems.push(spatial("q.toml", &text));
+        }
+        let mut compared = 0;
+        for p in &problems {
+            let mut free = p.clone();
+            free.branch = None;
+            let all = derive(&free).unwrap().result;
+            let mut asks = vec![None];
+            asks.extend(all.solutions.iter().map(|s| {
+                let words: Vec<String> = s.branch.split('/').map(String::from).collect();
+                Some((words, 0..0))
+            }));
+            for branch in asks {
+                let mut q = p.clone();
+                q.branch = branch;
+                let right = derive(&q).unwrap().result;
+                let (a, b) = (every(&q, &right), every_derived(&q, &right));
+                assert_eq!(a.is_some(), b.is_some(), "{:?}", q.branch);
+                if let (Some(a), Some(b)) = (a, b) {
+                    assert_eq!(a.sols, b.sols, "{:?}", q.branch);
+                    assert_eq!(a.floats, b.floats, "{:?}", q.branch);
+                    assert_eq!(a.order, b.order, "{:?}", q.branch);
+                    assert_eq!(a.prismatic, b.prismatic);
+                    compared += 1;
+                }
+            }
+        }
+        assert!(compared > 30, "{compared}");
+    }
 }
